@@ -1,0 +1,74 @@
+cmake_minimum_required(VERSION 3.25)
+project(quadcert VERSION 0.1.0 LANGUAGES CXX)
+
+# quadcert: certify the gains of the quadrotor attitude controller of
+# Zhang, Li, Zhang, Appl. Sci. 2024, 14, 3639 (NDI + FDO + anti-saturation).
+# Libraries depend one way: model <- controllers <- proofs_numeric/analysis <- reports <- apps.
+
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif()
+
+option(QUADCERT_BUILD_TESTS "Build the test suite" ON)
+option(QUADCERT_BUILD_BENCH "Build the Google Benchmark programs" ON)
+option(QUADCERT_WERROR "Treat warnings in quadcert's own code as errors" ON)
+option(QUADCERT_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
+option(QUADCERT_FUZZ "Build the libFuzzer targets (needs clang)" OFF)
+
+list(APPEND CMAKE_MODULE_PATH "${CMAKE_CURRENT_SOURCE_DIR}/cmake")
+include(GNUInstallDirs)
+include(QuadcertTarget)
+
+# ---- third-party dependencies (Debian 12 packages; see docs/DEPENDENCIES.md) ----
+find_package(Eigen3 3.4 REQUIRED NO_MODULE)
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(IPOPT REQUIRED IMPORTED_TARGET ipopt)
+find_package(Boost 1.74 REQUIRED)               # header-only: Boost.Odeint
+find_package(yaml-cpp REQUIRED)
+find_package(CLI11 CONFIG REQUIRED)
+find_package(nlohmann_json 3.11 REQUIRED)
+find_package(fmt REQUIRED)
+set(CGAL_DO_NOT_WARN_ABOUT_CMAKE_BUILD_TYPE TRUE)
+find_package(CGAL QUIET)                        # region-of-attraction hulls (analysis)
+find_package(SuiteSparse)                       # cmake/FindSuiteSparse.cmake (no config ships)
+
+if(QUADCERT_SANITIZE)
+  add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
+  add_link_options(-fsanitize=address,undefined)
+endif()
+
+add_subdirectory(model)
+add_subdirectory(controllers)
+add_subdirectory(proofs_numeric)
+add_subdirectory(analysis)
+add_subdirectory(reports)
+add_subdirectory(apps)
+
+if(QUADCERT_BUILD_TESTS)
+  enable_testing()
+  find_package(GTest REQUIRED)
+  include(GoogleTest)
+  add_subdirectory(tests)
+endif()
+if(QUADCERT_BUILD_BENCH)
+  find_package(benchmark QUIET)
+  if(benchmark_FOUND)
+    add_subdirectory(bench)
+  endif()
+endif()
+
+# ---- install + exported package: find_package(quadcert) ----
+include(CMakePackageConfigHelpers)
+install(EXPORT quadcertTargets NAMESPACE quadcert:: DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/quadcert)
+configure_package_config_file(cmake/quadcertConfig.cmake.in
+  ${CMAKE_CURRENT_BINARY_DIR}/quadcertConfig.cmake
+  INSTALL_DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/quadcert)
+write_basic_package_version_file(${CMAKE_CURRENT_BINARY_DIR}/quadcertConfigVersion.cmake
+  COMPATIBILITY SameMinorVersion)
+install(FILES ${CMAKE_CURRENT_BINARY_DIR}/quadcertConfig.cmake
+              ${CMAKE_CURRENT_BINARY_DIR}/quadcertConfigVersion.cmake
+        DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/quadcert)

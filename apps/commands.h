@@ -1,0 +1,16 @@
+// Subcommands of `quadcert`. Each add_* registers its CLI11 subcommand; its callback returns an
+// exit code through `result` (see exit_codes.h). Errors propagate as InputError/NumericalError
+// and main() maps them to one-line messages and exit codes.
+#pragma once
+
+#include <CLI/CLI.hpp>
+
+namespace quadcert::apps {
+
+struct CommandResult {
+  int code = 0;
+};
+
+void add_simulate(CLI::App& app, CommandResult& result);
+
+}  // namespace quadcert::apps

@@ -1,0 +1,43 @@
+// quadcert: certify the gains of a quadrotor attitude controller before flight.
+#include <CLI/CLI.hpp>
+#include <iostream>
+
+#include "apps/commands.h"
+#include "apps/exit_codes.h"
+#include "model/errors.h"
+
+int main(int argc, char** argv) {
+  using namespace quadcert;
+  CLI::App app{
+      "quadcert — simulate, certify and stress-test the NDI + FDO + anti-saturation attitude controller of\n"
+      "Zhang, Li, Zhang, Appl. Sci. 2024, 14, 3639.\n"
+      "Exit codes: 0 ok, 1 a required condition fails, 2 bad input, 3 numerical failure, 130 interrupted."};
+  app.require_subcommand(1);
+  apps::CommandResult result;
+  apps::add_simulate(app, result);
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::CallForHelp& e) {
+    return app.exit(e);
+  } catch (const CLI::CallForAllHelp& e) {
+    return app.exit(e);
+  } catch (const CLI::ParseError& e) {
+    std::cerr << "error: " << e.what() << " (see --help)\n";
+    return apps::kExitBadInput;
+  } catch (const InputError& e) {
+    if (e.problems().size() <= 1) {
+      std::cerr << "error: " << e.what() << "\n";
+    } else {
+      std::cerr << "error: " << e.problems().size() << " problems in the input:\n";
+      for (const Problem& p : e.problems()) std::cerr << "  " << p.str() << "\n";
+    }
+    return apps::kExitBadInput;
+  } catch (const NumericalError& e) {
+    std::cerr << "error: numerical failure: " << e.what() << "\n";
+    return apps::kExitNumerical;
+  } catch (const std::exception& e) {
+    std::cerr << "error: internal: " << e.what() << "\n";
+    return apps::kExitNumerical;
+  }
+  return result.code;
+}

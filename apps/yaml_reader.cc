@@ -1,0 +1,309 @@
+#include "apps/yaml_reader.h"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+
+#include "model/validate.h"
+
+namespace quadcert::config {
+
+std::size_t edit_distance(const std::string& a, const std::string& b) {
+  std::vector<std::size_t> prev(b.size() + 1), cur(b.size() + 1);
+  for (std::size_t j = 0; j <= b.size(); ++j) prev[j] = j;
+  for (std::size_t i = 1; i <= a.size(); ++i) {
+    cur[0] = i;
+    for (std::size_t j = 1; j <= b.size(); ++j) {
+      const std::size_t sub = prev[j - 1] + (std::tolower(a[i - 1]) == std::tolower(b[j - 1]) ? 0 : 1);
+      cur[j] = std::min({prev[j] + 1, cur[j - 1] + 1, sub});
+    }
+    std::swap(prev, cur);
+  }
+  return prev[b.size()];
+}
+
+YamlReader::YamlReader(const std::string& text, std::string source) : source_(std::move(source)) {
+  try {
+    doc_ = YAML::Load(text);
+    parsed_ = true;
+  } catch (const YAML::ParserException& e) {
+    Problem p{"(file)", "", "YAML syntax error: " + e.msg};
+    p.line = e.mark.line + 1;
+    p.column = e.mark.column + 1;
+    problems_.push_back(p);
+  } catch (const YAML::Exception& e) {
+    problems_.push_back({"(file)", "", std::string("YAML error: ") + e.what()});
+  }
+  if (parsed_ && !(doc_.IsMap() || doc_.IsNull())) {
+    add(doc_, "(file)", "", "the parameter file must be a YAML mapping of sections");
+    parsed_ = false;
+  }
+  if (parsed_ && doc_.IsNull()) {
+    problems_.push_back({"(file)", "", "the parameter file is empty"});
+    parsed_ = false;
+  }
+}
+
+YamlMap YamlReader::root() { return YamlMap(*this, parsed_ ? doc_ : YAML::Node(), ""); }
+
+void YamlReader::add(const YAML::Node& at, std::string field, std::string value, std::string rule) {
+  Problem p{std::move(field), std::move(value), std::move(rule)};
+  if (at.IsDefined() && at.Mark().line >= 0) {
+    p.line = at.Mark().line + 1;
+    p.column = at.Mark().column + 1;
+  }
+  problems_.push_back(std::move(p));
+}
+
+void YamlReader::locate(Problems& ps) const {
+  for (Problem& p : ps) {
+    if (p.line > 0) continue;
+    std::string f = p.field;
+    while (!f.empty()) {
+      auto it = locations_.find(f);
+      if (it != locations_.end()) {
+        p.line = it->second.first;
+        p.column = it->second.second;
+        break;
+      }
+      const auto cut = f.find_last_of(".[");
+      if (cut == std::string::npos) break;
+      f = f.substr(0, cut);
+    }
+  }
+}
+
+YamlMap::YamlMap(YamlReader& r, YAML::Node node, std::string path) : r_(r), node_(node), path_(std::move(path)) {
+  if (!node_.IsDefined() || node_.IsNull()) return;
+  if (!node_.IsMap()) {
+    r_.add(node_, path_.empty() ? "(file)" : path_, "", "must be a mapping of keys to values");
+    node_ = YAML::Node();
+    return;
+  }
+  std::set<std::string> seen;
+  for (const auto& kv : node_) {
+    const std::string k = kv.first.Scalar();
+    if (!seen.insert(k).second) r_.add(kv.first, join_field(path_, k), "", "duplicate key");
+  }
+}
+
+YamlMap::YamlMap(YamlMap&& o) noexcept
+    : r_(o.r_), node_(o.node_), path_(std::move(o.path_)), used_(std::move(o.used_)), finished_(o.finished_) {
+  o.finished_ = true;  // the moved-from map reports nothing
+}
+
+YamlMap::~YamlMap() {
+  if (!finished_) finish();
+}
+
+void YamlMap::finish() {
+  finished_ = true;
+  if (!present()) return;
+  std::vector<std::string> known(used_.begin(), used_.end());
+  for (const auto& kv : node_) {
+    const std::string k = kv.first.Scalar();
+    if (used_.count(k)) continue;
+    std::string rule = "unknown key";
+    std::size_t best = std::numeric_limits<std::size_t>::max();
+    std::string sugg;
+    for (const std::string& c : known) {
+      const std::size_t dist = edit_distance(k, c);
+      if (dist < best) { best = dist; sugg = c; }
+    }
+    if (!sugg.empty() && best <= std::max<std::size_t>(2, k.size() / 3)) rule += " (did you mean '" + sugg + "'?)";
+    r_.add(kv.first, join_field(path_, k), "", rule);
+  }
+}
+
+bool YamlMap::has(const std::string& key) const { return present() && node_[key].IsDefined() && !node_[key].IsNull(); }
+
+std::optional<YAML::Node> YamlMap::fetch(const std::string& key, bool required) {
+  used_.insert(key);
+  if (!present() || !node_[key].IsDefined() || node_[key].IsNull()) {
+    if (required) r_.add(node_, join_field(path_, key), "", "required key is missing");
+    return std::nullopt;
+  }
+  YAML::Node n = node_[key];
+  r_.locations()[join_field(path_, key)] = {n.Mark().line + 1, n.Mark().column + 1};
+  return n;
+}
+
+bool YamlMap::number(const YAML::Node& n, const std::string& field, double& out) {
+  if (!n.IsScalar()) {
+    r_.add(n, field, "", "must be a number");
+    return false;
+  }
+  const std::string s = n.Scalar();
+  double v;
+  try {
+    std::size_t used = 0;
+    v = std::stod(s, &used);
+    if (used != s.size()) throw std::invalid_argument(s);
+  } catch (const std::exception&) {
+    r_.add(n, field, s, "must be a number");
+    return false;
+  }
+  if (!std::isfinite(v)) {
+    r_.add(n, field, s, "must be a finite number");
+    return false;
+  }
+  out = v;
+  return true;
+}
+
+bool YamlMap::get(const std::string& key, double& dst, bool required) {
+  auto n = fetch(key, required);
+  if (!n) return false;
+  return number(*n, join_field(path_, key), dst);
+}
+
+bool YamlMap::get(const std::string& key, long& dst, bool required) {
+  auto n = fetch(key, required);
+  if (!n) return false;
+  const std::string f = join_field(path_, key);
+  double v;
+  if (!number(*n, f, v)) return false;
+  if (v != std::floor(v) || std::abs(v) > 9e15) {
+    r_.add(*n, f, n->Scalar(), "must be a whole number");
+    return false;
+  }
+  dst = static_cast<long>(v);
+  return true;
+}
+
+bool YamlMap::get(const std::string& key, int& dst, bool required) {
+  long v = dst;
+  auto n = node_.IsDefined() ? node_[key] : YAML::Node();
+  if (!get(key, v, required)) return false;
+  if (v > std::numeric_limits<int>::max() || v < std::numeric_limits<int>::min()) {
+    r_.add(n, join_field(path_, key), std::to_string(v), "is out of range for an integer");
+    return false;
+  }
+  dst = static_cast<int>(v);
+  return true;
+}
+
+bool YamlMap::get(const std::string& key, bool& dst, bool required) {
+  auto n = fetch(key, required);
+  if (!n) return false;
+  const std::string s = n->IsScalar() ? n->Scalar() : "";
+  if (s == "true" || s == "True" || s == "yes" || s == "on") { dst = true; return true; }
+  if (s == "false" || s == "False" || s == "no" || s == "off") { dst = false; return true; }
+  r_.add(*n, join_field(path_, key), s, "must be true or false");
+  return false;
+}
+
+bool YamlMap::get(const std::string& key, std::string& dst, bool required) {
+  auto n = fetch(key, required);
+  if (!n) return false;
+  if (!n->IsScalar()) {
+    r_.add(*n, join_field(path_, key), "", "must be a string");
+    return false;
+  }
+  dst = n->Scalar();
+  return true;
+}
+
+bool YamlMap::get_choice(const std::string& key, std::string& dst, const std::vector<std::string>& choices,
+                         bool required) {
+  std::string v;
+  const auto n = node_.IsDefined() ? node_[key] : YAML::Node();
+  if (!get(key, v, required)) return false;
+  if (std::find(choices.begin(), choices.end(), v) == choices.end()) {
+    std::string list;
+    for (const auto& c : choices) list += (list.empty() ? "" : ", ") + c;
+    r_.add(n, join_field(path_, key), v, "must be one of " + list);
+    return false;
+  }
+  dst = v;
+  return true;
+}
+
+bool YamlMap::get(const std::string& key, Vec3d& dst, bool required) {
+  auto n = fetch(key, required);
+  if (!n) return false;
+  const std::string f = join_field(path_, key);
+  if (n->IsScalar()) {
+    double v;
+    if (!number(*n, f, v)) return false;
+    dst = Vec3d::Constant(v);
+    return true;
+  }
+  if (!n->IsSequence() || n->size() != 3) {
+    r_.add(*n, f, "", "must be a number or a list of 3 numbers [p, q, r]");
+    return false;
+  }
+  Vec3d v;
+  bool ok = true;
+  for (int j = 0; j < 3; ++j) ok = number((*n)[static_cast<std::size_t>(j)], index_field(f, j), v[j]) && ok;
+  if (ok) dst = v;
+  return ok;
+}
+
+bool YamlMap::get(const std::string& key, std::vector<double>& dst, bool required) {
+  auto n = fetch(key, required);
+  if (!n) return false;
+  const std::string f = join_field(path_, key);
+  if (!n->IsSequence()) {
+    r_.add(*n, f, "", "must be a list of numbers");
+    return false;
+  }
+  std::vector<double> v(n->size());
+  bool ok = true;
+  for (std::size_t i = 0; i < n->size(); ++i) ok = number((*n)[i], index_field(f, static_cast<int>(i)), v[i]) && ok;
+  if (ok) dst = v;
+  return ok;
+}
+
+bool YamlMap::get(const std::string& key, std::vector<std::string>& dst, bool required) {
+  auto n = fetch(key, required);
+  if (!n) return false;
+  const std::string f = join_field(path_, key);
+  if (n->IsScalar()) {
+    dst = {n->Scalar()};
+    return true;
+  }
+  if (!n->IsSequence()) {
+    r_.add(*n, f, "", "must be a list of strings");
+    return false;
+  }
+  std::vector<std::string> v;
+  for (std::size_t i = 0; i < n->size(); ++i) {
+    if (!(*n)[i].IsScalar()) {
+      r_.add((*n)[i], index_field(f, static_cast<int>(i)), "", "must be a string");
+      return false;
+    }
+    v.push_back((*n)[i].Scalar());
+  }
+  dst = v;
+  return true;
+}
+
+YamlMap YamlMap::map(const std::string& key, bool required) {
+  auto n = fetch(key, required);
+  return YamlMap(r_, n ? *n : YAML::Node(), join_field(path_, key));
+}
+
+std::vector<YamlMap> YamlMap::list(const std::string& key, bool required) {
+  std::vector<YamlMap> out;
+  auto n = fetch(key, required);
+  if (!n) return out;
+  const std::string f = join_field(path_, key);
+  if (!n->IsSequence()) {
+    r_.add(*n, f, "", "must be a list");
+    return out;
+  }
+  for (std::size_t i = 0; i < n->size(); ++i) {
+    const std::string fi = index_field(f, static_cast<int>(i));
+    r_.locations()[fi] = {(*n)[i].Mark().line + 1, (*n)[i].Mark().column + 1};
+    out.emplace_back(r_, (*n)[i], fi);
+  }
+  return out;
+}
+
+YAML::Node YamlMap::raw(const std::string& key) {
+  auto n = fetch(key, false);
+  return n ? *n : YAML::Node();
+}
+
+}  // namespace quadcert::config

@@ -1,0 +1,220 @@
+// Time integration with exact stops at known discontinuities (ANALYSIS.md §A).
+//
+// Two methods, both from Boost.Odeint (a well-kept library, docs/DESIGN.md "Integrators"):
+//  - kDopri5: Dormand–Prince 5(4) with step-size control and its 4th-order dense output.
+//  - kRk4: classical fixed-step Runge–Kutta 4, with cubic Hermite output between steps.
+// quadcert adds only the orchestration Odeint lacks: the interval is cut into segments at the
+// system's breakpoints (disturbance switches, sample instants); no step crosses a breakpoint
+// (the last step of a segment is clamped onto it); at each breakpoint the system may change its
+// state (the sample-and-hold of sampled-data control). After every accepted step the state is
+// checked: a non-finite entry or a failed system check stops the run with a NumericalError
+// naming the time and the variable.
+#pragma once
+
+#include <algorithm>
+#include <array>
+#include <boost/numeric/odeint.hpp>
+#include <cmath>
+#include <stdexcept>
+#include <string>
+#include <string_view>
+#include <vector>
+
+#include "model/errors.h"
+
+namespace quadcert::model {
+
+enum class IntegratorKind { kDopri5, kRk4 };
+IntegratorKind parse_integrator_kind(std::string_view s, std::string_view field);
+std::string_view to_string(IntegratorKind k);
+
+struct IntegratorParams {
+  /// The method.
+  IntegratorKind kind = IntegratorKind::kDopri5;
+  /// Relative tolerance of the step-size control (kDopri5), 1.
+  double rtol = 1e-8;
+  /// Absolute tolerance of the step-size control (kDopri5), state units.
+  double atol = 1e-10;
+  /// kRk4: the fixed step; kDopri5: the first trial step, s.
+  double dt = 1e-4;
+  /// kDopri5: the largest step allowed, s (0: no limit).
+  double max_step = 0.0;
+  /// Upper bound on accepted steps over the whole run (a guard against stiffness/chattering).
+  long max_steps = 20'000'000;
+
+  Problems validate(std::string_view prefix = "simulation.integrator") const;
+};
+
+/// What the integration cost.
+struct IntegrationStats {
+  long rhs_evals = 0;  ///< right-hand-side evaluations
+  long steps = 0;      ///< accepted steps
+  long segments = 0;   ///< breakpoint-to-breakpoint segments
+};
+
+/// Integrates `sys` from (t0, x) to t1. `System` provides
+///   static constexpr int kDim;  using State = std::array<double, kDim>;
+///   void operator()(const State& x, State& dxdt, double t);          // the vector field
+///   void begin_segment(double ta, double tb);   // before each segment (selects pieces)
+///   void at_breakpoint(double t, State& x);     // at t0 and at each breakpoint (may jump x)
+///   void check(double t, const State& x);       // after each step; throws NumericalError
+///   std::string_view state_name(int i) const;
+/// `breakpoints` are sorted times in (t0, t1). `output_times` are sorted times in [t0, t1];
+/// `emit(t, x)` is called once for each, in order; at a breakpoint, after the jump.
+/// On return x holds the state at t1.
+template <class System, class Emit>
+IntegrationStats integrate(System& sys, typename System::State& x, double t0, double t1,
+                           const std::vector<double>& breakpoints,
+                           const std::vector<double>& output_times, const IntegratorParams& p,
+                           Emit&& emit);
+
+// ---------------------------------------------------------------------------------------------
+namespace detail {
+
+template <class System>
+struct CountingRhs {
+  System* sys;
+  long* count;
+  void operator()(const typename System::State& x, typename System::State& dxdt, double t) const {
+    ++*count;
+    (*sys)(x, dxdt, t);
+  }
+};
+
+template <class System>
+void check_state(System& sys, double t, const typename System::State& x) {
+  for (int i = 0; i < System::kDim; ++i) {
+    if (!std::isfinite(x[static_cast<std::size_t>(i)])) {
+      const std::string name(sys.state_name(i));
+      throw NumericalError("non-finite state: " + name + " = " + format_value(x[static_cast<std::size_t>(i)]) +
+                               " at t = " + format_value(t) + " s",
+                           t, name);
+    }
+  }
+  sys.check(t, x);
+}
+
+inline std::string step_failure(double t, std::string_view why) {
+  return "integrator step-size underflow at t = " + format_value(t) + " s (" + std::string(why) + ")";
+}
+
+}  // namespace detail
+
+template <class System, class Emit>
+IntegrationStats integrate(System& sys, typename System::State& x, double t0, double t1,
+                           const std::vector<double>& breakpoints,
+                           const std::vector<double>& output_times, const IntegratorParams& p,
+                           Emit&& emit) {
+  namespace odeint = boost::numeric::odeint;
+  using State = typename System::State;
+  IntegrationStats stats;
+  detail::CountingRhs<System> rhs{&sys, &stats.rhs_evals};
+
+  std::vector<double> edges;
+  edges.reserve(breakpoints.size() + 2);
+  edges.push_back(t0);
+  for (double b : breakpoints)
+    if (b > t0 && b < t1) edges.push_back(b);
+  edges.push_back(t1);
+
+  std::size_t k_out = 0;
+  auto emit_upto = [&](double t_hi, bool inclusive, auto&& state_at) {
+    while (k_out < output_times.size() &&
+           (output_times[k_out] < t_hi || (inclusive && output_times[k_out] <= t_hi))) {
+      emit(output_times[k_out], state_at(output_times[k_out]));
+      ++k_out;
+    }
+  };
+
+  sys.at_breakpoint(t0, x);
+  detail::check_state(sys, t0, x);
+  const double tiny = 1e-14 * std::max(1.0, std::abs(t1));
+
+  if (p.kind == IntegratorKind::kDopri5) {
+    using Stepper = odeint::runge_kutta_dopri5<State>;
+    auto dense = p.max_step > 0 ? odeint::make_dense_output(p.atol, p.rtol, p.max_step, Stepper())
+                                : odeint::make_dense_output(p.atol, p.rtol, Stepper());
+    double dt_next = p.dt;
+    State xi;
+    for (std::size_t s = 0; s + 1 < edges.size(); ++s) {
+      const double a = edges[s], b = edges[s + 1];
+      ++stats.segments;
+      sys.begin_segment(a, b);
+      emit_upto(a, true, [&](double) -> const State& { return x; });
+      dense.initialize(x, a, std::min(dt_next, b - a));
+      while (dense.current_time() < b) {
+        const double remaining = b - dense.current_time();
+        if (dense.current_time_step() > remaining)
+          dense.initialize(dense.current_state(), dense.current_time(), remaining);
+        try {
+          dense.do_step(rhs);
+        } catch (const std::overflow_error& e) {  // odeint's failed_step_checker
+          throw NumericalError(detail::step_failure(dense.current_time(), e.what()), dense.current_time());
+        }
+        ++stats.steps;
+        const double tc = dense.current_time();
+        detail::check_state(sys, tc, dense.current_state());
+        if (stats.steps > p.max_steps)
+          throw NumericalError("integrator exceeded max_steps = " + std::to_string(p.max_steps) +
+                                   " at t = " + format_value(tc) + " s (stiff or chattering dynamics?)",
+                               tc);
+        if (dense.current_time_step() < tiny && b - tc > tiny)
+          throw NumericalError(detail::step_failure(tc, "step below 1e-14 s"), tc);
+        if (b - tc <= tiny) {
+          // landed on the segment end (up to round-off): emit what lies strictly before b
+          emit_upto(b, false, [&](double t) -> const State& { dense.calc_state(t, xi); return xi; });
+          break;
+        }
+        emit_upto(tc, true, [&](double t) -> const State& { dense.calc_state(t, xi); return xi; });
+      }
+      dt_next = std::max(dense.current_time_step(), tiny * 10);
+      x = dense.current_state();
+      if (s + 2 < edges.size()) {
+        sys.at_breakpoint(b, x);
+        detail::check_state(sys, b, x);
+      }
+    }
+  } else {
+    odeint::runge_kutta4<State> stepper;
+    State f0, f1, xn;
+    for (std::size_t s = 0; s + 1 < edges.size(); ++s) {
+      const double a = edges[s], b = edges[s + 1];
+      ++stats.segments;
+      sys.begin_segment(a, b);
+      emit_upto(a, true, [&](double) -> const State& { return x; });
+      const long n = std::max(1L, static_cast<long>(std::ceil((b - a) / p.dt - 1e-9)));
+      const double h = (b - a) / static_cast<double>(n);
+      rhs(x, f0, a);
+      State xh;
+      for (long i = 0; i < n; ++i) {
+        const double ta = a + static_cast<double>(i) * h;
+        const double tb = i + 1 == n ? b : a + static_cast<double>(i + 1) * h;
+        stepper.do_step(rhs, x, f0, ta, xn, h);
+        ++stats.steps;
+        detail::check_state(sys, tb, xn);
+        if (stats.steps > p.max_steps)
+          throw NumericalError("integrator exceeded max_steps = " + std::to_string(p.max_steps), tb);
+        rhs(xn, f1, tb);
+        // cubic Hermite between (ta, x, f0) and (tb, xn, f1): O(h^4), matching RK4
+        emit_upto(tb, i + 1 < n, [&](double t) -> const State& {
+          const double th = (t - ta) / h, th2 = th * th, th3 = th2 * th;
+          const double h00 = 2 * th3 - 3 * th2 + 1, h10 = th3 - 2 * th2 + th;
+          const double h01 = -2 * th3 + 3 * th2, h11 = th3 - th2;
+          for (std::size_t j = 0; j < xh.size(); ++j)
+            xh[j] = h00 * x[j] + h10 * h * f0[j] + h01 * xn[j] + h11 * h * f1[j];
+          return xh;
+        });
+        x = xn;
+        f0 = f1;
+      }
+      if (s + 2 < edges.size()) {
+        sys.at_breakpoint(b, x);
+        detail::check_state(sys, b, x);
+      }
+    }
+  }
+  emit_upto(t1, true, [&](double) -> const typename System::State& { return x; });
+  return stats;
+}
+
+}  // namespace quadcert::model

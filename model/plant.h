@@ -1,0 +1,119 @@
+// The quadrotor attitude plant, eqs. (7)–(8) of Zhang, Li, Zhang (2024), MODEL.md §2.
+//
+//   \dot x_1 = A(x_1)\,x_2                                   (7)
+//   \dot x_2 = B(x_2) + G\,u_1 + d,   G = J^{-1}             (8)
+//
+// The paper prints G = diag(Jx, Jy, Jz); that is dimensionally impossible in (8), so G is the
+// input matrix J^{-1} (MODEL.md §2). x1 = [φ θ ψ]ᵀ (rad, ZYX Euler angles), x2 = [p q r]ᵀ
+// (rad/s, body rates), u1 the applied torque (N·m), d the total disturbance (rad/s²).
+#pragma once
+
+#include <cmath>
+
+#include "model/errors.h"
+#include "model/math.h"
+
+namespace quadcert::model {
+
+/// Constant parameters of the plant.
+struct PlantParams {
+  /// Principal moments of inertia J = diag(Jx, Jy, Jz), kg·m² (paper: "G"; G = J⁻¹ here).
+  Vec3d J{0.004021, 0.004021, 0.006564};
+  /// Torque limits u_j,max of the saturation (9), N·m.
+  Vec3d u_max{0.5, 0.5, 0.5};
+  /// The simulation stops with an error when |cos θ| falls below this (A(x1) singular), 1.
+  double cos_theta_min = 1e-6;
+
+  /// Every problem with field, value and rule (fields prefixed by `prefix`).
+  Problems validate(std::string_view prefix = "plant") const;
+};
+
+/// A(x1) of (7): body rates to Euler-angle rates. Singular at cos θ = 0.
+template <class S>
+Mat3<S> A(const Vec3<S>& x1) {
+  using std::cos;
+  using std::sin;
+  using std::tan;
+  const S sphi = sin(x1[0]), cphi = cos(x1[0]);
+  const S ttheta = tan(x1[1]), ctheta = cos(x1[1]);
+  Mat3<S> a;
+  a << S(1), sphi * ttheta, cphi * ttheta,  //
+      S(0), cphi, -sphi,                     //
+      S(0), sphi / ctheta, cphi / ctheta;
+  return a;
+}
+
+/// A⁻¹(x1) = [[1, 0, −sinθ], [0, cosφ, sinφ cosθ], [0, −sinφ, cosφ cosθ]] (MODEL.md §2).
+template <class S>
+Mat3<S> A_inv(const Vec3<S>& x1) {
+  using std::cos;
+  using std::sin;
+  const S sphi = sin(x1[0]), cphi = cos(x1[0]);
+  const S stheta = sin(x1[1]), ctheta = cos(x1[1]);
+  Mat3<S> a;
+  a << S(1), S(0), -stheta,          //
+      S(0), cphi, sphi * ctheta,      //
+      S(0), -sphi, cphi * ctheta;
+  return a;
+}
+
+/// d/dt A⁻¹(x1) along \dot x_1 = x1dot: \sum_i \partial A^{-1}/\partial x_{1,i}\,\dot x_{1,i}.
+template <class S>
+Mat3<S> A_inv_dot(const Vec3<S>& x1, const Vec3<S>& x1dot) {
+  using std::cos;
+  using std::sin;
+  const S sphi = sin(x1[0]), cphi = cos(x1[0]);
+  const S stheta = sin(x1[1]), ctheta = cos(x1[1]);
+  const S dphi = x1dot[0], dtheta = x1dot[1];
+  Mat3<S> a;
+  a << S(0), S(0), -ctheta * dtheta,                                         //
+      S(0), -sphi * dphi, cphi * ctheta * dphi - sphi * stheta * dtheta,     //
+      S(0), -cphi * dphi, -sphi * ctheta * dphi - cphi * stheta * dtheta;
+  return a;
+}
+
+/// d/dt A(x1) along \dot x_1 = x1dot (needed by the CCFNTSM baseline, MODEL.md §6).
+template <class S>
+Mat3<S> A_dot(const Vec3<S>& x1, const Vec3<S>& x1dot) {
+  using std::cos;
+  using std::sin;
+  using std::tan;
+  const S sphi = sin(x1[0]), cphi = cos(x1[0]);
+  const S ttheta = tan(x1[1]), ctheta = cos(x1[1]);
+  const S sec2 = S(1) / (ctheta * ctheta);
+  const S dphi = x1dot[0], dtheta = x1dot[1];
+  // d(1/cosθ)/dθ = tanθ/cosθ
+  const S dsec = ttheta / ctheta;
+  Mat3<S> a;
+  a << S(0), cphi * ttheta * dphi + sphi * sec2 * dtheta, -sphi * ttheta * dphi + cphi * sec2 * dtheta,
+      S(0), -sphi * dphi, -cphi * dphi,
+      S(0), cphi / ctheta * dphi + sphi * dsec * dtheta, -sphi / ctheta * dphi + cphi * dsec * dtheta;
+  return a;
+}
+
+/// B(x2) of (8): the gyroscopic term [(Jy−Jz)/Jx qr, (Jz−Jx)/Jy pr, (Jx−Jy)/Jz pq]ᵀ, rad/s².
+template <class S>
+Vec3<S> B(const Vec3d& J, const Vec3<S>& x2) {
+  return Vec3<S>((J[1] - J[2]) / J[0] * x2[1] * x2[2],  //
+                 (J[2] - J[0]) / J[1] * x2[0] * x2[2],  //
+                 (J[0] - J[1]) / J[2] * x2[0] * x2[1]);
+}
+
+/// The right-hand side of (7)–(8) for applied torque u1 and disturbance d.
+template <class S>
+void plant_rhs(const PlantParams& p, const Vec3<S>& x1, const Vec3<S>& x2, const Vec3<S>& u1,
+               const Vec3<S>& d, Vec3<S>& x1dot, Vec3<S>& x2dot) {
+  x1dot = A(x1) * x2;
+  x2dot = B(p.J, x2) + (u1.array() / p.J.array().template cast<S>()).matrix() + d;
+}
+
+/// Rotational kinetic energy ½ x2ᵀ J x2, J (a conserved quantity of torque-free motion).
+double kinetic_energy(const PlantParams& p, const Vec3d& x2);
+
+/// Angular momentum in the inertial frame, R(x1) J x2 (ZYX Euler angles), N·m·s.
+Vec3d inertial_angular_momentum(const PlantParams& p, const Vec3d& x1, const Vec3d& x2);
+
+/// Throws NumericalError when |cos θ| < cos_theta_min (A(x1) singular, MODEL.md §2).
+void check_euler_singularity(const PlantParams& p, const Vec3d& x1, double t);
+
+}  // namespace quadcert::model
