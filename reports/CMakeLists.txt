@@ -1,2 +1,6 @@
 # reports: atomic output, CSV/JSON/JUnit writers, the self-contained HTML report.
-quadcert_library(NAME quadcert_reports DEPS quadcert_analysis nlohmann_json::nlohmann_json PRIVATE_DEPS fmt::fmt)
+set(_reports_deps quadcert_analysis nlohmann_json::nlohmann_json)
+if(TARGET quadcert_proofs_numeric)
+  list(APPEND _reports_deps quadcert_proofs_numeric)
+endif()
+quadcert_library(NAME quadcert_reports DEPS ${_reports_deps} PRIVATE_DEPS fmt::fmt)
