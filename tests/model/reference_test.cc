@@ -1,0 +1,65 @@
+#include "model/reference.h"
+
+#include <gtest/gtest.h>
+
+#include <numbers>
+
+namespace quadcert::model {
+namespace {
+
+TEST(Reference, PaperValuesAtZero) {
+  const ReferenceParams p;
+  const auto s = evaluate(p, 0.0);
+  EXPECT_NEAR(s.x1d[0], 0.32 + 0.3, 1e-15);  // φd(0) = 0.32 sin(0.5π) + 0.3
+  EXPECT_NEAR(s.x1d[1], 0.5, 1e-15);         // θd(0) = 0.32 sin 0 + 0.5
+  EXPECT_EQ(s.x1d[2], 0.0);
+  EXPECT_NEAR(s.x1d_d[1], 0.32 * 1.3, 1e-15);
+}
+
+// Derivatives against central differences; h = 1e-5 gives truncation O(h²) ≈ 1e-10 and
+// round-off ≈ 1e-16/h ≈ 1e-11, so 1e-8 is a safe bound for O(1) signals.
+void expect_derivatives(const ReferenceParams& p, double t) {
+  const double h = 1e-5;
+  const auto a = evaluate(p, t - h), b = evaluate(p, t + h), s = evaluate(p, t);
+  for (int j = 0; j < 3; ++j) {
+    EXPECT_NEAR(s.x1d_d[j], (b.x1d[j] - a.x1d[j]) / (2 * h), 1e-8) << "channel " << j << " t " << t;
+    EXPECT_NEAR(s.x1d_dd[j], (b.x1d_d[j] - a.x1d_d[j]) / (2 * h), 1e-8) << "channel " << j << " t " << t;
+  }
+}
+
+TEST(Reference, DerivativesMatchFiniteDifferences) {
+  ReferenceParams p;
+  for (double t : {0.1, 0.77, 2.5, 9.3}) expect_derivatives(p, t);
+  p.channel[2].kind = ReferenceKind::kSmoothStep;
+  p.channel[2].from = 0.1;
+  p.channel[2].to = 0.6;
+  p.channel[2].start = 1.0;
+  p.channel[2].duration = 0.8;
+  for (double t : {0.5, 1.1, 1.4, 1.79, 2.5}) expect_derivatives(p, t);
+  p.scale = 1.7;
+  for (double t : {0.3, 1.2, 1.6}) expect_derivatives(p, t);
+}
+
+TEST(Reference, SmoothStepReachesTargetWithZeroRates) {
+  ReferenceParams p;
+  p.channel[0].kind = ReferenceKind::kSmoothStep;
+  p.channel[0].from = -0.2;
+  p.channel[0].to = 0.4;
+  p.channel[0].start = 1.0;
+  p.channel[0].duration = 2.0;
+  EXPECT_DOUBLE_EQ(evaluate(p, 0.0).x1d[0], -0.2);
+  EXPECT_NEAR(evaluate(p, 2.0).x1d[0], 0.1, 1e-15);  // symmetric quintic: midpoint at t0 + T/2
+  EXPECT_DOUBLE_EQ(evaluate(p, 3.5).x1d[0], 0.4);
+  EXPECT_NEAR(evaluate(p, 3.0 - 1e-9).x1d_dd[0], 0.0, 1e-6);  // C² at the end of the ramp
+}
+
+TEST(Reference, PitchNearSingularityIsRejected) {
+  ReferenceParams p;
+  p.channel[1].offset = 1.3;  // 1.3 + 0.32 > π/2 − 0.05
+  const auto ps = p.validate();
+  ASSERT_EQ(ps.size(), 1u);
+  EXPECT_EQ(ps[0].field, "reference.channels[1]");
+}
+
+}  // namespace
+}  // namespace quadcert::model
