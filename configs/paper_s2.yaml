@@ -48,8 +48,8 @@ ccfntsm:                              # CCFNTSM baseline of [46], reconstructed 
   beta2: [0.15, 0.15, 0.15]
   gamma1: [2.0, 2.0, 2.0]             # γ1 > γ2
   gamma2: [1.5, 1.5, 1.5]             # 1 < γ2 < 2
-  k1: [4.0, 4.0, 4.0]
-  k2: [2.0, 2.0, 2.0]
+  k1: [12.0, 12.0, 12.0]             # tuned so the loop settles in about 1 s on Scenario 2 (as the paper reports)
+  k2: [6.0, 6.0, 6.0]
   rho: 0.5                            # 0 < ρ < 1
   l1: 1.5                             # super-twisting constants (standard)
   l2: 1.1

@@ -46,9 +46,9 @@ Problems InitialState::validate(std::string_view prefix) const {
   check_finite(out, join_field(prefix, "lambda2"), lambda2);
   if (xhat2) check_finite(out, join_field(prefix, "xhat2"), *xhat2);
   check_finite(out, join_field(prefix, "dhat"), dhat);
-  if (std::isfinite(x1[1]) && std::abs(std::cos(x1[1])) < 1e-3)
+  if (std::isfinite(x1[1]) && std::cos(x1[1]) < 1e-3)
     out.push_back({index_field(join_field(prefix, "x1"), 1), format_value(x1[1]),
-                   "theta(0) must keep |cos(theta)| >= 1e-3 (Euler singularity)"});
+                   "theta(0) must lie in (-pi/2, pi/2) with cos(theta) >= 1e-3 (Euler singularity)"});
   return out;
 }
 

@@ -38,9 +38,11 @@ Vec3d inertial_angular_momentum(const PlantParams& p, const Vec3d& x1, const Vec
 }
 
 void check_euler_singularity(const PlantParams& p, const Vec3d& x1, double t) {
-  const double c = std::abs(std::cos(x1[1]));
+  // Signed: θ must stay in (−π/2, π/2). A step may jump over the thin band |cos θ| < threshold
+  // (θ̇ is finite there); a sign change of cos θ is a crossing of the singularity all the same.
+  const double c = std::cos(x1[1]);
   if (!(c >= p.cos_theta_min))
-    throw NumericalError("Euler singularity: |cos(theta)| = " + format_value(c) + " < " +
+    throw NumericalError("Euler singularity: cos(theta) = " + format_value(c) + " < " +
                              format_value(p.cos_theta_min) + " at t = " + format_value(t) +
                              " s (theta = " + format_value(x1[1]) + " rad)",
                          t, "theta");

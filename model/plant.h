@@ -21,7 +21,7 @@ struct PlantParams {
   Vec3d J{0.004021, 0.004021, 0.006564};
   /// Torque limits u_j,max of the saturation (9), N·m.
   Vec3d u_max{0.5, 0.5, 0.5};
-  /// The simulation stops with an error when |cos θ| falls below this (A(x1) singular), 1.
+  /// The simulation stops with an error when cos θ falls below this (A(x1) singular), 1.
   double cos_theta_min = 1e-6;
 
   /// Every problem with field, value and rule (fields prefixed by `prefix`).
@@ -113,7 +113,8 @@ double kinetic_energy(const PlantParams& p, const Vec3d& x2);
 /// Angular momentum in the inertial frame, R(x1) J x2 (ZYX Euler angles), N·m·s.
 Vec3d inertial_angular_momentum(const PlantParams& p, const Vec3d& x1, const Vec3d& x2);
 
-/// Throws NumericalError when |cos θ| < cos_theta_min (A(x1) singular, MODEL.md §2).
+/// Throws NumericalError when cos θ < cos_theta_min: A(x1) is singular at cos θ = 0 and the ZYX
+/// angles are valid for θ ∈ (−π/2, π/2) (MODEL.md §2).
 void check_euler_singularity(const PlantParams& p, const Vec3d& x1, double t);
 
 }  // namespace quadcert::model
