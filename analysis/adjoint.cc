@@ -1,0 +1,190 @@
+#include "analysis/adjoint.h"
+
+// Eigen's AutoDiff module needs Eigen/Core first.
+#include <Eigen/Core>
+#include <unsupported/Eigen/AutoDiff>
+
+#include <cmath>
+
+namespace quadcert::analysis {
+namespace {
+
+using controllers::ClosedLoopParams;
+using controllers::State;
+constexpr int kNx = controllers::kStateDim;
+constexpr int kNad = kNx + 3;  // AD directions: the 24 states, then d_p, d_q, d_r
+using Der = Eigen::Matrix<double, kNad, 1>;
+using AD = Eigen::AutoDiffScalar<Der>;
+
+// out = abarᵀ ∂f/∂(x, d) (+ seedᵀ ∂r/∂(x, d) when seed is given), at (x, d): a vector-Jacobian
+// product from one forward-mode AD evaluation of closed_loop_rhs.
+Der vjp(const ClosedLoopParams& p, const model::ReferenceSample& ref, const State& x, const Vec3d& d,
+        const double* abar, const Vec3d* seed, ObjectiveKind kind) {
+  std::array<AD, kNx> xa, fa;
+  Vec3<AD> da;
+  for (int i = 0; i < kNx; ++i) xa[static_cast<std::size_t>(i)] = AD(x[static_cast<std::size_t>(i)], kNad, i);
+  for (int j = 0; j < 3; ++j) da[j] = AD(d[j], kNad, kNx + j);
+  controllers::Signals<AD> sig;
+  controllers::closed_loop_rhs(p, ref, xa.data(), da, fa.data(), seed ? &sig : nullptr);
+  Der acc = Der::Zero();
+  for (int i = 0; i < kNx; ++i) {
+    const double w = abar[i];
+    if (w != 0.0 && fa[static_cast<std::size_t>(i)].derivatives().size() == kNad)
+      acc.noalias() += w * fa[static_cast<std::size_t>(i)].derivatives();
+  }
+  if (seed) {
+    const Vec3<AD> r = objective_signal(kind, sig, xa.data(), ref, da);
+    for (int j = 0; j < 3; ++j)
+      if ((*seed)[j] != 0.0 && r[j].derivatives().size() == kNad) acc.noalias() += (*seed)[j] * r[j].derivatives();
+  }
+  return acc;
+}
+
+}  // namespace
+
+Rk4Adjoint::Rk4Adjoint(controllers::ClosedLoopParams loop, DisturbanceClass cls, ObjectiveParams obj)
+    : loop_(std::move(loop)), cls_(std::move(cls)), obj_(obj) {
+  loop_.disturbance = model::DisturbanceParams{};
+  throw_if_any(loop_.validate());
+  throw_if_any(obj_.validate());
+  if (loop_.sampled.enabled)
+    throw InputError("simulation.sampled.enabled", "true",
+                     "the worst-case search differentiates the continuous loop only; switch sampled-data mode off");
+  h_ = cls_.grid_h();
+  K_ = std::lround(cls_.horizon() / h_);
+  t_.resize(static_cast<std::size_t>(K_) + 1);
+  ref_grid_.resize(t_.size());
+  ref_mid_.resize(static_cast<std::size_t>(K_));
+  for (long k = 0; k <= K_; ++k) {
+    t_[static_cast<std::size_t>(k)] = cls_.t0() + static_cast<double>(k) * h_;
+    ref_grid_[static_cast<std::size_t>(k)] = model::evaluate(loop_.reference, t_[static_cast<std::size_t>(k)]);
+    if (k < K_) ref_mid_[static_cast<std::size_t>(k)] = model::evaluate(loop_.reference, cls_.t0() + (static_cast<double>(k) + 0.5) * h_);
+  }
+}
+
+bool Rk4Adjoint::forward(const Eigen::VectorXd& z, std::string& message) {
+  ++sims_;
+  const std::size_t n = t_.size();
+  x_.resize(n);
+  y2_.resize(n - 1);
+  y3_.resize(n - 1);
+  y4_.resize(n - 1);
+  r_.assign(n, Vec3d::Zero());
+  State x = controllers::initial_state(loop_, cls_.t0());
+  State k1, k2, k3, k4;
+  controllers::Signals<double> sig;
+  const ObjectiveKind kind = obj_.kind;
+  for (long k = 0; k < K_; ++k) {
+    const auto ku = static_cast<std::size_t>(k);
+    const double t = t_[ku];
+    x_[ku] = x;
+    const Vec3d d1 = cls_.value(z, t, k);
+    const Vec3d d2 = cls_.value(z, cls_.t0() + (static_cast<double>(k) + 0.5) * h_, k);
+    const Vec3d d4 = cls_.value(z, t_[ku + 1], k);
+    controllers::closed_loop_rhs(loop_, ref_grid_[ku], x.data(), d1, k1.data(), &sig);
+    r_[ku] = objective_signal(kind, sig, x.data(), ref_grid_[ku], d1);
+    State& y2 = y2_[ku];
+    for (int i = 0; i < kNx; ++i) y2[static_cast<std::size_t>(i)] = x[static_cast<std::size_t>(i)] + 0.5 * h_ * k1[static_cast<std::size_t>(i)];
+    controllers::closed_loop_rhs(loop_, ref_mid_[ku], y2.data(), d2, k2.data());
+    State& y3 = y3_[ku];
+    for (int i = 0; i < kNx; ++i) y3[static_cast<std::size_t>(i)] = x[static_cast<std::size_t>(i)] + 0.5 * h_ * k2[static_cast<std::size_t>(i)];
+    controllers::closed_loop_rhs(loop_, ref_mid_[ku], y3.data(), d2, k3.data());
+    State& y4 = y4_[ku];
+    for (int i = 0; i < kNx; ++i) y4[static_cast<std::size_t>(i)] = x[static_cast<std::size_t>(i)] + h_ * k3[static_cast<std::size_t>(i)];
+    controllers::closed_loop_rhs(loop_, ref_grid_[ku + 1], y4.data(), d4, k4.data());
+    for (int i = 0; i < kNx; ++i) {
+      const auto iu = static_cast<std::size_t>(i);
+      x[iu] += h_ / 6.0 * (k1[iu] + 2.0 * k2[iu] + 2.0 * k3[iu] + k4[iu]);
+      if (!std::isfinite(x[iu])) {
+        message = "RK4: non-finite state " + std::string(controllers::state_name(i)) + " at t = " + format_value(t_[ku + 1]) + " s";
+        return false;
+      }
+    }
+    if (std::abs(std::cos(x[1])) < loop_.plant.cos_theta_min) {
+      message = "RK4: Euler singularity |cos(theta)| < " + format_value(loop_.plant.cos_theta_min) + " at t = " +
+                format_value(t_[ku + 1]) + " s";
+      return false;
+    }
+  }
+  x_[n - 1] = x;
+  const Vec3d dK = cls_.value(z, t_[n - 1], K_ - 1);
+  controllers::closed_loop_rhs(loop_, ref_grid_[n - 1], x.data(), dK, k1.data(), &sig);
+  r_[n - 1] = objective_signal(kind, sig, x.data(), ref_grid_[n - 1], dK);
+  return true;
+}
+
+void Rk4Adjoint::backward(const Eigen::VectorXd& z, const std::vector<Vec3d>& seed, Eigen::VectorXd& grad) const {
+  ++const_cast<Rk4Adjoint*>(this)->adjoints_;
+  grad = Eigen::VectorXd::Zero(cls_.size());
+  std::vector<std::pair<int, double>> basis;
+  auto add_d = [&](const Der& g, double t, long k) {
+    for (int j = 0; j < 3; ++j) {
+      const double gj = g[kNx + j];
+      if (gj == 0.0) continue;
+      cls_.basis(t, k, j, basis);
+      for (const auto& [idx, w] : basis) grad[idx] += gj * w;
+    }
+  };
+  const ObjectiveKind kind = obj_.kind;
+  const std::size_t n = t_.size();
+  std::array<double, kNx> zero{};
+  std::array<double, kNx> a{}, ab{};
+  // a = ∂Σ/∂x_K from the last grid point's signal
+  {
+    const Vec3d dK = cls_.value(z, t_[n - 1], K_ - 1);
+    const Der g = vjp(loop_, ref_grid_[n - 1], x_[n - 1], dK, zero.data(), &seed[n - 1], kind);
+    for (int i = 0; i < kNx; ++i) a[static_cast<std::size_t>(i)] = g[i];
+    add_d(g, t_[n - 1], K_ - 1);
+  }
+  for (long k = K_ - 1; k >= 0; --k) {
+    const auto ku = static_cast<std::size_t>(k);
+    const double t = t_[ku], tm = cls_.t0() + (static_cast<double>(k) + 0.5) * h_, te = t_[ku + 1];
+    const Vec3d d1 = cls_.value(z, t, k), d2 = cls_.value(z, tm, k), d4 = cls_.value(z, te, k);
+    // stage 4
+    for (int i = 0; i < kNx; ++i) ab[static_cast<std::size_t>(i)] = h_ / 6.0 * a[static_cast<std::size_t>(i)];
+    const Der m4 = vjp(loop_, ref_grid_[ku + 1], y4_[ku], d4, ab.data(), nullptr, kind);
+    add_d(m4, te, k);
+    // stage 3
+    for (int i = 0; i < kNx; ++i) ab[static_cast<std::size_t>(i)] = h_ / 3.0 * a[static_cast<std::size_t>(i)] + h_ * m4[i];
+    const Der m3 = vjp(loop_, ref_mid_[ku], y3_[ku], d2, ab.data(), nullptr, kind);
+    add_d(m3, tm, k);
+    // stage 2
+    for (int i = 0; i < kNx; ++i) ab[static_cast<std::size_t>(i)] = h_ / 3.0 * a[static_cast<std::size_t>(i)] + 0.5 * h_ * m3[i];
+    const Der m2 = vjp(loop_, ref_mid_[ku], y2_[ku], d2, ab.data(), nullptr, kind);
+    add_d(m2, tm, k);
+    // stage 1, together with the objective's signal r_k = r(x_k, d(t_k))
+    for (int i = 0; i < kNx; ++i) ab[static_cast<std::size_t>(i)] = h_ / 6.0 * a[static_cast<std::size_t>(i)] + 0.5 * h_ * m2[i];
+    const bool seeded = seed[ku].squaredNorm() > 0.0;
+    const Der m1 = vjp(loop_, ref_grid_[ku], x_[ku], d1, ab.data(), seeded ? &seed[ku] : nullptr, kind);
+    add_d(m1, t, k);
+    for (int i = 0; i < kNx; ++i) a[static_cast<std::size_t>(i)] += m1[i] + m2[i] + m3[i] + m4[i];
+  }
+  // x_0 does not depend on z: the sweep ends here.
+}
+
+DiscreteEvaluation Rk4Adjoint::evaluate(const Eigen::VectorXd& z, bool gradient) {
+  DiscreteEvaluation ev;
+  if (z.size() != cls_.size()) throw std::invalid_argument("Rk4Adjoint::evaluate: z has the wrong size");
+  const bool same = have_forward_ && z_last_.size() == z.size() && (z_last_.array() == z.array()).all();
+  if (!same) {
+    fail_message_.clear();
+    const bool ok = forward(z, fail_message_);
+    z_last_ = z;
+    have_forward_ = true;
+    if (!ok) r_.clear();
+  }
+  if (r_.empty()) {
+    ev.ok = false;
+    ev.message = fail_message_;
+    return ev;
+  }
+  const Aggregate agg = aggregate(obj_, loop_.plant.u_max, t_, r_, gradient);
+  ev.ok = true;
+  ev.exact = agg.exact;
+  ev.smooth = agg.smooth;
+  ev.argmax = agg.argmax;
+  if (gradient) backward(z, agg.d_smooth, ev.gradient);
+  return ev;
+}
+
+}  // namespace quadcert::analysis

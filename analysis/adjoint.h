@@ -1,0 +1,90 @@
+// The discretised worst-case objective and its exact gradient by the discrete adjoint of
+// fixed-step RK4 (ANALYSIS.md §C).
+//
+// Discretisation (the simulation inside the optimiser): the classical RK4 scheme on the grid
+// t_k = t0 + k h, k = 0..K, h = Δt/m (the knots lie on the grid, so no step straddles a kink of d):
+//   Y1 = x_k,            K1 = f(t_k,       Y1, d(t_k))
+//   Y2 = x_k + h/2 K1,   K2 = f(t_k + h/2, Y2, d(t_k + h/2))
+//   Y3 = x_k + h/2 K2,   K3 = f(t_k + h/2, Y3, d(t_k + h/2))
+//   Y4 = x_k + h K3,     K4 = f(t_k + h,   Y4, d(t_k + h))
+//   x_{k+1} = x_k + h/6 (K1 + 2 K2 + 2 K3 + K4)
+// with f = controllers::closed_loop_rhs and d = Σ basis · z (DisturbanceClass). The objective
+// Σ(r_0, …, r_K) (analysis/worst_case_objective.h) reads r_k = r(x_k, d(t_k)).
+//
+// Discrete adjoint (exact gradient of this discrete map, up to round-off): with a = ∂Σ/∂x_{k+1},
+//   ā4 = h/6 a,               μ4 = ā4ᵀ ∂f/∂x(Y4)
+//   ā3 = h/3 a + h μ4,        μ3 = ā3ᵀ ∂f/∂x(Y3)
+//   ā2 = h/3 a + h/2 μ3,      μ2 = ā2ᵀ ∂f/∂x(Y2)
+//   ā1 = h/6 a + h/2 μ2,      μ1 = ā1ᵀ ∂f/∂x(Y1)
+//   ∂Σ/∂x_k = a + μ1 + μ2 + μ3 + μ4 + (∂Σ/∂r_k) ∂r_k/∂x_k
+//   ∂Σ/∂z  += Σ_i ā_iᵀ ∂f/∂d(Y_i) ∂d(t_i)/∂z + (∂Σ/∂r_k) ∂r_k/∂d ∂d(t_k)/∂z
+// The Jacobians ∂f/∂(x, d) and ∂r/∂(x, d) come from forward-mode automatic differentiation
+// (Eigen's AutoDiffScalar, 27 directions: 24 states + 3 disturbance channels) of the same
+// templated closed_loop_rhs the simulator runs, one evaluation per stage. Non-smooth terms take
+// their AD derivative (docs/worst_case.md: sat → 0/1, sign → 0, |·|^α and √|·| at 0 → 0).
+#pragma once
+
+#include <string>
+#include <vector>
+
+#include <Eigen/Core>
+
+#include "analysis/disturbance_class.h"
+#include "analysis/worst_case_objective.h"
+#include "controllers/closed_loop.h"
+
+namespace quadcert::analysis {
+
+/// One evaluation of the discretised objective.
+struct DiscreteEvaluation {
+  bool ok = false;       ///< false: the RK4 run failed (non-finite state, Euler singularity)
+  std::string message;   ///< why (empty when ok)
+  double exact = 0.0;    ///< E of the objective on the grid (analysis/worst_case_objective.h)
+  double smooth = 0.0;   ///< Σ, the smoothed value the optimiser sees
+  long argmax = -1;      ///< grid index where the peak/margin is attained (−1: integrals)
+  Eigen::VectorXd gradient;  ///< ∂Σ/∂z (empty unless requested)
+};
+
+/// The RK4-discretised closed loop under a member z of a DisturbanceClass, with its adjoint.
+/// Not thread-safe (keeps the last trajectory); make one per thread.
+class Rk4Adjoint {
+ public:
+  /// `loop.disturbance` is ignored (z replaces it). The grid is cls.grid_h() from cls.t0().
+  Rk4Adjoint(controllers::ClosedLoopParams loop, DisturbanceClass cls, ObjectiveParams obj);
+
+  /// Σ and E at z; with `gradient` also ∂Σ/∂z by the discrete adjoint (one forward RK4 run,
+  /// reused when z equals the previous call's z, plus one backward sweep).
+  DiscreteEvaluation evaluate(const Eigen::VectorXd& z, bool gradient);
+
+  const DisturbanceClass& disturbance_class() const { return cls_; }
+  const ObjectiveParams& objective() const { return obj_; }
+  const controllers::ClosedLoopParams& loop() const { return loop_; }
+  long grid_steps() const { return K_; }
+  /// The grid t_0..t_K.
+  const std::vector<double>& times() const { return t_; }
+  /// Forward RK4 runs so far.
+  long simulations() const { return sims_; }
+  /// Backward (adjoint) sweeps so far.
+  long adjoints() const { return adjoints_; }
+
+ private:
+  bool forward(const Eigen::VectorXd& z, std::string& message);
+  void backward(const Eigen::VectorXd& z, const std::vector<Vec3d>& seed, Eigen::VectorXd& grad) const;
+
+  controllers::ClosedLoopParams loop_;
+  DisturbanceClass cls_;
+  ObjectiveParams obj_;
+  long K_;
+  double h_;
+  std::vector<double> t_;
+  std::vector<model::ReferenceSample> ref_grid_, ref_mid_;  // at t_k and t_k + h/2
+  // last forward run
+  Eigen::VectorXd z_last_;
+  bool have_forward_ = false;
+  std::string fail_message_;
+  std::vector<controllers::State> x_, y2_, y3_, y4_;
+  std::vector<Vec3d> r_;
+  long sims_ = 0, adjoints_ = 0;
+};
+
+}  // namespace quadcert::analysis

@@ -1,0 +1,113 @@
+// The disturbance class of Assumption 1 that the worst-case search explores (ANALYSIS.md §C).
+//
+// Per channel j ∈ {p, q, r}: d_j is piecewise linear on N equally spaced knots t_i = t0 + iΔt,
+// Δt = T/(N−1), with knot values c_{j,i}. On such a function
+//   |d_j(t)| ≤ D_j  ⇔  |c_{j,i}| ≤ D_j  for every i            (variable bounds), and
+//   |ḋ_j(t)| ≤ ϑ_j  ⇔  |c_{j,i+1} − c_{j,i}| ≤ ϑ_j Δt  for every i   (linear constraints),
+// exactly, because both extremes of a piecewise-linear function are attained at knots.
+// Optionally S steps at fixed times τ_s with heights |H_{s,j}| ≤ H̄_j are added on top (the Table-1
+// kind). A step has an infinite ḋ: a class with steps BREAKS Assumption 1, and |d| may then exceed
+// D_j by Σ_s |H_{s,j}|; breaks_assumption1() says so and every report repeats it.
+//
+// Parameter vector z (size 3N + 3S): z[j·N + i] = c_{j,i}; z[3N + 3s + j] = H_{s,j}.
+#pragma once
+
+#include <cstdint>
+#include <random>
+#include <string_view>
+#include <utility>
+#include <vector>
+
+#include <Eigen/Core>
+
+#include "model/disturbance.h"
+#include "model/errors.h"
+#include "model/math.h"
+
+namespace quadcert::analysis {
+
+struct DisturbanceClassParams {
+  /// N: knots per channel (≥ 2), spread evenly over [t0, t0 + T].
+  int knots = 50;
+  /// D_j: bound on |d_j(t)|, rad/s².
+  Vec3d bound{10.0, 10.0, 10.0};
+  /// ϑ_j: bound on |ḋ_j(t)| (Assumption 1), rad/s³. Default 2π.
+  Vec3d rate{6.283185307179586, 6.283185307179586, 6.283185307179586};
+  /// S: number of optional steps (0: the class of Assumption 1 only).
+  int steps = 0;
+  /// H̄_j: bound on the height of each step, rad/s².
+  Vec3d step_height{0.0, 0.0, 0.0};
+  /// Step times τ_s, s (empty: S times spread evenly in (t0, t0 + T)). Snapped onto the grid.
+  std::vector<double> step_times;
+
+  Problems validate(std::string_view prefix = "worst_case.class") const;
+};
+
+/// The class on a concrete horizon and time grid. Immutable.
+class DisturbanceClass {
+ public:
+  /// `grid_h`: the fixed step of the discretised simulation; knot spacing Δt must be a whole
+  /// multiple of it (use steps_per_interval()); step times are snapped to multiples of it.
+  DisturbanceClass(DisturbanceClassParams p, double t0, double horizon, double grid_h);
+
+  const DisturbanceClassParams& params() const { return p_; }
+  int knots() const { return p_.knots; }
+  int num_steps() const { return p_.steps; }
+  int size() const { return 3 * p_.knots + 3 * p_.steps; }
+  double t0() const { return t0_; }
+  double horizon() const { return T_; }
+  double knot_spacing() const { return dt_; }
+  double grid_h() const { return h_; }
+  const std::vector<double>& knot_times() const { return tk_; }
+  const std::vector<double>& step_times() const { return ts_; }
+  /// Grid indices of the step times (τ_s = t0 + k_s h).
+  const std::vector<long>& step_grid() const { return ks_; }
+  bool breaks_assumption1() const;
+
+  int knot_index(int j, int i) const { return j * p_.knots + i; }
+  int step_index(int s, int j) const { return 3 * p_.knots + 3 * s + j; }
+
+  /// Variable bounds (|c| ≤ D, |H| ≤ H̄).
+  Eigen::VectorXd lower() const;
+  Eigen::VectorXd upper() const;
+  /// Number of linear rate constraints, 3(N−1): g_{j,i} = c_{j,i+1} − c_{j,i}, row j(N−1)+i.
+  int num_constraints() const { return 3 * (p_.knots - 1); }
+  Eigen::VectorXd constraints(const Eigen::VectorXd& z) const;
+  /// Bound ϑ_j Δt of constraint row r (the row's range is [−b, b]).
+  double constraint_bound(int row) const;
+  /// Largest violation of any bound or constraint (0: feasible).
+  double max_violation(const Eigen::VectorXd& z) const;
+
+  /// d(t) for the grid step that starts at grid index k (t in [t0 + k h, t0 + (k+1) h]): the knot
+  /// interval and the active steps are those of that step (the integration segment's own side).
+  Vec3d value(const Eigen::VectorXd& z, double t, long k) const;
+  /// ∂d_j/∂z at the same point: d_j = Σ w·z[idx] over the returned (idx, w) pairs of channel j.
+  void basis(double t, long k, int j, std::vector<std::pair<int, double>>& out) const;
+
+  /// The same disturbance as a model::DisturbanceParams (kind knots + steps), for the
+  /// error-controlled re-simulation and for trajectory output.
+  model::DisturbanceParams to_params(const Eigen::VectorXd& z) const;
+
+  /// A random feasible member: per channel a random walk of the knots, start U(−D, D), each
+  /// increment U(−ϑΔt, ϑΔt), reflected into [−D, D]; step heights U(−H̄, H̄).
+  Eigen::VectorXd random_walk(std::mt19937_64& rng) const;
+  /// A bang-bang member: d moves at the rate limit ±ϑΔt per interval between ±D, reversing at
+  /// random (mean dwell of a quarter horizon) and when it reaches a bound (after a random hold);
+  /// step heights ±H̄ at random.
+  Eigen::VectorXd bang_bang(std::mt19937_64& rng) const;
+
+ private:
+  DisturbanceClassParams p_;
+  double t0_, T_, dt_, h_;
+  long m_;  // grid steps per knot interval
+  std::vector<double> tk_, ts_;
+  std::vector<long> ks_;
+};
+
+/// Grid steps per knot interval so that h = Δt/m ≤ dt_max.
+long steps_per_interval(double horizon, int knots, double dt_max);
+
+/// A uniform double in [lo, hi) from a 64-bit generator (53 random bits; the same on every platform).
+double uniform(std::mt19937_64& rng, double lo, double hi);
+
+}  // namespace quadcert::analysis

@@ -1,0 +1,108 @@
+// The discrete adjoint of RK4 against central finite differences of the same discrete map.
+//
+// Tolerance: the gradient of Σ is compared with (Σ(z + ε e_i) − Σ(z − ε e_i)) / 2ε, ε = 1e-4 rad/s²
+// on knots bounded by D = 10. The central difference has truncation error ε²/6·|∂³Σ| and
+// round-off ~1e-16·|Σ|/ε; both are far below 1e-6 of the gradient's scale on smooth pieces.
+// The loop is only piecewise smooth (sat, sign(e), |·|^α): a kink of the trajectory that falls
+// inside ±ε of a perturbation makes the central difference differ from the one-sided AD
+// derivative. We therefore require (a) the whole gradient to agree to 5e-5 relative in norm (observed: 1e-10 … 9e-6) and
+// (b) at least 95 % of the components to agree to 1e-4 relative to the gradient's largest entry,
+// at several random points of the class. Each case also checks that the gradient is not trivially
+// zero (|g| > 1e-8), so that the saturation objectives see saturation.
+#include "analysis/adjoint.h"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <cstdio>
+#include <random>
+
+namespace quadcert::analysis {
+namespace {
+
+controllers::ClosedLoopParams scenario2(controllers::ControllerKind kind) {
+  controllers::ClosedLoopParams p;
+  p.controller = kind;
+  p.dhat = kind == controllers::ControllerKind::kFacm ? controllers::DisturbanceEstimate::kZero
+                                                      : controllers::DisturbanceEstimate::kObserver;
+  return p;
+}
+
+struct FdCheck {
+  double rel_norm;       // |g_ad − g_fd| / |g_fd|
+  double frac_ok;        // fraction of components within 1e-4·max|g|
+  double gnorm;
+};
+
+FdCheck compare(Rk4Adjoint& adj, const Eigen::VectorXd& z, double eps) {
+  const auto ev = adj.evaluate(z, true);
+  EXPECT_TRUE(ev.ok) << ev.message;
+  Eigen::VectorXd fd(z.size());
+  for (int i = 0; i < z.size(); ++i) {
+    Eigen::VectorXd zp = z, zm = z;
+    zp[i] += eps;
+    zm[i] -= eps;
+    const auto ep = adj.evaluate(zp, false), em = adj.evaluate(zm, false);
+    EXPECT_TRUE(ep.ok && em.ok);
+    fd[i] = (ep.smooth - em.smooth) / (2 * eps);
+  }
+  FdCheck c;
+  c.gnorm = fd.norm();
+  c.rel_norm = (ev.gradient - fd).norm() / std::max(fd.norm(), 1e-300);
+  const double scale = fd.cwiseAbs().maxCoeff();
+  int ok = 0;
+  for (int i = 0; i < z.size(); ++i)
+    if (std::abs(ev.gradient[i] - fd[i]) <= 1e-4 * scale) ++ok;
+  c.frac_ok = static_cast<double>(ok) / static_cast<double>(z.size());
+  return c;
+}
+
+struct Case {
+  controllers::ControllerKind controller;
+  ObjectiveKind objective;
+  int steps;      // optional steps in the class
+  double u_max;   // torque limit, N·m (small: the saturation objectives need saturation to see)
+};
+
+class AdjointVsFd : public ::testing::TestWithParam<Case> {};
+
+TEST_P(AdjointVsFd, MatchesCentralDifferencesAtRandomPoints) {
+  const Case c = GetParam();
+  DisturbanceClassParams cp;
+  cp.knots = 6;
+  cp.bound = Vec3d(10, 10, 10);
+  cp.rate = Vec3d(40, 40, 40);
+  cp.steps = c.steps;
+  cp.step_height = Vec3d(3, 3, 3);
+  const double T = 1.0, h = 2e-3;
+  DisturbanceClass cls(cp, 0.0, T, h);
+  ObjectiveParams op;
+  op.kind = c.objective;
+  op.after = 0.3;
+  if (c.objective == ObjectiveKind::kPeakError) op.sharpness = 200;  // smooth enough at this short horizon
+  auto loop = scenario2(c.controller);
+  loop.plant.u_max = Vec3d::Constant(c.u_max);
+  Rk4Adjoint adj(loop, cls, op);
+  std::mt19937_64 rng(12345);
+  for (int trial = 0; trial < 3; ++trial) {
+    const Eigen::VectorXd z = trial % 2 ? cls.bang_bang(rng) : cls.random_walk(rng);
+    const FdCheck r = compare(adj, z, 1e-4);
+    std::printf("  trial %d: rel %.2e  frac %.3f  |g| %.3e\n", trial, r.rel_norm, r.frac_ok, r.gnorm);
+    EXPECT_LT(r.rel_norm, 5e-5) << "trial " << trial << " |g| = " << r.gnorm;
+    EXPECT_GE(r.frac_ok, 0.95) << "trial " << trial;
+    EXPECT_GT(r.gnorm, 1e-8) << "trial " << trial;
+  }
+}
+
+INSTANTIATE_TEST_SUITE_P(
+    Objectives, AdjointVsFd,
+    ::testing::Values(Case{controllers::ControllerKind::kFdoacm, ObjectiveKind::kPeakError, 0, 0.5},
+                      Case{controllers::ControllerKind::kFdoacm, ObjectiveKind::kIse, 0, 0.5},
+                      Case{controllers::ControllerKind::kFdoacm, ObjectiveKind::kPeakObserverError, 0, 0.5},
+                      Case{controllers::ControllerKind::kFdoacm, ObjectiveKind::kTimeSaturated, 0, 0.05},
+                      Case{controllers::ControllerKind::kFdoacm, ObjectiveKind::kMinSaturationMargin, 0, 0.05},
+                      Case{controllers::ControllerKind::kFacm, ObjectiveKind::kIse, 0, 0.5},
+                      Case{controllers::ControllerKind::kFdoacm, ObjectiveKind::kIse, 2, 0.5}));
+
+}  // namespace
+}  // namespace quadcert::analysis
