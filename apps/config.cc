@@ -2,6 +2,9 @@
 
 #include <openssl/evp.h>
 
+#include <algorithm>
+#include <cctype>
+#include <cmath>
 #include <fstream>
 #include <sstream>
 
@@ -18,20 +21,17 @@ void read_plant(YamlMap m, model::PlantParams& p) {
   m.get("cos_theta_min", p.cos_theta_min);
 }
 
-void read_reference(YamlMap m, model::ReferenceParams& p) {
+void read_reference(YamlReader& r, YamlMap m, model::ReferenceParams& p) {
   m.get("scale", p.scale);
+  const YAML::Node raw = m.has("channels") ? m.raw("channels") : YAML::Node();
   auto chans = m.list("channels");
-  if (m.has("channels") && chans.size() != 3) {
-    m.allow("channels");
-    // reported below via the size check
-  }
-  if (!chans.empty() && chans.size() != 3) {
-    Problem pr{join_field(m.path(), "channels"), std::to_string(chans.size()) + " entries",
-               "must list exactly 3 channels (phi_d, theta_d, psi_d)"};
-    throw InputError({pr});
-  }
+  if (raw.IsDefined() && raw.IsSequence() && chans.size() != 3)
+    r.add(raw, join_field(m.path(), "channels"), "a list of " + std::to_string(chans.size()),
+          "must list exactly 3 channels (phi_d, theta_d, psi_d)");
+  // every channel given is read (so that its own problems are reported too); extra ones into a scratch copy
+  model::ReferenceChannel scratch;
   for (std::size_t j = 0; j < chans.size(); ++j) {
-    auto& c = p.channel[j];
+    auto& c = j < 3 ? p.channel[j] : scratch;
     std::string kind = std::string(model::to_string(c.kind));
     if (chans[j].get_choice("kind", kind, {"sinusoid", "constant", "smooth_step"}, true))
       c.kind = model::parse_reference_kind(kind, "kind");
@@ -57,25 +57,22 @@ void read_disturbance(YamlReader& r, YamlMap m, model::DisturbanceParams& p) {
   if (YAML::Node kv = m.raw("knot_values"); kv.IsDefined() && !kv.IsNull()) {
     const std::string f = join_field(m.path(), "knot_values");
     if (!kv.IsSequence()) {
-      r.add(kv, f, "", "must be a list of [d_p, d_q, d_r] rows");
+      r.add(kv, f, describe(kv), "must be a list of [d_p, d_q, d_r] rows");
     } else {
       p.knot_values.clear();
       for (std::size_t i = 0; i < kv.size(); ++i) {
         YAML::Node row = kv[i];
         Vec3d v = Vec3d::Zero();
         if (!row.IsSequence() || row.size() != 3) {
-          r.add(row, index_field(f, static_cast<int>(i)), "", "must be a list of 3 numbers [d_p, d_q, d_r]");
+          r.add(row, index_field(f, static_cast<int>(i)), describe(row), "must be a list of 3 numbers [d_p, d_q, d_r]");
           continue;
         }
         bool ok = true;
         for (int j = 0; j < 3; ++j) {
-          try {
-            v[j] = row[static_cast<std::size_t>(j)].as<double>();
-            if (!std::isfinite(v[j])) throw std::invalid_argument("nf");
-          } catch (const std::exception&) {
-            r.add(row[static_cast<std::size_t>(j)], index_field(index_field(f, static_cast<int>(i)), j),
-                  row[static_cast<std::size_t>(j)].IsScalar() ? row[static_cast<std::size_t>(j)].Scalar() : "",
-                  "must be a finite number");
+          const YAML::Node cell = row[static_cast<std::size_t>(j)];
+          std::string why;
+          if (!parse_number(cell, v[j], why)) {
+            r.add(cell, index_field(index_field(f, static_cast<int>(i)), j), describe(cell), why);
             ok = false;
           }
         }
@@ -167,7 +164,7 @@ void read_simulation(YamlMap m, controllers::SimulationParams& s, controllers::S
   smp.get("rate_hz", sp.rate_hz);
 }
 
-void read_fig3(YamlMap m, controllers::ScalarExampleParams& p) {
+void read_fig3(YamlReader& r, YamlMap m, controllers::ScalarExampleParams& p) {
   m.get("x_coeff", p.x_coeff);
   m.get("x0", p.x0);
   m.get("d_sin", p.d_sin); m.get("d_sin_omega", p.d_sin_omega);
@@ -176,9 +173,10 @@ void read_fig3(YamlMap m, controllers::ScalarExampleParams& p) {
   m.get("sqrt_in_dhat", p.sqrt_in_dhat);
   m.get("tau", p.tau);
   std::vector<double> c;
+  const YAML::Node cn = m.has("c") ? m.raw("c") : YAML::Node();
   if (m.get("c", c)) {
     if (c.size() == 4) std::copy(c.begin(), c.end(), p.c.begin());
-    else throw InputError(join_field(m.path(), "c"), std::to_string(c.size()) + " numbers", "must list 4 numbers c1..c4");
+    else r.add(cn, join_field(m.path(), "c"), "a list of " + std::to_string(c.size()), "must list 4 numbers c1..c4");
   }
   m.get("L", p.L);
   m.get("B", p.B);
@@ -225,6 +223,76 @@ const RunSpec& Config::run(const std::string& name) const {
   throw InputError("--controller", name, "is not a run of this parameter file (runs: " + names + ")");
 }
 
+namespace {
+
+// Is `f` the field `g`, a part of it ("g.x", "g[0]") or a field containing it?
+bool related(const std::string& f, const std::string& g) {
+  auto within = [](const std::string& a, const std::string& b) {
+    return a.size() > b.size() && a.compare(0, b.size(), b) == 0 && (a[b.size()] == '.' || a[b.size()] == '[');
+  };
+  return f == g || within(f, g) || within(g, f);
+}
+
+// A short identifier: it names output files and report sections.
+void check_name(YamlReader& r, const std::string& name) {
+  const bool ok = !name.empty() && name.size() <= 64 &&
+                  std::all_of(name.begin(), name.end(), [](char ch) {
+                    return std::isalnum(static_cast<unsigned char>(ch)) || ch == '_' || ch == '-' || ch == '.';
+                  }) &&
+                  name != "." && name != "..";
+  if (!ok) {
+    Problem p{"name", name, "must be 1 to 64 characters from A-Z a-z 0-9 _ - . (it names output files)"};
+    r.add(p);
+  }
+}
+
+// Resource limits that span several fields: a run must not need more steps than its
+// integrator allows, nor more memory than the caps (checked before anything runs).
+void check_resources(const Config& c, Problems& ps) {
+  const controllers::SimulationParams& s = c.simulation;
+  auto steps_needed = [](double horizon, const model::IntegratorParams& ip) {
+    if (ip.kind == model::IntegratorKind::kRk4) return horizon / ip.dt;
+    return ip.max_step > 0 ? horizon / ip.max_step : 0.0;
+  };
+  for (std::size_t i = 0; i < c.runs.size(); ++i) {
+    const bool own = c.runs[i].integrator.has_value();
+    const model::IntegratorParams& ip = own ? *c.runs[i].integrator : s.integrator;
+    const std::string pre = own ? "runs[" + std::to_string(i) + "].integrator" : "simulation.integrator";
+    if (!(std::isfinite(s.horizon) && s.horizon > 0 && ip.dt > 0 && std::isfinite(ip.dt))) continue;
+    const double need = steps_needed(s.horizon, ip);
+    if (need > static_cast<double>(ip.max_steps)) {
+      const bool rk4 = ip.kind == model::IntegratorKind::kRk4;
+      ps.push_back({join_field(pre, rk4 ? "dt" : "max_step"), format_value(rk4 ? ip.dt : ip.max_step),
+                    "simulation.horizon / " + std::string(rk4 ? "dt" : "max_step") + " = " +
+                        format_value(std::ceil(need)) + " steps exceeds " + pre + ".max_steps = " +
+                        std::to_string(ip.max_steps)});
+      if (!own) break;  // the same shared integrator: report once
+    }
+  }
+  constexpr double kMaxSamples = 1e7;
+  if (c.loop.sampled.enabled && std::isfinite(s.horizon) && s.horizon * c.loop.sampled.rate_hz > kMaxSamples)
+    ps.push_back({"simulation.sampled.rate_hz", format_value(c.loop.sampled.rate_hz),
+                  "simulation.horizon x rate_hz = " + format_value(std::ceil(s.horizon * c.loop.sampled.rate_hz)) +
+                      " sample instants exceeds the cap of 1e7"});
+  if (c.fig3) {
+    const auto& f = *c.fig3;
+    if (f.output_dt > 0 && std::isfinite(f.horizon) && f.horizon / f.output_dt > static_cast<double>(s.max_rows))
+      ps.push_back({"fig3.output_dt", format_value(f.output_dt),
+                    "fig3.horizon / output_dt = " + format_value(std::floor(f.horizon / f.output_dt)) +
+                        " rows exceeds the cap of " + std::to_string(s.max_rows)});
+    if (f.integrator.dt > 0 && std::isfinite(f.horizon)) {
+      const double need = steps_needed(f.horizon, f.integrator);
+      if (need > static_cast<double>(f.integrator.max_steps))
+        ps.push_back({f.integrator.kind == model::IntegratorKind::kRk4 ? "fig3.integrator.dt" : "fig3.integrator.max_step",
+                      format_value(f.integrator.kind == model::IntegratorKind::kRk4 ? f.integrator.dt : f.integrator.max_step),
+                      "fig3.horizon / step = " + format_value(std::ceil(need)) + " steps exceeds fig3.integrator.max_steps = " +
+                          std::to_string(f.integrator.max_steps)});
+    }
+  }
+}
+
+}  // namespace
+
 Config parse_config(const std::string& text, const std::string& source) {
   Config c;
   c.path = source;
@@ -232,13 +300,14 @@ Config parse_config(const std::string& text, const std::string& source) {
   c.sha256 = sha256_hex(text);
   YamlReader r(text, source);
   if (!r.ok_syntax()) throw InputError(r.problems());
+  std::vector<bool> run_ok;  // runs whose controller was read (only those are validated further)
   try {
     YamlMap root = r.root();
-    root.get("name", c.name, true);
+    if (root.get("name", c.name, true)) check_name(r, c.name);
     root.get("title", c.title);
     root.allow("description");
     read_plant(root.map("plant", true), c.loop.plant);
-    read_reference(root.map("reference"), c.loop.reference);
+    read_reference(r, root.map("reference"), c.loop.reference);
     read_disturbance(r, root.map("disturbance"), c.loop.disturbance);
     read_gains(root.map("controller"), c.loop);
     read_fdo(root.map("observer"), c.loop.fdo);
@@ -250,12 +319,13 @@ Config parse_config(const std::string& text, const std::string& source) {
       m.get("settle_band", c.metrics.settle_band);
       m.get("observer_after", c.metrics.observer_after);
     }
+    const YAML::Node runs_node = root.has("runs") ? root.raw("runs") : YAML::Node();
     auto runs = root.list("runs", true);
     for (auto& rm : runs) {
       RunSpec rs;
       std::string ctrl = "fdoacm";
-      if (rm.get_choice("controller", ctrl, {"ndi", "facm", "fdoacm", "ccfntsm"}, true))
-        rs.controller = controllers::parse_controller_kind(ctrl, "controller");
+      const bool ok = rm.get_choice("controller", ctrl, {"ndi", "facm", "fdoacm", "ccfntsm"}, true);
+      if (ok) rs.controller = controllers::parse_controller_kind(ctrl, "controller");
       // default d̂ per controller (MODEL.md §4): observer for fdoacm/ccfntsm, known otherwise
       std::string dh = (rs.controller == controllers::ControllerKind::kFdoacm ||
                         rs.controller == controllers::ControllerKind::kCcfntsm)
@@ -270,15 +340,18 @@ Config parse_config(const std::string& text, const std::string& source) {
         read_integrator(rm.map("integrator"), ip);
         rs.integrator = ip;
       }
-      for (const RunSpec& other : c.runs)
-        if (other.controller == rs.controller)
-          r.add(YAML::Node(), join_field(rm.path(), "controller"), ctrl, "each controller may appear in runs only once");
+      for (std::size_t k = 0; k < c.runs.size(); ++k)
+        if (ok && run_ok[k] && c.runs[k].controller == rs.controller)
+          r.add(Problem{join_field(rm.path(), "controller"), ctrl,
+                        "each controller may appear in runs only once (also in " + index_field("runs", static_cast<int>(k)) + ")"});
       c.runs.push_back(rs);
+      run_ok.push_back(ok);
     }
-    if (root.has("runs") && runs.empty()) r.add(YAML::Node(), "runs", "[]", "must list at least one run");
+    if (runs_node.IsDefined() && runs_node.IsSequence() && runs.empty())
+      r.add(runs_node, "runs", "[]", "must list at least one run");
     if (root.has("fig3")) {
       controllers::ScalarExampleParams f;
-      read_fig3(root.map("fig3"), f);
+      read_fig3(r, root.map("fig3"), f);
       c.fig3 = f;
     } else {
       root.allow("fig3");
@@ -290,35 +363,50 @@ Config parse_config(const std::string& text, const std::string& source) {
   } catch (const InputError& e) {
     for (const Problem& p : e.problems()) r.add(p);
   } catch (const YAML::Exception& e) {
-    r.add({"(file)", "", std::string("YAML error: ") + e.what()});
+    r.add(Problem{"(file)", "", std::string("YAML error: ") + e.what()});
   }
-  if (r.problems().empty()) {
-    Problems ps;
-    for (const RunSpec& rs : c.runs) {
-      Problems more = c.loop_for(rs).validate();
-      for (Problem& p : more) {
-        if (p.field == "dhat") p.field = "runs[" + std::string(controllers::to_string(rs.controller)) + "].dhat";
-        if (std::find_if(ps.begin(), ps.end(), [&](const Problem& q) { return q.field == p.field && q.rule == p.rule; }) == ps.end())
-          ps.push_back(p);
-      }
+
+  // The rules on values (ranges, cross-field rules) run even when the file has schema problems,
+  // so that every problem is reported at once; a rule about a field that could not be read (it
+  // kept its default) is left out, since it would be about a value the file does not contain.
+  Problems schema = r.problems();
+  Problems ps;
+  auto add_unique = [&](Problem p) {
+    for (const Problem& q : ps)
+      if (q.field == p.field && q.rule == p.rule) return;
+    ps.push_back(std::move(p));
+  };
+  bool any_run = false;
+  for (std::size_t i = 0; i < c.runs.size(); ++i) {
+    if (!run_ok[i]) continue;
+    any_run = true;
+    for (Problem& p : c.loop_for(c.runs[i]).validate()) {
+      if (p.field == "dhat") p.field = join_field(index_field("runs", static_cast<int>(i)), "dhat");
+      add_unique(std::move(p));
     }
-    if (c.runs.empty()) c.runs.push_back({});
-    for (std::size_t i = 0; i < c.runs.size(); ++i)
-      if (c.runs[i].integrator) {
-        Problems more = c.runs[i].integrator->validate("runs[" + std::to_string(i) + "].integrator");
-        ps.insert(ps.end(), more.begin(), more.end());
-      }
-    Problems more = c.simulation.validate("simulation");
-    ps.insert(ps.end(), more.begin(), more.end());
-    more = c.metrics.validate("metrics");
-    ps.insert(ps.end(), more.begin(), more.end());
-    if (c.fig3) {
-      more = c.fig3->validate("fig3");
-      ps.insert(ps.end(), more.begin(), more.end());
-    }
-    r.locate(ps);
-    for (Problem& p : ps) r.add(p);
+    if (c.runs[i].integrator)
+      for (Problem& p : c.runs[i].integrator->validate(index_field("runs", static_cast<int>(i)) + ".integrator"))
+        add_unique(std::move(p));
   }
+  if (!any_run) {  // still check every section's values (with a loop that has no run-specific rules)
+    RunSpec neutral;
+    neutral.controller = controllers::ControllerKind::kNdi;
+    neutral.dhat = controllers::DisturbanceEstimate::kKnown;
+    for (Problem& p : c.loop_for(neutral).validate()) add_unique(std::move(p));
+  }
+  for (Problem& p : c.simulation.validate("simulation")) add_unique(std::move(p));
+  for (Problem& p : c.metrics.validate("metrics")) add_unique(std::move(p));
+  if (c.fig3)
+    for (Problem& p : c.fig3->validate("fig3")) add_unique(std::move(p));
+  check_resources(c, ps);
+  r.locate(ps);
+  for (Problem& p : ps) {
+    const bool shadowed = std::any_of(schema.begin(), schema.end(), [&](const Problem& q) {
+      return q.rule.rfind("unknown key", 0) != 0 && related(p.field, q.field);
+    });
+    if (!shadowed) r.add(p);
+  }
+  r.locate(r.problems());
   throw_if_any(r.problems());
   c.loop.controller = c.runs.front().controller;
   c.loop.dhat = c.runs.front().dhat;

@@ -1,6 +1,8 @@
 #include "apps/yaml_reader.h"
 
 #include <algorithm>
+#include <charconv>
+#include <exception>
 #include <cmath>
 #include <limits>
 
@@ -14,12 +16,96 @@ std::size_t edit_distance(const std::string& a, const std::string& b) {
   for (std::size_t i = 1; i <= a.size(); ++i) {
     cur[0] = i;
     for (std::size_t j = 1; j <= b.size(); ++j) {
-      const std::size_t sub = prev[j - 1] + (std::tolower(a[i - 1]) == std::tolower(b[j - 1]) ? 0 : 1);
+      const std::size_t sub = prev[j - 1] + (std::tolower(static_cast<unsigned char>(a[i - 1])) == std::tolower(static_cast<unsigned char>(b[j - 1])) ? 0 : 1);
       cur[j] = std::min({prev[j] + 1, cur[j - 1] + 1, sub});
     }
     std::swap(prev, cur);
   }
   return prev[b.size()];
+}
+
+namespace {
+bool iequals(const std::string& a, const char* b) {
+  std::size_t i = 0;
+  for (; i < a.size() && b[i]; ++i)
+    if (std::tolower(static_cast<unsigned char>(a[i])) != std::tolower(static_cast<unsigned char>(b[i]))) return false;
+  return i == a.size() && !b[i];
+}
+
+// Makes a value printable on one terminal line: control bytes escaped, long text cut.
+std::string printable(const std::string& s) {
+  constexpr std::size_t kMax = 80;
+  std::string out;
+  for (std::size_t i = 0; i < s.size() && out.size() < kMax; ++i) {
+    const unsigned char c = static_cast<unsigned char>(s[i]);
+    if (c < 0x20 || c == 0x7f) {
+      static const char* hex = "0123456789abcdef";
+      out += "\\x";
+      out += hex[c >> 4];
+      out += hex[c & 15];
+    } else {
+      out += static_cast<char>(c);
+    }
+  }
+  if (out.size() >= kMax) out += "...";
+  return out;
+}
+}  // namespace
+
+std::string describe(const YAML::Node& n) {
+  if (!n.IsDefined()) return "";
+  switch (n.Type()) {
+    case YAML::NodeType::Null: return "null";
+    case YAML::NodeType::Scalar: return printable(n.Scalar());
+    case YAML::NodeType::Sequence: return "a list of " + std::to_string(n.size());
+    case YAML::NodeType::Map: return "a mapping";
+    default: return "";
+  }
+}
+
+bool parse_number(const YAML::Node& n, double& out, std::string& why) {
+  if (!n.IsDefined() || n.IsNull()) {
+    why = "must be a number (it is empty)";
+    return false;
+  }
+  if (!n.IsScalar()) {
+    why = "must be a number";
+    return false;
+  }
+  const std::string& tag = n.Tag();
+  if (tag == "!" || tag == "tag:yaml.org,2002:str") {
+    why = "must be a number, not a quoted string";
+    return false;
+  }
+  std::string s = n.Scalar();
+  for (const char* special : {".nan", ".inf", "+.inf", "-.inf", "nan", "+nan", "-nan", "inf", "+inf", "-inf",
+                              "infinity", "+infinity", "-infinity"}) {
+    if (iequals(s, special)) {
+      why = "must be a finite number (NaN and infinities are not allowed)";
+      return false;
+    }
+  }
+  std::size_t start = (!s.empty() && s[0] == '+') ? 1 : 0;
+  if (start == 1 && start < s.size() && (s[start] == '+' || s[start] == '-')) start = s.size();  // "+-1"
+  double v = 0;
+  const char* b = s.data() + start;
+  const char* e = s.data() + s.size();
+  const auto res = start < s.size() ? std::from_chars(b, e, v, std::chars_format::general)
+                                    : std::from_chars_result{b, std::errc::invalid_argument};
+  if (res.ec == std::errc::result_out_of_range) {
+    why = "must be a finite number within the range of a double (about 1e-308 to 1.8e308 in magnitude)";
+    return false;
+  }
+  if (res.ec != std::errc() || res.ptr != e) {
+    why = "must be a number";
+    return false;
+  }
+  if (!std::isfinite(v)) {
+    why = "must be a finite number (NaN and infinities are not allowed)";
+    return false;
+  }
+  out = v;
+  return true;
 }
 
 YamlReader::YamlReader(const std::string& text, std::string source) : source_(std::move(source)) {
@@ -47,7 +133,7 @@ YamlReader::YamlReader(const std::string& text, std::string source) : source_(st
 YamlMap YamlReader::root() { return YamlMap(*this, parsed_ ? doc_ : YAML::Node(), ""); }
 
 void YamlReader::add(const YAML::Node& at, std::string field, std::string value, std::string rule) {
-  Problem p{std::move(field), std::move(value), std::move(rule)};
+  Problem p{std::move(field), printable(value), std::move(rule)};
   if (at.IsDefined() && at.Mark().line >= 0) {
     p.line = at.Mark().line + 1;
     p.column = at.Mark().column + 1;
@@ -76,14 +162,24 @@ void YamlReader::locate(Problems& ps) const {
 YamlMap::YamlMap(YamlReader& r, YAML::Node node, std::string path) : r_(r), node_(node), path_(std::move(path)) {
   if (!node_.IsDefined() || node_.IsNull()) return;
   if (!node_.IsMap()) {
-    r_.add(node_, path_.empty() ? "(file)" : path_, "", "must be a mapping of keys to values");
+    r_.add(node_, path_.empty() ? "(file)" : path_, describe(node_), "must be a mapping of keys to values");
     node_ = YAML::Node();
     return;
   }
-  std::set<std::string> seen;
+  // yaml-cpp keeps every entry of a mapping, duplicates included, in its iteration order
+  // (node[key] would silently return the first): compare them here.
+  std::map<std::string, int> seen;
   for (const auto& kv : node_) {
+    if (!kv.first.IsScalar()) {
+      r_.add(kv.first, join_field(path_, "(key)"), describe(kv.first), "a key must be a plain string");
+      continue;
+    }
     const std::string k = kv.first.Scalar();
-    if (!seen.insert(k).second) r_.add(kv.first, join_field(path_, k), "", "duplicate key");
+    const int line = kv.first.Mark().line + 1;
+    const auto [it, fresh] = seen.emplace(k, line);
+    if (!fresh)
+      r_.add(kv.first, join_field(path_, k), "",
+             "duplicate key (first given on line " + std::to_string(it->second) + ")");
   }
 }
 
@@ -93,7 +189,8 @@ YamlMap::YamlMap(YamlMap&& o) noexcept
 }
 
 YamlMap::~YamlMap() {
-  if (!finished_) finish();
+  // While an exception unwinds, the keys not read yet are not "unknown": report nothing.
+  if (!finished_ && std::uncaught_exceptions() == 0) finish();
 }
 
 void YamlMap::finish() {
@@ -101,6 +198,7 @@ void YamlMap::finish() {
   if (!present()) return;
   std::vector<std::string> known(used_.begin(), used_.end());
   for (const auto& kv : node_) {
+    if (!kv.first.IsScalar()) continue;  // reported by the constructor
     const std::string k = kv.first.Scalar();
     if (used_.count(k)) continue;
     std::string rule = "unknown key";
@@ -129,26 +227,10 @@ std::optional<YAML::Node> YamlMap::fetch(const std::string& key, bool required) 
 }
 
 bool YamlMap::number(const YAML::Node& n, const std::string& field, double& out) {
-  if (!n.IsScalar()) {
-    r_.add(n, field, "", "must be a number");
-    return false;
-  }
-  const std::string s = n.Scalar();
-  double v;
-  try {
-    std::size_t used = 0;
-    v = std::stod(s, &used);
-    if (used != s.size()) throw std::invalid_argument(s);
-  } catch (const std::exception&) {
-    r_.add(n, field, s, "must be a number");
-    return false;
-  }
-  if (!std::isfinite(v)) {
-    r_.add(n, field, s, "must be a finite number");
-    return false;
-  }
-  out = v;
-  return true;
+  std::string why;
+  if (parse_number(n, out, why)) return true;
+  r_.add(n, field, describe(n), why);
+  return false;
 }
 
 bool YamlMap::get(const std::string& key, double& dst, bool required) {
@@ -163,7 +245,7 @@ bool YamlMap::get(const std::string& key, long& dst, bool required) {
   const std::string f = join_field(path_, key);
   double v;
   if (!number(*n, f, v)) return false;
-  if (v != std::floor(v) || std::abs(v) > 9e15) {
+  if (v != std::floor(v) || std::abs(v) > 9e15) {  // 9e15 < 2^53: every whole number is exact
     r_.add(*n, f, n->Scalar(), "must be a whole number");
     return false;
   }
@@ -189,7 +271,7 @@ bool YamlMap::get(const std::string& key, bool& dst, bool required) {
   const std::string s = n->IsScalar() ? n->Scalar() : "";
   if (s == "true" || s == "True" || s == "yes" || s == "on") { dst = true; return true; }
   if (s == "false" || s == "False" || s == "no" || s == "off") { dst = false; return true; }
-  r_.add(*n, join_field(path_, key), s, "must be true or false");
+  r_.add(*n, join_field(path_, key), describe(*n), "must be true or false");
   return false;
 }
 
@@ -197,7 +279,7 @@ bool YamlMap::get(const std::string& key, std::string& dst, bool required) {
   auto n = fetch(key, required);
   if (!n) return false;
   if (!n->IsScalar()) {
-    r_.add(*n, join_field(path_, key), "", "must be a string");
+    r_.add(*n, join_field(path_, key), describe(*n), "must be a string");
     return false;
   }
   dst = n->Scalar();
@@ -212,7 +294,13 @@ bool YamlMap::get_choice(const std::string& key, std::string& dst, const std::ve
   if (std::find(choices.begin(), choices.end(), v) == choices.end()) {
     std::string list;
     for (const auto& c : choices) list += (list.empty() ? "" : ", ") + c;
-    r_.add(n, join_field(path_, key), v, "must be one of " + list);
+    std::string rule = "must be one of " + list;
+    std::size_t best = std::numeric_limits<std::size_t>::max();
+    std::string sugg;
+    for (const auto& c : choices)
+      if (const std::size_t d = edit_distance(v, c); d < best) { best = d; sugg = c; }
+    if (!sugg.empty() && best <= std::max<std::size_t>(2, v.size() / 3)) rule += " (did you mean '" + sugg + "'?)";
+    r_.add(n, join_field(path_, key), v, rule);
     return false;
   }
   dst = v;
@@ -230,7 +318,7 @@ bool YamlMap::get(const std::string& key, Vec3d& dst, bool required) {
     return true;
   }
   if (!n->IsSequence() || n->size() != 3) {
-    r_.add(*n, f, "", "must be a number or a list of 3 numbers [p, q, r]");
+    r_.add(*n, f, describe(*n), "must be a number or a list of 3 numbers [p, q, r]");
     return false;
   }
   Vec3d v;
@@ -245,7 +333,7 @@ bool YamlMap::get(const std::string& key, std::vector<double>& dst, bool require
   if (!n) return false;
   const std::string f = join_field(path_, key);
   if (!n->IsSequence()) {
-    r_.add(*n, f, "", "must be a list of numbers");
+    r_.add(*n, f, describe(*n), "must be a list of numbers");
     return false;
   }
   std::vector<double> v(n->size());
@@ -264,13 +352,13 @@ bool YamlMap::get(const std::string& key, std::vector<std::string>& dst, bool re
     return true;
   }
   if (!n->IsSequence()) {
-    r_.add(*n, f, "", "must be a list of strings");
+    r_.add(*n, f, describe(*n), "must be a list of strings");
     return false;
   }
   std::vector<std::string> v;
   for (std::size_t i = 0; i < n->size(); ++i) {
     if (!(*n)[i].IsScalar()) {
-      r_.add((*n)[i], index_field(f, static_cast<int>(i)), "", "must be a string");
+      r_.add((*n)[i], index_field(f, static_cast<int>(i)), describe((*n)[i]), "must be a string");
       return false;
     }
     v.push_back((*n)[i].Scalar());
@@ -290,7 +378,7 @@ std::vector<YamlMap> YamlMap::list(const std::string& key, bool required) {
   if (!n) return out;
   const std::string f = join_field(path_, key);
   if (!n->IsSequence()) {
-    r_.add(*n, f, "", "must be a list");
+    r_.add(*n, f, describe(*n), "must be a list");
     return out;
   }
   for (std::size_t i = 0; i < n->size(); ++i) {

@@ -88,6 +88,14 @@ class YamlReader {
   std::map<std::string, std::pair<int, int>> locations_;
 };
 
+/// Reads a YAML scalar as a finite double: plain decimal notation only (locale-independent);
+/// quoted strings, NaN/infinities (.nan, .inf, nan, inf), values beyond a double's range and
+/// anything with trailing characters are refused with the rule in `why`.
+bool parse_number(const YAML::Node& n, double& out, std::string& why);
+/// A node as shown in a Problem's value: the scalar (control bytes escaped, cut at 80
+/// characters), "a list of N", "a mapping" or "null".
+std::string describe(const YAML::Node& n);
+
 /// Levenshtein distance (for "did you mean" suggestions).
 std::size_t edit_distance(const std::string& a, const std::string& b);
 
