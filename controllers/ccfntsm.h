@@ -37,6 +37,7 @@ struct CcfntsmParams {
 /// The CCFNTSM torque and its surface (for recording).
 template <class S>
 struct CcfntsmTerms {
+  Vec3<S> x1_dot; ///< A(x1) x2, rad/s
   Vec3<S> e;     ///< x1 − x1d, rad
   Vec3<S> e_dot; ///< rad/s
   Vec3<S> s;     ///< sliding variable
@@ -48,7 +49,9 @@ void ccfntsm_law(const CcfntsmParams& p, const Vec3d& J, const Vec3<S>& x1, cons
                  const model::ReferenceSample& ref, const Vec3<S>& dhat, CcfntsmTerms<S>& out) {
   using std::abs;
   using std::pow;
-  const Vec3<S> x1_dot = model::A(x1) * x2;
+  const model::EulerTrig<S> trig(x1);
+  out.x1_dot = model::A(trig) * x2;
+  const Vec3<S>& x1_dot = out.x1_dot;
   out.e = x1 - ref.x1d.template cast<S>();
   out.e_dot = x1_dot - ref.x1d_d.template cast<S>();
   Vec3<S> acc;  // desired Euler-angle acceleration ẍ1*
@@ -60,7 +63,7 @@ void ccfntsm_law(const CcfntsmParams& p, const Vec3d& J, const Vec3<S>& x1, cons
     acc[j] = ref.x1d_dd[j] - sig(ed, 2.0 - p.gamma2[j]) * grow / (p.beta2[j] * p.gamma2[j]) -
              p.k1[j] * out.s[j] - p.k2[j] * sig(out.s[j], p.rho);
   }
-  const Vec3<S> body_acc = model::A_inv(x1) * (acc - model::A_dot(x1, x1_dot) * x2);
+  const Vec3<S> body_acc = model::A_inv(trig) * (acc - model::A_dot(trig, x1_dot) * x2);
   const Vec3<S> b = model::B(J, x2);
   for (int j = 0; j < 3; ++j) out.u[j] = J[j] * (body_acc[j] - b[j] - dhat[j]);
 }

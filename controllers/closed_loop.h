@@ -86,6 +86,7 @@ std::string_view state_name(int i);
 /// The instantaneous signals of the loop (what a run records).
 template <class S>
 struct Signals {
+  Vec3<S> x1_dot;     ///< A(x1) x2 of (7), rad/s
   Vec3<S> e1, e2;     ///< (10)–(11) (ccfntsm: e = x1 − x1d, ė)
   Vec3<S> x2d;        ///< virtual control used in (16), rad/s
   Vec3<S> u, u1;      ///< commanded and applied torque, N·m
@@ -119,6 +120,7 @@ void control_law(const ClosedLoopParams& p, const model::ReferenceSample& ref, c
   if (p.controller == ControllerKind::kCcfntsm) {
     CcfntsmTerms<S> t;
     ccfntsm_law(p.ccfntsm, p.plant.J, x1, x2, ref, sig.dhat_used, t);
+    sig.x1_dot = t.x1_dot;
     sig.e1 = t.e;
     sig.e2 = t.e_dot;
     sig.x2d = V::Zero();
@@ -139,6 +141,7 @@ void control_law(const ClosedLoopParams& p, const model::ReferenceSample& ref, c
       x2d_dot = xf_dot;
     }
     torque_law(p.gains, p.plant.J, x2, lambda2, x2d, x2d_dot, sig.dhat_used, t);
+    sig.x1_dot = t.x1_dot;
     sig.e1 = t.e1;
     sig.e2 = t.e2;
     sig.x2d = x2d;
@@ -171,12 +174,12 @@ void closed_loop_rhs(const ClosedLoopParams& p, const model::ReferenceSample& re
                      S* xdot, Signals<S>* sig_out = nullptr) {
   Signals<S> sig;
   control_law(p, ref, x, d, sig, xdot);
-  const Vec3<S> x1(x[0], x[1], x[2]), x2(x[3], x[4], x[5]);
-  Vec3<S> x1d, x2d;
-  model::plant_rhs(p.plant, x1, x2, sig.u1, d, x1d, x2d);
+  // plant (7)–(8); A(x1)x2 was computed by the law already
+  const Vec3<S> x2(x[3], x[4], x[5]);
+  const Vec3<S> b = model::B(p.plant.J, x2);
   for (int j = 0; j < 3; ++j) {
-    xdot[slot::kX1 + j] = x1d[j];
-    xdot[slot::kX2 + j] = x2d[j];
+    xdot[slot::kX1 + j] = sig.x1_dot[j];
+    xdot[slot::kX2 + j] = b[j] + sig.u1[j] / p.plant.J[j] + d[j];
   }
   if (sig_out) *sig_out = sig;
 }

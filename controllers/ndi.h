@@ -26,6 +26,7 @@ namespace quadcert::controllers {
 /// Everything (14)–(16) computes at one instant.
 template <class S>
 struct NdiTerms {
+  Vec3<S> x1_dot;       ///< A(x1) x2 (7), rad/s
   Vec3<S> e1;           ///< (10), rad
   Vec3<S> lambda1_dot;  ///< (12) (zero without the auxiliary system), rad/s
   Vec3<S> x2d;          ///< virtual control (14), rad/s
@@ -45,16 +46,19 @@ void virtual_control(const FacmGains& g, const Vec3<S>& x1, const Vec3<S>& x2, c
   const Vec3<S> x1d_dd = ref.x1d_dd.template cast<S>();
   out.e1 = x1 - x1d - lambda1;
   out.lambda1_dot = aux ? lambda1_dot(g, lambda1, lambda2, out.e1) : Vec3<S>::Zero();
-  Vec3<S> w;
-  for (int j = 0; j < 3; ++j) w[j] = x1d_d[j] - g.C1[j] * out.e1[j] - g.C2[j] * sig(out.e1[j], alpha);
-  const Mat3<S> Ainv = model::A_inv(x1);
+  Vec3<S> w, sig_e1, dsig_e1;
+  for (int j = 0; j < 3; ++j) {
+    sig_and_dsig(out.e1[j], alpha, g.guard_eps, sig_e1[j], dsig_e1[j]);
+    w[j] = x1d_d[j] - g.C1[j] * out.e1[j] - g.C2[j] * sig_e1[j];
+  }
+  const model::EulerTrig<S> trig(x1);
+  const Mat3<S> Ainv = model::A_inv(trig);
   out.x2d = Ainv * w;
-  const Vec3<S> x1_dot = model::A(x1) * x2;
-  const Vec3<S> e1_dot = x1_dot - x1d_d - out.lambda1_dot;
+  out.x1_dot = model::A(trig) * x2;
+  const Vec3<S> e1_dot = out.x1_dot - x1d_d - out.lambda1_dot;
   Vec3<S> w_dot;
-  for (int j = 0; j < 3; ++j)
-    w_dot[j] = x1d_dd[j] - g.C1[j] * e1_dot[j] - g.C2[j] * dsig(out.e1[j], alpha, g.guard_eps) * e1_dot[j];
-  out.x2d_dot = model::A_inv_dot(x1, x1_dot) * w + Ainv * w_dot;
+  for (int j = 0; j < 3; ++j) w_dot[j] = x1d_dd[j] - g.C1[j] * e1_dot[j] - g.C2[j] * dsig_e1[j] * e1_dot[j];
+  out.x2d_dot = model::A_inv_dot(trig, out.x1_dot) * w + Ainv * w_dot;
 }
 
 /// The torque (16) for given x2d, ẋ2d (analytic or filtered) and disturbance estimate d̂.

@@ -60,6 +60,22 @@ inline S dsig(const S& v, double a, double eps) {
   return a * pow(m, a - 1.0);
 }
 
+/// sig^a(v) and its guarded derivative a·max(|v|, ε)^{a−1} with one pow() call.
+template <class S>
+inline void sig_and_dsig(const S& v, double a, double eps, S& s, S& ds) {
+  using std::abs;
+  using std::pow;
+  const S m = abs(v);
+  if (m < S(eps)) {
+    s = m == S(0) ? S(0) : pow(m, a) * sign(v);
+    ds = S(a * std::pow(eps, a - 1.0));
+    return;
+  }
+  const S pa = pow(m, a);
+  s = pa * sign(v);
+  ds = a * pa / m;
+}
+
 /// True when every entry is finite.
 template <class Derived>
 inline bool all_finite(const Eigen::MatrixBase<Derived>& m) {

@@ -28,67 +28,80 @@ struct PlantParams {
   Problems validate(std::string_view prefix = "plant") const;
 };
 
+/// The sines and cosines of x1 that A, A⁻¹ and their rates share: computed once per evaluation.
+template <class S>
+struct EulerTrig {
+  S sphi, cphi, stheta, ctheta, ttheta;
+  explicit EulerTrig(const Vec3<S>& x1) {
+    using std::cos;
+    using std::sin;
+    sphi = sin(x1[0]);
+    cphi = cos(x1[0]);
+    stheta = sin(x1[1]);
+    ctheta = cos(x1[1]);
+    ttheta = stheta / ctheta;
+  }
+};
+
 /// A(x1) of (7): body rates to Euler-angle rates. Singular at cos θ = 0.
 template <class S>
-Mat3<S> A(const Vec3<S>& x1) {
-  using std::cos;
-  using std::sin;
-  using std::tan;
-  const S sphi = sin(x1[0]), cphi = cos(x1[0]);
-  const S ttheta = tan(x1[1]), ctheta = cos(x1[1]);
+Mat3<S> A(const EulerTrig<S>& c) {
   Mat3<S> a;
-  a << S(1), sphi * ttheta, cphi * ttheta,  //
-      S(0), cphi, -sphi,                     //
-      S(0), sphi / ctheta, cphi / ctheta;
+  a << S(1), c.sphi * c.ttheta, c.cphi * c.ttheta,  //
+      S(0), c.cphi, -c.sphi,                        //
+      S(0), c.sphi / c.ctheta, c.cphi / c.ctheta;
   return a;
+}
+template <class S>
+Mat3<S> A(const Vec3<S>& x1) {
+  return A(EulerTrig<S>(x1));
 }
 
 /// A⁻¹(x1) = [[1, 0, −sinθ], [0, cosφ, sinφ cosθ], [0, −sinφ, cosφ cosθ]] (MODEL.md §2).
 template <class S>
-Mat3<S> A_inv(const Vec3<S>& x1) {
-  using std::cos;
-  using std::sin;
-  const S sphi = sin(x1[0]), cphi = cos(x1[0]);
-  const S stheta = sin(x1[1]), ctheta = cos(x1[1]);
+Mat3<S> A_inv(const EulerTrig<S>& c) {
   Mat3<S> a;
-  a << S(1), S(0), -stheta,          //
-      S(0), cphi, sphi * ctheta,      //
-      S(0), -sphi, cphi * ctheta;
+  a << S(1), S(0), -c.stheta,              //
+      S(0), c.cphi, c.sphi * c.ctheta,      //
+      S(0), -c.sphi, c.cphi * c.ctheta;
   return a;
+}
+template <class S>
+Mat3<S> A_inv(const Vec3<S>& x1) {
+  return A_inv(EulerTrig<S>(x1));
 }
 
 /// d/dt A⁻¹(x1) along \dot x_1 = x1dot: \sum_i \partial A^{-1}/\partial x_{1,i}\,\dot x_{1,i}.
 template <class S>
-Mat3<S> A_inv_dot(const Vec3<S>& x1, const Vec3<S>& x1dot) {
-  using std::cos;
-  using std::sin;
-  const S sphi = sin(x1[0]), cphi = cos(x1[0]);
-  const S stheta = sin(x1[1]), ctheta = cos(x1[1]);
+Mat3<S> A_inv_dot(const EulerTrig<S>& c, const Vec3<S>& x1dot) {
   const S dphi = x1dot[0], dtheta = x1dot[1];
   Mat3<S> a;
-  a << S(0), S(0), -ctheta * dtheta,                                         //
-      S(0), -sphi * dphi, cphi * ctheta * dphi - sphi * stheta * dtheta,     //
-      S(0), -cphi * dphi, -sphi * ctheta * dphi - cphi * stheta * dtheta;
+  a << S(0), S(0), -c.ctheta * dtheta,                                              //
+      S(0), -c.sphi * dphi, c.cphi * c.ctheta * dphi - c.sphi * c.stheta * dtheta,  //
+      S(0), -c.cphi * dphi, -c.sphi * c.ctheta * dphi - c.cphi * c.stheta * dtheta;
   return a;
+}
+template <class S>
+Mat3<S> A_inv_dot(const Vec3<S>& x1, const Vec3<S>& x1dot) {
+  return A_inv_dot(EulerTrig<S>(x1), x1dot);
 }
 
 /// d/dt A(x1) along \dot x_1 = x1dot (needed by the CCFNTSM baseline, MODEL.md §6).
 template <class S>
-Mat3<S> A_dot(const Vec3<S>& x1, const Vec3<S>& x1dot) {
-  using std::cos;
-  using std::sin;
-  using std::tan;
-  const S sphi = sin(x1[0]), cphi = cos(x1[0]);
-  const S ttheta = tan(x1[1]), ctheta = cos(x1[1]);
-  const S sec2 = S(1) / (ctheta * ctheta);
+Mat3<S> A_dot(const EulerTrig<S>& c, const Vec3<S>& x1dot) {
+  const S sec = S(1) / c.ctheta;
+  const S sec2 = sec * sec;
   const S dphi = x1dot[0], dtheta = x1dot[1];
-  // d(1/cosθ)/dθ = tanθ/cosθ
-  const S dsec = ttheta / ctheta;
+  const S dsec = c.ttheta * sec;  // d(1/cosθ)/dθ = tanθ/cosθ
   Mat3<S> a;
-  a << S(0), cphi * ttheta * dphi + sphi * sec2 * dtheta, -sphi * ttheta * dphi + cphi * sec2 * dtheta,
-      S(0), -sphi * dphi, -cphi * dphi,
-      S(0), cphi / ctheta * dphi + sphi * dsec * dtheta, -sphi / ctheta * dphi + cphi * dsec * dtheta;
+  a << S(0), c.cphi * c.ttheta * dphi + c.sphi * sec2 * dtheta, -c.sphi * c.ttheta * dphi + c.cphi * sec2 * dtheta,
+      S(0), -c.sphi * dphi, -c.cphi * dphi,
+      S(0), c.cphi * sec * dphi + c.sphi * dsec * dtheta, -c.sphi * sec * dphi + c.cphi * dsec * dtheta;
   return a;
+}
+template <class S>
+Mat3<S> A_dot(const Vec3<S>& x1, const Vec3<S>& x1dot) {
+  return A_dot(EulerTrig<S>(x1), x1dot);
 }
 
 /// B(x2) of (8): the gyroscopic term [(Jy−Jz)/Jx qr, (Jz−Jx)/Jy pr, (Jx−Jy)/Jz pq]ᵀ, rad/s².
