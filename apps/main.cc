@@ -15,6 +15,8 @@ int main(int argc, char** argv) {
   app.require_subcommand(1);
   apps::CommandResult result;
   apps::add_simulate(app, result);
+  apps::add_reproduce(app, result);
+  apps::add_report(app, result);
   try {
     app.parse(argc, argv);
   } catch (const CLI::CallForHelp& e) {

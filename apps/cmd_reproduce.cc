@@ -1,0 +1,250 @@
+// `quadcert reproduce [--out DIR] [--jobs N] [--configs DIR]`: everything of the paper's Section 4
+// (Scenario 1, Scenario 2, Fig. 3), the claims of MODEL.md §7 checked, and the HTML report.
+//
+// Writes into DIR (all or nothing, through OutputDir):
+//   s1_facm.csv s1_ndi.csv s2_fdoacm.csv s2_facm.csv s2_ccfntsm.csv fig3.csv   every plotted series, 5 ms
+//   full/<same names>                                                        the same at the full 1 ms rate
+//   summary.json   configs (text + SHA-256), per-run settings, status and metrics, claims with verdicts
+//   index.html     the self-contained report (reports/html_report.h)
+// Independent simulations run on --jobs threads; each result lands in its own slot, so the files
+// are byte-identical whatever --jobs is.
+#include <fmt/format.h>
+
+#include <atomic>
+#include <chrono>
+#include <functional>
+#include <iostream>
+#include <memory>
+#include <mutex>
+#include <thread>
+
+#include "analysis/metrics.h"
+#include "apps/commands.h"
+#include "apps/config.h"
+#include "apps/exit_codes.h"
+#include "model/disturbance.h"
+#include "reports/claims.h"
+#include "reports/fig3_csv.h"
+#include "reports/html_report.h"
+#include "reports/output_dir.h"
+#include "reports/run_inputs.h"
+#include "reports/run_json.h"
+#include "reports/trajectory_csv.h"
+
+namespace quadcert::apps {
+namespace {
+
+using nlohmann::json;
+
+/// The plotted CSVs keep every 5th row of the 1 ms output (5 ms).
+constexpr double kPlotDt = 5e-3;
+
+struct RunJob {
+  std::string role;            ///< s1_facm, ...
+  const config::Config* cfg;
+  const config::RunSpec* spec;
+  // results
+  controllers::SimulationResult result;
+  analysis::RunMetrics metrics{};
+  std::string csv, full_csv;
+  double wall_s = 0;
+};
+
+std::size_t stride_for(double output_dt) {
+  const double s = kPlotDt / output_dt;
+  return s < 1.5 ? 1 : static_cast<std::size_t>(std::lround(s));
+}
+
+json integrator_json(const model::IntegratorParams& p) {
+  return {{"kind", std::string(model::to_string(p.kind))}, {"rtol", p.rtol}, {"atol", p.atol}, {"dt", p.dt},
+          {"max_step", p.max_step}};
+}
+
+json config_json(const config::Config& c) {
+  return {{"name", c.name}, {"title", c.title}, {"path", c.path}, {"sha256", c.sha256}, {"text", c.text}};
+}
+
+/// Runs `tasks` on `jobs` threads (each task once); progress lines go to stderr as tasks finish.
+void run_parallel(std::vector<std::function<std::string()>>& tasks, int jobs) {
+  std::atomic<std::size_t> next{0};
+  std::atomic<std::size_t> done{0};
+  std::mutex mu;
+  std::exception_ptr error;
+  auto worker = [&] {
+    for (;;) {
+      const std::size_t i = next++;
+      if (i >= tasks.size()) return;
+      {
+        std::lock_guard<std::mutex> lock(mu);
+        if (error) return;
+      }
+      try {
+        const std::string what = tasks[i]();
+        std::lock_guard<std::mutex> lock(mu);
+        std::cerr << fmt::format("reproduce: [{}/{}] {}\n", ++done, tasks.size(), what);
+      } catch (...) {
+        std::lock_guard<std::mutex> lock(mu);
+        if (!error) error = std::current_exception();
+      }
+    }
+  };
+  const int n = std::max(1, std::min<int>(jobs, static_cast<int>(tasks.size())));
+  std::vector<std::thread> threads;
+  for (int k = 1; k < n; ++k) threads.emplace_back(worker);
+  worker();
+  for (auto& t : threads) t.join();
+  if (error) std::rethrow_exception(error);
+}
+
+}  // namespace
+
+void add_reproduce(CLI::App& app, CommandResult& result) {
+  struct Opts {
+    std::string out = "out/reproduce", configs = "configs";
+    int jobs = 1;
+  };
+  auto o = std::make_shared<Opts>();
+  CLI::App* sub = app.add_subcommand(
+      "reproduce",
+      "Reproduce the paper's Section 4 (Scenario 1, Scenario 2, Fig. 3), check its claims and write the HTML report");
+  sub->add_option("--out", o->out, "output directory (index.html, summary.json, CSVs)")->capture_default_str();
+  sub->add_option("--jobs", o->jobs, "simulations run in parallel (results do not depend on it)")
+      ->capture_default_str()
+      ->check(CLI::Range(1, 64));
+  sub->add_option("--configs", o->configs, "directory holding paper_s1.yaml, paper_s2.yaml, paper_fig3.yaml")
+      ->capture_default_str();
+  sub->callback([o, &result] {
+    const auto t_start = std::chrono::steady_clock::now();
+    const std::string dir = o->configs;
+    const config::Config s1 = config::load_config(dir + "/paper_s1.yaml");
+    const config::Config s2 = config::load_config(dir + "/paper_s2.yaml");
+    const config::Config f3 = config::load_config(dir + "/paper_fig3.yaml");
+    if (!f3.fig3) throw InputError(f3.path + ": fig3", "", "missing: the Fig. 3 comparison needs a `fig3:` section");
+
+    // Scenario 2's FACM is the run without observer; find each run by controller.
+    std::vector<RunJob> jobs = {{"s1_facm", &s1, &s1.run("facm"), {}, {}, {}, {}, 0},
+                                {"s1_ndi", &s1, &s1.run("ndi"), {}, {}, {}, {}, 0},
+                                {"s2_fdoacm", &s2, &s2.run("fdoacm"), {}, {}, {}, {}, 0},
+                                {"s2_facm", &s2, &s2.run("facm"), {}, {}, {}, {}, 0},
+                                {"s2_ccfntsm", &s2, &s2.run("ccfntsm"), {}, {}, {}, {}, 0}};
+    controllers::ScalarResult fig3;
+    std::string fig3_csv, fig3_full;
+
+    std::vector<std::function<std::string()>> tasks;
+    // The slowest first (CCFNTSM runs RK4 at 1e-5 s), so two threads finish together.
+    for (std::size_t k : {std::size_t{4}, std::size_t{0}, std::size_t{1}, std::size_t{2}, std::size_t{3}}) {
+      tasks.push_back([&, k] {
+        RunJob& j = jobs[k];
+        const auto t0 = std::chrono::steady_clock::now();
+        const auto loop = j.cfg->loop_for(*j.spec);
+        const auto sp = j.cfg->simulation_for(*j.spec);
+        j.result = controllers::simulate(loop, sp);
+        if (!j.result.ok)
+          throw NumericalError(fmt::format("{} ({}): {}", j.role, j.spec->label, j.result.message), j.result.t_end,
+                               j.result.variable);
+        j.metrics = analysis::compute_metrics(j.result.records, loop, j.cfg->metrics);
+        j.csv = reports::trajectory_csv(j.result.records, stride_for(sp.output_dt));
+        j.full_csv = reports::trajectory_csv(j.result.records);
+        j.wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+        return fmt::format("{} ({}, {}) simulated in {:.2f} s, {} rhs evaluations", j.role, j.cfg->name, j.spec->label,
+                           j.wall_s, j.result.stats.rhs_evals);
+      });
+    }
+    tasks.push_back([&] {
+      const auto t0 = std::chrono::steady_clock::now();
+      fig3 = controllers::simulate_fig3(*f3.fig3);
+      if (!fig3.ok) throw NumericalError("fig3: " + fig3.message);
+      fig3_csv = reports::fig3_csv(fig3.records, stride_for(f3.fig3->output_dt));
+      fig3_full = reports::fig3_csv(fig3.records);
+      return fmt::format("fig3 (FDO vs [31]) simulated in {:.2f} s",
+                         std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count());
+    });
+    std::cerr << fmt::format("reproduce: {} simulations on {} thread(s) → {}\n", tasks.size(), o->jobs, o->out);
+    run_parallel(tasks, o->jobs);
+
+    // Claims, from the full-rate signals.
+    reports::ClaimInputs ci;
+    auto sig = [&](std::size_t k) {
+      return reports::run_signals(jobs[k].role, jobs[k].spec->label, jobs[k].result.records, jobs[k].metrics);
+    };
+    ci.s1_facm = sig(0);
+    ci.s1_ndi = sig(1);
+    ci.s2_fdoacm = sig(2);
+    ci.s2_facm = sig(3);
+    ci.s2_ccfntsm = sig(4);
+    const auto s2_sim = s2.simulation_for(*jobs[2].spec);
+    for (const auto& jump : model::Disturbance(s2.loop_for(*jobs[2].spec).disturbance)
+                                .jumps(s2_sim.t0, s2_sim.t0 + s2_sim.horizon))
+      ci.s2_steps.push_back(jump.time);
+    ci.fig3 = reports::fig3_signals(fig3.records);
+    ci.settle_band = s2.metrics.settle_band;
+    ci.observer_after = s2.metrics.observer_after;
+    const reports::ClaimThresholds th;
+    const auto claims = reports::evaluate_claims(ci, th);
+
+    json runs = json::array();
+    reports::FileTexts files;
+    for (const auto& j : jobs) {
+      const auto loop = j.cfg->loop_for(*j.spec);
+      const auto sp = j.cfg->simulation_for(*j.spec);
+      const std::string csv = j.role + ".csv";
+      runs.push_back({{"role", j.role},
+                      {"scenario", j.cfg->name},
+                      {"scenario_title", j.cfg->title},
+                      {"controller", std::string(controllers::to_string(j.spec->controller))},
+                      {"dhat", std::string(controllers::to_string(j.spec->dhat))},
+                      {"label", j.spec->label},
+                      {"csv", csv},
+                      {"full_csv", "full/" + csv},
+                      {"u_max", {loop.plant.u_max[0], loop.plant.u_max[1], loop.plant.u_max[2]}},
+                      {"horizon", sp.horizon},
+                      {"output_dt", sp.output_dt},
+                      {"plot_dt", sp.output_dt * static_cast<double>(stride_for(sp.output_dt))},
+                      {"integrator", integrator_json(sp.integrator)},
+                      {"sampled", loop.sampled.enabled},
+                      {"simulation", reports::simulation_status_json(j.result)},
+                      {"metrics", reports::metrics_json(j.metrics)}});
+      files[csv] = j.csv;
+    }
+    files["fig3.csv"] = fig3_csv;
+    json summary = {
+        {"command", "quadcert reproduce"},
+        {"version", reports::version()},
+        {"title", "Reproduction of the paper's Section 4: Scenario 1, Scenario 2 and Fig. 3"},
+        {"configs", json::array({config_json(s1), config_json(s2), config_json(f3)})},
+        {"settle_band", s2.metrics.settle_band},
+        {"observer_after", s2.metrics.observer_after},
+        {"runs", runs},
+        {"s2_disturbance_steps", ci.s2_steps},
+        {"fig3",
+         {{"csv", "fig3.csv"},
+          {"full_csv", "full/fig3.csv"},
+          {"config", f3.name},
+          {"output_dt", f3.fig3->output_dt},
+          {"integrator", integrator_json(f3.fig3->integrator)},
+          {"rhs_evals", fig3.stats.rhs_evals}}},
+        {"claim_thresholds", th.to_json()},
+        {"claims", reports::claims_json(claims)},
+    };
+    files["summary.json"] = summary.dump(2) + "\n";
+
+    // The page is made from exactly the texts written, as `quadcert report` would read them back.
+    const std::string html = reports::render_report_html(reports::parse_run_inputs(files, o->out));
+
+    reports::OutputDir out(o->out);
+    for (const auto& [name, text] : files) out.write(name, text);
+    for (const auto& j : jobs) out.write("full/" + j.role + ".csv", j.full_csv);
+    out.write("full/fig3.csv", fig3_full);
+    out.write("index.html", html);
+    out.commit();
+
+    int holds = 0;
+    for (const auto& c : claims) holds += c.verdict == reports::Verdict::kHolds;
+    std::cerr << fmt::format("reproduce: {} of {} claims of the paper hold; wrote {}/index.html ({:.1f} MiB) in {:.1f} s\n",
+                             holds, claims.size(), o->out, static_cast<double>(html.size()) / (1 << 20),
+                             std::chrono::duration<double>(std::chrono::steady_clock::now() - t_start).count());
+    result.code = kExitOk;
+  });
+}
+
+}  // namespace quadcert::apps

@@ -1,0 +1,30 @@
+// A numeric CSV table read back from a run directory (header row of names, then numbers), for
+// the report: every column by name. Strict: a ragged row, a non-number or an empty file is an
+// InputError naming the file, the line and the column.
+#pragma once
+
+#include <string>
+#include <vector>
+
+namespace quadcert::reports {
+
+class CsvTable {
+ public:
+  /// Parses `text`; `source` names it in error messages (e.g. the file's path).
+  static CsvTable parse(const std::string& text, const std::string& source);
+
+  const std::vector<std::string>& names() const { return names_; }
+  std::size_t rows() const { return rows_; }
+  bool has(const std::string& name) const;
+  /// The column `name`. Throws InputError naming the source and the missing column.
+  const std::vector<double>& column(const std::string& name) const;
+  const std::string& source() const { return source_; }
+
+ private:
+  std::string source_;
+  std::vector<std::string> names_;
+  std::vector<std::vector<double>> cols_;
+  std::size_t rows_ = 0;
+};
+
+}  // namespace quadcert::reports

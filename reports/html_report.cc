@@ -1,0 +1,608 @@
+#include "reports/html_report.h"
+
+#include <fmt/format.h>
+
+#include <cmath>
+#include <cstdlib>
+#include <stdexcept>
+
+#include "model/errors.h"
+#include "reports/web_assets.h"
+
+namespace quadcert::reports {
+namespace {
+
+using nlohmann::json;
+
+constexpr const char* kAngleCol[3] = {"phi", "theta", "psi"};
+constexpr const char* kRateCol[3] = {"p", "q", "r"};
+constexpr const char* kChannelName[3] = {"roll", "pitch", "yaw"};
+constexpr const char* kAngleTex[3] = {"\\phi", "\\theta", "\\psi"};
+
+/// Colours per run role (the same controller keeps its colour across figures).
+const char* colour_of(const std::string& role) {
+  if (role == "s1_facm" || role == "s2_fdoacm") return "#1f6fd1";
+  if (role == "s1_ndi") return "#e4572e";
+  if (role == "s2_facm") return "#d79b00";
+  if (role == "s2_ccfntsm") return "#2a9d5c";
+  return "#7b3fb5";
+}
+
+double round_sig(double v) {
+  return std::strtod(fmt::format("{:.{}g}", v, kPlotDigits).c_str(), nullptr);
+}
+
+json round_column(const std::vector<double>& v) {
+  json a = json::array();
+  for (double x : v) a.push_back(std::isfinite(x) ? json(round_sig(x)) : json(nullptr));
+  return a;
+}
+
+std::string num(const json& v, int digits = 4) {
+  if (!v.is_number()) return "—";
+  const double x = v.get<double>();
+  if (!std::isfinite(x)) return "—";
+  if (x != 0 && (std::abs(x) < 1e-3 || std::abs(x) >= 1e5)) return fmt::format("{:.3e}", x);
+  return fmt::format("{:.{}g}", x, digits);
+}
+
+std::string text_of(const json& j, const char* key, const std::string& fallback = "—") {
+  if (!j.is_object() || !j.contains(key) || j[key].is_null()) return fallback;
+  if (j[key].is_string()) return j[key].get<std::string>();
+  if (j[key].is_number()) return num(j[key]);
+  if (j[key].is_boolean()) return j[key].get<bool>() ? "yes" : "no";
+  return j[key].dump();
+}
+
+/// `j` as JSON text safe inside <script type="application/json">: every '<' becomes \u003c
+/// (it can only occur inside strings), so no "</script" or "<!--" can appear.
+std::string script_json(const json& j) {
+  const std::string s = j.dump();
+  std::string out;
+  out.reserve(s.size() + 64);
+  for (char c : s) {
+    if (c == '<') out += "\\u003c";
+    else out += c;
+  }
+  return out;
+}
+
+class Figures {
+ public:
+  explicit Figures(const RunInputs& in) : in_(in) {}
+
+  const json& run(const std::string& role) const {
+    for (const auto& r : in_.summary["runs"])
+      if (r["role"] == role) return r;
+    throw InputError("summary.json.runs", role, "no run with this role (the report needs it for its figures)");
+  }
+  std::string label(const std::string& role) const { return run(role)["label"].get<std::string>(); }
+  double u_max(const std::string& role, int j) const {
+    const auto& u = run(role)["u_max"][static_cast<std::size_t>(j)];
+    if (!u.is_number()) throw InputError("summary.json.runs[" + role + "].u_max", u.dump(), "must be a number");
+    return u.get<double>();
+  }
+
+  /// A series reference {ds, col}; loads the column into the page's datasets on first use.
+  /// `col` is a CSV column, or "err_<angle>" = <angle> − <angle>_d, or "<a>-<b>" for fig3.
+  json ref(const std::string& ds, const std::string& table, const std::string& col) {
+    json& d = datasets_[ds];
+    const CsvTable& t = table_(table);
+    if (!d.contains("t")) {
+      d["t"] = round_column(t.column("t"));
+      d["columns"] = json::object();
+    }
+    if (!d["columns"].contains(col)) {
+      std::vector<double> v;
+      if (col.rfind("err_", 0) == 0) {
+        const std::string a = col.substr(4);
+        const auto& x = t.column(a);
+        const auto& xd = t.column(a + "_d");
+        v.resize(x.size());
+        for (std::size_t i = 0; i < v.size(); ++i) v[i] = x[i] - xd[i];
+      } else if (const auto dash = col.find("-"); dash != std::string::npos) {
+        const auto& a = t.column(col.substr(0, dash));
+        const auto& b = t.column(col.substr(dash + 1));
+        v.resize(a.size());
+        for (std::size_t i = 0; i < v.size(); ++i) v[i] = a[i] - b[i];
+      } else {
+        v = t.column(col);
+      }
+      d["columns"][col] = round_column(v);
+    }
+    return {{"ds", ds}, {"col", col}};
+  }
+  json run_series(const std::string& role, const std::string& col, const std::string& label, const char* dash = nullptr) {
+    json s = ref(role, run(role)["csv"].get<std::string>(), col);
+    s["label"] = label;
+    s["color"] = colour_of(role);
+    if (dash) s["dash"] = json::parse(dash);
+    return s;
+  }
+  json reference_series(const std::string& role, const std::string& col, const std::string& label) {
+    json s = ref(role, run(role)["csv"].get<std::string>(), col);
+    s["label"] = label;
+    s["color"] = "#222";
+    s["dash"] = {5, 4};
+    s["width"] = 1.2;
+    return s;
+  }
+
+  void add(json fig) { figures_.push_back(std::move(fig)); }
+  const json& figures() const { return figures_; }
+  const json& datasets() const { return datasets_; }
+
+ private:
+  const CsvTable& table_(const std::string& name) const {
+    if (name == "worst_disturbance.csv" && in_.worst_disturbance) return *in_.worst_disturbance;
+    if (name == "worst_trajectory.csv" && in_.worst_trajectory) return *in_.worst_trajectory;
+    const auto it = in_.tables.find(name);
+    if (it == in_.tables.end()) throw InputError(name, "", "missing from the run directory");
+    return it->second;
+  }
+  const RunInputs& in_;
+  json datasets_ = json::object();
+  json figures_ = json::array();
+};
+
+json panel(const std::string& id, const std::string& title, const std::string& ylabel, json series,
+           json hlines = json::array()) {
+  return {{"id", id}, {"title", title}, {"ylabel", ylabel}, {"series", std::move(series)}, {"hlines", std::move(hlines)}};
+}
+
+json limits(double u) {
+  return json::array({{{"y", u}, {"label", "+u_max"}, {"color", "#999"}}, {{"y", -u}, {"label", "−u_max"}, {"color", "#999"}}});
+}
+
+void tracking_figure(Figures& F, const std::string& id, const std::string& title, const std::string& paper,
+                     const std::string& caption, const std::vector<std::string>& roles) {
+  json panels = json::array();
+  for (int j = 0; j < 3; ++j) {
+    json att = json::array({F.reference_series(roles[0], std::string(kAngleCol[j]) + "_d", "desired")});
+    json err = json::array();
+    for (const auto& r : roles) {
+      att.push_back(F.run_series(r, kAngleCol[j], F.label(r)));
+      err.push_back(F.run_series(r, std::string("err_") + kAngleCol[j], F.label(r)));
+    }
+    panels.push_back(panel(fmt::format("{}_{}_att", id, kAngleCol[j]), fmt::format("{} angle {}", kChannelName[j], kAngleCol[j]),
+                           fmt::format("{} (rad)", kAngleCol[j]), att));
+    panels.push_back(panel(fmt::format("{}_{}_err", id, kAngleCol[j]),
+                           fmt::format("{} tracking error {} − {}_d", kChannelName[j], kAngleCol[j], kAngleCol[j]),
+                           "error (rad)", err));
+  }
+  F.add({{"id", id}, {"title", title}, {"paper", paper}, {"caption", caption}, {"columns", 2}, {"panels", panels}});
+}
+
+void torque_figure(Figures& F, const std::string& id, const std::string& title, const std::string& paper,
+                   const std::string& caption, const std::vector<std::string>& roles) {
+  json panels = json::array();
+  for (int j = 0; j < 3; ++j) {
+    json s = json::array();
+    for (const auto& r : roles) s.push_back(F.run_series(r, std::string("u1_") + kRateCol[j], F.label(r)));
+    panels.push_back(panel(fmt::format("{}_{}", id, kRateCol[j]), fmt::format("{} torque u1_{} (applied)", kChannelName[j], kRateCol[j]),
+                           "torque (N·m)", s, limits(F.u_max(roles[0], j))));
+  }
+  F.add({{"id", id}, {"title", title}, {"paper", paper}, {"caption", caption}, {"columns", 3}, {"panels", panels}});
+}
+
+void lambda_figure(Figures& F, const std::string& id, const std::string& title, const std::string& paper,
+                   const std::string& caption, const std::string& role) {
+  const char* colours[3] = {"#1f6fd1", "#e4572e", "#2a9d5c"};
+  json l1 = json::array(), l2 = json::array();
+  for (int j = 0; j < 3; ++j) {
+    json a = F.ref(role, F.run(role)["csv"].get<std::string>(), std::string("lambda1_") + kAngleCol[j]);
+    a["label"] = fmt::format("λ1,{}", kAngleCol[j]);
+    a["color"] = colours[j];
+    l1.push_back(a);
+    json b = F.ref(role, F.run(role)["csv"].get<std::string>(), std::string("lambda2_") + kRateCol[j]);
+    b["label"] = fmt::format("λ2,{}", kRateCol[j]);
+    b["color"] = colours[j];
+    l2.push_back(b);
+  }
+  json panels = json::array({panel(id + "_l1", F.label(role) + ": λ1", "λ1 (rad)", l1),
+                             panel(id + "_l2", F.label(role) + ": λ2", "λ2 (rad/s)", l2)});
+  F.add({{"id", id}, {"title", title}, {"paper", paper}, {"caption", caption}, {"columns", 2}, {"panels", panels}});
+}
+
+void observer_figure(Figures& F, const std::string& id, const std::vector<std::string>& roles) {
+  json panels = json::array();
+  for (int j = 0; j < 3; ++j) {
+    json s = json::array();
+    json d = F.ref(roles[0], F.run(roles[0])["csv"].get<std::string>(), std::string("d_") + kRateCol[j]);
+    d["label"] = "true d";
+    d["color"] = "#222";
+    d["width"] = 2.2;
+    s.push_back(d);
+    for (const auto& r : roles) s.push_back(F.run_series(r, std::string("dhat_obs_") + kRateCol[j], F.label(r) + " d̂"));
+    panels.push_back(panel(fmt::format("{}_{}", id, kRateCol[j]), fmt::format("{} disturbance d_{} and estimates", kChannelName[j], kRateCol[j]),
+                           "rad/s²", s));
+  }
+  F.add({{"id", id},
+         {"title", "Disturbance and its estimates (Scenario 2)"},
+         {"paper", "Fig. 9"},
+         {"caption",
+          "Table 1 disturbance and the observers' estimates d̂: the FDO (30)–(31) of FDOACM and the super-twisting "
+          "observer of the CCFNTSM baseline [46] (reconstructed, MODEL.md §6). Drag over the first 0.3 s to see the "
+          "start, or around t = 2 s and 6 s for the steps."},
+         {"columns", 3},
+         {"panels", panels}});
+}
+
+void fig3_figure(Figures& F, const json& summary) {
+  const std::string csv = summary["fig3"]["csv"].get<std::string>();
+  auto s = [&](const std::string& col, const std::string& label, const char* colour, double width) {
+    json r = F.ref("fig3", csv, col);
+    r["label"] = label;
+    r["color"] = colour;
+    r["width"] = width;
+    return r;
+  };
+  json est = json::array({s("d", "true d(t)", "#222", 2.2), s("dhat_fdo", "FDO (46)", "#1f6fd1", 1.5),
+                          s("dhat_hom", "homogeneous observer [31] (47)", "#e4572e", 1.5)});
+  json err = json::array({s("dhat_fdo-d", "FDO (46): d̂ − d", "#1f6fd1", 1.5),
+                          s("dhat_hom-d", "[31]: d̂ − d", "#e4572e", 1.5)});
+  F.add({{"id", "fig3"},
+         {"title", "Observer comparison on the scalar plant ẋ = −x + d(t)"},
+         {"paper", "Fig. 3"},
+         {"caption",
+          "The FDO (46) against the homogeneous observer of [31] (47, reconstructed), both observing Example 1 of "
+          "[31] with d(t) = 2 sin t + cos 2t (MODEL.md §6)."},
+         {"columns", 2},
+         {"panels", json::array({panel("fig3_est", "d and its estimates", "rad/s²", est),
+                                 panel("fig3_err", "estimation error d̂ − d", "rad/s²", err)})}});
+}
+
+std::string verdict_class(const std::string& v) {
+  if (v == "holds") return "holds";
+  if (v == "does not hold") return "fails";
+  return "na";
+}
+
+std::string claims_section(const json& summary) {
+  std::string h;
+  const json& claims = summary["claims"];
+  int hold = 0, fail = 0, und = 0;
+  for (const auto& c : claims) {
+    const std::string v = text_of(c, "verdict");
+    (v == "holds" ? hold : v == "does not hold" ? fail : und)++;
+  }
+  h += "<section id=\"claims\"><h2>The paper says / we measured</h2>\n";
+  h += fmt::format(
+      "<p>{} claims of the paper's Section 4 (MODEL.md §7), each checked against our simulation: "
+      "<span class=\"badge holds\">{} hold</span> <span class=\"badge fails\">{} do not hold</span>{}. "
+      "The verdicts are computed by <code>reports/claims.cc</code> from the full-rate runs; the thresholds that make "
+      "the paper's words quantitative are listed under the table.</p>\n",
+      claims.size(), hold, fail, und ? fmt::format(" <span class=\"badge na\">{} undetermined</span>", und) : "");
+  h += "<table class=\"claims\"><thead><tr><th>claim</th><th>figure</th><th>the paper says</th><th>we measured</th>"
+       "<th>verdict</th></tr></thead><tbody>\n";
+  for (const auto& c : claims) {
+    const std::string v = text_of(c, "verdict");
+    h += fmt::format(
+        "<tr id=\"claim-{}\"><td><b>{}</b><br><span class=\"mono\">{}</span></td><td>{}</td><td>{}</td>"
+        "<td>{}<br><span class=\"caption\">{}</span></td><td class=\"verdict {}\">{}</td></tr>\n",
+        html_escape(text_of(c, "id")), html_escape(text_of(c, "scenario")), html_escape(text_of(c, "id")),
+        html_escape(text_of(c, "figure")), html_escape(text_of(c, "paper")), html_escape(text_of(c, "measured")),
+        html_escape(text_of(c, "definition")), verdict_class(v), html_escape(v));
+  }
+  h += "</tbody></table>\n";
+  if (summary.contains("claim_thresholds")) {
+    h += "<p class=\"note\">Thresholds: ";
+    bool first = true;
+    for (const auto& [k, v] : summary["claim_thresholds"].items()) {
+      h += fmt::format("{}<code>{}</code> = {}", first ? "" : ", ", html_escape(k), num(v));
+      first = false;
+    }
+    h += ". Excess total variation of an estimate d̂ of d over a window is (TV(d̂) − TV(d)) / TV(d) with "
+         "TV(v) = Σ|v<sub>i</sub> − v<sub>i−1</sub>| over the samples: 0 for an estimate that rises and falls "
+         "exactly as d does, positive for chattering or overshoot. Slope reversals count sign changes of the "
+         "sampled dd̂/dt after dropping slopes below the dead band.</p>\n";
+  }
+  h += "</section>\n";
+  return h;
+}
+
+std::string figures_section(const json& figures) {
+  std::string h = "<section id=\"figures\"><h2>The paper's figures, reproduced</h2>\n"
+                  "<p class=\"note\">Interactive: drag to zoom (horizontally or as a box), double-click to reset, "
+                  "hover for values, click a legend entry to hide or show that series. The panels of one figure "
+                  "share their cursor. Plotted at the CSVs' 5 ms step, rounded to 6 significant digits.</p>\n";
+  for (const auto& fig : figures) {
+    const std::string id = fig["id"].get<std::string>();
+    h += fmt::format("<div class=\"figure\" id=\"fig-{}\"><h3>{} <span class=\"paper\">— the paper's {}</span></h3>"
+                     "<p class=\"caption\">{}</p><div class=\"grid{}\">\n",
+                     html_escape(id), html_escape(fig["title"].get<std::string>()), html_escape(fig["paper"].get<std::string>()),
+                     html_escape(fig["caption"].get<std::string>()), fig["columns"].get<int>() == 3 ? " three" : "");
+    for (const auto& p : fig["panels"])
+      h += fmt::format("<div class=\"plot\" data-panel=\"{}\"></div>\n", html_escape(p["id"].get<std::string>()));
+    h += "</div></div>\n";
+  }
+  h += "</section>\n";
+  return h;
+}
+
+std::string metrics_section(const json& summary) {
+  struct Col {
+    const char* key;
+    const char* head;
+  };
+  const Col cols[] = {{"settling_time", "settling time (s)"},
+                      {"first_entry_time", "first entry (s)"},
+                      {"overshoot", "overshoot (rad)"},
+                      {"iae", "IAE (rad·s)"},
+                      {"ise", "ISE (rad²·s)"},
+                      {"time_saturated", "time saturated (s)"},
+                      {"last_saturated", "last saturated (s)"},
+                      {"peak_u", "peak |u| (N·m)"},
+                      {"peak_u_ratio", "peak |u|/u_max"},
+                      {"peak_lambda1", "peak |λ1|"},
+                      {"peak_lambda2", "peak |λ2|"},
+                      {"observer_peak_after", "observer peak |d − d̂|"},
+                      {"observer_rms_after", "observer RMS |d − d̂|"}};
+  std::string h = "<section id=\"metrics\"><h2>Metrics per controller</h2>\n";
+  h += fmt::format(
+      "<p class=\"note\">Tracking error ε = x1 − x1d. Settling: |ε| ≤ {} rad from then to the end of the run (— : "
+      "never; in Scenario 2 the disturbance steps at 2 s and 6 s knock every loop out of the band for a moment). "
+      "Overshoot: largest excursion of ε past zero, opposite to its initial sign. Time saturated: time with "
+      "|u| > u_max (commanded torque). Observer errors over t ≥ {} s. Computed at the full 1 ms rate "
+      "(analysis/metrics.h).</p>\n",
+      num(summary.value("settle_band", json(nullptr))), num(summary.value("observer_after", json(nullptr))));
+  std::string last_scenario;
+  for (const auto& r : summary["runs"]) {
+    const std::string sc = text_of(r, "scenario");
+    if (sc != last_scenario) {
+      if (!last_scenario.empty()) h += "</tbody></table>\n";
+      h += fmt::format("<h3>{}</h3><table class=\"metrics\"><thead><tr><th>controller</th><th>channel</th>",
+                       html_escape(text_of(r, "scenario_title", sc)));
+      for (const auto& c : cols) h += fmt::format("<th>{}</th>", html_escape(c.head));
+      h += "</tr></thead><tbody>\n";
+      last_scenario = sc;
+    }
+    for (int j = 0; j < 3; ++j) {
+      const json& m = r["metrics"].value(kRateCol[j], json::object());
+      h += "<tr>";
+      if (j == 0) h += fmt::format("<td rowspan=\"3\"><b>{}</b></td>", html_escape(text_of(r, "label")));
+      h += fmt::format("<td>{}</td>", kChannelName[j]);
+      for (const auto& c : cols) h += fmt::format("<td class=\"num\">{}</td>", num(m.value(c.key, json(nullptr))));
+      h += "</tr>\n";
+    }
+  }
+  if (!last_scenario.empty()) h += "</tbody></table>\n";
+  h += "</section>\n";
+  return h;
+}
+
+std::string certificate_section(const RunInputs& in) {
+  std::string h = "<section id=\"certificate\"><h2>Certificate: the theorems' conditions</h2>\n";
+  if (in.certificates.empty()) {
+    h += "<p class=\"notrun\" id=\"certificate-not-run\">Certification: <b>not run</b> — no certificate*.json in the run "
+         "directory (run <code>quadcert certify CONFIG --out RUN_DIR</code>, then <code>quadcert report RUN_DIR</code>)."
+         "</p>\n</section>\n";
+    return h;
+  }
+  for (const auto& cert : in.certificates) {
+    const json& c = cert.json;
+    int holds = 0, fails = 0, req_fail = 0;
+    for (const auto& k : c["checks"]) {
+      const bool ok = k.value("holds", false);
+      (ok ? holds : fails)++;
+      if (!ok && k.value("required", false)) req_fail++;
+    }
+    h += fmt::format(
+        "<div class=\"cert\" data-file=\"{}\"><h3>{} <span class=\"badge {}\">{}</span></h3>"
+        "<p class=\"note\">From <code>{}</code>: config <code>{}</code>, SHA-256 <code>{}</code>, quadcert {}. "
+        "{} checks: {} hold, {} do not ({} of them required).</p>\n",
+        html_escape(cert.file), html_escape(text_of(c, "config")), req_fail ? "fails" : "holds",
+        req_fail ? "a required condition fails" : "every required condition holds", html_escape(cert.file),
+        html_escape(text_of(c, "config")), html_escape(text_of(c, "config_sha256")), html_escape(text_of(c, "version")),
+        c["checks"].size(), holds, fails, req_fail);
+    h += "<table class=\"certificate\"><thead><tr><th>#</th><th>check</th><th>channel</th><th>condition</th>"
+         "<th>value</th><th>margin</th><th>verdict</th><th>required</th><th>ref</th><th>note</th></tr></thead><tbody>\n";
+    int i = 0;
+    for (const auto& k : c["checks"]) {
+      ++i;
+      const std::string latex = text_of(k, "latex", "");
+      const std::string form = text_of(k, "form", "");
+      const std::string cond =
+          latex.empty() ? html_escape(form)
+                        : fmt::format("<span class=\"tex\" data-tex=\"{}\">{}</span>", html_escape(latex), html_escape(form.empty() ? latex : form));
+      const bool ok = k.value("holds", false);
+      h += fmt::format(
+          "<tr><td class=\"num\">{}</td><td class=\"mono\">{}</td><td>{}</td><td>{}</td><td class=\"num\">{}</td>"
+          "<td class=\"num\">{}</td><td class=\"verdict {}\">{}</td><td>{}</td><td>{}</td><td>{}</td></tr>\n",
+          i, html_escape(text_of(k, "id")), html_escape(text_of(k, "channel")), cond, html_escape(text_of(k, "value")),
+          html_escape(text_of(k, "margin")), ok ? "holds" : "fails", ok ? "holds" : "fails",
+          html_escape(text_of(k, "required")), html_escape(text_of(k, "ref", "")), html_escape(text_of(k, "note", "")));
+    }
+    h += "</tbody></table></div>\n";
+  }
+  h += "</section>\n";
+  return h;
+}
+
+std::string worst_case_section(const RunInputs& in, Figures& F) {
+  std::string h = "<section id=\"worst-case\"><h2>Worst-case disturbance</h2>\n";
+  if (!in.worst_case) {
+    h += "<p class=\"notrun\" id=\"worst-case-not-run\">Worst-case search: <b>not run</b> — no worst_case.json in the run "
+         "directory (run <code>quadcert worst-case CONFIG --out RUN_DIR</code>, then <code>quadcert report RUN_DIR</code>)."
+         "</p>\n</section>\n";
+    return h;
+  }
+  const json& w = in.worst_case->json;
+  h += "<table class=\"kv\"><tbody>\n";
+  for (const auto& [k, v] : w.items()) {
+    if (v.is_array() && v.size() > 8) {
+      h += fmt::format("<tr><th>{}</th><td>{} entries (see worst_case.json)</td></tr>\n", html_escape(k), v.size());
+      continue;
+    }
+    const std::string text = v.is_string() ? v.get<std::string>() : v.is_number() ? num(v, 6) : v.dump();
+    h += fmt::format("<tr><th>{}</th><td class=\"mono\">{}</td></tr>\n", html_escape(k), html_escape(text));
+  }
+  h += "</tbody></table>\n";
+  if (in.worst_disturbance) {
+    const char* colours[3] = {"#1f6fd1", "#e4572e", "#2a9d5c"};
+    json s = json::array();
+    for (int j = 0; j < 3; ++j) {
+      json r = F.ref("worst_disturbance", "worst_disturbance.csv", std::string("d_") + kRateCol[j]);
+      r["label"] = std::string("d_") + kRateCol[j];
+      r["color"] = colours[j];
+      s.push_back(r);
+    }
+    json panels = json::array({panel("worst_d", "worst disturbance found", "rad/s²", s)});
+    if (in.worst_trajectory && in.worst_trajectory->has("phi") && in.worst_trajectory->has("phi_d")) {
+      json e = json::array();
+      for (int j = 0; j < 3; ++j) {
+        json r = F.ref("worst_trajectory", "worst_trajectory.csv", std::string("err_") + kAngleCol[j]);
+        r["label"] = fmt::format("{} − {}_d", kAngleCol[j], kAngleCol[j]);
+        r["color"] = colours[j];
+        e.push_back(r);
+      }
+      panels.push_back(panel("worst_err", "tracking error under it (trajectory.csv)", "rad", e));
+    }
+    F.add({{"id", "worst"}, {"title", "The worst disturbance found"}, {"paper", "not in the paper"},
+           {"caption", "From worst_disturbance.csv (and trajectory.csv, the worst case re-simulated)."},
+           {"columns", 2}, {"panels", panels}});
+    h += "<div class=\"figure\" id=\"fig-worst\"><div class=\"grid\">\n";
+    for (const auto& p : panels)
+      h += fmt::format("<div class=\"plot\" data-panel=\"{}\"></div>\n", html_escape(p["id"].get<std::string>()));
+    h += "</div></div>\n";
+  }
+  h += "</section>\n";
+  return h;
+}
+
+std::string config_section(const json& summary) {
+  std::string h = "<section id=\"configuration\"><h2>Configuration</h2>\n"
+                  "<p class=\"note\">Every parameter of the run: the parameter files as read, byte for byte, with "
+                  "their SHA-256, and how each loop was integrated.</p>\n";
+  h += "<table><thead><tr><th>file</th><th>scenario</th><th>SHA-256</th></tr></thead><tbody>\n";
+  for (const auto& c : summary["configs"])
+    h += fmt::format("<tr><td class=\"mono\">{}</td><td>{}</td><td class=\"mono\">{}</td></tr>\n", html_escape(text_of(c, "path")),
+                     html_escape(text_of(c, "title")), html_escape(text_of(c, "sha256")));
+  h += "</tbody></table>\n";
+  h += "<table><thead><tr><th>run</th><th>controller</th><th>d̂</th><th>integrator</th><th>output step (s)</th>"
+       "<th>horizon (s)</th><th>rhs evaluations</th><th>CSV (5 ms)</th><th>CSV (full rate)</th></tr></thead><tbody>\n";
+  for (const auto& r : summary["runs"]) {
+    const json sim = r.value("simulation", json::object());
+    h += fmt::format(
+        "<tr><td>{}</td><td>{}</td><td>{}</td><td class=\"mono\">{}</td><td class=\"num\">{}</td><td class=\"num\">{}</td>"
+        "<td class=\"num\">{}</td><td class=\"mono\">{}</td><td class=\"mono\">{}</td></tr>\n",
+        html_escape(text_of(r, "label")), html_escape(text_of(r, "controller")), html_escape(text_of(r, "dhat")),
+        html_escape(r.contains("integrator") ? r["integrator"].dump() : "—"), html_escape(text_of(r, "output_dt")),
+        html_escape(text_of(r, "horizon")), html_escape(text_of(sim, "rhs_evals")), html_escape(text_of(r, "csv")),
+        html_escape(text_of(r, "full_csv")));
+  }
+  h += "</tbody></table>\n";
+  for (const auto& c : summary["configs"]) {
+    h += fmt::format("<details><summary>{} — <code>{}</code></summary><pre class=\"config\">{}</pre></details>\n",
+                     html_escape(text_of(c, "name")), html_escape(text_of(c, "path")), html_escape(text_of(c, "text", "")));
+  }
+  h += "</section>\n";
+  return h;
+}
+
+}  // namespace
+
+std::string html_escape(const std::string& s) {
+  std::string out;
+  out.reserve(s.size() + s.size() / 8);
+  for (char c : s) {
+    switch (c) {
+      case '&': out += "&amp;"; break;
+      case '<': out += "&lt;"; break;
+      case '>': out += "&gt;"; break;
+      case '"': out += "&quot;"; break;
+      case '\'': out += "&#39;"; break;
+      default: out += c;
+    }
+  }
+  return out;
+}
+
+std::string render_report_html(const RunInputs& in) {
+  if (!web::available())
+    throw std::runtime_error(
+        "this quadcert was built without the report's front-end (reports/web/node_modules was missing when cmake "
+        "ran): run `npm ci` in reports/web, re-run cmake and rebuild");
+  const json& s = in.summary;
+  Figures F(in);
+  if (s.contains("fig3") && !s["fig3"].is_null()) fig3_figure(F, s);
+  torque_figure(F, "fig4", "Torques against their limits (Scenario 1)", "Fig. 4",
+                "Applied torque u1 = sat(u) of FACM and NDI with the limits ±u_max (0.03, 0.03, 0.005 N·m).",
+                {"s1_facm", "s1_ndi"});
+  tracking_figure(F, "fig5", "Attitude tracking and errors (Scenario 1)", "Fig. 5",
+                  "Desired and actual attitude, and the tracking error, of FACM and NDI with the disturbance known.",
+                  {"s1_facm", "s1_ndi"});
+  lambda_figure(F, "fig6", "Anti-saturation auxiliary states (Scenario 1)", "Fig. 6",
+                "λ1 and λ2 of FACM's auxiliary system (12)–(13); NDI has none.", "s1_facm");
+  tracking_figure(F, "fig7", "Attitude tracking and errors under the Table 1 disturbance (Scenario 2)", "Fig. 7",
+                  "FDOACM, FACM without observer and CCFNTSM [46] under the unknown disturbance of Table 1.",
+                  {"s2_fdoacm", "s2_facm", "s2_ccfntsm"});
+  lambda_figure(F, "fig8", "Anti-saturation auxiliary states with the observer (Scenario 2)", "Fig. 8",
+                "λ1 and λ2 of FDOACM.", "s2_fdoacm");
+  observer_figure(F, "fig9", {"s2_fdoacm", "s2_ccfntsm"});
+  torque_figure(F, "s2u", "Torques against their limits (Scenario 2)", "Figs. 7–9 (torques not plotted there)",
+                "Applied torques of the three loops of Scenario 2 with the limit ±0.5 N·m.",
+                {"s2_fdoacm", "s2_facm", "s2_ccfntsm"});
+
+  std::string body;
+  body += claims_section(s);
+  body += figures_section(F.figures());
+  body += metrics_section(s);
+  body += certificate_section(in);
+  body += worst_case_section(in, F);  // may add the worst-case figure
+  body += config_section(s);
+
+  const json data = {{"datasets", F.datasets()}, {"figures", F.figures()}};
+
+  std::string cert_badge = "<span class=\"badge na\">certificate not run</span>";
+  if (!in.certificates.empty()) {
+    bool any_fail = false;
+    for (const auto& c : in.certificates)
+      for (const auto& k : c.json["checks"])
+        if (!k.value("holds", false) && k.value("required", false)) any_fail = true;
+    cert_badge = any_fail ? "<span class=\"badge fails\">certificate: a required condition fails</span>"
+                          : "<span class=\"badge holds\">certificate: every required condition holds</span>";
+  }
+  std::string configs;
+  for (const auto& c : s["configs"]) {
+    if (!configs.empty()) configs += ", ";
+    configs += fmt::format("<code>{}</code> (sha256 {}…)", html_escape(text_of(c, "path")),
+                           html_escape(text_of(c, "sha256").substr(0, 12)));
+  }
+
+  std::string h;
+  h.reserve(4 << 20);
+  h += "<!DOCTYPE html>\n<html lang=\"en\"><head><meta charset=\"utf-8\">\n"
+       "<meta name=\"viewport\" content=\"width=device-width, initial-scale=1\">\n"
+       // No network: the policy forbids every fetch but inline script/style and data: fonts/images.
+       "<meta http-equiv=\"Content-Security-Policy\" content=\"default-src 'none'; script-src 'unsafe-inline'; "
+       "style-src 'unsafe-inline'; font-src data:; img-src data:\">\n";
+  h += fmt::format("<title>quadcert report — {}</title>\n", html_escape(text_of(s, "title", "run")));
+  h += "<style>\n";
+  h += web::stylesheet();
+  h += "\n</style>\n</head><body>\n";
+  h += fmt::format(
+      "<header class=\"top\"><h1>{}</h1><p>Zhang, Li, Zhang, <i>Finite-Time Attitude Control of Quadrotor UAV with "
+      "Disturbance and Actuator Saturation</i>, Appl. Sci. 2024, 14, 3639 — NDI + finite-time disturbance observer + "
+      "anti-saturation auxiliary system.</p><p>quadcert {} · {} · parameter files {}</p><p>{}</p></header>\n",
+      html_escape(text_of(s, "title", "quadcert report")), html_escape(text_of(s, "version")),
+      html_escape(text_of(s, "command", "")), configs, cert_badge);
+  h += "<nav class=\"toc\"><a href=\"#claims\">Paper says / we measured</a><a href=\"#figures\">Figures 3–9</a>"
+       "<a href=\"#metrics\">Metrics</a><a href=\"#certificate\">Certificate</a><a href=\"#worst-case\">Worst case</a>"
+       "<a href=\"#configuration\">Configuration</a></nav>\n<main>\n";
+  h += body;
+  h += "</main>\n";
+  h += fmt::format(
+      "<footer>Written by quadcert {} from the JSON and CSV files of this run directory (<code>quadcert report "
+      "RUN_DIR</code> rebuilds it). Charts: uPlot {}; math: KaTeX {} (both MIT, inlined; front-end bundle sha256 "
+      "{}…). The page makes no network request.</footer>\n",
+      html_escape(text_of(s, "version")), web::uplot_version(), web::katex_version(), web::bundle_sha256().substr(0, 12));
+  h += "<script type=\"application/json\" id=\"qc-data\">";
+  h += script_json(data);
+  h += "</script>\n<script>\n";
+  h += web::script();
+  h += "\n</script>\n</body></html>\n";
+  return h;
+}
+
+}  // namespace quadcert::reports

@@ -1,0 +1,123 @@
+// quadcert report: draws the figures described by the embedded JSON (#qc-data) with uPlot and
+// typesets every .tex element with KaTeX. No number is computed here beyond laying out what the
+// C++ side wrote: verdicts, metrics and claims come from summary.json.
+(function () {
+  'use strict';
+  const data = JSON.parse(document.getElementById('qc-data').textContent);
+  const datasets = data.datasets || {};
+
+  function typeset() {
+    for (const el of document.querySelectorAll('.tex')) {
+      const tex = el.getAttribute('data-tex');
+      if (!tex) continue;
+      try {
+        katex.render(tex, el, { throwOnError: false, strict: 'ignore', displayMode: el.classList.contains('display') });
+        el.classList.add('typeset');
+      } catch (e) {
+        el.textContent = tex;  // leave the source visible; KaTeX with throwOnError=false rarely gets here
+      }
+    }
+  }
+
+  function fmt(v) {
+    if (v == null || !isFinite(v)) return '—';
+    const a = Math.abs(v);
+    if (a !== 0 && (a < 1e-3 || a >= 1e5)) return v.toExponential(3);
+    return v.toPrecision(4).replace(/\.?0+$/, '');
+  }
+
+  // Columns of one panel, aligned on the union of their time grids (uPlot.join).
+  function panelData(panel) {
+    const tables = [];
+    const order = [];  // for each series: [table index, column index]
+    const byDs = new Map();
+    for (const s of panel.series) {
+      const ds = datasets[s.ds];
+      if (!ds) throw new Error(`panel ${panel.id}: dataset ${s.ds} missing`);
+      const col = ds.columns[s.col];
+      if (!col) throw new Error(`panel ${panel.id}: column ${s.col} missing in ${s.ds}`);
+      if (!byDs.has(s.ds)) {
+        byDs.set(s.ds, tables.length);
+        tables.push([ds.t]);
+      }
+      const ti = byDs.get(s.ds);
+      tables[ti].push(col);
+      order.push([ti, tables[ti].length - 1]);
+    }
+    let joined;
+    if (tables.length === 1) {
+      joined = tables[0];
+    } else {
+      joined = uPlot.join(tables);
+    }
+    // uPlot.join lays columns out table by table; map each series to its joined column.
+    const offsets = [];
+    let off = 1;
+    for (const t of tables) { offsets.push(off); off += t.length - 1; }
+    const cols = [joined[0]];
+    for (const [ti, ci] of order) cols.push(joined[offsets[ti] + ci - 1]);
+    for (const h of panel.hlines || []) cols.push(cols[0].map(() => h.y));
+    return cols;
+  }
+
+  const charts = [];
+  function drawPanel(el, panel, syncKey) {
+    const cols = panelData(panel);
+    const series = [{ label: panel.xlabel || 't (s)', value: (u, v) => (v == null ? '—' : v.toFixed(3)) }];
+    for (const s of panel.series) {
+      series.push({
+        label: s.label, stroke: s.color, width: s.width || 1.5, dash: s.dash || undefined,
+        value: (u, v) => fmt(v), spanGaps: true,
+      });
+    }
+    for (const h of panel.hlines || []) {
+      series.push({ label: h.label, stroke: h.color || '#888', width: 1, dash: [6, 4], value: (u, v) => fmt(v) });
+    }
+    const width = Math.max(320, el.clientWidth || 600);
+    const opts = {
+      title: panel.title, width, height: panel.height || 230,
+      cursor: { sync: { key: syncKey }, drag: { x: true, y: true, uni: 30 } },
+      scales: { x: { time: false } },
+      axes: [
+        { label: panel.xlabel || 't (s)', size: 40 },
+        { label: panel.ylabel || '', size: 70, values: (u, vals) => vals.map(fmt) },
+      ],
+      legend: { live: true },
+      series,
+    };
+    const chart = new uPlot(opts, cols, el);
+    el.dataset.drawn = String(cols[0].length);
+    charts.push([chart, el]);
+  }
+
+  function drawFigures() {
+    for (const fig of data.figures || []) {
+      const host = document.getElementById(`fig-${fig.id}`);
+      if (!host) continue;
+      for (const panel of fig.panels) {
+        const el = host.querySelector(`[data-panel="${panel.id}"]`);
+        if (!el) continue;
+        try {
+          drawPanel(el, panel, fig.id);
+        } catch (e) {
+          el.textContent = `cannot draw ${panel.id}: ${e.message}`;
+          el.classList.add('error');
+          throw e;
+        }
+      }
+    }
+  }
+
+  function resize() {
+    for (const [chart, el] of charts) {
+      const w = Math.max(320, el.clientWidth);
+      if (Math.abs(w - chart.width) > 4) chart.setSize({ width: w, height: chart.height });
+    }
+  }
+
+  typeset();
+  drawFigures();
+  let timer = null;
+  window.addEventListener('resize', () => { clearTimeout(timer); timer = setTimeout(resize, 150); });
+  document.body.classList.add('ready');
+})();
