@@ -9,7 +9,8 @@ function(quadcert_library)
   add_library(quadcert::${QL_NAME} ALIAS ${QL_NAME})
   target_include_directories(${QL_NAME} PUBLIC
     $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}>
-    $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}/quadcert>)
+    $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}/quadcert>
+    $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
   target_link_libraries(${QL_NAME} PUBLIC ${QL_DEPS} PRIVATE ${QL_PRIVATE_DEPS})
   quadcert_warnings(${QL_NAME})
   get_filename_component(_folder ${CMAKE_CURRENT_SOURCE_DIR} NAME)

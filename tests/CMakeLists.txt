@@ -22,3 +22,8 @@ endif()
 quadcert_test_folder(analysis quadcert_analysis)
 quadcert_test_folder(reports quadcert_reports)
 quadcert_test_folder(apps quadcert_app)
+
+# cmake --install + find_package(quadcert) from a downstream project.
+add_test(NAME install.find_package_consumer
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/install/run_install_test.sh ${PROJECT_BINARY_DIR} ${PROJECT_SOURCE_DIR})
+set_tests_properties(install.find_package_consumer PROPERTIES TIMEOUT 600)
