@@ -44,6 +44,7 @@ Der vjp(const ClosedLoopParams& p, const model::ReferenceSample& ref, const Stat
 
 Rk4Adjoint::Rk4Adjoint(controllers::ClosedLoopParams loop, DisturbanceClass cls, ObjectiveParams obj)
     : loop_(std::move(loop)), cls_(std::move(cls)), obj_(obj) {
+  configured_beta_ = obj_.beta;
   loop_.disturbance = model::DisturbanceParams{};
   throw_if_any(loop_.validate());
   throw_if_any(obj_.validate());

@@ -56,6 +56,11 @@ class Rk4Adjoint {
   /// reused when z equals the previous call's z, plus one backward sweep).
   DiscreteEvaluation evaluate(const Eigen::VectorXd& z, bool gradient);
 
+  /// Sets the β of the log-sum-exp (ObjectiveParams::beta) for the following evaluations.
+  void set_beta(double beta) { obj_.beta = beta; }
+  /// The β given at construction (0: relative to each start, see ObjectiveParams::sharpness).
+  double configured_beta() const { return configured_beta_; }
+
   const DisturbanceClass& disturbance_class() const { return cls_; }
   const ObjectiveParams& objective() const { return obj_; }
   const controllers::ClosedLoopParams& loop() const { return loop_; }
@@ -76,6 +81,7 @@ class Rk4Adjoint {
   ObjectiveParams obj_;
   long K_;
   double h_;
+  double configured_beta_;
   std::vector<double> t_;
   std::vector<model::ReferenceSample> ref_grid_, ref_mid_;  // at t_k and t_k + h/2
   // last forward run

@@ -48,20 +48,20 @@ std::string_view objective_unit(ObjectiveKind k) {
   return "";
 }
 
-double ObjectiveParams::beta() const {
-  if (sharpness > 0) return sharpness;
-  switch (kind) {
-    case ObjectiveKind::kPeakError: return 2000.0;
-    case ObjectiveKind::kPeakObserverError: return 50.0;
-    case ObjectiveKind::kMinSaturationMargin: return 200.0;
-    default: return 1.0;
-  }
+double ObjectiveParams::beta_for(double scale) const {
+  if (beta > 0) return beta;
+  return sharpness / std::max(std::abs(scale), 1e-12);
+}
+
+double ObjectiveParams::scale_of(double exact) const {
+  return kind == ObjectiveKind::kMinSaturationMargin ? 1.0 - exact : exact;
 }
 
 Problems ObjectiveParams::validate(std::string_view prefix) const {
   Problems out;
   check_range(out, join_field(prefix, "after"), after, 0.0, 1e6);
-  check_range(out, join_field(prefix, "sharpness"), sharpness, 0.0, 1e9);
+  check_range(out, join_field(prefix, "sharpness"), sharpness, 1e-3, 1e9);
+  check_range(out, join_field(prefix, "beta"), beta, 0.0, 1e12);
   check_range(out, join_field(prefix, "saturation_width"), saturation_width, 1e-6, 1.0);
   return out;
 }
@@ -91,7 +91,7 @@ Aggregate aggregate(const ObjectiveParams& p, const Vec3d& u_max, const std::vec
   const std::size_t n = r.size();
   if (with_gradient) a.d_smooth.assign(n, Vec3d::Zero());
   auto active = [&](std::size_t k) { return t[k] >= p.after - 1e-12; };
-  const double beta = p.beta();
+  const double beta = p.beta > 0 ? p.beta : p.sharpness;  // Rk4Adjoint sets p.beta per start
   switch (p.kind) {
     case ObjectiveKind::kPeakError:
     case ObjectiveKind::kPeakObserverError:

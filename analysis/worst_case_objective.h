@@ -14,7 +14,7 @@
 //  min_saturation_margin   u (N·m, commanded)    min_{k,j} (1 − |u_j|/ū_j)       −(1/β) log Σ exp(−β (1 − |u_j|/ū_j))
 //
 // The log-sum-exp is an upper bound of the max (lower bound of the min) that is tight to within
-// log(#points near the peak)/β. σ is the logistic function; δ its relative width. The search
+// log(#points near the peak)/β; β = κ/scale (ObjectiveParams). σ is the logistic function; δ its relative width. The search
 // maximises every objective except min_saturation_margin, which it minimises (sense = −1).
 #pragma once
 
@@ -44,14 +44,19 @@ struct ObjectiveParams {
   ObjectiveKind kind = ObjectiveKind::kPeakError;
   /// Only t ≥ after counts (the "settling time" of peak_error), s.
   double after = 2.0;
-  /// β of the log-sum-exp, in 1/(unit of r) (peak_error: 1/rad, peak_observer_error: s²/rad,
-  /// min_saturation_margin: 1). 0: the default of the kind (2000, 50, 200).
-  double sharpness = 0.0;
+  /// κ: relative sharpness of the log-sum-exp. Each Ipopt start uses β = κ / scale, scale = E at
+  /// its start point (peaks) or max |u_j|/ū_j there (margins), so that Σ exceeds E by at most
+  /// E·log(#points near the peak)/κ whatever the units, 1.
+  double sharpness = 100.0;
+  /// β of the log-sum-exp, absolute, in 1/(unit of r) (peaks) or 1 (margins); 0: from κ as above.
+  double beta = 0.0;
   /// δ: width of the logistic in time_saturated, relative to ū_j, 1.
   double saturation_width = 0.02;
 
-  /// β in use (the kind's default when sharpness is 0).
-  double beta() const;
+  /// β for a given scale: `beta` when set, else κ / scale.
+  double beta_for(double scale) const;
+  /// The scale of E that β is relative to (E for peaks, 1 − E = max |u|/ū for margins).
+  double scale_of(double exact) const;
   Problems validate(std::string_view prefix = "worst_case") const;
 };
 

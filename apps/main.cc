@@ -17,6 +17,7 @@ int main(int argc, char** argv) {
   apps::add_simulate(app, result);
   apps::add_reproduce(app, result);
   apps::add_report(app, result);
+  apps::add_worst_case(app, result);
   try {
     app.parse(argc, argv);
   } catch (const CLI::CallForHelp& e) {

@@ -79,7 +79,7 @@ TEST_P(AdjointVsFd, MatchesCentralDifferencesAtRandomPoints) {
   ObjectiveParams op;
   op.kind = c.objective;
   op.after = 0.3;
-  if (c.objective == ObjectiveKind::kPeakError) op.sharpness = 200;  // smooth enough at this short horizon
+  op.beta = c.objective == ObjectiveKind::kPeakError ? 200.0 : (c.objective == ObjectiveKind::kPeakObserverError ? 50.0 : 200.0);
   auto loop = scenario2(c.controller);
   loop.plant.u_max = Vec3d::Constant(c.u_max);
   Rk4Adjoint adj(loop, cls, op);

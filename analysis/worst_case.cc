@@ -1,0 +1,663 @@
+#include "analysis/worst_case.h"
+
+#include <IpIpoptApplication.hpp>
+#include <IpSolveStatistics.hpp>
+#include <IpTNLP.hpp>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <cstdlib>
+#include <cstring>
+#include <limits>
+#include <stdexcept>
+
+#include "model/validate.h"
+
+namespace quadcert::analysis {
+namespace {
+
+using Clock = std::chrono::steady_clock;
+double seconds_since(Clock::time_point t0) { return std::chrono::duration<double>(Clock::now() - t0).count(); }
+
+// SplitMix64: independent, reproducible seeds for start s / sample i of stream `stream`.
+std::uint64_t mix_seed(std::uint64_t seed, std::uint64_t stream, std::uint64_t i) {
+  std::uint64_t x = seed * 0x9E3779B97F4A7C15ULL ^ (stream + 0x632BE59BD9B4E019ULL) ^ (i * 0xD1B54A32D192ED03ULL);
+  x = (x ^ (x >> 30)) * 0xBF58476D1CE4E5B9ULL;
+  x = (x ^ (x >> 27)) * 0x94D049BB133111EBULL;
+  return x ^ (x >> 31);
+}
+
+// The member of the class that start / sample i begins from: even i bang-bang, odd i random walk.
+Eigen::VectorXd class_sample(const DisturbanceClass& cls, std::uint64_t seed, std::uint64_t stream, std::uint64_t i) {
+  std::mt19937_64 rng(mix_seed(seed, stream, i));
+  return i % 2 == 0 ? cls.bang_bang(rng) : cls.random_walk(rng);
+}
+constexpr std::uint64_t kStartStream = 1, kRandomStream = 2;
+
+const char* solver_return_name(Ipopt::SolverReturn s) {
+  switch (s) {
+    case Ipopt::SUCCESS: return "SUCCESS";
+    case Ipopt::MAXITER_EXCEEDED: return "MAXITER_EXCEEDED";
+    case Ipopt::CPUTIME_EXCEEDED: return "CPUTIME_EXCEEDED";
+    case Ipopt::STOP_AT_TINY_STEP: return "STOP_AT_TINY_STEP";
+    case Ipopt::STOP_AT_ACCEPTABLE_POINT: return "STOP_AT_ACCEPTABLE_POINT";
+    case Ipopt::LOCAL_INFEASIBILITY: return "LOCAL_INFEASIBILITY";
+    case Ipopt::USER_REQUESTED_STOP: return "USER_REQUESTED_STOP";
+    case Ipopt::FEASIBLE_POINT_FOUND: return "FEASIBLE_POINT_FOUND";
+    case Ipopt::DIVERGING_ITERATES: return "DIVERGING_ITERATES";
+    case Ipopt::RESTORATION_FAILURE: return "RESTORATION_FAILURE";
+    case Ipopt::ERROR_IN_STEP_COMPUTATION: return "ERROR_IN_STEP_COMPUTATION";
+    case Ipopt::INVALID_NUMBER_DETECTED: return "INVALID_NUMBER_DETECTED";
+    case Ipopt::TOO_FEW_DEGREES_OF_FREEDOM: return "TOO_FEW_DEGREES_OF_FREEDOM";
+    case Ipopt::INVALID_OPTION: return "INVALID_OPTION";
+    case Ipopt::OUT_OF_MEMORY: return "OUT_OF_MEMORY";
+    case Ipopt::INTERNAL_ERROR: return "INTERNAL_ERROR";
+    case Ipopt::UNASSIGNED: return "UNASSIGNED";
+  }
+  return "UNKNOWN";
+}
+
+// The NLP Ipopt solves for one start:
+//
+//   minimise_z   f(z) = −s · Σ(z)                 (s = objective_sense: +1 maximise, −1 minimise)
+//   subject to   −D_j  ≤ c_{j,i} ≤ D_j            i = 0..N−1, j ∈ {p, q, r}   (|d_j| ≤ D_j)
+//                −ϑ_j Δt ≤ c_{j,i+1} − c_{j,i} ≤ ϑ_j Δt   i = 0..N−2           (|ḋ_j| ≤ ϑ_j)
+//                −H̄_j ≤ H_{s,j} ≤ H̄_j            s = 0..S−1                    (steps, if any)
+//
+// where Σ(z) is the smoothed objective of the RK4-discretised closed loop driven by the
+// piecewise-linear disturbance with knots c and steps H (analysis/adjoint.h). ∇f comes from the
+// discrete adjoint; the constraints are linear with constant Jacobian; the Hessian of the
+// Lagrangian is approximated by L-BFGS (limited-memory).
+class WorstCaseNlp : public Ipopt::TNLP {
+ public:
+  WorstCaseNlp(Rk4Adjoint& adj, const Eigen::VectorXd& z0, StartResult& out)
+      : adj_(adj), cls_(adj.disturbance_class()), z0_(z0), out_(out), sense_(objective_sense(adj.objective().kind)) {}
+
+  bool get_nlp_info(Ipopt::Index& n, Ipopt::Index& m, Ipopt::Index& nnz_jac_g, Ipopt::Index& nnz_h_lag,
+                    IndexStyleEnum& index_style) override {
+    n = cls_.size();
+    m = cls_.num_constraints();
+    nnz_jac_g = 2 * m;
+    nnz_h_lag = 0;
+    index_style = C_STYLE;
+    return true;
+  }
+
+  bool get_bounds_info(Ipopt::Index n, Ipopt::Number* x_l, Ipopt::Number* x_u, Ipopt::Index m, Ipopt::Number* g_l,
+                       Ipopt::Number* g_u) override {
+    const Eigen::VectorXd lo = cls_.lower(), hi = cls_.upper();
+    for (Ipopt::Index i = 0; i < n; ++i) {
+      x_l[i] = lo[i];
+      x_u[i] = hi[i];
+    }
+    for (Ipopt::Index r = 0; r < m; ++r) {
+      g_l[r] = -cls_.constraint_bound(r);
+      g_u[r] = cls_.constraint_bound(r);
+    }
+    return true;
+  }
+
+  bool get_constraints_linearity(Ipopt::Index m, LinearityType* const_types) override {
+    for (Ipopt::Index r = 0; r < m; ++r) const_types[r] = LINEAR;
+    return true;
+  }
+
+  bool get_starting_point(Ipopt::Index n, bool init_x, Ipopt::Number* x, bool init_z, Ipopt::Number*, Ipopt::Number*,
+                          Ipopt::Index, bool init_lambda, Ipopt::Number*) override {
+    if (!init_x || init_z || init_lambda) return false;
+    for (Ipopt::Index i = 0; i < n; ++i) x[i] = z0_[i];
+    return true;
+  }
+
+  bool eval_f(Ipopt::Index n, const Ipopt::Number* x, bool, Ipopt::Number& obj_value) override {
+    const auto ev = forward(n, x);
+    if (!ev.ok) return false;
+    obj_value = -sense_ * ev.smooth;
+    return std::isfinite(obj_value);
+  }
+
+  bool eval_grad_f(Ipopt::Index n, const Ipopt::Number* x, bool, Ipopt::Number* grad_f) override {
+    if (!forward(n, x).ok) return false;  // the forward run is cached: the next call is the adjoint only
+    const auto t0 = Clock::now();
+    const auto ev = adj_.evaluate(Eigen::Map<const Eigen::VectorXd>(x, n), true);
+    out_.grad_seconds += seconds_since(t0);
+    ++out_.gradients;
+    if (!ev.ok) return false;
+    for (Ipopt::Index i = 0; i < n; ++i) {
+      grad_f[i] = -sense_ * ev.gradient[i];
+      if (!std::isfinite(grad_f[i])) return false;
+    }
+    return true;
+  }
+
+  bool eval_g(Ipopt::Index n, const Ipopt::Number* x, bool, Ipopt::Index m, Ipopt::Number* g) override {
+    const Eigen::VectorXd c = cls_.constraints(Eigen::Map<const Eigen::VectorXd>(x, n));
+    for (Ipopt::Index r = 0; r < m; ++r) g[r] = c[r];
+    return true;
+  }
+
+  bool eval_jac_g(Ipopt::Index, const Ipopt::Number*, bool, Ipopt::Index m, Ipopt::Index, Ipopt::Index* iRow,
+                  Ipopt::Index* jCol, Ipopt::Number* values) override {
+    const int N = cls_.knots();
+    if (values == nullptr) {
+      for (Ipopt::Index r = 0; r < m; ++r) {
+        const int j = r / (N - 1), i = r % (N - 1);
+        iRow[2 * r] = r;
+        jCol[2 * r] = cls_.knot_index(j, i + 1);
+        iRow[2 * r + 1] = r;
+        jCol[2 * r + 1] = cls_.knot_index(j, i);
+      }
+    } else {
+      for (Ipopt::Index r = 0; r < m; ++r) {
+        values[2 * r] = 1.0;
+        values[2 * r + 1] = -1.0;
+      }
+    }
+    return true;
+  }
+
+  bool intermediate_callback(Ipopt::AlgorithmMode mode, Ipopt::Index, Ipopt::Number obj_value, Ipopt::Number,
+                             Ipopt::Number, Ipopt::Number, Ipopt::Number, Ipopt::Number, Ipopt::Number,
+                             Ipopt::Number, Ipopt::Index, const Ipopt::IpoptData*,
+                             Ipopt::IpoptCalculatedQuantities*) override {
+    if (mode == Ipopt::RegularMode) out_.progress.push_back(-sense_ * obj_value);
+    return true;
+  }
+
+  void finalize_solution(Ipopt::SolverReturn status, Ipopt::Index n, const Ipopt::Number* x, const Ipopt::Number*,
+                         const Ipopt::Number*, Ipopt::Index, const Ipopt::Number*, const Ipopt::Number*,
+                         Ipopt::Number, const Ipopt::IpoptData*, Ipopt::IpoptCalculatedQuantities*) override {
+    out_.status = solver_return_name(status);
+    final_ = Eigen::Map<const Eigen::VectorXd>(x, n);
+    have_final_ = true;
+  }
+
+  bool have_final() const { return have_final_; }
+  const Eigen::VectorXd& final_point() const { return final_; }
+
+ private:
+  DiscreteEvaluation forward(Ipopt::Index n, const Ipopt::Number* x) {
+    const long before = adj_.simulations();
+    const auto t0 = Clock::now();
+    auto ev = adj_.evaluate(Eigen::Map<const Eigen::VectorXd>(x, n), false);
+    if (adj_.simulations() != before) {
+      out_.sim_seconds += seconds_since(t0);
+      ++out_.simulations;
+    }
+    return ev;
+  }
+
+  Rk4Adjoint& adj_;
+  const DisturbanceClass& cls_;
+  Eigen::VectorXd z0_;
+  StartResult& out_;
+  double sense_;
+  Eigen::VectorXd final_;
+  bool have_final_ = false;
+};
+
+// ---- serialisation of results from the worker processes ------------------------------------
+struct Writer {
+  std::string buf;
+  void raw(const void* p, std::size_t n) { buf.append(static_cast<const char*>(p), n); }
+  void d(double v) { raw(&v, sizeof v); }
+  void l(long v) { raw(&v, sizeof v); }
+  void s(const std::string& v) { l(static_cast<long>(v.size())); buf += v; }
+  void vec(const std::vector<double>& v) { l(static_cast<long>(v.size())); if (!v.empty()) raw(v.data(), v.size() * sizeof(double)); }
+  void vec(const Eigen::VectorXd& v) { l(v.size()); if (v.size()) raw(v.data(), static_cast<std::size_t>(v.size()) * sizeof(double)); }
+};
+struct Reader {
+  const std::string& b;
+  std::size_t pos = 0;
+  void raw(void* p, std::size_t n) {
+    if (pos + n > b.size()) throw std::runtime_error("truncated result from a worker process");
+    std::memcpy(p, b.data() + pos, n);
+    pos += n;
+  }
+  double d() { double v; raw(&v, sizeof v); return v; }
+  long l() { long v; raw(&v, sizeof v); return v; }
+  std::string s() { const long n = l(); std::string v(static_cast<std::size_t>(n), '\0'); if (n) raw(v.data(), static_cast<std::size_t>(n)); return v; }
+  std::vector<double> vec() { const long n = l(); std::vector<double> v(static_cast<std::size_t>(n)); if (n) raw(v.data(), v.size() * sizeof(double)); return v; }
+  Eigen::VectorXd evec() { const auto v = vec(); return Eigen::Map<const Eigen::VectorXd>(v.data(), static_cast<Eigen::Index>(v.size())); }
+};
+
+std::string encode(const StartResult& r) {
+  Writer w;
+  w.l(r.index); w.s(r.kind); w.l(r.sample); w.l(r.ok ? 1 : 0); w.s(r.status); w.l(r.iterations); w.l(r.simulations);
+  w.l(r.gradients); w.d(r.start_exact); w.d(r.exact); w.d(r.smooth); w.d(r.sim_seconds); w.d(r.grad_seconds);
+  w.d(r.wall_s); w.vec(r.z); w.vec(r.progress);
+  return w.buf;
+}
+StartResult decode_start(const std::string& b) {
+  Reader rd{b};
+  StartResult r;
+  r.index = static_cast<int>(rd.l()); r.kind = rd.s(); r.sample = rd.l(); r.ok = rd.l() != 0; r.status = rd.s();
+  r.iterations = static_cast<int>(rd.l()); r.simulations = rd.l(); r.gradients = rd.l(); r.start_exact = rd.d();
+  r.exact = rd.d(); r.smooth = rd.d(); r.sim_seconds = rd.d(); r.grad_seconds = rd.d(); r.wall_s = rd.d();
+  r.z = rd.evec(); r.progress = rd.vec();
+  return r;
+}
+
+bool write_all(int fd, const char* p, std::size_t n) {
+  while (n > 0) {
+    const ssize_t w = ::write(fd, p, n);
+    if (w < 0) { if (errno == EINTR) continue; return false; }
+    p += w;
+    n -= static_cast<std::size_t>(w);
+  }
+  return true;
+}
+
+// Runs task(0..n−1) and returns their results in index order. With jobs > 1 the tasks run in
+// `jobs` forked worker processes (worker w takes w, w + jobs, …): Ipopt's MUMPS is not
+// thread-safe, processes are. Each task depends only on its index, so the results do not depend
+// on `jobs`.
+std::vector<std::string> parallel_map(int n, int jobs, const std::function<std::string(int)>& task) {
+  std::vector<std::string> out(static_cast<std::size_t>(n));
+  const int w = std::min(jobs, n);
+  if (w <= 1) {
+    for (int i = 0; i < n; ++i) out[static_cast<std::size_t>(i)] = task(i);
+    return out;
+  }
+  std::fflush(nullptr);
+  std::vector<int> fds;
+  std::vector<pid_t> pids;
+  for (int k = 0; k < w; ++k) {
+    int p[2];
+    if (::pipe(p) != 0) throw NumericalError(std::string("pipe() failed: ") + std::strerror(errno));
+    const pid_t pid = ::fork();
+    if (pid < 0) throw NumericalError(std::string("fork() failed: ") + std::strerror(errno));
+    if (pid == 0) {
+      ::close(p[0]);
+      for (int i = k; i < n; i += w) {
+        std::string r;
+        char tag = 1;
+        try {
+          r = task(i);
+        } catch (const std::exception& e) {
+          tag = 0;
+          r = e.what();
+        }
+        const std::uint64_t len = r.size();
+        if (!write_all(p[1], &tag, 1) || !write_all(p[1], reinterpret_cast<const char*>(&len), sizeof len) ||
+            !write_all(p[1], r.data(), r.size()))
+          ::_exit(2);
+      }
+      ::close(p[1]);
+      ::_exit(0);
+    }
+    ::close(p[1]);
+    fds.push_back(p[0]);
+    pids.push_back(pid);
+  }
+  std::string failure;
+  for (int k = 0; k < w; ++k) {
+    std::string data;
+    char buf[65536];
+    for (;;) {
+      const ssize_t r = ::read(fds[static_cast<std::size_t>(k)], buf, sizeof buf);
+      if (r < 0 && errno == EINTR) continue;
+      if (r <= 0) break;
+      data.append(buf, static_cast<std::size_t>(r));
+    }
+    ::close(fds[static_cast<std::size_t>(k)]);
+    int wstatus = 0;
+    ::waitpid(pids[static_cast<std::size_t>(k)], &wstatus, 0);
+    std::size_t pos = 0;
+    for (int i = k; i < n; i += w) {
+      std::uint64_t len = 0;
+      if (pos + 1 + sizeof len > data.size()) {
+        failure = "worker process " + std::to_string(k) + " died before finishing task " + std::to_string(i);
+        break;
+      }
+      const char tag = data[pos];
+      std::memcpy(&len, data.data() + pos + 1, sizeof len);
+      pos += 1 + sizeof len;
+      if (pos + len > data.size()) { failure = "truncated output from worker process " + std::to_string(k); break; }
+      std::string r = data.substr(pos, len);
+      pos += len;
+      if (tag == 0) failure = "task " + std::to_string(i) + " failed: " + r;
+      out[static_cast<std::size_t>(i)] = std::move(r);
+    }
+  }
+  if (!failure.empty()) throw NumericalError(failure);
+  return out;
+}
+
+// A better value in the search's sense (strict: ties keep the earlier, lower-index one).
+bool better(double a, double b, double sense) { return sense * a > sense * b; }
+
+}  // namespace
+
+Problems WorstCaseParams::validate(std::string_view prefix) const {
+  Problems out = disturbance_class.validate(join_field(prefix, "class"));
+  const Problems more = objective.validate(prefix);
+  out.insert(out.end(), more.begin(), more.end());
+  check_range(out, join_field(prefix, "t0"), t0, 0.0, 1e6);
+  check_range(out, join_field(prefix, "horizon"), horizon, 1e-3, 1e4);
+  check_range(out, join_field(prefix, "dt"), dt, 1e-6, 1.0);
+  if (screen < 0 || screen > 1000000) out.push_back({join_field(prefix, "screen"), std::to_string(screen), "must be in [0, 1000000]"});
+  if (starts < 1 || starts > 10000) out.push_back({join_field(prefix, "starts"), std::to_string(starts), "must be in [1, 10000]"});
+  if (jobs < 1 || jobs > 1024) out.push_back({join_field(prefix, "jobs"), std::to_string(jobs), "must be in [1, 1024]"});
+  if (max_iter < 0 || max_iter > 100000) out.push_back({join_field(prefix, "max_iter"), std::to_string(max_iter), "must be in [0, 100000]"});
+  check_range(out, join_field(prefix, "tol"), tol, 1e-14, 1.0);
+  if (random_samples < -1) out.push_back({join_field(prefix, "random_samples"), std::to_string(random_samples), "must be >= -1"});
+  check_range(out, join_field(prefix, "confirm_rtol"), confirm_rtol, 0.0, 1.0);
+  check_range(out, join_field(prefix, "confirm_atol"), confirm_atol, 0.0, 1e6);
+  const Problems ip = resim.validate(join_field(prefix, "resim"));
+  out.insert(out.end(), ip.begin(), ip.end());
+  if (resim.kind != model::IntegratorKind::kDopri5)
+    out.push_back({join_field(prefix, "resim.kind"), std::string(model::to_string(resim.kind)),
+                   "the confirmation run must use the error-controlled dopri5"});
+  if (std::isfinite(horizon) && std::isfinite(dt) && dt > 0 && horizon / dt > 1e7)
+    out.push_back({join_field(prefix, "dt"), format_value(dt), "horizon / dt must stay below 1e7 grid steps"});
+  if (objective.after >= t0 + horizon)
+    out.push_back({join_field(prefix, "after"), format_value(objective.after), "must lie before the end of the horizon"});
+  return out;
+}
+
+Eigen::VectorXd repair(const DisturbanceClass& cls, Eigen::VectorXd z) {
+  const auto& p = cls.params();
+  for (int j = 0; j < 3; ++j) {
+    const double D = p.bound[j], r = p.rate[j] * cls.knot_spacing();
+    for (int i = 0; i < cls.knots(); ++i) {
+      double& c = z[cls.knot_index(j, i)];
+      c = std::clamp(c, -D, D);
+      if (i > 0) {
+        const double prev = z[cls.knot_index(j, i - 1)];
+        c = std::clamp(c, std::max(-D, prev - r), std::min(D, prev + r));
+      }
+    }
+    for (int s = 0; s < cls.num_steps(); ++s) {
+      double& hgt = z[cls.step_index(s, j)];
+      hgt = std::clamp(hgt, -p.step_height[j], p.step_height[j]);
+    }
+  }
+  return z;
+}
+
+StartResult run_ipopt_start(Rk4Adjoint& adj, const Eigen::VectorXd& z0, int max_iter, double tol, int index,
+                            std::string kind, const std::vector<std::pair<std::string, std::string>>& ipopt_options) {
+  const auto wall0 = Clock::now();
+  StartResult out;
+  out.index = index;
+  out.kind = std::move(kind);
+  const long sims0 = adj.simulations();
+  const double user_beta = adj.configured_beta();
+  const auto ev0 = adj.evaluate(z0, false);
+  out.simulations += adj.simulations() - sims0;
+  if (!ev0.ok) {
+    out.status = "start point failed: " + ev0.message;
+    out.wall_s = seconds_since(wall0);
+    return out;
+  }
+  out.start_exact = ev0.exact;
+  // β of the soft maximum relative to the start point's value (ObjectiveParams::sharpness); the
+  // same rule for every start, whichever process runs it
+  adj.set_beta(user_beta > 0 ? user_beta : adj.objective().beta_for(adj.objective().scale_of(ev0.exact)));
+  // ∇Σ at the start (the cached run plus one adjoint sweep): the objective is scaled so that its
+  // largest partial derivative is 1 — Ipopt's first L-BFGS step (B0 = I) then moves a knot by
+  // O(1) rad/s², and its barrier terms neither swamp nor vanish against the objective.
+  const auto t_g = Clock::now();
+  const auto ev0s = adj.evaluate(z0, true);
+  out.grad_seconds += seconds_since(t_g);
+  ++out.gradients;
+  const double gmax = ev0s.gradient.size() ? ev0s.gradient.cwiseAbs().maxCoeff() : 0.0;
+  const double obj_scale = gmax > 0 && std::isfinite(gmax) ? 1.0 / gmax : 1.0 / std::max(std::abs(ev0s.smooth), 1e-12);
+
+  Ipopt::SmartPtr<WorstCaseNlp> nlp = new WorstCaseNlp(adj, z0, out);
+  Ipopt::SmartPtr<Ipopt::IpoptApplication> app = IpoptApplicationFactory();
+  std::string bad;
+  auto str = [&](const char* k, const char* v) { if (!app->Options()->SetStringValue(k, v)) bad += std::string(" ") + k + "=" + v; };
+  auto num = [&](const char* k, double v) { if (!app->Options()->SetNumericValue(k, v)) bad += std::string(" ") + k + "=" + format_value(v); };
+  auto integer = [&](const char* k, int v) { if (!app->Options()->SetIntegerValue(k, v)) bad += std::string(" ") + k + "=" + std::to_string(v); };
+  str("hessian_approximation", "limited-memory");
+  str("linear_solver", "mumps");  // the only linear solver in Debian's Ipopt build
+  str("jac_c_constant", "yes");
+  str("jac_d_constant", "yes");
+  str("sb", "yes");
+  integer("print_level", 0);
+  integer("max_iter", max_iter);
+  num("tol", tol);
+  num("bound_relax_factor", 0.0);  // never leave the class, not even by 1e-8
+  num("obj_scaling_factor", obj_scale);
+  str("mu_strategy", "adaptive");
+  num("mu_init", 1e-4);
+  for (const auto& [k, v] : ipopt_options) {
+    char* end = nullptr;
+    const long iv = std::strtol(v.c_str(), &end, 10);
+    if (!v.empty() && *end == '\0') {
+      if (!app->Options()->SetIntegerValue(k, static_cast<int>(iv)) && !app->Options()->SetNumericValue(k, static_cast<double>(iv)))
+        bad += " " + k + "=" + v;
+      continue;
+    }
+    const double dv = std::strtod(v.c_str(), &end);
+    if (!v.empty() && *end == '\0') {
+      if (!app->Options()->SetNumericValue(k, dv)) bad += " " + k + "=" + v;
+      continue;
+    }
+    if (!app->Options()->SetStringValue(k, v)) bad += " " + k + "=" + v;
+  }
+  if (!bad.empty()) {
+    out.status = "Ipopt rejected option(s):" + bad;
+    out.wall_s = seconds_since(wall0);
+    return out;
+  }
+  if (app->Initialize("") != Ipopt::Solve_Succeeded) {
+    out.status = "Ipopt failed to initialise";
+    out.wall_s = seconds_since(wall0);
+    return out;
+  }
+  const Ipopt::ApplicationReturnStatus st = app->OptimizeTNLP(nlp);
+  if (Ipopt::SmartPtr<Ipopt::SolveStatistics> stats = app->Statistics(); Ipopt::IsValid(stats))
+    out.iterations = stats->IterationCount();
+  if (out.status.empty()) out.status = "application status " + std::to_string(static_cast<int>(st));
+  if (nlp->have_final()) {
+    // Ipopt's iterates satisfy the bounds exactly (bound_relax_factor = 0) and the linear rate
+    // constraints up to its tolerance; repair() removes that residue (identity when feasible).
+    const Eigen::VectorXd z = repair(adj.disturbance_class(), nlp->final_point());
+    const long s1 = adj.simulations();
+    const auto ev = adj.evaluate(z, false);
+    out.simulations += adj.simulations() - s1;
+    if (ev.ok) {
+      out.ok = true;
+      out.z = z;
+      out.exact = ev.exact;
+      out.smooth = ev.smooth;
+    } else {
+      out.status += " (final point failed: " + ev.message + ")";
+    }
+  }
+  out.wall_s = seconds_since(wall0);
+  return out;
+}
+
+double objective_of_records(const ObjectiveParams& obj, const Vec3d& u_max, const std::vector<controllers::Record>& records) {
+  std::vector<double> t;
+  std::vector<Vec3d> r;
+  t.reserve(records.size());
+  r.reserve(records.size());
+  for (const auto& rec : records) {
+    t.push_back(rec.t);
+    switch (obj.kind) {
+      case ObjectiveKind::kPeakError:
+      case ObjectiveKind::kIse: r.push_back(rec.x1 - rec.x1d); break;
+      case ObjectiveKind::kPeakObserverError: r.push_back(rec.d - rec.dhat_obs); break;
+      case ObjectiveKind::kTimeSaturated:
+      case ObjectiveKind::kMinSaturationMargin: r.push_back(rec.u); break;
+    }
+  }
+  return aggregate(obj, u_max, t, r, false).exact;
+}
+
+WorstCaseResult worst_case(const controllers::ClosedLoopParams& loop, const WorstCaseParams& p, const ProgressFn& progress) {
+  throw_if_any(p.validate());
+  const auto wall0 = Clock::now();
+  auto say = [&](const std::string& s) { if (progress) progress(s); };
+  WorstCaseResult res;
+  res.kind = p.objective.kind;
+  const double sense = objective_sense(p.objective.kind);
+  const long m = steps_per_interval(p.horizon, p.disturbance_class.knots, p.dt);
+  const double h = p.horizon / static_cast<double>(p.disturbance_class.knots - 1) / static_cast<double>(m);
+  const DisturbanceClass cls(p.disturbance_class, p.t0, p.horizon, h);
+  Rk4Adjoint adj(loop, cls, p.objective);  // validates the loop
+  res.grid_h = h;
+  res.grid_steps = adj.grid_steps();
+  res.breaks_assumption1 = cls.breaks_assumption1();
+  const std::string unit(objective_unit(p.objective.kind));
+
+  // ---- screening: the best `starts` of `screen` class samples become the start points ----
+  const auto ipopt0 = Clock::now();
+  std::vector<long> start_samples;
+  if (p.screen > 0) {
+    const int n = std::max(p.screen, p.starts);
+    const int chunks = std::max(1, std::min(n, 4 * p.jobs));
+    auto screen_task = [&](int c) {
+      Writer w;
+      Rk4Adjoint local(loop, cls, p.objective);
+      for (long i = static_cast<long>(n) * c / chunks; i < static_cast<long>(n) * (c + 1) / chunks; ++i) {
+        const auto ev = local.evaluate(class_sample(cls, p.seed, kStartStream, static_cast<std::uint64_t>(i)), false);
+        w.l(i); w.l(ev.ok ? 1 : 0); w.d(ev.exact);
+      }
+      return w.buf;
+    };
+    std::vector<std::pair<double, long>> ranked;  // (−sense·E, index): ascending = best first
+    for (const std::string& blob : parallel_map(chunks, p.jobs, screen_task)) {
+      Reader rd{blob};
+      while (rd.pos < blob.size()) {
+        const long i = rd.l();
+        const bool ok = rd.l() != 0;
+        const double e = rd.d();
+        ++res.screen_simulations;
+        if (ok && std::isfinite(e)) ranked.emplace_back(-sense * e, i);
+      }
+    }
+    std::sort(ranked.begin(), ranked.end());
+    for (std::size_t k = 0; k < ranked.size() && static_cast<int>(k) < p.starts; ++k) start_samples.push_back(ranked[k].second);
+    char line[160];
+    std::snprintf(line, sizeof line, "worst-case: screened %ld class samples, best %.6g %s", res.screen_simulations,
+                  ranked.empty() ? std::nan("") : -sense * ranked.front().first, unit.c_str());
+    say(line);
+  } else {
+    for (int s = 0; s < p.starts; ++s) start_samples.push_back(s);
+  }
+  const int n_starts = static_cast<int>(start_samples.size());
+  auto start_task = [&](int s) {
+    const long sample = start_samples[static_cast<std::size_t>(s)];
+    // 1 % inside the class: an interior-point method starting on its bounds (bang-bang samples
+    // sit on |d| = D and |ḋ| = ϑ) spends its first iterations being pushed off them
+    const Eigen::VectorXd z0 = 0.99 * class_sample(cls, p.seed, kStartStream, static_cast<std::uint64_t>(sample));
+    StartResult r = run_ipopt_start(adj, z0, p.max_iter, p.tol, s, sample % 2 == 0 ? "bang_bang" : "random_walk",
+                                    p.ipopt_options);
+    r.sample = sample;
+    char line[512];
+    std::snprintf(line, sizeof line,
+                  "worst-case: start %d (%s sample %ld): %s %.6g -> %.6g %s, %d iterations, %s, %ld simulations, %ld gradients, %.1f s",
+                  s, r.kind.c_str(), sample, std::string(to_string(p.objective.kind)).c_str(), r.start_exact, r.exact,
+                  unit.c_str(), r.iterations, r.status.c_str(), r.simulations, r.gradients, r.wall_s);
+    say(line);
+    return encode(r);
+  };
+  for (const std::string& blob : parallel_map(n_starts, p.jobs, start_task)) res.starts.push_back(decode_start(blob));
+  res.ipopt_wall_s = seconds_since(ipopt0);
+  res.simulations = res.screen_simulations;
+  for (const StartResult& s : res.starts) {
+    res.simulations += s.simulations;
+    res.gradients += s.gradients;
+    res.iterations_total += s.iterations;
+    res.sim_seconds += s.sim_seconds;
+    res.grad_seconds += s.grad_seconds;
+    if (s.ok && (res.winner < 0 || better(s.exact, res.starts[static_cast<std::size_t>(res.winner)].exact, sense)))
+      res.winner = s.index;
+  }
+  if (res.winner < 0) {
+    res.ok = false;
+    res.message = "no Ipopt start produced a result:";
+    for (const StartResult& s : res.starts) res.message += " [start " + std::to_string(s.index) + ": " + s.status + "]";
+    res.wall_s = seconds_since(wall0);
+    return res;
+  }
+  const StartResult& win = res.starts[static_cast<std::size_t>(res.winner)];
+  res.ok = true;
+  res.z = win.z;
+  res.objective = win.exact;
+  res.objective_smooth = win.smooth;
+  res.start_objective = win.start_exact;
+  res.ipopt_status = win.status;
+  res.iterations = win.iterations;
+  res.progress = win.progress;
+
+  // ---- confirmation with the error-controlled integrator, on the same grid ----
+  {
+    controllers::ClosedLoopParams l = loop;
+    l.disturbance = cls.to_params(res.z);
+    controllers::SimulationParams sp;
+    sp.t0 = p.t0;
+    sp.horizon = p.horizon;
+    sp.output_dt = h;
+    sp.integrator = p.resim;
+    res.resim = controllers::simulate(l, sp);
+    if (!res.resim.ok) {
+      res.confirmed = false;
+      res.message = "re-simulation failed: " + res.resim.message;
+    } else {
+      res.objective_true = objective_of_records(p.objective, loop.plant.u_max, res.resim.records);
+      const double diff = std::abs(res.objective_true - res.objective);
+      res.confirmed = diff <= p.confirm_rtol * std::abs(res.objective) + p.confirm_atol;
+      char line[256];
+      std::snprintf(line, sizeof line, "re-simulated with dopri5: %.9g vs RK4 %.9g (|diff| %.2e) — %s", res.objective_true,
+                    res.objective, diff, res.confirmed ? "confirmed" : "NOT confirmed: inconclusive");
+      res.message = line;
+    }
+    say(std::string("worst-case: ") + res.message);
+  }
+
+  // ---- random search with the same number of simulations, over the same class ----
+  res.random_search_best = std::numeric_limits<double>::quiet_NaN();
+  if (p.random_samples >= 0) {
+    const auto rs0 = Clock::now();
+    const long n = p.random_samples > 0 ? p.random_samples : res.simulations;
+    const int chunks = std::max(1, std::min<int>(static_cast<int>(n), 8 * p.jobs));
+    auto chunk_task = [&](int c) {
+      const long a = n * c / chunks, b = n * (c + 1) / chunks;
+      long best_i = -1, done = 0;
+      double best = 0;
+      Rk4Adjoint local(loop, cls, p.objective);
+      for (long i = a; i < b; ++i) {
+        const auto ev = local.evaluate(class_sample(cls, p.seed, kRandomStream, static_cast<std::uint64_t>(i)), false);
+        ++done;
+        if (ev.ok && (best_i < 0 || better(ev.exact, best, sense))) { best = ev.exact; best_i = i; }
+      }
+      Writer w;
+      w.l(best_i); w.d(best); w.l(done);
+      return w.buf;
+    };
+    long best_i = -1;
+    double best = 0;
+    for (const std::string& blob : parallel_map(chunks, p.jobs, chunk_task)) {
+      Reader rd{blob};
+      const long i = rd.l();
+      const double v = rd.d();
+      res.random_search_simulations += rd.l();
+      if (i >= 0 && (best_i < 0 || better(v, best, sense))) { best = v; best_i = i; }
+    }
+    if (best_i >= 0) {
+      res.random_search_best = best;
+      res.random_search_z = class_sample(cls, p.seed, kRandomStream, static_cast<std::uint64_t>(best_i));
+    }
+    res.random_wall_s = seconds_since(rs0);
+    char line[256];
+    std::snprintf(line, sizeof line, "worst-case: random search, %ld simulations: best %.6g %s (Ipopt: %.6g %s), %.1f s",
+                  res.random_search_simulations, res.random_search_best, unit.c_str(), res.objective, unit.c_str(),
+                  res.random_wall_s);
+    say(line);
+  }
+  res.wall_s = seconds_since(wall0);
+  return res;
+}
+
+}  // namespace quadcert::analysis

@@ -1,0 +1,205 @@
+// `quadcert worst-case CONFIG [--controller NAME] [--objective NAME] [--knots N] [--starts K]
+//                      [--screen M] [--max-iter I] [--jobs N] [--seed S] [--horizon T] [--out DIR]`
+//
+// Searches the Assumption-1 disturbance class for the worst disturbance (analysis/worst_case.h)
+// and writes DIR/worst_case.json, DIR/worst_disturbance.csv (t, d_p, d_q, d_r) and
+// DIR/trajectory.csv (the confirmation run, same columns as `simulate`).
+#include <fmt/format.h>
+
+#include <iostream>
+#include <memory>
+#include <sstream>
+
+#include "analysis/worst_case.h"
+#include "apps/commands.h"
+#include "apps/config.h"
+#include "apps/exit_codes.h"
+#include "apps/worst_case_config.h"
+#include "reports/output_dir.h"
+#include "reports/run_json.h"
+#include "reports/trajectory_csv.h"
+
+namespace quadcert::apps {
+namespace {
+
+nlohmann::json vec3(const Vec3d& v) { return nlohmann::json::array({v[0], v[1], v[2]}); }
+
+// t, d_p, d_q, d_r at every knot; at a step time two rows, the left and the right limit.
+std::string disturbance_csv(const analysis::DisturbanceClass& cls, const Eigen::VectorXd& z) {
+  const model::Disturbance d(cls.to_params(z));
+  std::vector<std::pair<double, double>> rows;  // (t, hint)
+  for (double t : cls.knot_times()) rows.emplace_back(t, t);
+  for (double t : cls.step_times()) {
+    const double eps = 1e-9 * std::max(1.0, std::abs(t));
+    rows.emplace_back(t, t - eps);
+    rows.emplace_back(t, t + eps);
+  }
+  std::stable_sort(rows.begin(), rows.end(), [](const auto& a, const auto& b) {
+    return a.first < b.first || (a.first == b.first && a.second < b.second);
+  });
+  std::string out = "t,d_p,d_q,d_r\n";
+  for (const auto& [t, hint] : rows) {
+    const Vec3d v = d.value(t, hint);
+    out += fmt::format("{:.10g},{:.10g},{:.10g},{:.10g}\n", t, v[0], v[1], v[2]);
+  }
+  return out;
+}
+
+}  // namespace
+
+void add_worst_case(CLI::App& app, CommandResult& result) {
+  struct Opts {
+    std::string config, controller, objective, out = "out/worst-case";
+    int knots = -1, starts = -1, screen = -1, max_iter = -1, jobs = -1;
+    long seed = -1;
+    double horizon = -1;
+  };
+  auto o = std::make_shared<Opts>();
+  CLI::App* sub = app.add_subcommand(
+      "worst-case", "Search the Assumption-1 disturbance class for the worst disturbance (Ipopt, exact adjoint gradients)");
+  sub->add_option("CONFIG", o->config, "YAML parameter file (its worst_case: section)")->required();
+  sub->add_option("--controller", o->controller, "run to stress: ndi, facm, fdoacm or ccfntsm (default: worst_case.controller, else the first run)");
+  sub->add_option("--objective", o->objective,
+                  "peak_error, ise, peak_observer_error, time_saturated or min_saturation_margin (default: worst_case.objective)");
+  sub->add_option("--knots", o->knots, "knots per channel N (default: worst_case.class.knots)");
+  sub->add_option("--starts", o->starts, "Ipopt starts (default: worst_case.starts)");
+  sub->add_option("--screen", o->screen, "class samples screened for the start points (default: worst_case.screen)");
+  sub->add_option("--max-iter", o->max_iter, "Ipopt iterations per start (default: worst_case.max_iter)");
+  sub->add_option("--jobs", o->jobs, "worker processes (default: worst_case.jobs); the result does not depend on it");
+  sub->add_option("--seed", o->seed, "seed of the start points and of the random search (default: worst_case.seed)");
+  sub->add_option("--horizon", o->horizon, "horizon T in seconds (default: worst_case.horizon, else simulation.horizon)");
+  sub->add_option("--out", o->out, "output directory")->capture_default_str();
+  sub->callback([o, &result] {
+    const config::Config cfg = config::load_config(o->config);
+    config::WorstCaseConfig wc = config::read_worst_case(cfg);
+    analysis::WorstCaseParams& p = wc.params;
+    if (!o->controller.empty()) {
+      if (o->controller != "ndi" && o->controller != "facm" && o->controller != "fdoacm" && o->controller != "ccfntsm")
+        throw InputError("--controller", o->controller, "must be one of ndi, facm, fdoacm, ccfntsm");
+      wc.controller = o->controller;
+    }
+    if (!o->objective.empty()) p.objective.kind = analysis::parse_objective_kind(o->objective, "--objective");
+    Problems flags;
+    auto flag_int = [&](const char* name, int v, int lo, int hi, int& dst) {
+      if (v == -1) return;
+      if (v < lo || v > hi) flags.push_back({name, std::to_string(v), fmt::format("must be in [{}, {}]", lo, hi)});
+      else dst = v;
+    };
+    flag_int("--knots", o->knots, 2, 100000, p.disturbance_class.knots);
+    flag_int("--starts", o->starts, 1, 10000, p.starts);
+    flag_int("--screen", o->screen, 0, 1000000, p.screen);
+    flag_int("--max-iter", o->max_iter, 0, 100000, p.max_iter);
+    flag_int("--jobs", o->jobs, 1, 1024, p.jobs);
+    if (o->seed != -1) {
+      if (o->seed < 0) flags.push_back({"--seed", std::to_string(o->seed), "must be >= 0"});
+      else p.seed = static_cast<std::uint64_t>(o->seed);
+    }
+    if (o->horizon != -1) p.horizon = o->horizon;
+    throw_if_any(flags);
+    throw_if_any(p.validate("worst_case"));
+
+    const config::RunSpec& run = cfg.run(wc.controller);
+    const controllers::ClosedLoopParams loop = cfg.loop_for(run);
+    std::cerr << fmt::format("worst-case: {} / {}, objective {}, N = {} knots, T = {} s, {} starts from {} screened, {} jobs\n",
+                             cfg.name, run.label, analysis::to_string(p.objective.kind), p.disturbance_class.knots,
+                             p.horizon, p.starts, p.screen, p.jobs);
+    const auto res = analysis::worst_case(loop, p, [](const std::string& s) { std::cerr << s << "\n"; });
+    if (!res.ok) throw NumericalError("worst-case search failed: " + res.message);
+
+    const long m = analysis::steps_per_interval(p.horizon, p.disturbance_class.knots, p.dt);
+    const analysis::DisturbanceClass cls(p.disturbance_class, p.t0, p.horizon,
+                                         p.horizon / (p.disturbance_class.knots - 1.0) / static_cast<double>(m));
+    const auto& dc = p.disturbance_class;
+    nlohmann::json klass = {
+        {"kind", "piecewise_linear_knots"},
+        {"knots", dc.knots},
+        {"knot_spacing", cls.knot_spacing()},
+        {"t0", p.t0},
+        {"horizon", p.horizon},
+        {"D", vec3(dc.bound)},
+        {"rate", vec3(dc.rate)},
+        {"steps", dc.steps},
+        {"step_height", vec3(dc.step_height)},
+        {"step_times", cls.step_times()},
+        {"breaks_assumption1", res.breaks_assumption1},
+        {"note", res.breaks_assumption1
+                     ? "the class includes steps: |d'| is unbounded at a step, so Assumption 1 does NOT hold"
+                     : "every member satisfies Assumption 1: |d_j| <= D_j and |d'_j| <= rate_j on [t0, t0 + T]"},
+    };
+    nlohmann::json starts = nlohmann::json::array();
+    for (const auto& s : res.starts)
+      starts.push_back({{"index", s.index}, {"sample", s.sample}, {"kind", s.kind}, {"ok", s.ok}, {"status", s.status},
+                        {"iterations", s.iterations}, {"start_objective", s.start_exact}, {"objective", s.exact},
+                        {"objective_smooth", s.smooth}, {"simulations", s.simulations}, {"gradients", s.gradients},
+                        {"wall_s", s.wall_s}});
+    const double sim_mean = res.simulations > res.screen_simulations && res.sim_seconds > 0
+                                ? res.sim_seconds / static_cast<double>(res.simulations - res.screen_simulations)
+                                : 0.0;
+    const double grad_mean = res.gradients > 0 ? res.grad_seconds / static_cast<double>(res.gradients) : 0.0;
+    const double sense = analysis::objective_sense(p.objective.kind);
+    nlohmann::json j = {
+        {"config", cfg.path},
+        {"config_sha256", cfg.sha256},
+        {"version", reports::version()},
+        {"scenario", cfg.name},
+        {"controller", std::string(controllers::to_string(run.controller))},
+        {"label", run.label},
+        {"objective_name", std::string(analysis::to_string(p.objective.kind))},
+        {"objective_unit", std::string(analysis::objective_unit(p.objective.kind))},
+        {"sense", sense > 0 ? "maximise" : "minimise"},
+        {"after", p.objective.after},
+        {"sharpness", p.objective.sharpness},
+        {"objective", res.objective},
+        {"objective_smooth", res.objective_smooth},
+        {"objective_true", res.objective_true},
+        {"start_objective", res.start_objective},
+        {"confirmed", res.confirmed},
+        {"inconclusive", !res.confirmed},
+        {"confirmation", res.message},
+        {"confirm_rtol", p.confirm_rtol},
+        {"ipopt_status", res.ipopt_status},
+        {"iterations", res.iterations},
+        {"iterations_total", res.iterations_total},
+        {"simulations", res.simulations},
+        {"screen_simulations", res.screen_simulations},
+        {"gradients", res.gradients},
+        {"random_search_best", res.random_search_best},
+        {"random_search_simulations", res.random_search_simulations},
+        {"ipopt_beats_random_search", std::isfinite(res.random_search_best) && sense * res.objective > sense * res.random_search_best},
+        {"class", klass},
+        {"seed", p.seed},
+        {"starts_requested", p.starts},
+        {"screen", p.screen},
+        {"max_iter", p.max_iter},
+        {"jobs", p.jobs},
+        {"discretisation", {{"method", "rk4"}, {"h", res.grid_h}, {"steps", res.grid_steps}}},
+        {"resimulation",
+         {{"method", "dopri5"}, {"rtol", p.resim.rtol}, {"atol", p.resim.atol}, {"ok", res.resim.ok},
+          {"message", res.resim.message}, {"rhs_evals", res.resim.stats.rhs_evals}, {"steps", res.resim.stats.steps}}},
+        {"cost",
+         {{"simulation_s", sim_mean}, {"gradient_s", grad_mean},
+          {"gradient_cost_ratio", sim_mean > 0 ? grad_mean / sim_mean : 0.0},
+          {"note", "gradient_s is one adjoint sweep after a cached forward run; ratio = gradient_s / simulation_s"}}},
+        {"wall_s", res.wall_s},
+        {"ipopt_wall_s", res.ipopt_wall_s},
+        {"random_wall_s", res.random_wall_s},
+        {"winner", res.winner},
+        {"progress", res.progress},
+        {"starts", starts},
+        {"worst_disturbance_knots", std::vector<double>(res.z.data(), res.z.data() + res.z.size())},
+    };
+    reports::OutputDir out(o->out);
+    out.write("worst_case.json", j.dump(2) + "\n");
+    out.write("worst_disturbance.csv", disturbance_csv(cls, res.z));
+    out.write("trajectory.csv", reports::trajectory_csv(res.resim.records));
+    out.commit();
+    std::cerr << fmt::format("worst-case: {} = {:.6g} {} (re-simulated {:.6g}{}), random search {:.6g}; wrote {}/worst_case.json, "
+                             "worst_disturbance.csv, trajectory.csv\n",
+                             analysis::to_string(p.objective.kind), res.objective, analysis::objective_unit(p.objective.kind),
+                             res.objective_true, res.confirmed ? ", confirmed" : ", NOT confirmed: inconclusive",
+                             res.random_search_best, o->out);
+    result.code = kExitOk;
+  });
+}
+
+}  // namespace quadcert::apps

@@ -1,0 +1,81 @@
+#include "apps/worst_case_config.h"
+
+#include "model/validate.h"
+
+namespace quadcert::config {
+
+WorstCaseConfig read_worst_case(const Config& cfg) {
+  WorstCaseConfig out;
+  analysis::WorstCaseParams& p = out.params;
+  p.horizon = cfg.simulation.horizon;
+  p.t0 = cfg.simulation.t0;
+  YamlReader reader(cfg.text, cfg.path);
+  {
+    YamlMap m(reader, cfg.worst_case, "worst_case");
+    if (m.present()) {
+      m.get_choice("controller", out.controller, {"ndi", "facm", "fdoacm", "ccfntsm"});
+      std::string obj(analysis::to_string(p.objective.kind));
+      if (m.get_choice("objective", obj, analysis::objective_names()))
+        p.objective.kind = analysis::parse_objective_kind(obj, "worst_case.objective");
+      m.get("after", p.objective.after);
+      m.get("sharpness", p.objective.sharpness);
+      m.get("beta", p.objective.beta);
+      m.get("saturation_width", p.objective.saturation_width);
+      m.get("horizon", p.horizon);
+      m.get("dt", p.dt);
+      m.get("starts", p.starts);
+      m.get("screen", p.screen);
+      m.get("jobs", p.jobs);
+      long seed = static_cast<long>(p.seed);
+      if (m.get("seed", seed)) {
+        if (seed < 0) reader.add({"worst_case.seed", std::to_string(seed), "must be >= 0"});
+        p.seed = static_cast<std::uint64_t>(seed);
+      }
+      m.get("max_iter", p.max_iter);
+      m.get("tol", p.tol);
+      m.get("random_samples", p.random_samples);
+      m.get("confirm_rtol", p.confirm_rtol);
+      m.get("confirm_atol", p.confirm_atol);
+      {
+        YamlMap c = m.map("class");
+        c.get("knots", p.disturbance_class.knots);
+        c.get("D", p.disturbance_class.bound);
+        c.get("rate", p.disturbance_class.rate);
+        c.get("steps", p.disturbance_class.steps);
+        c.get("step_height", p.disturbance_class.step_height);
+        c.get("step_times", p.disturbance_class.step_times);
+        c.finish();
+      }
+      {
+        YamlMap r = m.map("resim");
+        r.get("rtol", p.resim.rtol);
+        r.get("atol", p.resim.atol);
+        r.get("max_step", p.resim.max_step);
+        r.get("dt", p.resim.dt);
+        r.finish();
+      }
+      if (YAML::Node ip = m.raw("ipopt"); ip.IsDefined() && !ip.IsNull()) {
+        if (!ip.IsMap()) {
+          reader.add(ip, "worst_case.ipopt", "", "must be a mapping of Ipopt option names to values");
+        } else {
+          for (const auto& kv : ip) {
+            if (!kv.second.IsScalar())
+              reader.add(kv.second, "worst_case.ipopt." + kv.first.as<std::string>(), "", "must be a scalar");
+            else
+              p.ipopt_options.emplace_back(kv.first.as<std::string>(), kv.second.as<std::string>());
+          }
+        }
+      }
+    }
+    m.finish();
+  }
+  Problems ps = reader.problems();
+  if (ps.empty()) {
+    ps = p.validate("worst_case");
+    reader.locate(ps);
+  }
+  throw_if_any(ps);
+  return out;
+}
+
+}  // namespace quadcert::config
