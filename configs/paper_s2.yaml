@@ -81,3 +81,27 @@ runs:                                 # the loops of Fig. 7–9
     # the super-twisting observer's sign() chatters: an error-controlled method would need
     # vanishing steps, so this run uses fixed-step RK4 (documented in docs/DESIGN.md)
     integrator: {kind: rk4, dt: 1.0e-5}
+
+worst_case:                           # `quadcert worst-case` (ANALYSIS.md §C, docs/worst_case.md)
+  controller: fdoacm                  # the run stressed (flag --controller)
+  objective: peak_error               # peak_error | ise | peak_observer_error | time_saturated | min_saturation_margin
+  after: 2.0                          # s: only t >= after counts (the settling time of peak_error)
+  sharpness: 100                      # κ: the soft maximum uses β = κ / (objective at the start point)
+  saturation_width: 0.02              # δ: logistic width of time_saturated, relative to u_max
+  class:                              # Assumption 1 per channel: |d_j| <= D_j, |d'_j| <= rate_j, on N knots
+    knots: 50                         # N per channel (piecewise linear)
+    D: [10, 10, 10]                   # rad/s²
+    rate: [6.283185307179586, 6.283185307179586, 6.283185307179586]   # ϑ = 2π rad/s³
+    steps: 0                          # optional steps (they break Assumption 1; reported as such)
+    step_height: [0, 0, 0]            # rad/s², bound on each step's height
+  dt: 1.0e-3                          # s: largest RK4 step of the simulation inside the optimiser
+  screen: 32                          # class samples simulated to choose the start points
+  starts: 2                           # Ipopt starts (the best `starts` screened samples)
+  max_iter: 60                        # Ipopt iterations per start
+  tol: 1.0e-6                         # Ipopt tol (objective scaled so that its largest partial is 1)
+  jobs: 1                             # worker processes (the result does not depend on it)
+  seed: 1
+  random_samples: 0                   # random-search baseline: 0 = as many simulations as Ipopt used
+  confirm_rtol: 1.0e-3                # |E_dopri5 − E_rk4| <= confirm_rtol·|E_rk4| + confirm_atol, else "inconclusive"
+  confirm_atol: 1.0e-9
+  resim: {rtol: 1.0e-10, atol: 1.0e-12, max_step: 0.01}   # the confirmation run (dopri5)
