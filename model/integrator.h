@@ -41,6 +41,9 @@ struct IntegratorParams {
   double max_step = 0.0;
   /// Upper bound on accepted steps over the whole run (a guard against stiffness/chattering).
   long max_steps = 20'000'000;
+  /// kDopri5: norm of the scaled error estimate: true = RMS over the state (Hairer's and SciPy's
+  /// convention), false = max norm (Odeint's default, stricter by up to sqrt(dim)).
+  bool rms_norm = true;
 
   Problems validate(std::string_view prefix = "simulation.integrator") const;
 };
@@ -94,6 +97,35 @@ void check_state(System& sys, double t, const typename System::State& x) {
   sys.check(t, x);
 }
 
+/// Odeint error checker with the RMS norm of Hairer, Nørsett & Wanner (II.4.11):
+///   err = sqrt( (1/n) Σ_i ( e_i / (atol + rtol·|x_i|) )² ),
+/// or the max norm of Odeint's default_error_checker when `rms` is false.
+template <class State>
+class ScaledNormChecker {
+ public:
+  using value_type = double;
+  using algebra_type = boost::numeric::odeint::array_algebra;
+  using operations_type = boost::numeric::odeint::default_operations;
+  ScaledNormChecker(double atol = 1e-6, double rtol = 1e-6, bool rms = true) : atol_(atol), rtol_(rtol), rms_(rms) {}
+  template <class S, class D, class E, class T>
+  double error(const S& x_old, const D&, E& x_err, T) const {
+    double acc = 0.0;
+    for (std::size_t i = 0; i < x_err.size(); ++i) {
+      const double r = std::abs(x_err[i]) / (atol_ + rtol_ * std::abs(x_old[i]));
+      acc = rms_ ? acc + r * r : std::max(acc, r);
+    }
+    return rms_ ? std::sqrt(acc / static_cast<double>(x_err.size())) : acc;
+  }
+  template <class A, class S, class D, class E, class T>
+  double error(A&, const S& x_old, const D& dxdt, E& x_err, T dt) const {
+    return error(x_old, dxdt, x_err, dt);
+  }
+
+ private:
+  double atol_, rtol_;
+  bool rms_;
+};
+
 inline std::string step_failure(double t, std::string_view why) {
   return "integrator step-size underflow at t = " + format_value(t) + " s (" + std::string(why) + ")";
 }
@@ -132,8 +164,12 @@ IntegrationStats integrate(System& sys, typename System::State& x, double t0, do
 
   if (p.kind == IntegratorKind::kDopri5) {
     using Stepper = odeint::runge_kutta_dopri5<State>;
-    auto dense = p.max_step > 0 ? odeint::make_dense_output(p.atol, p.rtol, p.max_step, Stepper())
-                                : odeint::make_dense_output(p.atol, p.rtol, Stepper());
+    using Checker = detail::ScaledNormChecker<State>;
+    using Adjuster = odeint::default_step_adjuster<double, double>;
+    using Controlled = odeint::controlled_runge_kutta<Stepper, Checker, Adjuster, odeint::initially_resizer,
+                                                      odeint::explicit_error_stepper_fsal_tag>;
+    odeint::dense_output_runge_kutta<Controlled, odeint::explicit_controlled_stepper_fsal_tag> dense(
+        Controlled(Checker(p.atol, p.rtol, p.rms_norm), Adjuster(p.max_step), Stepper()));
     double dt_next = p.dt;
     State xi;
     for (std::size_t s = 0; s + 1 < edges.size(); ++s) {
