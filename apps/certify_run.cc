@@ -1,0 +1,606 @@
+#include "apps/certify_run.h"
+
+#include <fmt/format.h>
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+
+#include "model/validate.h"
+#include "proofs_numeric/theorem2.h"
+#include "reports/certificate_json.h"
+
+namespace quadcert::apps {
+
+using controllers::Record;
+using proofs::Check;
+
+namespace {
+constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
+const char* kRefT1 = "Theorem 1, eq. (27)";
+}  // namespace
+
+Problems CertifySettings::validate(const std::string& prefix) const {
+  Problems out = policy.validate(prefix + ".require");
+  check_positive(out, prefix + ".d31", d31);
+  check_positive(out, prefix + ".d32", d32);
+  if (!(lemma4_theta > 0 && lemma4_theta < 1))
+    out.push_back({prefix + ".lemma4_theta", format_value(lemma4_theta), "must be in (0, 1)"});
+  if (!(theta_max > 0 && theta_max < 1.5))
+    out.push_back({prefix + ".theta_max", format_value(theta_max), "must be in (0, 1.5) rad (A(x1) is singular at π/2)"});
+  check_positive(out, prefix + ".box.phi", box_phi);
+  if (!(box_theta > 0 && box_theta < 1.5))
+    out.push_back({prefix + ".box.theta", format_value(box_theta), "must be in (0, 1.5) rad"});
+  check_positive(out, prefix + ".box.psi", box_psi);
+  check_positive(out, prefix + ".box.e2", box_e2);
+  check_nonnegative(out, prefix + ".box.lambda1", box_lambda1);
+  check_nonnegative(out, prefix + ".box.lambda2", box_lambda2);
+  check_nonnegative(out, prefix + ".p11_min", p11_min);
+  if (!(p11_max_factor > 0.5)) out.push_back({prefix + ".p11_max_factor", format_value(p11_max_factor), "must be > 0.5"});
+  check_nonnegative(out, prefix + ".z2_target", z2_target);
+  if (!(box_z1 > 1e-9)) out.push_back({prefix + ".box.z1", format_value(box_z1), "must be > 1e-9"});
+  check_positive(out, prefix + ".box.z2", box_z2);
+  const Problems d = direct.validate(prefix + ".direct");
+  out.insert(out.end(), d.begin(), d.end());
+  return out;
+}
+
+CertifySettings parse_certify_settings(const YAML::Node& node, const std::string& source) {
+  CertifySettings s;
+  config::YamlReader reader("{}", source);
+  {
+    config::YamlMap m(reader, node, "certify");
+    m.get("require", s.policy.require);
+    m.get("run", s.run);
+    m.get("d31", s.d31);
+    m.get("d32", s.d32);
+    m.get("lemma4_theta", s.lemma4_theta);
+    m.get("theta_max", s.theta_max);
+    m.get("p11_min", s.p11_min);
+    m.get("p11_max_factor", s.p11_max_factor);
+    m.get("z2_target", s.z2_target);
+    {
+      config::YamlMap b = m.map("box");
+      b.get("phi", s.box_phi);
+      b.get("theta", s.box_theta);
+      b.get("psi", s.box_psi);
+      b.get("e2", s.box_e2);
+      b.get("lambda1", s.box_lambda1);
+      b.get("lambda2", s.box_lambda2);
+      b.get("z1", s.box_z1);
+      b.get("z2", s.box_z2);
+      b.finish();
+    }
+    {
+      config::YamlMap d = m.map("direct");
+      d.get("samples", s.direct.samples);
+      d.get("starts", s.direct.starts);
+      d.get("max_iter", s.direct.max_iter);
+      int seed = static_cast<int>(s.direct.seed);
+      if (d.get("seed", seed)) {
+        if (seed < 0) reader.add({"certify.direct.seed", std::to_string(seed), "must be >= 0"});
+        s.direct.seed = static_cast<unsigned>(std::max(seed, 0));
+      }
+      d.get("tolerance", s.direct.tolerance);
+      d.finish();
+    }
+    if (!s.run.empty() && s.run != "facm" && s.run != "fdoacm")
+      reader.add({"certify.run", s.run, "must be facm or fdoacm (a law with the auxiliary system)"});
+    m.finish();
+  }
+  Problems ps = reader.problems();
+  if (ps.empty()) ps = s.validate("certify");
+  throw_if_any(ps);
+  return s;
+}
+
+namespace {
+
+/// V of one channel, or of all three (j < 0), from a record.
+double v1_of(const Record& r, int j) {
+  if (j >= 0) return 0.5 * r.e1[j] * r.e1[j] + 0.5 * r.e2[j] * r.e2[j];
+  return 0.5 * r.e1.squaredNorm() + 0.5 * r.e2.squaredNorm();
+}
+
+std::string g4(double v) {
+  if (std::isnan(v)) return "n/a";
+  if (std::isinf(v)) return v > 0 ? "inf" : "-inf";
+  return fmt::format("{:.4g}", v);
+}
+
+/// The Lemma-4 bound against the simulation: the check row and the measured time.
+Check settling_check(const std::string& id, const std::string& ch, const std::string& form,
+                     const proofs::PracticalBound& b, const std::vector<Record>& recs, int j, double horizon,
+                     const std::string& latex) {
+  Check c{id, ch, form, kNaN, kNaN, false, false, "Theorem 1, eq. (27) with Lemma 4", "", latex};
+  if (!b.applicable) {
+    c.note = "not applicable: Lemma 4 needs h1 > 0 and h2 > 0";
+    return c;
+  }
+  // Measured: entry into V <= max(V_res, 1e-6·V0) for good. When Δ = 0 the bound claims V = 0 at T,
+  // which a simulation only reaches up to round-off and the guard ε of ẋ2d; 1e-6·V0 (|e| down by
+  // 1e-3) stands for "zero" there.
+  const double V0 = recs.empty() ? 0.0 : v1_of(recs.front(), j);
+  const double level = std::max(b.residual, 1e-6 * V0);
+  const double t_sim = proofs::time_in_for_good(recs, [j](const Record& r) { return v1_of(r, j); }, level);
+  c.value = b.time;
+  const std::string vacuous = V0 <= b.residual ? "; VACUOUS: the initial state is already inside the residual set, "
+                                                 "so this certifies no convergence"
+                                               : "";
+  if (std::isnan(t_sim)) {
+    c.holds = b.time >= horizon;
+    c.margin = b.time - horizon;
+    c.note = fmt::format("the simulation is still outside V <= {} at the horizon {} s; bound {} s {}", g4(level),
+                         g4(horizon), g4(b.time), c.holds ? "is not contradicted" : "is CONTRADICTED") + vacuous;
+    return c;
+  }
+  c.margin = b.time - t_sim;
+  c.holds = b.time >= t_sim;
+  c.note = fmt::format("bound {} s vs simulated entry into V <= {}: {} s (ratio {})", g4(b.time), g4(level),
+                       g4(t_sim), t_sim > 0 ? g4(b.time / t_sim) : std::string("n/a, inside from the start")) + vacuous;
+  return c;
+}
+
+Check direct_row(const std::string& id, const std::string& ch, const std::string& form, const std::string& ref,
+                 const proofs::DirectCheckResult& r, const proofs::Box& box, const std::string& what,
+                 const std::string& latex) {
+  if (r.status == proofs::DirectStatus::kNumericalFailure)
+    throw NumericalError(fmt::format("direct check {}[{}] ({}): {}", id, ch, form, r.message));
+  if (r.status == proofs::DirectStatus::kVacuous)
+    return Check{id, ch, form, kNaN, kNaN, false, false, ref, what + ": " + r.message + " (the box lies inside the claimed residual set; enlarge certify.box)", latex};
+  Check c{id, ch, form, r.worst, -r.worst, r.status == proofs::DirectStatus::kHolds, false, ref, "", latex};
+  c.note = fmt::format("{}: max violation {} (sampled {}) at {}; {}", what, g4(r.worst), g4(r.worst_sampled),
+                       r.where(box.names), r.message);
+  if (c.holds) c.note += "; no violation found on the box (a falsifier, not a proof)";
+  return c;
+}
+
+/// Theorem 1 direct-check box over y = (t, x1[3], e2[3], λ1[3], λ2[3], z[3]).
+proofs::Box t1_box(const CertifySettings& s, double t0, double horizon, double theta, const Vec3d& zmax) {
+  proofs::Box b;
+  b.names = {"t", "phi", "theta", "psi", "e2_p", "e2_q", "e2_r", "lambda1_phi", "lambda1_theta", "lambda1_psi",
+             "lambda2_p", "lambda2_q", "lambda2_r", "z_p", "z_q", "z_r"};
+  b.lo = {t0, -s.box_phi, -theta, -s.box_psi};
+  b.hi = {t0 + horizon, s.box_phi, theta, s.box_psi};
+  for (int i = 0; i < 3; ++i) b.lo.push_back(-s.box_e2), b.hi.push_back(s.box_e2);
+  for (int i = 0; i < 3; ++i) b.lo.push_back(-s.box_lambda1), b.hi.push_back(s.box_lambda1);
+  for (int i = 0; i < 3; ++i) b.lo.push_back(-s.box_lambda2), b.hi.push_back(s.box_lambda2);
+  for (int i = 0; i < 3; ++i) b.lo.push_back(-zmax[i]), b.hi.push_back(zmax[i]);
+  return b;
+}
+
+proofs::T1Point eval_t1(const controllers::ClosedLoopParams& p, const std::vector<double>& y) {
+  const Vec3d x1(y[1], y[2], y[3]), e2(y[4], y[5], y[6]), l1(y[7], y[8], y[9]), l2(y[10], y[11], y[12]),
+      z(y[13], y[14], y[15]);
+  return proofs::t1_true_field(p, y[0], x1, e2, l1, l2, z);
+}
+
+/// V̇_FDO has |z1|^{-1/2}: evaluate at |z1| >= 1e-300 (the limit z1 → 0 is −∞ for z2 ≠ 0).
+double nonzero(double z1) { return std::abs(z1) < 1e-300 ? (z1 < 0 ? -1e-300 : 1e-300) : z1; }
+
+std::string constants_text(const proofs::T1Constants& k, bool sound) {
+  std::string s = fmt::format("ω1={}, ωb={}, ω3={}, d31={}, d32={}", g4(k.w1), g4(k.wb), g4(k.w3), g4(k.d31), g4(k.d32));
+  if (sound) s += fmt::format(", ωc={}, ωl={}, ωz={}", g4(k.wc), g4(k.wl), g4(k.wz));
+  return s;
+}
+
+const char* kLatexH1 = R"(h_1=\min\{2c_1-k_1^2\omega_1-b_1^2\omega_b,\;2c_3-k_3^2\omega_3\}>0)";
+const char* kLatexH2 =
+    R"(h_2=2^{\frac{m+n}{2n}}\min\{c_2-k_2\tfrac{n}{m+n}d_{31}^{-m/n},\;c_4-k_4\tfrac{n}{m+n}d_{32}^{-m/n}\}>0)";
+const char* kLatexRes = R"(V_{res}=\min\{\tfrac{\Delta}{(1-\theta)h_1},(\tfrac{\Delta}{(1-\theta)h_2})^{1/v}\},\ \Delta=\sup_t\Xi(t))";
+const char* kLatexSettle = R"(T\le\max\{\tfrac{\ln((\theta h_1V_0^{1-v}+h_2)/h_2)}{\theta h_1(1-v)},\tfrac{\ln((h_1V_0^{1-v}+\theta h_2)/(\theta h_2))}{h_1(1-v)}\}\ \ge T_{sim})";
+const char* kLatexDirect1 = R"(\max_{\text{box}}\ \dot V_1+h_1V_1+h_2V_1^{\frac{m+n}{2n}}-\Xi\le 0)";
+
+/// The Theorem 1 rows of one form for channel j (printed or optimised).
+void t1_channel_rows(std::vector<Check>& out, const std::string& form, int j, const controllers::FacmGains& g,
+                     const proofs::T1Constants& k, const std::vector<Record>& recs, const controllers::ClosedLoopParams& ap,
+                     const CertifySettings& s, double t0, double horizon, double V0, const std::string& extra_note) {
+  const std::string ch = kChannel[j];
+  const proofs::ChannelGains cg = proofs::ChannelGains::of(g, j);
+  const proofs::T1Coefficients co = proofs::t1_printed_coefficients(cg, g.m, g.n, k);
+  const double v = proofs::t1_exponent(g.m, g.n);
+  out.push_back({"T1.h1", ch, form, co.h1, co.h1, co.h1 > 0, false, kRefT1,
+                 fmt::format("min{{2c1 − k1²ω1 − b1²ωb, 2c3 − k3²ω3}} = min{{{}, {}}} with {}{}", g4(co.h1_e1),
+                             g4(co.h1_e2), constants_text(k, false), extra_note),
+                 kLatexH1});
+  out.push_back({"T1.h2", ch, form, co.h2, co.h2, co.h2 > 0, false, kRefT1,
+                 fmt::format("2^v·min{{{}, {}}}, v = (m+n)/(2n) = {}", g4(co.h2_e1), g4(co.h2_e2), g4(v)), kLatexH2});
+  const double delta = proofs::sup_over(
+      recs, [&](const Record& r) { return proofs::t1_printed_xi(cg, g.m, g.n, k, r.lambda1[j], r.lambda2[j]); });
+  const proofs::PracticalBound b = proofs::lemma4_bound(co.h1, co.h2, v, delta, s.lemma4_theta, V0);
+  Check res{"T1.residual", ch, form, b.applicable ? b.residual : kNaN, kNaN, b.applicable, false,
+            "Theorem 1, eq. (27) with Lemma 4", "", kLatexRes};
+  res.margin = res.value;
+  res.note = b.applicable ? fmt::format("Δ = sup Ξ along the simulated run = {}; residual set V1 <= {} (|e| <= {})",
+                                        g4(delta), g4(b.residual), g4(std::sqrt(2 * b.residual)))
+                          : fmt::format("Δ = {}; no residual set: h1 > 0 and h2 > 0 are needed", g4(delta));
+  out.push_back(res);
+  out.push_back(settling_check("T1.settling_bound", ch, form, b, recs, j, horizon, kLatexSettle));
+  // direct check of (27) on the true closed loop (d̂ = d: the theorem's hypothesis)
+  const proofs::Box box = t1_box(s, t0, horizon, s.box_theta, Vec3d::Zero());
+  const auto f = [&](const std::vector<double>& y) {
+    const proofs::T1Point q = eval_t1(ap, y);
+    const double V = 0.5 * q.e1[j] * q.e1[j] + 0.5 * q.e2[j] * q.e2[j];
+    const double Vd = q.e1[j] * q.e1_dot[j] + q.e2[j] * q.e2_dot[j];
+    return Vd + co.h1 * V + co.h2 * std::pow(V, v) - proofs::t1_printed_xi(cg, g.m, g.n, k, q.lambda1[j], q.lambda2[j]);
+  };
+  proofs::DirectCheckParams dp = s.direct;
+  dp.seed = s.direct.seed + 17u * static_cast<unsigned>(j) + (form == "printed" ? 0u : 1000u);
+  const auto r = proofs::maximise_violation(f, box, dp);
+  out.push_back(direct_row("T1.direct", ch, form, kRefT1, r, box,
+                           "V̇1 on the true loop (ė1 = r1 + A(x1)(e2 + λ2), not r1), d̂ = d", kLatexDirect1));
+}
+
+}  // namespace
+
+CertifyResult certify(const config::Config& cfg, const CertifyOptions& opts) {
+  CertifySettings s = parse_certify_settings(cfg.certify, cfg.path);
+  if (opts.require) {
+    s.policy.require = *opts.require;
+    throw_if_any(s.policy.validate("--require"));
+  }
+  if (opts.samples > 0) {
+    s.direct.samples = opts.samples;
+    s.direct.starts = std::min(s.direct.starts, opts.samples);
+  }
+  std::vector<Check> checks;
+
+  // ---------------------------------------------------------------- the simulated runs
+  const config::RunSpec* t1_run = nullptr;
+  for (const auto& r : cfg.runs)
+    if ((s.run.empty() && (r.controller == controllers::ControllerKind::kFacm ||
+                           r.controller == controllers::ControllerKind::kFdoacm)) ||
+        (!s.run.empty() && controllers::to_string(r.controller) == s.run)) {
+      t1_run = &r;
+      break;
+    }
+  config::RunSpec synth;
+  if (!t1_run) {
+    if (!s.run.empty()) throw InputError("certify.run", s.run, "names no run of the file");
+    synth.controller = controllers::ControllerKind::kFacm;
+    synth.dhat = controllers::DisturbanceEstimate::kKnown;
+    synth.label = "FACM (for Theorem 1)";
+    t1_run = &synth;
+  }
+  auto run_sim = [&](const config::RunSpec& run, controllers::ClosedLoopParams loop) {
+    controllers::SimulationParams sp = cfg.simulation_for(run);
+    if (sp.output_dt <= 0) sp.output_dt = 1e-3;
+    auto res = controllers::simulate(loop, sp);
+    if (!res.ok) throw NumericalError("simulation of " + run.label + " failed: " + res.message, res.t_end, res.variable);
+    return res;
+  };
+  const controllers::ClosedLoopParams loop1 = cfg.loop_for(*t1_run);
+  const auto sim1 = run_sim(*t1_run, loop1);
+  const double t0 = cfg.simulation.t0, horizon = cfg.simulation.horizon;
+  const controllers::FacmGains& g = loop1.gains;
+  const controllers::ClosedLoopParams ap = proofs::t1_analysis_loop(loop1);
+  const bool with_z = t1_run->dhat != controllers::DisturbanceEstimate::kKnown;
+  const std::string run_note = fmt::format(" (trajectory: {})", t1_run->label);
+
+  // ---------------------------------------------------------------- Theorem 1, per channel
+  proofs::T1Constants printed;
+  printed.d31 = s.d31;
+  printed.d32 = s.d32;
+  for (int j = 0; j < 3; ++j) {
+    const double V0 = v1_of(sim1.records.front(), j);
+    t1_channel_rows(checks, "printed", j, g, printed, sim1.records, ap, s, t0, horizon, V0, run_note);
+    const proofs::T1Optimum opt = proofs::optimise_t1_printed(proofs::ChannelGains::of(g, j), g.m, g.n, sim1.records,
+                                                              j, s.lemma4_theta, V0, horizon);
+    t1_channel_rows(checks, "optimised", j, g, opt.constants, sim1.records, ap, s, t0, horizon, V0,
+                    "; objective: smallest V_res·max(1, T/horizon) (Lemma 4)");
+  }
+
+  // ---------------------------------------------------------------- Theorem 1, sound (joint)
+  {
+    const double theta = std::min(s.theta_max, s.box_theta);
+    const double a = proofs::a_norm(s.theta_max);
+    double max_theta = 0;
+    Vec3d zmax = Vec3d::Zero();
+    for (const Record& r : sim1.records) {
+      max_theta = std::max(max_theta, std::abs(r.x1[1]));
+      zmax = zmax.cwiseMax((r.d - r.dhat).cwiseAbs());
+    }
+    const double V0 = v1_of(sim1.records.front(), -1);
+    const proofs::T1Optimum opt = proofs::optimise_t1_sound(g, a, with_z, sim1.records, s.lemma4_theta, V0, horizon);
+    const auto& co = opt.coefficients;
+    const std::string ref = "Theorem 1, sound replacement of (27) (docs/proofs/theorem1.md)";
+    checks.push_back({"T1s.domain", "all", "sound", max_theta, s.theta_max - max_theta, max_theta <= s.theta_max, false,
+                      ref,
+                      fmt::format("max |θ| along the run = {} rad <= θ̄ = {} rad, where ‖A(x1)‖₂ <= {}", g4(max_theta),
+                                  g4(s.theta_max), g4(a)),
+                      R"(\sup_t|\theta(t)|\le\bar\theta,\ \|A(x_1)\|_2\le\sqrt{1+\sin\bar\theta}/\cos\bar\theta)"});
+    checks.push_back({"T1s.h1", "all", "sound", co.h1, co.h1, co.h1 > 0, false, ref,
+                      fmt::format("min over channels of min{{2c1 − k1²ω1 − b1²ωb − aωc − aωl, 2c3 − k3²ω3 − a/ωc{}}} "
+                                  "= min{{{}, {}}} with a = {}, {}",
+                                  with_z ? " − ωz" : "", g4(co.h1_e1), g4(co.h1_e2), g4(a),
+                                  constants_text(opt.constants, true)),
+                      R"(h_1^s=\min_j\min\{2c_1-k_1^2\omega_1-b_1^2\omega_b-a\omega_c-a\omega_l,\;2c_3-k_3^2\omega_3-a/\omega_c-\omega_z\}>0)"});
+    checks.push_back({"T1s.h2", "all", "sound", co.h2, co.h2, co.h2 > 0, false, ref,
+                      fmt::format("2^v·min over channels {{{}, {}}}", g4(co.h2_e1), g4(co.h2_e2)),
+                      R"(h_2^s=2^{v}\min_j\min\{c_2-k_2\tfrac{n}{m+n}d_{31}^{-m/n},c_4-k_4\tfrac{n}{m+n}d_{32}^{-m/n}\}>0)"});
+    const auto& b = opt.bound;
+    Check res{"T1s.residual", "all", "sound", b.applicable ? b.residual : kNaN, kNaN, b.applicable, false, ref, "",
+              kLatexRes};
+    res.margin = res.value;
+    res.note = fmt::format(
+        "V = Σ_j(½e1²+½e2²); Δ = sup Ξ^s along the run = {}{}; residual set V <= {} (|(e1,e2)| <= {}); objective: "
+        "smallest V_res·max(1, T/horizon) over (ω1, ωb, ω3, ωc, ωl, ωz, d31, d32), {} evaluations",
+        g4(opt.delta), with_z ? " (includes |d − d̂|²/(2ωz))" : "", g4(b.residual), g4(std::sqrt(2 * b.residual)),
+        opt.evals);
+    checks.push_back(res);
+    Check st = settling_check("T1s.settling_bound", "all", "sound", b, sim1.records, -1, horizon, kLatexSettle);
+    st.ref = ref;
+    if (max_theta > s.theta_max) {
+      st.holds = false;
+      st.note += "; not valid: the run leaves the domain |θ| <= θ̄";
+    }
+    checks.push_back(st);
+    const proofs::Box box = t1_box(s, t0, horizon, theta, with_z ? zmax : Vec3d::Zero());
+    const double v = proofs::t1_exponent(g.m, g.n);
+    const auto k = opt.constants;
+    const auto f = [&](const std::vector<double>& y) {
+      const proofs::T1Point q = eval_t1(ap, y);
+      double V = 0, Vd = 0, xi = 0;
+      for (int j = 0; j < 3; ++j) {
+        V += 0.5 * q.e1[j] * q.e1[j] + 0.5 * q.e2[j] * q.e2[j];
+        Vd += q.e1[j] * q.e1_dot[j] + q.e2[j] * q.e2_dot[j];
+        xi += proofs::t1_sound_xi(proofs::ChannelGains::of(g, j), g.m, g.n, k, a, with_z, q.lambda1[j], q.lambda2[j],
+                                  q.z[j]);
+      }
+      return Vd + co.h1 * V + co.h2 * std::pow(V, v) - xi;
+    };
+    proofs::DirectCheckParams dp = s.direct;
+    dp.seed = s.direct.seed + 5000u;
+    const auto r = proofs::maximise_violation(f, box, dp);
+    checks.push_back(direct_row("T1s.direct", "all", "sound", ref, r, box,
+                                fmt::format("V̇ on the true loop, |θ| <= {}, |d − d̂| within the run's sup", g4(theta)),
+                                R"(\max_{\text{box}}\ \dot V+h_1^sV+h_2^sV^{v}-\Xi^s\le0)"));
+  }
+
+  // ---------------------------------------------------------------- Assumption 1 and Theorem 2
+  const model::Disturbance dist(cfg.loop.disturbance);
+  const Vec3d vartheta = dist.rate_bound(t0, t0 + horizon);
+  const auto jumps = dist.jumps(t0, t0 + horizon);
+  const config::RunSpec* t2_run = nullptr;
+  for (const auto& r : cfg.runs)
+    if (r.controller == controllers::ControllerKind::kFdoacm && r.dhat == controllers::DisturbanceEstimate::kObserver) {
+      t2_run = &r;
+      break;
+    }
+  config::RunSpec synth2;
+  if (!t2_run) {
+    synth2.controller = controllers::ControllerKind::kFdoacm;
+    synth2.dhat = controllers::DisturbanceEstimate::kObserver;
+    synth2.label = "FDOACM (for Theorem 2)";
+    t2_run = &synth2;
+  }
+  const controllers::ClosedLoopParams loop2 = cfg.loop_for(*t2_run);
+  const auto sim2 = (t2_run == t1_run) ? sim1 : run_sim(*t2_run, loop2);
+  const std::string t2_note = fmt::format(" (trajectory: {}{})", t2_run->label, t2_run == &synth2 ? ", added" : "");
+  const bool sqrt_variant = loop2.fdo.sqrt_in_dhat;
+  // segments between jumps of d (Assumption 1 holds inside each)
+  std::vector<double> cuts{t0};
+  for (const auto& jp : jumps) cuts.push_back(jp.time);
+  cuts.push_back(t0 + horizon + 1.0);
+
+  for (int j = 0; j < 3; ++j) {
+    const std::string ch = kChannel[j];
+    {
+      std::string jn;
+      double worst = 0;
+      for (const auto& jp : jumps)
+        if (std::abs(jp.size[j]) > 0) {
+          jn += fmt::format("{}{} at t = {} s", jn.empty() ? "" : ", ", g4(jp.size[j]), g4(jp.time));
+          worst = std::max(worst, std::abs(jp.size[j]));
+        }
+      const bool ok = jn.empty();
+      checks.push_back({"A1.rate_bound", ch, "printed", vartheta[j], ok ? 0.0 : -worst, ok, false, "Assumption 1",
+                        ok ? fmt::format("|ḋ| <= ϑ = {} rad/s³ (analytic, {})", g4(vartheta[j]),
+                                         model::to_string(cfg.loop.disturbance.kind))
+                           : fmt::format("ϑ = {} rad/s³ between jumps, but d jumps by {}: |ḋ| is unbounded, "
+                                         "Assumption 1 fails (Theorem 2 applies only between jumps)",
+                                         g4(vartheta[j]), jn),
+                        R"(|\dot d_j|\le\vartheta_j)"});
+    }
+    const proofs::T2Channel c{loop2.fdo.A1[j], loop2.fdo.A2[j], loop2.fdo.k[j], vartheta[j]};
+    const double p11_max = s.p11_max_factor * c.a1 * c.a1;
+    const proofs::T2Printed pr = proofs::t2_analyse_printed(c, s.p11_min, p11_max);
+    const proofs::Sym2 P = proofs::t2_P(c.a1, pr.P11);
+    const std::string variant = sqrt_variant ? "; NOTE observer.sqrt_in_dhat is on: (32)–(33) are not its error "
+                                               "system, these rows are for the printed (31)" : "";
+    checks.push_back({"T2.P", ch, "printed", P.lambda_min(), P.lambda_min(), P.positive_definite(), false,
+                      "Theorem 2, eq. (35)",
+                      fmt::format("P11 = {} (best for Π), 2P11 − a1² = {}", g4(pr.P11), g4(2 * pr.P11 - c.a1 * c.a1)),
+                      R"(P=\begin{bmatrix}P_{11}&-a_1\\-a_1&2\end{bmatrix}\succ0\iff 2P_{11}>a_1^2)"});
+    const double inf_eig = proofs::t2_min_eig_on(c, pr.P11, 0.0, 1.0, false);
+    Check pi{"T2.Pi", ch, "printed", inf_eig, inf_eig, pr.holds_on_all && inf_eig > 0, false, "Theorem 2, eq. (34)", "",
+             R"(\Pi(r)\succ0\ \ \forall r\in(0,1),\ r=\tanh(k|z_1|))"};
+    if (pr.r.empty)
+      pi.note = pr.why;
+    else
+      pi.note = fmt::format("inf over r∈(0,1) of λmin(Π) = {} (det Π → {} as r → 0); best P11 = {}: Π ≻ 0 only for "
+                            "r ∈ ({}, {}), i.e. {} <= |z1| < {} rad/s; {}",
+                            g4(inf_eig), g4(pr.det_at_0), g4(pr.P11), g4(pr.r.lo), g4(pr.r.hi), g4(pr.z1_lo),
+                            g4(pr.z1_hi), pr.why);
+    pi.note += variant;
+    checks.push_back(pi);
+
+    // sound replacement
+    const proofs::T2Sound so = proofs::t2_optimise_sound(c, s.p11_min, p11_max);
+    const std::string ref2 = "Theorem 2, sound replacement of (34)/(44) (docs/proofs/theorem2.md)";
+
+    // simulated observer error V(t) per segment
+    auto z_of = [j](const Record& r) { return std::pair<double, double>{r.x2[j] - r.xhat2[j], r.d[j] - r.dhat_obs[j]}; };
+    struct Seg {
+      double V0, t_start, t_end, t_in;  // t_in: time (from t_start) after which V <= level to the end
+    };
+    auto segments = [&](double P11, double level) {
+      std::vector<Seg> out;
+      for (std::size_t k = 0; k + 1 < cuts.size(); ++k) {
+        std::vector<Record> seg;
+        for (const Record& r : sim2.records)
+          if (r.t >= cuts[k] && r.t < cuts[k + 1] && (k == 0 || r.t > cuts[k])) seg.push_back(r);
+        if (seg.size() < 2) continue;
+        const auto [z1, z2] = z_of(seg.front());
+        const double tin = proofs::time_in_for_good(
+            seg,
+            [&](const Record& r) {
+              const auto [a, b] = z_of(r);
+              return proofs::t2_V(c.a1, P11, a, b);
+            },
+            level);
+        out.push_back({proofs::t2_V(c.a1, P11, z1, z2), seg.front().t, seg.back().t, tin - seg.front().t});
+      }
+      return out;
+    };
+    // the bound-vs-simulation rows: worst over the segments
+    auto time_row = [&](const std::string& id, const std::string& form, const std::string& ref, bool premise,
+                        const std::string& premise_note, double P11, double level,
+                        const std::function<double(double)>& bound, const std::string& latex) {
+      Check r{id, ch, form, kNaN, kNaN, false, false, ref, "", latex};
+      if (!(level >= 0) || !std::isfinite(level)) {
+        r.note = "no level to measure against: " + premise_note;
+        return r;
+      }
+      bool ok = true;
+      double worst_margin = INFINITY, worst_ratio = 0, first_bound = kNaN;
+      std::string seg_notes;
+      int inside = 0, n_seg = 0;
+      for (const Seg& sg : segments(P11, level)) {
+        ++n_seg;
+        if (sg.V0 <= level) ++inside;
+        const double T = bound(sg.V0);
+        if (std::isnan(first_bound)) first_bound = T;
+        double margin;
+        if (std::isnan(sg.t_in)) {
+          margin = T - (sg.t_end - sg.t_start);
+          if (margin < 0) ok = false;
+          seg_notes += fmt::format("; from t={}: bound {} s, never inside by {} s", g4(sg.t_start), g4(T), g4(sg.t_end));
+        } else {
+          margin = T - sg.t_in;
+          if (margin < 0) ok = false;
+          if (sg.t_in > 0) worst_ratio = std::max(worst_ratio, T / sg.t_in);
+          seg_notes += fmt::format("; from t={}: bound {} s vs simulated {} s", g4(sg.t_start), g4(T), g4(sg.t_in));
+        }
+        worst_margin = std::min(worst_margin, margin);
+      }
+      r.value = first_bound;
+      r.margin = std::isfinite(worst_margin) ? worst_margin : kNaN;
+      r.holds = premise && ok && std::isfinite(first_bound);
+      if (n_seg > 0 && inside == n_seg)
+        seg_notes += "; VACUOUS: every segment starts inside the level set, so this certifies no convergence";
+      r.note = fmt::format("level V <= {}{}{}{}", g4(level), seg_notes,
+                           worst_ratio > 0 ? fmt::format("; largest ratio bound/simulated {}", g4(worst_ratio)) : "",
+                           premise ? "" : "; premise fails: " + premise_note) +
+               t2_note;
+      return r;
+    };
+    const double level_for_printed = so.ok || so.V_b > 0 ? proofs::t2_V(c.a1, pr.P11, 0, so.z2_bound) : kNaN;
+    // printed (45), derived and printed forms, with the most favourable λmin(Π(r_ref))
+    const std::string prem = pr.r.empty ? std::string("Π is positive definite for no r ∈ (0, 1)")
+                                        : fmt::format("Π ≻ 0 fails for r < {}", g4(pr.r.lo));
+    checks.push_back(time_row(
+        "T2.time_bound", "printed", "Theorem 2, eq. (45) (derived form, λmin(P)^{1/2})", pr.holds_on_all, prem, pr.P11,
+        level_for_printed,
+        [&](double V0) { return proofs::t2_time_bound(c.a1, pr.P11, pr.pi_ref, V0, false); },
+        R"(T\le\frac{2\lambda_{\max}(P)}{\lambda_{\min}(\Pi)\lambda_{\min}(P)^{1/2}}V_{FDO}(0)^{1/2})"));
+    checks.back().note = fmt::format("λmin(Π) = {} at r = {}; ", g4(pr.pi_ref), g4(pr.r_ref)) + checks.back().note;
+    checks.push_back(time_row(
+        "T2.time_bound_printed_eq", "printed", "Theorem 2, eq. (45) as printed (λmin(P))", pr.holds_on_all, prem,
+        pr.P11, level_for_printed,
+        [&](double V0) { return proofs::t2_time_bound(c.a1, pr.P11, pr.pi_ref, V0, true); },
+        R"(T\le\frac{2\lambda_{\max}(P)}{\lambda_{\min}(\Pi)\lambda_{\min}(P)}V_{FDO}(0)^{1/2})"));
+
+    // direct check of (44) with the printed constant (derived form)
+    {
+      const double gam = pr.pi_ref * std::sqrt(P.lambda_min()) / P.lambda_max();
+      proofs::Box box;
+      box.names = {"z1", "z2", "d_dot"};
+      box.lo = {-s.box_z1, -s.box_z2, -c.vartheta};
+      box.hi = {s.box_z1, s.box_z2, c.vartheta};
+      box.log_scale = {true, false, false};
+      const double P11 = pr.P11;
+      const auto f = [&](const std::vector<double>& y) {
+        const double z1 = nonzero(y[0]);
+        return proofs::t2_Vdot(c, P11, z1, y[1], y[2]) + gam * std::sqrt(std::max(0.0, proofs::t2_V(c.a1, P11, z1, y[1])));
+      };
+      proofs::DirectCheckParams dp = s.direct;
+      dp.seed = s.direct.seed + 7000u + static_cast<unsigned>(j);
+      const auto r = proofs::maximise_violation(f, box, dp);
+      checks.push_back(direct_row("T2.direct", ch, "printed", "Theorem 2, eq. (44)", r, box,
+                                  fmt::format("V̇_FDO on (32)–(33), |ḋ| <= ϑ, γ = λmin(Π(r_ref))λmin(P)^{{1/2}}/λmax(P) = {}{}",
+                                              g4(gam), gam > 0 ? "" : " (Π ≻ 0 nowhere: the weakest form V̇ <= 0 is checked)"),
+                                  R"(\max_{|z_1|\le\bar z_1,|z_2|\le\bar z_2,|\dot d|\le\vartheta}\dot V_{FDO}+\gamma V_{FDO}^{1/2}\le0)"));
+    }
+
+    // sound rows
+    const proofs::Sym2 Ps = proofs::t2_P(c.a1, so.P11);
+    checks.push_back({"T2s.P", ch, "sound", Ps.lambda_min(), Ps.lambda_min(), Ps.positive_definite() && so.P11 > 0,
+                      false, ref2, fmt::format("P11 = {}", g4(so.P11)),
+                      R"(2P_{11}>a_1^2)"});
+    checks.push_back(
+        {"T2s.Pi", ch, "sound", so.pi0, so.pi0, so.pi0 > 0, false, ref2,
+         so.pi0 > 0 ? fmt::format("min over r∈[r0, 1] of λmin(Π_s(r)) with r0 = {} (|z1| >= δ = {} rad/s){}", g4(so.r0),
+                                  g4(so.delta), variant)
+                    : so.why + variant,
+         R"(\min_{r\in[r_0,1]}\lambda_{\min}(\Pi_s(r))>0,\ \Pi_s\text{ with }|P_{11}+(a_1^2-4a_2)r|+4\vartheta)"});
+    checks.push_back({"T2s.residual", ch, "sound", so.z2_bound, s.z2_target > 0 ? s.z2_target - so.z2_bound : kNaN,
+                      so.V_b > 0 && so.pi0 > 0 && (s.z2_target == 0 || so.z2_bound <= s.z2_target), false, ref2,
+                      fmt::format("ultimate |d − d̂| <= {} rad/s² (target {}), |z1| <= {} rad/s; V_b = {}, ρ = {}, "
+                                  "γ = {}; objective: smallest |z2| bound among (P11, r0) with γ >= γ_max/10{}",
+                                  g4(so.z2_bound), s.z2_target > 0 ? g4(s.z2_target) : std::string("none"), g4(so.z1_bound), g4(so.V_b), g4(so.rho),
+                                  g4(so.gamma), so.ok ? "" : "; " + so.why),
+                      R"(V_b=\lambda_{\max}(P)\,\delta(1+\rho^2),\ |z_2|\le\sqrt{V_b/\lambda_{\min}(P)})"});
+    checks.push_back(time_row(
+        "T2s.time_bound", "sound", ref2, so.pi0 > 0, so.why, so.P11, so.V_b,
+        [&](double V0) { return proofs::t2_sound_time(so, V0); },
+        R"(T_s=\tfrac{2}{\gamma}(V_0^{1/2}-V_b^{1/2})\ \text{to reach}\ V\le V_b)"));
+    {
+      proofs::Box box;
+      box.names = {"z1", "z2", "d_dot"};
+      box.lo = {-s.box_z1, -s.box_z2, -c.vartheta};
+      box.hi = {s.box_z1, s.box_z2, c.vartheta};
+      box.log_scale = {true, false, false};
+      const auto f = [&](const std::vector<double>& y) {
+        const double z1 = nonzero(y[0]);
+        return proofs::t2_Vdot(c, so.P11, z1, y[1], y[2]) +
+               so.gamma * std::sqrt(std::max(0.0, proofs::t2_V(c.a1, so.P11, z1, y[1])));
+      };
+      // outside the reached level set: V >= V_b
+      const auto g0 = [&](const std::vector<double>& y) { return proofs::t2_V(c.a1, so.P11, nonzero(y[0]), y[1]) - so.V_b; };
+      if (so.pi0 > 0) {
+        proofs::DirectCheckParams dp = s.direct;
+        dp.seed = s.direct.seed + 9000u + static_cast<unsigned>(j);
+        const auto r = proofs::maximise_violation(f, box, dp, g0);
+        checks.push_back(direct_row("T2s.direct", ch, "sound", ref2, r, box,
+                                    fmt::format("V̇_FDO on (32)–(33) where V >= V_b = {}, γ = {}", g4(so.V_b), g4(so.gamma)),
+                                    R"(\max_{\text{box},\,V\ge V_b}\dot V_{FDO}+\gamma V_{FDO}^{1/2}\le0)"));
+      } else {
+        checks.push_back({"T2s.direct", ch, "sound", kNaN, kNaN, false, false, ref2,
+                          "not run: no sound constant (Π_s not positive definite)", ""});
+      }
+    }
+  }
+
+  // ---------------------------------------------------------------- policy
+  for (const std::string& t : s.policy.require) {
+    const std::string tok = (!t.empty() && t[0] == '-') ? t.substr(1) : t;
+    if (tok == "printed" || tok == "optimised" || tok == "sound" || tok == "all" || tok == "none") continue;
+    std::vector<Check> probe = checks;
+    proofs::apply_policy(probe, proofs::Policy{{tok}});
+    if (std::none_of(probe.begin(), probe.end(), [](const Check& c) { return c.required; }))
+      throw InputError(opts.require ? "--require" : "certify.require", t, "names no check (ids: T1.h1, T1s.direct, T2.Pi, …)");
+  }
+  proofs::apply_policy(checks, s.policy);
+  CertifyResult out;
+  out.checks = checks;
+  out.certified = proofs::certified(checks);
+  for (const Check& c : checks)
+    if (c.required && !c.holds) out.failed_summary += fmt::format("{}{}[{}]", out.failed_summary.empty() ? "" : ", ", c.id, c.channel);
+  out.json = reports::certificate_json(cfg.path, cfg.sha256, checks, s.policy);
+  return out;
+}
+
+nlohmann::json certify_config(const config::Config& cfg, const CertifyOptions& opts) { return certify(cfg, opts).json; }
+
+}  // namespace quadcert::apps

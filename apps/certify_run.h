@@ -1,0 +1,74 @@
+// The library entry point of `quadcert certify` (also called by `quadcert reproduce`): reads the
+// `certify:` section of a parameter file, runs every check of proofs_numeric/ on the configured
+// gains, and returns the certificate (rows + certificate.json content).
+//
+// certificate.json:
+//   {"config", "config_sha256", "version", "certified", "policy": [...],
+//    "checks": [{"id", "channel", "form", "value", "margin", "holds", "required", "ref", "note",
+//                "latex"}, ...]}
+// `value`/`margin` are null when not computable (the note says why). channel "all" marks the
+// channel-coupled sound forms of Theorem 1 (one Lyapunov function for all three channels).
+#pragma once
+
+#include <nlohmann/json.hpp>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "apps/config.h"
+#include "proofs_numeric/certificate.h"
+#include "proofs_numeric/direct_check.h"
+#include "proofs_numeric/theorem1.h"
+
+namespace quadcert::apps {
+
+/// The `certify:` section of the parameter file (every field optional).
+struct CertifySettings {
+  proofs::Policy policy;  ///< `require:` list (default: ["sound"])
+  std::string run;        ///< controller whose trajectory gives Δ for Theorem 1 (default: first with λ)
+  double d31 = 1.0;       ///< d31 of the printed form (Lemma 3), 1
+  double d32 = 1.0;       ///< d32 of the printed form, 1
+  double lemma4_theta = 0.5;  ///< θ ∈ (0, 1) of the Lemma-4 bound, 1
+  double theta_max = 1.0;     ///< θ̄ of the sound Theorem 1 domain |θ| <= θ̄, rad (< π/2)
+  // Theorem 1 direct-check box (x1 is sampled directly; e1 = x1 − x1d(t) − λ1):
+  double box_phi = 0.8;      ///< |φ| <= box_phi, rad
+  double box_theta = 1.0;    ///< |θ| <= box_theta, rad (the sound check uses min(box_theta, θ̄))
+  double box_psi = 3.1416;   ///< |ψ| <= box_psi, rad
+  double box_e2 = 3.0;       ///< |e2_j| <= box_e2, rad/s
+  double box_lambda1 = 0.2;  ///< |λ1_j| <= box_lambda1, rad
+  double box_lambda2 = 2.0;  ///< |λ2_j| <= box_lambda2, rad/s
+  // Theorem 2:
+  double p11_min = 0.0;      ///< P11 search range, lower end (raised to just above a1²/2), 1
+  double p11_max_factor = 100.0;  ///< upper end = p11_max_factor · a1², 1
+  double z2_target = 0.0;    ///< sound T2: required ultimate bound on |d − d̂|, rad/s² (0: none)
+  double box_z1 = 0.5;       ///< |z1| <= box_z1 in the T2 direct check, rad/s
+  double box_z2 = 50.0;      ///< |z2| <= box_z2, rad/s²
+  proofs::DirectCheckParams direct;  ///< samples, starts, seed, max_iter, tolerance
+  Problems validate(const std::string& prefix = "certify") const;
+};
+
+/// Parses `node` (the raw `certify:` section; null: defaults). Throws InputError with every problem.
+CertifySettings parse_certify_settings(const YAML::Node& node, const std::string& source);
+
+struct CertifyOptions {
+  /// --require: replaces the policy of the file when set.
+  std::optional<std::vector<std::string>> require;
+  /// Overrides the number of direct-check samples (tests use fewer); <= 0: the file's.
+  int samples = 0;
+};
+
+struct CertifyResult {
+  std::vector<proofs::Check> checks;
+  bool certified = false;
+  std::string failed_summary;  ///< "T2s.direct[p] …" of the required checks that fail
+  nlohmann::json json;         ///< the certificate.json content
+};
+
+/// Runs every check. Throws InputError (bad certify section, --require naming no check) and
+/// NumericalError (a simulation failed, Ipopt could not run).
+CertifyResult certify(const config::Config& cfg, const CertifyOptions& opts);
+
+/// The certificate.json content alone (what `quadcert reproduce` embeds).
+nlohmann::json certify_config(const config::Config& cfg, const CertifyOptions& opts);
+
+}  // namespace quadcert::apps

@@ -1,0 +1,57 @@
+// `quadcert certify CONFIG [--out DIR] [--junit FILE] [--require LIST] [--samples N]`
+// Exit: 0 every required check holds; 1 one fails (named on stderr); 2 bad input; 3 numerical failure.
+#include <fmt/format.h>
+
+#include <iostream>
+#include <memory>
+
+#include "apps/certify_run.h"
+#include "apps/commands.h"
+#include "apps/config.h"
+#include "apps/exit_codes.h"
+#include "reports/certificate_json.h"
+#include "reports/output_dir.h"
+
+namespace quadcert::apps {
+
+void add_certify(CLI::App& app, CommandResult& result) {
+  struct Opts {
+    std::string config, out = "out/certify", junit, require;
+    int samples = 0;
+  };
+  auto o = std::make_shared<Opts>();
+  CLI::App* sub = app.add_subcommand(
+      "certify", "Check Theorems 1-2 of the paper on the configured gains (printed, optimised and sound forms)");
+  sub->add_option("CONFIG", o->config, "YAML parameter file (e.g. configs/paper_s2.yaml)")->required();
+  sub->add_option("--out", o->out, "output directory (certificate.json)")->capture_default_str();
+  sub->add_option("--junit", o->junit, "also write JUnit XML to this file (one test case per check)");
+  sub->add_option("--require", o->require,
+                  "comma-separated checks that must hold: forms (printed, optimised, sound), all, none, ids "
+                  "(T2.Pi), prefixes (T1s.*), id:channel (T2.Pi:q), '-' to exclude; replaces certify.require");
+  sub->add_option("--samples", o->samples, "direct-check samples (default: certify.direct.samples, 20000)");
+  sub->callback([o, &result] {
+    config::Config cfg = config::load_config(o->config);
+    CertifyOptions opts;
+    if (!o->require.empty()) opts.require = proofs::split_list(o->require);
+    if (o->samples < 0) throw InputError("--samples", std::to_string(o->samples), "must be >= 1");
+    opts.samples = o->samples;
+    std::cerr << fmt::format("certify: {} ({})\n", cfg.name, cfg.path);
+    const CertifyResult r = certify(cfg, opts);
+    std::cout << reports::certificate_table(r.checks);
+    reports::OutputDir out(o->out);
+    out.write("certificate.json", r.json.dump(2) + "\n");
+    out.commit();
+    if (!o->junit.empty()) reports::write_file_atomically(o->junit, reports::junit_xml("quadcert certify " + cfg.name, r.checks));
+    std::cerr << fmt::format("certify: wrote {}/certificate.json{}\n", o->out,
+                             o->junit.empty() ? "" : " and " + o->junit);
+    if (r.certified) {
+      std::cerr << "certify: CERTIFIED — every required check holds\n";
+      result.code = kExitOk;
+    } else {
+      std::cerr << "certify: NOT CERTIFIED — required checks fail: " << r.failed_summary << "\n";
+      result.code = kExitConditionFailed;
+    }
+  });
+}
+
+}  // namespace quadcert::apps

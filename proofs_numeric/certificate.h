@@ -1,0 +1,45 @@
+// The certificate: one row per checked condition (what `quadcert certify` prints and writes to
+// certificate.json), and the policy deciding which rows must hold.
+#pragma once
+
+#include <string>
+#include <vector>
+
+#include "model/errors.h"
+
+namespace quadcert::proofs {
+
+/// One checked condition.
+struct Check {
+  std::string id;       ///< e.g. "T2.Pi", "T1s.direct"
+  std::string channel;  ///< "p", "q", "r" (or "all" for the joint, channel-coupled sound forms)
+  std::string form;     ///< "printed", "optimised" or "sound"
+  double value = 0.0;   ///< the number checked (NaN: not computable, see note)
+  double margin = 0.0;  ///< > 0 (or >= 0 for bounds) when it holds; distance to failing
+  bool holds = false;
+  bool required = false;  ///< set by apply_policy
+  std::string ref;      ///< the theorem/lemma/equation of the paper it comes from
+  std::string note;     ///< one line: what was found, why it fails, numbers behind it
+  std::string latex;    ///< the condition in LaTeX (for the HTML report)
+};
+
+/// Which checks are required: a list of tokens, each one of
+///   "printed" | "optimised" | "sound"   every check of that form;
+///   "all" | "none";
+///   an id ("T2.Pi"), an id prefix with '*' ("T1s.*"), optionally ":channel" ("T2.Pi:q").
+/// A token prefixed with '-' removes matches ("sound,-T2s.time_bound").
+struct Policy {
+  std::vector<std::string> require{"sound"};
+  Problems validate(const std::string& prefix) const;
+};
+
+/// Marks `required` on each check according to the policy (tokens applied left to right).
+void apply_policy(std::vector<Check>& checks, const Policy& policy);
+
+/// Overall verdict: every required check holds.
+bool certified(const std::vector<Check>& checks);
+
+/// Splits "a,b, c" into tokens.
+std::vector<std::string> split_list(const std::string& s);
+
+}  // namespace quadcert::proofs

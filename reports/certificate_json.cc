@@ -1,0 +1,134 @@
+#include "reports/certificate_json.h"
+
+#include <fmt/format.h>
+
+#include <cmath>
+#include <limits>
+
+#include "model/errors.h"
+#include "reports/run_json.h"
+
+namespace quadcert::reports {
+
+namespace {
+nlohmann::json num(double v) { return std::isfinite(v) ? nlohmann::json(v) : nlohmann::json(nullptr); }
+
+std::string xml_escape(const std::string& s) {
+  std::string o;
+  for (char c : s) {
+    switch (c) {
+      case '&': o += "&amp;"; break;
+      case '<': o += "&lt;"; break;
+      case '>': o += "&gt;"; break;
+      case '"': o += "&quot;"; break;
+      case '\'': o += "&apos;"; break;
+      default:
+        if (static_cast<unsigned char>(c) < 0x20 && c != '\n' && c != '\t') o += ' ';
+        else o += c;
+    }
+  }
+  return o;
+}
+
+std::string fmt_num(double v) {
+  if (std::isnan(v)) return "n/a";
+  if (std::isinf(v)) return v > 0 ? "inf" : "-inf";
+  return fmt::format("{:.4g}", v);
+}
+}  // namespace
+
+nlohmann::json certificate_json(const std::string& config, const std::string& config_sha256,
+                                const std::vector<proofs::Check>& checks, const proofs::Policy& policy) {
+  nlohmann::json arr = nlohmann::json::array();
+  for (const proofs::Check& c : checks)
+    arr.push_back({{"id", c.id},
+                   {"channel", c.channel},
+                   {"form", c.form},
+                   {"value", num(c.value)},
+                   {"margin", num(c.margin)},
+                   {"holds", c.holds},
+                   {"required", c.required},
+                   {"ref", c.ref},
+                   {"note", c.note},
+                   {"latex", c.latex}});
+  return {{"config", config},           {"config_sha256", config_sha256},
+          {"version", version()},       {"certified", proofs::certified(checks)},
+          {"policy", policy.require},   {"checks", arr}};
+}
+
+std::vector<proofs::Check> checks_from_json(const nlohmann::json& j) {
+  if (!j.is_object() || !j.contains("checks") || !j["checks"].is_array())
+    throw InputError("certificate", "", "must be an object with a \"checks\" array");
+  std::vector<proofs::Check> out;
+  std::size_t i = 0;
+  for (const auto& e : j["checks"]) {
+    const std::string at = fmt::format("checks[{}]", i++);
+    auto str = [&](const char* k) {
+      if (!e.contains(k) || !e[k].is_string()) throw InputError(at + "." + k, "", "must be a string");
+      return e[k].get<std::string>();
+    };
+    auto number = [&](const char* k) {
+      if (!e.contains(k)) throw InputError(at + "." + k, "", "is missing");
+      if (e[k].is_null()) return std::numeric_limits<double>::quiet_NaN();
+      if (!e[k].is_number()) throw InputError(at + "." + k, e[k].dump(), "must be a number or null");
+      return e[k].get<double>();
+    };
+    auto boolean = [&](const char* k) {
+      if (!e.contains(k) || !e[k].is_boolean()) throw InputError(at + "." + k, "", "must be true or false");
+      return e[k].get<bool>();
+    };
+    proofs::Check c;
+    c.id = str("id");
+    c.channel = str("channel");
+    c.form = str("form");
+    c.value = number("value");
+    c.margin = number("margin");
+    c.holds = boolean("holds");
+    c.required = boolean("required");
+    c.ref = str("ref");
+    c.note = str("note");
+    c.latex = str("latex");
+    out.push_back(std::move(c));
+  }
+  return out;
+}
+
+std::string junit_xml(const std::string& suite, const std::vector<proofs::Check>& checks) {
+  int failures = 0, skipped = 0;
+  for (const auto& c : checks) {
+    if (!c.holds && c.required) ++failures;
+    if (!c.holds && !c.required) ++skipped;
+  }
+  std::string x = "<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n";
+  x += fmt::format("<testsuites name=\"quadcert certify\" tests=\"{}\" failures=\"{}\" skipped=\"{}\">\n",
+                   checks.size(), failures, skipped);
+  x += fmt::format("  <testsuite name=\"{}\" tests=\"{}\" failures=\"{}\" errors=\"0\" skipped=\"{}\">\n",
+                   xml_escape(suite), checks.size(), failures, skipped);
+  for (const auto& c : checks) {
+    x += fmt::format("    <testcase classname=\"quadcert.certify.{}\" name=\"{}[{}]\" time=\"0\">", xml_escape(c.form),
+                     xml_escape(c.id), xml_escape(c.channel));
+    const std::string msg = xml_escape(fmt::format("{} (value {}, margin {}; {})", c.note, fmt_num(c.value),
+                                                   fmt_num(c.margin), c.ref));
+    if (!c.holds && c.required)
+      x += fmt::format("\n      <failure message=\"{}\" type=\"ConditionFailed\"/>\n    ", msg);
+    else if (!c.holds)
+      x += fmt::format("\n      <skipped message=\"not required by the policy; fails: {}\"/>\n    ", msg);
+    x += "</testcase>\n";
+  }
+  x += "  </testsuite>\n</testsuites>\n";
+  return x;
+}
+
+std::string certificate_table(const std::vector<proofs::Check>& checks) {
+  std::string s = fmt::format("{:<22} {:<3} {:<9} {:>11} {:>11} {:<12} {}\n", "check", "ch", "form", "value", "margin",
+                              "verdict", "note");
+  for (const auto& c : checks) {
+    const std::string verdict = std::string(c.holds ? "holds" : "FAILS") + (c.required ? "*" : "");
+    s += fmt::format("{:<22} {:<3} {:<9} {:>11} {:>11} {:<12} {}\n", c.id, c.channel, c.form, fmt_num(c.value),
+                     fmt_num(c.margin), verdict, c.note);
+  }
+  s += "(* = required by the policy)\n";
+  return s;
+}
+
+}  // namespace quadcert::reports

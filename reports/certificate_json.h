@@ -1,0 +1,30 @@
+// Writers of the certificate: certificate.json (read back by the HTML report) and JUnit XML
+// (one test case per check; a failing check is a <failure>, an unrequired failing check is
+// reported as a failure too but its class name ends in ".advisory").
+#pragma once
+
+#include <nlohmann/json.hpp>
+#include <string>
+#include <vector>
+
+#include "proofs_numeric/certificate.h"
+
+namespace quadcert::reports {
+
+/// {"config", "config_sha256", "version", "certified", "policy", "checks": [...]}; NaN/inf → null.
+nlohmann::json certificate_json(const std::string& config, const std::string& config_sha256,
+                                const std::vector<proofs::Check>& checks, const proofs::Policy& policy);
+/// Parses the "checks" array back (for tests and for reports reading a saved certificate).
+/// Throws InputError when a field is missing or has the wrong type.
+std::vector<proofs::Check> checks_from_json(const nlohmann::json& j);
+
+/// JUnit XML: <testsuites><testsuite name=suite tests= failures=>
+///   <testcase classname="quadcert.certify.<form>" name="<id>[<channel>]"> [<failure message=.../>]
+/// Only required checks that fail count as failures; advisory (unrequired) failing checks are
+/// written as <skipped message=…/> so CI shows them without failing the build.
+std::string junit_xml(const std::string& suite, const std::vector<proofs::Check>& checks);
+
+/// The fixed-width table printed by `quadcert certify`.
+std::string certificate_table(const std::vector<proofs::Check>& checks);
+
+}  // namespace quadcert::reports

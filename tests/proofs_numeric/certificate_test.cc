@@ -1,0 +1,41 @@
+// The policy deciding which checks are required.
+#include "proofs_numeric/certificate.h"
+
+#include <gtest/gtest.h>
+
+namespace quadcert::proofs {
+namespace {
+
+std::vector<Check> rows() {
+  std::vector<Check> c(4);
+  c[0].id = "T1.h1", c[0].channel = "p", c[0].form = "printed", c[0].holds = false;
+  c[1].id = "T1s.h1", c[1].channel = "all", c[1].form = "sound", c[1].holds = true;
+  c[2].id = "T2s.Pi", c[2].channel = "q", c[2].form = "sound", c[2].holds = true;
+  c[3].id = "T2s.direct", c[3].channel = "q", c[3].form = "sound", c[3].holds = false;
+  return c;
+}
+
+TEST(Policy, DefaultIsTheSoundForms) {
+  auto c = rows();
+  apply_policy(c, Policy{});
+  EXPECT_FALSE(c[0].required);
+  EXPECT_TRUE(c[1].required && c[2].required && c[3].required);
+  EXPECT_FALSE(certified(c));  // T2s.direct fails
+}
+
+TEST(Policy, TokensIdsPrefixesChannelsAndExclusions) {
+  auto c = rows();
+  apply_policy(c, Policy{{"sound", "-T2s.direct"}});
+  EXPECT_TRUE(certified(c));
+  apply_policy(c, Policy{{"T2s.*:q"}});
+  EXPECT_TRUE(c[2].required && c[3].required && !c[1].required);
+  apply_policy(c, Policy{{"T1.h1:q"}});  // wrong channel: nothing
+  EXPECT_FALSE(c[0].required);
+  apply_policy(c, Policy{{"all", "none"}});
+  EXPECT_TRUE(certified(c));
+  EXPECT_EQ(split_list(" a, b ,,c"), (std::vector<std::string>{"a", "b", "c"}));
+  EXPECT_FALSE(Policy{{"bad id"}}.validate("x").empty());
+}
+
+}  // namespace
+}  // namespace quadcert::proofs

@@ -1,0 +1,81 @@
+// The direct-check maximiser on functions with known maxima, including a planted violation.
+#include "proofs_numeric/direct_check.h"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+namespace quadcert::proofs {
+namespace {
+
+Box unit(int n) {
+  Box b;
+  for (int i = 0; i < n; ++i) {
+    b.names.push_back("y" + std::to_string(i));
+    b.lo.push_back(-1);
+    b.hi.push_back(1);
+  }
+  return b;
+}
+
+TEST(DirectCheck, FindsAPlantedViolation) {
+  // f = 1e-3 − Σ(y_i − 0.3)²: positive only in a ball of radius 0.032 around (0.3, 0.3, 0.3),
+  // which 200 random samples of [−1, 1]³ almost never hit; Ipopt must climb to it.
+  const auto f = [](const std::vector<double>& y) {
+    double s = 0;
+    for (double v : y) s += (v - 0.3) * (v - 0.3);
+    return 1e-3 - s;
+  };
+  DirectCheckParams p;
+  p.samples = 200;
+  p.starts = 3;
+  const DirectCheckResult r = maximise_violation(f, unit(3), p);
+  EXPECT_EQ(r.status, DirectStatus::kViolated) << r.message;
+  EXPECT_NEAR(r.worst, 1e-3, 1e-8);
+  for (double v : r.argmax) EXPECT_NEAR(v, 0.3, 1e-3);
+  EXPECT_LT(r.worst_sampled, r.worst);
+}
+
+TEST(DirectCheck, HoldsWhenTheMaximumIsZero) {
+  const auto f = [](const std::vector<double>& y) { return -(y[0] * y[0]) - std::abs(y[1]); };
+  DirectCheckParams p;
+  p.samples = 500;
+  p.starts = 2;
+  const DirectCheckResult r = maximise_violation(f, unit(2), p);
+  EXPECT_EQ(r.status, DirectStatus::kHolds);
+  EXPECT_LE(r.worst, 0.0);
+}
+
+TEST(DirectCheck, RespectsTheConstraintAndBounds) {
+  // max y0 + y1 on [−1, 1]² with y0² + y1² <= 0.5: at (0.5, 0.5), value 1.
+  const auto f = [](const std::vector<double>& y) { return y[0] + y[1]; };
+  const auto g = [](const std::vector<double>& y) { return 0.5 - y[0] * y[0] - y[1] * y[1]; };
+  DirectCheckParams p;
+  p.samples = 300;
+  p.starts = 2;
+  const DirectCheckResult r = maximise_violation(f, unit(2), p, g);
+  EXPECT_NEAR(r.worst, 1.0, 1e-6);
+  EXPECT_GE(g(r.argmax), -1e-9);
+}
+
+TEST(DirectCheck, NonFiniteIsANumericalFailureAndEmptyConstraintIsVacuous) {
+  DirectCheckParams p;
+  p.samples = 50;
+  p.starts = 1;
+  const auto nan = [](const std::vector<double>&) { return std::nan(""); };
+  EXPECT_EQ(maximise_violation(nan, unit(1), p).status, DirectStatus::kNumericalFailure);
+  const auto f = [](const std::vector<double>& y) { return y[0]; };
+  const auto never = [](const std::vector<double>&) { return -1.0; };
+  EXPECT_EQ(maximise_violation(f, unit(1), p, never).status, DirectStatus::kVacuous);
+}
+
+TEST(DirectCheck, BadBoxIsAnInputError) {
+  Box b = unit(1);
+  b.lo[0] = 2;
+  DirectCheckParams p;
+  EXPECT_THROW(maximise_violation([](const std::vector<double>&) { return 0.0; }, b, p), InputError);
+  EXPECT_EQ(ipopt_status_text(-13), "invalid number (NaN/Inf) detected");
+}
+
+}  // namespace
+}  // namespace quadcert::proofs

@@ -1,0 +1,134 @@
+// Theorem 2: Π and P by hand, the printed Π is never positive definite, exact r-intervals against
+// brute force, the true V̇_FDO against a finite difference, and the sound replacement confirmed
+// by the direct check (with a planted too-fast rate found).
+#include "proofs_numeric/theorem2.h"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <random>
+
+#include "proofs_numeric/direct_check.h"
+
+namespace quadcert::proofs {
+namespace {
+
+TEST(Theorem2, PiAndPByHand) {
+  // a1 = 2, a2 = 1, ϑ = 0.5, P11 = 3, r = 0.5:
+  //   Π11 = 2·0.5·3 − 2·2·1·0.5 − 2·2·0.5 = 3 − 2 − 2 = −1
+  //   Π12 = −½(3 + 4·0.5 + 4·0.5 + 4·0.5) = −4.5,  Π22 = 2
+  //   sound Π12 = −½(|3 + (4 − 4)·0.5| + 2) = −2.5
+  const T2Channel c{2, 1, 10, 0.5};
+  const Sym2 pi = t2_Pi(c, 3, 0.5, false);
+  EXPECT_DOUBLE_EQ(pi.a, -1.0);
+  EXPECT_DOUBLE_EQ(pi.b, -4.5);
+  EXPECT_DOUBLE_EQ(pi.c, 2.0);
+  EXPECT_DOUBLE_EQ(t2_Pi(c, 3, 0.5, true).b, -2.5);
+  // P = [[3, −2], [−2, 2]]: det = 6 − 4 = 2 > 0, P ≻ 0 ⇔ 2·3 > 4.
+  EXPECT_TRUE(t2_P(2, 3).positive_definite());
+  EXPECT_FALSE(t2_P(2, 1.9).positive_definite());
+}
+
+TEST(Theorem2, PrintedPiIsNeverPositiveDefinite) {
+  // det Π <= −2a1²a2 r − 2a1²ϑ < 0 (AM-GM on the printed off-diagonal), for any draw.
+  std::mt19937_64 rng(9);
+  std::uniform_real_distribution<double> lg(-3, 3), r(1e-6, 1.0);
+  for (int i = 0; i < 20000; ++i) {
+    const T2Channel c{std::pow(10, lg(rng)), std::pow(10, lg(rng)), 100, std::pow(10, lg(rng)) - 1e-3};
+    const double P11 = std::pow(10, lg(rng) + 2), rr = r(rng);
+    const Sym2 pi = t2_Pi(c, P11, rr, false);
+    ASSERT_FALSE(pi.positive_definite());
+    ASSERT_LE(pi.det(), -2 * c.a1 * c.a1 * c.a2 * rr * (1 - 1e-12));
+  }
+  const T2Printed pr = t2_analyse_printed({100, 300, 100, 6.28}, 0, 1e6);
+  EXPECT_TRUE(pr.r.empty);
+  EXPECT_FALSE(pr.holds_on_all);
+}
+
+TEST(Theorem2, SoundIntervalMatchesBruteForce) {
+  std::mt19937_64 rng(4);
+  std::uniform_real_distribution<double> a1(5, 150), a2(1, 400), th(0, 10), f(0.51, 3);
+  int nonempty = 0;
+  for (int i = 0; i < 200; ++i) {
+    const T2Channel c{a1(rng), a2(rng), 100, th(rng)};
+    const double P11 = f(rng) * c.a1 * c.a1;
+    const RInterval iv = t2_pd_interval(c, P11, true);
+    nonempty += !iv.empty;
+    for (int k = 1; k < 1000; ++k) {
+      const double r = k / 1000.0;
+      const bool pd = t2_Pi(c, P11, r, true).positive_definite();
+      const bool inside = !iv.empty && r > iv.lo && r < iv.hi;
+      // skip grid points within 1e-9 of an endpoint (the sign of det is round-off there)
+      if (!iv.empty && (std::abs(r - iv.lo) < 1e-9 || std::abs(r - iv.hi) < 1e-9)) continue;
+      ASSERT_EQ(pd, inside) << "a1=" << c.a1 << " a2=" << c.a2 << " ϑ=" << c.vartheta << " P11=" << P11 << " r=" << r;
+    }
+    // the exact minimum of λmin over an interval is <= every grid value on it
+    if (!iv.empty) {
+      const double lo = iv.lo + 0.25 * (iv.hi - iv.lo), hi = iv.hi;
+      const double m = t2_min_eig_on(c, P11, lo, hi, true);
+      for (int k = 0; k <= 200; ++k)
+        ASSERT_LE(m, t2_Pi(c, P11, lo + (hi - lo) * k / 200.0, true).lambda_min() + 1e-9 * (1 + std::abs(m)));
+    }
+  }
+  EXPECT_GT(nonempty, 20);
+}
+
+TEST(Theorem2, VdotMatchesTheChainRule) {
+  // central difference of V along the flow direction (ż1, ż2) of (32)–(33): O(h²) accurate.
+  const T2Channel c{100, 300, 100, 5};
+  const double P11 = 8000;
+  for (double z1 : {0.3, -0.02, 1e-3}) {
+    for (double z2 : {4.0, -7.0}) {
+      const double dd = 3.0;
+      const double z1d = -c.a1 * std::sqrt(std::abs(z1)) * std::tanh(c.k * z1) + z2;
+      const double z2d = -c.a2 * std::tanh(c.k * z1) + dd;
+      const double h = 1e-7 * std::abs(z1) / (std::abs(z1d) + 1);
+      const double fd =
+          (t2_V(c.a1, P11, z1 + h * z1d, z2 + h * z2d) - t2_V(c.a1, P11, z1 - h * z1d, z2 - h * z2d)) / (2 * h);
+      const double an = t2_Vdot(c, P11, z1, z2, dd);
+      EXPECT_NEAR(an, fd, 1e-5 * (1 + std::abs(an))) << z1 << " " << z2;
+    }
+  }
+}
+
+TEST(Theorem2, SoundReplacementConfirmedAndPlantedRateRefuted) {
+  // Scenario 2's observer, the pitch channel's ϑ = 2π rad/s³ of Table 1.
+  const T2Channel c{100, 300, 100, 2 * M_PI};
+  const T2Sound s = t2_optimise_sound(c, 0, 100 * c.a1 * c.a1);
+  ASSERT_TRUE(s.ok) << s.why;
+  ASSERT_GT(s.gamma, 0.0);
+  Box b;
+  b.names = {"z1", "z2", "ddot"};
+  b.lo = {-0.5, -60, -c.vartheta};
+  b.hi = {0.5, 60, c.vartheta};
+  b.log_scale = {true, false, false};
+  auto viol = [&](double gamma) {
+    return [&, gamma](const std::vector<double>& y) {
+      const double z1 = std::abs(y[0]) < 1e-300 ? 1e-300 : y[0];
+      return t2_Vdot(c, s.P11, z1, y[1], y[2]) + gamma * std::sqrt(std::max(0.0, t2_V(c.a1, s.P11, z1, y[1])));
+    };
+  };
+  const auto outside = [&](const std::vector<double>& y) { return t2_V(c.a1, s.P11, y[0], y[1]) - s.V_b; };
+  DirectCheckParams dp;
+  dp.samples = 20000;
+  dp.starts = 4;
+  const DirectCheckResult ok = maximise_violation(viol(s.gamma), b, dp, outside);
+  EXPECT_EQ(ok.status, DirectStatus::kHolds) << ok.message << " worst " << ok.worst << " at " << ok.where(b.names);
+  // Planted: the same inequality claimed on the whole box (no V >= V_b restriction) is false
+  // near z1 = 0, z2 = 0 (the tanh boundary layer).
+  const DirectCheckResult bad = maximise_violation(viol(s.gamma), b, dp);
+  EXPECT_EQ(bad.status, DirectStatus::kViolated);
+  EXPECT_GT(bad.worst, 0.0);
+}
+
+TEST(Theorem2, TimeBoundForms) {
+  // P11 = 3, a1 = 2: P = [[3, −2], [−2, 2]], λ = (5 ± sqrt(17))/2 = 4.5616, 0.4384.
+  // derived (45): 2·4.5616/(π·0.4384^{1/2}) V0^{1/2}; with π = 1, V0 = 4: 2·4.5616·2/0.66212 = 27.557
+  EXPECT_NEAR(t2_time_bound(2, 3, 1, 4, false), 2 * 4.561553 * 2 / std::sqrt(0.438447), 1e-4);
+  // printed: λmin(P) instead: 2·4.5616·2/0.4384 = 41.616
+  EXPECT_NEAR(t2_time_bound(2, 3, 1, 4, true), 2 * 4.561553 * 2 / 0.438447, 1e-4);
+  EXPECT_TRUE(std::isnan(t2_time_bound(2, 3, -1, 4, false)));
+}
+
+}  // namespace
+}  // namespace quadcert::proofs
