@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <cctype>
 #include <cmath>
+#include <filesystem>
 #include <fstream>
 #include <sstream>
 
@@ -152,6 +153,8 @@ void read_integrator(YamlMap m, model::IntegratorParams& p) {
   m.get("dt", p.dt);
   m.get("max_step", p.max_step);
   m.get("max_steps", p.max_steps);
+  std::string norm = p.rms_norm ? "rms" : "max";
+  if (m.get_choice("error_norm", norm, {"rms", "max"})) p.rms_norm = norm == "rms";
 }
 
 void read_simulation(YamlMap m, controllers::SimulationParams& s, controllers::SampledParams& sp) {
@@ -414,12 +417,21 @@ Config parse_config(const std::string& text, const std::string& source) {
 }
 
 Config load_config(const std::string& path) {
+  constexpr std::size_t kMaxBytes = 16u << 20;
+  std::error_code ec;
+  if (std::filesystem::is_directory(path, ec)) throw InputError("CONFIG", path, "is a directory, not a parameter file");
   std::ifstream in(path, std::ios::binary);
   if (!in) throw InputError("CONFIG", path, "cannot be opened for reading");
-  std::ostringstream ss;
-  ss << in.rdbuf();
-  if (ss.str().size() > 16 * 1024 * 1024) throw InputError("CONFIG", path, "is larger than 16 MiB");
-  return parse_config(ss.str(), path);
+  // bounded read: a device or a huge file must not exhaust memory
+  std::string text;
+  char buf[65536];
+  while (in && text.size() <= kMaxBytes) {
+    in.read(buf, sizeof buf);
+    text.append(buf, static_cast<std::size_t>(in.gcount()));
+  }
+  if (text.size() > kMaxBytes) throw InputError("CONFIG", path, "is larger than 16 MiB");
+  if (in.bad()) throw InputError("CONFIG", path, "could not be read");
+  return parse_config(text, path);
 }
 
 }  // namespace quadcert::config

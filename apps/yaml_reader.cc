@@ -108,6 +108,48 @@ bool parse_number(const YAML::Node& n, double& out, std::string& why) {
   return true;
 }
 
+namespace {
+// yaml-cpp 0.7 accepts a quoted scalar that is still open at the end of the file (it takes the
+// rest of the file as the string). Every quoted scalar's closing quote is checked here; the first
+// unterminated one is returned (nullopt: all closed). Each collection is visited once (aliases
+// share their anchor's position), so the walk is linear in the file.
+std::optional<YAML::Mark> unterminated_quote(const YAML::Node& doc, const std::string& text) {
+  std::vector<YAML::Node> todo{doc};
+  std::set<int> seen;
+  while (!todo.empty()) {
+    YAML::Node n = todo.back();
+    todo.pop_back();
+    if (!n.IsDefined()) continue;
+    if (n.IsScalar()) {
+      const int pos = n.Mark().pos;
+      if (n.Tag() != "!" || pos < 0 || static_cast<std::size_t>(pos) >= text.size()) continue;
+      const char q = text[static_cast<std::size_t>(pos)];
+      if (q != '"' && q != '\'') continue;
+      std::size_t i = static_cast<std::size_t>(pos) + 1;
+      bool closed = false;
+      while (i < text.size() && !closed) {
+        if (q == '"' && text[i] == '\\') i += 2;
+        else if (q == '\'' && text[i] == '\'' && i + 1 < text.size() && text[i + 1] == '\'') i += 2;
+        else if (text[i] == q) closed = true;
+        else ++i;
+      }
+      if (!closed) return n.Mark();
+      continue;
+    }
+    if (!seen.insert(n.Mark().pos).second) continue;
+    if (n.IsSequence()) {
+      for (const auto& e : n) todo.push_back(e);
+    } else if (n.IsMap()) {
+      for (const auto& kv : n) {
+        todo.push_back(kv.first);
+        todo.push_back(kv.second);
+      }
+    }
+  }
+  return std::nullopt;
+}
+}  // namespace
+
 YamlReader::YamlReader(const std::string& text, std::string source) : source_(std::move(source)) {
   try {
     doc_ = YAML::Load(text);
@@ -119,6 +161,15 @@ YamlReader::YamlReader(const std::string& text, std::string source) : source_(st
     problems_.push_back(p);
   } catch (const YAML::Exception& e) {
     problems_.push_back({"(file)", "", std::string("YAML error: ") + e.what()});
+  }
+  if (parsed_) {
+    if (const auto m = unterminated_quote(doc_, text)) {
+      Problem p{"(file)", "", "YAML syntax error: a quoted string is never closed"};
+      p.line = m->line + 1;
+      p.column = m->column + 1;
+      problems_.push_back(p);
+      parsed_ = false;
+    }
   }
   if (parsed_ && !(doc_.IsMap() || doc_.IsNull())) {
     add(doc_, "(file)", "", "the parameter file must be a YAML mapping of sections");
@@ -218,7 +269,8 @@ bool YamlMap::has(const std::string& key) const { return present() && node_[key]
 std::optional<YAML::Node> YamlMap::fetch(const std::string& key, bool required) {
   used_.insert(key);
   if (!present() || !node_[key].IsDefined() || node_[key].IsNull()) {
-    if (required) r_.add(node_, join_field(path_, key), "", "required key is missing");
+    // the keys of an absent section are not reported one by one (the section itself is, when required)
+    if (required && present()) r_.add(node_, join_field(path_, key), "", "required key is missing");
     return std::nullopt;
   }
   YAML::Node n = node_[key];

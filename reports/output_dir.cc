@@ -4,6 +4,9 @@
 
 #include <cstdio>
 #include <fstream>
+#include <mutex>
+#include <set>
+#include <sstream>
 #include <system_error>
 
 #include "model/errors.h"
@@ -12,10 +15,23 @@ namespace quadcert::reports {
 namespace fs = std::filesystem;
 
 namespace {
+
+// The process-wide registry of staged temporaries (see output_dir.h).
+struct Registry {
+  std::mutex mu;
+  std::set<std::string> temps;
+  std::vector<std::string> committed;
+};
+Registry& registry() {
+  static Registry* r = new Registry;  // never destroyed: usable until _exit, from any thread
+  return *r;
+}
+
 fs::path temp_name(const fs::path& final) {
   return final.parent_path() / ("." + final.filename().string() + ".tmp." + std::to_string(::getpid()));
 }
 
+// Writes `content` to `p` and syncs it. Caller holds the registry lock and has registered `p`.
 void write_raw(const fs::path& p, const std::string& content) {
   std::FILE* f = std::fopen(p.c_str(), "wb");
   if (!f) throw InputError("--out", p.parent_path().string(), "cannot create a file in this directory");
@@ -28,10 +44,32 @@ void write_raw(const fs::path& p, const std::string& content) {
     throw NumericalError("could not write " + p.string() + " (disk full?)");
   }
 }
+
+// Registers, then writes, a temporary; unregisters it again when the write fails.
+void stage(const fs::path& tmp, const std::string& content) {
+  Registry& r = registry();
+  std::lock_guard<std::mutex> lock(r.mu);
+  r.temps.insert(tmp.string());
+  try {
+    write_raw(tmp, content);
+  } catch (...) {
+    r.temps.erase(tmp.string());
+    throw;
+  }
+}
+
+bool escapes(const fs::path& name) {
+  if (name.empty() || name.is_absolute() || name.has_root_name() || name.has_root_directory()) return true;
+  for (const auto& part : name)
+    if (part == "..") return true;
+  return false;
+}
+
 }  // namespace
 
 OutputDir::OutputDir(fs::path dir) : dir_(std::move(dir)) {
   std::error_code ec;
+  if (dir_.empty()) throw InputError("--out", "", "must name a directory");
   if (fs::exists(dir_, ec) && !fs::is_directory(dir_, ec))
     throw InputError("--out", dir_.string(), "exists and is not a directory");
   fs::create_directories(dir_, ec);
@@ -40,25 +78,37 @@ OutputDir::OutputDir(fs::path dir) : dir_(std::move(dir)) {
 
 OutputDir::~OutputDir() {
   if (committed_) return;
+  Registry& r = registry();
+  std::lock_guard<std::mutex> lock(r.mu);
   std::error_code ec;
-  for (const Staged& s : staged_) fs::remove(s.tmp, ec);
+  for (const Staged& s : staged_) {
+    fs::remove(s.tmp, ec);
+    r.temps.erase(s.tmp.string());
+  }
 }
 
 void OutputDir::write(const std::string& name, const std::string& content) {
+  if (escapes(fs::path(name))) throw InputError("output file", name, "must be a relative path inside --out");
   Staged s{{}, dir_ / name, name};
   std::error_code ec;
   fs::create_directories(s.final.parent_path(), ec);
   if (ec) throw InputError("--out", s.final.parent_path().string(), "cannot create the directory (" + ec.message() + ")");
   s.tmp = temp_name(s.final);
-  write_raw(s.tmp, content);
+  for (const Staged& o : staged_)
+    if (o.tmp == s.tmp) throw std::logic_error("OutputDir::write: " + name + " staged twice");
+  stage(s.tmp, content);
   staged_.push_back(std::move(s));
 }
 
 void OutputDir::commit() {
+  Registry& r = registry();
+  std::lock_guard<std::mutex> lock(r.mu);
   for (const Staged& s : staged_) {
     std::error_code ec;
     fs::rename(s.tmp, s.final, ec);
     if (ec) throw NumericalError("could not move " + s.tmp.string() + " into place: " + ec.message());
+    r.temps.erase(s.tmp.string());
+    r.committed.push_back(s.final.string());
   }
   committed_ = true;
 }
@@ -71,12 +121,68 @@ std::vector<std::string> OutputDir::staged() const {
 
 void write_file_atomically(const fs::path& path, const std::string& content) {
   const fs::path tmp = temp_name(path);
-  write_raw(tmp, content);
+  stage(tmp, content);
+  Registry& r = registry();
+  std::lock_guard<std::mutex> lock(r.mu);
   std::error_code ec;
   fs::rename(tmp, path, ec);
+  r.temps.erase(tmp.string());
   if (ec) {
     fs::remove(tmp, ec);
     throw NumericalError("could not move " + tmp.string() + " into place");
+  }
+  r.committed.push_back(path.string());
+}
+
+AbandonReport abandon_all_staged() {
+  Registry& r = registry();
+  r.mu.lock();  // never unlocked: the process is about to exit, nothing may be written any more
+  AbandonReport out;
+  for (const std::string& t : r.temps) {
+    std::error_code ec;
+    fs::remove(t, ec);
+    out.removed.push_back(t);
+  }
+  r.temps.clear();
+  out.committed = r.committed;
+  return out;
+}
+
+std::size_t staged_count() {
+  Registry& r = registry();
+  std::lock_guard<std::mutex> lock(r.mu);
+  return r.temps.size();
+}
+
+std::string read_text_file(const fs::path& path, std::size_t max_bytes) {
+  std::error_code ec;
+  if (!fs::exists(path, ec)) throw InputError(path.string(), "", "does not exist");
+  if (fs::is_directory(path, ec)) throw InputError(path.string(), "", "is a directory, not a file");
+  const auto size = fs::file_size(path, ec);
+  if (!ec && size > max_bytes)
+    throw InputError(path.string(), std::to_string(size) + " bytes", "is larger than " + std::to_string(max_bytes) + " bytes");
+  std::ifstream in(path, std::ios::binary);
+  if (!in) throw InputError(path.string(), "", "cannot be opened for reading");
+  std::ostringstream ss;
+  ss << in.rdbuf();
+  if (in.bad()) throw InputError(path.string(), "", "could not be read");
+  return ss.str();
+}
+
+nlohmann::json read_json_file(const fs::path& path, std::size_t max_bytes) {
+  const std::string text = read_text_file(path, max_bytes);
+  try {
+    return nlohmann::json::parse(text);
+  } catch (const nlohmann::json::parse_error& e) {
+    // e.byte is the 1-based offset of the first bad byte
+    Problem p{path.string(), "", "is not valid JSON (" + std::string(e.what()) + ")"};
+    int line = 1, column = 1;
+    for (std::size_t i = 0; i + 1 < e.byte && i < text.size(); ++i) {
+      if (text[i] == '\n') { ++line; column = 1; } else { ++column; }
+    }
+    p.line = line;
+    p.column = column;
+    throw InputError(Problems{p});
   }
 }
 

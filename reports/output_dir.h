@@ -1,7 +1,16 @@
 // All-or-nothing output: files are staged as temporaries in the target directory and renamed
 // into place only by commit(), so a failed or interrupted run leaves no partial or corrupt file.
+//
+// Every staged temporary of the process is also listed in one process-wide registry, so that the
+// interrupt handler (apps/interrupt.h) can remove them on SIGINT/SIGTERM: abandon_all_staged()
+// takes the registry's lock, removes them and never releases the lock, so no write or commit can
+// start or finish after it. A commit() holds the same lock across all its renames: an interrupt
+// sees either none or all of one OutputDir's files in place.
 #pragma once
 
+#include <nlohmann/json.hpp>
+
+#include <cstddef>
 #include <filesystem>
 #include <string>
 #include <vector>
@@ -19,9 +28,11 @@ class OutputDir {
   ~OutputDir();
 
   const std::filesystem::path& path() const { return dir_; }
-  /// Stages `content` for `name` (a relative path; subdirectories are created).
+  /// Stages `content` for `name` (a relative path inside the directory; subdirectories are
+  /// created). Throws InputError for an absolute name or one that leaves the directory ("..").
   void write(const std::string& name, const std::string& content);
-  /// Renames every staged file into place (each rename is atomic on POSIX).
+  /// Renames every staged file into place (each rename is atomic on POSIX; the set is atomic
+  /// with respect to interrupts).
   void commit();
   /// Names staged so far.
   std::vector<std::string> staged() const;
@@ -38,5 +49,24 @@ class OutputDir {
 
 /// Writes one file atomically (temporary + rename in the same directory).
 void write_file_atomically(const std::filesystem::path& path, const std::string& content);
+
+/// What abandon_all_staged() did.
+struct AbandonReport {
+  std::vector<std::string> removed;    ///< temporaries removed (partial outputs)
+  std::vector<std::string> committed;  ///< files this process completed before (kept)
+};
+/// Removes every staged temporary of the process and blocks every later write/commit forever
+/// (the caller is about to exit). Safe to call from any thread that is not itself inside
+/// OutputDir (the interrupt watcher thread).
+AbandonReport abandon_all_staged();
+/// Temporaries currently staged by the process (for tests).
+std::size_t staged_count();
+
+/// Reads a saved result file for `quadcert report` and friends. Throws InputError naming the
+/// file when it is missing, unreadable, larger than `max_bytes`, or not valid JSON (with the
+/// line and column of the first error).
+nlohmann::json read_json_file(const std::filesystem::path& path, std::size_t max_bytes = 256u << 20);
+/// Reads a whole text file (same errors as read_json_file but for the JSON part).
+std::string read_text_file(const std::filesystem::path& path, std::size_t max_bytes = 256u << 20);
 
 }  // namespace quadcert::reports

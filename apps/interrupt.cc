@@ -1,0 +1,114 @@
+#include "apps/interrupt.h"
+
+#include <pthread.h>
+#include <signal.h>
+#include <unistd.h>
+
+#include <cstdio>
+#include <cstring>
+#include <mutex>
+#include <thread>
+
+#include "apps/exit_codes.h"
+#include "reports/output_dir.h"
+
+namespace quadcert::apps::interrupt {
+namespace {
+
+struct State {
+  std::mutex mu;
+  std::string command;  // "quadcert simulate configs/paper_s2.yaml"
+  std::string stage;    // what it is doing now ("" : not said)
+};
+State& state() {
+  static State* s = new State;  // never destroyed: the watcher may use it until _exit
+  return *s;
+}
+
+void watch(sigset_t set) {
+  int sig = 0;
+  while (sigwait(&set, &sig) != 0) {
+  }
+  const reports::AbandonReport rep = reports::abandon_all_staged();
+  const std::string text = message(sig, rep.removed, rep.committed);
+  // write(2) directly: stderr's FILE lock may be held by the interrupted thread
+  const char* p = text.data();
+  std::size_t left = text.size();
+  while (left > 0) {
+    const ssize_t n = ::write(STDERR_FILENO, p, left);
+    if (n <= 0) break;
+    p += n;
+    left -= static_cast<std::size_t>(n);
+  }
+  ::_exit(kExitInterrupted);
+}
+
+}  // namespace
+
+std::string message(int signal, const std::vector<std::string>& removed, const std::vector<std::string>& committed) {
+  std::string command, stage;
+  {
+    std::lock_guard<std::mutex> lock(state().mu);
+    command = state().command;
+    stage = state().stage;
+  }
+  std::string out = "\nquadcert: interrupted by ";
+  out += signal == SIGINT ? "SIGINT" : (signal == SIGTERM ? "SIGTERM" : "signal " + std::to_string(signal));
+  out += ": did not finish `" + (command.empty() ? std::string("quadcert") : command) + "`";
+  if (!stage.empty()) out += " (while " + stage + ")";
+  out += "\n";
+  if (removed.empty()) {
+    out += "quadcert: no partial output file was left behind\n";
+  } else {
+    out += "quadcert: removed " + std::to_string(removed.size()) + " partial output file(s):";
+    for (std::size_t i = 0; i < removed.size() && i < 10; ++i) out += " " + removed[i];
+    if (removed.size() > 10) out += " ...";
+    out += "\n";
+  }
+  if (committed.empty()) {
+    out += "quadcert: no output of this run was completed\n";
+  } else {
+    out += "quadcert: " + std::to_string(committed.size()) + " output file(s) completed before the interrupt are kept:";
+    for (std::size_t i = 0; i < committed.size() && i < 10; ++i) out += " " + committed[i];
+    if (committed.size() > 10) out += " ...";
+    out += "\n";
+  }
+  return out;
+}
+
+void install(int argc, char** argv) {
+  {
+    std::lock_guard<std::mutex> lock(state().mu);
+    std::string cmd = "quadcert";
+    for (int i = 1; i < argc; ++i) {
+      cmd += " ";
+      cmd += argv[i];
+      if (cmd.size() > 300) { cmd += " ..."; break; }
+    }
+    state().command = cmd;
+  }
+  sigset_t set;
+  sigemptyset(&set);
+  sigaddset(&set, SIGINT);
+  sigaddset(&set, SIGTERM);
+  if (pthread_sigmask(SIG_BLOCK, &set, nullptr) != 0) return;  // keep the default behaviour
+  std::thread(watch, set).detach();
+}
+
+void set_stage(std::string_view what) {
+  std::lock_guard<std::mutex> lock(state().mu);
+  state().stage = std::string(what);
+}
+
+Stage::Stage(std::string_view what) {
+  std::lock_guard<std::mutex> lock(state().mu);
+  previous_ = state().stage;
+  state().stage = std::string(what);
+}
+
+Stage::~Stage() {
+  std::lock_guard<std::mutex> lock(state().mu);
+  state().stage = previous_;
+}
+
+}  // namespace quadcert::apps::interrupt

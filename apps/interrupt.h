@@ -1,0 +1,42 @@
+// SIGINT/SIGTERM handling for the `quadcert` command (docs/ROBUSTNESS.md, "Interrupts").
+//
+// install() blocks SIGINT and SIGTERM in the calling thread (call it first thing in main(),
+// before any thread exists, so every thread inherits the mask) and starts one watcher thread
+// that waits for them with sigwait(). On a signal the watcher — an ordinary thread, so it is
+// not limited to async-signal-safe calls — removes every staged output temporary
+// (reports::abandon_all_staged(), which also stops any later write or commit), prints what the
+// run did not finish on stderr, and ends the process with exit code 130.
+//
+// Child processes inherit a blocked signal mask across exec: a command that starts one must
+// unblock SIGINT/SIGTERM in the child (posix_spawnattr_setsigmask).
+#pragma once
+
+#include <string>
+#include <string_view>
+#include <vector>
+
+namespace quadcert::apps::interrupt {
+
+/// Installs the handling. `argc/argv` describe the task in the message ("quadcert simulate …").
+void install(int argc, char** argv);
+
+/// Sets what the run is doing now (e.g. "worst-case search, run fdoacm, restart 3/8"); shown
+/// as the unfinished work when interrupted. Thread-safe.
+void set_stage(std::string_view what);
+
+/// RAII: set_stage(what) for a scope, restoring the previous stage at its end.
+class Stage {
+ public:
+  explicit Stage(std::string_view what);
+  ~Stage();
+  Stage(const Stage&) = delete;
+  Stage& operator=(const Stage&) = delete;
+
+ private:
+  std::string previous_;
+};
+
+/// The message the watcher prints for `signal` (for tests; no side effects besides reading).
+std::string message(int signal, const std::vector<std::string>& removed, const std::vector<std::string>& committed);
+
+}  // namespace quadcert::apps::interrupt

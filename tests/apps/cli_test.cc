@@ -1,0 +1,281 @@
+// The `quadcert` command end to end: exit codes (0 ok, 2 bad input, 3 numerical failure, 130
+// interrupted), one clear message on stderr, and nothing written when a run does not finish.
+#include <gmock/gmock.h>
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <regex>
+
+#include "apps/interrupt.h"
+#include "model/errors.h"
+#include "reports/output_dir.h"
+#include "tests/apps/test_process.h"
+
+namespace quadcert {
+namespace {
+namespace fs = std::filesystem;
+using ::testing::HasSubstr;
+using testing::files_under;
+using testing::read_file;
+using testing::run_quadcert;
+using testing::scratch_dir;
+using testing::write_file;
+
+const fs::path kS2 = fs::path(QUADCERT_SOURCE_DIR) / "configs/paper_s2.yaml";
+
+// paper_s2.yaml with `from` replaced by `to` (the substitution must apply).
+std::string s2_with(const std::string& from, const std::string& to) {
+  std::string s = read_file(kS2);
+  const auto at = s.find(from);
+  EXPECT_NE(at, std::string::npos) << "paper_s2.yaml no longer contains: " << from;
+  if (at != std::string::npos) s.replace(at, from.size(), to);
+  return s;
+}
+
+class Cli : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    ASSERT_TRUE(fs::exists(testing::quadcert_binary())) << "build the quadcert target first";
+    dir_ = scratch_dir(::testing::UnitTest::GetInstance()->current_test_info()->name());
+  }
+  void TearDown() override { fs::remove_all(dir_); }
+  testing::ProcessResult run(const std::vector<std::string>& args) { return run_quadcert(args, dir_); }
+  fs::path config(const std::string& name, const std::string& text) {
+    write_file(dir_ / name, text);
+    return dir_ / name;
+  }
+  // simulate CONFIG --out DIR/out, expecting `code`, a single "error:" line and no output at all
+  testing::ProcessResult refused(const std::vector<std::string>& args, int code) {
+    const auto r = run(args);
+    EXPECT_EQ(r.exit_code, code) << r.err;
+    EXPECT_THAT(r.err, HasSubstr("error: "));
+    EXPECT_TRUE(files_under(dir_ / "out").empty()) << "something was written";
+    return r;
+  }
+  fs::path dir_;
+};
+
+TEST_F(Cli, HelpAndUsageErrors) {
+  EXPECT_EQ(run({"--help"}).exit_code, 0);
+  EXPECT_EQ(run({"simulate", "--help"}).exit_code, 0);
+  auto r = run({});
+  EXPECT_EQ(r.exit_code, 2) << r.err;
+  r = run({"no-such-command"});
+  EXPECT_EQ(r.exit_code, 2) << r.err;
+  r = run({"simulate"});  // CONFIG missing
+  EXPECT_EQ(r.exit_code, 2) << r.err;
+  EXPECT_THAT(r.err, HasSubstr("CONFIG"));
+  r = run({"simulate", kS2.string(), "--no-such-flag"});
+  EXPECT_EQ(r.exit_code, 2) << r.err;
+}
+
+TEST_F(Cli, SimulateWritesItsOutputsAndNoTemporaries) {
+  const auto r = run({"simulate", kS2.string(), "--out", (dir_ / "out").string()});
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_EQ(files_under(dir_ / "out"), (std::vector<std::string>{"summary.json", "trajectory.csv"}));
+}
+
+TEST_F(Cli, MissingOrUnreadableConfig) {
+  auto r = refused({"simulate", (dir_ / "nope.yaml").string(), "--out", (dir_ / "out").string()}, 2);
+  EXPECT_THAT(r.err, HasSubstr("cannot be opened"));
+  r = refused({"simulate", dir_.string(), "--out", (dir_ / "out").string()}, 2);
+  EXPECT_THAT(r.err, HasSubstr("is a directory"));
+}
+
+TEST_F(Cli, OneProblemIsOneLineManyAreAList) {
+  auto r = refused({"simulate", config("a.yaml", s2_with("C1: [3.75, 3.75, 3.75]", "C1: [3.75, -1, 3.75]")).string(),
+                    "--out", (dir_ / "out").string()},
+                   2);
+  EXPECT_EQ(r.err, "error: controller.C1[1] = -1: must be a finite number > 0 (line 26, column 7)\n");
+  r = refused({"simulate", config("b.yaml", s2_with("m: 99", "m: 98") + "extra: 1\n").string(), "--out", (dir_ / "out").string()}, 2);
+  EXPECT_THAT(r.err, HasSubstr("error: 2 problems in the input:\n"));
+  EXPECT_THAT(r.err, HasSubstr("  extra: unknown key"));
+  EXPECT_THAT(r.err, HasSubstr("  controller.m = 98: must be a positive odd integer"));
+}
+
+TEST_F(Cli, HugeProblemListsAreCut) {
+  std::string text = read_file(kS2);
+  for (int i = 0; i < 300; ++i) text += "junk" + std::to_string(i) + ": 1\n";
+  const auto r = refused({"simulate", config("junk.yaml", text).string(), "--out", (dir_ / "out").string()}, 2);
+  EXPECT_THAT(r.err, HasSubstr("300 problems in the input"));
+  EXPECT_THAT(r.err, HasSubstr("... and 250 more"));
+}
+
+TEST_F(Cli, ControllerFlag) {
+  auto r = refused({"simulate", kS2.string(), "--controller", "pid", "--out", (dir_ / "out").string()}, 2);
+  EXPECT_THAT(r.err, HasSubstr("--controller"));
+  r = refused({"simulate", kS2.string(), "--controller", "ndi", "--out", (dir_ / "out").string()}, 2);  // not a run of s2
+  EXPECT_THAT(r.err, HasSubstr("is not a run of this parameter file"));
+}
+
+TEST_F(Cli, DtOutFlagIsValidated) {
+  for (const char* bad : {"0", "abc", "1e999", "100"}) {
+    const auto r = refused({"simulate", kS2.string(), "--dt-out", bad, "--out", (dir_ / "out").string()}, 2);
+    EXPECT_THAT(r.err, HasSubstr("--dt-out")) << bad;
+  }
+  // far below the memory cap of recorded rows
+  refused({"simulate", kS2.string(), "--dt-out", "1e-9", "--out", (dir_ / "out").string()}, 2);
+}
+
+// Flags that the sentinel-style checks of a command must not let through silently. Owned by the
+// subcommand (apps/cmd_simulate.cc); see docs/ROBUSTNESS.md.
+TEST_F(Cli, DtOutRejectsNegativeAndNaN) {
+  for (const char* bad : {"-1", "-0.5", "nan", "inf"}) {
+    const auto r = run({"simulate", kS2.string(), "--dt-out", bad, "--out", (dir_ / "out").string()});
+    EXPECT_EQ(r.exit_code, 2) << "--dt-out " << bad << " was accepted: " << r.err;
+    EXPECT_TRUE(files_under(dir_ / "out").empty()) << bad;
+    fs::remove_all(dir_ / "out");
+  }
+}
+
+TEST_F(Cli, OutIsAFile) {
+  write_file(dir_ / "file", "x");
+  const auto r = run({"simulate", kS2.string(), "--out", (dir_ / "file").string()});
+  EXPECT_EQ(r.exit_code, 2) << r.err;
+  EXPECT_THAT(r.err, HasSubstr("exists and is not a directory"));
+  EXPECT_EQ(read_file(dir_ / "file"), "x");
+}
+
+// ---- numerical trouble: exit 3, a message naming time and variable, nothing written ----------
+
+TEST_F(Cli, EulerSingularityExits3) {
+  // a fast initial pitch rate with almost no torque drives theta to pi/2
+  std::string text = s2_with("  x2: [0.0, 0.0, 0.0]", "  x2: [0.0, 40.0, 0.0]");
+  text.replace(text.find("u_max: [0.5, 0.5, 0.5]"), 22, "u_max: [0.001, 0.001, 0.001]");
+  text.replace(text.find("cos_theta_min: 1.0e-6"), 21, "cos_theta_min: 1.0e-3");
+  const auto r = refused({"simulate", config("euler.yaml", text).string(), "--out", (dir_ / "out").string()}, 3);
+  EXPECT_THAT(r.err, HasSubstr("error: numerical failure: Euler singularity"));
+  EXPECT_THAT(r.err, ::testing::ContainsRegex("at t = [0-9.e-]+ s"));
+  EXPECT_THAT(r.err, HasSubstr("theta"));
+}
+
+TEST_F(Cli, NonFiniteStateExits3) {
+  // a disturbance that overflows to infinity
+  std::string t = s2_with("  kind: table1 ", "  kind: constant\n  constant: [1.0e308, 0, 0]\n ");
+  t.replace(t.find("  scale: 1.0                          # factor on the whole"), 58, "  scale: 10.0 #");
+  const auto r = refused({"simulate", config("inf.yaml", t).string(), "--out", (dir_ / "out").string()}, 3);
+  EXPECT_THAT(r.err, HasSubstr("error: numerical failure: non-finite state"));
+  EXPECT_THAT(r.err, ::testing::ContainsRegex("= (nan|inf|-inf) at t = "));
+}
+
+TEST_F(Cli, StepSizeUnderflowExits3) {
+  // the chattering CCFNTSM observer with an error-controlled method and the tightest tolerances
+  const std::string text = s2_with("    integrator: {kind: rk4, dt: 1.0e-5}",
+                                   "    integrator: {kind: dopri5, rtol: 1.0e-14, atol: 1.0e-16, max_steps: 1000000}");
+  const auto r = refused({"simulate", config("under.yaml", text).string(), "--controller", "ccfntsm", "--out",
+                          (dir_ / "out").string()},
+                         3);
+  EXPECT_THAT(r.err, ::testing::ContainsRegex("step-size underflow|exceeded max_steps"));
+  EXPECT_THAT(r.err, HasSubstr("at t = "));
+}
+
+// ---- interrupts: exit 130, no temporary or partial file, a message saying what did not finish --
+
+void interrupted_run_leaves_nothing(const fs::path& dir, int sig) {
+  // fixed-step RK4 with a tiny step: ~1e9 steps, far longer than the test waits
+  std::string text = read_file(kS2);
+  const std::string from = "- {controller: fdoacm, dhat: observer, label: \"FDOACM\"}";
+  ASSERT_NE(text.find(from), std::string::npos);
+  text.replace(text.find(from), from.size(),
+               "- {controller: fdoacm, dhat: observer, label: \"FDOACM\", integrator: {kind: rk4, dt: 1.0e-8, max_steps: 2000000000}}");
+  write_file(dir / "slow.yaml", text);
+  const fs::path out = dir / "out";
+  fs::create_directories(out);  // the directory exists: it must stay empty
+  testing::Child c({"simulate", (dir / "slow.yaml").string(), "--out", out.string()}, dir);
+  ASSERT_TRUE(c.started());
+  // wait until it is integrating (it says so on stderr), then interrupt it
+  for (int i = 0; i < 200 && c.err_so_far().find("simulate:") == std::string::npos; ++i)
+    std::this_thread::sleep_for(std::chrono::milliseconds(25));
+  std::this_thread::sleep_for(std::chrono::milliseconds(300));
+  ASSERT_TRUE(c.running()) << "the slow run finished before it could be interrupted";
+  c.signal(sig);
+  const auto r = c.wait();
+  EXPECT_EQ(r.exit_code, 130) << r.err;
+  EXPECT_THAT(r.err, HasSubstr(sig == SIGINT ? "interrupted by SIGINT" : "interrupted by SIGTERM"));
+  EXPECT_THAT(r.err, HasSubstr("did not finish `quadcert simulate"));
+  EXPECT_THAT(r.err, HasSubstr("no output of this run was completed"));
+  EXPECT_TRUE(files_under(out).empty()) << "files were left in --out";
+}
+
+TEST_F(Cli, SigtermLeavesNoPartialFiles) { interrupted_run_leaves_nothing(dir_, SIGTERM); }
+TEST_F(Cli, SigintLeavesNoPartialFiles) { interrupted_run_leaves_nothing(dir_, SIGINT); }
+
+// ---- atomic output, in process -----------------------------------------------------------
+
+TEST(OutputDir, NothingVisibleBeforeCommitNothingLeftWithoutIt) {
+  const fs::path d = scratch_dir("outputdir");
+  {
+    reports::OutputDir out(d / "o");
+    out.write("a.csv", "1,2\n");
+    out.write("sub/b.json", "{}\n");
+    EXPECT_EQ(reports::staged_count(), 2u);
+    for (const auto& f : files_under(d / "o")) {
+      const std::string base = fs::path(f).filename().string();
+      EXPECT_TRUE(base[0] == '.' && base.find(".tmp.") != std::string::npos) << f << " is visible before commit";
+    }
+    EXPECT_FALSE(fs::exists(d / "o/a.csv"));
+  }  // destroyed uncommitted: temporaries removed
+  EXPECT_TRUE(files_under(d / "o").empty());
+  EXPECT_EQ(reports::staged_count(), 0u);
+  {
+    reports::OutputDir out(d / "o");
+    out.write("a.csv", "1,2\n");
+    out.write("sub/b.json", "{}\n");
+    out.commit();
+  }
+  EXPECT_EQ(files_under(d / "o"), (std::vector<std::string>{"a.csv", "sub/b.json"}));
+  EXPECT_EQ(read_file(d / "o/a.csv"), "1,2\n");
+  fs::remove_all(d);
+}
+
+TEST(OutputDir, RefusesNamesOutsideTheDirectory) {
+  const fs::path d = scratch_dir("outputdir_names");
+  reports::OutputDir out(d);
+  EXPECT_THROW(out.write("../escape.txt", "x"), InputError);
+  EXPECT_THROW(out.write("/tmp/abs.txt", "x"), InputError);
+  EXPECT_THROW(out.write("", "x"), InputError);
+  EXPECT_FALSE(fs::exists(d.parent_path() / "escape.txt"));
+  fs::remove_all(d);
+}
+
+TEST(OutputDir, AbandonRemovesStagedFilesAndBlocksLaterWrites) {
+  const fs::path d = scratch_dir("outputdir_abandon");
+  EXPECT_EXIT(
+      {
+        reports::OutputDir done(d / "done");
+        done.write("kept.txt", "k");
+        done.commit();
+        reports::OutputDir out(d / "o");
+        out.write("a.csv", "partial");
+        const auto rep = reports::abandon_all_staged();
+        const bool ok = rep.removed.size() == 1 && rep.committed.size() == 1 && files_under(d / "o").empty();
+        std::fprintf(stderr, "%s", apps::interrupt::message(SIGTERM, rep.removed, rep.committed).c_str());
+        std::_Exit(ok ? 7 : 1);
+      },
+      ::testing::ExitedWithCode(7), "removed 1 partial output file.*\n.*1 output file\\(s\\) completed before the interrupt are kept");
+  EXPECT_EQ(read_file(d / "done/kept.txt"), "k");
+  fs::remove_all(d);
+}
+
+TEST(SavedResults, ReadJsonFileNamesTheFileAndPosition) {
+  const fs::path d = scratch_dir("saved");
+  write_file(d / "ok.json", "{\"a\": 1}");
+  EXPECT_EQ(reports::read_json_file(d / "ok.json")["a"], 1);
+  write_file(d / "bad.json", "{\n  \"a\": 1,\n  oops\n}");
+  try {
+    reports::read_json_file(d / "bad.json");
+    FAIL();
+  } catch (const InputError& e) {
+    ASSERT_EQ(e.problems().size(), 1u);
+    EXPECT_THAT(e.problems()[0].rule, HasSubstr("is not valid JSON"));
+    EXPECT_EQ(e.problems()[0].line, 3);
+  }
+  EXPECT_THROW(reports::read_json_file(d / "missing.json"), InputError);
+  EXPECT_THROW(reports::read_json_file(d), InputError);
+  write_file(d / "big.json", std::string(2000, ' '));
+  EXPECT_THROW(reports::read_json_file(d / "big.json", 1000), InputError);
+  fs::remove_all(d);
+}
+
+}  // namespace
+}  // namespace quadcert

@@ -1,0 +1,9 @@
+name: bad
+plant:
+  J: [0.004021, 0.004021, 0.006564]
+  u_max: [0.5, 0.5, 0.5]
+runs:
+  - {controller: fdoacm}
+ccfntsm:
+  gamma2: 2.5
+  gamma1: 3

@@ -1,0 +1,2 @@
+name: bad
+plant: {J: 1, u_max: 1}

@@ -1,0 +1,3 @@
+name: bad
+plant: 0.5
+runs: [{controller: ndi}]

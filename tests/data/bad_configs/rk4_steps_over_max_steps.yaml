@@ -1,0 +1,9 @@
+name: bad
+plant:
+  J: [0.004021, 0.004021, 0.006564]
+  u_max: [0.5, 0.5, 0.5]
+runs:
+  - {controller: fdoacm}
+simulation:
+  horizon: 100
+  integrator: {kind: rk4, dt: 1.0e-7}

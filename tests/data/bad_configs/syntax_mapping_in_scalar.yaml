@@ -1,0 +1,3 @@
+name: bad: worse
+plant: {J: 1, u_max: 1}
+runs: [{controller: ndi}]

@@ -1,0 +1,5 @@
+name: bad
+plant:
+  J: [1, 1, 1
+  u_max: 1
+runs: [{controller: ndi}]

@@ -1,0 +1,6 @@
+name: bad
+plant:
+  J: [0.004021, 0.004021, 0.006564]
+  u_max: .inf
+runs:
+  - {controller: fdoacm}
