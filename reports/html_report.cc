@@ -112,11 +112,12 @@ class Figures {
     }
     return {{"ds", ds}, {"col", col}};
   }
-  json run_series(const std::string& role, const std::string& col, const std::string& label, const char* dash = nullptr) {
+  json run_series(const std::string& role, const std::string& col, const std::string& label) {
     json s = ref(role, run(role)["csv"].get<std::string>(), col);
     s["label"] = label;
     s["color"] = colour_of(role);
-    if (dash) s["dash"] = json::parse(dash);
+    // CCFNTSM and FDOACM nearly coincide in Scenario 2: dashes keep both visible.
+    if (role == "s2_ccfntsm") s["dash"] = {7, 3};
     return s;
   }
   json reference_series(const std::string& role, const std::string& col, const std::string& label) {
@@ -201,7 +202,20 @@ void lambda_figure(Figures& F, const std::string& id, const std::string& title, 
   }
   json panels = json::array({panel(id + "_l1", F.label(role) + ": λ1", "λ1 (rad)", l1),
                              panel(id + "_l2", F.label(role) + ": λ2", "λ2 (rad/s)", l2)});
-  F.add({{"id", id}, {"title", title}, {"paper", paper}, {"caption", caption}, {"columns", 2}, {"panels", panels}});
+  // Say so when nothing saturated: a flat zero line is the result, not a drawing failure.
+  double peak = 0, peak_u = 0;
+  for (const char* ch : kRateCol) {
+    const json& m = F.run(role)["metrics"].value(ch, json::object());
+    for (const char* k : {"peak_lambda1", "peak_lambda2"})
+      if (m.contains(k) && m[k].is_number()) peak = std::max(peak, m[k].get<double>());
+    if (m.contains("peak_u_ratio") && m["peak_u_ratio"].is_number()) peak_u = std::max(peak_u, m["peak_u_ratio"].get<double>());
+  }
+  std::string cap = caption;
+  if (peak == 0)
+    cap += fmt::format(" In this run every λ stays exactly 0: no torque reaches its limit (largest |u|/u_max = {}), so the "
+                       "auxiliary system is never driven.",
+                       num(peak_u, 3));
+  F.add({{"id", id}, {"title", title}, {"paper", paper}, {"caption", cap}, {"columns", 2}, {"panels", panels}});
 }
 
 void observer_figure(Figures& F, const std::string& id, const std::vector<std::string>& roles) {
@@ -213,7 +227,7 @@ void observer_figure(Figures& F, const std::string& id, const std::vector<std::s
     d["color"] = "#222";
     d["width"] = 2.2;
     s.push_back(d);
-    for (const auto& r : roles) s.push_back(F.run_series(r, std::string("dhat_obs_") + kRateCol[j], F.label(r) + " d̂"));
+    for (const auto& r : roles) s.push_back(F.run_series(r, std::string("dhat_obs_") + kRateCol[j], F.label(r) + " estimate"));
     panels.push_back(panel(fmt::format("{}_{}", id, kRateCol[j]), fmt::format("{} disturbance d_{} and estimates", kChannelName[j], kRateCol[j]),
                            "rad/s²", s));
   }
@@ -239,8 +253,8 @@ void fig3_figure(Figures& F, const json& summary) {
   };
   json est = json::array({s("d", "true d(t)", "#222", 2.2), s("dhat_fdo", "FDO (46)", "#1f6fd1", 1.5),
                           s("dhat_hom", "homogeneous observer [31] (47)", "#e4572e", 1.5)});
-  json err = json::array({s("dhat_fdo-d", "FDO (46): d̂ − d", "#1f6fd1", 1.5),
-                          s("dhat_hom-d", "[31]: d̂ − d", "#e4572e", 1.5)});
+  json err = json::array({s("dhat_fdo-d", "FDO (46) error", "#1f6fd1", 1.5),
+                          s("dhat_hom-d", "[31] error", "#e4572e", 1.5)});
   F.add({{"id", "fig3"},
          {"title", "Observer comparison on the scalar plant ẋ = −x + d(t)"},
          {"paper", "Fig. 3"},
@@ -470,6 +484,15 @@ std::string worst_case_section(const RunInputs& in, Figures& F) {
   return h;
 }
 
+std::string integrator_text(const json& i) {
+  const std::string kind = text_of(i, "kind");
+  if (kind == "rk4") return fmt::format("RK4, fixed step {} s", text_of(i, "dt"));
+  if (kind == "dopri5")
+    return fmt::format("Dormand–Prince 5(4), rtol {}, atol {}, max step {} s", text_of(i, "rtol"), text_of(i, "atol"),
+                       text_of(i, "max_step"));
+  return i.dump();
+}
+
 std::string config_section(const json& summary) {
   std::string h = "<section id=\"configuration\"><h2>Configuration</h2>\n"
                   "<p class=\"note\">Every parameter of the run: the parameter files as read, byte for byte, with "
@@ -487,7 +510,7 @@ std::string config_section(const json& summary) {
         "<tr><td>{}</td><td>{}</td><td>{}</td><td class=\"mono\">{}</td><td class=\"num\">{}</td><td class=\"num\">{}</td>"
         "<td class=\"num\">{}</td><td class=\"mono\">{}</td><td class=\"mono\">{}</td></tr>\n",
         html_escape(text_of(r, "label")), html_escape(text_of(r, "controller")), html_escape(text_of(r, "dhat")),
-        html_escape(r.contains("integrator") ? r["integrator"].dump() : "—"), html_escape(text_of(r, "output_dt")),
+        html_escape(integrator_text(r.value("integrator", json::object()))), html_escape(text_of(r, "output_dt")),
         html_escape(text_of(r, "horizon")), html_escape(text_of(sim, "rhs_evals")), html_escape(text_of(r, "csv")),
         html_escape(text_of(r, "full_csv")));
   }

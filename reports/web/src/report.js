@@ -20,7 +20,8 @@
   }
 
   function fmt(v) {
-    if (v == null || !isFinite(v)) return '—';
+    if (v == null) return '';  // not hovering
+    if (!isFinite(v)) return '—';
     const a = Math.abs(v);
     if (a !== 0 && (a < 1e-3 || a >= 1e5)) return v.toExponential(3);
     return v.toPrecision(4).replace(/\.?0+$/, '');
@@ -63,7 +64,7 @@
   const charts = [];
   function drawPanel(el, panel, syncKey) {
     const cols = panelData(panel);
-    const series = [{ label: panel.xlabel || 't (s)', value: (u, v) => (v == null ? '—' : v.toFixed(3)) }];
+    const series = [{ label: panel.xlabel || 't (s)', value: (u, v) => (v == null ? '' : v.toFixed(3)) }];
     for (const s of panel.series) {
       series.push({
         label: s.label, stroke: s.color, width: s.width || 1.5, dash: s.dash || undefined,
@@ -77,7 +78,12 @@
     const opts = {
       title: panel.title, width, height: panel.height || 230,
       cursor: { sync: { key: syncKey }, drag: { x: true, y: true, uni: 30 } },
-      scales: { x: { time: false } },
+      // A constant signal (e.g. λ ≡ 0 when nothing saturates) gets a ±1 range around its value,
+      // not uPlot's default 0..100.
+      scales: {
+        x: { time: false },
+        y: { range: (u, min, max) => (min === max ? [min - 1, max + 1] : uPlot.rangeNum(min, max, 0.1, true)) },
+      },
       axes: [
         { label: panel.xlabel || 't (s)', size: 40 },
         { label: panel.ylabel || '', size: 70, values: (u, vals) => vals.map(fmt) },

@@ -1,0 +1,117 @@
+#include "reports/html_report.h"
+
+#include <gtest/gtest.h>
+
+#include <regex>
+
+#include "model/errors.h"
+#include "reports/web_assets.h"
+#include "report_fixture.h"
+
+namespace quadcert::reports {
+namespace {
+
+std::string page(const FileTexts& f) { return render_report_html(parse_run_inputs(f, "run")); }
+
+TEST(HtmlReport, BuiltWithTheFrontEndBundle) {
+  ASSERT_TRUE(web::available()) << "reports/web/node_modules was missing when cmake ran: (cd reports/web && npm ci)";
+  EXPECT_NE(web::script().find("uPlot"), std::string_view::npos);
+  EXPECT_NE(web::script().find("katex"), std::string_view::npos);
+  EXPECT_NE(web::stylesheet().find("data:font/woff2;base64,"), std::string_view::npos);
+}
+
+TEST(HtmlReport, NoNetworkResourceReference) {
+  const std::string h = page(testing::synthetic_run());
+  // Attributes that make a browser fetch, pointing anywhere but data: or an in-page #anchor.
+  const std::regex attr(R"re(\b(src|href|action|poster|srcset|background)\s*=\s*["']?\s*(?!data:|#)[a-zA-Z/])re",
+                        std::regex::icase);
+  std::smatch m;
+  // The bundle builds elements in JS; look at the page's own markup (everything but scripts)
+  // for attributes, and at everything for url(...) and @import.
+  std::string markup = std::regex_replace(h, std::regex(R"(<script[^>]*>[\s\S]*?</script>)"), "<script></script>");
+  EXPECT_FALSE(std::regex_search(markup, m, attr)) << "resource reference: " << m.str();
+  EXPECT_EQ(markup.find("<link"), std::string::npos);
+  EXPECT_EQ(markup.find("<script src"), std::string::npos);
+  // In the whole page (CSS and JS included): every url( is a data: URI, no @import.
+  const std::regex url(R"re(url\(\s*["']?\s*(?!data:)[a-zA-Z/])re");
+  EXPECT_FALSE(std::regex_search(h, m, url)) << "url() reference: " << m.str();
+  EXPECT_EQ(h.find("@import"), std::string::npos);
+  // And no http(s):// inside any src=/href=/url( anywhere, scripts included.
+  const std::regex remote(R"re((src|href)\s*=\s*\\?["']?\s*https?://|url\(\s*["']?\s*https?://)re", std::regex::icase);
+  EXPECT_FALSE(std::regex_search(h, m, remote)) << m.str();
+  // The policy that makes the browser refuse any fetch.
+  EXPECT_NE(h.find("Content-Security-Policy\" content=\"default-src 'none'"), std::string::npos);
+}
+
+TEST(HtmlReport, TheRegexesWouldCatchAReference) {
+  // The checks above are only worth something if they fire on a real reference.
+  const std::regex attr(R"re(\b(src|href|action|poster|srcset|background)\s*=\s*["']?\s*(?!data:|#)[a-zA-Z/])re",
+                        std::regex::icase);
+  EXPECT_TRUE(std::regex_search(std::string("<img src=\"https://x/y.png\">"), attr));
+  EXPECT_TRUE(std::regex_search(std::string("<a href='//cdn/x'>"), attr));
+  EXPECT_FALSE(std::regex_search(std::string("<a href=\"#claims\">"), attr));
+  const std::regex url(R"re(url\(\s*["']?\s*(?!data:)[a-zA-Z/])re");
+  EXPECT_TRUE(std::regex_search(std::string("src:url(fonts/KaTeX_Main.woff2)"), url));
+  EXPECT_FALSE(std::regex_search(std::string("src:url(data:font/woff2;base64,AAAA)"), url));
+}
+
+TEST(HtmlReport, DeterministicAndSelfContained) {
+  const auto f = testing::synthetic_run();
+  const std::string a = page(f), b = page(f);
+  EXPECT_EQ(a, b);
+  EXPECT_NE(a.find("<script type=\"application/json\" id=\"qc-data\">"), std::string::npos);
+  EXPECT_NE(a.find("<style>"), std::string::npos);
+  // One plot container per panel of Figures 3–9 (+ the Scenario 2 torques).
+  std::size_t plots = 0;
+  for (std::size_t p = a.find("class=\"plot\""); p != std::string::npos; p = a.find("class=\"plot\"", p + 1)) ++plots;
+  EXPECT_EQ(plots, 2u + 3 + 6 + 2 + 6 + 2 + 3 + 3);
+}
+
+TEST(HtmlReport, EscapesTextAndKeepsScriptDataInert) {
+  const std::string h = page(testing::synthetic_run("<script>alert(1)</script>"));
+  EXPECT_EQ(h.find("<script>alert(1)"), std::string::npos);
+  EXPECT_NE(h.find("&lt;script&gt;alert(1)&lt;/script&gt;"), std::string::npos);
+  // Inside the JSON data block the label is there with '<' as \u003c.
+  EXPECT_NE(h.find("\\u003cscript>alert(1)\\u003c/script>"), std::string::npos);
+  EXPECT_NE(h.find("a: &lt;1&gt;"), std::string::npos);  // the config text, escaped
+}
+
+TEST(HtmlReport, CertificateTableHasOneRowPerCheck) {
+  auto f = testing::synthetic_run();
+  std::string h = page(f);
+  EXPECT_NE(h.find("id=\"certificate-not-run\""), std::string::npos);
+  EXPECT_NE(h.find("id=\"worst-case-not-run\""), std::string::npos);
+  f["certificate_paper_s2.json"] = testing::synthetic_certificate(4);
+  h = page(f);
+  EXPECT_EQ(h.find("id=\"certificate-not-run\""), std::string::npos);
+  const auto start = h.find("<table class=\"certificate\">");
+  ASSERT_NE(start, std::string::npos);
+  const auto end = h.find("</table>", start);
+  const std::string table = h.substr(start, end - start);
+  std::size_t rows = 0;
+  for (std::size_t p = table.find("<tr><td"); p != std::string::npos; p = table.find("<tr><td", p + 1)) ++rows;
+  EXPECT_EQ(rows, 4u);
+  EXPECT_NE(table.find("data-tex=\"h_1 = \\min\\{2c_1"), std::string::npos);
+  EXPECT_NE(h.find("a required condition fails"), std::string::npos);  // checks 1..3 fail and are required
+}
+
+TEST(HtmlReport, WorstCaseSectionWhenPresent) {
+  auto f = testing::synthetic_run();
+  f["worst_case.json"] = R"({"objective": 0.12, "ipopt_status": "Solve_Succeeded", "iterations": 17, "simulations": 40})";
+  f["worst_disturbance.csv"] = "t,d_p,d_q,d_r\n0,1,2,3\n1,2,3,4\n2,0,0,0\n";
+  const std::string h = page(f);
+  EXPECT_EQ(h.find("id=\"worst-case-not-run\""), std::string::npos);
+  EXPECT_NE(h.find("Solve_Succeeded"), std::string::npos);
+  EXPECT_NE(h.find("data-panel=\"worst_d\""), std::string::npos);
+}
+
+TEST(HtmlReport, MissingRunIsAnInputError) {
+  auto f = testing::synthetic_run();
+  auto s = nlohmann::json::parse(f["summary.json"]);
+  s["runs"].erase(s["runs"].begin() + 4);  // no CCFNTSM
+  f["summary.json"] = s.dump();
+  EXPECT_THROW(page(f), InputError);
+}
+
+}  // namespace
+}  // namespace quadcert::reports

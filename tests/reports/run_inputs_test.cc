@@ -1,0 +1,99 @@
+#include "reports/run_inputs.h"
+
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <fstream>
+
+#include "model/errors.h"
+#include "report_fixture.h"
+
+namespace quadcert::reports {
+namespace {
+
+std::string message_of(const FileTexts& f) {
+  try {
+    parse_run_inputs(f, "RUN");
+  } catch (const InputError& e) {
+    return e.what();
+  }
+  return "";
+}
+
+TEST(CsvTable, ParsesColumnsByName) {
+  const auto t = CsvTable::parse("t,a,b\n0,1,2\n0.5,-1e-3,nan\n", "x.csv");
+  EXPECT_EQ(t.rows(), 2u);
+  EXPECT_DOUBLE_EQ(t.column("a")[1], -1e-3);
+  EXPECT_TRUE(std::isnan(t.column("b")[1]));
+  EXPECT_THROW(t.column("c"), InputError);
+}
+
+TEST(CsvTable, RejectsRaggedNonNumericAndEmpty) {
+  EXPECT_THROW(CsvTable::parse("t,a\n0,1\n0.5\n", "x.csv"), InputError);
+  EXPECT_THROW(CsvTable::parse("t,a\n0,abc\n", "x.csv"), InputError);
+  EXPECT_THROW(CsvTable::parse("", "x.csv"), InputError);
+  EXPECT_THROW(CsvTable::parse("t,a\n", "x.csv"), InputError);
+  try {
+    CsvTable::parse("t,a\n0,1\n0.5,1x\n", "dir/x.csv");
+    FAIL();
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("dir/x.csv"), std::string::npos);
+    EXPECT_NE(std::string(e.what()).find("line 3"), std::string::npos);
+  }
+}
+
+TEST(RunInputs, ParsesAWholeRun) {
+  auto f = testing::synthetic_run();
+  f["certificate_b.json"] = testing::synthetic_certificate(2);
+  f["certificate_a.json"] = testing::synthetic_certificate(3);
+  const auto in = parse_run_inputs(f, "RUN");
+  EXPECT_EQ(in.tables.size(), 6u);
+  ASSERT_EQ(in.certificates.size(), 2u);
+  EXPECT_EQ(in.certificates[0].file, "certificate_a.json");  // sorted
+  EXPECT_FALSE(in.worst_case.has_value());
+}
+
+TEST(RunInputs, NamesTheFileThatIsMissingOrCorrupt) {
+  auto f = testing::synthetic_run();
+  f.erase("s2_ccfntsm.csv");
+  EXPECT_NE(message_of(f).find("s2_ccfntsm.csv"), std::string::npos);
+
+  f = testing::synthetic_run();
+  f["summary.json"].resize(f["summary.json"].size() / 2);  // truncated
+  EXPECT_NE(message_of(f).find("summary.json"), std::string::npos);
+
+  f = testing::synthetic_run();
+  f["s1_ndi.csv"] += "1,2,3\n";  // a ragged last row
+  EXPECT_NE(message_of(f).find("s1_ndi.csv"), std::string::npos);
+
+  f = testing::synthetic_run();
+  f["certificate.json"] = R"({"config": "x"})";
+  EXPECT_NE(message_of(f).find("certificate.json"), std::string::npos);
+
+  f = testing::synthetic_run();
+  f.erase("summary.json");
+  EXPECT_NE(message_of(f).find("summary.json"), std::string::npos);
+}
+
+TEST(RunInputs, RefusesPathsOutsideTheRunDirectory) {
+  auto f = testing::synthetic_run();
+  auto s = nlohmann::json::parse(f["summary.json"]);
+  s["runs"][0]["csv"] = "../../etc/passwd";
+  f["summary.json"] = s.dump();
+  EXPECT_NE(message_of(f).find("inside the run directory"), std::string::npos);
+}
+
+TEST(RunInputs, LoadRunDirReadsWhatIsThere) {
+  const auto dir = std::filesystem::temp_directory_path() / ("qc_run_inputs_" + std::to_string(::getpid()));
+  std::filesystem::create_directories(dir);
+  for (const auto& [name, text] : testing::synthetic_run()) std::ofstream(dir / name) << text;
+  std::ofstream(dir / "certificate_x.json") << testing::synthetic_certificate(1);
+  std::ofstream(dir / ".certificate_y.json.tmp.1") << "garbage";  // a staged temporary is ignored
+  const auto in = load_run_dir(dir);
+  EXPECT_EQ(in.certificates.size(), 1u);
+  EXPECT_THROW(load_run_dir(dir / "nope"), InputError);
+  std::filesystem::remove_all(dir);
+}
+
+}  // namespace
+}  // namespace quadcert::reports
