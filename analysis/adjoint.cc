@@ -12,32 +12,66 @@ namespace {
 using controllers::ClosedLoopParams;
 using controllers::State;
 constexpr int kNx = controllers::kStateDim;
-constexpr int kNad = kNx + 3;  // AD directions: the 24 states, then d_p, d_q, d_r
-using Der = Eigen::Matrix<double, kNad, 1>;
-using AD = Eigen::AutoDiffScalar<Der>;
+constexpr int kNfull = kNx + 3;  // ∂/∂x (24 slots), then ∂/∂d_p, ∂/∂d_q, ∂/∂d_r
+using Der = Eigen::Matrix<double, kNfull, 1>;
+
+// The state slots the loop actually uses (the rest stay 0 and are constants for AD): x1, x2
+// always; λ with the auxiliary system; x̂2, d̂ with an observer; the command filter's slots.
+std::vector<int> active_slots(const ClosedLoopParams& p) {
+  std::vector<int> s;
+  auto add = [&](int from, int to) { for (int i = from; i < to; ++i) s.push_back(i); };
+  add(controllers::slot::kX1, controllers::slot::kLambda1);
+  if (p.has_aux()) add(controllers::slot::kLambda1, controllers::slot::kXhat2);
+  if (p.dhat == controllers::DisturbanceEstimate::kObserver) add(controllers::slot::kXhat2, controllers::slot::kX2df);
+  if (p.command_filter.enabled && p.controller != controllers::ControllerKind::kCcfntsm) add(controllers::slot::kX2df, kNx);
+  return s;
+}
 
 // out = abarᵀ ∂f/∂(x, d) (+ seedᵀ ∂r/∂(x, d) when seed is given), at (x, d): a vector-Jacobian
-// product from one forward-mode AD evaluation of closed_loop_rhs.
-Der vjp(const ClosedLoopParams& p, const model::ReferenceSample& ref, const State& x, const Vec3d& d,
-        const double* abar, const Vec3d* seed, ObjectiveKind kind) {
+// product from one forward-mode AD evaluation of closed_loop_rhs with W directions (the active
+// slots, then the 3 disturbance channels; W even so that Eigen vectorises the derivative
+// vectors; a spare direction stays 0).
+template <int W>
+Der vjp_w(const ClosedLoopParams& p, const std::vector<int>& active, const model::ReferenceSample& ref,
+          const State& x, const Vec3d& d, const double* abar, const Vec3d* seed, ObjectiveKind kind) {
+  using D = Eigen::Matrix<double, W, 1>;
+  using AD = Eigen::AutoDiffScalar<D>;
+  const int na = static_cast<int>(active.size());
   std::array<AD, kNx> xa, fa;
+  for (int i = 0; i < kNx; ++i) xa[static_cast<std::size_t>(i)] = AD(x[static_cast<std::size_t>(i)]);
+  for (int a = 0; a < na; ++a) {
+    const auto iu = static_cast<std::size_t>(active[static_cast<std::size_t>(a)]);
+    xa[iu] = AD(x[iu], W, a);
+  }
   Vec3<AD> da;
-  for (int i = 0; i < kNx; ++i) xa[static_cast<std::size_t>(i)] = AD(x[static_cast<std::size_t>(i)], kNad, i);
-  for (int j = 0; j < 3; ++j) da[j] = AD(d[j], kNad, kNx + j);
+  for (int j = 0; j < 3; ++j) da[j] = AD(d[j], W, na + j);
   controllers::Signals<AD> sig;
   controllers::closed_loop_rhs(p, ref, xa.data(), da, fa.data(), seed ? &sig : nullptr);
-  Der acc = Der::Zero();
+  D acc = D::Zero();
   for (int i = 0; i < kNx; ++i) {
     const double w = abar[i];
-    if (w != 0.0 && fa[static_cast<std::size_t>(i)].derivatives().size() == kNad)
+    if (w != 0.0 && fa[static_cast<std::size_t>(i)].derivatives().size() == W)
       acc.noalias() += w * fa[static_cast<std::size_t>(i)].derivatives();
   }
   if (seed) {
     const Vec3<AD> r = objective_signal(kind, sig, xa.data(), ref, da);
     for (int j = 0; j < 3; ++j)
-      if ((*seed)[j] != 0.0 && r[j].derivatives().size() == kNad) acc.noalias() += (*seed)[j] * r[j].derivatives();
+      if ((*seed)[j] != 0.0 && r[j].derivatives().size() == W) acc.noalias() += (*seed)[j] * r[j].derivatives();
   }
-  return acc;
+  Der out = Der::Zero();
+  for (int a = 0; a < na; ++a) out[active[static_cast<std::size_t>(a)]] = acc[a];
+  for (int j = 0; j < 3; ++j) out[kNx + j] = acc[na + j];
+  return out;
+}
+
+Der vjp(const ClosedLoopParams& p, const std::vector<int>& active, const model::ReferenceSample& ref, const State& x,
+        const Vec3d& d, const double* abar, const Vec3d* seed, ObjectiveKind kind) {
+  switch (active.size()) {
+    case 6: return vjp_w<10>(p, active, ref, x, d, abar, seed, kind);    // ndi / facm without λ
+    case 12: return vjp_w<16>(p, active, ref, x, d, abar, seed, kind);   // λ or observer
+    case 18: return vjp_w<22>(p, active, ref, x, d, abar, seed, kind);   // fdoacm
+    default: return vjp_w<28>(p, active, ref, x, d, abar, seed, kind);   // with the command filter
+  }
 }
 
 }  // namespace
@@ -45,6 +79,7 @@ Der vjp(const ClosedLoopParams& p, const model::ReferenceSample& ref, const Stat
 Rk4Adjoint::Rk4Adjoint(controllers::ClosedLoopParams loop, DisturbanceClass cls, ObjectiveParams obj)
     : loop_(std::move(loop)), cls_(std::move(cls)), obj_(obj) {
   configured_beta_ = obj_.beta;
+  active_ = active_slots(loop_);
   loop_.disturbance = model::DisturbanceParams{};
   throw_if_any(loop_.validate());
   throw_if_any(obj_.validate());
@@ -129,11 +164,12 @@ void Rk4Adjoint::backward(const Eigen::VectorXd& z, const std::vector<Vec3d>& se
   const ObjectiveKind kind = obj_.kind;
   const std::size_t n = t_.size();
   std::array<double, kNx> zero{};
+  static_assert(kNfull == Der::RowsAtCompileTime);
   std::array<double, kNx> a{}, ab{};
   // a = ∂Σ/∂x_K from the last grid point's signal
   {
     const Vec3d dK = cls_.value(z, t_[n - 1], K_ - 1);
-    const Der g = vjp(loop_, ref_grid_[n - 1], x_[n - 1], dK, zero.data(), &seed[n - 1], kind);
+    const Der g = vjp(loop_, active_, ref_grid_[n - 1], x_[n - 1], dK, zero.data(), &seed[n - 1], kind);
     for (int i = 0; i < kNx; ++i) a[static_cast<std::size_t>(i)] = g[i];
     add_d(g, t_[n - 1], K_ - 1);
   }
@@ -143,20 +179,20 @@ void Rk4Adjoint::backward(const Eigen::VectorXd& z, const std::vector<Vec3d>& se
     const Vec3d d1 = cls_.value(z, t, k), d2 = cls_.value(z, tm, k), d4 = cls_.value(z, te, k);
     // stage 4
     for (int i = 0; i < kNx; ++i) ab[static_cast<std::size_t>(i)] = h_ / 6.0 * a[static_cast<std::size_t>(i)];
-    const Der m4 = vjp(loop_, ref_grid_[ku + 1], y4_[ku], d4, ab.data(), nullptr, kind);
+    const Der m4 = vjp(loop_, active_, ref_grid_[ku + 1], y4_[ku], d4, ab.data(), nullptr, kind);
     add_d(m4, te, k);
     // stage 3
     for (int i = 0; i < kNx; ++i) ab[static_cast<std::size_t>(i)] = h_ / 3.0 * a[static_cast<std::size_t>(i)] + h_ * m4[i];
-    const Der m3 = vjp(loop_, ref_mid_[ku], y3_[ku], d2, ab.data(), nullptr, kind);
+    const Der m3 = vjp(loop_, active_, ref_mid_[ku], y3_[ku], d2, ab.data(), nullptr, kind);
     add_d(m3, tm, k);
     // stage 2
     for (int i = 0; i < kNx; ++i) ab[static_cast<std::size_t>(i)] = h_ / 3.0 * a[static_cast<std::size_t>(i)] + 0.5 * h_ * m3[i];
-    const Der m2 = vjp(loop_, ref_mid_[ku], y2_[ku], d2, ab.data(), nullptr, kind);
+    const Der m2 = vjp(loop_, active_, ref_mid_[ku], y2_[ku], d2, ab.data(), nullptr, kind);
     add_d(m2, tm, k);
     // stage 1, together with the objective's signal r_k = r(x_k, d(t_k))
     for (int i = 0; i < kNx; ++i) ab[static_cast<std::size_t>(i)] = h_ / 6.0 * a[static_cast<std::size_t>(i)] + 0.5 * h_ * m2[i];
     const bool seeded = seed[ku].squaredNorm() > 0.0;
-    const Der m1 = vjp(loop_, ref_grid_[ku], x_[ku], d1, ab.data(), seeded ? &seed[ku] : nullptr, kind);
+    const Der m1 = vjp(loop_, active_, ref_grid_[ku], x_[ku], d1, ab.data(), seeded ? &seed[ku] : nullptr, kind);
     add_d(m1, t, k);
     for (int i = 0; i < kNx; ++i) a[static_cast<std::size_t>(i)] += m1[i] + m2[i] + m3[i] + m4[i];
   }

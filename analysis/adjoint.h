@@ -19,7 +19,8 @@
 //   ∂Σ/∂x_k = a + μ1 + μ2 + μ3 + μ4 + (∂Σ/∂r_k) ∂r_k/∂x_k
 //   ∂Σ/∂z  += Σ_i ā_iᵀ ∂f/∂d(Y_i) ∂d(t_i)/∂z + (∂Σ/∂r_k) ∂r_k/∂d ∂d(t_k)/∂z
 // The Jacobians ∂f/∂(x, d) and ∂r/∂(x, d) come from forward-mode automatic differentiation
-// (Eigen's AutoDiffScalar, 27 directions: 24 states + 3 disturbance channels) of the same
+// (Eigen's AutoDiffScalar; one direction per state slot the loop uses — 18 for fdoacm — plus the
+// 3 disturbance channels) of the same
 // templated closed_loop_rhs the simulator runs, one evaluation per stage. Non-smooth terms take
 // their AD derivative (docs/worst_case.md: sat → 0/1, sign → 0, |·|^α and √|·| at 0 → 0).
 #pragma once
@@ -82,6 +83,7 @@ class Rk4Adjoint {
   long K_;
   double h_;
   double configured_beta_;
+  std::vector<int> active_;  // the state slots the loop uses (AD directions)
   std::vector<double> t_;
   std::vector<model::ReferenceSample> ref_grid_, ref_mid_;  // at t_k and t_k + h/2
   // last forward run

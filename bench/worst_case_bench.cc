@@ -1,0 +1,105 @@
+// Worst-case search on Scenario 2, FDOACM, N = 50 knots per channel, D = 10 rad/s², ϑ = 2π rad/s³,
+// T = 10 s, RK4 h ≈ 1 ms (the numbers go to docs/PERFORMANCE.md and docs/worst_case.md):
+//   BM_Simulation       one forward RK4 run of the discretised objective
+//   BM_Gradient         forward run + discrete adjoint (the gradient); counter `ratio` is the
+//                       gradient's cost in simulations
+//   BM_WorstCaseSearch  the whole search (screening, Ipopt starts, dopri5 confirmation, random search)
+#include <benchmark/benchmark.h>
+
+#include <random>
+
+#include "analysis/adjoint.h"
+#include "analysis/worst_case.h"
+
+namespace {
+
+using namespace quadcert;
+
+analysis::WorstCaseParams bench_params() {
+  analysis::WorstCaseParams p;
+  p.horizon = 10.0;
+  p.disturbance_class.knots = 50;
+  p.disturbance_class.bound = Vec3d::Constant(10.0);
+  p.disturbance_class.rate = Vec3d::Constant(6.283185307179586);
+  p.objective.kind = analysis::ObjectiveKind::kPeakError;
+  p.objective.after = 2.0;
+  p.dt = 1e-3;
+  p.starts = 2;
+  p.screen = 32;
+  p.max_iter = 60;
+  p.jobs = 1;
+  return p;
+}
+
+controllers::ClosedLoopParams scenario2_fdoacm() { return controllers::ClosedLoopParams{}; }  // defaults: Scenario 2, fdoacm
+
+analysis::Rk4Adjoint make_adjoint() {
+  const auto p = bench_params();
+  const long m = analysis::steps_per_interval(p.horizon, p.disturbance_class.knots, p.dt);
+  const double h = p.horizon / (p.disturbance_class.knots - 1.0) / static_cast<double>(m);
+  analysis::DisturbanceClass cls(p.disturbance_class, 0.0, p.horizon, h);
+  analysis::ObjectiveParams obj = p.objective;
+  obj.beta = 1e5;  // ≈ κ/E for E ≈ 1e-3 rad
+  return analysis::Rk4Adjoint(scenario2_fdoacm(), cls, obj);
+}
+
+void BM_Simulation(benchmark::State& state) {
+  auto adj = make_adjoint();
+  std::mt19937_64 rng(1);
+  Eigen::VectorXd z = adj.disturbance_class().bang_bang(rng);
+  double sink = 0;
+  for (auto _ : state) {
+    z[0] = -z[0];  // a new point: no cached run
+    sink += adj.evaluate(z, false).exact;
+  }
+  benchmark::DoNotOptimize(sink);
+  state.counters["grid_steps"] = static_cast<double>(adj.grid_steps());
+}
+BENCHMARK(BM_Simulation)->Unit(benchmark::kMillisecond)->MinTime(2.0);
+
+void BM_Gradient(benchmark::State& state) {
+  auto adj = make_adjoint();
+  std::mt19937_64 rng(1);
+  Eigen::VectorXd z = adj.disturbance_class().bang_bang(rng);
+  // the cost of one simulation, for the ratio
+  const auto t0 = std::chrono::steady_clock::now();
+  for (int i = 0; i < 5; ++i) {
+    z[0] = -z[0];
+    benchmark::DoNotOptimize(adj.evaluate(z, false).exact);
+  }
+  const double sim_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count() / 5;
+  double total = 0;
+  long n = 0;
+  for (auto _ : state) {
+    z[0] = -z[0];
+    const auto a = std::chrono::steady_clock::now();
+    benchmark::DoNotOptimize(adj.evaluate(z, true).gradient[0]);
+    total += std::chrono::duration<double>(std::chrono::steady_clock::now() - a).count();
+    ++n;
+  }
+  state.counters["params"] = static_cast<double>(adj.disturbance_class().size());
+  state.counters["ratio_vs_simulation"] = total / static_cast<double>(n) / sim_s;
+  state.counters["fd_would_cost_simulations"] = 2.0 * adj.disturbance_class().size();
+}
+BENCHMARK(BM_Gradient)->Unit(benchmark::kMillisecond)->MinTime(3.0);
+
+void BM_WorstCaseSearch(benchmark::State& state) {
+  const auto p = bench_params();
+  analysis::WorstCaseResult r;
+  for (auto _ : state) r = analysis::worst_case(scenario2_fdoacm(), p);
+  state.counters["objective_rad"] = r.objective;
+  state.counters["objective_true_rad"] = r.objective_true;
+  state.counters["start_objective_rad"] = r.start_objective;
+  state.counters["random_search_best_rad"] = r.random_search_best;
+  state.counters["simulations"] = static_cast<double>(r.simulations);
+  state.counters["gradients"] = static_cast<double>(r.gradients);
+  state.counters["iterations_total"] = r.iterations_total;
+  state.counters["confirmed"] = r.confirmed ? 1 : 0;
+  const double sim = r.sim_seconds / std::max(1L, r.simulations - r.screen_simulations);
+  state.counters["gradient_cost_ratio"] = r.gradients ? r.grad_seconds / static_cast<double>(r.gradients) / sim : 0;
+}
+BENCHMARK(BM_WorstCaseSearch)->Unit(benchmark::kSecond)->Iterations(1);
+
+}  // namespace
+
+BENCHMARK_MAIN();
