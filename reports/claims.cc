@@ -14,7 +14,8 @@ namespace {
 constexpr const char* kName[3] = {"roll", "pitch", "yaw"};
 
 std::string num(double v, int digits = 3) {
-  if (std::isnan(v)) return "never";
+  if (std::isinf(v) && v > 0) return "never";  // settle_time_within: never settles
+  if (std::isnan(v)) return "n/a";
   return fmt::format("{:.{}g}", v, digits);
 }
 nlohmann::json jnum(double v) { return std::isfinite(v) ? nlohmann::json(v) : nlohmann::json(nullptr); }
@@ -25,8 +26,16 @@ Verdict all_of(const std::vector<int>& oks) {
   if (std::find(oks.begin(), oks.end(), -1) != oks.end()) return Verdict::kUndetermined;
   return Verdict::kHolds;
 }
-int le(double a, double b) { return std::isnan(a) || std::isnan(b) ? -1 : (a <= b ? 1 : 0); }
-int lt(double a, double b) { return std::isnan(a) || std::isnan(b) ? -1 : (a < b ? 1 : 0); }
+// NaN (no data) is undetermined; +inf ("never settles") compares as a number, so a loop that
+// never settles fails "settles by X". Two infinities cannot be ranked: undetermined.
+int le(double a, double b) {
+  if (std::isnan(a) || std::isnan(b) || (std::isinf(a) && std::isinf(b))) return -1;
+  return a <= b ? 1 : 0;
+}
+int lt(double a, double b) {
+  if (std::isnan(a) || std::isnan(b) || (std::isinf(a) && std::isinf(b))) return -1;
+  return a < b ? 1 : 0;
+}
 
 double horizon_of(const RunSignals& r) { return r.t.empty() ? 0.0 : r.t.back(); }
 double t_begin(const RunSignals& r) { return r.t.empty() ? 0.0 : r.t.front(); }

@@ -14,12 +14,13 @@ bool in(double x, double t0, double t1) { return x >= t0 && x <= t1; }
 double settle_time_within(const std::vector<double>& t, const std::vector<double>& v, double band, double t0,
                           double t1) {
   assert(t.size() == v.size());
-  double settle = kNaN;
+  double settle = kNaN;  // stays NaN only when no sample lies in the window
   // Walk backwards from the window's end while the samples stay inside the band.
   for (std::size_t k = t.size(); k-- > 0;) {
     if (t[k] > t1) continue;
     if (t[k] < t0) break;
-    if (!(std::abs(v[k]) <= band)) return settle;
+    if (!(std::abs(v[k]) <= band))  // the window's last sample is outside: it never settles
+      return std::isnan(settle) ? std::numeric_limits<double>::infinity() : settle;
     settle = t[k];
   }
   return settle;

@@ -8,7 +8,8 @@
 namespace quadcert::reports {
 
 /// First time s in [t0, t1] such that |v(t_i)| <= band for every sample with s <= t_i <= t1.
-/// NaN when the last sample of the window is outside the band (or the window is empty).
+/// +infinity when the last sample of the window is outside the band (it never settles: a failure,
+/// not a missing value); NaN only when the window holds no sample.
 double settle_time_within(const std::vector<double>& t, const std::vector<double>& v, double band, double t0,
                           double t1);
 

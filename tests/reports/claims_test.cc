@@ -171,7 +171,7 @@ TEST(Claims, NotSettlingIsNotAPass) {
   const auto& c = find(evaluate_claims(in), "S2.converge");
   EXPECT_EQ(c.verdict, Verdict::kFails);
   EXPECT_TRUE(c.values["fdoacm"][0].is_null());
-  EXPECT_NE(c.measured.find("never"), std::string::npos);
+  EXPECT_NE(c.measured.find("never"), std::string::npos) << c.measured;
 }
 
 TEST(Claims, JsonCarriesVerdictText) {

@@ -13,6 +13,29 @@ namespace {
 
 std::string page(const FileTexts& f) { return render_report_html(parse_run_inputs(f, "run")); }
 
+/// The page with every <script ...>body</script> body removed (tags kept). Done by hand: a
+/// std::regex such as <script[^>]*>[\s\S]*?</script> recurses once per character matched in
+/// libstdc++ and overflows the stack on the ~700 KB inlined bundle (the former SEGFAULT here).
+std::string without_script_bodies(const std::string& h) {
+  std::string out;
+  std::size_t pos = 0;
+  for (;;) {
+    const std::size_t open = h.find("<script", pos);
+    if (open == std::string::npos) break;
+    const std::size_t gt = h.find('>', open);
+    if (gt == std::string::npos) break;
+    out.append(h, pos, gt + 1 - pos);
+    const std::size_t close = h.find("</script>", gt);
+    if (close == std::string::npos) {  // unterminated: drop the rest, the check below sees no body
+      pos = h.size();
+      break;
+    }
+    pos = close;
+  }
+  out.append(h, pos, std::string::npos);
+  return out;
+}
+
 TEST(HtmlReport, BuiltWithTheFrontEndBundle) {
   ASSERT_TRUE(web::available()) << "reports/web/node_modules was missing when cmake ran: (cd reports/web && npm ci)";
   EXPECT_NE(web::script().find("uPlot"), std::string_view::npos);
@@ -28,7 +51,7 @@ TEST(HtmlReport, NoNetworkResourceReference) {
   std::smatch m;
   // The bundle builds elements in JS; look at the page's own markup (everything but scripts)
   // for attributes, and at everything for url(...) and @import.
-  std::string markup = std::regex_replace(h, std::regex(R"(<script[^>]*>[\s\S]*?</script>)"), "<script></script>");
+  std::string markup = without_script_bodies(h);
   EXPECT_FALSE(std::regex_search(markup, m, attr)) << "resource reference: " << m.str();
   EXPECT_EQ(markup.find("<link"), std::string::npos);
   EXPECT_EQ(markup.find("<script src"), std::string::npos);

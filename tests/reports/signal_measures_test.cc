@@ -22,8 +22,11 @@ TEST(SettleTimeWithin, FirstTimeAfterWhichTheSignalStaysInTheBand) {
   v[800] = 0.5;
   EXPECT_NEAR(settle_time_within(t, v, 0.01, 0, 10), 8.01, 1e-9);
   EXPECT_NEAR(settle_time_within(t, v, 0.01, 0, 7.0), 4.61, 1e-9);
-  // Outside the band at the window's end: never.
-  EXPECT_TRUE(std::isnan(settle_time_within(t, v, 0.01, 0, 8.0)));
+  // Outside the band at the window's end: never (+inf, so that "settles by X" fails).
+  const double never = settle_time_within(t, v, 0.01, 0, 8.0);
+  EXPECT_TRUE(std::isinf(never) && never > 0);
+  // No sample in the window: undetermined (NaN).
+  EXPECT_TRUE(std::isnan(settle_time_within(t, v, 0.01, 20.0, 30.0)));
 }
 
 TEST(LastTimeAbove, NaNWhenNeverAbove) {
