@@ -6,6 +6,7 @@
 #include <memory>
 
 #include "apps/certify_run.h"
+#include "apps/cli_flags.h"
 #include "apps/commands.h"
 #include "apps/config.h"
 #include "apps/exit_codes.h"
@@ -28,7 +29,8 @@ void add_certify(CLI::App& app, CommandResult& result) {
   sub->add_option("--require", o->require,
                   "comma-separated checks that must hold: forms (printed, optimised, sound), all, none, ids "
                   "(T2.Pi), prefixes (T1s.*), id:channel (T2.Pi:q), '-' to exclude; replaces certify.require");
-  sub->add_option("--samples", o->samples, "direct-check samples (default: certify.direct.samples, 20000)");
+  sub->add_option("--samples", o->samples, "direct-check samples (default: certify.direct.samples, 20000)")
+      ->check(flags::integer(1, 100000000));
   sub->callback([o, &result] {
     config::Config cfg = config::load_config(o->config);
     CertifyOptions opts;

@@ -19,6 +19,7 @@
 #include <thread>
 
 #include "analysis/metrics.h"
+#include "apps/cli_flags.h"
 #include "apps/commands.h"
 #include "apps/config.h"
 #include "apps/exit_codes.h"
@@ -110,7 +111,7 @@ void add_reproduce(CLI::App& app, CommandResult& result) {
   sub->add_option("--out", o->out, "output directory (index.html, summary.json, CSVs)")->capture_default_str();
   sub->add_option("--jobs", o->jobs, "simulations run in parallel (results do not depend on it)")
       ->capture_default_str()
-      ->check(CLI::Range(1, 64));
+      ->check(flags::integer(1, 64));
   sub->add_option("--configs", o->configs, "directory holding paper_s1.yaml, paper_s2.yaml, paper_fig3.yaml")
       ->capture_default_str();
   sub->callback([o, &result] {

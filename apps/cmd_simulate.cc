@@ -5,6 +5,7 @@
 #include <memory>
 
 #include "analysis/metrics.h"
+#include "apps/cli_flags.h"
 #include "apps/commands.h"
 #include "apps/config.h"
 #include "apps/exit_codes.h"
@@ -25,7 +26,8 @@ void add_simulate(CLI::App& app, CommandResult& result) {
   sub->add_option("--controller", o->controller,
                   "which run of the file to simulate: ndi, facm, fdoacm or ccfntsm (default: the first run)");
   sub->add_option("--out", o->out, "output directory (trajectory.csv, summary.json)")->capture_default_str();
-  sub->add_option("--dt-out", o->dt_out, "output step in seconds (default: simulation.output_dt, 0.001)");
+  sub->add_option("--dt-out", o->dt_out, "output step in seconds (default: simulation.output_dt, 0.001)")
+      ->check(flags::positive());
   sub->callback([o, &result] {
     config::Config cfg = config::load_config(o->config);
     if (!o->controller.empty() && o->controller != "ndi" && o->controller != "facm" && o->controller != "fdoacm" &&

@@ -7,10 +7,12 @@
 #include <fmt/format.h>
 
 #include <iostream>
+#include <limits>
 #include <memory>
 #include <sstream>
 
 #include "analysis/worst_case.h"
+#include "apps/cli_flags.h"
 #include "apps/commands.h"
 #include "apps/config.h"
 #include "apps/exit_codes.h"
@@ -61,13 +63,20 @@ void add_worst_case(CLI::App& app, CommandResult& result) {
   sub->add_option("--controller", o->controller, "run to stress: ndi, facm, fdoacm or ccfntsm (default: worst_case.controller, else the first run)");
   sub->add_option("--objective", o->objective,
                   "peak_error, ise, peak_observer_error, time_saturated or min_saturation_margin (default: worst_case.objective)");
-  sub->add_option("--knots", o->knots, "knots per channel N (default: worst_case.class.knots)");
-  sub->add_option("--starts", o->starts, "Ipopt starts (default: worst_case.starts)");
-  sub->add_option("--screen", o->screen, "class samples screened for the start points (default: worst_case.screen)");
-  sub->add_option("--max-iter", o->max_iter, "Ipopt iterations per start (default: worst_case.max_iter)");
-  sub->add_option("--jobs", o->jobs, "worker processes (default: worst_case.jobs); the result does not depend on it");
-  sub->add_option("--seed", o->seed, "seed of the start points and of the random search (default: worst_case.seed)");
-  sub->add_option("--horizon", o->horizon, "horizon T in seconds (default: worst_case.horizon, else simulation.horizon)");
+  sub->add_option("--knots", o->knots, "knots per channel N (default: worst_case.class.knots)")
+      ->check(flags::integer(2, 100000));
+  sub->add_option("--starts", o->starts, "Ipopt starts (default: worst_case.starts)")
+      ->check(flags::integer(1, 10000));
+  sub->add_option("--screen", o->screen, "class samples screened for the start points (default: worst_case.screen)")
+      ->check(flags::integer(0, 1000000));
+  sub->add_option("--max-iter", o->max_iter, "Ipopt iterations per start (default: worst_case.max_iter)")
+      ->check(flags::integer(0, 100000));
+  sub->add_option("--jobs", o->jobs, "worker processes (default: worst_case.jobs); the result does not depend on it")
+      ->check(flags::integer(1, 1024));
+  sub->add_option("--seed", o->seed, "seed of the start points and of the random search (default: worst_case.seed)")
+      ->check(flags::integer(0, std::numeric_limits<long>::max()));
+  sub->add_option("--horizon", o->horizon, "horizon T in seconds (default: worst_case.horizon, else simulation.horizon)")
+      ->check(flags::positive());
   sub->add_option("--out", o->out, "output directory")->capture_default_str();
   sub->callback([o, &result] {
     const config::Config cfg = config::load_config(o->config);

@@ -2,6 +2,7 @@
 
 #include <pthread.h>
 #include <signal.h>
+#include <sys/prctl.h>
 #include <unistd.h>
 
 #include <cstdio>
@@ -41,6 +42,20 @@ void watch(sigset_t set) {
     left -= static_cast<std::size_t>(n);
   }
   ::_exit(kExitInterrupted);
+}
+
+// Forked worker processes (the worst-case search's pool, analysis/worst_case.cc) inherit the
+// blocked SIGINT/SIGTERM but not the watcher thread, so a signal would never end them. They
+// write only to pipes, never to files, and they must not outlive the command: each one is
+// killed as soon as its parent dies (PR_SET_PDEATHSIG), and keeps SIGINT/SIGTERM blocked, so
+// that a Ctrl-C to the whole process group ends the parent through its watcher (exit 130 and
+// the message) rather than the workers first (which the parent would report as a failure).
+pid_t g_forking_parent = 0;
+void before_fork() { g_forking_parent = ::getpid(); }
+void in_forked_child() {
+  // async-signal-safe calls only: the parent may be multithreaded
+  ::prctl(PR_SET_PDEATHSIG, SIGKILL);
+  if (::getppid() != g_forking_parent) ::_exit(kExitInterrupted);  // the parent is already gone
 }
 
 }  // namespace
@@ -92,6 +107,7 @@ void install(int argc, char** argv) {
   sigaddset(&set, SIGINT);
   sigaddset(&set, SIGTERM);
   if (pthread_sigmask(SIG_BLOCK, &set, nullptr) != 0) return;  // keep the default behaviour
+  ::pthread_atfork(before_fork, nullptr, in_forked_child);
   std::thread(watch, set).detach();
 }
 

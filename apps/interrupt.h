@@ -8,7 +8,9 @@
 // run did not finish on stderr, and ends the process with exit code 130.
 //
 // Child processes inherit a blocked signal mask across exec: a command that starts one must
-// unblock SIGINT/SIGTERM in the child (posix_spawnattr_setsigmask).
+// unblock SIGINT/SIGTERM in the child (posix_spawnattr_setsigmask). A forked worker (no exec)
+// keeps them blocked and is killed when its parent exits (pthread_atfork + PR_SET_PDEATHSIG),
+// so no worker outlives an interrupted command.
 #pragma once
 
 #include <string>

@@ -375,7 +375,11 @@ bool YamlMap::get(const std::string& key, Vec3d& dst, bool required) {
   }
   Vec3d v;
   bool ok = true;
-  for (int j = 0; j < 3; ++j) ok = number((*n)[static_cast<std::size_t>(j)], index_field(f, j), v[j]) && ok;
+  for (int j = 0; j < 3; ++j) {
+    const YAML::Node e = (*n)[static_cast<std::size_t>(j)];
+    r_.locations()[index_field(f, j)] = {e.Mark().line + 1, e.Mark().column + 1};  // range rules point at the element
+    ok = number(e, index_field(f, j), v[j]) && ok;
+  }
   if (ok) dst = v;
   return ok;
 }
@@ -390,7 +394,11 @@ bool YamlMap::get(const std::string& key, std::vector<double>& dst, bool require
   }
   std::vector<double> v(n->size());
   bool ok = true;
-  for (std::size_t i = 0; i < n->size(); ++i) ok = number((*n)[i], index_field(f, static_cast<int>(i)), v[i]) && ok;
+  for (std::size_t i = 0; i < n->size(); ++i) {
+    const std::string fi = index_field(f, static_cast<int>(i));
+    r_.locations()[fi] = {(*n)[i].Mark().line + 1, (*n)[i].Mark().column + 1};
+    ok = number((*n)[i], fi, v[i]) && ok;
+  }
   if (ok) dst = v;
   return ok;
 }

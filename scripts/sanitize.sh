@@ -1,20 +1,30 @@
 #!/usr/bin/env bash
-# Builds the whole tree with AddressSanitizer + UndefinedBehaviorSanitizer (QUADCERT_SANITIZE=ON)
-# in build-asan/ and runs the whole test suite under them (docs/ROBUSTNESS.md).
+# Builds the whole project (libraries, quadcert, tests, benchmarks) with AddressSanitizer +
+# UndefinedBehaviorSanitizer (QUADCERT_SANITIZE=ON: -fsanitize=address,undefined
+# -fno-sanitize-recover=undefined) in build-sanitize/ and runs the whole ctest suite under them
+# (docs/ROBUSTNESS.md, "Sanitizers").
 #   scripts/sanitize.sh [extra ctest args...]
-# Any sanitizer report fails the test that triggered it (halt_on_error); the script exits
-# non-zero when configure, build or any test fails, and ends with ctest's summary line.
-# Environment: QUADCERT_ASAN_BUILD (build dir), JOBS (parallelism, default 2).
+# Any sanitizer report fails (exit status 86, distinct from every quadcert exit code): ASan/LSan halt on the first error, UBSan aborts on the first runtime
+# error (no recovery), the test that triggered it fails, and the script additionally scans the
+# whole ctest log for reports (a report in a child process whose exit status a test ignores still
+# fails the script). Exits non-zero when configure, build or any test fails.
+# Environment: QUADCERT_SANITIZE_BUILD (build dir), JOBS (parallelism, default 2), CXX (compiler;
+# default the system c++, i.e. GCC 12 on Debian 12; clang++ works as well).
 set -uo pipefail
 root="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
-build="${QUADCERT_ASAN_BUILD:-$root/build-asan}"
+build="${QUADCERT_SANITIZE_BUILD:-$root/build-sanitize}"
 jobs="${JOBS:-2}"
 mkdir -p "$build"
+t0=$(date +%s)
 
+gen=()
+if command -v ninja >/dev/null && [ ! -f "$build/Makefile" ]; then gen=(-G Ninja); fi
 echo "sanitize: configuring $build (ASan + UBSan)"
-# -O1 -g1: sanitizer reports with line numbers, a build that fits 2 cores, tests at usable speed
-if ! cmake -S "$root" -B "$build" -DCMAKE_BUILD_TYPE=Release -DCMAKE_CXX_FLAGS_RELEASE="-O1 -g1" \
-     -DQUADCERT_SANITIZE=ON -DQUADCERT_BUILD_TESTS=ON -DQUADCERT_BUILD_BENCH=OFF >"$build/configure.log" 2>&1; then
+# -O1 -g1: reports with line numbers, a build that fits 2 cores, tests at usable speed.
+# -DNDEBUG is kept off so that assert()s are checked as well.
+if ! cmake -S "$root" -B "$build" "${gen[@]}" -DCMAKE_BUILD_TYPE=Release -DCMAKE_CXX_FLAGS_RELEASE="-O1 -g1" \
+     -DQUADCERT_SANITIZE=ON -DQUADCERT_WERROR=ON -DQUADCERT_BUILD_TESTS=ON -DQUADCERT_BUILD_BENCH=ON \
+     >"$build/configure.log" 2>&1; then
   cat "$build/configure.log" >&2; echo "sanitize: configure failed" >&2; exit 1
 fi
 
@@ -28,8 +38,8 @@ leak:libopen-pal
 leak:libmpi
 leak:libhwloc
 SUPP
-export ASAN_OPTIONS="${ASAN_OPTIONS:-detect_leaks=1:detect_stack_use_after_return=1:strict_init_order=1:check_initialization_order=1:halt_on_error=1}"
-export UBSAN_OPTIONS="${UBSAN_OPTIONS:-print_stacktrace=1:halt_on_error=1}"
+export ASAN_OPTIONS="${ASAN_OPTIONS:-detect_leaks=1:detect_stack_use_after_return=1:strict_init_order=1:check_initialization_order=1:halt_on_error=1:abort_on_error=0:exitcode=86}"
+export UBSAN_OPTIONS="${UBSAN_OPTIONS:-print_stacktrace=1:halt_on_error=1:exitcode=86}"
 export LSAN_OPTIONS="${LSAN_OPTIONS:-suppressions=$build/lsan.supp}"
 
 echo "sanitize: building (-j$jobs), log in $build/build.log"
@@ -38,12 +48,20 @@ if ! cmake --build "$build" -j"$jobs" >"$build/build.log" 2>&1; then
   grep -E "error|Error" "$build/build.log" | head -40 >&2
   echo "sanitize: build failed (see $build/build.log)" >&2; exit 1
 fi
-echo "sanitize: built in $(( $(date +%s) - start )) s; running the test suite"
+built=$(( $(date +%s) - start ))
+echo "sanitize: built in $built s; running the test suite"
+# The install test configures a downstream project against the instrumented static libraries; it
+# must link the sanitizer runtimes too (CMake takes LDFLAGS for a fresh build tree).
+export LDFLAGS="${LDFLAGS:-} -fsanitize=address,undefined"
 cd "$build" || exit 1
+start=$(date +%s)
 ctest --output-on-failure -j"$jobs" --timeout 1800 "$@" 2>&1 | tee "$build/ctest.log"
 rc=${PIPESTATUS[0]}
-if grep -qE "ERROR: (AddressSanitizer|LeakSanitizer)|runtime error:" "$build/ctest.log"; then
+if grep -qE "ERROR: (AddressSanitizer|LeakSanitizer)|runtime error:|SUMMARY: (Address|UndefinedBehavior|Leak)Sanitizer" \
+     "$build/ctest.log"; then
+  grep -nE "ERROR: (AddressSanitizer|LeakSanitizer)|runtime error:" "$build/ctest.log" | head -20 >&2
   echo "sanitize: sanitizer reports found in $build/ctest.log" >&2
   rc=1
 fi
+echo "sanitize: build $built s, tests $(( $(date +%s) - start )) s, total $(( $(date +%s) - t0 )) s, exit $rc"
 exit "$rc"

@@ -3,9 +3,11 @@
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <filesystem>
 #include <regex>
 
+#include "apps/cli_flags.h"
 #include "apps/interrupt.h"
 #include "model/errors.h"
 #include "reports/output_dir.h"
@@ -82,11 +84,24 @@ TEST_F(Cli, MissingOrUnreadableConfig) {
   EXPECT_THAT(r.err, HasSubstr("is a directory"));
 }
 
+// 1-based line and column of the first occurrence of `needle` in `text`.
+std::pair<int, int> position_of(const std::string& text, const std::string& needle) {
+  const auto at = text.find(needle);
+  if (at == std::string::npos) return {0, 0};
+  const auto line_start = text.rfind('\n', at);
+  const int line = 1 + static_cast<int>(std::count(text.begin(), text.begin() + static_cast<std::ptrdiff_t>(at), '\n'));
+  const int column = static_cast<int>(at - (line_start == std::string::npos ? 0 : line_start + 1)) + 1;
+  return {line, column};
+}
+
 TEST_F(Cli, OneProblemIsOneLineManyAreAList) {
-  auto r = refused({"simulate", config("a.yaml", s2_with("C1: [3.75, 3.75, 3.75]", "C1: [3.75, -1, 3.75]")).string(),
-                    "--out", (dir_ / "out").string()},
-                   2);
-  EXPECT_EQ(r.err, "error: controller.C1[1] = -1: must be a finite number > 0 (line 26, column 7)\n");
+  // the position is that of the offending element in the file as edited (not a hard-coded line)
+  const std::string text = s2_with("C1: [3.75, 3.75, 3.75]", "C1: [3.75, -1, 3.75]");
+  const auto [line, column] = position_of(text, "-1, 3.75]");
+  ASSERT_GT(line, 0);
+  auto r = refused({"simulate", config("a.yaml", text).string(), "--out", (dir_ / "out").string()}, 2);
+  EXPECT_EQ(r.err, "error: controller.C1[1] = -1: must be a finite number > 0 (line " + std::to_string(line) +
+                       ", column " + std::to_string(column) + ")\n");
   r = refused({"simulate", config("b.yaml", s2_with("m: 99", "m: 98") + "extra: 1\n").string(), "--out", (dir_ / "out").string()}, 2);
   EXPECT_THAT(r.err, HasSubstr("error: 2 problems in the input:\n"));
   EXPECT_THAT(r.err, HasSubstr("  extra: unknown key"));
@@ -126,6 +141,56 @@ TEST_F(Cli, DtOutRejectsNegativeAndNaN) {
     EXPECT_TRUE(files_under(dir_ / "out").empty()) << bad;
     fs::remove_all(dir_ / "out");
   }
+}
+
+// Every numeric flag of every subcommand: refused while the command line is parsed (before
+// any file is read or written), exit 2, one line naming the flag, the value and the rule.
+// (`report` has no numeric flag.)
+TEST_F(Cli, EveryNumericFlagOfEverySubcommandIsValidated) {
+  struct Case {
+    std::vector<std::string> cmd;  // subcommand and its required arguments
+    std::string flag, rule;
+    std::vector<std::string> bad;
+  };
+  const std::string s2 = kS2.string();
+  const std::vector<std::string> reals = {"-1", "-0.5", "0", "nan", "NaN", "inf", "-inf", "1e999", "0x10", "1,5", "abc", ""};
+  const std::vector<Case> cases = {
+      {{"simulate", s2}, "--dt-out", "must be a finite number > 0", reals},
+      {{"certify", s2}, "--samples", "must be a whole number in [1, 100000000]", {"0", "-1", "-5", "1.5", "1e3", "0x10", "nan", "999999999999999999999", ""}},
+      {{"reproduce"}, "--jobs", "must be a whole number in [1, 64]", {"0", "-1", "65", "2.0", "nan", "010x"}},
+      {{"worst-case", s2}, "--knots", "must be a whole number in [2, 100000]", {"-1", "1", "100001", "nan", "1e2"}},
+      {{"worst-case", s2}, "--starts", "must be a whole number in [1, 10000]", {"-1", "0", "10001", "inf"}},
+      {{"worst-case", s2}, "--screen", "must be a whole number in [0, 1000000]", {"-1", "1000001", "x"}},
+      {{"worst-case", s2}, "--max-iter", "must be a whole number in [0, 100000]", {"-1", "100001", "0.5"}},
+      {{"worst-case", s2}, "--jobs", "must be a whole number in [1, 1024]", {"-1", "0", "1025", "nan"}},
+      {{"worst-case", s2}, "--seed", "must be a whole number in [0, ", {"-1", "-2", "1.5", "0x7", "99999999999999999999"}},
+      {{"worst-case", s2}, "--horizon", "must be a finite number > 0", {"-1", "0", "nan", "inf", "1e999"}},
+  };
+  for (const Case& c : cases) {
+    for (const std::string& v : c.bad) {
+      auto args = c.cmd;
+      args.insert(args.end(), {c.flag, v, "--out", (dir_ / "out").string()});
+      const auto r = run(args);
+      const std::string what = c.cmd[0] + " " + c.flag + " '" + v + "'";
+      EXPECT_EQ(r.exit_code, 2) << what << " was not refused: " << r.err;
+      EXPECT_EQ(std::count(r.err.begin(), r.err.end(), '\n'), 1) << what << ": " << r.err;
+      EXPECT_THAT(r.err, HasSubstr("error: " + c.flag)) << what;
+      EXPECT_THAT(r.err, HasSubstr(c.rule)) << what;
+      EXPECT_FALSE(fs::exists(dir_ / "out")) << what << ": something was written";
+      fs::remove_all(dir_ / "out");
+    }
+  }
+}
+
+// The validators accept what they should (the flags' boundaries are inclusive where stated).
+TEST(CliFlags, AcceptedValues) {
+  for (const char* v : {"1", "0.001", "+2.5", ".5", "1e-3", "1E+2", "10"}) EXPECT_EQ(apps::flags::check_number(v, 0, false, 1e300), "") << v;
+  EXPECT_EQ(apps::flags::check_number("0", 0, true, 1), "");
+  EXPECT_EQ(apps::flags::check_number("1", 0, true, 1), "");
+  EXPECT_NE(apps::flags::check_number("1.0000001", 0, true, 1), "");
+  EXPECT_NE(apps::flags::check_number("1e-400", 0, false, 1e300), "");  // underflows to 0
+  for (const char* v : {"0", "7", "-3", "64"}) EXPECT_EQ(apps::flags::check_integer(v, -3, 64), "") << v;
+  for (const char* v : {"65", "-4", "+1", "1.0", " 1", "1 ", "", "-"}) EXPECT_NE(apps::flags::check_integer(v, -3, 64), "") << v;
 }
 
 TEST_F(Cli, OutIsAFile) {
@@ -239,6 +304,10 @@ TEST(OutputDir, RefusesNamesOutsideTheDirectory) {
 }
 
 TEST(OutputDir, AbandonRemovesStagedFilesAndBlocksLaterWrites) {
+  // The registry is process-wide: with the default ("fast", fork-only) style the child would
+  // inherit the files that earlier tests of this executable committed. "threadsafe" re-runs the
+  // executable for this test alone, so the counts below are this test's own.
+  GTEST_FLAG_SET(death_test_style, "threadsafe");
   const fs::path d = scratch_dir("outputdir_abandon");
   EXPECT_EXIT(
       {
@@ -248,12 +317,14 @@ TEST(OutputDir, AbandonRemovesStagedFilesAndBlocksLaterWrites) {
         reports::OutputDir out(d / "o");
         out.write("a.csv", "partial");
         const auto rep = reports::abandon_all_staged();
-        const bool ok = rep.removed.size() == 1 && rep.committed.size() == 1 && files_under(d / "o").empty();
+        // (checked here: the re-run executable has its own scratch directory)
+        const bool ok = rep.removed.size() == 1 && rep.committed.size() == 1 && files_under(d / "o").empty() &&
+                        read_file(d / "done/kept.txt") == "k";
         std::fprintf(stderr, "%s", apps::interrupt::message(SIGTERM, rep.removed, rep.committed).c_str());
+        fs::remove_all(d);
         std::_Exit(ok ? 7 : 1);
       },
       ::testing::ExitedWithCode(7), "removed 1 partial output file.*\n.*1 output file\\(s\\) completed before the interrupt are kept");
-  EXPECT_EQ(read_file(d / "done/kept.txt"), "k");
   fs::remove_all(d);
 }
 

@@ -147,7 +147,7 @@ TEST(Config, RangesAndCrossFieldRulesAllAtOnce) {
   EXPECT_THAT(s, HasSubstr("controller.C1[0] = -1: must be a finite number > 0"));
   EXPECT_THAT(s, HasSubstr("observer.A1[0] = 0"));
   EXPECT_THAT(s, HasSubstr("runs[0].dhat = zero: fdoacm uses its observer"));
-  EXPECT_THAT(s, HasSubstr("simulation.output_dt = 1e-06: horizon / output_dt = 100000000 rows exceeds the cap"));
+  EXPECT_THAT(s, HasSubstr("simulation.output_dt = 1e-06: horizon / output_dt = 1e+08 rows exceeds the cap of 5000000"));
   // every problem located in the file
   for (const Problem& p : ps) EXPECT_GT(p.line, 0) << p.str();
 }
