@@ -1,6 +1,7 @@
 // Closed-loop simulation throughput (issue 2's performance bar; results in docs/PERFORMANCE.md).
 #include <benchmark/benchmark.h>
 
+#include <cmath>
 #include <thread>
 #include <vector>
 
@@ -18,13 +19,14 @@ ClosedLoopParams scenario2_fdoacm() {
   return p;
 }
 
-// One 10-s Scenario-2 FDOACM run at rtol 1e-8; `output_dt` = 0 records nothing (metrics-only use,
-// e.g. Monte Carlo), 1e-3 records the 10,001 rows `simulate` writes.
+// One 10-s Scenario-2 FDOACM run at rtol 10^-range(1) (atol 100× smaller); `output_dt` = 0 (range(0)
+// = 0) records nothing (metrics-only use, e.g. Monte Carlo), 1e-3 records the 10,001 rows `simulate`
+// writes. The CPU time of the 1e-6 case bounds the Monte-Carlo throughput per core.
 void BM_Scenario2Fdoacm(benchmark::State& state) {
   const ClosedLoopParams p = scenario2_fdoacm();
   SimulationParams s;
-  s.integrator.rtol = 1e-8;
-  s.integrator.atol = 1e-10;
+  s.integrator.rtol = std::pow(10.0, -static_cast<double>(state.range(1)));
+  s.integrator.atol = s.integrator.rtol * 1e-2;
   s.output_dt = state.range(0) == 0 ? 0.0 : 1e-3;
   long evals = 0;
   for (auto _ : state) {
@@ -34,7 +36,7 @@ void BM_Scenario2Fdoacm(benchmark::State& state) {
   }
   state.counters["rhs_evals"] = static_cast<double>(evals);
 }
-BENCHMARK(BM_Scenario2Fdoacm)->Arg(0)->Arg(1)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_Scenario2Fdoacm)->Args({0, 8})->Args({1, 8})->Args({0, 6})->Unit(benchmark::kMillisecond);
 
 // Monte-Carlo throughput: independent runs at rtol 1e-6 on `threads` cores (no output recorded).
 void BM_MonteCarlo(benchmark::State& state) {
