@@ -252,11 +252,9 @@ bool write_all(int fd, const char* p, std::size_t n) {
   return true;
 }
 
-// Runs task(0..n−1) and returns their results in index order. With jobs > 1 the tasks run in
-// `jobs` forked worker processes (worker w takes w, w + jobs, …): Ipopt's MUMPS is not
-// thread-safe, processes are. Each task depends only on its index, so the results do not depend
-// on `jobs`.
-std::vector<std::string> parallel_map(int n, int jobs, const std::function<std::string(int)>& task) {
+}  // namespace
+
+std::vector<std::string> process_map(int n, int jobs, const std::function<std::string(int)>& task) {
   std::vector<std::string> out(static_cast<std::size_t>(n));
   const int w = std::min(jobs, n);
   if (w <= 1) {
@@ -328,6 +326,8 @@ std::vector<std::string> parallel_map(int n, int jobs, const std::function<std::
   return out;
 }
 
+namespace {
+
 // A better value in the search's sense (strict: ties keep the earlier, lower-index one).
 bool better(double a, double b, double sense) { return sense * a > sense * b; }
 
@@ -397,8 +397,12 @@ StartResult run_ipopt_start(Rk4Adjoint& adj, const Eigen::VectorXd& z0, int max_
   }
   out.start_exact = ev0.exact;
   // β of the soft maximum relative to the start point's value (ObjectiveParams::sharpness); the
-  // same rule for every start, whichever process runs it
-  adj.set_beta(user_beta > 0 ? user_beta : adj.objective().beta_for(adj.objective().scale_of(ev0.exact)));
+  // same rule for every start, whichever process runs it. beta_for() returns a β that is already
+  // set as is, so the rule starts from the configured β, not from the previous start's (that made
+  // every start after the first in one process depend on the one before: --jobs 1 and 2 disagreed)
+  ObjectiveParams rule = adj.objective();
+  rule.beta = user_beta;
+  adj.set_beta(rule.beta_for(rule.scale_of(ev0.exact)));
   // ∇Σ at the start (the cached run plus one adjoint sweep): the objective is scaled so that its
   // largest partial derivative is 1 — Ipopt's first L-BFGS step (B0 = I) then moves a knot by
   // O(1) rad/s², and its barrier terms neither swamp nor vanish against the objective.
@@ -526,7 +530,7 @@ WorstCaseResult worst_case(const controllers::ClosedLoopParams& loop, const Wors
       return w.buf;
     };
     std::vector<std::pair<double, long>> ranked;  // (−sense·E, index): ascending = best first
-    for (const std::string& blob : parallel_map(chunks, p.jobs, screen_task)) {
+    for (const std::string& blob : process_map(chunks, p.jobs, screen_task)) {
       Reader rd{blob};
       while (rd.pos < blob.size()) {
         const long i = rd.l();
@@ -562,7 +566,7 @@ WorstCaseResult worst_case(const controllers::ClosedLoopParams& loop, const Wors
     say(line);
     return encode(r);
   };
-  for (const std::string& blob : parallel_map(n_starts, p.jobs, start_task)) res.starts.push_back(decode_start(blob));
+  for (const std::string& blob : process_map(n_starts, p.jobs, start_task)) res.starts.push_back(decode_start(blob));
   res.ipopt_wall_s = seconds_since(ipopt0);
   res.simulations = res.screen_simulations;
   for (const StartResult& s : res.starts) {
@@ -638,7 +642,7 @@ WorstCaseResult worst_case(const controllers::ClosedLoopParams& loop, const Wors
     };
     long best_i = -1;
     double best = 0;
-    for (const std::string& blob : parallel_map(chunks, p.jobs, chunk_task)) {
+    for (const std::string& blob : process_map(chunks, p.jobs, chunk_task)) {
       Reader rd{blob};
       const long i = rd.l();
       const double v = rd.d();

@@ -135,6 +135,13 @@ StartResult run_ipopt_start(Rk4Adjoint& adj, const Eigen::VectorXd& z0, int max_
                             std::string kind,
                             const std::vector<std::pair<std::string, std::string>>& ipopt_options = {});
 
+/// Runs task(0..n−1) and returns the results in index order. With jobs > 1 the tasks run in
+/// min(jobs, n) forked worker processes (worker w takes w, w + jobs, …): Ipopt 3.11's MUMPS (Debian
+/// 12) is not thread-safe, processes are. Each result depends only on its index, so the output does
+/// not depend on `jobs`. A task that throws, or a worker that dies, makes it throw NumericalError
+/// naming the task. Call it while no other thread of the process runs (fork()).
+std::vector<std::string> process_map(int n, int jobs, const std::function<std::string(int)>& task);
+
 /// Makes z feasible: knots clamped into [−D, D] and, channel by channel from the first knot,
 /// into [c_{i−1} − ϑΔt, c_{i−1} + ϑΔt]; step heights clamped. Identity on feasible points.
 Eigen::VectorXd repair(const DisturbanceClass& cls, Eigen::VectorXd z);

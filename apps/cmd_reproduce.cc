@@ -4,7 +4,9 @@
 // Writes into DIR (all or nothing, through OutputDir):
 //   s1_facm.csv s1_ndi.csv s2_fdoacm.csv s2_facm.csv s2_ccfntsm.csv fig3.csv   every plotted series, 5 ms
 //   full/<same names>                                                        the same at the full 1 ms rate
-//   summary.json   configs (text + SHA-256), per-run settings, status and metrics, claims with verdicts
+//   certificate_paper_s1.json certificate_paper_s2.json   `quadcert certify` of both gain sets
+//   summary.json   configs (text + SHA-256), per-run settings, status and metrics, claims with verdicts,
+//                  the certificates' verdicts (every check: value, margin, holds, required, vacuous)
 //   index.html     the self-contained report (reports/html_report.h)
 // Independent simulations run on --jobs threads; each result lands in its own slot, so the files
 // are byte-identical whatever --jobs is.
@@ -16,13 +18,17 @@
 #include <iostream>
 #include <memory>
 #include <mutex>
+#include <optional>
 #include <thread>
 
 #include "analysis/metrics.h"
+#include "analysis/worst_case.h"
+#include "apps/certify_run.h"
 #include "apps/cli_flags.h"
 #include "apps/commands.h"
 #include "apps/config.h"
 #include "apps/exit_codes.h"
+#include "apps/worst_case_config.h"
 #include "model/disturbance.h"
 #include "reports/claims.h"
 #include "reports/fig3_csv.h"
@@ -101,7 +107,7 @@ void run_parallel(std::vector<std::function<std::string()>>& tasks, int jobs) {
 
 void add_reproduce(CLI::App& app, CommandResult& result) {
   struct Opts {
-    std::string out = "out/reproduce", configs = "configs";
+    std::string out = "out/reproduce", configs = "configs", worst_case = "quick";
     int jobs = 1;
   };
   auto o = std::make_shared<Opts>();
@@ -114,6 +120,11 @@ void add_reproduce(CLI::App& app, CommandResult& result) {
       ->check(flags::integer(1, 64));
   sub->add_option("--configs", o->configs, "directory holding paper_s1.yaml, paper_s2.yaml, paper_fig3.yaml")
       ->capture_default_str();
+  sub->add_option("--worst-case", o->worst_case,
+                  "worst-case disturbance search on Scenario 2: quick (2 Ipopt starts x 15 iterations, a few seconds), "
+                  "config (paper_s2.yaml's worst_case: settings, minutes) or none")
+      ->capture_default_str()
+      ->check(CLI::IsMember({"quick", "config", "none"}));
   sub->callback([o, &result] {
     const auto t_start = std::chrono::steady_clock::now();
     const std::string dir = o->configs;
@@ -163,6 +174,52 @@ void add_reproduce(CLI::App& app, CommandResult& result) {
     std::cerr << fmt::format("reproduce: {} simulations on {} thread(s) → {}\n", tasks.size(), o->jobs, o->out);
     run_parallel(tasks, o->jobs);
 
+    // Certificates of both gain sets (apps/certify_run.h, the same as `quadcert certify`) and the
+    // worst-case search on Scenario 2 (apps/worst_case_config.h, the same as `quadcert worst-case`).
+    // Ipopt's MUMPS is not thread-safe, so with --jobs > 1 they run in forked processes; the
+    // simulation threads above have all joined. Bad settings are found here, in this process.
+    const std::vector<const config::Config*> cert_cfgs = {&s1, &s2};
+    for (const auto* c : cert_cfgs) (void)parse_certify_settings(c->certify, c->path);
+    std::optional<config::WorstCaseConfig> wc;
+    if (o->worst_case != "none") {
+      wc = config::read_worst_case(s2);
+      if (o->worst_case == "quick") {
+        // Small enough for the reproduce budget; the report shows these settings next to the result.
+        wc->params.starts = 2;
+        wc->params.max_iter = 15;
+        wc->params.screen = 32;
+      }
+      wc->params.jobs = 1;  // inside one worker process
+    }
+    const int n_tasks = static_cast<int>(cert_cfgs.size()) + (wc ? 1 : 0);
+    const auto t_cert = std::chrono::steady_clock::now();
+    std::cerr << fmt::format("reproduce: certifying {} and {}{} ({} process(es))\n", s1.name, s2.name,
+                             wc ? fmt::format(", worst-case search on {} ({})", s2.name, o->worst_case) : "",
+                             std::min(o->jobs, n_tasks));
+    std::vector<json> certificates;
+    std::optional<json> worst;
+    {
+      const auto texts = analysis::process_map(n_tasks, o->jobs, [&](int i) -> std::string {
+        if (i < static_cast<int>(cert_cfgs.size()))
+          return certify_config(*cert_cfgs[static_cast<std::size_t>(i)], CertifyOptions{}).dump();
+        const WorstCaseFiles f = run_worst_case(s2, *wc, {});
+        return json{{"json", f.json}, {"disturbance_csv", f.disturbance_csv}, {"trajectory_csv", f.trajectory_csv}}.dump();
+      });
+      for (std::size_t i = 0; i < texts.size(); ++i) {
+        if (i < cert_cfgs.size()) certificates.push_back(json::parse(texts[i]));
+        else worst = json::parse(texts[i]);
+      }
+    }
+    std::cerr << fmt::format("reproduce: certified{} in {:.1f} s\n", worst ? " and searched the worst case" : "",
+                             std::chrono::duration<double>(std::chrono::steady_clock::now() - t_cert).count());
+    if (worst) {
+      const json& w = (*worst)["json"];
+      std::cerr << fmt::format("reproduce: worst case ({}): {} = {:.6g} {} (re-simulated {:.6g}), random search {:.6g}\n",
+                               o->worst_case, w["objective_name"].get<std::string>(), w["objective"].get<double>(),
+                               w["objective_unit"].get<std::string>(), w["objective_true"].get<double>(),
+                               w["random_search_best"].is_number() ? w["random_search_best"].get<double>() : std::nan(""));
+    }
+
     // Claims, from the full-rate signals.
     reports::ClaimInputs ci;
     auto sig = [&](std::size_t k) {
@@ -208,6 +265,37 @@ void add_reproduce(CLI::App& app, CommandResult& result) {
       files[csv] = j.csv;
     }
     files["fig3.csv"] = fig3_csv;
+    json cert_summary = json::array();
+    for (std::size_t i = 0; i < certificates.size(); ++i) {
+      const std::string file = "certificate_" + cert_cfgs[i]->name + ".json";
+      files[file] = certificates[i].dump(2) + "\n";
+      json checks = json::array();
+      int req = 0, req_fail = 0, vacuous = 0;
+      for (const auto& k : certificates[i]["checks"]) {
+        const bool vac = reports::check_is_vacuous(k);
+        vacuous += vac;
+        const bool required = k.value("required", false);
+        req += required;
+        req_fail += required && !k.value("holds", false);
+        checks.push_back({{"id", k["id"]}, {"channel", k["channel"]}, {"form", k["form"]}, {"value", k["value"]},
+                          {"margin", k["margin"]}, {"holds", k["holds"]}, {"required", required}, {"vacuous", vac}});
+      }
+      cert_summary.push_back({{"config", cert_cfgs[i]->name},
+                              {"file", file},
+                              {"certified", certificates[i].value("certified", false)},
+                              {"checks_total", checks.size()},
+                              {"required", req},
+                              {"required_failing", req_fail},
+                              {"vacuous", vacuous},
+                              {"checks", checks}});
+    }
+    if (worst) {
+      json w = (*worst)["json"];
+      w["mode"] = o->worst_case;
+      files["worst_case.json"] = w.dump(2) + "\n";
+      files["worst_disturbance.csv"] = (*worst)["disturbance_csv"].get<std::string>();
+      files["trajectory.csv"] = (*worst)["trajectory_csv"].get<std::string>();
+    }
     json summary = {
         {"command", "quadcert reproduce"},
         {"version", reports::version()},
@@ -226,6 +314,17 @@ void add_reproduce(CLI::App& app, CommandResult& result) {
           {"rhs_evals", fig3.stats.rhs_evals}}},
         {"claim_thresholds", th.to_json()},
         {"claims", reports::claims_json(claims)},
+        {"certificates", cert_summary},
+        {"worst_case",
+         worst ? json{{"mode", o->worst_case},
+                      {"file", "worst_case.json"},
+                      {"objective_name", (*worst)["json"]["objective_name"]},
+                      {"objective", (*worst)["json"]["objective"]},
+                      {"objective_true", (*worst)["json"]["objective_true"]},
+                      {"confirmed", (*worst)["json"]["confirmed"]},
+                      {"random_search_best", (*worst)["json"]["random_search_best"]},
+                      {"ipopt_beats_random_search", (*worst)["json"]["ipopt_beats_random_search"]}}
+               : json(nullptr)},
     };
     files["summary.json"] = summary.dump(2) + "\n";
 

@@ -49,6 +49,111 @@ std::string disturbance_csv(const analysis::DisturbanceClass& cls, const Eigen::
 
 }  // namespace
 
+WorstCaseFiles run_worst_case(const config::Config& cfg, const config::WorstCaseConfig& wc,
+                              const analysis::ProgressFn& progress) {
+  const analysis::WorstCaseParams& p = wc.params;
+    const config::RunSpec& run = cfg.run(wc.controller);
+    const controllers::ClosedLoopParams loop = cfg.loop_for(run);
+    if (progress) progress(fmt::format("worst-case: {} / {}, objective {}, N = {} knots, T = {} s, {} starts from {} screened, {} jobs",
+                             cfg.name, run.label, analysis::to_string(p.objective.kind), p.disturbance_class.knots,
+                             p.horizon, p.starts, p.screen, p.jobs));
+    const auto res = analysis::worst_case(loop, p, progress);
+    if (!res.ok) throw NumericalError("worst-case search failed: " + res.message);
+
+    const long m = analysis::steps_per_interval(p.horizon, p.disturbance_class.knots, p.dt);
+    const analysis::DisturbanceClass cls(p.disturbance_class, p.t0, p.horizon,
+                                         p.horizon / (p.disturbance_class.knots - 1.0) / static_cast<double>(m));
+    const auto& dc = p.disturbance_class;
+    nlohmann::json klass = {
+        {"kind", "piecewise_linear_knots"},
+        {"knots", dc.knots},
+        {"knot_spacing", cls.knot_spacing()},
+        {"t0", p.t0},
+        {"horizon", p.horizon},
+        {"D", vec3(dc.bound)},
+        {"rate", vec3(dc.rate)},
+        {"steps", dc.steps},
+        {"step_height", vec3(dc.step_height)},
+        {"step_times", cls.step_times()},
+        {"breaks_assumption1", res.breaks_assumption1},
+        {"note", res.breaks_assumption1
+                     ? "the class includes steps: |d'| is unbounded at a step, so Assumption 1 does NOT hold"
+                     : "every member satisfies Assumption 1: |d_j| <= D_j and |d'_j| <= rate_j on [t0, t0 + T]"},
+    };
+    nlohmann::json starts = nlohmann::json::array();
+    for (const auto& s : res.starts)
+      starts.push_back({{"index", s.index}, {"sample", s.sample}, {"kind", s.kind}, {"ok", s.ok}, {"status", s.status},
+                        {"iterations", s.iterations}, {"start_objective", s.start_exact}, {"objective", s.exact},
+                        {"objective_smooth", s.smooth}, {"simulations", s.simulations}, {"gradients", s.gradients},
+                        {"wall_s", s.wall_s}, {"progress", s.progress}});
+    const double sim_mean = res.simulations > res.screen_simulations && res.sim_seconds > 0
+                                ? res.sim_seconds / static_cast<double>(res.simulations - res.screen_simulations)
+                                : 0.0;
+    const double grad_mean = res.gradients > 0 ? res.grad_seconds / static_cast<double>(res.gradients) : 0.0;
+    const double sense = analysis::objective_sense(p.objective.kind);
+    nlohmann::json j = {
+        {"config", cfg.path},
+        {"config_sha256", cfg.sha256},
+        {"version", reports::version()},
+        {"scenario", cfg.name},
+        {"controller", std::string(controllers::to_string(run.controller))},
+        {"label", run.label},
+        {"objective_name", std::string(analysis::to_string(p.objective.kind))},
+        {"objective_unit", std::string(analysis::objective_unit(p.objective.kind))},
+        {"sense", sense > 0 ? "maximise" : "minimise"},
+        {"after", p.objective.after},
+        {"sharpness", p.objective.sharpness},
+        {"objective", res.objective},
+        {"objective_smooth", res.objective_smooth},
+        {"objective_true", res.objective_true},
+        {"start_objective", res.start_objective},
+        {"confirmed", res.confirmed},
+        {"inconclusive", !res.confirmed},
+        {"confirmation", res.message},
+        {"confirm_rtol", p.confirm_rtol},
+        {"ipopt_status", res.ipopt_status},
+        {"iterations", res.iterations},
+        {"iterations_total", res.iterations_total},
+        {"simulations", res.simulations},
+        {"screen_simulations", res.screen_simulations},
+        {"gradients", res.gradients},
+        {"random_search_best", res.random_search_best},
+        {"random_search_simulations", res.random_search_simulations},
+        {"ipopt_beats_random_search", std::isfinite(res.random_search_best) && sense * res.objective > sense * res.random_search_best},
+        {"ipopt_over_random_search",
+         std::isfinite(res.random_search_best) && res.random_search_best != 0
+             ? nlohmann::json(sense * (res.objective - res.random_search_best) / std::abs(res.random_search_best))
+             : nlohmann::json(nullptr)},
+        {"breaks_assumption1", res.breaks_assumption1},
+        {"class", klass},
+        {"seed", p.seed},
+        {"starts_requested", p.starts},
+        {"screen", p.screen},
+        {"max_iter", p.max_iter},
+        {"discretisation", {{"method", "rk4"}, {"h", res.grid_h}, {"steps", res.grid_steps}}},
+        {"resimulation",
+         {{"method", "dopri5"}, {"rtol", p.resim.rtol}, {"atol", p.resim.atol}, {"ok", res.resim.ok},
+          {"message", res.resim.message}, {"rhs_evals", res.resim.stats.rhs_evals}, {"steps", res.resim.stats.steps}}},
+        {"cost",
+         {{"simulation_s", sim_mean}, {"gradient_s", grad_mean},
+          {"gradient_cost_ratio", sim_mean > 0 ? grad_mean / sim_mean : 0.0},
+          {"note", "gradient_s is one adjoint sweep after a cached forward run; ratio = gradient_s / simulation_s"}}},
+        {"wall_s", res.wall_s},
+        {"ipopt_wall_s", res.ipopt_wall_s},
+        {"random_wall_s", res.random_wall_s},
+        {"winner", res.winner},
+        {"progress", res.progress},
+        {"starts", starts},
+        {"worst_disturbance_knots", std::vector<double>(res.z.data(), res.z.data() + res.z.size())},
+    };
+  WorstCaseFiles f;
+  f.json = std::move(j);
+  f.disturbance_csv = disturbance_csv(cls, res.z);
+  f.trajectory_csv = reports::trajectory_csv(res.resim.records);
+  f.result = res;
+  return f;
+}
+
 void add_worst_case(CLI::App& app, CommandResult& result) {
   struct Opts {
     std::string config, controller, objective, out = "out/worst-case";
@@ -107,100 +212,12 @@ void add_worst_case(CLI::App& app, CommandResult& result) {
     throw_if_any(flags);
     throw_if_any(p.validate("worst_case"));
 
-    const config::RunSpec& run = cfg.run(wc.controller);
-    const controllers::ClosedLoopParams loop = cfg.loop_for(run);
-    std::cerr << fmt::format("worst-case: {} / {}, objective {}, N = {} knots, T = {} s, {} starts from {} screened, {} jobs\n",
-                             cfg.name, run.label, analysis::to_string(p.objective.kind), p.disturbance_class.knots,
-                             p.horizon, p.starts, p.screen, p.jobs);
-    const auto res = analysis::worst_case(loop, p, [](const std::string& s) { std::cerr << s << "\n"; });
-    if (!res.ok) throw NumericalError("worst-case search failed: " + res.message);
-
-    const long m = analysis::steps_per_interval(p.horizon, p.disturbance_class.knots, p.dt);
-    const analysis::DisturbanceClass cls(p.disturbance_class, p.t0, p.horizon,
-                                         p.horizon / (p.disturbance_class.knots - 1.0) / static_cast<double>(m));
-    const auto& dc = p.disturbance_class;
-    nlohmann::json klass = {
-        {"kind", "piecewise_linear_knots"},
-        {"knots", dc.knots},
-        {"knot_spacing", cls.knot_spacing()},
-        {"t0", p.t0},
-        {"horizon", p.horizon},
-        {"D", vec3(dc.bound)},
-        {"rate", vec3(dc.rate)},
-        {"steps", dc.steps},
-        {"step_height", vec3(dc.step_height)},
-        {"step_times", cls.step_times()},
-        {"breaks_assumption1", res.breaks_assumption1},
-        {"note", res.breaks_assumption1
-                     ? "the class includes steps: |d'| is unbounded at a step, so Assumption 1 does NOT hold"
-                     : "every member satisfies Assumption 1: |d_j| <= D_j and |d'_j| <= rate_j on [t0, t0 + T]"},
-    };
-    nlohmann::json starts = nlohmann::json::array();
-    for (const auto& s : res.starts)
-      starts.push_back({{"index", s.index}, {"sample", s.sample}, {"kind", s.kind}, {"ok", s.ok}, {"status", s.status},
-                        {"iterations", s.iterations}, {"start_objective", s.start_exact}, {"objective", s.exact},
-                        {"objective_smooth", s.smooth}, {"simulations", s.simulations}, {"gradients", s.gradients},
-                        {"wall_s", s.wall_s}});
-    const double sim_mean = res.simulations > res.screen_simulations && res.sim_seconds > 0
-                                ? res.sim_seconds / static_cast<double>(res.simulations - res.screen_simulations)
-                                : 0.0;
-    const double grad_mean = res.gradients > 0 ? res.grad_seconds / static_cast<double>(res.gradients) : 0.0;
-    const double sense = analysis::objective_sense(p.objective.kind);
-    nlohmann::json j = {
-        {"config", cfg.path},
-        {"config_sha256", cfg.sha256},
-        {"version", reports::version()},
-        {"scenario", cfg.name},
-        {"controller", std::string(controllers::to_string(run.controller))},
-        {"label", run.label},
-        {"objective_name", std::string(analysis::to_string(p.objective.kind))},
-        {"objective_unit", std::string(analysis::objective_unit(p.objective.kind))},
-        {"sense", sense > 0 ? "maximise" : "minimise"},
-        {"after", p.objective.after},
-        {"sharpness", p.objective.sharpness},
-        {"objective", res.objective},
-        {"objective_smooth", res.objective_smooth},
-        {"objective_true", res.objective_true},
-        {"start_objective", res.start_objective},
-        {"confirmed", res.confirmed},
-        {"inconclusive", !res.confirmed},
-        {"confirmation", res.message},
-        {"confirm_rtol", p.confirm_rtol},
-        {"ipopt_status", res.ipopt_status},
-        {"iterations", res.iterations},
-        {"iterations_total", res.iterations_total},
-        {"simulations", res.simulations},
-        {"screen_simulations", res.screen_simulations},
-        {"gradients", res.gradients},
-        {"random_search_best", res.random_search_best},
-        {"random_search_simulations", res.random_search_simulations},
-        {"ipopt_beats_random_search", std::isfinite(res.random_search_best) && sense * res.objective > sense * res.random_search_best},
-        {"class", klass},
-        {"seed", p.seed},
-        {"starts_requested", p.starts},
-        {"screen", p.screen},
-        {"max_iter", p.max_iter},
-        {"jobs", p.jobs},
-        {"discretisation", {{"method", "rk4"}, {"h", res.grid_h}, {"steps", res.grid_steps}}},
-        {"resimulation",
-         {{"method", "dopri5"}, {"rtol", p.resim.rtol}, {"atol", p.resim.atol}, {"ok", res.resim.ok},
-          {"message", res.resim.message}, {"rhs_evals", res.resim.stats.rhs_evals}, {"steps", res.resim.stats.steps}}},
-        {"cost",
-         {{"simulation_s", sim_mean}, {"gradient_s", grad_mean},
-          {"gradient_cost_ratio", sim_mean > 0 ? grad_mean / sim_mean : 0.0},
-          {"note", "gradient_s is one adjoint sweep after a cached forward run; ratio = gradient_s / simulation_s"}}},
-        {"wall_s", res.wall_s},
-        {"ipopt_wall_s", res.ipopt_wall_s},
-        {"random_wall_s", res.random_wall_s},
-        {"winner", res.winner},
-        {"progress", res.progress},
-        {"starts", starts},
-        {"worst_disturbance_knots", std::vector<double>(res.z.data(), res.z.data() + res.z.size())},
-    };
+    const WorstCaseFiles files = run_worst_case(cfg, wc, [](const std::string& s) { std::cerr << s << "\n"; });
+    const auto& res = files.result;
     reports::OutputDir out(o->out);
-    out.write("worst_case.json", j.dump(2) + "\n");
-    out.write("worst_disturbance.csv", disturbance_csv(cls, res.z));
-    out.write("trajectory.csv", reports::trajectory_csv(res.resim.records));
+    out.write("worst_case.json", files.json.dump(2) + "\n");
+    out.write("worst_disturbance.csv", files.disturbance_csv);
+    out.write("trajectory.csv", files.trajectory_csv);
     out.commit();
     std::cerr << fmt::format("worst-case: {} = {:.6g} {} (re-simulated {:.6g}{}), random search {:.6g}; wrote {}/worst_case.json, "
                              "worst_disturbance.csv, trajectory.csv\n",

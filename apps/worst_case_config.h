@@ -1,6 +1,7 @@
 // The `worst_case:` section of a parameter file (configs/paper_s2.yaml shows every key).
 #pragma once
 
+#include <nlohmann/json.hpp>
 #include <string>
 
 #include "analysis/worst_case.h"
@@ -20,3 +21,21 @@ struct WorstCaseConfig {
 WorstCaseConfig read_worst_case(const Config& cfg);
 
 }  // namespace quadcert::config
+
+namespace quadcert::apps {
+
+/// What `quadcert worst-case` writes: worst_case.json, worst_disturbance.csv (t, d_p, d_q, d_r at
+/// every knot; two rows at a step, its left and right limits) and trajectory.csv (the dopri5
+/// confirmation run, the columns of `simulate`).
+struct WorstCaseFiles {
+  nlohmann::json json;
+  std::string disturbance_csv, trajectory_csv;
+  analysis::WorstCaseResult result;
+};
+
+/// Runs the search of `wc` on cfg's run `wc.controller` (also used by `quadcert reproduce`).
+/// Throws NumericalError when no start produced a result.
+WorstCaseFiles run_worst_case(const config::Config& cfg, const config::WorstCaseConfig& wc,
+                              const analysis::ProgressFn& progress);
+
+}  // namespace quadcert::apps

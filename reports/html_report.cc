@@ -100,6 +100,15 @@ class Figures {
         const auto& xd = t.column(a + "_d");
         v.resize(x.size());
         for (std::size_t i = 0; i < v.size(); ++i) v[i] = x[i] - xd[i];
+      } else if (col.rfind("rate_", 0) == 0) {
+        // Difference quotient of a piecewise-linear signal: its slope on [t_i, t_i+1], held
+        // at t_i (the last sample repeats the last slope); drawn as a step.
+        const auto& x = t.column(col.substr(5));
+        const auto& tt = t.column("t");
+        v.assign(x.size(), 0.0);
+        for (std::size_t i = 0; i + 1 < v.size(); ++i)
+          v[i] = tt[i + 1] > tt[i] ? (x[i + 1] - x[i]) / (tt[i + 1] - tt[i]) : (i > 0 ? v[i - 1] : 0.0);
+        if (v.size() >= 2) v.back() = v[v.size() - 2];
       } else if (const auto dash = col.find("-"); dash != std::string::npos) {
         const auto& a = t.column(col.substr(0, dash));
         const auto& b = t.column(col.substr(dash + 1));
@@ -129,6 +138,8 @@ class Figures {
     return s;
   }
 
+  /// A dataset given directly (x values and named columns; null = no value).
+  void raw_dataset(const std::string& ds, json t, json columns) { datasets_[ds] = {{"t", std::move(t)}, {"columns", std::move(columns)}}; }
   void add(json fig) { figures_.push_back(std::move(fig)); }
   const json& figures() const { return figures_; }
   const json& datasets() const { return datasets_; }
@@ -136,7 +147,7 @@ class Figures {
  private:
   const CsvTable& table_(const std::string& name) const {
     if (name == "worst_disturbance.csv" && in_.worst_disturbance) return *in_.worst_disturbance;
-    if (name == "worst_trajectory.csv" && in_.worst_trajectory) return *in_.worst_trajectory;
+    if (name == "trajectory.csv" && in_.worst_trajectory) return *in_.worst_trajectory;
     const auto it = in_.tables.find(name);
     if (it == in_.tables.end()) throw InputError(name, "", "missing from the run directory");
     return it->second;
@@ -385,6 +396,18 @@ std::string metrics_section(const json& summary) {
   return h;
 }
 
+/// A certificate note: short ones as they are; long ones (the direct checks list the worst state
+/// coordinate by coordinate) as their first part with the rest behind a click.
+std::string note_html(const std::string& note) {
+  constexpr std::size_t kShort = 150;
+  if (note.size() <= kShort + 40) return html_escape(note);
+  std::size_t cut = note.rfind(' ', kShort);
+  if (cut == std::string::npos || cut < kShort / 2) cut = kShort;
+  while (cut > 0 && (static_cast<unsigned char>(note[cut]) & 0xC0) == 0x80) --cut;  // not inside a UTF-8 character
+  return fmt::format("<details class=\"note\"><summary>{} …</summary>{}</details>", html_escape(note.substr(0, cut)),
+                     html_escape(note.substr(cut)));
+}
+
 std::string certificate_section(const RunInputs& in) {
   std::string h = "<section id=\"certificate\"><h2>Certificate: the theorems' conditions</h2>\n";
   if (in.certificates.empty()) {
@@ -393,44 +416,70 @@ std::string certificate_section(const RunInputs& in) {
          "</p>\n</section>\n";
     return h;
   }
+  h += "<p class=\"note\">One row per condition checked by <code>quadcert certify</code>: the condition as the "
+       "paper states it (or its sound replacement), the number checked, the margin to failing, and the verdict. "
+       "<b>Required</b> rows decide the certificate (policy <code>certify.require</code>, default: the sound forms); "
+       "the others are reported, not required. A row marked <span class=\"badge vacuous\">vacuous</span> holds "
+       "only trivially (e.g. a time bound from a state already inside the target set): it certifies nothing.</p>\n";
   for (const auto& cert : in.certificates) {
     const json& c = cert.json;
-    int holds = 0, fails = 0, req_fail = 0;
+    int holds = 0, fails = 0, req_fail = 0, vacuous = 0, req_vacuous = 0;
     for (const auto& k : c["checks"]) {
       const bool ok = k.value("holds", false);
       (ok ? holds : fails)++;
       if (!ok && k.value("required", false)) req_fail++;
+      if (check_is_vacuous(k)) {
+        ++vacuous;
+        if (k.value("required", false)) ++req_vacuous;
+      }
     }
     h += fmt::format(
-        "<div class=\"cert\" data-file=\"{}\"><h3>{} <span class=\"badge {}\">{}</span></h3>"
+        "<div class=\"cert\" data-file=\"{}\"><h3>{} <span class=\"badge {}\">{}</span>{}</h3>"
         "<p class=\"note\">From <code>{}</code>: config <code>{}</code>, SHA-256 <code>{}</code>, quadcert {}. "
-        "{} checks: {} hold, {} do not ({} of them required).</p>\n",
+        "{} checks: {} hold, {} do not ({} of them required); {} vacuous ({} of them required).</p>\n",
         html_escape(cert.file), html_escape(text_of(c, "config")), req_fail ? "fails" : "holds",
-        req_fail ? "a required condition fails" : "every required condition holds", html_escape(cert.file),
-        html_escape(text_of(c, "config")), html_escape(text_of(c, "config_sha256")), html_escape(text_of(c, "version")),
-        c["checks"].size(), holds, fails, req_fail);
-    h += "<table class=\"certificate\"><thead><tr><th>#</th><th>check</th><th>channel</th><th>condition</th>"
-         "<th>value</th><th>margin</th><th>verdict</th><th>required</th><th>ref</th><th>note</th></tr></thead><tbody>\n";
+        req_fail ? "a required condition fails" : "every required condition holds",
+        req_vacuous ? fmt::format(" <span class=\"badge vacuous\">{} required row(s) vacuous</span>", req_vacuous) : "",
+        html_escape(cert.file), html_escape(text_of(c, "config")), html_escape(text_of(c, "config_sha256")),
+        html_escape(text_of(c, "version")), c["checks"].size(), holds, fails, req_fail, vacuous, req_vacuous);
+    h += "<div class=\"scroll\"><table class=\"certificate\"><thead><tr><th>#</th><th>check · channel · form</th>"
+         "<th>condition</th><th>value</th><th>margin</th><th>verdict</th><th>ref</th><th>note</th></tr></thead><tbody>\n";
     int i = 0;
     for (const auto& k : c["checks"]) {
       ++i;
       const std::string latex = text_of(k, "latex", "");
-      const std::string form = text_of(k, "form", "");
       const std::string cond =
-          latex.empty() ? html_escape(form)
-                        : fmt::format("<span class=\"tex\" data-tex=\"{}\">{}</span>", html_escape(latex), html_escape(form.empty() ? latex : form));
+          latex.empty() ? "—" : fmt::format("<span class=\"tex\" data-tex=\"{}\">{}</span>", html_escape(latex), html_escape(latex));
       const bool ok = k.value("holds", false);
+      const bool vac = check_is_vacuous(k);
+      const bool req = k.value("required", false);
       h += fmt::format(
-          "<tr><td class=\"num\">{}</td><td class=\"mono\">{}</td><td>{}</td><td>{}</td><td class=\"num\">{}</td>"
-          "<td class=\"num\">{}</td><td class=\"verdict {}\">{}</td><td>{}</td><td>{}</td><td>{}</td></tr>\n",
-          i, html_escape(text_of(k, "id")), html_escape(text_of(k, "channel")), cond, html_escape(text_of(k, "value")),
+          "<tr class=\"{}{}\"><td class=\"num\">{}</td><td><span class=\"mono\">{}</span><br>{} · {}</td><td>{}</td>"
+          "<td class=\"num\">{}</td><td class=\"num\">{}</td><td class=\"verdict {}\">{}{}<br>{}</td><td class=\"ref\">{}</td>"
+          "<td class=\"note\">{}</td></tr>\n",
+          req ? "required" : "advisory", vac ? " vacuous" : "", i, html_escape(text_of(k, "id")),
+          html_escape(text_of(k, "channel")), html_escape(text_of(k, "form", "")), cond, html_escape(text_of(k, "value")),
           html_escape(text_of(k, "margin")), ok ? "holds" : "fails", ok ? "holds" : "fails",
-          html_escape(text_of(k, "required")), html_escape(text_of(k, "ref", "")), html_escape(text_of(k, "note", "")));
+          vac ? " <span class=\"badge vacuous\">vacuous</span>" : "",
+          req ? "<span class=\"req\">required</span>" : "<span class=\"adv\">not required</span>",
+          html_escape(text_of(k, "ref", "")), note_html(text_of(k, "note", "")));
     }
-    h += "</tbody></table></div>\n";
+    h += "</tbody></table></div></div>\n";
   }
   h += "</section>\n";
   return h;
+}
+
+/// A per-channel bound [a, b, c] as "a, b, c unit" (or "a unit" when all equal).
+std::string triple(const json& j, const char* key, const char* unit) {
+  if (!j.is_object() || !j.contains(key) || !j[key].is_array() || j[key].size() != 3) return "—";
+  const json& v = j[key];
+  if (v[0] == v[1] && v[1] == v[2]) return fmt::format("{} {} (every channel)", num(v[0]), unit);
+  return fmt::format("{}, {}, {} {} (p, q, r)", num(v[0]), num(v[1]), num(v[2]), unit);
+}
+
+double number_or_nan(const json& j, const char* key) {
+  return j.is_object() && j.contains(key) && j[key].is_number() ? j[key].get<double>() : std::nan("");
 }
 
 std::string worst_case_section(const RunInputs& in, Figures& F) {
@@ -442,42 +491,188 @@ std::string worst_case_section(const RunInputs& in, Figures& F) {
     return h;
   }
   const json& w = in.worst_case->json;
-  h += "<table class=\"kv\"><tbody>\n";
-  for (const auto& [k, v] : w.items()) {
-    if (v.is_array() && v.size() > 8) {
-      h += fmt::format("<tr><th>{}</th><td>{} entries (see worst_case.json)</td></tr>\n", html_escape(k), v.size());
-      continue;
-    }
-    const std::string text = v.is_string() ? v.get<std::string>() : v.is_number() ? num(v, 6) : v.dump();
-    h += fmt::format("<tr><th>{}</th><td class=\"mono\">{}</td></tr>\n", html_escape(k), html_escape(text));
+  const json klass = w.value("class", json::object());
+  const std::string unit = text_of(w, "objective_unit", "");
+  const std::string name = text_of(w, "objective_name", "objective");
+  const double E = number_or_nan(w, "objective"), Et = number_or_nan(w, "objective_true"),
+               R = number_or_nan(w, "random_search_best");
+  const bool maximise = text_of(w, "sense", "maximise") != "minimise";
+  const bool breaks = klass.value("breaks_assumption1", false);
+  const bool confirmed = w.value("confirmed", false);
+  std::string verdict;
+  if (std::isfinite(E) && std::isfinite(R) && R != 0) {
+    const double rel = (maximise ? E - R : R - E) / std::abs(R);
+    verdict = rel > 0 ? fmt::format("<span class=\"badge holds\">Ipopt beats random search by {} %</span>", num(100 * rel, 3))
+                      : fmt::format("<span class=\"badge fails\">random search beats Ipopt by {} %</span>", num(-100 * rel, 3));
   }
+  h += fmt::format(
+      "<p>{} the <b>{}</b> ({}{}) of <b>{}</b> ({}) over the disturbance class {} — {} knots per channel, "
+      "|d<sub>j</sub>| ≤ D = {}, |ḋ<sub>j</sub>| ≤ ϑ = {}{}. {}</p>\n",
+      maximise ? "Search for the disturbance that maximises" : "Search for the disturbance that minimises", html_escape(name),
+      html_escape(unit), name.rfind("peak_error", 0) == 0 ? fmt::format(", after t ≥ {} s", text_of(w, "after")) : "",
+      html_escape(text_of(w, "label")), html_escape(text_of(w, "config")),
+      breaks ? "<span class=\"badge fails\">with steps: BREAKS Assumption 1</span>"
+             : "<span class=\"badge holds\">of Assumption 1</span>",
+      html_escape(text_of(klass, "knots")), triple(klass, "D", "rad/s²"), triple(klass, "rate", "rad/s³"),
+      klass.value("steps", 0) > 0 ? fmt::format(", plus {} step(s) of height ≤ {}", text_of(klass, "steps"),
+                                                triple(klass, "step_height", "rad/s²"))
+                                  : "",
+      html_escape(text_of(klass, "note", "")));
+  h += fmt::format(
+      "<p class=\"wc-headline\">Worst found (Ipopt, exact adjoint gradients): <b>{} {}</b>; re-simulated with the "
+      "error-controlled integrator: <b>{} {}</b> {}. Random search over the same class with the same number of "
+      "simulations ({}): <b>{} {}</b>. {}</p>\n",
+      num(E, 6), html_escape(unit), num(Et, 6), html_escape(unit),
+      confirmed ? "<span class=\"badge holds\">confirmed</span>" : "<span class=\"badge fails\">NOT confirmed: inconclusive</span>",
+      html_escape(text_of(w, "random_search_simulations")), num(R, 6), html_escape(unit), verdict);
+  if (w.contains("mode") && w["mode"] == "quick")
+    h += "<p class=\"note\">This is the quick search of <code>quadcert reproduce</code> (2 Ipopt starts × 15 iterations) "
+         "that keeps the whole reproduction under a minute; <code>quadcert worst-case configs/paper_s2.yaml</code> runs "
+         "the file's full settings. See docs/PERFORMANCE.md (“Worst case”) for the full search and why random search "
+         "can keep up with Ipopt here.</p>\n";
+  // Key numbers.
+  h += "<table class=\"kv\"><tbody>\n";
+  const json cost = w.value("cost", json::object());
+  const std::pair<const char*, std::string> rows[] = {
+      {"objective (RK4 grid)", num(w.value("objective", json(nullptr)), 6)},
+      {"objective_true (dopri5)", num(w.value("objective_true", json(nullptr)), 6)},
+      {"smooth surrogate Σ", num(w.value("objective_smooth", json(nullptr)), 6)},
+      {"confirmation", text_of(w, "confirmation")},
+      {"ipopt_status (winner)", text_of(w, "ipopt_status")},
+      {"iterations (winner / all starts)", text_of(w, "iterations") + " / " + text_of(w, "iterations_total")},
+      {"starts, screened samples, max_iter", text_of(w, "starts_requested") + ", " + text_of(w, "screen") + ", " + text_of(w, "max_iter")},
+      {"simulations (screening + Ipopt)", text_of(w, "simulations") + " (" + text_of(w, "screen_simulations") + " screening)"},
+      {"gradients (adjoint sweeps)", text_of(w, "gradients")},
+      {"random_search_best / simulations", num(w.value("random_search_best", json(nullptr)), 6) + " / " + text_of(w, "random_search_simulations")},
+      {"one simulation / one gradient (s)", num(cost.value("simulation_s", json(nullptr))) + " / " + num(cost.value("gradient_s", json(nullptr)))},
+      {"gradient cost ÷ simulation cost", num(cost.value("gradient_cost_ratio", json(nullptr)), 3)},
+      {"wall time: all / Ipopt / random search (s)", num(w.value("wall_s", json(nullptr)), 3) + " / " + num(w.value("ipopt_wall_s", json(nullptr)), 3) + " / " + num(w.value("random_wall_s", json(nullptr)), 3)},
+      {"seed", text_of(w, "seed")},
+  };
+  for (const auto& [k, v] : rows) h += fmt::format("<tr><th>{}</th><td class=\"mono\">{}</td></tr>\n", html_escape(k), html_escape(v));
   h += "</tbody></table>\n";
-  if (in.worst_disturbance) {
-    const char* colours[3] = {"#1f6fd1", "#e4572e", "#2a9d5c"};
-    json s = json::array();
-    for (int j = 0; j < 3; ++j) {
-      json r = F.ref("worst_disturbance", "worst_disturbance.csv", std::string("d_") + kRateCol[j]);
-      r["label"] = std::string("d_") + kRateCol[j];
-      r["color"] = colours[j];
-      s.push_back(r);
-    }
-    json panels = json::array({panel("worst_d", "worst disturbance found", "rad/s²", s)});
-    if (in.worst_trajectory && in.worst_trajectory->has("phi") && in.worst_trajectory->has("phi_d")) {
-      json e = json::array();
-      for (int j = 0; j < 3; ++j) {
-        json r = F.ref("worst_trajectory", "worst_trajectory.csv", std::string("err_") + kAngleCol[j]);
-        r["label"] = fmt::format("{} − {}_d", kAngleCol[j], kAngleCol[j]);
-        r["color"] = colours[j];
-        e.push_back(r);
+  // Starts.
+  json progress_cols = json::object();
+  std::size_t longest = 0;
+  if (w.contains("starts") && w["starts"].is_array() && !w["starts"].empty()) {
+    h += "<table class=\"starts\"><thead><tr><th>start</th><th>from</th><th>objective at start</th><th>final objective</th>"
+         "<th>Ipopt status</th><th>iterations</th><th>simulations</th><th>gradients</th></tr></thead><tbody>\n";
+    for (const auto& st : w["starts"]) {
+      const bool win = st.value("index", -1) == w.value("winner", -2);
+      h += fmt::format(
+          "<tr{}><td class=\"num\">{}{}</td><td>{} sample {}</td><td class=\"num\">{}</td><td class=\"num\">{}</td><td class=\"mono\">{}</td>"
+          "<td class=\"num\">{}</td><td class=\"num\">{}</td><td class=\"num\">{}</td></tr>\n",
+          win ? " class=\"winner\"" : "", html_escape(text_of(st, "index")), win ? " (winner)" : "",
+          html_escape(text_of(st, "kind")), html_escape(text_of(st, "sample")), num(st.value("start_objective", json(nullptr)), 6),
+          num(st.value("objective", json(nullptr)), 6), html_escape(text_of(st, "status")), html_escape(text_of(st, "iterations")),
+          html_escape(text_of(st, "simulations")), html_escape(text_of(st, "gradients")));
+      if (st.contains("progress") && st["progress"].is_array()) {
+        progress_cols["start" + text_of(st, "index")] = st["progress"];
+        longest = std::max(longest, st["progress"].size());
       }
-      panels.push_back(panel("worst_err", "tracking error under it (trajectory.csv)", "rad", e));
     }
+    h += "</tbody></table>\n";
+  }
+  if (progress_cols.empty() && w.contains("progress") && w["progress"].is_array()) {
+    progress_cols["start" + text_of(w, "winner")] = w["progress"];
+    longest = w["progress"].size();
+  }
+
+  const char* colours[3] = {"#1f6fd1", "#e4572e", "#2a9d5c"};
+  json panels = json::array();
+  if (in.worst_disturbance) {
+    const double D = klass.contains("D") && klass["D"].is_array() && klass["D"][0].is_number() ? klass["D"][0].get<double>() : std::nan("");
+    const double th = klass.contains("rate") && klass["rate"].is_array() && klass["rate"][0].is_number() ? klass["rate"][0].get<double>() : std::nan("");
+    json s = json::array(), r = json::array();
+    for (int j = 0; j < 3; ++j) {
+      json a = F.ref("worst_disturbance", "worst_disturbance.csv", std::string("d_") + kRateCol[j]);
+      a["label"] = std::string("d_") + kRateCol[j];
+      a["color"] = colours[j];
+      s.push_back(a);
+      json b = F.ref("worst_disturbance", "worst_disturbance.csv", std::string("rate_d_") + kRateCol[j]);
+      b["label"] = std::string("dd_") + kRateCol[j] + "/dt";
+      b["color"] = colours[j];
+      b["stepped"] = true;
+      r.push_back(b);
+    }
+    auto bounds = [](double v, const char* what) {
+      json l = json::array();
+      if (std::isfinite(v)) {
+        l.push_back({{"y", v}, {"label", std::string("+") + what}, {"color", "#b3261e"}});
+        l.push_back({{"y", -v}, {"label", std::string("−") + what}, {"color", "#b3261e"}});
+      }
+      return l;
+    };
+    json p1 = panel("worst_d", "worst disturbance d(t) against ±D", "rad/s²", s, bounds(D, "D"));
+    p1["min_points"] = 2;
+    json p2 = panel("worst_rate", "its rate dd/dt against ±ϑ (Assumption 1)", "rad/s³", r, bounds(th, "ϑ"));
+    p2["min_points"] = 2;
+    panels.push_back(p1);
+    panels.push_back(p2);
+  }
+  if (in.worst_trajectory && in.worst_trajectory->has("phi") && in.worst_trajectory->has("phi_d")) {
+    json e = json::array();
+    for (int j = 0; j < 3; ++j) {
+      json r = F.ref("worst_trajectory", "trajectory.csv", std::string("err_") + kAngleCol[j]);
+      r["label"] = fmt::format("{} − {}_d", kAngleCol[j], kAngleCol[j]);
+      r["color"] = colours[j];
+      e.push_back(r);
+    }
+    panels.push_back(panel("worst_err", "tracking error under it (trajectory.csv, dopri5)", "rad", e));
+    // The objective only counts t >= after: the same errors there, where the peak is visible.
+    const double after = number_or_nan(w, "after");
+    if (std::isfinite(after)) {
+      const CsvTable& tr = *in.worst_trajectory;
+      const auto& tt = tr.column("t");
+      json tx = json::array(), cols = json::object();
+      std::vector<std::vector<double>> v(3);
+      for (std::size_t i = 0; i < tt.size(); ++i) {
+        if (tt[i] < after) continue;
+        tx.push_back(round_sig(tt[i]));
+        for (int j = 0; j < 3; ++j)
+          v[j].push_back(tr.column(kAngleCol[j])[i] - tr.column(std::string(kAngleCol[j]) + "_d")[i]);
+      }
+      if (tx.size() >= 2) {
+        json es = json::array();
+        for (int j = 0; j < 3; ++j) {
+          cols[kAngleCol[j]] = round_column(v[j]);
+          es.push_back({{"ds", "worst_after"}, {"col", kAngleCol[j]}, {"label", fmt::format("{} − {}_d", kAngleCol[j], kAngleCol[j])},
+                        {"color", colours[j]}});
+        }
+        F.raw_dataset("worst_after", tx, cols);
+        panels.push_back(panel("worst_err_after", fmt::format("the same for t ≥ {} s, where the objective counts", num(after)),
+                               "rad", es));
+      }
+    }
+  }
+  if (!progress_cols.empty() && longest >= 2) {
+    json it = json::array();
+    for (std::size_t i = 0; i < longest; ++i) it.push_back(static_cast<double>(i));
+    json cols = json::object();
+    json series = json::array();
+    int k = 0;
+    for (const auto& [key, v] : progress_cols.items()) {
+      json c = json::array();
+      for (std::size_t i = 0; i < longest; ++i) c.push_back(i < v.size() && v[i].is_number() ? json(round_sig(v[i].get<double>())) : json(nullptr));
+      cols[key] = c;
+      series.push_back({{"ds", "worst_progress"}, {"col", key}, {"label", key}, {"color", colours[k++ % 3]}});
+    }
+    F.raw_dataset("worst_progress", it, cols);
+    json p = panel("worst_progress", "Ipopt progress: smooth objective Σ per iteration", html_escape(unit), series);
+    p["xlabel"] = "Ipopt iteration";
+    p["min_points"] = 2;
+    panels.push_back(p);
+  }
+  if (!panels.empty()) {
     F.add({{"id", "worst"}, {"title", "The worst disturbance found"}, {"paper", "not in the paper"},
-           {"caption", "From worst_disturbance.csv (and trajectory.csv, the worst case re-simulated)."},
+           {"caption", "worst_disturbance.csv against the class bounds (piecewise linear between knots; the rate is "
+                       "its slope per knot interval), the tracking error of the re-simulated worst case, and what Ipopt "
+                       "saw per iteration (the smooth surrogate Σ, an upper bound of the peak)."},
            {"columns", 2}, {"panels", panels}});
     h += "<div class=\"figure\" id=\"fig-worst\"><div class=\"grid\">\n";
     for (const auto& p : panels)
-      h += fmt::format("<div class=\"plot\" data-panel=\"{}\"></div>\n", html_escape(p["id"].get<std::string>()));
+      h += fmt::format("<div class=\"plot\" data-panel=\"{}\" data-min-points=\"{}\"></div>\n", html_escape(p["id"].get<std::string>()),
+                       p.value("min_points", 100));
     h += "</div></div>\n";
   }
   h += "</section>\n";
@@ -524,6 +719,12 @@ std::string config_section(const json& summary) {
 }
 
 }  // namespace
+
+bool check_is_vacuous(const json& k) {
+  if (!k.is_object()) return false;
+  if (k.contains("vacuous") && k["vacuous"].is_boolean()) return k["vacuous"].get<bool>();
+  return k.contains("note") && k["note"].is_string() && k["note"].get<std::string>().find("VACUOUS") != std::string::npos;
+}
 
 std::string html_escape(const std::string& s) {
   std::string out;
@@ -580,11 +781,17 @@ std::string render_report_html(const RunInputs& in) {
   std::string cert_badge = "<span class=\"badge na\">certificate not run</span>";
   if (!in.certificates.empty()) {
     bool any_fail = false;
+    int req_vacuous = 0;
     for (const auto& c : in.certificates)
-      for (const auto& k : c.json["checks"])
+      for (const auto& k : c.json["checks"]) {
         if (!k.value("holds", false) && k.value("required", false)) any_fail = true;
+        if (k.value("required", false) && check_is_vacuous(k)) ++req_vacuous;
+      }
     cert_badge = any_fail ? "<span class=\"badge fails\">certificate: a required condition fails</span>"
                           : "<span class=\"badge holds\">certificate: every required condition holds</span>";
+    if (req_vacuous)
+      cert_badge += fmt::format(" <a class=\"badge vacuous\" href=\"#certificate\">{} required condition(s) hold only "
+                                "vacuously</a>", req_vacuous);
   }
   std::string configs;
   for (const auto& c : s["configs"]) {

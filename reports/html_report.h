@@ -8,6 +8,7 @@
 // parameter file byte for byte, with its SHA-256).
 #pragma once
 
+#include <nlohmann/json.hpp>
 #include <string>
 
 #include "reports/run_inputs.h"
@@ -21,6 +22,11 @@ inline constexpr int kPlotDigits = 6;
 /// the inputs lack what a section needs, std::runtime_error when this binary was built without
 /// the front-end bundle (see reports/web_assets.h).
 std::string render_report_html(const RunInputs& in);
+
+/// A certificate check (one entry of certificate.json's "checks") whose verdict certifies nothing:
+/// its `vacuous` field is true, or its note says VACUOUS (e.g. a time bound evaluated from a start
+/// already inside the target set). The report marks such rows visibly.
+bool check_is_vacuous(const nlohmann::json& check);
 
 /// `s` with & < > " ' escaped for HTML text and attribute values.
 std::string html_escape(const std::string& s);

@@ -112,20 +112,59 @@ TEST(HtmlReport, CertificateTableHasOneRowPerCheck) {
   const auto end = h.find("</table>", start);
   const std::string table = h.substr(start, end - start);
   std::size_t rows = 0;
-  for (std::size_t p = table.find("<tr><td"); p != std::string::npos; p = table.find("<tr><td", p + 1)) ++rows;
+  for (std::size_t p = table.find("<tr class="); p != std::string::npos; p = table.find("<tr class=", p + 1)) ++rows;
   EXPECT_EQ(rows, 4u);
+  EXPECT_EQ(table.find("vacuous"), std::string::npos);  // no check of the synthetic certificate is vacuous
   EXPECT_NE(table.find("data-tex=\"h_1 = \\min\\{2c_1"), std::string::npos);
   EXPECT_NE(h.find("a required condition fails"), std::string::npos);  // checks 1..3 fail and are required
 }
 
+TEST(HtmlReport, VacuousChecksAreMarked) {
+  auto f = testing::synthetic_run();
+  auto c = nlohmann::json::parse(testing::synthetic_certificate(3));
+  c["checks"][0]["holds"] = true;
+  c["checks"][0]["note"] = "bound 0 s; VACUOUS: the initial state is already inside the residual set";
+  c["checks"][1]["vacuous"] = true;
+  f["certificate_paper_s2.json"] = c.dump();
+  const std::string h = page(f);
+  EXPECT_TRUE(check_is_vacuous(c["checks"][0]));
+  EXPECT_TRUE(check_is_vacuous(c["checks"][1]));
+  EXPECT_FALSE(check_is_vacuous(c["checks"][2]));
+  std::size_t marked = 0;
+  for (std::size_t p = h.find("<tr class=\"required vacuous\">"); p != std::string::npos;
+       p = h.find("<tr class=\"required vacuous\">", p + 1))
+    ++marked;
+  EXPECT_EQ(marked, 2u);
+  EXPECT_NE(h.find("2 required condition(s) hold only vacuously"), std::string::npos);  // in the page header
+}
+
 TEST(HtmlReport, WorstCaseSectionWhenPresent) {
   auto f = testing::synthetic_run();
-  f["worst_case.json"] = R"({"objective": 0.12, "ipopt_status": "Solve_Succeeded", "iterations": 17, "simulations": 40})";
+  f["worst_case.json"] = R"({"objective": 0.12, "objective_true": 0.1201, "confirmed": true, "objective_name": "peak_error",
+    "objective_unit": "rad", "sense": "maximise", "ipopt_status": "SUCCESS", "iterations": 17, "simulations": 40,
+    "random_search_best": 0.1, "random_search_simulations": 40, "winner": 0,
+    "class": {"knots": 3, "D": [10, 10, 10], "rate": [6.28, 6.28, 6.28], "steps": 0, "breaks_assumption1": false},
+    "starts": [{"index": 0, "kind": "bang_bang", "sample": 2, "start_objective": 0.09, "objective": 0.12,
+                "status": "SUCCESS", "iterations": 17, "progress": [0.09, 0.11, 0.12]}]})";
   f["worst_disturbance.csv"] = "t,d_p,d_q,d_r\n0,1,2,3\n1,2,3,4\n2,0,0,0\n";
-  const std::string h = page(f);
+  std::string h = page(f);
   EXPECT_EQ(h.find("id=\"worst-case-not-run\""), std::string::npos);
-  EXPECT_NE(h.find("Solve_Succeeded"), std::string::npos);
+  EXPECT_NE(h.find("SUCCESS"), std::string::npos);
   EXPECT_NE(h.find("data-panel=\"worst_d\""), std::string::npos);
+  EXPECT_NE(h.find("data-panel=\"worst_rate\""), std::string::npos);
+  EXPECT_NE(h.find("data-panel=\"worst_progress\""), std::string::npos);
+  EXPECT_NE(h.find("Ipopt beats random search by 20 %"), std::string::npos);  // (0.12 − 0.1)/0.1
+  EXPECT_NE(h.find("of Assumption 1"), std::string::npos);
+  // A worse Ipopt result is said as plainly, and a class with steps is flagged.
+  auto w = nlohmann::json::parse(f["worst_case.json"]);
+  w["objective"] = 0.08;
+  w["class"]["steps"] = 2;
+  w["class"]["step_height"] = {1, 1, 1};
+  w["class"]["breaks_assumption1"] = true;
+  f["worst_case.json"] = w.dump();
+  h = page(f);
+  EXPECT_NE(h.find("random search beats Ipopt by 20 %"), std::string::npos);
+  EXPECT_NE(h.find("BREAKS Assumption 1"), std::string::npos);
 }
 
 TEST(HtmlReport, MissingRunIsAnInputError) {

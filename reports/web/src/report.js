@@ -64,15 +64,16 @@
   const charts = [];
   function drawPanel(el, panel, syncKey) {
     const cols = panelData(panel);
-    const series = [{ label: panel.xlabel || 't (s)', value: (u, v) => (v == null ? '' : v.toFixed(3)) }];
+    const series = [{ label: panel.xlabel || 't (s)', value: (u, v) => (v == null ? '' : panel.xlabel ? String(v) : v.toFixed(3)) }];
     for (const s of panel.series) {
       series.push({
         label: s.label, stroke: s.color, width: s.width || 1.5, dash: s.dash || undefined,
         value: (u, v) => fmt(v), spanGaps: true,
+        paths: s.stepped ? uPlot.paths.stepped({ align: 1 }) : undefined,
       });
     }
     for (const h of panel.hlines || []) {
-      series.push({ label: h.label, stroke: h.color || '#888', width: 1, dash: [6, 4], value: (u, v) => fmt(v) });
+      series.push({ label: h.label, stroke: h.color || '#888', width: 1, dash: [6, 4], value: (u, v) => fmt(v), points: { show: false } });
     }
     const width = Math.max(320, el.clientWidth || 600);
     const opts = {

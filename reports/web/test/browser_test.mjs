@@ -57,10 +57,13 @@ try {
     const d = c.getContext('2d').getImageData(0, 0, c.width, c.height).data;
     let ink = 0;
     for (let i = 3; i < d.length; i += 4) if (d[i] !== 0) ink++;
-    return { id: el.dataset.panel, ok: ink > 500, why: `${ink} painted pixels`, rows: Number(el.dataset.drawn || 0) };
+    return { id: el.dataset.panel, ok: ink > 500, why: `${ink} painted pixels`, rows: Number(el.dataset.drawn || 0),
+      min: Number(el.dataset.minPoints || 100) };
   }));
   check(plots.length >= 25, `the page has the paper's figure panels (${plots.length} plots)`);
-  for (const p of plots) check(p.ok && p.rows > 100, `plot ${p.id} drew (${p.why}, ${p.rows} points)`);
+  // Time series have >= 100 points; a few panels (knots of the worst disturbance, Ipopt's
+  // iterations) are short by nature and say so in data-min-points.
+  for (const p of plots) check(p.ok && p.rows >= p.min, `plot ${p.id} drew (${p.why}, ${p.rows} points, at least ${p.min})`);
 
   const tex = await page.evaluate(() => {
     const all = [...document.querySelectorAll('.tex')];
@@ -87,6 +90,13 @@ try {
   const wcPresent = fs.existsSync(path.join(runDir, 'worst_case.json'));
   check((await page.locator('#worst-case-not-run').count()) === (wcPresent ? 0 : 1),
     `worst-case section ${wcPresent ? 'shown' : 'says "not run"'}`);
+  if (wcPresent) {
+    const wcPlots = await page.locator('#fig-worst .plot canvas').count();
+    check(wcPlots >= 3, `worst-case figure: disturbance, rate, error (and Ipopt progress) drawn (${wcPlots} canvases)`);
+  }
+  // The page fits the window: nothing forces a horizontal scroll bar on the whole page.
+  const widths = await page.evaluate(() => [document.documentElement.scrollWidth, window.innerWidth]);
+  check(widths[0] <= widths[1], `no horizontal page overflow (page ${widths[0]} px, window ${widths[1]} px)`);
 
   // Interaction: hovering a plot shows values in its legend.
   const first = page.locator('.plot .u-over').first();
