@@ -27,3 +27,15 @@ quadcert_test_folder(apps quadcert_app)
 add_test(NAME install.find_package_consumer
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/install/run_install_test.sh ${PROJECT_BINARY_DIR} ${PROJECT_SOURCE_DIR})
 set_tests_properties(install.find_package_consumer PROPERTIES TIMEOUT 600)
+
+# The report in a real headless browser (issue 4): `quadcert reproduce` writes a run directory
+# (fixture), then scripts/browser_test.sh opens its index.html in Debian's Chromium and saves
+# browser/report.png in the build tree (the test artifact).
+add_test(NAME reports.reproduce_run
+         COMMAND quadcert reproduce --out ${PROJECT_BINARY_DIR}/browser/run --jobs 2 --configs configs
+         WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
+set_tests_properties(reports.reproduce_run PROPERTIES FIXTURES_SETUP report_run TIMEOUT 300 PROCESSORS 2)
+add_test(NAME reports.browser
+         COMMAND bash ${PROJECT_SOURCE_DIR}/scripts/browser_test.sh ${PROJECT_BINARY_DIR}/browser/run
+                 ${PROJECT_BINARY_DIR}/browser/report.png)
+set_tests_properties(reports.browser PROPERTIES FIXTURES_REQUIRED report_run TIMEOUT 180)
