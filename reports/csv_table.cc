@@ -64,7 +64,8 @@ CsvTable CsvTable::parse(const std::string& text, const std::string& source) {
       const bool nan_text = c == "nan" || c == "-nan" || c == "NaN";
       if (nan_text) {
         v = std::nan("");
-      } else if (ec != std::errc() || ptr != c.data() + c.size() || c.empty()) {
+      } else if (ec != std::errc() || ptr != c.data() + c.size() || c.empty() || !std::isfinite(v)) {
+        // (from_chars also reads "inf"/"infinity": no writer produces them; a gap is written as nan)
         throw InputError(source, "line " + std::to_string(line_no) + ", column " + t.names_[i],
                          "'" + std::string(c) + "' is not a number");
       }
@@ -73,6 +74,10 @@ CsvTable CsvTable::parse(const std::string& text, const std::string& source) {
     ++t.rows_;
   }
   if (header) throw InputError(source, "", "is empty (no CSV header)");
+  // every writer (trajectory_csv, fig3_csv, worst_disturbance.csv) ends each row with '\n': a
+  // file that does not is truncated, even when its last row still has every field
+  if (text.back() != '\n')
+    throw InputError(source, "line " + std::to_string(line_no), "does not end with a newline (truncated file?)");
   if (t.rows_ == 0) throw InputError(source, "", "has a header but no data rows");
   return t;
 }
