@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <stdexcept>
 
 #include "model/validate.h"
 #include "proofs_numeric/theorem2.h"
@@ -38,6 +39,8 @@ Problems CertifySettings::validate(const std::string& prefix) const {
   check_nonnegative(out, prefix + ".p11_min", p11_min);
   if (!(p11_max_factor > 0.5)) out.push_back({prefix + ".p11_max_factor", format_value(p11_max_factor), "must be > 0.5"});
   check_nonnegative(out, prefix + ".z2_target", z2_target);
+  if (!(t2_start_factor > 1 && t2_start_factor <= 1e6))
+    out.push_back({prefix + ".t2_start_factor", format_value(t2_start_factor), "must be in (1, 1e6]"});
   if (!(box_z1 > 1e-9)) out.push_back({prefix + ".box.z1", format_value(box_z1), "must be > 1e-9"});
   check_positive(out, prefix + ".box.z2", box_z2);
   const Problems d = direct.validate(prefix + ".direct");
@@ -59,6 +62,7 @@ CertifySettings parse_certify_settings(const YAML::Node& node, const std::string
     m.get("p11_min", s.p11_min);
     m.get("p11_max_factor", s.p11_max_factor);
     m.get("z2_target", s.z2_target);
+    m.get("t2_start_factor", s.t2_start_factor);
     {
       config::YamlMap b = m.map("box");
       b.get("phi", s.box_phi);
@@ -124,20 +128,26 @@ Check settling_check(const std::string& id, const std::string& ch, const std::st
   const double level = std::max(b.residual, 1e-6 * V0);
   const double t_sim = proofs::time_in_for_good(recs, [j](const Record& r) { return v1_of(r, j); }, level);
   c.value = b.time;
-  const std::string vacuous = V0 <= b.residual ? "; VACUOUS: the initial state is already inside the residual set, "
-                                                 "so this certifies no convergence"
-                                               : "";
+  // Vacuous: V0 <= V_res, the bound is T = 0 and certifies no convergence (holds = false, see Check).
+  c.vacuous = V0 <= b.residual;
+  const std::string vacuous =
+      c.vacuous ? fmt::format("; VACUOUS: the initial state (V0 = {}) is already inside the residual set V <= {}, so "
+                              "this certifies no convergence (Lemma-4 formula from V0 would give {} s)",
+                              g4(V0), g4(b.residual), g4(b.time_formula))
+                : "";
   if (std::isnan(t_sim)) {
     c.holds = b.time >= horizon;
     c.margin = b.time - horizon;
     c.note = fmt::format("the simulation is still outside V <= {} at the horizon {} s; bound {} s {}", g4(level),
                          g4(horizon), g4(b.time), c.holds ? "is not contradicted" : "is CONTRADICTED") + vacuous;
+    if (c.vacuous) c.holds = false;
     return c;
   }
   c.margin = b.time - t_sim;
   c.holds = b.time >= t_sim;
   c.note = fmt::format("bound {} s vs simulated entry into V <= {}: {} s (ratio {})", g4(b.time), g4(level),
                        g4(t_sim), t_sim > 0 ? g4(b.time / t_sim) : std::string("n/a, inside from the start")) + vacuous;
+  if (c.vacuous) c.holds = false;
   return c;
 }
 
@@ -146,14 +156,32 @@ Check direct_row(const std::string& id, const std::string& ch, const std::string
                  const std::string& latex) {
   if (r.status == proofs::DirectStatus::kNumericalFailure)
     throw NumericalError(fmt::format("direct check {}[{}] ({}): {}", id, ch, form, r.message));
-  if (r.status == proofs::DirectStatus::kVacuous)
-    return Check{id, ch, form, kNaN, kNaN, false, false, ref, what + ": " + r.message + " (the box lies inside the claimed residual set; enlarge certify.box)", latex};
+  if (r.status == proofs::DirectStatus::kVacuous) {
+    Check c{id, ch, form, kNaN, kNaN, false, false, ref,
+            "VACUOUS: " + what + ": " + r.message + " (the box lies inside the claimed residual set; enlarge certify.box)",
+            latex};
+    c.vacuous = true;
+    return c;
+  }
   Check c{id, ch, form, r.worst, -r.worst, r.status == proofs::DirectStatus::kHolds, false, ref, "", latex};
   c.note = fmt::format("{}: max violation {} (sampled {}) at {}; {}", what, g4(r.worst), g4(r.worst_sampled),
                        r.where(box.names), r.message);
   if (c.holds) c.note += "; no violation found on the box (a falsifier, not a proof)";
   return c;
 }
+
+/// The terms of a Theorem-1 direct check at one point: V̇ + h1 V + h2 V^v − Ξ <= 0 is claimed.
+/// `relative()` divides by |V̇| + |h1 V| + |h2 V^v| + Ξ, so it lies in [−1, 1] and is 0 only where
+/// the claim is tight: unnormalised, the maximum is the trivial 0 at e = λ = z = 0 (every term
+/// vanishes there) and says nothing about how much slack the inequality has elsewhere.
+struct T1Terms {
+  double vdot, h1v, h2v, xi;
+  double absolute() const { return vdot + h1v + h2v - xi; }
+  double relative() const {
+    const double d = std::abs(vdot) + std::abs(h1v) + std::abs(h2v) + std::abs(xi);
+    return d > 0 ? absolute() / d : absolute();
+  }
+};
 
 /// Theorem 1 direct-check box over y = (t, x1[3], e2[3], λ1[3], λ2[3], z[3]).
 proofs::Box t1_box(const CertifySettings& s, double t0, double horizon, double theta, const Vec3d& zmax) {
@@ -218,26 +246,58 @@ void t1_channel_rows(std::vector<Check>& out, const std::string& form, int j, co
   out.push_back(settling_check("T1.settling_bound", ch, form, b, recs, j, horizon, kLatexSettle));
   // direct check of (27) on the true closed loop (d̂ = d: the theorem's hypothesis)
   const proofs::Box box = t1_box(s, t0, horizon, s.box_theta, Vec3d::Zero());
-  const auto f = [&](const std::vector<double>& y) {
+  const auto terms = [&](const std::vector<double>& y) {
     const proofs::T1Point q = eval_t1(ap, y);
     const double V = 0.5 * q.e1[j] * q.e1[j] + 0.5 * q.e2[j] * q.e2[j];
     const double Vd = q.e1[j] * q.e1_dot[j] + q.e2[j] * q.e2_dot[j];
-    return Vd + co.h1 * V + co.h2 * std::pow(V, v) - proofs::t1_printed_xi(cg, g.m, g.n, k, q.lambda1[j], q.lambda2[j]);
+    return T1Terms{Vd, co.h1 * V, co.h2 * std::pow(V, v), proofs::t1_printed_xi(cg, g.m, g.n, k, q.lambda1[j], q.lambda2[j])};
   };
   proofs::DirectCheckParams dp = s.direct;
   dp.seed = s.direct.seed + 17u * static_cast<unsigned>(j) + (form == "printed" ? 0u : 1000u);
-  const auto r = proofs::maximise_violation(f, box, dp);
-  out.push_back(direct_row("T1.direct", ch, form, kRefT1, r, box,
-                           "V̇1 on the true loop (ė1 = r1 + A(x1)(e2 + λ2), not r1), d̂ = d", kLatexDirect1));
+  const auto r = proofs::maximise_violation([&](const std::vector<double>& y) { return terms(y).relative(); }, box, dp);
+  Check row = direct_row("T1.direct", ch, form, kRefT1, r, box,
+                         "relative violation (V̇1 + h1V1 + h2V1^v − Ξ)/(|V̇1| + |h1|V1 + |h2|V1^v + Ξ) on the true loop "
+                         "(ė1 = r1 + A(x1)(e2 + λ2), not r1), d̂ = d",
+                         kLatexDirect1);
+  if (!r.argmax.empty()) row.note += fmt::format("; absolute violation there {}", g4(terms(r.argmax).absolute()));
+  out.push_back(row);
 }
 
 }  // namespace
 
 CertifyResult certify(const config::Config& cfg, const CertifyOptions& opts) {
+  if (cfg.fig3)
+    throw InputError("fig3", cfg.name,
+                     "certify checks Theorems 1-2 on the attitude loop; this file configures the Fig. 3 scalar "
+                     "observer comparison (its attitude sections are placeholders): certify paper_s1.yaml or "
+                     "paper_s2.yaml");
   CertifySettings s = parse_certify_settings(cfg.certify, cfg.path);
   if (opts.require) {
     s.policy.require = *opts.require;
     throw_if_any(s.policy.validate("--require"));
+  }
+  // Every token of the policy must name a check: validated before any computation (exit 2 at once).
+  const std::vector<std::string> known = known_check_ids();
+  {
+    std::vector<Check> probe;
+    for (const std::string& id : known)
+      for (const char* ch : {"p", "q", "r", "all"})
+        for (const char* form : {"printed", "optimised", "sound"}) {
+          Check c;
+          c.id = id;
+          c.channel = ch;
+          c.form = form;
+          probe.push_back(c);
+        }
+    for (const std::string& t : s.policy.require) {
+      const std::string tok = (!t.empty() && t[0] == '-') ? t.substr(1) : t;
+      if (tok == "printed" || tok == "optimised" || tok == "sound" || tok == "all" || tok == "none") continue;
+      proofs::apply_policy(probe, proofs::Policy{{tok}});
+      if (std::none_of(probe.begin(), probe.end(), [](const Check& c) { return c.required; }))
+        throw InputError(opts.require ? "--require" : "certify.require", t,
+                         "names no check (forms printed/optimised/sound, all, none, or ids such as T1s.direct, T2.Pi:q, "
+                         "T2s.*)");
+    }
   }
   if (opts.samples > 0) {
     s.direct.samples = opts.samples;
@@ -338,7 +398,7 @@ CertifyResult certify(const config::Config& cfg, const CertifyOptions& opts) {
     const proofs::Box box = t1_box(s, t0, horizon, theta, with_z ? zmax : Vec3d::Zero());
     const double v = proofs::t1_exponent(g.m, g.n);
     const auto k = opt.constants;
-    const auto f = [&](const std::vector<double>& y) {
+    const auto terms = [&](const std::vector<double>& y) {
       const proofs::T1Point q = eval_t1(ap, y);
       double V = 0, Vd = 0, xi = 0;
       for (int j = 0; j < 3; ++j) {
@@ -347,14 +407,19 @@ CertifyResult certify(const config::Config& cfg, const CertifyOptions& opts) {
         xi += proofs::t1_sound_xi(proofs::ChannelGains::of(g, j), g.m, g.n, k, a, with_z, q.lambda1[j], q.lambda2[j],
                                   q.z[j]);
       }
-      return Vd + co.h1 * V + co.h2 * std::pow(V, v) - xi;
+      return T1Terms{Vd, co.h1 * V, co.h2 * std::pow(V, v), xi};
     };
     proofs::DirectCheckParams dp = s.direct;
     dp.seed = s.direct.seed + 5000u;
-    const auto r = proofs::maximise_violation(f, box, dp);
-    checks.push_back(direct_row("T1s.direct", "all", "sound", ref, r, box,
-                                fmt::format("V̇ on the true loop, |θ| <= {}, |d − d̂| within the run's sup", g4(theta)),
-                                R"(\max_{\text{box}}\ \dot V+h_1^sV+h_2^sV^{v}-\Xi^s\le0)"));
+    const auto r =
+        proofs::maximise_violation([&](const std::vector<double>& y) { return terms(y).relative(); }, box, dp);
+    Check row = direct_row("T1s.direct", "all", "sound", ref, r, box,
+                           fmt::format("relative violation (V̇ + h1V + h2V^v − Ξ^s)/(|V̇| + h1V + h2V^v + Ξ^s) on the "
+                                       "true loop, |θ| <= {}, |d − d̂| within the run's sup",
+                                       g4(theta)),
+                           R"(\max_{\text{box}}\ \dot V+h_1^sV+h_2^sV^{v}-\Xi^s\le0)");
+    if (!r.argmax.empty()) row.note += fmt::format("; absolute violation there {}", g4(terms(r.argmax).absolute()));
+    checks.push_back(row);
   }
 
   // ---------------------------------------------------------------- Assumption 1 and Theorem 2
@@ -487,8 +552,11 @@ CertifyResult certify(const config::Config& cfg, const CertifyOptions& opts) {
       r.value = first_bound;
       r.margin = std::isfinite(worst_margin) ? worst_margin : kNaN;
       r.holds = premise && ok && std::isfinite(first_bound);
-      if (n_seg > 0 && inside == n_seg)
+      if (n_seg > 0 && inside == n_seg) {
         seg_notes += "; VACUOUS: every segment starts inside the level set, so this certifies no convergence";
+        r.vacuous = true;
+        r.holds = false;
+      }
       r.note = fmt::format("level V <= {}{}{}{}", g4(level), seg_notes,
                            worst_ratio > 0 ? fmt::format("; largest ratio bound/simulated {}", g4(worst_ratio)) : "",
                            premise ? "" : "; premise fails: " + premise_note) +
@@ -555,6 +623,45 @@ CertifyResult certify(const config::Config& cfg, const CertifyOptions& opts) {
         "T2s.time_bound", "sound", ref2, so.pi0 > 0, so.why, so.P11, so.V_b,
         [&](double V0) { return proofs::t2_sound_time(so, V0); },
         R"(T_s=\tfrac{2}{\gamma}(V_0^{1/2}-V_b^{1/2})\ \text{to reach}\ V\le V_b)"));
+    // the same bound from a non-trivial start (the runs above start inside V <= V_b)
+    {
+      Check r{"T2s.time_bound_z0", ch, "sound", kNaN, kNaN, false, false, ref2, "",
+              R"(T_s=\tfrac{2}{\gamma}(V_0^{1/2}-V_b^{1/2})\ \ge\ T_{sim},\ V_0=f\,V_b)"};
+      if (!(so.pi0 > 0)) {
+        r.note = "not run: no sound constant (" + so.why + ")";
+      } else {
+        const double V0 = s.t2_start_factor * so.V_b, z2_0 = std::sqrt(V0 / 2);  // z1 = 0: V = 2 z2²
+        const double T = proofs::t2_sound_time(so, V0);
+        const double t_sim_max = std::min(T, 20.0);
+        double worst = -1;
+        std::string per;
+        bool entered_all = true;
+        std::vector<double> rates{0.0};
+        if (c.vartheta > 0) rates.insert(rates.end(), {c.vartheta, -c.vartheta});
+        for (double dd : rates) {
+          const double te = proofs::t2_simulated_entry(c, so.P11, 0.0, z2_0, dd, so.V_b, t_sim_max, 1e-5);
+          per += fmt::format("{}ḋ = {}: {} s", per.empty() ? "" : ", ", g4(dd), g4(te));
+          if (std::isnan(te)) entered_all = false;
+          else worst = std::max(worst, te);
+        }
+        r.value = T;
+        if (entered_all) {
+          r.margin = T - worst;
+          r.holds = T >= worst;
+          r.note = fmt::format("from z1 = 0, z2 = {} rad/s² (V0 = {}·V_b = {}): bound {} s vs simulated entry into "
+                               "V <= V_b (worst over constant ḋ ∈ {{0, ±ϑ}}) {} s, ratio bound/simulated {}; {}",
+                               g4(z2_0), g4(s.t2_start_factor), g4(V0), g4(T), g4(worst),
+                               worst > 0 ? g4(T / worst) : std::string("n/a"), per);
+        } else {
+          r.holds = T > 20.0;  // not contradicted within the simulated 20 s only if the bound is longer
+          r.note = fmt::format("from z1 = 0, z2 = {} rad/s²: not inside V <= V_b = {} after {} s simulated ({}); "
+                               "bound {} s {}",
+                               g4(z2_0), g4(so.V_b), g4(t_sim_max), per, g4(T),
+                               r.holds ? "is not contradicted (longer than the simulated span)" : "is CONTRADICTED");
+        }
+      }
+      checks.push_back(r);
+    }
     {
       proofs::Box box;
       box.names = {"z1", "z2", "d_dot"};
@@ -583,22 +690,27 @@ CertifyResult certify(const config::Config& cfg, const CertifyOptions& opts) {
   }
 
   // ---------------------------------------------------------------- policy
-  for (const std::string& t : s.policy.require) {
-    const std::string tok = (!t.empty() && t[0] == '-') ? t.substr(1) : t;
-    if (tok == "printed" || tok == "optimised" || tok == "sound" || tok == "all" || tok == "none") continue;
-    std::vector<Check> probe = checks;
-    proofs::apply_policy(probe, proofs::Policy{{tok}});
-    if (std::none_of(probe.begin(), probe.end(), [](const Check& c) { return c.required; }))
-      throw InputError(opts.require ? "--require" : "certify.require", t, "names no check (ids: T1.h1, T1s.direct, T2.Pi, …)");
-  }
+  for (const Check& c : checks)
+    if (std::find(known.begin(), known.end(), c.id) == known.end())
+      throw std::logic_error("certify: check id " + c.id + " missing from known_check_ids()");
   proofs::apply_policy(checks, s.policy);
   CertifyResult out;
   out.checks = checks;
   out.certified = proofs::certified(checks);
   for (const Check& c : checks)
-    if (c.required && !c.holds) out.failed_summary += fmt::format("{}{}[{}]", out.failed_summary.empty() ? "" : ", ", c.id, c.channel);
+    if (c.required && (!c.holds || c.vacuous))
+      out.failed_summary += fmt::format("{}{}[{}]{}", out.failed_summary.empty() ? "" : ", ", c.id, c.channel,
+                                        c.vacuous ? " (vacuous)" : "");
   out.json = reports::certificate_json(cfg.path, cfg.sha256, checks, s.policy);
   return out;
+}
+
+std::vector<std::string> known_check_ids() {
+  return {"T1.h1",          "T1.h2",          "T1.residual",       "T1.settling_bound",  "T1.direct",
+          "T1s.domain",     "T1s.h1",         "T1s.h2",            "T1s.residual",       "T1s.settling_bound",
+          "T1s.direct",     "A1.rate_bound",  "T2.P",              "T2.Pi",              "T2.time_bound",
+          "T2.time_bound_printed_eq",         "T2.direct",         "T2s.P",              "T2s.Pi",
+          "T2s.residual",   "T2s.time_bound", "T2s.time_bound_z0", "T2s.direct"};
 }
 
 nlohmann::json certify_config(const config::Config& cfg, const CertifyOptions& opts) { return certify(cfg, opts).json; }

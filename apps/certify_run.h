@@ -41,6 +41,9 @@ struct CertifySettings {
   double p11_min = 0.0;      ///< P11 search range, lower end (raised to just above a1²/2), 1
   double p11_max_factor = 100.0;  ///< upper end = p11_max_factor · a1², 1
   double z2_target = 0.0;    ///< sound T2: required ultimate bound on |d − d̂|, rad/s² (0: none)
+  /// T2s.time_bound_z0: the observer error (32)–(33) is also simulated from the non-trivial start
+  /// z1 = 0, V_FDO(0) = t2_start_factor·V_b (the paper's runs start inside V <= V_b), 1
+  double t2_start_factor = 4.0;
   double box_z1 = 0.5;       ///< |z1| <= box_z1 in the T2 direct check, rad/s
   double box_z2 = 50.0;      ///< |z2| <= box_z2, rad/s²
   proofs::DirectCheckParams direct;  ///< samples, starts, seed, max_iter, tolerance
@@ -67,6 +70,9 @@ struct CertifyResult {
 /// Runs every check. Throws InputError (bad certify section, --require naming no check) and
 /// NumericalError (a simulation failed, Ipopt could not run).
 CertifyResult certify(const config::Config& cfg, const CertifyOptions& opts);
+
+/// Every check id certify can emit (a --require token must match one of them).
+std::vector<std::string> known_check_ids();
 
 /// The certificate.json content alone (what `quadcert reproduce` embeds).
 nlohmann::json certify_config(const config::Config& cfg, const CertifyOptions& opts);

@@ -65,7 +65,7 @@ void apply_policy(std::vector<Check>& checks, const Policy& policy) {
 }
 
 bool certified(const std::vector<Check>& checks) {
-  return std::all_of(checks.begin(), checks.end(), [](const Check& c) { return !c.required || c.holds; });
+  return std::all_of(checks.begin(), checks.end(), [](const Check& c) { return !c.required || (c.holds && !c.vacuous); });
 }
 
 }  // namespace quadcert::proofs

@@ -21,6 +21,10 @@ struct Check {
   std::string ref;      ///< the theorem/lemma/equation of the paper it comes from
   std::string note;     ///< one line: what was found, why it fails, numbers behind it
   std::string latex;    ///< the condition in LaTeX (for the HTML report)
+  /// The condition is satisfied only trivially and certifies nothing (e.g. a time bound whose
+  /// initial state is already inside the target set). Such a check has holds = false: a
+  /// vacuous required check fails the certificate (its note says VACUOUS and why).
+  bool vacuous = false;
 };
 
 /// Which checks are required: a list of tokens, each one of
@@ -36,7 +40,7 @@ struct Policy {
 /// Marks `required` on each check according to the policy (tokens applied left to right).
 void apply_policy(std::vector<Check>& checks, const Policy& policy);
 
-/// Overall verdict: every required check holds.
+/// Overall verdict: every required check holds (a vacuous check never holds).
 bool certified(const std::vector<Check>& checks);
 
 /// Splits "a,b, c" into tokens.

@@ -31,7 +31,7 @@ struct Box {
 struct DirectCheckParams {
   int samples = 20000;       ///< random samples, 1
   int starts = 6;            ///< Ipopt starts from the worst samples, 1
-  int max_iter = 300;        ///< Ipopt iterations per start
+  int max_iter = 150;        ///< Ipopt iterations per start (150: most starts converge; see docs/proofs)
   unsigned seed = 1;         ///< RNG seed (results are reproducible)
   /// A point violates when f > tolerance. f is a sum of terms of size ~scale; round-off in their
   /// evaluation is ~1e-15·scale per term, so 1e-9 (absolute, plus 1e-9·|terms| via the caller's

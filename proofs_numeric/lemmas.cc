@@ -49,16 +49,14 @@ PracticalBound lemma4_bound(double h1, double h2, double v, double delta, double
   if (delta == 0.0) {
     b.residual = 0.0;
     b.time = std::log((h1 * w + h2) / h2) / (h1 * (1.0 - v));
+    b.time_formula = b.time;
     return b;
   }
   b.residual = std::min(delta / ((1.0 - theta) * h1), std::pow(delta / ((1.0 - theta) * h2), 1.0 / v));
-  if (V0 <= b.residual) {
-    b.time = 0.0;
-    return b;
-  }
   const double t1 = std::log((theta * h1 * w + h2) / h2) / (theta * h1 * (1.0 - v));
   const double t2 = std::log((h1 * w + theta * h2) / (theta * h2)) / (h1 * (1.0 - v));
-  b.time = std::max(t1, t2);
+  b.time_formula = std::max(t1, t2);
+  b.time = V0 <= b.residual ? 0.0 : b.time_formula;
   return b;
 }
 

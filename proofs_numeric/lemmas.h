@@ -45,6 +45,9 @@ struct PracticalBound {
   bool applicable = false;  ///< h1 > 0, h2 > 0, 0 < v < 1, Δ >= 0, 0 < θ < 1
   double residual = 0.0;    ///< V_res
   double time = 0.0;        ///< T, s (0 when V0 <= V_res)
+  /// The max{…} of T evaluated at V0 even when V0 <= V_res (what an optimiser of the free
+  /// constants must see: with `time` it would jump to 0 exactly where the bound turns vacuous).
+  double time_formula = 0.0;
 };
 PracticalBound lemma4_bound(double h1, double h2, double v, double delta, double theta, double V0);
 

@@ -179,7 +179,7 @@ double objective(const T1Coefficients& c, double delta, double v, double theta, 
   if (!(c.h1 > 0 && c.h2 > 0)) return 1e6 - std::min(c.h1, c.h2);
   b = lemma4_bound(c.h1, c.h2, v, delta, theta, V0);
   if (!b.applicable) return 1e6;
-  return delta > 0 ? b.residual * std::max(1.0, b.time / T_max) : b.time;
+  return delta > 0 ? b.residual * std::max(1.0, b.time_formula / T_max) : b.time_formula;
 }
 }  // namespace
 

@@ -109,7 +109,9 @@ struct T1Optimum {
 
 /// Objective (printed form, channel j): minimise  V_res · max(1, T/T_max)  over
 /// (ω1, ωb, ω3, d31, d32) > 0 subject to h1 > 0, h2 > 0, where V_res and T are Lemma 4's residual
-/// set and settling bound (infeasible points are penalised by 1e6 − min(h1, h2)). The factor keeps
+/// set and settling-time formula at V0 (PracticalBound::time_formula, also where V0 <= V_res: a
+/// T that drops to 0 there would stall the search on V_res = V0); infeasible points are penalised
+/// by 1e6 − min(h1, h2). The factor keeps
 /// the settling bound within T_max (without it the min in V_res lets h2 → 0 and T → ∞); each
 /// constant is searched in [1e-4, 1e4] (log scale); when
 /// Δ = 0 (V_res = 0) T is minimised instead.

@@ -171,7 +171,12 @@ T2Sound t2_sound(const T2Channel& c, double P11, double r0) {
   }
   const double lmin = P.lambda_min(), lmax = P.lambda_max();
   s.delta = std::atanh(r0) / c.k;
-  s.gamma = s.pi0 * std::sqrt(lmin) / lmax;
+  // docs/proofs/theorem2.md, step 4: V̇ <= −π0|Ψ|²/|z1|^{1/2} <= −π0|Ψ| <= −(π0/λmax(P)^{1/2}) V^{1/2}
+  // (|z1|^{1/2} <= |Ψ| and V <= λmax(P)|Ψ|²). The paper's chain (42)–(43) instead bounds
+  // |z1|^{1/2} <= V^{1/2}/λmin(P)^{1/2}, which gives the (λmax/λmin)^{1/2}-times smaller
+  // π0 λmin(P)^{1/2}/λmax(P); both are sound, this one is the sharper.
+  (void)lmin;
+  s.gamma = s.pi0 / std::sqrt(lmax);
   const double gg = s.gamma * std::sqrt(lmax);
   const double cs = 2 * c.a1 * c.vartheta + c.a1 * r0 * std::max(0.0, 2 * c.a2 - P11);
   const double cx = std::max(std::abs(P11), std::abs(P11 + (c.a1 * c.a1 - 4 * c.a2) * r0)) + 4 * c.vartheta;
@@ -238,6 +243,33 @@ double t2_time_bound(double a1, double P11, double pi, double V0, bool printed_f
   if (!(pi > 0) || !P.positive_definite()) return std::numeric_limits<double>::quiet_NaN();
   const double f = printed_form ? P.lambda_min() : std::sqrt(P.lambda_min());
   return 2 * P.lambda_max() / (pi * f) * std::sqrt(V0);
+}
+
+double t2_simulated_entry(const T2Channel& c, double P11, double z1, double z2, double d_dot, double level,
+                          double t_max, double h) {
+  // RK4 on (32)–(33); the entry time is the first step end after which V stays <= level up to
+  // t_max (NaN when V > level at t_max).
+  auto rhs = [&](double a, double b, double& da, double& db) {
+    const double th = std::tanh(c.k * a);
+    da = -c.a1 * std::sqrt(std::abs(a)) * th + b;
+    db = -c.a2 * th + d_dot;
+  };
+  double t = 0.0, entry = t2_V(c.a1, P11, z1, z2) <= level ? 0.0 : NAN;
+  while (t < t_max) {
+    double k1a, k1b, k2a, k2b, k3a, k3b, k4a, k4b;
+    rhs(z1, z2, k1a, k1b);
+    rhs(z1 + 0.5 * h * k1a, z2 + 0.5 * h * k1b, k2a, k2b);
+    rhs(z1 + 0.5 * h * k2a, z2 + 0.5 * h * k2b, k3a, k3b);
+    rhs(z1 + h * k3a, z2 + h * k3b, k4a, k4b);
+    z1 += h / 6 * (k1a + 2 * k2a + 2 * k3a + k4a);
+    z2 += h / 6 * (k1b + 2 * k2b + 2 * k3b + k4b);
+    t += h;
+    if (!std::isfinite(z1) || !std::isfinite(z2)) return NAN;
+    const bool in = t2_V(c.a1, P11, z1, z2) <= level;
+    if (in && std::isnan(entry)) entry = t;
+    if (!in) entry = NAN;
+  }
+  return entry;
 }
 
 double t2_sound_time(const T2Sound& s, double V0) {

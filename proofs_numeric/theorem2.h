@@ -14,7 +14,8 @@
 // At r → 0, det Π → −(P11/2 + 2ϑ)² < 0 for every P11: the printed condition "Π ≻ 0 for
 // r ∈ (0, 1)" cannot hold; it holds only for r ≥ r_lo, i.e. |z1| ≥ atanh(r_lo)/k.
 // Sound replacement (practical finite time, docs/proofs/theorem2.md): with r0 ∈ (r_lo, 1),
-// δ = atanh(r0)/k, π0 = min_{r∈[r0,1]} λmin(Π_s(r)) > 0, γ = π0 λmin(P)^{1/2}/λmax(P):
+// δ = atanh(r0)/k, π0 = min_{r∈[r0,1]} λmin(Π_s(r)) > 0, γ = π0/λmax(P)^{1/2} (sharper than the
+// paper's π0 λmin(P)^{1/2}/λmax(P), docs/proofs/theorem2.md step 4):
 //   \dot V \le −γ V^{1/2} whenever V \ge V_b = δ(P_{11} + 2a_1ρ + 2ρ^2)  (= max of V on |z1| <= δ, |z2| <= ρ√δ),
 //   ρ = \frac{(c_x + g) + \sqrt{(c_x+g)^2 + 4a_1(c_s+g)}}{2a_1},  g = γλ_{max}(P)^{1/2},
 //   c_s = 2a_1ϑ + a_1 r_0 \max(0, 2a_2 − P_{11}),  c_x = \max(|P_{11}|, |P_{11} + (a_1^2−4a_2)r_0|) + 4ϑ,
@@ -71,7 +72,7 @@ struct T2Sound {
   double P11 = 0, r0 = 0;
   double delta = 0;    ///< δ = atanh(r0)/k, rad/s
   double pi0 = 0;      ///< min_{r∈[r0,1]} λmin(Π_s(r))
-  double gamma = 0;    ///< γ of the sound (44)
+  double gamma = 0;    ///< γ of the sound (44): π0/λmax(P)^{1/2}
   double rho = 0;
   double V_b = 0;      ///< the level set reached
   double z2_bound = 0; ///< |z2| <= sqrt(V_b P11/det P) on {V <= V_b}, rad/s²
@@ -91,6 +92,11 @@ double t2_Vdot(const T2Channel& c, double P11, double z1, double z2, double d_do
 
 /// (45): derived form 2λmax(P)/(π λmin(P)^{1/2}) V0^{1/2}; printed form with λmin(P).
 double t2_time_bound(double a1, double P11, double pi, double V0, bool printed_form);
+/// The observer error (32)–(33) simulated from (z1, z2) with constant ḋ (RK4, step h, up to
+/// t_max): the time after which V_FDO <= level for good (NaN: still above at t_max or non-finite).
+double t2_simulated_entry(const T2Channel& c, double P11, double z1, double z2, double d_dot, double level,
+                          double t_max, double h);
+
 /// Sound: 2(V0^{1/2} − V_b^{1/2})/γ (0 when V0 <= V_b).
 double t2_sound_time(const T2Sound& s, double V0);
 

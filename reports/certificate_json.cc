@@ -50,7 +50,8 @@ nlohmann::json certificate_json(const std::string& config, const std::string& co
                    {"required", c.required},
                    {"ref", c.ref},
                    {"note", c.note},
-                   {"latex", c.latex}});
+                   {"latex", c.latex},
+                   {"vacuous", c.vacuous}});
   return {{"config", config},           {"config_sha256", config_sha256},
           {"version", version()},       {"certified", proofs::certified(checks)},
           {"policy", policy.require},   {"checks", arr}};
@@ -88,6 +89,7 @@ std::vector<proofs::Check> checks_from_json(const nlohmann::json& j) {
     c.ref = str("ref");
     c.note = str("note");
     c.latex = str("latex");
+    if (e.contains("vacuous")) c.vacuous = boolean("vacuous");  // optional: older certificates lack it
     out.push_back(std::move(c));
   }
   return out;
@@ -96,8 +98,9 @@ std::vector<proofs::Check> checks_from_json(const nlohmann::json& j) {
 std::string junit_xml(const std::string& suite, const std::vector<proofs::Check>& checks) {
   int failures = 0, skipped = 0;
   for (const auto& c : checks) {
-    if (!c.holds && c.required) ++failures;
-    if (!c.holds && !c.required) ++skipped;
+    const bool fails = !c.holds || c.vacuous;
+    if (fails && c.required) ++failures;
+    if (fails && !c.required) ++skipped;
   }
   std::string x = "<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n";
   x += fmt::format("<testsuites name=\"quadcert certify\" tests=\"{}\" failures=\"{}\" skipped=\"{}\">\n",
@@ -109,9 +112,11 @@ std::string junit_xml(const std::string& suite, const std::vector<proofs::Check>
                      xml_escape(c.id), xml_escape(c.channel));
     const std::string msg = xml_escape(fmt::format("{} (value {}, margin {}; {})", c.note, fmt_num(c.value),
                                                    fmt_num(c.margin), c.ref));
-    if (!c.holds && c.required)
+    if (c.vacuous && c.required)
+      x += fmt::format("\n      <failure message=\"VACUOUS (certifies nothing): {}\" type=\"Vacuous\"/>\n    ", msg);
+    else if (!c.holds && c.required)
       x += fmt::format("\n      <failure message=\"{}\" type=\"ConditionFailed\"/>\n    ", msg);
-    else if (!c.holds)
+    else if (!c.holds || c.vacuous)
       x += fmt::format("\n      <skipped message=\"not required by the policy; fails: {}\"/>\n    ", msg);
     x += "</testcase>\n";
   }
@@ -123,11 +128,11 @@ std::string certificate_table(const std::vector<proofs::Check>& checks) {
   std::string s = fmt::format("{:<22} {:<3} {:<9} {:>11} {:>11} {:<12} {}\n", "check", "ch", "form", "value", "margin",
                               "verdict", "note");
   for (const auto& c : checks) {
-    const std::string verdict = std::string(c.holds ? "holds" : "FAILS") + (c.required ? "*" : "");
+    const std::string verdict = std::string(c.vacuous ? "VACUOUS" : c.holds ? "holds" : "FAILS") + (c.required ? "*" : "");
     s += fmt::format("{:<22} {:<3} {:<9} {:>11} {:>11} {:<12} {}\n", c.id, c.channel, c.form, fmt_num(c.value),
                      fmt_num(c.margin), verdict, c.note);
   }
-  s += "(* = required by the policy)\n";
+  s += "(* = required by the policy; VACUOUS = satisfied only trivially, certifies nothing, counts as failing)\n";
   return s;
 }
 

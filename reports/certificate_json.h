@@ -12,6 +12,7 @@
 namespace quadcert::reports {
 
 /// {"config", "config_sha256", "version", "certified", "policy", "checks": [...]}; NaN/inf → null.
+/// Each check: id, channel, form, value, margin, holds, required, ref, note, latex, vacuous.
 nlohmann::json certificate_json(const std::string& config, const std::string& config_sha256,
                                 const std::vector<proofs::Check>& checks, const proofs::Policy& policy);
 /// Parses the "checks" array back (for tests and for reports reading a saved certificate).
@@ -20,8 +21,9 @@ std::vector<proofs::Check> checks_from_json(const nlohmann::json& j);
 
 /// JUnit XML: <testsuites><testsuite name=suite tests= failures=>
 ///   <testcase classname="quadcert.certify.<form>" name="<id>[<channel>]"> [<failure message=.../>]
-/// Only required checks that fail count as failures; advisory (unrequired) failing checks are
-/// written as <skipped message=…/> so CI shows them without failing the build.
+/// Only required checks that fail (or are vacuous, type="Vacuous") count as failures; advisory
+/// (unrequired) failing checks are written as <skipped message=…/> so CI shows them without
+/// failing the build.
 std::string junit_xml(const std::string& suite, const std::vector<proofs::Check>& checks);
 
 /// The fixed-width table printed by `quadcert certify`.

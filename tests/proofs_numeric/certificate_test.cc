@@ -37,5 +37,16 @@ TEST(Policy, TokensIdsPrefixesChannelsAndExclusions) {
   EXPECT_FALSE(Policy{{"bad id"}}.validate("x").empty());
 }
 
+TEST(Policy, AVacuousRequiredCheckFailsTheCertificate) {
+  auto c = rows();
+  c[3].holds = true;  // T2s.direct now holds: the sound forms certify
+  apply_policy(c, Policy{});
+  EXPECT_TRUE(certified(c));
+  c[2].vacuous = true;  // a bound satisfied only trivially certifies nothing
+  EXPECT_FALSE(certified(c));
+  apply_policy(c, Policy{{"sound", "-T2s.Pi"}});  // unless the policy excludes it explicitly
+  EXPECT_TRUE(certified(c));
+}
+
 }  // namespace
 }  // namespace quadcert::proofs

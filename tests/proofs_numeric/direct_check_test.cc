@@ -69,6 +69,20 @@ TEST(DirectCheck, NonFiniteIsANumericalFailureAndEmptyConstraintIsVacuous) {
   EXPECT_EQ(maximise_violation(f, unit(1), p, never).status, DirectStatus::kVacuous);
 }
 
+TEST(DirectCheck, EveryIpoptStartFailingIsANumericalFailure) {
+  // Finite at the random samples, NaN everywhere Ipopt evaluates afterwards: every start ends in
+  // an error status, so the check is a numerical failure (certify exits 3), not "holds".
+  int calls = 0;
+  const auto f = [&calls](const std::vector<double>& y) { return ++calls <= 100 ? -y[0] * y[0] : std::nan(""); };
+  DirectCheckParams p;
+  p.samples = 100;
+  p.starts = 2;
+  const DirectCheckResult r = maximise_violation(f, unit(2), p);
+  EXPECT_EQ(r.status, DirectStatus::kNumericalFailure) << r.message;
+  EXPECT_EQ(r.ipopt_failures, r.ipopt_runs);
+  EXPECT_NE(r.message.find("every Ipopt start failed"), std::string::npos) << r.message;
+}
+
 TEST(DirectCheck, BadBoxIsAnInputError) {
   Box b = unit(1);
   b.lo[0] = 2;

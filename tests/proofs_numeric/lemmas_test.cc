@@ -105,5 +105,19 @@ TEST(Lemmas, Lemma5IsExactForTheComparisonEquation) {
   EXPECT_TRUE(std::isnan(lemma5_time(-1, 0.5, 4)));
 }
 
+TEST(Lemma4, VacuousBoundKeepsTheFormulaForTheOptimiser) {
+  // h1 = 1, h2 = 1, v = 1/2, θ = 1/2, Δ = 1: V_res = min{1/0.5, (1/0.5)^2} = 2.
+  // From V0 = 1 <= V_res the bound is T = 0 (vacuous) but time_formula is the max{…} at V0 = 1:
+  //   t1 = ln((0.5·1 + 1)/1)/(0.5·0.5) = 4 ln 1.5 = 1.62186,  t2 = ln((1 + 0.5)/0.5)/0.5 = 2 ln 3 = 2.19722.
+  const PracticalBound b = lemma4_bound(1, 1, 0.5, 1, 0.5, 1);
+  ASSERT_TRUE(b.applicable);
+  EXPECT_DOUBLE_EQ(b.residual, 2.0);
+  EXPECT_EQ(b.time, 0.0);
+  EXPECT_NEAR(b.time_formula, 2 * std::log(3.0), 1e-12);
+  const PracticalBound c = lemma4_bound(1, 1, 0.5, 1, 0.5, 9);  // V0 = 9 > V_res: time = formula
+  EXPECT_EQ(c.time, c.time_formula);
+  EXPECT_GT(c.time, 0.0);
+}
+
 }  // namespace
 }  // namespace quadcert::proofs

@@ -121,6 +121,26 @@ TEST(Theorem2, SoundReplacementConfirmedAndPlantedRateRefuted) {
   EXPECT_GT(bad.worst, 0.0);
 }
 
+TEST(Theorem2, SoundBoundAgainstTheSimulatedObserverError) {
+  // From V0 = 4·V_b the simulated error of (32)–(33) must enter V <= V_b before T_s, for
+  // ḋ = 0 and ḋ = ±ϑ; and the sharper γ = π0/λmax(P)^{1/2} of step 4 is what t2_sound uses.
+  const T2Channel c{100, 300, 100, 2 * M_PI};
+  const T2Sound s = t2_optimise_sound(c, 0, 100 * c.a1 * c.a1);
+  ASSERT_TRUE(s.ok);
+  EXPECT_NEAR(s.gamma, s.pi0 / std::sqrt(t2_P(c.a1, s.P11).lambda_max()), 1e-15);
+  const double V0 = 4 * s.V_b, T = t2_sound_time(s, V0);
+  // T_s = 2(V0^{1/2} − V_b^{1/2})/γ = 2·V_b^{1/2}/γ for V0 = 4V_b
+  EXPECT_NEAR(T, 2 * std::sqrt(s.V_b) / s.gamma, 1e-9 * T);
+  for (double dd : {0.0, c.vartheta, -c.vartheta}) {
+    const double te = t2_simulated_entry(c, s.P11, 0.0, std::sqrt(V0 / 2), dd, s.V_b, 2.0, 1e-5);
+    ASSERT_FALSE(std::isnan(te)) << dd;
+    EXPECT_GT(te, 0.0);
+    EXPECT_LE(te, T);
+  }
+  // A level the error never reaches (far below the boundary-layer band): NaN, not a time.
+  EXPECT_TRUE(std::isnan(t2_simulated_entry(c, s.P11, 0.0, 30.0, c.vartheta, 1e-12, 0.2, 1e-5)));
+}
+
 TEST(Theorem2, TimeBoundForms) {
   // P11 = 3, a1 = 2: P = [[3, −2], [−2, 2]], λ = (5 ± sqrt(17))/2 = 4.5616, 0.4384.
   // derived (45): 2·4.5616/(π·0.4384^{1/2}) V0^{1/2}; with π = 1, V0 = 4: 2·4.5616·2/0.66212 = 27.557

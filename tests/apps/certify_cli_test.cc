@@ -1,0 +1,240 @@
+// `quadcert certify` end to end (owned by the certify helper): the exit codes 0 / 1 / 2 / 3, the
+// certificate.json and JUnit XML parsed back and checked against each other, the policy (file and
+// --require), and vacuous checks failing visibly. Runs use a copy of paper_s2.yaml with a small
+// direct-check budget (samples, Ipopt starts and iterations) so that each run takes a few seconds;
+// the verdicts asserted here do not depend on that budget (they are conditions evaluated in
+// closed form, or the vacuity of a bound).
+#include <gmock/gmock.h>
+#include <gtest/gtest.h>
+
+#include <nlohmann/json.hpp>
+#include <regex>
+#include <set>
+
+#include "apps/certify_run.h"
+#include "test_process.h"
+
+namespace quadcert {
+namespace {
+namespace fs = std::filesystem;
+using ::testing::HasSubstr;
+using testing::files_under;
+using testing::read_file;
+using testing::run_quadcert;
+using testing::write_file;
+
+const fs::path kConfigs = fs::path(QUADCERT_SOURCE_DIR) / "configs";
+
+class CertifyCli : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    ASSERT_TRUE(fs::exists(testing::quadcert_binary())) << "build the quadcert target first";
+    dir_ = testing::scratch_dir(::testing::UnitTest::GetInstance()->current_test_info()->name());
+  }
+  void TearDown() override { fs::remove_all(dir_); }
+  /// paper_<s>.yaml plus a `certify:` section (`extra` lines inside it) with a small budget.
+  fs::path fast_config(const std::string& s, const std::string& extra = "") {
+    std::string text = read_file(kConfigs / ("paper_" + s + ".yaml"));
+    EXPECT_EQ(text.find("\ncertify:"), std::string::npos) << "the shipped config has a certify section now";
+    text += "\ncertify:\n  direct: {samples: 400, starts: 1, max_iter: 15}\n" + extra;
+    const fs::path p = dir_ / ("fast_" + s + "_" + std::to_string(++configs_) + ".yaml");
+    write_file(p, text);
+    return p;
+  }
+  testing::ProcessResult certify(const std::vector<std::string>& extra) {
+    std::vector<std::string> a{"certify"};
+    a.insert(a.end(), extra.begin(), extra.end());
+    return run_quadcert(a, dir_);
+  }
+  fs::path dir_;
+  int configs_ = 0;
+};
+
+/// The JUnit file's test cases: "form/name" → failure type ("" when it passes, "skipped" when advisory).
+std::map<std::string, std::string> junit_cases(const std::string& xml) {
+  std::map<std::string, std::string> out;
+  const std::regex tc(R"re(<testcase classname="quadcert\.certify\.(\w+)" name="([^"]+)" time="0">([\s\S]*?)</testcase>)re");
+  for (auto it = std::sregex_iterator(xml.begin(), xml.end(), tc); it != std::sregex_iterator(); ++it) {
+    const std::string body = (*it)[3];
+    std::string kind;
+    std::smatch m;
+    if (std::regex_search(body, m, std::regex(R"re(<failure message="[^"]*" type="(\w+)"/>)re"))) kind = m[1];
+    else if (body.find("<skipped") != std::string::npos) kind = "skipped";
+    out[std::string((*it)[1]) + "/" + std::string((*it)[2])] = kind;
+  }
+  return out;
+}
+
+int attr(const std::string& xml, const std::string& tag, const std::string& name) {
+  std::smatch m;
+  if (!std::regex_search(xml, m, std::regex("<" + tag + R"( [^>]*)" + name + R"re(="(\d+)")re"))) return -1;
+  return std::stoi(m[1]);
+}
+
+TEST_F(CertifyCli, DefaultPolicyExits1OnVacuousBoundsAndJsonJunitAgree) {
+  const fs::path cfg = fast_config("s2");
+  const fs::path junit = dir_ / "cert.xml";
+  const auto r = certify({cfg.string(), "--out", (dir_ / "out").string(), "--junit", junit.string()});
+  // Default policy = the sound forms. In Scenario 2 every sound condition holds except that the
+  // run-based T2s.time_bound is vacuous (the FDO error starts inside V <= V_b in each segment):
+  // a vacuous required check fails the certificate, and stderr says so in one line.
+  ASSERT_EQ(r.exit_code, 1) << r.err;
+  EXPECT_THAT(r.err, HasSubstr("NOT CERTIFIED"));
+  EXPECT_THAT(r.err, HasSubstr("T2s.time_bound[p] (vacuous)"));
+  EXPECT_THAT(r.out, HasSubstr("VACUOUS*"));
+
+  const nlohmann::json j = nlohmann::json::parse(read_file(dir_ / "out/certificate.json"));
+  EXPECT_EQ(j["config"], cfg.string());
+  EXPECT_EQ(j["config_sha256"].get<std::string>().size(), 64u);
+  EXPECT_FALSE(j["version"].get<std::string>().empty());
+  EXPECT_EQ(j["certified"], false);
+  EXPECT_EQ(j["policy"], nlohmann::json::array({"sound"}));
+  std::set<std::string> ids;
+  const std::set<std::string> forms{"printed", "optimised", "sound"}, channels{"p", "q", "r", "all"};
+  const auto known = apps::known_check_ids();
+  int required_failing = 0, required_vacuous = 0;
+  for (const auto& c : j["checks"]) {
+    const std::string id = c["id"], ch = c["channel"], form = c["form"], ref = c["ref"];
+    ids.insert(id + ":" + ch);
+    EXPECT_TRUE(forms.count(form)) << id << " form " << form;
+    EXPECT_TRUE(channels.count(ch)) << id << " channel " << ch;
+    EXPECT_NE(std::find(known.begin(), known.end(), id), known.end()) << id;
+    // every verdict traces back to the paper: a theorem or assumption, with an equation where one exists
+    EXPECT_TRUE(ref.rfind("Theorem 1", 0) == 0 || ref.rfind("Theorem 2", 0) == 0 || ref == "Assumption 1") << id << ": " << ref;
+    if (id.rfind("T1.", 0) == 0 || id == "T2.Pi" || id == "T2.P" || id == "T2.direct") { EXPECT_THAT(ref, HasSubstr("eq. (")); }
+    EXPECT_EQ(c["required"], form == "sound") << id;
+    if (c["vacuous"] == true) { EXPECT_EQ(c["holds"], false) << id << ": a vacuous check must not hold"; }
+    if (c["required"] == true && (c["holds"] == false)) ++required_failing;
+    if (c["required"] == true && c["vacuous"] == true) ++required_vacuous;
+    EXPECT_FALSE(c["note"].get<std::string>().empty()) << id;
+  }
+  for (const char* ch : {"p", "q", "r"})
+    for (const char* id : {"T1.h1", "T1.h2", "T1.settling_bound", "T1.direct", "T2.P", "T2.Pi", "T2.time_bound",
+                           "T2.direct", "A1.rate_bound", "T2s.P", "T2s.Pi", "T2s.residual", "T2s.time_bound",
+                           "T2s.time_bound_z0", "T2s.direct"})
+      EXPECT_TRUE(ids.count(std::string(id) + ":" + ch)) << id << "[" << ch << "] missing";
+  for (const char* id : {"T1s.domain", "T1s.h1", "T1s.h2", "T1s.residual", "T1s.settling_bound", "T1s.direct"})
+    EXPECT_TRUE(ids.count(std::string(id) + ":all")) << id << " missing";
+  EXPECT_EQ(required_vacuous, 3);                   // T2s.time_bound of p, q, r
+  EXPECT_EQ(required_failing, required_vacuous);    // … and nothing else required fails
+
+  // Printed-form findings that hold for any budget (closed form): h1 < 0, Π never PD, steps break A1.
+  for (const auto& c : j["checks"]) {
+    if (c["id"] == "T1.h1" && c["form"] == "printed") { EXPECT_NEAR(c["value"].get<double>(), -17.5025, 1e-9); }
+    if (c["id"] == "T2.Pi") { EXPECT_EQ(c["holds"], false); }
+    if (c["id"] == "A1.rate_bound") { EXPECT_EQ(c["holds"], false); }
+    if (c["id"] == "T2s.time_bound_z0") { EXPECT_EQ(c["holds"], true) << c["note"]; }
+  }
+
+  // JUnit: one test case per check, the same verdicts.
+  const std::string xml = read_file(junit);
+  const auto cases = junit_cases(xml);
+  EXPECT_EQ(cases.size(), j["checks"].size());
+  EXPECT_EQ(attr(xml, "testsuite", "tests"), static_cast<int>(j["checks"].size()));
+  EXPECT_EQ(attr(xml, "testsuite", "failures"), required_failing);
+  int vac = 0, failed = 0;
+  for (const auto& c : j["checks"]) {
+    const std::string name = c["form"].get<std::string>() + "/" + c["id"].get<std::string>() + "[" +
+                             c["channel"].get<std::string>() + "]";
+    ASSERT_TRUE(cases.count(name)) << name;
+    const std::string kind = cases.at(name);
+    if (c["required"] == true && c["vacuous"] == true) {
+      EXPECT_EQ(kind, "Vacuous") << name;
+      ++vac;
+    } else if (c["required"] == true && c["holds"] == false) {
+      EXPECT_EQ(kind, "ConditionFailed") << name;
+      ++failed;
+    } else if (c["holds"] == false) {
+      EXPECT_EQ(kind, "skipped") << name;
+    } else {
+      EXPECT_EQ(kind, "") << name;
+    }
+  }
+  EXPECT_EQ(vac, 3);
+  EXPECT_EQ(failed, 0);
+}
+
+TEST_F(CertifyCli, RequireSelectsTheChecksExit0And1) {
+  const fs::path cfg = fast_config("s2");
+  // The closed-form sound conditions hold: exit 0, every line of the verdict on stderr.
+  auto r = certify({cfg.string(), "--out", (dir_ / "a").string(), "--require", "T2s.P,T2s.Pi,T1s.h1,T1s.h2"});
+  EXPECT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_THAT(r.err, HasSubstr("CERTIFIED — every required check holds"));
+  // The printed Π (34) is never positive definite: requiring it fails, and stderr names it.
+  r = certify({cfg.string(), "--out", (dir_ / "b").string(), "--require", "T2.Pi:q"});
+  EXPECT_EQ(r.exit_code, 1) << r.err;
+  EXPECT_THAT(r.err, HasSubstr("required checks fail: T2.Pi[q]"));
+  const nlohmann::json j = nlohmann::json::parse(read_file(dir_ / "b/certificate.json"));
+  EXPECT_EQ(j["policy"], nlohmann::json::array({"T2.Pi:q"}));
+  int req = 0;
+  for (const auto& c : j["checks"]) req += c["required"] == true;
+  EXPECT_EQ(req, 1);
+}
+
+TEST_F(CertifyCli, PolicyInTheConfigAndExclusions) {
+  // The file's policy: the sound forms minus the run-based T2 time bounds (vacuous here) → exit 0.
+  const fs::path cfg = fast_config("s2", "  require: [sound, -T2s.time_bound]\n");
+  const auto r = certify({cfg.string(), "--out", (dir_ / "out").string()});
+  EXPECT_EQ(r.exit_code, 0) << r.err;
+  const nlohmann::json j = nlohmann::json::parse(read_file(dir_ / "out/certificate.json"));
+  EXPECT_EQ(j["policy"], nlohmann::json::array({"sound", "-T2s.time_bound"}));
+  for (const auto& c : j["checks"])
+    if (c["id"] == "T2s.time_bound") {
+      EXPECT_EQ(c["required"], false);
+      EXPECT_EQ(c["vacuous"], true);  // still reported as vacuous
+    }
+}
+
+TEST_F(CertifyCli, BadInputExits2AtOnceWithNothingWritten) {
+  const fs::path cfg = fast_config("s2");
+  struct Case {
+    std::vector<std::string> args;
+    std::string message;
+  };
+  const std::vector<Case> cases{
+      {{cfg.string(), "--require", "T9.nothing"}, "--require = T9.nothing: names no check"},
+      {{cfg.string(), "--require", "T2.Pi:x"}, "names no check"},
+      {{fast_config("s1", "  lemma4_theta: 1.5\n").string()}, "certify.lemma4_theta"},
+      {{fast_config("s1", "  no_such_key: 1\n").string()}, "no_such_key"},
+      {{(kConfigs / "paper_fig3.yaml").string()}, "Fig. 3 scalar observer comparison"},
+      {{(dir_ / "missing.yaml").string()}, "missing.yaml"},
+  };
+  for (const auto& c : cases) {
+    auto a = c.args;
+    a.insert(a.end(), {"--out", (dir_ / "out").string(), "--junit", (dir_ / "j.xml").string()});
+    const auto t0 = std::chrono::steady_clock::now();
+    const auto r = certify(a);
+    const double secs = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    EXPECT_EQ(r.exit_code, 2) << c.message << ": " << r.err;
+    EXPECT_THAT(r.err, HasSubstr("error: "));
+    EXPECT_THAT(r.err, HasSubstr(c.message));
+    EXPECT_LT(secs, 5.0) << c.message << ": bad input must be refused before any computation";
+    EXPECT_TRUE(files_under(dir_ / "out").empty()) << c.message;
+    EXPECT_FALSE(fs::exists(dir_ / "j.xml")) << c.message;
+  }
+}
+
+TEST_F(CertifyCli, NumericalFailureExits3) {
+  // As in cli_test's EulerSingularityExits3: a fast initial pitch rate with almost no torque
+  // drives θ to π/2 in the simulated run that certify needs for Δ of Theorem 1.
+  std::string text = read_file(fast_config("s2"));
+  auto rep = [&](const std::string& from, const std::string& to) {
+    const auto at = text.find(from);
+    ASSERT_NE(at, std::string::npos) << from;
+    text.replace(at, from.size(), to);
+  };
+  rep("  x2: [0.0, 0.0, 0.0]", "  x2: [0.0, 40.0, 0.0]");
+  rep("u_max: [0.5, 0.5, 0.5]", "u_max: [0.001, 0.001, 0.001]");
+  rep("cos_theta_min: 1.0e-6", "cos_theta_min: 1.0e-3");
+  write_file(dir_ / "euler.yaml", text);
+  const auto r = certify({(dir_ / "euler.yaml").string(), "--out", (dir_ / "out").string(), "--junit",
+                          (dir_ / "j.xml").string()});
+  EXPECT_EQ(r.exit_code, 3) << r.err;
+  EXPECT_THAT(r.err, HasSubstr("error: numerical failure"));
+  EXPECT_THAT(r.err, HasSubstr("Euler singularity"));
+  EXPECT_TRUE(files_under(dir_ / "out").empty());
+  EXPECT_FALSE(fs::exists(dir_ / "j.xml"));
+}
+
+}  // namespace
+}  // namespace quadcert
