@@ -30,4 +30,7 @@ endif()
 
 add_executable(config_fuzzer ${CMAKE_CURRENT_LIST_DIR}/config_fuzzer.cc)
 target_link_libraries(config_fuzzer PRIVATE quadcert_config)
+# the standard is set in the quadcert tree's scope, not in this (parent) one
+target_compile_features(config_fuzzer PRIVATE cxx_std_20)
+set_target_properties(config_fuzzer PROPERTIES CXX_EXTENSIONS OFF)
 target_link_options(config_fuzzer PRIVATE -fsanitize=fuzzer)

@@ -265,6 +265,51 @@ void interrupted_run_leaves_nothing(const fs::path& dir, int sig) {
 TEST_F(Cli, SigtermLeavesNoPartialFiles) { interrupted_run_leaves_nothing(dir_, SIGTERM); }
 TEST_F(Cli, SigintLeavesNoPartialFiles) { interrupted_run_leaves_nothing(dir_, SIGINT); }
 
+// PIDs of live processes whose command line mentions `needle`.
+std::vector<int> processes_mentioning(const std::string& needle) {
+  std::vector<int> out;
+  for (const auto& e : fs::directory_iterator("/proc")) {
+    const std::string name = e.path().filename().string();
+    if (name.empty() || !std::all_of(name.begin(), name.end(), ::isdigit)) continue;
+    std::string cmd = read_file(e.path() / "cmdline");
+    std::replace(cmd.begin(), cmd.end(), '\0', ' ');
+    const std::string stat = read_file(e.path() / "stat");
+    const bool zombie = stat.find(") Z ") != std::string::npos;
+    if (!zombie && cmd.find(needle) != std::string::npos) out.push_back(std::stoi(name));
+  }
+  return out;
+}
+
+// The worst-case search with --jobs 2 runs its Ipopt starts in forked workers: an interrupt
+// ends the command (exit 130, the message, nothing in --out) and no worker outlives it.
+TEST_F(Cli, InterruptedWorstCaseLeavesNoFilesAndNoWorkers) {
+  const fs::path cfg = config("wc_slow.yaml", read_file(kS2));  // a unique path to find the workers by
+  const fs::path out = dir_ / "out";
+  testing::Child c({"worst-case", cfg.string(), "--knots", "400", "--screen", "2", "--starts", "2", "--max-iter",
+                    "100000", "--jobs", "2", "--out", out.string()},
+                   dir_);
+  ASSERT_TRUE(c.started());
+  for (int i = 0; i < 400 && c.err_so_far().find("screened") == std::string::npos; ++i)
+    std::this_thread::sleep_for(std::chrono::milliseconds(25));
+  std::this_thread::sleep_for(std::chrono::milliseconds(300));  // inside the forked Ipopt starts
+  ASSERT_TRUE(c.running()) << "the search finished before it could be interrupted";
+  EXPECT_GE(processes_mentioning(cfg.string()).size(), 3u) << "expected the command and 2 workers";
+  c.signal(SIGTERM);
+  const auto r = c.wait();
+  EXPECT_EQ(r.exit_code, 130) << r.err;
+  EXPECT_THAT(r.err, HasSubstr("interrupted by SIGTERM: did not finish `quadcert worst-case"));
+  EXPECT_THAT(r.err, HasSubstr("no output of this run was completed"));
+  EXPECT_TRUE(files_under(out).empty());
+  std::vector<int> left;
+  for (int i = 0; i < 100; ++i) {  // the workers get SIGKILL when their parent exits
+    left = processes_mentioning(cfg.string());
+    if (left.empty()) break;
+    std::this_thread::sleep_for(std::chrono::milliseconds(20));
+  }
+  EXPECT_TRUE(left.empty()) << left.size() << " worker(s) outlived the interrupted command";
+  for (int pid : left) ::kill(pid, SIGKILL);
+}
+
 // ---- atomic output, in process -----------------------------------------------------------
 
 TEST(OutputDir, NothingVisibleBeforeCommitNothingLeftWithoutIt) {
