@@ -32,22 +32,29 @@ bool iequals(const std::string& a, const char* b) {
   return i == a.size() && !b[i];
 }
 
-// Makes a value printable on one terminal line: control bytes escaped, long text cut.
-std::string printable(const std::string& s) {
-  constexpr std::size_t kMax = 80;
+// Makes a text printable on one terminal line: control bytes and bytes that are not part of valid
+// UTF-8 escaped as \xNN (valid UTF-8, e.g. "θ", is kept), cut after `max` bytes of output.
+std::string printable(const std::string& s, std::size_t max = 80) {
+  static const char* hex = "0123456789abcdef";
   std::string out;
-  for (std::size_t i = 0; i < s.size() && out.size() < kMax; ++i) {
+  std::size_t i = 0;
+  while (i < s.size() && out.size() < max) {
     const unsigned char c = static_cast<unsigned char>(s[i]);
-    if (c < 0x20 || c == 0x7f) {
-      static const char* hex = "0123456789abcdef";
+    std::size_t len = c < 0x80 ? 1 : (c >> 5) == 0x6 ? 2 : (c >> 4) == 0xe ? 3 : (c >> 3) == 0x1e ? 4 : 0;
+    bool ok = len > 0 && i + len <= s.size() && !(len == 1 && (c < 0x20 || c == 0x7f));
+    for (std::size_t k = 1; ok && k < len; ++k) ok = (static_cast<unsigned char>(s[i + k]) & 0xc0) == 0x80;
+    if (ok && len == 2) ok = c >= 0xc2;  // no overlong 2-byte forms
+    if (ok) {
+      out.append(s, i, len);
+      i += len;
+    } else {
       out += "\\x";
       out += hex[c >> 4];
       out += hex[c & 15];
-    } else {
-      out += static_cast<char>(c);
+      ++i;
     }
   }
-  if (out.size() >= kMax) out += "...";
+  if (i < s.size()) out += "...";
   return out;
 }
 }  // namespace
@@ -183,8 +190,16 @@ YamlReader::YamlReader(const std::string& text, std::string source) : source_(st
 
 YamlMap YamlReader::root() { return YamlMap(*this, parsed_ ? doc_ : YAML::Node(), ""); }
 
+void YamlReader::add(Problem p) {
+  // values and keys come from the file: whatever bytes it holds, a message stays one short,
+  // printable line
+  p.value = printable(p.value);
+  p.field = printable(p.field, 160);
+  problems_.push_back(std::move(p));
+}
+
 void YamlReader::add(const YAML::Node& at, std::string field, std::string value, std::string rule) {
-  Problem p{std::move(field), printable(value), std::move(rule)};
+  Problem p{printable(field, 160), printable(value), std::move(rule)};
   if (at.IsDefined() && at.Mark().line >= 0) {
     p.line = at.Mark().line + 1;
     p.column = at.Mark().column + 1;

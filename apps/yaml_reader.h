@@ -73,7 +73,9 @@ class YamlReader {
   bool ok_syntax() const { return parsed_; }
   YamlMap root();
   Problems& problems() { return problems_; }
-  void add(Problem p) { problems_.push_back(std::move(p)); }
+  /// Adds a problem; its value and field are made printable (control bytes and invalid UTF-8
+  /// escaped, cut to one short line).
+  void add(Problem p);
   void add(const YAML::Node& at, std::string field, std::string value, std::string rule);
   /// The line of a field path read so far (for attaching lines to Params::validate() problems).
   std::map<std::string, std::pair<int, int>>& locations() { return locations_; }
