@@ -59,6 +59,15 @@ class Rk4Adjoint {
 
   /// Sets the β of the log-sum-exp (ObjectiveParams::beta) for the following evaluations.
   void set_beta(double beta) { obj_.beta = beta; }
+  /// Aims the targeted peak objective (PeakMethod::kTarget) at grid index k, channel j, sign s
+  /// (k < 0: no target, the softmax is used).
+  void set_target(long k, int j, double s) {
+    obj_.target_index = k;
+    obj_.target_channel = j;
+    obj_.target_sign = s;
+  }
+  /// The objective's signals r_k of the last forward run (empty when it failed).
+  const std::vector<Vec3d>& signals() const { return r_; }
   /// The β given at construction (0: relative to each start, see ObjectiveParams::sharpness).
   double configured_beta() const { return configured_beta_; }
 

@@ -229,7 +229,7 @@ std::string encode(const StartResult& r) {
   Writer w;
   w.l(r.index); w.s(r.kind); w.l(r.sample); w.l(r.ok ? 1 : 0); w.s(r.status); w.l(r.iterations); w.l(r.simulations);
   w.l(r.gradients); w.d(r.start_exact); w.d(r.exact); w.d(r.smooth); w.d(r.sim_seconds); w.d(r.grad_seconds);
-  w.d(r.wall_s); w.vec(r.z); w.vec(r.progress);
+  w.d(r.wall_s); w.vec(r.z); w.vec(r.progress); w.d(r.target_time); w.l(r.target_channel);
   return w.buf;
 }
 StartResult decode_start(const std::string& b) {
@@ -238,7 +238,7 @@ StartResult decode_start(const std::string& b) {
   r.index = static_cast<int>(rd.l()); r.kind = rd.s(); r.sample = rd.l(); r.ok = rd.l() != 0; r.status = rd.s();
   r.iterations = static_cast<int>(rd.l()); r.simulations = rd.l(); r.gradients = rd.l(); r.start_exact = rd.d();
   r.exact = rd.d(); r.smooth = rd.d(); r.sim_seconds = rd.d(); r.grad_seconds = rd.d(); r.wall_s = rd.d();
-  r.z = rd.evec(); r.progress = rd.vec();
+  r.z = rd.evec(); r.progress = rd.vec(); r.target_time = rd.d(); r.target_channel = static_cast<int>(rd.l());
   return r;
 }
 
@@ -403,6 +403,20 @@ StartResult run_ipopt_start(Rk4Adjoint& adj, const Eigen::VectorXd& z0, int max_
   ObjectiveParams rule = adj.objective();
   rule.beta = user_beta;
   adj.set_beta(rule.beta_for(rule.scale_of(ev0.exact)));
+  // Aim a targeted peak objective at the start point's peak (its time, channel and sign).
+  const bool peak = adj.objective().kind == ObjectiveKind::kPeakError || adj.objective().kind == ObjectiveKind::kPeakObserverError;
+  if (peak && adj.objective().peak_method == PeakMethod::kTarget && ev0.argmax >= 0 &&
+      static_cast<std::size_t>(ev0.argmax) < adj.signals().size()) {
+    const Vec3d& r = adj.signals()[static_cast<std::size_t>(ev0.argmax)];
+    int j = 0;
+    for (int c = 1; c < 3; ++c)
+      if (std::abs(r[c]) > std::abs(r[j])) j = c;
+    adj.set_target(ev0.argmax, j, r[j] >= 0 ? 1.0 : -1.0);
+    out.target_time = adj.times()[static_cast<std::size_t>(ev0.argmax)];
+    out.target_channel = j;
+  } else {
+    adj.set_target(-1, 0, 1.0);
+  }
   // ∇Σ at the start (the cached run plus one adjoint sweep): the objective is scaled so that its
   // largest partial derivative is 1 — Ipopt's first L-BFGS step (B0 = I) then moves a knot by
   // O(1) rad/s², and its barrier terms neither swamp nor vanish against the objective.
@@ -476,6 +490,244 @@ StartResult run_ipopt_start(Rk4Adjoint& adj, const Eigen::VectorXd& z0, int max_
       out.status += " (final point failed: " + ev.message + ")";
     }
   }
+  out.wall_s = seconds_since(wall0);
+  return out;
+}
+
+namespace {
+
+// The LP over the class: minimise −(c/‖c‖∞)ᵀ y subject to the bounds and rate constraints of the
+// class (the same rows as WorstCaseNlp), Hessian exactly zero.
+class ClassLp : public Ipopt::TNLP {
+ public:
+  ClassLp(const DisturbanceClass& cls, Eigen::VectorXd c) : cls_(cls), c_(std::move(c)) {}
+  bool get_nlp_info(Ipopt::Index& n, Ipopt::Index& m, Ipopt::Index& nnz_jac_g, Ipopt::Index& nnz_h_lag,
+                    IndexStyleEnum& index_style) override {
+    n = cls_.size();
+    m = cls_.num_constraints();
+    nnz_jac_g = 2 * m;
+    nnz_h_lag = 0;
+    index_style = C_STYLE;
+    return true;
+  }
+  bool get_bounds_info(Ipopt::Index n, Ipopt::Number* x_l, Ipopt::Number* x_u, Ipopt::Index m, Ipopt::Number* g_l,
+                       Ipopt::Number* g_u) override {
+    const Eigen::VectorXd lo = cls_.lower(), hi = cls_.upper();
+    for (Ipopt::Index i = 0; i < n; ++i) {
+      x_l[i] = lo[i];
+      x_u[i] = hi[i];
+    }
+    for (Ipopt::Index r = 0; r < m; ++r) {
+      g_l[r] = -cls_.constraint_bound(r);
+      g_u[r] = cls_.constraint_bound(r);
+    }
+    return true;
+  }
+  bool get_constraints_linearity(Ipopt::Index m, LinearityType* t) override {
+    for (Ipopt::Index r = 0; r < m; ++r) t[r] = LINEAR;
+    return true;
+  }
+  bool get_starting_point(Ipopt::Index n, bool, Ipopt::Number* x, bool, Ipopt::Number*, Ipopt::Number*, Ipopt::Index, bool,
+                          Ipopt::Number*) override {
+    for (Ipopt::Index i = 0; i < n; ++i) x[i] = 0.0;  // the zero disturbance: inside the class
+    return true;
+  }
+  bool eval_f(Ipopt::Index n, const Ipopt::Number* x, bool, Ipopt::Number& f) override {
+    f = 0;
+    for (Ipopt::Index i = 0; i < n; ++i) f -= c_[i] * x[i];
+    return true;
+  }
+  bool eval_grad_f(Ipopt::Index n, const Ipopt::Number*, bool, Ipopt::Number* g) override {
+    for (Ipopt::Index i = 0; i < n; ++i) g[i] = -c_[i];
+    return true;
+  }
+  bool eval_g(Ipopt::Index n, const Ipopt::Number* x, bool, Ipopt::Index m, Ipopt::Number* g) override {
+    const Eigen::VectorXd v = cls_.constraints(Eigen::Map<const Eigen::VectorXd>(x, n));
+    for (Ipopt::Index r = 0; r < m; ++r) g[r] = v[r];
+    return true;
+  }
+  bool eval_jac_g(Ipopt::Index, const Ipopt::Number*, bool, Ipopt::Index m, Ipopt::Index, Ipopt::Index* iRow,
+                  Ipopt::Index* jCol, Ipopt::Number* values) override {
+    const int N = cls_.knots();
+    for (Ipopt::Index r = 0; r < m; ++r) {
+      if (values == nullptr) {
+        const int j = r / (N - 1), i = r % (N - 1);
+        iRow[2 * r] = r;
+        jCol[2 * r] = cls_.knot_index(j, i + 1);
+        iRow[2 * r + 1] = r;
+        jCol[2 * r + 1] = cls_.knot_index(j, i);
+      } else {
+        values[2 * r] = 1.0;
+        values[2 * r + 1] = -1.0;
+      }
+    }
+    return true;
+  }
+  bool eval_h(Ipopt::Index, const Ipopt::Number*, bool, Ipopt::Number, Ipopt::Index, const Ipopt::Number*, bool,
+              Ipopt::Index, Ipopt::Index*, Ipopt::Index*, Ipopt::Number*) override {
+    return true;  // the Hessian of an LP's Lagrangian is zero: no entries
+  }
+  void finalize_solution(Ipopt::SolverReturn status, Ipopt::Index n, const Ipopt::Number* x, const Ipopt::Number*,
+                         const Ipopt::Number*, Ipopt::Index, const Ipopt::Number*, const Ipopt::Number*, Ipopt::Number,
+                         const Ipopt::IpoptData*, Ipopt::IpoptCalculatedQuantities*) override {
+    status_ = status;
+    y_ = Eigen::Map<const Eigen::VectorXd>(x, n);
+  }
+  Ipopt::SolverReturn status_ = Ipopt::UNASSIGNED;
+  Eigen::VectorXd y_;
+
+ private:
+  const DisturbanceClass& cls_;
+  Eigen::VectorXd c_;
+};
+
+}  // namespace
+
+bool class_lp(const DisturbanceClass& cls, const Eigen::VectorXd& c, Eigen::VectorXd& y, std::string& status,
+              const std::vector<std::pair<std::string, std::string>>& ipopt_options) {
+  const double cmax = c.size() ? c.cwiseAbs().maxCoeff() : 0.0;
+  if (!(cmax > 0) || !std::isfinite(cmax)) {  // a zero (or non-finite) gradient: nothing to climb
+    status = cmax == 0 ? "zero gradient" : "non-finite gradient";
+    return false;
+  }
+  Ipopt::SmartPtr<ClassLp> lp = new ClassLp(cls, c / cmax);
+  Ipopt::SmartPtr<Ipopt::IpoptApplication> app = IpoptApplicationFactory();
+  std::string bad;
+  auto str = [&](const char* k, const char* v) { if (!app->Options()->SetStringValue(k, v)) bad += std::string(" ") + k + "=" + v; };
+  auto num = [&](const char* k, double v) { if (!app->Options()->SetNumericValue(k, v)) bad += std::string(" ") + k + "=" + format_value(v); };
+  auto integer = [&](const char* k, int v) { if (!app->Options()->SetIntegerValue(k, v)) bad += std::string(" ") + k + "=" + std::to_string(v); };
+  str("linear_solver", "mumps");
+  str("jac_c_constant", "yes");
+  str("jac_d_constant", "yes");
+  str("hessian_constant", "yes");
+  str("mehrotra_algorithm", "yes");  // Mehrotra's predictor-corrector: the LP setting of Ipopt
+  str("sb", "yes");
+  integer("print_level", 0);
+  integer("max_iter", 200);
+  num("tol", 1e-9);
+  num("bound_relax_factor", 0.0);
+  (void)ipopt_options;  // the user's options are meant for the NLP (kNlp); the LP keeps these
+  if (!bad.empty()) {
+    status = "Ipopt rejected LP option(s):" + bad;
+    return false;
+  }
+  if (app->Initialize("") != Ipopt::Solve_Succeeded) {
+    status = "Ipopt failed to initialise";
+    return false;
+  }
+  const Ipopt::ApplicationReturnStatus st = app->OptimizeTNLP(lp);
+  status = solver_return_name(lp->status_);
+  if (st != Ipopt::Solve_Succeeded && st != Ipopt::Solved_To_Acceptable_Level) return false;
+  y = repair(cls, lp->y_);  // removes Ipopt's 1e-9 residue on the rate rows
+  return true;
+}
+
+StartResult run_slp_start(Rk4Adjoint& adj, const Eigen::VectorXd& z0, int max_iter, double tol, int index,
+                          std::string kind, const std::vector<std::pair<std::string, std::string>>& ipopt_options) {
+  // Sequential linear programming (Frank–Wolfe with backtracking), for the sense s = ±1:
+  //   at z_k: (peak objectives, PeakMethod::kTarget) aim Σ at the current peak (t*, j*, sign);
+  //           g = s ∇Σ(z_k) by the adjoint; y = argmax_{y ∈ class} gᵀy (an LP, Ipopt);
+  //           z_{k+1} = z_k + α (y − z_k) for the first α ∈ {1, ½, ¼, ⅛} with s Σ(z_{k+1}) > s Σ(z_k);
+  //   stop when no α improves, when the gain is below tol·|Σ|, or after max_iter iterations.
+  // With the target re-aimed at each iterate, E(z_{k+1}) ≥ Σ_target(z_{k+1}) > Σ_target(z_k) = E(z_k):
+  // the true peak grows monotonically.
+  const auto wall0 = Clock::now();
+  StartResult out;
+  out.index = index;
+  out.kind = std::move(kind);
+  const DisturbanceClass& cls = adj.disturbance_class();
+  const double sense = objective_sense(adj.objective().kind);
+  const bool peak = adj.objective().kind == ObjectiveKind::kPeakError || adj.objective().kind == ObjectiveKind::kPeakObserverError;
+  const bool target = peak && adj.objective().peak_method == PeakMethod::kTarget;
+  const double user_beta = adj.configured_beta();
+  auto timed = [&](const Eigen::VectorXd& z, bool grad) {
+    const long s0 = adj.simulations();
+    const auto t0 = Clock::now();
+    auto ev = adj.evaluate(z, grad);
+    const double dt = seconds_since(t0);
+    if (adj.simulations() != s0) {
+      ++out.simulations;
+      if (!grad) out.sim_seconds += dt;
+    }
+    if (grad) {
+      ++out.gradients;
+      out.grad_seconds += dt;
+    }
+    return ev;
+  };
+  auto aim = [&](const DiscreteEvaluation& ev) {
+    if (!target || ev.argmax < 0) return;
+    const Vec3d& r = adj.signals()[static_cast<std::size_t>(ev.argmax)];
+    int j = 0;
+    for (int c = 1; c < 3; ++c)
+      if (std::abs(r[c]) > std::abs(r[j])) j = c;
+    adj.set_target(ev.argmax, j, r[j] >= 0 ? 1.0 : -1.0);
+    if (std::isnan(out.target_time)) {
+      out.target_time = adj.times()[static_cast<std::size_t>(ev.argmax)];
+      out.target_channel = j;
+    }
+  };
+  adj.set_target(-1, 0, 1.0);
+  Eigen::VectorXd z = repair(cls, z0);
+  auto ev = timed(z, false);
+  if (!ev.ok) {
+    out.status = "start point failed: " + ev.message;
+    out.wall_s = seconds_since(wall0);
+    return out;
+  }
+  out.start_exact = ev.exact;
+  ObjectiveParams rule = adj.objective();
+  rule.beta = user_beta;
+  adj.set_beta(rule.beta_for(rule.scale_of(ev.exact)));
+  std::string lp_status = "no LP solved";
+  out.status = "SLP_MAXITER";
+  for (int it = 0; it < max_iter; ++it) {
+    aim(ev);
+    const auto cur = timed(z, true);  // cached forward run + one adjoint sweep
+    if (!cur.ok) {
+      out.status = "gradient failed: " + cur.message;
+      break;
+    }
+    if (it == 0) out.progress.push_back(cur.smooth);
+    Eigen::VectorXd y;
+    if (!class_lp(cls, sense * cur.gradient, y, lp_status, ipopt_options)) {
+      out.status = "SLP_STOPPED: LP " + lp_status;
+      break;
+    }
+    bool moved = false;
+    for (double alpha : {1.0, 0.5, 0.25, 0.125}) {
+      const Eigen::VectorXd zt = repair(cls, z + alpha * (y - z));
+      const auto et = timed(zt, false);
+      if (et.ok && sense * et.smooth > sense * cur.smooth) {
+        z = zt;
+        ev = et;
+        moved = true;
+        out.progress.push_back(et.smooth);
+        break;
+      }
+    }
+    ++out.iterations;
+    if (!moved) {
+      out.status = "SLP_CONVERGED";  // no step along the LP direction improves: a local maximum
+      break;
+    }
+    if (std::abs(out.progress.back() - out.progress[out.progress.size() - 2]) <= tol * std::abs(out.progress.back())) {
+      out.status = "SLP_CONVERGED";
+      break;
+    }
+  }
+  // The final point: E (the true objective on the grid), Σ as Ipopt last saw it.
+  adj.set_target(-1, 0, 1.0);
+  const auto fin = timed(z, false);
+  if (fin.ok) {
+    out.ok = true;
+    out.z = z;
+    out.exact = fin.exact;
+    out.smooth = out.progress.empty() ? fin.smooth : out.progress.back();
+  } else {
+    out.status += " (final point failed: " + fin.message + ")";
+  }
+  out.status += " (last LP: " + lp_status + ")";
   out.wall_s = seconds_since(wall0);
   return out;
 }
@@ -555,8 +807,11 @@ WorstCaseResult worst_case(const controllers::ClosedLoopParams& loop, const Wors
     // 1 % inside the class: an interior-point method starting on its bounds (bang-bang samples
     // sit on |d| = D and |ḋ| = ϑ) spends its first iterations being pushed off them
     const Eigen::VectorXd z0 = 0.99 * class_sample(cls, p.seed, kStartStream, static_cast<std::uint64_t>(sample));
-    StartResult r = run_ipopt_start(adj, z0, p.max_iter, p.tol, s, sample % 2 == 0 ? "bang_bang" : "random_walk",
-                                    p.ipopt_options);
+    StartResult r = p.method == WorstCaseParams::Method::kSlp
+                        ? run_slp_start(adj, z0, p.max_iter, p.tol, s, sample % 2 == 0 ? "bang_bang" : "random_walk",
+                                        p.ipopt_options)
+                        : run_ipopt_start(adj, z0, p.max_iter, p.tol, s, sample % 2 == 0 ? "bang_bang" : "random_walk",
+                                          p.ipopt_options);
     r.sample = sample;
     char line[512];
     std::snprintf(line, sizeof line,

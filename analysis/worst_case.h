@@ -11,6 +11,7 @@
 // over the same class is the baseline.
 #pragma once
 
+#include <cmath>
 #include <cstdint>
 #include <functional>
 #include <utility>
@@ -50,7 +51,17 @@ struct WorstCaseParams {
   int jobs = 1;
   /// Seed of every random choice (starts, random search).
   std::uint64_t seed = 1;
-  /// Ipopt max_iter per start.
+  /// How each start climbs (see worst_case.cc):
+  ///  - kSlp (default): sequential linear programming — at z, Ipopt solves the LP
+  ///    max ∇Σ(z)ᵀ y over the class (exactly, no simulation), then a backtracking step
+  ///    z ← z + α (y − z), α ∈ {1, ½, ¼, ⅛}, accepted when Σ grows (Frank–Wolfe). Its iterates
+  ///    jump to vertices of the class (bang-bang at the rate limit), where worst cases of a
+  ///    nearly linear loop lie.
+  ///  - kNlp: Ipopt on the whole NLP (L-BFGS Hessian), one simulation per Ipopt iteration; its
+  ///    interior-point iterates approach those vertices only as the barrier parameter shrinks.
+  enum class Method { kSlp, kNlp };
+  Method method = Method::kSlp;
+  /// Ipopt max_iter per start (kNlp), or SLP iterations per start (kSlp).
   int max_iter = 60;
   /// Ipopt tol (on the scaled problem: the objective is scaled to ≈ 1 at the start point).
   double tol = 1e-6;
@@ -86,6 +97,8 @@ struct StartResult {
   double wall_s = 0;
   Eigen::VectorXd z;       ///< the final point (feasible)
   std::vector<double> progress;  ///< Σ per Ipopt iteration (objective units)
+  double target_time = std::nan("");  ///< PeakMethod::kTarget: the start's peak time t_{k*}, s (NaN: softmax)
+  int target_channel = -1;      ///< and its channel j* (−1: softmax)
 };
 
 struct WorstCaseResult {
@@ -141,6 +154,15 @@ StartResult run_ipopt_start(Rk4Adjoint& adj, const Eigen::VectorXd& z0, int max_
 /// not depend on `jobs`. A task that throws, or a worker that dies, makes it throw NumericalError
 /// naming the task. Call it while no other thread of the process runs (fork()).
 std::vector<std::string> process_map(int n, int jobs, const std::function<std::string(int)>& task);
+
+/// One SLP start from z0 (WorstCaseParams::Method::kSlp; exposed for tests).
+StartResult run_slp_start(Rk4Adjoint& adj, const Eigen::VectorXd& z0, int max_iter, double tol, int index,
+                          std::string kind, const std::vector<std::pair<std::string, std::string>>& ipopt_options = {});
+
+/// max_y cᵀy over the class (|c_{j,i}| ≤ D_j, |c_{j,i+1} − c_{j,i}| ≤ ϑ_j Δt, |H| ≤ H̄), solved by
+/// Ipopt as an LP. Returns false (with `status`) when Ipopt does not report success.
+bool class_lp(const DisturbanceClass& cls, const Eigen::VectorXd& c, Eigen::VectorXd& y, std::string& status,
+              const std::vector<std::pair<std::string, std::string>>& ipopt_options = {});
 
 /// Makes z feasible: knots clamped into [−D, D] and, channel by channel from the first knot,
 /// into [c_{i−1} − ϑΔt, c_{i−1} + ϑΔt]; step heights clamped. Identity on feasible points.

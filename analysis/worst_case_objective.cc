@@ -35,6 +35,14 @@ std::string_view to_string(ObjectiveKind k) {
   return "?";
 }
 
+PeakMethod parse_peak_method(std::string_view s, std::string_view field) {
+  if (s == "target") return PeakMethod::kTarget;
+  if (s == "softmax") return PeakMethod::kSoftmax;
+  throw InputError(std::string(field), std::string(s), "must be one of target, softmax");
+}
+
+std::string_view to_string(PeakMethod m) { return m == PeakMethod::kTarget ? "target" : "softmax"; }
+
 double objective_sense(ObjectiveKind k) { return k == ObjectiveKind::kMinSaturationMargin ? -1.0 : 1.0; }
 
 std::string_view objective_unit(ObjectiveKind k) {
@@ -107,6 +115,16 @@ Aggregate aggregate(const ObjectiveParams& p, const Vec3d& u_max, const std::vec
         }
       }
       if (a.argmax < 0) return a;  // empty window: 0
+      a.exact = margin ? -smax : smax;
+      // The targeted form (PeakMethod::kTarget): Σ = s*·r_{k*,j*}, one grid point, one channel.
+      if (!margin && p.peak_method == PeakMethod::kTarget && p.target_index >= 0 &&
+          static_cast<std::size_t>(p.target_index) < n && active(static_cast<std::size_t>(p.target_index))) {
+        const auto kt = static_cast<std::size_t>(p.target_index);
+        const int jt = std::clamp(p.target_channel, 0, 2);
+        a.smooth = p.target_sign * r[kt][jt];
+        if (with_gradient) a.d_smooth[kt][jt] = p.target_sign;
+        return a;
+      }
       // log-sum-exp over (k, j, ±) for peaks (both signs make it smooth at r = 0); over (k, j) of
       // the smooth −margin for margins. Shifted by smax for stability.
       double sum = 0.0;

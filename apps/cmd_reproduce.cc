@@ -5,6 +5,7 @@
 //   s1_facm.csv s1_ndi.csv s2_fdoacm.csv s2_facm.csv s2_ccfntsm.csv fig3.csv   every plotted series, 5 ms
 //   full/<same names>                                                        the same at the full 1 ms rate
 //   certificate_paper_s1.json certificate_paper_s2.json   `quadcert certify` of both gain sets
+//   worst_case.json worst_disturbance.csv trajectory.csv   `quadcert worst-case` on Scenario 2 (--worst-case)
 //   summary.json   configs (text + SHA-256), per-run settings, status and metrics, claims with verdicts,
 //                  the certificates' verdicts (every check: value, margin, holds, required, vacuous)
 //   index.html     the self-contained report (reports/html_report.h)
@@ -107,7 +108,7 @@ void run_parallel(std::vector<std::function<std::string()>>& tasks, int jobs) {
 
 void add_reproduce(CLI::App& app, CommandResult& result) {
   struct Opts {
-    std::string out = "out/reproduce", configs = "configs", worst_case = "quick";
+    std::string out = "out/reproduce", configs = "configs", worst_case = "config";
     int jobs = 1;
   };
   auto o = std::make_shared<Opts>();
@@ -121,8 +122,8 @@ void add_reproduce(CLI::App& app, CommandResult& result) {
   sub->add_option("--configs", o->configs, "directory holding paper_s1.yaml, paper_s2.yaml, paper_fig3.yaml")
       ->capture_default_str();
   sub->add_option("--worst-case", o->worst_case,
-                  "worst-case disturbance search on Scenario 2: quick (2 Ipopt starts x 15 iterations, a few seconds), "
-                  "config (paper_s2.yaml's worst_case: settings, minutes) or none")
+                  "worst-case disturbance search on Scenario 2: config (paper_s2.yaml's worst_case: settings; a few "
+                  "seconds with the default SLP method), quick (2 starts x 15 iterations) or none")
       ->capture_default_str()
       ->check(CLI::IsMember({"quick", "config", "none"}));
   sub->callback([o, &result] {
@@ -184,7 +185,7 @@ void add_reproduce(CLI::App& app, CommandResult& result) {
     if (o->worst_case != "none") {
       wc = config::read_worst_case(s2);
       if (o->worst_case == "quick") {
-        // Small enough for the reproduce budget; the report shows these settings next to the result.
+        // For a worst_case: section set up for minutes; the report shows these settings next to the result.
         wc->params.starts = 2;
         wc->params.max_iter = 15;
         wc->params.screen = 32;

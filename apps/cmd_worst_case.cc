@@ -85,7 +85,9 @@ WorstCaseFiles run_worst_case(const config::Config& cfg, const config::WorstCase
       starts.push_back({{"index", s.index}, {"sample", s.sample}, {"kind", s.kind}, {"ok", s.ok}, {"status", s.status},
                         {"iterations", s.iterations}, {"start_objective", s.start_exact}, {"objective", s.exact},
                         {"objective_smooth", s.smooth}, {"simulations", s.simulations}, {"gradients", s.gradients},
-                        {"wall_s", s.wall_s}, {"progress", s.progress}});
+                        {"wall_s", s.wall_s}, {"progress", s.progress},
+                        {"target_time", std::isfinite(s.target_time) ? nlohmann::json(s.target_time) : nlohmann::json(nullptr)},
+                        {"target_channel", s.target_channel}});
     const double sim_mean = res.simulations > res.screen_simulations && res.sim_seconds > 0
                                 ? res.sim_seconds / static_cast<double>(res.simulations - res.screen_simulations)
                                 : 0.0;
@@ -103,6 +105,8 @@ WorstCaseFiles run_worst_case(const config::Config& cfg, const config::WorstCase
         {"sense", sense > 0 ? "maximise" : "minimise"},
         {"after", p.objective.after},
         {"sharpness", p.objective.sharpness},
+        {"peak_method", std::string(analysis::to_string(p.objective.peak_method))},
+        {"method", p.method == analysis::WorstCaseParams::Method::kSlp ? "slp" : "nlp"},
         {"objective", res.objective},
         {"objective_smooth", res.objective_smooth},
         {"objective_true", res.objective_true},
@@ -156,7 +160,7 @@ WorstCaseFiles run_worst_case(const config::Config& cfg, const config::WorstCase
 
 void add_worst_case(CLI::App& app, CommandResult& result) {
   struct Opts {
-    std::string config, controller, objective, out = "out/worst-case";
+    std::string config, controller, objective, peak_method, method, out = "out/worst-case";
     int knots = -1, starts = -1, screen = -1, max_iter = -1, jobs = -1;
     long seed = -1;
     double horizon = -1;
@@ -168,6 +172,14 @@ void add_worst_case(CLI::App& app, CommandResult& result) {
   sub->add_option("--controller", o->controller, "run to stress: ndi, facm, fdoacm or ccfntsm (default: worst_case.controller, else the first run)");
   sub->add_option("--objective", o->objective,
                   "peak_error, ise, peak_observer_error, time_saturated or min_saturation_margin (default: worst_case.objective)");
+  sub->add_option("--method", o->method,
+                  "how each start climbs: slp (sequential LPs solved by Ipopt, Frank-Wolfe steps) or nlp (Ipopt on the "
+                  "whole NLP, L-BFGS) (default: worst_case.method, slp)")
+      ->check(CLI::IsMember({"slp", "nlp"}));
+  sub->add_option("--peak-method", o->peak_method,
+                  "what Ipopt maximises for a peak objective: target (the start's peak: time, channel, sign) or "
+                  "softmax (log-sum-exp over the window) (default: worst_case.peak_method, target)")
+      ->check(CLI::IsMember({"target", "softmax"}));
   sub->add_option("--knots", o->knots, "knots per channel N (default: worst_case.class.knots)")
       ->check(flags::integer(2, 100000));
   sub->add_option("--starts", o->starts, "Ipopt starts (default: worst_case.starts)")
@@ -193,6 +205,9 @@ void add_worst_case(CLI::App& app, CommandResult& result) {
       wc.controller = o->controller;
     }
     if (!o->objective.empty()) p.objective.kind = analysis::parse_objective_kind(o->objective, "--objective");
+    if (!o->method.empty())
+      p.method = o->method == "slp" ? analysis::WorstCaseParams::Method::kSlp : analysis::WorstCaseParams::Method::kNlp;
+    if (!o->peak_method.empty()) p.objective.peak_method = analysis::parse_peak_method(o->peak_method, "--peak-method");
     Problems flags;
     auto flag_int = [&](const char* name, int v, int lo, int hi, int& dst) {
       if (v == -1) return;

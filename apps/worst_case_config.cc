@@ -17,6 +17,16 @@ WorstCaseConfig read_worst_case(const Config& cfg) {
       std::string obj(analysis::to_string(p.objective.kind));
       if (m.get_choice("objective", obj, analysis::objective_names()))
         p.objective.kind = analysis::parse_objective_kind(obj, "worst_case.objective");
+      {
+        std::string pm(analysis::to_string(p.objective.peak_method));
+        if (m.get_choice("peak_method", pm, {"target", "softmax"}))
+          p.objective.peak_method = analysis::parse_peak_method(pm, "worst_case.peak_method");
+      }
+      {
+        std::string me = p.method == analysis::WorstCaseParams::Method::kSlp ? "slp" : "nlp";
+        if (m.get_choice("method", me, {"slp", "nlp"}))
+          p.method = me == "slp" ? analysis::WorstCaseParams::Method::kSlp : analysis::WorstCaseParams::Method::kNlp;
+      }
       m.get("after", p.objective.after);
       m.get("sharpness", p.objective.sharpness);
       m.get("beta", p.objective.beta);

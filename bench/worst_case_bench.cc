@@ -3,7 +3,9 @@
 //   BM_Simulation       one forward RK4 run of the discretised objective
 //   BM_Gradient         forward run + discrete adjoint (the gradient); counter `ratio` is the
 //                       gradient's cost in simulations
-//   BM_WorstCaseSearch  the whole search (screening, Ipopt starts, dopri5 confirmation, random search)
+//   BM_WorstCaseSearch  the whole search (screening, Ipopt starts, dopri5 confirmation, random search),
+//                       /0: method slp (sequential LPs solved by Ipopt, the default), /1: method nlp
+//                       (Ipopt on the whole NLP, L-BFGS); objective peak_error, PeakMethod::kTarget
 #include <benchmark/benchmark.h>
 
 #include <random>
@@ -84,9 +86,15 @@ void BM_Gradient(benchmark::State& state) {
 BENCHMARK(BM_Gradient)->Unit(benchmark::kMillisecond)->MinTime(3.0);
 
 void BM_WorstCaseSearch(benchmark::State& state) {
-  const auto p = bench_params();
+  auto p = bench_params();
+  p.method = state.range(0) == 0 ? analysis::WorstCaseParams::Method::kSlp : analysis::WorstCaseParams::Method::kNlp;
   analysis::WorstCaseResult r;
   for (auto _ : state) r = analysis::worst_case(scenario2_fdoacm(), p);
+  state.counters["wall_s"] = r.wall_s;
+  state.counters["ipopt_wall_s"] = r.ipopt_wall_s;
+  state.counters["random_wall_s"] = r.random_wall_s;
+  state.counters["random_search_simulations"] = static_cast<double>(r.random_search_simulations);
+  state.counters["ipopt_over_random_pct"] = 100.0 * (r.objective - r.random_search_best) / r.random_search_best;
   state.counters["objective_rad"] = r.objective;
   state.counters["objective_true_rad"] = r.objective_true;
   state.counters["start_objective_rad"] = r.start_objective;
@@ -98,7 +106,7 @@ void BM_WorstCaseSearch(benchmark::State& state) {
   const double sim = r.sim_seconds / std::max(1L, r.simulations - r.screen_simulations);
   state.counters["gradient_cost_ratio"] = r.gradients ? r.grad_seconds / static_cast<double>(r.gradients) / sim : 0;
 }
-BENCHMARK(BM_WorstCaseSearch)->Unit(benchmark::kSecond)->Iterations(1);
+BENCHMARK(BM_WorstCaseSearch)->Arg(0)->Arg(1)->Unit(benchmark::kSecond)->Iterations(1);
 
 }  // namespace
 

@@ -85,6 +85,8 @@ runs:                                 # the loops of Fig. 7–9
 worst_case:                           # `quadcert worst-case` (ANALYSIS.md §C, docs/worst_case.md)
   controller: fdoacm                  # the run stressed (flag --controller)
   objective: peak_error               # peak_error | ise | peak_observer_error | time_saturated | min_saturation_margin
+  method: slp                         # slp: sequential LPs solved by Ipopt (Frank-Wolfe steps) | nlp: Ipopt on the whole NLP
+  peak_method: target                 # peaks: target (error at the start's peak time) | softmax (log-sum-exp)
   after: 2.0                          # s: only t >= after counts (the settling time of peak_error)
   sharpness: 100                      # κ: the soft maximum uses β = κ / (objective at the start point)
   saturation_width: 0.02              # δ: logistic width of time_saturated, relative to u_max
@@ -97,7 +99,7 @@ worst_case:                           # `quadcert worst-case` (ANALYSIS.md §C, 
   dt: 1.0e-3                          # s: largest RK4 step of the simulation inside the optimiser
   screen: 32                          # class samples simulated to choose the start points
   starts: 2                           # Ipopt starts (the best `starts` screened samples)
-  max_iter: 60                        # Ipopt iterations per start
+  max_iter: 60                        # SLP iterations (method slp) or Ipopt iterations (nlp) per start
   tol: 1.0e-6                         # Ipopt tol (objective scaled so that its largest partial is 1)
   jobs: 1                             # worker processes (the result does not depend on it)
   seed: 1

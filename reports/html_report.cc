@@ -502,8 +502,12 @@ std::string worst_case_section(const RunInputs& in, Figures& F) {
   std::string verdict;
   if (std::isfinite(E) && std::isfinite(R) && R != 0) {
     const double rel = (maximise ? E - R : R - E) / std::abs(R);
-    verdict = rel > 0 ? fmt::format("<span class=\"badge holds\">Ipopt beats random search by {} %</span>", num(100 * rel, 3))
-                      : fmt::format("<span class=\"badge fails\">random search beats Ipopt by {} %</span>", num(-100 * rel, 3));
+    // Within 1 %: a tie, not a win (the sampled random search would be as good a worst case).
+    verdict = std::abs(rel) < 0.01
+                  ? fmt::format("<span class=\"badge na\">a tie with random search (Ipopt {}{} %)</span>", rel >= 0 ? "+" : "−",
+                                num(100 * std::abs(rel), 2))
+              : rel > 0 ? fmt::format("<span class=\"badge holds\">Ipopt beats random search by {} %</span>", num(100 * rel, 3))
+                        : fmt::format("<span class=\"badge fails\">random search beats Ipopt by {} %</span>", num(-100 * rel, 3));
   }
   h += fmt::format(
       "<p>{} the <b>{}</b> ({}{}) of <b>{}</b> ({}) over the disturbance class {} — {} knots per channel, "
@@ -525,18 +529,27 @@ std::string worst_case_section(const RunInputs& in, Figures& F) {
       num(E, 6), html_escape(unit), num(Et, 6), html_escape(unit),
       confirmed ? "<span class=\"badge holds\">confirmed</span>" : "<span class=\"badge fails\">NOT confirmed: inconclusive</span>",
       html_escape(text_of(w, "random_search_simulations")), num(R, 6), html_escape(unit), verdict);
-  if (w.contains("mode") && w["mode"] == "quick")
-    h += "<p class=\"note\">This is the quick search of <code>quadcert reproduce</code> (2 Ipopt starts × 15 iterations) "
-         "that keeps the whole reproduction under a minute; <code>quadcert worst-case configs/paper_s2.yaml</code> runs "
-         "the file's full settings. See docs/PERFORMANCE.md (“Worst case”) for the full search and why random search "
-         "can keep up with Ipopt here.</p>\n";
+  h += fmt::format(
+      "<p class=\"note\">Method <code>{}</code>{}. {}The random search draws from the same structured class samples as "
+      "the starts (half of them bang-bang at the rate limit), so it is a strong baseline. Where the objective has a "
+      "plateau — the peak errors of FDOACM are set by how long d ramps at the rate limit ϑ, which many bang-bang "
+      "samples already do — Ipopt can only tie it; on a smooth objective such as the ISE it wins clearly "
+      "(docs/PERFORMANCE.md, “Worst case”).</p>\n",
+      html_escape(text_of(w, "method", "nlp")),
+      text_of(w, "method", "") == "slp"
+          ? ": sequential linear programming — at each iterate Ipopt solves the LP max ∇Σᵀy over the class, then a "
+            "backtracking step towards y (Frank–Wolfe); the iterates jump to vertices of the class"
+          : ": Ipopt on the whole NLP (L-BFGS Hessian)",
+      w.contains("mode") && w["mode"] == "quick"
+          ? "This is the quick search of <code>quadcert reproduce --worst-case quick</code>. "
+          : "");
   // Key numbers.
   h += "<table class=\"kv\"><tbody>\n";
   const json cost = w.value("cost", json::object());
-  const std::pair<const char*, std::string> rows[] = {
+  const std::pair<std::string, std::string> rows[] = {
       {"objective (RK4 grid)", num(w.value("objective", json(nullptr)), 6)},
       {"objective_true (dopri5)", num(w.value("objective_true", json(nullptr)), 6)},
-      {"smooth surrogate Σ", num(w.value("objective_smooth", json(nullptr)), 6)},
+      {"what Ipopt maximised, Σ (" + text_of(w, "peak_method", "softmax") + ")", num(w.value("objective_smooth", json(nullptr)), 6)},
       {"confirmation", text_of(w, "confirmation")},
       {"ipopt_status (winner)", text_of(w, "ipopt_status")},
       {"iterations (winner / all starts)", text_of(w, "iterations") + " / " + text_of(w, "iterations_total")},
@@ -658,8 +671,8 @@ std::string worst_case_section(const RunInputs& in, Figures& F) {
       series.push_back({{"ds", "worst_progress"}, {"col", key}, {"label", key}, {"color", colours[k++ % 3]}});
     }
     F.raw_dataset("worst_progress", it, cols);
-    json p = panel("worst_progress", "Ipopt progress: smooth objective Σ per iteration", html_escape(unit), series);
-    p["xlabel"] = "Ipopt iteration";
+    json p = panel("worst_progress", "Ipopt progress: what it maximised (Σ) per iteration", html_escape(unit), series);
+    p["xlabel"] = text_of(w, "method", "") == "slp" ? "SLP iteration (one LP each)" : "Ipopt iteration";
     p["min_points"] = 2;
     panels.push_back(p);
   }
@@ -667,7 +680,8 @@ std::string worst_case_section(const RunInputs& in, Figures& F) {
     F.add({{"id", "worst"}, {"title", "The worst disturbance found"}, {"paper", "not in the paper"},
            {"caption", "worst_disturbance.csv against the class bounds (piecewise linear between knots; the rate is "
                        "its slope per knot interval), the tracking error of the re-simulated worst case, and what Ipopt "
-                       "saw per iteration (the smooth surrogate Σ, an upper bound of the peak)."},
+                       "maximised per iteration: Σ, the error at the start's peak time (peak_method target, a lower bound "
+                       "of the peak) or the log-sum-exp (softmax, an upper bound)."},
            {"columns", 2}, {"panels", panels}});
     h += "<div class=\"figure\" id=\"fig-worst\"><div class=\"grid\">\n";
     for (const auto& p : panels)

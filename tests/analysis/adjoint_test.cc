@@ -62,6 +62,7 @@ struct Case {
   ObjectiveKind objective;
   int steps;      // optional steps in the class
   double u_max;   // torque limit, N·m (small: the saturation objectives need saturation to see)
+  bool target = false;  // peak objectives: PeakMethod::kTarget aimed at each point's own peak
 };
 
 class AdjointVsFd : public ::testing::TestWithParam<Case> {};
@@ -80,12 +81,25 @@ TEST_P(AdjointVsFd, MatchesCentralDifferencesAtRandomPoints) {
   op.kind = c.objective;
   op.after = 0.3;
   op.beta = c.objective == ObjectiveKind::kPeakError ? 200.0 : (c.objective == ObjectiveKind::kPeakObserverError ? 50.0 : 200.0);
+  op.peak_method = c.target ? PeakMethod::kTarget : PeakMethod::kSoftmax;
   auto loop = scenario2(c.controller);
   loop.plant.u_max = Vec3d::Constant(c.u_max);
   Rk4Adjoint adj(loop, cls, op);
   std::mt19937_64 rng(12345);
   for (int trial = 0; trial < 3; ++trial) {
     const Eigen::VectorXd z = trial % 2 ? cls.bang_bang(rng) : cls.random_walk(rng);
+    if (c.target) {  // aim at this point's peak, as run_ipopt_start does
+      adj.set_target(-1, 0, 1.0);
+      const auto ev = adj.evaluate(z, false);
+      ASSERT_TRUE(ev.ok && ev.argmax >= 0);
+      const Vec3d& r = adj.signals()[static_cast<std::size_t>(ev.argmax)];
+      int j = 0;
+      for (int k = 1; k < 3; ++k)
+        if (std::abs(r[k]) > std::abs(r[j])) j = k;
+      adj.set_target(ev.argmax, j, r[j] >= 0 ? 1.0 : -1.0);
+      // Σ is the signed signal at the target, so it equals the true peak E there.
+      EXPECT_NEAR(adj.evaluate(z, false).smooth, ev.exact, 1e-15 * std::max(1.0, ev.exact));
+    }
     const FdCheck r = compare(adj, z, 1e-4);
     std::printf("  trial %d: rel %.2e  frac %.3f  |g| %.3e\n", trial, r.rel_norm, r.frac_ok, r.gnorm);
     EXPECT_LT(r.rel_norm, 5e-5) << "trial " << trial << " |g| = " << r.gnorm;
@@ -102,7 +116,9 @@ INSTANTIATE_TEST_SUITE_P(
                       Case{controllers::ControllerKind::kFdoacm, ObjectiveKind::kTimeSaturated, 0, 0.05},
                       Case{controllers::ControllerKind::kFdoacm, ObjectiveKind::kMinSaturationMargin, 0, 0.05},
                       Case{controllers::ControllerKind::kFacm, ObjectiveKind::kIse, 0, 0.5},
-                      Case{controllers::ControllerKind::kFdoacm, ObjectiveKind::kIse, 2, 0.5}));
+                      Case{controllers::ControllerKind::kFdoacm, ObjectiveKind::kIse, 2, 0.5},
+                      Case{controllers::ControllerKind::kFdoacm, ObjectiveKind::kPeakError, 0, 0.5, true},
+                      Case{controllers::ControllerKind::kFdoacm, ObjectiveKind::kPeakObserverError, 0, 0.5, true}));
 
 }  // namespace
 }  // namespace quadcert::analysis

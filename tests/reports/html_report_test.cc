@@ -165,6 +165,10 @@ TEST(HtmlReport, WorstCaseSectionWhenPresent) {
   h = page(f);
   EXPECT_NE(h.find("random search beats Ipopt by 20 %"), std::string::npos);
   EXPECT_NE(h.find("BREAKS Assumption 1"), std::string::npos);
+  w["objective"] = 0.1005;  // within 1 % of the random search: a tie, not a win
+  f["worst_case.json"] = w.dump();
+  h = page(f);
+  EXPECT_NE(h.find("a tie with random search (Ipopt +0.5 %)"), std::string::npos);
 }
 
 TEST(HtmlReport, MissingRunIsAnInputError) {
