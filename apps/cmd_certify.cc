@@ -37,13 +37,15 @@ void add_certify(CLI::App& app, CommandResult& result) {
     if (!o->require.empty()) opts.require = proofs::split_list(o->require);
     if (o->samples < 0) throw InputError("--samples", std::to_string(o->samples), "must be >= 1");
     opts.samples = o->samples;
+    // before the run: a JUnit path that cannot be written must not leave certificate.json alone
+    if (!o->junit.empty()) reports::check_writable_file(o->junit, "--junit");
     std::cerr << fmt::format("certify: {} ({})\n", cfg.name, cfg.path);
     const CertifyResult r = certify(cfg, opts);
     std::cout << reports::certificate_table(r.checks);
     reports::OutputDir out(o->out);
     out.write("certificate.json", r.json.dump(2) + "\n");
     out.commit();
-    if (!o->junit.empty()) reports::write_file_atomically(o->junit, reports::junit_xml("quadcert certify " + cfg.name, r.checks));
+    if (!o->junit.empty()) reports::write_file_atomically(o->junit, reports::junit_xml("quadcert certify " + cfg.name, r.checks), "--junit");
     std::cerr << fmt::format("certify: wrote {}/certificate.json{}\n", o->out,
                              o->junit.empty() ? "" : " and " + o->junit);
     if (r.certified) {

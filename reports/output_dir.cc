@@ -32,9 +32,10 @@ fs::path temp_name(const fs::path& final) {
 }
 
 // Writes `content` to `p` and syncs it. Caller holds the registry lock and has registered `p`.
-void write_raw(const fs::path& p, const std::string& content) {
+// `flag` names the option the directory came from in the message.
+void write_raw(const fs::path& p, const std::string& content, const std::string& flag) {
   std::FILE* f = std::fopen(p.c_str(), "wb");
-  if (!f) throw InputError("--out", p.parent_path().string(), "cannot create a file in this directory");
+  if (!f) throw InputError(flag, p.parent_path().string(), "cannot create a file in this directory");
   const bool ok = std::fwrite(content.data(), 1, content.size(), f) == content.size();
   const bool flushed = std::fflush(f) == 0 && ::fsync(::fileno(f)) == 0;
   const bool closed = std::fclose(f) == 0;
@@ -46,12 +47,12 @@ void write_raw(const fs::path& p, const std::string& content) {
 }
 
 // Registers, then writes, a temporary; unregisters it again when the write fails.
-void stage(const fs::path& tmp, const std::string& content) {
+void stage(const fs::path& tmp, const std::string& content, const std::string& flag = "--out") {
   Registry& r = registry();
   std::lock_guard<std::mutex> lock(r.mu);
   r.temps.insert(tmp.string());
   try {
-    write_raw(tmp, content);
+    write_raw(tmp, content, flag);
   } catch (...) {
     r.temps.erase(tmp.string());
     throw;
@@ -119,9 +120,18 @@ std::vector<std::string> OutputDir::staged() const {
   return out;
 }
 
-void write_file_atomically(const fs::path& path, const std::string& content) {
+void check_writable_file(const fs::path& path, const std::string& flag) {
+  std::error_code ec;
+  if (path.empty()) throw InputError(flag, "", "must name a file");
+  if (fs::is_directory(path, ec)) throw InputError(flag, path.string(), "is a directory, not a file");
+  const fs::path dir = path.parent_path().empty() ? fs::path(".") : path.parent_path();
+  if (!fs::is_directory(dir, ec)) throw InputError(flag, path.string(), "its directory " + dir.string() + " does not exist");
+  if (::access(dir.c_str(), W_OK) != 0) throw InputError(flag, path.string(), "its directory " + dir.string() + " is not writable");
+}
+
+void write_file_atomically(const fs::path& path, const std::string& content, const std::string& flag) {
   const fs::path tmp = temp_name(path);
-  stage(tmp, content);
+  stage(tmp, content, flag);
   Registry& r = registry();
   std::lock_guard<std::mutex> lock(r.mu);
   std::error_code ec;

@@ -47,8 +47,13 @@ class OutputDir {
   bool committed_ = false;
 };
 
-/// Writes one file atomically (temporary + rename in the same directory).
-void write_file_atomically(const std::filesystem::path& path, const std::string& content);
+/// Writes one file atomically (temporary + rename in the same directory). `flag` names the
+/// option the path came from in error messages.
+void write_file_atomically(const std::filesystem::path& path, const std::string& content,
+                           const std::string& flag = "output file");
+/// Throws InputError(flag, path, rule) unless `path` can be written as a file: not a directory,
+/// its directory exists and is writable. Call it before a long run whose result goes there.
+void check_writable_file(const std::filesystem::path& path, const std::string& flag);
 
 /// What abandon_all_staged() did.
 struct AbandonReport {

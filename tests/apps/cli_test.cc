@@ -193,6 +193,16 @@ TEST(CliFlags, AcceptedValues) {
   for (const char* v : {"65", "-4", "+1", "1.0", " 1", "1 ", "", "-"}) EXPECT_NE(apps::flags::check_integer(v, -3, 64), "") << v;
 }
 
+// A --junit path that cannot be written is refused before the certificate is computed, so no
+// certificate.json is left without its JUnit file.
+TEST_F(Cli, CertifyJunitPathIsCheckedBeforeTheRun) {
+  for (const std::string& bad : {(dir_ / "no/such/dir/j.xml").string(), dir_.string()}) {
+    const auto r = refused({"certify", kS2.string(), "--junit", bad, "--out", (dir_ / "out").string()}, 2);
+    EXPECT_THAT(r.err, HasSubstr("error: --junit = " + bad)) << r.err;
+    EXPECT_FALSE(fs::exists(dir_ / "out"));
+  }
+}
+
 TEST_F(Cli, OutIsAFile) {
   write_file(dir_ / "file", "x");
   const auto r = run({"simulate", kS2.string(), "--out", (dir_ / "file").string()});
