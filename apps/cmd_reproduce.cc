@@ -5,7 +5,7 @@
 //   s1_facm.csv s1_ndi.csv s2_fdoacm.csv s2_facm.csv s2_ccfntsm.csv fig3.csv   every plotted series, 5 ms
 //   full/<same names>                                                        the same at the full 1 ms rate
 //   certificate_paper_s1.json certificate_paper_s2.json   `quadcert certify` of both gain sets
-//   worst_case.json worst_disturbance.csv trajectory.csv   `quadcert worst-case` on Scenario 2 (--worst-case)
+//   worst_case.json worst_disturbance.csv trajectory.csv worst_progress.csv   `quadcert worst-case` on Scenario 2 (--worst-case)
 //   summary.json   configs (text + SHA-256), per-run settings, status and metrics, claims with verdicts,
 //                  the certificates' verdicts (every check: value, margin, holds, required, vacuous)
 //   index.html     the self-contained report (reports/html_report.h)
@@ -204,7 +204,8 @@ void add_reproduce(CLI::App& app, CommandResult& result) {
         if (i < static_cast<int>(cert_cfgs.size()))
           return certify_config(*cert_cfgs[static_cast<std::size_t>(i)], CertifyOptions{}).dump();
         const WorstCaseFiles f = run_worst_case(s2, *wc, {});
-        return json{{"json", f.json}, {"disturbance_csv", f.disturbance_csv}, {"trajectory_csv", f.trajectory_csv}}.dump();
+        return json{{"json", f.json}, {"disturbance_csv", f.disturbance_csv}, {"trajectory_csv", f.trajectory_csv},
+                    {"progress_csv", f.progress_csv}}.dump();
       });
       for (std::size_t i = 0; i < texts.size(); ++i) {
         if (i < cert_cfgs.size()) certificates.push_back(json::parse(texts[i]));
@@ -296,6 +297,7 @@ void add_reproduce(CLI::App& app, CommandResult& result) {
       files["worst_case.json"] = w.dump(2) + "\n";
       files["worst_disturbance.csv"] = (*worst)["disturbance_csv"].get<std::string>();
       files["trajectory.csv"] = (*worst)["trajectory_csv"].get<std::string>();
+      files["worst_progress.csv"] = (*worst)["progress_csv"].get<std::string>();
     }
     json summary = {
         {"command", "quadcert reproduce"},

@@ -3,7 +3,8 @@
 //
 // Searches the Assumption-1 disturbance class for the worst disturbance (analysis/worst_case.h)
 // and writes DIR/worst_case.json, DIR/worst_disturbance.csv (t, d_p, d_q, d_r) and
-// DIR/trajectory.csv (the confirmation run, same columns as `simulate`).
+// DIR/trajectory.csv (the confirmation run, same columns as `simulate`) and DIR/worst_progress.csv
+// (what each start maximised, per iteration).
 #include <fmt/format.h>
 
 #include <iostream>
@@ -154,6 +155,18 @@ WorstCaseFiles run_worst_case(const config::Config& cfg, const config::WorstCase
   f.json = std::move(j);
   f.disturbance_csv = disturbance_csv(cls, res.z);
   f.trajectory_csv = reports::trajectory_csv(res.resim.records);
+  std::size_t longest = 0;
+  f.progress_csv = "iteration";
+  for (const auto& s : res.starts) {
+    f.progress_csv += fmt::format(",start{}", s.index);
+    longest = std::max(longest, s.progress.size());
+  }
+  f.progress_csv += "\n";
+  for (std::size_t i = 0; i < longest; ++i) {
+    f.progress_csv += std::to_string(i);
+    for (const auto& s : res.starts) f.progress_csv += i < s.progress.size() ? fmt::format(",{:.10g}", s.progress[i]) : ",";
+    f.progress_csv += "\n";
+  }
   f.result = res;
   return f;
 }
@@ -233,9 +246,10 @@ void add_worst_case(CLI::App& app, CommandResult& result) {
     out.write("worst_case.json", files.json.dump(2) + "\n");
     out.write("worst_disturbance.csv", files.disturbance_csv);
     out.write("trajectory.csv", files.trajectory_csv);
+    out.write("worst_progress.csv", files.progress_csv);
     out.commit();
     std::cerr << fmt::format("worst-case: {} = {:.6g} {} (re-simulated {:.6g}{}), random search {:.6g}; wrote {}/worst_case.json, "
-                             "worst_disturbance.csv, trajectory.csv\n",
+                             "worst_disturbance.csv, trajectory.csv, worst_progress.csv\n",
                              analysis::to_string(p.objective.kind), res.objective, analysis::objective_unit(p.objective.kind),
                              res.objective_true, res.confirmed ? ", confirmed" : ", NOT confirmed: inconclusive",
                              res.random_search_best, o->out);

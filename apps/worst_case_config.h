@@ -26,10 +26,11 @@ namespace quadcert::apps {
 
 /// What `quadcert worst-case` writes: worst_case.json, worst_disturbance.csv (t, d_p, d_q, d_r at
 /// every knot; two rows at a step, its left and right limits) and trajectory.csv (the dopri5
-/// confirmation run, the columns of `simulate`).
+/// confirmation run, the columns of `simulate`) and worst_progress.csv (iteration, then per start
+/// what it maximised, Σ, at that iteration; empty cells after a start stopped).
 struct WorstCaseFiles {
   nlohmann::json json;
-  std::string disturbance_csv, trajectory_csv;
+  std::string disturbance_csv, trajectory_csv, progress_csv;
   analysis::WorstCaseResult result;
 };
 
