@@ -124,17 +124,27 @@ void check_writable_file(const fs::path& path, const std::string& flag) {
   std::error_code ec;
   if (path.empty()) throw InputError(flag, "", "must name a file");
   if (fs::is_directory(path, ec)) throw InputError(flag, path.string(), "is a directory, not a file");
-  const fs::path dir = path.parent_path().empty() ? fs::path(".") : path.parent_path();
-  if (!fs::is_directory(dir, ec)) throw InputError(flag, path.string(), "its directory " + dir.string() + " does not exist");
-  if (::access(dir.c_str(), W_OK) != 0) throw InputError(flag, path.string(), "its directory " + dir.string() + " is not writable");
+  // the directory may not exist yet (e.g. inside --out): its nearest existing ancestor must be a
+  // writable directory, in which write_file_atomically() will create the rest
+  fs::path dir = path.parent_path().empty() ? fs::path(".") : path.parent_path();
+  while (!fs::exists(dir, ec)) {
+    const fs::path up = dir.parent_path();
+    if (up.empty()) { dir = "."; break; }
+    if (up == dir) break;
+    dir = up;
+  }
+  if (!fs::is_directory(dir, ec)) throw InputError(flag, path.string(), dir.string() + " is not a directory");
+  if (::access(dir.c_str(), W_OK) != 0) throw InputError(flag, path.string(), "the directory " + dir.string() + " is not writable");
 }
 
 void write_file_atomically(const fs::path& path, const std::string& content, const std::string& flag) {
+  std::error_code ec;
+  if (!path.parent_path().empty()) fs::create_directories(path.parent_path(), ec);
+  if (ec) throw InputError(flag, path.string(), "cannot create its directory (" + ec.message() + ")");
   const fs::path tmp = temp_name(path);
   stage(tmp, content, flag);
   Registry& r = registry();
   std::lock_guard<std::mutex> lock(r.mu);
-  std::error_code ec;
   fs::rename(tmp, path, ec);
   r.temps.erase(tmp.string());
   if (ec) {

@@ -196,11 +196,19 @@ TEST(CliFlags, AcceptedValues) {
 // A --junit path that cannot be written is refused before the certificate is computed, so no
 // certificate.json is left without its JUnit file.
 TEST_F(Cli, CertifyJunitPathIsCheckedBeforeTheRun) {
-  for (const std::string& bad : {(dir_ / "no/such/dir/j.xml").string(), dir_.string()}) {
+  write_file(dir_ / "a_file", "x");
+  for (const std::string& bad : {(dir_ / "a_file/j.xml").string(), dir_.string()}) {
     const auto r = refused({"certify", kS2.string(), "--junit", bad, "--out", (dir_ / "out").string()}, 2);
     EXPECT_THAT(r.err, HasSubstr("error: --junit = " + bad)) << r.err;
     EXPECT_FALSE(fs::exists(dir_ / "out"));
   }
+  // a JUnit file inside an --out that does not exist yet is fine
+  const fs::path small = config("small.yaml", s2_with("horizon: 10.0", "horizon: 3.0") +
+                                                   "\ncertify:\n  direct: {samples: 200, starts: 1, max_iter: 10}\n");
+  const auto r = run({"certify", small.string(), "--junit", (dir_ / "out/sub/j.xml").string(), "--out", (dir_ / "out").string()});
+  EXPECT_TRUE(r.exit_code == 0 || r.exit_code == 1) << r.err;
+  EXPECT_TRUE(fs::exists(dir_ / "out/sub/j.xml"));
+  EXPECT_TRUE(fs::exists(dir_ / "out/certificate.json"));
 }
 
 TEST_F(Cli, OutIsAFile) {
