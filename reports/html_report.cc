@@ -794,17 +794,21 @@ std::string render_report_html(const RunInputs& in) {
 
   std::string cert_badge = "<span class=\"badge na\">certificate not run</span>";
   if (!in.certificates.empty()) {
-    bool any_fail = false;
+    // One badge per certificate file, so the header says which gain set fails.
+    cert_badge.clear();
     int req_vacuous = 0;
-    for (const auto& c : in.certificates)
+    for (const auto& c : in.certificates) {
+      bool fail = false;
       for (const auto& k : c.json["checks"]) {
-        if (!k.value("holds", false) && k.value("required", false)) any_fail = true;
+        if (!k.value("holds", false) && k.value("required", false)) fail = true;
         if (k.value("required", false) && check_is_vacuous(k)) ++req_vacuous;
       }
-    cert_badge = any_fail ? "<span class=\"badge fails\">certificate: a required condition fails</span>"
-                          : "<span class=\"badge holds\">certificate: every required condition holds</span>";
+      cert_badge += fmt::format("<span class=\"badge {}\">{}: {}</span> ", fail ? "fails" : "holds",
+                                html_escape(text_of(c.json, "config", c.file)),
+                                fail ? "a required condition fails" : "every required condition holds");
+    }
     if (req_vacuous)
-      cert_badge += fmt::format(" <a class=\"badge vacuous\" href=\"#certificate\">{} required condition(s) hold only "
+      cert_badge += fmt::format("<a class=\"badge vacuous\" href=\"#certificate\">{} required condition(s) hold only "
                                 "vacuously</a>", req_vacuous);
   }
   std::string configs;
