@@ -22,7 +22,12 @@ if command -v ninja >/dev/null && [ ! -f "$build/Makefile" ]; then gen=(-G Ninja
 echo "sanitize: configuring $build (ASan + UBSan)"
 # -O1 -g1: reports with line numbers, a build that fits 2 cores, tests at usable speed.
 # -DNDEBUG is kept off so that assert()s are checked as well.
-if ! cmake -S "$root" -B "$build" "${gen[@]}" -DCMAKE_BUILD_TYPE=Release -DCMAKE_CXX_FLAGS_RELEASE="-O1 -g1" \
+# -Wno-maybe-uninitialized: "sanitizers tend to increase the rate of false positive warnings, most
+# notably those around -Wmaybe-uninitialized" (GCC manual, Instrumentation Options); here GCC 12
+# reports it inside libstdc++'s <regex>/<functional>. The Release build (scripts/build.sh) keeps
+# that warning as an error for quadcert's code; every other warning stays an error here too.
+if ! cmake -S "$root" -B "$build" "${gen[@]}" -DCMAKE_BUILD_TYPE=Release \
+     -DCMAKE_CXX_FLAGS_RELEASE="-O1 -g1 -Wno-maybe-uninitialized" \
      -DQUADCERT_SANITIZE=ON -DQUADCERT_WERROR=ON -DQUADCERT_BUILD_TESTS=ON -DQUADCERT_BUILD_BENCH=ON \
      >"$build/configure.log" 2>&1; then
   cat "$build/configure.log" >&2; echo "sanitize: configure failed" >&2; exit 1
