@@ -244,7 +244,7 @@ YamlMap::YamlMap(YamlReader& r, YAML::Node node, std::string path) : r_(r), node
     const int line = kv.first.Mark().line + 1;
     const auto [it, fresh] = seen.emplace(k, line);
     if (!fresh)
-      r_.add(kv.first, join_field(path_, k), "",
+      r_.add(kv.first, join_field(path_, k.empty() ? "\"\"" : k), "",
              "duplicate key (first given on line " + std::to_string(it->second) + ")");
   }
 }
@@ -268,6 +268,10 @@ void YamlMap::finish() {
     const std::string k = kv.first.Scalar();
     if (used_.count(k)) continue;
     std::string rule = "unknown key";
+    if (k.empty()) {  // e.g. a line "!" (a tag on an empty key): name it, the field must not be empty
+      r_.add(kv.first, join_field(path_, "\"\""), "", "unknown key (an empty key)");
+      continue;
+    }
     std::size_t best = std::numeric_limits<std::size_t>::max();
     std::string sugg;
     for (const std::string& c : known) {

@@ -1,0 +1,4 @@
+na1, 0.ller: fdoacm}
+disturbance:
+  scale: 1
+!
