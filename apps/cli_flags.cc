@@ -2,7 +2,10 @@
 
 #include <fmt/format.h>
 
+#include <unistd.h>
+
 #include <charconv>
+#include <filesystem>
 #include <cmath>
 #include <limits>
 
@@ -73,6 +76,29 @@ std::string check_integer(const std::string& text, std::int64_t lo, std::int64_t
   if (ec != std::errc() || end != text.data() + text.size() || v < lo || v > hi)
     return fmt::format("value {}: {}", shown(text), rule);
   return {};
+}
+
+std::string check_output_dir(const std::string& text) {
+  namespace fs = std::filesystem;
+  std::error_code ec;
+  if (text.empty()) return "must name a directory";
+  fs::path dir(text);
+  if (fs::exists(dir, ec) && !fs::is_directory(dir, ec)) return fmt::format("value {}: exists and is not a directory", shown(text));
+  while (!fs::exists(dir, ec)) {
+    const fs::path up = dir.parent_path();
+    if (up.empty()) { dir = "."; break; }
+    if (up == dir) break;
+    dir = up;
+  }
+  if (!fs::is_directory(dir, ec))
+    return fmt::format("value {}: cannot be created ({} is not a directory)", shown(text), shown(dir.string()));
+  if (::access(dir.c_str(), W_OK | X_OK) != 0)
+    return fmt::format("value {}: {} is not writable", shown(text), shown(dir.string()));
+  return {};
+}
+
+CLI::Validator output_dir() {
+  return CLI::Validator([](std::string& s) { return check_output_dir(s); }, "DIR", "quadcert_output_dir");
 }
 
 CLI::Validator number(double lo, bool lo_inclusive, double hi) {

@@ -23,7 +23,13 @@ CLI::Validator positive(double hi = 1e300);
 /// A whole decimal number in [lo, hi] (no sign but '-', no hex/octal, no exponent).
 CLI::Validator integer(std::int64_t lo, std::int64_t hi);
 
+/// An output directory (--out): an existing writable directory, or a path whose nearest existing
+/// ancestor is a writable directory (it is created when the run writes). Checked before the run,
+/// so a bad --out is not found only after the computation.
+CLI::Validator output_dir();
+
 /// The check behind the validators: "" when `text` is acceptable, else the rule it breaks.
+std::string check_output_dir(const std::string& text);
 std::string check_number(const std::string& text, double lo, bool lo_inclusive, double hi);
 std::string check_integer(const std::string& text, std::int64_t lo, std::int64_t hi);
 

@@ -3,6 +3,7 @@
 #include <iostream>
 #include <new>
 
+#include "apps/cli_flags.h"
 #include "apps/commands.h"
 #include "apps/exit_codes.h"
 #include "apps/interrupt.h"
@@ -22,6 +23,9 @@ int main(int argc, char** argv) {
   apps::add_reproduce(app, result);
   apps::add_report(app, result);
   apps::add_worst_case(app, result);
+  // every --out is checked while the command line is parsed, before anything runs
+  for (CLI::App* sub : app.get_subcommands([](CLI::App*) { return true; }))
+    if (CLI::Option* out = sub->get_option_no_throw("--out")) out->check(apps::flags::output_dir());
   try {
     app.parse(argc, argv);
   } catch (const CLI::CallForHelp& e) {

@@ -219,6 +219,29 @@ TEST_F(Cli, OutIsAFile) {
   EXPECT_EQ(read_file(dir_ / "file"), "x");
 }
 
+// A --out that cannot be a directory is refused while the command line is parsed — one line,
+// exit 2 — for every subcommand that has --out, before anything runs.
+TEST_F(Cli, EveryOutIsCheckedBeforeTheRun) {
+  write_file(dir_ / "file", "x");
+  const std::string s2 = kS2.string();
+  for (const std::vector<std::string>& cmd : std::vector<std::vector<std::string>>{
+           {"simulate", s2}, {"certify", s2}, {"worst-case", s2}, {"reproduce"}}) {
+    for (const auto& [out, rule] : std::vector<std::pair<std::string, std::string>>{
+             {(dir_ / "file").string(), "exists and is not a directory"},
+             {(dir_ / "file/sub").string(), "is not a directory"},
+             {"", "must name a directory"}}) {
+      auto args = cmd;
+      args.insert(args.end(), {"--out", out});
+      const auto r = run(args);
+      EXPECT_EQ(r.exit_code, 2) << cmd[0] << " --out '" << out << "': " << r.err;
+      EXPECT_EQ(std::count(r.err.begin(), r.err.end(), '\n'), 1) << cmd[0] << ": ran before refusing: " << r.err;
+      EXPECT_THAT(r.err, HasSubstr("error: --out")) << cmd[0];
+      EXPECT_THAT(r.err, HasSubstr(rule)) << cmd[0];
+    }
+  }
+  EXPECT_EQ(read_file(dir_ / "file"), "x");
+}
+
 // ---- numerical trouble: exit 3, a message naming time and variable, nothing written ----------
 
 TEST_F(Cli, EulerSingularityExits3) {
