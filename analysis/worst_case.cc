@@ -1,6 +1,7 @@
 #include "analysis/worst_case.h"
 
 #include <IpIpoptApplication.hpp>
+#include <IpRegOptions.hpp>
 #include <IpSolveStatistics.hpp>
 #include <IpTNLP.hpp>
 #include <sys/wait.h>
@@ -12,6 +13,7 @@
 #include <cstdio>
 #include <cstdlib>
 #include <cstring>
+#include <cerrno>
 #include <limits>
 #include <stdexcept>
 
@@ -38,27 +40,95 @@ Eigen::VectorXd class_sample(const DisturbanceClass& cls, std::uint64_t seed, st
 }
 constexpr std::uint64_t kStartStream = 1, kRandomStream = 2;
 
-const char* solver_return_name(Ipopt::SolverReturn s) {
-  switch (s) {
-    case Ipopt::SUCCESS: return "SUCCESS";
-    case Ipopt::MAXITER_EXCEEDED: return "MAXITER_EXCEEDED";
-    case Ipopt::CPUTIME_EXCEEDED: return "CPUTIME_EXCEEDED";
-    case Ipopt::STOP_AT_TINY_STEP: return "STOP_AT_TINY_STEP";
-    case Ipopt::STOP_AT_ACCEPTABLE_POINT: return "STOP_AT_ACCEPTABLE_POINT";
-    case Ipopt::LOCAL_INFEASIBILITY: return "LOCAL_INFEASIBILITY";
-    case Ipopt::USER_REQUESTED_STOP: return "USER_REQUESTED_STOP";
-    case Ipopt::FEASIBLE_POINT_FOUND: return "FEASIBLE_POINT_FOUND";
-    case Ipopt::DIVERGING_ITERATES: return "DIVERGING_ITERATES";
-    case Ipopt::RESTORATION_FAILURE: return "RESTORATION_FAILURE";
-    case Ipopt::ERROR_IN_STEP_COMPUTATION: return "ERROR_IN_STEP_COMPUTATION";
-    case Ipopt::INVALID_NUMBER_DETECTED: return "INVALID_NUMBER_DETECTED";
-    case Ipopt::TOO_FEW_DEGREES_OF_FREEDOM: return "TOO_FEW_DEGREES_OF_FREEDOM";
-    case Ipopt::INVALID_OPTION: return "INVALID_OPTION";
-    case Ipopt::OUT_OF_MEMORY: return "OUT_OF_MEMORY";
-    case Ipopt::INTERNAL_ERROR: return "INTERNAL_ERROR";
-    case Ipopt::UNASSIGNED: return "UNASSIGNED";
+// An Ipopt application that prints nothing: no console journal at all (print_level only takes
+// effect in Initialize(), while OptionsList reports a rejected Set*Value — "Tried to set Option:
+// ..." — through the application's journalist at once, on stdout).
+Ipopt::SmartPtr<Ipopt::IpoptApplication> quiet_app() {
+  Ipopt::SmartPtr<Ipopt::IpoptApplication> app = new Ipopt::IpoptApplication(/*create_console_out=*/false);
+  app->Options()->SetIntegerValue("print_level", 0);
+  return app;
+}
+
+// Parses the whole text as an integer / a finite number.
+bool parse_int(const std::string& v, long& out) {
+  if (v.empty()) return false;
+  char* end = nullptr;
+  errno = 0;
+  out = std::strtol(v.c_str(), &end, 10);
+  return *end == '\0' && errno == 0 && out >= std::numeric_limits<int>::min() && out <= std::numeric_limits<int>::max();
+}
+bool parse_number(const std::string& v, double& out) {
+  if (v.empty()) return false;
+  char* end = nullptr;
+  out = std::strtod(v.c_str(), &end);
+  return *end == '\0' && std::isfinite(out);
+}
+
+std::string bound_text(const Ipopt::RegisteredOption& o) {
+  const bool num = o.Type() == Ipopt::OT_Number;
+  std::string lo = "-inf", hi = "+inf", l = "[", r = "]";
+  if (o.HasLower()) {
+    lo = num ? format_value(o.LowerNumber()) : std::to_string(o.LowerInteger());
+    if (num && o.LowerStrict()) l = "(";
+  } else {
+    l = "(";
   }
-  return "UNKNOWN";
+  if (o.HasUpper()) {
+    hi = num ? format_value(o.UpperNumber()) : std::to_string(o.UpperInteger());
+    if (num && o.UpperStrict()) r = ")";
+  } else {
+    r = ")";
+  }
+  return l + lo + ", " + hi + r;
+}
+
+// Checks one user option against the registry of `app` and sets it there (with its registered
+// type). Returns "" or the rule it breaks.
+std::string set_user_option(Ipopt::IpoptApplication& app, const std::string& name, const std::string& value) {
+  const Ipopt::SmartPtr<const Ipopt::RegisteredOption> o = app.RegOptions()->GetOption(name);
+  if (!Ipopt::IsValid(o)) return "is not an Ipopt option (Ipopt 3.11 has no option of this name)";
+  if (o->RegisteringCategory() == "Output" || name == "sb")
+    return "is an Ipopt output option: quadcert suppresses Ipopt's output (nothing on stdout), so it cannot be honoured";
+  if (name == "max_iter" || name == "tol")
+    return "is set by worst_case." + name + " (per start: Ipopt iterations for method nlp, SLP iterations for slp); set that instead";
+  if (name == "linear_solver" && value != "mumps") return "must be mumps (the only linear solver in Debian's Ipopt build)";
+  if (name == "hessian_approximation" && value != "limited-memory")
+    return "must be limited-memory (the worst-case NLP provides no exact Hessian)";
+  switch (o->Type()) {
+    case Ipopt::OT_Integer: {
+      long v = 0;
+      if (!parse_int(value, v)) return "must be an integer (Ipopt registers it as an integer option)";
+      if (!o->IsValidIntegerSetting(static_cast<Ipopt::Index>(v))) return "must be an integer in " + bound_text(*o);
+      if (!app.Options()->SetIntegerValue(name, static_cast<Ipopt::Index>(v))) return "was rejected by Ipopt's SetIntegerValue";
+      return "";
+    }
+    case Ipopt::OT_Number: {
+      double v = 0;
+      if (!parse_number(value, v)) return "must be a finite number (Ipopt registers it as a numeric option)";
+      if (!o->IsValidNumberSetting(v)) return "must be a number in " + bound_text(*o);
+      if (!app.Options()->SetNumericValue(name, v)) return "was rejected by Ipopt's SetNumericValue";
+      return "";
+    }
+    case Ipopt::OT_String: {
+      if (!o->IsValidStringSetting(value)) {
+        std::string list;
+        for (const auto& e : o->GetValidStrings()) list += (list.empty() ? "" : ", ") + e.value_;
+        return "must be one of: " + list;
+      }
+      if (!app.Options()->SetStringValue(name, value)) return "was rejected by Ipopt's SetStringValue";
+      return "";
+    }
+    default: return "has a type Ipopt does not document";
+  }
+}
+
+// Applies the user's options after the built-in ones; returns " name=value (rule)" per rejection
+// (validate() has refused them already: this is the belt to its braces).
+std::string apply_user_options(Ipopt::IpoptApplication& app, const std::vector<std::pair<std::string, std::string>>& opts) {
+  std::string bad;
+  for (const auto& [k, v] : opts)
+    if (const std::string rule = set_user_option(app, k, v); !rule.empty()) bad += " " + k + "=" + v + " (" + rule + ")";
+  return bad;
 }
 
 // The NLP Ipopt solves for one start:
@@ -171,7 +241,7 @@ class WorstCaseNlp : public Ipopt::TNLP {
   void finalize_solution(Ipopt::SolverReturn status, Ipopt::Index n, const Ipopt::Number* x, const Ipopt::Number*,
                          const Ipopt::Number*, Ipopt::Index, const Ipopt::Number*, const Ipopt::Number*,
                          Ipopt::Number, const Ipopt::IpoptData*, Ipopt::IpoptCalculatedQuantities*) override {
-    out_.status = solver_return_name(status);
+    (void)status;  // the ApplicationReturnStatus of OptimizeTNLP is reported instead
     final_ = Eigen::Map<const Eigen::VectorXd>(x, n);
     have_final_ = true;
   }
@@ -230,6 +300,7 @@ std::string encode(const StartResult& r) {
   w.l(r.index); w.s(r.kind); w.l(r.sample); w.l(r.ok ? 1 : 0); w.s(r.status); w.l(r.iterations); w.l(r.simulations);
   w.l(r.gradients); w.d(r.start_exact); w.d(r.exact); w.d(r.smooth); w.d(r.sim_seconds); w.d(r.grad_seconds);
   w.d(r.wall_s); w.vec(r.z); w.vec(r.progress); w.d(r.target_time); w.l(r.target_channel);
+  w.l(r.succeeded ? 1 : 0); w.s(r.status_message);
   return w.buf;
 }
 StartResult decode_start(const std::string& b) {
@@ -239,6 +310,7 @@ StartResult decode_start(const std::string& b) {
   r.iterations = static_cast<int>(rd.l()); r.simulations = rd.l(); r.gradients = rd.l(); r.start_exact = rd.d();
   r.exact = rd.d(); r.smooth = rd.d(); r.sim_seconds = rd.d(); r.grad_seconds = rd.d(); r.wall_s = rd.d();
   r.z = rd.evec(); r.progress = rd.vec(); r.target_time = rd.d(); r.target_channel = static_cast<int>(rd.l());
+  r.succeeded = rd.l() != 0; r.status_message = rd.s();
   return r;
 }
 
@@ -326,7 +398,94 @@ std::vector<std::string> process_map(int n, int jobs, const std::function<std::s
   return out;
 }
 
+std::string ipopt_status_name(int status) {
+  using namespace Ipopt;
+  switch (static_cast<ApplicationReturnStatus>(status)) {
+    case Solve_Succeeded: return "Solve_Succeeded";
+    case Solved_To_Acceptable_Level: return "Solved_To_Acceptable_Level";
+    case Infeasible_Problem_Detected: return "Infeasible_Problem_Detected";
+    case Search_Direction_Becomes_Too_Small: return "Search_Direction_Becomes_Too_Small";
+    case Diverging_Iterates: return "Diverging_Iterates";
+    case User_Requested_Stop: return "User_Requested_Stop";
+    case Feasible_Point_Found: return "Feasible_Point_Found";
+    case Maximum_Iterations_Exceeded: return "Maximum_Iterations_Exceeded";
+    case Restoration_Failed: return "Restoration_Failed";
+    case Error_In_Step_Computation: return "Error_In_Step_Computation";
+    case Maximum_CpuTime_Exceeded: return "Maximum_CpuTime_Exceeded";
+    case Not_Enough_Degrees_Of_Freedom: return "Not_Enough_Degrees_Of_Freedom";
+    case Invalid_Problem_Definition: return "Invalid_Problem_Definition";
+    case Invalid_Option: return "Invalid_Option";
+    case Invalid_Number_Detected: return "Invalid_Number_Detected";
+    case Unrecoverable_Exception: return "Unrecoverable_Exception";
+    case NonIpopt_Exception_Thrown: return "NonIpopt_Exception_Thrown";
+    case Insufficient_Memory: return "Insufficient_Memory";
+    case Internal_Error: return "Internal_Error";
+  }
+  return "Unknown_Status_" + std::to_string(status);
+}
+
+std::string ipopt_status_message(int status) {
+  using namespace Ipopt;
+  switch (static_cast<ApplicationReturnStatus>(status)) {
+    case Solve_Succeeded: return "Ipopt converged to a local optimum within its tolerance.";
+    case Solved_To_Acceptable_Level:
+      return "Ipopt stopped at a point that meets its relaxed (acceptable) tolerances, not the strict ones.";
+    case Infeasible_Problem_Detected:
+      return "Ipopt found the constraints locally infeasible (should not happen: the class is never empty); the point is not an optimum.";
+    case Search_Direction_Becomes_Too_Small:
+      return "Ipopt stopped because its search direction became too small to make progress; the point may not be an optimum.";
+    case Diverging_Iterates: return "Ipopt's iterates diverged; the point is not an optimum.";
+    case User_Requested_Stop: return "The search stopped Ipopt from its callback (e.g. on an interrupt); the point is not an optimum.";
+    case Feasible_Point_Found: return "Ipopt found a feasible point only (square problem); the point is not an optimum.";
+    case Maximum_Iterations_Exceeded:
+      return "Ipopt reached its iteration limit (worst_case.max_iter) before converging; the point is not an optimum.";
+    case Restoration_Failed: return "Ipopt's feasibility restoration phase failed; the point is not an optimum.";
+    case Error_In_Step_Computation:
+      return "Ipopt could not compute a step (singular or ill-conditioned KKT system); the point is not an optimum.";
+    case Maximum_CpuTime_Exceeded:
+      return "Ipopt reached its CPU-time limit (max_cpu_time) before converging; the point is not an optimum.";
+    case Not_Enough_Degrees_Of_Freedom: return "Ipopt refused the problem: it has fewer degrees of freedom than constraints.";
+    case Invalid_Problem_Definition: return "Ipopt refused the problem definition (bounds or structure).";
+    case Invalid_Option: return "Ipopt refused an option setting.";
+    case Invalid_Number_Detected:
+      return "Ipopt stopped on a NaN or infinity in the objective or its gradient (the simulation failed there).";
+    case Unrecoverable_Exception: return "Ipopt stopped on an unrecoverable internal exception.";
+    case NonIpopt_Exception_Thrown: return "Ipopt stopped on an exception thrown by the evaluation code.";
+    case Insufficient_Memory: return "Ipopt ran out of memory.";
+    case Internal_Error: return "Ipopt stopped on an internal error.";
+  }
+  return "Ipopt returned an undocumented status " + std::to_string(status) + ".";
+}
+
+bool ipopt_status_succeeded(int status) {
+  return status == Ipopt::Solve_Succeeded || status == Ipopt::Solved_To_Acceptable_Level;
+}
+
+Problems validate_ipopt_options(const std::vector<std::pair<std::string, std::string>>& options, std::string_view prefix) {
+  Problems out;
+  if (options.empty()) return out;
+  Ipopt::SmartPtr<Ipopt::IpoptApplication> app = quiet_app();
+  const std::string base = join_field(prefix, "ipopt");
+  for (const auto& [k, v] : options)
+    if (const std::string rule = set_user_option(*app, k, v); !rule.empty()) out.push_back({base + "." + k, v, rule});
+  return out;
+}
+
+std::string random_search_verdict(double objective, double random_best, double sense) {
+  if (!std::isfinite(objective) || !std::isfinite(random_best) || random_best == 0) return "";
+  const double rel = sense * (objective - random_best) / std::abs(random_best);
+  if (std::abs(rel) < kRandomSearchTie) return "tie";
+  return rel > 0 ? "win" : "loss";
+}
+
 namespace {
+
+template <typename... A>
+std::string fmt_reason(const char* f, A... a) {
+  char buf[320];
+  std::snprintf(buf, sizeof buf, f, a...);
+  return buf;
+}
 
 // A better value in the search's sense (strict: ties keep the earlier, lower-index one).
 bool better(double a, double b, double sense) { return sense * a > sense * b; }
@@ -357,6 +516,8 @@ Problems WorstCaseParams::validate(std::string_view prefix) const {
     out.push_back({join_field(prefix, "dt"), format_value(dt), "horizon / dt must stay below 1e7 grid steps"});
   if (objective.after >= t0 + horizon)
     out.push_back({join_field(prefix, "after"), format_value(objective.after), "must lie before the end of the horizon"});
+  const Problems opts = validate_ipopt_options(ipopt_options, prefix);
+  out.insert(out.end(), opts.begin(), opts.end());
   return out;
 }
 
@@ -391,7 +552,8 @@ StartResult run_ipopt_start(Rk4Adjoint& adj, const Eigen::VectorXd& z0, int max_
   const auto ev0 = adj.evaluate(z0, false);
   out.simulations += adj.simulations() - sims0;
   if (!ev0.ok) {
-    out.status = "start point failed: " + ev0.message;
+    out.status = "START_POINT_FAILED";
+    out.status_message = "The start point failed to simulate: " + ev0.message;
     out.wall_s = seconds_since(wall0);
     return out;
   }
@@ -428,7 +590,7 @@ StartResult run_ipopt_start(Rk4Adjoint& adj, const Eigen::VectorXd& z0, int max_
   const double obj_scale = gmax > 0 && std::isfinite(gmax) ? 1.0 / gmax : 1.0 / std::max(std::abs(ev0s.smooth), 1e-12);
 
   Ipopt::SmartPtr<WorstCaseNlp> nlp = new WorstCaseNlp(adj, z0, out);
-  Ipopt::SmartPtr<Ipopt::IpoptApplication> app = IpoptApplicationFactory();
+  Ipopt::SmartPtr<Ipopt::IpoptApplication> app = quiet_app();
   std::string bad;
   auto str = [&](const char* k, const char* v) { if (!app->Options()->SetStringValue(k, v)) bad += std::string(" ") + k + "=" + v; };
   auto num = [&](const char* k, double v) { if (!app->Options()->SetNumericValue(k, v)) bad += std::string(" ") + k + "=" + format_value(v); };
@@ -445,35 +607,25 @@ StartResult run_ipopt_start(Rk4Adjoint& adj, const Eigen::VectorXd& z0, int max_
   num("obj_scaling_factor", obj_scale);
   str("mu_strategy", "adaptive");
   num("mu_init", 1e-4);
-  for (const auto& [k, v] : ipopt_options) {
-    char* end = nullptr;
-    const long iv = std::strtol(v.c_str(), &end, 10);
-    if (!v.empty() && *end == '\0') {
-      if (!app->Options()->SetIntegerValue(k, static_cast<int>(iv)) && !app->Options()->SetNumericValue(k, static_cast<double>(iv)))
-        bad += " " + k + "=" + v;
-      continue;
-    }
-    const double dv = std::strtod(v.c_str(), &end);
-    if (!v.empty() && *end == '\0') {
-      if (!app->Options()->SetNumericValue(k, dv)) bad += " " + k + "=" + v;
-      continue;
-    }
-    if (!app->Options()->SetStringValue(k, v)) bad += " " + k + "=" + v;
-  }
+  bad += apply_user_options(*app, ipopt_options);
   if (!bad.empty()) {
-    out.status = "Ipopt rejected option(s):" + bad;
+    out.status = "Invalid_Option";
+    out.status_message = "Ipopt rejected option(s):" + bad;
     out.wall_s = seconds_since(wall0);
     return out;
   }
-  if (app->Initialize("") != Ipopt::Solve_Succeeded) {
-    out.status = "Ipopt failed to initialise";
+  if (const Ipopt::ApplicationReturnStatus init = app->Initialize(""); init != Ipopt::Solve_Succeeded) {
+    out.status = ipopt_status_name(init);
+    out.status_message = "Ipopt failed to initialise: " + ipopt_status_message(init);
     out.wall_s = seconds_since(wall0);
     return out;
   }
   const Ipopt::ApplicationReturnStatus st = app->OptimizeTNLP(nlp);
   if (Ipopt::SmartPtr<Ipopt::SolveStatistics> stats = app->Statistics(); Ipopt::IsValid(stats))
     out.iterations = stats->IterationCount();
-  if (out.status.empty()) out.status = "application status " + std::to_string(static_cast<int>(st));
+  out.status = ipopt_status_name(st);
+  out.status_message = ipopt_status_message(st);
+  out.succeeded = ipopt_status_succeeded(st);
   if (nlp->have_final()) {
     // Ipopt's iterates satisfy the bounds exactly (bound_relax_factor = 0) and the linear rate
     // constraints up to its tolerance; repair() removes that residue (identity when feasible).
@@ -487,8 +639,12 @@ StartResult run_ipopt_start(Rk4Adjoint& adj, const Eigen::VectorXd& z0, int max_
       out.exact = ev.exact;
       out.smooth = ev.smooth;
     } else {
-      out.status += " (final point failed: " + ev.message + ")";
+      out.succeeded = false;
+      out.status_message += " The final point failed to simulate: " + ev.message;
     }
+  } else {
+    out.succeeded = false;
+    out.status_message += " Ipopt returned no final point.";
   }
   out.wall_s = seconds_since(wall0);
   return out;
@@ -584,14 +740,17 @@ class ClassLp : public Ipopt::TNLP {
 }  // namespace
 
 bool class_lp(const DisturbanceClass& cls, const Eigen::VectorXd& c, Eigen::VectorXd& y, std::string& status,
-              const std::vector<std::pair<std::string, std::string>>& ipopt_options) {
+              const std::vector<std::pair<std::string, std::string>>& ipopt_options, std::string* message) {
+  auto tell = [&](const std::string& m) { if (message) *message = m; };
   const double cmax = c.size() ? c.cwiseAbs().maxCoeff() : 0.0;
   if (!(cmax > 0) || !std::isfinite(cmax)) {  // a zero (or non-finite) gradient: nothing to climb
-    status = cmax == 0 ? "zero gradient" : "non-finite gradient";
+    status = cmax == 0 ? "ZERO_GRADIENT" : "NONFINITE_GRADIENT";
+    tell(cmax == 0 ? "The gradient is zero: the objective does not depend on the disturbance here, nothing to climb."
+                   : "The gradient is not finite.");
     return false;
   }
   Ipopt::SmartPtr<ClassLp> lp = new ClassLp(cls, c / cmax);
-  Ipopt::SmartPtr<Ipopt::IpoptApplication> app = IpoptApplicationFactory();
+  Ipopt::SmartPtr<Ipopt::IpoptApplication> app = quiet_app();
   std::string bad;
   auto str = [&](const char* k, const char* v) { if (!app->Options()->SetStringValue(k, v)) bad += std::string(" ") + k + "=" + v; };
   auto num = [&](const char* k, double v) { if (!app->Options()->SetNumericValue(k, v)) bad += std::string(" ") + k + "=" + format_value(v); };
@@ -606,18 +765,21 @@ bool class_lp(const DisturbanceClass& cls, const Eigen::VectorXd& c, Eigen::Vect
   integer("max_iter", 200);
   num("tol", 1e-9);
   num("bound_relax_factor", 0.0);
-  (void)ipopt_options;  // the user's options are meant for the NLP (kNlp); the LP keeps these
+  bad += apply_user_options(*app, ipopt_options);  // the user's options apply to the LP solves too
   if (!bad.empty()) {
-    status = "Ipopt rejected LP option(s):" + bad;
+    status = "Invalid_Option";
+    tell("Ipopt rejected LP option(s):" + bad);
     return false;
   }
-  if (app->Initialize("") != Ipopt::Solve_Succeeded) {
-    status = "Ipopt failed to initialise";
+  if (const Ipopt::ApplicationReturnStatus init = app->Initialize(""); init != Ipopt::Solve_Succeeded) {
+    status = ipopt_status_name(init);
+    tell("Ipopt failed to initialise: " + ipopt_status_message(init));
     return false;
   }
   const Ipopt::ApplicationReturnStatus st = app->OptimizeTNLP(lp);
-  status = solver_return_name(lp->status_);
-  if (st != Ipopt::Solve_Succeeded && st != Ipopt::Solved_To_Acceptable_Level) return false;
+  status = ipopt_status_name(st);
+  tell(ipopt_status_message(st));
+  if (!ipopt_status_succeeded(st)) return false;
   y = repair(cls, lp->y_);  // removes Ipopt's 1e-9 residue on the rate rows
   return true;
 }
@@ -671,7 +833,8 @@ StartResult run_slp_start(Rk4Adjoint& adj, const Eigen::VectorXd& z0, int max_it
   Eigen::VectorXd z = repair(cls, z0);
   auto ev = timed(z, false);
   if (!ev.ok) {
-    out.status = "start point failed: " + ev.message;
+    out.status = "START_POINT_FAILED";
+    out.status_message = "The start point failed to simulate: " + ev.message;
     out.wall_s = seconds_since(wall0);
     return out;
   }
@@ -679,19 +842,23 @@ StartResult run_slp_start(Rk4Adjoint& adj, const Eigen::VectorXd& z0, int max_it
   ObjectiveParams rule = adj.objective();
   rule.beta = user_beta;
   adj.set_beta(rule.beta_for(rule.scale_of(ev.exact)));
-  std::string lp_status = "no LP solved";
+  std::string lp_status = "NO_LP", lp_message = "no LP was solved.";
   out.status = "SLP_MAXITER";
+  out.status_message = "SLP reached its iteration limit (worst_case.max_iter) while still improving; the point is not a local optimum.";
   for (int it = 0; it < max_iter; ++it) {
     aim(ev);
     const auto cur = timed(z, true);  // cached forward run + one adjoint sweep
     if (!cur.ok) {
-      out.status = "gradient failed: " + cur.message;
+      out.status = "SLP_GRADIENT_FAILED";
+      out.status_message = "SLP stopped: the adjoint gradient failed: " + cur.message;
       break;
     }
     if (it == 0) out.progress.push_back(cur.smooth);
     Eigen::VectorXd y;
-    if (!class_lp(cls, sense * cur.gradient, y, lp_status, ipopt_options)) {
-      out.status = "SLP_STOPPED: LP " + lp_status;
+    if (!class_lp(cls, sense * cur.gradient, y, lp_status, ipopt_options, &lp_message)) {
+      out.status = "SLP_STOPPED";
+      out.status_message = "SLP stopped: Ipopt's LP over the class failed (" + lp_status + ": " + lp_message +
+                           "); the point is not a local optimum.";
       break;
     }
     bool moved = false;
@@ -709,10 +876,14 @@ StartResult run_slp_start(Rk4Adjoint& adj, const Eigen::VectorXd& z0, int max_it
     ++out.iterations;
     if (!moved) {
       out.status = "SLP_CONVERGED";  // no step along the LP direction improves: a local maximum
+      out.status_message = "SLP converged: no step towards the LP's vertex improves the objective (a local optimum over the class).";
+      out.succeeded = true;
       break;
     }
     if (std::abs(out.progress.back() - out.progress[out.progress.size() - 2]) <= tol * std::abs(out.progress.back())) {
       out.status = "SLP_CONVERGED";
+      out.status_message = "SLP converged: the last step gained less than tol relative to the objective.";
+      out.succeeded = true;
       break;
     }
   }
@@ -725,9 +896,10 @@ StartResult run_slp_start(Rk4Adjoint& adj, const Eigen::VectorXd& z0, int max_it
     out.exact = fin.exact;
     out.smooth = out.progress.empty() ? fin.smooth : out.progress.back();
   } else {
-    out.status += " (final point failed: " + fin.message + ")";
+    out.succeeded = false;
+    out.status_message += " The final point failed to simulate: " + fin.message;
   }
-  out.status += " (last LP: " + lp_status + ")";
+  if (lp_status != "NO_LP" && out.status != "SLP_STOPPED") out.status_message += " Last LP: " + lp_status + ".";
   out.wall_s = seconds_since(wall0);
   return out;
 }
@@ -815,10 +987,10 @@ WorstCaseResult worst_case(const controllers::ClosedLoopParams& loop, const Wors
     r.sample = sample;
     char line[512];
     std::snprintf(line, sizeof line,
-                  "worst-case: start %d (%s sample %ld): %s %.6g -> %.6g %s, %d iterations, %s, %ld simulations, %ld gradients, %.1f s",
+                  "worst-case: start %d (%s sample %ld): %s %.6g -> %.6g %s, %d iterations, %ld simulations, %ld gradients, %.1f s",
                   s, r.kind.c_str(), sample, std::string(to_string(p.objective.kind)).c_str(), r.start_exact, r.exact,
-                  unit.c_str(), r.iterations, r.status.c_str(), r.simulations, r.gradients, r.wall_s);
-    say(line);
+                  unit.c_str(), r.iterations, r.simulations, r.gradients, r.wall_s);
+    say(std::string(line) + "; " + r.status + ": " + r.status_message);
     return encode(r);
   };
   for (const std::string& blob : process_map(n_starts, p.jobs, start_task)) res.starts.push_back(decode_start(blob));
@@ -832,11 +1004,14 @@ WorstCaseResult worst_case(const controllers::ClosedLoopParams& loop, const Wors
     res.grad_seconds += s.grad_seconds;
     if (s.ok && (res.winner < 0 || better(s.exact, res.starts[static_cast<std::size_t>(res.winner)].exact, sense)))
       res.winner = s.index;
+    if (s.ok && s.succeeded) res.any_succeeded = true;
   }
   if (res.winner < 0) {
     res.ok = false;
-    res.message = "no Ipopt start produced a result:";
-    for (const StartResult& s : res.starts) res.message += " [start " + std::to_string(s.index) + ": " + s.status + "]";
+    res.message = res.starts.empty() ? "no start point: every screened class sample failed to simulate"
+                                     : "no start produced a usable result (a feasible point with a finite objective):";
+    for (const StartResult& s : res.starts)
+      res.message += " [start " + std::to_string(s.index) + ": " + s.status + ": " + s.status_message + "]";
     res.wall_s = seconds_since(wall0);
     return res;
   }
@@ -847,6 +1022,7 @@ WorstCaseResult worst_case(const controllers::ClosedLoopParams& loop, const Wors
   res.objective_smooth = win.smooth;
   res.start_objective = win.start_exact;
   res.ipopt_status = win.status;
+  res.ipopt_status_message = win.status_message;
   res.iterations = win.iterations;
   res.progress = win.progress;
 
@@ -860,19 +1036,34 @@ WorstCaseResult worst_case(const controllers::ClosedLoopParams& loop, const Wors
     sp.output_dt = h;
     sp.integrator = p.resim;
     res.resim = controllers::simulate(l, sp);
+    std::string why;
     if (!res.resim.ok) {
-      res.confirmed = false;
+      res.resim_agrees = false;
       res.message = "re-simulation failed: " + res.resim.message;
+      why = "the dopri5 re-simulation of the worst case failed (" + res.resim.message + ")";
     } else {
       res.objective_true = objective_of_records(p.objective, loop.plant.u_max, res.resim.records);
       const double diff = std::abs(res.objective_true - res.objective);
-      res.confirmed = diff <= p.confirm_rtol * std::abs(res.objective) + p.confirm_atol;
-      char line[256];
-      std::snprintf(line, sizeof line, "re-simulated with dopri5: %.9g vs RK4 %.9g (|diff| %.2e) — %s", res.objective_true,
-                    res.objective, diff, res.confirmed ? "confirmed" : "NOT confirmed: inconclusive");
+      const double allowed = p.confirm_rtol * std::abs(res.objective) + p.confirm_atol;
+      res.resim_agrees = diff <= allowed;
+      char line[320];
+      std::snprintf(line, sizeof line, "re-simulated with dopri5: %.9g vs RK4 %.9g (|diff| %.2e, allowed %.2e = confirm_rtol %.3g x |E| + confirm_atol %.3g) — %s",
+                    res.objective_true, res.objective, diff, allowed, p.confirm_rtol, p.confirm_atol,
+                    res.resim_agrees ? "agrees" : "DISAGREES");
       res.message = line;
+      if (!res.resim_agrees)
+        why = fmt_reason("the dopri5 re-simulation (%.9g) disagrees with the optimiser's value (%.9g) by %.2e > %.2e", res.objective_true,
+                         res.objective, diff, allowed);
     }
-    say(std::string("worst-case: ") + res.message);
+    if (!res.any_succeeded) {
+      std::string st;
+      for (const StartResult& s : res.starts) st += (st.empty() ? "" : ", ") + s.status;
+      why += std::string(why.empty() ? "" : "; and ") + "no start succeeded (" + st +
+             "): the worst case is the best point reached, not a local optimum, and may lie far below the true worst case";
+    }
+    res.confirmed = why.empty();
+    res.inconclusive_reason = why;
+    say(std::string("worst-case: ") + res.message + (res.confirmed ? " — confirmed" : " — INCONCLUSIVE: " + why));
   }
 
   // ---- random search with the same number of simulations, over the same class ----

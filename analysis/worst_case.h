@@ -65,12 +65,18 @@ struct WorstCaseParams {
   int max_iter = 60;
   /// Ipopt tol (on the scaled problem: the objective is scaled to ≈ 1 at the start point).
   double tol = 1e-6;
-  /// Extra Ipopt options, name → value (integers, numbers and strings are told apart by their
-  /// text), applied after the built-in ones; each setting is checked.
+  /// Extra Ipopt options, name → value text. validate() checks each against Ipopt's own option
+  /// registry (known name, the registered type, range or list of settings; see
+  /// validate_ipopt_options()). Each is applied, with the type Ipopt registered for it, after the
+  /// built-in options of EVERY Ipopt solve of the search: the whole NLP of a start (kNlp) and each
+  /// LP over the class (kSlp).
   std::vector<std::pair<std::string, std::string>> ipopt_options;
   /// Random-search samples (0: as many as the simulations Ipopt used; −1: no random search).
   long random_samples = 0;
-  /// Relative and absolute tolerance of the confirmation |E_true − E_rk4| ≤ rtol·|E_rk4| + atol.
+  /// Relative and absolute tolerance of the confirmation |E_true − E_rk4| ≤ rtol·|E_rk4| + atol
+  /// (E_true: dopri5 re-simulation of the winner; E_rk4: the optimiser's value). The result is
+  /// `confirmed` only when this holds AND at least one start succeeded (Ipopt Solve_Succeeded /
+  /// Solved_To_Acceptable_Level, or SLP_CONVERGED); otherwise it is inconclusive.
   double confirm_rtol = 1e-3;
   double confirm_atol = 1e-9;
   /// The error-controlled integrator of the confirmation run (kind must be dopri5).
@@ -84,8 +90,10 @@ struct StartResult {
   int index = 0;
   std::string kind;        ///< "bang_bang" or "random_walk"
   long sample = 0;         ///< index of the class sample it started from
-  bool ok = false;         ///< a feasible point with a finite objective came back
-  std::string status;      ///< Ipopt's SolverReturn as text (or why it failed)
+  bool ok = false;         ///< usable: a feasible point with a finite objective came back
+  bool succeeded = false;  ///< Ipopt Solve_Succeeded / Solved_To_Acceptable_Level (kNlp), SLP_CONVERGED (kSlp)
+  std::string status;      ///< raw: Ipopt's ApplicationReturnStatus name (kNlp), SLP_* (kSlp), or why it failed
+  std::string status_message;  ///< the same as a sentence
   int iterations = 0;
   long simulations = 0;    ///< forward RK4 runs
   long gradients = 0;      ///< adjoint sweeps
@@ -103,7 +111,10 @@ struct StartResult {
 
 struct WorstCaseResult {
   bool ok = false;             ///< false: no start produced a result (see message)
-  bool confirmed = false;      ///< the re-simulation agrees (else: inconclusive)
+  bool confirmed = false;      ///< resim_agrees && any_succeeded (else: inconclusive)
+  bool resim_agrees = false;   ///< the dopri5 re-simulation agrees with E within confirm_rtol/atol
+  bool any_succeeded = false;  ///< at least one start succeeded (StartResult::succeeded)
+  std::string inconclusive_reason;  ///< why not confirmed ("" when confirmed)
   std::string message;
   ObjectiveKind kind = ObjectiveKind::kPeakError;
   double objective = 0;        ///< E of the winner on the RK4 grid
@@ -112,7 +123,8 @@ struct WorstCaseResult {
   double start_objective = 0;  ///< E at the winner's start point
   Eigen::VectorXd z;           ///< the winner
   int winner = -1;             ///< its start index
-  std::string ipopt_status;    ///< the winner's
+  std::string ipopt_status;    ///< the winner's (raw)
+  std::string ipopt_status_message;  ///< the winner's, as a sentence
   int iterations = 0;          ///< the winner's
   int iterations_total = 0;    ///< all starts
   long simulations = 0;        ///< forward RK4 runs: screening + all starts
@@ -130,6 +142,31 @@ struct WorstCaseResult {
   double wall_s = 0, ipopt_wall_s = 0, random_wall_s = 0;
   controllers::SimulationResult resim;  ///< the confirmation run (records on the RK4 grid)
 };
+
+/// Ipopt's ApplicationReturnStatus (IpReturnCodes_inc.h) by its enum name, e.g. "Solve_Succeeded".
+std::string ipopt_status_name(int status);
+/// The same as a sentence, saying what it means for the worst case found.
+std::string ipopt_status_message(int status);
+/// True for Solve_Succeeded and Solved_To_Acceptable_Level.
+bool ipopt_status_succeeded(int status);
+
+/// Checks user Ipopt options as user input, before any run, against the registry of an
+/// Ipopt::IpoptApplication created without console output (nothing is printed): the name must be
+/// a registered option, the value must have its registered type (integer / number / string) and
+/// lie in its registered range or list, and the Set*Value call on that application must accept
+/// it. Refused as well: the options of Ipopt's "Output" category (quadcert suppresses Ipopt's
+/// console, and `output_file` would write outside the atomic output directory), max_iter and tol
+/// (worst_case.max_iter / worst_case.tol set them), linear_solver other than mumps (the only one
+/// in Debian's Ipopt), hessian_approximation other than limited-memory (no exact Hessian of the
+/// NLP is provided). Each problem is named `<prefix>.ipopt.<name>` with the value and the rule.
+Problems validate_ipopt_options(const std::vector<std::pair<std::string, std::string>>& options,
+                                std::string_view prefix = "worst_case");
+
+/// The optimiser's E against random search's best R (sense s = ±1): rel = s·(E − R)/|R|;
+/// "tie" when |rel| < kRandomSearchTie, else "win" (rel > 0) or "loss"; "" when R is not finite
+/// or zero. The JSON (`ipopt_vs_random_search`) and the HTML report use this one rule.
+inline constexpr double kRandomSearchTie = 0.01;
+std::string random_search_verdict(double objective, double random_best, double sense);
 
 /// Progress lines for stderr (may be empty).
 using ProgressFn = std::function<void(const std::string&)>;
@@ -160,9 +197,12 @@ StartResult run_slp_start(Rk4Adjoint& adj, const Eigen::VectorXd& z0, int max_it
                           std::string kind, const std::vector<std::pair<std::string, std::string>>& ipopt_options = {});
 
 /// max_y cᵀy over the class (|c_{j,i}| ≤ D_j, |c_{j,i+1} − c_{j,i}| ≤ ϑ_j Δt, |H| ≤ H̄), solved by
-/// Ipopt as an LP. Returns false (with `status`) when Ipopt does not report success.
+/// Ipopt as an LP (the user's ipopt_options applied after the built-in LP options). Returns false
+/// when Ipopt does not report success.
+/// `status`: Ipopt's ApplicationReturnStatus name (or ZERO_GRADIENT / NONFINITE_GRADIENT /
+/// Invalid_Option); `message` (optional): the same as a sentence.
 bool class_lp(const DisturbanceClass& cls, const Eigen::VectorXd& c, Eigen::VectorXd& y, std::string& status,
-              const std::vector<std::pair<std::string, std::string>>& ipopt_options = {});
+              const std::vector<std::pair<std::string, std::string>>& ipopt_options = {}, std::string* message = nullptr);
 
 /// Makes z feasible: knots clamped into [−D, D] and, channel by channel from the first knot,
 /// into [c_{i−1} − ϑΔt, c_{i−1} + ϑΔt]; step heights clamped. Identity on feasible points.
