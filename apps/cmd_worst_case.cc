@@ -83,7 +83,8 @@ WorstCaseFiles run_worst_case(const config::Config& cfg, const config::WorstCase
     };
     nlohmann::json starts = nlohmann::json::array();
     for (const auto& s : res.starts)
-      starts.push_back({{"index", s.index}, {"sample", s.sample}, {"kind", s.kind}, {"ok", s.ok}, {"status", s.status},
+      starts.push_back({{"index", s.index}, {"sample", s.sample}, {"kind", s.kind}, {"ok", s.ok}, {"succeeded", s.succeeded}, {"status", s.status},
+                        {"status_message", s.status_message},
                         {"iterations", s.iterations}, {"start_objective", s.start_exact}, {"objective", s.exact},
                         {"objective_smooth", s.smooth}, {"simulations", s.simulations}, {"gradients", s.gradients},
                         {"wall_s", s.wall_s}, {"progress", s.progress},
@@ -94,6 +95,8 @@ WorstCaseFiles run_worst_case(const config::Config& cfg, const config::WorstCase
                                 : 0.0;
     const double grad_mean = res.gradients > 0 ? res.grad_seconds / static_cast<double>(res.gradients) : 0.0;
     const double sense = analysis::objective_sense(p.objective.kind);
+    // win / tie (|relative margin| < 1 %) / loss, by the rule the HTML report uses too
+    const std::string verdict = analysis::random_search_verdict(res.objective, res.random_search_best, sense);
     nlohmann::json j = {
         {"config", cfg.path},
         {"config_sha256", cfg.sha256},
@@ -113,10 +116,20 @@ WorstCaseFiles run_worst_case(const config::Config& cfg, const config::WorstCase
         {"objective_true", res.objective_true},
         {"start_objective", res.start_objective},
         {"confirmed", res.confirmed},
+        {"verdict", res.confirmed ? "confirmed" : "inconclusive"},
         {"inconclusive", !res.confirmed},
+        {"inconclusive_reason", res.confirmed ? nlohmann::json(nullptr) : nlohmann::json(res.inconclusive_reason)},
         {"confirmation", res.message},
+        {"confirmation_rule",
+         "confirmed iff |objective_true - objective| <= confirm_rtol * |objective| + confirm_atol (dopri5 re-simulation "
+         "vs the optimiser's RK4 value) AND at least one start succeeded (Ipopt Solve_Succeeded or "
+         "Solved_To_Acceptable_Level, or SLP_CONVERGED)"},
+        {"resimulation_agrees", res.resim_agrees},
+        {"any_start_succeeded", res.any_succeeded},
         {"confirm_rtol", p.confirm_rtol},
+        {"confirm_atol", p.confirm_atol},
         {"ipopt_status", res.ipopt_status},
+        {"ipopt_status_message", res.ipopt_status_message},
         {"iterations", res.iterations},
         {"iterations_total", res.iterations_total},
         {"simulations", res.simulations},
@@ -124,7 +137,8 @@ WorstCaseFiles run_worst_case(const config::Config& cfg, const config::WorstCase
         {"gradients", res.gradients},
         {"random_search_best", res.random_search_best},
         {"random_search_simulations", res.random_search_simulations},
-        {"ipopt_beats_random_search", std::isfinite(res.random_search_best) && sense * res.objective > sense * res.random_search_best},
+        {"ipopt_vs_random_search", verdict.empty() ? nlohmann::json(nullptr) : nlohmann::json(verdict)},
+        {"random_search_tie_band", analysis::kRandomSearchTie},
         {"ipopt_over_random_search",
          std::isfinite(res.random_search_best) && res.random_search_best != 0
              ? nlohmann::json(sense * (res.objective - res.random_search_best) / std::abs(res.random_search_best))
@@ -248,11 +262,15 @@ void add_worst_case(CLI::App& app, CommandResult& result) {
     out.write("trajectory.csv", files.trajectory_csv);
     out.write("worst_progress.csv", files.progress_csv);
     out.commit();
-    std::cerr << fmt::format("worst-case: {} = {:.6g} {} (re-simulated {:.6g}{}), random search {:.6g}; wrote {}/worst_case.json, "
-                             "worst_disturbance.csv, trajectory.csv, worst_progress.csv\n",
+    std::string vs = analysis::random_search_verdict(res.objective, res.random_search_best,
+                                                     analysis::objective_sense(p.objective.kind));
+    if (vs.empty()) vs = "no comparison";
+    std::cerr << fmt::format("worst-case: {} = {:.6g} {} (re-simulated {:.6g}), random search {:.6g} ({}); winner's status {}: {}\n",
                              analysis::to_string(p.objective.kind), res.objective, analysis::objective_unit(p.objective.kind),
-                             res.objective_true, res.confirmed ? ", confirmed" : ", NOT confirmed: inconclusive",
-                             res.random_search_best, o->out);
+                             res.objective_true, res.random_search_best, vs, res.ipopt_status, res.ipopt_status_message);
+    std::cerr << (res.confirmed ? std::string("worst-case: verdict confirmed")
+                                : "worst-case: verdict INCONCLUSIVE: " + res.inconclusive_reason)
+              << fmt::format("; wrote {}/worst_case.json, worst_disturbance.csv, trajectory.csv, worst_progress.csv\n", o->out);
     result.code = kExitOk;
   });
 }

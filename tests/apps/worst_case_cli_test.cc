@@ -1,0 +1,168 @@
+// `quadcert worst-case` end to end on a small Scenario-2 problem (8 knots, 3 s, 4 screened samples):
+// configured Ipopt options are user input for both methods (exit 2, one line, nothing written,
+// nothing on stdout); Ipopt prints nothing; a search in which no start succeeded is "inconclusive"
+// with its reason, Ipopt statuses come with sentences, and a search with no usable point exits 3.
+#include <gmock/gmock.h>
+#include <gtest/gtest.h>
+#include <nlohmann/json.hpp>
+
+#include <filesystem>
+
+#include "tests/apps/test_process.h"
+
+namespace quadcert {
+namespace {
+namespace fs = std::filesystem;
+using ::testing::HasSubstr;
+using ::testing::StartsWith;
+using testing::files_under;
+using testing::read_file;
+using testing::run_quadcert;
+using testing::scratch_dir;
+using testing::write_file;
+
+const fs::path kS2 = fs::path(QUADCERT_SOURCE_DIR) / "configs/paper_s2.yaml";
+
+void replace(std::string& s, const std::string& from, const std::string& to) {
+  const auto at = s.find(from);
+  ASSERT_NE(at, std::string::npos) << "paper_s2.yaml no longer contains: " << from;
+  s.replace(at, from.size(), to);
+}
+
+// paper_s2.yaml made small (its worst_case: section is the last one of the file), plus `extra`
+// lines appended inside worst_case:.
+std::string small_s2(const std::string& extra = "") {
+  std::string s = read_file(kS2);
+  replace(s, "    knots: 50 ", "    knots: 8  ");
+  replace(s, "  screen: 32 ", "  screen: 4  ");
+  replace(s, "  max_iter: 60 ", "  max_iter: 8  ");
+  if (!s.empty() && s.back() != '\n') s += '\n';
+  return s + extra;
+}
+
+std::vector<std::string> lines_of(const std::string& s) {
+  std::vector<std::string> out;
+  std::size_t a = 0;
+  while (a < s.size()) {
+    const auto b = s.find('\n', a);
+    out.push_back(s.substr(a, b == std::string::npos ? std::string::npos : b - a));
+    if (b == std::string::npos) break;
+    a = b + 1;
+  }
+  return out;
+}
+
+class WorstCaseCli : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    ASSERT_TRUE(fs::exists(testing::quadcert_binary())) << "build the quadcert target first";
+    dir_ = scratch_dir(std::string("wc_") + ::testing::UnitTest::GetInstance()->current_test_info()->name());
+  }
+  void TearDown() override { fs::remove_all(dir_); }
+  testing::ProcessResult run(const std::string& yaml, const std::vector<std::string>& flags = {}) {
+    write_file(dir_ / "c.yaml", yaml);
+    std::vector<std::string> args{"worst-case", (dir_ / "c.yaml").string(), "--horizon", "3", "--out", (dir_ / "out").string()};
+    args.insert(args.end(), flags.begin(), flags.end());
+    return run_quadcert(args, dir_);
+  }
+  nlohmann::json result_json() { return nlohmann::json::parse(read_file(dir_ / "out" / "worst_case.json")); }
+  fs::path dir_;
+};
+
+TEST_F(WorstCaseCli, EveryIpoptOptionIsCheckedAsInputForBothMethods) {
+  struct Bad {
+    const char* name;
+    const char* value;
+    const char* rule;
+  };
+  const Bad bad[] = {
+      {"no_such_optoin", "3", "is not an Ipopt option"},         // misspelt: slp accepted it before (exit 0)
+      {"mu_init", "abc", "must be a finite number"},            // wrong type
+      {"mu_init", "-1", "must be a number in (0, +inf)"},       // Ipopt's registered range
+      {"mu_strategy", "fastest", "must be one of: monotone, adaptive"},
+      {"print_level", "12", "is an Ipopt output option"},
+  };
+  for (const char* method : {"slp", "nlp"}) {
+    for (const Bad& b : bad) {
+      const auto r = run(small_s2(std::string("  ipopt:\n    ") + b.name + ": " + b.value + "\n"), {"--method", method});
+      SCOPED_TRACE(std::string(method) + " " + b.name + "=" + b.value);
+      EXPECT_EQ(r.exit_code, 2) << r.err;  // nlp exited 3 before (every start failed)
+      EXPECT_EQ(r.out, "");                 // Ipopt's "Tried to set Option" went to stdout
+      const auto ls = lines_of(r.err);
+      ASSERT_EQ(ls.size(), 1u) << r.err;
+      EXPECT_THAT(ls[0], StartsWith(std::string("error: worst_case.ipopt.") + b.name + " = " + b.value + ": "));
+      EXPECT_THAT(ls[0], HasSubstr(b.rule));
+      EXPECT_TRUE(files_under(dir_ / "out").empty()) << "something was written";
+    }
+  }
+}
+
+TEST_F(WorstCaseCli, IpoptPrintsNothingAndStatusesAreSentences) {
+  for (const char* method : {"slp", "nlp"}) {
+    SCOPED_TRACE(method);
+    const auto r = run(small_s2("  ipopt:\n    mu_strategy: monotone\n    max_soc: 2\n"), {"--method", method});
+    ASSERT_EQ(r.exit_code, 0) << r.err;
+    EXPECT_EQ(r.out, "");
+    EXPECT_THAT(r.err, ::testing::Not(HasSubstr("Tried to set")));
+    EXPECT_THAT(r.err, ::testing::Not(HasSubstr("This program contains Ipopt")));
+    EXPECT_THAT(r.err, ::testing::Not(HasSubstr("EXIT:")));
+    const auto j = result_json();
+    EXPECT_TRUE(j["ipopt_status"].is_string());
+    EXPECT_GT(j["ipopt_status_message"].get<std::string>().size(), 20u);
+    for (const auto& s : j["starts"]) {
+      EXPECT_TRUE(s["status"].is_string());
+      EXPECT_THAT(s["status_message"].get<std::string>(), ::testing::EndsWith("."));
+    }
+    EXPECT_FALSE(j.contains("ipopt_beats_random_search"));
+    EXPECT_THAT(std::vector<std::string>({"win", "tie", "loss"}), ::testing::Contains(j["ipopt_vs_random_search"].get<std::string>()));
+    EXPECT_THAT(r.err, HasSubstr("winner's status " + j["ipopt_status"].get<std::string>() + ": " +
+                                 j["ipopt_status_message"].get<std::string>()));
+  }
+}
+
+TEST_F(WorstCaseCli, NoSucceededStartIsInconclusiveNotConfirmed) {
+  // Ipopt stops on its CPU-time limit at once: every start keeps its start point. The dopri5
+  // re-simulation agrees with that point's value — which used to be enough for "confirmed": true.
+  for (const char* method : {"slp", "nlp"}) {
+    SCOPED_TRACE(method);
+    const auto r = run(small_s2("  ipopt:\n    max_cpu_time: 1.0e-9\n"), {"--method", method});
+    ASSERT_EQ(r.exit_code, 0) << r.err;
+    EXPECT_EQ(r.out, "");
+    const auto j = result_json();
+    EXPECT_EQ(j["confirmed"], false);
+    EXPECT_EQ(j["verdict"], "inconclusive");
+    EXPECT_EQ(j["resimulation_agrees"], true);
+    EXPECT_EQ(j["any_start_succeeded"], false);
+    EXPECT_THAT(j["inconclusive_reason"].get<std::string>(), HasSubstr("no start succeeded"));
+    EXPECT_THAT(j["ipopt_status_message"].get<std::string>(), HasSubstr("CPU-time limit"));
+    for (const auto& s : j["starts"]) EXPECT_EQ(s["succeeded"], false);
+    EXPECT_THAT(r.err, HasSubstr("verdict INCONCLUSIVE: no start succeeded"));
+  }
+  // the same search without the limit converges and is confirmed
+  const auto ok = run(small_s2());
+  ASSERT_EQ(ok.exit_code, 0) << ok.err;
+  const auto j = result_json();
+  EXPECT_EQ(j["verdict"], "confirmed");
+  EXPECT_EQ(j["confirmed"], true);
+  EXPECT_TRUE(j["inconclusive_reason"].is_null());
+  EXPECT_THAT(ok.err, HasSubstr("verdict confirmed"));
+}
+
+TEST_F(WorstCaseCli, NoUsablePointExits3WithOneLine) {
+  // |d| ≤ 1e5 rad/s², |ḋ| ≤ 1e6 rad/s³: every member of the class drives the attitude to a
+  // non-finite state (u is saturated), so no start point exists.
+  std::string y = small_s2();
+  replace(y, "    D: [10, 10, 10]", "    D: [1.0e5, 1.0e5, 1.0e5]");
+  replace(y, "    rate: [6.283185307179586, 6.283185307179586, 6.283185307179586]", "    rate: [1.0e6, 1.0e6, 1.0e6]");
+  const auto r = run(y);
+  EXPECT_EQ(r.exit_code, 3) << r.err;
+  EXPECT_EQ(r.out, "");
+  int errors = 0;
+  for (const auto& l : lines_of(r.err)) errors += l.rfind("error:", 0) == 0;
+  EXPECT_EQ(errors, 1) << r.err;
+  EXPECT_THAT(r.err, HasSubstr("failed to simulate"));
+  EXPECT_TRUE(files_under(dir_ / "out").empty()) << "something was written";
+}
+
+}  // namespace
+}  // namespace quadcert
