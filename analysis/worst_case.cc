@@ -941,6 +941,7 @@ WorstCaseResult worst_case(const controllers::ClosedLoopParams& loop, const Wors
   // ---- screening: the best `starts` of `screen` class samples become the start points ----
   const auto ipopt0 = Clock::now();
   std::vector<long> start_samples;
+  std::string first_screen_failure;
   if (p.screen > 0) {
     const int n = std::max(p.screen, p.starts);
     const int chunks = std::max(1, std::min(n, 4 * p.jobs));
@@ -949,23 +950,28 @@ WorstCaseResult worst_case(const controllers::ClosedLoopParams& loop, const Wors
       Rk4Adjoint local(loop, cls, p.objective);
       for (long i = static_cast<long>(n) * c / chunks; i < static_cast<long>(n) * (c + 1) / chunks; ++i) {
         const auto ev = local.evaluate(class_sample(cls, p.seed, kStartStream, static_cast<std::uint64_t>(i)), false);
-        w.l(i); w.l(ev.ok ? 1 : 0); w.d(ev.exact);
+        w.l(i); w.l(ev.ok ? 1 : 0); w.d(ev.exact); w.s(ev.ok ? std::string() : ev.message);
       }
       return w.buf;
     };
     std::vector<std::pair<double, long>> ranked;  // (−sense·E, index): ascending = best first
+    std::string screen_failure;
     for (const std::string& blob : process_map(chunks, p.jobs, screen_task)) {
       Reader rd{blob};
       while (rd.pos < blob.size()) {
         const long i = rd.l();
         const bool ok = rd.l() != 0;
         const double e = rd.d();
+        const std::string why = rd.s();
+        if (!(ok && std::isfinite(e)) && screen_failure.empty())
+          screen_failure = "sample " + std::to_string(i) + ": " + (why.empty() ? "non-finite objective" : why);
         ++res.screen_simulations;
         if (ok && std::isfinite(e)) ranked.emplace_back(-sense * e, i);
       }
     }
     std::sort(ranked.begin(), ranked.end());
     for (std::size_t k = 0; k < ranked.size() && static_cast<int>(k) < p.starts; ++k) start_samples.push_back(ranked[k].second);
+    if (ranked.empty()) first_screen_failure = screen_failure;
     char line[160];
     std::snprintf(line, sizeof line, "worst-case: screened %ld class samples, best %.6g %s", res.screen_simulations,
                   ranked.empty() ? std::nan("") : -sense * ranked.front().first, unit.c_str());
@@ -1008,7 +1014,8 @@ WorstCaseResult worst_case(const controllers::ClosedLoopParams& loop, const Wors
   }
   if (res.winner < 0) {
     res.ok = false;
-    res.message = res.starts.empty() ? "no start point: every screened class sample failed to simulate"
+    res.message = res.starts.empty() ? "no start point: every screened class sample failed to simulate (first: " +
+                                           first_screen_failure + ")"
                                      : "no start produced a usable result (a feasible point with a finite objective):";
     for (const StartResult& s : res.starts)
       res.message += " [start " + std::to_string(s.index) + ": " + s.status + ": " + s.status_message + "]";

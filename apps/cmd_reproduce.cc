@@ -216,10 +216,12 @@ void add_reproduce(CLI::App& app, CommandResult& result) {
                              std::chrono::duration<double>(std::chrono::steady_clock::now() - t_cert).count());
     if (worst) {
       const json& w = (*worst)["json"];
-      std::cerr << fmt::format("reproduce: worst case ({}): {} = {:.6g} {} (re-simulated {:.6g}), random search {:.6g}\n",
+      std::cerr << fmt::format("reproduce: worst case ({}): {} = {:.6g} {} (re-simulated {:.6g}), random search {:.6g} ({}), {}\n",
                                o->worst_case, w["objective_name"].get<std::string>(), w["objective"].get<double>(),
                                w["objective_unit"].get<std::string>(), w["objective_true"].get<double>(),
-                               w["random_search_best"].is_number() ? w["random_search_best"].get<double>() : std::nan(""));
+                               w["random_search_best"].is_number() ? w["random_search_best"].get<double>() : std::nan(""),
+                               w["ipopt_vs_random_search"].is_string() ? w["ipopt_vs_random_search"].get<std::string>() : "no comparison",
+                               w["confirmed"].get<bool>() ? "confirmed" : "INCONCLUSIVE: " + w["inconclusive_reason"].get<std::string>());
     }
 
     // Claims, from the full-rate signals.
@@ -325,8 +327,10 @@ void add_reproduce(CLI::App& app, CommandResult& result) {
                       {"objective", (*worst)["json"]["objective"]},
                       {"objective_true", (*worst)["json"]["objective_true"]},
                       {"confirmed", (*worst)["json"]["confirmed"]},
+                      {"verdict", (*worst)["json"]["verdict"]},
+                      {"inconclusive_reason", (*worst)["json"]["inconclusive_reason"]},
                       {"random_search_best", (*worst)["json"]["random_search_best"]},
-                      {"ipopt_beats_random_search", (*worst)["json"]["ipopt_beats_random_search"]}}
+                      {"ipopt_vs_random_search", (*worst)["json"]["ipopt_vs_random_search"]}}
                : json(nullptr)},
     };
     files["summary.json"] = summary.dump(2) + "\n";

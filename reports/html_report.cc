@@ -6,6 +6,7 @@
 #include <cstdlib>
 #include <stdexcept>
 
+#include "analysis/worst_case.h"
 #include "model/errors.h"
 #include "reports/web_assets.h"
 
@@ -502,11 +503,13 @@ std::string worst_case_section(const RunInputs& in, Figures& F) {
   std::string verdict;
   if (std::isfinite(E) && std::isfinite(R) && R != 0) {
     const double rel = (maximise ? E - R : R - E) / std::abs(R);
-    // Within 1 %: a tie, not a win (the sampled random search would be as good a worst case).
-    verdict = std::abs(rel) < 0.01
+    // Within 1 %: a tie, not a win (the sampled random search would be as good a worst case) —
+    // the rule of worst_case.json's ipopt_vs_random_search (analysis::random_search_verdict).
+    const std::string v = analysis::random_search_verdict(E, R, maximise ? 1.0 : -1.0);
+    verdict = v == "tie"
                   ? fmt::format("<span class=\"badge na\">a tie with random search (Ipopt {}{} %)</span>", rel >= 0 ? "+" : "−",
                                 num(100 * std::abs(rel), 2))
-              : rel > 0 ? fmt::format("<span class=\"badge holds\">Ipopt beats random search by {} %</span>", num(100 * rel, 3))
+              : v == "win" ? fmt::format("<span class=\"badge holds\">Ipopt beats random search by {} %</span>", num(100 * rel, 3))
                         : fmt::format("<span class=\"badge fails\">random search beats Ipopt by {} %</span>", num(-100 * rel, 3));
   }
   h += fmt::format(
@@ -527,7 +530,9 @@ std::string worst_case_section(const RunInputs& in, Figures& F) {
       "error-controlled integrator: <b>{} {}</b> {}. Random search over the same class with the same number of "
       "simulations ({}): <b>{} {}</b>. {}</p>\n",
       num(E, 6), html_escape(unit), num(Et, 6), html_escape(unit),
-      confirmed ? "<span class=\"badge holds\">confirmed</span>" : "<span class=\"badge fails\">NOT confirmed: inconclusive</span>",
+      confirmed ? std::string("<span class=\"badge holds\">confirmed</span>")
+                : "<span class=\"badge fails\" id=\"worst-case-inconclusive\">verdict: INCONCLUSIVE</span> (" +
+                      html_escape(text_of(w, "inconclusive_reason", "not confirmed")) + ")",
       html_escape(text_of(w, "random_search_simulations")), num(R, 6), html_escape(unit), verdict);
   h += fmt::format(
       "<p class=\"note\">Method <code>{}</code>{}. {}The random search draws from the same structured class samples as "
@@ -551,7 +556,8 @@ std::string worst_case_section(const RunInputs& in, Figures& F) {
       {"objective_true (dopri5)", num(w.value("objective_true", json(nullptr)), 6)},
       {"what Ipopt maximised, Σ (" + text_of(w, "peak_method", "softmax") + ")", num(w.value("objective_smooth", json(nullptr)), 6)},
       {"confirmation", text_of(w, "confirmation")},
-      {"ipopt_status (winner)", text_of(w, "ipopt_status")},
+      {"verdict", confirmed ? "confirmed" : "inconclusive: " + text_of(w, "inconclusive_reason", "not confirmed")},
+      {"ipopt_status (winner)", text_of(w, "ipopt_status") + (w.contains("ipopt_status_message") ? " — " + text_of(w, "ipopt_status_message") : "")},
       {"iterations (winner / all starts)", text_of(w, "iterations") + " / " + text_of(w, "iterations_total")},
       {"starts, screened samples, max_iter", text_of(w, "starts_requested") + ", " + text_of(w, "screen") + ", " + text_of(w, "max_iter")},
       {"simulations (screening + Ipopt)", text_of(w, "simulations") + " (" + text_of(w, "screen_simulations") + " screening)"},
@@ -577,7 +583,8 @@ std::string worst_case_section(const RunInputs& in, Figures& F) {
           "<td class=\"num\">{}</td><td class=\"num\">{}</td><td class=\"num\">{}</td></tr>\n",
           win ? " class=\"winner\"" : "", html_escape(text_of(st, "index")), win ? " (winner)" : "",
           html_escape(text_of(st, "kind")), html_escape(text_of(st, "sample")), num(st.value("start_objective", json(nullptr)), 6),
-          num(st.value("objective", json(nullptr)), 6), html_escape(text_of(st, "status")), html_escape(text_of(st, "iterations")),
+          num(st.value("objective", json(nullptr)), 6),
+          html_escape(text_of(st, "status") + (st.contains("status_message") ? ": " + text_of(st, "status_message") : "")), html_escape(text_of(st, "iterations")),
           html_escape(text_of(st, "simulations")), html_escape(text_of(st, "gradients")));
       if (st.contains("progress") && st["progress"].is_array()) {
         progress_cols["start" + text_of(st, "index")] = st["progress"];

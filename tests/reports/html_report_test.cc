@@ -169,6 +169,31 @@ TEST(HtmlReport, WorstCaseSectionWhenPresent) {
   f["worst_case.json"] = w.dump();
   h = page(f);
   EXPECT_NE(h.find("a tie with random search (Ipopt +0.5 %)"), std::string::npos);
+  w["objective"] = 0.1 * 1.00007;  // +0.007 %: the JSON's ipopt_vs_random_search says "tie" by the same rule
+  f["worst_case.json"] = w.dump();
+  h = page(f);
+  EXPECT_NE(h.find("a tie with random search (Ipopt +0.007 %)"), std::string::npos);
+  EXPECT_EQ(h.find("Ipopt beats random search"), std::string::npos);
+}
+
+// A search in which no start succeeded: the section says "inconclusive" and why, not "confirmed".
+TEST(HtmlReport, WorstCaseInconclusiveVerdictAndReason) {
+  auto f = testing::synthetic_run();
+  f["worst_case.json"] = R"JSON({"objective": 0.09, "objective_true": 0.09, "confirmed": false, "verdict": "inconclusive",
+    "inconclusive_reason": "no start succeeded (Maximum_CpuTime_Exceeded)", "objective_name": "peak_error",
+    "objective_unit": "rad", "sense": "maximise", "ipopt_status": "Maximum_CpuTime_Exceeded",
+    "ipopt_status_message": "Ipopt reached its CPU-time limit (max_cpu_time) before converging; the point is not an optimum.",
+    "iterations": 0, "simulations": 4, "random_search_best": 0.1, "random_search_simulations": 4, "winner": 0,
+    "class": {"knots": 3, "D": [10, 10, 10], "rate": [6.28, 6.28, 6.28], "steps": 0, "breaks_assumption1": false},
+    "starts": [{"index": 0, "kind": "bang_bang", "sample": 2, "start_objective": 0.09, "objective": 0.09,
+                "status": "Maximum_CpuTime_Exceeded", "status_message": "Ipopt reached its CPU-time limit.",
+                "iterations": 0, "progress": [0.09]}]})JSON";
+  f["worst_disturbance.csv"] = "t,d_p,d_q,d_r\n0,1,2,3\n1,2,3,4\n2,0,0,0\n";
+  const std::string h = page(f);
+  EXPECT_NE(h.find("id=\"worst-case-inconclusive\">verdict: INCONCLUSIVE</span> (no start succeeded (Maximum_CpuTime_Exceeded))"),
+            std::string::npos);
+  EXPECT_EQ(h.find("<span class=\"badge holds\">confirmed</span>"), std::string::npos);
+  EXPECT_NE(h.find("Maximum_CpuTime_Exceeded — Ipopt reached its CPU-time limit (max_cpu_time)"), std::string::npos);
 }
 
 TEST(HtmlReport, MissingRunIsAnInputError) {
