@@ -142,10 +142,12 @@ std::string apply_user_options(Ipopt::IpoptApplication& app, const std::vector<s
 // piecewise-linear disturbance with knots c and steps H (analysis/adjoint.h). ∇f comes from the
 // discrete adjoint; the constraints are linear with constant Jacobian; the Hessian of the
 // Lagrangian is approximated by L-BFGS (limited-memory).
-class WorstCaseNlp : public Ipopt::TNLP {
+// The part of every Ipopt problem over the disturbance class that only the class decides: the
+// variables (knots, step heights) with their bounds |c| ≤ D, and the rate rows
+// −ϑΔt ≤ c_{j,i+1} − c_{j,i} ≤ ϑΔt — linear, with the constant Jacobian (+1, −1) per row.
+class ClassTnlp : public Ipopt::TNLP {
  public:
-  WorstCaseNlp(Rk4Adjoint& adj, const Eigen::VectorXd& z0, StartResult& out)
-      : adj_(adj), cls_(adj.disturbance_class()), z0_(z0), out_(out), sense_(objective_sense(adj.objective().kind)) {}
+  explicit ClassTnlp(const DisturbanceClass& cls) : cls_(cls) {}
 
   bool get_nlp_info(Ipopt::Index& n, Ipopt::Index& m, Ipopt::Index& nnz_jac_g, Ipopt::Index& nnz_h_lag,
                     IndexStyleEnum& index_style) override {
@@ -176,6 +178,41 @@ class WorstCaseNlp : public Ipopt::TNLP {
     return true;
   }
 
+  bool eval_g(Ipopt::Index n, const Ipopt::Number* x, bool, Ipopt::Index m, Ipopt::Number* g) override {
+    const Eigen::VectorXd c = cls_.constraints(Eigen::Map<const Eigen::VectorXd>(x, n));
+    for (Ipopt::Index r = 0; r < m; ++r) g[r] = c[r];
+    return true;
+  }
+
+  bool eval_jac_g(Ipopt::Index, const Ipopt::Number*, bool, Ipopt::Index m, Ipopt::Index, Ipopt::Index* iRow,
+                  Ipopt::Index* jCol, Ipopt::Number* values) override {
+    const int N = cls_.knots();
+    if (values == nullptr) {
+      for (Ipopt::Index r = 0; r < m; ++r) {
+        const int j = r / (N - 1), i = r % (N - 1);
+        iRow[2 * r] = r;
+        jCol[2 * r] = cls_.knot_index(j, i + 1);
+        iRow[2 * r + 1] = r;
+        jCol[2 * r + 1] = cls_.knot_index(j, i);
+      }
+    } else {
+      for (Ipopt::Index r = 0; r < m; ++r) {
+        values[2 * r] = 1.0;
+        values[2 * r + 1] = -1.0;
+      }
+    }
+    return true;
+  }
+
+ protected:
+  const DisturbanceClass& cls_;
+};
+
+class WorstCaseNlp : public ClassTnlp {
+ public:
+  WorstCaseNlp(Rk4Adjoint& adj, const Eigen::VectorXd& z0, StartResult& out)
+      : ClassTnlp(adj.disturbance_class()), adj_(adj), z0_(z0), out_(out), sense_(objective_sense(adj.objective().kind)) {}
+
   bool get_starting_point(Ipopt::Index n, bool init_x, Ipopt::Number* x, bool init_z, Ipopt::Number*, Ipopt::Number*,
                           Ipopt::Index, bool init_lambda, Ipopt::Number*) override {
     if (!init_x || init_z || init_lambda) return false;
@@ -200,32 +237,6 @@ class WorstCaseNlp : public Ipopt::TNLP {
     for (Ipopt::Index i = 0; i < n; ++i) {
       grad_f[i] = -sense_ * ev.gradient[i];
       if (!std::isfinite(grad_f[i])) return false;
-    }
-    return true;
-  }
-
-  bool eval_g(Ipopt::Index n, const Ipopt::Number* x, bool, Ipopt::Index m, Ipopt::Number* g) override {
-    const Eigen::VectorXd c = cls_.constraints(Eigen::Map<const Eigen::VectorXd>(x, n));
-    for (Ipopt::Index r = 0; r < m; ++r) g[r] = c[r];
-    return true;
-  }
-
-  bool eval_jac_g(Ipopt::Index, const Ipopt::Number*, bool, Ipopt::Index m, Ipopt::Index, Ipopt::Index* iRow,
-                  Ipopt::Index* jCol, Ipopt::Number* values) override {
-    const int N = cls_.knots();
-    if (values == nullptr) {
-      for (Ipopt::Index r = 0; r < m; ++r) {
-        const int j = r / (N - 1), i = r % (N - 1);
-        iRow[2 * r] = r;
-        jCol[2 * r] = cls_.knot_index(j, i + 1);
-        iRow[2 * r + 1] = r;
-        jCol[2 * r + 1] = cls_.knot_index(j, i);
-      }
-    } else {
-      for (Ipopt::Index r = 0; r < m; ++r) {
-        values[2 * r] = 1.0;
-        values[2 * r + 1] = -1.0;
-      }
     }
     return true;
   }
@@ -262,7 +273,6 @@ class WorstCaseNlp : public Ipopt::TNLP {
   }
 
   Rk4Adjoint& adj_;
-  const DisturbanceClass& cls_;
   Eigen::VectorXd z0_;
   StartResult& out_;
   double sense_;
@@ -654,35 +664,9 @@ namespace {
 
 // The LP over the class: minimise −(c/‖c‖∞)ᵀ y subject to the bounds and rate constraints of the
 // class (the same rows as WorstCaseNlp), Hessian exactly zero.
-class ClassLp : public Ipopt::TNLP {
+class ClassLp : public ClassTnlp {
  public:
-  ClassLp(const DisturbanceClass& cls, Eigen::VectorXd c) : cls_(cls), c_(std::move(c)) {}
-  bool get_nlp_info(Ipopt::Index& n, Ipopt::Index& m, Ipopt::Index& nnz_jac_g, Ipopt::Index& nnz_h_lag,
-                    IndexStyleEnum& index_style) override {
-    n = cls_.size();
-    m = cls_.num_constraints();
-    nnz_jac_g = 2 * m;
-    nnz_h_lag = 0;
-    index_style = C_STYLE;
-    return true;
-  }
-  bool get_bounds_info(Ipopt::Index n, Ipopt::Number* x_l, Ipopt::Number* x_u, Ipopt::Index m, Ipopt::Number* g_l,
-                       Ipopt::Number* g_u) override {
-    const Eigen::VectorXd lo = cls_.lower(), hi = cls_.upper();
-    for (Ipopt::Index i = 0; i < n; ++i) {
-      x_l[i] = lo[i];
-      x_u[i] = hi[i];
-    }
-    for (Ipopt::Index r = 0; r < m; ++r) {
-      g_l[r] = -cls_.constraint_bound(r);
-      g_u[r] = cls_.constraint_bound(r);
-    }
-    return true;
-  }
-  bool get_constraints_linearity(Ipopt::Index m, LinearityType* t) override {
-    for (Ipopt::Index r = 0; r < m; ++r) t[r] = LINEAR;
-    return true;
-  }
+  ClassLp(const DisturbanceClass& cls, Eigen::VectorXd c) : ClassTnlp(cls), c_(std::move(c)) {}
   bool get_starting_point(Ipopt::Index n, bool, Ipopt::Number* x, bool, Ipopt::Number*, Ipopt::Number*, Ipopt::Index, bool,
                           Ipopt::Number*) override {
     for (Ipopt::Index i = 0; i < n; ++i) x[i] = 0.0;  // the zero disturbance: inside the class
@@ -695,28 +679,6 @@ class ClassLp : public Ipopt::TNLP {
   }
   bool eval_grad_f(Ipopt::Index n, const Ipopt::Number*, bool, Ipopt::Number* g) override {
     for (Ipopt::Index i = 0; i < n; ++i) g[i] = -c_[i];
-    return true;
-  }
-  bool eval_g(Ipopt::Index n, const Ipopt::Number* x, bool, Ipopt::Index m, Ipopt::Number* g) override {
-    const Eigen::VectorXd v = cls_.constraints(Eigen::Map<const Eigen::VectorXd>(x, n));
-    for (Ipopt::Index r = 0; r < m; ++r) g[r] = v[r];
-    return true;
-  }
-  bool eval_jac_g(Ipopt::Index, const Ipopt::Number*, bool, Ipopt::Index m, Ipopt::Index, Ipopt::Index* iRow,
-                  Ipopt::Index* jCol, Ipopt::Number* values) override {
-    const int N = cls_.knots();
-    for (Ipopt::Index r = 0; r < m; ++r) {
-      if (values == nullptr) {
-        const int j = r / (N - 1), i = r % (N - 1);
-        iRow[2 * r] = r;
-        jCol[2 * r] = cls_.knot_index(j, i + 1);
-        iRow[2 * r + 1] = r;
-        jCol[2 * r + 1] = cls_.knot_index(j, i);
-      } else {
-        values[2 * r] = 1.0;
-        values[2 * r + 1] = -1.0;
-      }
-    }
     return true;
   }
   bool eval_h(Ipopt::Index, const Ipopt::Number*, bool, Ipopt::Number, Ipopt::Index, const Ipopt::Number*, bool,
@@ -733,7 +695,6 @@ class ClassLp : public Ipopt::TNLP {
   Eigen::VectorXd y_;
 
  private:
-  const DisturbanceClass& cls_;
   Eigen::VectorXd c_;
 };
 
