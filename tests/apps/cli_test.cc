@@ -332,9 +332,15 @@ TEST_F(Cli, InterruptedWorstCaseLeavesNoFilesAndNoWorkers) {
   ASSERT_TRUE(c.started());
   for (int i = 0; i < 400 && c.err_so_far().find("screened") == std::string::npos; ++i)
     std::this_thread::sleep_for(std::chrono::milliseconds(25));
-  std::this_thread::sleep_for(std::chrono::milliseconds(300));  // inside the forked Ipopt starts
+  // wait until both forked Ipopt workers exist (polled: under the sanitizers forking takes longer
+  // than a fixed sleep allowed — the ASan+UBSan suite once saw only 1 worker after 300 ms)
+  std::size_t seen = 0;
+  for (int i = 0; i < 400 && seen < 3 && c.running(); ++i) {
+    seen = processes_mentioning(cfg.string()).size();
+    if (seen < 3) std::this_thread::sleep_for(std::chrono::milliseconds(25));
+  }
   ASSERT_TRUE(c.running()) << "the search finished before it could be interrupted";
-  EXPECT_GE(processes_mentioning(cfg.string()).size(), 3u) << "expected the command and 2 workers";
+  EXPECT_GE(seen, 3u) << "expected the command and 2 workers";
   c.signal(SIGTERM);
   const auto r = c.wait();
   EXPECT_EQ(r.exit_code, 130) << r.err;
