@@ -212,7 +212,7 @@ void add_reproduce(CLI::App& app, CommandResult& result) {
         else worst = json::parse(texts[i]);
       }
     }
-    std::cerr << fmt::format("reproduce: certified{} in {:.1f} s\n", worst ? " and searched the worst case" : "",
+    std::cerr << fmt::format("reproduce: checked the theorems{} in {:.1f} s\n", worst ? " and searched the worst case" : "",
                              std::chrono::duration<double>(std::chrono::steady_clock::now() - t_cert).count());
     if (worst) {
       const json& w = (*worst)["json"];
@@ -284,6 +284,9 @@ void add_reproduce(CLI::App& app, CommandResult& result) {
         checks.push_back({{"id", k["id"]}, {"channel", k["channel"]}, {"form", k["form"]}, {"value", k["value"]},
                           {"margin", k["margin"]}, {"holds", k["holds"]}, {"required", required}, {"vacuous", vac}});
       }
+      std::cerr << fmt::format("reproduce: {}: {} ({} of {} required checks fail, {} vacuous; {})\n", cert_cfgs[i]->name,
+                               certificates[i].value("certified", false) ? "CERTIFIED" : "NOT CERTIFIED", req_fail, req,
+                               vacuous, file);
       cert_summary.push_back({{"config", cert_cfgs[i]->name},
                               {"file", file},
                               {"certified", certificates[i].value("certified", false)},
