@@ -269,7 +269,7 @@ CertifyResult certify(const config::Config& cfg, const CertifyOptions& opts) {
   if (cfg.fig3)
     throw InputError("fig3", cfg.name,
                      "certify checks Theorems 1-2 on the attitude loop; this file configures the Fig. 3 scalar "
-                     "observer comparison (its attitude sections are placeholders): certify paper_s1.yaml or "
+                     "observer comparison (its attitude sections are not used): certify paper_s1.yaml or "
                      "paper_s2.yaml");
   CertifySettings s = parse_certify_settings(cfg.certify, cfg.path);
   if (opts.require) {

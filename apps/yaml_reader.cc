@@ -121,11 +121,11 @@ namespace {
 // unterminated one is returned (nullopt: all closed). Each collection is visited once (aliases
 // share their anchor's position), so the walk is linear in the file.
 std::optional<YAML::Mark> unterminated_quote(const YAML::Node& doc, const std::string& text) {
-  std::vector<YAML::Node> todo{doc};
+  std::vector<YAML::Node> pending{doc};
   std::set<int> seen;
-  while (!todo.empty()) {
-    YAML::Node n = todo.back();
-    todo.pop_back();
+  while (!pending.empty()) {
+    YAML::Node n = pending.back();
+    pending.pop_back();
     if (!n.IsDefined()) continue;
     if (n.IsScalar()) {
       const int pos = n.Mark().pos;
@@ -145,11 +145,11 @@ std::optional<YAML::Mark> unterminated_quote(const YAML::Node& doc, const std::s
     }
     if (!seen.insert(n.Mark().pos).second) continue;
     if (n.IsSequence()) {
-      for (const auto& e : n) todo.push_back(e);
+      for (const auto& e : n) pending.push_back(e);
     } else if (n.IsMap()) {
       for (const auto& kv : n) {
-        todo.push_back(kv.first);
-        todo.push_back(kv.second);
+        pending.push_back(kv.first);
+        pending.push_back(kv.second);
       }
     }
   }

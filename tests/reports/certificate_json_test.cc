@@ -1,0 +1,63 @@
+// certificate.json and JUnit writers: written, parsed back, and the non-finite numbers kept honest.
+#include "reports/certificate_json.h"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <limits>
+
+#include "model/errors.h"
+
+namespace quadcert::reports {
+namespace {
+
+std::vector<proofs::Check> sample_checks() {
+  proofs::Check a{"T2.Pi", "p", "printed", -2517.0, -2517.0, false, false, "Theorem 2, eq. (34)", "never PD", "\\Pi \\succ 0", false};
+  proofs::Check b{"T2s.Pi", "p", "sound", 0.55, 0.55, true, true, "Theorem 2, sound", "ok", "", false};
+  proofs::Check c{"T2s.time_bound", "q", "sound", std::numeric_limits<double>::quiet_NaN(), 0.0, false, true,
+                  "Theorem 2, eq. (45)", "VACUOUS", "", true};
+  return {a, b, c};
+}
+
+TEST(CertificateJson, RoundTripsEveryFieldAndWritesNonFiniteAsNull) {
+  const auto checks = sample_checks();
+  const nlohmann::json j = certificate_json("configs/x.yaml", "abc123", checks, proofs::Policy{});
+  EXPECT_EQ(j.at("config"), "configs/x.yaml");
+  EXPECT_EQ(j.at("config_sha256"), "abc123");
+  EXPECT_TRUE(j.contains("version"));
+  EXPECT_FALSE(j.at("certified").get<bool>()) << "a required vacuous check fails the certificate";
+  ASSERT_EQ(j.at("checks").size(), 3u);
+  EXPECT_TRUE(j["checks"][2]["value"].is_null()) << "NaN must not reach JSON as a number";
+  // parse back from text, as a report reading a saved file does
+  const auto back = checks_from_json(nlohmann::json::parse(j.dump()));
+  ASSERT_EQ(back.size(), checks.size());
+  for (std::size_t i = 0; i < back.size(); ++i) {
+    EXPECT_EQ(back[i].id, checks[i].id);
+    EXPECT_EQ(back[i].channel, checks[i].channel);
+    EXPECT_EQ(back[i].form, checks[i].form);
+    EXPECT_EQ(back[i].holds, checks[i].holds);
+    EXPECT_EQ(back[i].required, checks[i].required);
+    EXPECT_EQ(back[i].vacuous, checks[i].vacuous);
+    EXPECT_EQ(back[i].ref, checks[i].ref);
+  }
+  EXPECT_DOUBLE_EQ(back[0].value, -2517.0);
+  EXPECT_TRUE(std::isnan(back[2].value));
+}
+
+TEST(CertificateJson, MissingFieldIsAnInputError) {
+  nlohmann::json j = certificate_json("c", "s", sample_checks(), proofs::Policy{});
+  j["checks"][1].erase("holds");
+  EXPECT_THROW(checks_from_json(j), InputError);
+}
+
+// Only the required failing check is a <failure>; the unrequired failing one is <skipped>.
+TEST(CertificateJson, JunitCountsOnlyRequiredFailures) {
+  const std::string x = junit_xml("paper_s2", sample_checks());
+  EXPECT_NE(x.find("tests=\"3\""), std::string::npos) << x;
+  EXPECT_NE(x.find("failures=\"1\""), std::string::npos) << x;
+  EXPECT_NE(x.find("type=\"Vacuous\""), std::string::npos) << x;
+  EXPECT_NE(x.find("<skipped"), std::string::npos) << x;
+}
+
+}  // namespace
+}  // namespace quadcert::reports
