@@ -5,10 +5,10 @@
 #include <iostream>
 #include <memory>
 
-#include "apps/certify_run.h"
+#include "proofs_numeric/certify.h"
 #include "apps/cli_flags.h"
 #include "apps/commands.h"
-#include "apps/config.h"
+#include "configs/config.h"
 #include "apps/exit_codes.h"
 #include "reports/certificate_json.h"
 #include "reports/output_dir.h"
@@ -33,17 +33,18 @@ void add_certify(CLI::App& app, CommandResult& result) {
       ->check(flags::integer(1, 100000000));
   sub->callback([o, &result] {
     config::Config cfg = config::load_config(o->config);
-    CertifyOptions opts;
+    config::require_attitude_loop(cfg, "certify");
+    proofs::CertifyOptions opts;
     if (!o->require.empty()) opts.require = proofs::split_list(o->require);
     if (o->samples < 0) throw InputError("--samples", std::to_string(o->samples), "must be >= 1");
     opts.samples = o->samples;
     // before the run: a JUnit path that cannot be written must not leave certificate.json alone
     if (!o->junit.empty()) reports::check_writable_file(o->junit, "--junit");
     std::cerr << fmt::format("certify: {} ({})\n", cfg.name, cfg.path);
-    const CertifyResult r = certify(cfg, opts);
+    const proofs::CertifyResult r = proofs::certify(cfg, cfg.certify, opts);
     std::cout << reports::certificate_table(r.checks);
     reports::OutputDir out(o->out);
-    out.write("certificate.json", r.json.dump(2) + "\n");
+    out.write("certificate.json", reports::certificate_json(cfg.path, cfg.sha256, r.checks, r.policy).dump(2) + "\n");
     out.commit();
     if (!o->junit.empty()) reports::write_file_atomically(o->junit, reports::junit_xml("quadcert certify " + cfg.name, r.checks), "--junit");
     std::cerr << fmt::format("certify: wrote {}/certificate.json{}\n", o->out,

@@ -24,10 +24,11 @@
 
 #include "analysis/metrics.h"
 #include "analysis/worst_case.h"
-#include "apps/certify_run.h"
+#include "proofs_numeric/certify.h"
+#include "reports/certificate_json.h"
 #include "apps/cli_flags.h"
 #include "apps/commands.h"
-#include "apps/config.h"
+#include "configs/config.h"
 #include "apps/exit_codes.h"
 #include "apps/worst_case_config.h"
 #include "model/disturbance.h"
@@ -175,12 +176,11 @@ void add_reproduce(CLI::App& app, CommandResult& result) {
     std::cerr << fmt::format("reproduce: {} simulations on {} thread(s) → {}\n", tasks.size(), o->jobs, o->out);
     run_parallel(tasks, o->jobs);
 
-    // Certificates of both gain sets (apps/certify_run.h, the same as `quadcert certify`) and the
+    // Certificates of both gain sets (proofs_numeric/certify.h, the same as `quadcert certify`) and the
     // worst-case search on Scenario 2 (apps/worst_case_config.h, the same as `quadcert worst-case`).
     // Ipopt's MUMPS is not thread-safe, so with --jobs > 1 they run in forked processes; the
     // simulation threads above have all joined. Bad settings are found here, in this process.
     const std::vector<const config::Config*> cert_cfgs = {&s1, &s2};
-    for (const auto* c : cert_cfgs) (void)parse_certify_settings(c->certify, c->path);
     std::optional<config::WorstCaseConfig> wc;
     if (o->worst_case != "none") {
       wc = config::read_worst_case(s2);
@@ -202,7 +202,11 @@ void add_reproduce(CLI::App& app, CommandResult& result) {
     {
       const auto texts = analysis::process_map(n_tasks, o->jobs, [&](int i) -> std::string {
         if (i < static_cast<int>(cert_cfgs.size()))
-          return certify_config(*cert_cfgs[static_cast<std::size_t>(i)], CertifyOptions{}).dump();
+        {
+          const config::Config& c = *cert_cfgs[static_cast<std::size_t>(i)];
+          const proofs::CertifyResult r = proofs::certify(c, c.certify);
+          return reports::certificate_json(c.path, c.sha256, r.checks, r.policy).dump();
+        }
         const WorstCaseFiles f = run_worst_case(s2, *wc, {});
         return json{{"json", f.json}, {"disturbance_csv", f.disturbance_csv}, {"trajectory_csv", f.trajectory_csv},
                     {"progress_csv", f.progress_csv}}.dump();

@@ -7,7 +7,7 @@
 #include "analysis/metrics.h"
 #include "apps/cli_flags.h"
 #include "apps/commands.h"
-#include "apps/config.h"
+#include "configs/config.h"
 #include "apps/exit_codes.h"
 #include "reports/output_dir.h"
 #include "reports/run_json.h"

@@ -15,7 +15,7 @@
 #include "analysis/worst_case.h"
 #include "apps/cli_flags.h"
 #include "apps/commands.h"
-#include "apps/config.h"
+#include "configs/config.h"
 #include "apps/exit_codes.h"
 #include "apps/worst_case_config.h"
 #include "reports/output_dir.h"

@@ -5,7 +5,7 @@
 #include <string>
 
 #include "analysis/worst_case.h"
-#include "apps/config.h"
+#include "configs/config.h"
 
 namespace quadcert::config {
 

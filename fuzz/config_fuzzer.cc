@@ -9,7 +9,7 @@
 #include <cstdlib>
 #include <string>
 
-#include "apps/config.h"
+#include "configs/config.h"
 #include "model/errors.h"
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {

@@ -1,5 +1,5 @@
 # reports: atomic output, CSV/JSON/JUnit writers, the self-contained HTML report.
-set(_reports_deps quadcert_analysis nlohmann_json::nlohmann_json)
+set(_reports_deps quadcert_config quadcert_analysis nlohmann_json::nlohmann_json)
 if(TARGET quadcert_proofs_numeric)
   list(APPEND _reports_deps quadcert_proofs_numeric)
 endif()

@@ -20,6 +20,7 @@ if(TARGET quadcert_proofs_numeric)
   quadcert_test_folder(proofs_numeric quadcert_proofs_numeric)
 endif()
 quadcert_test_folder(analysis quadcert_analysis)
+quadcert_test_folder(configs quadcert_config)
 quadcert_test_folder(reports quadcert_reports)
 quadcert_test_folder(apps quadcert_app)
 

@@ -5,7 +5,7 @@
 
 #include <filesystem>
 
-#include "apps/config.h"
+#include "configs/config.h"
 #include "tests/apps/test_process.h"
 
 namespace quadcert {

@@ -11,7 +11,7 @@
 #include <regex>
 #include <set>
 
-#include "apps/certify_run.h"
+#include "proofs_numeric/certify.h"
 #include "test_process.h"
 
 namespace quadcert {
@@ -91,7 +91,7 @@ TEST_F(CertifyCli, DefaultPolicyExits1OnVacuousBoundsAndJsonJunitAgree) {
   EXPECT_EQ(j["policy"], nlohmann::json::array({"sound"}));
   std::set<std::string> ids;
   const std::set<std::string> forms{"printed", "optimised", "sound"}, channels{"p", "q", "r", "all"};
-  const auto known = apps::known_check_ids();
+  const auto known = proofs::known_check_ids();
   int required_failing = 0, required_vacuous = 0;
   for (const auto& c : j["checks"]) {
     const std::string id = c["id"], ch = c["channel"], form = c["form"], ref = c["ref"];

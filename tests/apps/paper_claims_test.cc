@@ -7,7 +7,7 @@
 #include <map>
 
 #include "analysis/metrics.h"
-#include "apps/config.h"
+#include "configs/config.h"
 
 namespace quadcert {
 namespace {

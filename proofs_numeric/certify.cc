@@ -1,4 +1,4 @@
-#include "apps/certify_run.h"
+#include "proofs_numeric/certify.h"
 
 #include <fmt/format.h>
 
@@ -9,19 +9,18 @@
 
 #include "model/validate.h"
 #include "proofs_numeric/theorem2.h"
-#include "reports/certificate_json.h"
 
-namespace quadcert::apps {
+namespace quadcert::proofs {
 
 using controllers::Record;
-using proofs::Check;
+
 
 namespace {
 constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
 const char* kRefT1 = "Theorem 1, eq. (27)";
 }  // namespace
 
-Problems CertifySettings::validate(const std::string& prefix) const {
+Problems CertifyParams::validate(const std::string& prefix) const {
   Problems out = policy.validate(prefix + ".require");
   check_positive(out, prefix + ".d31", d31);
   check_positive(out, prefix + ".d32", d32);
@@ -48,56 +47,6 @@ Problems CertifySettings::validate(const std::string& prefix) const {
   return out;
 }
 
-CertifySettings parse_certify_settings(const YAML::Node& node, const std::string& source) {
-  CertifySettings s;
-  config::YamlReader reader("{}", source);
-  {
-    config::YamlMap m(reader, node, "certify");
-    m.get("require", s.policy.require);
-    m.get("run", s.run);
-    m.get("d31", s.d31);
-    m.get("d32", s.d32);
-    m.get("lemma4_theta", s.lemma4_theta);
-    m.get("theta_max", s.theta_max);
-    m.get("p11_min", s.p11_min);
-    m.get("p11_max_factor", s.p11_max_factor);
-    m.get("z2_target", s.z2_target);
-    m.get("t2_start_factor", s.t2_start_factor);
-    {
-      config::YamlMap b = m.map("box");
-      b.get("phi", s.box_phi);
-      b.get("theta", s.box_theta);
-      b.get("psi", s.box_psi);
-      b.get("e2", s.box_e2);
-      b.get("lambda1", s.box_lambda1);
-      b.get("lambda2", s.box_lambda2);
-      b.get("z1", s.box_z1);
-      b.get("z2", s.box_z2);
-      b.finish();
-    }
-    {
-      config::YamlMap d = m.map("direct");
-      d.get("samples", s.direct.samples);
-      d.get("starts", s.direct.starts);
-      d.get("max_iter", s.direct.max_iter);
-      int seed = static_cast<int>(s.direct.seed);
-      if (d.get("seed", seed)) {
-        if (seed < 0) reader.add({"certify.direct.seed", std::to_string(seed), "must be >= 0"});
-        s.direct.seed = static_cast<unsigned>(std::max(seed, 0));
-      }
-      d.get("tolerance", s.direct.tolerance);
-      d.finish();
-    }
-    if (!s.run.empty() && s.run != "facm" && s.run != "fdoacm")
-      reader.add({"certify.run", s.run, "must be facm or fdoacm (a law with the auxiliary system)"});
-    m.finish();
-  }
-  Problems ps = reader.problems();
-  if (ps.empty()) ps = s.validate("certify");
-  throw_if_any(ps);
-  return s;
-}
-
 namespace {
 
 /// V of one channel, or of all three (j < 0), from a record.
@@ -114,7 +63,7 @@ std::string g4(double v) {
 
 /// The Lemma-4 bound against the simulation: the check row and the measured time.
 Check settling_check(const std::string& id, const std::string& ch, const std::string& form,
-                     const proofs::PracticalBound& b, const std::vector<Record>& recs, int j, double horizon,
+                     const PracticalBound& b, const std::vector<Record>& recs, int j, double horizon,
                      const std::string& latex) {
   Check c{id, ch, form, kNaN, kNaN, false, false, "Theorem 1, eq. (27) with Lemma 4", "", latex};
   if (!b.applicable) {
@@ -126,7 +75,7 @@ Check settling_check(const std::string& id, const std::string& ch, const std::st
   // 1e-3) stands for "zero" there.
   const double V0 = recs.empty() ? 0.0 : v1_of(recs.front(), j);
   const double level = std::max(b.residual, 1e-6 * V0);
-  const double t_sim = proofs::time_in_for_good(recs, [j](const Record& r) { return v1_of(r, j); }, level);
+  const double t_sim = time_in_for_good(recs, [j](const Record& r) { return v1_of(r, j); }, level);
   c.value = b.time;
   // Vacuous: V0 <= V_res, the bound is T = 0 and certifies no convergence (holds = false, see Check).
   c.vacuous = V0 <= b.residual;
@@ -152,18 +101,18 @@ Check settling_check(const std::string& id, const std::string& ch, const std::st
 }
 
 Check direct_row(const std::string& id, const std::string& ch, const std::string& form, const std::string& ref,
-                 const proofs::DirectCheckResult& r, const proofs::Box& box, const std::string& what,
+                 const DirectCheckResult& r, const Box& box, const std::string& what,
                  const std::string& latex) {
-  if (r.status == proofs::DirectStatus::kNumericalFailure)
+  if (r.status == DirectStatus::kNumericalFailure)
     throw NumericalError(fmt::format("direct check {}[{}] ({}): {}", id, ch, form, r.message));
-  if (r.status == proofs::DirectStatus::kVacuous) {
+  if (r.status == DirectStatus::kVacuous) {
     Check c{id, ch, form, kNaN, kNaN, false, false, ref,
             "VACUOUS: " + what + ": " + r.message + " (the box lies inside the claimed residual set; enlarge certify.box)",
             latex};
     c.vacuous = true;
     return c;
   }
-  Check c{id, ch, form, r.worst, -r.worst, r.status == proofs::DirectStatus::kHolds, false, ref, "", latex};
+  Check c{id, ch, form, r.worst, -r.worst, r.status == DirectStatus::kHolds, false, ref, "", latex};
   c.note = fmt::format("{}: max violation {} (sampled {}) at {}; {}", what, g4(r.worst), g4(r.worst_sampled),
                        r.where(box.names), r.message);
   if (c.holds) c.note += "; no violation found on the box (a falsifier, not a proof)";
@@ -184,8 +133,8 @@ struct T1Terms {
 };
 
 /// Theorem 1 direct-check box over y = (t, x1[3], e2[3], λ1[3], λ2[3], z[3]).
-proofs::Box t1_box(const CertifySettings& s, double t0, double horizon, double theta, const Vec3d& zmax) {
-  proofs::Box b;
+Box t1_box(const CertifyParams& s, double t0, double horizon, double theta, const Vec3d& zmax) {
+  Box b;
   b.names = {"t", "phi", "theta", "psi", "e2_p", "e2_q", "e2_r", "lambda1_phi", "lambda1_theta", "lambda1_psi",
              "lambda2_p", "lambda2_q", "lambda2_r", "z_p", "z_q", "z_r"};
   b.lo = {t0, -s.box_phi, -theta, -s.box_psi};
@@ -197,16 +146,16 @@ proofs::Box t1_box(const CertifySettings& s, double t0, double horizon, double t
   return b;
 }
 
-proofs::T1Point eval_t1(const controllers::ClosedLoopParams& p, const std::vector<double>& y) {
+T1Point eval_t1(const controllers::ClosedLoopParams& p, const std::vector<double>& y) {
   const Vec3d x1(y[1], y[2], y[3]), e2(y[4], y[5], y[6]), l1(y[7], y[8], y[9]), l2(y[10], y[11], y[12]),
       z(y[13], y[14], y[15]);
-  return proofs::t1_true_field(p, y[0], x1, e2, l1, l2, z);
+  return t1_true_field(p, y[0], x1, e2, l1, l2, z);
 }
 
 /// V̇_FDO has |z1|^{-1/2}: evaluate at |z1| >= 1e-300 (the limit z1 → 0 is −∞ for z2 ≠ 0).
 double nonzero(double z1) { return std::abs(z1) < 1e-300 ? (z1 < 0 ? -1e-300 : 1e-300) : z1; }
 
-std::string constants_text(const proofs::T1Constants& k, bool sound) {
+std::string constants_text(const T1Constants& k, bool sound) {
   std::string s = fmt::format("ω1={}, ωb={}, ω3={}, d31={}, d32={}", g4(k.w1), g4(k.wb), g4(k.w3), g4(k.d31), g4(k.d32));
   if (sound) s += fmt::format(", ωc={}, ωl={}, ωz={}", g4(k.wc), g4(k.wl), g4(k.wz));
   return s;
@@ -221,21 +170,21 @@ const char* kLatexDirect1 = R"(\max_{\text{box}}\ \dot V_1+h_1V_1+h_2V_1^{\frac{
 
 /// The Theorem 1 rows of one form for channel j (printed or optimised).
 void t1_channel_rows(std::vector<Check>& out, const std::string& form, int j, const controllers::FacmGains& g,
-                     const proofs::T1Constants& k, const std::vector<Record>& recs, const controllers::ClosedLoopParams& ap,
-                     const CertifySettings& s, double t0, double horizon, double V0, const std::string& extra_note) {
+                     const T1Constants& k, const std::vector<Record>& recs, const controllers::ClosedLoopParams& ap,
+                     const CertifyParams& s, double t0, double horizon, double V0, const std::string& extra_note) {
   const std::string ch = kChannel[j];
-  const proofs::ChannelGains cg = proofs::ChannelGains::of(g, j);
-  const proofs::T1Coefficients co = proofs::t1_printed_coefficients(cg, g.m, g.n, k);
-  const double v = proofs::t1_exponent(g.m, g.n);
+  const ChannelGains cg = ChannelGains::of(g, j);
+  const T1Coefficients co = t1_printed_coefficients(cg, g.m, g.n, k);
+  const double v = t1_exponent(g.m, g.n);
   out.push_back({"T1.h1", ch, form, co.h1, co.h1, co.h1 > 0, false, kRefT1,
                  fmt::format("min{{2c1 − k1²ω1 − b1²ωb, 2c3 − k3²ω3}} = min{{{}, {}}} with {}{}", g4(co.h1_e1),
                              g4(co.h1_e2), constants_text(k, false), extra_note),
                  kLatexH1});
   out.push_back({"T1.h2", ch, form, co.h2, co.h2, co.h2 > 0, false, kRefT1,
                  fmt::format("2^v·min{{{}, {}}}, v = (m+n)/(2n) = {}", g4(co.h2_e1), g4(co.h2_e2), g4(v)), kLatexH2});
-  const double delta = proofs::sup_over(
-      recs, [&](const Record& r) { return proofs::t1_printed_xi(cg, g.m, g.n, k, r.lambda1[j], r.lambda2[j]); });
-  const proofs::PracticalBound b = proofs::lemma4_bound(co.h1, co.h2, v, delta, s.lemma4_theta, V0);
+  const double delta = sup_over(
+      recs, [&](const Record& r) { return t1_printed_xi(cg, g.m, g.n, k, r.lambda1[j], r.lambda2[j]); });
+  const PracticalBound b = lemma4_bound(co.h1, co.h2, v, delta, s.lemma4_theta, V0);
   Check res{"T1.residual", ch, form, b.applicable ? b.residual : kNaN, kNaN, b.applicable, false,
             "Theorem 1, eq. (27) with Lemma 4", "", kLatexRes};
   res.margin = res.value;
@@ -245,16 +194,16 @@ void t1_channel_rows(std::vector<Check>& out, const std::string& form, int j, co
   out.push_back(res);
   out.push_back(settling_check("T1.settling_bound", ch, form, b, recs, j, horizon, kLatexSettle));
   // direct check of (27) on the true closed loop (d̂ = d: the theorem's hypothesis)
-  const proofs::Box box = t1_box(s, t0, horizon, s.box_theta, Vec3d::Zero());
+  const Box box = t1_box(s, t0, horizon, s.box_theta, Vec3d::Zero());
   const auto terms = [&](const std::vector<double>& y) {
-    const proofs::T1Point q = eval_t1(ap, y);
+    const T1Point q = eval_t1(ap, y);
     const double V = 0.5 * q.e1[j] * q.e1[j] + 0.5 * q.e2[j] * q.e2[j];
     const double Vd = q.e1[j] * q.e1_dot[j] + q.e2[j] * q.e2_dot[j];
-    return T1Terms{Vd, co.h1 * V, co.h2 * std::pow(V, v), proofs::t1_printed_xi(cg, g.m, g.n, k, q.lambda1[j], q.lambda2[j])};
+    return T1Terms{Vd, co.h1 * V, co.h2 * std::pow(V, v), t1_printed_xi(cg, g.m, g.n, k, q.lambda1[j], q.lambda2[j])};
   };
-  proofs::DirectCheckParams dp = s.direct;
+  DirectCheckParams dp = s.direct;
   dp.seed = s.direct.seed + 17u * static_cast<unsigned>(j) + (form == "printed" ? 0u : 1000u);
-  const auto r = proofs::maximise_violation([&](const std::vector<double>& y) { return terms(y).relative(); }, box, dp);
+  const auto r = maximise_violation([&](const std::vector<double>& y) { return terms(y).relative(); }, box, dp);
   Check row = direct_row("T1.direct", ch, form, kRefT1, r, box,
                          "relative violation (V̇1 + h1V1 + h2V1^v − Ξ)/(|V̇1| + |h1|V1 + |h2|V1^v + Ξ) on the true loop "
                          "(ė1 = r1 + A(x1)(e2 + λ2), not r1), d̂ = d",
@@ -265,13 +214,9 @@ void t1_channel_rows(std::vector<Check>& out, const std::string& form, int j, co
 
 }  // namespace
 
-CertifyResult certify(const config::Config& cfg, const CertifyOptions& opts) {
-  if (cfg.fig3)
-    throw InputError("fig3", cfg.name,
-                     "certify checks Theorems 1-2 on the attitude loop; this file configures the Fig. 3 scalar "
-                     "observer comparison (its attitude sections are not used): certify paper_s1.yaml or "
-                     "paper_s2.yaml");
-  CertifySettings s = parse_certify_settings(cfg.certify, cfg.path);
+CertifyResult certify(const controllers::Scenario& cfg, const CertifyParams& params, const CertifyOptions& opts) {
+  CertifyParams s = params;
+  throw_if_any(s.validate("certify"));
   if (opts.require) {
     s.policy.require = *opts.require;
     throw_if_any(s.policy.validate("--require"));
@@ -292,7 +237,7 @@ CertifyResult certify(const config::Config& cfg, const CertifyOptions& opts) {
     for (const std::string& t : s.policy.require) {
       const std::string tok = (!t.empty() && t[0] == '-') ? t.substr(1) : t;
       if (tok == "printed" || tok == "optimised" || tok == "sound" || tok == "all" || tok == "none") continue;
-      proofs::apply_policy(probe, proofs::Policy{{tok}});
+      apply_policy(probe, Policy{{tok}});
       if (std::none_of(probe.begin(), probe.end(), [](const Check& c) { return c.required; }))
         throw InputError(opts.require ? "--require" : "certify.require", t,
                          "names no check (forms printed/optimised/sound, all, none, or ids such as T1s.direct, T2.Pi:q, "
@@ -306,7 +251,7 @@ CertifyResult certify(const config::Config& cfg, const CertifyOptions& opts) {
   std::vector<Check> checks;
 
   // ---------------------------------------------------------------- the simulated runs
-  const config::RunSpec* t1_run = nullptr;
+  const controllers::RunSpec* t1_run = nullptr;
   for (const auto& r : cfg.runs)
     if ((s.run.empty() && (r.controller == controllers::ControllerKind::kFacm ||
                            r.controller == controllers::ControllerKind::kFdoacm)) ||
@@ -314,7 +259,7 @@ CertifyResult certify(const config::Config& cfg, const CertifyOptions& opts) {
       t1_run = &r;
       break;
     }
-  config::RunSpec synth;
+  controllers::RunSpec synth;
   if (!t1_run) {
     if (!s.run.empty()) throw InputError("certify.run", s.run, "names no run of the file");
     synth.controller = controllers::ControllerKind::kFacm;
@@ -322,7 +267,7 @@ CertifyResult certify(const config::Config& cfg, const CertifyOptions& opts) {
     synth.label = "FACM (for Theorem 1)";
     t1_run = &synth;
   }
-  auto run_sim = [&](const config::RunSpec& run, controllers::ClosedLoopParams loop) {
+  auto run_sim = [&](const controllers::RunSpec& run, controllers::ClosedLoopParams loop) {
     controllers::SimulationParams sp = cfg.simulation_for(run);
     if (sp.output_dt <= 0) sp.output_dt = 1e-3;
     auto res = controllers::simulate(loop, sp);
@@ -333,18 +278,18 @@ CertifyResult certify(const config::Config& cfg, const CertifyOptions& opts) {
   const auto sim1 = run_sim(*t1_run, loop1);
   const double t0 = cfg.simulation.t0, horizon = cfg.simulation.horizon;
   const controllers::FacmGains& g = loop1.gains;
-  const controllers::ClosedLoopParams ap = proofs::t1_analysis_loop(loop1);
+  const controllers::ClosedLoopParams ap = t1_analysis_loop(loop1);
   const bool with_z = t1_run->dhat != controllers::DisturbanceEstimate::kKnown;
   const std::string run_note = fmt::format(" (trajectory: {})", t1_run->label);
 
   // ---------------------------------------------------------------- Theorem 1, per channel
-  proofs::T1Constants printed;
+  T1Constants printed;
   printed.d31 = s.d31;
   printed.d32 = s.d32;
   for (int j = 0; j < 3; ++j) {
     const double V0 = v1_of(sim1.records.front(), j);
     t1_channel_rows(checks, "printed", j, g, printed, sim1.records, ap, s, t0, horizon, V0, run_note);
-    const proofs::T1Optimum opt = proofs::optimise_t1_printed(proofs::ChannelGains::of(g, j), g.m, g.n, sim1.records,
+    const T1Optimum opt = optimise_t1_printed(ChannelGains::of(g, j), g.m, g.n, sim1.records,
                                                               j, s.lemma4_theta, V0, horizon);
     t1_channel_rows(checks, "optimised", j, g, opt.constants, sim1.records, ap, s, t0, horizon, V0,
                     "; objective: smallest V_res·max(1, T/horizon) (Lemma 4)");
@@ -353,7 +298,7 @@ CertifyResult certify(const config::Config& cfg, const CertifyOptions& opts) {
   // ---------------------------------------------------------------- Theorem 1, sound (joint)
   {
     const double theta = std::min(s.theta_max, s.box_theta);
-    const double a = proofs::a_norm(s.theta_max);
+    const double a = a_norm(s.theta_max);
     double max_theta = 0;
     Vec3d zmax = Vec3d::Zero();
     for (const Record& r : sim1.records) {
@@ -361,7 +306,7 @@ CertifyResult certify(const config::Config& cfg, const CertifyOptions& opts) {
       zmax = zmax.cwiseMax((r.d - r.dhat).cwiseAbs());
     }
     const double V0 = v1_of(sim1.records.front(), -1);
-    const proofs::T1Optimum opt = proofs::optimise_t1_sound(g, a, with_z, sim1.records, s.lemma4_theta, V0, horizon);
+    const T1Optimum opt = optimise_t1_sound(g, a, with_z, sim1.records, s.lemma4_theta, V0, horizon);
     const auto& co = opt.coefficients;
     const std::string ref = "Theorem 1, sound replacement of (27) (docs/proofs/theorem1.md)";
     checks.push_back({"T1s.domain", "all", "sound", max_theta, s.theta_max - max_theta, max_theta <= s.theta_max, false,
@@ -395,24 +340,24 @@ CertifyResult certify(const config::Config& cfg, const CertifyOptions& opts) {
       st.note += "; not valid: the run leaves the domain |θ| <= θ̄";
     }
     checks.push_back(st);
-    const proofs::Box box = t1_box(s, t0, horizon, theta, with_z ? zmax : Vec3d::Zero());
-    const double v = proofs::t1_exponent(g.m, g.n);
+    const Box box = t1_box(s, t0, horizon, theta, with_z ? zmax : Vec3d::Zero());
+    const double v = t1_exponent(g.m, g.n);
     const auto k = opt.constants;
     const auto terms = [&](const std::vector<double>& y) {
-      const proofs::T1Point q = eval_t1(ap, y);
+      const T1Point q = eval_t1(ap, y);
       double V = 0, Vd = 0, xi = 0;
       for (int j = 0; j < 3; ++j) {
         V += 0.5 * q.e1[j] * q.e1[j] + 0.5 * q.e2[j] * q.e2[j];
         Vd += q.e1[j] * q.e1_dot[j] + q.e2[j] * q.e2_dot[j];
-        xi += proofs::t1_sound_xi(proofs::ChannelGains::of(g, j), g.m, g.n, k, a, with_z, q.lambda1[j], q.lambda2[j],
+        xi += t1_sound_xi(ChannelGains::of(g, j), g.m, g.n, k, a, with_z, q.lambda1[j], q.lambda2[j],
                                   q.z[j]);
       }
       return T1Terms{Vd, co.h1 * V, co.h2 * std::pow(V, v), xi};
     };
-    proofs::DirectCheckParams dp = s.direct;
+    DirectCheckParams dp = s.direct;
     dp.seed = s.direct.seed + 5000u;
     const auto r =
-        proofs::maximise_violation([&](const std::vector<double>& y) { return terms(y).relative(); }, box, dp);
+        maximise_violation([&](const std::vector<double>& y) { return terms(y).relative(); }, box, dp);
     Check row = direct_row("T1s.direct", "all", "sound", ref, r, box,
                            fmt::format("relative violation (V̇ + h1V + h2V^v − Ξ^s)/(|V̇| + h1V + h2V^v + Ξ^s) on the "
                                        "true loop, |θ| <= {}, |d − d̂| within the run's sup",
@@ -426,13 +371,13 @@ CertifyResult certify(const config::Config& cfg, const CertifyOptions& opts) {
   const model::Disturbance dist(cfg.loop.disturbance);
   const Vec3d vartheta = dist.rate_bound(t0, t0 + horizon);
   const auto jumps = dist.jumps(t0, t0 + horizon);
-  const config::RunSpec* t2_run = nullptr;
+  const controllers::RunSpec* t2_run = nullptr;
   for (const auto& r : cfg.runs)
     if (r.controller == controllers::ControllerKind::kFdoacm && r.dhat == controllers::DisturbanceEstimate::kObserver) {
       t2_run = &r;
       break;
     }
-  config::RunSpec synth2;
+  controllers::RunSpec synth2;
   if (!t2_run) {
     synth2.controller = controllers::ControllerKind::kFdoacm;
     synth2.dhat = controllers::DisturbanceEstimate::kObserver;
@@ -467,17 +412,17 @@ CertifyResult certify(const config::Config& cfg, const CertifyOptions& opts) {
                                          g4(vartheta[j]), jn),
                         R"(|\dot d_j|\le\vartheta_j)"});
     }
-    const proofs::T2Channel c{loop2.fdo.A1[j], loop2.fdo.A2[j], loop2.fdo.k[j], vartheta[j]};
+    const T2Channel c{loop2.fdo.A1[j], loop2.fdo.A2[j], loop2.fdo.k[j], vartheta[j]};
     const double p11_max = s.p11_max_factor * c.a1 * c.a1;
-    const proofs::T2Printed pr = proofs::t2_analyse_printed(c, s.p11_min, p11_max);
-    const proofs::Sym2 P = proofs::t2_P(c.a1, pr.P11);
+    const T2Printed pr = t2_analyse_printed(c, s.p11_min, p11_max);
+    const Sym2 P = t2_P(c.a1, pr.P11);
     const std::string variant = sqrt_variant ? "; NOTE observer.sqrt_in_dhat is on: (32)–(33) are not its error "
                                                "system, these rows are for the printed (31)" : "";
     checks.push_back({"T2.P", ch, "printed", P.lambda_min(), P.lambda_min(), P.positive_definite(), false,
                       "Theorem 2, eq. (35)",
                       fmt::format("P11 = {} (best for Π), 2P11 − a1² = {}", g4(pr.P11), g4(2 * pr.P11 - c.a1 * c.a1)),
                       R"(P=\begin{bmatrix}P_{11}&-a_1\\-a_1&2\end{bmatrix}\succ0\iff 2P_{11}>a_1^2)"});
-    const double inf_eig = proofs::t2_min_eig_on(c, pr.P11, 0.0, 1.0, false);
+    const double inf_eig = t2_min_eig_on(c, pr.P11, 0.0, 1.0, false);
     Check pi{"T2.Pi", ch, "printed", inf_eig, inf_eig, pr.holds_on_all && inf_eig > 0, false, "Theorem 2, eq. (34)", "",
              R"(\Pi(r)\succ0\ \ \forall r\in(0,1),\ r=\tanh(k|z_1|))"};
     if (pr.r.empty)
@@ -491,7 +436,7 @@ CertifyResult certify(const config::Config& cfg, const CertifyOptions& opts) {
     checks.push_back(pi);
 
     // sound replacement
-    const proofs::T2Sound so = proofs::t2_optimise_sound(c, s.p11_min, p11_max);
+    const T2Sound so = t2_optimise_sound(c, s.p11_min, p11_max);
     const std::string ref2 = "Theorem 2, sound replacement of (34)/(44) (docs/proofs/theorem2.md)";
 
     // simulated observer error V(t) per segment
@@ -507,14 +452,14 @@ CertifyResult certify(const config::Config& cfg, const CertifyOptions& opts) {
           if (r.t >= cuts[k] && r.t < cuts[k + 1] && (k == 0 || r.t > cuts[k])) seg.push_back(r);
         if (seg.size() < 2) continue;
         const auto [z1, z2] = z_of(seg.front());
-        const double tin = proofs::time_in_for_good(
+        const double tin = time_in_for_good(
             seg,
             [&](const Record& r) {
               const auto [a, b] = z_of(r);
-              return proofs::t2_V(c.a1, P11, a, b);
+              return t2_V(c.a1, P11, a, b);
             },
             level);
-        out.push_back({proofs::t2_V(c.a1, P11, z1, z2), seg.front().t, seg.back().t, tin - seg.front().t});
+        out.push_back({t2_V(c.a1, P11, z1, z2), seg.front().t, seg.back().t, tin - seg.front().t});
       }
       return out;
     };
@@ -563,26 +508,26 @@ CertifyResult certify(const config::Config& cfg, const CertifyOptions& opts) {
                t2_note;
       return r;
     };
-    const double level_for_printed = so.ok || so.V_b > 0 ? proofs::t2_V(c.a1, pr.P11, 0, so.z2_bound) : kNaN;
+    const double level_for_printed = so.ok || so.V_b > 0 ? t2_V(c.a1, pr.P11, 0, so.z2_bound) : kNaN;
     // printed (45), derived and printed forms, with the most favourable λmin(Π(r_ref))
     const std::string prem = pr.r.empty ? std::string("Π is positive definite for no r ∈ (0, 1)")
                                         : fmt::format("Π ≻ 0 fails for r < {}", g4(pr.r.lo));
     checks.push_back(time_row(
         "T2.time_bound", "printed", "Theorem 2, eq. (45) (derived form, λmin(P)^{1/2})", pr.holds_on_all, prem, pr.P11,
         level_for_printed,
-        [&](double V0) { return proofs::t2_time_bound(c.a1, pr.P11, pr.pi_ref, V0, false); },
+        [&](double V0) { return t2_time_bound(c.a1, pr.P11, pr.pi_ref, V0, false); },
         R"(T\le\frac{2\lambda_{\max}(P)}{\lambda_{\min}(\Pi)\lambda_{\min}(P)^{1/2}}V_{FDO}(0)^{1/2})"));
     checks.back().note = fmt::format("λmin(Π) = {} at r = {}; ", g4(pr.pi_ref), g4(pr.r_ref)) + checks.back().note;
     checks.push_back(time_row(
         "T2.time_bound_printed_eq", "printed", "Theorem 2, eq. (45) as printed (λmin(P))", pr.holds_on_all, prem,
         pr.P11, level_for_printed,
-        [&](double V0) { return proofs::t2_time_bound(c.a1, pr.P11, pr.pi_ref, V0, true); },
+        [&](double V0) { return t2_time_bound(c.a1, pr.P11, pr.pi_ref, V0, true); },
         R"(T\le\frac{2\lambda_{\max}(P)}{\lambda_{\min}(\Pi)\lambda_{\min}(P)}V_{FDO}(0)^{1/2})"));
 
     // direct check of (44) with the printed constant (derived form)
     {
       const double gam = pr.pi_ref * std::sqrt(P.lambda_min()) / P.lambda_max();
-      proofs::Box box;
+      Box box;
       box.names = {"z1", "z2", "d_dot"};
       box.lo = {-s.box_z1, -s.box_z2, -c.vartheta};
       box.hi = {s.box_z1, s.box_z2, c.vartheta};
@@ -590,11 +535,11 @@ CertifyResult certify(const config::Config& cfg, const CertifyOptions& opts) {
       const double P11 = pr.P11;
       const auto f = [&](const std::vector<double>& y) {
         const double z1 = nonzero(y[0]);
-        return proofs::t2_Vdot(c, P11, z1, y[1], y[2]) + gam * std::sqrt(std::max(0.0, proofs::t2_V(c.a1, P11, z1, y[1])));
+        return t2_Vdot(c, P11, z1, y[1], y[2]) + gam * std::sqrt(std::max(0.0, t2_V(c.a1, P11, z1, y[1])));
       };
-      proofs::DirectCheckParams dp = s.direct;
+      DirectCheckParams dp = s.direct;
       dp.seed = s.direct.seed + 7000u + static_cast<unsigned>(j);
-      const auto r = proofs::maximise_violation(f, box, dp);
+      const auto r = maximise_violation(f, box, dp);
       checks.push_back(direct_row("T2.direct", ch, "printed", "Theorem 2, eq. (44)", r, box,
                                   fmt::format("V̇_FDO on (32)–(33), |ḋ| <= ϑ, γ = λmin(Π(r_ref))λmin(P)^{{1/2}}/λmax(P) = {}{}",
                                               g4(gam), gam > 0 ? "" : " (Π ≻ 0 nowhere: the weakest form V̇ <= 0 is checked)"),
@@ -602,7 +547,7 @@ CertifyResult certify(const config::Config& cfg, const CertifyOptions& opts) {
     }
 
     // sound rows
-    const proofs::Sym2 Ps = proofs::t2_P(c.a1, so.P11);
+    const Sym2 Ps = t2_P(c.a1, so.P11);
     checks.push_back({"T2s.P", ch, "sound", Ps.lambda_min(), Ps.lambda_min(), Ps.positive_definite() && so.P11 > 0,
                       false, ref2, fmt::format("P11 = {}", g4(so.P11)),
                       R"(2P_{11}>a_1^2)"});
@@ -621,7 +566,7 @@ CertifyResult certify(const config::Config& cfg, const CertifyOptions& opts) {
                       R"(V_b=\lambda_{\max}(P)\,\delta(1+\rho^2),\ |z_2|\le\sqrt{V_b/\lambda_{\min}(P)})"});
     checks.push_back(time_row(
         "T2s.time_bound", "sound", ref2, so.pi0 > 0, so.why, so.P11, so.V_b,
-        [&](double V0) { return proofs::t2_sound_time(so, V0); },
+        [&](double V0) { return t2_sound_time(so, V0); },
         R"(T_s=\tfrac{2}{\gamma}(V_0^{1/2}-V_b^{1/2})\ \text{to reach}\ V\le V_b)"));
     // the same bound from a non-trivial start (the runs above start inside V <= V_b)
     {
@@ -631,7 +576,7 @@ CertifyResult certify(const config::Config& cfg, const CertifyOptions& opts) {
         r.note = "not run: no sound constant (" + so.why + ")";
       } else {
         const double V0 = s.t2_start_factor * so.V_b, z2_0 = std::sqrt(V0 / 2);  // z1 = 0: V = 2 z2²
-        const double T = proofs::t2_sound_time(so, V0);
+        const double T = t2_sound_time(so, V0);
         const double t_sim_max = std::min(T, 20.0);
         double worst = -1;
         std::string per;
@@ -639,7 +584,7 @@ CertifyResult certify(const config::Config& cfg, const CertifyOptions& opts) {
         std::vector<double> rates{0.0};
         if (c.vartheta > 0) rates.insert(rates.end(), {c.vartheta, -c.vartheta});
         for (double dd : rates) {
-          const double te = proofs::t2_simulated_entry(c, so.P11, 0.0, z2_0, dd, so.V_b, t_sim_max, 1e-5);
+          const double te = t2_simulated_entry(c, so.P11, 0.0, z2_0, dd, so.V_b, t_sim_max, 1e-5);
           per += fmt::format("{}ḋ = {}: {} s", per.empty() ? "" : ", ", g4(dd), g4(te));
           if (std::isnan(te)) entered_all = false;
           else worst = std::max(worst, te);
@@ -663,22 +608,22 @@ CertifyResult certify(const config::Config& cfg, const CertifyOptions& opts) {
       checks.push_back(r);
     }
     {
-      proofs::Box box;
+      Box box;
       box.names = {"z1", "z2", "d_dot"};
       box.lo = {-s.box_z1, -s.box_z2, -c.vartheta};
       box.hi = {s.box_z1, s.box_z2, c.vartheta};
       box.log_scale = {true, false, false};
       const auto f = [&](const std::vector<double>& y) {
         const double z1 = nonzero(y[0]);
-        return proofs::t2_Vdot(c, so.P11, z1, y[1], y[2]) +
-               so.gamma * std::sqrt(std::max(0.0, proofs::t2_V(c.a1, so.P11, z1, y[1])));
+        return t2_Vdot(c, so.P11, z1, y[1], y[2]) +
+               so.gamma * std::sqrt(std::max(0.0, t2_V(c.a1, so.P11, z1, y[1])));
       };
       // outside the reached level set: V >= V_b
-      const auto g0 = [&](const std::vector<double>& y) { return proofs::t2_V(c.a1, so.P11, nonzero(y[0]), y[1]) - so.V_b; };
+      const auto g0 = [&](const std::vector<double>& y) { return t2_V(c.a1, so.P11, nonzero(y[0]), y[1]) - so.V_b; };
       if (so.pi0 > 0) {
-        proofs::DirectCheckParams dp = s.direct;
+        DirectCheckParams dp = s.direct;
         dp.seed = s.direct.seed + 9000u + static_cast<unsigned>(j);
-        const auto r = proofs::maximise_violation(f, box, dp, g0);
+        const auto r = maximise_violation(f, box, dp, g0);
         checks.push_back(direct_row("T2s.direct", ch, "sound", ref2, r, box,
                                     fmt::format("V̇_FDO on (32)–(33) where V >= V_b = {}, γ = {}", g4(so.V_b), g4(so.gamma)),
                                     R"(\max_{\text{box},\,V\ge V_b}\dot V_{FDO}+\gamma V_{FDO}^{1/2}\le0)"));
@@ -693,15 +638,15 @@ CertifyResult certify(const config::Config& cfg, const CertifyOptions& opts) {
   for (const Check& c : checks)
     if (std::find(known.begin(), known.end(), c.id) == known.end())
       throw std::logic_error("certify: check id " + c.id + " missing from known_check_ids()");
-  proofs::apply_policy(checks, s.policy);
+  apply_policy(checks, s.policy);
   CertifyResult out;
   out.checks = checks;
-  out.certified = proofs::certified(checks);
+  out.certified = certified(checks);
   for (const Check& c : checks)
     if (c.required && (!c.holds || c.vacuous))
       out.failed_summary += fmt::format("{}{}[{}]{}", out.failed_summary.empty() ? "" : ", ", c.id, c.channel,
                                         c.vacuous ? " (vacuous)" : "");
-  out.json = reports::certificate_json(cfg.path, cfg.sha256, checks, s.policy);
+  out.policy = s.policy;
   return out;
 }
 
@@ -713,6 +658,4 @@ std::vector<std::string> known_check_ids() {
           "T2s.residual",   "T2s.time_bound", "T2s.time_bound_z0", "T2s.direct"};
 }
 
-nlohmann::json certify_config(const config::Config& cfg, const CertifyOptions& opts) { return certify(cfg, opts).json; }
-
-}  // namespace quadcert::apps
+}  // namespace quadcert::proofs

@@ -6,8 +6,8 @@
 #include <fstream>
 #include <sstream>
 
-#include "apps/config.h"
-#include "apps/yaml_reader.h"
+#include "configs/config.h"
+#include "configs/yaml_reader.h"
 
 namespace quadcert::config {
 namespace {

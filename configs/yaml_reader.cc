@@ -1,4 +1,4 @@
-#include "apps/yaml_reader.h"
+#include "configs/yaml_reader.h"
 
 #include <algorithm>
 #include <charconv>

@@ -1,4 +1,4 @@
-#include "apps/config.h"
+#include "configs/config.h"
 
 #include <openssl/evp.h>
 
@@ -9,6 +9,7 @@
 #include <fstream>
 #include <sstream>
 
+#include "configs/certify_section.h"
 #include "model/validate.h"
 
 namespace quadcert::config {
@@ -203,29 +204,6 @@ std::string sha256_hex(const std::string& bytes) {
   return out;
 }
 
-controllers::ClosedLoopParams Config::loop_for(const RunSpec& r) const {
-  controllers::ClosedLoopParams p = loop;
-  p.controller = r.controller;
-  p.dhat = r.dhat;
-  return p;
-}
-
-controllers::SimulationParams Config::simulation_for(const RunSpec& r) const {
-  controllers::SimulationParams s = simulation;
-  if (r.integrator) s.integrator = *r.integrator;
-  return s;
-}
-
-const RunSpec& Config::run(const std::string& name) const {
-  if (name.empty()) return runs.front();
-  std::string names;
-  for (const RunSpec& r : runs) {
-    if (controllers::to_string(r.controller) == name) return r;
-    names += (names.empty() ? "" : ", ") + std::string(controllers::to_string(r.controller));
-  }
-  throw InputError("--controller", name, "is not a run of this parameter file (runs: " + names + ")");
-}
-
 namespace {
 
 // Is `f` the field `g`, a part of it ("g.x", "g[0]") or a field containing it?
@@ -359,7 +337,13 @@ Config parse_config(const std::string& text, const std::string& source) {
     } else {
       root.allow("fig3");
     }
-    c.certify = root.raw("certify");
+    if (const YAML::Node cn = root.raw("certify"); cn.IsDefined() && !cn.IsNull()) {
+      try {
+        c.certify = read_certify(cn, source);
+      } catch (const InputError& e) {
+        for (const Problem& p : e.problems()) r.add(p);
+      }
+    }
     c.worst_case = root.raw("worst_case");
     root.allow("report");
     root.finish();
@@ -414,6 +398,14 @@ Config parse_config(const std::string& text, const std::string& source) {
   c.loop.controller = c.runs.front().controller;
   c.loop.dhat = c.runs.front().dhat;
   return c;
+}
+
+void require_attitude_loop(const Config& cfg, const std::string& command) {
+  if (cfg.fig3)
+    throw InputError("fig3", cfg.name,
+                     command + " works on the attitude loop; this file configures the Fig. 3 scalar "
+                     "observer comparison (its attitude sections are not used): use paper_s1.yaml or "
+                     "paper_s2.yaml");
 }
 
 Config load_config(const std::string& path) {

@@ -1,8 +1,7 @@
-// The library entry point of `quadcert certify` (also called by `quadcert reproduce`): reads the
-// `certify:` section of a parameter file, runs every check of proofs_numeric/ on the configured
-// gains, and returns the certificate (rows + certificate.json content).
-//
-// certificate.json:
+// Certification of a scenario's gains (`quadcert certify`, `quadcert reproduce`, the Python
+// module): runs every check of proofs_numeric/ on the configured gains and returns the
+// certificate rows. configs/certify_section.h reads these settings from a parameter file;
+// reports/certificate_json.h writes the rows as certificate.json:
 //   {"config", "config_sha256", "version", "certified", "policy": [...],
 //    "checks": [{"id", "channel", "form", "value", "margin", "holds", "required", "ref", "note",
 //                "latex"}, ...]}
@@ -10,21 +9,20 @@
 // channel-coupled sound forms of Theorem 1 (one Lyapunov function for all three channels).
 #pragma once
 
-#include <nlohmann/json.hpp>
 #include <optional>
 #include <string>
 #include <vector>
 
-#include "apps/config.h"
+#include "controllers/scenario.h"
 #include "proofs_numeric/certificate.h"
 #include "proofs_numeric/direct_check.h"
 #include "proofs_numeric/theorem1.h"
 
-namespace quadcert::apps {
+namespace quadcert::proofs {
 
 /// The `certify:` section of the parameter file (every field optional).
-struct CertifySettings {
-  proofs::Policy policy;  ///< `require:` list (default: ["sound"])
+struct CertifyParams {
+  Policy policy;  ///< `require:` list (default: ["sound"])
   std::string run;        ///< controller whose trajectory gives Δ for Theorem 1 (default: first with λ)
   double d31 = 1.0;       ///< d31 of the printed form (Lemma 3), 1
   double d32 = 1.0;       ///< d32 of the printed form, 1
@@ -46,12 +44,9 @@ struct CertifySettings {
   double t2_start_factor = 4.0;
   double box_z1 = 0.5;       ///< |z1| <= box_z1 in the T2 direct check, rad/s
   double box_z2 = 50.0;      ///< |z2| <= box_z2, rad/s²
-  proofs::DirectCheckParams direct;  ///< samples, starts, seed, max_iter, tolerance
+  DirectCheckParams direct;  ///< samples, starts, seed, max_iter, tolerance
   Problems validate(const std::string& prefix = "certify") const;
 };
-
-/// Parses `node` (the raw `certify:` section; null: defaults). Throws InputError with every problem.
-CertifySettings parse_certify_settings(const YAML::Node& node, const std::string& source);
 
 struct CertifyOptions {
   /// --require: replaces the policy of the file when set.
@@ -61,20 +56,19 @@ struct CertifyOptions {
 };
 
 struct CertifyResult {
-  std::vector<proofs::Check> checks;
+  std::vector<Check> checks;
   bool certified = false;
   std::string failed_summary;  ///< "T2s.direct[p] …" of the required checks that fail
-  nlohmann::json json;         ///< the certificate.json content
+  Policy policy;               ///< the policy applied (the file's or --require)
 };
 
-/// Runs every check. Throws InputError (bad certify section, --require naming no check) and
-/// NumericalError (a simulation failed, Ipopt could not run).
-CertifyResult certify(const config::Config& cfg, const CertifyOptions& opts);
+/// Runs every check on the scenario's gains. Throws InputError (invalid params, a policy token
+/// naming no check, certify.run naming no run) and NumericalError (a simulation failed, Ipopt could
+/// not run).
+CertifyResult certify(const controllers::Scenario& scenario, const CertifyParams& params,
+                      const CertifyOptions& opts = {});
 
 /// Every check id certify can emit (a --require token must match one of them).
 std::vector<std::string> known_check_ids();
 
-/// The certificate.json content alone (what `quadcert reproduce` embeds).
-nlohmann::json certify_config(const config::Config& cfg, const CertifyOptions& opts);
-
-}  // namespace quadcert::apps
+}  // namespace quadcert::proofs

@@ -1,0 +1,47 @@
+// The parameter file (YAML) shared by every subcommand: one scenario with its runs.
+// See configs/paper_s2.yaml for a commented example of every section.
+#pragma once
+
+#include <yaml-cpp/yaml.h>
+
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "analysis/metrics.h"
+#include "configs/yaml_reader.h"
+#include "controllers/homogeneous_observer.h"
+#include "controllers/scenario.h"
+#include "proofs_numeric/certify.h"
+
+namespace quadcert::config {
+
+using controllers::RunSpec;
+
+/// A parameter file, loaded and validated: the scenario it configures plus its provenance and
+/// the settings of each analysis.
+struct Config : controllers::Scenario {
+  std::string path;     ///< where it was read from
+  std::string text;     ///< the file's bytes
+  std::string sha256;   ///< hex SHA-256 of `text`
+  std::string name;     ///< short scenario name, e.g. "paper_s2"
+  std::string title;    ///< one-line description
+  analysis::MetricsParams metrics;
+  std::optional<controllers::ScalarExampleParams> fig3;  ///< the Fig. 3 scalar comparison
+  proofs::CertifyParams certify;  ///< the `certify:` section (defaults when absent)
+  YAML::Node worst_case;  ///< raw `worst_case:` section (parsed by the worst-case command)
+};
+
+/// Parses and validates `text`. Throws InputError carrying every problem found (with lines).
+Config parse_config(const std::string& text, const std::string& source);
+/// Reads `path` and parses it. Throws InputError when it cannot be read.
+Config load_config(const std::string& path);
+
+/// Throws InputError when `cfg` does not configure the attitude loop (a Fig.-3 file) — the
+/// theorems and analyses of `command` apply to the attitude loop only.
+void require_attitude_loop(const Config& cfg, const std::string& command);
+
+/// Hex SHA-256 of `bytes` (OpenSSL).
+std::string sha256_hex(const std::string& bytes);
+
+}  // namespace quadcert::config
