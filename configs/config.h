@@ -29,6 +29,11 @@ struct Config : controllers::Scenario {
   analysis::MetricsParams metrics;
   std::optional<controllers::ScalarExampleParams> fig3;  ///< the Fig. 3 scalar comparison
   proofs::CertifyParams certify;  ///< the `certify:` section (defaults when absent)
+  /// Every default the loader applied, as "field = value" (numerical settings only: what is being
+  /// certified — plant, controller, observer, initial state, disturbance — must be in the file).
+  std::vector<std::string> defaults_applied;
+  /// Plausibility warnings (not errors): field, value and the rule of thumb it breaks.
+  Problems warnings;
   YAML::Node worst_case;  ///< raw `worst_case:` section (parsed by the worst-case command)
 };
 

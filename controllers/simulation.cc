@@ -116,7 +116,37 @@ Record record_at(const ClosedLoopParams& p, const model::Disturbance& dist, doub
   return r;
 }
 
-SimulationResult simulate(const ClosedLoopParams& p, const SimulationParams& s) {
+namespace {
+
+// The dense output of one step, seen through StepView.
+template <class StateAt>
+class DenseStep final : public StepView {
+ public:
+  DenseStep(const ClosedLoopParams& p, const model::Disturbance& dist, const ClosedLoopSystem& sys, StateAt& at)
+      : p_(p), dist_(dist), sys_(sys), at_(at) {}
+  const State& state(double t) const override { return at_(t); }
+  Record record(double t) const override {
+    const State& xs = at_(t);
+    if (!p_.sampled.enabled) return record_at(p_, dist_, t, sys_.hint(), xs);
+    Record r{};
+    r.t = t;
+    r.x1d = model::evaluate(p_.reference, t).x1d;
+    r.d = dist_.value(t, sys_.hint());
+    fill_state_fields(r, xs);
+    fill_signal_fields(r, sys_.held());
+    return r;
+  }
+
+ private:
+  const ClosedLoopParams& p_;
+  const model::Disturbance& dist_;
+  const ClosedLoopSystem& sys_;
+  StateAt& at_;
+};
+
+}  // namespace
+
+SimulationResult simulate(const ClosedLoopParams& p, const SimulationParams& s, StepObserver* observer) {
   Problems problems = p.validate();
   const Problems more = s.validate();
   problems.insert(problems.end(), more.begin(), more.end());
@@ -152,6 +182,13 @@ SimulationResult simulate(const ClosedLoopParams& p, const SimulationParams& s) 
   State x = initial_state(p, s.t0);
   res.t_end = s.t0;
   try {
+    auto on_step = [&](double ta, double tb, auto&& state_at) {
+      if (!observer) return;
+      DenseStep<std::remove_reference_t<decltype(state_at)>> view(p, dist, sys, state_at);
+      view.ta = ta;
+      view.tb = tb;
+      observer->on_step(view);
+    };
     res.stats = model::integrate(sys, x, s.t0, t1, breaks, outputs, s.integrator, [&](double t, const State& xs) {
       if (p.sampled.enabled) {
         Record r{};
@@ -165,7 +202,7 @@ SimulationResult simulate(const ClosedLoopParams& p, const SimulationParams& s) 
         res.records.push_back(record_at(p, dist, t, sys.hint(), xs));
       }
       res.t_end = t;
-    });
+    }, on_step);
     res.t_end = t1;
     res.final_state = x;
   } catch (const NumericalError& e) {

@@ -44,10 +44,34 @@ struct SimulationResult {
   model::IntegrationStats stats;
 };
 
+/// One accepted integrator step [ta, tb] of a simulation, with the integrator's own dense output
+/// on it (DoPri5's continuous extension, RK4's cubic Hermite). A StepObserver sees every step, so
+/// peaks, integrals and threshold crossings are computed at full rate, not on the output grid.
+class StepView {
+ public:
+  double ta = 0.0, tb = 0.0;  ///< the step, s (ta == tb for the initial point)
+  /// Every signal at t ∈ [ta, tb] (in sampled-data mode: with the torque held since the last sample).
+  virtual Record record(double t) const = 0;
+  /// The state at t ∈ [ta, tb].
+  virtual const State& state(double t) const = 0;
+
+ protected:
+  ~StepView() = default;
+};
+
+/// Receives every step of a simulation (first the initial point, with ta == tb == t0). Called on
+/// the simulating thread; it must not throw.
+class StepObserver {
+ public:
+  virtual ~StepObserver() = default;
+  virtual void on_step(const StepView& step) = 0;
+};
+
 /// Runs the closed loop `p`. Never throws for numerical trouble: a non-finite state, the Euler
 /// singularity or a step-size underflow end the run with ok = false and a message naming the time
-/// and the variable. Throws InputError when `p` or `s` is invalid.
-SimulationResult simulate(const ClosedLoopParams& p, const SimulationParams& s);
+/// and the variable. Throws InputError when `p` or `s` is invalid. `observer` (optional) sees every
+/// integrator step.
+SimulationResult simulate(const ClosedLoopParams& p, const SimulationParams& s, StepObserver* observer = nullptr);
 
 /// The signals of `p` at (t, x) for continuous control, as a Record.
 Record record_at(const ClosedLoopParams& p, const model::Disturbance& dist, double t, double piece_hint,

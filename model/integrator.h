@@ -70,6 +70,16 @@ IntegrationStats integrate(System& sys, typename System::State& x, double t0, do
                            const std::vector<double>& breakpoints,
                            const std::vector<double>& output_times, const IntegratorParams& p,
                            Emit&& emit);
+/// The same, and `on_step(ta, tb, state_at)` after every accepted step [ta, tb], where
+/// `state_at(t)` (t in [ta, tb]) is the integrator's own dense output on that step (first called
+/// once with ta == tb == t0 for the initial point, after at_breakpoint(t0)) — DoPri5's
+/// continuous extension (4th order), RK4's cubic Hermite (O(h^4)) — so that peaks, integrals
+/// and threshold crossings can be computed at full rate, independent of `output_times`.
+template <class System, class Emit, class OnStep>
+IntegrationStats integrate(System& sys, typename System::State& x, double t0, double t1,
+                           const std::vector<double>& breakpoints,
+                           const std::vector<double>& output_times, const IntegratorParams& p,
+                           Emit&& emit, OnStep&& on_step);
 
 // ---------------------------------------------------------------------------------------------
 namespace detail {
@@ -137,6 +147,15 @@ IntegrationStats integrate(System& sys, typename System::State& x, double t0, do
                            const std::vector<double>& breakpoints,
                            const std::vector<double>& output_times, const IntegratorParams& p,
                            Emit&& emit) {
+  return integrate(sys, x, t0, t1, breakpoints, output_times, p, std::forward<Emit>(emit),
+                   [](double, double, auto&&) {});
+}
+
+template <class System, class Emit, class OnStep>
+IntegrationStats integrate(System& sys, typename System::State& x, double t0, double t1,
+                           const std::vector<double>& breakpoints,
+                           const std::vector<double>& output_times, const IntegratorParams& p,
+                           Emit&& emit, OnStep&& on_step) {
   namespace odeint = boost::numeric::odeint;
   using State = typename System::State;
   IntegrationStats stats;
@@ -160,6 +179,7 @@ IntegrationStats integrate(System& sys, typename System::State& x, double t0, do
 
   sys.at_breakpoint(t0, x);
   detail::check_state(sys, t0, x);
+  on_step(t0, t0, [&](double) -> const State& { return x; });  // the initial point
   const double tiny = 1e-14 * std::max(1.0, std::abs(t1));
 
   if (p.kind == IntegratorKind::kDopri5) {
@@ -190,6 +210,7 @@ IntegrationStats integrate(System& sys, typename System::State& x, double t0, do
         ++stats.steps;
         const double tc = dense.current_time();
         detail::check_state(sys, tc, dense.current_state());
+        on_step(dense.previous_time(), tc, [&](double t) -> const State& { dense.calc_state(t, xi); return xi; });
         if (stats.steps > p.max_steps)
           throw NumericalError("integrator exceeded max_steps = " + std::to_string(p.max_steps) +
                                    " at t = " + format_value(tc) + " s (stiff or chattering dynamics?)",
@@ -232,14 +253,16 @@ IntegrationStats integrate(System& sys, typename System::State& x, double t0, do
           throw NumericalError("integrator exceeded max_steps = " + std::to_string(p.max_steps), tb);
         rhs(xn, f1, tb);
         // cubic Hermite between (ta, x, f0) and (tb, xn, f1): O(h^4), matching RK4
-        emit_upto(tb, i + 1 < n, [&](double t) -> const State& {
+        auto hermite = [&](double t) -> const State& {
           const double th = (t - ta) / h, th2 = th * th, th3 = th2 * th;
           const double h00 = 2 * th3 - 3 * th2 + 1, h10 = th3 - 2 * th2 + th;
           const double h01 = -2 * th3 + 3 * th2, h11 = th3 - th2;
           for (std::size_t j = 0; j < xh.size(); ++j)
             xh[j] = h00 * x[j] + h10 * h * f0[j] + h01 * xn[j] + h11 * h * f1[j];
           return xh;
-        });
+        };
+        on_step(ta, tb, hermite);
+        emit_upto(tb, i + 1 < n, hermite);
         x = xn;
         f0 = f1;
       }

@@ -1,4 +1,4 @@
-#include "apps/worst_case_config.h"
+#include "configs/worst_case_section.h"
 
 #include "model/validate.h"
 
