@@ -3,3 +3,7 @@ file(GLOB _pn CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cc)
 if(_pn)
   quadcert_library(NAME quadcert_proofs_numeric DEPS quadcert_controllers PRIVATE_DEPS PkgConfig::IPOPT fmt::fmt)
 endif()
+# interval.cc is the only file that includes CGAL (header-only CGAL/Interval_nt.h, in /usr/include):
+# its directed rounding needs -frounding-math so that GCC does not fold or reorder FP operations
+# across the rounding-mode switches (docs/proofs/prover.md).
+set_source_files_properties(${CMAKE_CURRENT_SOURCE_DIR}/interval.cc PROPERTIES COMPILE_OPTIONS -frounding-math)

@@ -1,0 +1,98 @@
+#include "proofs_numeric/comparison_bound.h"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <tuple>
+
+#include "proofs_numeric/lemmas.h"
+
+namespace quadcert::proofs {
+namespace {
+
+// ComparisonParams::rel_tol = 1e-4 bounds (upper − lower)/upper, and the exact value lies
+// between, so upper/exact − 1 <= 1e-4/(1 − 1e-4); 2e-4 leaves room for the rounding of the test.
+constexpr double kTight = 2e-4;
+
+// Known answer: v̇ = −a v + b (h2 = 0) from v0 reaches v_t > b/a at T = ln((v0 − b/a)/(v_t − b/a))/a.
+TEST(ComparisonBound, LinearOdeAgainstTheClosedForm) {
+  for (const auto& [a, b, v0, vt] : {std::tuple{2.0, 1.0, 10.0, 0.6}, std::tuple{0.5, 0.0, 3.0, 1e-3},
+                                    std::tuple{7.0, 3.0, 100.0, 3.0 / 7.0 + 1e-3}}) {
+    const ComparisonOde ode{a, 0.0, 0.5, b};
+    const ComparisonBound r = comparison_time(ode, v0, vt, {});
+    ASSERT_EQ(r.evidence, Evidence::kProved) << r.message;
+    const double exact = std::log((v0 - b / a) / (vt - b / a)) / a;
+    EXPECT_LE(r.time_lower, exact);
+    EXPECT_GE(r.time_upper, exact);
+    EXPECT_LT(r.time_upper / exact - 1, kTight) << r.message;
+    EXPECT_NEAR(r.v_eq, b / a, 1e-12 * std::max(1.0, b / a));
+  }
+}
+
+// Known answer: Δ = 0, v̇ = −h1 v − h2 v^ν reaches 0 at the Yu et al. 2005 time
+// ln((h1 V0^{1−ν} + h2)/h2)/(h1(1−ν)) (= lemma4_bound's Δ = 0 form, lemmas.h).
+TEST(ComparisonBound, FiniteTimeAgainstYu2005) {
+  for (const auto& [h1, h2, nu, V0] : {std::tuple{4.48, 1.86, 0.9806, 9.7}, std::tuple{1.0, 1.0, 0.5, 2.0},
+                                      std::tuple{0.1, 5.0, 0.2, 100.0}}) {
+    const ComparisonOde ode{h1, h2, nu, 0.0};
+    const ComparisonBound r = comparison_time(ode, V0, 0.0, {});
+    ASSERT_EQ(r.evidence, Evidence::kProved) << r.message;
+    const double yu = std::log((h1 * std::pow(V0, 1 - nu) + h2) / h2) / (h1 * (1 - nu));
+    EXPECT_LE(r.time_lower, yu);
+    EXPECT_GE(r.time_upper, yu);
+    EXPECT_LT(r.time_upper / yu - 1, kTight) << r.message;
+    const PracticalBound l4 = lemma4_bound(h1, h2, nu, 0.0, 0.5, V0);
+    EXPECT_NEAR(l4.time, yu, 1e-9 * yu);
+  }
+}
+
+// The comparison solution bounds the Lemma-4 time from below (Lemma 4 bounds the same ODE by
+// two cruder phases) and lies above an RK4 solution of the comparison ODE.
+TEST(ComparisonBound, BelowLemma4AndAboveTheOdeSolution) {
+  const ComparisonOde ode{4.48, 1.86, 0.9806, 2.0};
+  const double V0 = 9.7, theta = 0.5;
+  const PracticalBound l4 = lemma4_bound(ode.h1, ode.h2, ode.nu, ode.delta, theta, V0);
+  ASSERT_TRUE(l4.applicable);
+  const ComparisonBound r = comparison_time(ode, V0, l4.residual, {});
+  ASSERT_EQ(r.evidence, Evidence::kProved) << r.message;
+  EXPECT_LT(r.time_upper, l4.time);
+  // RK4 on the comparison ODE, h = 1e-5 s: the time it first reaches the target
+  double v = V0, t = 0;
+  const double h = 1e-5;
+  auto f = [&](double x) { return -ode.h1 * x - ode.h2 * std::pow(x, ode.nu) + ode.delta; };
+  while (v > l4.residual) {
+    const double k1 = f(v), k2 = f(v + 0.5 * h * k1), k3 = f(v + 0.5 * h * k2), k4 = f(v + h * k3);
+    v += h / 6 * (k1 + 2 * k2 + 2 * k3 + k4);
+    t += h;
+  }
+  EXPECT_GE(r.time_upper, t - h);
+  EXPECT_LE(r.time_lower, t);
+  EXPECT_LT(r.time_upper - (t - h), kTight * t + h);
+}
+
+TEST(ComparisonBound, NotApplicableBelowTheEquilibrium) {
+  const ComparisonOde ode{1.0, 0.0, 0.5, 2.0};  // v_eq = 2
+  EXPECT_EQ(comparison_time(ode, 10.0, 1.9, {}).evidence, Evidence::kUndecided);
+  EXPECT_EQ(comparison_time(ode, 10.0, 2.0, {}).evidence, Evidence::kUndecided);
+  EXPECT_EQ(comparison_time({1.0, 0.0, 0.5, 0.0}, 10.0, 0.0, {}).evidence, Evidence::kUndecided);  // e^{−t}: never 0
+  const ComparisonBound z = comparison_time(ode, 1.0, 3.0, {});
+  EXPECT_EQ(z.evidence, Evidence::kProved);
+  EXPECT_EQ(z.time_upper, 0.0);
+  EXPECT_THROW(comparison_time({-1.0, 0.0, 0.5, 0.0}, 1.0, 0.5, {}), InputError);
+  EXPECT_THROW(comparison_time({1.0, 1.0, 1.5, 0.0}, 1.0, 0.5, {}), InputError);
+}
+
+TEST(ComparisonBound, ExponentialPhase) {
+  const ComparisonOde ode{2.0, 1.0, 0.5, 1.0};
+  const double theta = 0.5;  // V_θ = Δ/((1−θ)h1) = 1
+  const ComparisonBound e = exponential_phase_time(ode, theta, 20.0, 1.0);
+  ASSERT_EQ(e.evidence, Evidence::kProved);
+  EXPECT_NEAR(e.time_upper, std::log(20.0) / (theta * 2.0), 1e-12);
+  EXPECT_GE(e.time_upper, std::log(20.0) / (theta * 2.0));
+  // it is a valid bound: at least the comparison time to the same level
+  EXPECT_GE(e.time_upper, comparison_time(ode, 20.0, 1.0, {}).time_upper);
+  EXPECT_EQ(exponential_phase_time(ode, theta, 20.0, 0.9).evidence, Evidence::kUndecided);
+}
+
+}  // namespace
+}  // namespace quadcert::proofs
