@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstdio>
 #include <tuple>
 
 #include "proofs_numeric/lemmas.h"
@@ -92,6 +93,32 @@ TEST(ComparisonBound, ExponentialPhase) {
   // it is a valid bound: at least the comparison time to the same level
   EXPECT_GE(e.time_upper, comparison_time(ode, 20.0, 1.0, {}).time_upper);
   EXPECT_EQ(exponential_phase_time(ode, theta, 20.0, 0.9).evidence, Evidence::kUndecided);
+}
+
+// The paper's Scenario 1 (configs/paper_s1.yaml): the sound Theorem-1 coefficients as certify
+// computes them (T1s.h1, T1s.h2, T1s.residual at commit b3e58e7: h1ˢ = 4.4831, h2ˢ = 1.8573,
+// Δ = 6.8272, θ = 0.5, v = 202/206, V0 = V(0) = 9.702; the simulated run enters V <= V_res =
+// 3.0457 at 0.041 s). Lemma 4 gives 20.67 s; the comparison solution must be far below it and
+// still above the simulated time (it bounds every trajectory, the simulated one included).
+TEST(ComparisonBound, Scenario1SoundTheorem1Coefficients) {
+  const double h1 = 4.483147602507993, h2 = 1.8573022753006192, theta = 0.5, V0 = 9.702;
+  const double delta = 3.045704474313529 * (1 - theta) * h1;  // V_res = Δ/((1−θ)h1)
+  const ComparisonOde ode{h1, h2, 202.0 / 206.0, delta};
+  const PracticalBound l4 = lemma4_bound(h1, h2, ode.nu, delta, theta, V0);
+  ASSERT_TRUE(l4.applicable);
+  EXPECT_NEAR(l4.residual, 3.045704474313529, 1e-9);
+  EXPECT_NEAR(l4.time, 20.669, 1e-3);
+  const ComparisonBound cmp = comparison_time(ode, V0, l4.residual, {});
+  ASSERT_EQ(cmp.evidence, Evidence::kProved) << cmp.message;
+  const ComparisonBound ex = exponential_phase_time(ode, theta, V0, l4.residual);
+  ASSERT_EQ(ex.evidence, Evidence::kProved) << ex.message;
+  const double t_sim = 0.041;
+  EXPECT_GT(cmp.time_upper, t_sim);
+  EXPECT_LT(cmp.time_upper, ex.time_upper);  // the exponential phase drops h2 V^v and θ
+  EXPECT_LT(cmp.time_upper, l4.time);
+  std::printf("[T1s S1] Lemma 4: %.4g s; exponential phase: %.4g s; comparison: [%.5g, %.5g] s; simulated %.3g s; "
+              "ratio comparison/simulated %.3g (Lemma 4: %.3g)\n",
+              l4.time, ex.time_upper, cmp.time_lower, cmp.time_upper, t_sim, cmp.time_upper / t_sim, l4.time / t_sim);
 }
 
 }  // namespace
