@@ -95,30 +95,39 @@ TEST(ComparisonBound, ExponentialPhase) {
   EXPECT_EQ(exponential_phase_time(ode, theta, 20.0, 0.9).evidence, Evidence::kUndecided);
 }
 
-// The paper's Scenario 1 (configs/paper_s1.yaml): the sound Theorem-1 coefficients as certify
-// computes them (T1s.h1, T1s.h2, T1s.residual at commit b3e58e7: h1ˢ = 4.4831, h2ˢ = 1.8573,
-// Δ = 6.8272, θ = 0.5, v = 202/206, V0 = V(0) = 9.702; the simulated run enters V <= V_res =
-// 3.0457 at 0.041 s). Lemma 4 gives 20.67 s; the comparison solution must be far below it and
-// still above the simulated time (it bounds every trajectory, the simulated one included).
-TEST(ComparisonBound, Scenario1SoundTheorem1Coefficients) {
-  const double h1 = 4.483147602507993, h2 = 1.8573022753006192, theta = 0.5, V0 = 9.702;
-  const double delta = 3.045704474313529 * (1 - theta) * h1;  // V_res = Δ/((1−θ)h1)
-  const ComparisonOde ode{h1, h2, 202.0 / 206.0, delta};
-  const PracticalBound l4 = lemma4_bound(h1, h2, ode.nu, delta, theta, V0);
-  ASSERT_TRUE(l4.applicable);
-  EXPECT_NEAR(l4.residual, 3.045704474313529, 1e-9);
-  EXPECT_NEAR(l4.time, 20.669, 1e-3);
-  const ComparisonBound cmp = comparison_time(ode, V0, l4.residual, {});
-  ASSERT_EQ(cmp.evidence, Evidence::kProved) << cmp.message;
-  const ComparisonBound ex = exponential_phase_time(ode, theta, V0, l4.residual);
-  ASSERT_EQ(ex.evidence, Evidence::kProved) << ex.message;
-  const double t_sim = 0.041;
-  EXPECT_GT(cmp.time_upper, t_sim);
-  EXPECT_LT(cmp.time_upper, ex.time_upper);  // the exponential phase drops h2 V^v and θ
-  EXPECT_LT(cmp.time_upper, l4.time);
-  std::printf("[T1s S1] Lemma 4: %.4g s; exponential phase: %.4g s; comparison: [%.5g, %.5g] s; simulated %.3g s; "
-              "ratio comparison/simulated %.3g (Lemma 4: %.3g)\n",
-              l4.time, ex.time_upper, cmp.time_lower, cmp.time_upper, t_sim, cmp.time_upper / t_sim, l4.time / t_sim);
+// The paper's scenarios: the sound Theorem-1 coefficients as certify computes them (rows T1s.h1,
+// T1s.h2, T1s.residual of configs/paper_s1.yaml and paper_s2.yaml at commit b3e58e7, θ = 0.5,
+// v = 202/206, V0 = V(0) = 9.702 in both; Δ = V_res(1−θ)h1 since V_res is Lemma 4's first
+// branch). The simulated runs enter V <= V_res at 0.041 s (S1) and 0.031 s (S2). Lemma 4 gives
+// 20.67 s and 16.80 s; the comparison solution must be far below it and still above the
+// simulated time (it bounds every trajectory with V(0) <= V0, the simulated one included).
+TEST(ComparisonBound, PaperScenariosSoundTheorem1Coefficients) {
+  struct Case {
+    const char* name;
+    double h1, h2, V_res, lemma4, t_sim;
+  };
+  for (const Case& k : {Case{"S1", 4.483147602507993, 1.8573022753006192, 3.045704474313529, 20.669, 0.041},
+                        Case{"S2", 6.206537128948299, 1.9731181188223275, 3.8460153411245326, 16.8015, 0.031}}) {
+    const double theta = 0.5, V0 = 9.702;
+    const ComparisonOde ode{k.h1, k.h2, 202.0 / 206.0, k.V_res * (1 - theta) * k.h1};
+    const PracticalBound l4 = lemma4_bound(k.h1, k.h2, ode.nu, ode.delta, theta, V0);
+    ASSERT_TRUE(l4.applicable);
+    EXPECT_NEAR(l4.residual, k.V_res, 1e-9);
+    EXPECT_NEAR(l4.time, k.lemma4, 1e-3);
+    const ComparisonBound cmp = comparison_time(ode, V0, l4.residual, {});
+    ASSERT_EQ(cmp.evidence, Evidence::kProved) << cmp.message;
+    // V_res = V_θ here: the enclosure of V_θ is a few ulps above it, so the phase is asked for
+    // V_res·(1 + 1e-9) (a target the rounding can confirm)
+    const ComparisonBound ex = exponential_phase_time(ode, theta, V0, l4.residual * (1 + 1e-9));
+    ASSERT_EQ(ex.evidence, Evidence::kProved) << ex.message;
+    EXPECT_GT(cmp.time_upper, k.t_sim);
+    EXPECT_LT(cmp.time_upper, ex.time_upper);  // the exponential phase drops h2 V^v and θ
+    EXPECT_LT(cmp.time_upper, l4.time);
+    std::printf("[T1s %s] Lemma 4: %.4g s; exponential phase: %.4g s; comparison: [%.5g, %.5g] s (%d pieces); "
+                "simulated %.3g s; ratio comparison/simulated %.3g (Lemma 4: %.3g)\n",
+                k.name, l4.time, ex.time_upper, cmp.time_lower, cmp.time_upper, cmp.pieces, k.t_sim,
+                cmp.time_upper / k.t_sim, l4.time / k.t_sim);
+  }
 }
 
 }  // namespace
