@@ -168,6 +168,17 @@ ComparisonBound comparison_time(const ComparisonOde& ode, double V0, double targ
   return out;
 }
 
+std::vector<EnvelopePoint> comparison_envelope(const ComparisonOde& ode, double V0, const std::vector<double>& levels,
+                                               const ComparisonParams& params) {
+  std::vector<EnvelopePoint> out;
+  for (double c : levels) {
+    if (!(c >= 0) || !std::isfinite(c)) continue;
+    const ComparisonBound b = comparison_time(ode, V0, c, params);
+    if (b.evidence == Evidence::kProved) out.push_back({b.time_upper, c});
+  }
+  return out;
+}
+
 ComparisonBound exponential_phase_time(const ComparisonOde& ode, double theta, double V0, double target) {
   Problems bad = ode.validate("comparison");
   if (!(theta > 0 && theta < 1)) bad.push_back({"comparison.theta", fmt::format("{}", theta), "must be in (0, 1)"});

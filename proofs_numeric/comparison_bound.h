@@ -27,6 +27,7 @@
 
 #include <string>
 #include <string_view>
+#include <vector>
 
 #include "model/errors.h"
 #include "proofs_numeric/box_prover.h"
@@ -62,6 +63,17 @@ struct ComparisonBound {
 
 /// The time for the comparison solution from V0 to reach `target` (validated upper and lower).
 ComparisonBound comparison_time(const ComparisonOde& ode, double V0, double target, const ComparisonParams& params);
+
+/// A guaranteed envelope of V(t) for plotting against the simulated V: for each level c in
+/// `levels` (each in [target-able range]: above v_eq, below V0) the pair (t_c, c) with
+/// t_c = comparison_time(ode, V0, c).time_upper, i.e. V(t) <= c for every t >= t_c. Levels that
+/// cannot be reached are left out.
+struct EnvelopePoint {
+  double t;      ///< s
+  double level;  ///< V's bound from t on
+};
+std::vector<EnvelopePoint> comparison_envelope(const ComparisonOde& ode, double V0, const std::vector<double>& levels,
+                                               const ComparisonParams& params);
 
 /// The exponential-phase bound ln(V0/target)/(θh1) (kUndecided when target < Δ/((1−θ)h1)).
 ComparisonBound exponential_phase_time(const ComparisonOde& ode, double theta, double V0, double target);

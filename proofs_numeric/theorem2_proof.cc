@@ -196,4 +196,17 @@ double t2_level_time(const T2LevelResult& r, double V0, double level) {
   return T.hi;
 }
 
+std::vector<T2EnvelopePoint> t2_level_envelope(const T2LevelResult& r, double V0) {
+  std::vector<T2EnvelopePoint> out;
+  if (r.slabs.empty() || !(V0 <= r.c_max)) return out;
+  out.push_back({0.0, V0});
+  for (const T2Slab& s : r.slabs)
+    if (s.c_lo < V0) out.push_back({t2_level_time(r, V0, s.c_lo), s.c_lo});
+  return out;
+}
+
+std::vector<double> t2_prover_point(double z1, double z2) {
+  return {std::sqrt(std::abs(z1)), z1 < 0 ? -z2 : z2};
+}
+
 }  // namespace quadcert::proofs

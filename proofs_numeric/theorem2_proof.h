@@ -73,4 +73,16 @@ T2LevelResult t2_level_set_bounds(const T2Channel& c, double P11, const T2LevelP
 /// Σ_k |[c_lo,k, c_hi,k] ∩ [level, V0]| / w_k, rounded upward (NaN if level < c_res or V0 > c_max).
 double t2_level_time(const T2LevelResult& r, double V0, double level);
 
+/// The guaranteed envelope of V_FDO(t) from V(0) = V0 (for plotting against the simulated V):
+/// the pairs (t2_level_time(r, V0, c), c) for the slab boundaries c in [c_res, V0], top first.
+struct T2EnvelopePoint {
+  double t;      ///< s
+  double level;  ///< V_FDO <= level for every t >= this time
+};
+std::vector<T2EnvelopePoint> t2_level_envelope(const T2LevelResult& r, double V0);
+
+/// A falsifier's point (z1, z2) (z1 ≠ 0) in the prover's coordinates (w, z2) of
+/// t2_prove_sound_decrease, using the symmetry (z1, z2) → (−z1, −z2): {|z1|^{1/2}, sign(z1) z2}.
+std::vector<double> t2_prover_point(double z1, double z2);
+
 }  // namespace quadcert::proofs

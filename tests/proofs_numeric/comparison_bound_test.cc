@@ -123,6 +123,10 @@ TEST(ComparisonBound, PaperScenariosSoundTheorem1Coefficients) {
     EXPECT_GT(cmp.time_upper, k.t_sim);
     EXPECT_LT(cmp.time_upper, ex.time_upper);  // the exponential phase drops h2 V^v and θ
     EXPECT_LT(cmp.time_upper, l4.time);
+    const auto env = comparison_envelope(ode, V0, {9.0, 6.0, 4.0, l4.residual, 0.1 * l4.residual}, {});
+    ASSERT_EQ(env.size(), 4u);  // 0.1·V_res is below the equilibrium (≈ 0.35·V_res): left out
+    for (std::size_t i = 1; i < env.size(); ++i) EXPECT_GT(env[i].t, env[i - 1].t);
+    EXPECT_EQ(env.back().t, cmp.time_upper);
     std::printf("[T1s %s] Lemma 4: %.4g s; exponential phase: %.4g s; comparison: [%.5g, %.5g] s (%d pieces); "
                 "simulated %.3g s; ratio comparison/simulated %.3g (Lemma 4: %.3g)\n",
                 k.name, l4.time, ex.time_upper, cmp.time_lower, cmp.time_upper, cmp.pieces, k.t_sim,

@@ -78,6 +78,13 @@ TEST(Theorem2Proof, SoundDecreaseProvedAndAPlantedRateRefuted) {
     EXPECT_GE(t2_V(c.a1, s.P11, z1, z2), wrong.V_b);
     const double vd = std::max(t2_Vdot(c, s.P11, z1, z2, c.vartheta), t2_Vdot(c, s.P11, z1, z2, -c.vartheta));
     EXPECT_GT(vd + wrong.gamma * std::sqrt(t2_V(c.a1, s.P11, z1, z2)), 0.0);
+    // the mirror point (−z1, −z2), as a falsifier would report it, mapped to the prover's
+    // coordinates, seeds the refutation at once
+    ProverParams seeded;
+    seeded.seeds = {t2_prover_point(-z1, -z2)};
+    const T2DecreaseProof qs = t2_prove_sound_decrease(c, wrong, 0.5, 50.0, seeded);
+    EXPECT_EQ(qs.prover.evidence, Evidence::kRefuted);
+    EXPECT_EQ(qs.prover.boxes, 0);
   }
 }
 
@@ -114,6 +121,15 @@ TEST(Theorem2Proof, LevelSetBoundsOnScenario2) {
       worst = std::max(worst, te);
     }
     EXPECT_LE(worst, r.time_bound);
+    // the envelope is monotone: later times, lower levels, ending at (time_bound, c_res)
+    const auto env = t2_level_envelope(r, V0);
+    ASSERT_GE(env.size(), 2u);
+    for (std::size_t k = 1; k < env.size(); ++k) {
+      EXPECT_GT(env[k].t, env[k - 1].t);
+      EXPECT_LT(env[k].level, env[k - 1].level);
+    }
+    EXPECT_EQ(env.back().level, r.c_res);
+    EXPECT_EQ(env.back().t, r.time_bound);
     const double t_old = t2_sound_time(s, V0);
     const double t_new_Vb = t2_level_time(r, V0, s.V_b);
     EXPECT_LT(t_new_Vb, t_old);
