@@ -20,6 +20,7 @@
 namespace quadcert::proofs {
 
 inline double sqr(double x) { return x * x; }
+inline double sign(double x) { return x > 0 ? 1.0 : (x < 0 ? -1.0 : 0.0); }
 
 /// V_FDO (35) at z1 = w² > 0 (completed-square form, fewer interval dependencies).
 template <class T>
@@ -38,6 +39,23 @@ T t2_Vdot_sup_w(const T2Channel& c, double P11, const T& w, const T& z2) {
   const T r = tanh(K * sqr(w));
   return A1 * r * w * (T(2.0) * A2 - P) + z2 * (P + (A1 * A1 - T(4.0) * A2) * r) - A1 * sqr(z2) / w +
          th * abs(T(4.0) * z2 - T(2.0) * A1 * w);
+}
+
+/// The gradient (d/dw, d/dz2) of t2_Vdot_sup_w (w > 0), r_w = 2kw(1 − r²):
+///   ∂_w = a1(2a2 − P11)(r + w r_w) + z2(a1² − 4a2) r_w + a1 z2²/w² − 2a1ϑσ,
+///   ∂_{z2} = P11 + (a1² − 4a2) r − 2a1 z2/w + 4ϑσ,      σ = sign(4z2 − 2a1w)
+/// (|·| is Lipschitz with Clarke gradient [−1, 1] at 0, which sign(Interval) encloses, so the
+/// mean-value form stays valid across the kink).
+template <class T>
+void t2_Vdot_sup_w_grad(const T2Channel& c, double P11, const T& w, const T& z2, T& d_w, T& d_z2) {
+  using std::tanh;
+  const T A1(c.a1), A2(c.a2), P(P11), K(c.k), th(c.vartheta);
+  const T r = tanh(K * sqr(w));
+  const T r_w = T(2.0) * K * w * (T(1.0) - sqr(r));
+  const T s = sign(T(4.0) * z2 - T(2.0) * A1 * w);
+  const T cx = A1 * A1 - T(4.0) * A2;
+  d_w = A1 * (T(2.0) * A2 - P) * (r + w * r_w) + z2 * cx * r_w + A1 * sqr(z2) / sqr(w) - T(2.0) * A1 * th * s;
+  d_z2 = P + cx * r - T(2.0) * A1 * z2 / w + T(4.0) * th * s;
 }
 
 }  // namespace quadcert::proofs

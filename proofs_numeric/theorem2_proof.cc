@@ -37,9 +37,13 @@ struct SlabBound {
   MaxResult m;
   bool proved() const { return !m.empty && m.upper < 0; }
 };
-SlabBound slab_bound(const T2Channel& c, double P11, double c_lo, double c_hi, const MaxParams& mp) {
+SlabBound slab_bound(const T2Channel& c, double P11, double c_lo, double c_hi, const MaxParams& mp, bool centred) {
   ProverProblem p;
   p.f = [&c, P11](std::span<const Interval> y) { return t2_Vdot_sup_w(c, P11, y[0], y[1]); };
+  if (centred)
+    p.gradient = [&c, P11](std::span<const Interval> y, std::span<Interval> g) {
+      t2_Vdot_sup_w_grad(c, P11, y[0], y[1], g[0], g[1]);
+    };
   p.constraints = {
       [&c, P11, c_lo](std::span<const Interval> y) { return Interval(c_lo) - t2_V_w(c.a1, P11, y[0], y[1]); },
       [&c, P11, c_hi](std::span<const Interval> y) { return t2_V_w(c.a1, P11, y[0], y[1]) - Interval(c_hi); }};
@@ -105,7 +109,7 @@ T2LevelResult t2_level_set_bounds(const T2Channel& c, double P11, const T2LevelP
   SlabBound first_fail;
   while (c_top > floor) {
     const double c_lo = std::max(floor, c_top * params.ratio);
-    const SlabBound b = slab_bound(c, P11, c_lo, c_top, params.max);
+    const SlabBound b = slab_bound(c, P11, c_lo, c_top, params.max, params.centred);
     out.boxes += b.m.boxes;
     if (!b.proved()) {
       failed_lo = c_lo;
@@ -121,7 +125,7 @@ T2LevelResult t2_level_set_bounds(const T2Channel& c, double P11, const T2LevelP
     bool have = false;
     for (int i = 0; i < params.refine_steps; ++i) {
       const double mid = std::sqrt(lo * hi);
-      const SlabBound b = slab_bound(c, P11, mid, c_top, params.max);
+      const SlabBound b = slab_bound(c, P11, mid, c_top, params.max, params.centred);
       out.boxes += b.m.boxes;
       if (b.proved()) {
         hi = mid;
@@ -152,8 +156,8 @@ T2LevelResult t2_level_set_bounds(const T2Channel& c, double P11, const T2LevelP
     const T2Slab whole = out.slabs[worst];
     const double mid = std::sqrt(whole.c_lo * whole.c_hi);
     if (!(mid > whole.c_lo && mid < whole.c_hi)) break;
-    const SlabBound lo = slab_bound(c, P11, whole.c_lo, mid, params.max);
-    const SlabBound hi = slab_bound(c, P11, mid, whole.c_hi, params.max);
+    const SlabBound lo = slab_bound(c, P11, whole.c_lo, mid, params.max, params.centred);
+    const SlabBound hi = slab_bound(c, P11, mid, whole.c_hi, params.max, params.centred);
     out.boxes += lo.m.boxes + hi.m.boxes;
     // keep the whole slab's bound where a half is not better (both are rigorous)
     const double ulo = lo.proved() ? std::min(lo.m.upper, whole.vdot_upper) : whole.vdot_upper;

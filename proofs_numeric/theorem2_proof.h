@@ -41,8 +41,9 @@ struct T2LevelParams {
   double ratio = 0.8;     ///< c_{k+1}/c_k of the geometric slabs, in (0, 1)
   double c_floor = 0.0;   ///< lowest level tried (0: c_max·1e-6), (rad/s²)²
   int refine_steps = 10;  ///< bisections of the lowest proved level, 1
-  int split_rounds = 16;  ///< times the slab with the largest ΔV_k/w_k is split in two, 1
-  MaxParams max{40000, 80, 0.0, 0.01};  ///< per-slab budget and tolerance of max V̇
+  int split_rounds = 24;  ///< times the slab with the largest ΔV_k/w_k is split in two, 1
+  MaxParams max{40000, 80, 0.0, 0.002};  ///< per-slab budget and tolerance of max V̇
+  bool centred = true;    ///< use the mean-value form with t2_Vdot_sup_w_grad (prover.md §3)
   Problems validate(std::string_view prefix) const;
 };
 

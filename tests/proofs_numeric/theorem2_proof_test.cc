@@ -40,6 +40,28 @@ TEST(Theorem2Field, TemplateMatchesTheChainRuleAndIsSymmetric) {
   }
 }
 
+// Central differences, h = 1e-6 relative: truncation O(h² f''') and round-off O(ε|f|/h) are both
+// below 1e-6 relative to the largest term (a1 z2²/w² for ∂_w, 2a1|z2|/w for ∂_z2).
+TEST(Theorem2Field, GradientMatchesFiniteDifferences) {
+  const T2Channel c{100, 300, 100, 6.28};
+  const double P11 = 7506;
+  std::mt19937_64 rng(5);
+  std::uniform_real_distribution<double> uw(0.005, 0.7), uz(-50, 50);
+  for (int i = 0; i < 2000; ++i) {
+    const double w = uw(rng), z2 = uz(rng);
+    if (std::abs(4 * z2 - 2 * c.a1 * w) < 1e-3) continue;  // the kink of |·|
+    double gw, gz;
+    t2_Vdot_sup_w_grad(c, P11, w, z2, gw, gz);
+    const double hw = 1e-6 * w, hz = 1e-6 * std::max(1.0, std::abs(z2));
+    const double fw = (t2_Vdot_sup_w(c, P11, w + hw, z2) - t2_Vdot_sup_w(c, P11, w - hw, z2)) / (2 * hw);
+    const double fz = (t2_Vdot_sup_w(c, P11, w, z2 + hz) - t2_Vdot_sup_w(c, P11, w, z2 - hz)) / (2 * hz);
+    const double sw = c.a1 * z2 * z2 / (w * w) + c.a1 * (P11 + 2 * c.a2) * (1 + 2 * c.k * w * w) + 1e4;
+    const double sz = 2 * c.a1 * std::abs(z2) / w + P11 + c.a1 * c.a1 + 4 * c.a2;
+    ASSERT_NEAR(gw, fw, 1e-6 * sw) << "w = " << w << ", z2 = " << z2;
+    ASSERT_NEAR(gz, fz, 1e-6 * sz) << "w = " << w << ", z2 = " << z2;
+  }
+}
+
 TEST(Theorem2Field, IntervalVersionEnclosesThePointValues) {
   const T2Channel c{100, 300, 100, 6.28};
   const double P11 = 7506;
