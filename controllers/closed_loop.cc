@@ -58,6 +58,16 @@ Problems SampledParams::validate(std::string_view prefix) const {
   return out;
 }
 
+Problems PlantPerturbation::validate(std::string_view prefix) const {
+  Problems out;
+  for (int j = 0; j < 3; ++j) {
+    check_range(out, index_field(join_field(prefix, "effectiveness"), j), effectiveness[j], 0.0, 1e3);
+    check_range(out, index_field(join_field(prefix, "inertia_factor"), j), inertia_factor[j], 1e-3, 1e3);
+  }
+  check_range(out, join_field(prefix, "input_delay"), input_delay, 0.0, 10.0);
+  return out;
+}
+
 Problems ClosedLoopParams::validate() const {
   Problems out;
   auto add = [&](Problems more) { out.insert(out.end(), more.begin(), more.end()); };
@@ -70,6 +80,10 @@ Problems ClosedLoopParams::validate() const {
   add(ccfntsm.validate("ccfntsm"));
   add(initial.validate("initial"));
   add(sampled.validate("simulation.sampled"));
+  add(perturbation.validate("perturbation"));
+  if (sampled.enabled && perturbation.input_delay > 0)
+    out.push_back({"perturbation.input_delay", format_value(perturbation.input_delay),
+                   "an input delay with sampled-data control is not supported (use one or the other)"});
   if (controller == ControllerKind::kFdoacm && dhat != DisturbanceEstimate::kObserver)
     out.push_back({"dhat", std::string(to_string(dhat)), "fdoacm uses its observer: dhat must be observer"});
   if (controller == ControllerKind::kCcfntsm && command_filter.enabled)

@@ -55,6 +55,22 @@ struct SampledParams {
   Problems validate(std::string_view prefix = "simulation.sampled") const;
 };
 
+/// Perturbations of the plant against the controller's model, for the robustness margins of
+/// ANALYSIS.md §E (issue 13). Default: none (the plant is the controller's model; bit-identical
+/// results). The controller (law, λ, observer) always uses plant.J and its own u1; only the plant
+/// part (7)–(8) sees the perturbation:
+///   \dot x_2 = B_{J_p}(x_2) + J_p^{-1}\,(k \circ u_1(t-τ)) + d,   J_p = (1+δ)\circ J.
+/// The delay is realised by the simulation (controllers/simulation.cc, "input delay"): u_1 = 0
+/// before t0 (no torque was applied before the run), so u1(t − τ) jumps at t0 + τ.
+struct PlantPerturbation {
+  Vec3d effectiveness{1.0, 1.0, 1.0};   ///< k: the plant applies k∘u1 (actuator effectiveness), 1
+  Vec3d inertia_factor{1.0, 1.0, 1.0};  ///< 1 + δ: the plant's inertia J_p = (1+δ)∘J, 1
+  double input_delay = 0.0;             ///< τ: the plant applies u1(t − τ), s (0: none)
+  /// The plant's inertia (1+δ)∘J, kg·m².
+  Vec3d plant_J(const Vec3d& J) const { return J.cwiseProduct(inertia_factor); }
+  Problems validate(std::string_view prefix = "perturbation") const;
+};
+
 /// Every constant of one closed loop.
 struct ClosedLoopParams {
   model::PlantParams plant;
@@ -68,6 +84,7 @@ struct ClosedLoopParams {
   CcfntsmParams ccfntsm;
   InitialState initial;
   SampledParams sampled;
+  PlantPerturbation perturbation;  ///< default: none
 
   /// True when the law has the auxiliary system λ (facm, fdoacm).
   bool has_aux() const { return controller == ControllerKind::kFacm || controller == ControllerKind::kFdoacm; }
@@ -168,19 +185,29 @@ void control_law(const ClosedLoopParams& p, const model::ReferenceSample& ref, c
   }
 }
 
-/// The full continuous-time vector field ẋ = f(t, x, d) of the closed loop (no sampling).
+/// The plant slots of ẋ, (7)–(8) with the perturbation of `p`: x1_dot = A(x1)x2 and
+/// \dot x_2 = B_{J_p}(x_2) + J_p^{-1}(k∘u1_applied) + d (u1_applied: the torque the plant receives).
+template <class S>
+void plant_part(const ClosedLoopParams& p, const S* x, const Vec3<S>& x1_dot, const Vec3<S>& u1_applied,
+                const Vec3<S>& d, S* xdot) {
+  const Vec3<S> x2(x[3], x[4], x[5]);
+  const Vec3d Jp = p.perturbation.plant_J(p.plant.J);
+  const Vec3<S> b = model::B(Jp, x2);
+  for (int j = 0; j < 3; ++j) {
+    xdot[slot::kX1 + j] = x1_dot[j];
+    xdot[slot::kX2 + j] = b[j] + (p.perturbation.effectiveness[j] * u1_applied[j]) / Jp[j] + d[j];
+  }
+}
+
+/// The full continuous-time vector field ẋ = f(t, x, d) of the closed loop (no sampling, no input
+/// delay: the simulation handles those).
 template <class S>
 void closed_loop_rhs(const ClosedLoopParams& p, const model::ReferenceSample& ref, const S* x, const Vec3<S>& d,
                      S* xdot, Signals<S>* sig_out = nullptr) {
   Signals<S> sig;
   control_law(p, ref, x, d, sig, xdot);
   // plant (7)–(8); A(x1)x2 was computed by the law already
-  const Vec3<S> x2(x[3], x[4], x[5]);
-  const Vec3<S> b = model::B(p.plant.J, x2);
-  for (int j = 0; j < 3; ++j) {
-    xdot[slot::kX1 + j] = sig.x1_dot[j];
-    xdot[slot::kX2 + j] = b[j] + sig.u1[j] / p.plant.J[j] + d[j];
-  }
+  plant_part(p, x, sig.x1_dot, sig.u1, d, xdot);
   if (sig_out) *sig_out = sig;
 }
 
