@@ -1,0 +1,149 @@
+#include "analysis/bisection.h"
+
+#include <cmath>
+#include <exception>
+#include <limits>
+#include <mutex>
+#include <thread>
+
+#include "model/validate.h"
+
+namespace quadcert::analysis {
+
+namespace {
+constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
+}
+
+std::string_view to_string(EdgeStatus s) {
+  switch (s) {
+    case EdgeStatus::kFound: return "found";
+    case EdgeStatus::kNonMonotone: return "non_monotone";
+    case EdgeStatus::kNoEdge: return "no_edge";
+    case EdgeStatus::kNominalFails: return "nominal_fails";
+  }
+  return "?";
+}
+
+Problems BisectionParams::validate(std::string_view prefix) const {
+  Problems out;
+  check_finite(out, join_field(prefix, "start"), start);
+  check_finite(out, join_field(prefix, "first"), first);
+  check_finite(out, join_field(prefix, "limit"), limit);
+  if (std::isfinite(start) && std::isfinite(limit) && start == limit)
+    out.push_back({join_field(prefix, "limit"), format_value(limit), "must differ from start"});
+  if (scan_points < 1 || scan_points > 10000)
+    out.push_back({join_field(prefix, "scan_points"), std::to_string(scan_points), "must lie in [1, 10000]"});
+  check_range(out, join_field(prefix, "rtol"), rtol, 0.0, 0.5);
+  check_nonnegative(out, join_field(prefix, "atol"), atol);
+  if (rtol == 0.0 && atol == 0.0)
+    out.push_back({join_field(prefix, "rtol"), "0", "rtol and atol cannot both be 0"});
+  if (max_bisections < 1 || max_bisections > 200)
+    out.push_back({join_field(prefix, "max_bisections"), std::to_string(max_bisections), "must lie in [1, 200]"});
+  const double f = first != 0.0 ? first : start;
+  if (spacing == ScanSpacing::kGeometric && !(f > 0 && limit > 0))
+    out.push_back({join_field(prefix, "spacing"), "geometric", "needs first (or start) > 0 and limit > 0"});
+  if (first != 0.0 && std::isfinite(first) && std::isfinite(limit) && std::isfinite(start) &&
+      !((first - start) * (limit - start) > 0 && (limit - first) * (limit - start) >= 0))
+    out.push_back({join_field(prefix, "first"), format_value(first), "must lie between start and limit"});
+  return out;
+}
+
+std::vector<double> scan_grid(const BisectionParams& p) {
+  std::vector<double> v{p.start};
+  const int n = p.scan_points;
+  const bool has_first = p.first != 0.0;
+  for (int i = 1; i <= n; ++i) {
+    // without `first`, the grid runs from start (excluded) to limit; with it, from first to limit
+    const double s = has_first ? (n == 1 ? 1.0 : static_cast<double>(i - 1) / (n - 1)) : static_cast<double>(i) / n;
+    const double a = has_first ? p.first : p.start;
+    v.push_back(p.spacing == ScanSpacing::kGeometric ? a * std::pow(p.limit / a, s) : a + (p.limit - a) * s);
+  }
+  v.back() = p.limit;
+  return v;
+}
+
+void parallel_for(int n, int jobs, const std::function<void(int)>& task) {
+  if (jobs <= 1 || n <= 1) {
+    for (int i = 0; i < n; ++i) task(i);
+    return;
+  }
+  const int k = std::min(jobs, n);
+  std::exception_ptr first_error;
+  std::mutex mu;
+  std::vector<std::thread> threads;
+  threads.reserve(static_cast<std::size_t>(k));
+  for (int w = 0; w < k; ++w)
+    threads.emplace_back([&, w] {
+      for (int i = w; i < n; i += k) {
+        try {
+          task(i);
+        } catch (...) {
+          const std::lock_guard<std::mutex> lock(mu);
+          if (!first_error) first_error = std::current_exception();
+        }
+      }
+    });
+  for (auto& t : threads) t.join();
+  if (first_error) std::rethrow_exception(first_error);
+}
+
+EdgeResult find_edge(const Evaluator& f, const BisectionParams& p, int jobs) {
+  throw_if_any(p.validate());
+  EdgeResult r;
+  const std::vector<double> grid = scan_grid(p);
+  r.scan.resize(grid.size());
+  parallel_for(static_cast<int>(grid.size()), jobs, [&](int i) {
+    const auto ii = static_cast<std::size_t>(i);
+    r.scan[ii] = {grid[ii], f(grid[ii])};
+  });
+  r.evaluations = static_cast<int>(grid.size());
+  if (!r.scan.front().eval.pass) {
+    r.status = EdgeStatus::kNominalFails;
+    r.value = r.passing = r.failing = kNaN;
+    r.message = "the spec fails at the nominal value " + format_value(p.start) + ": " + r.scan.front().eval.why;
+    return r;
+  }
+  std::size_t fi = 0;
+  for (std::size_t i = 1; i < r.scan.size() && fi == 0; ++i)
+    if (!r.scan[i].eval.pass) fi = i;
+  if (fi == 0) {
+    r.status = EdgeStatus::kNoEdge;
+    r.value = r.passing = p.limit;
+    r.failing = kNaN;
+    r.tolerance = kNaN;
+    r.message = "the spec holds on the whole scan up to " + format_value(p.limit) + ": the margin lies beyond";
+    return r;
+  }
+  for (std::size_t i = fi + 1; i < r.scan.size(); ++i)
+    if (r.scan[i].eval.pass) r.passes_again.push_back(r.scan[i].value);
+  double good = r.scan[fi - 1].value, bad = r.scan[fi].value;
+  const bool geo = p.spacing == ScanSpacing::kGeometric && good > 0 && bad > 0;
+  auto done = [&] { return std::abs(bad - good) <= p.rtol * std::abs(good) + p.atol; };
+  std::string why = r.scan[fi].eval.why;
+  for (int k = 0; k < p.max_bisections && !done(); ++k) {
+    const double mid = geo ? std::sqrt(good * bad) : 0.5 * (good + bad);
+    const Evaluation e = f(mid);
+    r.bisection.push_back({mid, e});
+    ++r.evaluations;
+    if (e.pass) {
+      good = mid;
+    } else {
+      bad = mid;
+      why = e.why;
+    }
+  }
+  r.passing = r.value = good;
+  r.failing = bad;
+  r.tolerance = std::abs(bad - good);
+  r.message = "fails at " + format_value(bad) + " (" + why + ")";
+  if (!r.passes_again.empty()) {
+    r.status = EdgeStatus::kNonMonotone;
+    r.message = "non-monotone: the first failing scale is " + format_value(bad) + " (" + why +
+                "), but the spec holds again at " + std::to_string(r.passes_again.size()) + " later scan point(s), from " +
+                format_value(r.passes_again.front());
+  }
+  if (!done()) r.message += "; bisection stopped at max_bisections before the tolerance";
+  return r;
+}
+
+}  // namespace quadcert::analysis

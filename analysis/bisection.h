@@ -1,0 +1,87 @@
+// The edge of a pass/fail specification along one scalar parameter (issue 13, ANALYSIS.md §E):
+// a coarse scan first, then bisection to a stated tolerance.
+//
+// Given pass(v) with pass(v_0) expected (v_0 = `start`, the nominal value), the margin is the
+// first failing value met when v moves from v_0 towards `limit`:
+//   v^* = \inf \{ v \text{ beyond } v_0 : \neg pass(v) \}.
+// 1. Scan: v_0 and N points v_1 … v_N between `first` and `limit` (geometric or linear),
+//    all evaluated (in parallel with `jobs` threads; the result does not depend on it).
+// 2. The first failing scan point v_f and the passing v_{f−1} bracket the edge; any later scan
+//    point that passes again is reported (status kNonMonotone): the margin stays the FIRST
+//    failing scale, never a later edge that a bisection over [v_0, limit] might find.
+// 3. Bisection on [v_{f−1}, v_f] (geometric midpoints on a geometric scan) until
+//    |v_fail − v_pass| <= rtol·|v_pass| + atol. The margin value reported is v_pass (the spec
+//    is met there); the bracket is [v_pass, v_fail]. Within the bracket of one scan step the
+//    spec is assumed monotone: a pass/fail alternation finer than the scan step is not seen.
+#pragma once
+
+#include <functional>
+#include <string>
+#include <string_view>
+#include <vector>
+
+#include "model/errors.h"
+
+namespace quadcert::analysis {
+
+enum class ScanSpacing { kGeometric, kLinear };
+
+struct BisectionParams {
+  double start = 1.0;      ///< v_0: the nominal value (expected to pass)
+  double first = 0.0;      ///< first scan point after start (0: the first step of the grid from start)
+  double limit = 10.0;     ///< far end of the scan (direction: sign(limit − start))
+  int scan_points = 16;    ///< N, points of the coarse scan after start
+  ScanSpacing spacing = ScanSpacing::kGeometric;  ///< geometric needs first (or start) and limit > 0
+  double rtol = 2e-3;      ///< bisection stops at |v_fail − v_pass| <= rtol·|v_pass| + atol, 1
+  double atol = 0.0;       ///< absolute part of the stopping rule, units of v
+  int max_bisections = 60; ///< guard on the number of bisection steps
+  Problems validate(std::string_view prefix = "bisection") const;
+};
+
+/// One evaluation of the spec at a value.
+struct Evaluation {
+  bool pass = false;
+  double metric = 0.0;  ///< the spec's ratio (<= 1 passes; +inf: diverged), for scan plots
+  std::string why;      ///< why it failed ("" when it passed)
+};
+using Evaluator = std::function<Evaluation(double)>;
+
+struct ScanPoint {
+  double value;
+  Evaluation eval;
+};
+
+enum class EdgeStatus {
+  kFound,         ///< an edge bracketed and bisected; the spec is monotone on the scan
+  kNonMonotone,   ///< as kFound (the FIRST failing scale), but later scan points pass again
+  kNoEdge,        ///< every scan point passes: the margin is beyond `limit` (value = limit)
+  kNominalFails,  ///< the spec fails at `start` already (value NaN)
+};
+std::string_view to_string(EdgeStatus s);
+
+struct EdgeResult {
+  EdgeStatus status = EdgeStatus::kFound;
+  std::string message;
+  double value = 0.0;          ///< v_pass (the spec holds there), or limit / NaN (see status)
+  double passing = 0.0;        ///< bracket end where the spec holds
+  double failing = 0.0;        ///< bracket end where it fails (NaN without an edge)
+  double tolerance = 0.0;      ///< the stopping rule's tolerance at the end, units of v
+  int evaluations = 0;         ///< evaluations used (scan + bisection)
+  std::vector<ScanPoint> scan;       ///< start and the N scan points, in scan order
+  std::vector<ScanPoint> bisection;  ///< the bisection midpoints, in order
+  std::vector<double> passes_again;  ///< scan values beyond the first failing one that pass
+};
+
+/// The scan grid of `p` (start first).
+std::vector<double> scan_grid(const BisectionParams& p);
+
+/// Finds the edge of `f` along `p`. `jobs` threads evaluate the scan (f must be thread-safe);
+/// the result is identical for every `jobs`. Throws InputError when `p` is invalid.
+EdgeResult find_edge(const Evaluator& f, const BisectionParams& p, int jobs = 1);
+
+/// Runs task(i) for i in [0, n) on `jobs` std::threads (static interleaved assignment, so the set
+/// of tasks each index runs does not depend on timing). The first exception is rethrown.
+/// (A local parallel-for; the project's process pool, analysis/process_pool.h, may replace it.)
+void parallel_for(int n, int jobs, const std::function<void(int)>& task);
+
+}  // namespace quadcert::analysis

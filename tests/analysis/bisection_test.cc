@@ -1,0 +1,136 @@
+// Scan + bisection for the edge of a pass/fail spec (analysis/bisection.h).
+#include "analysis/bisection.h"
+
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <atomic>
+#include <cmath>
+
+namespace quadcert::analysis {
+namespace {
+
+// First-order loop with saturation, ẋ = sat(−k x) + d, x(0) = 0, constant d >= 0, in closed
+// form: while k x < u_max, x = (d/k)(1 − e^{−kt}); if d > u_max the torque saturates at
+// t_1 = −ln(1 − u_max/d)/k and then x = u_max/k + (d − u_max)(t − t_1) grows without bound.
+// A constant disturbance is rejected iff |d| <= u_max (the analytic margin of the issue).
+double first_order_x(double d, double k, double u_max, double t) {
+  if (d <= u_max) return d / k * (1 - std::exp(-k * t));
+  const double t1 = -std::log(1 - u_max / d) / k;
+  if (t <= t1) return d / k * (1 - std::exp(-k * t));
+  return u_max / k + (d - u_max) * (t - t1);
+}
+
+TEST(Bisection, FirstOrderSaturatedLoopDisturbanceMarginIsUmax) {
+  const double k = 2.0, u_max = 0.7, d0 = 0.2, T = 1e7;
+  // spec: |x(T)| <= 2 u_max / k. Just above the edge, d = u_max(1 + ε) reaches it after
+  // ~(u_max/k)/(ε u_max) s, so with T = 1e7 s the finite-horizon edge is within 1e-7 of u_max.
+  const Evaluator f = [&](double s) {
+    const double x = first_order_x(s * d0, k, u_max, T);
+    return Evaluation{x <= 2 * u_max / k, x / (2 * u_max / k), x <= 2 * u_max / k ? "" : "error grows"};
+  };
+  BisectionParams p;
+  p.start = 1.0;
+  p.limit = 20.0;
+  p.rtol = 1e-4;
+  const EdgeResult r = find_edge(f, p);
+  ASSERT_EQ(r.status, EdgeStatus::kFound) << r.message;
+  const double analytic = u_max / d0;  // 3.5
+  EXPECT_LE(r.passing, analytic * (1 + 1e-7));
+  EXPECT_GE(r.failing, analytic * (1 - 1e-7));
+  EXPECT_LE(r.failing - r.passing, p.rtol * r.passing);
+  EXPECT_NEAR(r.value, analytic, p.rtol * analytic);
+  EXPECT_EQ(r.evaluations, static_cast<int>(r.scan.size() + r.bisection.size()));
+  EXPECT_EQ(r.scan.size(), 17u);
+}
+
+TEST(Bisection, NonMonotoneSpecReportsTheFirstFailingScale) {
+  // passes on [0, 2) and again on [3, 5): a bisection over [1, 10] could land on 5
+  const Evaluator f = [](double v) {
+    const bool ok = v < 2.0 || (v >= 3.0 && v < 5.0);
+    return Evaluation{ok, ok ? 0.5 : 2.0, ok ? "" : "fails"};
+  };
+  BisectionParams p;
+  p.start = 1.0;
+  p.limit = 10.0;
+  p.scan_points = 20;
+  const EdgeResult r = find_edge(f, p);
+  EXPECT_EQ(r.status, EdgeStatus::kNonMonotone);
+  EXPECT_NEAR(r.value, 2.0, p.rtol * 2.0);
+  EXPECT_LT(r.passing, 2.0);
+  EXPECT_GE(r.failing, 2.0);
+  ASSERT_FALSE(r.passes_again.empty());
+  for (double v : r.passes_again) EXPECT_TRUE(v >= 3.0 && v < 5.0) << v;
+  EXPECT_NE(r.message.find("non-monotone"), std::string::npos);
+}
+
+TEST(Bisection, DownwardScanFindsTheSmallestPassingValue) {
+  const Evaluator f = [](double v) { return Evaluation{v >= 0.3, 0.3 / v, v >= 0.3 ? "" : "too small"}; };
+  BisectionParams p;
+  p.start = 1.0;
+  p.limit = 0.01;
+  const EdgeResult r = find_edge(f, p);
+  ASSERT_EQ(r.status, EdgeStatus::kFound);
+  EXPECT_GE(r.passing, 0.3);
+  EXPECT_LT(r.failing, 0.3);
+  EXPECT_LE(r.passing - r.failing, p.rtol * r.passing);
+}
+
+TEST(Bisection, GeometricScanFromZeroStartsAtFirst) {
+  const Evaluator f = [](double v) { return Evaluation{v <= 0.0123, v / 0.0123, ""}; };
+  BisectionParams p;
+  p.start = 0.0;
+  p.first = 1e-4;
+  p.limit = 0.1;
+  p.atol = 1e-6;
+  p.rtol = 0;
+  const auto grid = scan_grid(p);
+  EXPECT_EQ(grid.front(), 0.0);
+  EXPECT_DOUBLE_EQ(grid[1], 1e-4);
+  EXPECT_EQ(grid.back(), 0.1);
+  const EdgeResult r = find_edge(f, p);
+  ASSERT_EQ(r.status, EdgeStatus::kFound);
+  EXPECT_NEAR(r.value, 0.0123, 1e-6);
+}
+
+TEST(Bisection, StatusesWithoutAnEdge) {
+  BisectionParams p;
+  const EdgeResult none = find_edge([](double) { return Evaluation{true, 0.1, ""}; }, p);
+  EXPECT_EQ(none.status, EdgeStatus::kNoEdge);
+  EXPECT_EQ(none.value, p.limit);
+  EXPECT_TRUE(none.bisection.empty());
+  const EdgeResult nominal = find_edge([](double) { return Evaluation{false, 3.0, "diverged"}; }, p);
+  EXPECT_EQ(nominal.status, EdgeStatus::kNominalFails);
+  EXPECT_TRUE(std::isnan(nominal.value));
+  EXPECT_NE(nominal.message.find("diverged"), std::string::npos);
+}
+
+TEST(Bisection, ResultDoesNotDependOnJobs) {
+  std::atomic<int> calls{0};
+  const Evaluator f = [&](double v) {
+    ++calls;
+    return Evaluation{std::sin(v) > -0.2, std::sin(v), ""};
+  };
+  BisectionParams p;
+  p.limit = 30.0;
+  const EdgeResult a = find_edge(f, p, 1), b = find_edge(f, p, 3);
+  EXPECT_EQ(a.value, b.value);
+  EXPECT_EQ(a.failing, b.failing);
+  EXPECT_EQ(a.passes_again, b.passes_again);
+  EXPECT_EQ(a.evaluations, b.evaluations);
+  EXPECT_EQ(calls.load(), a.evaluations + b.evaluations);
+}
+
+TEST(Bisection, ValidateReportsEveryProblem) {
+  BisectionParams p;
+  p.limit = p.start;
+  p.scan_points = 0;
+  p.rtol = 0;
+  p.max_bisections = 0;
+  const Problems pr = p.validate();
+  EXPECT_GE(pr.size(), 4u);
+  EXPECT_THROW(find_edge([](double) { return Evaluation{}; }, p), InputError);
+}
+
+}  // namespace
+}  // namespace quadcert::analysis
