@@ -1,2 +1,3 @@
 # analysis: run metrics, worst-case disturbance search (Ipopt), margins, sweeps.
-quadcert_library(NAME quadcert_analysis DEPS quadcert_controllers PRIVATE_DEPS PkgConfig::IPOPT)
+# CGAL only in attainable_moments.cc (the motor-level margin).
+quadcert_library(NAME quadcert_analysis DEPS quadcert_controllers PRIVATE_DEPS PkgConfig::IPOPT CGAL::CGAL)
