@@ -361,6 +361,8 @@ Config parse_config(const std::string& text, const std::string& source) {
     }
     c.certify = root.raw("certify");
     c.worst_case = root.raw("worst_case");
+    c.margins = root.raw("margins");  // parsed by the margins command (apps/margins_config.cc)
+    c.motors = root.raw("motors");
     root.allow("report");
     root.finish();
   } catch (const InputError& e) {

@@ -1,0 +1,75 @@
+#include "apps/margins_config.h"
+
+#include "model/validate.h"
+
+namespace quadcert::config {
+
+MarginsConfig read_margins(const Config& cfg) {
+  MarginsConfig out;
+  analysis::MarginsParams& p = out.params;
+  YamlReader reader(cfg.text, cfg.path);
+  {
+    YamlMap m(reader, cfg.margins, "margins");
+    if (m.present()) {
+      m.get_choice("controller", out.controller, {"ndi", "facm", "fdoacm", "ccfntsm"});
+      std::vector<std::string> names;
+      if (m.get("margins", names))
+        for (std::size_t i = 0; i < names.size(); ++i) {
+          const std::string field = index_field("margins.margins", static_cast<int>(i));
+          try {
+            p.margins.push_back(analysis::parse_margin_kind(names[i], field));
+          } catch (const InputError& e) {
+            for (const auto& pr : e.problems()) reader.add(pr);
+          }
+        }
+      m.get("scan_points", p.scan_points);
+      m.get("rtol", p.rtol);
+      m.get("jobs", p.jobs);
+      YamlMap s = m.map("spec");
+      s.get("error", p.spec.error_enabled);
+      s.get("error_bound", p.spec.error_bound);
+      s.get("error_after", p.spec.error_after);
+      s.get("settle", p.spec.settle_enabled);
+      s.get("settle_band", p.spec.settle_band);
+      s.get("settle_by", p.spec.settle_by);
+      s.get("divergence_bound", p.spec.divergence_bound);
+      s.get("max_steps", p.spec.max_steps);
+      s.finish();
+    }
+    m.finish();
+  }
+  {
+    YamlMap m(reader, cfg.motors, "motors");
+    if (m.present()) {
+      analysis::MotorsParams mo;
+      m.get("mixer", mo.mixer, true);  // the name is checked by validate() with the others
+      m.get("arm_length", mo.arm_length, true);
+      m.get("yaw_coefficient", mo.yaw_coefficient, true);
+      m.get("thrust_min", mo.thrust_min);
+      m.get("thrust_max", mo.thrust_max, true);
+      m.get("mass", mo.mass, true);
+      m.get("gravity", mo.gravity);
+      m.get("source", mo.source);
+      out.motors = mo;
+    }
+    m.finish();
+  }
+  // every problem at once: the reader's (types, unknown keys, names) and the rules of both
+  // sections (a field the reader already rejected kept its default and is not reported twice)
+  Problems ps = reader.problems();
+  Problems rules = p.validate("margins");
+  if (out.motors) {
+    const Problems more = out.motors->validate("motors");
+    rules.insert(rules.end(), more.begin(), more.end());
+  }
+  reader.locate(rules);
+  for (auto& r : rules) {
+    bool dup = false;
+    for (const auto& q : ps) dup = dup || q.field == r.field;
+    if (!dup) ps.push_back(std::move(r));
+  }
+  throw_if_any(ps);
+  return out;
+}
+
+}  // namespace quadcert::config

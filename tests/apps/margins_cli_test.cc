@@ -1,0 +1,68 @@
+// `quadcert margins` end to end: bad margins:/motors: input exits 2 with every problem listed and
+// writes nothing; a small run writes margins.json, the scans, the edge trajectories and the
+// motor-level torque distance.
+#include <gmock/gmock.h>
+#include <gtest/gtest.h>
+#include <nlohmann/json.hpp>
+
+#include <filesystem>
+
+#include "tests/apps/test_process.h"
+
+namespace quadcert {
+namespace {
+namespace fs = std::filesystem;
+using ::testing::HasSubstr;
+using testing::files_under;
+using testing::read_file;
+using testing::run_quadcert;
+using testing::scratch_dir;
+using testing::write_file;
+
+const fs::path kS2 = fs::path(QUADCERT_SOURCE_DIR) / "configs/paper_s2.yaml";
+const fs::path kCrazyflie = fs::path(QUADCERT_SOURCE_DIR) / "configs/airframes/crazyflie21.yaml";
+
+std::string s2_with(const std::string& extra) {
+  std::string s = read_file(kS2);
+  if (!s.empty() && s.back() != '\n') s += '\n';
+  return s + extra;
+}
+
+TEST(MarginsCli, BadSectionsExitTwoWithEveryProblem) {
+  const fs::path dir = scratch_dir("margins_bad");
+  write_file(dir / "bad.yaml", s2_with("margins:\n  margins: [disturbance, gain]\n  spec: {error_bound: -1}\n"
+                                       "motors:\n  mixer: hexa\n  arm_length: -0.1\n  yaw_coefficient: 0.01\n"
+                                       "  thrust_min: 2\n  thrust_max: 1\n  mass: 1\n"));
+  const auto r = run_quadcert({"margins", (dir / "bad.yaml").string(), "--out", (dir / "out").string()}, dir);
+  EXPECT_EQ(r.exit_code, 2) << r.err;
+  for (const char* f : {"margins.margins[1]", "margins.spec.error_bound", "motors.mixer", "motors.arm_length",
+                        "motors.thrust_min"})
+    EXPECT_THAT(r.err, HasSubstr(f));
+  EXPECT_TRUE(files_under(dir / "out").empty());
+}
+
+TEST(MarginsCli, SmallRunWritesEveryFile) {
+  const fs::path dir = scratch_dir("margins_ok");
+  std::string motors = read_file(kCrazyflie);
+  write_file(dir / "s2.yaml", s2_with("margins:\n  margins: [torque_limit, input_delay]\n  scan_points: 4\n  jobs: 2\n" + motors));
+  const auto r = run_quadcert({"margins", (dir / "s2.yaml").string(), "--out", (dir / "out").string(), "--jobs", "2"}, dir);
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const auto files = files_under(dir / "out");
+  for (const char* f : {"margins.json", "scans/torque_limit.csv", "scans/input_delay.csv", "edges/torque_limit.csv",
+                        "edges/input_delay.csv", "torque_distance.csv"})
+    EXPECT_NE(std::find(files.begin(), files.end(), f), files.end()) << f;
+  const auto j = nlohmann::json::parse(read_file(dir / "out/margins.json"));
+  ASSERT_EQ(j["margins"].size(), 2u);
+  for (const auto& m : j["margins"]) {
+    EXPECT_EQ(m["status"], "found") << m.dump();
+    EXPECT_EQ(m["evidence"], "simulated");
+    EXPECT_GT(m["simulations"].get<int>(), 4);
+  }
+  EXPECT_EQ(j["margins"][0]["id"], "M.torque_limit");
+  EXPECT_FALSE(j["motors"]["box_producible"].get<bool>());  // a Crazyflie cannot make 0.5 N·m
+  EXPECT_LT(j["motors"]["min_torque_distance"].get<double>(), 0.0);
+  EXPECT_TRUE(j["nominal"]["pass"].get<bool>());
+}
+
+}  // namespace
+}  // namespace quadcert
