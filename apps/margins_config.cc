@@ -6,6 +6,7 @@ namespace quadcert::config {
 
 MarginsConfig read_margins(const Config& cfg) {
   MarginsConfig out;
+  Problems names_bad;  // unknown margin names (located with the rules below)
   analysis::MarginsParams& p = out.params;
   YamlReader reader(cfg.text, cfg.path);
   {
@@ -19,7 +20,7 @@ MarginsConfig read_margins(const Config& cfg) {
           try {
             p.margins.push_back(analysis::parse_margin_kind(names[i], field));
           } catch (const InputError& e) {
-            for (const auto& pr : e.problems()) reader.add(pr);
+            for (const auto& pr : e.problems()) names_bad.push_back(pr);
           }
         }
       m.get("scan_points", p.scan_points);
@@ -57,7 +58,9 @@ MarginsConfig read_margins(const Config& cfg) {
   // every problem at once: the reader's (types, unknown keys, names) and the rules of both
   // sections (a field the reader already rejected kept its default and is not reported twice)
   Problems ps = reader.problems();
-  Problems rules = p.validate("margins");
+  Problems rules = names_bad;
+  const Problems mrules = p.validate("margins");
+  rules.insert(rules.end(), mrules.begin(), mrules.end());
   if (out.motors) {
     const Problems more = out.motors->validate("motors");
     rules.insert(rules.end(), more.begin(), more.end());
