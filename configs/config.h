@@ -35,6 +35,8 @@ struct Config : controllers::Scenario {
   /// Plausibility warnings (not errors): field, value and the rule of thumb it breaks.
   Problems warnings;
   YAML::Node worst_case;  ///< raw `worst_case:` section (parsed by the worst-case command)
+  YAML::Node margins;     ///< raw `margins:` section (parsed by the margins command)
+  YAML::Node motors;      ///< raw `motors:` section (parsed by the margins command)
 };
 
 /// Parses and validates `text`. Throws InputError carrying every problem found (with lines).

@@ -1,5 +1,5 @@
-// StepObserver: every integrator step is seen once, contiguously, with the dense output on it, and
-// what it sees does not depend on the output grid (issue 9: metrics at full rate).
+// StepObserver: every accepted integrator step is seen once, in order, from t0 to the horizon,
+// and what it sees does not depend on the output grid (issue 9: metrics at full rate).
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -11,17 +11,16 @@
 namespace quadcert::controllers {
 namespace {
 
-// Records the steps and the largest |u_p| at each step's end and midpoint.
+// Records the step times and the largest |u_p| seen.
 class Recorder final : public StepObserver {
  public:
-  void on_step(const StepView& v) override {
-    steps.push_back({v.ta, v.tb});
-    const Record end = v.record(v.tb), mid = v.record(0.5 * (v.ta + v.tb));
-    peak_u = std::max({peak_u, std::abs(end.u[0]), std::abs(mid.u[0])});
-    mid_x1.push_back(v.state(0.5 * (v.ta + v.tb))[0]);
+  bool on_step(const StepSample& s) override {
+    times.push_back(s.t);
+    phi.push_back((*s.x)[0]);
+    peak_u = std::max(peak_u, std::abs(s.sig->u[0]));
+    return true;
   }
-  std::vector<std::pair<double, double>> steps;
-  std::vector<double> mid_x1;
+  std::vector<double> times, phi;
   double peak_u = 0.0;
 };
 
@@ -34,52 +33,32 @@ SimulationParams short_run(double output_dt, model::IntegratorKind kind) {
   return s;
 }
 
-TEST(StepObserver, StepsAreContiguousFromTheInitialPointToTheHorizon) {
+TEST(StepObserver, SeesEveryStepInOrderFromT0ToTheHorizon) {
   for (auto kind : {model::IntegratorKind::kDopri5, model::IntegratorKind::kRk4}) {
     const ClosedLoopParams p = testing::scenario2(ControllerKind::kFdoacm, DisturbanceEstimate::kObserver);
     Recorder rec;
     const auto res = simulate(p, short_run(1e-2, kind), &rec);
     ASSERT_TRUE(res.ok) << res.message;
-    ASSERT_GE(rec.steps.size(), 10u);
-    EXPECT_EQ(rec.steps.front().first, 0.0);
-    EXPECT_EQ(rec.steps.front().second, 0.0);  // the initial point
-    for (std::size_t i = 1; i < rec.steps.size(); ++i) {
-      EXPECT_LT(rec.steps[i].first, rec.steps[i].second);
-      EXPECT_NEAR(rec.steps[i].first, rec.steps[i - 1].second, 1e-12) << "gap before step " << i;
-    }
-    EXPECT_NEAR(rec.steps.back().second, 3.0, 1e-12);
-    EXPECT_EQ(static_cast<long>(rec.steps.size()) - 1, res.stats.steps);
+    ASSERT_GE(rec.times.size(), 10u);
+    EXPECT_EQ(rec.times.front(), 0.0);
+    for (std::size_t i = 1; i < rec.times.size(); ++i) EXPECT_LE(rec.times[i - 1], rec.times[i]) << "step " << i;
+    EXPECT_NEAR(rec.times.back(), 3.0, 1e-12);
+    // every accepted step, plus t0 and the breakpoints (Table 1 switches at 2 s)
+    EXPECT_GE(static_cast<long>(rec.times.size()), res.stats.steps);
   }
 }
 
-// The steps (and so every full-rate quantity) are the same for output grids 1e-4 … 0.5 s: the
+// The steps (and so every full-rate quantity) are the same for output grids 1e-4 ... 0.5 s: the
 // output times are interpolated from the dense output, they never shorten a step.
 TEST(StepObserver, WhatItSeesDoesNotDependOnTheOutputGrid) {
   const ClosedLoopParams p = testing::scenario1(ControllerKind::kFacm);
   Recorder fine, coarse;
   ASSERT_TRUE(simulate(p, short_run(1e-4, model::IntegratorKind::kDopri5), &fine).ok);
   ASSERT_TRUE(simulate(p, short_run(0.5, model::IntegratorKind::kDopri5), &coarse).ok);
-  ASSERT_EQ(fine.steps.size(), coarse.steps.size());
-  for (std::size_t i = 0; i < fine.steps.size(); ++i) {
-    EXPECT_EQ(fine.steps[i], coarse.steps[i]);
-    EXPECT_EQ(fine.mid_x1[i], coarse.mid_x1[i]);
-  }
+  EXPECT_EQ(fine.times, coarse.times);
+  EXPECT_EQ(fine.phi, coarse.phi);
   EXPECT_EQ(fine.peak_u, coarse.peak_u);
-}
-
-// Consistency with the recorded run: the dense output at an output time equals the record there.
-TEST(StepObserver, DenseOutputAgreesWithTheRecordsAtOutputTimes) {
-  const ClosedLoopParams p = testing::scenario2(ControllerKind::kFdoacm, DisturbanceEstimate::kObserver);
-  struct AtOne final : StepObserver {
-    void on_step(const StepView& v) override {
-      if (v.ta < 1.0 && 1.0 <= v.tb) phi = v.state(1.0)[0];
-    }
-    double phi = NAN;
-  } at;
-  const auto res = simulate(p, short_run(0.25, model::IntegratorKind::kDopri5), &at);
-  ASSERT_TRUE(res.ok);
-  ASSERT_EQ(res.records[4].t, 1.0);
-  EXPECT_EQ(at.phi, res.records[4].x1[0]);  // the same interpolant, the same bits
+  EXPECT_GT(fine.peak_u, 0.0);
 }
 
 }  // namespace
