@@ -71,4 +71,5 @@ write_basic_package_version_file(${CMAKE_CURRENT_BINARY_DIR}/quadcertConfigVersi
   COMPATIBILITY SameMinorVersion)
 install(FILES ${CMAKE_CURRENT_BINARY_DIR}/quadcertConfig.cmake
               ${CMAKE_CURRENT_BINARY_DIR}/quadcertConfigVersion.cmake
+              cmake/FindSuiteSparse.cmake
         DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/quadcert)

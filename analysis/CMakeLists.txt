@@ -1,2 +1,10 @@
-# analysis: run metrics, worst-case disturbance search (Ipopt), margins, sweeps.
-quadcert_library(NAME quadcert_analysis DEPS quadcert_controllers PRIVATE_DEPS PkgConfig::IPOPT)
+# analysis: run metrics, worst-case disturbance search (Ipopt), margins, sweeps, region of attraction.
+# CGAL (roa_geometry.cc) and SuiteSparse (cell_map.cc) are part of the README's setup: required.
+if(NOT TARGET CGAL::CGAL)
+  message(FATAL_ERROR "CGAL not found (Debian: libcgal-dev); analysis/roa_geometry.cc needs it")
+endif()
+if(NOT TARGET SuiteSparse::cxsparse OR NOT TARGET SuiteSparse::umfpack)
+  message(FATAL_ERROR "SuiteSparse not found (Debian: libsuitesparse-dev); analysis/cell_map.cc needs it")
+endif()
+quadcert_library(NAME quadcert_analysis DEPS quadcert_controllers
+                 PRIVATE_DEPS PkgConfig::IPOPT CGAL::CGAL SuiteSparse::cxsparse SuiteSparse::umfpack)
