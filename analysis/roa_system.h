@@ -50,6 +50,12 @@ class OdeSystem {
   }
   /// The vector field f(t, x, w) into dx.
   virtual void rhs(double t, const double* x, const double* w, double* dx) const = 0;
+  /// f on the integration segment between two breakpoints that contains `segment_hint` strictly
+  /// inside: at a breakpoint t the segment's own side of a discontinuity is used (the integrator
+  /// passes the segment's midpoint). Default: rhs(t, x, w, dx).
+  virtual void rhs_on(double t, double /*segment_hint*/, const double* x, const double* w, double* dx) const {
+    rhs(t, x, w, dx);
+  }
   /// True when (t, x) is inside the target set (e.g. the settle band).
   virtual bool converged(double t, const double* x) const = 0;
   /// The norm compared with divergence_bound() (default: max |x_i|).

@@ -68,9 +68,10 @@ struct Workspace::Impl {
       rtol_ = p.rtol;
     }
     long evals = 0;
+    double seg_mid = t0;  // midpoint of the current breakpoint-to-breakpoint segment
     auto rhs = [&](const Vec& xs, Vec& dx, double t) {
       ++evals;
-      sys->rhs(t, xs.data(), w, dx.data());
+      sys->rhs_on(t, seg_mid, xs.data(), w, dx.data());
     };
     double t = t0;
     bool inside = false;
@@ -97,11 +98,12 @@ struct Workspace::Impl {
       return r;
     };
     if (verdict()) return finish();
+    double tb = std::min(t1, sys->next_breakpoint(t));
+    seg_mid = 0.5 * (t + tb);
     rhs(x, dxdt, t);
     double dt = p.initial_step;
     const double tiny = 1e-13 * std::max(1.0, std::abs(t1));
     while (t1 - t > tiny) {
-      const double tb = std::min(t1, sys->next_breakpoint(t));
       const double proposed = std::min(dt, p.max_step);
       double h = std::min(proposed, tb - t);
       const bool clamped = h < proposed;
@@ -115,7 +117,11 @@ struct Workspace::Impl {
       dt = clamped ? std::max(h, proposed) : h;
       if (tb - t <= tiny) {
         t = tb;
-        rhs(x, dxdt, t);  // f may jump at the breakpoint: restart the FSAL derivative
+        if (t1 - t > tiny) {  // next segment: f may jump here, restart the FSAL derivative on its side
+          tb = std::min(t1, sys->next_breakpoint(t));
+          seg_mid = 0.5 * (t + tb);
+          rhs(x, dxdt, t);
+        }
       }
       if (verdict()) return finish();
       if (r.steps >= p.max_steps) { r.step_failure = true; return finish(); }
