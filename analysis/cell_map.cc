@@ -233,6 +233,10 @@ CellMapResult cell_map(const OdeSystem& sys, const Slice& slice, const CellMapPa
   const auto t_mapped = Clock::now();
   r.map_seconds = std::chrono::duration<double>(t_mapped - t_start).count();
 
+  for (int c = 0; c < cells; ++c) r.target_cells += r.target[static_cast<std::size_t>(c)] != 0;
+  if (r.target_cells == 0)
+    r.message = "no cell centre lies in the target set: every basin is empty (is the slice's base point, "
+                "off the slice, inside the target set?)";
   std::vector<Transition> t;
   t.reserve(static_cast<std::size_t>(cells) + 1);
   for (int c = 0; c < cells; ++c) t.push_back({c, r.image[static_cast<std::size_t>(c)], 1.0});

@@ -24,6 +24,7 @@
 #pragma once
 
 #include <cstdint>
+#include <string>
 #include <string_view>
 #include <vector>
 
@@ -90,6 +91,10 @@ struct CellMapResult {
   double gcm_capture_area = 0.0;  ///< Σ capture · cell area
   double gcm_sure_area = 0.0;     ///< area of the cells with capture >= 1 − 1e-9
   long gcm_nonzeros = 0;          ///< distinct transitions of the GCM matrix
+  int target_cells = 0;           ///< cells whose centre is in the target set
+  /// Non-empty when the result is degenerate, e.g. no cell in the target set (on a slice of a
+  /// higher-dimensional system the base point's off-slice coordinates must lie in the target).
+  std::string message;
   double map_seconds = 0.0;       ///< time spent integrating
   double graph_seconds = 0.0;     ///< time spent in CXSparse / UMFPACK
 };

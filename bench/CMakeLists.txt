@@ -6,3 +6,6 @@ foreach(_src IN LISTS _bench)
   target_link_libraries(${_name} PRIVATE quadcert_analysis benchmark::benchmark)
   quadcert_warnings(${_name})
 endforeach()
+if(TARGET roa_bench)
+  target_link_libraries(roa_bench PRIVATE quadcert_config)  # roa_bench reads configs/paper_s2.yaml
+endif()

@@ -74,6 +74,8 @@ TEST(CellMap, SimpleCellMappingFindsTheCubicBasin) {
   p.jobs = 2;
   const CellMapResult r = cell_map(sys, cubic_slice(), p);
   ASSERT_EQ(r.image.size(), 40000u);
+  EXPECT_TRUE(r.message.empty());
+  EXPECT_GT(r.target_cells, 0);
   int wrong = 0;
   for (int c = 0; c < 40000; ++c) {
     const double x = std::fabs(centre_x(r, c));
@@ -139,6 +141,20 @@ TEST(CellMap, GeneralisedCellMappingCaptureProbabilities) {
   p.jobs = 1;
   const CellMapResult s = cell_map(sys, cubic_slice(), p);
   EXPECT_EQ(r.gcm.capture, s.gcm.capture);  // bitwise: same streams, same matrix, same solve
+}
+
+TEST(CellMap, NoTargetCellIsReported) {
+  const testing::CubicTimesStable sys;
+  Slice s = cubic_slice();
+  s.axis = {0, 1};
+  s.lo = {0.5, 0.5};  // the target disk |(x, y)| < 0.05 is outside this box
+  CellMapParams p;
+  p.nx = 10;
+  p.ny = 10;
+  const CellMapResult r = cell_map(sys, s, p);
+  EXPECT_EQ(r.target_cells, 0);
+  EXPECT_EQ(r.scm_basin_area, 0.0);
+  EXPECT_FALSE(r.message.empty());
 }
 
 TEST(CellMap, BadParametersListEveryProblem) {
