@@ -16,5 +16,6 @@ void add_certify(CLI::App& app, CommandResult& result);
 void add_reproduce(CLI::App& app, CommandResult& result);  // cmd_reproduce.cc
 void add_report(CLI::App& app, CommandResult& result);     // cmd_report.cc
 void add_worst_case(CLI::App& app, CommandResult& result);  // cmd_worst_case.cc
+void add_roa(CLI::App& app, CommandResult& result);         // cmd_roa.cc
 
 }  // namespace quadcert::apps

@@ -361,6 +361,7 @@ Config parse_config(const std::string& text, const std::string& source) {
     }
     c.certify = root.raw("certify");
     c.worst_case = root.raw("worst_case");
+    c.roa = root.raw("roa");
     root.allow("report");
     root.finish();
   } catch (const InputError& e) {

@@ -38,6 +38,7 @@ struct Config {
   std::optional<controllers::ScalarExampleParams> fig3;  ///< the Fig. 3 scalar comparison
   YAML::Node certify;     ///< raw `certify:` section (parsed by the certify command)
   YAML::Node worst_case;  ///< raw `worst_case:` section (parsed by the worst-case command)
+  YAML::Node roa;         ///< raw `roa:` section (parsed by the roa command, apps/roa_config.h)
 
   /// The closed loop of one run.
   controllers::ClosedLoopParams loop_for(const RunSpec& r) const;

@@ -23,6 +23,7 @@ int main(int argc, char** argv) {
   apps::add_reproduce(app, result);
   apps::add_report(app, result);
   apps::add_worst_case(app, result);
+  apps::add_roa(app, result);
   // every --out is checked while the command line is parsed, before anything runs
   for (CLI::App* sub : app.get_subcommands([](CLI::App*) { return true; }))
     if (CLI::Option* out = sub->get_option_no_throw("--out")) out->check(apps::flags::output_dir());

@@ -1,0 +1,141 @@
+#include "apps/roa_config.h"
+
+#include <cctype>
+#include <cmath>
+
+#include "model/validate.h"
+
+namespace quadcert::config {
+namespace {
+
+std::vector<RoaSliceSpec> default_slices() {
+  return {{"roll", "e_phi", "p", {-1.0, 1.0}, {-10.0, 10.0}},
+          {"pitch", "e_theta", "q", {-1.0, 1.0}, {-10.0, 10.0}},
+          {"roll_pitch", "e_phi", "e_theta", {-1.0, 1.0}, {-1.0, 1.0}}};
+}
+
+}  // namespace
+
+RoaConfig read_roa(const Config& cfg) {
+  RoaConfig out;
+  out.system.settle_band = cfg.metrics.settle_band;
+  out.system.t0 = cfg.simulation.t0;
+  out.box_params.trajectory.horizon = 6.0;
+  out.box_params.trajectory.dwell = 1.0;
+  out.box_params.trajectory.max_step = 0.01;
+  out.box_params.jobs = 2;
+  out.cells.tau = 0.1;
+  out.slices = default_slices();
+  YamlReader reader(cfg.text, cfg.path);
+  Problems extra;
+  {
+    YamlMap m(reader, cfg.roa, "roa");
+    if (m.present()) {
+      m.get_choice("controller", out.controller, {"ndi", "facm", "fdoacm", "ccfntsm"});
+      m.get("samples", out.box_params.samples);
+      m.get("slice_samples", out.slice_samples);
+      long seed = 1;
+      if (m.get("seed", seed)) {
+        if (seed < 0) reader.add({"roa.seed", std::to_string(seed), "must be >= 0"});
+        out.box_params.seed = static_cast<std::uint64_t>(seed);
+      }
+      m.get("jobs", out.box_params.jobs);
+      m.get("horizon", out.box_params.trajectory.horizon);
+      m.get("dwell", out.box_params.trajectory.dwell);
+      m.get("divergence_bound", out.system.divergence_bound);
+      m.get("rtol", out.box_params.trajectory.rtol);
+      m.get("atol", out.box_params.trajectory.atol);
+      m.get("max_step", out.box_params.trajectory.max_step);
+      double alpha = 0;
+      if (m.has("alpha") && m.get("alpha", alpha)) out.alpha = alpha;
+      {
+        YamlMap b = m.map("box");
+        b.get("lo", out.lo);
+        b.get("hi", out.hi);
+        b.finish();
+      }
+      if (m.has("slices")) {
+        out.slices.clear();
+        int k = 0;
+        for (YamlMap& s : m.list("slices")) {
+          RoaSliceSpec spec;
+          spec.name = "slice" + std::to_string(k);
+          s.get("name", spec.name);
+          s.get("x", spec.x, true);
+          s.get("y", spec.y, true);
+          std::vector<double> xr, yr;
+          const std::string at = index_field("roa.slices", k);
+          if (s.get("x_range", xr)) {
+            if (xr.size() == 2) spec.x_range = {xr[0], xr[1]};
+            else reader.add({join_field(at, "x_range"), std::to_string(xr.size()) + " numbers", "must be [lo, hi]"});
+          }
+          if (s.get("y_range", yr)) {
+            if (yr.size() == 2) spec.y_range = {yr[0], yr[1]};
+            else reader.add({join_field(at, "y_range"), std::to_string(yr.size()) + " numbers", "must be [lo, hi]"});
+          }
+          s.finish();
+          out.slices.push_back(spec);
+          ++k;
+        }
+      }
+      {
+        YamlMap c = m.map("cells");
+        c.get("nx", out.cells.nx);
+        c.get("ny", out.cells.ny);
+        c.get("tau", out.cells.tau);
+        c.get("gcm_samples", out.cells.gcm_samples);
+        c.get("gcm_amplitude", out.cells.gcm_amplitude);
+        c.finish();
+      }
+    }
+    m.finish();
+  }
+  out.cells.jobs = out.box_params.jobs;
+  out.cells.seed = out.box_params.seed;
+  out.cells.trajectory = out.box_params.trajectory;
+  out.system.horizon = std::max(out.box_params.trajectory.horizon, out.cells.tau);
+  Problems ps = reader.problems();
+  // value rules (all of them, even with schema problems: every problem at once)
+  Problems v = out.box_params.validate("roa");
+  ps.insert(ps.end(), v.begin(), v.end());
+  if (out.slice_samples <= 0) ps.push_back({"roa.slice_samples", std::to_string(out.slice_samples), "must be > 0"});
+  v = out.system.validate("roa");
+  ps.insert(ps.end(), v.begin(), v.end());
+  v = out.cells.validate("roa.cells");
+  ps.insert(ps.end(), v.begin(), v.end());
+  if (out.alpha && !(*out.alpha > 0 && std::isfinite(*out.alpha)))
+    ps.push_back({"roa.alpha", format_value(*out.alpha), "must be > 0 (omit it for 2 x CGAL's optimal alpha)"});
+  if (out.lo.size() != 6 || out.hi.size() != 6) {
+    ps.push_back({"roa.box", std::to_string(out.lo.size()) + "/" + std::to_string(out.hi.size()) + " entries",
+                  "lo and hi must each list 6 numbers (e_phi, e_theta, e_psi, p, q, r)"});
+  } else {
+    for (int j = 0; j < 6; ++j) {
+      const double l = out.lo[static_cast<std::size_t>(j)], h = out.hi[static_cast<std::size_t>(j)];
+      if (!(l < h))
+        ps.push_back({index_field("roa.box.hi", j), format_value(h),
+                      "must be > lo = " + format_value(l) + (l == h ? " (the box is empty)" : "")});
+    }
+  }
+  for (std::size_t k = 0; k < out.slices.size(); ++k) {
+    const RoaSliceSpec& s = out.slices[k];
+    const std::string at = index_field("roa.slices", static_cast<int>(k));
+    for (const auto& [key, name] : {std::pair<const char*, const std::string&>{"x", s.x}, {"y", s.y}})
+      if (!name.empty() && analysis::roa::quadrotor_sample_index(name) < 0)
+        ps.push_back({join_field(at, key), name, "unknown state: must be one of e_phi, e_theta, e_psi, p, q, r"});
+    if (!s.x.empty() && s.x == s.y) ps.push_back({join_field(at, "y"), s.y, "must differ from x"});
+    if (!(s.x_range[0] < s.x_range[1]))
+      ps.push_back({join_field(at, "x_range"), format_value(s.x_range[1]), "hi must be > lo = " + format_value(s.x_range[0])});
+    if (!(s.y_range[0] < s.y_range[1]))
+      ps.push_back({join_field(at, "y_range"), format_value(s.y_range[1]), "hi must be > lo = " + format_value(s.y_range[0])});
+    bool safe = !s.name.empty();
+    for (char ch : s.name) safe = safe && (std::isalnum(static_cast<unsigned char>(ch)) || ch == '_' || ch == '-');
+    if (!safe) ps.push_back({join_field(at, "name"), s.name, "must be letters, digits, '_' or '-' (it names roa_cells_<name>.csv)"});
+    for (std::size_t q = 0; q < k; ++q)
+      if (out.slices[q].name == s.name) ps.push_back({join_field(at, "name"), s.name, "slice names must be unique"});
+  }
+  reader.locate(ps);
+  throw_if_any(ps);
+  return out;
+}
+
+}  // namespace quadcert::config

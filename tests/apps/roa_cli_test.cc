@@ -1,0 +1,83 @@
+// `quadcert roa` end to end on a small problem (issue 12): the files it writes, determinism with
+// --jobs 1 vs --jobs 2, and bad roa: input (exit 2, every problem listed, nothing written).
+#include <gmock/gmock.h>
+#include <gtest/gtest.h>
+#include <nlohmann/json.hpp>
+
+#include <filesystem>
+
+#include "tests/apps/test_process.h"
+
+namespace quadcert {
+namespace {
+namespace fs = std::filesystem;
+using ::testing::HasSubstr;
+using testing::read_file;
+using testing::run_quadcert;
+using testing::scratch_dir;
+using testing::write_file;
+
+const fs::path kS2 = fs::path(QUADCERT_SOURCE_DIR) / "configs/paper_s2.yaml";
+
+std::string with_roa(const std::string& roa) {
+  std::string s = read_file(kS2);
+  if (!s.empty() && s.back() != '\n') s += '\n';
+  return s + roa;
+}
+
+const char* kSmall =
+    "roa:\n"
+    "  samples: 64\n"
+    "  slice_samples: 32\n"
+    "  horizon: 4.0\n"
+    "  slices:\n"
+    "    - {name: roll, x: e_phi, y: p, x_range: [-1, 1], y_range: [-10, 10]}\n"
+    "  cells: {nx: 12, ny: 10, tau: 0.1}\n";
+
+TEST(RoaCli, WritesEveryFileAndIsDeterministicInJobs) {
+  const fs::path dir = scratch_dir("roa_cli");
+  write_file(dir / "s2.yaml", with_roa(kSmall));
+  const auto a = run_quadcert({"roa", (dir / "s2.yaml").string(), "--out", (dir / "j1").string(), "--jobs", "1"}, dir);
+  ASSERT_EQ(a.exit_code, 0) << a.err;
+  const auto b = run_quadcert({"roa", (dir / "s2.yaml").string(), "--out", (dir / "j2").string(), "--jobs", "2"}, dir);
+  ASSERT_EQ(b.exit_code, 0) << b.err;
+  for (const char* f : {"roa.json", "roa_samples.csv", "roa_cells_roll.csv"}) {
+    ASSERT_TRUE(fs::exists(dir / "j1" / f)) << f;
+    ASSERT_TRUE(fs::exists(dir / "j2" / f)) << f;
+  }
+  EXPECT_EQ(read_file(dir / "j1/roa_samples.csv"), read_file(dir / "j2/roa_samples.csv"));
+  EXPECT_EQ(read_file(dir / "j1/roa_cells_roll.csv"), read_file(dir / "j2/roa_cells_roll.csv"));
+  const auto j = nlohmann::json::parse(read_file(dir / "j1/roa.json"));
+  long total = 0;
+  for (const auto& [k, v] : j["box"]["counts"].items()) total += v.get<long>();
+  EXPECT_EQ(total, 64);
+  EXPECT_EQ(j["slices"].size(), 1u);
+  EXPECT_EQ(j["slices"][0]["cell_map"]["nx"], 12);
+  EXPECT_EQ(j["certified"]["status"], "not_applicable");
+  // roa_samples.csv: header + 64 rows
+  const std::string csv = read_file(dir / "j1/roa_samples.csv");
+  EXPECT_EQ(std::count(csv.begin(), csv.end(), '\n'), 65);
+}
+
+TEST(RoaCli, BadRoaSectionListsEveryProblem) {
+  const fs::path dir = scratch_dir("roa_cli_bad");
+  write_file(dir / "bad.yaml", with_roa("roa:\n"
+                                        "  samples: 0\n"
+                                        "  alpha: -1\n"
+                                        "  box: {lo: [0, 0, 0, 0, 0, 0], hi: [0, 1, 1, 1, 1, -1]}\n"
+                                        "  slices:\n"
+                                        "    - {name: s, x: e_phi, y: omega, x_range: [1, 0], y_range: [0, 1]}\n"));
+  const auto r = run_quadcert({"roa", (dir / "bad.yaml").string(), "--out", (dir / "out").string()}, dir);
+  EXPECT_EQ(r.exit_code, 2) << r.err;
+  EXPECT_THAT(r.err, HasSubstr("roa.samples"));
+  EXPECT_THAT(r.err, HasSubstr("roa.alpha"));
+  EXPECT_THAT(r.err, HasSubstr("roa.box.hi[0]"));       // lo == hi: empty
+  EXPECT_THAT(r.err, HasSubstr("the box is empty"));
+  EXPECT_THAT(r.err, HasSubstr("roa.box.hi[5]"));       // lo > hi
+  EXPECT_THAT(r.err, HasSubstr("unknown state"));
+  EXPECT_THAT(r.err, HasSubstr("roa.slices[0].x_range"));
+  EXPECT_FALSE(fs::exists(dir / "out" / "roa.json"));
+}
+
+}  // namespace
+}  // namespace quadcert
