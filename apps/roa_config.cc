@@ -9,9 +9,9 @@ namespace quadcert::config {
 namespace {
 
 std::vector<RoaSliceSpec> default_slices() {
-  return {{"roll", "e_phi", "p", {-1.0, 1.0}, {-10.0, 10.0}},
-          {"pitch", "e_theta", "q", {-1.0, 1.0}, {-10.0, 10.0}},
-          {"roll_pitch", "e_phi", "e_theta", {-1.0, 1.0}, {-1.0, 1.0}}};
+  return {{"roll", "e_phi", "p", {-1.5, 1.5}, {-20.0, 20.0}},
+          {"pitch", "e_theta", "q", {-1.5, 1.5}, {-20.0, 20.0}},
+          {"roll_pitch", "e_phi", "e_theta", {-1.5, 1.5}, {-1.5, 1.5}}};
 }
 
 }  // namespace

@@ -11,7 +11,7 @@
 //     rtol: 1.0e-6, atol: 1.0e-8, max_step: 0.01
 //     box: {lo: [6 numbers], hi: [6 numbers]}   # e_phi e_theta e_psi (rad), p q r (rad/s)
 //     slices:                     # default: roll, pitch, roll_pitch (below)
-//       - {name: roll, x: e_phi, y: p, x_range: [-1, 1], y_range: [-10, 10]}
+//       - {name: roll, x: e_phi, y: p, x_range: [-1.5, 1.5], y_range: [-20, 20]}
 //     alpha: 0.01                 # alpha-shape α (squared radius); absent: 2 × CGAL's optimal α
 //     cells: {nx: 200, ny: 200, tau: 0.1, gcm_samples: 0, gcm_amplitude: 0}
 #pragma once
@@ -37,8 +37,10 @@ struct RoaConfig {
   analysis::roa::SampledParams box_params;    ///< samples, seed, jobs, trajectory
   int slice_samples = 2048;
   analysis::roa::QuadrotorRoaParams system;   ///< settle band from metrics, t0 from simulation
-  std::vector<double> lo = {-1.0, -1.0, -1.0, -10.0, -10.0, -10.0};
-  std::vector<double> hi = {1.0, 1.0, 1.0, 10.0, 10.0, 10.0};
+  /// Default box: |e| <= 1.5 rad, |ω| <= 20 rad/s (at ±1 rad, ±10 rad/s every sample of
+  /// paper_s2's FDOACM loop converged: the boundary lies further out).
+  std::vector<double> lo = {-1.5, -1.5, -1.5, -20.0, -20.0, -20.0};
+  std::vector<double> hi = {1.5, 1.5, 1.5, 20.0, 20.0, 20.0};
   std::vector<RoaSliceSpec> slices;
   std::optional<double> alpha;                ///< absent: the rule of analysis/roa_geometry.h
   analysis::roa::CellMapParams cells;
