@@ -80,8 +80,9 @@ void QuadrotorSystem::sample_of(double t, const double* x, double* s) const {
   }
 }
 
-void QuadrotorSystem::rhs_on(double t, double hint, const double* x, const double*, double* dx) const {
-  const Vec3d d = dist_.value(t, hint);
+void QuadrotorSystem::rhs_on(double t, double hint, const double* x, const double* w, double* dx) const {
+  Vec3d d = dist_.value(t, hint);
+  if (w) d += Vec3d(w[0], w[1], w[2]);
   controllers::closed_loop_rhs(loop_, model::evaluate(loop_.reference, t), x, d, dx);
 }
 

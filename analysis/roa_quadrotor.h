@@ -10,8 +10,9 @@
 //   diverged  — max |x_i| > divergence_bound or a non-finite entry;
 //   singular  — cos θ < plant.cos_theta_min (signed, as model::check_euler_singularity: a step
 //               across the thin band is a crossing all the same).
-// The disturbance is the file's d(t) (its switch times are the integrator's breakpoints). Only
-// continuous control (simulation.sampled.enabled = false) is supported.
+// The disturbance is the file's d(t) (its switch times are the integrator's breakpoints) plus the
+// per-run parameter w ∈ ℝ³, a constant added to d (rad/s²; w = 0 unless a generalised cell map
+// draws it). Only continuous control (simulation.sampled.enabled = false) is supported.
 #pragma once
 
 #include <array>
@@ -48,6 +49,7 @@ class QuadrotorSystem final : public OdeSystem {
 
   int dim() const override { return controllers::kStateDim; }
   int sample_dim() const override { return 6; }
+  int param_dim() const override { return 3; }
   double t0() const override { return p_.t0; }
   void initial_state(const double* s, double* x) const override;
   void sample_of(double t, const double* x, double* s) const override;

@@ -57,6 +57,13 @@ TEST(RoaQuadrotor, FlowAgreesWithTheSimulator) {
     EXPECT_NEAR(ws.state()[static_cast<std::size_t>(i)], sim.final_state[static_cast<std::size_t>(i)],
                 1e-7 * std::max(1.0, std::fabs(sim.final_state[static_cast<std::size_t>(i)])))
         << controllers::state_name(i);
+  // w = 0 is the file's disturbance; a constant w added to d changes the flow
+  const std::vector<double> final_w0(ws.state());
+  const double zero[3] = {0.0, 0.0, 0.0}, push[3] = {5.0, 0.0, 0.0};
+  ws.flow(x0.data(), 0.0, 4.0, zero, tp);
+  EXPECT_EQ(ws.state(), final_w0);
+  ws.flow(x0.data(), 0.0, 4.0, push, tp);
+  EXPECT_GT(std::fabs(ws.state()[controllers::slot::kDhat] - final_w0[controllers::slot::kDhat]), 1.0);  // the FDO sees it
   // sample_of inverts initial_state
   std::vector<double> back(6);
   sys.sample_of(0.0, x0.data(), back.data());
