@@ -6,6 +6,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstdio>
 #include <numbers>
 
 #include "roa_test_systems.h"
@@ -35,6 +36,7 @@ TEST(RoaCertified, CubicLevelIsOne) {
   EXPECT_NEAR(r.P(0, 0), 1.0, 1e-8);
   // exact level 1: Ipopt's tolerance 1e-10 on V̇ = −2x²(1 − x²) puts it within ~1e-9
   EXPECT_NEAR(r.level, 1.0, 1e-6);
+  std::printf("cubic: certified level %.12f (exact 1), sampled %.6f\n", r.level, r.level_sampled);
   EXPECT_LE(r.level, 1.0 + 1e-8);
   EXPECT_GE(r.ipopt_solved, 1);
   EXPECT_LE(r.level, r.level_sampled);
@@ -63,6 +65,8 @@ TEST(RoaCertified, SaturatedLoopLevelIsTheInvariantEllipse) {
   TtT << a * a, a * b, a * b, b * b + c * c;
   EXPECT_LT((r.P - TtT).cwiseAbs().maxCoeff(), 1e-7);  // the saturation is inactive near 0: A is exact up to h²
   EXPECT_NEAR(r.level, 4.0, 1e-5);
+  std::printf("saturated loop: certified level %.10f (exact 4), sampled %.6f, Ipopt solved %d\n", r.level, r.level_sampled,
+              r.ipopt_solved);
   EXPECT_LE(r.level, 4.0 + 1e-7);
   EXPECT_NEAR(r.measure, 4 * std::numbers::pi / sys.det(), 1e-4);
   EXPECT_EQ(r.confirm_counts[static_cast<int>(Outcome::kConverged)], 1000);

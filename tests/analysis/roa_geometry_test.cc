@@ -4,6 +4,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstdio>
 #include <numbers>
 
 #include "analysis/roa_sampling.h"
@@ -82,6 +83,8 @@ TEST(RoaGeometry, AlphaShapeSeesTheAnnulusHole) {
   // slightly above the threshold) inside the annulus: measured 8.66 against 3π = 9.42 — why the
   // rule doubles it.
   const Hull2 at_opt = hulls_2d(in, hole, 0.0, 1.0);
+  std::printf("annulus 3π = %.4f: convex %.4f, alpha(2 α_opt = %.3g) %.4f, alpha(α_opt) %.4f; hole points in hull %ld, in alpha %ld\n",
+              3 * kPi, h.convex_area, h.alpha, h.alpha_area, at_opt.alpha_area, h.outside_in_convex, h.outside_in_alpha);
   EXPECT_LT(at_opt.alpha_area, h.alpha_area);
   EXPECT_LT(h.outside_in_alpha, h.outside_in_convex / 50);  // the hole is (almost) all outside
   EXPECT_FALSE(h.alpha_boundary.empty());

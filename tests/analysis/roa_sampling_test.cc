@@ -7,6 +7,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstdio>
 #include <fstream>
 #include <numbers>
 #include <set>
@@ -82,6 +83,8 @@ TEST(RoaSampling, ReversedVanDerPolAreaMatchesTheLimitCycleReference) {
   // design points lie within h of the cycle; their ±h²/2 errors with random signs give an error
   // of order 0.02 (0.15 %), so 1 % is about six of those.
   EXPECT_NEAR(r.converged_measure, reference, 0.01 * reference);
+  std::printf("reversed Van der Pol: sampled area %.5f, reference %.10f, iid s.e. %.4f\n", r.converged_measure, reference,
+              r.iid_standard_error);
   EXPECT_EQ(r.counts[static_cast<int>(Outcome::kUndecided)], 0);
   EXPECT_EQ(r.counts[static_cast<int>(Outcome::kSingular)], 0);
   EXPECT_GT(r.iid_standard_error, 0.0);
@@ -96,6 +99,7 @@ TEST(RoaSampling, SaturatedLoopBasinIsTheInvariantEllipse) {
   const double area = 4.0 * std::numbers::pi / sys.det();
   // same boundary-strip argument as for Van der Pol (h ≈ 0.047, perimeter ≈ 10): 1 %
   EXPECT_NEAR(r.converged_measure, area, 0.01 * area);
+  std::printf("saturated loop: sampled area %.5f, exact 4π/det T = %.5f\n", r.converged_measure, area);
   for (std::size_t i = 0; i < r.outcome.size(); ++i) {
     const double v = sys.v(r.points[2 * i], r.points[2 * i + 1]);
     if (v < 4.0 - 1e-6) {
