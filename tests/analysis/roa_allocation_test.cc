@@ -11,10 +11,24 @@
 #include "analysis/roa_trajectory.h"
 #include "roa_test_systems.h"
 
+// Under AddressSanitizer (scripts/sanitize.sh) operator new belongs to ASan: the counting
+// replacement is left out and the tests skip.
+#if defined(__SANITIZE_ADDRESS__)
+#define QUADCERT_COUNT_NEW 0
+#else
+#define QUADCERT_COUNT_NEW 1
+#endif
+
 namespace {
 std::atomic<long> g_news{0};
 }
 
+#if QUADCERT_COUNT_NEW
+// GCC 12 at -O2 flags free() of a pointer from the (replaced, malloc-based) operator new once both
+// are inlined (-Wmismatched-new-delete); the pair is consistent by construction.
+#if defined(__GNUC__) && !defined(__clang__)
+#pragma GCC diagnostic ignored "-Wmismatched-new-delete"
+#endif
 // Replaceable global allocation functions: count, then defer to malloc/free.
 void* operator new(std::size_t n) {
   g_news.fetch_add(1, std::memory_order_relaxed);
@@ -26,11 +40,16 @@ void operator delete(void* p) noexcept { std::free(p); }
 void operator delete[](void* p) noexcept { std::free(p); }
 void operator delete(void* p, std::size_t) noexcept { std::free(p); }
 void operator delete[](void* p, std::size_t) noexcept { std::free(p); }
+#endif
 
 namespace quadcert::analysis::roa {
 namespace {
 
+#define SKIP_UNDER_ASAN() \
+  if (!QUADCERT_COUNT_NEW) GTEST_SKIP() << "AddressSanitizer owns operator new"
+
 TEST(RoaAllocation, TheCounterCounts) {  // the replacement is in effect: the tests below are not vacuous
+  SKIP_UNDER_ASAN();
   const long before = g_news.load();
   auto* v = new std::vector<double>(100);
   EXPECT_GE(g_news.load() - before, 2);  // the vector object and its buffer
@@ -38,6 +57,7 @@ TEST(RoaAllocation, TheCounterCounts) {  // the replacement is in effect: the te
 }
 
 TEST(RoaAllocation, CubicRunsAllocateNothingAfterTheFirst) {
+  SKIP_UNDER_ASAN();
   const testing::Cubic sys;
   Workspace ws(sys);
   const TrajectoryParams p;
@@ -53,6 +73,7 @@ TEST(RoaAllocation, CubicRunsAllocateNothingAfterTheFirst) {
 }
 
 TEST(RoaAllocation, QuadrotorRunsAllocateNothingAfterTheFirst) {
+  SKIP_UNDER_ASAN();
   controllers::ClosedLoopParams loop;
   loop.controller = controllers::ControllerKind::kFdoacm;
   loop.dhat = controllers::DisturbanceEstimate::kObserver;
