@@ -1,6 +1,13 @@
-# analysis: run metrics, worst-case disturbance search (Ipopt), margins, sweeps.
-# CGAL only in attainable_moments.cc (the motor-level margin). CGAL is header-only: it is a
-# build-time dependency; what its exact predicates need at link time (GMP, MPFR) is linked by name,
-# so the installed package does not need CGAL's CMake files.
+# analysis: run metrics, worst-case disturbance search (Ipopt), margins, sweeps, region of attraction.
+# CGAL (roa_geometry.cc, attainable_moments.cc) and SuiteSparse (cell_map.cc) are part of the
+# README's setup: required. CGAL is header-only: a build-time dependency; what its exact predicates
+# need at link time (GMP, MPFR) is linked by name, so the installed package needs no CGAL CMake files.
+if(NOT TARGET CGAL::CGAL)
+  message(FATAL_ERROR "CGAL not found (Debian: libcgal-dev); analysis/roa_geometry.cc needs it")
+endif()
+if(NOT TARGET SuiteSparse::cxsparse OR NOT TARGET SuiteSparse::umfpack)
+  message(FATAL_ERROR "SuiteSparse not found (Debian: libsuitesparse-dev); analysis/cell_map.cc needs it")
+endif()
 quadcert_library(NAME quadcert_analysis DEPS quadcert_controllers
-                 PRIVATE_DEPS PkgConfig::IPOPT $<BUILD_INTERFACE:CGAL::CGAL> gmp mpfr)
+                 PRIVATE_DEPS PkgConfig::IPOPT $<BUILD_INTERFACE:CGAL::CGAL> gmp mpfr
+                              SuiteSparse::cxsparse SuiteSparse::umfpack)

@@ -9,3 +9,6 @@ endforeach()
 if(TARGET prover_bench AND TARGET quadcert_proofs_numeric)
   target_link_libraries(prover_bench PRIVATE quadcert_proofs_numeric)
 endif()
+if(TARGET roa_bench)
+  target_link_libraries(roa_bench PRIVATE quadcert_config)  # roa_bench reads configs/paper_s2.yaml
+endif()

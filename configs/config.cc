@@ -347,6 +347,7 @@ Config parse_config(const std::string& text, const std::string& source) {
     c.worst_case = root.raw("worst_case");
     c.margins = root.raw("margins");  // parsed by the margins command (apps/margins_config.cc)
     c.motors = root.raw("motors");
+    c.roa = root.raw("roa");
     root.allow("report");
     root.finish();
   } catch (const InputError& e) {

@@ -37,6 +37,7 @@ struct Config : controllers::Scenario {
   YAML::Node worst_case;  ///< raw `worst_case:` section (parsed by the worst-case command)
   YAML::Node margins;     ///< raw `margins:` section (parsed by the margins command)
   YAML::Node motors;      ///< raw `motors:` section (parsed by the margins command)
+  YAML::Node roa;         ///< raw `roa:` section (parsed by the roa command, apps/roa_config.h)
 };
 
 /// Parses and validates `text`. Throws InputError carrying every problem found (with lines).
