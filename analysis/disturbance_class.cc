@@ -180,4 +180,24 @@ Eigen::VectorXd DisturbanceClass::bang_bang(std::mt19937_64& rng) const {
   return z;
 }
 
+Eigen::VectorXd repair(const DisturbanceClass& cls, Eigen::VectorXd z) {
+  const auto& p = cls.params();
+  for (int j = 0; j < 3; ++j) {
+    const double D = p.bound[j], r = p.rate[j] * cls.knot_spacing();
+    for (int i = 0; i < cls.knots(); ++i) {
+      double& c = z[cls.knot_index(j, i)];
+      c = std::clamp(c, -D, D);
+      if (i > 0) {
+        const double prev = z[cls.knot_index(j, i - 1)];
+        c = std::clamp(c, std::max(-D, prev - r), std::min(D, prev + r));
+      }
+    }
+    for (int s = 0; s < cls.num_steps(); ++s) {
+      double& hgt = z[cls.step_index(s, j)];
+      hgt = std::clamp(hgt, -p.step_height[j], p.step_height[j]);
+    }
+  }
+  return z;
+}
+
 }  // namespace quadcert::analysis

@@ -110,4 +110,8 @@ long steps_per_interval(double horizon, int knots, double dt_max);
 /// A uniform double in [lo, hi) from a 64-bit generator (53 random bits; the same on every platform).
 double uniform(std::mt19937_64& rng, double lo, double hi);
 
+/// Makes z feasible: knots clamped into [−D, D] and, channel by channel from the first knot,
+/// into [c_{i−1} − ϑΔt, c_{i−1} + ϑΔt]; step heights clamped. Identity on feasible points.
+Eigen::VectorXd repair(const DisturbanceClass& cls, Eigen::VectorXd z);
+
 }  // namespace quadcert::analysis

@@ -9,6 +9,12 @@
 // The winner is re-simulated with the error-controlled integrator (Dormand–Prince 5(4), tight
 // tolerance) and its objective confirmed; a random search with the same number of simulations
 // over the same class is the baseline.
+//
+// The pieces, one concept per file (issue 10): analysis/class_samples.h (screen and random
+// members of the class), analysis/worst_case_slp.h and analysis/worst_case_nlp.h (the two local
+// methods, each one start → StartResult of analysis/worst_case_start.h), analysis/ipopt_options.h
+// (user Ipopt options as input), analysis/process_pool.h + analysis/wire.h (the forked workers).
+// This file holds the top-level search that strings them together.
 #pragma once
 
 #include <cmath>
@@ -22,6 +28,12 @@
 #include <Eigen/Core>
 
 #include "analysis/adjoint.h"
+#include "analysis/class_samples.h"
+#include "analysis/ipopt_options.h"
+#include "analysis/process_pool.h"
+#include "analysis/worst_case_nlp.h"
+#include "analysis/worst_case_slp.h"
+#include "analysis/worst_case_start.h"
 #include "analysis/disturbance_class.h"
 #include "analysis/worst_case_objective.h"
 #include "controllers/simulation.h"
@@ -70,7 +82,7 @@ struct WorstCaseParams {
   /// validate_ipopt_options()). Each is applied, with the type Ipopt registered for it, after the
   /// built-in options of EVERY Ipopt solve of the search: the whole NLP of a start (kNlp) and each
   /// LP over the class (kSlp).
-  std::vector<std::pair<std::string, std::string>> ipopt_options;
+  IpoptOptions ipopt_options;
   /// Random-search samples (0: as many as the simulations Ipopt used; −1: no random search).
   long random_samples = 0;
   /// Relative and absolute tolerance of the confirmation |E_true − E_rk4| ≤ rtol·|E_rk4| + atol
@@ -85,29 +97,6 @@ struct WorstCaseParams {
   Problems validate(std::string_view prefix = "worst_case") const;
 };
 
-/// One Ipopt start.
-struct StartResult {
-  int index = 0;
-  std::string kind;        ///< "bang_bang" or "random_walk"
-  long sample = 0;         ///< index of the class sample it started from
-  bool ok = false;         ///< usable: a feasible point with a finite objective came back
-  bool succeeded = false;  ///< Ipopt Solve_Succeeded / Solved_To_Acceptable_Level (kNlp), SLP_CONVERGED (kSlp)
-  std::string status;      ///< raw: Ipopt's ApplicationReturnStatus name (kNlp), SLP_* (kSlp), or why it failed
-  std::string status_message;  ///< the same as a sentence
-  int iterations = 0;
-  long simulations = 0;    ///< forward RK4 runs
-  long gradients = 0;      ///< adjoint sweeps
-  double start_exact = 0;  ///< E at the start point
-  double exact = 0;        ///< E at the final point (RK4 grid)
-  double smooth = 0;       ///< Σ at the final point
-  double sim_seconds = 0;  ///< time in forward runs
-  double grad_seconds = 0; ///< time in adjoint sweeps
-  double wall_s = 0;
-  Eigen::VectorXd z;       ///< the final point (feasible)
-  std::vector<double> progress;  ///< Σ per Ipopt iteration (objective units)
-  double target_time = std::nan("");  ///< PeakMethod::kTarget: the start's peak time t_{k*}, s (NaN: softmax)
-  int target_channel = -1;      ///< and its channel j* (−1: softmax)
-};
 
 struct WorstCaseResult {
   bool ok = false;             ///< false: no start produced a result (see message)
@@ -143,25 +132,6 @@ struct WorstCaseResult {
   controllers::SimulationResult resim;  ///< the confirmation run (records on the RK4 grid)
 };
 
-/// Ipopt's ApplicationReturnStatus (IpReturnCodes_inc.h) by its enum name, e.g. "Solve_Succeeded".
-std::string ipopt_status_name(int status);
-/// The same as a sentence, saying what it means for the worst case found.
-std::string ipopt_status_message(int status);
-/// True for Solve_Succeeded and Solved_To_Acceptable_Level.
-bool ipopt_status_succeeded(int status);
-
-/// Checks user Ipopt options as user input, before any run, against the registry of an
-/// Ipopt::IpoptApplication created without console output (nothing is printed): the name must be
-/// a registered option, the value must have its registered type (integer / number / string) and
-/// lie in its registered range or list, and the Set*Value call on that application must accept
-/// it. Refused as well: the options of Ipopt's "Output" category (quadcert suppresses Ipopt's
-/// console, and `output_file` would write outside the atomic output directory), max_iter and tol
-/// (worst_case.max_iter / worst_case.tol set them), linear_solver other than mumps (the only one
-/// in Debian's Ipopt), hessian_approximation other than limited-memory (no exact Hessian of the
-/// NLP is provided). Each problem is named `<prefix>.ipopt.<name>` with the value and the rule.
-Problems validate_ipopt_options(const std::vector<std::pair<std::string, std::string>>& options,
-                                std::string_view prefix = "worst_case");
-
 /// The optimiser's E against random search's best R (sense s = ±1): rel = s·(E − R)/|R|;
 /// "tie" when |rel| < kRandomSearchTie, else "win" (rel > 0) or "loss"; "" when R is not finite
 /// or zero. The JSON (`ipopt_vs_random_search`) and the HTML report use this one rule.
@@ -179,33 +149,5 @@ WorstCaseResult worst_case(const controllers::ClosedLoopParams& loop, const Wors
 /// The objective E of recorded signals (the same aggregation as the discretised objective).
 double objective_of_records(const ObjectiveParams& obj, const Vec3d& u_max,
                             const std::vector<controllers::Record>& records);
-
-/// One Ipopt start from z0 (exposed for tests). `index` only labels the result.
-StartResult run_ipopt_start(Rk4Adjoint& adj, const Eigen::VectorXd& z0, int max_iter, double tol, int index,
-                            std::string kind,
-                            const std::vector<std::pair<std::string, std::string>>& ipopt_options = {});
-
-/// Runs task(0..n−1) and returns the results in index order. With jobs > 1 the tasks run in
-/// min(jobs, n) forked worker processes (worker w takes w, w + jobs, …): Ipopt 3.11's MUMPS (Debian
-/// 12) is not thread-safe, processes are. Each result depends only on its index, so the output does
-/// not depend on `jobs`. A task that throws, or a worker that dies, makes it throw NumericalError
-/// naming the task. Call it while no other thread of the process runs (fork()).
-std::vector<std::string> process_map(int n, int jobs, const std::function<std::string(int)>& task);
-
-/// One SLP start from z0 (WorstCaseParams::Method::kSlp; exposed for tests).
-StartResult run_slp_start(Rk4Adjoint& adj, const Eigen::VectorXd& z0, int max_iter, double tol, int index,
-                          std::string kind, const std::vector<std::pair<std::string, std::string>>& ipopt_options = {});
-
-/// max_y cᵀy over the class (|c_{j,i}| ≤ D_j, |c_{j,i+1} − c_{j,i}| ≤ ϑ_j Δt, |H| ≤ H̄), solved by
-/// Ipopt as an LP (the user's ipopt_options applied after the built-in LP options). Returns false
-/// when Ipopt does not report success.
-/// `status`: Ipopt's ApplicationReturnStatus name (or ZERO_GRADIENT / NONFINITE_GRADIENT /
-/// Invalid_Option); `message` (optional): the same as a sentence.
-bool class_lp(const DisturbanceClass& cls, const Eigen::VectorXd& c, Eigen::VectorXd& y, std::string& status,
-              const std::vector<std::pair<std::string, std::string>>& ipopt_options = {}, std::string* message = nullptr);
-
-/// Makes z feasible: knots clamped into [−D, D] and, channel by channel from the first knot,
-/// into [c_{i−1} − ϑΔt, c_{i−1} + ϑΔt]; step heights clamped. Identity on feasible points.
-Eigen::VectorXd repair(const DisturbanceClass& cls, Eigen::VectorXd z);
 
 }  // namespace quadcert::analysis
