@@ -13,7 +13,7 @@ using controllers::ClosedLoopParams;
 using controllers::State;
 constexpr int kNx = controllers::kStateDim;
 constexpr int kNfull = kNx + 3;  // ∂/∂x (24 slots), then ∂/∂d_p, ∂/∂d_q, ∂/∂d_r
-using Der = Eigen::Matrix<double, kNfull, 1>;
+using Der = Rk4Adjoint::Der;
 
 // The state slots the loop actually uses (the rest stay 0 and are constants for AD): x1, x2
 // always; λ with the auxiliary system; x̂2, d̂ with an observer; the command filter's slots.
@@ -64,8 +64,8 @@ Der vjp_w(const ClosedLoopParams& p, const std::vector<int>& active, const model
   return out;
 }
 
-Der vjp(const ClosedLoopParams& p, const std::vector<int>& active, const model::ReferenceSample& ref, const State& x,
-        const Vec3d& d, const double* abar, const Vec3d* seed, ObjectiveKind kind) {
+Der vjp_forward(const ClosedLoopParams& p, const std::vector<int>& active, const model::ReferenceSample& ref, const State& x,
+                const Vec3d& d, const double* abar, const Vec3d* seed, ObjectiveKind kind) {
   switch (active.size()) {
     case 6: return vjp_w<10>(p, active, ref, x, d, abar, seed, kind);    // ndi / facm without λ
     case 12: return vjp_w<16>(p, active, ref, x, d, abar, seed, kind);   // λ or observer
@@ -74,7 +74,48 @@ Der vjp(const ClosedLoopParams& p, const std::vector<int>& active, const model::
   }
 }
 
+// The same product by reverse mode (analysis/reverse_ad.h): one taped evaluation of
+// closed_loop_rhs (and of the objective's signal r when seeded), the outputs' adjoints seeded
+// with abar (and seed), one backward sweep; the inputs are the active slots (tape nodes 1..na)
+// then d (nodes na+1..na+3).
+Der vjp_reverse(const ClosedLoopParams& p, const std::vector<int>& active, const model::ReferenceSample& ref, const State& x,
+                const Vec3d& d, const double* abar, const Vec3d* seed, ObjectiveKind kind, rev::Tape& tape,
+                std::vector<double>& adj) {
+  using rev::Var;
+  rev::Scope scope(tape);
+  const int na = static_cast<int>(active.size());
+  std::array<Var, kNx> xa, fa;
+  for (int i = 0; i < kNx; ++i) xa[static_cast<std::size_t>(i)] = Var(x[static_cast<std::size_t>(i)]);
+  for (int a = 0; a < na; ++a) {
+    const auto iu = static_cast<std::size_t>(active[static_cast<std::size_t>(a)]);
+    xa[iu] = Var::input(x[iu]);
+  }
+  Vec3<Var> da;
+  for (int j = 0; j < 3; ++j) da[j] = Var::input(d[j]);
+  controllers::Signals<Var> sig;
+  controllers::closed_loop_rhs(p, ref, xa.data(), da, fa.data(), seed ? &sig : nullptr);
+  const Vec3<Var> r = seed ? objective_signal(kind, sig, xa.data(), ref, da) : Vec3<Var>::Zero();  // taped too
+  adj.assign(static_cast<std::size_t>(tape.size()), 0.0);
+  for (int i = 0; i < kNx; ++i)
+    if (abar[i] != 0.0) adj[static_cast<std::size_t>(fa[static_cast<std::size_t>(i)].i)] += abar[i];
+  if (seed)
+    for (int j = 0; j < 3; ++j)
+      if ((*seed)[j] != 0.0) adj[static_cast<std::size_t>(r[j].i)] += (*seed)[j];
+  adj[0] = 0.0;  // the sink collects constants' seeds: not an input
+  tape.sweep(adj);
+  Der out = Der::Zero();
+  for (int a = 0; a < na; ++a) out[active[static_cast<std::size_t>(a)]] = adj[static_cast<std::size_t>(1 + a)];
+  for (int j = 0; j < 3; ++j) out[kNx + j] = adj[static_cast<std::size_t>(1 + na + j)];
+  return out;
+}
+
 }  // namespace
+
+Der Rk4Adjoint::vjp(const model::ReferenceSample& ref, const State& x, const Vec3d& d, const double* abar,
+                    const Vec3d* seed) const {
+  if (vjp_method_ == VjpMethod::kForward) return vjp_forward(loop_, active_, ref, x, d, abar, seed, obj_.kind);
+  return vjp_reverse(loop_, active_, ref, x, d, abar, seed, obj_.kind, tape_, tape_adj_);
+}
 
 Rk4Adjoint::Rk4Adjoint(controllers::ClosedLoopParams loop, DisturbanceClass cls, ObjectiveParams obj)
     : loop_(std::move(loop)), cls_(std::move(cls)), obj_(obj) {
@@ -161,7 +202,6 @@ void Rk4Adjoint::backward(const Eigen::VectorXd& z, const std::vector<Vec3d>& se
       for (const auto& [idx, w] : basis) grad[idx] += gj * w;
     }
   };
-  const ObjectiveKind kind = obj_.kind;
   const std::size_t n = t_.size();
   std::array<double, kNx> zero{};
   static_assert(kNfull == Der::RowsAtCompileTime);
@@ -169,7 +209,7 @@ void Rk4Adjoint::backward(const Eigen::VectorXd& z, const std::vector<Vec3d>& se
   // a = ∂Σ/∂x_K from the last grid point's signal
   {
     const Vec3d dK = cls_.value(z, t_[n - 1], K_ - 1);
-    const Der g = vjp(loop_, active_, ref_grid_[n - 1], x_[n - 1], dK, zero.data(), &seed[n - 1], kind);
+    const Der g = vjp(ref_grid_[n - 1], x_[n - 1], dK, zero.data(), &seed[n - 1]);
     for (int i = 0; i < kNx; ++i) a[static_cast<std::size_t>(i)] = g[i];
     add_d(g, t_[n - 1], K_ - 1);
   }
@@ -179,20 +219,20 @@ void Rk4Adjoint::backward(const Eigen::VectorXd& z, const std::vector<Vec3d>& se
     const Vec3d d1 = cls_.value(z, t, k), d2 = cls_.value(z, tm, k), d4 = cls_.value(z, te, k);
     // stage 4
     for (int i = 0; i < kNx; ++i) ab[static_cast<std::size_t>(i)] = h_ / 6.0 * a[static_cast<std::size_t>(i)];
-    const Der m4 = vjp(loop_, active_, ref_grid_[ku + 1], y4_[ku], d4, ab.data(), nullptr, kind);
+    const Der m4 = vjp(ref_grid_[ku + 1], y4_[ku], d4, ab.data(), nullptr);
     add_d(m4, te, k);
     // stage 3
     for (int i = 0; i < kNx; ++i) ab[static_cast<std::size_t>(i)] = h_ / 3.0 * a[static_cast<std::size_t>(i)] + h_ * m4[i];
-    const Der m3 = vjp(loop_, active_, ref_mid_[ku], y3_[ku], d2, ab.data(), nullptr, kind);
+    const Der m3 = vjp(ref_mid_[ku], y3_[ku], d2, ab.data(), nullptr);
     add_d(m3, tm, k);
     // stage 2
     for (int i = 0; i < kNx; ++i) ab[static_cast<std::size_t>(i)] = h_ / 3.0 * a[static_cast<std::size_t>(i)] + 0.5 * h_ * m3[i];
-    const Der m2 = vjp(loop_, active_, ref_mid_[ku], y2_[ku], d2, ab.data(), nullptr, kind);
+    const Der m2 = vjp(ref_mid_[ku], y2_[ku], d2, ab.data(), nullptr);
     add_d(m2, tm, k);
     // stage 1, together with the objective's signal r_k = r(x_k, d(t_k))
     for (int i = 0; i < kNx; ++i) ab[static_cast<std::size_t>(i)] = h_ / 6.0 * a[static_cast<std::size_t>(i)] + 0.5 * h_ * m2[i];
     const bool seeded = seed[ku].squaredNorm() > 0.0;
-    const Der m1 = vjp(loop_, active_, ref_grid_[ku], x_[ku], d1, ab.data(), seeded ? &seed[ku] : nullptr, kind);
+    const Der m1 = vjp(ref_grid_[ku], x_[ku], d1, ab.data(), seeded ? &seed[ku] : nullptr);
     add_d(m1, t, k);
     for (int i = 0; i < kNx; ++i) a[static_cast<std::size_t>(i)] += m1[i] + m2[i] + m3[i] + m4[i];
   }

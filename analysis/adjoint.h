@@ -18,11 +18,17 @@
 //   ā1 = h/6 a + h/2 μ2,      μ1 = ā1ᵀ ∂f/∂x(Y1)
 //   ∂Σ/∂x_k = a + μ1 + μ2 + μ3 + μ4 + (∂Σ/∂r_k) ∂r_k/∂x_k
 //   ∂Σ/∂z  += Σ_i ā_iᵀ ∂f/∂d(Y_i) ∂d(t_i)/∂z + (∂Σ/∂r_k) ∂r_k/∂d ∂d(t_k)/∂z
-// The Jacobians ∂f/∂(x, d) and ∂r/∂(x, d) come from forward-mode automatic differentiation
-// (Eigen's AutoDiffScalar; one direction per state slot the loop uses — 18 for fdoacm — plus the
-// 3 disturbance channels) of the same
-// templated closed_loop_rhs the simulator runs, one evaluation per stage. Non-smooth terms take
-// their AD derivative (docs/worst_case.md: sat → 0/1, sign → 0, |·|^α and √|·| at 0 → 0).
+// The products ā_iᵀ ∂f/∂(x, d) and (∂Σ/∂r_k) ∂r_k/∂(x, d) are vector–Jacobian products of the
+// same templated closed_loop_rhs the simulator runs, one per stage, by
+//  - VjpMethod::kReverse (default): reverse-mode AD — a tape of one evaluation of the RHS with the
+//    scalar rev::Var (analysis/reverse_ad.h), seeded with ā_i, swept backwards once. Its cost does
+//    not grow with the number of state slots; one gradient costs about the forward run's RK4 stages
+//    again, taped (docs/PERFORMANCE.md, "Worst case": measured in simulations);
+//  - VjpMethod::kForward: forward-mode AD (Eigen's AutoDiffScalar; one direction per state slot the
+//    loop uses — 18 for fdoacm — plus the 3 disturbance channels), the previous method, kept as the
+//    cross-check of the reverse tape (tests/analysis/adjoint_test.cc).
+// Both differentiate the code, not the equations: non-smooth terms take the derivative of the branch
+// taken (docs/worst_case.md: sat → 0/1, sign → 0, |·|^α and √|·| at 0 → 0).
 #pragma once
 
 #include <string>
@@ -31,6 +37,7 @@
 #include <Eigen/Core>
 
 #include "analysis/disturbance_class.h"
+#include "analysis/reverse_ad.h"
 #include "analysis/worst_case_objective.h"
 #include "controllers/closed_loop.h"
 
@@ -45,6 +52,9 @@ struct DiscreteEvaluation {
   long argmax = -1;      ///< grid index where the peak/margin is attained (−1: integrals)
   Eigen::VectorXd gradient;  ///< ∂Σ/∂z (empty unless requested)
 };
+
+/// How the stage vector–Jacobian products are computed (see the file comment).
+enum class VjpMethod { kReverse, kForward };
 
 /// The RK4-discretised closed loop under a member z of a DisturbanceClass, with its adjoint.
 /// Not thread-safe (keeps the last trajectory); make one per thread.
@@ -81,10 +91,19 @@ class Rk4Adjoint {
   long simulations() const { return sims_; }
   /// Backward (adjoint) sweeps so far.
   long adjoints() const { return adjoints_; }
+  /// Selects the vector–Jacobian products of the adjoint (default kReverse).
+  void set_vjp_method(VjpMethod m) { vjp_method_ = m; }
+  VjpMethod vjp_method() const { return vjp_method_; }
+
+  /// ∂/∂x (24 slots), then ∂/∂d_p, ∂/∂d_q, ∂/∂d_r.
+  using Der = Eigen::Matrix<double, controllers::kStateDim + 3, 1>;
 
  private:
   bool forward(const Eigen::VectorXd& z, std::string& message);
   void backward(const Eigen::VectorXd& z, const std::vector<Vec3d>& seed, Eigen::VectorXd& grad) const;
+  // abarᵀ ∂f/∂(x, d) (+ seedᵀ ∂r/∂(x, d)) at one stage
+  Der vjp(const model::ReferenceSample& ref, const controllers::State& x, const Vec3d& d, const double* abar,
+          const Vec3d* seed) const;
 
   controllers::ClosedLoopParams loop_;
   DisturbanceClass cls_;
@@ -102,6 +121,9 @@ class Rk4Adjoint {
   std::vector<controllers::State> x_, y2_, y3_, y4_;
   std::vector<Vec3d> r_;
   long sims_ = 0, adjoints_ = 0;
+  VjpMethod vjp_method_ = VjpMethod::kReverse;
+  mutable rev::Tape tape_;               // reused by every reverse product
+  mutable std::vector<double> tape_adj_;
 };
 
 }  // namespace quadcert::analysis

@@ -1,13 +1,16 @@
 // Worst-case search on Scenario 2, FDOACM, N = 50 knots per channel, D = 10 rad/s², ϑ = 2π rad/s³,
 // T = 10 s, RK4 h ≈ 1 ms (the numbers go to docs/PERFORMANCE.md and docs/worst_case.md):
 //   BM_Simulation       one forward RK4 run of the discretised objective
-//   BM_Gradient         forward run + discrete adjoint (the gradient); counter `ratio` is the
-//                       gradient's cost in simulations
+//   BM_Gradient         forward run + discrete adjoint (the gradient); counter `ratio_vs_simulation`
+//                       is the gradient's cost in simulations (forward run included);
+//                       /0: reverse-mode products (the default, analysis/reverse_ad.h),
+//                       /1: forward-mode AD products (Eigen AutoDiffScalar, the previous method)
 //   BM_WorstCaseSearch  the whole search (screening, Ipopt starts, dopri5 confirmation, random search),
 //                       /0: method slp (sequential LPs solved by Ipopt, the default), /1: method nlp
 //                       (Ipopt on the whole NLP, L-BFGS); objective peak_error, PeakMethod::kTarget
 #include <benchmark/benchmark.h>
 
+#include <ctime>
 #include <random>
 
 #include "analysis/adjoint.h"
@@ -61,29 +64,36 @@ BENCHMARK(BM_Simulation)->Unit(benchmark::kMillisecond)->MinTime(2.0);
 
 void BM_Gradient(benchmark::State& state) {
   auto adj = make_adjoint();
+  adj.set_vjp_method(state.range(0) == 0 ? analysis::VjpMethod::kReverse : analysis::VjpMethod::kForward);
   std::mt19937_64 rng(1);
   Eigen::VectorXd z = adj.disturbance_class().bang_bang(rng);
-  // the cost of one simulation, for the ratio
-  const auto t0 = std::chrono::steady_clock::now();
-  for (int i = 0; i < 5; ++i) {
+  // the cost of one simulation, for the ratio; CPU time of this process (the 2-core machine is
+  // shared, and wall time under load mixes in other processes' work)
+  auto cpu = [] {
+    timespec ts{};
+    clock_gettime(CLOCK_PROCESS_CPUTIME_ID, &ts);
+    return static_cast<double>(ts.tv_sec) + 1e-9 * static_cast<double>(ts.tv_nsec);
+  };
+  const double c0 = cpu();
+  for (int i = 0; i < 20; ++i) {
     z[0] = -z[0];
     benchmark::DoNotOptimize(adj.evaluate(z, false).exact);
   }
-  const double sim_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count() / 5;
+  const double sim_s = (cpu() - c0) / 20;
   double total = 0;
   long n = 0;
   for (auto _ : state) {
     z[0] = -z[0];
-    const auto a = std::chrono::steady_clock::now();
+    const double a = cpu();
     benchmark::DoNotOptimize(adj.evaluate(z, true).gradient[0]);
-    total += std::chrono::duration<double>(std::chrono::steady_clock::now() - a).count();
+    total += cpu() - a;
     ++n;
   }
   state.counters["params"] = static_cast<double>(adj.disturbance_class().size());
   state.counters["ratio_vs_simulation"] = total / static_cast<double>(n) / sim_s;
   state.counters["fd_would_cost_simulations"] = 2.0 * adj.disturbance_class().size();
 }
-BENCHMARK(BM_Gradient)->Unit(benchmark::kMillisecond)->MinTime(3.0);
+BENCHMARK(BM_Gradient)->Arg(0)->Arg(1)->Unit(benchmark::kMillisecond)->MinTime(3.0);
 
 void BM_WorstCaseSearch(benchmark::State& state) {
   auto p = bench_params();

@@ -9,6 +9,11 @@
 // (b) at least 95 % of the components to agree to 1e-4 relative to the gradient's largest entry,
 // at several random points of the class. Each case also checks that the gradient is not trivially
 // zero (|g| > 1e-8), so that the saturation objectives see saturation.
+// The central-difference cases run with the default reverse-mode products (analysis/reverse_ad.h).
+// ReverseVsForward then compares the reverse-mode gradient with the forward-mode (Eigen
+// AutoDiffScalar) one for every controller, objective and the command filter: both differentiate
+// the same code exactly, so they may differ only by the round-off of summing the same products in
+// another order — required to 1e-10 relative in norm (observed ≤ 1e-14).
 #include "analysis/adjoint.h"
 
 #include <gtest/gtest.h>
@@ -119,6 +124,77 @@ INSTANTIATE_TEST_SUITE_P(
                       Case{controllers::ControllerKind::kFdoacm, ObjectiveKind::kIse, 2, 0.5},
                       Case{controllers::ControllerKind::kFdoacm, ObjectiveKind::kPeakError, 0, 0.5, true},
                       Case{controllers::ControllerKind::kFdoacm, ObjectiveKind::kPeakObserverError, 0, 0.5, true}));
+
+struct RevCase {
+  controllers::ControllerKind controller;
+  ObjectiveKind objective;
+  bool command_filter;
+};
+
+class ReverseVsForward : public ::testing::TestWithParam<RevCase> {};
+
+TEST_P(ReverseVsForward, GradientsAgreeToRoundOff) {
+  const RevCase c = GetParam();
+  DisturbanceClassParams cp;
+  cp.knots = 6;
+  cp.rate = Vec3d(40, 40, 40);
+  DisturbanceClass cls(cp, 0.0, 1.0, 2e-3);
+  ObjectiveParams op;
+  op.kind = c.objective;
+  op.after = 0.3;
+  op.beta = 200.0;
+  op.peak_method = PeakMethod::kSoftmax;
+  auto loop = scenario2(c.controller);
+  loop.command_filter.enabled = c.command_filter;
+  loop.plant.u_max = Vec3d::Constant(c.objective == ObjectiveKind::kTimeSaturated ? 0.05 : 0.5);
+  Rk4Adjoint adj(loop, cls, op);
+  std::mt19937_64 rng(99);
+  for (int trial = 0; trial < 2; ++trial) {
+    const Eigen::VectorXd z = trial ? cls.bang_bang(rng) : cls.random_walk(rng);
+    adj.set_vjp_method(VjpMethod::kReverse);
+    const auto rv = adj.evaluate(z, true);
+    adj.set_vjp_method(VjpMethod::kForward);
+    const auto fw = adj.evaluate(z, true);
+    ASSERT_TRUE(rv.ok && fw.ok) << rv.message;
+    ASSERT_GT(fw.gradient.norm(), 1e-10);
+    const double rel = (rv.gradient - fw.gradient).norm() / fw.gradient.norm();
+    std::printf("  trial %d: reverse vs forward rel %.2e, |g| %.3e\n", trial, rel, fw.gradient.norm());
+    EXPECT_LT(rel, 1e-10) << "trial " << trial;
+  }
+}
+
+INSTANTIATE_TEST_SUITE_P(
+    Loops, ReverseVsForward,
+    ::testing::Values(RevCase{controllers::ControllerKind::kFdoacm, ObjectiveKind::kPeakError, false},
+                      RevCase{controllers::ControllerKind::kFdoacm, ObjectiveKind::kIse, true},
+                      RevCase{controllers::ControllerKind::kFdoacm, ObjectiveKind::kPeakObserverError, false},
+                      RevCase{controllers::ControllerKind::kFdoacm, ObjectiveKind::kTimeSaturated, false},
+                      RevCase{controllers::ControllerKind::kFacm, ObjectiveKind::kIse, false},
+                      RevCase{controllers::ControllerKind::kNdi, ObjectiveKind::kIse, false},
+                      RevCase{controllers::ControllerKind::kCcfntsm, ObjectiveKind::kIse, false},
+                      RevCase{controllers::ControllerKind::kCcfntsm, ObjectiveKind::kPeakObserverError, false}));
+
+TEST(ReverseAd, ElementaryDerivatives) {
+  // d/dx of each elementary function against its closed form, through a one-node sweep
+  using rev::Var;
+  rev::Tape tape;
+  auto grad = [&](auto f, double x0) {
+    rev::Scope s(tape);
+    const Var x = Var::input(x0);
+    const Var y = f(x);
+    std::vector<double> adj(static_cast<std::size_t>(tape.size()), 0.0);
+    adj[static_cast<std::size_t>(y.i)] = 1.0;
+    tape.sweep(adj);
+    return adj[1];
+  };
+  const double x = 0.7;
+  EXPECT_DOUBLE_EQ(grad([](const Var& v) { return sin(v) * cos(v); }, x), std::cos(2 * x));
+  EXPECT_DOUBLE_EQ(grad([](const Var& v) { return tanh(v); }, x), 1 - std::tanh(x) * std::tanh(x));
+  EXPECT_NEAR(grad([](const Var& v) { return pow(abs(v), 0.6); }, -x), -0.6 * std::pow(x, -0.4), 1e-14);
+  EXPECT_NEAR(grad([](const Var& v) { return sqrt(v) / (2.0 - v); }, x),
+              0.5 / std::sqrt(x) / (2 - x) + std::sqrt(x) / ((2 - x) * (2 - x)), 1e-14);
+  EXPECT_DOUBLE_EQ(grad([](const Var& v) { return v * v * v - 3.0 * v; }, x), 3 * x * x - 3);  // reuse of one node
+}
 
 }  // namespace
 }  // namespace quadcert::analysis
