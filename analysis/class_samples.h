@@ -27,4 +27,25 @@ Eigen::VectorXd class_sample(const DisturbanceClass& cls, std::uint64_t seed, st
 /// The family name of sample i ("bang_bang" or "random_walk").
 const char* class_sample_kind(std::uint64_t i);
 
+/// Structured members of the class (issue 15): the disturbances a control engineer tries first.
+/// Every channel j gets the same shape f(t) scaled to its own D_j, ϑ_j, times a sign s_j; the 8
+/// sign patterns s ∈ {±1}³ are all enumerated. Shapes (t measured from t0, T the horizon):
+///  - "ramp":      −D until t_s, then up at the rate limit ϑ to +D, held; t_s = T·p/8, p = 0..7;
+///  - "triangle":  amplitude A ∈ {D, D/2, D/4}, slopes ±ϑ (period 4A/ϑ), phase ∈ {0, ¼, ½, ¾} period;
+///  - "trapezoid": ±D with ramps at ±ϑ (rise time R = 2D/ϑ) and holds H ∈ {R/2, 2R} at each bound,
+///                 phase ∈ {0, ¼, ½, ¾} period;
+///  - "sine":      A sin(ω t + φ) with A ω = ϑ (the rate bound), ω = k ϑ/D for k ∈ {1, 1.5, 2, 3, 4, 6}
+///                 (so A = D/k ≤ D), φ ∈ {0, π/2, π, 3π/2}.
+/// Each is sampled at the knots (a chord of a curve with |slope| ≤ ϑ has |slope| ≤ ϑ, so the
+/// member lies in the class; repair() removes round-off); step heights, if any, are s_j H̄_j.
+/// 416 members in all, in a fixed order.
+struct StructuredMember {
+  const char* family;   ///< "ramp", "triangle", "trapezoid" or "sine"
+  Eigen::VectorXd z;
+};
+int structured_count();
+StructuredMember structured_member(const DisturbanceClass& cls, int m);
+/// The family of member m without building it.
+const char* structured_family(int m);
+
 }  // namespace quadcert::analysis

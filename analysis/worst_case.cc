@@ -8,6 +8,7 @@
 
 #include "analysis/class_samples.h"
 #include "analysis/wire.h"
+#include "model/disturbance.h"
 #include "model/validate.h"
 
 namespace quadcert::analysis {
@@ -35,6 +36,22 @@ std::string random_search_verdict(double objective, double random_best, double s
   return rel > 0 ? "win" : "loss";
 }
 
+std::vector<std::string> authority_warnings(const DisturbanceClassParams& cls, const Vec3d& J, const Vec3d& u_max) {
+  std::vector<std::string> out;
+  for (int j = 0; j < 3; ++j) {
+    const double need = J[j] * cls.bound[j];
+    if (need >= u_max[j]) {
+      char line[320];
+      std::snprintf(line, sizeof line,
+                    "axis %s: J*D = %.4g kg m^2 x %.4g rad/s^2 = %.4g N m >= u_max = %.4g N m: the class exceeds the "
+                    "airframe's torque authority (S.authority fails); the worst case is then bounded only by saturation",
+                    kChannel[j], J[j], cls.bound[j], need, u_max[j]);
+      out.emplace_back(line);
+    }
+  }
+  return out;
+}
+
 Problems WorstCaseParams::validate(std::string_view prefix) const {
   Problems out = disturbance_class.validate(join_field(prefix, "class"));
   const Problems more = objective.validate(prefix);
@@ -57,6 +74,8 @@ Problems WorstCaseParams::validate(std::string_view prefix) const {
                    "the confirmation run must use the error-controlled dopri5"});
   if (std::isfinite(horizon) && std::isfinite(dt) && dt > 0 && horizon / dt > 1e7)
     out.push_back({join_field(prefix, "dt"), format_value(dt), "horizon / dt must stay below 1e7 grid steps"});
+  if (!std::isnan(threshold) && !std::isfinite(threshold))
+    out.push_back({join_field(prefix, "threshold"), format_value(threshold), "must be a finite number (or absent)"});
   if (objective.after >= t0 + horizon)
     out.push_back({join_field(prefix, "after"), format_value(objective.after), "must lie before the end of the horizon"});
   const Problems opts = validate_ipopt_options(ipopt_options, prefix);
@@ -97,19 +116,61 @@ WorstCaseResult worst_case(const controllers::ClosedLoopParams& loop, const Wors
   res.grid_steps = adj.grid_steps();
   res.breaks_assumption1 = cls.breaks_assumption1();
   const std::string unit(objective_unit(p.objective.kind));
+  {
+    const model::Disturbance file_d(loop.disturbance);
+    res.file_bound = file_d.magnitude_bound(p.t0, p.t0 + p.horizon);
+    res.file_rate = file_d.rate_bound(p.t0, p.t0 + p.horizon);
+    res.file_jumps = static_cast<int>(file_d.jumps(p.t0, p.t0 + p.horizon).size());
+    char line[400];
+    std::snprintf(line, sizeof line,
+                  "worst-case: class |d| <= (%.4g, %.4g, %.4g) rad/s^2, |d'| <= (%.4g, %.4g, %.4g) rad/s^3, %d steps%s; "
+                  "the file's own disturbance: |d| <= (%.4g, %.4g, %.4g), |d'| <= (%.4g, %.4g, %.4g)%s",
+                  p.disturbance_class.bound[0], p.disturbance_class.bound[1], p.disturbance_class.bound[2],
+                  p.disturbance_class.rate[0], p.disturbance_class.rate[1], p.disturbance_class.rate[2], p.disturbance_class.steps,
+                  res.breaks_assumption1 ? " (breaks Assumption 1)" : "", res.file_bound[0], res.file_bound[1], res.file_bound[2],
+                  res.file_rate[0], res.file_rate[1], res.file_rate[2],
+                  res.file_jumps > 0 ? (", " + std::to_string(res.file_jumps) + " step(s): breaks Assumption 1").c_str() : "");
+    say(line);
+    res.warnings = authority_warnings(p.disturbance_class, loop.plant.J, loop.plant.u_max);
+    for (int j = 0; j < 3; ++j)
+      if (res.file_bound[j] > p.disturbance_class.bound[j] * (1 + 1e-12) || res.file_rate[j] > p.disturbance_class.rate[j] * (1 + 1e-12)) {
+        res.warnings.push_back(std::string("axis ") + kChannel[j] +
+                               ": the file's own disturbance is not a member of the class searched (its bound or rate is larger)");
+      }
+    for (const auto& w : res.warnings) say("worst-case: WARNING: " + w);
+  }
 
-  // ---- screening: the best `starts` of `screen` class samples become the start points ----
+  // ---- screening: the best `starts` of the screen become the start points ----
+  // Screen index i < n_rand: random class sample i (bang-bang / random walk); i ≥ n_rand:
+  // structured member i − n_rand (analysis/class_samples.h).
   const auto ipopt0 = Clock::now();
+  const int n_rand = std::max(p.screen, p.starts);
+  const int n_struct = p.screen > 0 && p.structured ? structured_count() : 0;
+  auto screen_point = [&](long i) {
+    return i < n_rand ? class_sample(cls, p.seed, kStartStream, static_cast<std::uint64_t>(i))
+                      : structured_member(cls, static_cast<int>(i - n_rand)).z;
+  };
+  auto screen_family = [&](long i) -> std::string {
+    return i < n_rand ? class_sample_kind(static_cast<std::uint64_t>(i)) : structured_family(static_cast<int>(i - n_rand));
+  };
+  std::vector<FamilyBest> screen_families;
+  for (const char* f : {"bang_bang", "random_walk", "ramp", "triangle", "trapezoid", "sine"}) screen_families.push_back({f});
+  auto family_slot = [&](const std::string& f) -> FamilyBest& {
+    for (auto& fb : screen_families)
+      if (fb.family == f) return fb;
+    return screen_families.front();  // unreachable: every family is listed above
+  };
   std::vector<long> start_samples;
   std::string first_screen_failure;
   if (p.screen > 0) {
-    const int n = std::max(p.screen, p.starts);
+    const int n = n_rand + n_struct;
     const int chunks = std::max(1, std::min(n, 4 * p.jobs));
     auto screen_task = [&](int c) {
       wire::Writer w;
       Rk4Adjoint local(loop, cls, p.objective);
-      for (long i = static_cast<long>(n) * c / chunks; i < static_cast<long>(n) * (c + 1) / chunks; ++i) {
-        const auto ev = local.evaluate(class_sample(cls, p.seed, kStartStream, static_cast<std::uint64_t>(i)), false);
+      const auto [a, b] = chunk_bounds(n, chunks, c);
+      for (long i = a; i < b; ++i) {
+        const auto ev = local.evaluate(screen_point(i), false);
         w.l(i); w.l(ev.ok ? 1 : 0); w.d(ev.exact); w.s(ev.ok ? std::string() : ev.message);
       }
       return w.buf;
@@ -126,16 +187,31 @@ WorstCaseResult worst_case(const controllers::ClosedLoopParams& loop, const Wors
         if (!(ok && std::isfinite(e)) && screen_failure.empty())
           screen_failure = "sample " + std::to_string(i) + ": " + (why.empty() ? "non-finite objective" : why);
         ++res.screen_simulations;
-        if (ok && std::isfinite(e)) ranked.emplace_back(-sense * e, i);
+        FamilyBest& fb = family_slot(screen_family(i));
+        ++fb.members;
+        if (ok && std::isfinite(e)) {
+          ranked.emplace_back(-sense * e, i);
+          if (fb.best_sample < 0 || better(e, fb.best, sense)) {
+            fb.best = e;
+            fb.best_sample = i;
+          }
+        }
       }
     }
     std::sort(ranked.begin(), ranked.end());
     for (std::size_t k = 0; k < ranked.size() && static_cast<int>(k) < p.starts; ++k) start_samples.push_back(ranked[k].second);
     if (ranked.empty()) first_screen_failure = screen_failure;
     char line[160];
-    std::snprintf(line, sizeof line, "worst-case: screened %ld class samples, best %.6g %s", res.screen_simulations,
-                  ranked.empty() ? std::nan("") : -sense * ranked.front().first, unit.c_str());
-    say(line);
+    std::snprintf(line, sizeof line, "worst-case: screened %ld class samples (%d structured), best %.6g %s", res.screen_simulations,
+                  n_struct, ranked.empty() ? std::nan("") : -sense * ranked.front().first, unit.c_str());
+    std::string per_family;
+    for (const auto& fb : screen_families)
+      if (fb.members > 0) {
+        char f[96];
+        std::snprintf(f, sizeof f, "%s%s %.6g (%ld)", per_family.empty() ? "" : ", ", fb.family.c_str(), fb.best, fb.members);
+        per_family += f;
+      }
+    say(std::string(line) + "; per family: " + per_family);
   } else {
     for (int s = 0; s < p.starts; ++s) start_samples.push_back(s);
   }
@@ -144,11 +220,11 @@ WorstCaseResult worst_case(const controllers::ClosedLoopParams& loop, const Wors
     const long sample = start_samples[static_cast<std::size_t>(s)];
     // 1 % inside the class: an interior-point method starting on its bounds (bang-bang samples
     // sit on |d| = D and |ḋ| = ϑ) spends its first iterations being pushed off them
-    const Eigen::VectorXd z0 = 0.99 * class_sample(cls, p.seed, kStartStream, static_cast<std::uint64_t>(sample));
+    const Eigen::VectorXd z0 = 0.99 * screen_point(sample);
     StartResult r = p.method == WorstCaseParams::Method::kSlp
-                        ? run_slp_start(adj, z0, p.max_iter, p.tol, s, class_sample_kind(static_cast<std::uint64_t>(sample)),
+                        ? run_slp_start(adj, z0, p.max_iter, p.tol, s, screen_family(sample),
                                         p.ipopt_options)
-                        : run_ipopt_start(adj, z0, p.max_iter, p.tol, s, class_sample_kind(static_cast<std::uint64_t>(sample)),
+                        : run_ipopt_start(adj, z0, p.max_iter, p.tol, s, screen_family(sample),
                                           p.ipopt_options);
     r.sample = sample;
     char line[512];
@@ -273,6 +349,36 @@ WorstCaseResult worst_case(const controllers::ClosedLoopParams& loop, const Wors
                   res.random_wall_s);
     say(line);
   }
+
+  // ---- the CI gate ----
+  if (!std::isnan(p.threshold)) {
+    res.threshold_value = res.resim.ok && better(res.objective_true, res.objective, sense) ? res.objective_true : res.objective;
+    res.threshold_exceeded = better(res.threshold_value, p.threshold, sense);
+    char line[200];
+    std::snprintf(line, sizeof line, "worst-case: threshold %.6g %s: worst case %.6g %s — %s", p.threshold, unit.c_str(),
+                  res.threshold_value, unit.c_str(), res.threshold_exceeded ? "EXCEEDED" : "holds");
+    say(line);
+  }
+
+  // ---- where the worst case lives, and whether two independent strategies agree ----
+  for (const auto& fb : screen_families)
+    if (fb.members > 0) res.families.push_back(fb);
+  {
+    FamilyBest local{"local_search"};
+    local.members = static_cast<long>(res.starts.size());
+    local.best = res.objective;
+    local.best_sample = res.starts[static_cast<std::size_t>(res.winner)].sample;
+    res.families.push_back(local);
+    FamilyBest rnd{"random_search"};
+    rnd.members = res.random_search_simulations;
+    rnd.best = res.random_search_best;
+    res.families.push_back(rnd);
+  }
+  res.strategies_agree = random_search_verdict(res.objective, res.random_search_best, sense) == "tie";
+  res.optimality = res.strategies_agree ? "two strategies agree" : "local optimum";
+  say("worst-case: " + res.optimality +
+      (res.strategies_agree ? " (local search and random search tie within 1 %)"
+                            : " (no independent strategy reached the same value; the true worst case may be larger)"));
   res.wall_s = seconds_since(wall0);
   return res;
 }

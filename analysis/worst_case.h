@@ -59,6 +59,10 @@ struct WorstCaseParams {
   /// screening; start s is then sample s itself). The screening simulations count in
   /// `simulations`, so the random-search baseline gets the same budget.
   int screen = 32;
+  /// Also screen the structured members of the class (analysis/class_samples.h: ramps, triangle
+  /// and trapezoid waves at the rate limit, sinusoids with A·ω = ϑ, all 8 sign patterns; 416
+  /// simulations), so that the starts come from the best of a larger, diverse screen (issue 15).
+  bool structured = true;
   /// Worker processes running starts (and random-search samples) in parallel; ≥ 1.
   int jobs = 1;
   /// Seed of every random choice (starts, random search).
@@ -83,6 +87,11 @@ struct WorstCaseParams {
   /// built-in options of EVERY Ipopt solve of the search: the whole NLP of a start (kNlp) and each
   /// LP over the class (kSlp).
   IpoptOptions ipopt_options;
+  /// CI gate: the run fails (WorstCaseResult::threshold_exceeded; `quadcert worst-case` exits 1)
+  /// when the worst case found is worse than this, in the search's sense (above it for maximised
+  /// objectives, below it for min_saturation_margin); the worse of the RK4 and the dopri5 value
+  /// counts. NaN: no gate. Unit of the objective.
+  double threshold = std::nan("");
   /// Random-search samples (0: as many as the simulations Ipopt used; −1: no random search).
   long random_samples = 0;
   /// Relative and absolute tolerance of the confirmation |E_true − E_rk4| ≤ rtol·|E_rk4| + atol
@@ -97,6 +106,15 @@ struct WorstCaseParams {
   Problems validate(std::string_view prefix = "worst_case") const;
 };
 
+
+/// The best objective value found in one family of disturbances (what the user reads to see where
+/// the worst case lives).
+struct FamilyBest {
+  std::string family;   ///< bang_bang, random_walk, ramp, triangle, trapezoid, sine (screen); local_search; random_search
+  long members = 0;     ///< members simulated
+  double best = std::nan("");  ///< best E among them, in the search's sense (NaN: none usable)
+  long best_sample = -1;       ///< its screen index (local_search: the winning start; random_search: −1)
+};
 
 struct WorstCaseResult {
   bool ok = false;             ///< false: no start produced a result (see message)
@@ -122,6 +140,23 @@ struct WorstCaseResult {
   double sim_seconds = 0, grad_seconds = 0;  ///< summed over starts
   std::vector<double> progress;  ///< the winner's Σ per iteration
   std::vector<StartResult> starts;
+  /// Best value per family, screen families first, then local_search and random_search.
+  std::vector<FamilyBest> families;
+  /// "local optimum" unless two independent strategies agree: the local search (from the screen)
+  /// and random search tie within kRandomSearchTie — then "two strategies agree". Even then the
+  /// value is a lower bound of the supremum over the class (nothing here is proved).
+  std::string optimality;
+  bool strategies_agree = false;
+  /// WorstCaseParams::threshold: the value compared and whether it is exceeded.
+  double threshold_value = std::nan("");
+  bool threshold_exceeded = false;
+  /// The parameter file's own disturbance (loop.disturbance, replaced by the class members in the
+  /// search) over the horizon: its bound and rate (model::Disturbance::magnitude_bound /
+  /// rate_bound) and whether it has steps (which break Assumption 1).
+  Vec3d file_bound = Vec3d::Zero(), file_rate = Vec3d::Zero();
+  int file_jumps = 0;
+  /// Warnings for the user (torque authority, a class that does not cover the file's disturbance).
+  std::vector<std::string> warnings;
   double random_search_best = 0;   ///< best E found by random search (NaN: not run)
   long random_search_simulations = 0;
   Eigen::VectorXd random_search_z;
@@ -137,6 +172,11 @@ struct WorstCaseResult {
 /// or zero. The JSON (`ipopt_vs_random_search`) and the HTML report use this one rule.
 inline constexpr double kRandomSearchTie = 0.01;
 std::string random_search_verdict(double objective, double random_best, double sense);
+
+/// Torque authority of the class (issue 15): per axis j with J_j·D_j ≥ ū_j, a sentence saying
+/// that a constant member of the class already needs all the torque there is (|u_j| ≤ ū_j can
+/// then not cancel it: the S.authority condition of the certificate fails for this class).
+std::vector<std::string> authority_warnings(const DisturbanceClassParams& cls, const Vec3d& J, const Vec3d& u_max);
 
 /// Progress lines for stderr (may be empty).
 using ProgressFn = std::function<void(const std::string&)>;

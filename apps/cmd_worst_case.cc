@@ -90,6 +90,11 @@ WorstCaseFiles run_worst_case(const config::Config& cfg, const config::WorstCase
                         {"wall_s", s.wall_s}, {"progress", s.progress},
                         {"target_time", std::isfinite(s.target_time) ? nlohmann::json(s.target_time) : nlohmann::json(nullptr)},
                         {"target_channel", s.target_channel}});
+    nlohmann::json families = nlohmann::json::array();
+    for (const auto& f : res.families)
+      families.push_back({{"family", f.family}, {"members", f.members},
+                          {"best", std::isfinite(f.best) ? nlohmann::json(f.best) : nlohmann::json(nullptr)},
+                          {"best_sample", f.best_sample}});
     const double sim_mean = res.simulations > res.screen_simulations && res.sim_seconds > 0
                                 ? res.sim_seconds / static_cast<double>(res.simulations - res.screen_simulations)
                                 : 0.0;
@@ -120,6 +125,19 @@ WorstCaseFiles run_worst_case(const config::Config& cfg, const config::WorstCase
         {"inconclusive", !res.confirmed},
         {"inconclusive_reason", res.confirmed ? nlohmann::json(nullptr) : nlohmann::json(res.inconclusive_reason)},
         {"confirmation", res.message},
+        {"optimality", res.optimality},
+        {"strategies_agree", res.strategies_agree},
+        {"optimality_rule", "'two strategies agree' iff the local search (from the screen) and the independent random "
+                            "search tie within random_search_tie_band; otherwise 'local optimum'. Either way a lower "
+                            "bound of the worst case over the class, not a proof."},
+        {"families", families},
+        {"threshold", std::isnan(p.threshold) ? nlohmann::json(nullptr) : nlohmann::json(p.threshold)},
+        {"threshold_value", std::isnan(res.threshold_value) ? nlohmann::json(nullptr) : nlohmann::json(res.threshold_value)},
+        {"threshold_exceeded", res.threshold_exceeded},
+        {"warnings", res.warnings},
+        {"file_disturbance", {{"D", vec3(res.file_bound)}, {"rate", vec3(res.file_rate)}, {"steps", res.file_jumps},
+                              {"breaks_assumption1", res.file_jumps > 0}}},
+        {"structured_screen", p.structured},
         {"confirmation_rule",
          "confirmed iff |objective_true - objective| <= confirm_rtol * |objective| + confirm_atol (dopri5 re-simulation "
          "vs the optimiser's RK4 value) AND at least one start succeeded (Ipopt Solve_Succeeded or "
@@ -191,6 +209,7 @@ void add_worst_case(CLI::App& app, CommandResult& result) {
     int knots = -1, starts = -1, screen = -1, max_iter = -1, jobs = -1;
     long seed = -1;
     double horizon = -1;
+    double fail_above = std::numeric_limits<double>::quiet_NaN();
   };
   auto o = std::make_shared<Opts>();
   CLI::App* sub = app.add_subcommand(
@@ -221,6 +240,9 @@ void add_worst_case(CLI::App& app, CommandResult& result) {
       ->check(flags::integer(0, std::numeric_limits<long>::max()));
   sub->add_option("--horizon", o->horizon, "horizon T in seconds (default: worst_case.horizon, else simulation.horizon)")
       ->check(flags::positive());
+  sub->add_option("--fail-above", o->fail_above,
+                  "CI gate: exit 1 when the worst case is worse than X (above X; below X for min_saturation_margin) "
+                  "(default: worst_case.threshold, else no gate)");
   sub->add_option("--out", o->out, "output directory")->capture_default_str();
   sub->callback([o, &result] {
     const config::Config cfg = config::load_config(o->config);
@@ -251,6 +273,7 @@ void add_worst_case(CLI::App& app, CommandResult& result) {
       else p.seed = static_cast<std::uint64_t>(o->seed);
     }
     if (o->horizon != -1) p.horizon = o->horizon;
+    if (!std::isnan(o->fail_above)) p.threshold = o->fail_above;
     throw_if_any(flags);
     throw_if_any(p.validate("worst_case"));
 
@@ -270,8 +293,15 @@ void add_worst_case(CLI::App& app, CommandResult& result) {
                              res.objective_true, res.random_search_best, vs, res.ipopt_status, res.ipopt_status_message);
     std::cerr << (res.confirmed ? std::string("worst-case: verdict confirmed")
                                 : "worst-case: verdict INCONCLUSIVE: " + res.inconclusive_reason)
+              << " (" << res.optimality << ")"
               << fmt::format("; wrote {}/worst_case.json, worst_disturbance.csv, trajectory.csv, worst_progress.csv\n", o->out);
     result.code = kExitOk;
+    if (res.threshold_exceeded) {
+      std::cerr << fmt::format("worst-case: FAIL: {} = {:.6g} {} is worse than the threshold {:.6g} (--fail-above / worst_case.threshold)\n",
+                               analysis::to_string(p.objective.kind), res.threshold_value,
+                               analysis::objective_unit(p.objective.kind), p.threshold);
+      result.code = kExitConditionFailed;
+    }
   });
 }
 

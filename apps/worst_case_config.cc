@@ -46,6 +46,8 @@ WorstCaseConfig read_worst_case(const Config& cfg) {
       m.get("random_samples", p.random_samples);
       m.get("confirm_rtol", p.confirm_rtol);
       m.get("confirm_atol", p.confirm_atol);
+      m.get("threshold", p.threshold);
+      m.get("structured", p.structured);
       {
         YamlMap c = m.map("class");
         c.get("knots", p.disturbance_class.knots);

@@ -8,6 +8,7 @@
 
 #include <cmath>
 #include <iterator>
+#include <limits>
 #include <set>
 
 namespace quadcert::analysis {
@@ -50,6 +51,65 @@ TEST(WorstCase, SlpResultIsInTheClassConfirmedAndBeatsRandomSearchOnIse) {
       << "SLP " << r.objective << " vs random search " << r.random_search_best;
   EXPECT_GE(r.objective, r.start_objective);  // the steps only go up
   EXPECT_NEAR(r.objective_true, r.objective, p.confirm_rtol * r.objective + p.confirm_atol);
+}
+
+TEST(WorstCase, ReportsEveryFamilyAndIsAtLeastItsBestStructuredMember) {
+  // The screen includes the 416 structured members; the result is at least the best of them (the
+  // local search starts from the best of the screen and only climbs), and each family reports
+  // its best. The optimality label follows the tie rule with random search.
+  const WorstCaseParams p = small(ObjectiveKind::kIse);
+  const WorstCaseResult r = worst_case(fdoacm(), p);
+  ASSERT_TRUE(r.ok) << r.message;
+  EXPECT_EQ(r.screen_simulations, std::max(p.screen, p.starts) + structured_count());
+  std::set<std::string> names;
+  double best_structured = 0;
+  for (const FamilyBest& f : r.families) {
+    names.insert(f.family);
+    EXPECT_GT(f.members, 0) << f.family;
+    if (f.family == "ramp" || f.family == "triangle" || f.family == "trapezoid" || f.family == "sine")
+      best_structured = std::max(best_structured, f.best);
+  }
+  EXPECT_EQ(names, (std::set<std::string>{"bang_bang", "random_walk", "ramp", "triangle", "trapezoid", "sine",
+                                           "local_search", "random_search"}));
+  EXPECT_GT(best_structured, 0.0);
+  EXPECT_GE(r.objective, best_structured * (1 - 1e-12));
+  EXPECT_EQ(r.strategies_agree, random_search_verdict(r.objective, r.random_search_best, 1.0) == "tie");
+  EXPECT_EQ(r.optimality, r.strategies_agree ? "two strategies agree" : "local optimum");
+  // Without the structured members the screen is the random one alone.
+  WorstCaseParams q = p;
+  q.structured = false;
+  q.random_samples = -1;
+  EXPECT_EQ(worst_case(fdoacm(), q).screen_simulations, std::max(p.screen, p.starts));
+}
+
+TEST(WorstCase, AuthorityWarningWhenTheClassNeedsMoreTorqueThanThereIs) {
+  // Scenario 2's airframe: J = (0.004021, 0.004021, 0.006564) kg·m², ū = 0.5 N·m. J·D for D = 10 is
+  // 0.04–0.07 N·m: no warning; D = 100 gives 0.40, 0.40, 0.66 N·m: only the yaw axis r warns.
+  const controllers::ClosedLoopParams loop = fdoacm();
+  DisturbanceClassParams c;
+  EXPECT_TRUE(authority_warnings(c, loop.plant.J, loop.plant.u_max).empty());
+  c.bound = Vec3d::Constant(100.0);
+  const auto w = authority_warnings(c, loop.plant.J, loop.plant.u_max);
+  ASSERT_EQ(w.size(), 1u);
+  EXPECT_EQ(w[0].rfind("axis r:", 0), 0u) << w[0];
+  EXPECT_NE(w[0].find("S.authority"), std::string::npos);
+}
+
+TEST(WorstCase, ThresholdGate) {
+  // The gate compares the worse of the RK4 and dopri5 values with the threshold, in the search's
+  // sense: exceeded for a threshold below the worst peak error, not for one above it.
+  WorstCaseParams p = small(ObjectiveKind::kPeakError);
+  p.structured = false;
+  p.random_samples = -1;
+  p.threshold = 1e-9;
+  const WorstCaseResult lo = worst_case(fdoacm(), p);
+  ASSERT_TRUE(lo.ok) << lo.message;
+  EXPECT_TRUE(lo.threshold_exceeded);
+  EXPECT_EQ(lo.threshold_value, std::max(lo.objective, lo.objective_true));
+  p.threshold = 1.0;
+  EXPECT_FALSE(worst_case(fdoacm(), p).threshold_exceeded);
+  p.threshold = std::numeric_limits<double>::infinity();
+  EXPECT_FALSE(p.validate().empty());
 }
 
 TEST(WorstCase, PeakErrorTargetedNeverBelowItsStart) {

@@ -146,6 +146,50 @@ TEST_F(WorstCaseCli, NoSucceededStartIsInconclusiveNotConfirmed) {
   EXPECT_EQ(j["confirmed"], true);
   EXPECT_TRUE(j["inconclusive_reason"].is_null());
   EXPECT_THAT(ok.err, HasSubstr("verdict confirmed"));
+  // issue 15: where the worst case lives, and whether it is only a local optimum
+  EXPECT_THAT(std::vector<std::string>({"local optimum", "two strategies agree"}),
+              ::testing::Contains(j["optimality"].get<std::string>()));
+  EXPECT_THAT(ok.err, HasSubstr("(" + j["optimality"].get<std::string>() + ")"));
+  ASSERT_EQ(j["families"].size(), 8u);
+  for (const auto& f : j["families"]) EXPECT_GT(f["members"].get<long>(), 0) << f["family"];
+  EXPECT_THAT(ok.err, HasSubstr("per family: bang_bang"));
+  EXPECT_THAT(ok.err, HasSubstr("the file's own disturbance"));
+  EXPECT_TRUE(j["file_disturbance"]["D"].is_array());
+}
+
+TEST_F(WorstCaseCli, FailAboveAndTheThresholdKeyGateTheExitCode) {
+  const std::string fast = "  structured: false\n";
+  struct Case {
+    std::string extra;
+    std::vector<std::string> args;
+    int exit_code;
+  };
+  // the worst peak error of this small problem is ~1e-4 rad: above 1e-9, below 1
+  const std::vector<Case> cases = {
+      {fast, {"--fail-above", "1e-9"}, 1},
+      {fast, {"--fail-above", "1"}, 0},
+      {fast + "  threshold: 1.0e-9\n", {}, 1},
+      {fast + "  threshold: 1.0e-9\n", {"--fail-above", "1"}, 0},  // the flag overrides the key
+      {fast, {}, 0},                                               // no gate
+  };
+  for (const Case& c : cases) {
+    std::string trace = c.extra;
+    for (const auto& a : c.args) trace += " " + a;
+    SCOPED_TRACE(trace);
+    const auto r = run(small_s2(c.extra), c.args);
+    ASSERT_EQ(r.exit_code, c.exit_code) << r.err;
+    const auto j = result_json();  // written in every case: a failed gate is a verdict, not an error
+    EXPECT_EQ(j["threshold_exceeded"].get<bool>(), c.exit_code == 1);
+    if (c.exit_code == 1) {
+      EXPECT_THAT(r.err, HasSubstr("worst-case: FAIL: peak_error = "));
+      EXPECT_GT(j["threshold_value"].get<double>(), j["threshold"].get<double>());
+    } else {
+      EXPECT_THAT(r.err, ::testing::Not(HasSubstr("FAIL")));
+    }
+  }
+  const auto bad = run(small_s2(fast + "  threshold: abc\n"));
+  EXPECT_EQ(bad.exit_code, 2) << bad.err;
+  EXPECT_THAT(bad.err, HasSubstr("worst_case.threshold"));
 }
 
 TEST_F(WorstCaseCli, NoUsablePointExits3WithOneLine) {
