@@ -210,3 +210,42 @@ TEST_F(WorstCaseCli, NoUsablePointExits3WithOneLine) {
 
 }  // namespace
 }  // namespace quadcert
+
+namespace quadcert {
+namespace {
+
+// Everything of worst_case.json except what measures time (wall_s, *_seconds, the cost block).
+void drop_timing(nlohmann::json& j) {
+  if (j.is_object()) {
+    for (auto it = j.begin(); it != j.end();) {
+      const std::string& k = it.key();
+      if (k == "wall_s" || k == "ipopt_wall_s" || k == "random_wall_s" || k == "cost" || k.find("seconds") != std::string::npos)
+        it = j.erase(it);
+      else
+        drop_timing(*it++);
+    }
+  } else if (j.is_array()) {
+    for (auto& e : j) drop_timing(e);
+  }
+}
+
+TEST_F(WorstCaseCli, IseWithStructuredScreenAndGateIsIdenticalForOneAndThreeJobs) {
+  // The issue-15 additions (structured screen, families, optimality, threshold) under the
+  // process pool: --jobs 1 and --jobs 3 must give the same JSON (timings aside) and exit code.
+  std::vector<nlohmann::json> js;
+  std::vector<int> codes;
+  for (const char* jobs : {"1", "3"}) {
+    const auto r = run(small_s2(), {"--objective", "ise", "--jobs", jobs, "--fail-above", "1e-12"});
+    codes.push_back(r.exit_code);
+    ASSERT_TRUE(r.exit_code == 0 || r.exit_code == 1) << r.err;
+    js.push_back(result_json());
+    drop_timing(js.back());
+  }
+  EXPECT_EQ(codes[0], 1);  // any non-zero ISE exceeds 1e-12
+  EXPECT_EQ(codes[0], codes[1]);
+  EXPECT_EQ(js[0]["families"].size(), 8u);
+  EXPECT_EQ(js[0].dump(), js[1].dump());
+}
+
+}  // namespace
+}  // namespace quadcert
