@@ -61,6 +61,8 @@ double shape(int s, double tau, double T, double D, double rate) {
 
 int structured_count() { return 8 * kShapes; }
 
+int structured_pattern(int m) { return m / kShapes; }
+
 const char* structured_family(int m) {
   const int s = m % kShapes;
   if (s < kRamps) return "ramp";

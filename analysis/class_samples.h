@@ -47,5 +47,7 @@ int structured_count();
 StructuredMember structured_member(const DisturbanceClass& cls, int m);
 /// The family of member m without building it.
 const char* structured_family(int m);
+/// The sign pattern of member m (bit j set: channel j negated), 0..7.
+int structured_pattern(int m);
 
 }  // namespace quadcert::analysis

@@ -146,11 +146,15 @@ WorstCaseResult worst_case(const controllers::ClosedLoopParams& loop, const Wors
   const auto ipopt0 = Clock::now();
   const int n_rand = std::max(p.screen, p.starts);
   const int n_struct = p.screen > 0 && p.structured ? structured_count() : 0;
-  auto screen_point = [&](long i) {
+  // Sample −1: the global stage's best member.
+  GlobalStageResult global;
+  auto screen_point = [&](long i) -> Eigen::VectorXd {
+    if (i < 0) return global.z;
     return i < n_rand ? class_sample(cls, p.seed, kStartStream, static_cast<std::uint64_t>(i))
                       : structured_member(cls, static_cast<int>(i - n_rand)).z;
   };
   auto screen_family = [&](long i) -> std::string {
+    if (i < 0) return "global_stage";
     return i < n_rand ? class_sample_kind(static_cast<std::uint64_t>(i)) : structured_family(static_cast<int>(i - n_rand));
   };
   std::vector<FamilyBest> screen_families;
@@ -212,6 +216,36 @@ WorstCaseResult worst_case(const controllers::ClosedLoopParams& loop, const Wors
         per_family += f;
       }
     say(std::string(line) + "; per family: " + per_family);
+    // ---- the cheap global stage, from the sign pattern of the best structured member ----
+    long best_struct = -1;
+    for (const auto& [v, i] : ranked)
+      if (i >= n_rand) {
+        best_struct = i;
+        break;
+      }
+    if (p.global_evals > 0 && best_struct >= 0) {
+      GlobalStageParams gp;
+      gp.max_evals = p.global_evals;
+      gp.pattern = structured_pattern(static_cast<int>(best_struct - n_rand));
+      Rk4Adjoint local(loop, cls, p.objective);
+      global = global_stage(
+          [&](const Eigen::VectorXd& z) {
+            const auto ev = local.evaluate(z, false);
+            return ev.ok ? ev.exact : std::nan("");
+          },
+          cls, sense, gp);
+      res.global_simulations = global.evaluations;
+      FamilyBest& gf = screen_families.emplace_back(FamilyBest{"global_stage"});
+      gf.members = global.evaluations;
+      gf.best = global.best;
+      if (global.z.size() == cls.size()) start_samples.push_back(-1);
+      char gl[240];
+      std::snprintf(gl, sizeof gl,
+                    "worst-case: global stage (Nelder-Mead over trapezoid waves, sign pattern %d): best %.6g %s at "
+                    "amplitude %.3g D, hold %.3g rise times, phase %.3f, %ld simulations",
+                    gp.pattern, global.best, unit.c_str(), global.x[0], global.x[1], global.x[2], global.evaluations);
+      say(gl);
+    }
   } else {
     for (int s = 0; s < p.starts; ++s) start_samples.push_back(s);
   }
@@ -237,7 +271,7 @@ WorstCaseResult worst_case(const controllers::ClosedLoopParams& loop, const Wors
   };
   for (const std::string& blob : process_map(n_starts, p.jobs, start_task)) res.starts.push_back(decode_start(blob));
   res.ipopt_wall_s = seconds_since(ipopt0);
-  res.simulations = res.screen_simulations;
+  res.simulations = res.screen_simulations + res.global_simulations;
   for (const StartResult& s : res.starts) {
     res.simulations += s.simulations;
     res.gradients += s.gradients;

@@ -33,6 +33,7 @@
 #include "analysis/process_pool.h"
 #include "analysis/worst_case_nlp.h"
 #include "analysis/worst_case_slp.h"
+#include "analysis/worst_case_global.h"
 #include "analysis/worst_case_start.h"
 #include "analysis/disturbance_class.h"
 #include "analysis/worst_case_objective.h"
@@ -63,6 +64,11 @@ struct WorstCaseParams {
   /// and trapezoid waves at the rate limit, sinusoids with A·ω = ϑ, all 8 sign patterns; 416
   /// simulations), so that the starts come from the best of a larger, diverse screen (issue 15).
   bool structured = true;
+  /// The cheap global stage (analysis/worst_case_global.h): Nelder–Mead over the 3-parameter
+  /// trapezoid family with the sign pattern of the best structured member, at most this many
+  /// simulations; its best member becomes one more start (kind "global_stage"). 0: none. Needs the
+  /// structured screen. Its simulations count in `simulations` (the random-search budget).
+  int global_evals = 80;
   /// Worker processes running starts (and random-search samples) in parallel; ≥ 1.
   int jobs = 1;
   /// Seed of every random choice (starts, random search).
@@ -136,6 +142,7 @@ struct WorstCaseResult {
   int iterations_total = 0;    ///< all starts
   long simulations = 0;        ///< forward RK4 runs: screening + all starts
   long screen_simulations = 0; ///< of which screening
+  long global_simulations = 0; ///< of which the global stage
   long gradients = 0;          ///< adjoint sweeps, all starts
   double sim_seconds = 0, grad_seconds = 0;  ///< summed over starts
   std::vector<double> progress;  ///< the winner's Σ per iteration

@@ -61,6 +61,9 @@ TEST(WorstCase, ReportsEveryFamilyAndIsAtLeastItsBestStructuredMember) {
   const WorstCaseResult r = worst_case(fdoacm(), p);
   ASSERT_TRUE(r.ok) << r.message;
   EXPECT_EQ(r.screen_simulations, std::max(p.screen, p.starts) + structured_count());
+  EXPECT_GT(r.global_simulations, 32);  // the grid, then Nelder–Mead
+  EXPECT_LE(r.global_simulations, p.global_evals + 1);
+  EXPECT_EQ(r.random_search_simulations, r.simulations);  // the same budget, global stage included
   std::set<std::string> names;
   double best_structured = 0;
   for (const FamilyBest& f : r.families) {
@@ -70,7 +73,9 @@ TEST(WorstCase, ReportsEveryFamilyAndIsAtLeastItsBestStructuredMember) {
       best_structured = std::max(best_structured, f.best);
   }
   EXPECT_EQ(names, (std::set<std::string>{"bang_bang", "random_walk", "ramp", "triangle", "trapezoid", "sine",
-                                           "local_search", "random_search"}));
+                                           "global_stage", "local_search", "random_search"}));
+  EXPECT_EQ(r.starts.size(), static_cast<std::size_t>(p.starts + 1));  // + the global stage's start
+  EXPECT_EQ(r.starts.back().kind, "global_stage");
   EXPECT_GT(best_structured, 0.0);
   EXPECT_GE(r.objective, best_structured * (1 - 1e-12));
   EXPECT_EQ(r.strategies_agree, random_search_verdict(r.objective, r.random_search_best, 1.0) == "tie");

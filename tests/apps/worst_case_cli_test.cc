@@ -150,7 +150,7 @@ TEST_F(WorstCaseCli, NoSucceededStartIsInconclusiveNotConfirmed) {
   EXPECT_THAT(std::vector<std::string>({"local optimum", "two strategies agree"}),
               ::testing::Contains(j["optimality"].get<std::string>()));
   EXPECT_THAT(ok.err, HasSubstr("(" + j["optimality"].get<std::string>() + ")"));
-  ASSERT_EQ(j["families"].size(), 8u);
+  ASSERT_EQ(j["families"].size(), 9u);
   for (const auto& f : j["families"]) EXPECT_GT(f["members"].get<long>(), 0) << f["family"];
   EXPECT_THAT(ok.err, HasSubstr("per family: bang_bang"));
   EXPECT_THAT(ok.err, HasSubstr("the file's own disturbance"));
@@ -243,7 +243,7 @@ TEST_F(WorstCaseCli, IseWithStructuredScreenAndGateIsIdenticalForOneAndThreeJobs
   }
   EXPECT_EQ(codes[0], 1);  // any non-zero ISE exceeds 1e-12
   EXPECT_EQ(codes[0], codes[1]);
-  EXPECT_EQ(js[0]["families"].size(), 8u);
+  EXPECT_EQ(js[0]["families"].size(), 9u);
   EXPECT_EQ(js[0].dump(), js[1].dump());
 }
 
