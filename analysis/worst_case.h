@@ -3,9 +3,11 @@
 // an objective of analysis/worst_case_objective.h.
 //
 // Method: Ipopt (limited-memory Hessian, MUMPS) on the RK4-discretised objective with its exact
-// gradient from the discrete adjoint (analysis/adjoint.h); multi-start from random feasible and
-// bang-bang-at-the-rate-limit members of the class, starts run in parallel by forked worker
-// processes (MUMPS is not thread-safe); the result is independent of the number of workers.
+// gradient from the discrete adjoint (analysis/adjoint.h); multi-start from the best of a screen of
+// random, bang-bang-at-the-rate-limit and structured members of the class (ramps, triangle and
+// trapezoid waves, sinusoids) plus the best member of a derivative-free global stage
+// (analysis/worst_case_global.h); starts run in parallel by forked worker processes (MUMPS is not
+// thread-safe); the result is independent of the number of workers.
 // The winner is re-simulated with the error-controlled integrator (Dormand–Prince 5(4), tight
 // tolerance) and its objective confirmed; a random search with the same number of simulations
 // over the same class is the baseline.
