@@ -60,6 +60,8 @@ Problems WorstCaseParams::validate(std::string_view prefix) const {
   check_range(out, join_field(prefix, "horizon"), horizon, 1e-3, 1e4);
   check_range(out, join_field(prefix, "dt"), dt, 1e-6, 1.0);
   if (screen < 0 || screen > 1000000) out.push_back({join_field(prefix, "screen"), std::to_string(screen), "must be in [0, 1000000]"});
+  if (global_evals < 0 || global_evals > 100000)
+    out.push_back({join_field(prefix, "global_evals"), std::to_string(global_evals), "must be in [0, 100000]"});
   if (starts < 1 || starts > 10000) out.push_back({join_field(prefix, "starts"), std::to_string(starts), "must be in [1, 10000]"});
   if (jobs < 1 || jobs > 1024) out.push_back({join_field(prefix, "jobs"), std::to_string(jobs), "must be in [1, 1024]"});
   if (max_iter < 0 || max_iter > 100000) out.push_back({join_field(prefix, "max_iter"), std::to_string(max_iter), "must be in [0, 100000]"});

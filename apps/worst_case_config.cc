@@ -48,6 +48,7 @@ WorstCaseConfig read_worst_case(const Config& cfg) {
       m.get("confirm_atol", p.confirm_atol);
       m.get("threshold", p.threshold);
       m.get("structured", p.structured);
+      m.get("global_evals", p.global_evals);
       {
         YamlMap c = m.map("class");
         c.get("knots", p.disturbance_class.knots);

@@ -115,6 +115,11 @@ TEST(WorstCase, ThresholdGate) {
   EXPECT_FALSE(worst_case(fdoacm(), p).threshold_exceeded);
   p.threshold = std::numeric_limits<double>::infinity();
   EXPECT_FALSE(p.validate().empty());
+  p.threshold = 1.0;
+  p.global_evals = -1;
+  const Problems ps = p.validate();
+  ASSERT_EQ(ps.size(), 1u);
+  EXPECT_EQ(ps[0].field, "worst_case.global_evals");
 }
 
 TEST(WorstCase, PeakErrorTargetedNeverBelowItsStart) {
