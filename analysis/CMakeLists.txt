@@ -8,6 +8,6 @@ endif()
 if(NOT TARGET SuiteSparse::cxsparse OR NOT TARGET SuiteSparse::umfpack)
   message(FATAL_ERROR "SuiteSparse not found (Debian: libsuitesparse-dev); analysis/cell_map.cc needs it")
 endif()
-quadcert_library(NAME quadcert_analysis DEPS quadcert_controllers
+quadcert_library(NAME quadcert_analysis DEPS quadcert_controllers quadcert_proofs_numeric
                  PRIVATE_DEPS PkgConfig::IPOPT $<BUILD_INTERFACE:CGAL::CGAL> gmp mpfr
                               SuiteSparse::cxsparse SuiteSparse::umfpack)

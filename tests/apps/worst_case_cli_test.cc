@@ -146,6 +146,50 @@ TEST_F(WorstCaseCli, NoSucceededStartIsInconclusiveNotConfirmed) {
   EXPECT_EQ(j["confirmed"], true);
   EXPECT_TRUE(j["inconclusive_reason"].is_null());
   EXPECT_THAT(ok.err, HasSubstr("verdict confirmed"));
+  // issue 15: where the worst case lives, and whether it is only a local optimum
+  EXPECT_THAT(std::vector<std::string>({"local optimum", "two strategies agree"}),
+              ::testing::Contains(j["optimality"].get<std::string>()));
+  EXPECT_THAT(ok.err, HasSubstr("(" + j["optimality"].get<std::string>() + ")"));
+  ASSERT_EQ(j["families"].size(), 9u);
+  for (const auto& f : j["families"]) EXPECT_GT(f["members"].get<long>(), 0) << f["family"];
+  EXPECT_THAT(ok.err, HasSubstr("per family: bang_bang"));
+  EXPECT_THAT(ok.err, HasSubstr("the file's own disturbance"));
+  EXPECT_TRUE(j["file_disturbance"]["D"].is_array());
+}
+
+TEST_F(WorstCaseCli, FailAboveAndTheThresholdKeyGateTheExitCode) {
+  const std::string fast = "  structured: false\n";
+  struct Case {
+    std::string extra;
+    std::vector<std::string> args;
+    int exit_code;
+  };
+  // the worst peak error of this small problem is ~1e-4 rad: above 1e-9, below 1
+  const std::vector<Case> cases = {
+      {fast, {"--fail-above", "1e-9"}, 1},
+      {fast, {"--fail-above", "1"}, 0},
+      {fast + "  threshold: 1.0e-9\n", {}, 1},
+      {fast + "  threshold: 1.0e-9\n", {"--fail-above", "1"}, 0},  // the flag overrides the key
+      {fast, {}, 0},                                               // no gate
+  };
+  for (const Case& c : cases) {
+    std::string trace = c.extra;
+    for (const auto& a : c.args) trace += " " + a;
+    SCOPED_TRACE(trace);
+    const auto r = run(small_s2(c.extra), c.args);
+    ASSERT_EQ(r.exit_code, c.exit_code) << r.err;
+    const auto j = result_json();  // written in every case: a failed gate is a verdict, not an error
+    EXPECT_EQ(j["threshold_exceeded"].get<bool>(), c.exit_code == 1);
+    if (c.exit_code == 1) {
+      EXPECT_THAT(r.err, HasSubstr("worst-case: FAIL: peak_error = "));
+      EXPECT_GT(j["threshold_value"].get<double>(), j["threshold"].get<double>());
+    } else {
+      EXPECT_THAT(r.err, ::testing::Not(HasSubstr("FAIL")));
+    }
+  }
+  const auto bad = run(small_s2(fast + "  threshold: abc\n"));
+  EXPECT_EQ(bad.exit_code, 2) << bad.err;
+  EXPECT_THAT(bad.err, HasSubstr("worst_case.threshold"));
 }
 
 TEST_F(WorstCaseCli, NoUsablePointExits3WithOneLine) {
@@ -162,6 +206,45 @@ TEST_F(WorstCaseCli, NoUsablePointExits3WithOneLine) {
   EXPECT_EQ(errors, 1) << r.err;
   EXPECT_THAT(r.err, HasSubstr("failed to simulate"));
   EXPECT_TRUE(files_under(dir_ / "out").empty()) << "something was written";
+}
+
+}  // namespace
+}  // namespace quadcert
+
+namespace quadcert {
+namespace {
+
+// Everything of worst_case.json except what measures time (wall_s, *_seconds, the cost block).
+void drop_timing(nlohmann::json& j) {
+  if (j.is_object()) {
+    for (auto it = j.begin(); it != j.end();) {
+      const std::string& k = it.key();
+      if (k == "wall_s" || k == "ipopt_wall_s" || k == "random_wall_s" || k == "cost" || k.find("seconds") != std::string::npos)
+        it = j.erase(it);
+      else
+        drop_timing(*it++);
+    }
+  } else if (j.is_array()) {
+    for (auto& e : j) drop_timing(e);
+  }
+}
+
+TEST_F(WorstCaseCli, IseWithStructuredScreenAndGateIsIdenticalForOneAndThreeJobs) {
+  // The issue-15 additions (structured screen, families, optimality, threshold) under the
+  // process pool: --jobs 1 and --jobs 3 must give the same JSON (timings aside) and exit code.
+  std::vector<nlohmann::json> js;
+  std::vector<int> codes;
+  for (const char* jobs : {"1", "3"}) {
+    const auto r = run(small_s2(), {"--objective", "ise", "--jobs", jobs, "--fail-above", "1e-12"});
+    codes.push_back(r.exit_code);
+    ASSERT_TRUE(r.exit_code == 0 || r.exit_code == 1) << r.err;
+    js.push_back(result_json());
+    drop_timing(js.back());
+  }
+  EXPECT_EQ(codes[0], 1);  // any non-zero ISE exceeds 1e-12
+  EXPECT_EQ(codes[0], codes[1]);
+  EXPECT_EQ(js[0]["families"].size(), 9u);
+  EXPECT_EQ(js[0].dump(), js[1].dump());
 }
 
 }  // namespace
