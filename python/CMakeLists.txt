@@ -1,0 +1,41 @@
+# python: the `quadcert` Python module (issue 10) — pybind11 bindings of the library calls
+# (module.cc → quadcert/_quadcert*.so) plus the pure-Python package quadcert/ (exceptions,
+# result classes). Built for Debian's /usr/bin/python3 (a pyenv shim on PATH would pick another
+# interpreter and NumPy; docs: /work/shared/spec/DEPENDENCIES.md).
+set(_pkg ${CMAKE_CURRENT_BINARY_DIR}/quadcert)
+
+pybind11_add_module(_quadcert module.cc)
+target_link_libraries(_quadcert PRIVATE quadcert_config quadcert_analysis quadcert_proofs_numeric)
+quadcert_warnings(_quadcert)
+set_target_properties(_quadcert PROPERTIES LIBRARY_OUTPUT_DIRECTORY ${_pkg})
+
+# The static libraries linked into the shared module must be position-independent.
+set_target_properties(quadcert_model quadcert_controllers quadcert_proofs_numeric quadcert_analysis
+                      quadcert_config PROPERTIES POSITION_INDEPENDENT_CODE ON)
+
+# The pure-Python part next to the extension, so PYTHONPATH=${CMAKE_CURRENT_BINARY_DIR} imports it.
+set(_py_srcs __init__.py _errors.py)
+foreach(f ${_py_srcs})
+  configure_file(${CMAKE_CURRENT_SOURCE_DIR}/quadcert/${f} ${_pkg}/${f} COPYONLY)
+endforeach()
+
+# Installed into <prefix>/lib/pythonX.Y/dist-packages, which Debian's python3 searches for
+# prefixes /usr/local (default) and /usr/local-like trees (site.py: lib/pythonX.Y/dist-packages).
+set(QUADCERT_PYTHON_INSTALL_DIR "lib/python${Python_VERSION_MAJOR}.${Python_VERSION_MINOR}/dist-packages"
+    CACHE STRING "where cmake --install puts the quadcert Python package (relative to the prefix)")
+install(TARGETS _quadcert LIBRARY DESTINATION ${QUADCERT_PYTHON_INSTALL_DIR}/quadcert)
+install(FILES quadcert/__init__.py quadcert/_errors.py DESTINATION ${QUADCERT_PYTHON_INSTALL_DIR}/quadcert)
+
+if(QUADCERT_BUILD_TESTS)
+  set(_env "PYTHONPATH=${CMAKE_CURRENT_BINARY_DIR}" "QUADCERT_EXE=$<TARGET_FILE:quadcert>"
+           "QUADCERT_SOURCE_DIR=${PROJECT_SOURCE_DIR}" "MPLBACKEND=Agg")
+  add_test(NAME python.pytest
+           COMMAND ${Python_EXECUTABLE} -m pytest -q -p no:cacheprovider ${CMAKE_CURRENT_SOURCE_DIR}/tests
+           WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
+  set_tests_properties(python.pytest PROPERTIES ENVIRONMENT "${_env}" TIMEOUT 900 PROCESSORS 2)
+  add_test(NAME python.example_gain_sweep
+           COMMAND ${Python_EXECUTABLE} ${PROJECT_SOURCE_DIR}/examples/gain_sweep.py
+                   ${PROJECT_SOURCE_DIR}/configs/paper_s2.yaml ${CMAKE_CURRENT_BINARY_DIR}/gain_sweep --points 4
+           WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
+  set_tests_properties(python.example_gain_sweep PROPERTIES ENVIRONMENT "${_env}" TIMEOUT 300)
+endif()

@@ -1,0 +1,124 @@
+"""quadcert: simulate and certify the gains of the quadrotor attitude controller (NDI + FDO + anti-saturation)
+of Zhang, Li, Zhang, Appl. Sci. 2024, 14, 3639 — the C++ library's calls, from Python.
+
+    cfg = quadcert.load("configs/paper_s2.yaml")
+    cfg.controller.C1 = [4, 4, 4]          # validated at once (quadcert.InputError)
+    res = quadcert.simulate(cfg, controller="fdoacm")
+    res.t, res.phi, res.data, res.metrics["p"]["iae"]
+    cert = quadcert.certify(cfg, samples=2000)
+"""
+from __future__ import annotations
+
+from dataclasses import dataclass
+from typing import List, Optional
+
+import numpy as np
+
+from ._errors import InputError, NumericalError, Problem
+from . import _quadcert
+from ._quadcert import (Config, DisturbanceParams, FacmGains, FdoParams, InitialState, IntegratorParams,
+                        PlantParams, SimulationParams, load, loads)
+
+__all__ = ["load", "loads", "simulate", "certify", "worst_case", "Config", "SimulationResult", "Certificate",
+           "Check", "InputError", "NumericalError", "Problem", "COLUMNS"]
+
+#: The names of the columns of SimulationResult.data, in its (memory) order; each is a column name of
+#: the CLI's trajectory.csv (reports/trajectory_csv.cc), which orders them differently.
+COLUMNS: List[str] = list(_quadcert.columns)
+_INDEX = {name: i for i, name in enumerate(COLUMNS)}
+
+
+class SimulationResult:
+    """One run: ``data`` is an (N, 43) float64 array viewing the C++ records without a copy; every
+    CSV column is an attribute (``res.phi``) or item (``res["u1_p"]``), a strided view of ``data``."""
+
+    def __init__(self, d: dict):
+        self.data: np.ndarray = d.pop("data")
+        self.ok: bool = d["ok"]
+        self.message: str = d["message"]
+        self.variable: str = d["variable"]
+        self.t_end: float = d["t_end"]
+        self.metrics: Optional[dict] = d["metrics"]
+        self.status = {k: d[k] for k in ("ok", "message", "t_end", "rhs_evals", "steps", "segments")}
+        self.controller: str = d["controller"]
+        self.label: str = d["label"]
+        self.dhat: str = d["dhat"]
+
+    columns = COLUMNS
+
+    def __getitem__(self, name: str) -> np.ndarray:
+        return self.data[:, _INDEX[name]]
+
+    def __getattr__(self, name: str) -> np.ndarray:
+        i = _INDEX.get(name)
+        if i is None:
+            raise AttributeError(name)
+        return self.data[:, i]
+
+    def __len__(self) -> int:
+        return self.data.shape[0]
+
+
+def simulate(cfg: Config, controller: str = "", output_dt: Optional[float] = None, check_signals_every: int = 100,
+             raise_on_failure: bool = True) -> SimulationResult:
+    """Simulates one run of ``cfg`` (``controller``: ndi, facm, fdoacm, ccfntsm; "" = the first run).
+
+    The GIL is released; Ctrl-C is checked every ``check_signals_every`` accepted integrator steps
+    (0: never) and raises KeyboardInterrupt. A run that fails numerically raises NumericalError
+    (with time and variable) unless ``raise_on_failure`` is False (then ``ok`` is False)."""
+    d = _quadcert.simulate(cfg, controller, -1.0 if output_dt is None else float(output_dt),
+                           int(check_signals_every), True)
+    res = SimulationResult(d)
+    if not res.ok and raise_on_failure:
+        raise NumericalError(res.message, res.t_end, res.variable)
+    return res
+
+
+@dataclass(frozen=True)
+class Check:
+    """One certificate row (proofs_numeric/certificate.h). value/margin are NaN when not computable."""
+
+    id: str
+    channel: str
+    form: str
+    value: float
+    margin: float
+    holds: bool
+    required: bool
+    vacuous: bool
+    ref: str
+    note: str
+    latex: str
+
+
+@dataclass(frozen=True)
+class Certificate:
+    checks: List[Check]
+    certified: bool
+    failed_summary: str
+    policy: List[str]
+
+    def __iter__(self):
+        return iter(self.checks)
+
+    def __len__(self) -> int:
+        return len(self.checks)
+
+
+def certify(cfg: Config, samples: int = 0, require: Optional[List[str]] = None) -> Certificate:
+    """proofs::certify(cfg, cfg.certify, opts): every check of Theorems 1–2 on the configured gains.
+
+    ``samples`` overrides certify.direct.samples (0: the file's); ``require`` replaces the policy.
+    The GIL is released. Ctrl-C cannot stop the C++ computation midway: the KeyboardInterrupt is
+    raised when it returns (the certificate is then discarded)."""
+    d = _quadcert.certify(cfg, int(samples), require)
+    return Certificate([Check(**c) for c in d["checks"]], d["certified"], d["failed_summary"], list(d["policy"]))
+
+
+def worst_case(cfg: Config, controller: str = "", *, starts: Optional[int] = None, screen: Optional[int] = None,
+               max_iter: Optional[int] = None, jobs: Optional[int] = None, horizon: Optional[float] = None,
+               seed: Optional[int] = None, progress=None) -> dict:
+    """analysis::worst_case on the run ``controller`` with the file's worst_case: section
+    (config::read_worst_case) and these overrides. Returns the main numbers as a dict. The GIL is
+    released; as for certify, Ctrl-C takes effect when the search returns."""
+    return _quadcert.worst_case(cfg, controller, starts, screen, max_iter, jobs, horizon, seed, progress)
