@@ -177,14 +177,14 @@ py::dict channel_metrics_dict(const analysis::ChannelMetrics& c) {
 }
 
 /// simulate(cfg, controller, output_dt, check_signals_every) -> dict consumed by quadcert.SimulationResult.
-py::dict simulate(const config::Config& cfg, const std::string& controller, double output_dt,
+py::dict simulate(const config::Config& cfg, const std::string& controller, std::optional<double> output_dt,
                   long check_signals_every, bool metrics) {
   const controllers::RunSpec& run = cfg.run(controller);
   controllers::SimulationParams sp = cfg.simulation_for(run);
-  if (output_dt >= 0) {
-    if (!(output_dt > 0) || output_dt > sp.horizon)
-      throw InputError("output_dt", format_value(output_dt), "must be > 0 and <= the horizon");
-    sp.output_dt = output_dt;
+  if (output_dt) {
+    if (!(*output_dt > 0) || *output_dt > sp.horizon)
+      throw InputError("output_dt", format_value(*output_dt), "must be > 0 and <= the horizon");
+    sp.output_dt = *output_dt;
   }
   const controllers::ClosedLoopParams loop = cfg.loop_for(run);
   auto res = std::make_unique<controllers::SimulationResult>();
@@ -417,7 +417,7 @@ PYBIND11_MODULE(_quadcert, mod) {
 
   mod.def("load", &config::load_config, "path"_a, "reads and validates a parameter file");
   mod.def("loads", &config::parse_config, "text"_a, "source"_a = "<string>", "parses a parameter file's text");
-  mod.def("simulate", &simulate, "cfg"_a, "controller"_a = "", "output_dt"_a = -1.0, "check_signals_every"_a = 100,
+  mod.def("simulate", &simulate, "cfg"_a, "controller"_a = "", "output_dt"_a = py::none(), "check_signals_every"_a = 100,
           "metrics"_a = true);
   mod.def("certify", &certify, "cfg"_a, "samples"_a = 0, "require"_a = py::none());
   mod.def("worst_case", &worst_case, "cfg"_a, "controller"_a = "", "starts"_a = py::none(), "screen"_a = py::none(),

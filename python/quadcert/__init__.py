@@ -60,14 +60,15 @@ class SimulationResult:
 
 
 def simulate(cfg: Config, controller: str = "", output_dt: Optional[float] = None, check_signals_every: int = 100,
-             raise_on_failure: bool = True) -> SimulationResult:
+             raise_on_failure: bool = True, metrics: bool = True) -> SimulationResult:
     """Simulates one run of ``cfg`` (``controller``: ndi, facm, fdoacm, ccfntsm; "" = the first run).
 
     The GIL is released; Ctrl-C is checked every ``check_signals_every`` accepted integrator steps
     (0: never) and raises KeyboardInterrupt. A run that fails numerically raises NumericalError
-    (with time and variable) unless ``raise_on_failure`` is False (then ``ok`` is False)."""
-    d = _quadcert.simulate(cfg, controller, -1.0 if output_dt is None else float(output_dt),
-                           int(check_signals_every), True)
+    (with time and variable) unless ``raise_on_failure`` is False (then ``ok`` is False).
+    ``metrics=False`` skips analysis::compute_metrics (``metrics`` is then None)."""
+    d = _quadcert.simulate(cfg, controller, None if output_dt is None else float(output_dt),
+                           int(check_signals_every), bool(metrics))
     res = SimulationResult(d)
     if not res.ok and raise_on_failure:
         raise NumericalError(res.message, res.t_end, res.variable)

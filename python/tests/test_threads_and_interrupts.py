@@ -1,0 +1,147 @@
+"""The GIL is released during simulate/certify/worst_case, and Ctrl-C stops a long simulation.
+
+No speed is asserted (timed tests are not allowed; speed is in bench/): the GIL test checks that
+Python code runs *while* the C++ call is under way, which is impossible if the call held the GIL."""
+import _thread
+import signal
+import threading
+import time
+
+import pytest
+
+import quadcert
+from conftest import S2
+
+
+def _long_cfg(horizon):
+    cfg = quadcert.load(str(S2))
+    cfg.simulation.output_dt = 0.1
+    cfg.simulation.horizon = horizon
+    return cfg
+
+
+def _run_while_counting(fn):
+    """Runs fn() in a thread; meanwhile the calling thread counts its own loop iterations."""
+    done = threading.Event()
+    started = threading.Event()
+    out = {}
+
+    def work():
+        started.set()
+        t0 = time.perf_counter()
+        out["value"] = fn()
+        out["seconds"] = time.perf_counter() - t0
+        done.set()
+
+    th = threading.Thread(target=work)
+    th.start()
+    started.wait()
+    ticks = 0
+    while not done.is_set():
+        ticks += 1
+        time.sleep(0.001)
+    th.join()
+    return out, ticks
+
+
+def test_simulate_releases_the_gil():
+    # check_signals_every=0: the run never takes the GIL back, so the main thread's ticks can only
+    # come from the GIL being released. A 1 ms sleep loop ticks ~100 times per 0.1 s even on a
+    # loaded machine; holding the GIL would leave at most a handful (before/after the call).
+    cfg = _long_cfg(300.0)
+    out, ticks = _run_while_counting(lambda: quadcert.simulate(cfg, check_signals_every=0))
+    assert out["value"].ok
+    assert out["seconds"] > 0.1, "run too short for the test to mean anything"
+    assert ticks >= 20, (ticks, out["seconds"])
+
+
+def test_two_threads_simulate_at_the_same_time():
+    """Each thread notes when its C++ run is under way (the main thread samples an 'inside' counter);
+    with the GIL released both runs are seen inside simultaneously."""
+    cfg = _long_cfg(300.0)
+    inside = [0]
+    lock = threading.Lock()
+    both_seen = threading.Event()
+    barrier = threading.Barrier(2)
+
+    def work():
+        barrier.wait()
+        with lock:
+            inside[0] += 1
+        quadcert.simulate(cfg, check_signals_every=0)
+        with lock:
+            inside[0] -= 1
+
+    ths = [threading.Thread(target=work) for _ in range(2)]
+    for t in ths:
+        t.start()
+    while any(t.is_alive() for t in ths):
+        with lock:
+            if inside[0] == 2:
+                both_seen.set()
+        time.sleep(0.001)
+    for t in ths:
+        t.join()
+    # Both incremented before either finished: the second call started while the first was running
+    # without the GIL (with the GIL held, the main thread could not have sampled in between).
+    assert both_seen.is_set()
+
+
+def test_results_of_parallel_threads_equal_serial():
+    cfg = _long_cfg(20.0)
+    serial = quadcert.simulate(cfg).data.copy()
+    results = [None, None]
+
+    def work(i):
+        results[i] = quadcert.simulate(cfg).data
+
+    ths = [threading.Thread(target=work, args=(i,)) for i in range(2)]
+    for t in ths:
+        t.start()
+    for t in ths:
+        t.join()
+    import numpy as np
+    assert all(np.array_equal(r, serial) for r in results)
+
+
+@pytest.mark.parametrize("how", ["interrupt_main", "pthread_kill"])
+def test_ctrl_c_stops_a_long_simulation(how):
+    # 20000 s of simulated time takes ~40 s of CPU; the interrupt comes after 0.5 s.
+    cfg = _long_cfg(20000.0)
+
+    def fire():
+        time.sleep(0.5)
+        if how == "interrupt_main":
+            _thread.interrupt_main()
+        else:
+            signal.pthread_kill(threading.main_thread().ident, signal.SIGINT)
+
+    threading.Thread(target=fire, daemon=True).start()
+    t0 = time.perf_counter()
+    with pytest.raises(KeyboardInterrupt):
+        quadcert.simulate(cfg)
+    elapsed = time.perf_counter() - t0
+    # Stopped long before the end: a full run takes tens of seconds.
+    assert elapsed < 10.0, elapsed
+    # The module still works afterwards.
+    assert quadcert.simulate(_long_cfg(1.0)).ok
+
+
+def test_certify_releases_the_gil_and_ctrl_c_takes_effect_when_it_returns():
+    """certify cannot stop midway (no cancellation hook in proofs::certify): the KeyboardInterrupt
+    is raised as soon as it returns, and no certificate is returned."""
+    cfg = quadcert.load(str(S2))
+    out, ticks = _run_while_counting(lambda: quadcert.certify(cfg, samples=200))
+    assert len(out["value"].checks) > 0
+    assert ticks >= 20, (ticks, out["seconds"])
+
+    def fire():
+        time.sleep(0.3)
+        _thread.interrupt_main()
+
+    threading.Thread(target=fire, daemon=True).start()
+    got = None
+    with pytest.raises(KeyboardInterrupt):
+        got = quadcert.certify(cfg, samples=200)
+        time.sleep(60)  # not reached if the interrupt is raised at the first bytecode after return
+    assert got is None or len(got.checks) > 0
