@@ -17,6 +17,8 @@
 #include <pybind11/pybind11.h>
 #include <pybind11/stl.h>
 
+#include <unistd.h>
+
 #include <memory>
 #include <string>
 #include <utility>
@@ -278,17 +280,36 @@ py::dict worst_case(const config::Config& cfg, const std::string& controller, st
   throw_if_any(p.validate());
   const controllers::RunSpec& run = cfg.run(controller.empty() ? wc.controller : controller);
   const controllers::ClosedLoopParams loop = cfg.loop_for(run);
-  analysis::ProgressFn fn;
-  if (!progress.is_none())
-    fn = [&progress](const std::string& line) {
-      py::gil_scoped_acquire gil;
-      progress(line);
-    };
+  // Every progress line (after the screening, after each start, ...) is a point where the search
+  // can stop: under the GIL, the user's callback is called and pending signals are checked; a
+  // KeyboardInterrupt (or an exception of the callback) is thrown through analysis::worst_case as
+  // Interrupted. A forked worker (jobs > 1) never touches the interpreter: its lines are dropped.
+  struct Interrupted {};
+  const pid_t parent = getpid();
+  const analysis::ProgressFn fn = [&progress, parent](const std::string& line) {
+    if (getpid() != parent) return;
+    py::gil_scoped_acquire gil;
+    if (!progress.is_none()) {
+      try {
+        progress(line);
+      } catch (py::error_already_set& e) {
+        e.restore();  // keep it pending on this thread
+        throw Interrupted{};
+      }
+    }
+    if (PyErr_CheckSignals() != 0) throw Interrupted{};
+  };
   analysis::WorstCaseResult r;
+  bool interrupted = false;
   {
     py::gil_scoped_release release;
-    r = analysis::worst_case(loop, p, fn);
+    try {
+      r = analysis::worst_case(loop, p, fn);
+    } catch (const Interrupted&) {
+      interrupted = true;
+    }
   }
+  if (interrupted) throw py::error_already_set();
   auto vec = [](const Eigen::VectorXd& z) { return std::vector<double>(z.data(), z.data() + z.size()); };
   py::dict d;
   d["controller"] = std::string(controllers::to_string(run.controller));

@@ -121,5 +121,7 @@ def worst_case(cfg: Config, controller: str = "", *, starts: Optional[int] = Non
                seed: Optional[int] = None, progress=None) -> dict:
     """analysis::worst_case on the run ``controller`` with the file's worst_case: section
     (config::read_worst_case) and these overrides. Returns the main numbers as a dict. The GIL is
-    released; as for certify, Ctrl-C takes effect when the search returns."""
+    released. Ctrl-C stops the search at its next progress line (after the screening and after each
+    start; with jobs = 1 — forked workers, jobs > 1, do not report to Python, so an interrupt then
+    waits for all starts). ``progress(line)`` receives those lines."""
     return _quadcert.worst_case(cfg, controller, starts, screen, max_iter, jobs, horizon, seed, progress)

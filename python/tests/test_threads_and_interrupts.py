@@ -128,20 +128,34 @@ def test_ctrl_c_stops_a_long_simulation(how):
 
 
 def test_certify_releases_the_gil_and_ctrl_c_takes_effect_when_it_returns():
-    """certify cannot stop midway (no cancellation hook in proofs::certify): the KeyboardInterrupt
-    is raised as soon as it returns, and no certificate is returned."""
+    """certify cannot stop midway (proofs::certify has no cancellation hook): while it runs without
+    the GIL, a Python thread keeps ticking and then interrupts the main thread; the
+    KeyboardInterrupt is raised as soon as certify returns, and no certificate is returned."""
     cfg = quadcert.load(str(S2))
-    out, ticks = _run_while_counting(lambda: quadcert.certify(cfg, samples=200))
-    assert len(out["value"].checks) > 0
-    assert ticks >= 20, (ticks, out["seconds"])
+    ticks = [0]
+    stop = threading.Event()
 
-    def fire():
-        time.sleep(0.3)
-        _thread.interrupt_main()
+    def ticker():
+        t0 = time.perf_counter()
+        fired = False
+        while not stop.is_set():
+            ticks[0] += 1
+            time.sleep(0.001)
+            if not fired and time.perf_counter() - t0 > 0.3:
+                _thread.interrupt_main()
+                fired = True
 
-    threading.Thread(target=fire, daemon=True).start()
+    th = threading.Thread(target=ticker, daemon=True)
     got = None
-    with pytest.raises(KeyboardInterrupt):
-        got = quadcert.certify(cfg, samples=200)
-        time.sleep(60)  # not reached if the interrupt is raised at the first bytecode after return
+    th.start()
+    try:
+        with pytest.raises(KeyboardInterrupt):
+            got = quadcert.certify(cfg, samples=200)
+            time.sleep(60)  # not reached: the interrupt is raised at the first bytecode after return
+    finally:
+        stop.set()
+        th.join()
     assert got is None or len(got.checks) > 0
+    # ~30 s of certification with a 1 ms sleep loop: thousands of ticks if the GIL is released;
+    # holding it would allow only the few before the call started.
+    assert ticks[0] >= 100, ticks[0]
