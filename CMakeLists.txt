@@ -63,7 +63,9 @@ endif()
 set(PYBIND11_FINDPYTHON ON)
 find_package(Python 3 COMPONENTS Interpreter Development.Module QUIET)
 find_package(pybind11 2.10 CONFIG QUIET)
-if(Python_FOUND AND pybind11_FOUND)
+# Off under the sanitizers: an ASan-instrumented extension cannot be loaded by an uninstrumented
+# python3 (the ASan runtime must come first), and the fuzz build has no use for it.
+if(Python_FOUND AND pybind11_FOUND AND NOT QUADCERT_SANITIZE AND NOT QUADCERT_FUZZ)
   set(_qc_python_default ON)
 else()
   set(_qc_python_default OFF)

@@ -39,3 +39,11 @@ if(QUADCERT_BUILD_TESTS)
            WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
   set_tests_properties(python.example_gain_sweep PROPERTIES ENVIRONMENT "${_env}" TIMEOUT 300)
 endif()
+
+# cmake --install puts an importable package into <prefix>/${QUADCERT_PYTHON_INSTALL_DIR}.
+if(QUADCERT_BUILD_TESTS)
+  set(_prefix ${CMAKE_CURRENT_BINARY_DIR}/install-test)
+  add_test(NAME python.installed_module
+           COMMAND bash -c "rm -rf '${_prefix}' && '${CMAKE_COMMAND}' --install '${PROJECT_BINARY_DIR}' --prefix '${_prefix}' >/dev/null && cd / && PYTHONPATH='${_prefix}/${QUADCERT_PYTHON_INSTALL_DIR}' '${Python_EXECUTABLE}' -c \"import quadcert, sys; assert quadcert.__file__.startswith('${_prefix}'), quadcert.__file__; c = quadcert.load('${_prefix}/share/quadcert/configs/paper_s2.yaml'); c.simulation.horizon = 0.5; r = quadcert.simulate(c); assert r.ok and r.t[-1] == 0.5; print('installed module:', quadcert.__file__)\"")
+  set_tests_properties(python.installed_module PROPERTIES TIMEOUT 120)
+endif()
