@@ -61,7 +61,6 @@ def test_two_threads_simulate_at_the_same_time():
     cfg = _long_cfg(300.0)
     inside = [0]
     lock = threading.Lock()
-    both_seen = threading.Event()
     barrier = threading.Barrier(2)
 
     def work():
@@ -75,16 +74,19 @@ def test_two_threads_simulate_at_the_same_time():
     ths = [threading.Thread(target=work) for _ in range(2)]
     for t in ths:
         t.start()
+    both = 0
     while any(t.is_alive() for t in ths):
         with lock:
             if inside[0] == 2:
-                both_seen.set()
+                both += 1
         time.sleep(0.001)
     for t in ths:
         t.join()
-    # Both incremented before either finished: the second call started while the first was running
-    # without the GIL (with the GIL held, the main thread could not have sampled in between).
-    assert both_seen.is_set()
+    # The main thread samples every ~1 ms and saw both calls under way at the same time, many times:
+    # each run takes ~0.6 s, so overlapping runs give hundreds of samples. Were the GIL held, the
+    # main thread could sample only in the moments between one call's return and its decrement
+    # (a few GIL switch intervals of 5 ms), not 50 times.
+    assert both >= 50, both
 
 
 def test_results_of_parallel_threads_equal_serial():
