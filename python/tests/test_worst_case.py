@@ -59,3 +59,25 @@ def test_progress_callback_exception_propagates(s2_path):
 
     with pytest.raises(RuntimeError, match="stop here"):
         quadcert.worst_case(quadcert.load(s2_path), progress=boom, **SMALL)
+
+
+def test_worst_case_releases_the_gil(s2_path):
+    """A ~1-2 s search without progress callback: a Python thread keeps ticking meanwhile."""
+    cfg = quadcert.load(s2_path)
+    ticks = [0]
+    stop = threading.Event()
+
+    def ticker():
+        while not stop.is_set():
+            ticks[0] += 1
+            time.sleep(0.001)
+
+    th = threading.Thread(target=ticker)
+    th.start()
+    try:
+        r = quadcert.worst_case(cfg, **SMALL)
+    finally:
+        stop.set()
+        th.join()
+    assert r["ok"]
+    assert ticks[0] >= 100, ticks[0]  # holding the GIL would allow a handful (5 ms switch interval)
