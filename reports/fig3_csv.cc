@@ -2,6 +2,8 @@
 
 #include <fmt/format.h>
 
+#include "reports/csv_number.h"
+
 namespace quadcert::reports {
 
 std::string fig3_csv(const std::vector<controllers::ScalarRecord>& records, std::size_t stride) {
@@ -10,8 +12,12 @@ std::string fig3_csv(const std::vector<controllers::ScalarRecord>& records, std:
   fmt::format_to(std::back_inserter(b), "t,x,d,dhat_fdo,dhat_hom\n");
   for (std::size_t i = 0; i < records.size(); i += stride) {
     const auto& r = records[i];
-    fmt::format_to(std::back_inserter(b), "{:.10g},{:.10g},{:.10g},{:.10g},{:.10g}\n", r.t, r.x + 0.0, r.d + 0.0,
-                   r.dhat_fdo + 0.0, r.dhat_hom + 0.0);
+    for (double v : {r.t, r.x, r.d, r.dhat_fdo, r.dhat_hom}) {
+      append_csv_number(b, v);
+      b.push_back(',');
+    }
+    b.resize(b.size() - 1);
+    b.push_back('\n');
   }
   return fmt::to_string(b);
 }

@@ -2,6 +2,8 @@
 
 #include <fmt/format.h>
 
+#include "reports/csv_number.h"
+
 namespace quadcert::reports {
 
 const char* const kTrajectoryColumns =
@@ -16,11 +18,14 @@ std::string trajectory_csv(const std::vector<controllers::Record>& records, std:
                  ",e1_phi,e1_theta,e1_psi,e2_p,e2_q,e2_r,x2d_p,x2d_q,x2d_r,xhat2_p,xhat2_q,xhat2_r,"
                  "dhat_obs_p,dhat_obs_q,dhat_obs_r\n");
   auto v3 = [&](const Vec3d& v) {
-    fmt::format_to(std::back_inserter(b), ",{:.10g},{:.10g},{:.10g}", v[0] + 0.0, v[1] + 0.0, v[2] + 0.0);
+    for (int k = 0; k < 3; ++k) {
+      b.push_back(',');
+      append_csv_number(b, v[k]);
+    }
   };
   for (std::size_t i = 0; i < records.size(); i += stride) {
     const auto& r = records[i];
-    fmt::format_to(std::back_inserter(b), "{:.10g}", r.t);
+    append_csv_number(b, r.t);
     v3(r.x1); v3(r.x2); v3(r.x1d); v3(r.u); v3(r.u1); v3(r.d); v3(r.dhat); v3(r.lambda1); v3(r.lambda2);
     v3(r.e1); v3(r.e2); v3(r.x2d); v3(r.xhat2); v3(r.dhat_obs);
     b.push_back('\n');
