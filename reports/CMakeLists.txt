@@ -5,3 +5,23 @@ if(TARGET quadcert_proofs_numeric)
 endif()
 quadcert_library(NAME quadcert_reports DEPS ${_reports_deps} PRIVATE_DEPS fmt::fmt)
 include(${CMAKE_CURRENT_SOURCE_DIR}/web/web_assets.cmake)  # the HTML report front-end (issue 4)
+
+# The build's provenance in every output (issue 9): version and `git rev-parse --short HEAD` at
+# configure time ("unknown" outside a git tree), into a header of the build tree that only
+# reports/build_info.cc includes (no installed header depends on it).
+set(QUADCERT_GIT_REVISION "unknown")
+find_package(Git QUIET)
+if(GIT_FOUND)
+  execute_process(COMMAND ${GIT_EXECUTABLE} rev-parse --short HEAD
+                  WORKING_DIRECTORY ${PROJECT_SOURCE_DIR}
+                  OUTPUT_VARIABLE _rev OUTPUT_STRIP_TRAILING_WHITESPACE
+                  RESULT_VARIABLE _rev_rc ERROR_QUIET)
+  if(_rev_rc EQUAL 0 AND _rev)
+    set(QUADCERT_GIT_REVISION "${_rev}")
+  endif()
+endif()
+configure_file(${PROJECT_SOURCE_DIR}/cmake/quadcert_build_info.h.in
+               ${CMAKE_CURRENT_BINARY_DIR}/generated/quadcert_build_info.h @ONLY)
+target_include_directories(quadcert_reports PRIVATE ${CMAKE_CURRENT_BINARY_DIR}/generated)
+# reports/data_dirs.cc: a binary run from the build tree falls back to the source tree's configs
+target_compile_definitions(quadcert_reports PRIVATE QUADCERT_SOURCE_CONFIGS="${PROJECT_SOURCE_DIR}/configs")

@@ -6,6 +6,7 @@
 #include <limits>
 
 #include "model/errors.h"
+#include "reports/resolved_parameters.h"
 #include "reports/run_json.h"
 
 namespace quadcert::reports {
@@ -124,16 +125,66 @@ std::string junit_xml(const std::string& suite, const std::vector<proofs::Check>
   return x;
 }
 
+std::string wrap_text(const std::string& text, std::size_t indent, std::size_t width) {
+  std::string out, line;
+  const std::string pad(indent, ' ');
+  std::size_t i = 0;
+  while (i < text.size()) {
+    while (i < text.size() && text[i] == ' ') ++i;
+    std::size_t j = text.find(' ', i);
+    if (j == std::string::npos) j = text.size();
+    if (j == i) break;
+    const std::string word = text.substr(i, j - i);
+    if (!line.empty() && indent + line.size() + 1 + word.size() > width) {
+      out += pad + line + "\n";
+      line.clear();
+    }
+    line += (line.empty() ? "" : " ") + word;
+    i = j;
+  }
+  if (!line.empty()) out += pad + line + "\n";
+  return out;
+}
+
 std::string certificate_table(const std::vector<proofs::Check>& checks) {
   std::string s = fmt::format("{:<22} {:<3} {:<9} {:>11} {:>11} {:<12} {}\n", "check", "ch", "form", "value", "margin",
                               "verdict", "note");
   for (const auto& c : checks) {
     const std::string verdict = std::string(c.vacuous ? "VACUOUS" : c.holds ? "holds" : "FAILS") + (c.required ? "*" : "");
-    s += fmt::format("{:<22} {:<3} {:<9} {:>11} {:>11} {:<12} {}\n", c.id, c.channel, c.form, fmt_num(c.value),
-                     fmt_num(c.margin), verdict, c.note);
+    const std::string row = fmt::format("{:<22} {:<3} {:<9} {:>11} {:>11} {:<12}", c.id, c.channel, c.form,
+                                        fmt_num(c.value), fmt_num(c.margin), verdict);
+    if (row.size() + 1 + c.note.size() <= kTableWidth) {
+      s += row + " " + c.note + "\n";
+    } else {
+      std::string r = row;
+      while (!r.empty() && r.back() == ' ') r.pop_back();
+      s += r + "\n" + wrap_text(c.note, 4, kTableWidth);
+    }
   }
-  s += "(* = required by the policy; VACUOUS = satisfied only trivially, certifies nothing, counts as failing)\n";
+  s += wrap_text("(* = required by the policy; VACUOUS = satisfied only trivially, certifies nothing, counts as failing)", 0,
+                 kTableWidth);
   return s;
+}
+
+std::string certificate_table(const config::Config& cfg, const std::vector<proofs::Check>& checks) {
+  const controllers::FacmGains& g = cfg.loop.gains;
+  auto v = [](const Vec3d& x) { return fmt::format("[{:g}, {:g}, {:g}]", x[0], x[1], x[2]); };
+  std::string s = fmt::format("certified gains of {} ({}):\n", cfg.name, cfg.path);
+  s += wrap_text(fmt::format("controller: C1 {} C2 {} C3 {} C4 {} K1 {} K2 {} K3 {} K4 {} b1 {} alpha = {}/{}", v(g.C1),
+                             v(g.C2), v(g.C3), v(g.C4), v(g.K1), v(g.K2), v(g.K3), v(g.K4), v(g.b1), g.m, g.n),
+                 2, kTableWidth);
+  s += wrap_text(fmt::format("observer: A1 {} A2 {} k {}; plant: J {} kg m^2, u_max {} N m", v(cfg.loop.fdo.A1),
+                             v(cfg.loop.fdo.A2), v(cfg.loop.fdo.k), v(cfg.loop.plant.J), v(cfg.loop.plant.u_max)),
+                 2, kTableWidth);
+  return s + certificate_table(checks);
+}
+
+nlohmann::json certificate_json(const config::Config& cfg, const std::vector<proofs::Check>& checks,
+                                const proofs::Policy& policy) {
+  nlohmann::json j = provenance_json(cfg);
+  j.update(certificate_json(cfg.path, cfg.sha256, checks, policy));
+  j["command"] = "certify";
+  return j;
 }
 
 }  // namespace quadcert::reports

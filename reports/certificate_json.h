@@ -7,6 +7,7 @@
 #include <string>
 #include <vector>
 
+#include "configs/config.h"
 #include "proofs_numeric/certificate.h"
 
 namespace quadcert::reports {
@@ -18,6 +19,10 @@ nlohmann::json certificate_json(const std::string& config, const std::string& co
 /// Parses the "checks" array back (for tests and for reports reading a saved certificate).
 /// Throws InputError when a field is missing or has the wrong type.
 std::vector<proofs::Check> checks_from_json(const nlohmann::json& j);
+/// The same with the provenance of `cfg` (reports/resolved_parameters.h: the resolved parameters
+/// — the certified gains among them —, defaults applied, warnings, version, git revision).
+nlohmann::json certificate_json(const config::Config& cfg, const std::vector<proofs::Check>& checks,
+                                const proofs::Policy& policy);
 
 /// JUnit XML: <testsuites><testsuite name=suite tests= failures=>
 ///   <testcase classname="quadcert.certify.<form>" name="<id>[<channel>]"> [<failure message=.../>]
@@ -26,7 +31,15 @@ std::vector<proofs::Check> checks_from_json(const nlohmann::json& j);
 /// failing the build.
 std::string junit_xml(const std::string& suite, const std::vector<proofs::Check>& checks);
 
+/// Lines of the table are at most this wide: a row whose note does not fit has the note on the
+/// following lines, indented and wrapped at word boundaries.
+inline constexpr std::size_t kTableWidth = 100;
 /// The fixed-width table printed by `quadcert certify`.
 std::string certificate_table(const std::vector<proofs::Check>& checks);
+/// The table headed by the gains it certifies (controller, observer, torque limit).
+std::string certificate_table(const config::Config& cfg, const std::vector<proofs::Check>& checks);
+/// `text` wrapped at spaces into lines of at most `width` characters after `indent` spaces (a
+/// word longer than the line stays whole).
+std::string wrap_text(const std::string& text, std::size_t indent, std::size_t width);
 
 }  // namespace quadcert::reports

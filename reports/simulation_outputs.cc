@@ -1,0 +1,38 @@
+#include "reports/simulation_outputs.h"
+
+#include "model/errors.h"
+#include "reports/resolved_parameters.h"
+#include "reports/run_json.h"
+#include "reports/trajectory_csv.h"
+
+namespace quadcert::reports {
+
+SimulationOutputs simulation_outputs(const config::Config& cfg, const config::RunSpec& run,
+                                     const controllers::SimulationParams& sim) {
+  const controllers::ClosedLoopParams loop = cfg.loop_for(run);
+  analysis::MetricsRun mr = analysis::simulate_with_metrics(loop, sim, cfg.metrics);
+  if (!mr.result.ok) throw NumericalError(mr.result.message, mr.result.t_end, mr.result.variable);
+  SimulationOutputs out;
+  out.summary = provenance_json(cfg);
+  out.summary.update({
+      {"command", "simulate"},
+      {"scenario", cfg.name},
+      {"controller", std::string(controllers::to_string(run.controller))},
+      {"label", run.label},
+      {"dhat", std::string(controllers::to_string(run.dhat))},
+      {"horizon", sim.horizon},
+      {"output_dt", sim.output_dt},
+      {"integrator", std::string(model::to_string(sim.integrator.kind))},
+      {"sampled", loop.sampled.enabled},
+      {"settle_band", cfg.metrics.settle_band},
+      {"metrics_rate", "full: every accepted integrator step (independent of output_dt)"},
+      {"simulation", simulation_status_json(mr.result)},
+      {"metrics", metrics_json(mr.metrics)},
+  });
+  out.trajectory_csv = trajectory_csv(mr.result.records);
+  out.metrics = mr.metrics;
+  out.result = std::move(mr.result);
+  return out;
+}
+
+}  // namespace quadcert::reports
