@@ -10,6 +10,7 @@
 #include <system_error>
 
 #include "model/errors.h"
+#include "reports/run_manifest.h"
 
 namespace quadcert::reports {
 namespace fs = std::filesystem;
@@ -73,6 +74,8 @@ OutputDir::OutputDir(fs::path dir) : dir_(std::move(dir)) {
   if (dir_.empty()) throw InputError("--out", "", "must name a directory");
   if (fs::exists(dir_, ec) && !fs::is_directory(dir_, ec))
     throw InputError("--out", dir_.string(), "exists and is not a directory");
+  if (const RunContext* ctx = run_context(); ctx && !ctx->force)
+    if (const std::string why = check_run_dir(dir_, ctx->command); !why.empty()) throw InputError("--out", dir_.string(), why);
   fs::create_directories(dir_, ec);
   if (ec) throw InputError("--out", dir_.string(), "cannot create the directory (" + ec.message() + ")");
 }
@@ -102,6 +105,18 @@ void OutputDir::write(const std::string& name, const std::string& content) {
 }
 
 void OutputDir::commit() {
+  // the manifest (run.json) goes in with the files; files of the previous run not rewritten go out
+  std::vector<std::string> stale;
+  if (const RunContext* ctx = run_context()) {
+    for (const auto& old : manifest_files(dir_)) {
+      bool rewritten = old == kRunManifest;
+      for (const Staged& s : staged_) rewritten = rewritten || s.name == old;
+      if (!rewritten && !escapes(fs::path(old))) stale.push_back(old);
+    }
+    std::vector<std::string> names = staged();
+    names.push_back(kRunManifest);
+    write(kRunManifest, manifest_json(*ctx, names));
+  }
   Registry& r = registry();
   std::lock_guard<std::mutex> lock(r.mu);
   for (const Staged& s : staged_) {
@@ -110,6 +125,10 @@ void OutputDir::commit() {
     if (ec) throw NumericalError("could not move " + s.tmp.string() + " into place: " + ec.message());
     r.temps.erase(s.tmp.string());
     r.committed.push_back(s.final.string());
+  }
+  for (const auto& name : stale) {
+    std::error_code ec;
+    fs::remove(dir_ / name, ec);
   }
   committed_ = true;
 }

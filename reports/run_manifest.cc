@@ -1,0 +1,93 @@
+#include "reports/run_manifest.h"
+
+#include <nlohmann/json.hpp>
+
+#include <algorithm>
+#include <fstream>
+#include <sstream>
+#include <system_error>
+
+#include "reports/build_info.h"
+
+namespace quadcert::reports {
+namespace fs = std::filesystem;
+namespace {
+
+std::optional<RunContext>& context() {
+  static std::optional<RunContext> c;
+  return c;
+}
+
+std::optional<nlohmann::json> read_manifest(const fs::path& dir, bool& unreadable) {
+  unreadable = false;
+  std::error_code ec;
+  const fs::path p = dir / kRunManifest;
+  if (!fs::exists(p, ec)) return std::nullopt;
+  std::ifstream in(p, std::ios::binary);
+  std::stringstream ss;
+  ss << in.rdbuf();
+  nlohmann::json j = nlohmann::json::parse(ss.str(), nullptr, /*allow_exceptions=*/false);
+  if (!in || j.is_discarded() || !j.is_object() || !j.contains("command") || !j["command"].is_string()) {
+    unreadable = true;
+    return std::nullopt;
+  }
+  return j;
+}
+
+}  // namespace
+
+void set_run_context(std::optional<RunContext> ctx) { context() = std::move(ctx); }
+const RunContext* run_context() { return context() ? &*context() : nullptr; }
+void set_run_config(const std::string& path, const std::string& sha256) {
+  if (!context()) return;
+  context()->config = path;
+  context()->config_sha256 = sha256;
+}
+
+const std::vector<std::string>& result_file_names() {
+  static const std::vector<std::string> names{"summary.json",  "certificate.json",      "worst_case.json",
+                                              "margins.json",  "trajectory.csv",        "worst_disturbance.csv",
+                                              "index.html",    "certificate_paper_s2.json"};
+  return names;
+}
+
+std::string check_run_dir(const fs::path& dir, const std::string& command) {
+  std::error_code ec;
+  if (!fs::is_directory(dir, ec)) return {};
+  bool unreadable = false;
+  const auto m = read_manifest(dir, unreadable);
+  if (unreadable) return std::string("holds a run.json that is not a quadcert manifest");
+  if (m) {
+    const std::string other = (*m)["command"].get<std::string>();
+    if (other == command) return {};
+    return "holds the results of `quadcert " + other + "` (see its run.json); use another --out or --force to replace them";
+  }
+  for (const auto& name : result_file_names())
+    if (fs::exists(dir / name, ec))
+      return "holds results (" + name + ") of a run without a run.json manifest; use another --out or --force to replace them";
+  return {};
+}
+
+std::vector<std::string> manifest_files(const fs::path& dir) {
+  bool unreadable = false;
+  const auto m = read_manifest(dir, unreadable);
+  std::vector<std::string> out;
+  if (!m || !m->contains("files") || !(*m)["files"].is_array()) return out;
+  for (const auto& f : (*m)["files"])
+    if (f.is_string()) out.push_back(f.get<std::string>());
+  return out;
+}
+
+std::string manifest_json(const RunContext& ctx, const std::vector<std::string>& files) {
+  std::vector<std::string> sorted = files;
+  std::sort(sorted.begin(), sorted.end());
+  const nlohmann::json j = {{"command", ctx.command},
+                            {"version", tool_version()},
+                            {"git_revision", git_revision()},
+                            {"config", ctx.config},
+                            {"config_sha256", ctx.config_sha256},
+                            {"files", sorted}};
+  return j.dump(2) + "\n";
+}
+
+}  // namespace quadcert::reports

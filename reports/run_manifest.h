@@ -1,0 +1,52 @@
+// One run directory, one run (issue 9): every command that writes an --out directory leaves a
+// manifest, run.json — {"command", "version", "git_revision", "config", "config_sha256",
+// "files": [...]} — committed with its files by OutputDir::commit(). A later command refuses
+// (InputError, exit 2) a directory that holds another command's results unless --force, so that
+// e.g. `worst-case --out D` cannot silently replace the trajectory.csv that `simulate`'s
+// summary.json in D describes. Re-running the same command replaces its own results; files the
+// old manifest lists and the new run does not write are removed at commit, so the directory
+// never mixes two runs.
+//
+// The context is process-wide: apps/main.cc sets it once from the parsed subcommand (its name,
+// --force; not the command line, whose --out differs between otherwise identical runs); the command adds its config with set_run_config(). Without a
+// context (library users, tests of OutputDir) nothing is checked and no manifest is written.
+#pragma once
+
+#include <filesystem>
+#include <optional>
+#include <string>
+#include <vector>
+
+namespace quadcert::reports {
+
+struct RunContext {
+  std::string command;            ///< the subcommand, e.g. "simulate"
+  bool force = false;             ///< --force: replace another command's results
+  std::string config;             ///< parameter file path ("" : none)
+  std::string config_sha256;      ///< its SHA-256
+};
+
+/// Sets (or, with nullopt, clears) the process's run context.
+void set_run_context(std::optional<RunContext> ctx);
+/// The process's run context, if any.
+const RunContext* run_context();
+/// Records the parameter file of the run in the context (no-op without a context).
+void set_run_config(const std::string& path, const std::string& sha256);
+
+/// The name of the manifest file.
+inline constexpr const char* kRunManifest = "run.json";
+/// File names that mark a directory as holding results when it has no manifest (written by a
+/// version without run.json, or by hand).
+const std::vector<std::string>& result_file_names();
+
+/// "" when `command` may write into `dir`; else why not: `dir` has a manifest of another
+/// command, an unreadable manifest, or result files and no manifest.
+std::string check_run_dir(const std::filesystem::path& dir, const std::string& command);
+
+/// The files listed in `dir`'s manifest ({} when there is none or it is unreadable).
+std::vector<std::string> manifest_files(const std::filesystem::path& dir);
+
+/// The manifest text of a run of `ctx` writing `files`.
+std::string manifest_json(const RunContext& ctx, const std::vector<std::string>& files);
+
+}  // namespace quadcert::reports

@@ -1,0 +1,99 @@
+// One run directory, one run (reports/run_manifest.h, issue 9): with a run context, OutputDir
+// refuses a directory holding another command's results, writes run.json with its files, and
+// removes the files a previous run of the same command wrote and this one did not.
+#include "reports/run_manifest.h"
+
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+#include <unistd.h>
+
+#include "model/errors.h"
+#include "reports/output_dir.h"
+
+namespace quadcert::reports {
+namespace {
+namespace fs = std::filesystem;
+
+std::string slurp(const fs::path& p) {
+  std::ifstream in(p);
+  std::stringstream ss;
+  ss << in.rdbuf();
+  return ss.str();
+}
+
+class RunManifest : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    dir_ = fs::path(QUADCERT_BINARY_DIR) / "test_scratch" /
+           (std::string("run_manifest.") + ::testing::UnitTest::GetInstance()->current_test_info()->name() + "." +
+            std::to_string(::getpid()));
+    fs::remove_all(dir_);
+    fs::create_directories(dir_);
+  }
+  void TearDown() override {
+    set_run_context(std::nullopt);
+    fs::remove_all(dir_);
+  }
+  void run_as(const std::string& command, bool force, const std::vector<std::string>& files) {
+    set_run_context(RunContext{command, force, "cfg.yaml", std::string(64, 'a')});
+    OutputDir out(dir_);
+    for (const auto& f : files) out.write(f, command + "\n");
+    out.commit();
+  }
+  fs::path dir_;
+};
+
+TEST_F(RunManifest, WritesRunJsonListingTheFiles) {
+  run_as("simulate", false, {"trajectory.csv", "summary.json"});
+  const auto j = nlohmann::json::parse(slurp(dir_ / "run.json"));
+  EXPECT_EQ(j["command"], "simulate");
+  EXPECT_EQ(j["config"], "cfg.yaml");
+  EXPECT_EQ(j["config_sha256"], std::string(64, 'a'));
+  EXPECT_EQ(j["files"], nlohmann::json::array({"run.json", "summary.json", "trajectory.csv"}));  // itself too
+  EXPECT_TRUE(j.contains("version"));
+  EXPECT_TRUE(j.contains("git_revision"));
+  EXPECT_EQ(manifest_files(dir_), (std::vector<std::string>{"run.json", "summary.json", "trajectory.csv"}));
+}
+
+TEST_F(RunManifest, AnotherCommandIsRefusedUnlessForced) {
+  run_as("simulate", false, {"trajectory.csv", "summary.json"});
+  set_run_context(RunContext{"worst-case", false, "", ""});
+  EXPECT_NE(check_run_dir(dir_, "worst-case").find("quadcert simulate"), std::string::npos);
+  EXPECT_THROW(OutputDir{dir_}, InputError);
+  EXPECT_EQ(slurp(dir_ / "trajectory.csv"), "simulate\n");  // untouched
+  // --force: the worst case replaces the run, and simulate's summary.json goes with it
+  run_as("worst-case", true, {"trajectory.csv", "worst_case.json"});
+  EXPECT_EQ(slurp(dir_ / "trajectory.csv"), "worst-case\n");
+  EXPECT_FALSE(fs::exists(dir_ / "summary.json"));
+  EXPECT_EQ(manifest_files(dir_), (std::vector<std::string>{"run.json", "trajectory.csv", "worst_case.json"}));
+}
+
+TEST_F(RunManifest, TheSameCommandReplacesItsOwnRun) {
+  run_as("margins", false, {"margins.json", "scans/a.csv", "scans/b.csv"});
+  run_as("margins", false, {"margins.json", "scans/a.csv"});
+  EXPECT_TRUE(fs::exists(dir_ / "scans/a.csv"));
+  EXPECT_FALSE(fs::exists(dir_ / "scans/b.csv")) << "a file of the previous run stayed beside the new one";
+}
+
+TEST_F(RunManifest, ResultsWithoutManifestAreRefused) {
+  std::ofstream(dir_ / "summary.json") << "{}";
+  EXPECT_NE(check_run_dir(dir_, "simulate").find("without a run.json"), std::string::npos);
+  std::ofstream(dir_ / "run.json") << "not json";
+  EXPECT_NE(check_run_dir(dir_, "simulate").find("not a quadcert manifest"), std::string::npos);
+  EXPECT_EQ(check_run_dir(dir_ / "missing", "simulate"), "");
+}
+
+TEST_F(RunManifest, WithoutContextNothingIsCheckedOrWritten) {
+  set_run_context(std::nullopt);
+  std::ofstream(dir_ / "summary.json") << "{}";
+  OutputDir out(dir_);
+  out.write("x.csv", "1\n");
+  out.commit();
+  EXPECT_FALSE(fs::exists(dir_ / "run.json"));
+}
+
+}  // namespace
+}  // namespace quadcert::reports
