@@ -42,9 +42,9 @@ void add_certify(CLI::App& app, CommandResult& result) {
     if (!o->junit.empty()) reports::check_writable_file(o->junit, "--junit");
     std::cerr << fmt::format("certify: {} ({})\n", cfg.name, cfg.path);
     const proofs::CertifyResult r = proofs::certify(cfg, cfg.certify, opts);
-    std::cout << reports::certificate_table(r.checks);
+    std::cout << reports::certificate_table(cfg, r.checks);
     reports::OutputDir out(o->out);
-    out.write("certificate.json", reports::certificate_json(cfg.path, cfg.sha256, r.checks, r.policy).dump(2) + "\n");
+    out.write("certificate.json", reports::certificate_json(cfg, r.checks, r.policy).dump(2) + "\n");
     out.commit();
     if (!o->junit.empty()) reports::write_file_atomically(o->junit, reports::junit_xml("quadcert certify " + cfg.name, r.checks), "--junit");
     std::cerr << fmt::format("certify: wrote {}/certificate.json{}\n", o->out,

@@ -20,6 +20,7 @@
 #include "apps/exit_codes.h"
 #include "apps/margins_config.h"
 #include "reports/output_dir.h"
+#include "reports/resolved_parameters.h"
 #include "reports/trajectory_csv.h"
 
 namespace quadcert::apps {
@@ -78,6 +79,7 @@ void add_margins(CLI::App& app, CommandResult& result) {
     nlohmann::json j;
     j["config"] = cfg.path;
     j["config_sha256"] = cfg.sha256;
+    j.update(reports::provenance_json(cfg));  // resolved parameters, revision, defaults, warnings (issue 9)
     j["run"] = std::string(controllers::to_string(run.controller));
     j["spec"] = spec_json(mr.spec);
     j["nominal"] = {{"pass", mr.nominal.pass}, {"metric", mr.nominal.metric}, {"why", mr.nominal.why}};

@@ -33,6 +33,7 @@
 #include "apps/worst_case_config.h"
 #include "model/disturbance.h"
 #include "reports/claims.h"
+#include "reports/data_dirs.h"
 #include "reports/fig3_csv.h"
 #include "reports/html_report.h"
 #include "reports/output_dir.h"
@@ -109,7 +110,7 @@ void run_parallel(std::vector<std::function<std::string()>>& tasks, int jobs) {
 
 void add_reproduce(CLI::App& app, CommandResult& result) {
   struct Opts {
-    std::string out = "out/reproduce", configs = "configs", worst_case = "config";
+    std::string out = "out/reproduce", configs, worst_case = "config";
     int jobs = 1;
   };
   auto o = std::make_shared<Opts>();
@@ -120,8 +121,9 @@ void add_reproduce(CLI::App& app, CommandResult& result) {
   sub->add_option("--jobs", o->jobs, "simulations run in parallel (results do not depend on it)")
       ->capture_default_str()
       ->check(flags::integer(1, 64));
-  sub->add_option("--configs", o->configs, "directory holding paper_s1.yaml, paper_s2.yaml, paper_fig3.yaml")
-      ->capture_default_str();
+  sub->add_option("--configs", o->configs,
+                  "directory holding paper_s1.yaml, paper_s2.yaml, paper_fig3.yaml (default: the installed "
+                  "<prefix>/share/quadcert/configs next to this executable, else the source tree's, else ./configs)");
   sub->add_option("--worst-case", o->worst_case,
                   "worst-case disturbance search on Scenario 2: config (paper_s2.yaml's worst_case: settings; a few "
                   "seconds with the default SLP method), quick (2 starts x 15 iterations) or none")
@@ -129,7 +131,7 @@ void add_reproduce(CLI::App& app, CommandResult& result) {
       ->check(CLI::IsMember({"quick", "config", "none"}));
   sub->callback([o, &result] {
     const auto t_start = std::chrono::steady_clock::now();
-    const std::string dir = o->configs;
+    const std::string dir = o->configs.empty() ? reports::paper_configs_dir().string() : o->configs;
     const config::Config s1 = config::load_config(dir + "/paper_s1.yaml");
     const config::Config s2 = config::load_config(dir + "/paper_s2.yaml");
     const config::Config f3 = config::load_config(dir + "/paper_fig3.yaml");
@@ -152,11 +154,12 @@ void add_reproduce(CLI::App& app, CommandResult& result) {
         const auto t0 = std::chrono::steady_clock::now();
         const auto loop = j.cfg->loop_for(*j.spec);
         const auto sp = j.cfg->simulation_for(*j.spec);
-        j.result = controllers::simulate(loop, sp);
+        analysis::MetricsRun mr = analysis::simulate_with_metrics(loop, sp, j.cfg->metrics);  // full-rate metrics
+        j.result = std::move(mr.result);
+        j.metrics = mr.metrics;
         if (!j.result.ok)
           throw NumericalError(fmt::format("{} ({}): {}", j.role, j.spec->label, j.result.message), j.result.t_end,
                                j.result.variable);
-        j.metrics = analysis::compute_metrics(j.result.records, loop, j.cfg->metrics);
         j.csv = reports::trajectory_csv(j.result.records, stride_for(sp.output_dt));
         j.full_csv = reports::trajectory_csv(j.result.records);
         j.wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
@@ -205,7 +208,7 @@ void add_reproduce(CLI::App& app, CommandResult& result) {
         {
           const config::Config& c = *cert_cfgs[static_cast<std::size_t>(i)];
           const proofs::CertifyResult r = proofs::certify(c, c.certify);
-          return reports::certificate_json(c.path, c.sha256, r.checks, r.policy).dump();
+          return reports::certificate_json(c, r.checks, r.policy).dump();
         }
         const WorstCaseFiles f = run_worst_case(s2, *wc, {});
         return json{{"json", f.json}, {"disturbance_csv", f.disturbance_csv}, {"trajectory_csv", f.trajectory_csv},

@@ -4,14 +4,12 @@
 #include <iostream>
 #include <memory>
 
-#include "analysis/metrics.h"
 #include "apps/cli_flags.h"
 #include "apps/commands.h"
 #include "configs/config.h"
 #include "apps/exit_codes.h"
 #include "reports/output_dir.h"
-#include "reports/run_json.h"
-#include "reports/trajectory_csv.h"
+#include "reports/simulation_outputs.h"
 
 namespace quadcert::apps {
 
@@ -40,33 +38,14 @@ void add_simulate(CLI::App& app, CommandResult& result) {
         throw InputError("--dt-out", format_value(o->dt_out), "must be > 0 and <= the horizon");
       sp.output_dt = o->dt_out;
     }
-    const auto loop = cfg.loop_for(run);
     std::cerr << fmt::format("simulate: {} / {} over {} s\n", cfg.name, run.label, sp.horizon);
-    const auto res = controllers::simulate(loop, sp);
-    if (!res.ok) throw NumericalError(res.message, res.t_end, res.variable);
-    const auto metrics = analysis::compute_metrics(res.records, loop, cfg.metrics);
-    nlohmann::json summary = {
-        {"config", cfg.path},
-        {"config_sha256", cfg.sha256},
-        {"version", reports::version()},
-        {"scenario", cfg.name},
-        {"controller", std::string(controllers::to_string(run.controller))},
-        {"label", run.label},
-        {"dhat", std::string(controllers::to_string(run.dhat))},
-        {"horizon", sp.horizon},
-        {"output_dt", sp.output_dt},
-        {"integrator", std::string(model::to_string(sp.integrator.kind))},
-        {"sampled", loop.sampled.enabled},
-        {"settle_band", cfg.metrics.settle_band},
-        {"simulation", reports::simulation_status_json(res)},
-        {"metrics", reports::metrics_json(metrics)},
-    };
+    const reports::SimulationOutputs res = reports::simulation_outputs(cfg, run, sp);
     reports::OutputDir out(o->out);
-    out.write("trajectory.csv", reports::trajectory_csv(res.records));
-    out.write("summary.json", summary.dump(2) + "\n");
+    out.write("trajectory.csv", res.trajectory_csv);
+    out.write("summary.json", res.summary.dump(2) + "\n");
     out.commit();
     std::cerr << fmt::format("simulate: wrote {}/trajectory.csv and summary.json ({} rows, {} rhs evaluations)\n",
-                             o->out, res.records.size(), res.stats.rhs_evals);
+                             o->out, res.result.records.size(), res.result.stats.rhs_evals);
     result.code = kExitOk;
   });
 }

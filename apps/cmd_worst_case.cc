@@ -19,6 +19,7 @@
 #include "apps/exit_codes.h"
 #include "apps/worst_case_config.h"
 #include "reports/output_dir.h"
+#include "reports/resolved_parameters.h"
 #include "reports/run_json.h"
 #include "reports/trajectory_csv.h"
 
@@ -43,7 +44,7 @@ std::string disturbance_csv(const analysis::DisturbanceClass& cls, const Eigen::
   std::string out = "t,d_p,d_q,d_r\n";
   for (const auto& [t, hint] : rows) {
     const Vec3d v = d.value(t, hint);
-    out += fmt::format("{:.10g},{:.10g},{:.10g},{:.10g}\n", t, v[0], v[1], v[2]);
+    out += fmt::format("{},{},{},{}\n", t, v[0] + 0.0, v[1] + 0.0, v[2] + 0.0);  // shortest round-trip (reports/csv_number.h)
   }
   return out;
 }
@@ -165,6 +166,7 @@ WorstCaseFiles run_worst_case(const config::Config& cfg, const config::WorstCase
         {"starts", starts},
         {"worst_disturbance_knots", std::vector<double>(res.z.data(), res.z.data() + res.z.size())},
     };
+  j.update(reports::provenance_json(cfg));  // resolved parameters, revision, defaults, warnings (issue 9)
   WorstCaseFiles f;
   f.json = std::move(j);
   f.disturbance_csv = disturbance_csv(cls, res.z);

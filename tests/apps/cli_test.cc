@@ -7,6 +7,8 @@
 #include <filesystem>
 #include <regex>
 
+#include <nlohmann/json.hpp>
+
 #include "apps/cli_flags.h"
 #include "apps/interrupt.h"
 #include "model/errors.h"
@@ -74,7 +76,66 @@ TEST_F(Cli, HelpAndUsageErrors) {
 TEST_F(Cli, SimulateWritesItsOutputsAndNoTemporaries) {
   const auto r = run({"simulate", kS2.string(), "--out", (dir_ / "out").string()});
   ASSERT_EQ(r.exit_code, 0) << r.err;
-  EXPECT_EQ(files_under(dir_ / "out"), (std::vector<std::string>{"summary.json", "trajectory.csv"}));
+  EXPECT_EQ(files_under(dir_ / "out"), (std::vector<std::string>{"run.json", "summary.json", "trajectory.csv"}));
+}
+
+TEST_F(Cli, VersionPrintsVersionAndRevision) {
+  const auto r = run({"--version"});
+  EXPECT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_TRUE(std::regex_search(r.out, std::regex(R"(quadcert 0\.1\.0 \(git ([0-9a-f]{7,}|unknown)\))"))) << r.out;
+}
+
+// issue 9: summary.json states what ran, and its metrics do not depend on --dt-out
+TEST_F(Cli, SummaryStatesTheParametersAndFullRateMetrics) {
+  const auto cfg = config("s2.yaml", s2_with("C1: [3.75, 3.75, 3.75]", "C1: [3.5, 3.75, 3.75]"));
+  const auto a = run({"simulate", cfg.string(), "--out", (dir_ / "a").string()});
+  ASSERT_EQ(a.exit_code, 0) << a.err;
+  const auto b = run({"simulate", cfg.string(), "--out", (dir_ / "b").string(), "--dt-out", "0.5"});
+  ASSERT_EQ(b.exit_code, 0) << b.err;
+  const auto ja = nlohmann::json::parse(read_file(dir_ / "a/summary.json"));
+  const auto jb = nlohmann::json::parse(read_file(dir_ / "b/summary.json"));
+  EXPECT_EQ(ja["resolved_parameters"]["controller"]["C1"][0].get<double>(), 3.5);
+  EXPECT_EQ(ja["resolved_parameters"]["plant"]["u_max"].size(), 3u);
+  EXPECT_TRUE(ja["git_revision"].is_string());
+  EXPECT_TRUE(ja["defaults_applied"].is_array());
+  EXPECT_TRUE(ja["warnings"].is_array());
+  EXPECT_EQ(ja["config_sha256"].get<std::string>().size(), 64u);
+  // before issue 9, --dt-out 0.5 moved roll IAE 0.178 → 0.203, overshoot 0.026 → 0.006, peak |u| 0.30 → 0.09
+  constexpr double kTol = 1e-8;  // the integrator's rtol
+  for (const char* ch : {"p", "q", "r"})
+    for (const char* m : {"iae", "ise", "overshoot", "peak_u", "time_saturated"}) {
+      const double x = ja["metrics"][ch][m].get<double>(), y = jb["metrics"][ch][m].get<double>();
+      EXPECT_NEAR(x, y, kTol * std::max(1.0, std::abs(x))) << ch << " " << m;
+    }
+}
+
+// issue 9: one run directory, one run
+TEST_F(Cli, AnOutDirOfAnotherCommandIsRefusedUnlessForced) {
+  fs::create_directories(dir_ / "out");
+  write_file(dir_ / "out/run.json", R"({"command": "certify", "files": ["certificate.json", "run.json"]})");
+  write_file(dir_ / "out/certificate.json", "{}");
+  auto r = run({"simulate", kS2.string(), "--out", (dir_ / "out").string()});
+  EXPECT_EQ(r.exit_code, 2) << r.err;
+  EXPECT_THAT(r.err, HasSubstr("quadcert certify"));
+  EXPECT_THAT(r.err, HasSubstr("--force"));
+  EXPECT_EQ(files_under(dir_ / "out"), (std::vector<std::string>{"certificate.json", "run.json"}));
+  r = run({"certify", kS2.string(), "--out", (dir_ / "out").string(), "--force", "--help"});
+  EXPECT_EQ(r.exit_code, 0) << "every command with --out has --force: " << r.err;
+  r = run({"simulate", kS2.string(), "--out", (dir_ / "out").string(), "--force"});
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_EQ(files_under(dir_ / "out"), (std::vector<std::string>{"run.json", "summary.json", "trajectory.csv"}));
+  const auto m = nlohmann::json::parse(read_file(dir_ / "out/run.json"));
+  EXPECT_EQ(m["command"], "simulate");
+  EXPECT_EQ(m["config"], kS2.string());
+  EXPECT_EQ(m["config_sha256"].get<std::string>().size(), 64u);
+  // the same command again is a re-run, not another command's results
+  r = run({"simulate", kS2.string(), "--out", (dir_ / "out").string()});
+  EXPECT_EQ(r.exit_code, 0) << r.err;
+  // results without a manifest (an older version, or by hand) are not silently replaced either
+  fs::remove(dir_ / "out/run.json");
+  r = run({"simulate", kS2.string(), "--out", (dir_ / "out").string()});
+  EXPECT_EQ(r.exit_code, 2) << r.err;
+  EXPECT_THAT(r.err, HasSubstr("without a run.json"));
 }
 
 TEST_F(Cli, MissingOrUnreadableConfig) {
