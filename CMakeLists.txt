@@ -73,3 +73,7 @@ write_basic_package_version_file(${CMAKE_CURRENT_BINARY_DIR}/quadcertConfigVersi
 install(FILES ${CMAKE_CURRENT_BINARY_DIR}/quadcertConfig.cmake
               ${CMAKE_CURRENT_BINARY_DIR}/quadcertConfigVersion.cmake
         DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/quadcert)
+
+# the documentation beside the configs (share/quadcert/configs): README and docs/ into share/doc/quadcert
+install(FILES README.md DESTINATION ${CMAKE_INSTALL_DOCDIR})
+install(DIRECTORY docs/ DESTINATION ${CMAKE_INSTALL_DOCDIR})

@@ -51,7 +51,7 @@ std::string_view objective_unit(ObjectiveKind k) {
     case ObjectiveKind::kIse: return "rad^2 s";
     case ObjectiveKind::kPeakObserverError: return "rad/s^2";
     case ObjectiveKind::kTimeSaturated: return "s";
-    case ObjectiveKind::kMinSaturationMargin: return "1";
+    case ObjectiveKind::kMinSaturationMargin: return "ratio (1 - |u|/u_max)";
   }
   return "";
 }
