@@ -61,3 +61,37 @@ TEST(CertificateJson, JunitCountsOnlyRequiredFailures) {
 
 }  // namespace
 }  // namespace quadcert::reports
+
+namespace quadcert::reports {
+namespace {
+
+// issue 9: certify lines were up to 713 characters; every line of the table now fits kTableWidth,
+// and a long note keeps all its words (wrapped onto indented lines below its row)
+TEST(CertificateTable, LongNotesAreWrappedAndKeepEveryWord) {
+  std::string note;
+  for (int i = 0; i < 80; ++i) note += "word" + std::to_string(i) + " ";
+  proofs::Check c{"T1s.direct", "all", "sound", 1.0, 0.5, true, true, "Theorem 1", note, "", false};
+  const std::string t = certificate_table({c});
+  std::size_t start = 0, longest = 0;
+  while (start < t.size()) {
+    const std::size_t nl = t.find('\n', start);
+    longest = std::max(longest, nl - start);
+    start = nl + 1;
+  }
+  EXPECT_LE(longest, kTableWidth);
+  for (int i = 0; i < 80; ++i) {
+    const std::string w = "word" + std::to_string(i);
+    EXPECT_TRUE(t.find(w + " ") != std::string::npos || t.find(w + "\n") != std::string::npos) << w;
+  }
+  // a short note stays on its row
+  proofs::Check s{"T2s.Pi", "p", "sound", 0.55, 0.55, true, true, "Theorem 2", "ok", "", false};
+  EXPECT_NE(certificate_table({s}).find("holds*       ok\n"), std::string::npos) << certificate_table({s});
+}
+
+TEST(CertificateTable, WrapTextBreaksAtSpacesOnly) {
+  EXPECT_EQ(wrap_text("aaa bbb ccc", 2, 9), "  aaa bbb\n  ccc\n");
+  EXPECT_EQ(wrap_text("averyveryverylongword x", 0, 5), "averyveryverylongword\nx\n");
+}
+
+}  // namespace
+}  // namespace quadcert::reports
