@@ -62,6 +62,18 @@ std::string check_run_dir(const fs::path& dir, const std::string& command) {
     if (other == command) return {};
     return "holds the results of `quadcert " + other + "` (see its run.json); use another --out or --force to replace them";
   }
+  // no manifest: a run directory of a version before run.json; its summary.json may still say
+  // which command wrote it ("command": "quadcert reproduce")
+  if (fs::is_regular_file(dir / "summary.json", ec)) {
+    std::ifstream in(dir / "summary.json", std::ios::binary);
+    std::stringstream ss;
+    ss << in.rdbuf();
+    const nlohmann::json j = nlohmann::json::parse(ss.str(), nullptr, /*allow_exceptions=*/false);
+    if (!j.is_discarded() && j.is_object() && j.contains("command") && j["command"].is_string()) {
+      const std::string c = j["command"].get<std::string>();
+      if (c == command || c == "quadcert " + command) return {};
+    }
+  }
   for (const auto& name : result_file_names())
     if (fs::exists(dir / name, ec))
       return "holds results (" + name + ") of a run without a run.json manifest; use another --out or --force to replace them";

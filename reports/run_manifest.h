@@ -40,7 +40,8 @@ inline constexpr const char* kRunManifest = "run.json";
 const std::vector<std::string>& result_file_names();
 
 /// "" when `command` may write into `dir`; else why not: `dir` has a manifest of another
-/// command, an unreadable manifest, or result files and no manifest.
+/// command, an unreadable manifest, or result files and no manifest (unless its summary.json,
+/// written before run.json existed, names `command` as its "command").
 std::string check_run_dir(const std::filesystem::path& dir, const std::string& command);
 
 /// The files listed in `dir`'s manifest ({} when there is none or it is unreadable).

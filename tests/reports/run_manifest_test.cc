@@ -84,6 +84,11 @@ TEST_F(RunManifest, ResultsWithoutManifestAreRefused) {
   std::ofstream(dir_ / "run.json") << "not json";
   EXPECT_NE(check_run_dir(dir_, "simulate").find("not a quadcert manifest"), std::string::npos);
   EXPECT_EQ(check_run_dir(dir_ / "missing", "simulate"), "");
+  // a reproduce directory of a version before run.json says so in its summary.json
+  fs::remove(dir_ / "run.json");
+  std::ofstream(dir_ / "summary.json") << R"({"command": "quadcert reproduce"})";
+  EXPECT_EQ(check_run_dir(dir_, "reproduce"), "");
+  EXPECT_NE(check_run_dir(dir_, "simulate"), "");
 }
 
 TEST_F(RunManifest, WithoutContextNothingIsCheckedOrWritten) {
