@@ -132,7 +132,12 @@ TEST_F(Cli, AnOutDirOfAnotherCommandIsRefusedUnlessForced) {
   r = run({"simulate", kS2.string(), "--out", (dir_ / "out").string()});
   EXPECT_EQ(r.exit_code, 0) << r.err;
   // results without a manifest (an older version, or by hand) are not silently replaced either
+  // (a summary.json that names its command, as simulate's and reproduce's do now, is recognised)
   fs::remove(dir_ / "out/run.json");
+  r = run({"simulate", kS2.string(), "--out", (dir_ / "out").string()});
+  EXPECT_EQ(r.exit_code, 0) << r.err;
+  fs::remove(dir_ / "out/run.json");
+  write_file(dir_ / "out/summary.json", R"({"scenario": "paper_s2"})");  // an older simulate's, no "command"
   r = run({"simulate", kS2.string(), "--out", (dir_ / "out").string()});
   EXPECT_EQ(r.exit_code, 2) << r.err;
   EXPECT_THAT(r.err, HasSubstr("without a run.json"));
