@@ -26,22 +26,26 @@ void add_certify(CLI::App& app, CommandResult& result) {
   sub->add_option("CONFIG", o->config, "YAML parameter file (e.g. configs/paper_s2.yaml)")->required();
   sub->add_option("--out", o->out, "output directory (certificate.json)")->capture_default_str();
   sub->add_option("--junit", o->junit, "also write JUnit XML to this file (one test case per check)");
-  sub->add_option("--require", o->require,
+  CLI::Option* require_opt = sub->add_option("--require", o->require,
                   "comma-separated checks that must hold: forms (printed, optimised, sound), all, none, ids "
                   "(T2.Pi), prefixes (T1s.*), id:channel (T2.Pi:q), '-' to exclude; replaces certify.require");
   sub->add_option("--samples", o->samples, "direct-check samples (default: certify.direct.samples, 20000)")
       ->check(flags::integer(1, 100000000));
-  sub->callback([o, &result] {
+  sub->callback([o, &result, require_opt] {
     config::Config cfg = config::load_config(o->config);
     config::require_attitude_loop(cfg, "certify");
     proofs::CertifyOptions opts;
-    if (!o->require.empty()) opts.require = proofs::split_list(o->require);
+    if (require_opt->count() > 0) {
+      // an empty list would require nothing and certify anything: an input error (certify() says so)
+      opts.require = proofs::split_list(o->require);
+    }
     if (o->samples < 0) throw InputError("--samples", std::to_string(o->samples), "must be >= 1");
     opts.samples = o->samples;
     // before the run: a JUnit path that cannot be written must not leave certificate.json alone
     if (!o->junit.empty()) reports::check_writable_file(o->junit, "--junit");
     std::cerr << fmt::format("certify: {} ({})\n", cfg.name, cfg.path);
     const proofs::CertifyResult r = proofs::certify(cfg, cfg.certify, opts);
+    std::cerr << "certify: " << r.runs_note << "\n";
     std::cout << reports::certificate_table(r.checks);
     reports::OutputDir out(o->out);
     out.write("certificate.json", reports::certificate_json(cfg.path, cfg.sha256, r.checks, r.policy).dump(2) + "\n");

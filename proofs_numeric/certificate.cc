@@ -64,6 +64,11 @@ void apply_policy(std::vector<Check>& checks, const Policy& policy) {
   }
 }
 
+bool is_evidence_name(const std::string& e) {
+  return e == "proved" || e == "refuted" || e == "sampled" || e == "simulated" || e == "computed" ||
+         e == "not_applicable";
+}
+
 bool certified(const std::vector<Check>& checks) {
   return std::all_of(checks.begin(), checks.end(), [](const Check& c) { return !c.required || (c.holds && !c.vacuous); });
 }

@@ -2,6 +2,7 @@
 // certificate.json), and the policy deciding which rows must hold.
 #pragma once
 
+#include <limits>
 #include <string>
 #include <vector>
 
@@ -25,15 +26,31 @@ struct Check {
   /// initial state is already inside the target set). Such a check has holds = false: a
   /// vacuous required check fails the certificate (its note says VACUOUS and why).
   bool vacuous = false;
+  /// What the verdict rests on: "proved" (interval arithmetic with outward rounding on the whole
+  /// stated set), "refuted" (a point or a run that violates it), "sampled" (a falsifier found no
+  /// counterexample), "simulated" (a bound compared with a simulation of the same event),
+  /// "computed" (a closed-form number evaluated in floating point, not outward-rounded),
+  /// "not_applicable" (a premise is refuted or missing, so the row says nothing).
+  std::string evidence = "computed";
+  /// Bound rows: bound / simulated time of the same event (NaN: not a bound, or no simulated time).
+  double ratio_to_simulation = std::numeric_limits<double>::quiet_NaN();
 };
+
+/// The evidence names a Check may carry.
+bool is_evidence_name(const std::string& e);
 
 /// Which checks are required: a list of tokens, each one of
 ///   "printed" | "optimised" | "sound"   every check of that form;
 ///   "all" | "none";
 ///   an id ("T2.Pi"), an id prefix with '*' ("T1s.*"), optionally ":channel" ("T2.Pi:q").
 /// A token prefixed with '-' removes matches ("sound,-T2s.time_bound").
+/// The default is every sound check except T2s.time_bound: that Lemma-4 style bound measures
+/// the time to V <= V_b, and the paper's runs start inside V <= V_b (vacuous on every segment);
+/// the verdict on the observer's time rests on T2s.time_bound_levels (time to the proved
+/// level-set residual c_res, about 0.05·V_b), which is sound and not vacuous when the run's
+/// observer error starts above c_res.
 struct Policy {
-  std::vector<std::string> require{"sound"};
+  std::vector<std::string> require{"sound", "-T2s.time_bound"};
   Problems validate(const std::string& prefix) const;
 };
 

@@ -8,7 +8,9 @@
 #include <stdexcept>
 
 #include "model/validate.h"
+#include "proofs_numeric/comparison_bound.h"
 #include "proofs_numeric/theorem2.h"
+#include "proofs_numeric/theorem2_proof.h"
 
 namespace quadcert::proofs {
 
@@ -66,8 +68,10 @@ Check settling_check(const std::string& id, const std::string& ch, const std::st
                      const PracticalBound& b, const std::vector<Record>& recs, int j, double horizon,
                      const std::string& latex) {
   Check c{id, ch, form, kNaN, kNaN, false, false, "Theorem 1, eq. (27) with Lemma 4", "", latex};
+  c.evidence = "sampled";  // the premise (27) is checked by the falsifier T1*.direct only
   if (!b.applicable) {
     c.note = "not applicable: Lemma 4 needs h1 > 0 and h2 > 0";
+    c.evidence = "not_applicable";
     return c;
   }
   // Measured: entry into V <= max(V_res, 1e-6·V0) for good. When Δ = 0 the bound claims V = 0 at T,
@@ -90,9 +94,12 @@ Check settling_check(const std::string& id, const std::string& ch, const std::st
     c.note = fmt::format("the simulation is still outside V <= {} at the horizon {} s; bound {} s {}", g4(level),
                          g4(horizon), g4(b.time), c.holds ? "is not contradicted" : "is CONTRADICTED") + vacuous;
     if (c.vacuous) c.holds = false;
+    if (!c.holds && !c.vacuous) c.evidence = "refuted";
     return c;
   }
   c.margin = b.time - t_sim;
+  if (t_sim > 0) c.ratio_to_simulation = b.time / t_sim;
+  if (b.time < t_sim) c.evidence = "refuted";
   c.holds = b.time >= t_sim;
   c.note = fmt::format("bound {} s vs simulated entry into V <= {}: {} s (ratio {})", g4(b.time), g4(level),
                        g4(t_sim), t_sim > 0 ? g4(b.time / t_sim) : std::string("n/a, inside from the start")) + vacuous;
@@ -110,13 +117,25 @@ Check direct_row(const std::string& id, const std::string& ch, const std::string
             "VACUOUS: " + what + ": " + r.message + " (the box lies inside the claimed residual set; enlarge certify.box)",
             latex};
     c.vacuous = true;
+    c.evidence = "not_applicable";
     return c;
   }
   Check c{id, ch, form, r.worst, -r.worst, r.status == DirectStatus::kHolds, false, ref, "", latex};
+  c.evidence = c.holds ? "sampled" : "refuted";
   c.note = fmt::format("{}: max violation {} (sampled {}) at {}; {}", what, g4(r.worst), g4(r.worst_sampled),
                        r.where(box.names), r.message);
   if (c.holds) c.note += "; no violation found on the box (a falsifier, not a proof)";
   return c;
+}
+
+/// A row whose premise is refuted by its own direct check: it says nothing (holds = false).
+void premise_refuted(Check& c, const std::string& premise_id) {
+  c.holds = false;
+  c.vacuous = false;
+  c.evidence = "not_applicable";
+  c.margin = kNaN;
+  c.ratio_to_simulation = kNaN;
+  c.note = "not applicable: premise refuted by " + premise_id + " (its falsifier found a violation); was: " + c.note;
 }
 
 /// The terms of a Theorem-1 direct check at one point: V̇ + h1 V + h2 V^v − Ξ <= 0 is claimed.
@@ -182,17 +201,6 @@ void t1_channel_rows(std::vector<Check>& out, const std::string& form, int j, co
                  kLatexH1});
   out.push_back({"T1.h2", ch, form, co.h2, co.h2, co.h2 > 0, false, kRefT1,
                  fmt::format("2^v·min{{{}, {}}}, v = (m+n)/(2n) = {}", g4(co.h2_e1), g4(co.h2_e2), g4(v)), kLatexH2});
-  const double delta = sup_over(
-      recs, [&](const Record& r) { return t1_printed_xi(cg, g.m, g.n, k, r.lambda1[j], r.lambda2[j]); });
-  const PracticalBound b = lemma4_bound(co.h1, co.h2, v, delta, s.lemma4_theta, V0);
-  Check res{"T1.residual", ch, form, b.applicable ? b.residual : kNaN, kNaN, b.applicable, false,
-            "Theorem 1, eq. (27) with Lemma 4", "", kLatexRes};
-  res.margin = res.value;
-  res.note = b.applicable ? fmt::format("Δ = sup Ξ along the simulated run = {}; residual set V1 <= {} (|e| <= {})",
-                                        g4(delta), g4(b.residual), g4(std::sqrt(2 * b.residual)))
-                          : fmt::format("Δ = {}; no residual set: h1 > 0 and h2 > 0 are needed", g4(delta));
-  out.push_back(res);
-  out.push_back(settling_check("T1.settling_bound", ch, form, b, recs, j, horizon, kLatexSettle));
   // direct check of (27) on the true closed loop (d̂ = d: the theorem's hypothesis)
   const Box box = t1_box(s, t0, horizon, s.box_theta, Vec3d::Zero());
   const auto terms = [&](const std::vector<double>& y) {
@@ -209,6 +217,23 @@ void t1_channel_rows(std::vector<Check>& out, const std::string& form, int j, co
                          "(ė1 = r1 + A(x1)(e2 + λ2), not r1), d̂ = d",
                          kLatexDirect1);
   if (!r.argmax.empty()) row.note += fmt::format("; absolute violation there {}", g4(terms(r.argmax).absolute()));
+  const double delta = sup_over(
+      recs, [&](const Record& rec) { return t1_printed_xi(cg, g.m, g.n, k, rec.lambda1[j], rec.lambda2[j]); });
+  const PracticalBound b = lemma4_bound(co.h1, co.h2, v, delta, s.lemma4_theta, V0);
+  Check res{"T1.residual", ch, form, b.applicable ? b.residual : kNaN, kNaN, b.applicable, false,
+            "Theorem 1, eq. (27) with Lemma 4", "", kLatexRes};
+  res.margin = res.value;
+  res.evidence = b.applicable ? "sampled" : "not_applicable";
+  res.note = b.applicable ? fmt::format("Δ = sup Ξ along the simulated run = {}; residual set V1 <= {} (|e| <= {})",
+                                        g4(delta), g4(b.residual), g4(std::sqrt(2 * b.residual)))
+                          : fmt::format("Δ = {}; no residual set: h1 > 0 and h2 > 0 are needed", g4(delta));
+  Check st = settling_check("T1.settling_bound", ch, form, b, recs, j, horizon, kLatexSettle);
+  if (row.evidence == "refuted") {
+    premise_refuted(res, "T1.direct");
+    premise_refuted(st, "T1.direct");
+  }
+  out.push_back(res);
+  out.push_back(st);
   out.push_back(row);
 }
 
@@ -218,6 +243,9 @@ CertifyResult certify(const controllers::Scenario& cfg, const CertifyParams& par
   CertifyParams s = params;
   throw_if_any(s.validate("certify"));
   if (opts.require) {
+    if (opts.require->empty())
+      throw InputError("--require", "", "is empty (it would require no check and certify anything); use \"none\" "
+                                        "to require nothing on purpose");
     s.policy.require = *opts.require;
     throw_if_any(s.policy.validate("--require"));
   }
@@ -314,6 +342,7 @@ CertifyResult certify(const controllers::Scenario& cfg, const CertifyParams& par
                       fmt::format("max |θ| along the run = {} rad <= θ̄ = {} rad, where ‖A(x1)‖₂ <= {}", g4(max_theta),
                                   g4(s.theta_max), g4(a)),
                       R"(\sup_t|\theta(t)|\le\bar\theta,\ \|A(x_1)\|_2\le\sqrt{1+\sin\bar\theta}/\cos\bar\theta)"});
+    checks.back().evidence = max_theta <= s.theta_max ? "simulated" : "refuted";
     checks.push_back({"T1s.h1", "all", "sound", co.h1, co.h1, co.h1 > 0, false, ref,
                       fmt::format("min over channels of min{{2c1 − k1²ω1 − b1²ωb − aωc − aωl, 2c3 − k3²ω3 − a/ωc{}}} "
                                   "= min{{{}, {}}} with a = {}, {}",
@@ -327,6 +356,7 @@ CertifyResult certify(const controllers::Scenario& cfg, const CertifyParams& par
     Check res{"T1s.residual", "all", "sound", b.applicable ? b.residual : kNaN, kNaN, b.applicable, false, ref, "",
               kLatexRes};
     res.margin = res.value;
+    res.evidence = b.applicable ? "sampled" : "not_applicable";
     res.note = fmt::format(
         "V = Σ_j(½e1²+½e2²); Δ = sup Ξ^s along the run = {}{}; residual set V <= {} (|(e1,e2)| <= {}); objective: "
         "smallest V_res·max(1, T/horizon) over (ω1, ωb, ω3, ωc, ωl, ωz, d31, d32), {} evaluations",
@@ -340,6 +370,75 @@ CertifyResult certify(const controllers::Scenario& cfg, const CertifyParams& par
       st.note += "; not valid: the run leaves the domain |θ| <= θ̄";
     }
     checks.push_back(st);
+    const std::size_t i_res = checks.size() - 2, i_settle = checks.size() - 1;
+    // The comparison-lemma bounds (docs/proofs/theorem1.md §7) on the same premise (27)-sound
+    // with the same Δ: the validated time for v̇ = −h1v − h2v^ν + Δ from V0 to V_res, and the
+    // exponential phase ln(V0/V_res)/(θh1). The ODE integration is validated (interval sums),
+    // but the premise is only sampled (T1s.direct) and Δ, θ̄ come from the run: evidence sampled.
+    const ComparisonOde ode{co.h1, co.h2, t1_exponent(g.m, g.n), opt.delta};
+    auto bound_row = [&](const std::string& id, const ComparisonBound& cb, double target, const std::string& what,
+                         const std::string& latex) {
+      const double level_sim = std::max(target, 1e-6 * V0);
+      const double t_sim = time_in_for_good(sim1.records, [](const Record& rec) { return v1_of(rec, -1); }, level_sim);
+      Check c{id, "all", "sound", kNaN, kNaN, false, false, ref, "", latex};
+      c.evidence = "sampled";
+      if (!b.applicable || cb.evidence != Evidence::kProved) {
+        c.evidence = "not_applicable";
+        c.note = "not applicable: " + (b.applicable ? cb.message : std::string("h1 > 0 and h2 > 0 are needed"));
+        return c;
+      }
+      c.value = cb.time_upper;
+      c.vacuous = V0 <= target;
+      if (std::isnan(t_sim)) {
+        c.margin = cb.time_upper - horizon;
+        c.holds = c.margin >= 0;
+        c.note = fmt::format("{}: bound {} s; the run is still outside V <= {} at the horizon {} s{}", what,
+                             g4(cb.time_upper), g4(level_sim), g4(horizon),
+                             c.holds ? "" : ": the bound is CONTRADICTED by the simulation");
+      } else {
+        c.margin = cb.time_upper - t_sim;
+        c.holds = c.margin >= 0;
+        if (t_sim > 0) c.ratio_to_simulation = cb.time_upper / t_sim;
+        c.note = fmt::format("{}: bound {} s (comparison solution needs >= {} s) vs simulated entry into V <= {}: {} s "
+                             "(ratio {}){}",
+                             what, g4(cb.time_upper), g4(cb.time_lower), g4(level_sim), g4(t_sim),
+                             t_sim > 0 ? g4(cb.time_upper / t_sim) : std::string("n/a"),
+                             c.holds ? "" : "; the bound is CONTRADICTED by the simulation");
+      }
+      if (!c.holds) c.evidence = "refuted";
+      if (c.vacuous) {
+        c.holds = false;
+        c.note += fmt::format("; VACUOUS: V0 = {} is already inside V <= {}", g4(V0), g4(target));
+      }
+      if (max_theta > s.theta_max) {
+        c.holds = false;
+        c.note += "; not valid: the run leaves the domain |θ| <= θ̄";
+      }
+      c.note += fmt::format("; Δ = {} and θ̄ from the run, premise (27)-sound sampled by T1s.direct (not proved)",
+                            g4(opt.delta));
+      return c;
+    };
+    if (b.applicable) {
+      // the exponential phase holds above V_θ = Δ/((1−θ)h1) only: its target is max(V_res, V_θ)
+      const double v_theta = opt.delta / ((1 - s.lemma4_theta) * co.h1);
+      const double target_e = std::max(b.residual, v_theta) * (1 + 1e-9);
+      checks.push_back(bound_row("T1s.settling_comparison", comparison_time(ode, V0, b.residual, {}), b.residual,
+                                 "comparison lemma, v̇ = −h1v − h2v^ν + Δ from V0 to V_res, validated integral",
+                                 R"(T\le\int_{V_{res}}^{V_0}\frac{dv}{h_1v+h_2v^{\nu}-\Delta}\ \ge T_{sim})"));
+      checks.push_back(bound_row("T1s.exponential_phase",
+                                 exponential_phase_time(ode, s.lemma4_theta, V0, target_e), target_e,
+                                 fmt::format("exponential phase V̇ <= −θh1V above V_θ = Δ/((1−θ)h1) = {}, θ = {}, to "
+                                             "max(V_res, V_θ)",
+                                             g4(v_theta), g4(s.lemma4_theta)),
+                                 R"(T\le\ln(V_0/V_{res})/(\theta h_1)\ \ge T_{sim})"));
+    } else {
+      for (const char* id : {"T1s.settling_comparison", "T1s.exponential_phase"}) {
+        Check c{id, "all", "sound", kNaN, kNaN, false, false, ref, "not applicable: h1 > 0 and h2 > 0 are needed", ""};
+        c.evidence = "not_applicable";
+        checks.push_back(c);
+      }
+    }
+    const std::size_t i_cmp = checks.size() - 2, i_exp = checks.size() - 1;
     const Box box = t1_box(s, t0, horizon, theta, with_z ? zmax : Vec3d::Zero());
     const double v = t1_exponent(g.m, g.n);
     const auto k = opt.constants;
@@ -364,6 +463,8 @@ CertifyResult certify(const controllers::Scenario& cfg, const CertifyParams& par
                                        g4(theta)),
                            R"(\max_{\text{box}}\ \dot V+h_1^sV+h_2^sV^{v}-\Xi^s\le0)");
     if (!r.argmax.empty()) row.note += fmt::format("; absolute violation there {}", g4(terms(r.argmax).absolute()));
+    if (row.evidence == "refuted")
+      for (std::size_t i : {i_res, i_settle, i_cmp, i_exp}) premise_refuted(checks[i], "T1s.direct");
     checks.push_back(row);
   }
 
@@ -466,10 +567,13 @@ CertifyResult certify(const controllers::Scenario& cfg, const CertifyParams& par
     // the bound-vs-simulation rows: worst over the segments
     auto time_row = [&](const std::string& id, const std::string& form, const std::string& ref, bool premise,
                         const std::string& premise_note, double P11, double level,
-                        const std::function<double(double)>& bound, const std::string& latex) {
+                        const std::function<double(double)>& bound, const std::string& latex,
+                        const std::string& evidence) {
       Check r{id, ch, form, kNaN, kNaN, false, false, ref, "", latex};
+      r.evidence = premise ? evidence : "not_applicable";
       if (!(level >= 0) || !std::isfinite(level)) {
         r.note = "no level to measure against: " + premise_note;
+        r.evidence = "not_applicable";
         return r;
       }
       bool ok = true;
@@ -496,6 +600,8 @@ CertifyResult certify(const controllers::Scenario& cfg, const CertifyParams& par
       }
       r.value = first_bound;
       r.margin = std::isfinite(worst_margin) ? worst_margin : kNaN;
+      if (worst_ratio > 0) r.ratio_to_simulation = worst_ratio;
+      if (premise && !ok) r.evidence = "refuted";  // a simulated segment takes longer than the bound
       r.holds = premise && ok && std::isfinite(first_bound);
       if (n_seg > 0 && inside == n_seg) {
         seg_notes += "; VACUOUS: every segment starts inside the level set, so this certifies no convergence";
@@ -516,13 +622,13 @@ CertifyResult certify(const controllers::Scenario& cfg, const CertifyParams& par
         "T2.time_bound", "printed", "Theorem 2, eq. (45) (derived form, λmin(P)^{1/2})", pr.holds_on_all, prem, pr.P11,
         level_for_printed,
         [&](double V0) { return t2_time_bound(c.a1, pr.P11, pr.pi_ref, V0, false); },
-        R"(T\le\frac{2\lambda_{\max}(P)}{\lambda_{\min}(\Pi)\lambda_{\min}(P)^{1/2}}V_{FDO}(0)^{1/2})"));
+        R"(T\le\frac{2\lambda_{\max}(P)}{\lambda_{\min}(\Pi)\lambda_{\min}(P)^{1/2}}V_{FDO}(0)^{1/2})", "simulated"));
     checks.back().note = fmt::format("λmin(Π) = {} at r = {}; ", g4(pr.pi_ref), g4(pr.r_ref)) + checks.back().note;
     checks.push_back(time_row(
         "T2.time_bound_printed_eq", "printed", "Theorem 2, eq. (45) as printed (λmin(P))", pr.holds_on_all, prem,
         pr.P11, level_for_printed,
         [&](double V0) { return t2_time_bound(c.a1, pr.P11, pr.pi_ref, V0, true); },
-        R"(T\le\frac{2\lambda_{\max}(P)}{\lambda_{\min}(\Pi)\lambda_{\min}(P)}V_{FDO}(0)^{1/2})"));
+        R"(T\le\frac{2\lambda_{\max}(P)}{\lambda_{\min}(\Pi)\lambda_{\min}(P)}V_{FDO}(0)^{1/2})", "simulated"));
 
     // direct check of (44) with the printed constant (derived form)
     {
@@ -563,11 +669,12 @@ CertifyResult certify(const controllers::Scenario& cfg, const CertifyParams& par
                                   "γ = {}; objective: smallest |z2| bound among (P11, r0) with γ >= γ_max/10{}",
                                   g4(so.z2_bound), s.z2_target > 0 ? g4(s.z2_target) : std::string("none"), g4(so.z1_bound), g4(so.V_b), g4(so.rho),
                                   g4(so.gamma), so.ok ? "" : "; " + so.why),
-                      R"(V_b=\lambda_{\max}(P)\,\delta(1+\rho^2),\ |z_2|\le\sqrt{V_b/\lambda_{\min}(P)})"});
+                      R"(V_b=\delta\,(P_{11}+2a_1\rho+2\rho^2),\ |z_2|\le\sqrt{V_b\,P_{11}/\det P})"});
     checks.push_back(time_row(
         "T2s.time_bound", "sound", ref2, so.pi0 > 0, so.why, so.P11, so.V_b,
         [&](double V0) { return t2_sound_time(so, V0); },
-        R"(T_s=\tfrac{2}{\gamma}(V_0^{1/2}-V_b^{1/2})\ \text{to reach}\ V\le V_b)"));
+        R"(T_s=\tfrac{2}{\gamma}(V_0^{1/2}-V_b^{1/2})\ \text{to reach}\ V\le V_b)", "sampled"));
+    const std::size_t i_t2_res = checks.size() - 2, i_t2_time = checks.size() - 1;
     // the same bound from a non-trivial start (the runs above start inside V <= V_b)
     {
       Check r{"T2s.time_bound_z0", ch, "sound", kNaN, kNaN, false, false, ref2, "",
@@ -590,9 +697,12 @@ CertifyResult certify(const controllers::Scenario& cfg, const CertifyParams& par
           else worst = std::max(worst, te);
         }
         r.value = T;
+        r.evidence = "sampled";
         if (entered_all) {
           r.margin = T - worst;
           r.holds = T >= worst;
+          if (worst > 0) r.ratio_to_simulation = T / worst;
+          if (!r.holds) r.evidence = "refuted";
           r.note = fmt::format("from z1 = 0, z2 = {} rad/s² (V0 = {}·V_b = {}): bound {} s vs simulated entry into "
                                "V <= V_b (worst over constant ḋ ∈ {{0, ±ϑ}}) {} s, ratio bound/simulated {}; {}",
                                g4(z2_0), g4(s.t2_start_factor), g4(V0), g4(T), g4(worst),
@@ -603,10 +713,12 @@ CertifyResult certify(const controllers::Scenario& cfg, const CertifyParams& par
                                "bound {} s {}",
                                g4(z2_0), g4(so.V_b), g4(t_sim_max), per, g4(T),
                                r.holds ? "is not contradicted (longer than the simulated span)" : "is CONTRADICTED");
+          if (!r.holds) r.evidence = "refuted";
         }
       }
       checks.push_back(r);
     }
+    const std::size_t i_t2_z0 = checks.size() - 1;
     {
       Box box;
       box.names = {"z1", "z2", "d_dot"};
@@ -624,13 +736,133 @@ CertifyResult certify(const controllers::Scenario& cfg, const CertifyParams& par
         DirectCheckParams dp = s.direct;
         dp.seed = s.direct.seed + 9000u + static_cast<unsigned>(j);
         const auto r = maximise_violation(f, box, dp, g0);
-        checks.push_back(direct_row("T2s.direct", ch, "sound", ref2, r, box,
-                                    fmt::format("V̇_FDO on (32)–(33) where V >= V_b = {}, γ = {}", g4(so.V_b), g4(so.gamma)),
-                                    R"(\max_{\text{box},\,V\ge V_b}\dot V_{FDO}+\gamma V_{FDO}^{1/2}\le0)"));
+        Check row = direct_row("T2s.direct", ch, "sound", ref2, r, box,
+                               fmt::format("V̇_FDO on (32)–(33) where V >= V_b = {}, γ = {}", g4(so.V_b), g4(so.gamma)),
+                               R"(\max_{\text{box},\,V\ge V_b}\dot V_{FDO}+\gamma V_{FDO}^{1/2}\le0)");
+        // Then the interval branch-and-bound on the same set (theorem2_proof.h), seeded with the
+        // falsifier's worst point: proved replaces sampled; refuted gives the point.
+        ProverParams pp;
+        if (!r.argmax.empty()) pp.seeds.push_back(t2_prover_point(nonzero(r.argmax[0]), r.argmax[1]));
+        const T2DecreaseProof pf = t2_prove_sound_decrease(c, so, s.box_z1, s.box_z2, pp);
+        row.note += fmt::format("; interval prover: {} ({} boxes): {}", evidence_name(pf.prover.evidence),
+                                pf.prover.boxes, pf.message);
+        if (pf.prover.evidence == Evidence::kProved && !row.vacuous) {
+          row.evidence = "proved";
+          row.holds = true;
+        } else if (pf.prover.evidence == Evidence::kRefuted) {
+          row.evidence = "refuted";
+          row.holds = false;
+          if (pf.prover.point.size() == 2)
+            row.note += fmt::format("; refuting point w = {}, z2 = {} (z1 = w² = {})", g4(pf.prover.point[0]),
+                                    g4(pf.prover.point[1]), g4(pf.prover.point[0] * pf.prover.point[0]));
+        } else {
+          row.note += fmt::format("; undecided fraction {}", g4(pf.prover.undecided_fraction));
+        }
+        // The rows resting on this decrease inequality inherit its evidence (on the box
+        // |z1| <= box.z1, |z2| <= box.z2; their comparison with the simulation is in the note).
+        for (std::size_t i : {i_t2_res, i_t2_time, i_t2_z0})
+          if (checks[i].evidence != "not_applicable" && checks[i].evidence != "refuted" && !checks[i].vacuous) {
+            checks[i].evidence = row.evidence == "proved" ? "proved" : row.evidence == "refuted" ? "not_applicable"
+                                                                                                  : "sampled";
+            checks[i].note += fmt::format("; premise T2s.direct {} on |z1| <= {}, |z2| <= {}", row.evidence,
+                                          g4(s.box_z1), g4(s.box_z2));
+          }
+        checks.push_back(row);
       } else {
         checks.push_back({"T2s.direct", ch, "sound", kNaN, kNaN, false, false, ref2,
                           "not run: no sound constant (Π_s not positive definite)", ""});
+        checks.back().evidence = "not_applicable";
       }
+    }
+
+    // Level-set bounds (theorem2_proof.h, docs/proofs/theorem2.md §9): V̇ <= −w_k proved by
+    // interval arithmetic on each slab {c_{k+1} <= V <= c_k} from c_max (>= every start) down to
+    // the smallest proved level c_res; then |d − d̂| <= (c_res P11/det P)^{1/2} and the time to
+    // reach {V <= c_res} is <= Σ ΔV_k/w_k. The certificate's time verdict rests on these rows:
+    // c_res is far below V_b, so a run that starts inside V <= V_b (T2s.time_bound vacuous)
+    // still starts above c_res and the bound says something.
+    {
+      double c_max = 0;
+      for (const Seg& sg : segments(so.P11, 0.0)) c_max = std::max(c_max, sg.V0);
+      const double V0_z0 = so.V_b > 0 ? s.t2_start_factor * so.V_b : 0.0;
+      c_max = std::max(c_max, V0_z0);
+      const std::string lref = "Theorem 2, level-set bounds on the true (32)–(33) (docs/proofs/theorem2.md §9)";
+      const bool run_levels = c_max > 0 && 2 * so.P11 > c.a1 * c.a1;
+      T2LevelResult lr;
+      if (run_levels) lr = t2_level_set_bounds(c, so.P11, T2LevelParams{.c_max = c_max});
+      const bool proved = run_levels && lr.evidence == Evidence::kProved;
+      Check res{"T2s.residual_levels", ch, "sound", kNaN, kNaN, false, false, lref, "",
+                R"(\dot V\le-w_k<0\ \text{on}\ \{c_{k+1}\le V\le c_k\},\ |z_2|\le(c_{res}P_{11}/\det P)^{1/2})"};
+      if (!run_levels) {
+        res.evidence = "not_applicable";
+        res.note = "not run: no level to start from (every start is at V = 0) or P not positive definite";
+      } else {
+        res.value = lr.z2_bound;
+        res.margin = s.z2_target > 0 ? s.z2_target - lr.z2_bound : kNaN;
+        res.holds = proved && (s.z2_target == 0 || lr.z2_bound <= s.z2_target);
+        // undecided (budget) is no evidence either way: not_applicable, the note says undecided
+        res.evidence = proved ? "proved" : lr.evidence == Evidence::kRefuted ? "refuted" : "not_applicable";
+        res.note = fmt::format("{}: |d − d̂| <= {} rad/s² (target {}), |z1| <= {} rad/s once V <= c_res = {} "
+                               "(= {}·V_b); V̇ < 0 on {{c_res <= V <= c_max = {}}} ({} slabs, {} boxes), P11 = {}; "
+                               "vs the Lemma-style T2s.residual {} rad/s²; {}",
+                               evidence_name(lr.evidence), g4(lr.z2_bound),
+                               s.z2_target > 0 ? g4(s.z2_target) : std::string("none"), g4(lr.z1_bound), g4(lr.c_res),
+                               so.V_b > 0 ? g4(lr.c_res / so.V_b) : std::string("n/a"), g4(lr.c_max),
+                               lr.slabs.size(), lr.boxes, g4(so.P11), g4(so.z2_bound), lr.message);
+      }
+      checks.push_back(res);
+      const double c_res = proved ? lr.c_res : kNaN;
+      Check tb = time_row(
+          "T2s.time_bound_levels", "sound", lref, proved, run_levels ? lr.message : std::string("not run"), so.P11,
+          c_res, [&](double V0) { return t2_level_time(lr, V0, lr.c_res); },
+          R"(T\le\sum_k\frac{c_k-c_{k+1}}{w_k}\ \text{to reach}\ V\le c_{res})", "proved");
+      if (proved) {
+        double run_v0 = 0;
+        for (const Seg& sg : segments(so.P11, c_res)) run_v0 = std::max(run_v0, sg.V0);
+        tb.note = fmt::format("the verdict on the observer's time rests on this row: c_res = {} {} the run's largest "
+                              "start V = {} (T2s.time_bound measures to V_b = {} instead); ",
+                              g4(c_res), c_res < run_v0 ? "<" : ">=", g4(run_v0), g4(so.V_b)) + tb.note;
+      }
+      checks.push_back(tb);
+      Check z0{"T2s.time_bound_levels_z0", ch, "sound", kNaN, kNaN, false, false, lref, "",
+               R"(T\le\sum_k\frac{c_k-c_{k+1}}{w_k}\ \ge\ T_{sim},\ V_0=f\,V_b)"};
+      z0.evidence = "not_applicable";
+      if (!proved || !(V0_z0 > 0)) {
+        z0.note = "not run: " + std::string(!proved ? "the level-set bounds are not proved" : "no V_b to start from");
+      } else {
+        const double z2_0 = std::sqrt(V0_z0 / 2);  // z1 = 0: V = 2 z2²
+        const double T = t2_level_time(lr, V0_z0, c_res);
+        const double T_vb = so.V_b >= lr.c_res ? t2_level_time(lr, V0_z0, so.V_b) : kNaN;
+        double worst = -1;
+        bool entered_all = true;
+        std::string per;
+        std::vector<double> rates{0.0};
+        if (c.vartheta > 0) rates.insert(rates.end(), {c.vartheta, -c.vartheta});
+        for (double dd : rates) {
+          const double te = t2_simulated_entry(c, so.P11, 0.0, z2_0, dd, c_res, std::min(std::max(T, 1.0), 20.0), 1e-5);
+          per += fmt::format("{}ḋ = {}: {} s", per.empty() ? "" : ", ", g4(dd), g4(te));
+          if (std::isnan(te)) entered_all = false;
+          else worst = std::max(worst, te);
+        }
+        z0.value = T;
+        z0.evidence = "proved";
+        if (entered_all) {
+          z0.margin = T - worst;
+          z0.holds = T >= worst;
+          if (worst > 0) z0.ratio_to_simulation = T / worst;
+        } else {
+          z0.margin = kNaN;
+          z0.holds = false;  // the simulation did not reach c_res within the simulated span: contradicted or too short
+        }
+        if (!z0.holds) z0.evidence = "refuted";
+        z0.note = fmt::format("from z1 = 0, z2 = {} rad/s² (V0 = {}·V_b = {}): proved time to V <= c_res = {}: {} s "
+                              "(to V_b: {} s, the Lemma-style T2s.time_bound_z0 gives {} s) vs simulated entry (worst "
+                              "over constant ḋ ∈ {{0, ±ϑ}}) {} s, ratio {}; {}{}",
+                              g4(z2_0), g4(s.t2_start_factor), g4(V0_z0), g4(c_res), g4(T), g4(T_vb),
+                              g4(t2_sound_time(so, V0_z0)), g4(worst), worst > 0 ? g4(T / worst) : std::string("n/a"),
+                              per, z0.holds ? "" : "; CONTRADICTED or not reached in the simulated span");
+      }
+      checks.push_back(z0);
     }
   }
 
@@ -647,6 +879,11 @@ CertifyResult certify(const controllers::Scenario& cfg, const CertifyParams& par
       out.failed_summary += fmt::format("{}{}[{}]{}", out.failed_summary.empty() ? "" : ", ", c.id, c.channel,
                                         c.vacuous ? " (vacuous)" : "");
   out.policy = s.policy;
+  out.runs_note = fmt::format("Theorem 1 on the run '{}'{}; Theorem 2 on the run '{}'{}", t1_run->label,
+                              t1_run == &synth ? " (ADDED: the file has no FACM/FDOACM run; gains of the file's loop)"
+                                               : " (from the file)",
+                              t2_run->label,
+                              t2_run == &synth2 ? " (ADDED: the file has no FDOACM run with the observer)" : " (from the file)");
   return out;
 }
 
@@ -655,7 +892,9 @@ std::vector<std::string> known_check_ids() {
           "T1s.domain",     "T1s.h1",         "T1s.h2",            "T1s.residual",       "T1s.settling_bound",
           "T1s.direct",     "A1.rate_bound",  "T2.P",              "T2.Pi",              "T2.time_bound",
           "T2.time_bound_printed_eq",         "T2.direct",         "T2s.P",              "T2s.Pi",
-          "T2s.residual",   "T2s.time_bound", "T2s.time_bound_z0", "T2s.direct"};
+          "T2s.residual",   "T2s.time_bound", "T2s.time_bound_z0", "T2s.direct",
+          "T1s.settling_comparison",          "T1s.exponential_phase",              "T2s.residual_levels",
+          "T2s.time_bound_levels",            "T2s.time_bound_levels_z0"};
 }
 
 }  // namespace quadcert::proofs

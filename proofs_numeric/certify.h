@@ -4,7 +4,7 @@
 // reports/certificate_json.h writes the rows as certificate.json:
 //   {"config", "config_sha256", "version", "certified", "policy": [...],
 //    "checks": [{"id", "channel", "form", "value", "margin", "holds", "required", "ref", "note",
-//                "latex"}, ...]}
+//                "latex", "vacuous", "evidence", "ratio_to_simulation"}, ...]}
 // `value`/`margin` are null when not computable (the note says why). channel "all" marks the
 // channel-coupled sound forms of Theorem 1 (one Lyapunov function for all three channels).
 #pragma once
@@ -60,10 +60,13 @@ struct CertifyResult {
   bool certified = false;
   std::string failed_summary;  ///< "T2s.direct[p] …" of the required checks that fail
   Policy policy;               ///< the policy applied (the file's or --require)
+  /// Which runs the theorems were checked on, and whether one was added because the file has
+  /// none of the controller the theorem is about (e.g. an NDI-only file).
+  std::string runs_note;
 };
 
 /// Runs every check on the scenario's gains. Throws InputError (invalid params, a policy token
-/// naming no check, certify.run naming no run) and NumericalError (a simulation failed, Ipopt could
+/// naming no check, an empty --require list, certify.run naming no run) and NumericalError (a simulation failed, Ipopt could
 /// not run).
 CertifyResult certify(const controllers::Scenario& scenario, const CertifyParams& params,
                       const CertifyOptions& opts = {});

@@ -51,7 +51,9 @@ nlohmann::json certificate_json(const std::string& config, const std::string& co
                    {"ref", c.ref},
                    {"note", c.note},
                    {"latex", c.latex},
-                   {"vacuous", c.vacuous}});
+                   {"vacuous", c.vacuous},
+                   {"evidence", c.evidence},
+                   {"ratio_to_simulation", num(c.ratio_to_simulation)}});
   return {{"config", config},           {"config_sha256", config_sha256},
           {"version", version()},       {"certified", proofs::certified(checks)},
           {"policy", policy.require},   {"checks", arr}};
@@ -90,6 +92,14 @@ std::vector<proofs::Check> checks_from_json(const nlohmann::json& j) {
     c.note = str("note");
     c.latex = str("latex");
     if (e.contains("vacuous")) c.vacuous = boolean("vacuous");  // optional: older certificates lack it
+    // optional (older certificates lack them): the default evidence and no ratio
+    if (e.contains("evidence")) {
+      c.evidence = str("evidence");
+      if (!proofs::is_evidence_name(c.evidence))
+        throw InputError(at + ".evidence", c.evidence,
+                         "must be proved, refuted, sampled, simulated, computed or not_applicable");
+    }
+    if (e.contains("ratio_to_simulation")) c.ratio_to_simulation = number("ratio_to_simulation");
     out.push_back(std::move(c));
   }
   return out;
@@ -125,14 +135,15 @@ std::string junit_xml(const std::string& suite, const std::vector<proofs::Check>
 }
 
 std::string certificate_table(const std::vector<proofs::Check>& checks) {
-  std::string s = fmt::format("{:<22} {:<3} {:<9} {:>11} {:>11} {:<12} {}\n", "check", "ch", "form", "value", "margin",
-                              "verdict", "note");
+  std::string s = fmt::format("{:<26} {:<3} {:<9} {:>11} {:>11} {:<12} {:<14} {:>9} {}\n", "check", "ch", "form",
+                              "value", "margin", "verdict", "evidence", "ratio", "note");
   for (const auto& c : checks) {
     const std::string verdict = std::string(c.vacuous ? "VACUOUS" : c.holds ? "holds" : "FAILS") + (c.required ? "*" : "");
-    s += fmt::format("{:<22} {:<3} {:<9} {:>11} {:>11} {:<12} {}\n", c.id, c.channel, c.form, fmt_num(c.value),
-                     fmt_num(c.margin), verdict, c.note);
+    s += fmt::format("{:<26} {:<3} {:<9} {:>11} {:>11} {:<12} {:<14} {:>9} {}\n", c.id, c.channel, c.form,
+                     fmt_num(c.value), fmt_num(c.margin), verdict, c.evidence, fmt_num(c.ratio_to_simulation), c.note);
   }
-  s += "(* = required by the policy; VACUOUS = satisfied only trivially, certifies nothing, counts as failing)\n";
+  s += "(* = required by the policy; VACUOUS = satisfied only trivially, certifies nothing, counts as failing; ratio = "
+       "bound / simulated time of the same event)\n";
   return s;
 }
 

@@ -12,7 +12,8 @@
 namespace quadcert::reports {
 
 /// {"config", "config_sha256", "version", "certified", "policy", "checks": [...]}; NaN/inf → null.
-/// Each check: id, channel, form, value, margin, holds, required, ref, note, latex, vacuous.
+/// Each check: id, channel, form, value, margin, holds, required, ref, note, latex, vacuous, evidence,
+/// ratio_to_simulation (null: not a bound / no simulated time).
 nlohmann::json certificate_json(const std::string& config, const std::string& config_sha256,
                                 const std::vector<proofs::Check>& checks, const proofs::Policy& policy);
 /// Parses the "checks" array back (for tests and for reports reading a saved certificate).

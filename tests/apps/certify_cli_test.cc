@@ -71,11 +71,12 @@ int attr(const std::string& xml, const std::string& tag, const std::string& name
   return std::stoi(m[1]);
 }
 
-TEST_F(CertifyCli, DefaultPolicyExits1OnVacuousBoundsAndJsonJunitAgree) {
+TEST_F(CertifyCli, SoundPolicyExits1OnVacuousBoundsAndJsonJunitAgree) {
   const fs::path cfg = fast_config("s2");
   const fs::path junit = dir_ / "cert.xml";
-  const auto r = certify({cfg.string(), "--out", (dir_ / "out").string(), "--junit", junit.string()});
-  // Default policy = the sound forms. In Scenario 2 every sound condition holds except that the
+  const auto r =
+      certify({cfg.string(), "--out", (dir_ / "out").string(), "--junit", junit.string(), "--require", "sound"});
+  // Policy = every sound form. In Scenario 2 every sound condition holds except that the
   // run-based T2s.time_bound is vacuous (the FDO error starts inside V <= V_b in each segment):
   // a vacuous required check fails the certificate, and stderr says so in one line.
   ASSERT_EQ(r.exit_code, 1) << r.err;
@@ -107,13 +108,23 @@ TEST_F(CertifyCli, DefaultPolicyExits1OnVacuousBoundsAndJsonJunitAgree) {
     if (c["required"] == true && (c["holds"] == false)) ++required_failing;
     if (c["required"] == true && c["vacuous"] == true) ++required_vacuous;
     EXPECT_FALSE(c["note"].get<std::string>().empty()) << id;
+    // every row states its evidence; Theorem 1 rests on a sampled premise and the run's Δ, so no
+    // Theorem-1 row may say proved
+    const std::string ev = c["evidence"];
+    EXPECT_TRUE(proofs::is_evidence_name(ev)) << id << ": " << ev;
+    if (id.rfind("T1", 0) == 0) { EXPECT_NE(ev, "proved") << id; }
+    if (c["holds"] == true && id.find("direct") != std::string::npos) {
+      EXPECT_TRUE(ev == "sampled" || ev == "proved") << id << ": " << ev;
+    }
   }
   for (const char* ch : {"p", "q", "r"})
     for (const char* id : {"T1.h1", "T1.h2", "T1.settling_bound", "T1.direct", "T2.P", "T2.Pi", "T2.time_bound",
                            "T2.direct", "A1.rate_bound", "T2s.P", "T2s.Pi", "T2s.residual", "T2s.time_bound",
-                           "T2s.time_bound_z0", "T2s.direct"})
+                           "T2s.time_bound_z0", "T2s.direct", "T2s.residual_levels", "T2s.time_bound_levels",
+                           "T2s.time_bound_levels_z0"})
       EXPECT_TRUE(ids.count(std::string(id) + ":" + ch)) << id << "[" << ch << "] missing";
-  for (const char* id : {"T1s.domain", "T1s.h1", "T1s.h2", "T1s.residual", "T1s.settling_bound", "T1s.direct"})
+  for (const char* id : {"T1s.domain", "T1s.h1", "T1s.h2", "T1s.residual", "T1s.settling_bound",
+                         "T1s.settling_comparison", "T1s.exponential_phase", "T1s.direct"})
     EXPECT_TRUE(ids.count(std::string(id) + ":all")) << id << " missing";
   EXPECT_EQ(required_vacuous, 3);                   // T2s.time_bound of p, q, r
   EXPECT_EQ(required_failing, required_vacuous);    // … and nothing else required fails
@@ -124,6 +135,15 @@ TEST_F(CertifyCli, DefaultPolicyExits1OnVacuousBoundsAndJsonJunitAgree) {
     if (c["id"] == "T2.Pi") { EXPECT_EQ(c["holds"], false); }
     if (c["id"] == "A1.rate_bound") { EXPECT_EQ(c["holds"], false); }
     if (c["id"] == "T2s.time_bound_z0") { EXPECT_EQ(c["holds"], true) << c["note"]; }
+    // the optimised T1 rows: where their own T1.direct refutes (27), they say not applicable
+    if (c["id"] == "T1.direct" && c["evidence"] == "refuted")
+      for (const auto& d : j["checks"])
+        if ((d["id"] == "T1.residual" || d["id"] == "T1.settling_bound") && d["form"] == c["form"] &&
+            d["channel"] == c["channel"]) {
+          EXPECT_EQ(d["evidence"], "not_applicable") << d["note"];
+          EXPECT_EQ(d["holds"], false);
+          EXPECT_THAT(d["note"].get<std::string>(), HasSubstr("not applicable: premise refuted"));
+        }
   }
 
   // JUnit: one test case per check, the same verdicts.
@@ -152,6 +172,48 @@ TEST_F(CertifyCli, DefaultPolicyExits1OnVacuousBoundsAndJsonJunitAgree) {
   }
   EXPECT_EQ(vac, 3);
   EXPECT_EQ(failed, 0);
+}
+
+TEST_F(CertifyCli, DefaultPolicyRestsOnTheProvedLevelSetRowsAndCertifiesS2) {
+  // Default policy = sound minus the Lemma-style T2s.time_bound (vacuous: the runs start inside
+  // V <= V_b). The observer's verdict rests on the level-set rows, proved by interval arithmetic
+  // (their budget is the prover's, not the falsifier's, so the small budget here does not matter).
+  const fs::path cfg = fast_config("s2");
+  const auto r = certify({cfg.string(), "--out", (dir_ / "out").string()});
+  EXPECT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_THAT(r.err, HasSubstr("Theorem 1 on the run 'FDOACM' (from the file)"));
+  const nlohmann::json j = nlohmann::json::parse(read_file(dir_ / "out/certificate.json"));
+  EXPECT_EQ(j["policy"], nlohmann::json::array({"sound", "-T2s.time_bound"}));
+  int levels = 0;
+  for (const auto& c : j["checks"]) {
+    const std::string id = c["id"];
+    if (id == "T2s.time_bound") { EXPECT_EQ(c["required"], false); }
+    if (id == "T2s.direct") { EXPECT_EQ(c["evidence"], "proved") << c["note"]; }
+    if (id == "T2s.residual_levels") {
+      // issue 11's target: guaranteed observer residual <= 10 rad/s² on Scenario 2 (was 25)
+      EXPECT_EQ(c["evidence"], "proved") << c["note"];
+      EXPECT_LE(c["value"].get<double>(), 10.0) << c["note"];
+      ++levels;
+    }
+    if (id == "T2s.time_bound_levels") {
+      EXPECT_EQ(c["required"], true);
+      EXPECT_EQ(c["vacuous"], false) << c["note"];  // c_res is below the run's observer error
+      EXPECT_EQ(c["holds"], true) << c["note"];
+      EXPECT_EQ(c["evidence"], "proved");
+    }
+    if (id == "T2s.time_bound_levels_z0") {
+      // issue 11's target: sound T2 time bound <= 10× simulation (the Lemma-style one is ~4e5×)
+      EXPECT_EQ(c["holds"], true) << c["note"];
+      EXPECT_LE(c["ratio_to_simulation"].get<double>(), 10.0) << c["note"];
+      EXPECT_GE(c["ratio_to_simulation"].get<double>(), 1.0) << c["note"];
+    }
+    if (id == "T1s.settling_comparison") {
+      EXPECT_EQ(c["evidence"], "sampled") << c["note"];
+      EXPECT_GE(c["ratio_to_simulation"].get<double>(), 1.0) << c["note"];
+      EXPECT_LE(c["ratio_to_simulation"].get<double>(), 10.0) << c["note"];
+    }
+  }
+  EXPECT_EQ(levels, 3);
 }
 
 TEST_F(CertifyCli, RequireSelectsTheChecksExit0And1) {
@@ -194,6 +256,7 @@ TEST_F(CertifyCli, BadInputExits2AtOnceWithNothingWritten) {
   const std::vector<Case> cases{
       {{cfg.string(), "--require", "T9.nothing"}, "--require = T9.nothing: names no check"},
       {{cfg.string(), "--require", "T2.Pi:x"}, "names no check"},
+      {{cfg.string(), "--require", ""}, "--require: is empty"},
       {{fast_config("s1", "  lemma4_theta: 1.5\n").string()}, "certify.lemma4_theta"},
       {{fast_config("s1", "  no_such_key: 1\n").string()}, "no_such_key"},
       {{(kConfigs / "paper_fig3.yaml").string()}, "Fig. 3 scalar observer comparison"},

@@ -23,6 +23,28 @@ TEST(Policy, DefaultIsTheSoundForms) {
   EXPECT_FALSE(certified(c));  // T2s.direct fails
 }
 
+TEST(Policy, DefaultLeavesOutTheLemmaStyleT2TimeBoundOnly) {
+  // T2s.time_bound (to V_b) is vacuous on runs that start inside V <= V_b; the default policy
+  // rests the observer's time on T2s.time_bound_levels instead (certificate.h).
+  std::vector<Check> c(3);
+  c[0].id = "T2s.time_bound", c[0].channel = "p", c[0].form = "sound", c[0].vacuous = true;
+  c[1].id = "T2s.time_bound_levels", c[1].channel = "p", c[1].form = "sound", c[1].holds = true;
+  c[2].id = "T2s.time_bound_z0", c[2].channel = "p", c[2].form = "sound", c[2].holds = true;
+  apply_policy(c, Policy{});
+  EXPECT_FALSE(c[0].required);
+  EXPECT_TRUE(c[1].required && c[2].required);
+  EXPECT_TRUE(certified(c));
+  c[1].vacuous = true;  // a vacuous level-set bound fails the certificate
+  EXPECT_FALSE(certified(c));
+}
+
+TEST(Policy, EvidenceNames) {
+  for (const char* e : {"proved", "refuted", "sampled", "simulated", "computed", "not_applicable"})
+    EXPECT_TRUE(is_evidence_name(e)) << e;
+  EXPECT_FALSE(is_evidence_name("undecided"));
+  EXPECT_FALSE(is_evidence_name(""));
+}
+
 TEST(Policy, TokensIdsPrefixesChannelsAndExclusions) {
   auto c = rows();
   apply_policy(c, Policy{{"sound", "-T2s.direct"}});

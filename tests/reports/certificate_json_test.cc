@@ -16,6 +16,9 @@ std::vector<proofs::Check> sample_checks() {
   proofs::Check b{"T2s.Pi", "p", "sound", 0.55, 0.55, true, true, "Theorem 2, sound", "ok", "", false};
   proofs::Check c{"T2s.time_bound", "q", "sound", std::numeric_limits<double>::quiet_NaN(), 0.0, false, true,
                   "Theorem 2, eq. (45)", "VACUOUS", "", true};
+  b.evidence = "proved";
+  c.evidence = "not_applicable";
+  c.ratio_to_simulation = 3.5;
   return {a, b, c};
 }
 
@@ -39,9 +42,31 @@ TEST(CertificateJson, RoundTripsEveryFieldAndWritesNonFiniteAsNull) {
     EXPECT_EQ(back[i].required, checks[i].required);
     EXPECT_EQ(back[i].vacuous, checks[i].vacuous);
     EXPECT_EQ(back[i].ref, checks[i].ref);
+    EXPECT_EQ(back[i].evidence, checks[i].evidence);
   }
+  EXPECT_TRUE(std::isnan(back[0].ratio_to_simulation)) << "no ratio is written as null and read back as NaN";
+  EXPECT_TRUE(j["checks"][0]["ratio_to_simulation"].is_null());
+  EXPECT_DOUBLE_EQ(back[2].ratio_to_simulation, 3.5);
   EXPECT_DOUBLE_EQ(back[0].value, -2517.0);
   EXPECT_TRUE(std::isnan(back[2].value));
+}
+
+TEST(CertificateJson, UnknownEvidenceIsAnInputErrorAndOldFilesWithoutItRead) {
+  nlohmann::json j = certificate_json("c", "s", sample_checks(), proofs::Policy{});
+  j["checks"][1]["evidence"] = "probably";
+  EXPECT_THROW(checks_from_json(j), InputError);
+  j["checks"][1].erase("evidence");
+  j["checks"][1].erase("ratio_to_simulation");
+  const auto back = checks_from_json(j);
+  EXPECT_EQ(back[1].evidence, "computed");  // the default of a check without the field
+  EXPECT_TRUE(std::isnan(back[1].ratio_to_simulation));
+}
+
+TEST(CertificateJson, TableShowsEvidenceAndRatio) {
+  const std::string t = certificate_table(sample_checks());
+  EXPECT_NE(t.find("evidence"), std::string::npos);
+  EXPECT_NE(t.find("not_applicable"), std::string::npos);
+  EXPECT_NE(t.find("3.5"), std::string::npos);
 }
 
 TEST(CertificateJson, MissingFieldIsAnInputError) {
