@@ -30,6 +30,7 @@ Problems Box::validate(const std::string& prefix) const {
 Problems DirectCheckParams::validate(const std::string& prefix) const {
   Problems out;
   if (samples < 1) out.push_back({prefix + ".samples", std::to_string(samples), "must be >= 1"});
+  if (restarts < 0 || restarts > 100) out.push_back({prefix + ".restarts", std::to_string(restarts), "must be in [0, 100]"});
   if (starts < 0 || starts > samples) out.push_back({prefix + ".starts", std::to_string(starts), "must be in [0, samples]"});
   if (max_iter < 1) out.push_back({prefix + ".max_iter", std::to_string(max_iter), "must be >= 1"});
   check_positive(out, prefix + ".tolerance", tolerance);
@@ -288,21 +289,39 @@ DirectCheckResult maximise_violation(const Objective& f, const Box& box, const D
     const Ipopt::ApplicationReturnStatus init = app->Initialize();
     if (init != Ipopt::Solve_Succeeded)
       throw NumericalError("Ipopt could not be initialised: " + ipopt_status_text(init));
-    for (const Sample& s : best) {
-      Ipopt::SmartPtr<ViolationNlp> nlp = new ViolationNlp(f, constraint, box, s.y);
+    auto run_from = [&](const std::vector<double>& y0) {
+      Ipopt::SmartPtr<ViolationNlp> nlp = new ViolationNlp(f, constraint, box, y0);
       const Ipopt::ApplicationReturnStatus st = app->OptimizeTNLP(nlp);
       ++r.ipopt_runs;
       ++statuses[ipopt_status_text(st)];
       if (hard_failure(st)) ++r.ipopt_failures;
+      const bool conv = st == Ipopt::Solve_Succeeded || st == Ipopt::Solved_To_Acceptable_Level;
+      if (!conv && !hard_failure(st)) ++r.ipopt_unconverged;
       if (nlp->best_f() > r.worst) {
         r.worst = nlp->best_f();
         r.argmax = nlp->best_x();
       }
+      return std::pair<double, bool>{nlp->best_f(), conv};
+    };
+    for (const Sample& s : best) run_from(s.y);
+    // Restart from the best point until a restart from it converges without moving the value
+    // (the two runs agree); a start stopped at the iteration limit is not a maximum.
+    const auto agree = [](double a, double b) { return std::abs(a - b) <= 1e-6 + 1e-3 * std::abs(a); };
+    for (int k = 0; k < p.restarts && !r.agreed && !r.argmax.empty(); ++k) {
+      const double before = r.worst;
+      const auto [again, conv] = run_from(r.argmax);
+      r.agreed = conv && agree(before, again);
     }
   }
   std::string st;
   for (const auto& [k, v] : statuses) st += fmt::format("{}{}× {}", st.empty() ? "" : ", ", v, k);
-  r.message = fmt::format("{} samples, {} Ipopt starts ({})", r.samples, r.ipopt_runs, st.empty() ? "none" : st);
+  r.message = fmt::format("{} samples, {} Ipopt runs ({}); {}", r.samples, r.ipopt_runs, st.empty() ? "none" : st,
+                          r.ipopt_runs == 0 ? "no local maximisation"
+                          : r.agreed
+                              ? "the maximum is confirmed by a restart from it (two runs agree)"
+                              : fmt::format("NOT CONFIRMED: no two runs agreed on the maximum ({} of {} runs stopped "
+                                            "unconverged): the true maximum may be closer to 0 than reported",
+                                            r.ipopt_unconverged, r.ipopt_runs));
   if (r.ipopt_runs > 0 && r.ipopt_failures == r.ipopt_runs) {
     r.status = DirectStatus::kNumericalFailure;
     r.message = "every Ipopt start failed: " + r.message;

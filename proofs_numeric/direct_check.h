@@ -37,6 +37,10 @@ struct DirectCheckParams {
   /// evaluation is ~1e-15·scale per term, so 1e-9 (absolute, plus 1e-9·|terms| via the caller's
   /// normalisation) separates round-off from a real violation by six orders of magnitude.
   double tolerance = 1e-9;
+  /// Honest maximum (issue 11): after the starts, Ipopt is restarted from the best point found
+  /// while the best run did not converge or the last two best values disagree, at most this
+  /// many times, 1. The result says whether two runs agreed and how many did not converge.
+  int restarts = 4;
   Problems validate(const std::string& prefix) const;
 };
 
@@ -52,6 +56,10 @@ struct DirectCheckResult {
   int samples = 0;               ///< evaluated samples (feasible ones)
   int ipopt_runs = 0;
   int ipopt_failures = 0;        ///< runs that ended in a hard error status
+  int ipopt_unconverged = 0;     ///< runs that stopped without converging (iteration limit, …)
+  /// Two runs (a start and its restart from the best point) reached the same maximum within
+  /// 1e-6 + 1e-3·|max|: the reported maximum is a converged local maximum, not a stopped iterate.
+  bool agreed = false;
   std::string message;           ///< Ipopt statuses seen, and why it failed if it did
   /// "name=value, ..." of argmax.
   std::string where(const std::vector<std::string>& names) const;

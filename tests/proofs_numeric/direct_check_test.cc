@@ -36,6 +36,50 @@ TEST(DirectCheck, FindsAPlantedViolation) {
   EXPECT_LT(r.worst_sampled, r.worst);
 }
 
+TEST(DirectCheck, ConvergedMaximumIsConfirmedByARestart) {
+  // The planted case above: Ipopt converges, and a restart from its maximum stays there.
+  const auto f = [](const std::vector<double>& y) {
+    double s = 0;
+    for (double v : y) s += (v - 0.3) * (v - 0.3);
+    return 1e-3 - s;
+  };
+  DirectCheckParams p;
+  p.samples = 200;
+  p.starts = 2;
+  const DirectCheckResult r = maximise_violation(f, unit(3), p);
+  EXPECT_TRUE(r.agreed) << r.message;
+  EXPECT_GT(r.ipopt_runs, p.starts) << "the confirming restart counts as a run";
+  EXPECT_NE(r.message.find("two runs agree"), std::string::npos) << r.message;
+}
+
+TEST(DirectCheck, StoppedStartsAreReportedAndRestartsGetCloser) {
+  // Rosenbrock's valley, shifted: max f = −0.01 at (1, 1) (a known maximum). Two Ipopt iterations
+  // per run cannot reach it: with no restarts the maximum must be reported NOT CONFIRMED with the
+  // count of unconverged runs (issue 11: the S2 falsifier's six starts all stopped at the limit);
+  // restarting from the best point gets strictly closer to the true maximum.
+  const auto f = [](const std::vector<double>& y) {
+    return -0.01 - (1 - y[0]) * (1 - y[0]) - 100 * (y[1] - y[0] * y[0]) * (y[1] - y[0] * y[0]);
+  };
+  Box b = unit(2);
+  b.lo = {-2, -2};
+  b.hi = {2, 2};
+  DirectCheckParams p;
+  p.samples = 300;
+  p.starts = 3;
+  p.max_iter = 2;
+  p.restarts = 0;
+  const DirectCheckResult r0 = maximise_violation(f, b, p);
+  EXPECT_FALSE(r0.agreed);
+  EXPECT_EQ(r0.ipopt_unconverged, 3) << r0.message;
+  EXPECT_NE(r0.message.find("NOT CONFIRMED"), std::string::npos) << r0.message;
+  EXPECT_NE(r0.message.find("3 of 3 runs stopped unconverged"), std::string::npos) << r0.message;
+  p.restarts = 40;
+  const DirectCheckResult r1 = maximise_violation(f, b, p);
+  EXPECT_GT(r1.worst, r0.worst) << r1.message;
+  EXPECT_LE(r1.worst, -0.01 + 1e-12) << "never above the true maximum";
+  EXPECT_EQ(r1.status, DirectStatus::kHolds);
+}
+
 TEST(DirectCheck, HoldsWhenTheMaximumIsZero) {
   const auto f = [](const std::vector<double>& y) { return -(y[0] * y[0]) - std::abs(y[1]); };
   DirectCheckParams p;
