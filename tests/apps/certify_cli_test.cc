@@ -123,8 +123,10 @@ TEST_F(CertifyCli, SoundPolicyExits1OnVacuousBoundsAndJsonJunitAgree) {
                            "T2s.time_bound_z0", "T2s.direct", "T2s.residual_levels", "T2s.time_bound_levels",
                            "T2s.time_bound_levels_z0"})
       EXPECT_TRUE(ids.count(std::string(id) + ":" + ch)) << id << "[" << ch << "] missing";
+  for (const char* ch : {"p", "q", "r"}) EXPECT_TRUE(ids.count(std::string("S.authority:") + ch));
   for (const char* id : {"T1s.domain", "T1s.h1", "T1s.h2", "T1s.residual", "T1s.settling_bound",
-                         "T1s.settling_comparison", "T1s.exponential_phase", "T1s.direct"})
+                         "T1s.settling_comparison", "T1s.exponential_phase", "T1s.direct", "S.sampled_data",
+                         "S.command_filter", "S.other_law"})
     EXPECT_TRUE(ids.count(std::string(id) + ":all")) << id << " missing";
   EXPECT_EQ(required_vacuous, 3);                   // T2s.time_bound of p, q, r
   EXPECT_EQ(required_failing, required_vacuous);    // … and nothing else required fails
@@ -214,6 +216,34 @@ TEST_F(CertifyCli, DefaultPolicyRestsOnTheProvedLevelSetRowsAndCertifiesS2) {
     }
   }
   EXPECT_EQ(levels, 3);
+}
+
+TEST_F(CertifyCli, TorqueAuthorityFailsWhenTheLimitCannotRejectTheDisturbance) {
+  // Known answer (issue 9): yaw needs J_z·D_z = 0.006564 N·m·s²·8.4 rad/s² = 0.0551 N·m to reject
+  // the worst disturbance of Scenario 2 (ẍ1d,ψ = 0, B_r = 0 since Jx = Jy); roll and pitch need
+  // ≈ 0.04 N·m. With u_max = 0.045 N·m only S.authority[r] fails — required by default: exit 1.
+  std::string text = read_file(fast_config("s2"));
+  const std::string from = "u_max: [0.5, 0.5, 0.5]";
+  const auto at = text.find(from);
+  ASSERT_NE(at, std::string::npos);
+  text.replace(at, from.size(), "u_max: [0.045, 0.045, 0.045]");
+  write_file(dir_ / "weak.yaml", text);
+  const auto r = certify({(dir_ / "weak.yaml").string(), "--out", (dir_ / "out").string()});
+  ASSERT_EQ(r.exit_code, 1) << r.err;
+  EXPECT_THAT(r.err, HasSubstr("S.authority[r]"));
+  const nlohmann::json j = nlohmann::json::parse(read_file(dir_ / "out/certificate.json"));
+  int seen = 0;
+  for (const auto& c : j["checks"])
+    if (c["id"] == "S.authority") {
+      ++seen;
+      EXPECT_EQ(c["required"], true);
+      if (c["channel"] == "r") {
+        EXPECT_EQ(c["holds"], false) << c["note"];
+        EXPECT_EQ(c["evidence"], "refuted");
+        EXPECT_NEAR(c["value"].get<double>(), 0.006564 * 8.4, 1e-9) << c["note"];
+      }
+    }
+  EXPECT_EQ(seen, 3);
 }
 
 TEST_F(CertifyCli, RequireSelectsTheChecksExit0And1) {
