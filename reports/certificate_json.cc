@@ -52,7 +52,9 @@ nlohmann::json certificate_json(const std::string& config, const std::string& co
                    {"ref", c.ref},
                    {"note", c.note},
                    {"latex", c.latex},
-                   {"vacuous", c.vacuous}});
+                   {"vacuous", c.vacuous},
+                   {"evidence", c.evidence},
+                   {"ratio_to_simulation", num(c.ratio_to_simulation)}});
   return {{"config", config},           {"config_sha256", config_sha256},
           {"version", version()},       {"certified", proofs::certified(checks)},
           {"policy", policy.require},   {"checks", arr}};
@@ -91,6 +93,14 @@ std::vector<proofs::Check> checks_from_json(const nlohmann::json& j) {
     c.note = str("note");
     c.latex = str("latex");
     if (e.contains("vacuous")) c.vacuous = boolean("vacuous");  // optional: older certificates lack it
+    // optional (older certificates lack them): the default evidence and no ratio
+    if (e.contains("evidence")) {
+      c.evidence = str("evidence");
+      if (!proofs::is_evidence_name(c.evidence))
+        throw InputError(at + ".evidence", c.evidence,
+                         "must be proved, refuted, sampled, simulated, computed or not_applicable");
+    }
+    if (e.contains("ratio_to_simulation")) c.ratio_to_simulation = number("ratio_to_simulation");
     out.push_back(std::move(c));
   }
   return out;
@@ -147,12 +157,13 @@ std::string wrap_text(const std::string& text, std::size_t indent, std::size_t w
 }
 
 std::string certificate_table(const std::vector<proofs::Check>& checks) {
-  std::string s = fmt::format("{:<22} {:<3} {:<9} {:>11} {:>11} {:<12} {}\n", "check", "ch", "form", "value", "margin",
-                              "verdict", "note");
+  std::string s = fmt::format("{:<26} {:<3} {:<9} {:>11} {:>11} {:<12} {:<14} {:>9} {}\n", "check", "ch", "form",
+                              "value", "margin", "verdict", "evidence", "ratio", "note");
   for (const auto& c : checks) {
     const std::string verdict = std::string(c.vacuous ? "VACUOUS" : c.holds ? "holds" : "FAILS") + (c.required ? "*" : "");
-    const std::string row = fmt::format("{:<22} {:<3} {:<9} {:>11} {:>11} {:<12}", c.id, c.channel, c.form,
-                                        fmt_num(c.value), fmt_num(c.margin), verdict);
+    const std::string row = fmt::format("{:<26} {:<3} {:<9} {:>11} {:>11} {:<12} {:<14} {:>9}", c.id, c.channel, c.form,
+                                        fmt_num(c.value), fmt_num(c.margin), verdict, c.evidence,
+                                        fmt_num(c.ratio_to_simulation));
     if (row.size() + 1 + c.note.size() <= kTableWidth) {
       s += row + " " + c.note + "\n";
     } else {
@@ -161,8 +172,8 @@ std::string certificate_table(const std::vector<proofs::Check>& checks) {
       s += r + "\n" + wrap_text(c.note, 4, kTableWidth);
     }
   }
-  s += wrap_text("(* = required by the policy; VACUOUS = satisfied only trivially, certifies nothing, counts as failing)", 0,
-                 kTableWidth);
+  s += wrap_text("(* = required by the policy; VACUOUS = satisfied only trivially, certifies nothing, counts as failing; "
+                 "ratio = bound / simulated time of the same event)", 0, kTableWidth);
   return s;
 }
 
