@@ -8,6 +8,7 @@
 #include "proofs_numeric/certify.h"
 #include "apps/cli_flags.h"
 #include "apps/commands.h"
+#include "apps/config_warnings.h"
 #include "configs/config.h"
 #include "apps/exit_codes.h"
 #include "reports/certificate_json.h"
@@ -33,6 +34,7 @@ void add_certify(CLI::App& app, CommandResult& result) {
       ->check(flags::integer(1, 100000000));
   sub->callback([o, &result] {
     config::Config cfg = config::load_config(o->config);
+    print_warnings(cfg, std::cerr);
     config::require_attitude_loop(cfg, "certify");
     proofs::CertifyOptions opts;
     if (!o->require.empty()) opts.require = proofs::split_list(o->require);

@@ -16,9 +16,10 @@
 #include "analysis/saturation_profile.h"
 #include "apps/cli_flags.h"
 #include "apps/commands.h"
+#include "apps/config_warnings.h"
 #include "configs/config.h"
 #include "apps/exit_codes.h"
-#include "apps/margins_config.h"
+#include "configs/margins_section.h"
 #include "reports/output_dir.h"
 #include "reports/trajectory_csv.h"
 
@@ -58,6 +59,7 @@ void add_margins(CLI::App& app, CommandResult& result) {
   sub->add_option("--out", o->out, "output directory")->capture_default_str();
   sub->callback([o, &result] {
     const config::Config cfg = config::load_config(o->config);
+    print_warnings(cfg, std::cerr);
     config::MarginsConfig mc = config::read_margins(cfg);
     if (!o->run.empty()) {
       if (o->run != "ndi" && o->run != "facm" && o->run != "fdoacm" && o->run != "ccfntsm")

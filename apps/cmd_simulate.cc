@@ -7,6 +7,7 @@
 #include "analysis/metrics.h"
 #include "apps/cli_flags.h"
 #include "apps/commands.h"
+#include "apps/config_warnings.h"
 #include "configs/config.h"
 #include "apps/exit_codes.h"
 #include "reports/output_dir.h"
@@ -30,6 +31,7 @@ void add_simulate(CLI::App& app, CommandResult& result) {
       ->check(flags::positive());
   sub->callback([o, &result] {
     config::Config cfg = config::load_config(o->config);
+    print_warnings(cfg, std::cerr);
     if (!o->controller.empty() && o->controller != "ndi" && o->controller != "facm" && o->controller != "fdoacm" &&
         o->controller != "ccfntsm")
       throw InputError("--controller", o->controller, "must be one of ndi, facm, fdoacm, ccfntsm");

@@ -15,6 +15,7 @@
 #include "analysis/worst_case.h"
 #include "apps/cli_flags.h"
 #include "apps/commands.h"
+#include "apps/config_warnings.h"
 #include "configs/config.h"
 #include "apps/exit_codes.h"
 #include "apps/worst_case_config.h"
@@ -224,6 +225,7 @@ void add_worst_case(CLI::App& app, CommandResult& result) {
   sub->add_option("--out", o->out, "output directory")->capture_default_str();
   sub->callback([o, &result] {
     const config::Config cfg = config::load_config(o->config);
+    print_warnings(cfg, std::cerr);
     config::WorstCaseConfig wc = config::read_worst_case(cfg);
     analysis::WorstCaseParams& p = wc.params;
     if (!o->controller.empty()) {

@@ -17,5 +17,7 @@ void add_reproduce(CLI::App& app, CommandResult& result);  // cmd_reproduce.cc
 void add_report(CLI::App& app, CommandResult& result);     // cmd_report.cc
 void add_worst_case(CLI::App& app, CommandResult& result);  // cmd_worst_case.cc
 void add_margins(CLI::App& app, CommandResult& result);     // cmd_margins.cc
+void add_check(CLI::App& app, CommandResult& result);       // cmd_check.cc
+void add_init(CLI::App& app, CommandResult& result);        // cmd_init.cc
 
 }  // namespace quadcert::apps

@@ -24,6 +24,8 @@ int main(int argc, char** argv) {
   apps::add_report(app, result);
   apps::add_worst_case(app, result);
   apps::add_margins(app, result);
+  apps::add_check(app, result);
+  apps::add_init(app, result);
   // every --out is checked while the command line is parsed, before anything runs
   for (CLI::App* sub : app.get_subcommands([](CLI::App*) { return true; }))
     if (CLI::Option* out = sub->get_option_no_throw("--out")) out->check(apps::flags::output_dir());

@@ -10,6 +10,10 @@
 #include <sstream>
 
 #include "configs/certify_section.h"
+#include "configs/margins_section.h"
+#include "configs/plausibility.h"
+#include "configs/schema.h"
+#include "configs/worst_case_section.h"
 #include "model/validate.h"
 
 namespace quadcert::config {
@@ -35,8 +39,10 @@ void read_reference(YamlReader& r, YamlMap m, model::ReferenceParams& p) {
   for (std::size_t j = 0; j < chans.size(); ++j) {
     auto& c = j < 3 ? p.channel[j] : scratch;
     std::string kind = std::string(model::to_string(c.kind));
-    if (chans[j].get_choice("kind", kind, {"sinusoid", "constant", "smooth_step"}, true))
+    if (chans[j].get_choice("kind", kind, {"sinusoid", "constant", "smooth_step"}, true)) {
       c.kind = model::parse_reference_kind(kind, "kind");
+      check_kind_keys(r, chans[j], "reference.channels[]", kind);
+    }
     chans[j].get("amplitude", c.amplitude);
     chans[j].get("omega", c.omega);
     chans[j].get("phase", c.phase);
@@ -48,10 +54,15 @@ void read_reference(YamlReader& r, YamlMap m, model::ReferenceParams& p) {
   }
 }
 
-void read_disturbance(YamlReader& r, YamlMap m, model::DisturbanceParams& p) {
+// Returns true when the file gives the disturbance as torques (`units: torque`, N·m).
+bool read_disturbance(YamlReader& r, YamlMap m, model::DisturbanceParams& p) {
   std::string kind = std::string(model::to_string(p.kind));
-  if (m.get_choice("kind", kind, {"zero", "constant", "table1", "knots", "sines"}, m.present()))
+  if (m.get_choice("kind", kind, {"zero", "constant", "table1", "knots", "sines"}, m.present())) {
     p.kind = model::parse_disturbance_kind(kind, "disturbance.kind");
+    check_kind_keys(r, m, "disturbance", kind);
+  }
+  std::string units = "acceleration";
+  m.get_choice("units", units, {"acceleration", "torque"});
   m.get("scale", p.scale);
   m.get("constant", p.constant);
   m.get("table1_sign", p.table1_sign);
@@ -102,15 +113,29 @@ void read_disturbance(YamlReader& r, YamlMap m, model::DisturbanceParams& p) {
     s.get("height", st.height, true);
     p.steps.push_back(st);
   }
+  return units == "torque";
 }
 
+// d given as a torque τ_d (N·m) is the acceleration d = J⁻¹ τ_d of (2) (MODEL.md §2: the
+// disturbance enters ẋ2 = ... + d per unit inertia), channel by channel since J is diagonal.
+void torque_to_acceleration(model::DisturbanceParams& p, const Vec3d& J) {
+  const Vec3d inv = J.cwiseInverse();
+  p.constant = p.constant.cwiseProduct(inv);
+  for (Vec3d& v : p.knot_values) v = v.cwiseProduct(inv);
+  p.sine_offset = p.sine_offset.cwiseProduct(inv);
+  for (model::SineTerm& t : p.sines) t.amplitude /= J[t.channel];
+  for (model::DisturbanceStep& st : p.steps) st.height = st.height.cwiseProduct(inv);
+}
+
+// The gains are what is certified: every one must be in the file (no paper defaults).
 void read_gains(YamlMap m, ClosedLoopParams& p) {
   auto& g = p.gains;
-  m.get("C1", g.C1); m.get("C2", g.C2); m.get("C3", g.C3); m.get("C4", g.C4);
-  m.get("K1", g.K1); m.get("K2", g.K2); m.get("K3", g.K3); m.get("K4", g.K4);
-  m.get("b1", g.b1);
-  m.get("m", g.m);
-  m.get("n", g.n);
+  const bool q = m.present();  // an absent section is reported once, not key by key
+  m.get("C1", g.C1, q); m.get("C2", g.C2, q); m.get("C3", g.C3, q); m.get("C4", g.C4, q);
+  m.get("K1", g.K1, q); m.get("K2", g.K2, q); m.get("K3", g.K3, q); m.get("K4", g.K4, q);
+  m.get("b1", g.b1, q);
+  m.get("m", g.m, q);
+  m.get("n", g.n, q);
   std::string s = std::string(controllers::to_string(g.aux_sign));
   if (m.get_choice("aux_sign", s, {"error", "self"})) g.aux_sign = controllers::parse_aux_sign(s, "aux_sign");
   m.get("guard_eps", g.guard_eps);
@@ -121,9 +146,10 @@ void read_gains(YamlMap m, ClosedLoopParams& p) {
 }
 
 void read_fdo(YamlMap m, controllers::FdoParams& p) {
-  m.get("A1", p.A1);
-  m.get("A2", p.A2);
-  m.get("k", p.k);
+  const bool q = m.present();
+  m.get("A1", p.A1, q);
+  m.get("A2", p.A2, q);
+  m.get("k", p.k, q);
   m.get("sqrt_in_dhat", p.sqrt_in_dhat);
 }
 
@@ -137,8 +163,9 @@ void read_ccfntsm(YamlMap m, controllers::CcfntsmParams& p) {
 }
 
 void read_initial(YamlMap m, controllers::InitialState& p) {
-  m.get("x1", p.x1);
-  m.get("x2", p.x2);
+  const bool q = m.present();
+  m.get("x1", p.x1, q);
+  m.get("x2", p.x2, q);
   m.get("lambda1", p.lambda1);
   m.get("lambda2", p.lambda2);
   Vec3d xh;
@@ -146,9 +173,10 @@ void read_initial(YamlMap m, controllers::InitialState& p) {
   m.get("dhat", p.dhat);
 }
 
-void read_integrator(YamlMap m, model::IntegratorParams& p) {
+void read_integrator(YamlReader& r, YamlMap m, model::IntegratorParams& p) {
   std::string k = std::string(model::to_string(p.kind));
   if (m.get_choice("kind", k, {"dopri5", "rk4"})) p.kind = model::parse_integrator_kind(k, "kind");
+  check_kind_keys(r, m, "simulation.integrator", k);
   m.get("rtol", p.rtol);
   m.get("atol", p.atol);
   m.get("dt", p.dt);
@@ -158,11 +186,11 @@ void read_integrator(YamlMap m, model::IntegratorParams& p) {
   if (m.get_choice("error_norm", norm, {"rms", "max"})) p.rms_norm = norm == "rms";
 }
 
-void read_simulation(YamlMap m, controllers::SimulationParams& s, controllers::SampledParams& sp) {
+void read_simulation(YamlReader& r, YamlMap m, controllers::SimulationParams& s, controllers::SampledParams& sp) {
   m.get("t0", s.t0);
   m.get("horizon", s.horizon);
   m.get("output_dt", s.output_dt);
-  read_integrator(m.map("integrator"), s.integrator);
+  read_integrator(r, m.map("integrator"), s.integrator);
   auto smp = m.map("sampled");
   smp.get("enabled", sp.enabled);
   smp.get("rate_hz", sp.rate_hz);
@@ -186,7 +214,7 @@ void read_fig3(YamlReader& r, YamlMap m, controllers::ScalarExampleParams& p) {
   m.get("B", p.B);
   m.get("horizon", p.horizon);
   m.get("output_dt", p.output_dt);
-  read_integrator(m.map("integrator"), p.integrator);
+  read_integrator(r, m.map("integrator"), p.integrator);
 }
 
 }  // namespace
@@ -272,6 +300,56 @@ void check_resources(const Config& c, Problems& ps) {
   }
 }
 
+// Lists in c.defaults_applied every key of the schema (configs/schema.cc) that the file leaves
+// out and that has a default: the numerical settings, and the optional parts of what is
+// certified (e.g. λ(0) = 0). Sections that are absent and required are errors, not defaults.
+void record_defaults(Config& c, const YAML::Node& root) {
+  auto at = [&](const std::string& path) {
+    YAML::Node n = root;  // rebound with reset() (operator= would assign into the document)
+    std::size_t b = 0;
+    while (b <= path.size()) {
+      if (!n.IsDefined() || !n.IsMap()) return YAML::Node();
+      const std::size_t e = std::min(path.find('.', b), path.size());
+      const YAML::Node& cn = n;
+      const YAML::Node next = cn[path.substr(b, e - b)];
+      if (!next.IsDefined()) return YAML::Node();
+      n.reset(next);
+      b = e + 1;
+    }
+    return n;
+  };
+  const bool ccf = std::any_of(c.runs.begin(), c.runs.end(), [](const RunSpec& r) { return r.controller == controllers::ControllerKind::kCcfntsm; });
+  for (const SectionDoc& sd : schema()) {
+    if (sd.path.find("[]") != std::string::npos || sd.keys.empty()) continue;
+    const bool attitude_only = sd.path != "simulation" && sd.path.rfind("simulation.", 0) != 0 && sd.path != "metrics";
+    if (c.fig3 && attitude_only) continue;
+    const YAML::Node n = at(sd.path);
+    const bool present = n.IsDefined() && n.IsMap();
+    if (!present && (sd.presence.rfind("required", 0) == 0 || sd.path == "observer")) continue;
+    if (sd.path == "ccfntsm" && !ccf) continue;
+    std::vector<const KeyDoc*> keys;
+    for (const KeyDoc& k : sd.keys) keys.push_back(&k);
+    std::string kind;
+    if (!sd.kinds.empty()) {
+      kind = present && n["kind"].IsDefined() && n["kind"].IsScalar() ? n["kind"].as<std::string>() : sd.keys.front().def;
+      for (const KindDoc& kd : sd.kinds)
+        if (kd.name == kind)
+          for (const KeyDoc& k : kd.keys) keys.push_back(&k);
+    }
+    for (const KeyDoc* k : keys) {
+      if (k->def == "required" || k->def == "none" || (present && n[k->key].IsDefined())) continue;
+      // sub-sections are listed on their own (controller.command_filter, simulation.integrator, ...)
+      if (k->rule.rfind("see ", 0) == 0 || k->rule.front() == '{') continue;
+      c.defaults_applied.push_back(sd.path + "." + k->key + " = " + k->def);
+    }
+  }
+  const YAML::Node runs = root["runs"];
+  for (std::size_t i = 0; runs.IsSequence() && i < runs.size(); ++i)
+    if (!runs[i]["dhat"].IsDefined())
+      c.defaults_applied.push_back(index_field("runs", static_cast<int>(i)) + ".dhat = " +
+                                   std::string(controllers::to_string(c.runs[i].dhat)));
+}
+
 }  // namespace
 
 Config parse_config(const std::string& text, const std::string& source) {
@@ -287,14 +365,16 @@ Config parse_config(const std::string& text, const std::string& source) {
     if (root.get("name", c.name, true)) check_name(r, c.name);
     root.get("title", c.title);
     root.allow("description");
+    const bool attitude = !root.has("fig3");  // a Fig.-3 file does not use the attitude sections
     read_plant(root.map("plant", true), c.loop.plant);
     read_reference(r, root.map("reference"), c.loop.reference);
-    read_disturbance(r, root.map("disturbance"), c.loop.disturbance);
-    read_gains(root.map("controller"), c.loop);
+    const bool torque = read_disturbance(r, root.map("disturbance", attitude), c.loop.disturbance);
+    read_gains(root.map("controller", attitude), c.loop);
+    const bool has_observer = root.has("observer");
     read_fdo(root.map("observer"), c.loop.fdo);
     read_ccfntsm(root.map("ccfntsm"), c.loop.ccfntsm);
-    read_initial(root.map("initial"), c.loop.initial);
-    read_simulation(root.map("simulation"), c.simulation, c.loop.sampled);
+    read_initial(root.map("initial", attitude), c.loop.initial);
+    read_simulation(r, root.map("simulation"), c.simulation, c.loop.sampled);
     {
       auto m = root.map("metrics");
       m.get("settle_band", c.metrics.settle_band);
@@ -318,7 +398,7 @@ Config parse_config(const std::string& text, const std::string& source) {
       rm.get("label", rs.label);
       if (rm.has("integrator")) {
         model::IntegratorParams ip = c.simulation.integrator;
-        read_integrator(rm.map("integrator"), ip);
+        read_integrator(r, rm.map("integrator"), ip);
         rs.integrator = ip;
       }
       for (std::size_t k = 0; k < c.runs.size(); ++k)
@@ -328,6 +408,25 @@ Config parse_config(const std::string& text, const std::string& source) {
       c.runs.push_back(rs);
       run_ok.push_back(ok);
     }
+    for (std::size_t i = 0; i < c.runs.size(); ++i) {
+      const RunSpec& rs = c.runs[i];
+      if (!run_ok[i]) continue;
+      const std::string pre = index_field("runs", static_cast<int>(i));
+      // the FDO (30)-(31) is used by every observer run except ccfntsm (its own super-twisting observer)
+      if (rs.dhat == controllers::DisturbanceEstimate::kObserver && rs.controller != controllers::ControllerKind::kCcfntsm &&
+          !has_observer && attitude)
+        r.add(Problem{"observer", "",
+                      "required key is missing: " + pre + " (" + std::string(controllers::to_string(rs.controller)) +
+                          ", dhat: observer) uses the FDO (30)-(31), whose gains A1, A2, k must be in the file"});
+      const model::IntegratorParams& ip = rs.integrator ? *rs.integrator : c.simulation.integrator;
+      if (rs.controller == controllers::ControllerKind::kCcfntsm && ip.kind == model::IntegratorKind::kDopri5 && attitude)
+        r.add(Problem{rs.integrator ? join_field(pre, "integrator.kind") : join_field(pre, "controller"), rs.integrator ? "dopri5" : "ccfntsm",
+                      "a ccfntsm run cannot use the adaptive dopri5 integrator: its super-twisting observer's sign() "
+                      "chatters, so an error-controlled method needs vanishing steps and runs into max_steps; fix: " +
+                          pre + ".integrator: {kind: rk4, dt: 1e-5}"});
+    }
+    if (torque && c.loop.plant.J.allFinite() && (c.loop.plant.J.array() > 0).all())
+      torque_to_acceleration(c.loop.disturbance, c.loop.plant.J);
     if (runs_node.IsDefined() && runs_node.IsSequence() && runs.empty())
       r.add(runs_node, "runs", "[]", "must list at least one run");
     if (root.has("fig3")) {
@@ -345,7 +444,7 @@ Config parse_config(const std::string& text, const std::string& source) {
       }
     }
     c.worst_case = root.raw("worst_case");
-    c.margins = root.raw("margins");  // parsed by the margins command (apps/margins_config.cc)
+    c.margins = root.raw("margins");  // read (and validated) by read_margins (configs/margins_section.h)
     c.motors = root.raw("motors");
     root.allow("report");
     root.finish();
@@ -388,6 +487,21 @@ Config parse_config(const std::string& text, const std::string& source) {
   if (c.fig3)
     for (Problem& p : c.fig3->validate("fig3")) add_unique(std::move(p));
   check_resources(c, ps);
+  // every section is validated by every command, also the ones this command does not use
+  if (c.worst_case.IsDefined() && !c.worst_case.IsNull()) {
+    try {
+      (void)read_worst_case(c);
+    } catch (const InputError& e) {
+      for (const Problem& p : e.problems()) r.add(p);
+    }
+  }
+  if (((c.margins.IsDefined() && !c.margins.IsNull()) || (c.motors.IsDefined() && !c.motors.IsNull()))) {
+    try {
+      (void)read_margins(c);
+    } catch (const InputError& e) {
+      for (const Problem& p : e.problems()) r.add(p);
+    }
+  }
   r.locate(ps);
   for (Problem& p : ps) {
     const bool shadowed = std::any_of(schema.begin(), schema.end(), [&](const Problem& q) {
@@ -397,6 +511,8 @@ Config parse_config(const std::string& text, const std::string& source) {
   }
   r.locate(r.problems());
   throw_if_any(r.problems());
+  record_defaults(c, YAML::Load(text));
+  if (!c.fig3) c.warnings = plausibility_warnings(c);
   c.loop.controller = c.runs.front().controller;
   c.loop.dhat = c.runs.front().dhat;
   return c;

@@ -3,6 +3,7 @@
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <fstream>
 #include <sstream>
 
@@ -25,6 +26,14 @@ const std::string kMinimal =
     "name: t\n"
     "plant: {J: [0.004, 0.004, 0.006], u_max: 0.5}\n"
     "runs: [{controller: fdoacm}]\n";
+
+// kMinimal plus every section that is certified (no defaults for those): a file that loads.
+const std::string kSections =
+    "disturbance: {kind: zero}\n"
+    "controller: {C1: 3.75, C2: 1, C3: 15, C4: 1, K1: 5, K2: 1, K3: 2, K4: 0.1, b1: 0.05, m: 99, n: 103}\n"
+    "observer: {A1: 100, A2: 300, k: 100}\n"
+    "initial: {x1: [0, 0, 0.3], x2: 0}\n";
+const std::string kComplete = kMinimal + kSections;
 
 // The problems of parsing `text` (empty when it parses).
 Problems problems_of(const std::string& text) {
@@ -56,7 +65,7 @@ TEST(Config, ShippedConfigsLoad) {
 }
 
 TEST(Config, MinimalLoads) {
-  const Config c = parse_config(kMinimal, "t.yaml");
+  const Config c = parse_config(kComplete, "t.yaml");
   EXPECT_EQ(c.name, "t");
   ASSERT_EQ(c.runs.size(), 1u);
   EXPECT_EQ(c.sha256.size(), 64u);
@@ -235,6 +244,110 @@ TEST(Config, SameBytesSameHash) {
   const std::string text = slurp(std::string(QUADCERT_SOURCE_DIR) + "/configs/paper_s2.yaml");
   EXPECT_EQ(parse_config(text, "a").sha256, parse_config(text, "b").sha256);
   EXPECT_NE(parse_config(text, "a").sha256, parse_config(text + "\n", "a").sha256);
+}
+
+}  // namespace
+}  // namespace quadcert::config
+
+namespace quadcert::config {
+namespace {
+
+// Issue 9: no silent defaults for what is certified. Each of these sections, left out of an
+// otherwise complete file, is refused by name.
+TEST(Config, CertifiedSectionsAreRequired) {
+  for (const char* section : {"disturbance", "controller", "initial"}) {
+    std::string text = kComplete;
+    const std::size_t at = text.find("\n" + std::string(section) + ":") + 1;
+    text.erase(at, text.find('\n', at) + 1 - at);
+    EXPECT_THAT(all_of(problems_of(text)), HasSubstr(std::string(section) + ": required key is missing")) << section;
+  }
+  // a gain left out of controller: is named, not taken from the paper
+  std::string text = kComplete;
+  text.replace(text.find("K4: 0.1, "), 9, "");
+  EXPECT_THAT(all_of(problems_of(text)), HasSubstr("controller.K4: required key is missing"));
+}
+
+TEST(Config, ObserverRequiredOnlyWhenARunUsesTheFdo) {
+  std::string text = kComplete;
+  text.erase(text.find("observer:"), text.find('\n', text.find("observer:")) + 1 - text.find("observer:"));
+  EXPECT_THAT(all_of(problems_of(text)), HasSubstr("observer: required key is missing: runs[0] (fdoacm, dhat: observer)"));
+  text.replace(text.find("{controller: fdoacm}"), 20, "{controller: facm, dhat: zero}");
+  EXPECT_TRUE(problems_of(text).empty()) << all_of(problems_of(text));
+}
+
+TEST(Config, DefaultsAppliedAreListed) {
+  const Config c = parse_config(kComplete, "t.yaml");
+  auto has = [&](const std::string& d) { return std::find(c.defaults_applied.begin(), c.defaults_applied.end(), d) != c.defaults_applied.end(); };
+  EXPECT_TRUE(has("simulation.horizon = 10")) << ::testing::PrintToString(c.defaults_applied);
+  EXPECT_TRUE(has("simulation.integrator.rtol = 1e-8"));
+  EXPECT_TRUE(has("initial.lambda1 = [0, 0, 0]"));
+  EXPECT_TRUE(has("runs[0].dhat = observer"));
+  // the schema's default strings are the structs' defaults
+  EXPECT_DOUBLE_EQ(c.simulation.horizon, 10.0);
+  EXPECT_DOUBLE_EQ(c.simulation.integrator.rtol, 1e-8);
+  EXPECT_DOUBLE_EQ(c.metrics.settle_band, 0.01);
+  // a key given in the file is not a default
+  const Config s2 = load_config(std::string(QUADCERT_SOURCE_DIR) + "/configs/paper_s2.yaml");
+  for (const std::string& d : s2.defaults_applied) EXPECT_THAT(d, ::testing::Not(HasSubstr("simulation.horizon"))) << d;
+}
+
+// Issue 9: keys of another kind were silently unused (φd ≡ 0, d ≡ 0).
+TEST(Config, KeysOfAnotherKindAreRefused) {
+  std::string s = all_of(problems_of(kMinimal + kSections +
+                                     "reference: {channels: [{kind: smooth_step, amplitude: 0.3, start: 0.5}, "
+                                     "{kind: constant, offset: 0}, {kind: constant, offset: 0}]}\n"));
+  EXPECT_THAT(s, HasSubstr("reference.channels[0].amplitude = 0.3: is a key of kind sinusoid, not of kind smooth_step "
+                           "(kind smooth_step accepts: kind, from, to, start, duration)"));
+  std::string text = kComplete;
+  text.replace(text.find("disturbance: {kind: zero}"), 25, "disturbance: {kind: sines, constant: [1, 2, 3]}");
+  s = all_of(problems_of(text));
+  EXPECT_THAT(s, HasSubstr("disturbance.constant = a list of 3: is a key of kind constant, not of kind sines"));
+  EXPECT_THAT(s, HasSubstr("sine_offset, sines)"));
+  s = all_of(problems_of(kComplete + "simulation: {integrator: {kind: rk4, dt: 1.0e-4, rtol: 1.0e-6}}\n"));
+  EXPECT_THAT(s, HasSubstr("simulation.integrator.rtol = 1.0e-6: is a key of kind dopri5, not of kind rk4"));
+  // keys shared by every kind stay allowed
+  EXPECT_TRUE(problems_of(kComplete + "simulation: {integrator: {kind: rk4, dt: 1.0e-4, max_steps: 1000000}}\n").empty());
+}
+
+// Issue 9: every command validates every section, also those it does not use.
+TEST(Config, WorstCaseAndMarginsSectionsAreValidatedAtLoad) {
+  EXPECT_THAT(all_of(problems_of(kComplete + "worst_case: {tol: -1}\n")), HasSubstr("worst_case.tol"));
+  EXPECT_THAT(all_of(problems_of(kComplete + "margins: {scan_ponts: 3}\n")), HasSubstr("margins.scan_ponts: unknown key"));
+  EXPECT_THAT(all_of(problems_of(kComplete + "motors: {mixer: hexa}\n")), HasSubstr("motors.mixer"));
+}
+
+// Issue 9: the CCFNTSM observer chatters; dopri5 would run ~60 s into max_steps.
+TEST(Config, CcfntsmWithAdaptiveIntegratorIsRefusedWithTheFix) {
+  const std::string text = kComplete + "ccfntsm: {}\n";
+  std::string t = text;
+  t.replace(t.find("runs: [{controller: fdoacm}]"), 28, "runs: [{controller: ccfntsm}]");
+  const std::string s = all_of(problems_of(t));
+  EXPECT_THAT(s, HasSubstr("runs[0].controller = ccfntsm: a ccfntsm run cannot use the adaptive dopri5 integrator"));
+  EXPECT_THAT(s, HasSubstr("fix: runs[0].integrator: {kind: rk4, dt: 1e-5}"));
+  t.replace(t.find("runs: [{controller: ccfntsm}]"), 29, "runs: [{controller: ccfntsm, integrator: {kind: rk4, dt: 1.0e-5}}]");
+  EXPECT_TRUE(problems_of(t).empty()) << all_of(problems_of(t));
+}
+
+// disturbance.units: torque gives d in N·m; the loader stores d = J⁻¹ τ_d (rad/s², MODEL.md §2).
+TEST(Config, DisturbanceGivenAsTorqueIsDividedByJ) {
+  std::string text = kComplete;
+  text.replace(text.find("disturbance: {kind: zero}"), 25,
+               "disturbance: {kind: constant, units: torque, constant: [0.002, 0.004, 0.003], "
+               "steps: [{time: 1, height: [0.004, 0, 0]}]}");
+  const Config c = parse_config(text, "t.yaml");  // J = [0.004, 0.004, 0.006]
+  EXPECT_NEAR(c.loop.disturbance.constant[0], 0.5, 1e-15);
+  EXPECT_NEAR(c.loop.disturbance.constant[1], 1.0, 1e-15);
+  EXPECT_NEAR(c.loop.disturbance.constant[2], 0.5, 1e-15);
+  EXPECT_NEAR(c.loop.disturbance.steps.at(0).height[0], 1.0, 1e-15);
+  text.replace(text.find("units: torque"), 13, "units: acceleration");
+  EXPECT_DOUBLE_EQ(parse_config(text, "t.yaml").loop.disturbance.constant[0], 0.002);
+  std::string sines = kComplete;
+  sines.replace(sines.find("disturbance: {kind: zero}"), 25,
+                "disturbance: {kind: sines, units: torque, sine_offset: 0.006, sines: [{channel: r, amplitude: 0.003, omega: 1}]}");
+  const Config cs = parse_config(sines, "t.yaml");
+  EXPECT_NEAR(cs.loop.disturbance.sine_offset[0], 1.5, 1e-15);
+  EXPECT_NEAR(cs.loop.disturbance.sine_offset[2], 1.0, 1e-15);
+  EXPECT_NEAR(cs.loop.disturbance.sines.at(0).amplitude, 0.5, 1e-15);
 }
 
 }  // namespace

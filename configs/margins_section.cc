@@ -1,4 +1,4 @@
-#include "apps/margins_config.h"
+#include "configs/margins_section.h"
 
 #include "model/validate.h"
 

@@ -1,0 +1,222 @@
+#include "configs/schema.h"
+
+#include <cassert>
+#include <sstream>
+
+#include "model/validate.h"
+
+namespace quadcert::config {
+namespace {
+
+std::vector<SectionDoc> build() {
+  const std::string pos = "finite, > 0";
+  const std::string fin = "finite";
+  const std::string v3 = " (a list of 3 numbers [p, q, r], or one number for all three)";
+  std::vector<SectionDoc> s;
+  s.push_back({"plant", "the rigid body and its torque limits (MODEL.md §2)", "required",
+               {{"J", "kg·m²", "J = diag(Jx, Jy, Jz), G = J⁻¹ (2)", "required", pos + ", triangle inequality" + v3,
+                 "principal moments of inertia"},
+                {"u_max", "N·m", "u_j,max (9)", "required", pos + v3, "torque limits of the saturation"},
+                {"cos_theta_min", "1", "", "1e-6", "in (0, 1)", "stop the run when |cos θ| falls below this (A(x1) singular)"}},
+               {}});
+  s.push_back({"reference", "the desired attitude x1d = [φd, θd, ψd] (Section 4)", "optional (default: the paper's reference)",
+               {{"scale", "1", "", "1", fin, "factor on sinusoid amplitudes and step heights"},
+                {"channels", "", "", "the paper's", "exactly 3 mappings (φd, θd, ψd)", "one mapping per channel, see reference.channels[]"}},
+               {}});
+  s.push_back({"reference.channels[]", "one channel of the reference", "3 entries when `channels` is given",
+               {{"kind", "", "", "required", "sinusoid | constant | smooth_step", "the shape of the channel"}},
+               {{"sinusoid", "a sin(ω t + φ) + c",
+                 {{"amplitude", "rad", "a", "0", fin, "amplitude"},
+                  {"omega", "rad/s", "ω", "0", fin, "angular frequency"},
+                  {"phase", "rad", "φ", "0", fin, "phase"},
+                  {"offset", "rad", "c", "0", fin, "offset"}}},
+                {"constant", "the value `offset`", {{"offset", "rad", "c", "0", fin, "the constant value"}}},
+                {"smooth_step", "from v0 to v1 over [t0, t0 + T] (quintic, C²)",
+                 {{"from", "rad", "v0", "0", fin, "value before the step"},
+                  {"to", "rad", "v1", "0", fin, "value after the step"},
+                  {"start", "s", "t0", "0", fin, "start of the ramp"},
+                  {"duration", "s", "T", "1", pos, "ramp duration"}}}}});
+  s.push_back({"disturbance", "the lumped disturbance d(t) of (2), per unit inertia unless `units: torque`", "required",
+               {{"kind", "", "", "required", "zero | constant | table1 | knots | sines", "the family of d(t)"},
+                {"units", "", "", "acceleration", "acceleration | torque",
+                 "acceleration: values in rad/s² (MODEL.md); torque: values in N·m, converted with J⁻¹ at load"},
+                {"scale", "1", "", "1", fin, "factor on the whole disturbance"},
+                {"steps", "", "", "none", "list of {time, height}", "steps added to any kind (see disturbance.steps[])"}},
+               {{"zero", "d ≡ 0", {}},
+                {"constant", "d ≡ constant", {{"constant", "rad/s² (N·m with units: torque)", "d", "[0, 0, 0]", fin + v3, "the value"}}},
+                {"table1", "Table 1 of the paper", {{"table1_sign", "1", "", "-1", "-1 or +1", "sign of the operator lost in d_p, d_r (MODEL.md §7)"}}},
+                {"knots", "piecewise linear through knots, held beyond the ends",
+                 {{"knot_times", "s", "t_i", "required", "strictly increasing", "knot times"},
+                  {"knot_values", "rad/s² (N·m with units: torque)", "d(t_i)", "required", "one [d_p, d_q, d_r] row per knot time", "knot values"}}},
+                {"sines", "offset + Σ a sin(ω t + φ) per channel",
+                 {{"sine_offset", "rad/s² (N·m with units: torque)", "", "[0, 0, 0]", fin + v3, "constant offset"},
+                  {"sines", "", "", "required", "list of {channel, amplitude, omega, phase}", "the terms (see disturbance.sines[])"}}}}});
+  s.push_back({"disturbance.sines[]", "one sine term (kind sines)", "one entry per term",
+               {{"channel", "", "", "required", "p | q | r", "the channel"},
+                {"amplitude", "rad/s² (N·m with units: torque)", "", "required", fin, "amplitude"},
+                {"omega", "rad/s", "", "required", fin, "angular frequency"},
+                {"phase", "rad", "", "0", fin, "phase"}},
+               {}});
+  s.push_back({"disturbance.steps[]", "one step added to d", "optional",
+               {{"time", "s", "", "required", fin, "time of the step"},
+                {"height", "rad/s² (N·m with units: torque)", "", "required", fin + v3, "jump d(t+) − d(t−)"}},
+               {}});
+  s.push_back({"controller", "the gains of the NDI + anti-saturation law (12)–(16), diagonal [p, q, r]", "required",
+               {{"C1", "1/s", "C1 (12)", "required", pos + v3, "gain on e1"},
+                {"C2", "1/s", "C2 (12)", "required", pos + v3, "gain on |λ1|^α"},
+                {"C3", "1/s", "C3 (14)", "required", pos + v3, "gain on e2"},
+                {"C4", "1/s", "C4 (14)", "required", pos + v3, "gain on |λ2|^α"},
+                {"K1", "1/s", "K1 (13)", "required", pos + v3, "auxiliary system 1"},
+                {"K2", "1/s", "K2 (13)", "required", pos + v3, "auxiliary system 1"},
+                {"K3", "1/s", "K3 (15)", "required", pos + v3, "auxiliary system 2"},
+                {"K4", "1/s", "K4 (15)", "required", pos + v3, "auxiliary system 2"},
+                {"b1", "1", "b1 (13)", "required", pos + v3, "saturation coupling"},
+                {"m", "1", "α = m/n", "required", "odd whole numbers, 0 < m < n", "numerator of the exponent α"},
+                {"n", "1", "α = m/n", "required", "odd whole number", "denominator of the exponent α"},
+                {"aux_sign", "", "", "error", "error | self", "|λ|^α sign(e) as printed in (12)–(13), or sig^α(λ)"},
+                {"guard_eps", "rad", "ε", "1e-9", pos, "guard of d/de |e|^α at max(|e|, ε)"},
+                {"command_filter", "", "", "disabled", "{enabled, omega, zeta}", "2nd-order filter for x2d (see controller.command_filter)"}},
+               {}});
+  s.push_back({"controller.command_filter", "second-order command filter for x2d", "optional",
+               {{"enabled", "", "", "false", "true | false", "use the filter"},
+                {"omega", "rad/s", "ω_n", "100", pos, "natural frequency"},
+                {"zeta", "1", "ζ", "0.9", pos, "damping ratio"}},
+               {}});
+  s.push_back({"observer", "the finite-time disturbance observer FDO (30)–(31)",
+               "required when a run uses controller fdoacm with dhat: observer",
+               {{"A1", "1/s", "A1 (30)", "required", pos + v3, "observer gain"},
+                {"A2", "1/s²", "A2 (31)", "required", pos + v3, "observer gain"},
+                {"k", "1", "k (31)", "required", pos + v3, "observer gain"},
+                {"sqrt_in_dhat", "", "", "false", "true | false", "(31) as printed, or with the square root"}},
+               {}});
+  s.push_back({"ccfntsm", "the CCFNTSM baseline of [46] (MODEL.md §6)", "optional (used by ccfntsm runs)",
+               {{"beta1", "1", "β1", "[1, 1, 1]", pos + v3, "sliding surface"},
+                {"beta2", "1", "β2", "[0.15, 0.15, 0.15]", pos + v3, "sliding surface"},
+                {"gamma1", "1", "γ1", "[2, 2, 2]", "γ1 > γ2", "exponent"},
+                {"gamma2", "1", "γ2", "[1.5, 1.5, 1.5]", "1 < γ2 < 2", "exponent"},
+                {"k1", "1", "k1", "[12, 12, 12]", pos + v3, "reaching law"},
+                {"k2", "1", "k2", "[6, 6, 6]", pos + v3, "reaching law"},
+                {"rho", "1", "ρ", "0.5", "0 < ρ < 1", "reaching-law exponent"},
+                {"l1", "1", "l1", "1.5", pos, "super-twisting constant"},
+                {"l2", "1", "l2", "1.1", pos, "super-twisting constant"},
+                {"L", "rad/s³", "L", "[400, 400, 400]", pos + v3, "bound on |ḋ| used by the observer"}},
+               {}});
+  s.push_back({"initial", "the initial state (MODEL.md §3)", "required",
+               {{"x1", "rad", "Θ(0) = [φ, θ, ψ]", "required", fin + ", |θ| < π/2" + v3, "initial attitude"},
+                {"x2", "rad/s", "Ω(0)", "required", fin + v3, "initial body rates"},
+                {"lambda1", "rad", "λ1(0)", "[0, 0, 0]", fin + v3, "auxiliary state 1"},
+                {"lambda2", "rad/s", "λ2(0)", "[0, 0, 0]", fin + v3, "auxiliary state 2"},
+                {"xhat2", "rad/s", "x̂2(0)", "x2", fin + v3, "observer state"},
+                {"dhat", "rad/s²", "d̂(0)", "[0, 0, 0]", fin + v3, "observer estimate"}},
+               {}});
+  s.push_back({"simulation", "horizon, output grid, integrator", "optional (numerical settings)",
+               {{"t0", "s", "", "0", fin, "start time"},
+                {"horizon", "s", "", "10", pos, "length of every run"},
+                {"output_dt", "s", "", "0.001", pos, "output grid of trajectory.csv"},
+                {"integrator", "", "", "dopri5", "see simulation.integrator", "the integrator of every run"},
+                {"sampled", "", "", "disabled", "{enabled, rate_hz}", "sampled-data control with zero-order hold"}},
+               {}});
+  s.push_back({"simulation.integrator", "the ODE integrator (also runs[].integrator, which starts from this one)", "optional",
+               {{"kind", "", "", "dopri5", "dopri5 | rk4", "the method"},
+                {"dt", "s", "", "1e-4", pos, "rk4: the fixed step; dopri5: the first trial step"},
+                {"max_steps", "1", "", "20000000", "whole number > 0, ≥ horizon/step", "guard against stiffness/chattering"}},
+               {{"dopri5", "Dormand–Prince 5(4), error-controlled",
+                 {{"rtol", "1", "", "1e-8", pos, "relative tolerance"},
+                  {"atol", "state units", "", "1e-10", pos, "absolute tolerance"},
+                  {"max_step", "s", "", "0 (no limit)", "≥ 0", "largest step"},
+                  {"error_norm", "", "", "rms", "rms | max", "norm of the scaled error estimate"}}},
+                {"rk4", "classical Runge–Kutta, fixed step dt (required for ccfntsm runs)", {}}}});
+  s.push_back({"simulation.sampled", "sampled-data control (zero-order hold)", "optional",
+               {{"enabled", "", "", "false", "true | false", "hold the control between samples"},
+                {"rate_hz", "Hz", "", "1000", pos + ", horizon·rate ≤ 1e7", "sampling rate"}},
+               {}});
+  s.push_back({"metrics", "how runs are scored", "optional (numerical settings)",
+               {{"settle_band", "rad", "", "0.01", pos, "a channel has settled once |x1 − x1d| stays below this"},
+                {"observer_after", "s", "", "1", "≥ 0", "observer errors are measured from this time on"}},
+               {}});
+  s.push_back({"runs[]", "the loops simulated (each controller at most once)", "required, at least one",
+               {{"controller", "", "", "required", "ndi | facm | fdoacm | ccfntsm", "the control law"},
+                {"dhat", "", "", "observer (fdoacm, ccfntsm), known (ndi, facm)", "known | zero | observer", "the disturbance estimate used"},
+                {"label", "", "", "the controller's name", "", "name in plots and tables"},
+                {"integrator", "", "", "simulation.integrator", "see simulation.integrator", "this run's own integrator"}},
+               {}});
+  s.push_back({"certify", "settings of `quadcert certify` (configs/paper_s2.yaml shows every key)", "optional", {}, {}});
+  s.push_back({"worst_case", "settings of `quadcert worst-case` (configs/paper_s2.yaml, docs/worst_case.md)", "optional", {}, {}});
+  s.push_back({"margins", "settings of `quadcert margins`", "optional", {}, {}});
+  s.push_back({"motors", "rotor layout for the attainable moment set (configs/airframes/)", "optional", {}, {}});
+  s.push_back({"fig3", "the Fig. 3 scalar observer comparison (configs/paper_fig3.yaml)", "optional", {}, {}});
+  return s;
+}
+
+std::string cell(const std::string& v) { return v.empty() ? "–" : v; }
+
+}  // namespace
+
+const std::vector<SectionDoc>& schema() {
+  static const std::vector<SectionDoc> s = build();
+  return s;
+}
+
+const SectionDoc& section_doc(const std::string& path) {
+  for (const SectionDoc& d : schema())
+    if (d.path == path) return d;
+  assert(false && "section missing from the schema");
+  return schema().front();
+}
+
+void check_kind_keys(YamlReader& r, YamlMap& m, const std::string& section, const std::string& kind) {
+  if (!m.present()) return;
+  const SectionDoc& s = section_doc(section);
+  const KindDoc* mine = nullptr;
+  for (const KindDoc& k : s.kinds)
+    if (k.name == kind) mine = &k;
+  if (!mine) return;  // an unknown kind is reported by the kind's own choice check
+  auto in = [](const std::vector<KeyDoc>& keys, const std::string& key) {
+    for (const KeyDoc& k : keys)
+      if (k.key == key) return true;
+    return false;
+  };
+  std::string accepts;
+  for (const KeyDoc& k : s.keys) accepts += (accepts.empty() ? "" : ", ") + k.key;
+  for (const KeyDoc& k : mine->keys) accepts += ", " + k.key;
+  for (const KindDoc& other : s.kinds) {
+    if (&other == mine) continue;
+    for (const KeyDoc& k : other.keys) {
+      if (in(s.keys, k.key) || in(mine->keys, k.key) || !m.has(k.key)) continue;
+      const YAML::Node n = m.raw(k.key);
+      r.add(n, join_field(m.path(), k.key), describe(n),
+            "is a key of kind " + other.name + ", not of kind " + kind + " (kind " + kind + " accepts: " + accepts + ")");
+    }
+  }
+}
+
+std::string config_markdown() {
+  std::ostringstream o;
+  o << "# The parameter file (generated)\n\n"
+       "<!-- Generated from configs/schema.cc by `quadcert schema --markdown`; do not edit by hand.\n"
+       "     tests/configs/schema_test.cc fails when this file and the schema disagree. -->\n\n"
+       "A parameter file is YAML. Every key below is checked: an unknown key, a key of another kind, a\n"
+       "missing required key or a value breaking its rule is refused (exit 2, every problem at once).\n"
+       "What is certified (plant, controller, observer, initial state, disturbance) has no defaults;\n"
+       "numerical settings do, and every default applied is listed in `Config::defaults_applied`.\n"
+       "`quadcert check CONFIG` validates a file; `quadcert init FILE` writes a starter file.\n"
+       "Top-level keys: `name` (required, 1–64 characters from A-Z a-z 0-9 _ - .), `title`, `description`, `report`.\n";
+  auto table = [&](const std::vector<KeyDoc>& keys) {
+    o << "\n| key | unit | paper symbol | default | rule | meaning |\n|---|---|---|---|---|---|\n";
+    for (const KeyDoc& k : keys)
+      o << "| `" << k.key << "` | " << cell(k.unit) << " | " << cell(k.symbol) << " | " << cell(k.def) << " | "
+        << cell(k.rule) << " | " << cell(k.doc) << " |\n";
+  };
+  for (const SectionDoc& s : schema()) {
+    o << "\n## `" << s.path << "`\n\n" << s.doc << ". Presence: " << s.presence << ".\n";
+    if (!s.keys.empty()) table(s.keys);
+    for (const KindDoc& k : s.kinds) {
+      o << "\n### kind `" << k.name << "`\n\n" << k.doc << ".";
+      if (k.keys.empty()) o << " No keys of its own.\n";
+      else { o << "\n"; table(k.keys); }
+    }
+  }
+  return o.str();
+}
+
+}  // namespace quadcert::config

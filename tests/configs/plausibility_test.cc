@@ -1,0 +1,59 @@
+// Plausibility warnings: the issue-9 airframe cases warn, the paper's scenarios do not.
+#include <gmock/gmock.h>
+#include <gtest/gtest.h>
+
+#include <numbers>
+
+#include "configs/config.h"
+#include "configs/plausibility.h"
+
+namespace quadcert::config {
+namespace {
+
+using ::testing::HasSubstr;
+
+std::string all_of(const Problems& ps) {
+  std::string s;
+  for (const Problem& p : ps) s += p.str() + "\n";
+  return s;
+}
+
+Config paper_s2() { return load_config(std::string(QUADCERT_SOURCE_DIR) + "/configs/paper_s2.yaml"); }
+
+TEST(Plausibility, PaperScenariosHaveNoWarnings) {
+  EXPECT_TRUE(paper_s2().warnings.empty()) << all_of(paper_s2().warnings);
+  const Config s1 = load_config(std::string(QUADCERT_SOURCE_DIR) + "/configs/paper_s1.yaml");
+  EXPECT_TRUE(s1.warnings.empty()) << all_of(s1.warnings);
+}
+
+TEST(Plausibility, InertiaAndLimitsOutsideRealMultirotors) {
+  Config c = paper_s2();
+  c.loop.plant.J = Vec3d(11, 11, 21);  // the issue's J = [11, 11, 21] kg·m² (peak |u|/u_max = 95,682)
+  c.loop.plant.u_max = Vec3d(0.5, 0.5, 1e-4);
+  const std::string s = all_of(plausibility_warnings(c));
+  EXPECT_THAT(s, HasSubstr("plant.J[0] = 11: outside 1e-05 … 1 kg·m²"));
+  EXPECT_THAT(s, HasSubstr("plant.J[2] = 21"));
+  EXPECT_THAT(s, HasSubstr("plant.u_max[2] = 1e-04: outside 0.001 … 50 N·m"));
+  EXPECT_THAT(s, ::testing::Not(HasSubstr("plant.u_max[0] = ")));
+}
+
+TEST(Plausibility, DisturbanceTorqueAboveTheLimit) {
+  Config c = paper_s2();  // Table 1: |d_p| reaches 8 rad/s² (6 + 2), J_x·8 = 0.032 N·m
+  c.loop.plant.u_max = Vec3d(0.03, 0.5, 0.5);
+  const std::string s = all_of(plausibility_warnings(c));
+  EXPECT_THAT(s, HasSubstr("disturbance (channel p) = J·max|d| = 0.0321"));
+  EXPECT_THAT(s, HasSubstr("exceeds plant.u_max[0] = 0.03 N·m: no controller can reject it"));
+  c.loop.plant.u_max = Vec3d(0.033, 0.5, 0.5);  // just above 0.004021·8 = 0.032168
+  EXPECT_TRUE(plausibility_warnings(c).empty()) << all_of(plausibility_warnings(c));
+}
+
+TEST(Plausibility, ReferenceNearTheEulerSingularity) {
+  Config c = paper_s2();  // θd = 0.32 sin(1.3t) + 0.5: max 0.82 rad, far from π/2
+  c.loop.reference.channel[1].offset = 1.0;  // max 1.32 > π/2 − 0.3 = 1.2708
+  const std::string s = all_of(plausibility_warnings(c));
+  EXPECT_THAT(s, HasSubstr("reference.channels[1] = max |θd| = 1.3199"));
+  EXPECT_THAT(s, HasSubstr("within 0.3 rad of the Euler singularity"));
+}
+
+}  // namespace
+}  // namespace quadcert::config

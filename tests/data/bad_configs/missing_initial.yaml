@@ -1,0 +1,5 @@
+name: bad
+plant: {J: [0.004, 0.004, 0.006], u_max: 0.5}
+controller: {C1: 3.75, C2: 1, C3: 15, C4: 1, K1: 5, K2: 1, K3: 2, K4: 0.1, b1: 0.05, m: 99, n: 103}
+disturbance: {kind: zero}
+runs: [{controller: ndi, dhat: known}]
