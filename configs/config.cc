@@ -321,8 +321,7 @@ void record_defaults(Config& c, const YAML::Node& root) {
   const bool ccf = std::any_of(c.runs.begin(), c.runs.end(), [](const RunSpec& r) { return r.controller == controllers::ControllerKind::kCcfntsm; });
   for (const SectionDoc& sd : schema()) {
     if (sd.path.find("[]") != std::string::npos || sd.keys.empty()) continue;
-    const bool attitude_only = sd.path != "simulation" && sd.path.rfind("simulation.", 0) != 0 && sd.path != "metrics";
-    if (c.fig3 && attitude_only) continue;
+    if (c.fig3) continue;  // a Fig.-3 file runs its own fig3: section (not in the schema)
     const YAML::Node n = at(sd.path);
     const bool present = n.IsDefined() && n.IsMap();
     if (!present && (sd.presence.rfind("required", 0) == 0 || sd.path == "observer")) continue;

@@ -34,7 +34,7 @@ TEST(Plausibility, InertiaAndLimitsOutsideRealMultirotors) {
   EXPECT_THAT(s, HasSubstr("plant.J[0] = 11: outside 1e-05 … 1 kg·m²"));
   EXPECT_THAT(s, HasSubstr("plant.J[2] = 21"));
   EXPECT_THAT(s, HasSubstr("plant.u_max[2] = 1e-04: outside 0.001 … 50 N·m"));
-  EXPECT_THAT(s, ::testing::Not(HasSubstr("plant.u_max[0] = ")));
+  for (const Problem& p : plausibility_warnings(c)) EXPECT_NE(p.field, "plant.u_max[0]") << p.str();  // 0.5 is plausible
 }
 
 TEST(Plausibility, DisturbanceTorqueAboveTheLimit) {
