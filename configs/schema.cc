@@ -17,24 +17,24 @@ std::vector<SectionDoc> build() {
                {{"J", "kg·m²", "J = diag(Jx, Jy, Jz), G = J⁻¹ (2)", "required", pos + ", triangle inequality" + v3,
                  "principal moments of inertia"},
                 {"u_max", "N·m", "u_j,max (9)", "required", pos + v3, "torque limits of the saturation"},
-                {"cos_theta_min", "1", "", "1e-6", "in (0, 1)", "stop the run when |cos θ| falls below this (A(x1) singular)"}},
+                {"cos_theta_min", "1", "", "1e-6", "in [1e-15, 0.5]", "stop the run when |cos θ| falls below this (A(x1) singular)"}},
                {}});
   s.push_back({"reference", "the desired attitude x1d = [φd, θd, ψd] (Section 4)", "optional (default: the paper's reference)",
-               {{"scale", "1", "", "1", fin, "factor on sinusoid amplitudes and step heights"},
+               {{"scale", "1", "", "1", "in [0, 1e3]", "factor on sinusoid amplitudes and step heights"},
                 {"channels", "", "", "the paper's", "exactly 3 mappings (φd, θd, ψd)", "one mapping per channel, see reference.channels[]"}},
                {}});
-  s.push_back({"reference.channels[]", "one channel of the reference", "3 entries when `channels` is given",
+  s.push_back({"reference.channels[]", "one channel of the reference; the pitch channel θd must stay below π/2 − 0.05 rad (Euler singularity)", "3 entries when `channels` is given",
                {{"kind", "", "", "required", "sinusoid | constant | smooth_step", "the shape of the channel"}},
                {{"sinusoid", "a sin(ω t + φ) + c",
                  {{"amplitude", "rad", "a", "0", fin, "amplitude"},
-                  {"omega", "rad/s", "ω", "0", fin, "angular frequency"},
+                  {"omega", "rad/s", "ω", "0", "in [0, 1e4]", "angular frequency"},
                   {"phase", "rad", "φ", "0", fin, "phase"},
                   {"offset", "rad", "c", "0", fin, "offset"}}},
                 {"constant", "the value `offset`", {{"offset", "rad", "c", "0", fin, "the constant value"}}},
                 {"smooth_step", "from v0 to v1 over [t0, t0 + T] (quintic, C²)",
                  {{"from", "rad", "v0", "0", fin, "value before the step"},
                   {"to", "rad", "v1", "0", fin, "value after the step"},
-                  {"start", "s", "t0", "0", fin, "start of the ramp"},
+                  {"start", "s", "t0", "0", "≥ 0", "start of the ramp"},
                   {"duration", "s", "T", "1", pos, "ramp duration"}}}}});
   s.push_back({"disturbance", "the lumped disturbance d(t) of (2), per unit inertia unless `units: torque`", "required",
                {{"kind", "", "", "required", "zero | constant | table1 | knots | sines", "the family of d(t)"},
@@ -110,20 +110,20 @@ std::vector<SectionDoc> build() {
                 {"dhat", "rad/s²", "d̂(0)", "[0, 0, 0]", fin + v3, "observer estimate"}},
                {}});
   s.push_back({"simulation", "horizon, output grid, integrator", "optional (numerical settings)",
-               {{"t0", "s", "", "0", fin, "start time"},
-                {"horizon", "s", "", "10", pos, "length of every run"},
-                {"output_dt", "s", "", "0.001", pos, "output grid of trajectory.csv"},
+               {{"t0", "s", "", "0", "in [0, 1e6]", "start time"},
+                {"horizon", "s", "", "10", "in [1e-6, 1e5]", "length of every run"},
+                {"output_dt", "s", "", "0.001", "in [0, 1e3], horizon/output_dt ≤ the row cap", "output grid of trajectory.csv"},
                 {"integrator", "", "", "dopri5", "see simulation.integrator", "the integrator of every run"},
                 {"sampled", "", "", "disabled", "{enabled, rate_hz}", "sampled-data control with zero-order hold"}},
                {}});
   s.push_back({"simulation.integrator", "the ODE integrator (also runs[].integrator, which starts from this one)", "optional",
                {{"kind", "", "", "dopri5", "dopri5 | rk4", "the method"},
-                {"dt", "s", "", "1e-4", pos, "rk4: the fixed step; dopri5: the first trial step"},
-                {"max_steps", "1", "", "20000000", "whole number > 0, ≥ horizon/step", "guard against stiffness/chattering"}},
+                {"dt", "s", "", "1e-4", "in [1e-9, 1]", "rk4: the fixed step; dopri5: the first trial step"},
+                {"max_steps", "1", "", "20000000", "whole number in [1, 2e9], ≥ horizon/step", "guard against stiffness/chattering"}},
                {{"dopri5", "Dormand–Prince 5(4), error-controlled",
-                 {{"rtol", "1", "", "1e-8", pos, "relative tolerance"},
-                  {"atol", "state units", "", "1e-10", pos, "absolute tolerance"},
-                  {"max_step", "s", "", "0 (no limit)", "≥ 0", "largest step"},
+                 {{"rtol", "1", "", "1e-8", "in [1e-14, 0.1]", "relative tolerance"},
+                  {"atol", "state units", "", "1e-10", "in [1e-16, 0.1]", "absolute tolerance"},
+                  {"max_step", "s", "", "0 (no limit)", "in [0, 1e3]", "largest step"},
                   {"error_norm", "", "", "rms", "rms | max", "norm of the scaled error estimate"}}},
                 {"rk4", "classical Runge–Kutta, fixed step dt (required for ccfntsm runs)", {}}}});
   s.push_back({"simulation.sampled", "sampled-data control (zero-order hold)", "optional",
@@ -148,7 +148,16 @@ std::vector<SectionDoc> build() {
   return s;
 }
 
-std::string cell(const std::string& v) { return v.empty() ? "–" : v; }
+// A Markdown table cell: "–" when empty, '|' escaped (choices are written "a | b").
+std::string cell(const std::string& v) {
+  if (v.empty()) return "–";
+  std::string out;
+  for (char ch : v) {
+    if (ch == '|') out += '\\';
+    out += ch;
+  }
+  return out;
+}
 
 }  // namespace
 
@@ -193,7 +202,7 @@ void check_kind_keys(YamlReader& r, YamlMap& m, const std::string& section, cons
 std::string config_markdown() {
   std::ostringstream o;
   o << "# The parameter file (generated)\n\n"
-       "<!-- Generated from configs/schema.cc by `quadcert schema --markdown`; do not edit by hand.\n"
+       "<!-- Generated from configs/schema.cc by `quadcert check --markdown > docs/CONFIG.md`; do not edit by hand.\n"
        "     tests/configs/schema_test.cc fails when this file and the schema disagree. -->\n\n"
        "A parameter file is YAML. Every key below is checked: an unknown key, a key of another kind, a\n"
        "missing required key or a value breaking its rule is refused (exit 2, every problem at once).\n"

@@ -259,16 +259,19 @@ TEST_F(Cli, NonFiniteStateExits3) {
   // a disturbance that overflows to infinity
   std::string t = s2_with("  kind: table1 ", "  kind: constant\n  constant: [1.0e308, 0, 0]\n ");
   t.replace(t.find("  scale: 1.0                          # factor on the whole"), 58, "  scale: 10.0 #");
+  t.erase(t.find("  table1_sign: -1"), t.find('\n', t.find("  table1_sign: -1")) + 1 - t.find("  table1_sign: -1"));  // a key of kind table1 only
   const auto r = refused({"simulate", config("inf.yaml", t).string(), "--out", (dir_ / "out").string()}, 3);
   EXPECT_THAT(r.err, HasSubstr("error: numerical failure: non-finite state"));
   EXPECT_THAT(r.err, ::testing::ContainsRegex("= (nan|inf|-inf) at t = "));
 }
 
 TEST_F(Cli, StepSizeUnderflowExits3) {
-  // the chattering CCFNTSM observer with an error-controlled method and the tightest tolerances
-  const std::string text = s2_with("    integrator: {kind: rk4, dt: 1.0e-5}",
-                                   "    integrator: {kind: dopri5, rtol: 1.0e-14, atol: 1.0e-16, max_steps: 1000000}");
-  const auto r = refused({"simulate", config("under.yaml", text).string(), "--controller", "ccfntsm", "--out",
+  // the tightest tolerances and a step budget far too small (ccfntsm with dopri5, which used to
+  // be the example here, is now refused at load with exit 2: tests/configs/config_test.cc)
+  const std::string text = s2_with("  - {controller: fdoacm, dhat: observer, label: \"FDOACM\"}",
+                                   "  - {controller: fdoacm, dhat: observer, label: \"FDOACM\", integrator: {kind: dopri5, "
+                                   "max_step: 0, rtol: 1.0e-14, atol: 1.0e-16, max_steps: 1000}}");
+  const auto r = refused({"simulate", config("under.yaml", text).string(), "--controller", "fdoacm", "--out",
                           (dir_ / "out").string()},
                          3);
   EXPECT_THAT(r.err, ::testing::ContainsRegex("step-size underflow|exceeded max_steps"));
