@@ -29,17 +29,22 @@ struct Config : controllers::Scenario {
   analysis::MetricsParams metrics;
   std::optional<controllers::ScalarExampleParams> fig3;  ///< the Fig. 3 scalar comparison
   proofs::CertifyParams certify;  ///< the `certify:` section (defaults when absent)
-  /// Every default the loader applied, as "field = value" (numerical settings only: what is being
-  /// certified — plant, controller, observer, initial state, disturbance — must be in the file).
+  /// Every default the loader applied, as "field = value" (the schema's default, configs/schema.cc).
+  /// What is certified — plant, controller gains, observer gains (when a run uses the FDO),
+  /// initial x1/x2, disturbance kind — must be in the file; numerical settings and optional
+  /// parts (λ(0), d̂(0), filters) may default and are listed here.
   std::vector<std::string> defaults_applied;
-  /// Plausibility warnings (not errors): field, value and the rule of thumb it breaks.
+  /// Plausibility warnings (not errors): field, value and the rule of thumb it breaks
+  /// (configs/plausibility.h; apps print them with apps::print_warnings).
   Problems warnings;
-  YAML::Node worst_case;  ///< raw `worst_case:` section (parsed by the worst-case command)
-  YAML::Node margins;     ///< raw `margins:` section (parsed by the margins command)
-  YAML::Node motors;      ///< raw `motors:` section (parsed by the margins command)
+  YAML::Node worst_case;  ///< raw `worst_case:` section (validated at load; read by read_worst_case)
+  YAML::Node margins;     ///< raw `margins:` section (validated at load; read by read_margins)
+  YAML::Node motors;      ///< raw `motors:` section (validated at load; read by read_margins)
 };
 
-/// Parses and validates `text`. Throws InputError carrying every problem found (with lines).
+/// Parses and validates the whole of `text` — every section, also those a command does not use
+/// (certify:, worst_case:, margins:, motors:) — then fills defaults_applied and warnings.
+/// Throws InputError carrying every problem found (with lines).
 Config parse_config(const std::string& text, const std::string& source);
 /// Reads `path` and parses it. Throws InputError when it cannot be read.
 Config load_config(const std::string& path);
