@@ -18,5 +18,7 @@ void add_report(CLI::App& app, CommandResult& result);     // cmd_report.cc
 void add_worst_case(CLI::App& app, CommandResult& result);  // cmd_worst_case.cc
 void add_margins(CLI::App& app, CommandResult& result);     // cmd_margins.cc
 void add_roa(CLI::App& app, CommandResult& result);         // cmd_roa.cc
+void add_check(CLI::App& app, CommandResult& result);       // cmd_check.cc
+void add_init(CLI::App& app, CommandResult& result);        // cmd_init.cc
 
 }  // namespace quadcert::apps
