@@ -98,8 +98,8 @@ worst_case:                           # `quadcert worst-case` (ANALYSIS.md §C, 
     step_height: [0, 0, 0]            # rad/s², bound on each step's height
   dt: 1.0e-3                          # s: largest RK4 step of the simulation inside the optimiser
   screen: 32                          # class samples simulated to choose the start points
-  structured: true                    # also screen ramps, triangle/trapezoid waves, sinusoids at the rate bound (analysis/class_samples.h)
-  global_evals: 80                    # simulations of the global stage (grid + Nelder–Mead over trapezoid waves) before SLP
+  # structured: true                  # (default) also screen ramps, triangle/trapezoid waves, sinusoids at the rate bound (analysis/class_samples.h)
+  # global_evals: 80                  # (default) simulations of the global stage (grid + Nelder–Mead over trapezoid waves) before SLP
   # threshold: 1.0e-3                 # CI gate: exit 1 when the worst case exceeds it (flag --fail-above); absent = no gate
   starts: 2                           # Ipopt starts (the best `starts` screened samples)
   max_iter: 60                        # SLP iterations (method slp) or Ipopt iterations (nlp) per start

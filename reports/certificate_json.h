@@ -34,7 +34,7 @@ std::string junit_xml(const std::string& suite, const std::vector<proofs::Check>
 
 /// Lines of the table are at most this wide: a row whose note does not fit has the note on the
 /// following lines, indented and wrapped at word boundaries.
-inline constexpr std::size_t kTableWidth = 100;
+inline constexpr std::size_t kTableWidth = 120;
 /// The fixed-width table printed by `quadcert certify`.
 std::string certificate_table(const std::vector<proofs::Check>& checks);
 /// The table headed by the gains it certifies (controller, observer, torque limit).

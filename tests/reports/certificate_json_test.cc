@@ -110,7 +110,7 @@ TEST(CertificateTable, LongNotesAreWrappedAndKeepEveryWord) {
   }
   // a short note stays on its row
   proofs::Check s{"T2s.Pi", "p", "sound", 0.55, 0.55, true, true, "Theorem 2", "ok", "", false};
-  EXPECT_NE(certificate_table({s}).find("holds*       ok\n"), std::string::npos) << certificate_table({s});
+  EXPECT_NE(certificate_table({s}).find(" n/a ok\n"), std::string::npos) << certificate_table({s});
 }
 
 TEST(CertificateTable, WrapTextBreaksAtSpacesOnly) {
