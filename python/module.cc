@@ -20,6 +20,7 @@
 #include <unistd.h>
 
 #include <memory>
+#include <optional>
 #include <string>
 #include <utility>
 #include <vector>
@@ -117,6 +118,21 @@ class SignalCheck final : public controllers::StepObserver {
   bool interrupted_ = false;
 };
 
+/// Full-rate metrics (analysis::MetricsAccumulator, as `quadcert simulate` computes them) and the
+/// Ctrl-C check on one simulation: both observers see every accepted step.
+class SimulateObservers final : public controllers::StepObserver {
+ public:
+  SimulateObservers(analysis::MetricsAccumulator* metrics, SignalCheck* check) : metrics_(metrics), check_(check) {}
+  bool on_step(const controllers::StepSample& s) override {
+    if (metrics_ != nullptr) metrics_->on_step(s);
+    return check_ == nullptr || check_->on_step(s);
+  }
+
+ private:
+  analysis::MetricsAccumulator* metrics_;
+  SignalCheck* check_;
+};
+
 /// The CSV name of each double of a Record, in memory order (reports/trajectory_csv.cc).
 std::vector<std::string> record_columns() {
   std::vector<std::string> names{"t"};
@@ -195,8 +211,11 @@ py::dict simulate(const config::Config& cfg, const std::string& controller, std:
   analysis::RunMetrics m{};
   {
     py::gil_scoped_release release;
-    *res = controllers::simulate(loop, sp, check.get());
-    if (metrics && res->ok) m = analysis::compute_metrics(res->records, loop, cfg.metrics);
+    std::optional<analysis::MetricsAccumulator> acc;
+    if (metrics) acc.emplace(loop, cfg.metrics);
+    SimulateObservers observers(acc ? &*acc : nullptr, check.get());
+    *res = controllers::simulate(loop, sp, &observers);
+    if (acc && res->ok) m = acc->metrics();
   }
   if (check && check->interrupted()) throw py::error_already_set();  // the pending KeyboardInterrupt
 

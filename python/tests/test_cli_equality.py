@@ -23,13 +23,12 @@ def test_simulate_equals_cli_csv_and_json(tmp_path, s2_path, quadcert_exe):
     header, body = rows[0], rows[1:]
     assert set(header) == set(quadcert.COLUMNS) and len(header) == len(quadcert.COLUMNS)
     assert len(body) == len(res)
-    # The CSV holds each value as "{:.10g}" (reports/trajectory_csv.cc; -0 printed as 0): the same
-    # formatting of the module's doubles must give the same text, cell by cell.
+    # The CSV holds each value in its shortest round-trip form (reports/csv_number.h): parsed back,
+    # every cell must be the module's double, bit for bit (-0 is printed as 0).
     for j, name in enumerate(header):
         col = res[name]
-        want = [r[j] for r in body]
-        got = [f"{v + 0.0:.10g}" for v in col]
-        assert got == want, name
+        want = np.array([float(r[j]) for r in body])
+        assert np.array_equal(col + 0.0, want), name
     with open(out / "summary.json") as f:
         summary = json.load(f)
     assert summary["simulation"]["ok"] == res.ok

@@ -58,6 +58,7 @@ def _file_dict():
     d = yaml.safe_load(S2.read_text())
     d["simulation"]["horizon"] = HORIZON
     d["plant"]["u_max"] = U_MAX
+    d.pop("worst_case", None)  # its `after: 2` s must lie inside the horizon (every section is validated)
     return d
 
 
@@ -97,6 +98,8 @@ def test_baseline_is_the_file_itself():
 def test_round_trip(section, attr, ypath, value, changes):
     d = _file_dict()
     d[ypath[0]][ypath[1]] = value
+    if ypath == ("disturbance", "kind"):  # a key of the old kind would be refused (issue 9)
+        d["disturbance"] = {"kind": value, "scale": d["disturbance"].get("scale", 1.0)}
     from_file = _loads(d)
     via_attr = _base()
     setattr(getattr(via_attr, section), attr, value)
