@@ -641,7 +641,10 @@ CertifyResult certify(const controllers::Scenario& cfg, const CertifyParams& par
         return r;
       }
       bool ok = true;
+      // value/margin: over the segments that start outside the level set (the ones whose
+      // convergence the row certifies); a segment that starts inside has bound 0 = simulated 0.
       double worst_margin = INFINITY, worst_ratio = 0, first_bound = kNaN;
+      double outside_bound = -INFINITY, outside_margin = INFINITY;
       std::string seg_notes;
       int inside = 0, n_seg = 0;
       for (const Seg& sg : segments(P11, level)) {
@@ -649,6 +652,8 @@ CertifyResult certify(const controllers::Scenario& cfg, const CertifyParams& par
         if (sg.V0 <= level) ++inside;
         const double T = bound(sg.V0);
         if (std::isnan(first_bound)) first_bound = T;
+        const bool starts_outside = sg.V0 > level;
+        if (starts_outside) outside_bound = std::max(outside_bound, T);
         double margin;
         if (std::isnan(sg.t_in)) {
           margin = T - (sg.t_end - sg.t_start);
@@ -661,9 +666,12 @@ CertifyResult certify(const controllers::Scenario& cfg, const CertifyParams& par
           seg_notes += fmt::format("; from t={}: bound {} s vs simulated {} s", g4(sg.t_start), g4(T), g4(sg.t_in));
         }
         worst_margin = std::min(worst_margin, margin);
+        if (starts_outside) outside_margin = std::min(outside_margin, margin);
       }
-      r.value = first_bound;
-      r.margin = std::isfinite(worst_margin) ? worst_margin : kNaN;
+      const bool any_outside = std::isfinite(outside_bound);
+      r.value = any_outside ? outside_bound : first_bound;
+      const double m = any_outside ? outside_margin : worst_margin;
+      r.margin = std::isfinite(m) ? m : kNaN;
       if (worst_ratio > 0) r.ratio_to_simulation = worst_ratio;
       if (premise && !ok) r.evidence = "refuted";  // a simulated segment takes longer than the bound
       r.holds = premise && ok && std::isfinite(first_bound);
