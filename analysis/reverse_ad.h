@@ -11,7 +11,7 @@
 //   v_k = φ_k(v_{a_k}, v_{b_k}),  with the local partials ∂φ_k/∂v_a and ∂φ_k/∂v_b stored.
 // The backward sweep, for k = last … first: v̄_a += ∂φ_k/∂v_a · v̄_k, v̄_b += ∂φ_k/∂v_b · v̄_k
 // (the chain rule in reverse order). A constant or unused operand points to the node itself with
-// partial 0, so the sweep has no branches; node 0 is a placeholder (index 0 = "a constant").
+// partial 0, so the sweep has no branches; node 0 stands for every constant (index 0 = "a constant").
 // Operations on constants only are evaluated as plain doubles (no node).
 //
 // Non-smooth functions take the derivative of the branch taken, as Eigen's AutoDiffScalar does
