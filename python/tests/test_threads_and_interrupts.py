@@ -20,6 +20,19 @@ def _long_cfg(horizon):
     return cfg
 
 
+def _horizon_lasting(seconds):
+    """A horizon (s of simulated time) whose run takes about `seconds` of wall time on this machine.
+
+    The runs' speed differs several-fold between machines and loads (a fixed 300 s horizon took
+    0.09 s on the CI machine and 0.6 s here), so the length is calibrated, not assumed: a 300 s
+    run is timed and the horizon scaled, with a floor of 300 s."""
+    cfg = _long_cfg(300.0)
+    t0 = time.perf_counter()
+    quadcert.simulate(cfg, check_signals_every=0)
+    per_run = max(time.perf_counter() - t0, 1e-3)
+    return max(300.0, 300.0 * seconds / per_run)
+
+
 def _run_while_counting(fn):
     """Runs fn() in a thread; meanwhile the calling thread counts its own loop iterations."""
     done = threading.Event()
@@ -48,7 +61,7 @@ def test_simulate_releases_the_gil():
     # check_signals_every=0: the run never takes the GIL back, so the main thread's ticks can only
     # come from the GIL being released. A 1 ms sleep loop ticks ~100 times per 0.1 s even on a
     # loaded machine; holding the GIL would leave at most a handful (before/after the call).
-    cfg = _long_cfg(300.0)
+    cfg = _long_cfg(_horizon_lasting(0.5))
     out, ticks = _run_while_counting(lambda: quadcert.simulate(cfg, check_signals_every=0))
     assert out["value"].ok
     assert out["seconds"] > 0.1, "run too short for the test to mean anything"
@@ -58,7 +71,7 @@ def test_simulate_releases_the_gil():
 def test_two_threads_simulate_at_the_same_time():
     """Each thread notes when its C++ run is under way (the main thread samples an 'inside' counter);
     with the GIL released both runs are seen inside simultaneously."""
-    cfg = _long_cfg(300.0)
+    cfg = _long_cfg(_horizon_lasting(0.6))
     inside = [0]
     lock = threading.Lock()
     barrier = threading.Barrier(2)
