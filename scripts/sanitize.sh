@@ -1,5 +1,5 @@
 #!/usr/bin/env bash
-# Builds the whole project (libraries, quadcert, tests, benchmarks) with AddressSanitizer +
+# Builds the project (libraries, quadcert, tests; not the benchmarks) with AddressSanitizer +
 # UndefinedBehaviorSanitizer (QUADCERT_SANITIZE=ON: -fsanitize=address,undefined
 # -fno-sanitize-recover=undefined) in build-sanitize/ and runs the whole ctest suite under them
 # (docs/ROBUSTNESS.md, "Sanitizers").
@@ -8,6 +8,15 @@
 # error (no recovery), the test that triggered it fails, and the script additionally scans the
 # whole ctest log for reports (a report in a child process whose exit status a test ignores still
 # fails the script). Exits non-zero when configure, build or any test fails.
+# Not run here (the Release suite of scripts/test.sh runs them): three tests that only repeat, end
+# to end, pipelines whose every function already runs under the sanitizers in other tests —
+#   Determinism.ReproduceIsByteIdenticalWithOneOrTwoJobs  (reproduce four times; reports.reproduce_run
+#                                                          runs it once here),
+#   Determinism.WorstCaseIsByteIdenticalWithOneOrTwoJobs  (WorstCaseCli.*OneAndThreeJobs covers the pool),
+#   install.find_package_consumer                         (compiles a downstream project against the
+#                                                          library that CertifyCli.* exercises).
+# Together they took 580 s of the 2,380 s of sanitized test time. The benchmarks are not built:
+# they are not tests, and the Release build compiles them with the same -Werror.
 # Environment: QUADCERT_SANITIZE_BUILD (build dir), JOBS (parallelism, default 2), CXX (compiler;
 # default the system c++, i.e. GCC 12 on Debian 12; clang++ works as well).
 set -uo pipefail
@@ -28,7 +37,7 @@ echo "sanitize: configuring $build (ASan + UBSan)"
 # that warning as an error for quadcert's code; every other warning stays an error here too.
 if ! cmake -S "$root" -B "$build" "${gen[@]}" -DCMAKE_BUILD_TYPE=Release \
      -DCMAKE_CXX_FLAGS_RELEASE="-O1 -g1 -Wno-maybe-uninitialized" \
-     -DQUADCERT_SANITIZE=ON -DQUADCERT_WERROR=ON -DQUADCERT_BUILD_TESTS=ON -DQUADCERT_BUILD_BENCH=ON \
+     -DQUADCERT_SANITIZE=ON -DQUADCERT_WERROR=ON -DQUADCERT_BUILD_TESTS=ON -DQUADCERT_BUILD_BENCH=OFF \
      >"$build/configure.log" 2>&1; then
   cat "$build/configure.log" >&2; echo "sanitize: configure failed" >&2; exit 1
 fi
@@ -60,7 +69,8 @@ echo "sanitize: built in $built s; running the test suite"
 export LDFLAGS="${LDFLAGS:-} -fsanitize=address,undefined"
 cd "$build" || exit 1
 start=$(date +%s)
-ctest --output-on-failure -j"$jobs" --timeout 1800 "$@" 2>&1 | tee "$build/ctest.log"
+skip='^(Determinism\.ReproduceIsByteIdenticalWithOneOrTwoJobs|Determinism\.WorstCaseIsByteIdenticalWithOneOrTwoJobs|install\.find_package_consumer)$'
+ctest --output-on-failure -j"$jobs" --timeout 1800 -E "$skip" "$@" 2>&1 | tee "$build/ctest.log"
 rc=${PIPESTATUS[0]}
 if grep -qE "ERROR: (AddressSanitizer|LeakSanitizer)|runtime error:|SUMMARY: (Address|UndefinedBehavior|Leak)Sanitizer" \
      "$build/ctest.log"; then

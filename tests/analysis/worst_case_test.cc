@@ -32,6 +32,9 @@ WorstCaseParams small(ObjectiveKind kind) {
   p.screen = 8;
   p.max_iter = 10;
   p.seed = 7;
+  // The 416 structured members (and the global stage that follows them) are screened only where a
+  // test is about them: they are most of the cost, minutes under the sanitizers.
+  p.structured = false;
   return p;
 }
 
@@ -57,7 +60,8 @@ TEST(WorstCase, ReportsEveryFamilyAndIsAtLeastItsBestStructuredMember) {
   // The screen includes the 416 structured members; the result is at least the best of them (the
   // local search starts from the best of the screen and only climbs), and each family reports
   // its best. The optimality label follows the tie rule with random search.
-  const WorstCaseParams p = small(ObjectiveKind::kIse);
+  WorstCaseParams p = small(ObjectiveKind::kIse);
+  p.structured = true;
   const WorstCaseResult r = worst_case(fdoacm(), p);
   ASSERT_TRUE(r.ok) << r.message;
   EXPECT_EQ(r.screen_simulations, std::max(p.screen, p.starts) + structured_count());

@@ -100,7 +100,9 @@ TEST_F(WorstCaseCli, EveryIpoptOptionIsCheckedAsInputForBothMethods) {
 TEST_F(WorstCaseCli, IpoptPrintsNothingAndStatusesAreSentences) {
   for (const char* method : {"slp", "nlp"}) {
     SCOPED_TRACE(method);
-    const auto r = run(small_s2("  ipopt:\n    mu_strategy: monotone\n    max_soc: 2\n"), {"--method", method});
+    // structured: false: the statuses and the silence do not depend on the 416 structured members
+    // (a screen that costs minutes under the sanitizers)
+    const auto r = run(small_s2("  structured: false\n  ipopt:\n    mu_strategy: monotone\n    max_soc: 2\n"), {"--method", method});
     ASSERT_EQ(r.exit_code, 0) << r.err;
     EXPECT_EQ(r.out, "");
     EXPECT_THAT(r.err, ::testing::Not(HasSubstr("Tried to set")));
@@ -125,7 +127,7 @@ TEST_F(WorstCaseCli, NoSucceededStartIsInconclusiveNotConfirmed) {
   // re-simulation agrees with that point's value — which used to be enough for "confirmed": true.
   for (const char* method : {"slp", "nlp"}) {
     SCOPED_TRACE(method);
-    const auto r = run(small_s2("  ipopt:\n    max_cpu_time: 1.0e-9\n"), {"--method", method});
+    const auto r = run(small_s2("  structured: false\n  ipopt:\n    max_cpu_time: 1.0e-9\n"), {"--method", method});
     ASSERT_EQ(r.exit_code, 0) << r.err;
     EXPECT_EQ(r.out, "");
     const auto j = result_json();
