@@ -1,11 +1,10 @@
 #include "analysis/bisection.h"
 
 #include <cmath>
-#include <exception>
 #include <limits>
-#include <mutex>
-#include <thread>
 
+#include "analysis/process_for.h"
+#include "analysis/wire.h"
 #include "model/validate.h"
 
 namespace quadcert::analysis {
@@ -62,29 +61,69 @@ std::vector<double> scan_grid(const BisectionParams& p) {
   return v;
 }
 
-void parallel_for(int n, int jobs, const std::function<void(int)>& task) {
-  if (jobs <= 1 || n <= 1) {
-    for (int i = 0; i < n; ++i) task(i);
-    return;
+void encode(const Evaluation& e, wire::Writer& w) {
+  w.b(e.pass);
+  w.d(e.metric);
+  w.s(e.why);
+}
+
+Evaluation decode_evaluation(wire::Reader& r) {
+  Evaluation e;
+  e.pass = r.b();
+  e.metric = r.d();
+  e.why = r.s();
+  return e;
+}
+
+namespace {
+void encode_points(const std::vector<ScanPoint>& v, wire::Writer& w) {
+  w.l(static_cast<long>(v.size()));
+  for (const ScanPoint& p : v) {
+    w.d(p.value);
+    encode(p.eval, w);
   }
-  const int k = std::min(jobs, n);
-  std::exception_ptr first_error;
-  std::mutex mu;
-  std::vector<std::thread> threads;
-  threads.reserve(static_cast<std::size_t>(k));
-  for (int w = 0; w < k; ++w)
-    threads.emplace_back([&, w] {
-      for (int i = w; i < n; i += k) {
-        try {
-          task(i);
-        } catch (...) {
-          const std::lock_guard<std::mutex> lock(mu);
-          if (!first_error) first_error = std::current_exception();
-        }
-      }
-    });
-  for (auto& t : threads) t.join();
-  if (first_error) std::rethrow_exception(first_error);
+}
+std::vector<ScanPoint> decode_points(wire::Reader& r) {
+  const long n = r.l();
+  if (n < 0) throw NumericalError("truncated result from a worker process");
+  std::vector<ScanPoint> v;
+  for (long i = 0; i < n; ++i) {
+    const double value = r.d();
+    v.push_back({value, decode_evaluation(r)});
+  }
+  return v;
+}
+}  // namespace
+
+void encode(const EdgeResult& e, wire::Writer& w) {
+  w.l(static_cast<long>(e.status));
+  w.s(e.message);
+  w.d(e.value);
+  w.d(e.passing);
+  w.d(e.failing);
+  w.d(e.tolerance);
+  w.l(e.evaluations);
+  encode_points(e.scan, w);
+  encode_points(e.bisection, w);
+  w.vec(e.passes_again);
+}
+
+EdgeResult decode_edge(wire::Reader& r) {
+  EdgeResult e;
+  const long status = r.l();
+  if (status < 0 || status > static_cast<long>(EdgeStatus::kNominalFails))
+    throw NumericalError("corrupt edge status from a worker process");
+  e.status = static_cast<EdgeStatus>(status);
+  e.message = r.s();
+  e.value = r.d();
+  e.passing = r.d();
+  e.failing = r.d();
+  e.tolerance = r.d();
+  e.evaluations = static_cast<int>(r.l());
+  e.scan = decode_points(r);
+  e.bisection = decode_points(r);
+  e.passes_again = r.vec();
+  return e;
 }
 
 EdgeResult find_edge(const Evaluator& f, const BisectionParams& p, int jobs) {
@@ -92,10 +131,18 @@ EdgeResult find_edge(const Evaluator& f, const BisectionParams& p, int jobs) {
   EdgeResult r;
   const std::vector<double> grid = scan_grid(p);
   r.scan.resize(grid.size());
-  parallel_for(static_cast<int>(grid.size()), jobs, [&](int i) {
-    const auto ii = static_cast<std::size_t>(i);
-    r.scan[ii] = {grid[ii], f(grid[ii])};
-  });
+  process_for(
+      static_cast<long>(grid.size()), jobs,
+      [&](long i) {
+        const auto ii = static_cast<std::size_t>(i);
+        r.scan[ii] = {grid[ii], f(grid[ii])};
+      },
+      [&](long i, wire::Writer& w) { encode(r.scan[static_cast<std::size_t>(i)].eval, w); },
+      [&](long i, wire::Reader& rd) {
+        const auto ii = static_cast<std::size_t>(i);
+        r.scan[ii] = {grid[ii], decode_evaluation(rd)};
+      },
+      static_cast<long>(grid.size()));  // one scan point per task: each is a whole simulation
   r.evaluations = static_cast<int>(grid.size());
   if (!r.scan.front().eval.pass) {
     r.status = EdgeStatus::kNominalFails;

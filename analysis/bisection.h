@@ -5,7 +5,8 @@
 // first failing value met when v moves from v_0 towards `limit`:
 //   v^* = \inf \{ v \text{ beyond } v_0 : \neg pass(v) \}.
 // 1. Scan: v_0 and N points v_1 … v_N between `first` and `limit` (geometric or linear),
-//    all evaluated (in parallel with `jobs` threads; the result does not depend on it).
+//    all evaluated (in parallel on `jobs` forked workers, analysis/process_for.h; the result
+//    does not depend on it).
 // 2. The first failing scan point v_f and the passing v_{f−1} bracket the edge; any later scan
 //    point that passes again is reported (status kNonMonotone): the margin stays the FIRST
 //    failing scale, never a later edge that a bisection over [v_0, limit] might find.
@@ -23,6 +24,11 @@
 #include "model/errors.h"
 
 namespace quadcert::analysis {
+
+namespace wire {
+struct Writer;
+struct Reader;
+}  // namespace wire
 
 enum class ScanSpacing { kGeometric, kLinear };
 
@@ -75,13 +81,15 @@ struct EdgeResult {
 /// The scan grid of `p` (start first).
 std::vector<double> scan_grid(const BisectionParams& p);
 
-/// Finds the edge of `f` along `p`. `jobs` threads evaluate the scan (f must be thread-safe);
-/// the result is identical for every `jobs`. Throws InputError when `p` is invalid.
+/// Finds the edge of `f` along `p`. `jobs` forked workers evaluate the scan (process_for: f's
+/// value must depend on its argument only); the result is identical for every `jobs`. Throws
+/// InputError when `p` is invalid; with jobs > 1, NumericalError when f throws.
 EdgeResult find_edge(const Evaluator& f, const BisectionParams& p, int jobs = 1);
 
-/// Runs task(i) for i in [0, n) on `jobs` std::threads (static interleaved assignment, so the set
-/// of tasks each index runs does not depend on timing). The first exception is rethrown.
-/// (A local parallel-for; the project's process pool, analysis/process_pool.h, may replace it.)
-void parallel_for(int n, int jobs, const std::function<void(int)>& task);
+/// Bit-exact transport of an evaluation and of a whole edge result between processes (wire.h).
+void encode(const Evaluation& e, wire::Writer& w);
+Evaluation decode_evaluation(wire::Reader& r);
+void encode(const EdgeResult& e, wire::Writer& w);
+EdgeResult decode_edge(wire::Reader& r);
 
 }  // namespace quadcert::analysis

@@ -10,7 +10,8 @@
 #include <cs.h>  // CXSparse (defines a macro `cs`: keep it in this file)
 #include <umfpack.h>
 
-#include "analysis/roa_parallel.h"
+#include "analysis/process_for.h"
+#include "analysis/wire.h"
 #include "model/validate.h"
 
 namespace quadcert::analysis::roa {
@@ -178,17 +179,14 @@ CellMapResult cell_map(const OdeSystem& sys, const Slice& slice, const CellMapPa
   const double hx = (slice.hi[0] - slice.lo[0]) / p.nx, hy = (slice.hi[1] - slice.lo[1]) / p.ny;
   r.cell_area = hx * hy;
   const double t0 = sys.t0();
-  const int jobs = std::max(1, std::min(p.jobs, cells));
   struct Scratch {
     Workspace ws;
     std::vector<double> s, x, w;
   };
-  std::vector<Scratch> scratch;
-  scratch.reserve(static_cast<std::size_t>(jobs));
-  for (int j = 0; j < jobs; ++j)
-    scratch.push_back({Workspace(sys), std::vector<double>(static_cast<std::size_t>(k)),
-                       std::vector<double>(static_cast<std::size_t>(sys.dim())),
-                       std::vector<double>(static_cast<std::size_t>(std::max(1, sys.param_dim())), 0.0)});
+  // One scratch per process: with jobs > 1 each forked worker has its own copy of it.
+  Scratch scratch{Workspace(sys), std::vector<double>(static_cast<std::size_t>(k)),
+                  std::vector<double>(static_cast<std::size_t>(sys.dim())),
+                  std::vector<double>(static_cast<std::size_t>(std::max(1, sys.param_dim())), 0.0)};
   const auto a0 = static_cast<std::size_t>(slice.axis[0]), a1 = static_cast<std::size_t>(slice.axis[1]);
   // image of the point (u, v) of the slice with parameter w
   auto image_of = [&](Scratch& sc, double u, double v, const double* w) -> int {
@@ -207,8 +205,9 @@ CellMapResult cell_map(const OdeSystem& sys, const Slice& slice, const CellMapPa
   r.target.assign(static_cast<std::size_t>(cells + 1), 0);
   const int M = p.gcm_samples;
   std::vector<int> gcm_images(static_cast<std::size_t>(cells) * static_cast<std::size_t>(M), sink);
-  parallel_for(cells, jobs, [&](int c, int worker) {
-    Scratch& sc = scratch[static_cast<std::size_t>(worker)];
+  auto map_cell = [&](long cl) {
+    const int c = static_cast<int>(cl);
+    Scratch& sc = scratch;
     const int ix = c % p.nx, iy = c / p.nx;
     const double u = slice.lo[0] + (ix + 0.5) * hx, v = slice.lo[1] + (iy + 0.5) * hy;
     std::copy(slice.base.begin(), slice.base.end(), sc.s.begin());
@@ -229,7 +228,22 @@ CellMapResult cell_map(const OdeSystem& sys, const Slice& slice, const CellMapPa
             image_of(sc, uu, vv, sys.param_dim() > 0 ? sc.w.data() : nullptr);
       }
     }
-  });
+  };
+  const auto uM = static_cast<std::size_t>(std::max(M, 0));
+  process_for(
+      cells, p.jobs, map_cell,
+      [&](long c, wire::Writer& w) {
+        const auto u = static_cast<std::size_t>(c);
+        w.l(r.target[u]);
+        w.l(r.image[u]);
+        for (std::size_t m = 0; m < uM; ++m) w.l(gcm_images[u * uM + m]);
+      },
+      [&](long c, wire::Reader& rd) {
+        const auto u = static_cast<std::size_t>(c);
+        r.target[u] = static_cast<decltype(r.target)::value_type>(rd.l());
+        r.image[u] = static_cast<int>(rd.l());
+        for (std::size_t m = 0; m < uM; ++m) gcm_images[u * uM + m] = static_cast<int>(rd.l());
+      });
   const auto t_mapped = Clock::now();
   r.map_seconds = std::chrono::duration<double>(t_mapped - t_start).count();
 

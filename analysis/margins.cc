@@ -4,6 +4,8 @@
 #include <cmath>
 #include <limits>
 
+#include "analysis/process_for.h"
+#include "analysis/wire.h"
 #include "model/validate.h"
 
 namespace quadcert::analysis {
@@ -215,34 +217,52 @@ MarginsResult compute_margins(const controllers::ClosedLoopParams& base, const c
   if (kinds.empty())
     for (const auto& k : kKinds) kinds.push_back(k.kind);
   out.margins.resize(kinds.size());
-  parallel_for(static_cast<int>(kinds.size()), mp.jobs, [&](int i) {
-    const MarginKind k = kinds[static_cast<std::size_t>(i)];
-    MarginResult& r = out.margins[static_cast<std::size_t>(i)];
-    r.kind = k;
+  auto scan_of = [&](MarginKind k) {
     BisectionParams b = default_scan(k);
     b.scan_points = mp.scan_points;
     b.rtol = mp.rtol;
     if (b.start == 0.0) b.atol = 1e-3 * b.first * mp.rtol;  // margins below `first` stop on an absolute tolerance
     if (const auto& o = mp.scan[static_cast<std::size_t>(k)]) b = *o;
-    if (k == MarginKind::kInputDelay && base.sampled.enabled) {
-      r.edge.status = EdgeStatus::kNominalFails;
-      r.edge.value = r.edge.passing = r.edge.failing = std::numeric_limits<double>::quiet_NaN();
-      r.edge.message = "not applicable: the input-delay margin needs continuous control (simulation.sampled is on)";
-      r.at_passing = r.at_failing = base;
-      return;
+    return b;
+  };
+  // One margin per task on forked workers (analysis/process_for.h): each finds its edge with its
+  // own serial scan, so the result does not depend on mp.jobs.
+  process_for(
+      static_cast<long>(kinds.size()), mp.jobs,
+      [&](long i) {
+        const MarginKind k = kinds[static_cast<std::size_t>(i)];
+        MarginResult& r = out.margins[static_cast<std::size_t>(i)];
+        r.kind = k;
+        if (k == MarginKind::kInputDelay && base.sampled.enabled) {
+          r.edge.status = EdgeStatus::kNominalFails;
+          r.edge.value = r.edge.passing = r.edge.failing = std::numeric_limits<double>::quiet_NaN();
+          r.edge.message = "not applicable: the input-delay margin needs continuous control (simulation.sampled is on)";
+          return;
+        }
+        r.edge = find_edge(
+            [&](double v) {
+              try {
+                return evaluate_spec(apply_margin(base, k, v), sim, mp.spec);
+              } catch (const InputError& err) {
+                return Evaluation{false, kInf, std::string("the loop is invalid at this value: ") + err.what()};
+              }
+            },
+            scan_of(k), 1);
+      },
+      [&](long i, wire::Writer& w) { encode(out.margins[static_cast<std::size_t>(i)].edge, w); },
+      [&](long i, wire::Reader& rd) { out.margins[static_cast<std::size_t>(i)].edge = decode_edge(rd); },
+      static_cast<long>(kinds.size()));
+  for (std::size_t i = 0; i < kinds.size(); ++i) {
+    MarginResult& r = out.margins[i];
+    r.kind = kinds[i];
+    const double start = scan_of(r.kind).start;
+    if (r.kind == MarginKind::kInputDelay && base.sampled.enabled) {
+      r.at_passing = r.at_failing = base;  // not applicable: nothing was simulated
+      continue;
     }
-    r.edge = find_edge(
-        [&](double v) {
-          try {
-            return evaluate_spec(apply_margin(base, k, v), sim, mp.spec);
-          } catch (const InputError& err) {
-            return Evaluation{false, kInf, std::string("the loop is invalid at this value: ") + err.what()};
-          }
-        },
-        b, 1);
-    r.at_passing = apply_margin(base, k, std::isfinite(r.edge.passing) ? r.edge.passing : b.start);
-    r.at_failing = apply_margin(base, k, std::isfinite(r.edge.failing) ? r.edge.failing : b.start);
-  });
+    r.at_passing = apply_margin(base, r.kind, std::isfinite(r.edge.passing) ? r.edge.passing : start);
+    r.at_failing = apply_margin(base, r.kind, std::isfinite(r.edge.failing) ? r.edge.failing : start);
+  }
   out.simulations = 1;
   for (const auto& r : out.margins) out.simulations += r.edge.evaluations;
   return out;

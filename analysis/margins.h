@@ -65,7 +65,7 @@ struct MarginsParams {
   std::vector<MarginKind> margins;  ///< which margins (empty: all 15)
   int scan_points = 16;             ///< N of every scan
   double rtol = 2e-3;               ///< bisection tolerance, relative to v
-  int jobs = 1;                     ///< threads over margins (the result does not depend on it)
+  int jobs = 1;                     ///< forked worker processes over margins (analysis/process_for.h; the result does not depend on it)
   /// Per-margin scan replacing default_scan(k) (start, first, limit, spacing; its scan_points and
   /// rtol are used as given), indexed by MarginKind.
   std::array<std::optional<BisectionParams>, kMarginKinds> scan{};

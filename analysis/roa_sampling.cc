@@ -5,7 +5,8 @@
 #include <cmath>
 #include <random>
 
-#include "analysis/roa_parallel.h"
+#include "analysis/process_for.h"
+#include "analysis/wire.h"
 #include "model/validate.h"
 
 namespace quadcert::analysis::roa {
@@ -71,19 +72,34 @@ SampledResult classify_points(const OdeSystem& sys, std::vector<double> samples,
   r.t_converge.assign(static_cast<std::size_t>(n), std::nan(""));
   std::vector<long> evals(static_cast<std::size_t>(n), 0);
   std::vector<char> failed(static_cast<std::size_t>(n), 0);
-  const int jobs = std::max(1, std::min(p.jobs, n));
-  std::vector<Workspace> ws;
-  ws.reserve(static_cast<std::size_t>(jobs));
-  for (int w = 0; w < jobs; ++w) ws.emplace_back(sys);
-  parallel_for(n, jobs, [&](int i, int worker) {
-    const auto u = static_cast<std::size_t>(i);
-    const TrajectoryResult t =
-        ws[static_cast<std::size_t>(worker)].run(r.points.data() + u * static_cast<std::size_t>(k), nullptr, p.trajectory);
-    r.outcome[u] = t.outcome;
-    r.t_converge[u] = t.t_converge;
-    evals[u] = t.rhs_evals;
-    failed[u] = t.step_failure;
-  });
+  // One workspace per process: with jobs > 1 each forked worker has its own copy of it.
+  Workspace ws(sys);
+  process_for(
+      n, p.jobs,
+      [&](long i) {
+        const auto u = static_cast<std::size_t>(i);
+        const TrajectoryResult t = ws.run(r.points.data() + u * static_cast<std::size_t>(k), nullptr, p.trajectory);
+        r.outcome[u] = t.outcome;
+        r.t_converge[u] = t.t_converge;
+        evals[u] = t.rhs_evals;
+        failed[u] = t.step_failure;
+      },
+      [&](long i, wire::Writer& w) {
+        const auto u = static_cast<std::size_t>(i);
+        w.l(static_cast<long>(r.outcome[u]));
+        w.d(r.t_converge[u]);
+        w.l(evals[u]);
+        w.b(failed[u] != 0);
+      },
+      [&](long i, wire::Reader& rd) {
+        const auto u = static_cast<std::size_t>(i);
+        const long o = rd.l();
+        if (o < 0 || o >= kOutcomeCount) throw NumericalError("corrupt sample outcome from a worker process");
+        r.outcome[u] = static_cast<Outcome>(o);
+        r.t_converge[u] = rd.d();
+        evals[u] = rd.l();
+        failed[u] = rd.b() ? 1 : 0;
+      });
   for (int i = 0; i < n; ++i) {
     ++r.counts[static_cast<std::size_t>(r.outcome[static_cast<std::size_t>(i)])];
     r.rhs_evals += evals[static_cast<std::size_t>(i)];

@@ -52,7 +52,7 @@ struct TrajectoryResult {
   bool step_failure = false;  ///< undecided because the step control failed, not the horizon
 };
 
-/// Scratch for runs of one system (one per worker thread).
+/// Scratch for runs of one system (one per worker process).
 class Workspace {
  public:
   explicit Workspace(const OdeSystem& sys);

@@ -55,7 +55,7 @@ void add_margins(CLI::App& app, CommandResult& result) {
   CLI::App* sub = app.add_subcommand("margins", "Saturation profile, scale margins by bisection and the motor-level attainable moment set");
   sub->add_option("CONFIG", o->config, "YAML parameter file (its margins: and motors: sections)")->required();
   sub->add_option("--run", o->run, "run (controller) to analyse: ndi, facm, fdoacm or ccfntsm (default: margins.controller, else the first run)");
-  sub->add_option("--jobs", o->jobs, "threads over margins (default: margins.jobs); the result does not depend on it")
+  sub->add_option("--jobs", o->jobs, "worker processes over margins (default: margins.jobs); the result does not depend on it")
       ->check(flags::integer(1, 256));
   sub->add_option("--out", o->out, "output directory")->capture_default_str();
   sub->callback([o, &result] {

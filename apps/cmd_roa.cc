@@ -71,7 +71,7 @@ void add_roa(CLI::App& app, CommandResult& result) {
   sub->add_option("CONFIG", o->config, "YAML parameter file (its roa: section)")->required();
   sub->add_option("--run", o->run, "run (controller) analysed: ndi, facm, fdoacm or ccfntsm (default: roa.controller, else the first)");
   sub->add_option("--samples", o->samples, "N of the 6-D box design (default: roa.samples)")->check(flags::integer(1, 100000000));
-  sub->add_option("--jobs", o->jobs, "worker threads (default: roa.jobs); the result does not depend on it")
+  sub->add_option("--jobs", o->jobs, "worker processes (default: roa.jobs); the result does not depend on it")
       ->check(flags::integer(1, 1024));
   sub->add_option("--seed", o->seed, "seed of the designs (default: roa.seed)")
       ->check(flags::integer(0, std::numeric_limits<long>::max()));

@@ -1,6 +1,8 @@
 // Scan + bisection for the edge of a pass/fail spec (analysis/bisection.h).
 #include "analysis/bisection.h"
 
+#include "analysis/wire.h"
+
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -118,7 +120,50 @@ TEST(Bisection, ResultDoesNotDependOnJobs) {
   EXPECT_EQ(a.failing, b.failing);
   EXPECT_EQ(a.passes_again, b.passes_again);
   EXPECT_EQ(a.evaluations, b.evaluations);
-  EXPECT_EQ(calls.load(), a.evaluations + b.evaluations);
+  // with 3 jobs the scan runs in forked workers, whose copies of the counter this process never
+  // sees; the bisection runs here
+  EXPECT_EQ(calls.load(), a.evaluations + static_cast<int>(b.bisection.size()));
+  ASSERT_EQ(a.scan.size(), b.scan.size());
+  for (std::size_t i = 0; i < a.scan.size(); ++i) {
+    EXPECT_EQ(a.scan[i].value, b.scan[i].value);
+    EXPECT_EQ(a.scan[i].eval.metric, b.scan[i].eval.metric);  // bit for bit through the pipe
+    EXPECT_EQ(a.scan[i].eval.pass, b.scan[i].eval.pass);
+  }
+}
+
+TEST(Bisection, EdgeResultSurvivesTheTripBetweenProcessesBitForBit) {
+  const Evaluator f = [](double v) {
+    const bool ok = v < 2.0 || (v >= 3.0 && v < 5.0);
+    return Evaluation{ok, std::exp(v) / 7.0, ok ? "" : "fails at " + std::to_string(v)};
+  };
+  BisectionParams p;
+  p.limit = 10.0;
+  p.scan_points = 20;
+  const EdgeResult a = find_edge(f, p);
+  wire::Writer w;
+  encode(a, w);
+  wire::Reader r{w.buf};
+  const EdgeResult b = decode_edge(r);
+  EXPECT_TRUE(r.done());
+  EXPECT_EQ(b.status, a.status);
+  EXPECT_EQ(b.message, a.message);
+  EXPECT_EQ(b.value, a.value);
+  EXPECT_EQ(b.passing, a.passing);
+  EXPECT_EQ(b.failing, a.failing);
+  EXPECT_EQ(b.tolerance, a.tolerance);
+  EXPECT_EQ(b.evaluations, a.evaluations);
+  EXPECT_EQ(b.passes_again, a.passes_again);
+  ASSERT_EQ(b.scan.size(), a.scan.size());
+  ASSERT_EQ(b.bisection.size(), a.bisection.size());
+  for (std::size_t i = 0; i < a.scan.size(); ++i) {
+    EXPECT_EQ(b.scan[i].value, a.scan[i].value);
+    EXPECT_EQ(b.scan[i].eval.metric, a.scan[i].eval.metric);
+    EXPECT_EQ(b.scan[i].eval.why, a.scan[i].eval.why);
+  }
+  // a truncated buffer is an error, not garbage
+  std::string cut = w.buf.substr(0, w.buf.size() - 3);
+  wire::Reader rc{cut};
+  EXPECT_THROW(decode_edge(rc), NumericalError);
 }
 
 TEST(Bisection, ValidateReportsEveryProblem) {
