@@ -11,6 +11,7 @@
 
 #include "configs/certify_section.h"
 #include "configs/margins_section.h"
+#include "configs/roa_section.h"
 #include "configs/plausibility.h"
 #include "configs/schema.h"
 #include "configs/worst_case_section.h"
@@ -498,6 +499,13 @@ Config parse_config(const std::string& text, const std::string& source) {
   if (((c.margins.IsDefined() && !c.margins.IsNull()) || (c.motors.IsDefined() && !c.motors.IsNull()))) {
     try {
       (void)read_margins(c);
+    } catch (const InputError& e) {
+      for (const Problem& p : e.problems()) r.add(p);
+    }
+  }
+  if (c.roa.IsDefined() && !c.roa.IsNull()) {
+    try {
+      (void)read_roa(c);
     } catch (const InputError& e) {
       for (const Problem& p : e.problems()) r.add(p);
     }

@@ -40,7 +40,7 @@ struct Config : controllers::Scenario {
   YAML::Node worst_case;  ///< raw `worst_case:` section (validated at load; read by read_worst_case)
   YAML::Node margins;     ///< raw `margins:` section (validated at load; read by read_margins)
   YAML::Node motors;      ///< raw `motors:` section (validated at load; read by read_margins)
-  YAML::Node roa;         ///< raw `roa:` section (parsed by the roa command, apps/roa_config.h)
+  YAML::Node roa;         ///< raw `roa:` section (validated at load; read by read_roa, configs/roa_section.h)
 };
 
 /// Parses and validates the whole of `text` — every section, also those a command does not use

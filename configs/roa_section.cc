@@ -1,4 +1,4 @@
-#include "apps/roa_config.h"
+#include "configs/roa_section.h"
 
 #include <cctype>
 #include <cmath>

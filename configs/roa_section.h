@@ -4,7 +4,7 @@
 //     samples: 4096               # N of the 6-D box design
 //     slice_samples: 2048         # N of each slice's design
 //     seed: 1
-//     jobs: 2                     # worker threads (the result does not depend on it)
+//     jobs: 2                     # worker processes (the result does not depend on it)
 //     horizon: 6.0                # s, per run
 //     dwell: 1.0                  # s in the settle band before a run counts as converged
 //     divergence_bound: 1000      # max-norm of the state
@@ -20,30 +20,19 @@
 #include <string>
 #include <vector>
 
-#include "analysis/cell_map.h"
-#include "analysis/roa_quadrotor.h"
-#include "analysis/roa_sampling.h"
+#include "analysis/roa_study.h"
 #include "configs/config.h"
 
 namespace quadcert::config {
 
-struct RoaSliceSpec {
-  std::string name, x, y;  ///< x, y: sample coordinate names (analysis/roa_quadrotor.h)
-  std::array<double, 2> x_range{-1, 1}, y_range{-1, 1};
-};
+using RoaSliceSpec = analysis::roa::SliceSpec;
 
-struct RoaConfig {
-  std::string controller;
-  analysis::roa::SampledParams box_params;    ///< samples, seed, jobs, trajectory
-  int slice_samples = 2048;
-  analysis::roa::QuadrotorRoaParams system;   ///< settle band from metrics, t0 from simulation
-  /// Default box: |e| <= 1.5 rad, |ω| <= 20 rad/s (at ±1 rad, ±10 rad/s every sample of
-  /// paper_s2's FDOACM loop converged: the boundary lies further out).
-  std::vector<double> lo = {-1.5, -1.5, -1.5, -20.0, -20.0, -20.0};
-  std::vector<double> hi = {1.5, 1.5, 1.5, 20.0, 20.0, 20.0};
-  std::vector<RoaSliceSpec> slices;
-  std::optional<double> alpha;                ///< absent: the rule of analysis/roa_geometry.h
-  analysis::roa::CellMapParams cells;
+/// The section: the study's parameters (analysis/roa_study.h) and the run they are about.
+/// Defaults (absent keys): the box |e| <= 1.5 rad, |ω| <= 20 rad/s (at ±1 rad, ±10 rad/s every
+/// sample of paper_s2's FDOACM loop converged: the boundary lies further out), the slices roll,
+/// pitch and roll_pitch.
+struct RoaConfig : analysis::roa::QuadrotorRoaStudyParams {
+  std::string controller;  ///< "" = the first run
 };
 
 /// Reads and validates cfg.roa (absent: all defaults). Throws InputError with every problem:

@@ -1,0 +1,71 @@
+#include "analysis/roa_study.h"
+
+#include <algorithm>
+
+namespace quadcert::analysis::roa {
+namespace {
+
+// The converged and the other points of `r`, projected on `dims` of its coordinates.
+void split(const SampledResult& r, int dims, const std::array<int, 3>& axes, std::vector<double>& in,
+           std::vector<double>& out) {
+  for (std::size_t i = 0; i < r.outcome.size(); ++i) {
+    auto& dst = r.outcome[i] == Outcome::kConverged ? in : out;
+    for (int a = 0; a < dims; ++a)
+      dst.push_back(r.points[i * static_cast<std::size_t>(r.dim) + static_cast<std::size_t>(axes[static_cast<std::size_t>(a)])]);
+  }
+}
+
+}  // namespace
+
+QuadrotorRoaStudy study_quadrotor_roa(const controllers::ClosedLoopParams& loop, const QuadrotorRoaStudyParams& p,
+                                      const RoaProgressFn& progress) {
+  auto say = [&](const std::string& line) {
+    if (progress) progress(line);
+  };
+  const QuadrotorSystem sys(loop, false, p.system);  // rejects loop.sampled.enabled
+  QuadrotorRoaStudy st;
+  say(std::to_string(p.box_params.samples) + " samples of the 6-D box, " + std::to_string(p.box_params.jobs) + " jobs");
+  st.box = sample_box(sys, p.lo, p.hi, p.box_params);
+  {
+    std::vector<double> in3, out3;
+    split(st.box, 3, {0, 1, 2}, in3, out3);
+    st.attitude_hulls = hulls_3d(in3, out3, p.alpha.value_or(0.0));
+  }
+  st.base = sys.file_sample();
+  for (const SliceSpec& spec : p.slices) {
+    SliceStudy s;
+    s.spec = spec;
+    s.slice.name = spec.name;
+    s.slice.axis = {quadrotor_sample_index(spec.x), quadrotor_sample_index(spec.y)};
+    s.slice.lo = {spec.x_range[0], spec.y_range[0]};
+    s.slice.hi = {spec.x_range[1], spec.y_range[1]};
+    s.slice.base = st.base;
+    s.params = p.box_params;
+    s.params.samples = p.slice_samples;
+    say("slice " + spec.name + " (" + spec.x + " x " + spec.y + "): " + std::to_string(s.params.samples) + " samples, " +
+        std::to_string(p.cells.nx) + " x " + std::to_string(p.cells.ny) + " cells");
+    s.sampled = sample_slice(sys, s.slice, s.params);
+    std::vector<double> in2, out2;
+    split(s.sampled, 2, {0, 1, 2}, in2, out2);
+    s.hulls = hulls_2d(in2, out2, p.alpha.value_or(0.0));
+    s.cell_slice = s.slice;
+    s.cell_slice.base.assign(6, 0.0);  // the target must lie in the slice: zero error and rates off it
+    s.cells = cell_map(sys, s.cell_slice, p.cells);
+    // inclusion: each sample's class against the cell-map basin of the cell it falls in
+    long disagree = 0;
+    const CellMapResult& cm = s.cells;
+    const double hx = (s.slice.hi[0] - s.slice.lo[0]) / cm.nx, hy = (s.slice.hi[1] - s.slice.lo[1]) / cm.ny;
+    for (std::size_t i = 0; i < s.sampled.outcome.size(); ++i) {
+      const int ix = std::min(cm.nx - 1, static_cast<int>((s.sampled.points[2 * i] - s.slice.lo[0]) / hx));
+      const int iy = std::min(cm.ny - 1, static_cast<int>((s.sampled.points[2 * i + 1] - s.slice.lo[1]) / hy));
+      const bool basin = cm.scm.reaches_target[static_cast<std::size_t>(ix + cm.nx * iy)];
+      disagree += basin != (s.sampled.outcome[i] == Outcome::kConverged);
+    }
+    s.disagreement =
+        s.sampled.outcome.empty() ? 0.0 : static_cast<double>(disagree) / static_cast<double>(s.sampled.outcome.size());
+    st.slices.push_back(std::move(s));
+  }
+  return st;
+}
+
+}  // namespace quadcert::analysis::roa

@@ -1,0 +1,74 @@
+// The region-of-attraction study of one run of the quadrotor loop (issue 12; `quadcert roa`, the
+// Python module): the 6-D box sampled and its attitude projection hulled (CGAL), then per named
+// 2-D slice a sampled estimate with its hulls and a simple (and optionally generalised) cell map
+// (SuiteSparse), and the disagreement between the two. Everything is returned; nothing is
+// printed or written (reports/roa_outputs.h turns the study into roa.json and the CSVs).
+//
+// What the study is and is not: the sampled sets are "no counterexample among N samples"
+// (evidence `sampled`); the cell map is a τ-map from t0 of a time-varying loop with the off-slice
+// coordinates projected out (an approximation). The certified inner estimate
+// (analysis/roa_certified.h) needs an autonomous system on its full state and is not applicable
+// to this loop (sinusoidal reference, d(t), 24-entry state): the study says so rather than
+// running it.
+#pragma once
+
+#include <array>
+#include <functional>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "analysis/cell_map.h"
+#include "analysis/roa_geometry.h"
+#include "analysis/roa_quadrotor.h"
+#include "analysis/roa_sampling.h"
+#include "controllers/closed_loop.h"
+
+namespace quadcert::analysis::roa {
+
+/// A named 2-D slice by sample-coordinate names (e_phi, e_theta, e_psi, p, q, r) and ranges.
+struct SliceSpec {
+  std::string name, x, y;
+  std::array<double, 2> x_range{-1, 1}, y_range{-1, 1};
+};
+
+struct QuadrotorRoaStudyParams {
+  SampledParams box_params;   ///< samples, seed, jobs, trajectory of the 6-D box design
+  int slice_samples = 2048;   ///< N of each slice's design
+  QuadrotorRoaParams system;  ///< settle band, divergence bound, t0, horizon
+  /// The 6-D box: e_phi, e_theta, e_psi (rad), p, q, r (rad/s).
+  std::vector<double> lo = {-1.5, -1.5, -1.5, -20.0, -20.0, -20.0};
+  std::vector<double> hi = {1.5, 1.5, 1.5, 20.0, 20.0, 20.0};
+  std::vector<SliceSpec> slices;
+  std::optional<double> alpha;  ///< alpha-shape α (squared radius); absent: analysis/roa_geometry.h's rule
+  CellMapParams cells;
+};
+
+struct SliceStudy {
+  SliceSpec spec;
+  Slice slice;                ///< the sampled slice (base: the file's initial state off the slice)
+  SampledParams params;       ///< the box parameters with slice_samples
+  SampledResult sampled;
+  Hull2 hulls;
+  Slice cell_slice;           ///< the cell map's slice (base: zero off the slice, so the target lies in it)
+  CellMapResult cells;
+  /// Fraction of the slice's samples whose class differs from the cell-map basin of their cell.
+  double disagreement = 0.0;
+};
+
+struct QuadrotorRoaStudy {
+  SampledResult box;
+  Hull3 attitude_hulls;       ///< of the converged box points projected on (e_phi, e_theta, e_psi)
+  std::vector<double> base;   ///< the file's initial state as a sample (the slices' base)
+  std::vector<SliceStudy> slices;
+};
+
+using RoaProgressFn = std::function<void(const std::string&)>;
+
+/// Runs the study of `loop` (which must be continuous-time: sampled-data control is an
+/// InputError, analysis/roa_quadrotor.h). `progress` receives a line before each stage.
+/// Throws InputError for invalid parameters.
+QuadrotorRoaStudy study_quadrotor_roa(const controllers::ClosedLoopParams& loop, const QuadrotorRoaStudyParams& p,
+                                      const RoaProgressFn& progress = {});
+
+}  // namespace quadcert::analysis::roa

@@ -1,0 +1,154 @@
+#include "reports/roa_outputs.h"
+
+#include <fmt/format.h>
+
+#include <chrono>
+#include <cmath>
+
+#include "reports/resolved_parameters.h"
+
+namespace quadcert::reports {
+namespace {
+
+using namespace analysis::roa;
+using nlohmann::json;
+
+json counts_json(const SampledResult& r) {
+  json c;
+  for (int k = 0; k < kOutcomeCount; ++k) c[std::string(to_string(static_cast<Outcome>(k)))] = r.counts[static_cast<std::size_t>(k)];
+  return c;
+}
+
+json hull2_json(const Hull2& h) {
+  return {{"method", "CGAL convex hull and Alpha_shape_2 (REGULARIZED) of the converged points"},
+          {"points", h.points},
+          {"convex_area", h.convex_area},
+          {"alpha", h.alpha},
+          {"alpha_rule", h.alpha_optimal ? "2 x CGAL find_optimal_alpha(1)" : "given (roa.alpha)"},
+          {"alpha_optimal", h.alpha_opt},
+          {"alpha_area", h.alpha_area},
+          {"alpha_components", h.alpha_components},
+          {"nonconverged_inside_convex", h.outside_in_convex},
+          {"nonconverged_inside_alpha", h.outside_in_alpha},
+          {"message", h.message}};
+}
+
+std::string samples_csv(const SampledResult& box) {
+  std::string csv = "e_phi,e_theta,e_psi,p,q,r,class,t_converge\n";
+  for (std::size_t i = 0; i < box.outcome.size(); ++i) {
+    for (int j = 0; j < 6; ++j) csv += fmt::format("{:.9g},", box.points[i * 6 + static_cast<std::size_t>(j)]);
+    csv += fmt::format("{},{}\n", to_string(box.outcome[i]),
+                       std::isnan(box.t_converge[i]) ? std::string() : fmt::format("{:.6g}", box.t_converge[i]));
+  }
+  return csv;
+}
+
+std::string cells_csv(const SliceStudy& s) {
+  const CellMapResult& cm = s.cells;
+  const double hx = (s.slice.hi[0] - s.slice.lo[0]) / cm.nx, hy = (s.slice.hi[1] - s.slice.lo[1]) / cm.ny;
+  std::string cells = "ix,iy,x,y,target,scm_basin" + std::string(cm.has_gcm ? ",gcm_capture" : "") + "\n";
+  for (int iy = 0; iy < cm.ny; ++iy)
+    for (int ix = 0; ix < cm.nx; ++ix) {
+      const int c = ix + cm.nx * iy;
+      cells += fmt::format("{},{},{:.9g},{:.9g},{},{}", ix, iy, s.slice.lo[0] + (ix + 0.5) * hx, s.slice.lo[1] + (iy + 0.5) * hy,
+                           static_cast<int>(cm.target[static_cast<std::size_t>(c)]),
+                           static_cast<int>(cm.scm.reaches_target[static_cast<std::size_t>(c)]));
+      if (cm.has_gcm) cells += fmt::format(",{:.9g}", cm.gcm.capture[static_cast<std::size_t>(c)]);
+      cells += "\n";
+    }
+  return cells;
+}
+
+json slice_json(const SliceStudy& s, const config::RoaConfig& rc) {
+  const CellMapResult& cm = s.cells;
+  return {{"name", s.spec.name},
+          {"x", s.spec.x},
+          {"y", s.spec.y},
+          {"x_range", s.spec.x_range},
+          {"y_range", s.spec.y_range},
+          {"base", s.slice.base},
+          {"sampled",
+           {{"samples", s.params.samples}, {"counts", counts_json(s.sampled)}, {"area", s.sampled.box_measure},
+            {"converged_area", s.sampled.converged_measure}, {"iid_standard_error", s.sampled.iid_standard_error},
+            {"wall_seconds", s.sampled.wall_seconds}, {"hulls", hull2_json(s.hulls)}}},
+          {"cell_map",
+           {{"method", "simple cell mapping (CXSparse: cs_scc attractors, cs_reach basin)"},
+            {"nx", cm.nx}, {"ny", cm.ny}, {"tau", rc.cells.tau},
+            {"base", s.cell_slice.base},
+            {"caveat", "tau-map from t0 of a time-varying loop, off-slice coordinates projected out: an approximation"},
+            {"target_cells", cm.target_cells}, {"basin_area", cm.scm_basin_area},
+            {"components", cm.scm.components}, {"closed_components", cm.scm.closed_components},
+            {"other_attractors", cm.scm_other_attractors},
+            {"gcm", cm.has_gcm ? json{{"samples_per_cell", rc.cells.gcm_samples}, {"amplitude", rc.cells.gcm_amplitude},
+                                      {"capture_area", cm.gcm_capture_area}, {"sure_area", cm.gcm_sure_area}}
+                               : json(nullptr)},
+            {"message", cm.message}, {"map_seconds", cm.map_seconds}, {"graph_seconds", cm.graph_seconds}}},
+          {"inclusion",
+           {{"sampled_vs_cell_map_disagreement", s.disagreement},
+            {"note", "fraction of the slice's samples whose class differs from the cell-map basin of their cell (the cell map's "
+                     "base is zero off the slice, the samples' base is the file's initial state)"},
+            {"certified_in_sampled", nullptr}}}};
+}
+
+}  // namespace
+
+RoaOutputs roa_outputs(const config::Config& cfg, const config::RoaConfig& rc, const RoaProgressFn& progress) {
+  const auto wall0 = std::chrono::steady_clock::now();
+  const config::RunSpec& run = cfg.run(rc.controller);
+  const controllers::ClosedLoopParams loop = cfg.loop_for(run);
+  RoaOutputs o;
+  o.run = run.label;
+  o.study = study_quadrotor_roa(loop, rc, progress);
+  const QuadrotorRoaStudy& st = o.study;
+  const Hull3& h3 = st.attitude_hulls;
+  json& j = o.json;
+  j["config"] = cfg.path;
+  j["config_sha256"] = cfg.sha256;
+  j.update(provenance_json(cfg));  // resolved parameters, revision, defaults, warnings (issue 9)
+  j["run"] = run.label;
+  j["controller"] = controllers::to_string(loop.controller);
+  j["evidence"] = "sampled";
+  j["sample_coordinates"] = {"e_phi", "e_theta", "e_psi", "p", "q", "r"};
+  j["classification"] = {
+      {"converged", fmt::format("max_j |x1_j - x1d_j| < {} rad held for {} s", rc.system.settle_band, rc.box_params.trajectory.dwell)},
+      {"diverged", fmt::format("max |x_i| > {} or non-finite", rc.system.divergence_bound)},
+      {"singular", fmt::format("cos(theta) < {}", loop.plant.cos_theta_min)},
+      {"undecided", fmt::format("horizon {} s reached (or step-control failure)", rc.box_params.trajectory.horizon)}};
+  j["integrator"] = {{"method", "dopri5"}, {"rtol", rc.box_params.trajectory.rtol}, {"atol", rc.box_params.trajectory.atol},
+                     {"max_step", rc.box_params.trajectory.max_step}};
+  j["box"] = {{"lo", rc.lo},
+              {"hi", rc.hi},
+              {"design", "Sobol (Boost) with a random digital shift"},
+              {"samples", rc.box_params.samples},
+              {"seed", rc.box_params.seed},
+              {"counts", counts_json(st.box)},
+              {"step_failures", st.box.step_failures},
+              {"measure", st.box.box_measure},
+              {"converged_measure", st.box.converged_measure},
+              {"iid_standard_error", st.box.iid_standard_error},
+              {"rhs_evals", st.box.rhs_evals},
+              {"wall_seconds", st.box.wall_seconds},
+              {"attitude_projection_3d",
+               {{"method", "CGAL Delaunay_triangulation_3 / Alpha_shape_3 of the converged points projected on (e_phi, e_theta, e_psi)"},
+                {"convex_volume", h3.convex_volume},
+                {"alpha", h3.alpha},
+                {"alpha_volume", h3.alpha_volume},
+                {"alpha_components", h3.alpha_components},
+                {"nonconverged_inside_convex", h3.outside_in_convex},
+                {"nonconverged_inside_alpha", h3.outside_in_alpha},
+                {"note", "a projection of a 6-D set: non-converged points with other rates fall inside it"}}}};
+  j["certified"] = {{"status", "not_applicable"},
+                    {"reason", "the quadrotor's error dynamics are time-varying (reference, d(t)); the certified estimate "
+                               "(analysis/roa_certified.h) needs an autonomous system on its full state"}};
+  json slices = json::array();
+  for (const SliceStudy& s : st.slices) {
+    slices.push_back(slice_json(s, rc));
+    o.cell_csvs["roa_cells_" + s.spec.name + ".csv"] = cells_csv(s);
+  }
+  j["slices"] = slices;
+  o.samples_csv = samples_csv(st.box);
+  j["wall_seconds"] = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall0).count();
+  return o;
+}
+
+}  // namespace quadcert::reports

@@ -1,0 +1,72 @@
+// reports/roa_outputs.h: roa.json states what it describes (provenance with the resolved gains,
+// evidence `sampled`, the certified estimate "not applicable" with its reason) and its numbers
+// are the study's; roa_samples.csv has one row per box sample with its class; one cell CSV per
+// slice with nx·ny rows.
+#include "reports/roa_outputs.h"
+
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+
+namespace quadcert::reports {
+namespace {
+
+config::Config small_s2() {
+  std::ifstream in(std::filesystem::path(QUADCERT_SOURCE_DIR) / "configs/paper_s2.yaml");
+  std::stringstream ss;
+  ss << in.rdbuf();
+  std::string s = ss.str();
+  if (!s.empty() && s.back() != '\n') s += '\n';
+  s += "roa:\n  samples: 40\n  slice_samples: 20\n  horizon: 3.0\n"
+       "  slices:\n    - {name: roll, x: e_phi, y: p, x_range: [-1, 1], y_range: [-10, 10]}\n"
+       "    - {name: yaw, x: e_psi, y: r, x_range: [-1, 1], y_range: [-10, 10]}\n"
+       "  cells: {nx: 6, ny: 5, tau: 0.1}\n";
+  return config::parse_config(s, "s2.yaml");
+}
+
+long lines(const std::string& s) { return std::count(s.begin(), s.end(), '\n'); }
+
+TEST(RoaOutputs, JsonStatesWhatItDescribesAndCarriesTheStudysNumbers) {
+  const config::Config cfg = small_s2();
+  const config::RoaConfig rc = config::read_roa(cfg);
+  const RoaOutputs o = roa_outputs(cfg, rc);
+  const auto& j = o.json;
+  EXPECT_EQ(j["config_sha256"], cfg.sha256);
+  EXPECT_EQ(j["resolved_parameters"]["controller"]["C1"][0].get<double>(), cfg.loop.gains.C1[0]);
+  EXPECT_TRUE(j.contains("git_revision"));
+  EXPECT_EQ(j["evidence"], "sampled");
+  EXPECT_EQ(j["run"], o.run);
+  EXPECT_EQ(j["certified"]["status"], "not_applicable");
+  EXPECT_FALSE(j["certified"]["reason"].get<std::string>().empty());
+  const auto& c = o.study.box.counts;
+  EXPECT_EQ(j["box"]["counts"]["converged"].get<long>(), c[0]);
+  EXPECT_EQ(j["box"]["counts"]["diverged"].get<long>(), c[1]);
+  EXPECT_EQ(j["box"]["counts"]["singular"].get<long>(), c[2]);
+  EXPECT_EQ(j["box"]["counts"]["undecided"].get<long>(), c[3]);
+  EXPECT_EQ(c[0] + c[1] + c[2] + c[3], 40);
+  ASSERT_EQ(j["slices"].size(), 2u);
+  for (std::size_t k = 0; k < 2; ++k) {
+    const auto& s = o.study.slices[k];
+    EXPECT_EQ(j["slices"][k]["name"], s.spec.name);
+    EXPECT_EQ(j["slices"][k]["inclusion"]["sampled_vs_cell_map_disagreement"].get<double>(), s.disagreement);
+    EXPECT_EQ(j["slices"][k]["cell_map"]["basin_area"].get<double>(), s.cells.scm_basin_area);
+  }
+  EXPECT_EQ(lines(o.samples_csv), 41);  // header + one row per box sample
+  std::istringstream rows(o.samples_csv);
+  std::string row;
+  std::getline(rows, row);
+  EXPECT_EQ(row, "e_phi,e_theta,e_psi,p,q,r,class,t_converge");
+  for (std::size_t i = 0; std::getline(rows, row); ++i) {
+    const std::string cls(analysis::roa::to_string(o.study.box.outcome[i]));
+    EXPECT_NE(row.find("," + cls + ","), std::string::npos) << row;
+  }
+  ASSERT_EQ(o.cell_csvs.size(), 2u);
+  EXPECT_EQ(lines(o.cell_csvs.at("roa_cells_roll.csv")), 1 + 6 * 5);
+  EXPECT_EQ(lines(o.cell_csvs.at("roa_cells_yaw.csv")), 1 + 6 * 5);
+}
+
+}  // namespace
+}  // namespace quadcert::reports
