@@ -4,14 +4,14 @@
 # interpreter and NumPy; docs: /work/shared/spec/DEPENDENCIES.md).
 set(_pkg ${CMAKE_CURRENT_BINARY_DIR}/quadcert)
 
-pybind11_add_module(_quadcert module.cc)
-target_link_libraries(_quadcert PRIVATE quadcert_config quadcert_analysis quadcert_proofs_numeric)
+pybind11_add_module(_quadcert module.cc analysis_bindings.cc)
+target_link_libraries(_quadcert PRIVATE quadcert_reports quadcert_config quadcert_analysis quadcert_proofs_numeric)
 quadcert_warnings(_quadcert)
 set_target_properties(_quadcert PROPERTIES LIBRARY_OUTPUT_DIRECTORY ${_pkg})
 
 # The static libraries linked into the shared module must be position-independent.
 set_target_properties(quadcert_model quadcert_controllers quadcert_proofs_numeric quadcert_analysis
-                      quadcert_config PROPERTIES POSITION_INDEPENDENT_CODE ON)
+                      quadcert_config quadcert_reports PROPERTIES POSITION_INDEPENDENT_CODE ON)
 
 # The pure-Python part next to the extension, so PYTHONPATH=${CMAKE_CURRENT_BINARY_DIR} imports it.
 set(_py_srcs __init__.py _errors.py)

@@ -32,6 +32,7 @@
 #include "controllers/simulation.h"
 #include "model/errors.h"
 #include "proofs_numeric/certify.h"
+#include "python/bindings.h"
 
 namespace py = pybind11;
 using namespace pybind11::literals;
@@ -464,6 +465,7 @@ PYBIND11_MODULE(_quadcert, mod) {
           "max_iter"_a = py::none(), "jobs"_a = py::none(), "horizon"_a = py::none(), "seed"_a = py::none(),
           "progress"_a = py::none());
   mod.attr("columns") = record_columns();
+  bind_analyses(mod);
 }
 
 }  // namespace quadcert::python

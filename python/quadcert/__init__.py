@@ -19,7 +19,7 @@ from . import _quadcert
 from ._quadcert import (Config, DisturbanceParams, FacmGains, FdoParams, InitialState, IntegratorParams,
                         PlantParams, SimulationParams, load, loads)
 
-__all__ = ["load", "loads", "simulate", "certify", "worst_case", "Config", "SimulationResult", "Certificate",
+__all__ = ["load", "loads", "simulate", "certify", "worst_case", "margins", "roa", "Config", "SimulationResult", "Certificate",
            "Check", "InputError", "NumericalError", "Problem", "COLUMNS"]
 
 #: The names of the columns of SimulationResult.data, in its (memory) order; each is a column name of
@@ -125,3 +125,24 @@ def worst_case(cfg: Config, controller: str = "", *, starts: Optional[int] = Non
     start; with jobs = 1 — forked workers, jobs > 1, do not report to Python, so an interrupt then
     waits for all starts). ``progress(line)`` receives those lines."""
     return _quadcert.worst_case(cfg, controller, starts, screen, max_iter, jobs, horizon, seed, progress)
+
+
+def margins(cfg: Config, controller: str = "", *, margins: Optional[List[str]] = None,
+            scan_points: Optional[int] = None, jobs: Optional[int] = None) -> dict:
+    """analysis::compute_margins on the run ``controller`` with the file's margins: section
+    (config::read_margins) and these overrides — the numbers of ``quadcert margins``' margins.json.
+    Returns {"run", "nominal", "simulations", "evidence": "simulated", "margins": [{"id", "margin",
+    "unit", "status", "value", "bracket", "tolerance", "simulations", "scan": (n, 3) array of
+    (value, metric, pass), ...}]}. The GIL is released; the run cannot stop midway, so Ctrl-C takes
+    effect when it returns."""
+    return _quadcert.margins(cfg, controller, margins, scan_points, jobs)
+
+
+def roa(cfg: Config, controller: str = "", *, samples: Optional[int] = None, jobs: Optional[int] = None,
+        seed: Optional[int] = None) -> dict:
+    """The region-of-attraction study of ``quadcert roa`` (reports::roa_outputs) with the file's roa:
+    section and these overrides. Returns {"json": roa.json as a dict, "points": (N, 6) array of the
+    box samples (e_phi, e_theta, e_psi, p, q, r), "classes": their outcome per sample, "t_converge":
+    (N,) array, NaN where not converged}. Evidence: sampled. The GIL is released; Ctrl-C stops the
+    study before its next stage (the box, each slice)."""
+    return _quadcert.roa(cfg, controller, samples, jobs, seed)
