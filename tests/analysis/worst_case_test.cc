@@ -147,37 +147,9 @@ TEST(WorstCase, StepsBreakAssumption1) {
   EXPECT_TRUE(r.breaks_assumption1);
 }
 
-// Every configured Ipopt option is user input, checked against Ipopt's own registry before any
-// run, for both methods (slp used to ignore them: a misspelt option was accepted), and nothing is
-// printed while checking (Ipopt's "Tried to set Option" went to stdout).
-TEST(WorstCase, IpoptOptionsAreValidatedAsInputWithoutPrinting) {
-  const std::vector<std::pair<std::string, std::pair<std::string, std::string>>> bad = {
-      {"is not an Ipopt option", {"no_such_option", "3"}},
-      {"must be a finite number", {"mu_init", "abc"}},
-      {"must be a number in (0, +inf)", {"mu_init", "-1"}},
-      {"must be one of: monotone, adaptive", {"mu_strategy", "fast"}},
-      {"must be an integer", {"max_soc", "1.5"}},
-      {"is an Ipopt output option", {"print_level", "5"}},
-      {"is an Ipopt output option", {"output_file", "ipopt.log"}},
-      {"is set by worst_case.max_iter", {"max_iter", "5"}},
-      {"must be mumps", {"linear_solver", "ma27"}},
-      {"must be limited-memory", {"hessian_approximation", "exact"}},
-  };
-  for (const auto& [rule, kv] : bad) {
-    ::testing::internal::CaptureStdout();
-    ::testing::internal::CaptureStderr();
-    const Problems ps = validate_ipopt_options({kv});
-    EXPECT_EQ(::testing::internal::GetCapturedStdout(), "");
-    EXPECT_EQ(::testing::internal::GetCapturedStderr(), "");
-    ASSERT_EQ(ps.size(), 1u) << kv.first;
-    EXPECT_EQ(ps[0].field, "worst_case.ipopt." + kv.first);
-    EXPECT_EQ(ps[0].value, kv.second);
-    EXPECT_NE(ps[0].rule.find(rule), std::string::npos) << ps[0].rule;
-  }
-  // Accepted: each with the type Ipopt registered (an integer text for a numeric option is a number).
-  EXPECT_TRUE(validate_ipopt_options({{"mu_init", "0.01"}, {"mu_strategy", "monotone"}, {"max_soc", "2"},
-                                      {"max_cpu_time", "1"}, {"linear_solver", "mumps"}})
-                  .empty());
+// Configured Ipopt options are checked through WorstCaseParams::validate, for both methods, before
+// any simulation (analysis/ipopt_options.h checks each option: tests/analysis/ipopt_options_test.cc).
+TEST(WorstCase, IpoptOptionsAreValidatedBeforeAnyRun) {
   // Through WorstCaseParams::validate, for both methods, before any simulation.
   for (auto method : {WorstCaseParams::Method::kSlp, WorstCaseParams::Method::kNlp}) {
     WorstCaseParams p = small(ObjectiveKind::kIse);
@@ -188,41 +160,6 @@ TEST(WorstCase, IpoptOptionsAreValidatedAsInputWithoutPrinting) {
     EXPECT_EQ(ps[0].field, "worst_case.ipopt.no_such_option");
     EXPECT_THROW(worst_case(fdoacm(), p), InputError);
   }
-}
-
-// The start itself still checks every Set*Value (belt and braces) and says so in words.
-TEST(WorstCase, ARejectedOptionEndsTheStartWithAClearStatus) {
-  WorstCaseParams p = small(ObjectiveKind::kIse);
-  const long m = steps_per_interval(p.horizon, p.disturbance_class.knots, p.dt);
-  const DisturbanceClass cls(p.disturbance_class, p.t0, p.horizon,
-                             p.horizon / (p.disturbance_class.knots - 1.0) / static_cast<double>(m));
-  Rk4Adjoint adj(fdoacm(), cls, p.objective);
-  ::testing::internal::CaptureStdout();
-  const StartResult r = run_ipopt_start(adj, Eigen::VectorXd::Zero(cls.size()), 2, 1e-6, 0, "test", {{"no_such_option", "3"}});
-  EXPECT_EQ(::testing::internal::GetCapturedStdout(), "");
-  EXPECT_FALSE(r.ok);
-  EXPECT_EQ(r.status, "Invalid_Option");
-  EXPECT_NE(r.status_message.find("no_such_option=3 (is not an Ipopt option"), std::string::npos) << r.status_message;
-}
-
-TEST(WorstCase, EveryIpoptReturnStatusHasADistinctSentence) {
-  const int all[] = {0, 1, 2, 3, 4, 5, 6, -1, -2, -3, -4, -10, -11, -12, -13, -100, -101, -102, -199};
-  std::set<std::string> names, sentences;
-  for (int s : all) {
-    const std::string n = ipopt_status_name(s), m = ipopt_status_message(s);
-    EXPECT_EQ(n.find("Unknown"), std::string::npos) << s;
-    EXPECT_EQ(m.find("undocumented"), std::string::npos) << s;
-    EXPECT_EQ(m.back(), '.') << m;
-    names.insert(n);
-    sentences.insert(m);
-  }
-  EXPECT_EQ(names.size(), std::size(all));
-  EXPECT_EQ(sentences.size(), std::size(all));
-  EXPECT_TRUE(ipopt_status_succeeded(0));
-  EXPECT_TRUE(ipopt_status_succeeded(1));
-  EXPECT_FALSE(ipopt_status_succeeded(-1));
-  EXPECT_FALSE(ipopt_status_succeeded(-4));
-  EXPECT_EQ(ipopt_status_name(-4), "Maximum_CpuTime_Exceeded");
 }
 
 // A search in which no start succeeded is not confirmed, however well the re-simulation agrees:
