@@ -14,7 +14,9 @@
 #                                                          runs it once here),
 #   Determinism.WorstCaseIsByteIdenticalWithOneOrTwoJobs  (WorstCaseCli.*OneAndThreeJobs covers the pool),
 #   install.find_package_consumer                         (compiles a downstream project against the
-#                                                          library that CertifyCli.* exercises).
+#                                                          library that CertifyCli.* exercises),
+#   OwnAirframe.*                                         (two whole certificates of the Crazyflie files;
+#                                                          CertifyCli.* certifies under the sanitizers).
 # Together they took 580 s of the 2,380 s of sanitized test time. The benchmarks are not built:
 # they are not tests, and the Release build compiles them with the same -Werror.
 # Environment: QUADCERT_SANITIZE_BUILD (build dir), JOBS (parallelism, default 2), CXX (compiler;
@@ -69,7 +71,7 @@ echo "sanitize: built in $built s; running the test suite"
 export LDFLAGS="${LDFLAGS:-} -fsanitize=address,undefined"
 cd "$build" || exit 1
 start=$(date +%s)
-skip='^(Determinism\.ReproduceIsByteIdenticalWithOneOrTwoJobs|Determinism\.WorstCaseIsByteIdenticalWithOneOrTwoJobs|install\.find_package_consumer)$'
+skip='^(Determinism\.ReproduceIsByteIdenticalWithOneOrTwoJobs|Determinism\.WorstCaseIsByteIdenticalWithOneOrTwoJobs|install\.find_package_consumer|OwnAirframe\..*)$'
 ctest --output-on-failure -j"$jobs" --timeout 1800 -E "$skip" "$@" 2>&1 | tee "$build/ctest.log"
 rc=${PIPESTATUS[0]}
 if grep -qE "ERROR: (AddressSanitizer|LeakSanitizer)|runtime error:|SUMMARY: (Address|UndefinedBehavior|Leak)Sanitizer" \
