@@ -30,7 +30,7 @@
 #include "apps/commands.h"
 #include "configs/config.h"
 #include "apps/exit_codes.h"
-#include "apps/worst_case_config.h"
+#include "reports/worst_case_outputs.h"
 #include "model/disturbance.h"
 #include "reports/claims.h"
 #include "reports/data_dirs.h"
@@ -180,7 +180,7 @@ void add_reproduce(CLI::App& app, CommandResult& result) {
     run_parallel(tasks, o->jobs);
 
     // Certificates of both gain sets (proofs_numeric/certify.h, the same as `quadcert certify`) and the
-    // worst-case search on Scenario 2 (apps/worst_case_config.h, the same as `quadcert worst-case`).
+    // worst-case search on Scenario 2 (reports/worst_case_outputs.h, the same as `quadcert worst-case`).
     // Ipopt's MUMPS is not thread-safe, so with --jobs > 1 they run in forked processes; the
     // simulation threads above have all joined. Bad settings are found here, in this process.
     const std::vector<const config::Config*> cert_cfgs = {&s1, &s2};
@@ -210,7 +210,7 @@ void add_reproduce(CLI::App& app, CommandResult& result) {
           const proofs::CertifyResult r = proofs::certify(c, c.certify);
           return reports::certificate_json(c, r.checks, r.policy).dump();
         }
-        const WorstCaseFiles f = run_worst_case(s2, *wc, {});
+        const reports::WorstCaseFiles f = reports::run_worst_case(s2, *wc, {});
         return json{{"json", f.json}, {"disturbance_csv", f.disturbance_csv}, {"trajectory_csv", f.trajectory_csv},
                     {"progress_csv", f.progress_csv}}.dump();
       });

@@ -1,4 +1,6 @@
-// What `quadcert worst-case` writes (also used by `quadcert reproduce`).
+// What `quadcert worst-case` computes and writes, as a library call (issue 10: the app only maps
+// flags; also used by `quadcert reproduce`): the search of analysis/worst_case.h on one run of a
+// parameter file and the texts of its output files.
 #pragma once
 
 #include <nlohmann/json.hpp>
@@ -7,7 +9,7 @@
 #include "analysis/worst_case.h"
 #include "configs/worst_case_section.h"
 
-namespace quadcert::apps {
+namespace quadcert::reports {
 
 /// What `quadcert worst-case` writes: worst_case.json, worst_disturbance.csv (t, d_p, d_q, d_r at
 /// every knot; two rows at a step, its left and right limits) and trajectory.csv (the dopri5
@@ -24,4 +26,4 @@ struct WorstCaseFiles {
 WorstCaseFiles run_worst_case(const config::Config& cfg, const config::WorstCaseConfig& wc,
                               const analysis::ProgressFn& progress);
 
-}  // namespace quadcert::apps
+}  // namespace quadcert::reports
