@@ -1,4 +1,5 @@
 // `quadcert certify CONFIG [--out DIR] [--junit FILE] [--require LIST] [--samples N]`
+// Rows M.<margin> (analysis/margin_checks.h) come from margins.thresholds; --require may name them.
 // Exit: 0 every required check holds; 1 one fails (named on stderr); 2 bad input; 3 numerical failure.
 #include <fmt/format.h>
 
@@ -9,6 +10,7 @@
 #include "apps/cli_flags.h"
 #include "apps/commands.h"
 #include "apps/config_warnings.h"
+#include "configs/certify_config.h"
 #include "configs/config.h"
 #include "apps/exit_codes.h"
 #include "reports/certificate_json.h"
@@ -46,7 +48,8 @@ void add_certify(CLI::App& app, CommandResult& result) {
     // before the run: a JUnit path that cannot be written must not leave certificate.json alone
     if (!o->junit.empty()) reports::check_writable_file(o->junit, "--junit");
     std::cerr << fmt::format("certify: {} ({})\n", cfg.name, cfg.path);
-    const proofs::CertifyResult r = proofs::certify(cfg, cfg.certify, opts);
+    // the theorems plus the margin rows M.* of margins.thresholds (configs/certify_config.h)
+    const proofs::CertifyResult r = config::certify_config(cfg, opts).result;
     std::cerr << "certify: " << r.runs_note << "\n";
     std::cout << reports::certificate_table(cfg, r.checks);
     reports::OutputDir out(o->out);

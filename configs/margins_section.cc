@@ -36,6 +36,26 @@ MarginsConfig read_margins(const Config& cfg) {
       s.get("divergence_bound", p.spec.divergence_bound);
       s.get("max_steps", p.spec.max_steps);
       s.finish();
+      YamlMap t = m.map("thresholds");
+      if (const YAML::Node tn = cfg.margins.IsMap() ? cfg.margins["thresholds"] : YAML::Node(); tn && tn.IsMap())
+        for (const auto& kv : tn) {  // a key that names no margin: the rule lists the names
+          const std::string key = kv.first.IsScalar() ? kv.first.Scalar() : "";
+          bool known = false;
+          for (int i = 0; i < analysis::kMarginKinds; ++i)
+            known = known || key == analysis::to_string(static_cast<analysis::MarginKind>(i));
+          if (known || key.empty()) continue;
+          std::string names;
+          for (int i = 0; i < analysis::kMarginKinds; ++i)
+            names += (names.empty() ? "" : ", ") + std::string(analysis::to_string(static_cast<analysis::MarginKind>(i)));
+          reader.add(kv.first, join_field("margins.thresholds", key), describe(kv.second), "is not a margin (margins: " + names + ")");
+          t.allow(key);
+        }
+      for (int i = 0; i < analysis::kMarginKinds; ++i) {
+        double v = 0;
+        if (t.get(std::string(analysis::to_string(static_cast<analysis::MarginKind>(i))), v))
+          out.thresholds.value[static_cast<std::size_t>(i)] = v;
+      }
+      t.finish();
     }
     m.finish();
   }
@@ -61,6 +81,8 @@ MarginsConfig read_margins(const Config& cfg) {
   Problems rules = names_bad;
   const Problems mrules = p.validate("margins");
   rules.insert(rules.end(), mrules.begin(), mrules.end());
+  const Problems trules = out.thresholds.validate(p, "margins.thresholds");
+  rules.insert(rules.end(), trules.begin(), trules.end());
   if (out.motors) {
     const Problems more = out.motors->validate("motors");
     rules.insert(rules.end(), more.begin(), more.end());

@@ -2,6 +2,8 @@
 //   margins:
 //     controller: fdoacm            # the run (default: the first)
 //     margins: [disturbance, ...]   # which (default: all 15, analysis/margins.h)
+//     thresholds: {disturbance: 1.5, sampling_period: 0.002}   # rows M.<margin> of certify
+//                                   # (analysis/margin_checks.h; required when certify.require names them)
 //     scan_points: 16
 //     rtol: 0.002
 //     jobs: 2
@@ -14,6 +16,7 @@
 #include <string>
 
 #include "analysis/attainable_moments.h"
+#include "analysis/margin_checks.h"
 #include "analysis/margins.h"
 #include "configs/config.h"
 
@@ -22,6 +25,7 @@ namespace quadcert::config {
 struct MarginsConfig {
   std::string controller;           ///< "" = the first run
   analysis::MarginsParams params;
+  analysis::MarginThresholds thresholds;  ///< margins.thresholds (none: certify has no M rows)
   std::optional<analysis::MotorsParams> motors;  ///< absent: no motor-level analysis
 };
 

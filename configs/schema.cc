@@ -1,8 +1,11 @@
 #include "configs/schema.h"
 
+#include <algorithm>
 #include <cassert>
 #include <sstream>
 
+#include "analysis/margin_checks.h"
+#include "analysis/margins.h"
 #include "model/validate.h"
 
 namespace quadcert::config {
@@ -142,8 +145,49 @@ std::vector<SectionDoc> build() {
                {}});
   s.push_back({"certify", "settings of `quadcert certify` (configs/paper_s2.yaml shows every key)", "optional", {}, {}});
   s.push_back({"worst_case", "settings of `quadcert worst-case` (configs/paper_s2.yaml, docs/worst_case.md)", "optional", {}, {}});
-  s.push_back({"margins", "settings of `quadcert margins`", "optional", {}, {}});
-  s.push_back({"motors", "rotor layout for the attainable moment set (configs/airframes/)", "optional", {}, {}});
+  s.push_back({"margins", "settings of `quadcert margins` (analysis/margins.h, docs/PERFORMANCE.md) and of the margin rows M.* of `quadcert certify`", "optional",
+               {{"controller", "", "", "the first run", "ndi | facm | fdoacm | ccfntsm (a run of the file)", "the run whose margins are measured (flag --run)"},
+                {"margins", "", "", "all 15", "list of margin names (margins.thresholds lists them)", "which margins `quadcert margins` measures"},
+                {"scan_points", "1", "N", "16", "whole number in [2, 1000]", "points of the coarse scan before bisection"},
+                {"rtol", "1", "", "0.002", "in [1e-8, 0.5]", "bisection tolerance, relative to the margin"},
+                {"jobs", "1", "", "1", "whole number in [1, 256]", "threads over margins (flag --jobs; the result does not depend on it)"},
+                {"spec", "", "", "see margins.spec", "a mapping", "the performance spec every margin is measured against"},
+                {"thresholds", "", "", "none", "a mapping, see margins.thresholds", "gateable rows M.<margin> of `quadcert certify`"}},
+               {}});
+  s.push_back({"margins.spec", "the performance spec: error bound after a time and/or settling by a time, and no divergence", "optional",
+               {{"error", "", "", "true", "true | false", "check the error bound (at least one of error and settle)"},
+                {"error_bound", "rad", "E", "0.05", pos, "bound on |x1 − x1d| from error_after on"},
+                {"error_after", "s", "t_e", "2", "≥ 0", "start of the error bound"},
+                {"settle", "", "", "false", "true | false", "check settling"},
+                {"settle_band", "rad", "b", "0.01", pos, "settling band on |x1 − x1d|"},
+                {"settle_by", "s", "t_s", "5", "≥ 0", "the error stays in the band from this time on"},
+                {"divergence_bound", "rad", "ε_div", "π/2", pos + ", > error_bound", "|x1 − x1d| beyond this anywhere = diverged (the run stops)"},
+                {"max_steps", "1", "", "500000", "whole number in [100, 2e9]", "step budget per simulation (exhausted = fails)"}},
+               {}});
+  {
+    // one key per margin (analysis/margins.h), its rule the range its default scan explores
+    std::vector<KeyDoc> th;
+    for (int i = 0; i < analysis::kMarginKinds; ++i) {
+      const auto k = static_cast<analysis::MarginKind>(i);
+      const analysis::BisectionParams b = analysis::default_scan(k);
+      const double lo = std::min(b.start, b.limit), hi = std::max(b.start, b.limit);
+      th.push_back({std::string(analysis::to_string(k)), std::string(analysis::margin_unit(k)), "τ", "none (no row)",
+                    "in [" + format_value(lo) + ", " + format_value(hi) + "] (the scan's range); " +
+                        (analysis::smaller_is_better(k) ? "holds iff margin ≤ τ" : "holds iff margin ≥ τ"),
+                    std::string(analysis::margin_description(k))});
+    }
+    s.push_back({"margins.thresholds", "thresholds of the certificate rows M.<margin> (measured with margins.spec, evidence simulated); a row exists for each margin given here and is required when certify.require (or --require) names it, e.g. M.disturbance or M.*", "optional", th, {}});
+  }
+  s.push_back({"motors", "rotor layout for the attainable moment set of `quadcert margins` (configs/airframes/)", "optional",
+               {{"mixer", "", "", "required", "quad_x | quad_plus", "rotor layout"},
+                {"arm_length", "m", "l", "required", pos, "centre to rotor axis"},
+                {"yaw_coefficient", "m", "c_τ", "required", "finite, ≥ 0", "yaw reaction torque per unit thrust"},
+                {"thrust_min", "N", "T_min", "0", "≥ 0, ≤ thrust_max", "smallest thrust per rotor"},
+                {"thrust_max", "N", "T_max", "required", pos, "largest thrust per rotor"},
+                {"mass", "kg", "m", "required", pos + ", hover thrust m g in [4 T_min, 4 T_max]", "mass, for the hover collective thrust"},
+                {"gravity", "m/s²", "g", "9.81", pos, "gravitational acceleration"},
+                {"source", "", "", "\"\"", "", "where the numbers come from"}},
+               {}});
   s.push_back({"fig3", "the Fig. 3 scalar observer comparison (configs/paper_fig3.yaml)", "optional", {}, {}});
   return s;
 }

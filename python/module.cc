@@ -31,6 +31,7 @@
 #include "configs/worst_case_section.h"
 #include "controllers/simulation.h"
 #include "model/errors.h"
+#include "configs/certify_config.h"
 #include "proofs_numeric/certify.h"
 
 namespace py = pybind11;
@@ -260,7 +261,7 @@ py::dict certify(const config::Config& cfg, int samples, std::optional<std::vect
   proofs::CertifyResult r;
   {
     py::gil_scoped_release release;
-    r = proofs::certify(cfg, cfg.certify, opts);
+    r = config::certify_config(cfg, opts).result;  // the theorems plus margin rows M.* (margins.thresholds)
   }
   py::list rows;
   for (const proofs::Check& c : r.checks) {
@@ -276,6 +277,7 @@ py::dict certify(const config::Config& cfg, int samples, std::optional<std::vect
     d["ref"] = c.ref;
     d["note"] = c.note;
     d["latex"] = c.latex;
+    d["evidence"] = c.evidence;
     rows.append(d);
   }
   return py::dict("checks"_a = rows, "certified"_a = r.certified, "failed_summary"_a = r.failed_summary,

@@ -1,0 +1,86 @@
+// Margins as certificate rows (issue 13, "margins become gateable"): `certify.require` (and
+// `--require`) may name rows M.<margin> (M.disturbance, M.sampling_period, …, the names of
+// analysis/margins.h) whose thresholds the file states (`margins.thresholds:`), so that a CI job
+// fails when a parameter change eats a margin.
+//
+// Row M.k, with v^* the margin measured by scan + bisection (analysis/margins.h; v_pass, the end
+// of the bracket [v_pass, v_fail] where the spec still holds) and τ the threshold:
+//   larger is better  (disturbance, manoeuvre, effectiveness_hi, input_delay, sampling_period,
+//                      inertia_*_hi):   margin = v^* − τ,  holds iff v^* ≥ τ;
+//   smaller is better (torque_limit, effectiveness_lo, inertia_*_lo):  margin = τ − v^*,
+//                      holds iff v^* ≤ τ.
+// Using v_pass (not the bracket's middle) is conservative: a threshold inside the bracket fails.
+// No edge up to the scan's limit: v^* = limit (a bound on the margin, the row holds for any
+// admissible τ); the spec failing at the file's value already: value NaN, the row fails.
+// Evidence of every row: `simulated` (a finite scan and bisection of simulations).
+//
+// proofs::certify (proofs_numeric/) cannot call analysis, so the combination lives here:
+// certify_with_margins runs proofs::certify on the policy without its M tokens, computes only the
+// margins that have thresholds, appends their rows and applies the whole policy to all rows.
+#pragma once
+
+#include <array>
+#include <optional>
+#include <string>
+#include <string_view>
+#include <vector>
+
+#include "analysis/margins.h"
+#include "proofs_numeric/certify.h"
+
+namespace quadcert::analysis {
+
+/// Thresholds τ of the margin rows (a `margins.thresholds:` map, indexed by MarginKind; absent:
+/// no row). Units those of the margin (margin_unit: "1" for scales, "s" for delay and period).
+struct MarginThresholds {
+  std::array<std::optional<double>, kMarginKinds> value{};
+  bool any() const;
+  /// The kinds that have a threshold, in MarginKind order.
+  std::vector<MarginKind> kinds() const;
+  /// Every threshold finite and inside the range its scan explores ([limit, start] or
+  /// [start, limit] of default_scan(k), or of the override in `mp.scan`): a threshold outside it
+  /// cannot be decided by the scan.
+  Problems validate(const MarginsParams& mp, std::string_view prefix = "margins.thresholds") const;
+};
+
+/// True for the margins whose value is the smallest factor that still meets the spec
+/// (torque_limit, effectiveness_lo, inertia_*_lo): there τ is an upper bound on v^*.
+bool smaller_is_better(MarginKind k);
+
+/// The margins part of certification: which run, how the margins are measured, the thresholds.
+struct MarginGate {
+  std::string controller;        ///< the run (controller name; "" = the first run), as `quadcert margins`
+  MarginsParams params;          ///< spec, scan, tolerance, jobs (params.margins is ignored)
+  MarginThresholds thresholds;   ///< rows exist for these only
+  std::string thresholds_field = "margins.thresholds";  ///< where the file states them (for messages)
+};
+
+/// The certificate row M.<kind> of one measured margin against threshold `tau`.
+proofs::Check margin_check(const MarginResult& r, double tau, const MarginSpec& spec, const std::string& run_label,
+                           const BisectionParams& scan);
+
+/// The scan compute_margins uses for kind k under `mp` (default_scan or the override).
+BisectionParams margin_scan(MarginKind k, const MarginsParams& mp);
+
+/// The problems of the policy tokens (`field`: "certify.require" or "--require"): a token
+/// naming an M row must name a margin (M.disturbance, or a prefix M.inertia_*, channel "all" or
+/// none) that has a threshold; every other token must name a check of proofs::known_check_ids().
+Problems validate_policy_tokens(const std::vector<std::string>& tokens, const MarginThresholds& th,
+                                const std::string& field, const std::string& thresholds_field);
+
+/// True when a policy token ("M.x", "-M.x", "M.*:all") concerns only margin rows.
+bool is_margin_token(const std::string& token);
+
+struct CertifyWithMargins {
+  proofs::CertifyResult result;      ///< every row (the theorems' and M.*), verdict, summary, policy
+  std::optional<MarginsResult> margins;  ///< the margins computed (none without thresholds)
+};
+
+/// proofs::certify on the scenario plus one row per margin with a threshold (see above); the
+/// policy (opts.require, else params.policy) applies to all rows. Throws InputError before any
+/// computation for every bad token at once (an M token naming no margin, or a margin without a
+/// threshold, with the field to set) and for bad margins settings; NumericalError as certify.
+CertifyWithMargins certify_with_margins(const controllers::Scenario& scenario, const proofs::CertifyParams& params,
+                                        const proofs::CertifyOptions& opts, const MarginGate& gate);
+
+}  // namespace quadcert::analysis
