@@ -2,49 +2,23 @@
 // profile, the 15 scale margins and (with a `motors:` section) the attainable moment set of one
 // run. Writes margins.json, scans/<margin>.csv (every evaluation: value, metric, pass, phase),
 // edges/<margin>.csv (the trajectory at the passing end of each bracket, every 10th output row)
-// and, with motors, torque_distance.csv — all atomically (reports/output_dir.h).
+// and, with motors, torque_distance.csv — all atomically (reports/output_dir.h). The files are
+// made by reports/margins_files.h (shared with `quadcert reproduce`).
 #include <fmt/format.h>
 
-#include <chrono>
-#include <cmath>
 #include <iostream>
 #include <memory>
-#include <nlohmann/json.hpp>
 
-#include "analysis/attainable_moments.h"
-#include "analysis/margins.h"
-#include "analysis/saturation_profile.h"
 #include "apps/cli_flags.h"
 #include "apps/commands.h"
 #include "apps/config_warnings.h"
 #include "configs/config.h"
 #include "apps/exit_codes.h"
 #include "configs/margins_section.h"
+#include "reports/margins_files.h"
 #include "reports/output_dir.h"
-#include "reports/resolved_parameters.h"
-#include "reports/trajectory_csv.h"
 
 namespace quadcert::apps {
-
-namespace {
-
-nlohmann::json vec(const Vec3d& v) { return {v[0], v[1], v[2]}; }
-
-std::string scan_csv(const analysis::EdgeResult& e) {
-  std::string s = "value,metric,pass,phase\n";
-  for (const auto& p : e.scan) s += fmt::format("{:.10g},{:.10g},{},scan\n", p.value, p.eval.metric, p.eval.pass ? 1 : 0);
-  for (const auto& p : e.bisection)
-    s += fmt::format("{:.10g},{:.10g},{},bisection\n", p.value, p.eval.metric, p.eval.pass ? 1 : 0);
-  return s;
-}
-
-nlohmann::json spec_json(const analysis::MarginSpec& s) {
-  return {{"error", s.error_enabled},       {"error_bound", s.error_bound}, {"error_after", s.error_after},
-          {"settle", s.settle_enabled},     {"settle_band", s.settle_band}, {"settle_by", s.settle_by},
-          {"divergence_bound", s.divergence_bound}, {"max_steps", s.max_steps}};
-}
-
-}  // namespace
 
 void add_margins(CLI::App& app, CommandResult& result) {
   struct Opts {
@@ -68,90 +42,14 @@ void add_margins(CLI::App& app, CommandResult& result) {
       mc.controller = o->run;
     }
     if (o->jobs != -1) mc.params.jobs = o->jobs;
-    const config::RunSpec& run = cfg.run(mc.controller);
-    const controllers::ClosedLoopParams loop = cfg.loop_for(run);
-    const controllers::SimulationParams sim = cfg.simulation_for(run);
+    (void)cfg.run(mc.controller);  // a run that does not exist: exit 2 before the output directory is made
     reports::OutputDir out(o->out);  // created (and checked) before the long run
-
-    const auto t0 = std::chrono::steady_clock::now();
-    const analysis::SaturationRun sat = analysis::saturation_profile(loop, sim);
-    const analysis::MarginsResult mr = analysis::compute_margins(loop, sim, mc.params);
-    const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-
-    nlohmann::json j;
-    j["config"] = cfg.path;
-    j["config_sha256"] = cfg.sha256;
-    j.update(reports::provenance_json(cfg));  // resolved parameters, revision, defaults, warnings (issue 9)
-    j["run"] = std::string(controllers::to_string(run.controller));
-    j["spec"] = spec_json(mr.spec);
-    j["nominal"] = {{"pass", mr.nominal.pass}, {"metric", mr.nominal.metric}, {"why", mr.nominal.why}};
-    j["simulations"] = mr.simulations;
-    j["wall_s"] = wall;
-    j["evidence"] = "simulated";
-    nlohmann::json sj = nlohmann::json::array();
-    for (int c = 0; c < 3; ++c) {
-      const auto& s = sat.profile.channel[static_cast<std::size_t>(c)];
-      sj.push_back({{"channel", c}, {"peak_u_ratio", s.peak_u_ratio}, {"time_saturated", s.time_saturated},
-                    {"episodes", s.episodes}, {"longest_episode", s.longest_episode}, {"first_entry", s.first_entry},
-                    {"time_to_leave", s.time_to_leave}, {"saturated_at_end", s.saturated_at_end},
-                    {"peak_lambda1", s.peak_lambda1}, {"peak_lambda2", s.peak_lambda2}});
-    }
-    j["saturation_profile"] = {{"ok", sat.ok}, {"message", sat.message}, {"steps", sat.profile.samples}, {"channels", sj}};
-    nlohmann::json mj = nlohmann::json::array();
-    controllers::SimulationParams edge_sim = sim;
-    for (const auto& m : mr.margins) {
-      const auto& e = m.edge;
-      const std::string name(analysis::to_string(m.kind));
-      nlohmann::json scan = nlohmann::json::array();
-      for (const auto& p : e.scan) scan.push_back({p.value, p.eval.metric, p.eval.pass});
-      mj.push_back({{"id", "M." + name},
-                    {"margin", name},
-                    {"unit", std::string(analysis::margin_unit(m.kind))},
-                    {"description", std::string(analysis::margin_description(m.kind))},
-                    {"status", std::string(analysis::to_string(e.status))},
-                    {"message", e.message},
-                    {"value", e.value},
-                    {"bracket", {e.passing, e.failing}},
-                    {"tolerance", e.tolerance},
-                    {"simulations", e.evaluations},
-                    {"passes_again", e.passes_again},
-                    {"evidence", "simulated"},
-                    {"scan_csv", "scans/" + name + ".csv"},
-                    {"edge_trajectory_csv", "edges/" + name + ".csv"},
-                    {"rerun", "analysis::apply_margin(loop, " + name + ", bracket[0])"}});
-      out.write("scans/" + name + ".csv", scan_csv(e));
-      const auto edge = controllers::simulate(m.at_passing, edge_sim);
-      out.write("edges/" + name + ".csv", reports::trajectory_csv(edge.records, 10));
-    }
-    j["margins"] = mj;
-    if (mc.motors) {
-      const analysis::AttainableSet a = analysis::attainable_moments(*mc.motors, loop.plant.u_max);
-      const auto nominal = controllers::simulate(loop, sim);
-      const analysis::TorqueDistance td = analysis::torque_distance(a, nominal.records);
-      nlohmann::json verts = nlohmann::json::array();
-      for (const auto& v : a.vertices) verts.push_back(vec(v));
-      j["motors"] = {{"mixer", mc.motors->mixer},
-                     {"source", mc.motors->source},
-                     {"hover_thrust", a.hover_thrust},
-                     {"volume", a.volume},
-                     {"vertices", verts},
-                     {"box_scale", a.box_scale},
-                     {"box_producible", a.box_scale >= 1.0},
-                     {"cube_half_side", a.cube_half_side},
-                     {"axis_reach", vec(a.axis_reach)},
-                     {"min_torque_distance", td.min_distance},
-                     {"time_of_min", td.time_of_min},
-                     {"time_outside", td.time_outside}};
-      std::string csv = "t,distance\n";
-      for (std::size_t i = 0; i < td.t.size(); ++i) csv += fmt::format("{:.10g},{:.10g}\n", td.t[i], td.distance[i]);
-      out.write("torque_distance.csv", csv);
-    }
-    out.write("margins.json", j.dump(2) + "\n");
+    const reports::MarginsFiles mf = reports::margins_files(cfg, mc);  // reports/margins_files.h
+    for (const auto& [name, text] : mf.files) out.write(name, text);
     out.commit();
-    for (const auto& m : mr.margins)
-      std::cerr << fmt::format("margins: {:<17} {:<13} {:.6g} {}\n", analysis::to_string(m.kind),
-                               analysis::to_string(m.edge.status), m.edge.value, analysis::margin_unit(m.kind));
-    std::cerr << fmt::format("margins: {} simulations in {:.2f} s; wrote {}/margins.json\n", mr.simulations, wall, o->out);
+    std::cerr << mf.summary;
+    std::cerr << fmt::format("margins: {} simulations in {:.2f} s; wrote {}/margins.json\n", mf.result.simulations,
+                             mf.wall_s, o->out);
     result.code = kExitOk;
   });
 }

@@ -6,6 +6,7 @@
 //   full/<same names>                                                        the same at the full 1 ms rate
 //   certificate_paper_s1.json certificate_paper_s2.json   `quadcert certify` of both gain sets
 //   worst_case.json worst_disturbance.csv trajectory.csv worst_progress.csv   `quadcert worst-case` on Scenario 2 (--worst-case)
+//   margins.json scans/<margin>.csv edges/<margin>.csv   `quadcert margins` of Scenario 2 (paper_s2.yaml's margins:; --margins)
 //   summary.json   configs (text + SHA-256), per-run settings, status and metrics, claims with verdicts,
 //                  the certificates' verdicts (every check: value, margin, holds, required, vacuous)
 //   index.html     the self-contained report (reports/html_report.h)
@@ -24,6 +25,8 @@
 
 #include "analysis/metrics.h"
 #include "analysis/worst_case.h"
+#include "configs/certify_config.h"
+#include "configs/margins_section.h"
 #include "proofs_numeric/certify.h"
 #include "reports/certificate_json.h"
 #include "apps/cli_flags.h"
@@ -36,6 +39,7 @@
 #include "reports/data_dirs.h"
 #include "reports/fig3_csv.h"
 #include "reports/html_report.h"
+#include "reports/margins_files.h"
 #include "reports/output_dir.h"
 #include "reports/run_inputs.h"
 #include "reports/run_json.h"
@@ -110,7 +114,7 @@ void run_parallel(std::vector<std::function<std::string()>>& tasks, int jobs) {
 
 void add_reproduce(CLI::App& app, CommandResult& result) {
   struct Opts {
-    std::string out = "out/reproduce", configs, worst_case = "config";
+    std::string out = "out/reproduce", configs, worst_case = "config", margins = "config";
     int jobs = 1;
   };
   auto o = std::make_shared<Opts>();
@@ -129,6 +133,11 @@ void add_reproduce(CLI::App& app, CommandResult& result) {
                   "seconds with the default SLP method), quick (2 starts x 15 iterations) or none")
       ->capture_default_str()
       ->check(CLI::IsMember({"quick", "config", "none"}));
+  sub->add_option("--margins", o->margins,
+                  "margins of Scenario 2 (reports/margins_files.h, as `quadcert margins`): config (paper_s2.yaml's "
+                  "margins: section; all 15 margins take ~6 s CPU) or none")
+      ->capture_default_str()
+      ->check(CLI::IsMember({"config", "none"}));
   sub->callback([o, &result] {
     const auto t_start = std::chrono::steady_clock::now();
     const std::string dir = o->configs.empty() ? reports::paper_configs_dir().string() : o->configs;
@@ -195,20 +204,35 @@ void add_reproduce(CLI::App& app, CommandResult& result) {
       }
       wc->params.jobs = 1;  // inside one worker process
     }
-    const int n_tasks = static_cast<int>(cert_cfgs.size()) + (wc ? 1 : 0);
+    std::optional<config::MarginsConfig> mc;
+    if (o->margins != "none") {
+      mc = config::read_margins(s2);
+      mc->params.jobs = 1;  // inside one worker process (the result does not depend on it)
+      (void)s2.run(mc->controller);
+    }
+    // task order: certificates, [worst case], [margins]; with 2 workers, worker w runs tasks w, w + 2
+    const int n_cert = static_cast<int>(cert_cfgs.size());
+    const int i_worst = wc ? n_cert : -1, i_margins = mc ? n_cert + (wc ? 1 : 0) : -1;
+    const int n_tasks = n_cert + (wc ? 1 : 0) + (mc ? 1 : 0);
     const auto t_cert = std::chrono::steady_clock::now();
-    std::cerr << fmt::format("reproduce: certifying {} and {}{} ({} process(es))\n", s1.name, s2.name,
+    std::cerr << fmt::format("reproduce: certifying {} and {}{}{} ({} process(es))\n", s1.name, s2.name,
                              wc ? fmt::format(", worst-case search on {} ({})", s2.name, o->worst_case) : "",
-                             std::min(o->jobs, n_tasks));
+                             mc ? fmt::format(", margins of {}", s2.name) : "", std::min(o->jobs, n_tasks));
     std::vector<json> certificates;
-    std::optional<json> worst;
+    std::optional<json> worst, margins;
     {
       const auto texts = analysis::process_map(n_tasks, o->jobs, [&](int i) -> std::string {
         if (i < static_cast<int>(cert_cfgs.size()))
         {
           const config::Config& c = *cert_cfgs[static_cast<std::size_t>(i)];
-          const proofs::CertifyResult r = proofs::certify(c, c.certify);
+          // as `quadcert certify`: the theorems plus the margin rows of margins.thresholds
+          const proofs::CertifyResult r = config::certify_config(c).result;
           return reports::certificate_json(c, r.checks, r.policy).dump();
+        }
+        if (i == i_margins) {
+          const reports::MarginsFiles m = reports::margins_files(s2, *mc);
+          return json{{"files", m.files}, {"summary", m.summary}, {"simulations", m.result.simulations},
+                      {"wall_s", m.wall_s}}.dump();
         }
         const WorstCaseFiles f = run_worst_case(s2, *wc, {});
         return json{{"json", f.json}, {"disturbance_csv", f.disturbance_csv}, {"trajectory_csv", f.trajectory_csv},
@@ -216,10 +240,12 @@ void add_reproduce(CLI::App& app, CommandResult& result) {
       });
       for (std::size_t i = 0; i < texts.size(); ++i) {
         if (i < cert_cfgs.size()) certificates.push_back(json::parse(texts[i]));
-        else worst = json::parse(texts[i]);
+        else if (static_cast<int>(i) == i_worst) worst = json::parse(texts[i]);
+        else if (static_cast<int>(i) == i_margins) margins = json::parse(texts[i]);
       }
     }
-    std::cerr << fmt::format("reproduce: checked the theorems{} in {:.1f} s\n", worst ? " and searched the worst case" : "",
+    std::cerr << fmt::format("reproduce: checked the theorems{}{} in {:.1f} s\n", worst ? ", searched the worst case" : "",
+                             margins ? ", measured the margins" : "",
                              std::chrono::duration<double>(std::chrono::steady_clock::now() - t_cert).count());
     if (worst) {
       const json& w = (*worst)["json"];
@@ -302,6 +328,12 @@ void add_reproduce(CLI::App& app, CommandResult& result) {
                               {"required_failing", req_fail},
                               {"vacuous", vacuous},
                               {"checks", checks}});
+    }
+    if (margins) {
+      std::cerr << (*margins)["summary"].get<std::string>();
+      std::cerr << fmt::format("reproduce: margins of {}: {} simulations in {:.1f} s (margins.json)\n", s2.name,
+                               (*margins)["simulations"].get<int>(), (*margins)["wall_s"].get<double>());
+      for (const auto& [name, text] : (*margins)["files"].items()) files[name] = text.get<std::string>();
     }
     if (worst) {
       json w = (*worst)["json"];

@@ -110,3 +110,15 @@ worst_case:                           # `quadcert worst-case` (ANALYSIS.md §C, 
   confirm_rtol: 1.0e-3                # |E_dopri5 − E_rk4| <= confirm_rtol·|E_rk4| + confirm_atol, else "inconclusive"
   confirm_atol: 1.0e-9
   resim: {rtol: 1.0e-10, atol: 1.0e-12, max_step: 0.01}   # the confirmation run (dopri5)
+
+margins:                              # `quadcert margins` and `quadcert reproduce` (ANALYSIS.md §E, analysis/margins.h)
+  controller: fdoacm                  # the run whose margins are measured (flag --run)
+  # margins: [disturbance, sampling_period]   # which margins; absent = all 15
+  scan_points: 16                     # coarse scan points before each bisection
+  rtol: 0.002                         # bisection tolerance, relative to the margin
+  jobs: 2                             # threads over margins (the result does not depend on it)
+  spec: {error: true, error_bound: 0.05, error_after: 2.0, settle: false, settle_band: 0.01, settle_by: 5.0}
+  # Gateable certificate rows M.* (analysis/margin_checks.h): a threshold per margin adds its row
+  # to `quadcert certify`; certify.require (or --require) M.disturbance / M.* makes it required.
+  # S2's disturbance margin is 1.502 (docs/PERFORMANCE.md): 1.5 holds by 0.002, 1.6 would fail.
+  # thresholds: {disturbance: 1.5, sampling_period: 0.002}

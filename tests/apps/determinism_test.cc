@@ -2,9 +2,10 @@
 // build, run after run, and with --jobs 2 as with --jobs 1 where a command has --jobs
 // (docs/ROBUSTNESS.md, "Determinism"). Every CSV/JSON/XML file a command writes is compared byte
 // for byte.
-// The one documented exception: worst_case.json carries measured durations (kTimingFields);
-// for that file those fields, and only those, are removed before the comparison — everything
-// else in it (objectives, knots, Ipopt progress, start order, counts) must be identical.
+// The one documented exception: worst_case.json and margins.json carry measured durations
+// (kTimingFields); for those files those fields, and only those, are removed before the
+// comparison — everything else in them (objectives, knots, Ipopt progress, start order, margins,
+// brackets, counts) must be identical.
 //
 // The runs are kept small (short horizons, few knots and starts) so that the whole file stays
 // within a few seconds: determinism does not depend on the size of the problem, only on which
@@ -50,7 +51,7 @@ std::map<std::string, std::string> snapshot(const fs::path& dir) {
   for (const auto& f : files_under(dir)) {
     if (fs::path(f).extension() == ".html") continue;
     std::string bytes = read_file(dir / f);
-    if (fs::path(f).filename() == "worst_case.json") {
+    if (fs::path(f).filename() == "worst_case.json" || fs::path(f).filename() == "margins.json") {
       auto j = nlohmann::json::parse(bytes);
       strip_timing(j);
       bytes = j.dump(2);
@@ -125,8 +126,9 @@ class Determinism : public ::testing::Test {
   }
   // configs/NAME made small, written into the scratch directory: a shorter horizon; with
   // `small_checks` also a direct check of 500 samples and 2 Ipopt starts (a `certify:` section,
-  // unless the file has its own) and a worst-case search of 6 knots, 4 screened samples, 2 starts
-  // of 4 iterations (when the file has a `worst_case:` section).
+  // unless the file has its own), a worst-case search of 6 knots, 4 screened samples, 2 starts
+  // of 4 iterations (when the file has a `worst_case:` section) and margins with 3-point scans
+  // bisected to 5 % (when it has a `margins:` section).
   fs::path small_config(const std::string& name, const std::string& horizon, bool small_checks) {
     std::string text = replaced(read_file(kConfigs / name), "horizon: 10.0", "horizon: " + horizon);
     if (small_checks) {
@@ -136,6 +138,10 @@ class Determinism : public ::testing::Test {
         text = replaced(text, "    knots: 50 ", "    knots: 6 ");
         text = replaced(text, "  screen: 32 ", "  screen: 4 ");
         text = replaced(text, "  max_iter: 60 ", "  max_iter: 4 ");
+      }
+      if (text.find("\nmargins:") != std::string::npos) {
+        text = replaced(text, "  scan_points: 16 ", "  scan_points: 3 ");
+        text = replaced(text, "  rtol: 0.002 ", "  rtol: 0.05 ");
       }
     }
     fs::create_directories(dir_ / "configs");
