@@ -90,6 +90,8 @@ class Check:
     ref: str
     note: str
     latex: str
+    #: proved | refuted | sampled | simulated (e.g. the margin rows M.*) | computed | not_applicable
+    evidence: str = "computed"
 
 
 @dataclass(frozen=True)
@@ -107,7 +109,8 @@ class Certificate:
 
 
 def certify(cfg: Config, samples: int = 0, require: Optional[List[str]] = None) -> Certificate:
-    """proofs::certify(cfg, cfg.certify, opts): every check of Theorems 1–2 on the configured gains.
+    """proofs::certify(cfg, cfg.certify, opts): every check of Theorems 1–2 on the configured gains,
+    plus the margin rows M.<margin> of margins.thresholds (as ``quadcert certify``; evidence simulated).
 
     ``samples`` overrides certify.direct.samples (0: the file's); ``require`` replaces the policy.
     The GIL is released. Ctrl-C cannot stop the C++ computation midway: the KeyboardInterrupt is

@@ -52,7 +52,7 @@ def test_certify_equals_cli_certificate_bit_for_bit(tmp_path, s2_path, quadcert_
     assert (p.returncode == 0) == cert.certified
     assert len(cert.checks) == len(cli["checks"]) > 0
     for got, want in zip(cert.checks, cli["checks"]):
-        for field in ("id", "channel", "form", "holds", "required", "vacuous", "ref", "note", "latex"):
+        for field in ("id", "channel", "form", "holds", "required", "vacuous", "ref", "note", "latex", "evidence"):
             assert getattr(got, field) == want[field], (got.id, field)
         for field in ("value", "margin"):
             a, b = getattr(got, field), want[field]
