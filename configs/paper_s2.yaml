@@ -82,6 +82,18 @@ runs:                                 # the loops of Fig. 7–9
     # vanishing steps, so this run uses fixed-step RK4 (documented in docs/DESIGN.md)
     integrator: {kind: rk4, dt: 1.0e-5}
 
+margins:                              # `quadcert margins` and `quadcert reproduce` (ANALYSIS.md §E, analysis/margins.h)
+  controller: fdoacm                  # the run whose margins are measured (flag --run)
+  # margins: [disturbance, sampling_period]   # which margins; absent = all 15
+  scan_points: 16                     # coarse scan points before each bisection
+  rtol: 0.002                         # bisection tolerance, relative to the margin
+  jobs: 2                             # threads over margins (the result does not depend on it)
+  spec: {error: true, error_bound: 0.05, error_after: 2.0, settle: false, settle_band: 0.01, settle_by: 5.0}
+  # Gateable certificate rows M.* (analysis/margin_checks.h): a threshold per margin adds its row
+  # to `quadcert certify`; certify.require (or --require) M.disturbance / M.* makes it required.
+  # S2's disturbance margin is 1.502 (docs/PERFORMANCE.md): 1.5 holds by 0.002, 1.6 would fail.
+  # thresholds: {disturbance: 1.5, sampling_period: 0.002}
+
 worst_case:                           # `quadcert worst-case` (ANALYSIS.md §C, docs/worst_case.md)
   controller: fdoacm                  # the run stressed (flag --controller)
   objective: peak_error               # peak_error | ise | peak_observer_error | time_saturated | min_saturation_margin
@@ -110,15 +122,3 @@ worst_case:                           # `quadcert worst-case` (ANALYSIS.md §C, 
   confirm_rtol: 1.0e-3                # |E_dopri5 − E_rk4| <= confirm_rtol·|E_rk4| + confirm_atol, else "inconclusive"
   confirm_atol: 1.0e-9
   resim: {rtol: 1.0e-10, atol: 1.0e-12, max_step: 0.01}   # the confirmation run (dopri5)
-
-margins:                              # `quadcert margins` and `quadcert reproduce` (ANALYSIS.md §E, analysis/margins.h)
-  controller: fdoacm                  # the run whose margins are measured (flag --run)
-  # margins: [disturbance, sampling_period]   # which margins; absent = all 15
-  scan_points: 16                     # coarse scan points before each bisection
-  rtol: 0.002                         # bisection tolerance, relative to the margin
-  jobs: 2                             # threads over margins (the result does not depend on it)
-  spec: {error: true, error_bound: 0.05, error_after: 2.0, settle: false, settle_band: 0.01, settle_by: 5.0}
-  # Gateable certificate rows M.* (analysis/margin_checks.h): a threshold per margin adds its row
-  # to `quadcert certify`; certify.require (or --require) M.disturbance / M.* makes it required.
-  # S2's disturbance margin is 1.502 (docs/PERFORMANCE.md): 1.5 holds by 0.002, 1.6 would fail.
-  # thresholds: {disturbance: 1.5, sampling_period: 0.002}

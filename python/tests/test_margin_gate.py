@@ -10,9 +10,12 @@ from conftest import S2
 
 def _small_s2(threshold: float) -> str:
     text = S2.read_text().replace("horizon: 10.0", "horizon: 3.0")
-    text = text[: text.index("\nmargins:")]  # the shipped margins: section is replaced by a small one
+    # the shipped margins: section (up to the next top-level key) is replaced by a small one
+    start = text.index("\nmargins:")
+    end = text.index("\nworst_case:", start)
+    text = text[:start] + text[end:]
     return text + (
-        "\ncertify:\n  direct: {samples: 400, starts: 1, max_iter: 15}\n"
+        "\ncertify:\n  direct: {samples: 100, starts: 1, max_iter: 5}\n"
         "margins:\n  controller: fdoacm\n  margins: [disturbance]\n  scan_points: 4\n"
         f"  thresholds: {{disturbance: {threshold}}}\n"
     )

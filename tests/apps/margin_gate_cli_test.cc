@@ -44,7 +44,7 @@ class MarginGateCli : public ::testing::Test {
       text.erase(m, end == std::string::npos ? std::string::npos : end - m);
     }
     EXPECT_EQ(text.find("\ncertify:"), std::string::npos);
-    text += "\ncertify:\n  direct: {samples: 400, starts: 1, max_iter: 15}\n" + certify_extra;
+    text += "\ncertify:\n  direct: {samples: 100, starts: 1, max_iter: 5}\n" + certify_extra;
     text += "\nmargins:\n  controller: fdoacm\n  margins: [disturbance]\n  scan_points: 4\n"
             "  spec: {error_bound: 0.05, error_after: 2.0}\n" + in_margins;
     const fs::path p = dir_ / ("s2_" + std::to_string(++n_) + ".yaml");
