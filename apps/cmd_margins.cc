@@ -2,7 +2,7 @@
 // profile, the 15 scale margins and (with a `motors:` section) the attainable moment set of one
 // run. Writes margins.json, scans/<margin>.csv (every evaluation: value, metric, pass, phase),
 // edges/<margin>.csv (the trajectory at the passing end of each bracket, every 10th output row)
-// and, with motors, torque_distance.csv — all atomically (reports/output_dir.h).
+// and, with motors, torque_distance.csv (t, signed distance, the commanded u1) — all atomically (reports/output_dir.h).
 #include <fmt/format.h>
 
 #include <chrono>
@@ -142,8 +142,12 @@ void add_margins(CLI::App& app, CommandResult& result) {
                      {"min_torque_distance", td.min_distance},
                      {"time_of_min", td.time_of_min},
                      {"time_outside", td.time_outside}};
-      std::string csv = "t,distance\n";
-      for (std::size_t i = 0; i < td.t.size(); ++i) csv += fmt::format("{:.10g},{:.10g}\n", td.t[i], td.distance[i]);
+      // u1_*: the commanded (saturated) torque whose distance this is, for the report's projections
+      std::string csv = "t,distance,u1_p,u1_q,u1_r\n";
+      for (std::size_t i = 0; i < td.t.size(); ++i) {
+        const Vec3d& u1 = nominal.records[i].u1;
+        csv += fmt::format("{:.10g},{:.10g},{:.10g},{:.10g},{:.10g}\n", td.t[i], td.distance[i], u1[0], u1[1], u1[2]);
+      }
       out.write("torque_distance.csv", csv);
     }
     out.write("margins.json", j.dump(2) + "\n");

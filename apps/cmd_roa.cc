@@ -1,7 +1,8 @@
 // `quadcert roa CONFIG [--run NAME] [--samples N] [--out DIR] [--jobs N] [--seed S]` (issue 12):
 // region of attraction of one run of the file — sampled (6-D box and named 2-D slices, CGAL hulls)
 // and cell mapping per slice, side by side, with the inclusion check cell map vs sampled.
-// Writes roa.json, roa_samples.csv and roa_cells_<slice>.csv atomically (reports/output_dir.h).
+// Writes roa.json, roa_samples.csv, roa_slice_<slice>.csv (x, y, outcome code, t_converge) and
+// roa_cells_<slice>.csv atomically (reports/output_dir.h).
 //
 // The certified inner estimate (analysis/roa_certified.h) is reported as not applicable to this
 // loop: its error dynamics are time-varying (sinusoidal reference, d(t)) and the 24-entry state is
@@ -106,8 +107,12 @@ void add_roa(CLI::App& app, CommandResult& result) {
     json j;
     j["config"] = cfg.path;
     j["config_sha256"] = cfg.sha256;
+    j["name"] = cfg.name;    // the report's title
+    j["title"] = cfg.title;
     j["run"] = run.label;
     j["controller"] = controllers::to_string(loop.controller);
+    j["outcome_codes"] = json::array();
+    for (int k = 0; k < kOutcomeCount; ++k) j["outcome_codes"].push_back(std::string(to_string(static_cast<Outcome>(k))));
     j["sample_coordinates"] = {"e_phi", "e_theta", "e_psi", "p", "q", "r"};
     j["classification"] = {
         {"converged", fmt::format("max_j |x1_j - x1d_j| < {} rad held for {} s", rc.system.settle_band, rc.box_params.trajectory.dwell)},
@@ -155,6 +160,12 @@ void add_roa(CLI::App& app, CommandResult& result) {
       std::cerr << fmt::format("roa: slice {} ({} x {}): {} samples, {} x {} cells\n", s.name, spec.x, spec.y, sp.samples,
                                rc.cells.nx, rc.cells.ny);
       const SampledResult sr = sample_slice(sys, s, sp);
+      // the slice's samples for the report's scatter: outcome as its index in j["outcome_codes"]
+      std::string scsv = "x,y,outcome,t_converge\n";
+      for (std::size_t i = 0; i < sr.outcome.size(); ++i)
+        scsv += fmt::format("{:.9g},{:.9g},{},{}\n", sr.points[2 * i], sr.points[2 * i + 1], static_cast<int>(sr.outcome[i]),
+                            std::isnan(sr.t_converge[i]) ? std::string("nan") : fmt::format("{:.6g}", sr.t_converge[i]));
+      dir.write("roa_slice_" + s.name + ".csv", scsv);
       std::vector<double> in2, out2;
       split(sr, 2, {0, 1, 2}, in2, out2);
       const Hull2 h2 = hulls_2d(in2, out2, rc.alpha.value_or(0.0));

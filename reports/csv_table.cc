@@ -1,5 +1,6 @@
 #include "reports/csv_table.h"
 
+#include <algorithm>
 #include <charconv>
 #include <cmath>
 #include <string_view>
@@ -29,7 +30,7 @@ std::string_view trim(std::string_view s) {
 
 }  // namespace
 
-CsvTable CsvTable::parse(const std::string& text, const std::string& source) {
+CsvTable CsvTable::parse(const std::string& text, const std::string& source, const CsvParseOptions& options) {
   CsvTable t;
   t.source_ = source;
   std::string_view rest(text);
@@ -50,6 +51,9 @@ CsvTable CsvTable::parse(const std::string& text, const std::string& source) {
         t.names_.emplace_back(c);
       }
       t.cols_.resize(t.names_.size());
+      t.text_.resize(t.names_.size());
+      for (const auto& n : t.names_)
+        t.is_text_.push_back(std::find(options.text_columns.begin(), options.text_columns.end(), n) != options.text_columns.end());
       header = false;
       continue;
     }
@@ -59,11 +63,17 @@ CsvTable CsvTable::parse(const std::string& text, const std::string& source) {
                            std::to_string(t.names_.size()) + " (truncated or corrupt file?)");
     for (std::size_t i = 0; i < cells.size(); ++i) {
       const std::string_view c = trim(cells[i]);
+      if (t.is_text_[i]) {
+        t.text_[i].emplace_back(c);
+        continue;
+      }
       double v = 0;
       const auto [ptr, ec] = std::from_chars(c.data(), c.data() + c.size(), v);
       const bool nan_text = c == "nan" || c == "-nan" || c == "NaN";
       if (nan_text) {
         v = std::nan("");
+      } else if (options.allow_infinite && (c == "inf" || c == "-inf")) {
+        v = c == "inf" ? HUGE_VAL : -HUGE_VAL;
       } else if (ec != std::errc() || ptr != c.data() + c.size() || c.empty() || !std::isfinite(v)) {
         // (from_chars also reads "inf"/"infinity": no writer produces them; a gap is written as nan)
         throw InputError(source, "line " + std::to_string(line_no) + ", column " + t.names_[i],
@@ -90,8 +100,14 @@ bool CsvTable::has(const std::string& name) const {
 
 const std::vector<double>& CsvTable::column(const std::string& name) const {
   for (std::size_t i = 0; i < names_.size(); ++i)
-    if (names_[i] == name) return cols_[i];
+    if (names_[i] == name && !is_text_[i]) return cols_[i];
   throw InputError(source_, name, "column missing from the CSV header");
+}
+
+const std::vector<std::string>& CsvTable::text_column(const std::string& name) const {
+  for (std::size_t i = 0; i < names_.size(); ++i)
+    if (names_[i] == name && is_text_[i]) return text_[i];
+  throw InputError(source_, name, "text column missing from the CSV header");
 }
 
 }  // namespace quadcert::reports

@@ -8,22 +8,33 @@
 
 namespace quadcert::reports {
 
+/// What a CSV file may hold beyond finite numbers.
+struct CsvParseOptions {
+  bool allow_infinite = false;             ///< "inf"/"-inf" read as ±∞ (a margin scan's metric of a diverged run)
+  std::vector<std::string> text_columns;   ///< columns kept as text (e.g. a scan's "phase"), see text_column()
+};
+
 class CsvTable {
  public:
-  /// Parses `text`; `source` names it in error messages (e.g. the file's path).
-  static CsvTable parse(const std::string& text, const std::string& source);
+  /// Parses `text`; `source` names it in error messages (e.g. the file's path). Without options
+  /// every field must be a finite number (or "nan", a gap).
+  static CsvTable parse(const std::string& text, const std::string& source, const CsvParseOptions& options = {});
 
   const std::vector<std::string>& names() const { return names_; }
   std::size_t rows() const { return rows_; }
   bool has(const std::string& name) const;
   /// The column `name`. Throws InputError naming the source and the missing column.
   const std::vector<double>& column(const std::string& name) const;
+  /// A column named in CsvParseOptions::text_columns, as text. Throws InputError when there is none.
+  const std::vector<std::string>& text_column(const std::string& name) const;
   const std::string& source() const { return source_; }
 
  private:
   std::string source_;
   std::vector<std::string> names_;
   std::vector<std::vector<double>> cols_;
+  std::vector<bool> is_text_;
+  std::vector<std::vector<std::string>> text_;
   std::size_t rows_ = 0;
 };
 

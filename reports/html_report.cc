@@ -8,6 +8,9 @@
 
 #include "analysis/worst_case.h"
 #include "model/errors.h"
+#include "reports/margins_section.h"
+#include "reports/roa_section.h"
+#include "reports/run_section.h"
 #include "reports/web_assets.h"
 
 namespace quadcert::reports {
@@ -465,7 +468,12 @@ std::string certificate_section(const RunInputs& in) {
           req ? "<span class=\"req\">required</span>" : "<span class=\"adv\">not required</span>",
           html_escape(text_of(k, "ref", "")), note_html(text_of(k, "note", "")));
     }
-    h += "</tbody></table></div></div>\n";
+    h += "</tbody></table></div>\n";
+    if (c.contains("resolved_parameters") && c["resolved_parameters"].is_object())
+      h += "<details class=\"gains\" open><summary>The certified gains and limits (the parameters these checks were "
+           "computed with, after defaults)</summary>\n" + parameters_table(c["resolved_parameters"], "gains certified") +
+           "</details>\n";
+    h += "</div>\n";
   }
   h += "</section>\n";
   return h;
@@ -769,37 +777,69 @@ std::string render_report_html(const RunInputs& in) {
         "this quadcert was built without the report's front-end (reports/web/node_modules was missing when cmake "
         "ran): run `npm ci` in reports/web, re-run cmake and rebuild");
   const json& s = in.summary;
+  const bool reproduce = in.has_reproduce_summary();
   Figures F(in);
-  if (s.contains("fig3") && !s["fig3"].is_null()) fig3_figure(F, s);
-  torque_figure(F, "fig4", "Torques against their limits (Scenario 1)", "Fig. 4",
-                "Applied torque u1 = sat(u) of FACM and NDI with the limits ±u_max (0.03, 0.03, 0.005 N·m).",
-                {"s1_facm", "s1_ndi"});
-  tracking_figure(F, "fig5", "Attitude tracking and errors (Scenario 1)", "Fig. 5",
-                  "Desired and actual attitude, and the tracking error, of FACM and NDI with the disturbance known.",
+  if (reproduce) {
+    if (s.contains("fig3") && !s["fig3"].is_null()) fig3_figure(F, s);
+    torque_figure(F, "fig4", "Torques against their limits (Scenario 1)", "Fig. 4",
+                  "Applied torque u1 = sat(u) of FACM and NDI with the limits ±u_max (0.03, 0.03, 0.005 N·m).",
                   {"s1_facm", "s1_ndi"});
-  lambda_figure(F, "fig6", "Anti-saturation auxiliary states (Scenario 1)", "Fig. 6",
-                "λ1 and λ2 of FACM's auxiliary system (12)–(13); NDI has none.", "s1_facm");
-  tracking_figure(F, "fig7", "Attitude tracking and errors under the Table 1 disturbance (Scenario 2)", "Fig. 7",
-                  "FDOACM, FACM without observer and CCFNTSM [46] under the unknown disturbance of Table 1.",
+    tracking_figure(F, "fig5", "Attitude tracking and errors (Scenario 1)", "Fig. 5",
+                    "Desired and actual attitude, and the tracking error, of FACM and NDI with the disturbance known.",
+                    {"s1_facm", "s1_ndi"});
+    lambda_figure(F, "fig6", "Anti-saturation auxiliary states (Scenario 1)", "Fig. 6",
+                  "λ1 and λ2 of FACM's auxiliary system (12)–(13); NDI has none.", "s1_facm");
+    tracking_figure(F, "fig7", "Attitude tracking and errors under the Table 1 disturbance (Scenario 2)", "Fig. 7",
+                    "FDOACM, FACM without observer and CCFNTSM [46] under the unknown disturbance of Table 1.",
+                    {"s2_fdoacm", "s2_facm", "s2_ccfntsm"});
+    lambda_figure(F, "fig8", "Anti-saturation auxiliary states with the observer (Scenario 2)", "Fig. 8",
+                  "λ1 and λ2 of FDOACM.", "s2_fdoacm");
+    observer_figure(F, "fig9", {"s2_fdoacm", "s2_ccfntsm"});
+    torque_figure(F, "s2u", "Torques against their limits (Scenario 2)", "Figs. 7–9 (torques not plotted there)",
+                  "Applied torques of the three loops of Scenario 2 with the limit ±0.5 N·m.",
                   {"s2_fdoacm", "s2_facm", "s2_ccfntsm"});
-  lambda_figure(F, "fig8", "Anti-saturation auxiliary states with the observer (Scenario 2)", "Fig. 8",
-                "λ1 and λ2 of FDOACM.", "s2_fdoacm");
-  observer_figure(F, "fig9", {"s2_fdoacm", "s2_ccfntsm"});
-  torque_figure(F, "s2u", "Torques against their limits (Scenario 2)", "Figs. 7–9 (torques not plotted there)",
-                "Applied torques of the three loops of Scenario 2 with the limit ±0.5 N·m.",
-                {"s2_fdoacm", "s2_facm", "s2_ccfntsm"});
+  }
 
+  // One layout for every run directory: each kind of file present adds its sections.
   std::string body;
-  body += claims_section(s);
-  body += figures_section(F.figures());
-  body += metrics_section(s);
-  body += certificate_section(in);
-  body += worst_case_section(in, F);  // may add the worst-case figure
-  body += config_section(s);
+  std::vector<std::pair<std::string, std::string>> nav;  // (id, entry)
+  json extra_datasets = json::object(), extra_figures = json::array();
+  auto add_section = [&](const Section& sec) {
+    body += sec.html;
+    nav.emplace_back(sec.id, sec.nav);
+    for (const auto& [k, v] : sec.datasets.items()) extra_datasets[k] = v;
+    for (const auto& f : sec.figures) extra_figures.push_back(f);
+  };
+  if (reproduce) {
+    body += claims_section(s);
+    body += figures_section(F.figures());
+    body += metrics_section(s);
+    nav.insert(nav.end(), {{"claims", "Paper says / we measured"}, {"figures", "Figures 3–9"}, {"metrics", "Metrics"}});
+  } else if (in.has_simulate_summary()) {
+    add_section(simulate_section(s, in.tables.at("trajectory.csv")));
+  }
+  if (reproduce || !in.certificates.empty()) {
+    body += certificate_section(in);
+    nav.emplace_back("certificate", "Certificate");
+  }
+  if (reproduce || in.worst_case) {
+    body += worst_case_section(in, F);  // may add the worst-case figure
+    nav.emplace_back("worst-case", "Worst case");
+  }
+  if (in.margins) add_section(margins_section(*in.margins));
+  if (in.roa) add_section(roa_section(*in.roa));
+  if (reproduce) {
+    body += config_section(s);
+    nav.emplace_back("configuration", "Configuration");
+  } else {
+    add_section(provenance_section(in));
+  }
 
-  const json data = {{"datasets", F.datasets()}, {"figures", F.figures()}};
+  json data = {{"datasets", F.datasets()}, {"figures", F.figures()}};
+  for (const auto& [k, v] : extra_datasets.items()) data["datasets"][k] = v;
+  for (const auto& f : extra_figures) data["figures"].push_back(f);
 
-  std::string cert_badge = "<span class=\"badge na\">certificate not run</span>";
+  std::string cert_badge = reproduce ? "<span class=\"badge na\">certificate not run</span>" : "";
   if (!in.certificates.empty()) {
     // One badge per certificate file, so the header says which gain set fails.
     cert_badge.clear();
@@ -819,11 +859,20 @@ std::string render_report_html(const RunInputs& in) {
                                 "vacuously</a>", req_vacuous);
   }
   std::string configs;
-  for (const auto& c : s["configs"]) {
-    if (!configs.empty()) configs += ", ";
-    configs += fmt::format("<code>{}</code> (sha256 {}…)", html_escape(text_of(c, "path")),
-                           html_escape(text_of(c, "sha256").substr(0, 12)));
+  if (reproduce) {
+    for (const auto& c : s["configs"]) {
+      if (!configs.empty()) configs += ", ";
+      configs += fmt::format("<code>{}</code> (sha256 {}…)", html_escape(text_of(c, "path")),
+                             html_escape(text_of(c, "sha256").substr(0, 12)));
+    }
+  } else if (in.manifest) {
+    configs = fmt::format("<code>{}</code> (sha256 {}…)", html_escape(text_of(*in.manifest, "config")),
+                          html_escape(text_of(*in.manifest, "config_sha256").substr(0, 12)));
   }
+  const std::string title = reproduce ? text_of(s, "title", "quadcert report") : page_title(in);
+  const json& prov = reproduce || !in.manifest ? s : *in.manifest;
+  const std::string version = text_of(prov, "version");
+  const std::string command = reproduce ? text_of(s, "command", "") : in.command;
 
   std::string h;
   h.reserve(4 << 20);
@@ -832,7 +881,7 @@ std::string render_report_html(const RunInputs& in) {
        // No network: the policy forbids every fetch but inline script/style and data: fonts/images.
        "<meta http-equiv=\"Content-Security-Policy\" content=\"default-src 'none'; script-src 'unsafe-inline'; "
        "style-src 'unsafe-inline'; font-src data:; img-src data:\">\n";
-  h += fmt::format("<title>quadcert report — {}</title>\n", html_escape(text_of(s, "title", "run")));
+  h += fmt::format("<title>quadcert report — {}</title>\n", html_escape(reproduce ? text_of(s, "title", "run") : title));
   h += "<style>\n";
   h += web::stylesheet();
   h += "\n</style>\n</head><body>\n";
@@ -840,18 +889,17 @@ std::string render_report_html(const RunInputs& in) {
       "<header class=\"top\"><h1>{}</h1><p>Zhang, Li, Zhang, <i>Finite-Time Attitude Control of Quadrotor UAV with "
       "Disturbance and Actuator Saturation</i>, Appl. Sci. 2024, 14, 3639 — NDI + finite-time disturbance observer + "
       "anti-saturation auxiliary system.</p><p>quadcert {} · {} · parameter files {}</p><p>{}</p></header>\n",
-      html_escape(text_of(s, "title", "quadcert report")), html_escape(text_of(s, "version")),
-      html_escape(text_of(s, "command", "")), configs, cert_badge);
-  h += "<nav class=\"toc\"><a href=\"#claims\">Paper says / we measured</a><a href=\"#figures\">Figures 3–9</a>"
-       "<a href=\"#metrics\">Metrics</a><a href=\"#certificate\">Certificate</a><a href=\"#worst-case\">Worst case</a>"
-       "<a href=\"#configuration\">Configuration</a></nav>\n<main>\n";
+      html_escape(title), html_escape(version), html_escape(command), configs, cert_badge);
+  h += "<nav class=\"toc\">";
+  for (const auto& [id, entry] : nav) h += fmt::format("<a href=\"#{}\">{}</a>", html_escape(id), html_escape(entry));
+  h += "</nav>\n<main>\n";
   h += body;
   h += "</main>\n";
   h += fmt::format(
       "<footer>Written by quadcert {} from the JSON and CSV files of this run directory (<code>quadcert report "
       "RUN_DIR</code> rebuilds it). Charts: uPlot {}; math: KaTeX {} (both MIT, inlined; front-end bundle sha256 "
       "{}…). The page makes no network request.</footer>\n",
-      html_escape(text_of(s, "version")), web::uplot_version(), web::katex_version(), web::bundle_sha256().substr(0, 12));
+      html_escape(version), web::uplot_version(), web::katex_version(), web::bundle_sha256().substr(0, 12));
   h += "<script type=\"application/json\" id=\"qc-data\">";
   h += script_json(data);
   h += "</script>\n<script>\n";

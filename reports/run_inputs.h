@@ -1,7 +1,14 @@
-// What the HTML report is made from: the files of a run directory (summary.json, the CSVs it
-// names, and certificate*.json / worst_case.json / worst_disturbance.csv when present). The
-// report reads only these, never re-runs anything, so `quadcert report RUN_DIR` rebuilds exactly
-// the index.html that `quadcert reproduce` wrote.
+// What the HTML report is made from: the files of a run directory, written by any command
+// (issue 9: the report for every run). The directory's run.json (reports/run_manifest.h) says
+// which command wrote it and lists its files; every listed file must be there and parse. Each
+// kind of file adds its sections, whichever command wrote it:
+//   summary.json   reproduce (runs[] + the CSVs they name) or simulate (one run, trajectory.csv)
+//   certificate*.json                      certify (and reproduce)
+//   worst_case.json, worst_disturbance.csv, trajectory.csv   worst-case
+//   margins.json, scans/*.csv, edges/*.csv, torque_distance.csv   margins (or reproduce's S2 margins)
+//   roa.json, roa_cells_<slice>.csv        roa
+// Without run.json the directory is read as one of `quadcert reproduce` from before run.json:
+// summary.json is required. The report reads only these files, never re-runs anything.
 #pragma once
 
 #include <filesystem>
@@ -20,24 +27,54 @@ struct NamedJson {
   nlohmann::json json;
 };
 
+/// margins.json and the files it names (written by `quadcert margins` or reproduce).
+struct MarginsInputs {
+  nlohmann::json json;                         ///< margins.json
+  std::map<std::string, CsvTable> scans;       ///< scans/<margin>.csv (value, metric, pass, phase), by file name
+  std::map<std::string, CsvTable> edges;       ///< edges/<margin>.csv (trajectory at the passing end)
+  std::optional<CsvTable> torque_distance;     ///< torque_distance.csv (t, distance[, u1_p, u1_q, u1_r]) with motors
+};
+
+/// roa.json and the cell maps it names.
+struct RoaInputs {
+  nlohmann::json json;                         ///< roa.json
+  std::map<std::string, CsvTable> cells;       ///< roa_cells_<slice>.csv, by slice name
+  std::map<std::string, CsvTable> samples;     ///< roa_slice_<slice>.csv (x, y, outcome, t_converge), when written
+};
+
 struct RunInputs {
-  nlohmann::json summary;                      ///< summary.json
+  std::optional<nlohmann::json> manifest;      ///< run.json (absent: a reproduce directory from before it)
+  std::string command;                         ///< the command that wrote the directory ("reproduce" without run.json)
+  nlohmann::json summary;                      ///< summary.json (null when the run has none)
   std::map<std::string, CsvTable> tables;      ///< every CSV the summary names, by file name
   std::vector<NamedJson> certificates;         ///< certificate*.json, sorted by name
   std::optional<NamedJson> worst_case;         ///< worst_case.json
   std::optional<CsvTable> worst_disturbance;   ///< worst_disturbance.csv (t,d_p,d_q,d_r)
   std::optional<CsvTable> worst_trajectory;    ///< trajectory.csv next to worst_case.json
+  std::optional<MarginsInputs> margins;        ///< margins.json (+ scans, edges, torque distance)
+  std::optional<RoaInputs> roa;                ///< roa.json (+ cell maps)
+
+  /// summary.json of `quadcert reproduce` (runs[] with roles) is present.
+  bool has_reproduce_summary() const { return summary.is_object() && summary.contains("runs"); }
+  /// summary.json of `quadcert simulate` (one run; its trajectory is tables["trajectory.csv"]).
+  bool has_simulate_summary() const { return summary.is_object() && !summary.contains("runs") && summary.contains("metrics"); }
 };
 
 /// The texts of a run directory's files, by file name (what reproduce has in memory).
 using FileTexts = std::map<std::string, std::string>;
 
-/// Parses and checks `files` (must hold summary.json and every CSV it names). `dir` only names
-/// the directory in messages. Throws InputError naming the file and what is wrong with it.
+/// Parses and checks `files`: with run.json, every file it lists; without, summary.json (required)
+/// and every CSV it names; in both cases certificate*.json, worst_case.json, margins.json, roa.json
+/// and the files they name. `dir` only names the directory in messages. Throws InputError naming
+/// the file and what is wrong with it.
 RunInputs parse_run_inputs(const FileTexts& files, const std::string& dir);
 
 /// Reads the report's files from `dir` and parses them (parse_run_inputs).
 RunInputs load_run_dir(const std::filesystem::path& dir);
+
+/// The files `margins` (margins.json) refers to: every margin's scan_csv and edge_trajectory_csv,
+/// and torque_distance.csv when it has a motors section.
+std::vector<std::string> files_of_margins(const nlohmann::json& margins, const std::string& source);
 
 /// The CSV file names summary.json refers to (runs[].csv and fig3.csv).
 std::vector<std::string> csv_files_of(const nlohmann::json& summary, const std::string& source);

@@ -24,7 +24,8 @@
     if (!isFinite(v)) return '—';
     const a = Math.abs(v);
     if (a !== 0 && (a < 1e-3 || a >= 1e5)) return v.toExponential(3);
-    return v.toPrecision(4).replace(/\.?0+$/, '');
+    const t = v.toPrecision(4);
+    return t.includes('.') ? t.replace(/\.?0+$/, '') : t;  // 1000 stays 1000
   }
 
   // Columns of one panel, aligned on the union of their time grids (uPlot.join).
@@ -64,12 +65,14 @@
   const charts = [];
   function drawPanel(el, panel, syncKey) {
     const cols = panelData(panel);
-    const series = [{ label: panel.xlabel || 't (s)', value: (u, v) => (v == null ? '' : panel.xlabel ? String(v) : v.toFixed(3)) }];
+    const series = [{ label: panel.xlabel || 't (s)', value: (u, v) => (v == null ? '' : panel.xlabel ? fmt(v) : v.toFixed(3)) }];
     for (const s of panel.series) {
+      // points: markers only (a scan's evaluations), no line between them
       series.push({
-        label: s.label, stroke: s.color, width: s.width || 1.5, dash: s.dash || undefined,
-        value: (u, v) => fmt(v), spanGaps: true,
-        paths: s.stepped ? uPlot.paths.stepped({ align: 1 }) : undefined,
+        label: s.label, stroke: s.color, width: s.points ? 1 : s.width || 1.5, dash: s.dash || undefined,
+        value: (u, v) => fmt(v), spanGaps: !s.points,
+        paths: s.points ? () => null : s.stepped ? uPlot.paths.stepped({ align: 1 }) : undefined,
+        points: s.points ? { show: true, size: 7, fill: s.color, stroke: s.color } : undefined,
       });
     }
     for (const h of panel.hlines || []) {
@@ -81,12 +84,34 @@
       cursor: { sync: { key: syncKey }, drag: { x: true, y: true, uni: 30 } },
       // A constant signal (e.g. λ ≡ 0 when nothing saturates) gets a ±1 range around its value,
       // not uPlot's default 0..100.
+      // xlog / ylog: logarithmic axes (a margin's scan spans decades of v and of the metric).
       scales: {
-        x: { time: false },
-        y: { range: (u, min, max) => (min === max ? [min - 1, max + 1] : uPlot.rangeNum(min, max, 0.1, true)) },
+        x: panel.xlog ? { time: false, distr: 3 } : { time: false },
+        y: panel.ylog
+          ? { distr: 3, range: (u, min, max) => uPlot.rangeLog(min, min === max ? max * 10 : max, 10, true) }
+          : { range: (u, min, max) => (min === max ? [min - 1, max + 1] : uPlot.rangeNum(min, max, 0.1, true)) },
       },
+      // vlines: vertical markers (a margin's edge), drawn over the plot.
+      hooks: panel.vlines ? { draw: [(u) => {
+        const ctx = u.ctx;
+        ctx.save();
+        for (const v of panel.vlines) {
+          const x = u.valToPos(v.x, 'x', true);
+          ctx.strokeStyle = v.color || '#7b3fb5';
+          ctx.lineWidth = 2 * (window.devicePixelRatio || 1);
+          ctx.setLineDash([]);
+          ctx.beginPath();
+          ctx.moveTo(x, u.bbox.top);
+          ctx.lineTo(x, u.bbox.top + u.bbox.height);
+          ctx.stroke();
+          ctx.fillStyle = v.color || '#7b3fb5';
+          ctx.font = `${12 * (window.devicePixelRatio || 1)}px sans-serif`;
+          ctx.fillText(v.label || '', x + 4, u.bbox.top + 14 * (window.devicePixelRatio || 1));
+        }
+        ctx.restore();
+      }] } : {},
       axes: [
-        { label: panel.xlabel || 't (s)', size: 40 },
+        { label: panel.xlabel || 't (s)', size: 40, values: panel.xlog ? (u, vals) => vals.map(fmt) : undefined },
         { label: panel.ylabel || '', size: 70, values: (u, vals) => vals.map(fmt) },
       ],
       legend: { live: true },

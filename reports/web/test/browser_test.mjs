@@ -2,8 +2,12 @@
 //  - no console error, no page error, no request other than the page itself and data: URIs;
 //  - every plot drew: each .plot holds a uPlot canvas with non-background pixels;
 //  - every KaTeX condition was typeset;
-//  - each certificate table has one row per check of its certificate*.json (or the page says
-//    "not run" when there is none), and the claims table one row per claim of summary.json.
+//  - each certificate table has one row per check of its certificate*.json (or, in a reproduce
+//    directory, the page says "not run" when there is none), and the claims table one row per
+//    claim of summary.json (reproduce);
+//  - a margins.json (any command) gives one table row per margin, one scan plot per margin and,
+//    with motors, six projections of the attainable moment set; a roa.json one plot per slice.
+// Works for the run directory of any command (its run.json says which).
 // Saves a full-page PNG screenshot.
 //
 //   node browser_test.mjs RUN_DIR SCREENSHOT.png
@@ -18,7 +22,11 @@ if (!runDir || !shot) {
   process.exit(2);
 }
 const page_path = path.resolve(runDir, 'index.html');
-const summary = JSON.parse(fs.readFileSync(path.join(runDir, 'summary.json'), 'utf8'));
+const readJson = (f) => (fs.existsSync(path.join(runDir, f)) ? JSON.parse(fs.readFileSync(path.join(runDir, f), 'utf8')) : null);
+const summary = readJson('summary.json');
+const reproduce = !!(summary && summary.runs);  // the paper's figures, claims and "not run" notes
+const margins = readJson('margins.json');
+const roa = readJson('roa.json');
 const certFiles = fs.readdirSync(runDir).filter((f) => /^certificate.*\.json$/.test(f)).sort();
 
 let passed = 0, failed = 0;
@@ -60,7 +68,7 @@ try {
     return { id: el.dataset.panel, ok: ink > 500, why: `${ink} painted pixels`, rows: Number(el.dataset.drawn || 0),
       min: Number(el.dataset.minPoints || 100) };
   }));
-  check(plots.length >= 25, `the page has the paper's figure panels (${plots.length} plots)`);
+  if (reproduce) check(plots.length >= 25, `the page has the paper's figure panels (${plots.length} plots)`);
   // Time series have >= 100 points; a few panels (knots of the worst disturbance, Ipopt's
   // iterations) are short by nature and say so in data-min-points.
   for (const p of plots) check(p.ok && p.rows >= p.min, `plot ${p.id} drew (${p.why}, ${p.rows} points, at least ${p.min})`);
@@ -75,9 +83,9 @@ try {
 
   const certRows = await page.evaluate(() => [...document.querySelectorAll('#certificate .cert')].map((c) => ({
     file: c.dataset.file, rows: c.querySelectorAll('table.certificate tbody tr').length })));
-  if (certFiles.length === 0) {
+  if (certFiles.length === 0 && reproduce) {
     check(await page.locator('#certificate-not-run').count() === 1, 'no certificate*.json: the page says "not run"');
-  } else {
+  } else if (certFiles.length > 0) {
     check(certRows.length === certFiles.length, `one certificate table per certificate*.json (${certRows.length}/${certFiles.length})`);
     for (const f of certFiles) {
       const checks = JSON.parse(fs.readFileSync(path.join(runDir, f), 'utf8')).checks;
@@ -85,11 +93,29 @@ try {
       check(t && t.rows === checks.length, `${f}: one row per check (${t ? t.rows : 0}/${checks.length})`);
     }
   }
-  const claimRows = await page.locator('table.claims tbody tr').count();
-  check(claimRows === summary.claims.length && claimRows > 0, `one claims row per claim (${claimRows}/${summary.claims.length})`);
+  if (reproduce) {
+    const claimRows = await page.locator('table.claims tbody tr').count();
+    check(claimRows === summary.claims.length && claimRows > 0, `one claims row per claim (${claimRows}/${summary.claims.length})`);
+  }
   const wcPresent = fs.existsSync(path.join(runDir, 'worst_case.json'));
-  check((await page.locator('#worst-case-not-run').count()) === (wcPresent ? 0 : 1),
-    `worst-case section ${wcPresent ? 'shown' : 'says "not run"'}`);
+  if (reproduce || wcPresent)
+    check((await page.locator('#worst-case-not-run').count()) === (wcPresent ? 0 : 1),
+      `worst-case section ${wcPresent ? 'shown' : 'says "not run"'}`);
+  if (margins) {
+    const rows = await page.locator('#margins table.margins tbody tr').count();
+    check(rows === margins.margins.length, `one margins row per margin (${rows}/${margins.margins.length})`);
+    const scans = await page.locator('#fig-margin-scans .plot canvas').count();
+    check(scans === margins.margins.length, `one scan plot per margin drawn (${scans})`);
+    if (margins.motors) {
+      const proj = await page.locator('#margins figure.projection svg polygon.attainable').count();
+      check(proj === 6, `attainable moment set: 6 projections (${proj})`);
+      check(await page.locator('#fig-torque-distance .plot canvas').count() === 1, 'torque-distance plot drawn');
+    }
+  }
+  if (roa) {
+    const slices = await page.locator('#roa figure.roa-slice svg').count();
+    check(slices === roa.slices.length, `one ROA slice plot per slice (${slices}/${roa.slices.length})`);
+  }
   if (wcPresent) {
     const wcPlots = await page.locator('#fig-worst .plot canvas').count();
     check(wcPlots >= 3, `worst-case figure: disturbance, rate, error (and Ipopt progress) drawn (${wcPlots} canvases)`);
@@ -100,9 +126,12 @@ try {
 
   // Interaction: hovering a plot shows values in its legend.
   const first = page.locator('.plot .u-over').first();
-  await first.scrollIntoViewIfNeeded();
-  const box = await first.boundingBox();
-  if (box) {
+  const hasPlots = plots.length > 0;  // a certificate or ROA page may have none
+  if (hasPlots) await first.scrollIntoViewIfNeeded();
+  const box = hasPlots ? await first.boundingBox() : null;
+  if (!hasPlots) {
+    check(true, 'no uPlot panel on this page: nothing to hover');
+  } else if (box) {
     await page.mouse.move(box.x + box.width * 0.3, box.y + box.height * 0.5);
     const legend = await page.locator('.plot').first().locator('.u-legend .u-value').allInnerTexts();
     check(legend.some((v) => /\d/.test(v)), `hovering shows values (${legend.slice(0, 3).join(', ')})`);
