@@ -447,7 +447,7 @@ std::string certificate_section(const RunInputs& in) {
         html_escape(cert.file), html_escape(text_of(c, "config")), html_escape(text_of(c, "config_sha256")),
         html_escape(text_of(c, "version")), c["checks"].size(), holds, fails, req_fail, vacuous, req_vacuous);
     h += "<div class=\"scroll\"><table class=\"certificate\"><thead><tr><th>#</th><th>check · channel · form</th>"
-         "<th>condition</th><th>value</th><th>margin</th><th>verdict</th><th>ref</th><th>note</th></tr></thead><tbody>\n";
+         "<th>condition</th><th>value</th><th>margin</th><th>verdict · evidence</th><th>ref</th><th>note</th></tr></thead><tbody>\n";
     int i = 0;
     for (const auto& k : c["checks"]) {
       ++i;
@@ -459,13 +459,14 @@ std::string certificate_section(const RunInputs& in) {
       const bool req = k.value("required", false);
       h += fmt::format(
           "<tr class=\"{}{}\"><td class=\"num\">{}</td><td><span class=\"mono\">{}</span><br>{} · {}</td><td>{}</td>"
-          "<td class=\"num\">{}</td><td class=\"num\">{}</td><td class=\"verdict {}\">{}{}<br>{}</td><td class=\"ref\">{}</td>"
+          "<td class=\"num\">{}</td><td class=\"num\">{}</td><td class=\"verdict {}\">{}{}<br>{}{}</td><td class=\"ref\">{}</td>"
           "<td class=\"note\">{}</td></tr>\n",
           req ? "required" : "advisory", vac ? " vacuous" : "", i, html_escape(text_of(k, "id")),
           html_escape(text_of(k, "channel")), html_escape(text_of(k, "form", "")), cond, html_escape(text_of(k, "value")),
           html_escape(text_of(k, "margin")), ok ? "holds" : "fails", ok ? "holds" : "fails",
           vac ? " <span class=\"badge vacuous\">vacuous</span>" : "",
           req ? "<span class=\"req\">required</span>" : "<span class=\"adv\">not required</span>",
+          k.contains("evidence") ? fmt::format("<br><span class=\"evidence\">evidence: {}</span>", html_escape(text_of(k, "evidence"))) : "",
           html_escape(text_of(k, "ref", "")), note_html(text_of(k, "note", "")));
     }
     h += "</tbody></table></div>\n";

@@ -55,7 +55,7 @@ std::string slice_svg(const json& sl, const CsvTable& cells, const CsvTable* sam
     s += fmt::format("<rect x=\"{:.2f}\" y=\"{:.2f}\" width=\"{:.2f}\" height=\"{:.2f}\" fill=\"{}\"{}/>\n", pad + ix[i] * cw,
                      H - pad - (iy[i] + 1) * ch, cw + 0.2, ch + 0.2, fill, op);
   }
-  s += fmt::format("<rect x=\"{}\" y=\"{}\" width=\"{}\" height=\"{}\" fill=\"none\" stroke=\"#888\"/>\n", pad, pad, W - 2 * pad, H - 2 * pad);
+  s += fmt::format("<rect class=\"frame\" x=\"{}\" y=\"{}\" width=\"{}\" height=\"{}\" fill=\"none\" stroke=\"#888\"/>\n", pad, pad, W - 2 * pad, H - 2 * pad);
   if (samples) {
     const auto& sx = samples->column("x");
     const auto& sy = samples->column("y");
