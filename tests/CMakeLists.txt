@@ -40,3 +40,13 @@ add_test(NAME reports.browser
          COMMAND bash ${PROJECT_SOURCE_DIR}/scripts/browser_test.sh ${PROJECT_BINARY_DIR}/browser/run
                  ${PROJECT_BINARY_DIR}/browser/report.png)
 set_tests_properties(reports.browser PROPERTIES FIXTURES_REQUIRED report_run TIMEOUT 180)
+# The same for the report of another command (issue 9: the report for every run): a small margins
+# run with motors, opened in Chromium (scan plots, projections of the attainable moment set).
+add_test(NAME reports.margins_run
+         COMMAND bash ${PROJECT_SOURCE_DIR}/reports/web/test/margins_run.sh $<TARGET_FILE:quadcert> ${PROJECT_SOURCE_DIR}
+                 ${PROJECT_BINARY_DIR}/browser_margins)
+set_tests_properties(reports.margins_run PROPERTIES FIXTURES_SETUP margins_run TIMEOUT 120 PROCESSORS 2)
+add_test(NAME reports.browser_margins
+         COMMAND bash ${PROJECT_SOURCE_DIR}/scripts/browser_test.sh ${PROJECT_BINARY_DIR}/browser_margins/run
+                 ${PROJECT_BINARY_DIR}/browser_margins/report.png)
+set_tests_properties(reports.browser_margins PROPERTIES FIXTURES_REQUIRED margins_run TIMEOUT 180)
