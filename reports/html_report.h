@@ -1,11 +1,14 @@
 // The self-contained index.html of a run (ANALYSIS.md §F): one file, CSS/JS/fonts/data inlined,
 // no network request of any kind. Made only from RunInputs (the run directory's JSON and CSV).
 //
-// Sections: summary and the "paper says / we measured" claims, the paper's Figures 3–9 as
+// One layout for the run directory of every command; the files present add their sections:
+// reproduce's summary.json: the "paper says / we measured" claims, the paper's Figures 3–9 as
 // interactive uPlot charts (drag to zoom, double-click to reset, hover for values, click a
-// legend entry to hide it), metrics per controller, the certificate table(s) with each
-// condition typeset by KaTeX, the worst case (or "not run"), and the configuration (every
-// parameter file byte for byte, with its SHA-256).
+// legend entry to hide it), metrics per controller, and (always, with "not run" when absent) the
+// certificate and worst case, and the configuration (every parameter file byte for byte, with its
+// SHA-256). Otherwise: simulate's run (run_section.h), the certificate table(s) with each
+// condition typeset by KaTeX, its evidence and the certified gains, the worst case, the margins
+// (margins_section.h), the region of attraction (roa_section.h), and the provenance (run.json).
 #pragma once
 
 #include <nlohmann/json.hpp>
