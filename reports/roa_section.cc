@@ -146,7 +146,7 @@ Section roa_section(const RoaInputs& in) {
     for (const auto& sl : r["slices"]) {
       const json cm = sl.value("cell_map", json::object());
       std::string notes = cell_text(cm, "caveat", "");
-      if (!cell_text(cm, "message", "").empty()) notes += " " + cell_text(cm, "message", "");
+      if (!cell_text(cm, "message", "").empty()) notes += (notes.empty() ? "" : ". ") + cell_text(cm, "message", "");
       if (!notes.empty())
         h += fmt::format("<p class=\"note\">Cell map of {}: {}</p>\n", html_escape(cell_text(sl, "name")), html_escape(notes));
     }

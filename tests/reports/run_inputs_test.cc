@@ -2,6 +2,7 @@
 
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <filesystem>
 #include <fstream>
 
@@ -40,6 +41,61 @@ TEST(CsvTable, RejectsRaggedNonNumericAndEmpty) {
     EXPECT_NE(std::string(e.what()).find("dir/x.csv"), std::string::npos);
     EXPECT_NE(std::string(e.what()).find("line 3"), std::string::npos);
   }
+}
+
+TEST(CsvTable, InfinityAndTextOnlyWhereAllowed) {
+  const std::string scan = "value,metric,pass,phase\n1,0.5,1,scan\n0.1,inf,0,bisection\n";
+  EXPECT_THROW(CsvTable::parse(scan, "s.csv"), InputError);  // "scan" is not a number
+  EXPECT_THROW(CsvTable::parse(scan, "s.csv", {.allow_infinite = false, .text_columns = {"phase"}}), InputError);  // inf
+  const auto t = CsvTable::parse(scan, "s.csv", {.allow_infinite = true, .text_columns = {"phase"}});
+  EXPECT_TRUE(std::isinf(t.column("metric")[1]));
+  EXPECT_EQ(t.text_column("phase")[1], "bisection");
+  EXPECT_THROW(t.column("phase"), InputError);       // a text column is not numeric
+  EXPECT_THROW(t.text_column("value"), InputError);  // nor the reverse
+}
+
+/// A run directory of `command` whose run.json lists `files` (their texts given).
+FileTexts with_manifest(const std::string& command, FileTexts files) {
+  nlohmann::json m = {{"command", command}, {"files", nlohmann::json::array({"run.json"})}};
+  for (const auto& [f, text] : files) m["files"].push_back(f);
+  files["run.json"] = m.dump();
+  return files;
+}
+
+TEST(RunInputs, RunJsonSaysWhichCommandAndEveryFileItListsMustBeThere) {
+  const FileTexts cert = {{"certificate.json", testing::synthetic_certificate(2)}};
+  const auto in = parse_run_inputs(with_manifest("certify", cert), "RUN");
+  EXPECT_EQ(in.command, "certify");
+  EXPECT_EQ(in.certificates.size(), 1u);
+  EXPECT_FALSE(in.has_reproduce_summary());  // no summary.json needed with run.json
+  auto f = with_manifest("certify", cert);
+  f.erase("certificate.json");
+  EXPECT_NE(message_of(f).find("RUN/certificate.json"), std::string::npos);
+  f = with_manifest("certify", cert);
+  f["run.json"] = "{\"command\": \"certify\", \"files\": [\"../x\"]}";
+  EXPECT_NE(message_of(f).find("inside the run directory"), std::string::npos);
+}
+
+TEST(RunInputs, MarginsJsonNamesItsScansAndEdges) {
+  nlohmann::json m = {{"margins", {{{"margin", "input_delay"}, {"scan_csv", "scans/input_delay.csv"},
+                                    {"edge_trajectory_csv", "edges/input_delay.csv"}, {"value", 0.02}}}}};
+  FileTexts f = {{"margins.json", m.dump()},
+                 {"scans/input_delay.csv", "value,metric,pass,phase\n0,0.5,1,scan\n0.1,inf,0,scan\n"},
+                 {"edges/input_delay.csv", testing::synthetic_csv(0, 5)}};
+  const auto in = parse_run_inputs(with_manifest("margins", f), "RUN");
+  ASSERT_TRUE(in.margins.has_value());
+  EXPECT_EQ(in.margins->scans.at("scans/input_delay.csv").rows(), 2u);
+  EXPECT_FALSE(in.margins->torque_distance.has_value());
+  auto g = f;
+  g.erase("edges/input_delay.csv");
+  // run.json does not list it, margins.json names it
+  EXPECT_NE(message_of(with_manifest("margins", g)).find("RUN/edges/input_delay.csv: missing (margins.json refers to it)"),
+            std::string::npos)
+      << message_of(with_manifest("margins", g));
+  m["margins"][0]["scan_csv"] = "/etc/passwd";
+  g = f;
+  g["margins.json"] = m.dump();
+  EXPECT_NE(message_of(with_manifest("margins", g)).find("inside the run directory"), std::string::npos);
 }
 
 TEST(RunInputs, ParsesAWholeRun) {
