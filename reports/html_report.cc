@@ -446,6 +446,10 @@ std::string certificate_section(const RunInputs& in) {
         req_vacuous ? fmt::format(" <span class=\"badge vacuous\">{} required row(s) vacuous</span>", req_vacuous) : "",
         html_escape(cert.file), html_escape(text_of(c, "config")), html_escape(text_of(c, "config_sha256")),
         html_escape(text_of(c, "version")), c["checks"].size(), holds, fails, req_fail, vacuous, req_vacuous);
+    if (c.contains("resolved_parameters") && c["resolved_parameters"].is_object())
+      h += "<details class=\"gains\"><summary>The certified gains and limits: " + html_escape(gains_summary(c["resolved_parameters"])) +
+           " (click for every parameter these checks were computed with, after defaults)</summary>\n" +
+           parameters_table(c["resolved_parameters"], "gains certified") + "</details>\n";
     h += "<div class=\"scroll\"><table class=\"certificate\"><thead><tr><th>#</th><th>check · channel · form</th>"
          "<th>condition</th><th>value</th><th>margin</th><th>verdict · evidence</th><th>ref</th><th>note</th></tr></thead><tbody>\n";
     int i = 0;
@@ -470,10 +474,6 @@ std::string certificate_section(const RunInputs& in) {
           html_escape(text_of(k, "ref", "")), note_html(text_of(k, "note", "")));
     }
     h += "</tbody></table></div>\n";
-    if (c.contains("resolved_parameters") && c["resolved_parameters"].is_object())
-      h += "<details class=\"gains\" open><summary>The certified gains and limits (the parameters these checks were "
-           "computed with, after defaults)</summary>\n" + parameters_table(c["resolved_parameters"], "gains certified") +
-           "</details>\n";
     h += "</div>\n";
   }
   h += "</section>\n";

@@ -76,6 +76,17 @@ std::string parameters_table(const json& rp, const std::string& css_class) {
   return h;
 }
 
+std::string gains_summary(const json& rp) {
+  std::string out;
+  const std::pair<const char*, const char*> keys[] = {{"controller", "K1"}, {"controller", "K2"}, {"controller", "K3"}, {"controller", "K4"},
+                                                      {"controller", "C1"}, {"controller", "C2"}, {"controller", "C3"}, {"controller", "C4"},
+                                                      {"observer", "k"},    {"observer", "A1"},   {"observer", "A2"},   {"plant", "u_max"}};
+  for (const auto& [sec, k] : keys)
+    if (rp.is_object() && rp.contains(sec) && rp[sec].is_object() && rp[sec].contains(k))
+      out += fmt::format("{}{} = {}", out.empty() ? "" : ", ", k, value_text(rp[sec][k]));
+  return out;
+}
+
 Section simulate_section(const json& s, const CsvTable& t) {
   Section S;
   S.id = "run";

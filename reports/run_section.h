@@ -26,6 +26,10 @@ Section simulate_section(const nlohmann::json& summary, const CsvTable& trajecto
 /// plant, disturbance, initial sections) as a table; "" when `resolved` is not an object.
 std::string parameters_table(const nlohmann::json& resolved, const std::string& css_class = "gains");
 
+/// One line of the gains that define a loop: the controller's K1..K4, C1..C4, the observer's k,
+/// A1, A2 and the plant's u_max, as "K1 = [5, 5, 5], ...", those present.
+std::string gains_summary(const nlohmann::json& resolved);
+
 /// Provenance of a run directory with run.json: command, parameter file and SHA-256, version and
 /// git revision, the files, the defaults applied and warnings, all resolved parameters.
 Section provenance_section(const RunInputs& in);
