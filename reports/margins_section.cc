@@ -53,7 +53,7 @@ struct Box2 {
 
 /// One projection as inline SVG: `outline` (polygon), the ±(ua, ub) box, the trajectory (xs, ys),
 /// drawn in the window `w` (data coordinates; y up).
-std::string projection_svg(const std::string& title, const std::vector<std::array<double, 2>>& outline, double ua, double ub,
+std::string projection_svg(const std::string& id, const std::string& title, const std::vector<std::array<double, 2>>& outline, double ua, double ub,
                            const std::vector<double>& xs, const std::vector<double>& ys, const Box2& w, const char* xl, const char* yl) {
   constexpr double W = 300, H = 300, pad = 36;
   auto X = [&](double x) { return pad + (x - w.x0) / (w.x1 - w.x0) * (W - 2 * pad); };
@@ -61,10 +61,10 @@ std::string projection_svg(const std::string& title, const std::vector<std::arra
   std::string s = fmt::format("<figure class=\"projection\"><svg viewBox=\"0 0 {} {}\" width=\"{}\" height=\"{}\" role=\"img\" "
                               "aria-label=\"{}\"><defs><clipPath id=\"clip-{}\"><rect x=\"{}\" y=\"{}\" width=\"{}\" height=\"{}\"/>"
                               "</clipPath></defs>\n",
-                              W, H, W, H, html_escape(title), std::hash<std::string>{}(title) % 1000000007, pad, pad, W - 2 * pad,
+                              W, H, W, H, html_escape(title), id, pad, pad, W - 2 * pad,
                               H - 2 * pad);
   s += fmt::format("<rect x=\"{}\" y=\"{}\" width=\"{}\" height=\"{}\" fill=\"#fff\" stroke=\"#bbb\"/>\n", pad, pad, W - 2 * pad, H - 2 * pad);
-  s += fmt::format("<g clip-path=\"url(#clip-{})\">\n", std::hash<std::string>{}(title) % 1000000007);
+  s += fmt::format("<g clip-path=\"url(#clip-{})\">\n", id);
   if (w.x0 < 0 && w.x1 > 0) s += fmt::format("<line x1=\"{0:.2f}\" x2=\"{0:.2f}\" y1=\"{1}\" y2=\"{2}\" stroke=\"#ddd\"/>\n", X(0), pad, H - pad);
   if (w.y0 < 0 && w.y1 > 0) s += fmt::format("<line y1=\"{0:.2f}\" y2=\"{0:.2f}\" x1=\"{1}\" x2=\"{2}\" stroke=\"#ddd\"/>\n", Y(0), pad, W - pad);
   s += fmt::format("<rect class=\"umax-box\" x=\"{:.2f}\" y=\"{:.2f}\" width=\"{:.2f}\" height=\"{:.2f}\" fill=\"none\" stroke=\"#b3261e\" "
@@ -287,7 +287,7 @@ Section margins_section(const MarginsInputs& in) {
         ex = ex > 0 ? 1.1 * ex : 1;
         ey = ey > 0 ? 1.1 * ey : 1;
         static const std::vector<double> none;
-        h += projection_svg(fmt::format("{}–{}{}", kAxis[a], kAxis[b], zoom ? " (zoomed to A)" : ""), outline,
+        h += projection_svg(fmt::format("proj-{}{}{}", zoom, a, b), fmt::format("{}–{}{}", kAxis[a], kAxis[b], zoom ? " (zoomed to A)" : ""), outline,
                             umax[static_cast<std::size_t>(a)], umax[static_cast<std::size_t>(b)],
                             have_u ? u[static_cast<std::size_t>(a)] : none, have_u ? u[static_cast<std::size_t>(b)] : none,
                             {-ex, ex, -ey, ey}, kAxis[a], kAxis[b]);

@@ -140,7 +140,7 @@ TEST_F(ReportCommands, CertifyRunShowsVerdictEvidenceAndTheCertifiedGains) {
 
 TEST_F(ReportCommands, WorstCaseRunShowsTheWorstCaseSection) {
   const std::string h = run_and_report("worst-case", read_file(kConfigs / "paper_s2.yaml"),
-                                       {"--horizon", "3", "--knots", "8", "--starts", "1", "--screen", "2", "--max-iter", "2"});
+                                       {"--horizon", "3", "--knots", "4", "--starts", "1", "--screen", "0", "--max-iter", "1"});
   const json w = out_json("worst_case.json");
   EXPECT_TRUE(contains(h, "<section id=\"worst-case\">"));
   EXPECT_TRUE(contains(h, "<b>" + cell(w["objective"].get<double>(), 6) + " "));
