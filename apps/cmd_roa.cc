@@ -2,7 +2,8 @@
 // region of attraction of one run of the file — sampled (6-D box and named 2-D slices, CGAL hulls)
 // and cell mapping per slice, side by side, with the inclusion check cell map vs sampled
 // (reports::roa_outputs over analysis::roa::study_quadrotor_roa). Writes roa.json,
-// roa_samples.csv and roa_cells_<slice>.csv atomically (reports/output_dir.h).
+// roa_samples.csv, roa_slice_<slice>.csv (x, y, outcome code, t_converge) and
+// roa_cells_<slice>.csv atomically (reports/output_dir.h).
 #include <fmt/format.h>
 
 #include <iostream>
@@ -50,6 +51,7 @@ void add_roa(CLI::App& app, CommandResult& result) {
         reports::roa_outputs(cfg, rc, [&](const std::string& line) { std::cerr << "roa: " << who << ": " << line << "\n"; });
     dir.write("roa_samples.csv", r.samples_csv);
     for (const auto& [name, text] : r.cell_csvs) dir.write(name, text);
+    for (const auto& [name, text] : r.slice_csvs) dir.write(name, text);
     dir.write("roa.json", r.json.dump(2) + "\n");
     dir.commit();
     const auto& c = r.study.box.counts;

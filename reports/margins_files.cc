@@ -107,8 +107,12 @@ MarginsFiles margins_files(const config::Config& cfg, const config::MarginsConfi
                    {"min_torque_distance", td.min_distance},
                    {"time_of_min", td.time_of_min},
                    {"time_outside", td.time_outside}};
-    std::string csv = "t,distance\n";
-    for (std::size_t i = 0; i < td.t.size(); ++i) csv += fmt::format("{:.10g},{:.10g}\n", td.t[i], td.distance[i]);
+    // u1_*: the commanded (saturated) torque whose distance this is, for the report's projections
+    std::string csv = "t,distance,u1_p,u1_q,u1_r\n";
+    for (std::size_t i = 0; i < td.t.size(); ++i) {
+      const Vec3d& u1 = nominal.records[i].u1;
+      csv += fmt::format("{:.10g},{:.10g},{:.10g},{:.10g},{:.10g}\n", td.t[i], td.distance[i], u1[0], u1[1], u1[2]);
+    }
     out.files.emplace("torque_distance.csv", csv);
   }
   out.files.emplace("margins.json", j.dump(2) + "\n");

@@ -59,6 +59,15 @@ std::string cells_csv(const SliceStudy& s) {
   return cells;
 }
 
+// the slice's samples: outcome as its index in roa.json's outcome_codes
+std::string slice_csv(const SampledResult& sr) {
+  std::string csv = "x,y,outcome,t_converge\n";
+  for (std::size_t i = 0; i < sr.outcome.size(); ++i)
+    csv += fmt::format("{:.9g},{:.9g},{},{}\n", sr.points[2 * i], sr.points[2 * i + 1], static_cast<int>(sr.outcome[i]),
+                       std::isnan(sr.t_converge[i]) ? std::string("nan") : fmt::format("{:.6g}", sr.t_converge[i]));
+  return csv;
+}
+
 json slice_json(const SliceStudy& s, const config::RoaConfig& rc) {
   const CellMapResult& cm = s.cells;
   return {{"name", s.spec.name},
@@ -105,9 +114,13 @@ RoaOutputs roa_outputs(const config::Config& cfg, const config::RoaConfig& rc, c
   j["config"] = cfg.path;
   j["config_sha256"] = cfg.sha256;
   j.update(provenance_json(cfg));  // resolved parameters, revision, defaults, warnings (issue 9)
+  j["name"] = cfg.name;  // the report's title
+  j["title"] = cfg.title;
   j["run"] = run.label;
   j["controller"] = controllers::to_string(loop.controller);
   j["evidence"] = "sampled";
+  j["outcome_codes"] = json::array();
+  for (int k = 0; k < kOutcomeCount; ++k) j["outcome_codes"].push_back(std::string(to_string(static_cast<Outcome>(k))));
   j["sample_coordinates"] = {"e_phi", "e_theta", "e_psi", "p", "q", "r"};
   j["classification"] = {
       {"converged", fmt::format("max_j |x1_j - x1d_j| < {} rad held for {} s", rc.system.settle_band, rc.box_params.trajectory.dwell)},
@@ -144,6 +157,7 @@ RoaOutputs roa_outputs(const config::Config& cfg, const config::RoaConfig& rc, c
   for (const SliceStudy& s : st.slices) {
     slices.push_back(slice_json(s, rc));
     o.cell_csvs["roa_cells_" + s.spec.name + ".csv"] = cells_csv(s);
+    o.slice_csvs["roa_slice_" + s.spec.name + ".csv"] = slice_csv(s.sampled);
   }
   j["slices"] = slices;
   o.samples_csv = samples_csv(st.box);

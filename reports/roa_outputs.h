@@ -1,6 +1,7 @@
 // What `quadcert roa` computes and writes, as a library call (issue 10: the app only maps flags;
 // issue 12: the study): the region-of-attraction study of one run of a parameter file
-// (analysis/roa_study.h) and the texts of roa.json, roa_samples.csv and roa_cells_<slice>.csv.
+// (analysis/roa_study.h) and the texts of roa.json, roa_samples.csv, roa_slice_<slice>.csv and
+// roa_cells_<slice>.csv.
 //
 // roa.json: provenance (config, SHA-256, version, git revision, resolved parameters, defaults,
 // warnings), the run, the classification rules, the integrator, the 6-D box (design, counts,
@@ -25,6 +26,9 @@ struct RoaOutputs {
   nlohmann::json json;                          ///< roa.json
   std::string samples_csv;                      ///< roa_samples.csv: e_phi..r, class, t_converge
   std::map<std::string, std::string> cell_csvs; ///< roa_cells_<slice>.csv by file name
+  /// roa_slice_<slice>.csv by file name: the slice's samples (x, y, outcome as its index in
+  /// roa.json's outcome_codes, t_converge), for the report's scatter.
+  std::map<std::string, std::string> slice_csvs;
 };
 
 /// Runs the study of run `rc.controller` of `cfg` ("" = the first) with the settings `rc`.
