@@ -33,6 +33,7 @@
 #include "apps/commands.h"
 #include "configs/config.h"
 #include "apps/exit_codes.h"
+#include "reports/roa_outputs.h"
 #include "reports/worst_case_outputs.h"
 #include "model/disturbance.h"
 #include "reports/claims.h"
@@ -114,7 +115,7 @@ void run_parallel(std::vector<std::function<std::string()>>& tasks, int jobs) {
 
 void add_reproduce(CLI::App& app, CommandResult& result) {
   struct Opts {
-    std::string out = "out/reproduce", configs, worst_case = "config", margins = "config";
+    std::string out = "out/reproduce", configs, worst_case = "config", margins = "config", roa = "quick";
     int jobs = 1;
   };
   auto o = std::make_shared<Opts>();
@@ -138,6 +139,12 @@ void add_reproduce(CLI::App& app, CommandResult& result) {
                   "margins: section; all 15 margins take ~6 s CPU) or none")
       ->capture_default_str()
       ->check(CLI::IsMember({"config", "none"}));
+  sub->add_option("--roa", o->roa,
+                  "region of attraction of Scenario 2's FDOACM run (reports/roa_outputs.h, as `quadcert roa`): quick "
+                  "(paper_s2.yaml's roa: settings at 2,048 box samples, 512 per slice, 100 x 100 cells), config "
+                  "(the section as it is) or none")
+      ->capture_default_str()
+      ->check(CLI::IsMember({"quick", "config", "none"}));
   sub->callback([o, &result] {
     const auto t_start = std::chrono::steady_clock::now();
     const std::string dir = o->configs.empty() ? reports::paper_configs_dir().string() : o->configs;
@@ -210,16 +217,30 @@ void add_reproduce(CLI::App& app, CommandResult& result) {
       mc->params.jobs = 1;  // inside one worker process (the result does not depend on it)
       (void)s2.run(mc->controller);
     }
-    // task order: certificates, [worst case], [margins]; with 2 workers, worker w runs tasks w, w + 2
+    std::optional<config::RoaConfig> rc;
+    if (o->roa != "none") {
+      rc = config::read_roa(s2);
+      rc->controller = "fdoacm";
+      if (o->roa == "quick") {
+        rc->box_params.samples = std::min(rc->box_params.samples, 2048);
+        rc->slice_samples = std::min(rc->slice_samples, 512);
+        rc->cells.nx = std::min(rc->cells.nx, 100);
+        rc->cells.ny = std::min(rc->cells.ny, 100);
+      }
+      rc->box_params.jobs = rc->cells.jobs = 1;  // inside one worker process
+      (void)s2.run(rc->controller);
+    }
+    // task order: certificates, [worst case], [margins], [roa]; with 2 workers, worker w runs tasks w, w + 2
     const int n_cert = static_cast<int>(cert_cfgs.size());
     const int i_worst = wc ? n_cert : -1, i_margins = mc ? n_cert + (wc ? 1 : 0) : -1;
-    const int n_tasks = n_cert + (wc ? 1 : 0) + (mc ? 1 : 0);
+    const int i_roa = rc ? n_cert + (wc ? 1 : 0) + (mc ? 1 : 0) : -1;
+    const int n_tasks = n_cert + (wc ? 1 : 0) + (mc ? 1 : 0) + (rc ? 1 : 0);
     const auto t_cert = std::chrono::steady_clock::now();
     std::cerr << fmt::format("reproduce: certifying {} and {}{}{} ({} process(es))\n", s1.name, s2.name,
                              wc ? fmt::format(", worst-case search on {} ({})", s2.name, o->worst_case) : "",
                              mc ? fmt::format(", margins of {}", s2.name) : "", std::min(o->jobs, n_tasks));
     std::vector<json> certificates;
-    std::optional<json> worst, margins;
+    std::optional<json> worst, margins, roa;
     {
       const auto texts = analysis::process_map(n_tasks, o->jobs, [&](int i) -> std::string {
         if (i < static_cast<int>(cert_cfgs.size()))
@@ -228,6 +249,14 @@ void add_reproduce(CLI::App& app, CommandResult& result) {
           // as `quadcert certify`: the theorems plus the margin rows of margins.thresholds
           const proofs::CertifyResult r = config::certify_config(c).result;
           return reports::certificate_json(c, r.checks, r.policy).dump();
+        }
+        if (i == i_roa) {
+          const reports::RoaOutputs r = reports::roa_outputs(s2, *rc);
+          json files = {{"roa.json", r.json.dump(2) + "\n"}, {"roa_samples.csv", r.samples_csv}};
+          for (const auto& [name, text] : r.cell_csvs) files[name] = text;
+          for (const auto& [name, text] : r.slice_csvs) files[name] = text;
+          const auto& c = r.study.box.counts;
+          return json{{"files", files}, {"counts", {c[0], c[1], c[2], c[3]}}}.dump();
         }
         if (i == i_margins) {
           const reports::MarginsFiles m = reports::margins_files(s2, *mc);
@@ -242,6 +271,7 @@ void add_reproduce(CLI::App& app, CommandResult& result) {
         if (i < cert_cfgs.size()) certificates.push_back(json::parse(texts[i]));
         else if (static_cast<int>(i) == i_worst) worst = json::parse(texts[i]);
         else if (static_cast<int>(i) == i_margins) margins = json::parse(texts[i]);
+        else if (static_cast<int>(i) == i_roa) roa = json::parse(texts[i]);
       }
     }
     std::cerr << fmt::format("reproduce: checked the theorems{}{} in {:.1f} s\n", worst ? ", searched the worst case" : "",
@@ -334,6 +364,13 @@ void add_reproduce(CLI::App& app, CommandResult& result) {
       std::cerr << fmt::format("reproduce: margins of {}: {} simulations in {:.1f} s (margins.json)\n", s2.name,
                                (*margins)["simulations"].get<int>(), (*margins)["wall_s"].get<double>());
       for (const auto& [name, text] : (*margins)["files"].items()) files[name] = text.get<std::string>();
+    }
+    if (roa) {
+      const json& c = (*roa)["counts"];
+      std::cerr << fmt::format("reproduce: region of attraction of {} ({}): box {} converged, {} diverged, {} singular, {} "
+                               "undecided (sampled; roa.json)\n",
+                               s2.name, o->roa, c[0].get<long>(), c[1].get<long>(), c[2].get<long>(), c[3].get<long>());
+      for (const auto& [name, text] : (*roa)["files"].items()) files[name] = text.get<std::string>();
     }
     if (worst) {
       json w = (*worst)["json"];

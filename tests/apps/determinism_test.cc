@@ -175,7 +175,9 @@ TEST_F(Determinism, ReproduceIsByteIdenticalWithOneOrTwoJobs) {
   small_config("paper_s1.yaml", "1.0", true);
   small_config("paper_s2.yaml", "3.0", true);  // worst_case.after = 2 s must lie inside the horizon
   small_config("paper_fig3.yaml", "1.0", false);
-  check("reproduce", {"--configs", (dir_ / "configs").string()}, true);
+  // --roa none: roa.json carries measured durations; the ROA study is deterministic in --jobs on
+  // its own (RoaCli.WritesEveryFileAndIsDeterministicInJobs)
+  check("reproduce", {"--configs", (dir_ / "configs").string(), "--roa", "none"}, true);
 }
 
 // A tiny search (6 knots, 4 screened samples, 2 starts of 4 iterations, T = 3 s) exercises the
