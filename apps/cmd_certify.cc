@@ -50,7 +50,7 @@ void add_certify(CLI::App& app, CommandResult& result) {
     std::cerr << "certify: " << r.runs_note << "\n";
     std::cout << reports::certificate_table(cfg, r.checks);
     reports::OutputDir out(o->out);
-    out.write("certificate.json", reports::certificate_json(cfg, r.checks, r.policy).dump(2) + "\n");
+    out.write("certificate.json", reports::certificate_json(cfg, r.checks, r.policy, r.runs_note).dump(2) + "\n");
     out.commit();
     if (!o->junit.empty()) reports::write_file_atomically(o->junit, reports::junit_xml("quadcert certify " + cfg.name, r.checks), "--junit");
     std::cerr << fmt::format("certify: wrote {}/certificate.json{}\n", o->out,
@@ -60,6 +60,8 @@ void add_certify(CLI::App& app, CommandResult& result) {
       result.code = kExitOk;
     } else {
       std::cerr << "certify: NOT CERTIFIED — required checks fail: " << r.failed_summary << "\n";
+      for (const auto& c : r.checks)
+        if (!c.hint.text.empty()) std::cerr << reports::wrap_text("certify: HINT: " + c.hint.text, 0, reports::kTableWidth);
       result.code = kExitConditionFailed;
     }
   });

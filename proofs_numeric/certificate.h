@@ -10,6 +10,24 @@
 
 namespace quadcert::proofs {
 
+/// One term of a hint: the derivative of a row's margin with respect to one parameter of the
+/// parameter file, by central differences of the row's own computation (certify_hints.h).
+struct HintTerm {
+  std::string parameter;     ///< the parameter file's key, e.g. "plant.u_max[r]", "observer.k[p]"
+  std::string unit;          ///< the parameter's unit
+  double value = 0;          ///< its value in the certified scenario
+  double step = 0;           ///< the central-difference step h, in the parameter's unit
+  double derivative = 0;     ///< (m(p+h) − m(p−h))/(2h): margin unit per parameter unit
+  double derivative_2h = 0;  ///< the same with the step 2h (agreement = the difference is resolved)
+};
+
+/// Which parameters move a failing row's margin, in which direction and by how much.
+struct Hint {
+  std::string text;                ///< one sentence for the table and certificate.json ("": no hint)
+  std::string margin_unit;         ///< the unit of the margin the derivatives are of
+  std::vector<HintTerm> terms;     ///< the one or two parameters of largest |dm/dp|·|p|
+};
+
 /// One checked condition.
 struct Check {
   std::string id;       ///< e.g. "T2.Pi", "T1s.direct"
@@ -34,6 +52,8 @@ struct Check {
   std::string evidence = "computed";
   /// Bound rows: bound / simulated time of the same event (NaN: not a bound, or no simulated time).
   double ratio_to_simulation = std::numeric_limits<double>::quiet_NaN();
+  /// Failing required rows: the computed hint (certify_hints.h); empty text otherwise.
+  Hint hint{};
 };
 
 /// The evidence names a Check may carry.

@@ -8,7 +8,9 @@
 #include <stdexcept>
 
 #include "model/validate.h"
+#include "proofs_numeric/certify_hints.h"
 #include "proofs_numeric/comparison_bound.h"
+#include "proofs_numeric/settling_row.h"
 #include "proofs_numeric/theorem2.h"
 #include "proofs_numeric/theorem2_proof.h"
 
@@ -51,60 +53,10 @@ Problems CertifyParams::validate(const std::string& prefix) const {
 
 namespace {
 
-/// V of one channel, or of all three (j < 0), from a record.
-double v1_of(const Record& r, int j) {
-  if (j >= 0) return 0.5 * r.e1[j] * r.e1[j] + 0.5 * r.e2[j] * r.e2[j];
-  return 0.5 * r.e1.squaredNorm() + 0.5 * r.e2.squaredNorm();
-}
-
 std::string g4(double v) {
   if (std::isnan(v)) return "n/a";
   if (std::isinf(v)) return v > 0 ? "inf" : "-inf";
   return fmt::format("{:.4g}", v);
-}
-
-/// The Lemma-4 bound against the simulation: the check row and the measured time.
-Check settling_check(const std::string& id, const std::string& ch, const std::string& form,
-                     const PracticalBound& b, const std::vector<Record>& recs, int j, double horizon,
-                     const std::string& latex) {
-  Check c{id, ch, form, kNaN, kNaN, false, false, "Theorem 1, eq. (27) with Lemma 4", "", latex};
-  c.evidence = "sampled";  // the premise (27) is checked by the falsifier T1*.direct only
-  if (!b.applicable) {
-    c.note = "not applicable: Lemma 4 needs h1 > 0 and h2 > 0";
-    c.evidence = "not_applicable";
-    return c;
-  }
-  // Measured: entry into V <= max(V_res, 1e-6·V0) for good. When Δ = 0 the bound claims V = 0 at T,
-  // which a simulation only reaches up to round-off and the guard ε of ẋ2d; 1e-6·V0 (|e| down by
-  // 1e-3) stands for "zero" there.
-  const double V0 = recs.empty() ? 0.0 : v1_of(recs.front(), j);
-  const double level = std::max(b.residual, 1e-6 * V0);
-  const double t_sim = time_in_for_good(recs, [j](const Record& r) { return v1_of(r, j); }, level);
-  c.value = b.time;
-  // Vacuous: V0 <= V_res, the bound is T = 0 and certifies no convergence (holds = false, see Check).
-  c.vacuous = V0 <= b.residual;
-  const std::string vacuous =
-      c.vacuous ? fmt::format("; VACUOUS: the initial state (V0 = {}) is already inside the residual set V <= {}, so "
-                              "this certifies no convergence (Lemma-4 formula from V0 would give {} s)",
-                              g4(V0), g4(b.residual), g4(b.time_formula))
-                : "";
-  if (std::isnan(t_sim)) {
-    c.holds = b.time >= horizon;
-    c.margin = b.time - horizon;
-    c.note = fmt::format("the simulation is still outside V <= {} at the horizon {} s; bound {} s {}", g4(level),
-                         g4(horizon), g4(b.time), c.holds ? "is not contradicted" : "is CONTRADICTED") + vacuous;
-    if (c.vacuous) c.holds = false;
-    if (!c.holds && !c.vacuous) c.evidence = "refuted";
-    return c;
-  }
-  c.margin = b.time - t_sim;
-  if (t_sim > 0) c.ratio_to_simulation = b.time / t_sim;
-  if (b.time < t_sim) c.evidence = "refuted";
-  c.holds = b.time >= t_sim;
-  c.note = fmt::format("bound {} s vs simulated entry into V <= {}: {} s (ratio {})", g4(b.time), g4(level),
-                       g4(t_sim), t_sim > 0 ? g4(b.time / t_sim) : std::string("n/a, inside from the start")) + vacuous;
-  if (c.vacuous) c.holds = false;
-  return c;
 }
 
 Check direct_row(const std::string& id, const std::string& ch, const std::string& form, const std::string& ref,
@@ -324,6 +276,7 @@ CertifyResult certify(const controllers::Scenario& cfg, const CertifyParams& par
   }
 
   // ---------------------------------------------------------------- Theorem 1, sound (joint)
+  HintContext hints;  // what the rows' computations take from the runs (for the hints of failing rows)
   {
     const double theta = std::min(s.theta_max, s.box_theta);
     const double a = a_norm(s.theta_max);
@@ -335,6 +288,9 @@ CertifyResult certify(const controllers::Scenario& cfg, const CertifyParams& par
     }
     const double V0 = v1_of(sim1.records.front(), -1);
     const T1Optimum opt = optimise_t1_sound(g, a, with_z, sim1.records, s.lemma4_theta, V0, horizon);
+    hints.t1s_constants = opt.constants;
+    hints.t1s_a = a;
+    hints.t1s_with_z = with_z;
     const auto& co = opt.coefficients;
     const std::string ref = "Theorem 1, sound replacement of (27) (docs/proofs/theorem1.md)";
     checks.push_back({"T1s.domain", "all", "sound", max_theta, s.theta_max - max_theta, max_theta <= s.theta_max, false,
@@ -405,8 +361,9 @@ CertifyResult certify(const controllers::Scenario& cfg, const CertifyParams& par
                              t_sim > 0 ? g4(cb.time_upper / t_sim) : std::string("n/a"),
                              c.holds ? "" : "; the bound is CONTRADICTED by the simulation");
       }
-      if (!c.holds) c.evidence = "refuted";
-      if (c.vacuous) {
+      if (!c.holds) {
+        grade_contradicted(c);  // contradicted fails, even when V0 starts inside the target
+      } else if (c.vacuous) {
         c.holds = false;
         c.note += fmt::format("; VACUOUS: V0 = {} is already inside V <= {}", g4(V0), g4(target));
       }
@@ -508,6 +465,8 @@ CertifyResult certify(const controllers::Scenario& cfg, const CertifyParams& par
         xdd = xdd.cwiseMax(model::evaluate(loop1.reference, r.t).x1d_dd.cwiseAbs());
         bmax = bmax.cwiseMax(model::B(loop1.plant.J, Vec3d(r.x2)).cwiseAbs());
       }
+    hints.xdd_max = xdd;
+    hints.b_max = bmax;
     for (int j = 0; j < 3; ++j) {
       const double need = loop1.plant.J[j] * (D[j] + xdd[j] + bmax[j]);
       Check c{"S.authority", kChannel[j], "sound", need, loop1.plant.u_max[j] - need, need <= loop1.plant.u_max[j],
@@ -675,7 +634,8 @@ CertifyResult certify(const controllers::Scenario& cfg, const CertifyParams& par
       if (worst_ratio > 0) r.ratio_to_simulation = worst_ratio;
       if (premise && !ok) r.evidence = "refuted";  // a simulated segment takes longer than the bound
       r.holds = premise && ok && std::isfinite(first_bound);
-      if (n_seg > 0 && inside == n_seg) {
+      // vacuous only when not contradicted: a segment taking longer than its bound fails
+      if (ok && n_seg > 0 && inside == n_seg) {
         seg_notes += "; VACUOUS: every segment starts inside the level set, so this certifies no convergence";
         r.vacuous = true;
         r.holds = false;
@@ -942,7 +902,20 @@ CertifyResult certify(const controllers::Scenario& cfg, const CertifyParams& par
   for (const Check& c : checks)
     if (std::find(known.begin(), known.end(), c.id) == known.end())
       throw std::logic_error("certify: check id " + c.id + " missing from known_check_ids()");
+  // a row the simulation refutes is failed, never "vacuous" (issue 9)
+  for (Check& c : checks)
+    if (c.evidence == "refuted" && c.vacuous) grade_contradicted(c);
   apply_policy(checks, s.policy);
+  hints.scenario = &cfg;
+  hints.loop1 = &loop1;
+  hints.loop2 = &loop2;
+  hints.t0 = t0;
+  hints.horizon = horizon;
+  hints.p11_min = s.p11_min;
+  hints.p11_max_factor = s.p11_max_factor;
+  hints.z2_target = s.z2_target;
+  for (Check& c : checks)
+    if (c.required && (!c.holds || c.vacuous)) c.hint = hint_for(c, hints);
   CertifyResult out;
   out.checks = checks;
   out.certified = certified(checks);

@@ -31,6 +31,21 @@ std::string xml_escape(const std::string& s) {
   return o;
 }
 
+/// The row's hint: null, or {"text", "margin_unit", "terms": [{"parameter", "unit", "value",
+/// "step", "derivative", "derivative_2h"}]}.
+nlohmann::json hint_json(const proofs::Hint& h) {
+  if (h.text.empty()) return nullptr;
+  nlohmann::json terms = nlohmann::json::array();
+  for (const proofs::HintTerm& t : h.terms)
+    terms.push_back({{"parameter", t.parameter},
+                     {"unit", t.unit},
+                     {"value", num(t.value)},
+                     {"step", num(t.step)},
+                     {"derivative", num(t.derivative)},
+                     {"derivative_2h", num(t.derivative_2h)}});
+  return {{"text", h.text}, {"margin_unit", h.margin_unit}, {"terms", terms}};
+}
+
 std::string fmt_num(double v) {
   if (std::isnan(v)) return "n/a";
   if (std::isinf(v)) return v > 0 ? "inf" : "-inf";
@@ -54,7 +69,8 @@ nlohmann::json certificate_json(const std::string& config, const std::string& co
                    {"latex", c.latex},
                    {"vacuous", c.vacuous},
                    {"evidence", c.evidence},
-                   {"ratio_to_simulation", num(c.ratio_to_simulation)}});
+                   {"ratio_to_simulation", num(c.ratio_to_simulation)},
+                   {"hint", hint_json(c.hint)}});
   return {{"config", config},           {"config_sha256", config_sha256},
           {"version", version()},       {"certified", proofs::certified(checks)},
           {"policy", policy.require},   {"checks", arr}};
@@ -101,6 +117,23 @@ std::vector<proofs::Check> checks_from_json(const nlohmann::json& j) {
                          "must be proved, refuted, sampled, simulated, computed or not_applicable");
     }
     if (e.contains("ratio_to_simulation")) c.ratio_to_simulation = number("ratio_to_simulation");
+    // optional (older certificates lack it): the hint's text and terms
+    if (e.contains("hint") && !e["hint"].is_null()) {
+      const auto& h = e["hint"];
+      if (!h.is_object() || !h.contains("text") || !h["text"].is_string())
+        throw InputError(at + ".hint", h.dump(), "must be null or an object with a \"text\" string");
+      c.hint.text = h["text"].get<std::string>();
+      if (h.contains("margin_unit") && h["margin_unit"].is_string()) c.hint.margin_unit = h["margin_unit"];
+      if (h.contains("terms") && h["terms"].is_array())
+        for (const auto& t : h["terms"]) {
+          auto d = [&](const char* k) {
+            return t.contains(k) && t[k].is_number() ? t[k].get<double>() : std::numeric_limits<double>::quiet_NaN();
+          };
+          auto str = [&](const char* k) { return t.contains(k) && t[k].is_string() ? t[k].get<std::string>() : ""; };
+          c.hint.terms.push_back({str("parameter"), str("unit"), d("value"), d("step"), d("derivative"),
+                                  d("derivative_2h")});
+        }
+    }
     out.push_back(std::move(c));
   }
   return out;
@@ -171,6 +204,7 @@ std::string certificate_table(const std::vector<proofs::Check>& checks) {
       while (!r.empty() && r.back() == ' ') r.pop_back();
       s += r + "\n" + wrap_text(c.note, 4, kTableWidth);
     }
+    if (!c.hint.text.empty()) s += wrap_text("HINT: " + c.hint.text, 4, kTableWidth);
   }
   s += wrap_text("(* = required by the policy; VACUOUS = satisfied only trivially, certifies nothing, counts as failing; "
                  "ratio = bound / simulated time of the same event)", 0, kTableWidth);
@@ -191,9 +225,10 @@ std::string certificate_table(const config::Config& cfg, const std::vector<proof
 }
 
 nlohmann::json certificate_json(const config::Config& cfg, const std::vector<proofs::Check>& checks,
-                                const proofs::Policy& policy) {
+                                const proofs::Policy& policy, const std::string& runs_note) {
   nlohmann::json j = provenance_json(cfg);
   j.update(certificate_json(cfg.path, cfg.sha256, checks, policy));
+  if (!runs_note.empty()) j["runs"] = runs_note;
   j["command"] = "certify";
   return j;
 }

@@ -14,16 +14,20 @@ namespace quadcert::reports {
 
 /// {"config", "config_sha256", "version", "certified", "policy", "checks": [...]}; NaN/inf → null.
 /// Each check: id, channel, form, value, margin, holds, required, ref, note, latex, vacuous, evidence,
-/// ratio_to_simulation (null: not a bound / no simulated time).
+/// ratio_to_simulation (null: not a bound / no simulated time), hint (null, or for a failing
+/// required check {"text", "margin_unit", "terms": [{"parameter", "unit", "value", "step",
+/// "derivative", "derivative_2h"}]}: proofs_numeric/certify_hints.h).
 nlohmann::json certificate_json(const std::string& config, const std::string& config_sha256,
                                 const std::vector<proofs::Check>& checks, const proofs::Policy& policy);
 /// Parses the "checks" array back (for tests and for reports reading a saved certificate).
 /// Throws InputError when a field is missing or has the wrong type.
 std::vector<proofs::Check> checks_from_json(const nlohmann::json& j);
 /// The same with the provenance of `cfg` (reports/resolved_parameters.h: the resolved parameters
-/// — the certified gains among them —, defaults applied, warnings, version, git revision).
+/// — the certified gains among them —, defaults applied, warnings, version, git revision), and
+/// "runs": which runs the theorems were certified on and whether certify added one
+/// (CertifyResult::runs_note; omitted when empty).
 nlohmann::json certificate_json(const config::Config& cfg, const std::vector<proofs::Check>& checks,
-                                const proofs::Policy& policy);
+                                const proofs::Policy& policy, const std::string& runs_note = "");
 
 /// JUnit XML: <testsuites><testsuite name=suite tests= failures=>
 ///   <testcase classname="quadcert.certify.<form>" name="<id>[<channel>]"> [<failure message=.../>]

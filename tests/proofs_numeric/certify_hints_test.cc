@@ -1,0 +1,127 @@
+// Hints of failing certificate rows (proofs_numeric/certify_hints.h): the central differences on
+// functions with known derivatives, the choice of the parameters of largest relative effect, and
+// the hints of the S.authority and T2s.residual rows checked against their own formulas moved by
+// a finite, different step (what re-certifying with the moved parameter gives for these rows:
+// their margins depend on the parameters only through these computations).
+#include "proofs_numeric/certify_hints.h"
+
+#include <gmock/gmock.h>
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "model/disturbance.h"
+#include "proofs_numeric/theorem2.h"
+
+namespace quadcert::proofs {
+namespace {
+
+using ::testing::HasSubstr;
+
+Check failing(const std::string& id, const std::string& ch, double margin) {
+  Check c;
+  c.id = id;
+  c.channel = ch;
+  c.form = "sound";
+  c.margin = margin;
+  c.holds = false;
+  c.required = true;
+  return c;
+}
+
+TEST(CertifyHints, CentralDifferencesOfKnownDerivativesAndTheLargestRelativeEffectsFirst) {
+  // m(a, b, c) = 0.1 a + 3 b² − 4 at a = 10, b = 1, c = 5 (c does not enter): ∂m/∂a = 0.1
+  // (effect 0.1·10 = 1), ∂m/∂b = 6 (effect 6·1 = 6). A central difference of a quadratic is
+  // exact up to round-off: 1e-9 relative.
+  const double a = 10, b = 1, c = 5;
+  auto m = [](double x, double y) { return 0.1 * x + 3 * y * y - 4; };
+  std::vector<HintParameter> ps{{"a", "N·m", a, [&](double x) { return m(x, b); }},
+                                {"b", "1/s", b, [&](double y) { return m(a, y); }},
+                                {"c", "1", c, [&](double) { return m(a, b); }}};
+  const Hint h = compute_hint(failing("X.row", "p", m(a, b)), "rad", "test margin", ps);
+  ASSERT_EQ(h.terms.size(), 2u) << h.text;
+  EXPECT_EQ(h.terms[0].parameter, "b");
+  EXPECT_NEAR(h.terms[0].derivative, 6.0, 6e-9);
+  EXPECT_NEAR(h.terms[0].derivative_2h, 6.0, 6e-9);
+  EXPECT_DOUBLE_EQ(h.terms[0].step, kHintRelativeStep * 1.0);
+  EXPECT_EQ(h.terms[1].parameter, "a");
+  EXPECT_NEAR(h.terms[1].derivative, 0.1, 1e-10);
+  EXPECT_THAT(h.text, HasSubstr("X.row[p] fails"));
+  EXPECT_THAT(h.text, HasSubstr("raising b (now 1 1/s) raises it: +6 rad per 1/s"));
+  EXPECT_EQ(h.text.find("raising c"), std::string::npos) << "c does not move the margin";
+  // a decreasing margin says "lowers"
+  const Hint d = compute_hint(failing("X.row", "q", -1), "rad", "test", {{"u", "1", 2.0, [](double x) { return -x * x; }}});
+  ASSERT_EQ(d.terms.size(), 1u);
+  EXPECT_NEAR(d.terms[0].derivative, -4.0, 4e-9);
+  EXPECT_THAT(d.text, HasSubstr("lowers it: -4 rad per unit"));
+  // nothing moves the margin: said so, no terms
+  const Hint z = compute_hint(failing("X.row", "r", -1), "rad", "test", {{"u", "1", 2.0, [](double) { return -1.0; }}});
+  EXPECT_TRUE(z.terms.empty());
+  EXPECT_THAT(z.text, HasSubstr("no parameter of its formula moves it"));
+}
+
+TEST(CertifyHints, AuthorityHintAgreesWithTheMovedFormula) {
+  // A constant wind torque of 0.09 N·m on roll with u_max = 0.07 N·m: m = u_max − J(D + ẍ + B).
+  controllers::ClosedLoopParams loop;
+  loop.plant.J = Vec3d(0.004021, 0.004021, 0.006564);
+  loop.plant.u_max = Vec3d(0.07, 0.07, 0.07);
+  loop.disturbance.kind = model::DisturbanceKind::kConstant;
+  loop.disturbance.constant = Vec3d(0.09 / 0.004021, 0, 0);
+  HintContext ctx;
+  ctx.loop1 = ctx.loop2 = &loop;
+  ctx.horizon = 2;
+  ctx.xdd_max = Vec3d(0.5, 0, 0);
+  ctx.b_max = Vec3d(0.9, 0, 0);
+  const double m0 = 0.07 - 0.004021 * (0.09 / 0.004021 + 0.5 + 0.9);
+  const Hint h = hint_for(failing("S.authority", "p", m0), ctx);
+  ASSERT_EQ(h.terms.size(), 2u) << h.text;
+  // known answers: ∂m/∂scale = −J·D = −0.09 N·m (effect 0.09), ∂m/∂u_max = 1 (effect 0.07)
+  EXPECT_EQ(h.terms[0].parameter, "disturbance.scale");
+  EXPECT_NEAR(h.terms[0].derivative, -0.09, 1e-9);
+  EXPECT_EQ(h.terms[1].parameter, "plant.u_max[p]");
+  EXPECT_NEAR(h.terms[1].derivative, 1.0, 1e-8);
+  EXPECT_EQ(h.margin_unit, "N·m");
+}
+
+TEST(CertifyHints, ObserverResidualHintSignAndSizeAgreeWithAFinitelyMovedGain) {
+  // T2s.residual with a target of 10 rad/s² on the paper's observer (A1 = 100, A2 = 300,
+  // k = 100, ϑ = 0): the guaranteed residual (~25 rad/s²) misses it.
+  controllers::ClosedLoopParams loop;
+  loop.fdo.A1 = Vec3d::Constant(100);
+  loop.fdo.A2 = Vec3d::Constant(300);
+  loop.fdo.k = Vec3d::Constant(100);
+  HintContext ctx;
+  ctx.loop1 = ctx.loop2 = &loop;
+  ctx.horizon = 10;
+  ctx.z2_target = 10;
+  auto margin = [&](double a1, double a2, double k) {
+    const T2Sound so = t2_optimise_sound(T2Channel{a1, a2, k, 0.0}, 0.0, 100 * a1 * a1);
+    return ctx.z2_target - so.z2_bound;
+  };
+  const double m0 = margin(100, 300, 100);
+  ASSERT_LT(m0, 0);
+  const Hint h = hint_for(failing("T2s.residual", "p", m0), ctx);
+  ASSERT_FALSE(h.terms.empty()) << h.text;
+  EXPECT_EQ(h.margin_unit, "rad/s²");
+  for (const HintTerm& t : h.terms) {
+    // FD sanity: steps h and 2h agree to 1% (the optimum over the (P11, r0) grid is smooth in
+    // the gains between switches of the grid point; a switch within 2h would show here)
+    EXPECT_NEAR(t.derivative_2h, t.derivative, 0.01 * std::abs(t.derivative)) << t.parameter;
+    // the stated direction, by moving the parameter 5% (500× the difference step) and
+    // re-evaluating the row's computation: the margin moves the way the hint says, and by about
+    // the predicted amount (to 25%: the 5% step sees the curvature of the grid optimum)
+    const double dp = 0.05 * t.value;
+    double a1 = 100, a2 = 300, k = 100;
+    if (t.parameter == "observer.A1[p]") a1 += dp;
+    else if (t.parameter == "observer.A2[p]") a2 += dp;
+    else if (t.parameter == "observer.k[p]") k += dp;
+    else continue;  // disturbance.scale does not enter with ϑ = 0
+    const double moved = margin(a1, a2, k) - m0;
+    EXPECT_GT(moved * t.derivative, 0) << t.parameter << ": moved " << moved << ", stated " << t.derivative;
+    EXPECT_NEAR(moved, t.derivative * dp, 0.25 * std::abs(t.derivative * dp)) << t.parameter << "; " << h.text;
+  }
+  std::cout << h.text << "\n";
+}
+
+}  // namespace
+}  // namespace quadcert::proofs
