@@ -118,5 +118,28 @@ TEST(CertificateTable, WrapTextBreaksAtSpacesOnly) {
   EXPECT_EQ(wrap_text("averyveryverylongword x", 0, 5), "averyveryverylongword\nx\n");
 }
 
+TEST(CertificateJson, HintIsWrittenReadBackAndShownInTheTable) {
+  auto checks = sample_checks();
+  checks[0].hint = {"T2.Pi[p] fails: margin = m; raising observer.k[p] (now 100) raises it",
+                    "1",
+                    {{"observer.k[p]", "1", 100.0, 0.01, 0.125, 0.1251}}};
+  const nlohmann::json j = certificate_json("c", "s", checks, proofs::Policy{});
+  EXPECT_TRUE(j["checks"][1]["hint"].is_null()) << "a row without a hint has hint: null";
+  const auto& h = j["checks"][0]["hint"];
+  ASSERT_TRUE(h.is_object());
+  EXPECT_EQ(h["terms"][0]["parameter"], "observer.k[p]");
+  const auto back = checks_from_json(nlohmann::json::parse(j.dump()));
+  EXPECT_EQ(back[0].hint.text, checks[0].hint.text);
+  ASSERT_EQ(back[0].hint.terms.size(), 1u);
+  EXPECT_DOUBLE_EQ(back[0].hint.terms[0].derivative, 0.125);
+  EXPECT_DOUBLE_EQ(back[0].hint.terms[0].derivative_2h, 0.1251);
+  EXPECT_DOUBLE_EQ(back[0].hint.terms[0].step, 0.01);
+  EXPECT_TRUE(back[1].hint.text.empty());
+  EXPECT_NE(certificate_table(checks).find("HINT: T2.Pi[p] fails"), std::string::npos);
+  nlohmann::json bad = j;
+  bad["checks"][0]["hint"] = 3;
+  EXPECT_THROW(checks_from_json(bad), InputError);
+}
+
 }  // namespace
 }  // namespace quadcert::reports
