@@ -3,6 +3,9 @@
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
+#include <yaml-cpp/yaml.h>
+
+#include <filesystem>
 #include <fstream>
 #include <sstream>
 
@@ -43,6 +46,50 @@ TEST(Schema, KindsAreTheLoadersChoices) {
   EXPECT_EQ(names("reference.channels[]"), "sinusoid, constant, smooth_step");
   EXPECT_EQ(names("disturbance"), "zero, constant, table1, knots, sines");
   EXPECT_EQ(names("simulation.integrator"), "dopri5, rk4");
+}
+
+TEST(Schema, EveryKeyOfTheAnalysisSectionsIsAKeyTheLoaderReads) {
+  // For each documented key K of the sections below, a file with the misspelt key K + "x" is
+  // refused with "unknown key (did you mean 'K'?)": the loader's suggestion comes from the keys
+  // it reads, so K is one of them (a documented key the loader ignored would be a lie).
+  const std::filesystem::path src(QUADCERT_SOURCE_DIR);
+  const std::filesystem::path tmp = std::filesystem::temp_directory_path() / "quadcert_schema_keys.yaml";
+  struct Case {
+    std::string section, file;
+  };
+  const std::vector<Case> cases{{"certify", "paper_s2.yaml"},    {"certify.box", "paper_s2.yaml"},
+                                {"certify.direct", "paper_s2.yaml"}, {"worst_case", "paper_s2.yaml"},
+                                {"worst_case.class", "paper_s2.yaml"}, {"worst_case.resim", "paper_s2.yaml"},
+                                {"motors", "airframes/crazyflie21.yaml"}, {"fig3", "paper_fig3.yaml"}};
+  int keys = 0;
+  for (const Case& c : cases) {
+    const SectionDoc& d = section_doc(c.section);
+    ASSERT_FALSE(d.keys.empty()) << c.section << " has no key table";
+    for (const KeyDoc& k : d.keys) {
+      YAML::Node root = YAML::LoadFile((src / "configs" / c.file).string());
+      YAML::Node at = root;
+      std::stringstream path(c.section);
+      for (std::string part; std::getline(path, part, '.');) {
+        if (!at[part] || !at[part].IsMap()) at[part] = YAML::Node(YAML::NodeType::Map);
+        at.reset(at[part]);
+      }
+      at[k.key + "x"] = 1;
+      {
+        std::ofstream out(tmp);
+        out << YAML::Dump(root) << "\n";
+      }
+      std::string err;
+      try {
+        (void)load_config(tmp.string());
+      } catch (const InputError& e) {
+        err = e.what();
+      }
+      EXPECT_THAT(err, HasSubstr("did you mean '" + k.key + "'?")) << c.section << "." << k.key;
+      ++keys;
+    }
+  }
+  std::filesystem::remove(tmp);
+  EXPECT_GE(keys, 80);
 }
 
 }  // namespace
