@@ -12,6 +12,7 @@
 
 #include <cmath>
 #include <nlohmann/json.hpp>
+#include <regex>
 
 #include "test_process.h"
 
@@ -133,6 +134,41 @@ TEST_F(CertifyHintsCli, NdiOnlyFileSaysWhichRunWasCertifiedAndThatItWasAdded) {
   const auto& other = row(j, "S.other_law", "all");
   EXPECT_EQ(other["holds"], false);
   EXPECT_THAT(other["note"].get<std::string>(), HasSubstr("NDI only"));
+}
+
+TEST_F(CertifyHintsCli, ScenarioOneVacuousObserverBoundHintNamesTheStartAndThatStartMakesItCount) {
+  // paper_s1 fails the default policy: d ≡ 0 and x̂2(0) = x2(0), so the observer error starts at
+  // V = 0, inside the proved level c_res, and T2s.time_bound_levels is vacuous on every channel.
+  // The hint gives the start that would make it say something; certify again from 1.2× that
+  // start on roll (initial.dhat[p]): the row is no longer vacuous there (and holds).
+  auto s1 = [&](const std::string& dhat) {
+    std::string text = read_file(kConfigs / "paper_s1.yaml");
+    replace(text, "horizon: 10.0", "horizon: 2.0");
+    if (!dhat.empty()) replace(text, "  dhat: [0, 0, 0]", "  dhat: [" + dhat + ", 0, 0]");
+    text += "\ncertify:\n  direct: {samples: 400, starts: 1, max_iter: 15}\n";
+    const fs::path p = dir_ / ("s1_" + std::to_string(dhat.size()) + ".yaml");
+    write_file(p, text);
+    return p;
+  };
+  const auto r = run_quadcert({"certify", s1("").string(), "--out", (dir_ / "a").string()}, dir_);
+  ASSERT_EQ(r.exit_code, 1) << r.err;
+  EXPECT_THAT(r.err, HasSubstr("HINT: T2s.time_bound_levels[p] is vacuous"));
+  const nlohmann::json a = nlohmann::json::parse(read_file(dir_ / "a/certificate.json"));
+  const auto& lv = row(a, "T2s.time_bound_levels", "p");
+  ASSERT_EQ(lv["vacuous"], true) << lv["note"];
+  ASSERT_TRUE(lv["hint"].is_object());
+  const std::string text = lv["hint"]["text"];
+  std::smatch m;
+  ASSERT_TRUE(std::regex_search(text, m, std::regex(R"re(\(level/2\)\^\{1/2\} = ([0-9.e+-]+) rad/s²)re"))) << text;
+  const double need = std::stod(m[1]);
+  EXPECT_GT(need, 0.0);
+  const auto r2 = run_quadcert({"certify", s1(std::to_string(-1.2 * need)).string(), "--out", (dir_ / "b").string()}, dir_);
+  const nlohmann::json b = nlohmann::json::parse(read_file(dir_ / "b/certificate.json"));
+  const auto& lv2 = row(b, "T2s.time_bound_levels", "p");
+  EXPECT_EQ(lv2["vacuous"], false) << lv2["note"];
+  EXPECT_EQ(lv2["holds"], true) << lv2["note"];
+  EXPECT_EQ(row(b, "T2s.time_bound_levels", "q")["vacuous"], true);  // unchanged channel
+  (void)r2;
 }
 
 }  // namespace

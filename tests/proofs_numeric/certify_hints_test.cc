@@ -123,5 +123,26 @@ TEST(CertifyHints, ObserverResidualHintSignAndSizeAgreeWithAFinitelyMovedGain) {
   std::cout << h.text << "\n";
 }
 
+TEST(CertifyHints, VacuousObserverTimeBoundGivesTheStartItNeeds) {
+  // Scenario 1's numbers: c_res = 18.43 proved, every start at V = 0 (d ≡ 0, x̂2(0) = x2(0)).
+  controllers::ClosedLoopParams loop;
+  HintContext ctx;
+  ctx.loop1 = ctx.loop2 = &loop;
+  ctx.t2_levels_c_res = Vec3d::Constant(18.43);
+  ctx.t2_run_v0 = Vec3d::Zero();
+  Check row = failing("T2s.time_bound_levels", "q", 0.0);
+  row.vacuous = true;
+  const Hint h = hint_for(row, ctx);
+  EXPECT_TRUE(h.terms.empty()) << "no derivative: no gain moves the start";
+  // the stated start lies on the level set: V_FDO(0, z2) = c_res at z2 = (c_res/2)^{1/2} = 3.036
+  const double z2 = std::sqrt(18.43 / 2);
+  EXPECT_NEAR(t2_V(100, 7506, 0.0, z2), 18.43, 1e-12);
+  EXPECT_THAT(h.text, HasSubstr("|d(0) − d̂(0)| > (level/2)^{1/2} = 3.04 rad/s²"));
+  EXPECT_THAT(h.text, HasSubstr("T2s.time_bound_levels[q] is vacuous"));
+  // a row that is not vacuous gets no such text
+  row.vacuous = false;
+  EXPECT_TRUE(hint_for(row, ctx).text.empty());
+}
+
 }  // namespace
 }  // namespace quadcert::proofs
