@@ -10,6 +10,7 @@
 #include "model/validate.h"
 #include "proofs_numeric/certify_hints.h"
 #include "proofs_numeric/certify_rows.h"
+#include "proofs_numeric/certify_scope.h"
 #include "proofs_numeric/comparison_bound.h"
 #include "proofs_numeric/settling_row.h"
 #include "proofs_numeric/theorem2.h"
@@ -314,55 +315,14 @@ CertifyResult certify(const controllers::Scenario& cfg, const CertifyParams& par
   cuts.push_back(t0 + horizon + 1.0);
 
   // ---------------------------------------------------------------- torque authority (issue 9)
-  // Can the torque limit (9) reject the worst disturbance of the declared class and follow the
-  // reference? Per channel, with ẋ2 = B(x2) + J⁻¹u1 + d (8), holding the rates needs
-  //   J_j\,(D_j + \max_t|\ddot x_{1d,j}| + \max|B_j(x_2)|) \le u_{j,\max},
-  // D_j = sup|d_j| over the horizon (analytic), ẍ1d analytic along the output grid, B(x2) along
-  // the simulated runs (evidence simulated: x2 is the runs', not a proved set's).
   {
-    const Vec3d D = dist.magnitude_bound(t0, t0 + horizon);
-    Vec3d xdd = Vec3d::Zero(), bmax = Vec3d::Zero();
-    for (const auto* recs : {&sim1.records, &sim2.records})
-      for (const Record& r : *recs) {
-        xdd = xdd.cwiseMax(model::evaluate(loop1.reference, r.t).x1d_dd.cwiseAbs());
-        bmax = bmax.cwiseMax(model::B(loop1.plant.J, Vec3d(r.x2)).cwiseAbs());
-      }
-    hints.xdd_max = xdd;
-    hints.b_max = bmax;
-    for (int j = 0; j < 3; ++j) {
-      const double need = loop1.plant.J[j] * (D[j] + xdd[j] + bmax[j]);
-      Check c{"S.authority", kChannel[j], "sound", need, loop1.plant.u_max[j] - need, need <= loop1.plant.u_max[j],
-              false, "Theorem 1 and 2, premise: the torque limit (9)",
-              fmt::format("J·(D + max|ẍ1d| + max|B(x2)|) = {}·({} + {} + {}) = {} N·m vs u_max = {} N·m{}",
-                          g4(loop1.plant.J[j]), g4(D[j]), g4(xdd[j]), g4(bmax[j]), g4(need), g4(loop1.plant.u_max[j]),
-                          need <= loop1.plant.u_max[j] ? ""
-                                                      : ": the torque limit cannot reject the worst disturbance of "
-                                                        "the class — no gains can certify this loop"),
-              R"(J_j(D_j+\max|\ddot x_{1d,j}|+\max|B_j(x_2)|)\le u_{j,\max})"};
-      c.evidence = c.holds ? "simulated" : "refuted";
-      checks.push_back(c);
-    }
+    const AuthorityMaxima mx = authority_rows(checks, loop1, dist, t0, horizon, {&sim1.records, &sim2.records});
+    hints.xdd_max = mx.xdd_max;
+    hints.b_max = mx.b_max;
   }
 
   // ---------------------------------------------------------------- scope: what no theorem covers
-  // Theorems 1–2 are about the continuous FACM/FDOACM law with the analytic ẋ2d. A run of the
-  // file outside that (sampled-data control, the command filter, CCFNTSM or NDI) is not covered:
-  // one row per such feature of the certified runs (or a file with only other laws), failing
-  // (required under the default policy, so the certificate says "not covered" instead of
-  // certifying what it did not check), unless the policy excludes it.
   {
-    auto scope_row = [&](const std::string& id, const std::string& what, const std::vector<std::string>& runs) {
-      Check c{id, "all", "sound", static_cast<double>(runs.size()), kNaN, runs.empty(), false, "Theorem 1 and 2, scope",
-              "", ""};
-      c.evidence = runs.empty() ? "computed" : "not_applicable";
-      std::string names;
-      for (const auto& n : runs) names += (names.empty() ? "" : ", ") + n;
-      c.note = runs.empty() ? fmt::format("no run of the file uses {}", what)
-                            : fmt::format("NOT COVERED: {} used by {} — no theorem of the paper covers it; exclude "
-                                          "with -{} to certify the other runs only",
-                                          what, names, id);
-      checks.push_back(c);
-    };
     // the runs the theorems were checked on (comparison runs of other laws are not certified)
     std::vector<std::string> sampled_runs, filter_runs, other_law_runs;
     for (const auto* lp : {&loop1, &loop2}) {
@@ -373,10 +333,7 @@ CertifyResult certify(const controllers::Scenario& cfg, const CertifyParams& par
     }
     if (t1_run == &synth)
       for (const auto& r : cfg.runs) other_law_runs.push_back(r.label);
-    scope_row("S.sampled_data", "sampled-data control (simulation.sampled)", sampled_runs);
-    scope_row("S.command_filter", "the command filter (controller.command_filter)", filter_runs);
-    scope_row("S.other_law", "only laws other than FACM/FDOACM (NDI, CCFNTSM; certify added a FACM run)",
-              other_law_runs);
+    scope_rows(checks, sampled_runs, filter_runs, other_law_runs);
   }
 
   for (int j = 0; j < 3; ++j) {
