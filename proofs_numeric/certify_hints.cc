@@ -33,34 +33,63 @@ Hint compute_hint(const Check& row, const std::string& margin_unit, const std::s
   struct Scored {
     HintTerm t;
     double effect;
+    bool one_sided;    ///< the margin has a kink at the parameter's value (a tie in a minimum)
+    double backward;   ///< (m(p) − m(p−h))/h, when one_sided
   };
   std::vector<Scored> all;
+  std::vector<std::string> lowering_only;  // kinked parameters that only lower the margin
   const double m0 = std::isfinite(row.margin) ? std::abs(row.margin) : 0.0;
   for (const HintParameter& p : params) {
     const double scale = std::max(std::abs(p.value), kHintStepFloor);
     const double step = rel_step * scale;
+    const double mp = p.margin(p.value);
     HintTerm t{p.name, p.unit, p.value, step, central(p.margin, p.value, step), central(p.margin, p.value, 2 * step)};
     if (!std::isfinite(t.derivative)) continue;
+    // A margin that is a minimum of terms (h1 over channels, λmin) has a kink where two terms
+    // tie: there the central difference is the mean of the one-sided slopes, and "raising p"
+    // moves the margin by the forward slope only. Kink: the one-sided slopes differ by more than
+    // 1% (for a smooth margin they differ by ~h·|m''|, far less at h = 1e-4·p).
+    const double fwd = (p.margin(p.value + step) - mp) / step, bwd = (mp - p.margin(p.value - step)) / step;
+    const bool kink = std::abs(fwd - bwd) > 1e-2 * std::max(std::abs(fwd), std::abs(bwd));
+    if (kink) {
+      t.derivative = fwd;
+      t.derivative_2h = (p.margin(p.value + 2 * step) - mp) / (2 * step);
+    }
+    const double floor = kZeroDerivative * std::max(m0, std::abs(mp));
     const double effect = std::abs(t.derivative) * scale;
-    // relative to the margin's own size (or 1 when the margin is 0): round-off is not an effect
-    if (effect <= kZeroDerivative * std::max(m0, std::abs(p.margin(p.value))) || effect == 0) continue;
-    all.push_back({t, effect});
+    if (effect <= floor || effect == 0) {
+      if (kink && std::abs(bwd) * scale > floor) lowering_only.push_back(p.name);
+      continue;  // round-off is not an effect
+    }
+    all.push_back({t, effect, kink, bwd});
   }
   std::stable_sort(all.begin(), all.end(), [](const Scored& a, const Scored& b) { return a.effect > b.effect; });
   const std::string state = row.vacuous ? "is vacuous" : "fails";
   h.text = fmt::format("{}[{}] {}: margin = {}", row.id, row.channel, state, what);
   if (all.empty()) {
-    h.text += "; no parameter of its formula moves it at first order";
+    if (lowering_only.empty()) {
+      h.text += "; no parameter of its formula moves it at first order";
+    } else {
+      std::string names;
+      for (const auto& n : lowering_only) names += (names.empty() ? "" : ", ") + n;
+      h.text += fmt::format("; no single parameter raises it: it is a minimum of tied terms, and each of {} only "
+                            "lowers it when lowered — raise them together",
+                            names);
+    }
     return h;
   }
   for (std::size_t i = 0; i < all.size() && i < 2; ++i) {
     const HintTerm& t = all[i].t;
     h.terms.push_back(t);
-    h.text += fmt::format("; {}raising {} (now {}{}) {} it: {:+.3g} {} per {} (central difference, step {}; "
+    const std::string kink_note =
+        all[i].one_sided ? fmt::format("; the margin is a minimum with a tie here: lowering it changes the margin by {:+.3g} per unit", all[i].backward) : "";
+    h.text += fmt::format("; {}raising {} (now {}{}) {} it: {:+.3g} {} per {} ({} difference, step {}; "
                           "step 2h gives {:+.3g})",
                           i == 0 ? "" : "next, ", t.parameter, g3(t.value), t.unit.empty() || t.unit == "1" ? "" : " " + t.unit,
                           t.derivative > 0 ? "raises" : "lowers", t.derivative, margin_unit,
-                          t.unit.empty() || t.unit == "1" ? "unit" : t.unit, g3(t.step), t.derivative_2h);
+                          t.unit.empty() || t.unit == "1" ? "unit" : t.unit, all[i].one_sided ? "forward" : "central",
+                          g3(t.step), t.derivative_2h) +
+              kink_note;
   }
   return h;
 }

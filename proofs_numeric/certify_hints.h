@@ -3,7 +3,9 @@
 // written by hand: central differences of the row's own computation with respect to the
 // parameters that enter its formula,
 //   \frac{\partial m}{\partial p} \approx \frac{m(p+h)-m(p-h)}{2h},\qquad h = \epsilon\,\max(|p|, p_{ref}),
-// repeated with the step 2h as a check that the difference is resolved. Only the row's
+// repeated with the step 2h as a check that the difference is resolved. Where the margin is a
+// minimum of tied terms (h1 over three equal channels) the one-sided slopes differ and "raising p"
+// is given by the forward difference (m(p+h) − m(p))/h instead, the text says so. Only the row's
 // computation is re-evaluated (not the whole certify run): what it takes from the simulated runs
 // (the largest |ẍ1d|, |B(x2)| along them, the sound Theorem-1 constants ω found for the run) is
 // held fixed, and the hint says so.

@@ -8,6 +8,7 @@
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 
 #include "model/disturbance.h"
@@ -58,6 +59,31 @@ TEST(CertifyHints, CentralDifferencesOfKnownDerivativesAndTheLargestRelativeEffe
   const Hint z = compute_hint(failing("X.row", "r", -1), "rad", "test", {{"u", "1", 2.0, [](double) { return -1.0; }}});
   EXPECT_TRUE(z.terms.empty());
   EXPECT_THAT(z.text, HasSubstr("no parameter of its formula moves it"));
+}
+
+TEST(CertifyHints, AMinimumOfTiedTermsIsNotRaisedByOneOfThem) {
+  // m = min(a, b) at a = b = 1: raising either alone leaves m at 1 (the central difference
+  // would say +0.5 each); lowering either lowers it. m = min(2a, b) at a = 1, b = 3: no tie,
+  // ∂m/∂a = 2, b does not move it.
+  std::vector<HintParameter> tied{{"a", "1", 1.0, [](double x) { return std::min(x, 1.0); }},
+                                  {"b", "1", 1.0, [](double y) { return std::min(1.0, y); }}};
+  const Hint h = compute_hint(failing("T1s.h1", "all", -1e-8), "1/s", "test", tied);
+  EXPECT_TRUE(h.terms.empty()) << h.text;
+  EXPECT_THAT(h.text, HasSubstr("no single parameter raises it"));
+  EXPECT_THAT(h.text, HasSubstr("a, b"));
+  std::vector<HintParameter> untied{{"a", "1", 1.0, [](double x) { return std::min(2 * x, 3.0); }},
+                                    {"b", "1", 3.0, [](double y) { return std::min(2.0, y); }}};
+  const Hint u = compute_hint(failing("T1s.h1", "all", -1), "1/s", "test", untied);
+  ASSERT_EQ(u.terms.size(), 1u) << u.text;
+  EXPECT_NEAR(u.terms[0].derivative, 2.0, 2e-9);
+  // a kink with both one-sided slopes nonzero: m = a − 2|a − 1| at a = 1 has forward slope −1
+  // and backward slope +3; "raising a" is the forward slope (the central one would say +1)
+  const Hint k = compute_hint(failing("X", "p", -1), "1", "test",
+                              {{"a", "1", 1.0, [](double x) { return x - 2 * std::abs(x - 1); }}});
+  ASSERT_EQ(k.terms.size(), 1u) << k.text;
+  EXPECT_NEAR(k.terms[0].derivative, -1.0, 1e-9);
+  EXPECT_THAT(k.text, HasSubstr("forward difference"));
+  EXPECT_THAT(k.text, HasSubstr("a tie here: lowering it changes the margin by +3"));
 }
 
 TEST(CertifyHints, AuthorityHintAgreesWithTheMovedFormula) {
