@@ -322,6 +322,12 @@ void record_defaults(Config& c, const YAML::Node& root) {
   for (const SectionDoc& sd : schema()) {
     if (sd.path.find("[]") != std::string::npos || sd.keys.empty()) continue;
     if (c.fig3) continue;  // a Fig.-3 file runs its own fig3: section (not in the schema)
+    // the analysis sections' keys are documented in the schema (docs/CONFIG.md) but their defaults
+    // belong to the command that reads them (certify, worst-case, margins), not to every run of
+    // the file: not listed here (as before they had key tables)
+    if (sd.path.rfind("certify", 0) == 0 || sd.path.rfind("worst_case", 0) == 0 || sd.path == "motors" ||
+        sd.path == "fig3")
+      continue;
     const YAML::Node n = at(sd.path);
     const bool present = n.IsDefined() && n.IsMap();
     if (!present && (sd.presence.rfind("required", 0) == 0 || sd.path == "observer")) continue;

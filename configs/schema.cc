@@ -154,8 +154,8 @@ std::vector<SectionDoc> build() {
                 {"p11_max_factor", "1", "", "100", "> 0.5", "upper end of the P11 search = p11_max_factor·a1²"},
                 {"z2_target", "rad/s²", "", "0 (none)", "≥ 0", "required ultimate bound on |d − d̂| (T2s.residual, T2s.residual_levels)"},
                 {"t2_start_factor", "1", "", "4", "in (1, 1e6]", "T2s.*_z0: the observer error simulated from V(0) = t2_start_factor·V_b"},
-                {"box", "", "", "see certify.box", "a mapping", "the sets the direct checks search"},
-                {"direct", "", "", "see certify.direct", "a mapping", "the budget of the direct checks (falsifiers)"}},
+                {"box", "", "", "see certify.box", "see certify.box", "the sets the direct checks search"},
+                {"direct", "", "", "see certify.direct", "see certify.direct", "the budget of the direct checks (falsifiers)"}},
                {}});
   s.push_back({"certify.box", "the sets searched by the direct checks T1*.direct (x1, e2, λ) and T2*.direct (z)", "optional",
                {{"phi", "rad", "φ", "0.8", pos, "|φ| ≤ phi"},
@@ -200,8 +200,8 @@ std::vector<SectionDoc> build() {
                 {"confirm_rtol", "1", "", "1e-3", "in [0, 1]", "|E_dopri5 − E_rk4| ≤ confirm_rtol·|E_rk4| + confirm_atol, else inconclusive"},
                 {"confirm_atol", "objective unit", "", "1e-9", "in [0, 1e6]", "see confirm_rtol"},
                 {"threshold", "objective unit", "", "absent (no gate)", fin, "CI gate: exit 1 when the worst case exceeds it (flag --fail-above)"},
-                {"class", "", "", "see worst_case.class", "a mapping", "the disturbance class searched"},
-                {"resim", "", "", "see worst_case.resim", "a mapping", "the confirmation run (dopri5)"},
+                {"class", "", "", "see worst_case.class", "see worst_case.class", "the disturbance class searched"},
+                {"resim", "", "", "see worst_case.resim", "see worst_case.resim", "the confirmation run (dopri5)"},
                 {"ipopt", "", "", "none", "a mapping of Ipopt option names to scalars", "extra Ipopt options"}},
                {}});
   s.push_back({"worst_case.class", "the class of Assumption 1 per channel: |d_j| ≤ D_j, |ḋ_j| ≤ ϑ_j, piecewise linear on N knots",
