@@ -8,18 +8,22 @@
 #include <stdexcept>
 
 #include "model/validate.h"
+#include "proofs_numeric/certify_hints.h"
+#include "proofs_numeric/certify_rows.h"
+#include "proofs_numeric/certify_scope.h"
 #include "proofs_numeric/comparison_bound.h"
+#include "proofs_numeric/settling_row.h"
 #include "proofs_numeric/theorem2.h"
 #include "proofs_numeric/theorem2_proof.h"
 
 namespace quadcert::proofs {
 
 using controllers::Record;
+using namespace certify_rows;
 
 
 namespace {
 constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
-const char* kRefT1 = "Theorem 1, eq. (27)";
 }  // namespace
 
 Problems CertifyParams::validate(const std::string& prefix) const {
@@ -49,195 +53,6 @@ Problems CertifyParams::validate(const std::string& prefix) const {
   return out;
 }
 
-namespace {
-
-/// V of one channel, or of all three (j < 0), from a record.
-double v1_of(const Record& r, int j) {
-  if (j >= 0) return 0.5 * r.e1[j] * r.e1[j] + 0.5 * r.e2[j] * r.e2[j];
-  return 0.5 * r.e1.squaredNorm() + 0.5 * r.e2.squaredNorm();
-}
-
-std::string g4(double v) {
-  if (std::isnan(v)) return "n/a";
-  if (std::isinf(v)) return v > 0 ? "inf" : "-inf";
-  return fmt::format("{:.4g}", v);
-}
-
-/// The Lemma-4 bound against the simulation: the check row and the measured time.
-Check settling_check(const std::string& id, const std::string& ch, const std::string& form,
-                     const PracticalBound& b, const std::vector<Record>& recs, int j, double horizon,
-                     const std::string& latex) {
-  Check c{id, ch, form, kNaN, kNaN, false, false, "Theorem 1, eq. (27) with Lemma 4", "", latex};
-  c.evidence = "sampled";  // the premise (27) is checked by the falsifier T1*.direct only
-  if (!b.applicable) {
-    c.note = "not applicable: Lemma 4 needs h1 > 0 and h2 > 0";
-    c.evidence = "not_applicable";
-    return c;
-  }
-  // Measured: entry into V <= max(V_res, 1e-6·V0) for good. When Δ = 0 the bound claims V = 0 at T,
-  // which a simulation only reaches up to round-off and the guard ε of ẋ2d; 1e-6·V0 (|e| down by
-  // 1e-3) stands for "zero" there.
-  const double V0 = recs.empty() ? 0.0 : v1_of(recs.front(), j);
-  const double level = std::max(b.residual, 1e-6 * V0);
-  const double t_sim = time_in_for_good(recs, [j](const Record& r) { return v1_of(r, j); }, level);
-  c.value = b.time;
-  // Vacuous: V0 <= V_res, the bound is T = 0 and certifies no convergence (holds = false, see Check).
-  c.vacuous = V0 <= b.residual;
-  const std::string vacuous =
-      c.vacuous ? fmt::format("; VACUOUS: the initial state (V0 = {}) is already inside the residual set V <= {}, so "
-                              "this certifies no convergence (Lemma-4 formula from V0 would give {} s)",
-                              g4(V0), g4(b.residual), g4(b.time_formula))
-                : "";
-  if (std::isnan(t_sim)) {
-    c.holds = b.time >= horizon;
-    c.margin = b.time - horizon;
-    c.note = fmt::format("the simulation is still outside V <= {} at the horizon {} s; bound {} s {}", g4(level),
-                         g4(horizon), g4(b.time), c.holds ? "is not contradicted" : "is CONTRADICTED") + vacuous;
-    if (c.vacuous) c.holds = false;
-    if (!c.holds && !c.vacuous) c.evidence = "refuted";
-    return c;
-  }
-  c.margin = b.time - t_sim;
-  if (t_sim > 0) c.ratio_to_simulation = b.time / t_sim;
-  if (b.time < t_sim) c.evidence = "refuted";
-  c.holds = b.time >= t_sim;
-  c.note = fmt::format("bound {} s vs simulated entry into V <= {}: {} s (ratio {})", g4(b.time), g4(level),
-                       g4(t_sim), t_sim > 0 ? g4(b.time / t_sim) : std::string("n/a, inside from the start")) + vacuous;
-  if (c.vacuous) c.holds = false;
-  return c;
-}
-
-Check direct_row(const std::string& id, const std::string& ch, const std::string& form, const std::string& ref,
-                 const DirectCheckResult& r, const Box& box, const std::string& what,
-                 const std::string& latex) {
-  if (r.status == DirectStatus::kNumericalFailure)
-    throw NumericalError(fmt::format("direct check {}[{}] ({}): {}", id, ch, form, r.message));
-  if (r.status == DirectStatus::kVacuous) {
-    Check c{id, ch, form, kNaN, kNaN, false, false, ref,
-            "VACUOUS: " + what + ": " + r.message + " (the box lies inside the claimed residual set; enlarge certify.box)",
-            latex};
-    c.vacuous = true;
-    c.evidence = "not_applicable";
-    return c;
-  }
-  Check c{id, ch, form, r.worst, -r.worst, r.status == DirectStatus::kHolds, false, ref, "", latex};
-  c.evidence = c.holds ? "sampled" : "refuted";
-  c.note = fmt::format("{}: max violation {} (sampled {}) at {}; {}", what, g4(r.worst), g4(r.worst_sampled),
-                       r.where(box.names), r.message);
-  if (c.holds) c.note += "; no violation found on the box (a falsifier, not a proof)";
-  return c;
-}
-
-/// A row whose premise is refuted by its own direct check: it says nothing (holds = false).
-void premise_refuted(Check& c, const std::string& premise_id) {
-  c.holds = false;
-  c.vacuous = false;
-  c.evidence = "not_applicable";
-  c.margin = kNaN;
-  c.ratio_to_simulation = kNaN;
-  c.note = "not applicable: premise refuted by " + premise_id + " (its falsifier found a violation); was: " + c.note;
-}
-
-/// The terms of a Theorem-1 direct check at one point: V̇ + h1 V + h2 V^v − Ξ <= 0 is claimed.
-/// `relative()` divides by |V̇| + |h1 V| + |h2 V^v| + Ξ, so it lies in [−1, 1] and is 0 only where
-/// the claim is tight: unnormalised, the maximum is the trivial 0 at e = λ = z = 0 (every term
-/// vanishes there) and says nothing about how much slack the inequality has elsewhere.
-struct T1Terms {
-  double vdot, h1v, h2v, xi;
-  double absolute() const { return vdot + h1v + h2v - xi; }
-  double relative() const {
-    const double d = std::abs(vdot) + std::abs(h1v) + std::abs(h2v) + std::abs(xi);
-    return d > 0 ? absolute() / d : absolute();
-  }
-};
-
-/// Theorem 1 direct-check box over y = (t, x1[3], e2[3], λ1[3], λ2[3], z[3]).
-Box t1_box(const CertifyParams& s, double t0, double horizon, double theta, const Vec3d& zmax) {
-  Box b;
-  b.names = {"t", "phi", "theta", "psi", "e2_p", "e2_q", "e2_r", "lambda1_phi", "lambda1_theta", "lambda1_psi",
-             "lambda2_p", "lambda2_q", "lambda2_r", "z_p", "z_q", "z_r"};
-  b.lo = {t0, -s.box_phi, -theta, -s.box_psi};
-  b.hi = {t0 + horizon, s.box_phi, theta, s.box_psi};
-  for (int i = 0; i < 3; ++i) b.lo.push_back(-s.box_e2), b.hi.push_back(s.box_e2);
-  for (int i = 0; i < 3; ++i) b.lo.push_back(-s.box_lambda1), b.hi.push_back(s.box_lambda1);
-  for (int i = 0; i < 3; ++i) b.lo.push_back(-s.box_lambda2), b.hi.push_back(s.box_lambda2);
-  for (int i = 0; i < 3; ++i) b.lo.push_back(-zmax[i]), b.hi.push_back(zmax[i]);
-  return b;
-}
-
-T1Point eval_t1(const controllers::ClosedLoopParams& p, const std::vector<double>& y) {
-  const Vec3d x1(y[1], y[2], y[3]), e2(y[4], y[5], y[6]), l1(y[7], y[8], y[9]), l2(y[10], y[11], y[12]),
-      z(y[13], y[14], y[15]);
-  return t1_true_field(p, y[0], x1, e2, l1, l2, z);
-}
-
-/// V̇_FDO has |z1|^{-1/2}: evaluate at |z1| >= 1e-300 (the limit z1 → 0 is −∞ for z2 ≠ 0).
-double nonzero(double z1) { return std::abs(z1) < 1e-300 ? (z1 < 0 ? -1e-300 : 1e-300) : z1; }
-
-std::string constants_text(const T1Constants& k, bool sound) {
-  std::string s = fmt::format("ω1={}, ωb={}, ω3={}, d31={}, d32={}", g4(k.w1), g4(k.wb), g4(k.w3), g4(k.d31), g4(k.d32));
-  if (sound) s += fmt::format(", ωc={}, ωl={}, ωz={}", g4(k.wc), g4(k.wl), g4(k.wz));
-  return s;
-}
-
-const char* kLatexH1 = R"(h_1=\min\{2c_1-k_1^2\omega_1-b_1^2\omega_b,\;2c_3-k_3^2\omega_3\}>0)";
-const char* kLatexH2 =
-    R"(h_2=2^{\frac{m+n}{2n}}\min\{c_2-k_2\tfrac{n}{m+n}d_{31}^{-m/n},\;c_4-k_4\tfrac{n}{m+n}d_{32}^{-m/n}\}>0)";
-const char* kLatexRes = R"(V_{res}=\min\{\tfrac{\Delta}{(1-\theta)h_1},(\tfrac{\Delta}{(1-\theta)h_2})^{1/v}\},\ \Delta=\sup_t\Xi(t))";
-const char* kLatexSettle = R"(T\le\max\{\tfrac{\ln((\theta h_1V_0^{1-v}+h_2)/h_2)}{\theta h_1(1-v)},\tfrac{\ln((h_1V_0^{1-v}+\theta h_2)/(\theta h_2))}{h_1(1-v)}\}\ \ge T_{sim})";
-const char* kLatexDirect1 = R"(\max_{\text{box}}\ \dot V_1+h_1V_1+h_2V_1^{\frac{m+n}{2n}}-\Xi\le 0)";
-
-/// The Theorem 1 rows of one form for channel j (printed or optimised).
-void t1_channel_rows(std::vector<Check>& out, const std::string& form, int j, const controllers::FacmGains& g,
-                     const T1Constants& k, const std::vector<Record>& recs, const controllers::ClosedLoopParams& ap,
-                     const CertifyParams& s, double t0, double horizon, double V0, const std::string& extra_note) {
-  const std::string ch = kChannel[j];
-  const ChannelGains cg = ChannelGains::of(g, j);
-  const T1Coefficients co = t1_printed_coefficients(cg, g.m, g.n, k);
-  const double v = t1_exponent(g.m, g.n);
-  out.push_back({"T1.h1", ch, form, co.h1, co.h1, co.h1 > 0, false, kRefT1,
-                 fmt::format("min{{2c1 − k1²ω1 − b1²ωb, 2c3 − k3²ω3}} = min{{{}, {}}} with {}{}", g4(co.h1_e1),
-                             g4(co.h1_e2), constants_text(k, false), extra_note),
-                 kLatexH1});
-  out.push_back({"T1.h2", ch, form, co.h2, co.h2, co.h2 > 0, false, kRefT1,
-                 fmt::format("2^v·min{{{}, {}}}, v = (m+n)/(2n) = {}", g4(co.h2_e1), g4(co.h2_e2), g4(v)), kLatexH2});
-  // direct check of (27) on the true closed loop (d̂ = d: the theorem's hypothesis)
-  const Box box = t1_box(s, t0, horizon, s.box_theta, Vec3d::Zero());
-  const auto terms = [&](const std::vector<double>& y) {
-    const T1Point q = eval_t1(ap, y);
-    const double V = 0.5 * q.e1[j] * q.e1[j] + 0.5 * q.e2[j] * q.e2[j];
-    const double Vd = q.e1[j] * q.e1_dot[j] + q.e2[j] * q.e2_dot[j];
-    return T1Terms{Vd, co.h1 * V, co.h2 * std::pow(V, v), t1_printed_xi(cg, g.m, g.n, k, q.lambda1[j], q.lambda2[j])};
-  };
-  DirectCheckParams dp = s.direct;
-  dp.seed = s.direct.seed + 17u * static_cast<unsigned>(j) + (form == "printed" ? 0u : 1000u);
-  const auto r = maximise_violation([&](const std::vector<double>& y) { return terms(y).relative(); }, box, dp);
-  Check row = direct_row("T1.direct", ch, form, kRefT1, r, box,
-                         "relative violation (V̇1 + h1V1 + h2V1^v − Ξ)/(|V̇1| + |h1|V1 + |h2|V1^v + Ξ) on the true loop "
-                         "(ė1 = r1 + A(x1)(e2 + λ2), not r1), d̂ = d",
-                         kLatexDirect1);
-  if (!r.argmax.empty()) row.note += fmt::format("; absolute violation there {}", g4(terms(r.argmax).absolute()));
-  const double delta = sup_over(
-      recs, [&](const Record& rec) { return t1_printed_xi(cg, g.m, g.n, k, rec.lambda1[j], rec.lambda2[j]); });
-  const PracticalBound b = lemma4_bound(co.h1, co.h2, v, delta, s.lemma4_theta, V0);
-  Check res{"T1.residual", ch, form, b.applicable ? b.residual : kNaN, kNaN, b.applicable, false,
-            "Theorem 1, eq. (27) with Lemma 4", "", kLatexRes};
-  res.margin = res.value;
-  res.evidence = b.applicable ? "sampled" : "not_applicable";
-  res.note = b.applicable ? fmt::format("Δ = sup Ξ along the simulated run = {}; residual set V1 <= {} (|e| <= {})",
-                                        g4(delta), g4(b.residual), g4(std::sqrt(2 * b.residual)))
-                          : fmt::format("Δ = {}; no residual set: h1 > 0 and h2 > 0 are needed", g4(delta));
-  Check st = settling_check("T1.settling_bound", ch, form, b, recs, j, horizon, kLatexSettle);
-  if (row.evidence == "refuted") {
-    premise_refuted(res, "T1.direct");
-    premise_refuted(st, "T1.direct");
-  }
-  out.push_back(res);
-  out.push_back(st);
-  out.push_back(row);
-}
-
-}  // namespace
 
 CertifyResult certify(const controllers::Scenario& cfg, const CertifyParams& params, const CertifyOptions& opts) {
   CertifyParams s = params;
@@ -324,6 +139,7 @@ CertifyResult certify(const controllers::Scenario& cfg, const CertifyParams& par
   }
 
   // ---------------------------------------------------------------- Theorem 1, sound (joint)
+  HintContext hints;  // what the rows' computations take from the runs (for the hints of failing rows)
   {
     const double theta = std::min(s.theta_max, s.box_theta);
     const double a = a_norm(s.theta_max);
@@ -335,6 +151,9 @@ CertifyResult certify(const controllers::Scenario& cfg, const CertifyParams& par
     }
     const double V0 = v1_of(sim1.records.front(), -1);
     const T1Optimum opt = optimise_t1_sound(g, a, with_z, sim1.records, s.lemma4_theta, V0, horizon);
+    hints.t1s_constants = opt.constants;
+    hints.t1s_a = a;
+    hints.t1s_with_z = with_z;
     const auto& co = opt.coefficients;
     const std::string ref = "Theorem 1, sound replacement of (27) (docs/proofs/theorem1.md)";
     checks.push_back({"T1s.domain", "all", "sound", max_theta, s.theta_max - max_theta, max_theta <= s.theta_max, false,
@@ -405,8 +224,9 @@ CertifyResult certify(const controllers::Scenario& cfg, const CertifyParams& par
                              t_sim > 0 ? g4(cb.time_upper / t_sim) : std::string("n/a"),
                              c.holds ? "" : "; the bound is CONTRADICTED by the simulation");
       }
-      if (!c.holds) c.evidence = "refuted";
-      if (c.vacuous) {
+      if (!c.holds) {
+        grade_contradicted(c);  // contradicted fails, even when V0 starts inside the target
+      } else if (c.vacuous) {
         c.holds = false;
         c.note += fmt::format("; VACUOUS: V0 = {} is already inside V <= {}", g4(V0), g4(target));
       }
@@ -495,53 +315,14 @@ CertifyResult certify(const controllers::Scenario& cfg, const CertifyParams& par
   cuts.push_back(t0 + horizon + 1.0);
 
   // ---------------------------------------------------------------- torque authority (issue 9)
-  // Can the torque limit (9) reject the worst disturbance of the declared class and follow the
-  // reference? Per channel, with ẋ2 = B(x2) + J⁻¹u1 + d (8), holding the rates needs
-  //   J_j\,(D_j + \max_t|\ddot x_{1d,j}| + \max|B_j(x_2)|) \le u_{j,\max},
-  // D_j = sup|d_j| over the horizon (analytic), ẍ1d analytic along the output grid, B(x2) along
-  // the simulated runs (evidence simulated: x2 is the runs', not a proved set's).
   {
-    const Vec3d D = dist.magnitude_bound(t0, t0 + horizon);
-    Vec3d xdd = Vec3d::Zero(), bmax = Vec3d::Zero();
-    for (const auto* recs : {&sim1.records, &sim2.records})
-      for (const Record& r : *recs) {
-        xdd = xdd.cwiseMax(model::evaluate(loop1.reference, r.t).x1d_dd.cwiseAbs());
-        bmax = bmax.cwiseMax(model::B(loop1.plant.J, Vec3d(r.x2)).cwiseAbs());
-      }
-    for (int j = 0; j < 3; ++j) {
-      const double need = loop1.plant.J[j] * (D[j] + xdd[j] + bmax[j]);
-      Check c{"S.authority", kChannel[j], "sound", need, loop1.plant.u_max[j] - need, need <= loop1.plant.u_max[j],
-              false, "Theorem 1 and 2, premise: the torque limit (9)",
-              fmt::format("J·(D + max|ẍ1d| + max|B(x2)|) = {}·({} + {} + {}) = {} N·m vs u_max = {} N·m{}",
-                          g4(loop1.plant.J[j]), g4(D[j]), g4(xdd[j]), g4(bmax[j]), g4(need), g4(loop1.plant.u_max[j]),
-                          need <= loop1.plant.u_max[j] ? ""
-                                                      : ": the torque limit cannot reject the worst disturbance of "
-                                                        "the class — no gains can certify this loop"),
-              R"(J_j(D_j+\max|\ddot x_{1d,j}|+\max|B_j(x_2)|)\le u_{j,\max})"};
-      c.evidence = c.holds ? "simulated" : "refuted";
-      checks.push_back(c);
-    }
+    const AuthorityMaxima mx = authority_rows(checks, loop1, dist, t0, horizon, {&sim1.records, &sim2.records});
+    hints.xdd_max = mx.xdd_max;
+    hints.b_max = mx.b_max;
   }
 
   // ---------------------------------------------------------------- scope: what no theorem covers
-  // Theorems 1–2 are about the continuous FACM/FDOACM law with the analytic ẋ2d. A run of the
-  // file outside that (sampled-data control, the command filter, CCFNTSM or NDI) is not covered:
-  // one row per such feature of the certified runs (or a file with only other laws), failing
-  // (required under the default policy, so the certificate says "not covered" instead of
-  // certifying what it did not check), unless the policy excludes it.
   {
-    auto scope_row = [&](const std::string& id, const std::string& what, const std::vector<std::string>& runs) {
-      Check c{id, "all", "sound", static_cast<double>(runs.size()), kNaN, runs.empty(), false, "Theorem 1 and 2, scope",
-              "", ""};
-      c.evidence = runs.empty() ? "computed" : "not_applicable";
-      std::string names;
-      for (const auto& n : runs) names += (names.empty() ? "" : ", ") + n;
-      c.note = runs.empty() ? fmt::format("no run of the file uses {}", what)
-                            : fmt::format("NOT COVERED: {} used by {} — no theorem of the paper covers it; exclude "
-                                          "with -{} to certify the other runs only",
-                                          what, names, id);
-      checks.push_back(c);
-    };
     // the runs the theorems were checked on (comparison runs of other laws are not certified)
     std::vector<std::string> sampled_runs, filter_runs, other_law_runs;
     for (const auto* lp : {&loop1, &loop2}) {
@@ -552,10 +333,7 @@ CertifyResult certify(const controllers::Scenario& cfg, const CertifyParams& par
     }
     if (t1_run == &synth)
       for (const auto& r : cfg.runs) other_law_runs.push_back(r.label);
-    scope_row("S.sampled_data", "sampled-data control (simulation.sampled)", sampled_runs);
-    scope_row("S.command_filter", "the command filter (controller.command_filter)", filter_runs);
-    scope_row("S.other_law", "only laws other than FACM/FDOACM (NDI, CCFNTSM; certify added a FACM run)",
-              other_law_runs);
+    scope_rows(checks, sampled_runs, filter_runs, other_law_runs);
   }
 
   for (int j = 0; j < 3; ++j) {
@@ -675,7 +453,8 @@ CertifyResult certify(const controllers::Scenario& cfg, const CertifyParams& par
       if (worst_ratio > 0) r.ratio_to_simulation = worst_ratio;
       if (premise && !ok) r.evidence = "refuted";  // a simulated segment takes longer than the bound
       r.holds = premise && ok && std::isfinite(first_bound);
-      if (n_seg > 0 && inside == n_seg) {
+      // vacuous only when not contradicted: a segment taking longer than its bound fails
+      if (ok && n_seg > 0 && inside == n_seg) {
         seg_notes += "; VACUOUS: every segment starts inside the level set, so this certifies no convergence";
         r.vacuous = true;
         r.holds = false;
@@ -747,6 +526,7 @@ CertifyResult certify(const controllers::Scenario& cfg, const CertifyParams& par
         [&](double V0) { return t2_sound_time(so, V0); },
         R"(T_s=\tfrac{2}{\gamma}(V_0^{1/2}-V_b^{1/2})\ \text{to reach}\ V\le V_b)", "sampled"));
     const std::size_t i_t2_res = checks.size() - 2, i_t2_time = checks.size() - 1;
+    hints.t2_V_b[j] = so.V_b;
     // the same bound from a non-trivial start (the runs above start inside V <= V_b)
     {
       Check r{"T2s.time_bound_z0", ch, "sound", kNaN, kNaN, false, false, ref2, "",
@@ -891,6 +671,8 @@ CertifyResult certify(const controllers::Scenario& cfg, const CertifyParams& par
       if (proved) {
         double run_v0 = 0;
         for (const Seg& sg : segments(so.P11, c_res)) run_v0 = std::max(run_v0, sg.V0);
+        hints.t2_levels_c_res[j] = c_res;
+        hints.t2_run_v0[j] = run_v0;
         tb.note = fmt::format("the verdict on the observer's time rests on this row: c_res = {} {} the run's largest "
                               "start V = {} (T2s.time_bound measures to V_b = {} instead); ",
                               g4(c_res), c_res < run_v0 ? "<" : ">=", g4(run_v0), g4(so.V_b)) + tb.note;
@@ -942,7 +724,20 @@ CertifyResult certify(const controllers::Scenario& cfg, const CertifyParams& par
   for (const Check& c : checks)
     if (std::find(known.begin(), known.end(), c.id) == known.end())
       throw std::logic_error("certify: check id " + c.id + " missing from known_check_ids()");
+  // a row the simulation refutes is failed, never "vacuous" (issue 9)
+  for (Check& c : checks)
+    if (c.evidence == "refuted" && c.vacuous) grade_contradicted(c);
   apply_policy(checks, s.policy);
+  hints.scenario = &cfg;
+  hints.loop1 = &loop1;
+  hints.loop2 = &loop2;
+  hints.t0 = t0;
+  hints.horizon = horizon;
+  hints.p11_min = s.p11_min;
+  hints.p11_max_factor = s.p11_max_factor;
+  hints.z2_target = s.z2_target;
+  for (Check& c : checks)
+    if (c.required && (!c.holds || c.vacuous)) c.hint = hint_for(c, hints);
   CertifyResult out;
   out.checks = checks;
   out.certified = certified(checks);
