@@ -266,6 +266,38 @@ std::vector<SectionDoc> build() {
                 {"gravity", "m/s²", "g", "9.81", pos, "gravitational acceleration"},
                 {"source", "", "", "\"\"", "", "where the numbers come from"}},
                {}});
+  // roa: analysis/roa_study.h (QuadrotorRoaStudyParams), read by configs/roa_section.cc
+  s.push_back({"roa", "settings of `quadcert roa` (analysis/roa_study.h): the region of attraction of one run, sampled and by cell mapping",
+               "optional (numerical settings)",
+               {{"controller", "", "", "the first run", "ndi | facm | fdoacm | ccfntsm (a run of the file)", "the run analysed (flag --run)"},
+                {"samples", "1", "N", "4096", "whole number > 0", "Sobol samples of the 6-D box (flag --samples)"},
+                {"slice_samples", "1", "", "2048", "whole number > 0", "Sobol samples of each slice"},
+                {"seed", "1", "", "1", "whole number ≥ 0", "seed of the designs and of the cell maps' random points (flag --seed)"},
+                {"jobs", "1", "", "2", "whole number > 0", "worker processes (flag --jobs; the result does not depend on it)"},
+                {"horizon", "s", "", "6", pos, "largest duration of one run (early termination decides most sooner)"},
+                {"dwell", "s", "", "1", "≥ 0", "time in the settle band (metrics.settle_band) before a run counts as converged"},
+                {"divergence_bound", "state units", "", "1000", pos, "max-norm of the state beyond which a run is diverged"},
+                {"rtol", "1", "", "1e-6", pos, "dopri5 relative tolerance"},
+                {"atol", "state units", "", "1e-8", pos, "dopri5 absolute tolerance"},
+                {"max_step", "s", "", "0.01", pos, "dopri5 largest step"},
+                {"alpha", "sample units²", "α", "2 × CGAL's optimal α", pos, "alpha-shape parameter (squared radius) of the hulls"},
+                {"box", "", "", "see roa.box", "see roa.box", "the 6-D box of initial errors"},
+                {"slices", "", "", "roll (e_phi × p), pitch (e_theta × q), roll_pitch (e_phi × e_theta)",
+                 "list of {name, x, y, x_range, y_range}; x, y in e_phi, e_theta, e_psi, p, q, r; names unique, [A-Za-z0-9_-]",
+                 "the 2-D slices (other coordinates at the file's initial state)"},
+                {"cells", "", "", "see roa.cells", "see roa.cells", "the cell mapping of each slice"}},
+               {}});
+  s.push_back({"roa.box", "the 6-D box of initial tracking errors e_phi, e_theta, e_psi (rad) and body rates p, q, r (rad/s)", "optional",
+               {{"lo", "rad, rad/s", "", "[-1.5, -1.5, -1.5, -20, -20, -20]", "6 numbers, each < hi", "lower corner"},
+                {"hi", "rad, rad/s", "", "[1.5, 1.5, 1.5, 20, 20, 20]", "6 numbers, each > lo", "upper corner"}},
+               {}});
+  s.push_back({"roa.cells", "cell mapping of each slice (CXSparse for the graph, UMFPACK for the capture probabilities)", "optional",
+               {{"nx", "1", "", "200", "whole number ≥ 2, nx·ny ≤ 4e6", "cells along the slice's x"},
+                {"ny", "1", "", "200", "whole number ≥ 2", "cells along the slice's y"},
+                {"tau", "s", "τ", "0.1", pos, "the cell map's time step"},
+                {"gcm_samples", "1", "", "0 (simple cell mapping only)", "whole number ≥ 0", "random points per cell of the generalised cell map"},
+                {"gcm_amplitude", "rad/s²", "", "0", "≥ 0", "amplitude of the random constant disturbance of the generalised cell map"}},
+               {}});
   // fig3: controllers/homogeneous_observer.h (ScalarExampleParams), read by configs/config.cc
   s.push_back({"fig3", "the Fig. 3 scalar observer comparison (controllers/homogeneous_observer.h, configs/paper_fig3.yaml); "
                        "a file with fig3 uses no attitude section",

@@ -24,12 +24,7 @@ const fs::path kCrazyflie = fs::path(QUADCERT_SOURCE_DIR) / "configs/airframes/c
 
 // paper_s2.yaml without its own margins: section (the tests write theirs), plus `extra`.
 std::string s2_with(const std::string& extra) {
-  std::string s = read_file(kS2);
-  if (const auto m = s.find("\nmargins:"); m != std::string::npos) {
-    auto end = s.find('\n', m + 1);
-    while (end != std::string::npos && end + 1 < s.size() && (s[end + 1] == ' ' || s[end + 1] == '#')) end = s.find('\n', end + 1);
-    s.erase(m, end == std::string::npos ? std::string::npos : end - m);
-  }
+  std::string s = testing::without_section(read_file(kS2), "margins");
   if (!s.empty() && s.back() != '\n') s += '\n';
   return s + extra;
 }

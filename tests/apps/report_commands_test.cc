@@ -51,7 +51,8 @@ std::size_t count(const std::string& s, const std::string& what) {
 /// paper_s2.yaml as a user's own file: its own name and title, a 4 s horizon (the tests stay
 /// short; the disturbance's first step at 2 s is inside it), plus `extra` sections.
 std::string own_airframe(const std::string& extra = "") {
-  std::string s = read_file(kConfigs / "paper_s2.yaml");
+  // without the shipped margins: section (the margins tests append their own, smaller one)
+  std::string s = testing::without_section(read_file(kConfigs / "paper_s2.yaml"), "margins");
   s = std::regex_replace(s, std::regex("\n  horizon: 10.0 "), "\n  horizon: 4.0 ");
   s = std::regex_replace(s, std::regex("\nname: paper_s2\n"), "\nname: my_airframe\n");
   s = std::regex_replace(s, std::regex("\ntitle: [^\n]*\n"), "\ntitle: \"My 1.2 kg hexa-less quad\"\n");

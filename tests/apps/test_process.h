@@ -22,6 +22,20 @@ namespace quadcert::testing {
 
 inline std::string quadcert_binary() { return std::string(QUADCERT_BINARY_DIR) + "/apps/quadcert"; }
 
+/// `text` (a parameter file) without its top-level section `key:` (the key's line and the indented
+/// or comment lines after it), for tests that append their own version of a section the shipped
+/// file has.
+inline std::string without_section(std::string text, const std::string& key) {
+  const std::string head = "\n" + key + ":";
+  if (const auto m = text.find(head); m != std::string::npos) {
+    auto end = text.find('\n', m + 1);
+    while (end != std::string::npos && end + 1 < text.size() && (text[end + 1] == ' ' || text[end + 1] == '#'))
+      end = text.find('\n', end + 1);
+    text.erase(m, end == std::string::npos ? std::string::npos : end - m);
+  }
+  return text;
+}
+
 inline std::string read_file(const std::filesystem::path& p) {
   std::ifstream in(p, std::ios::binary);
   std::ostringstream ss;

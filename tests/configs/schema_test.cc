@@ -60,7 +60,10 @@ TEST(Schema, EveryKeyOfTheAnalysisSectionsIsAKeyTheLoaderReads) {
   const std::vector<Case> cases{{"certify", "paper_s2.yaml"},    {"certify.box", "paper_s2.yaml"},
                                 {"certify.direct", "paper_s2.yaml"}, {"worst_case", "paper_s2.yaml"},
                                 {"worst_case.class", "paper_s2.yaml"}, {"worst_case.resim", "paper_s2.yaml"},
-                                {"motors", "airframes/crazyflie21.yaml"}, {"fig3", "paper_fig3.yaml"}};
+                                {"motors", "airframes/crazyflie21.yaml"}, {"fig3", "paper_fig3.yaml"},
+                                {"margins", "paper_s2.yaml"},        {"margins.spec", "paper_s2.yaml"},
+                                {"roa", "paper_s2.yaml"},            {"roa.box", "paper_s2.yaml"},
+                                {"roa.cells", "paper_s2.yaml"}};
   int keys = 0;
   for (const Case& c : cases) {
     const SectionDoc& d = section_doc(c.section);

@@ -8,7 +8,8 @@ set -euo pipefail
 q="$1"; src="$2"; out="$3"
 mkdir -p "$out"
 {
-  cat "$src/configs/paper_s2.yaml"
+  # paper_s2.yaml without its own margins: section (replaced by the small one below)
+  awk '/^margins:/ {skip = 1; next} skip && /^[^ #]/ {skip = 0} !skip' "$src/configs/paper_s2.yaml"
   printf '\nmargins:\n  margins: [torque_limit, input_delay]\n  scan_points: 4\n  jobs: 2\n'
   cat "$src/configs/airframes/crazyflie21.yaml"
 } > "$out/margins.yaml"
