@@ -47,6 +47,8 @@ RoaConfig read_roa(const Config& cfg) {
       m.get("atol", out.box_params.trajectory.atol);
       m.get("max_step", out.box_params.trajectory.max_step);
       double alpha = 0;
+      m.allow("alpha");  // a key the section reads (for "did you mean" when it is misspelt)
+      m.allow("slices");
       if (m.has("alpha") && m.get("alpha", alpha)) out.alpha = alpha;
       {
         YamlMap b = m.map("box");

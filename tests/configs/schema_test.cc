@@ -3,6 +3,8 @@
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
+#include <algorithm>
+
 #include <yaml-cpp/yaml.h>
 
 #include <filesystem>
@@ -11,6 +13,7 @@
 
 #include "configs/config.h"
 #include "configs/schema.h"
+#include "configs/yaml_reader.h"
 
 namespace quadcert::config {
 namespace {
@@ -87,7 +90,15 @@ TEST(Schema, EveryKeyOfTheAnalysisSectionsIsAKeyTheLoaderReads) {
       } catch (const InputError& e) {
         err = e.what();
       }
-      EXPECT_THAT(err, HasSubstr("did you mean '" + k.key + "'?")) << c.section << "." << k.key;
+      // the suggestion is the key, or another documented key of the section exactly as close to
+      // the misspelling (e.g. "nyx" is one edit from both nx and ny)
+      const std::string want = "did you mean '";
+      const auto at_s = err.find(want);
+      ASSERT_NE(at_s, std::string::npos) << c.section << "." << k.key << ": " << err;
+      const std::string sugg = err.substr(at_s + want.size(), err.find('\'', at_s + want.size()) - at_s - want.size());
+      const bool documented = std::any_of(d.keys.begin(), d.keys.end(), [&](const KeyDoc& o) { return o.key == sugg; });
+      EXPECT_TRUE(sugg == k.key || (documented && edit_distance(k.key + "x", sugg) == edit_distance(k.key + "x", k.key)))
+          << c.section << "." << k.key << ": " << err;
       ++keys;
     }
   }
