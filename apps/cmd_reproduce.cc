@@ -236,9 +236,10 @@ void add_reproduce(CLI::App& app, CommandResult& result) {
     const int i_roa = rc ? n_cert + (wc ? 1 : 0) + (mc ? 1 : 0) : -1;
     const int n_tasks = n_cert + (wc ? 1 : 0) + (mc ? 1 : 0) + (rc ? 1 : 0);
     const auto t_cert = std::chrono::steady_clock::now();
-    std::cerr << fmt::format("reproduce: certifying {} and {}{}{} ({} process(es))\n", s1.name, s2.name,
+    std::cerr << fmt::format("reproduce: certifying {} and {}{}{}{} ({} process(es))\n", s1.name, s2.name,
                              wc ? fmt::format(", worst-case search on {} ({})", s2.name, o->worst_case) : "",
-                             mc ? fmt::format(", margins of {}", s2.name) : "", std::min(o->jobs, n_tasks));
+                             mc ? fmt::format(", margins of {}", s2.name) : "",
+                             rc ? fmt::format(", region of attraction of {} ({})", s2.name, o->roa) : "", std::min(o->jobs, n_tasks));
     std::vector<json> certificates;
     std::optional<json> worst, margins, roa;
     {

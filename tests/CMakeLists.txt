@@ -35,7 +35,9 @@ set_tests_properties(install.find_package_consumer PROPERTIES TIMEOUT 600)
 add_test(NAME reports.reproduce_run
          COMMAND quadcert reproduce --out ${PROJECT_BINARY_DIR}/browser/run --jobs 2 --configs configs
          WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
-set_tests_properties(reports.reproduce_run PROPERTIES FIXTURES_SETUP report_run TIMEOUT 300 PROCESSORS 2)
+# ~45 s in Release; under the sanitizers (scripts/sanitize.sh) the certificates, worst case,
+# margins and region of attraction take several minutes
+set_tests_properties(reports.reproduce_run PROPERTIES FIXTURES_SETUP report_run TIMEOUT 1200 PROCESSORS 2)
 add_test(NAME reports.browser
          COMMAND bash ${PROJECT_SOURCE_DIR}/scripts/browser_test.sh ${PROJECT_BINARY_DIR}/browser/run
                  ${PROJECT_BINARY_DIR}/browser/report.png)
