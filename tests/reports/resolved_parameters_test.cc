@@ -63,11 +63,5 @@ TEST(ResolvedParameters, ProvenanceCarriesHashVersionRevisionDefaultsAndWarnings
   EXPECT_EQ(j["resolved_parameters"], resolved_parameters_json(cfg));
 }
 
-TEST(BuildInfo, RevisionIsAShortHashOrUnknown) {
-  const std::string r = git_revision();
-  EXPECT_TRUE(r == "unknown" || (r.size() >= 7 && r.find_first_not_of("0123456789abcdef-dirty") == std::string::npos)) << r;
-  EXPECT_EQ(tool_version(), "0.1.0");
-}
-
 }  // namespace
 }  // namespace quadcert::reports

@@ -1,0 +1,55 @@
+// reports/margins_files.h (what `quadcert margins` and `reproduce` write): one scan CSV and one
+// edge CSV per margin, margins.json carries the result's numbers and its provenance, each scan
+// CSV has one row per evaluation of the edge search, and with motors the torque distance.
+#include "reports/margins_files.h"
+
+#include <gtest/gtest.h>
+#include <nlohmann/json.hpp>
+
+#include <algorithm>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+
+#include "tests/apps/test_process.h"
+
+namespace quadcert::reports {
+namespace {
+
+std::string text_of(const std::filesystem::path& p) {
+  std::ifstream in(p);
+  std::stringstream ss;
+  ss << in.rdbuf();
+  return ss.str();
+}
+
+TEST(MarginsFiles, EveryMarginHasItsScanAndEdgeAndTheJsonCarriesTheResult) {
+  const std::filesystem::path src(QUADCERT_SOURCE_DIR);
+  std::string text = testing::without_section(text_of(src / "configs/paper_s2.yaml"), "margins");
+  text.replace(text.find("horizon: 10.0"), 13, "horizon: 3.0");
+  text += "\nmargins:\n  margins: [disturbance, torque_limit]\n  scan_points: 4\n  spec: {error_after: 1.0}\n" +
+          text_of(src / "configs/airframes/crazyflie21.yaml");
+  const config::Config cfg = config::parse_config(text, "s2.yaml");
+  const MarginsFiles f = margins_files(cfg, config::read_margins(cfg));
+  ASSERT_EQ(f.result.margins.size(), 2u);
+  const auto j = nlohmann::json::parse(f.files.at("margins.json"));
+  EXPECT_EQ(j["config_sha256"], cfg.sha256);
+  EXPECT_EQ(j["simulations"].get<int>(), f.result.simulations);
+  ASSERT_EQ(j["margins"].size(), 2u);
+  for (std::size_t i = 0; i < 2; ++i) {
+    const auto& m = f.result.margins[i];
+    const std::string name(analysis::to_string(m.kind));
+    EXPECT_EQ(j["margins"][i]["id"], "M." + name);
+    EXPECT_EQ(j["margins"][i]["simulations"].get<int>(), m.edge.evaluations);
+    const std::string& scan = f.files.at("scans/" + name + ".csv");
+    // header + one row per evaluation (scan points and bisection midpoints)
+    EXPECT_EQ(std::count(scan.begin(), scan.end(), '\n'), 1 + static_cast<long>(m.edge.scan.size() + m.edge.bisection.size()));
+    EXPECT_TRUE(f.files.count("edges/" + name + ".csv")) << name;
+  }
+  ASSERT_TRUE(f.files.count("torque_distance.csv"));
+  EXPECT_EQ(f.files.at("torque_distance.csv").rfind("t,distance,u1_p,u1_q,u1_r\n", 0), 0u);
+  EXPECT_NE(f.summary.find("disturbance"), std::string::npos) << f.summary;
+}
+
+}  // namespace
+}  // namespace quadcert::reports
