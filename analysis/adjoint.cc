@@ -1,5 +1,7 @@
 #include "analysis/adjoint.h"
 
+#include "model/interruption.h"
+
 // Eigen's AutoDiff module needs Eigen/Core first.
 #include <Eigen/Core>
 #include <unsupported/Eigen/AutoDiff>
@@ -152,6 +154,7 @@ bool Rk4Adjoint::forward(const Eigen::VectorXd& z, std::string& message) {
   controllers::Signals<double> sig;
   const ObjectiveKind kind = obj_.kind;
   for (long k = 0; k < K_; ++k) {
+    interruption_point();  // model/interruption.h (Ctrl-C from Python)
     const auto ku = static_cast<std::size_t>(k);
     const double t = t_[ku];
     x_[ku] = x;
@@ -214,6 +217,7 @@ void Rk4Adjoint::backward(const Eigen::VectorXd& z, const std::vector<Vec3d>& se
     add_d(g, t_[n - 1], K_ - 1);
   }
   for (long k = K_ - 1; k >= 0; --k) {
+    interruption_point();
     const auto ku = static_cast<std::size_t>(k);
     const double t = t_[ku], tm = cls_.t0() + (static_cast<double>(k) + 0.5) * h_, te = t_[ku + 1];
     const Vec3d d1 = cls_.value(z, t, k), d2 = cls_.value(z, tm, k), d4 = cls_.value(z, te, k);

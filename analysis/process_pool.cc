@@ -15,9 +15,13 @@
 #include <limits>
 
 #include "model/errors.h"
+#include "model/interruption.h"
 
 namespace quadcert::analysis {
 namespace {
+
+/// How often a wait for the workers asks an interruption scope, ms.
+constexpr int kInterruptPollMs = 50;
 
 bool write_all(int fd, const char* p, std::size_t n) {
   while (n > 0) {
@@ -36,6 +40,7 @@ bool write_all(int fd, const char* p, std::size_t n) {
 [[noreturn]] void run_worker(int k, int w, int n, int fd, pid_t parent, const std::function<std::string(int)>& task) {
   ::prctl(PR_SET_PDEATHSIG, SIGKILL);
   if (::getppid() != parent) ::_exit(1);  // the parent died before prctl: nobody to report to
+  clear_interruption_scope_in_child();    // the parent's check (e.g. Python's GIL) is not ours
   for (int i = k; i < n; i += w) {
     std::string r;
     char tag = 1;
@@ -74,6 +79,7 @@ std::vector<std::string> process_map(int n, int jobs, const std::function<std::s
   const int w = std::min(jobs, n);
   if (w <= 1) {
     for (int i = 0; i < n; ++i) {
+      if (interruption_requested()) throw Interrupted{};  // not interruption_point(): tasks are few, each is asked
       try {
         out[static_cast<std::size_t>(i)] = task(i);
       } catch (const std::exception& e) {
@@ -128,8 +134,17 @@ std::vector<std::string> process_map(int n, int jobs, const std::function<std::s
   int open = started;
   std::string poll_failure;
   char buf[65536];
+  // With an interruption scope on this thread (model/interruption.h) the wait wakes every
+  // kInterruptPollMs to ask it; on a request every worker is killed and reaped, and Interrupted
+  // is thrown (nothing of the tasks is returned).
+  const bool interruptible = detail::current_interruption_scope != nullptr;
+  bool interrupted = false;
   while (open > 0) {
-    const int r = ::poll(pfd.data(), pfd.size(), -1);
+    const int r = ::poll(pfd.data(), pfd.size(), interruptible ? kInterruptPollMs : -1);
+    if (interruptible && interruption_requested()) {
+      interrupted = true;
+      break;
+    }
     if (r < 0) {
       if (errno == EINTR) continue;
       poll_failure = std::string("poll() failed: ") + std::strerror(errno);
@@ -153,10 +168,11 @@ std::vector<std::string> process_map(int n, int jobs, const std::function<std::s
     if (q.fd >= 0) ::close(q.fd);
   std::vector<int> wstatus(static_cast<std::size_t>(started), 0);
   for (int k = 0; k < started; ++k) {
-    if (!poll_failure.empty()) ::kill(pids[static_cast<std::size_t>(k)], SIGKILL);
+    if (!poll_failure.empty() || interrupted) ::kill(pids[static_cast<std::size_t>(k)], SIGKILL);
     while (::waitpid(pids[static_cast<std::size_t>(k)], &wstatus[static_cast<std::size_t>(k)], 0) < 0 && errno == EINTR) {
     }
   }
+  if (interrupted) throw Interrupted{};
   if (!poll_failure.empty()) throw NumericalError(poll_failure);
   // Decode; report the lowest failed task index (the same one the serial path stops at).
   int failed = std::numeric_limits<int>::max();

@@ -19,6 +19,10 @@
 //    watcher thread (apps/interrupt.h), which exits and so takes the workers down with it;
 //  - call it while no other thread of the process runs work that the child would need (fork()
 //    copies only the calling thread).
+//  - interruption (model/interruption.h): with an InterruptionScope on the calling thread, the
+//    serial path calls interruption_point() before each task and the parallel wait asks the scope
+//    every 50 ms; on a request the workers are killed and reaped and Interrupted is thrown. The
+//    workers run without the parent's scope.
 // Give each worker several cheap tasks by chunking: chunk_bounds() splits n items into `chunks`
 // contiguous ranges, one task per range.
 #pragma once

@@ -1,5 +1,7 @@
 #include "proofs_numeric/box_prover.h"
 
+#include "model/interruption.h"
+
 #include <fmt/format.h>
 
 #include <algorithm>
@@ -191,6 +193,7 @@ ProverResult prove_nonpositive(const ProverProblem& problem, const IBox& box, co
     queue.push({box, e.F.hi, 0, seq++, e.grad});
   }
   while (!queue.empty()) {
+    interruption_point();
     Node n = queue.top();
     queue.pop();
     if (n.upper <= 0.0) continue;  // certified (only pushed when evaluated)
@@ -234,6 +237,7 @@ ProverResult prove_nonpositive(const ProverProblem& problem, const IBox& box, co
     }
   };
   while (!queue.empty()) {
+    interruption_point();
     consider(queue.top());
     queue.pop();
   }
@@ -265,6 +269,7 @@ MaxResult bound_maximum(const ProverProblem& problem, const IBox& box, const Max
   };
   add(box, 0);
   while (!queue.empty()) {
+    interruption_point();
     const Node& top = queue.top();
     const double U = std::max(top.upper, stuck_upper);
     if (U - out.lower <= params.abs_tol + params.rel_tol * std::abs(U)) {

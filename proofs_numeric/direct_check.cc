@@ -1,5 +1,7 @@
 #include "proofs_numeric/direct_check.h"
 
+#include "model/interruption.h"
+
 #include <IpIpoptApplication.hpp>
 #include <IpTNLP.hpp>
 #include <algorithm>
@@ -237,6 +239,7 @@ DirectCheckResult maximise_violation(const Objective& f, const Box& box, const D
   r.worst = -INFINITY;
   std::vector<double> y(n);
   for (int s = 0; s < p.samples; ++s) {
+    interruption_point();
     for (std::size_t i = 0; i < n; ++i) {
       const double u = unit(rng);
       if (i < box.log_scale.size() && box.log_scale[i]) {

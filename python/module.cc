@@ -259,11 +259,8 @@ py::dict certify(const config::Config& cfg, int samples, std::optional<std::vect
   proofs::CertifyOptions opts;
   opts.samples = samples;
   opts.require = std::move(require);
-  proofs::CertifyResult r;
-  {
-    py::gil_scoped_release release;
-    r = config::certify_config(cfg, opts).result;  // the theorems plus margin rows M.* (margins.thresholds)
-  }
+  // the theorems plus margin rows M.* (margins.thresholds); Ctrl-C stops it midway
+  const proofs::CertifyResult r = interruptible([&] { return config::certify_config(cfg, opts).result; });
   py::list rows;
   for (const proofs::Check& c : r.checks) {
     py::dict d;
@@ -302,36 +299,22 @@ py::dict worst_case(const config::Config& cfg, const std::string& controller, st
   throw_if_any(p.validate());
   const controllers::RunSpec& run = cfg.run(controller.empty() ? wc.controller : controller);
   const controllers::ClosedLoopParams loop = cfg.loop_for(run);
-  // Every progress line (after the screening, after each start, ...) is a point where the search
-  // can stop: under the GIL, the user's callback is called and pending signals are checked; a
-  // KeyboardInterrupt (or an exception of the callback) is thrown through analysis::worst_case as
-  // Interrupted. A forked worker (jobs > 1) never touches the interpreter: its lines are dropped.
-  struct Interrupted {};
+  // Every progress line (after the screening, after each start, ...) calls the user's callback
+  // under the GIL; an exception of the callback stops the search (thrown through it as
+  // Interrupted). Ctrl-C stops it at any interruption point (interruptible, python/bindings.h).
+  // A forked worker (jobs > 1) never touches the interpreter: its lines are dropped.
   const pid_t parent = getpid();
   const analysis::ProgressFn fn = [&progress, parent](const std::string& line) {
-    if (getpid() != parent) return;
+    if (getpid() != parent || progress.is_none()) return;
     py::gil_scoped_acquire gil;
-    if (!progress.is_none()) {
-      try {
-        progress(line);
-      } catch (py::error_already_set& e) {
-        e.restore();  // keep it pending on this thread
-        throw Interrupted{};
-      }
-    }
-    if (PyErr_CheckSignals() != 0) throw Interrupted{};
-  };
-  analysis::WorstCaseResult r;
-  bool interrupted = false;
-  {
-    py::gil_scoped_release release;
     try {
-      r = analysis::worst_case(loop, p, fn);
-    } catch (const Interrupted&) {
-      interrupted = true;
+      progress(line);
+    } catch (py::error_already_set& e) {
+      e.restore();  // keep it pending on this thread
+      throw Interrupted{};
     }
-  }
-  if (interrupted) throw py::error_already_set();
+  };
+  const analysis::WorstCaseResult r = interruptible([&] { return analysis::worst_case(loop, p, fn); });
   auto vec = [](const Eigen::VectorXd& z) { return std::vector<double>(z.data(), z.data() + z.size()); };
   py::dict d;
   d["controller"] = std::string(controllers::to_string(run.controller));

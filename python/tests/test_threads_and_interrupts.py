@@ -1,4 +1,5 @@
-"""The GIL is released during simulate/certify/worst_case, and Ctrl-C stops a long simulation.
+"""The GIL is released during simulate/certify/worst_case, and Ctrl-C stops a long simulation,
+a certification and the margins midway.
 
 No speed is asserted (timed tests are not allowed; speed is in bench/): the GIL test checks that
 Python code runs *while* the C++ call is under way, which is impossible if the call held the GIL."""
@@ -142,35 +143,43 @@ def test_ctrl_c_stops_a_long_simulation(how):
     assert quadcert.simulate(_long_cfg(1.0)).ok
 
 
-def test_certify_releases_the_gil_and_ctrl_c_takes_effect_when_it_returns():
-    """certify cannot stop midway (proofs::certify has no cancellation hook): while it runs without
-    the GIL, a Python thread keeps ticking and then interrupts the main thread; the
-    KeyboardInterrupt is raised as soon as certify returns, and no certificate is returned."""
+def _interrupt_after(seconds):
+    """Interrupts the main thread after `seconds`; returns a dict that gets the firing time."""
+    fired = {}
+
+    def fire():
+        time.sleep(seconds)
+        fired["t"] = time.perf_counter()
+        _thread.interrupt_main()
+
+    threading.Thread(target=fire, daemon=True).start()
+    return fired
+
+
+def test_ctrl_c_stops_certify_midway():
+    """certify of Scenario 2 with 20,000 direct-check samples per check takes tens of seconds; the
+    interrupt after 0.5 s stops it at its next interruption point (a simulation step, a prover box,
+    a direct-check sample): KeyboardInterrupt within a few seconds, no certificate returned."""
     cfg = quadcert.load(str(S2))
-    ticks = [0]
-    stop = threading.Event()
-
-    def ticker():
-        t0 = time.perf_counter()
-        fired = False
-        while not stop.is_set():
-            ticks[0] += 1
-            time.sleep(0.001)
-            if not fired and time.perf_counter() - t0 > 0.3:
-                _thread.interrupt_main()
-                fired = True
-
-    th = threading.Thread(target=ticker, daemon=True)
+    fired = _interrupt_after(0.5)
     got = None
-    th.start()
-    try:
-        with pytest.raises(KeyboardInterrupt):
-            got = quadcert.certify(cfg, samples=200)
-            time.sleep(60)  # not reached: the interrupt is raised at the first bytecode after return
-    finally:
-        stop.set()
-        th.join()
-    assert got is None or len(got.checks) > 0
-    # ~30 s of certification with a 1 ms sleep loop: thousands of ticks if the GIL is released;
-    # holding it would allow only the few before the call started.
-    assert ticks[0] >= 100, ticks[0]
+    with pytest.raises(KeyboardInterrupt):
+        got = quadcert.certify(cfg, samples=20000)
+        time.sleep(60)  # not reached
+    assert got is None
+    assert time.perf_counter() - fired["t"] < 5.0
+    # the module still works afterwards
+    assert quadcert.simulate(_long_cfg(1.0)).ok
+
+
+@pytest.mark.parametrize("jobs", [1, 2])
+def test_ctrl_c_stops_margins_midway(jobs):
+    """All 15 margins (hundreds of simulations, several seconds of CPU) interrupted after 0.3 s, in
+    this process (jobs 1: at a simulation step) and with two worker processes (jobs 2: the wait
+    asks every 50 ms and kills them)."""
+    cfg = quadcert.load(str(S2))
+    fired = _interrupt_after(0.3)
+    with pytest.raises(KeyboardInterrupt):
+        quadcert.margins(cfg, jobs=jobs)
+        time.sleep(60)  # not reached
+    assert time.perf_counter() - fired["t"] < 3.0

@@ -32,11 +32,13 @@ def test_worst_case_bad_setting_is_an_input_error(s2_path):
     assert any(p.field.startswith("worst_case.") for p in ei.value.problems)
 
 
-def test_ctrl_c_stops_a_worst_case_between_starts(s2_path):
-    """8 starts of ~1 s each; the interrupt comes after 0.5 s. The search must stop at a progress
-    line, i.e. before it has reported all 8 starts (deferring the interrupt to the end would
-    report all of them)."""
+@pytest.mark.parametrize("jobs", [1, 2])
+def test_ctrl_c_stops_a_worst_case_midway(s2_path, jobs):
+    """8 starts of ~1 s each; the interrupt comes after 0.5 s. The search must stop before it has
+    reported all 8 starts (deferring the interrupt to the end would report all of them) — with
+    jobs 2 while it waits for its worker processes, which are killed."""
     lines = []
+    t0 = time.perf_counter()
 
     def fire():
         time.sleep(0.5)
@@ -44,11 +46,12 @@ def test_ctrl_c_stops_a_worst_case_between_starts(s2_path):
 
     threading.Thread(target=fire, daemon=True).start()
     with pytest.raises(KeyboardInterrupt):
-        quadcert.worst_case(quadcert.load(s2_path), starts=8, screen=8, max_iter=2, horizon=4.0, jobs=1,
+        quadcert.worst_case(quadcert.load(s2_path), starts=8, screen=8, max_iter=2, horizon=4.0, jobs=jobs,
                             progress=lines.append)
         time.sleep(60)  # not reached
     starts = [l for l in lines if l.startswith("worst-case: start")]
     assert len(starts) < 8, lines
+    assert time.perf_counter() - t0 < 5.0
     # The module works afterwards.
     assert quadcert.worst_case(quadcert.load(s2_path), **SMALL)["ok"]
 

@@ -10,12 +10,14 @@
 #include <unistd.h>
 
 #include <cerrno>
+#include <chrono>
 #include <csignal>
 #include <cmath>
 #include <stdexcept>
 
 #include "analysis/wire.h"
 #include "model/errors.h"
+#include "model/interruption.h"
 
 namespace quadcert::analysis {
 namespace {
@@ -117,6 +119,47 @@ TEST(Wire, TruncatedInputThrows) {
   const std::string cut = w.buf.substr(0, w.buf.size() - 1);
   wire::Reader rd{cut};
   EXPECT_THROW(rd.vec(), NumericalError);
+}
+
+// model/interruption.h: under a scope that asks to stop, a parallel map whose tasks would run for
+// ten minutes returns within seconds by throwing Interrupted, and leaves no worker behind; the
+// serial path stops before the next task.
+TEST(ProcessPool, AnInterruptionScopeStopsTheWaitAndReapsTheWorkers) {
+  const auto t0 = std::chrono::steady_clock::now();
+  bool stop = false;
+  InterruptionScope scope([&] {
+    stop = stop || std::chrono::steady_clock::now() - t0 > std::chrono::milliseconds(200);
+    return stop;
+  });
+  auto sleepy = [](int) -> std::string {
+    ::sleep(600);
+    return "late";
+  };
+  EXPECT_THROW(process_map(4, 2, sleepy), Interrupted);
+  // Bound far below the tasks' 600 s: the wait asks the scope every 50 ms.
+  EXPECT_LT(std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count(), 60.0);
+  errno = 0;
+  EXPECT_EQ(::waitpid(-1, nullptr, WNOHANG), -1);
+  EXPECT_EQ(errno, ECHILD);
+  int ran = 0;
+  EXPECT_THROW(process_map(3, 1, [&](int) { return std::to_string(++ran); }), Interrupted);  // sticky request
+  EXPECT_EQ(ran, 0);
+}
+
+TEST(ProcessPool, WorkersDoNotInheritTheParentsScope) {
+  // The parent's check must never run in a worker: it would (in Python) take the parent's GIL.
+  const pid_t parent = ::getpid();
+  InterruptionScope scope([parent] {
+    if (::getpid() != parent) ::_exit(42);  // a worker calling it dies, and the map fails
+    return false;
+  });
+  auto busy = [](int i) {  // long enough (100 ms) for an inherited scope's check to fall due
+    const auto t0 = std::chrono::steady_clock::now();
+    while (std::chrono::steady_clock::now() - t0 < std::chrono::milliseconds(100)) interruption_point();
+    return std::to_string(i);
+  };
+  const auto r = process_map(4, 2, busy);
+  EXPECT_EQ(r[3], "3");
 }
 
 }  // namespace

@@ -4,7 +4,10 @@
 
 #include <gtest/gtest.h>
 
+#include <chrono>
 #include <cmath>
+
+#include "model/interruption.h"
 
 #include "test_loops.h"
 
@@ -160,6 +163,28 @@ TEST(Simulation, CcfntsmBaselineConverges) {
   const auto res = simulate(p, s);
   ASSERT_TRUE(res.ok) << res.message;
   EXPECT_LT((res.records.back().x1 - res.records.back().x1d).cwiseAbs().maxCoeff(), 0.01);
+}
+
+// model/interruption.h: a scope that asks to stop after 0.2 s ends a run of 10⁵ s of simulated
+// time (minutes of CPU) with Interrupted, thrown from an interruption point of the step loop; a
+// scope that never asks leaves the run bit-identical to one without a scope.
+TEST(Simulation, AnInterruptionScopeStopsALongRun) {
+  const ClosedLoopParams p = testing::scenario2(ControllerKind::kFdoacm, DisturbanceEstimate::kObserver);
+  SimulationParams s;
+  s.output_dt = 1.0;
+  {
+    const auto t0 = std::chrono::steady_clock::now();
+    InterruptionScope scope([&] { return std::chrono::steady_clock::now() - t0 > std::chrono::milliseconds(200); });
+    s.horizon = 1e5;
+    EXPECT_THROW(simulate(p, s), Interrupted);
+  }
+  s.horizon = 2.0;
+  const auto plain = simulate(p, s);
+  InterruptionScope never([] { return false; });
+  const auto scoped = simulate(p, s);
+  ASSERT_TRUE(plain.ok && scoped.ok);
+  EXPECT_EQ(max_x1_difference(plain, scoped), 0.0);
+  EXPECT_EQ(plain.stats.rhs_evals, scoped.stats.rhs_evals);
 }
 
 }  // namespace
