@@ -1,10 +1,9 @@
 // The analyses of the Python module (issue 10): quadcert.margins (analysis::compute_margins on
-// the file's `margins:` section, as `quadcert margins` runs it) and quadcert.roa
-// (reports::roa_outputs, as `quadcert roa` runs it: the same study and the same roa.json).
-// Nothing here computes: every number comes from the C++ library. Both release the GIL; roa
-// checks for Ctrl-C between its stages (before the box and before each slice), margins cannot
-// stop midway (compute_margins has no cancellation hook) and raises a pending KeyboardInterrupt
-// when it returns.
+// the file's `margins:` section, as `quadcert margins` runs it), quadcert.roa
+// (reports::roa_outputs, as `quadcert roa` runs it: the same study and the same roa.json) and
+// quadcert.reproduce (reports::reproduce, the same files as `quadcert reproduce`).
+// Nothing here computes: every number comes from the C++ library. Both release the GIL and stop
+// midway on Ctrl-C (python/bindings.h, interruptible).
 #include <pybind11/numpy.h>
 #include <pybind11/pybind11.h>
 #include <pybind11/stl.h>
@@ -20,6 +19,10 @@
 #include "configs/margins_section.h"
 #include "configs/roa_section.h"
 #include "python/bindings.h"
+#include "reports/data_dirs.h"
+#include "reports/output_dir.h"
+#include "reports/reproduce.h"
+#include "reports/run_manifest.h"
 #include "reports/roa_outputs.h"
 
 namespace py = pybind11;
@@ -57,12 +60,8 @@ py::dict margins(const config::Config& cfg, const std::string& controller, std::
   const config::RunSpec& run = cfg.run(mc.controller);
   const controllers::ClosedLoopParams loop = cfg.loop_for(run);
   const controllers::SimulationParams sim = cfg.simulation_for(run);
-  analysis::MarginsResult r;
-  {
-    py::gil_scoped_release release;
-    r = analysis::compute_margins(loop, sim, mc.params);
-  }
-  if (PyErr_CheckSignals() != 0) throw py::error_already_set();
+  // Ctrl-C stops it midway (at the next simulation step or worker wait)
+  const analysis::MarginsResult r = interruptible([&] { return analysis::compute_margins(loop, sim, mc.params); });
   py::list rows;
   for (const auto& m : r.margins) {
     const auto& e = m.edge;
@@ -86,27 +85,9 @@ py::dict roa(const config::Config& cfg, const std::string& controller, std::opti
   if (samples) rc.box_params.samples = *samples;
   if (jobs) rc.box_params.jobs = rc.cells.jobs = *jobs;
   if (seed) rc.box_params.seed = rc.cells.seed = *seed;
-  // Between stages: under the GIL, pending signals are checked; a KeyboardInterrupt stops the
-  // study there (thrown through it as Interrupted). Forked workers never call it.
-  struct Interrupted {};
-  const pid_t parent = getpid();
-  const analysis::roa::RoaProgressFn progress = [parent](const std::string&) {
-    if (getpid() != parent) return;
-    py::gil_scoped_acquire gil;
-    if (PyErr_CheckSignals() != 0) throw Interrupted{};
-  };
-  std::optional<reports::RoaOutputs> out;
-  bool interrupted = false;
-  {
-    py::gil_scoped_release release;
-    try {
-      out = reports::roa_outputs(cfg, rc, progress);
-    } catch (const Interrupted&) {
-      interrupted = true;
-    }
-  }
-  if (interrupted) throw py::error_already_set();
-  const auto& box = out->study.box;
+  // Ctrl-C stops the study at its next interruption point (python/bindings.h)
+  const reports::RoaOutputs out = interruptible([&] { return reports::roa_outputs(cfg, rc); });
+  const auto& box = out.study.box;
   const auto n = static_cast<py::ssize_t>(box.outcome.size());
   py::array_t<double> pts({n, static_cast<py::ssize_t>(6)});
   std::copy(box.points.begin(), box.points.end(), pts.mutable_data());
@@ -114,13 +95,63 @@ py::dict roa(const config::Config& cfg, const std::string& controller, std::opti
   std::copy(box.t_converge.begin(), box.t_converge.end(), tconv.mutable_data());
   py::list classes;
   for (auto o : box.outcome) classes.append(std::string(analysis::roa::to_string(o)));
-  py::object json = py::module_::import("json").attr("loads")(out->json.dump());
+  py::object json = py::module_::import("json").attr("loads")(out.json.dump());
   return py::dict("json"_a = json, "points"_a = pts, "classes"_a = classes, "t_converge"_a = tconv);
+}
+
+/// quadcert.reproduce: reports::reproduce, as `quadcert reproduce` runs it (the same files, byte
+/// for byte); with `out` they are written there, all or nothing. Progress lines go to the
+/// optional callable, under the GIL.
+py::dict reproduce(std::optional<std::string> out, std::optional<std::string> configs, int jobs,
+                   const std::string& worst_case, const std::string& margins, const std::string& roa, bool force,
+                   py::object progress) {
+  reports::ReproduceOptions o;
+  o.configs_dir = configs ? *configs : reports::paper_configs_dir().string();
+  o.jobs = jobs;
+  o.worst_case = worst_case;
+  o.margins = margins;
+  o.roa = roa;
+  if (out) o.out_label = *out;
+  throw_if_any(o.validate());
+  // With `out`, the directory gets the command's manifest run.json (reports/run_manifest.h), so
+  // that `quadcert report` reads it and another command's results are not replaced unless `force`.
+  struct ContextReset {
+    bool set = false;
+    ~ContextReset() {
+      if (set) reports::set_run_context(std::nullopt);
+    }
+  } reset;
+  std::optional<reports::OutputDir> dir;
+  if (out) {
+    reports::set_run_context(reports::RunContext{"reproduce", force, "", ""});
+    reset.set = true;
+    dir.emplace(*out);  // refused before the work
+  }
+  const pid_t parent = getpid();
+  const reports::ReproduceProgress fn = [&progress, parent](const std::string& line) {
+    if (getpid() != parent || progress.is_none()) return;
+    py::gil_scoped_acquire gil;
+    try {
+      progress(line);
+    } catch (py::error_already_set& e) {
+      e.restore();  // keep it pending: interruptible raises it
+      throw Interrupted{};
+    }
+  };
+  const reports::ReproduceResult r = interruptible([&] { return reports::reproduce(o, fn); });
+  if (dir) reports::write_reproduce(r, *dir);
+  py::list files;
+  for (const auto& [name, text] : r.files) files.append(name);
+  py::object summary = py::module_::import("json").attr("loads")(r.summary.dump());
+  return py::dict("summary"_a = summary, "files"_a = files, "claims_hold"_a = r.claims_hold,
+                  "claims_total"_a = r.claims_total, "wall_s"_a = r.wall_s, "out"_a = out ? py::cast(*out) : py::none());
 }
 
 }  // namespace
 
 void bind_analyses(py::module_& mod) {
+  mod.def("reproduce", &reproduce, "out"_a = py::none(), "configs"_a = py::none(), "jobs"_a = 1, "worst_case"_a = "config",
+          "margins"_a = "config", "roa"_a = "quick", "force"_a = false, "progress"_a = py::none());
   mod.def("margins", &margins, "cfg"_a, "controller"_a = "", "margins"_a = py::none(), "scan_points"_a = py::none(),
           "jobs"_a = py::none());
   mod.def("roa", &roa, "cfg"_a, "controller"_a = "", "samples"_a = py::none(), "jobs"_a = py::none(), "seed"_a = py::none());

@@ -19,7 +19,7 @@ from . import _quadcert
 from ._quadcert import (Config, DisturbanceParams, FacmGains, FdoParams, InitialState, IntegratorParams,
                         PlantParams, SimulationParams, load, loads)
 
-__all__ = ["load", "loads", "simulate", "certify", "worst_case", "margins", "roa", "Config", "SimulationResult", "Certificate",
+__all__ = ["load", "loads", "simulate", "certify", "worst_case", "margins", "roa", "reproduce", "Config", "SimulationResult", "Certificate",
            "Check", "InputError", "NumericalError", "Problem", "COLUMNS"]
 
 #: The names of the columns of SimulationResult.data, in its (memory) order; each is a column name of
@@ -113,8 +113,8 @@ def certify(cfg: Config, samples: int = 0, require: Optional[List[str]] = None) 
     plus the margin rows M.<margin> of margins.thresholds (as ``quadcert certify``; evidence simulated).
 
     ``samples`` overrides certify.direct.samples (0: the file's); ``require`` replaces the policy.
-    The GIL is released. Ctrl-C cannot stop the C++ computation midway: the KeyboardInterrupt is
-    raised when it returns (the certificate is then discarded)."""
+    The GIL is released. Ctrl-C stops it midway (at the next simulation step, prover box or
+    direct-check sample) and no certificate is returned."""
     d = _quadcert.certify(cfg, int(samples), require)
     return Certificate([Check(**c) for c in d["checks"]], d["certified"], d["failed_summary"], list(d["policy"]))
 
@@ -124,9 +124,10 @@ def worst_case(cfg: Config, controller: str = "", *, starts: Optional[int] = Non
                seed: Optional[int] = None, progress=None) -> dict:
     """analysis::worst_case on the run ``controller`` with the file's worst_case: section
     (config::read_worst_case) and these overrides. Returns the main numbers as a dict. The GIL is
-    released. Ctrl-C stops the search at its next progress line (after the screening and after each
-    start; with jobs = 1 — forked workers, jobs > 1, do not report to Python, so an interrupt then
-    waits for all starts). ``progress(line)`` receives those lines."""
+    released. Ctrl-C stops the search midway (at the next simulation step, or while it waits for its
+    worker processes, jobs > 1, which are then killed). ``progress(line)`` receives the progress
+    lines of this process (after the screening and after each start); an exception it raises stops
+    the search too."""
     return _quadcert.worst_case(cfg, controller, starts, screen, max_iter, jobs, horizon, seed, progress)
 
 
@@ -136,8 +137,8 @@ def margins(cfg: Config, controller: str = "", *, margins: Optional[List[str]] =
     (config::read_margins) and these overrides — the numbers of ``quadcert margins``' margins.json.
     Returns {"run", "nominal", "simulations", "evidence": "simulated", "margins": [{"id", "margin",
     "unit", "status", "value", "bracket", "tolerance", "simulations", "scan": (n, 3) array of
-    (value, metric, pass), ...}]}. The GIL is released; the run cannot stop midway, so Ctrl-C takes
-    effect when it returns."""
+    (value, metric, pass), ...}]}. The GIL is released; Ctrl-C stops the run midway (at the next
+    simulation step, or while it waits for its worker processes, which are then killed)."""
     return _quadcert.margins(cfg, controller, margins, scan_points, jobs)
 
 
@@ -147,5 +148,19 @@ def roa(cfg: Config, controller: str = "", *, samples: Optional[int] = None, job
     section and these overrides. Returns {"json": roa.json as a dict, "points": (N, 6) array of the
     box samples (e_phi, e_theta, e_psi, p, q, r), "classes": their outcome per sample, "t_converge":
     (N,) array, NaN where not converged}. Evidence: sampled. The GIL is released; Ctrl-C stops the
-    study before its next stage (the box, each slice)."""
+    study midway."""
     return _quadcert.roa(cfg, controller, samples, jobs, seed)
+
+
+def reproduce(out: Optional[str] = None, *, configs: Optional[str] = None, jobs: int = 1, worst_case: str = "config",
+              margins: str = "config", roa: str = "quick", force: bool = False, progress=None) -> dict:
+    """``quadcert reproduce`` as a call (reports::reproduce): the paper's Section 4 simulated, both
+    gain sets certified, Scenario 2's worst case / margins / ROA (each "none" to skip; worst_case
+    "quick", roa "config"), the claims of MODEL.md §7 and the HTML report. With ``out`` every file
+    is written there, all or nothing — the same bytes as the command's, its run.json included (a
+    directory holding another command's results is refused unless ``force``). ``configs``: the directory of
+    paper_s1.yaml, paper_s2.yaml, paper_fig3.yaml (default: the installed or source tree's).
+    Returns {"summary": summary.json as a dict, "files": the file names, "claims_hold",
+    "claims_total", "wall_s", "out"}. The GIL is released; Ctrl-C stops it midway and writes
+    nothing. ``progress(line)`` receives its progress lines."""
+    return _quadcert.reproduce(out, configs, jobs, worst_case, margins, roa, force, progress)
