@@ -9,8 +9,10 @@
 #include <CGAL/Delaunay_triangulation_2.h>
 #include <CGAL/Delaunay_triangulation_3.h>
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
+#include <CGAL/convex_hull_2.h>
 
 #include <cmath>
+#include <iterator>
 
 namespace quadcert::analysis::roa {
 namespace {
@@ -66,6 +68,11 @@ Hull2 hulls_2d(const std::vector<double>& inside, const std::vector<double>& out
     const auto first = v;
     do ++h.convex_vertices;
     while (++v != first);
+  }
+  {
+    std::vector<K::Point_2> ch;
+    CGAL::convex_hull_2(pts.begin(), pts.end(), std::back_inserter(ch));  // CCW, no collinear points
+    for (const auto& q : ch) h.convex_hull.push_back({CGAL::to_double(q.x()), CGAL::to_double(q.y())});
   }
   for (auto e = as.alpha_shape_edges_begin(); e != as.alpha_shape_edges_end(); ++e) {
     const auto s = as.segment(*e);

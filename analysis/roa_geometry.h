@@ -25,7 +25,10 @@ namespace quadcert::analysis::roa {
 struct Hull2 {
   int points = 0;                 ///< converged points used
   double convex_area = 0.0;       ///< |conv(C)|
-  int convex_vertices = 0;
+  int convex_vertices = 0;        ///< hull vertices (neighbours of the infinite Delaunay vertex)
+  /// The convex hull as a polygon, counter-clockwise, without collinear points (CGAL
+  /// convex_hull_2), in slice coordinates, for the report's plot.
+  std::vector<std::array<double, 2>> convex_hull;
   double alpha = 0.0;             ///< α used (squared radius)
   double alpha_opt = 0.0;         ///< CGAL's optimal α for one solid component
   bool alpha_optimal = false;     ///< α chosen by the rule (optimal_factor · alpha_opt)
@@ -33,7 +36,8 @@ struct Hull2 {
   int alpha_components = 0;       ///< solid components at α
   long outside_in_convex = 0;     ///< non-converged samples inside conv(C)
   long outside_in_alpha = 0;      ///< non-converged samples inside the alpha shape
-  /// Boundary of the alpha shape as segments (x0, y0, x1, y1), for the report's plot.
+  /// Boundary of the alpha shape as segments (x0, y0, x1, y1) in slice coordinates (CGAL's
+  /// REGULAR edges at α: each bounds one INTERIOR face), for the report's plot.
   std::vector<std::array<double, 4>> alpha_boundary;
   std::string message;            ///< why a result is empty (fewer than 3 affinely independent points)
 };

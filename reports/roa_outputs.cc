@@ -30,6 +30,10 @@ json hull2_json(const Hull2& h) {
           {"alpha_components", h.alpha_components},
           {"nonconverged_inside_convex", h.outside_in_convex},
           {"nonconverged_inside_alpha", h.outside_in_alpha},
+          {"convex_hull_vertices", h.convex_hull},
+          {"alpha_boundary_edges", h.alpha_boundary},
+          {"outline_note", "slice coordinates (x, y): convex_hull_vertices a counter-clockwise polygon, alpha_boundary_edges "
+                           "segments [x0, y0, x1, y1]"},
           {"message", h.message}};
 }
 

@@ -67,14 +67,35 @@ std::string slice_svg(const json& sl, const CsvTable& cells, const CsvTable* sam
                        Y(sy[i]), outcome_colour(o));
     }
   }
+  // the CGAL outlines of the converged samples (roa.json: sampled.hulls), in slice coordinates
+  const json hu = sl.contains("sampled") ? sl["sampled"].value("hulls", json::object()) : json::object();
+  bool drew_hull = false, drew_alpha = false;
+  if (hu.contains("convex_hull_vertices") && hu["convex_hull_vertices"].is_array() && hu["convex_hull_vertices"].size() >= 3) {
+    std::string pts;
+    for (const auto& v : hu["convex_hull_vertices"])
+      pts += fmt::format("{}{:.2f},{:.2f}", pts.empty() ? "" : " ", X(v[0].get<double>()), Y(v[1].get<double>()));
+    s += fmt::format("<polygon class=\"convex-hull\" points=\"{}\" fill=\"none\" stroke=\"#333\" stroke-width=\"1\" "
+                     "stroke-dasharray=\"4 3\"/>\n", pts);
+    drew_hull = true;
+  }
+  if (hu.contains("alpha_boundary_edges") && hu["alpha_boundary_edges"].is_array() && !hu["alpha_boundary_edges"].empty()) {
+    std::string d;
+    for (const auto& e : hu["alpha_boundary_edges"])
+      d += fmt::format("M{:.2f} {:.2f}L{:.2f} {:.2f}", X(e[0].get<double>()), Y(e[1].get<double>()), X(e[2].get<double>()),
+                       Y(e[3].get<double>()));
+    s += fmt::format("<path class=\"alpha-boundary\" d=\"{}\" fill=\"none\" stroke=\"#0b3d1f\" stroke-width=\"1.6\"/>\n", d);
+    drew_alpha = true;
+  }
   s += fmt::format("<text x=\"{}\" y=\"{}\" font-size=\"11\" text-anchor=\"middle\">{} [{}, {}]</text>\n", W / 2, H - 10,
                    html_escape(sl.value("x", std::string())), cell_number(x0, 3), cell_number(x1, 3));
   s += fmt::format("<text x=\"12\" y=\"{0}\" font-size=\"11\" text-anchor=\"middle\" transform=\"rotate(-90 12 {0})\">{1} [{2}, {3}]</text>\n",
                    H / 2, html_escape(sl.value("y", std::string())), cell_number(y0, 3), cell_number(y1, 3));
   s += fmt::format("</svg><figcaption>slice {}: cell map {} × {} (dark: target cells, light green: simple-cell-mapping basin{}, "
-                   "grey: outside it){}</figcaption></figure>\n",
+                   "grey: outside it){}{}</figcaption></figure>\n",
                    html_escape(name), nx, ny, has_gcm ? ", opacity: capture probability" : "",
-                   samples ? "; dots: the slice's samples (green converged, red diverged, purple singular, amber undecided)" : "");
+                   samples ? "; dots: the slice's samples (green converged, red diverged, purple singular, amber undecided)" : "",
+                   std::string(drew_hull ? "; dashed: convex hull of the converged samples" : "") +
+                       (drew_alpha ? fmt::format("; dark line: their alpha shape (α = {})", cell_number(hu.value("alpha", json()))) : ""));
   return s;
 }
 

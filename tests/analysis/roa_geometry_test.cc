@@ -3,6 +3,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <numbers>
@@ -30,6 +31,39 @@ TEST(RoaGeometry, SquareWithCornersHasUnitHullArea) {
   EXPECT_GT(h.alpha_opt, 0.0);
   EXPECT_LE(h.alpha_area, h.convex_area + 1e-12);
   EXPECT_EQ(h.outside_in_alpha, h.alpha_area > 0 ? 1 : 0);
+}
+
+TEST(RoaGeometry, GridSquareOutlinesAreItsCornersAndItsPerimeter) {
+  // an 11 x 11 grid on [0,1]^2: the hull polygon is the 4 corners (CGAL convex_hull_2 drops the
+  // 36 collinear boundary points), and at alpha = 0.25 (radius 0.5, far above the spacing 0.1)
+  // every Delaunay face is interior, so the alpha boundary is the perimeter: 40 segments of
+  // length 0.1, total 4, every endpoint on the square's boundary. Tolerance 1e-12: round-off.
+  std::vector<double> in;
+  for (int i = 0; i <= 10; ++i)
+    for (int k = 0; k <= 10; ++k) {
+      in.push_back(0.1 * i);
+      in.push_back(0.1 * k);
+    }
+  const Hull2 h = hulls_2d(in, {}, 0.25);
+  ASSERT_EQ(h.convex_hull.size(), 4u);
+  double signed_area = 0;
+  for (std::size_t i = 0; i < 4; ++i) {
+    const auto& a = h.convex_hull[i];
+    const auto& b = h.convex_hull[(i + 1) % 4];
+    EXPECT_TRUE((a[0] == 0.0 || a[0] == 1.0) && (a[1] == 0.0 || a[1] == 1.0)) << a[0] << " " << a[1];
+    signed_area += 0.5 * (a[0] * b[1] - b[0] * a[1]);
+  }
+  EXPECT_NEAR(signed_area, 1.0, 1e-12);  // counter-clockwise
+  EXPECT_EQ(h.alpha_boundary.size(), 40u);
+  double length = 0;
+  for (const auto& e : h.alpha_boundary) {
+    length += std::hypot(e[2] - e[0], e[3] - e[1]);
+    for (int k = 0; k < 4; k += 2) {
+      const double x = e[static_cast<std::size_t>(k)], y = e[static_cast<std::size_t>(k) + 1];
+      EXPECT_LT(std::min({std::fabs(x), std::fabs(1 - x), std::fabs(y), std::fabs(1 - y)}), 1e-12) << x << " " << y;
+    }
+  }
+  EXPECT_NEAR(length, 4.0, 1e-12);
 }
 
 TEST(RoaGeometry, RegularPolygonOnTheCircle) {
