@@ -22,7 +22,9 @@ QuadrotorRoaStudy study_quadrotor_roa(const controllers::ClosedLoopParams& loop,
   auto say = [&](const std::string& line) {
     if (progress) progress(line);
   };
-  const QuadrotorSystem sys(loop, false, p.system);  // rejects loop.sampled.enabled
+  controllers::ClosedLoopParams used = loop;
+  if (p.zero_disturbance) used.disturbance = model::DisturbanceParams{};  // roa.disturbance: zero
+  const QuadrotorSystem sys(used, false, p.system);  // rejects loop.sampled.enabled
   QuadrotorRoaStudy st;
   say(std::to_string(p.box_params.samples) + " samples of the 6-D box, " + std::to_string(p.box_params.jobs) + " jobs");
   st.box = sample_box(sys, p.lo, p.hi, p.box_params);
@@ -32,6 +34,11 @@ QuadrotorRoaStudy study_quadrotor_roa(const controllers::ClosedLoopParams& loop,
     st.attitude_hulls = hulls_3d(in3, out3, p.alpha.value_or(0.0));
   }
   st.base = sys.file_sample();
+  say("certified estimate (theorem-1 V): " + std::to_string(p.certified.confirm_samples) + " confirmation runs");
+  st.certified = quadrotor_certified(sys, p.system, p.box_params.trajectory, p.box_params.jobs, p.certified);
+  const bool has_level = st.certified.status != CertifiedStatus::kNotApplicable && st.certified.level > 0;
+  const bool undecided_fails =
+      st.certified.t_settle + p.box_params.trajectory.dwell <= p.box_params.trajectory.horizon;
   for (const SliceSpec& spec : p.slices) {
     SliceStudy s;
     s.spec = spec;
@@ -63,6 +70,36 @@ QuadrotorRoaStudy study_quadrotor_roa(const controllers::ClosedLoopParams& loop,
     }
     s.disagreement =
         s.sampled.outcome.empty() ? 0.0 : static_cast<double>(disagree) / static_cast<double>(s.sampled.outcome.size());
+    if (has_level) {
+      // certified ⊆ sampled-converged on the slice, and the mask of {V <= c} for the report
+      std::vector<double> full = st.base;
+      for (std::size_t i = 0; i < s.sampled.outcome.size(); ++i) {
+        full[static_cast<std::size_t>(s.slice.axis[0])] = s.sampled.points[2 * i];
+        full[static_cast<std::size_t>(s.slice.axis[1])] = s.sampled.points[2 * i + 1];
+        if (theorem_v_of_sample(sys.loop(), p.system.t0, full.data()) > st.certified.level) continue;
+        ++s.certified_inside;
+        const Outcome o = s.sampled.outcome[i];
+        s.certified_inside_converged += o == Outcome::kConverged;
+        // an undecided run fails only when the certificate's settling bound fits in the horizon
+        s.certified_inside_failed += o != Outcome::kConverged && (o != Outcome::kUndecided || undecided_fails);
+      }
+      const int n = p.certified_grid;
+      s.certified_mask.assign(static_cast<std::size_t>(n) * static_cast<std::size_t>(n), 0);
+      full = st.base;
+      for (int iy = 0; iy < n; ++iy)
+        for (int ix = 0; ix < n; ++ix) {
+          full[static_cast<std::size_t>(s.slice.axis[0])] = s.slice.lo[0] + (ix + 0.5) * (s.slice.hi[0] - s.slice.lo[0]) / n;
+          full[static_cast<std::size_t>(s.slice.axis[1])] = s.slice.lo[1] + (iy + 0.5) * (s.slice.hi[1] - s.slice.lo[1]) / n;
+          s.certified_mask[static_cast<std::size_t>(ix + n * iy)] =
+              theorem_v_of_sample(sys.loop(), p.system.t0, full.data()) <= st.certified.level;
+        }
+      const long bad = s.certified_inside_failed;
+      if (bad > 0 && st.certified.status == CertifiedStatus::kCertified) {
+        st.certified.status = CertifiedStatus::kSoundnessFailure;
+        st.certified.reason = "SOUNDNESS FAILURE: " + std::to_string(bad) + " sample(s) of slice " + spec.name +
+                              " inside {V <= c} did not converge (certified is not inside sampled-converged)";
+      }
+    }
     st.slices.push_back(std::move(s));
   }
   return st;

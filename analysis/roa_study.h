@@ -7,9 +7,10 @@
 // What the study is and is not: the sampled sets are "no counterexample among N samples"
 // (evidence `sampled`); the cell map is a τ-map from t0 of a time-varying loop with the off-slice
 // coordinates projected out (an approximation). The certified inner estimate
-// (analysis/roa_certified.h) needs an autonomous system on its full state and is not applicable
-// to this loop (sinusoidal reference, d(t), 24-entry state): the study says so rather than
-// running it.
+// (analysis/roa_quadrotor_certified.h) uses Theorem 1's V: it applies when no saturation, λ ≡ 0
+// and z = d − d̂ ≡ 0 (zero disturbance with a consistent observer, or d̂ = d); otherwise its result
+// says why not. Each slice reports certified ⊆ sampled-converged (the slice's samples inside
+// {V <= c}: every one must have converged) and a grid mask of {V <= c} for the report.
 #pragma once
 
 #include <array>
@@ -21,6 +22,7 @@
 #include "analysis/cell_map.h"
 #include "analysis/roa_geometry.h"
 #include "analysis/roa_quadrotor.h"
+#include "analysis/roa_quadrotor_certified.h"
 #include "analysis/roa_sampling.h"
 #include "controllers/closed_loop.h"
 
@@ -42,6 +44,10 @@ struct QuadrotorRoaStudyParams {
   std::vector<SliceSpec> slices;
   std::optional<double> alpha;  ///< alpha-shape α (squared radius); absent: analysis/roa_geometry.h's rule
   CellMapParams cells;
+  /// roa.disturbance: true = "zero" (d ≡ 0 for every estimate), false = "file" (the file's d(t)).
+  bool zero_disturbance = false;
+  QuadCertifiedParams certified;  ///< the certified estimate's search and confirmation
+  int certified_grid = 48;        ///< cells per axis of the {V <= c} mask drawn per slice
 };
 
 struct SliceStudy {
@@ -54,6 +60,12 @@ struct SliceStudy {
   CellMapResult cells;
   /// Fraction of the slice's samples whose class differs from the cell-map basin of their cell.
   double disagreement = 0.0;
+  /// certified ⊆ sampled-converged: the slice's samples with V <= c, and how many converged.
+  /// _failed: diverged, singular, or undecided although the settling bound fits in the horizon.
+  long certified_inside = 0, certified_inside_converged = 0, certified_inside_failed = 0;
+  /// {V <= c} on a certified_grid² grid of cell centres over the slice (row-major, x fastest);
+  /// empty when there is no certified level.
+  std::vector<char> certified_mask;
 };
 
 struct QuadrotorRoaStudy {
@@ -61,6 +73,7 @@ struct QuadrotorRoaStudy {
   Hull3 attitude_hulls;       ///< of the converged box points projected on (e_phi, e_theta, e_psi)
   std::vector<double> base;   ///< the file's initial state as a sample (the slices' base)
   std::vector<SliceStudy> slices;
+  QuadCertifiedResult certified;  ///< Theorem 1's V (its status says whether it applies)
 };
 
 using RoaProgressFn = std::function<void(const std::string&)>;

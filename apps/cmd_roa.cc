@@ -57,6 +57,13 @@ void add_roa(CLI::App& app, CommandResult& result) {
     const auto& c = r.study.box.counts;
     std::cerr << fmt::format("roa: box: {} converged, {} diverged, {} singular, {} undecided of {} (sampled); wrote {}\n", c[0], c[1],
                              c[2], c[3], r.study.box.outcome.size(), o->out);
+    const auto& cert = r.study.certified;
+    std::cerr << "roa: certified (theorem-1 V): " << analysis::roa::to_string(cert.status) << ": " << cert.reason << "\n";
+    if (cert.status == analysis::roa::CertifiedStatus::kSoundnessFailure) {
+      std::cerr << "roa: *** SOUNDNESS FAILURE of the certified estimate: a run inside the certified set did not converge ***\n";
+      result.code = kExitConditionFailed;
+      return;
+    }
     result.code = kExitOk;
   });
 }

@@ -46,6 +46,8 @@ RoaConfig read_roa(const Config& cfg) {
       m.get("rtol", out.box_params.trajectory.rtol);
       m.get("atol", out.box_params.trajectory.atol);
       m.get("max_step", out.box_params.trajectory.max_step);
+      std::string disturbance = "file";
+      if (m.get_choice("disturbance", disturbance, {"file", "zero"})) out.zero_disturbance = disturbance == "zero";
       double alpha = 0;
       m.allow("alpha");  // a key the section reads (for "did you mean" when it is misspelt)
       m.allow("slices");

@@ -12,6 +12,7 @@
 //     box: {lo: [6 numbers], hi: [6 numbers]}   # e_phi e_theta e_psi (rad), p q r (rad/s)
 //     slices:                     # default: roll, pitch, roll_pitch (below)
 //       - {name: roll, x: e_phi, y: p, x_range: [-1.5, 1.5], y_range: [-20, 20]}
+//     disturbance: file          # file (the file's d(t)) | zero (d ≡ 0: the certified estimate applies)
 //     alpha: 0.01                 # alpha-shape α (squared radius); absent: 2 × CGAL's optimal α
 //     cells: {nx: 200, ny: 200, tau: 0.1, gcm_samples: 0, gcm_amplitude: 0}
 #pragma once

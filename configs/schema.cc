@@ -281,6 +281,8 @@ std::vector<SectionDoc> build() {
                 {"atol", "state units", "", "1e-8", pos, "dopri5 absolute tolerance"},
                 {"max_step", "s", "", "0.01", pos, "dopri5 largest step"},
                 {"alpha", "sample units²", "α", "2 × CGAL's optimal α", pos, "alpha-shape parameter (squared radius) of the hulls"},
+                {"disturbance", "", "d", "file", "file | zero",
+                 "the disturbance of every estimate: the file's d(t), or d ≡ 0 (the certified Theorem-1 estimate needs z = d − d̂ ≡ 0)"},
                 {"box", "", "", "see roa.box", "see roa.box", "the 6-D box of initial errors"},
                 {"slices", "", "", "roll (e_phi × p), pitch (e_theta × q), roll_pitch (e_phi × e_theta)",
                  "list of {name, x, y, x_range, y_range}; x, y in e_phi, e_theta, e_psi, p, q, r; names unique, [A-Za-z0-9_-]",

@@ -72,6 +72,66 @@ std::string slice_csv(const SampledResult& sr) {
   return csv;
 }
 
+json certified_json(const QuadCertifiedResult& c, const config::RoaConfig& rc) {
+  json j = {{"status", c.status == CertifiedStatus::kCertified        ? "certified"
+                       : c.status == CertifiedStatus::kSoundnessFailure ? "soundness_failure"
+                                                                         : "not_applicable"},
+            {"reason", c.reason},
+            {"method", "theorem-1 V, sound form (lambda = 0, z = 0): V = sum_j 1/2 e1_j^2 + 1/2 e2_j^2, "
+                       "V-dot <= -h1 V - h2 V^v on {V <= c} (docs/proofs/roa_certified.md)"},
+            {"wall_seconds", c.wall_seconds}};
+  if (c.status == CertifiedStatus::kNotApplicable && c.level == 0) {
+    if (c.h1 != 0) j["h1"] = c.h1;
+    return j;
+  }
+  j.update(json{{"level", c.level},
+                {"level_attitude", c.level_theta},
+                {"level_torque", c.level_torque},
+                {"limited_by", c.limited_by},
+                {"torque_counterexample", c.counterexample.empty() ? json(nullptr) : json(c.counterexample)},
+                {"counterexample_layout", "t, e1 (3), e2 (3), channel (-1: attitude)"},
+                {"V_res", c.V_res},
+                {"h1", c.h1},
+                {"h2", c.h2},
+                {"v", c.v},
+                {"a", c.a},
+                {"theta_max", c.theta_max},
+                {"theta_lim", c.theta_lim},
+                {"theta_d_max", c.theta_d_max},
+                {"settle_level", c.settle_level},
+                {"t_settle_bound", c.t_settle},
+                {"evidence", c.evidence},
+                {"evidence_note", "sampled: the attitude level is exact given max |theta_d| on a time grid; the torque level is the "
+                                  "smallest violation found by a ray search (t, direction) with bisection and a local search - no "
+                                  "interval enclosure of the NDI torque exists yet, so nothing here is proved"},
+                {"search", {{"directions", rc.certified.directions}, {"times", rc.certified.times},
+                            {"radial_steps", rc.certified.radial_steps}, {"refine", rc.certified.refine},
+                            {"evaluations", c.evaluations}}},
+                {"confirm", {{"runs", c.confirm_runs}, {"counts", json::object()}, {"failures", c.confirm_failures},
+                             {"first_failure", c.first_failure.empty() ? json(nullptr) : json(c.first_failure)}}}});
+  for (int k = 0; k < kOutcomeCount; ++k)
+    j["confirm"]["counts"][std::string(to_string(static_cast<Outcome>(k)))] = c.confirm_counts[static_cast<std::size_t>(k)];
+  if (rc.certified.level_factor != 1.0) j["level_factor_for_tests"] = rc.certified.level_factor;
+  return j;
+}
+
+json certified_inclusion_json(const SliceStudy& s) {
+  if (s.certified_mask.empty()) return nullptr;
+  return {{"samples_inside_certified", s.certified_inside},
+          {"of_which_converged", s.certified_inside_converged},
+          {"failed", s.certified_inside_failed},
+          {"holds", s.certified_inside_failed == 0}};
+}
+
+json mask_json(const SliceStudy& s, const config::RoaConfig& rc) {
+  std::string rows;
+  for (char m : s.certified_mask) rows += m ? '1' : '0';
+  return {{"n", rc.certified_grid},
+          {"cells", rows},
+          {"note", "{V <= c} at the cell centres of an n x n grid over the slice (x fastest, y from lo), other coordinates at "
+                   "the file's initial state"}};
+}
+
 json slice_json(const SliceStudy& s, const config::RoaConfig& rc) {
   const CellMapResult& cm = s.cells;
   return {{"name", s.spec.name},
@@ -100,7 +160,8 @@ json slice_json(const SliceStudy& s, const config::RoaConfig& rc) {
            {{"sampled_vs_cell_map_disagreement", s.disagreement},
             {"note", "fraction of the slice's samples whose class differs from the cell-map basin of their cell (the cell map's "
                      "base is zero off the slice, the samples' base is the file's initial state)"},
-            {"certified_in_sampled", nullptr}}}};
+            {"certified_in_sampled", certified_inclusion_json(s)}}},
+          {"certified_mask", s.certified_mask.empty() ? json(nullptr) : mask_json(s, rc)}};
 }
 
 }  // namespace
@@ -154,9 +215,8 @@ RoaOutputs roa_outputs(const config::Config& cfg, const config::RoaConfig& rc, c
                 {"nonconverged_inside_convex", h3.outside_in_convex},
                 {"nonconverged_inside_alpha", h3.outside_in_alpha},
                 {"note", "a projection of a 6-D set: non-converged points with other rates fall inside it"}}}};
-  j["certified"] = {{"status", "not_applicable"},
-                    {"reason", "the quadrotor's error dynamics are time-varying (reference, d(t)); the certified estimate "
-                               "(analysis/roa_certified.h) needs an autonomous system on its full state"}};
+  j["disturbance"] = rc.zero_disturbance ? "zero (roa.disturbance: d = 0 for every estimate)" : "file (the file's d(t))";
+  j["certified"] = certified_json(st.certified, rc);
   json slices = json::array();
   for (const SliceStudy& s : st.slices) {
     slices.push_back(slice_json(s, rc));

@@ -5,9 +5,10 @@
 //
 // roa.json: provenance (config, SHA-256, version, git revision, resolved parameters, defaults,
 // warnings), the run, the classification rules, the integrator, the 6-D box (design, counts,
-// measures, the CGAL attitude-projection hulls), `certified` (not applicable, with the reason)
+// measures, the CGAL attitude-projection hulls), `certified` (Theorem 1's V: status, level c, coefficients, evidence, confirmation counts — or
+// not applicable with the reason)
 // and per slice the sampled estimate with its hulls, the cell map (SuiteSparse) and the
-// disagreement between the two. Evidence throughout: `sampled` (no counterexample among N).
+// disagreement between the two, certified ⊆ sampled-converged and the {V <= c} mask. Evidence throughout: `sampled` (no counterexample among N).
 #pragma once
 
 #include <map>

@@ -86,6 +86,33 @@ std::string slice_svg(const json& sl, const CsvTable& cells, const CsvTable* sam
     s += fmt::format("<path class=\"alpha-boundary\" d=\"{}\" fill=\"none\" stroke=\"#0b3d1f\" stroke-width=\"1.6\"/>\n", d);
     drew_alpha = true;
   }
+  // the certified level set {V <= c}: the boundary of roa.json's mask (cell edges between inside and outside)
+  bool drew_cert = false;
+  if (sl.contains("certified_mask") && sl["certified_mask"].is_object()) {
+    const int n = sl["certified_mask"].value("n", 0);
+    const std::string m = sl["certified_mask"].value("cells", std::string());
+    if (n > 0 && m.size() == static_cast<std::size_t>(n) * static_cast<std::size_t>(n)) {
+      auto in = [&](int ix, int iy) { return ix >= 0 && iy >= 0 && ix < n && iy < n && m[static_cast<std::size_t>(ix + n * iy)] == '1'; };
+      const double gx = (x1 - x0) / n, gy = (y1 - y0) / n;
+      std::string d;
+      auto seg = [&](double ax, double ay, double bx, double by) {
+        d += fmt::format("M{:.2f} {:.2f}L{:.2f} {:.2f}", X(ax), Y(ay), X(bx), Y(by));
+      };
+      for (int iy = 0; iy < n; ++iy)
+        for (int ix = 0; ix < n; ++ix) {
+          if (!in(ix, iy)) continue;
+          const double xa = x0 + ix * gx, xb = xa + gx, ya = y0 + iy * gy, yb = ya + gy;
+          if (!in(ix - 1, iy)) seg(xa, ya, xa, yb);
+          if (!in(ix + 1, iy)) seg(xb, ya, xb, yb);
+          if (!in(ix, iy - 1)) seg(xa, ya, xb, ya);
+          if (!in(ix, iy + 1)) seg(xa, yb, xb, yb);
+        }
+      if (!d.empty()) {
+        s += fmt::format("<path class=\"certified-level\" d=\"{}\" fill=\"none\" stroke=\"#1f4fb3\" stroke-width=\"2\"/>\n", d);
+        drew_cert = true;
+      }
+    }
+  }
   s += fmt::format("<text x=\"{}\" y=\"{}\" font-size=\"11\" text-anchor=\"middle\">{} [{}, {}]</text>\n", W / 2, H - 10,
                    html_escape(sl.value("x", std::string())), cell_number(x0, 3), cell_number(x1, 3));
   s += fmt::format("<text x=\"12\" y=\"{0}\" font-size=\"11\" text-anchor=\"middle\" transform=\"rotate(-90 12 {0})\">{1} [{2}, {3}]</text>\n",
@@ -95,7 +122,8 @@ std::string slice_svg(const json& sl, const CsvTable& cells, const CsvTable* sam
                    html_escape(name), nx, ny, has_gcm ? ", opacity: capture probability" : "",
                    samples ? "; dots: the slice's samples (green converged, red diverged, purple singular, amber undecided)" : "",
                    std::string(drew_hull ? "; dashed: convex hull of the converged samples" : "") +
-                       (drew_alpha ? fmt::format("; dark line: their alpha shape (α = {})", cell_number(hu.value("alpha", json()))) : ""));
+                       (drew_alpha ? fmt::format("; dark line: their alpha shape (α = {})", cell_number(hu.value("alpha", json()))) : "") +
+                       (drew_cert ? "; blue: the certified level set {V ≤ c} (Theorem 1's V, on the mask grid)" : ""));
   return s;
 }
 
@@ -135,6 +163,17 @@ Section roa_section(const RoaInputs& in) {
   const json cert = r.value("certified", json::object());
   h += fmt::format("<p>Certified inner estimate: <b>{}</b>{}.</p>\n", html_escape(cell_text(cert, "status")),
                    cert.contains("reason") ? " — " + html_escape(cell_text(cert, "reason")) : "");
+  if (cert.contains("level"))
+    h += fmt::format("<p class=\"roa-certified\">Method: {}. Level c = {} (attitude {}, torque {}; limited by {}), h1 = {}, h2 = {}, "
+                     "θ̄ = {}, V_res = {}, settling bound {} s. Evidence: <span class=\"badge na\">{}</span>. Confirmation: {} runs, "
+                     "{} failures.</p>\n",
+                     html_escape(cell_text(cert, "method")), cell_number(cert.value("level", json())),
+                     cell_number(cert.value("level_attitude", json())), cell_number(cert.value("level_torque", json())),
+                     html_escape(cell_text(cert, "limited_by")), cell_number(cert.value("h1", json())), cell_number(cert.value("h2", json())),
+                     cell_number(cert.value("theta_max", json())), cell_number(cert.value("V_res", json())),
+                     cell_number(cert.value("t_settle_bound", json())), html_escape(cell_text(cert, "evidence")),
+                     cert.contains("confirm") ? cell_text(cert["confirm"], "runs") : "—",
+                     cert.contains("confirm") ? cell_text(cert["confirm"], "failures") : "—");
   if (r.contains("slices") && !r["slices"].empty()) {
     h += "<h3>Slices</h3><table class=\"roa-slices\"><thead><tr><th>slice</th><th>axes</th><th>samples</th><th>classes</th>"
          "<th>converged area / slice area</th><th>convex hull area</th><th>alpha shape (α) area</th><th>non-converged inside hull / alpha</th>"

@@ -60,9 +60,53 @@ TEST(RoaStudy, BoxIsSampleBoxAndDisagreementIsRecomputable) {
                 (s.sampled.outcome[i] == Outcome::kConverged);
   }
   EXPECT_DOUBLE_EQ(s.disagreement, static_cast<double>(disagree) / 24.0);
-  ASSERT_EQ(lines.size(), 2u);
+  ASSERT_EQ(lines.size(), 3u);
   EXPECT_NE(lines[0].find("48 samples of the 6-D box"), std::string::npos) << lines[0];
-  EXPECT_NE(lines[1].find("slice roll (e_phi x p): 24 samples, 8 x 6 cells"), std::string::npos) << lines[1];
+  EXPECT_NE(lines[1].find("certified estimate (theorem-1 V)"), std::string::npos) << lines[1];
+  EXPECT_NE(lines[2].find("slice roll (e_phi x p): 24 samples, 8 x 6 cells"), std::string::npos) << lines[2];
+}
+
+TEST(RoaStudy, ZeroDisturbanceCertifiedSetLiesInsideTheSampledConvergedSet) {
+  // the paper's Table 1 disturbance: with roa.disturbance = file the certified estimate does not
+  // apply (observer error z unbounded a priori); with zero it does, and on the slice every sample
+  // inside {V <= c} converged (certified ⊆ sampled-converged), the mask is {V <= c} at the centres
+  auto loop = fdoacm();
+  loop.disturbance.kind = model::DisturbanceKind::kTable1;
+  for (auto& c : loop.reference.channel) c = model::ReferenceChannel{};  // constant 0: x2d(e1 = 0) = 0
+  loop.initial.x1 = Vec3d::Zero();  // the slices' base: zero error, zero rates, V = 0
+  loop.initial.x2 = Vec3d::Zero();
+  QuadrotorRoaStudyParams p = small();
+  p.box_params.samples = 8;
+  p.slice_samples = 64;
+  p.slices = {{"roll", "e_phi", "p", {-0.3, 0.3}, {-1.0, 1.0}}};
+  p.certified.directions = 16;
+  p.certified.times = 4;
+  p.certified.confirm_samples = 8;
+  p.certified_grid = 10;
+  const QuadrotorRoaStudy file = study_quadrotor_roa(loop, p);
+  EXPECT_EQ(file.certified.status, CertifiedStatus::kNotApplicable);
+  EXPECT_TRUE(file.slices[0].certified_mask.empty());
+  p.zero_disturbance = true;
+  const QuadrotorRoaStudy st = study_quadrotor_roa(loop, p);
+  ASSERT_EQ(st.certified.status, CertifiedStatus::kCertified) << st.certified.reason;
+  const SliceStudy& s = st.slices[0];
+  EXPECT_GT(s.certified_inside, 0) << "the slice must reach into the certified set for the check to say anything";
+  EXPECT_EQ(s.certified_inside_converged, s.certified_inside);
+  EXPECT_EQ(s.certified_inside_failed, 0);
+  ASSERT_EQ(s.certified_mask.size(), 100u);
+  long inside = 0;
+  for (int iy = 0; iy < 10; ++iy)
+    for (int ix = 0; ix < 10; ++ix) {
+      std::vector<double> full = st.base;
+      full[0] = -0.3 + (ix + 0.5) * 0.06;
+      full[3] = -1.0 + (iy + 0.5) * 0.2;
+      const bool in = theorem_v_of_sample(loop, 0.0, full.data()) <= st.certified.level;
+      EXPECT_EQ(s.certified_mask[static_cast<std::size_t>(ix + 10 * iy)] != 0, in) << ix << " " << iy;
+      inside += in;
+    }
+  EXPECT_GT(inside, 0) << "c = " << st.certified.level << " inside samples " << s.certified_inside << " base " << st.base[0] << " "
+                       << st.base[1] << " " << st.base[2] << " " << st.base[3] << " " << st.base[4] << " " << st.base[5];
+  EXPECT_LT(inside, 100);
 }
 
 TEST(RoaStudy, SampledDataLoopIsRefused) {

@@ -9,5 +9,6 @@ disturbance: {kind: zero}
 runs: [{controller: fdoacm}]
 roa:
   samples: -5
+  disturbance: windy
   box: {lo: [0, 0, 0, 0, 0, 0], hi: [1, 1, 0, 1, 1, 1]}
   slices: [{name: a, x: e_phi, y: w}]
