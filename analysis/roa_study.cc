@@ -36,6 +36,7 @@ QuadrotorRoaStudy study_quadrotor_roa(const controllers::ClosedLoopParams& loop,
   st.base = sys.file_sample();
   say("certified estimate (theorem-1 V): " + std::to_string(p.certified.confirm_samples) + " confirmation runs");
   st.certified = quadrotor_certified(sys, p.system, p.box_params.trajectory, p.box_params.jobs, p.certified);
+  st.certified_v_base = theorem_v_of_sample(sys.loop(), p.system.t0, st.base.data());
   const bool has_level = st.certified.status != CertifiedStatus::kNotApplicable && st.certified.level > 0;
   const bool undecided_fails =
       st.certified.t_settle + p.box_params.trajectory.dwell <= p.box_params.trajectory.horizon;

@@ -74,6 +74,7 @@ struct QuadrotorRoaStudy {
   std::vector<double> base;   ///< the file's initial state as a sample (the slices' base)
   std::vector<SliceStudy> slices;
   QuadCertifiedResult certified;  ///< Theorem 1's V (its status says whether it applies)
+  double certified_v_base = 0.0;  ///< V at the file's initial state (the slices' base): > c means no slice meets the set
 };
 
 using RoaProgressFn = std::function<void(const std::string&)>;

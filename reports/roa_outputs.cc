@@ -217,6 +217,13 @@ RoaOutputs roa_outputs(const config::Config& cfg, const config::RoaConfig& rc, c
                 {"note", "a projection of a 6-D set: non-converged points with other rates fall inside it"}}}};
   j["disturbance"] = rc.zero_disturbance ? "zero (roa.disturbance: d = 0 for every estimate)" : "file (the file's d(t))";
   j["certified"] = certified_json(st.certified, rc);
+  if (j["certified"].contains("level")) {
+    j["certified"]["V_of_file_initial_state"] = st.certified_v_base;
+    if (st.certified_v_base > st.certified.level)
+      j["certified"]["slices_note"] = fmt::format("V at the file's initial state (the slices' base) is {:.4g} > c = {:.4g}: a slice "
+                                                  "through it can meet {{V <= c}} only where its two coordinates cancel the others' error",
+                                                  st.certified_v_base, st.certified.level);
+  }
   json slices = json::array();
   for (const SliceStudy& s : st.slices) {
     slices.push_back(slice_json(s, rc));

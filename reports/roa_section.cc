@@ -174,6 +174,7 @@ Section roa_section(const RoaInputs& in) {
                      cell_number(cert.value("t_settle_bound", json())), html_escape(cell_text(cert, "evidence")),
                      cert.contains("confirm") ? cell_text(cert["confirm"], "runs") : "—",
                      cert.contains("confirm") ? cell_text(cert["confirm"], "failures") : "—");
+  if (cert.contains("slices_note")) h += fmt::format("<p class=\"note\">{}</p>\n", html_escape(cell_text(cert, "slices_note")));
   if (r.contains("slices") && !r["slices"].empty()) {
     h += "<h3>Slices</h3><table class=\"roa-slices\"><thead><tr><th>slice</th><th>axes</th><th>samples</th><th>classes</th>"
          "<th>converged area / slice area</th><th>convex hull area</th><th>alpha shape (α) area</th><th>non-converged inside hull / alpha</th>"

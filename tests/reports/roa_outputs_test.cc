@@ -14,13 +14,13 @@
 namespace quadcert::reports {
 namespace {
 
-config::Config small_s2() {
+config::Config small_s2(const std::string& extra = "") {
   std::ifstream in(std::filesystem::path(QUADCERT_SOURCE_DIR) / "configs/paper_s2.yaml");
   std::stringstream ss;
   ss << in.rdbuf();
   std::string s = ss.str();
   if (!s.empty() && s.back() != '\n') s += '\n';
-  s += "roa:\n  samples: 40\n  slice_samples: 20\n  horizon: 3.0\n"
+  s += "roa:\n  samples: 40\n  slice_samples: 20\n  horizon: 3.0\n" + extra +
        "  slices:\n    - {name: roll, x: e_phi, y: p, x_range: [-1, 1], y_range: [-10, 10]}\n"
        "    - {name: yaw, x: e_psi, y: r, x_range: [-1, 1], y_range: [-10, 10]}\n"
        "  cells: {nx: 6, ny: 5, tau: 0.1}\n";
@@ -66,6 +66,36 @@ TEST(RoaOutputs, JsonStatesWhatItDescribesAndCarriesTheStudysNumbers) {
   ASSERT_EQ(o.cell_csvs.size(), 2u);
   EXPECT_EQ(lines(o.cell_csvs.at("roa_cells_roll.csv")), 1 + 6 * 5);
   EXPECT_EQ(lines(o.cell_csvs.at("roa_cells_yaw.csv")), 1 + 6 * 5);
+}
+
+TEST(RoaOutputs, ZeroDisturbanceCarriesTheCertifiedEstimate) {
+  // paper_s2 with roa.disturbance: zero — the certified block states status, method, level,
+  // coefficients, evidence and the confirmation counts of the study; each slice its inclusion
+  const config::Config cfg = small_s2("  disturbance: zero\n");
+  const config::RoaConfig rc = config::read_roa(cfg);
+  ASSERT_TRUE(rc.zero_disturbance);
+  const RoaOutputs o = roa_outputs(cfg, rc);
+  const auto& c = o.json["certified"];
+  const auto& r = o.study.certified;
+  ASSERT_EQ(c["status"], "certified") << c.dump(2);
+  EXPECT_NE(c["method"].get<std::string>().find("theorem-1 V, sound form"), std::string::npos);
+  EXPECT_EQ(c["level"].get<double>(), r.level);
+  EXPECT_GT(r.level, 0.0);
+  EXPECT_EQ(c["h1"].get<double>(), r.h1);
+  EXPECT_EQ(c["theta_max"].get<double>(), 1.0);
+  EXPECT_EQ(c["V_res"].get<double>(), 0.0);
+  EXPECT_EQ(c["evidence"], "sampled");
+  EXPECT_EQ(c["confirm"]["runs"].get<long>(), r.confirm_runs);
+  EXPECT_EQ(c["confirm"]["counts"]["converged"].get<long>(), r.confirm_runs);
+  EXPECT_EQ(c["confirm"]["failures"].get<long>(), 0);
+  EXPECT_EQ(c["V_of_file_initial_state"].get<double>(), o.study.certified_v_base);
+  EXPECT_NE(o.json["disturbance"].get<std::string>().find("zero"), std::string::npos);
+  for (std::size_t k = 0; k < 2; ++k) {
+    const auto& inc = o.json["slices"][k]["inclusion"]["certified_in_sampled"];
+    EXPECT_EQ(inc["samples_inside_certified"].get<long>(), o.study.slices[k].certified_inside);
+    EXPECT_TRUE(inc["holds"].get<bool>());
+    EXPECT_EQ(o.json["slices"][k]["certified_mask"]["cells"].get<std::string>().size(), 48u * 48u);
+  }
 }
 
 }  // namespace
