@@ -83,6 +83,15 @@ RoaConfig read_roa(const Config& cfg) {
         }
       }
       {
+        YamlMap c = m.map("certified");
+        c.get("theta_max", out.certified.theta_max);
+        c.get("directions", out.certified.directions);
+        c.get("times", out.certified.times);
+        c.get("confirm_samples", out.certified.confirm_samples);
+        c.get("grid", out.certified_grid);
+        c.finish();
+      }
+      {
         YamlMap c = m.map("cells");
         c.get("nx", out.cells.nx);
         c.get("ny", out.cells.ny);
@@ -105,6 +114,11 @@ RoaConfig read_roa(const Config& cfg) {
   if (out.slice_samples <= 0) ps.push_back({"roa.slice_samples", std::to_string(out.slice_samples), "must be > 0"});
   v = out.system.validate("roa");
   ps.insert(ps.end(), v.begin(), v.end());
+  v = out.certified.validate("roa.certified");
+  ps.insert(ps.end(), v.begin(), v.end());
+  if (out.certified_grid < 2 || out.certified_grid > 1000)
+    ps.push_back({"roa.certified.grid", std::to_string(out.certified_grid), "must be in [2, 1000]"});
+  out.certified.seed = out.box_params.seed;
   v = out.cells.validate("roa.cells");
   ps.insert(ps.end(), v.begin(), v.end());
   if (out.alpha && !(*out.alpha > 0 && std::isfinite(*out.alpha)))

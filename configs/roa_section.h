@@ -14,6 +14,7 @@
 //       - {name: roll, x: e_phi, y: p, x_range: [-1.5, 1.5], y_range: [-20, 20]}
 //     disturbance: file          # file (the file's d(t)) | zero (d ≡ 0: the certified estimate applies)
 //     alpha: 0.01                 # alpha-shape α (squared radius); absent: 2 × CGAL's optimal α
+//     certified: {theta_max: 1.0, directions: 64, times: 16, confirm_samples: 48, grid: 48}
 //     cells: {nx: 200, ny: 200, tau: 0.1, gcm_samples: 0, gcm_amplitude: 0}
 #pragma once
 

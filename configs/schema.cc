@@ -287,7 +287,16 @@ std::vector<SectionDoc> build() {
                 {"slices", "", "", "roll (e_phi × p), pitch (e_theta × q), roll_pitch (e_phi × e_theta)",
                  "list of {name, x, y, x_range, y_range}; x, y in e_phi, e_theta, e_psi, p, q, r; names unique, [A-Za-z0-9_-]",
                  "the 2-D slices (other coordinates at the file's initial state)"},
-                {"cells", "", "", "see roa.cells", "see roa.cells", "the cell mapping of each slice"}},
+                {"cells", "", "", "see roa.cells", "see roa.cells", "the cell mapping of each slice"},
+                {"certified", "", "", "see roa.certified", "see roa.certified",
+                 "the certified estimate with Theorem 1's V (docs/proofs/roa_certified.md)"}},
+               {}});
+  s.push_back({"roa.certified", "the certified inner estimate {V <= c} with Theorem 1's V (analysis/roa_quadrotor_certified.h)", "optional",
+               {{"theta_max", "rad", "θ̄", "1", "in (0, π/2)", "attitude domain |θ| <= θ̄ on which ‖A(x1)‖ <= a; larger: a larger c_θ, a smaller h1"},
+                {"directions", "1", "", "64", "whole number ≥ 1", "Sobol directions of the torque search (each used with its e1 entries zeroed too: 8 rays)"},
+                {"times", "1", "", "16", "whole number ≥ 1", "time points of the torque search on [t0, t0 + horizon]"},
+                {"confirm_samples", "1", "", "48", "whole number ≥ 0", "confirmation runs uniform in {V <= c}; one that fails is a soundness failure (exit 1)"},
+                {"grid", "1", "", "48", "whole number in [2, 1000]", "cells per axis of the {V <= c} mask drawn on each slice"}},
                {}});
   s.push_back({"roa.box", "the 6-D box of initial tracking errors e_phi, e_theta, e_psi (rad) and body rates p, q, r (rad/s)", "optional",
                {{"lo", "rad, rad/s", "", "[-1.5, -1.5, -1.5, -20, -20, -20]", "6 numbers, each < hi", "lower corner"},

@@ -54,18 +54,26 @@ TEST(RoaSection, KeysAreRead) {
   EXPECT_EQ(rc.slices[0].y_range[1], 2.0);
   EXPECT_EQ(rc.cells.ny, 9);
   EXPECT_FALSE(rc.zero_disturbance);  // default: the file's d(t)
-  EXPECT_TRUE(read_roa(parse_config(s2_text() + "roa:\n  disturbance: zero\n", "s2.yaml")).zero_disturbance);
+  const RoaConfig z = read_roa(parse_config(
+      s2_text() + "roa:\n  disturbance: zero\n  certified: {theta_max: 1.2, directions: 5, times: 3, confirm_samples: 7, grid: 9}\n",
+      "s2.yaml"));
+  EXPECT_TRUE(z.zero_disturbance);
+  EXPECT_EQ(z.certified.theta_max, 1.2);
+  EXPECT_EQ(z.certified.directions, 5);
+  EXPECT_EQ(z.certified.times, 3);
+  EXPECT_EQ(z.certified.confirm_samples, 7);
+  EXPECT_EQ(z.certified_grid, 9);
 }
 
 TEST(RoaSection, TheLoaderRefusesABadSectionWithEveryProblem) {
   try {
-    (void)parse_config(s2_text() + "roa:\n  samples: -5\n  smaples: 3\n  disturbance: windy\n  box: {lo: [0, 0, 0, 0, 0, 0], hi: [1, 1, 0, 1, 1, 1]}\n",
+    (void)parse_config(s2_text() + "roa:\n  samples: -5\n  smaples: 3\n  disturbance: windy\n  certified: {theta_max: 2}\n  box: {lo: [0, 0, 0, 0, 0, 0], hi: [1, 1, 0, 1, 1, 1]}\n",
                        "s2.yaml");
     FAIL() << "a bad roa: section was accepted at load";
   } catch (const InputError& e) {
     std::vector<std::string> fields;
     for (const Problem& p : e.problems()) fields.push_back(p.field);
-    EXPECT_THAT(fields, ::testing::IsSupersetOf({"roa.samples", "roa.smaples", "roa.disturbance", "roa.box.hi[2]"})) << e.what();
+    EXPECT_THAT(fields, ::testing::IsSupersetOf({"roa.samples", "roa.smaples", "roa.disturbance", "roa.certified.theta_max", "roa.box.hi[2]"})) << e.what();
   }
 }
 
