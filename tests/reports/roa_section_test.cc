@@ -62,5 +62,30 @@ TEST(RoaSection, SlicePlotDrawsTheHullAndTheAlphaBoundaryOfRoaJson) {
   EXPECT_NE(h.find("dashed: convex hull of the converged samples"), std::string::npos);
 }
 
+TEST(RoaSection, CertifiedMaskBoundaryIsDrawnCellEdgeByCellEdge) {
+  // a hand-made 4 x 4 mask with the 2 x 2 block (1..2, 1..2) inside: its boundary is 8 cell edges
+  // (2 per side); on the slice [-1, 1]² of the 360 x 300 plot (pad 40) the block spans
+  // x in [-0.5, 0.5] -> [110, 250] px
+  const config::Config cfg = small_s2();
+  RoaInputs in = inputs_of(roa_outputs(cfg, config::read_roa(cfg)));
+  auto& sl = in.json["slices"][0];
+  sl["x_range"] = {-1.0, 1.0};
+  sl["y_range"] = {-1.0, 1.0};
+  sl["certified_mask"] = {{"n", 4}, {"cells", "0000011001100000"}};
+  const std::string h = roa_section(in).html;
+  const auto p0 = h.find("<path class=\"certified-level\"");
+  ASSERT_NE(p0, std::string::npos);
+  const auto d0 = h.find("d=\"", p0) + 3;
+  const std::string d = h.substr(d0, h.find('"', d0) - d0);
+  EXPECT_EQ(count(d, "M"), 8u) << d;
+  EXPECT_NE(d.find("M110.00 "), std::string::npos) << d;
+  EXPECT_NE(d.find("L250.00 "), std::string::npos) << d;
+  EXPECT_EQ(d.find("M40.00 "), std::string::npos) << "no edge on the outside cells: " << d;
+  EXPECT_NE(h.find("blue: the certified level set"), std::string::npos);
+  // an all-zero mask draws nothing
+  sl["certified_mask"] = {{"n", 4}, {"cells", std::string(16, '0')}};
+  EXPECT_EQ(roa_section(in).html.find("<path class=\"certified-level\""), std::string::npos);
+}
+
 }  // namespace
 }  // namespace quadcert::reports
