@@ -40,6 +40,19 @@ QuadrotorRoaStudy study_quadrotor_roa(const controllers::ClosedLoopParams& loop,
   const bool has_level = st.certified.status != CertifiedStatus::kNotApplicable && st.certified.level > 0;
   const bool undecided_fails =
       st.certified.t_settle + p.box_params.trajectory.dwell <= p.box_params.trajectory.horizon;
+  if (has_level) {  // the 6-D box's own samples inside {V <= c} must have converged too
+    for (std::size_t i = 0; i < st.box.outcome.size(); ++i) {
+      if (theorem_v_of_sample(sys.loop(), p.system.t0, &st.box.points[6 * i]) > st.certified.level) continue;
+      ++st.certified_box_inside;
+      const Outcome o = st.box.outcome[i];
+      st.certified_box_failed += o != Outcome::kConverged && (o != Outcome::kUndecided || undecided_fails);
+    }
+    if (st.certified_box_failed > 0 && st.certified.status == CertifiedStatus::kCertified) {
+      st.certified.status = CertifiedStatus::kSoundnessFailure;
+      st.certified.reason = "SOUNDNESS FAILURE: " + std::to_string(st.certified_box_failed) +
+                            " sample(s) of the 6-D box inside {V <= c} did not converge";
+    }
+  }
   for (const SliceSpec& spec : p.slices) {
     SliceStudy s;
     s.spec = spec;

@@ -74,6 +74,8 @@ struct QuadrotorRoaStudy {
   std::vector<double> base;   ///< the file's initial state as a sample (the slices' base)
   std::vector<SliceStudy> slices;
   QuadCertifiedResult certified;  ///< Theorem 1's V (its status says whether it applies)
+  /// The 6-D box's samples with V <= c, and those that failed (as SliceStudy::certified_inside_failed).
+  long certified_box_inside = 0, certified_box_failed = 0;
   double certified_v_base = 0.0;  ///< V at the file's initial state (the slices' base): > c means no slice meets the set
 };
 

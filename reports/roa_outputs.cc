@@ -219,6 +219,9 @@ RoaOutputs roa_outputs(const config::Config& cfg, const config::RoaConfig& rc, c
   j["certified"] = certified_json(st.certified, rc);
   if (j["certified"].contains("level")) {
     j["certified"]["V_of_file_initial_state"] = st.certified_v_base;
+    j["certified"]["box_samples_inside"] = {{"inside", st.certified_box_inside},
+                                            {"failed", st.certified_box_failed},
+                                            {"holds", st.certified_box_failed == 0}};
     if (st.certified_v_base > st.certified.level)
       j["certified"]["slices_note"] = fmt::format("V at the file's initial state (the slices' base) is {:.4g} > c = {:.4g}: a slice "
                                                   "through it can meet {{V <= c}} only where its two coordinates cancel the others' error",

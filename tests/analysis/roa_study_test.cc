@@ -77,6 +77,8 @@ TEST(RoaStudy, ZeroDisturbanceCertifiedSetLiesInsideTheSampledConvergedSet) {
   loop.initial.x2 = Vec3d::Zero();
   QuadrotorRoaStudyParams p = small();
   p.box_params.samples = 8;
+  p.lo = {-0.05, -0.05, -0.05, -0.1, -0.1, -0.1};  // a small box: its samples fall inside {V <= c}
+  p.hi = {0.05, 0.05, 0.05, 0.1, 0.1, 0.1};
   p.slice_samples = 64;
   p.slices = {{"roll", "e_phi", "p", {-0.3, 0.3}, {-1.0, 1.0}}};
   p.certified.directions = 16;
@@ -93,6 +95,8 @@ TEST(RoaStudy, ZeroDisturbanceCertifiedSetLiesInsideTheSampledConvergedSet) {
   EXPECT_GT(s.certified_inside, 0) << "the slice must reach into the certified set for the check to say anything";
   EXPECT_EQ(s.certified_inside_converged, s.certified_inside);
   EXPECT_EQ(s.certified_inside_failed, 0);
+  EXPECT_EQ(st.certified_box_failed, 0);
+  EXPECT_GT(st.certified_box_inside, 0) << "c = " << st.certified.level;
   ASSERT_EQ(s.certified_mask.size(), 100u);
   long inside = 0;
   for (int iy = 0; iy < 10; ++iy)
