@@ -59,11 +59,31 @@ TEST(RoaCli, WritesEveryFileAndIsDeterministicInJobs) {
   EXPECT_EQ(std::count(csv.begin(), csv.end(), '\n'), 65);
 }
 
+TEST(RoaCli, ZeroDisturbanceIsCertifiedWithTheoremOnesV) {
+  // roa.disturbance: zero -> the certified estimate applies (z = 0): exit 0, roa.json's certified
+  // block with status, level and the confirmation, and the command says so on stderr
+  const fs::path dir = scratch_dir("roa_cli_zero");
+  std::string small = kSmall;
+  small.insert(small.find("  slices:"), "  disturbance: zero\n  certified: {confirm_samples: 12}\n");
+  write_file(dir / "s2.yaml", with_roa(small));
+  const auto r = run_quadcert({"roa", (dir / "s2.yaml").string(), "--out", (dir / "out").string()}, dir);
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_THAT(r.err, HasSubstr("certified (theorem-1 V): certified"));
+  const auto j = nlohmann::json::parse(read_file(dir / "out/roa.json"));
+  EXPECT_EQ(j["certified"]["status"], "certified");
+  EXPECT_GT(j["certified"]["level"].get<double>(), 0.0);
+  EXPECT_EQ(j["certified"]["confirm"]["runs"], 12);
+  EXPECT_EQ(j["certified"]["confirm"]["failures"], 0);
+  EXPECT_EQ(j["certified"]["evidence"], "sampled");
+  EXPECT_TRUE(j["slices"][0]["inclusion"]["certified_in_sampled"]["holds"].get<bool>());
+}
+
 TEST(RoaCli, BadRoaSectionListsEveryProblem) {
   const fs::path dir = scratch_dir("roa_cli_bad");
   write_file(dir / "bad.yaml", with_roa("roa:\n"
                                         "  samples: 0\n"
                                         "  alpha: -1\n"
+                                        "  disturbance: gusty\n"
                                         "  box: {lo: [0, 0, 0, 0, 0, 0], hi: [0, 1, 1, 1, 1, -1]}\n"
                                         "  slices:\n"
                                         "    - {name: s, x: e_phi, y: omega, x_range: [1, 0], y_range: [0, 1]}\n"));
@@ -71,6 +91,7 @@ TEST(RoaCli, BadRoaSectionListsEveryProblem) {
   EXPECT_EQ(r.exit_code, 2) << r.err;
   EXPECT_THAT(r.err, HasSubstr("roa.samples"));
   EXPECT_THAT(r.err, HasSubstr("roa.alpha"));
+  EXPECT_THAT(r.err, HasSubstr("roa.disturbance"));
   EXPECT_THAT(r.err, HasSubstr("roa.box.hi[0]"));       // lo == hi: empty
   EXPECT_THAT(r.err, HasSubstr("the box is empty"));
   EXPECT_THAT(r.err, HasSubstr("roa.box.hi[5]"));       // lo > hi
