@@ -4,7 +4,9 @@
 // status, and per slice a table (sampled counts and areas, CGAL hull and alpha-shape areas with the
 // non-converged samples inside them, the cell map's basin, the sampled-vs-cell-map disagreement)
 // and a plot: the cell map (roa_cells_<slice>.csv: basin, target) as an image with the slice's
-// samples (roa_slice_<slice>.csv, when written) coloured by class on top.
+// samples (roa_slice_<slice>.csv, when written) coloured by class on top, the convex hull
+// (dashed) and alpha-shape boundary of the converged samples, and the certified level set
+// {V <= c} (the outline of roa.json's certified_mask) when there is one.
 #pragma once
 
 #include "reports/report_section.h"
