@@ -46,6 +46,8 @@ RoaConfig read_roa(const Config& cfg) {
       m.get("rtol", out.box_params.trajectory.rtol);
       m.get("atol", out.box_params.trajectory.atol);
       m.get("max_step", out.box_params.trajectory.max_step);
+      std::string disturbance = "file";
+      if (m.get_choice("disturbance", disturbance, {"file", "zero"})) out.zero_disturbance = disturbance == "zero";
       double alpha = 0;
       m.allow("alpha");  // a key the section reads (for "did you mean" when it is misspelt)
       m.allow("slices");
@@ -81,6 +83,15 @@ RoaConfig read_roa(const Config& cfg) {
         }
       }
       {
+        YamlMap c = m.map("certified");
+        c.get("theta_max", out.certified.theta_max);
+        c.get("directions", out.certified.directions);
+        c.get("times", out.certified.times);
+        c.get("confirm_samples", out.certified.confirm_samples);
+        c.get("grid", out.certified_grid);
+        c.finish();
+      }
+      {
         YamlMap c = m.map("cells");
         c.get("nx", out.cells.nx);
         c.get("ny", out.cells.ny);
@@ -103,6 +114,11 @@ RoaConfig read_roa(const Config& cfg) {
   if (out.slice_samples <= 0) ps.push_back({"roa.slice_samples", std::to_string(out.slice_samples), "must be > 0"});
   v = out.system.validate("roa");
   ps.insert(ps.end(), v.begin(), v.end());
+  v = out.certified.validate("roa.certified");
+  ps.insert(ps.end(), v.begin(), v.end());
+  if (out.certified_grid < 2 || out.certified_grid > 1000)
+    ps.push_back({"roa.certified.grid", std::to_string(out.certified_grid), "must be in [2, 1000]"});
+  out.certified.seed = out.box_params.seed;
   v = out.cells.validate("roa.cells");
   ps.insert(ps.end(), v.begin(), v.end());
   if (out.alpha && !(*out.alpha > 0 && std::isfinite(*out.alpha)))
