@@ -22,6 +22,40 @@ std::vector<std::string_view> split(std::string_view line) {
   return out;
 }
 
+/// Fields of an RFC 4180 record: a field opening with a quote runs to the closing one (two quotes
+/// inside are one). False when a quoted field is not closed or is followed by other than a comma.
+bool split_quoted(std::string_view line, std::vector<std::string>& out) {
+  out.clear();
+  std::size_t i = 0;
+  for (;;) {
+    std::string f;
+    if (i < line.size() && line[i] == '"') {
+      ++i;
+      for (;;) {
+        if (i >= line.size()) return false;
+        if (line[i] == '"') {
+          if (i + 1 < line.size() && line[i + 1] == '"') {
+            f += '"';
+            i += 2;
+            continue;
+          }
+          ++i;
+          break;
+        }
+        f += line[i++];
+      }
+      if (i < line.size() && line[i] != ',') return false;
+    } else {
+      const std::size_t comma = line.find(',', i);
+      f = std::string(line.substr(i, comma == std::string_view::npos ? std::string_view::npos : comma - i));
+      i = comma == std::string_view::npos ? line.size() : comma;
+    }
+    out.push_back(std::move(f));
+    if (i >= line.size()) return true;
+    ++i;  // the comma
+  }
+}
+
 std::string_view trim(std::string_view s) {
   while (!s.empty() && (s.back() == '\r' || s.back() == ' ')) s.remove_suffix(1);
   while (!s.empty() && s.front() == ' ') s.remove_prefix(1);
@@ -41,9 +75,30 @@ CsvTable CsvTable::parse(const std::string& text, const std::string& source, con
     std::string_view line = rest.substr(0, nl);
     rest = nl == std::string_view::npos ? std::string_view{} : rest.substr(nl + 1);
     ++line_no;
+    const int first_line = line_no;
+    std::string record;  // a quoted record may span lines: join them while a quote is open
+    if (options.quoted && std::count(line.begin(), line.end(), '"') % 2 == 1) {
+      record = std::string(line);
+      while (std::count(record.begin(), record.end(), '"') % 2 == 1 && !rest.empty()) {
+        const std::size_t nl2 = rest.find('\n');
+        record += '\n';
+        record += rest.substr(0, nl2);
+        rest = nl2 == std::string_view::npos ? std::string_view{} : rest.substr(nl2 + 1);
+        ++line_no;
+      }
+      line = record;
+    }
     line = trim(line);
     if (line.empty()) continue;
-    const auto cells = split(line);
+    std::vector<std::string> quoted_cells;
+    if (options.quoted && !split_quoted(line, quoted_cells))
+      throw InputError(source, "line " + std::to_string(first_line),
+                       "has an unterminated or malformed quoted field (truncated or corrupt file?)");
+    std::vector<std::string_view> cells;
+    if (options.quoted)
+      cells.assign(quoted_cells.begin(), quoted_cells.end());
+    else
+      cells = split(line);
     if (header) {
       for (auto c : cells) {
         c = trim(c);
@@ -69,9 +124,11 @@ CsvTable CsvTable::parse(const std::string& text, const std::string& source, con
       }
       double v = 0;
       const auto [ptr, ec] = std::from_chars(c.data(), c.data() + c.size(), v);
-      const bool nan_text = c == "nan" || c == "-nan" || c == "NaN";
+      const bool nan_text = c == "nan" || c == "-nan" || c == "NaN" || (options.empty_is_nan && c.empty());
       if (nan_text) {
         v = std::nan("");
+      } else if (options.booleans && (c == "true" || c == "false")) {
+        v = c == "true" ? 1.0 : 0.0;
       } else if (options.allow_infinite && (c == "inf" || c == "-inf")) {
         v = c == "inf" ? HUGE_VAL : -HUGE_VAL;
       } else if (ec != std::errc() || ptr != c.data() + c.size() || c.empty() || !std::isfinite(v)) {

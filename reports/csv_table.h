@@ -12,6 +12,10 @@ namespace quadcert::reports {
 struct CsvParseOptions {
   bool allow_infinite = false;             ///< "inf"/"-inf" read as ±∞ (a margin scan's metric of a diverged run)
   std::vector<std::string> text_columns;   ///< columns kept as text (e.g. a scan's "phase"), see text_column()
+  bool empty_is_nan = false;               ///< an empty numeric field is a gap (NaN), as sweep.csv writes one
+  bool booleans = false;                   ///< "true"/"false" read as 1/0 (a sweep's spec_pass, certified)
+  bool quoted = false;                     ///< RFC 4180 quoting: a field in double quotes may hold commas,
+                                           ///< newlines and doubled quotes (sweep.csv's message)
 };
 
 class CsvTable {

@@ -11,6 +11,7 @@
 #include "reports/margins_section.h"
 #include "reports/roa_section.h"
 #include "reports/run_section.h"
+#include "reports/sweep_section.h"
 #include "reports/web_assets.h"
 
 namespace quadcert::reports {
@@ -829,6 +830,7 @@ std::string render_report_html(const RunInputs& in) {
   }
   if (in.margins) add_section(margins_section(*in.margins));
   if (in.roa) add_section(roa_section(*in.roa));
+  if (in.sweep) add_section(sweep_section(*in.sweep));
   if (reproduce) {
     body += config_section(s);
     nav.emplace_back("configuration", "Configuration");

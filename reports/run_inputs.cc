@@ -6,6 +6,7 @@
 
 #include "model/errors.h"
 #include "reports/run_manifest.h"
+#include "reports/sweep_inputs.h"
 
 namespace quadcert::reports {
 namespace {
@@ -210,6 +211,8 @@ RunInputs parse_run_inputs(const FileTexts& files, const std::string& dir) {
     }
     in.roa = std::move(ri);
   }
+  if (const auto j = files.find("sweep.json"); j != files.end())
+    in.sweep = parse_sweep_inputs(j->second, text_of("sweep.csv", "sweep.json"), dir);
   return in;
 }
 
@@ -254,8 +257,10 @@ RunInputs load_run_dir(const std::filesystem::path& dir) {
     const std::string name = e.path().filename().string();
     if (!e.is_regular_file() || name.find(".tmp") != std::string::npos) continue;
     const bool cert = name.rfind("certificate", 0) == 0 && e.path().extension() == ".json";
-    if (cert || name == "worst_case.json" || name == "margins.json" || name == "roa.json") read_if_there(files, name);
+    if (cert || name == "worst_case.json" || name == "margins.json" || name == "roa.json" || name == "sweep.json")
+      read_if_there(files, name);
   }
+  if (files.count("sweep.json")) read_if_there(files, "sweep.csv");
   if (files.count("worst_case.json"))
     for (const char* extra : {"worst_disturbance.csv", "trajectory.csv"}) read_if_there(files, extra);
   if (files.count("margins.json")) {

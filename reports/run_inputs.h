@@ -7,6 +7,7 @@
 //   worst_case.json, worst_disturbance.csv, trajectory.csv   worst-case
 //   margins.json, scans/*.csv, edges/*.csv, torque_distance.csv   margins (or reproduce's S2 margins)
 //   roa.json, roa_cells_<slice>.csv        roa
+//   sweep.json, sweep.csv                  sweep
 // Without run.json the directory is read as one of `quadcert reproduce` from before run.json:
 // summary.json is required. The report reads only these files, never re-runs anything.
 #pragma once
@@ -42,6 +43,12 @@ struct RoaInputs {
   std::map<std::string, CsvTable> samples;     ///< roa_slice_<slice>.csv (x, y, outcome, t_converge), when written
 };
 
+/// sweep.json and sweep.csv (written by `quadcert sweep`, issue 16).
+struct SweepInputs {
+  nlohmann::json json;                         ///< sweep.json (design, columns, counts, probabilities, worst points)
+  CsvTable points;                             ///< sweep.csv: index, the swept values, status, message (text), the quantities
+};
+
 struct RunInputs {
   std::optional<nlohmann::json> manifest;      ///< run.json (absent: a reproduce directory from before it)
   std::string command;                         ///< the command that wrote the directory ("reproduce" without run.json)
@@ -53,6 +60,7 @@ struct RunInputs {
   std::optional<CsvTable> worst_trajectory;    ///< trajectory.csv next to worst_case.json
   std::optional<MarginsInputs> margins;        ///< margins.json (+ scans, edges, torque distance)
   std::optional<RoaInputs> roa;                ///< roa.json (+ cell maps)
+  std::optional<SweepInputs> sweep;            ///< sweep.json + sweep.csv
 
   /// summary.json of `quadcert reproduce` (runs[] with roles) is present.
   bool has_reproduce_summary() const { return summary.is_object() && summary.contains("runs"); }
