@@ -1,7 +1,7 @@
 // `quadcert report RUN_DIR`: (re)builds RUN_DIR/index.html from the run's saved JSON and CSV,
 // for the output directory of any command (reports/run_inputs.h: run.json says which command
-// wrote it and lists its files; summary.json, certificate*.json, worst_case.json, margins.json
-// and roa.json each add their sections), without re-running anything. A missing or corrupt file
+// wrote it and lists its files; summary.json, certificate*.json, worst_case.json, margins.json,
+// roa.json and sweep.json each add their sections), without re-running anything. A missing or corrupt file
 // is an InputError (exit 2) naming it and leaves index.html untouched.
 #include <fmt/format.h>
 
@@ -20,7 +20,7 @@ void add_report(CLI::App& app, CommandResult& result) {
   auto dir = std::make_shared<std::string>();
   CLI::App* sub = app.add_subcommand(
       "report", "Write RUN_DIR/index.html from the run's saved JSON/CSV: the --out directory of any command "
-                "(simulate, certify, worst-case, margins, roa, reproduce)");
+                "(simulate, certify, worst-case, margins, roa, sweep, reproduce)");
   sub->add_option("RUN_DIR", *dir, "a directory written by a quadcert command (its run.json lists the files)")->required();
   sub->callback([dir, &result] {
     const reports::RunInputs in = reports::load_run_dir(*dir);
@@ -38,6 +38,7 @@ void add_report(CLI::App& app, CommandResult& result) {
     part(in.worst_case.has_value(), "the worst case");
     part(in.margins.has_value(), "the margins");
     part(in.roa.has_value(), "the region of attraction");
+    part(in.sweep.has_value(), "the sweep");
     std::cerr << fmt::format("report: wrote {}/index.html for `{}`: {}\n", *dir, in.command, parts);
     result.code = kExitOk;
   });

@@ -25,7 +25,7 @@ const char* status_colour(const std::string& s) {
 }
 const char* status_mark(const std::string& s) {
   if (s == "failed") return "×";
-  if (s == "timeout") return "⏱";
+  if (s == "timeout") return "T";
   return "!";
 }
 
@@ -157,6 +157,9 @@ std::string worst_html(const json& j) {
   return h + "</tbody></table>\n";
 }
 
+/// Heat maps and histograms side by side (wrapping), not one per line.
+constexpr const char* kTile = "display:inline-block;vertical-align:top;margin:0 28px 16px 0;max-width:100%;overflow-x:auto";
+
 constexpr std::size_t kMaxListed = 100;  // rows of the "without a result" table before "and N more"
 
 std::string no_result_html(const CsvTable& t, const std::vector<std::string>& paths) {
@@ -226,7 +229,7 @@ std::string heat_maps_html(const SweepInputs& in, const std::vector<std::string>
     double lo = HUGE_VAL, hi = -HUGE_VAL;
     for (std::size_t i = 0; i < t.rows(); ++i)
       if (status[i] == "ok" && std::isfinite(v[i])) lo = std::min(lo, v[i]), hi = std::max(hi, v[i]);
-    h += fmt::format("<figure class=\"heatmap\" data-quantity=\"{}\"><table class=\"heatmap\"><caption>{}</caption><tbody>\n", html_escape(q),
+    h += fmt::format("<figure class=\"heatmap\" data-quantity=\"{}\" style=\"{}\"><table class=\"heatmap\"><caption>{}</caption><tbody>\n", html_escape(q), kTile,
                      html_escape(quantity_label(in.json["columns"][qi])));
     for (std::size_t r = ys.size(); r-- > 0;) {
       h += fmt::format("<tr><th class=\"num\">{}</th>", cell_number(ys[r], 4));
@@ -255,7 +258,7 @@ std::string heat_maps_html(const SweepInputs& in, const std::vector<std::string>
                      html_escape(paths[0]), html_escape(paths[1]), cell_number(lo), cell_number(hi));
   }
   h += "</div>\n<p class=\"legend\">Cells without a result: <span class=\"status failed\" style=\"background:#b3261e;color:#fff\">× failed</span> "
-       "<span class=\"status timeout\" style=\"background:#7b3fb5;color:#fff\">⏱ timeout</span> "
+       "<span class=\"status timeout\" style=\"background:#7b3fb5;color:#fff\">T timeout</span> "
        "<span class=\"status invalid\" style=\"background:#555555;color:#fff\">! invalid</span>; — a point with no value of that quantity. "
        "Hover a cell for its parameters and message.</p>\n";
   return h;
@@ -329,8 +332,8 @@ std::string histograms_html(const SweepInputs& in, const std::vector<std::string
     const std::size_t top = *std::max_element(count.begin(), count.end());
     constexpr double W = 360, H = 200, pad = 30;
     const double bw = (W - 2 * pad) / static_cast<double>(bins);
-    h += fmt::format("<figure class=\"histogram\" data-quantity=\"{}\" data-drawn=\"{}\" data-no-result=\"{}\"><svg viewBox=\"0 0 {} {}\" width=\"{}\" "
-                     "height=\"{}\" role=\"img\">\n", html_escape(quantities[qi]), v.size(), no_result, W, H, W, H);
+    h += fmt::format("<figure class=\"histogram\" data-quantity=\"{}\" data-drawn=\"{}\" data-no-result=\"{}\" style=\"{}\"><svg viewBox=\"0 0 {} {}\" width=\"{}\" "
+                     "height=\"{}\" role=\"img\">\n", html_escape(quantities[qi]), v.size(), no_result, kTile, W, H, W, H);
     for (std::size_t b = 0; b < bins; ++b) {
       const double bh = (H - 2 * pad) * static_cast<double>(count[b]) / static_cast<double>(top);
       const double b0 = lo + (hi - lo) * static_cast<double>(b) / static_cast<double>(bins), b1 = lo + (hi - lo) * static_cast<double>(b + 1) / static_cast<double>(bins);

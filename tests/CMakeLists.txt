@@ -52,3 +52,13 @@ add_test(NAME reports.browser_margins
          COMMAND bash ${PROJECT_SOURCE_DIR}/scripts/browser_test.sh ${PROJECT_BINARY_DIR}/browser_margins/run
                  ${PROJECT_BINARY_DIR}/browser_margins/report.png)
 set_tests_properties(reports.browser_margins PROPERTIES FIXTURES_REQUIRED margins_run TIMEOUT 180)
+# The same for a sweep's report (issue 16), from a hand-written fixture: line plots with the
+# timed-out point marked, the tables (reports/web/test/sweep_run.sh).
+add_test(NAME reports.sweep_run
+         COMMAND bash ${PROJECT_SOURCE_DIR}/reports/web/test/sweep_run.sh $<TARGET_FILE:quadcert> ${PROJECT_SOURCE_DIR}
+                 ${PROJECT_BINARY_DIR}/browser_sweep)
+set_tests_properties(reports.sweep_run PROPERTIES FIXTURES_SETUP sweep_run TIMEOUT 60)
+add_test(NAME reports.browser_sweep
+         COMMAND bash ${PROJECT_SOURCE_DIR}/scripts/browser_test.sh ${PROJECT_BINARY_DIR}/browser_sweep/run
+                 ${PROJECT_BINARY_DIR}/browser_sweep/report.png)
+set_tests_properties(reports.browser_sweep PROPERTIES FIXTURES_REQUIRED sweep_run TIMEOUT 180)

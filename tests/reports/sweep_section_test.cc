@@ -10,7 +10,10 @@
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
+#include <filesystem>
+#include <fstream>
 #include <regex>
+#include <sstream>
 
 #include "model/errors.h"
 #include "reports/html_report.h"
@@ -200,6 +203,19 @@ TEST(SweepSection, TheReportPageOfASweepDirectory) {
   EXPECT_EQ(count(page, "<td class=\"cell failed\""), 3u);
   files.erase("sweep.csv");  // run.json lists it
   EXPECT_THROW(parse_run_inputs(files, "run"), InputError);
+}
+
+TEST(SweepSection, TheBrowserTestsFixtureIsTheOneParameterGrid) {
+  // tests/data/sweep_1d (opened in Chromium by reports.browser_sweep) holds sweep_grid_1d's texts
+  FileTexts f = testing::sweep_grid_1d();
+  f["run.json"] = testing::sweep_manifest();
+  for (const auto& [name, text] : f) {
+    std::ifstream in(std::filesystem::path(QUADCERT_SOURCE_DIR) / "tests/data/sweep_1d" / name, std::ios::binary);
+    ASSERT_TRUE(in) << name;
+    std::ostringstream ss;
+    ss << in.rdbuf();
+    EXPECT_EQ(ss.str(), text) << name << " differs from sweep_fixture.h: regenerate it";
+  }
 }
 
 }  // namespace
