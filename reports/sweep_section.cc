@@ -242,6 +242,8 @@ std::string heat_maps_html(const SweepInputs& in, const std::vector<std::string>
           h += fmt::format("<td class=\"cell {}\" style=\"background:{};color:#fff\" title=\"{}\">{}</td>", status[i], status_colour(status[i]),
                            html_escape(fmt::format("{}: point {} {}: {}", where, cell_number(t.column("index")[i], 12), status[i], msg[i])),
                            status_mark(status[i]));
+        } else if (std::isinf(v[i])) {  // e.g. a settling time never reached: not on the colour scale
+          h += std::string("<td class=\"cell ok infinite\" title=\"") + html_escape(where + ": infinite") + "\">" + (v[i] > 0 ? "∞" : "−∞") + "</td>";
         } else if (!std::isfinite(v[i])) {
           h += "<td class=\"cell ok novalue\" title=\"" + html_escape(where + ": no value") + "\">—</td>";
         } else {
@@ -260,7 +262,7 @@ std::string heat_maps_html(const SweepInputs& in, const std::vector<std::string>
   h += "</div>\n<p class=\"legend\">Cells without a result: <span class=\"status failed\" style=\"background:#b3261e;color:#fff\">× failed</span> "
        "<span class=\"status timeout\" style=\"background:#7b3fb5;color:#fff\">T timeout</span> "
        "<span class=\"status invalid\" style=\"background:#555555;color:#fff\">! invalid</span>; — a point with no value of that quantity. "
-       "Hover a cell for its parameters and message.</p>\n";
+       "∞ an infinite value (outside the colour scale). Hover a cell for its parameters and message.</p>\n";
   return h;
 }
 
@@ -316,7 +318,7 @@ std::string histograms_html(const SweepInputs& in, const std::vector<std::string
     for (std::size_t i = 0; i < t.rows(); ++i)
       if (status[i] == "ok" && std::isfinite(col[i])) v.push_back(col[i]);
     const std::size_t no_value = t.rows() - no_result - v.size();
-    const std::string caption = fmt::format("{}: {} of {} points drawn; {} without a result (failed, timeout, invalid), {} with no value",
+    const std::string caption = fmt::format("{}: {} of {} points drawn; {} without a result (failed, timeout, invalid), {} with no finite value",
                                             html_escape(quantity_label(in.json["columns"][qi])), v.size(), t.rows(), no_result, no_value);
     if (v.empty()) {
       h += fmt::format("<figure class=\"histogram empty\" data-quantity=\"{}\"><figcaption>{}: nothing to draw</figcaption></figure>\n",

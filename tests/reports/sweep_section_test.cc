@@ -104,6 +104,16 @@ TEST(SweepSection, TwoParameterGridHasOneHeatMapCellPerPointAndMarksTheFailedOne
   EXPECT_EQ(h.find("<figure class=\"histogram"), std::string::npos);  // a grid: no histograms
 }
 
+TEST(SweepSection, AnInfiniteValueIsMarkedAndLeftOffTheColourScale) {
+  auto f = testing::sweep_grid_2d();
+  const std::string csv = std::regex_replace(f.at("sweep.csv"), std::regex(",ok,,2.8,"), ",ok,,inf,");  // point 5
+  ASSERT_NE(csv, f.at("sweep.csv"));
+  const Section s = sweep_section(parse_sweep_inputs(f.at("sweep.json"), csv, "run"));
+  const std::string st = between(s.html, "<figure class=\"heatmap\" data-quantity=\"settling_time_p\"", "</figure>");
+  EXPECT_EQ(count(st, "<td class=\"cell ok infinite\""), 1u);
+  EXPECT_THAT(st, HasSubstr("colour from 1.2 (light) to 2.2 (dark)"));  // the largest finite value
+}
+
 TEST(SweepSection, OneParameterGridPlotsEachQuantityAndMarksTheTimeout) {
   const Section s = sweep_section(parse(testing::sweep_grid_1d()));
   ASSERT_EQ(s.figures.size(), 1u);
@@ -136,7 +146,7 @@ TEST(SweepSection, MonteCarloHasAHistogramPerQuantityAndTheProbabilities) {
     for (std::sregex_iterator it(fig.begin(), fig.end(), bin), end; it != end; ++it) sum += std::stoi((*it)[1]);
     EXPECT_EQ(sum, drawn) << q << ": every value drawn is in exactly one bin";
     EXPECT_THAT(fig, HasSubstr(std::to_string(drawn) + " of 20 points drawn; 2 without a result (failed, timeout, invalid), " +
-                               std::to_string(18 - drawn) + " with no value")) << q;
+                               std::to_string(18 - drawn) + " with no finite value")) << q;
   }
   // √18 → 5 bins for settling_time_p (0.5 + 0.05 i over 18 points)
   EXPECT_EQ(count(between(h, "data-quantity=\"settling_time_p\"", "</figure>"), "<rect class=\"bin\""), 5u);
