@@ -8,7 +8,8 @@
 // certificate and worst case, and the configuration (every parameter file byte for byte, with its
 // SHA-256). Otherwise: simulate's run (run_section.h), the certificate table(s) with each
 // condition typeset by KaTeX, its evidence and the certified gains, the worst case, the margins
-// (margins_section.h), the region of attraction (roa_section.h), and the provenance (run.json).
+// (margins_section.h), the region of attraction (roa_section.h), the sweep (sweep_section.h),
+// and the provenance (run.json).
 #pragma once
 
 #include <nlohmann/json.hpp>

@@ -160,6 +160,8 @@ std::string worst_html(const json& j) {
 /// Heat maps and histograms side by side (wrapping), not one per line.
 constexpr const char* kTile = "display:inline-block;vertical-align:top;margin:0 28px 16px 0;max-width:100%;overflow-x:auto";
 
+constexpr std::size_t kMaxNumberedColumns = 16;  // heat-map columns up to which each cell shows its number
+
 constexpr std::size_t kMaxListed = 100;  // rows of the "without a result" table before "and N more"
 
 std::string no_result_html(const CsvTable& t, const std::vector<std::string>& paths) {
@@ -182,11 +184,10 @@ std::string no_result_html(const CsvTable& t, const std::vector<std::string>& pa
   return h;
 }
 
-/// Position of `v` in a grid's values: exact, else the nearest within 1e-9 relative (a value
-/// written by another formatter); npos when none.
-std::size_t grid_position(const std::vector<double>& values, double v) {
-  for (std::size_t i = 0; i < values.size(); ++i)
-    if (values[i] == v) return i;
+/// Position of `v` in a grid's values (`exact`: value → position): exact, else the nearest within
+/// 1e-9 relative (a value written by another formatter); npos when none.
+std::size_t grid_position(const std::vector<double>& values, const std::map<double, std::size_t>& exact, double v) {
+  if (const auto e = exact.find(v); e != exact.end()) return e->second;
   for (std::size_t i = 0; i < values.size(); ++i)
     if (std::abs(values[i] - v) <= 1e-9 * std::max(1.0, std::abs(values[i]))) return i;
   return std::string::npos;
@@ -211,9 +212,14 @@ std::string heat_maps_html(const SweepInputs& in, const std::vector<std::string>
   const json& params = in.json["design"]["params"];
   const auto xs = values_of(params[0], "sweep.json.design.params[0]"), ys = values_of(params[1], "sweep.json.design.params[1]");
   const CsvTable& t = in.points;
+  std::map<double, std::size_t> xpos, ypos;
+  for (std::size_t i = xs.size(); i-- > 0;) xpos[xs[i]] = i;  // the first of equal values wins
+  for (std::size_t i = ys.size(); i-- > 0;) ypos[ys[i]] = i;
+  // a wide grid's cells carry no number (the page stays small; the value is in the cell's title)
+  const bool numbers = xs.size() <= kMaxNumberedColumns;
   std::vector<long> cell(xs.size() * ys.size(), -1);  // row of sweep.csv at each grid point
   for (std::size_t i = 0; i < t.rows(); ++i) {
-    const std::size_t ix = grid_position(xs, t.column(paths[0])[i]), iy = grid_position(ys, t.column(paths[1])[i]);
+    const std::size_t ix = grid_position(xs, xpos, t.column(paths[0])[i]), iy = grid_position(ys, ypos, t.column(paths[1])[i]);
     if (ix == std::string::npos || iy == std::string::npos)
       throw InputError("sweep.csv", "row " + std::to_string(i + 1) + ": " + point_params(t, paths, i), "is not a point of the grid sweep.json describes");
     long& c = cell[iy * xs.size() + ix];
@@ -249,7 +255,7 @@ std::string heat_maps_html(const SweepInputs& in, const std::vector<std::string>
         } else {
           const double u = hi > lo ? (v[i] - lo) / (hi - lo) : 0.5;
           h += fmt::format("<td class=\"cell ok\" style=\"background:{};color:{}\" title=\"{}\">{}</td>", value_colour(u), u > 0.55 ? "#fff" : "#000",
-                           html_escape(where + ": " + cell_number(v[i], 6)), cell_number(v[i], 3));
+                           html_escape(where + ": " + cell_number(v[i], 6)), numbers ? cell_number(v[i], 3) : "");
         }
       }
       h += "</tr>\n";

@@ -114,6 +114,25 @@ TEST(SweepSection, AnInfiniteValueIsMarkedAndLeftOffTheColourScale) {
   EXPECT_THAT(st, HasSubstr("colour from 1.2 (light) to 2.2 (dark)"));  // the largest finite value
 }
 
+TEST(SweepSection, AWideGridKeepsTheValuesInTheTitlesOnly) {
+  // 20 × 2 grid (more than 16 columns): every cell is drawn, its number only in its title
+  json j = json::parse(testing::sweep_grid_2d().at("sweep.json"));
+  json xs = json::array();
+  std::string csv = "index,controller.C1[0],plant.J[2],status,message,settling_time_p,ise_p,spec_pass\n";
+  for (int i = 0; i < 40; ++i) {
+    if (i < 20) xs.push_back(1 + i);
+    csv += fmt::format("{},{},{},ok,,{},{},1\n", i, 1 + i % 20, i < 20 ? 0.01 : 0.02, 0.5 + i, 1e-3 * i);
+  }
+  j["design"]["params"][0]["values"] = xs;
+  j["design"]["points"] = 40;
+  j["counts"] = {{"ok", 40}, {"failed", 0}, {"timeout", 0}, {"invalid", 0}};
+  const Section s = sweep_section(parse_sweep_inputs(j.dump(), csv, "run"));
+  const std::string st = between(s.html, "<figure class=\"heatmap\" data-quantity=\"settling_time_p\"", "</figure>");
+  EXPECT_EQ(count(st, "<td class=\"cell ok\""), 40u);
+  EXPECT_EQ(count(st, "\"></td>"), 40u);
+  EXPECT_THAT(st, HasSubstr("title=\"controller.C1[0] = 20, plant.J[2] = 0.02: 39.5\"></td>"));
+}
+
 TEST(SweepSection, OneParameterGridPlotsEachQuantityAndMarksTheTimeout) {
   const Section s = sweep_section(parse(testing::sweep_grid_1d()));
   ASSERT_EQ(s.figures.size(), 1u);
