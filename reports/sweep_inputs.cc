@@ -1,6 +1,7 @@
 #include "reports/sweep_inputs.h"
 
 #include <algorithm>
+#include <cmath>
 #include <filesystem>
 #include <map>
 
@@ -74,7 +75,7 @@ SweepInputs parse_sweep_inputs(const std::string& json_text, const std::string& 
                      "sweep.json's design.points is " + j["design"]["points"].dump() + " (truncated or mixed-up files?)");
   const auto& index = t.column("index");
   for (std::size_t i = 0; i < t.rows(); ++i) {
-    if (!(index[i] >= 0) || index[i] != static_cast<double>(static_cast<long long>(index[i])))
+    if (!(index[i] >= 0 && index[i] < 9007199254740992.0) || index[i] != std::floor(index[i]))  // < 2^53: exact integers
       throw InputError(cpath, "row " + std::to_string(i + 1) + ", index", "must be a non-negative integer");
     if (i > 0 && !(index[i] > index[i - 1]))
       throw InputError(cpath, "row " + std::to_string(i + 1) + ", index", "the rows must be in increasing index order");

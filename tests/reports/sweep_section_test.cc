@@ -212,6 +212,8 @@ TEST(SweepInputs, FilesThatDisagreeAreRefusedNamingTheFile) {
   refused(j.dump(), std::regex_replace(f.at("sweep.csv"), std::regex(",failed,"), ",crashed,"), "an unknown status");
   refused(j.dump(), std::regex_replace(f.at("sweep.csv"), std::regex("\n5,"), "\n3,"), "indices out of order");
   refused(j.dump(), f.at("sweep.csv").substr(0, f.at("sweep.csv").size() - 3), "a truncated CSV");
+  refused(j.dump(), std::regex_replace(f.at("sweep.csv"), std::regex("\n5,"), "\n1e300,"), "an index that is not an integer of a point");
+  refused(j.dump(), std::regex_replace(f.at("sweep.csv"), std::regex("\n5,"), "\n4.5,"), "a fractional index");
   refused("{\"design\": {}}", f.at("sweep.csv"), "a sweep.json without a design");
   // a point that is not on the grid sweep.json describes
   c = j;
