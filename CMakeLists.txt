@@ -35,6 +35,12 @@ find_package(fmt REQUIRED)
 set(CGAL_DO_NOT_WARN_ABOUT_CMAKE_BUILD_TYPE TRUE)
 find_package(CGAL QUIET)                        # region-of-attraction hulls (analysis)
 find_package(SuiteSparse)                       # cmake/FindSuiteSparse.cmake (no config ships)
+# Sweeps on a cluster (analysis/sweep_mpi.cc). Part of the README's setup; without it `sweep`
+# runs on the local cores only and says so under mpirun.
+# The project's only language is C++: MPI's C API is used through its CXX component, without the
+# deprecated C++ bindings (MPI_CXX_SKIP_MPICXX).
+set(MPI_CXX_SKIP_MPICXX TRUE)
+find_package(MPI COMPONENTS CXX)
 
 if(QUADCERT_SANITIZE)
   add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)

@@ -8,6 +8,13 @@ endif()
 if(NOT TARGET SuiteSparse::cxsparse OR NOT TARGET SuiteSparse::umfpack)
   message(FATAL_ERROR "SuiteSparse not found (Debian: libsuitesparse-dev); analysis/cell_map.cc needs it")
 endif()
+# MPI (sweep_mpi.cc) is linked before Ipopt: Ipopt's sequential MUMPS exports dummy MPI symbols
+# (docs: ../shared/spec/DEPENDENCIES.md), and the real libmpi must be found first.
+set(_mpi_dep "")
+if(MPI_CXX_FOUND)
+  set(_mpi_dep MPI::MPI_CXX)
+endif()
 quadcert_library(NAME quadcert_analysis DEPS quadcert_controllers quadcert_proofs_numeric
-                 PRIVATE_DEPS PkgConfig::IPOPT $<BUILD_INTERFACE:CGAL::CGAL> gmp mpfr
+                 PRIVATE_DEPS ${_mpi_dep} PkgConfig::IPOPT $<BUILD_INTERFACE:CGAL::CGAL> gmp mpfr
                               SuiteSparse::cxsparse SuiteSparse::umfpack)
+target_compile_definitions(quadcert_analysis PRIVATE QUADCERT_HAVE_MPI=$<BOOL:${MPI_CXX_FOUND}>)

@@ -20,5 +20,6 @@ void add_margins(CLI::App& app, CommandResult& result);     // cmd_margins.cc
 void add_roa(CLI::App& app, CommandResult& result);         // cmd_roa.cc
 void add_check(CLI::App& app, CommandResult& result);       // cmd_check.cc
 void add_init(CLI::App& app, CommandResult& result);        // cmd_init.cc
+void add_sweep(CLI::App& app, CommandResult& result);       // cmd_sweep.cc
 
 }  // namespace quadcert::apps

@@ -41,6 +41,7 @@ struct Config : controllers::Scenario {
   YAML::Node margins;     ///< raw `margins:` section (validated at load; read by read_margins)
   YAML::Node motors;      ///< raw `motors:` section (validated at load; read by read_margins)
   YAML::Node roa;         ///< raw `roa:` section (validated at load; read by read_roa, configs/roa_section.h)
+  YAML::Node sweep;       ///< raw `sweep:` section (validated at load; read by read_sweep, configs/sweep_section.h)
 };
 
 /// Parses and validates the whole of `text` — every section, also those a command does not use

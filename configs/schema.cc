@@ -298,6 +298,20 @@ std::vector<SectionDoc> build() {
                 {"confirm_samples", "1", "", "48", "whole number ≥ 0", "confirmation runs uniform in {V <= c}; one that fails is a soundness failure (exit 1)"},
                 {"grid", "1", "", "48", "whole number in [2, 1000]", "cells per axis of the {V <= c} mask drawn on each slice"}},
                {}});
+  // sweep: configs/sweep_section.h (SweepSettings), read by `quadcert sweep` (reports/sweep.h)
+  s.push_back({"sweep", "settings of `quadcert sweep` (reports/sweep.h): a parameter sweep or Monte Carlo of the file; the flags override them",
+               "optional (numerical settings)",
+               {{"params", "", "", "none (give --param)", "list of PATH=SPEC: PATH a numeric parameter of the file, SPEC lo:hi:n, lo:hi:n:log, a,b,c, uniform(lo,hi), normal(mu,sigma) or rel(±x%)",
+                 "the swept parameters (flag --param, which replaces the list)"},
+                {"samples", "1", "", "0", "whole number ≥ 0; ≥ 1 when a SPEC is a distribution", "draws per grid point (flag --samples)"},
+                {"seed", "1", "", "1", "whole number ≥ 0", "seed of the draws (flag --seed)"},
+                {"sampler", "", "", "sobol", "sobol | random", "scrambled Sobol or pseudo-random draws (flag --sampler)"},
+                {"what", "", "", "[metrics]", "list of metrics, spec, certificate, margins, worst_case", "the quantities of every point (flag --what)"},
+                {"run", "", "", "the first run", "ndi | facm | fdoacm | ccfntsm (a run of the file)", "the run evaluated (flag --run)"},
+                {"chunk", "1", "", "0", "whole number ≥ 0", "points per chunk, the unit of scheduling and checkpointing (0: automatic; flag --chunk)"},
+                {"time_limit", "s", "", "0", "≥ 0", "per-point wall-time limit; a point over it is a timeout row (0: none; flag --time-limit)"},
+                {"jobs", "1", "", "1", "whole number in [1, 256]", "local worker processes (flag --jobs; under mpirun one per rank)"}},
+               {}});
   s.push_back({"roa.box", "the 6-D box of initial tracking errors e_phi, e_theta, e_psi (rad) and body rates p, q, r (rad/s)", "optional",
                {{"lo", "rad, rad/s", "", "[-1.5, -1.5, -1.5, -20, -20, -20]", "6 numbers, each < hi", "lower corner"},
                 {"hi", "rad, rad/s", "", "[1.5, 1.5, 1.5, 20, 20, 20]", "6 numbers, each > lo", "upper corner"}},

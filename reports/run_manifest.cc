@@ -47,7 +47,8 @@ void set_run_config(const std::string& path, const std::string& sha256) {
 const std::vector<std::string>& result_file_names() {
   static const std::vector<std::string> names{"summary.json",  "certificate.json",      "worst_case.json",
                                               "margins.json",  "trajectory.csv",        "worst_disturbance.csv",
-                                              "index.html",    "certificate_paper_s2.json"};
+                                              "index.html",    "certificate_paper_s2.json", "sweep.csv",
+                                              "sweep.json"};
   return names;
 }
 

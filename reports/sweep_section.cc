@@ -138,8 +138,9 @@ std::string probabilities_html(const json& j, std::size_t points) {
   }
   h += "</tbody></table>\n";
   if (fewer)
-    h += fmt::format("<p class=\"note\">An event with fewer trials than the {} points is estimated over the points that have a "
-                     "result: the points without one (below) are not counted as trials.</p>\n", points);
+    h += fmt::format("<p class=\"note\">An event with fewer trials than the {} points leaves out the invalid points (values "
+                     "that break a rule of the file); a failed or timed-out point is a trial in which the event does not "
+                     "hold (reports/sweep.h).</p>\n", points);
   return h;
 }
 

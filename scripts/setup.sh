@@ -10,6 +10,7 @@ PKGS=(
   libeigen3-dev coinor-libipopt-dev libcgal-dev libgmp-dev libmpfr-dev libsuitesparse-dev
   libyaml-cpp-dev libcli11-dev nlohmann-json3-dev libfmt-dev libspdlog-dev libboost-dev libssl-dev
   libgtest-dev libgmock-dev libbenchmark-dev
+  libopenmpi-dev openmpi-bin
   clang libclang-rt-14-dev
   chromium fonts-dejavu-core
   python3-dev pybind11-dev python3-pybind11 python3-numpy python3-pytest python3-matplotlib python3-yaml

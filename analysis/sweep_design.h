@@ -1,0 +1,85 @@
+// The design of a parameter sweep or Monte-Carlo study (issue 16, `quadcert sweep --param PATH=SPEC`).
+//
+// SPEC, per parameter:
+//   lo:hi:n        n values evenly spaced from lo to hi (n = 1: lo)              grid
+//   lo:hi:n:log    n values evenly spaced in log from lo to hi (0 < lo)         log_grid
+//   a,b,c          the listed values                                            list
+//   uniform(lo,hi) U(lo, hi)                                                    uniform
+//   normal(mu,sigma)  N(mu, sigma²)                                             normal
+//   rel(±x%)       U(v(1 − x/100), v(1 + x/100)) around the file's value v      rel     ("rel(10%)" too)
+// The points: the Cartesian product of the grid parameters (the first parameter varies slowest),
+// and, when any parameter is a distribution, `samples` draws of the distribution parameters at
+// every grid point — the same draws at every grid point (common random numbers, so two gain sets
+// are compared on the same disturbances/inertias). Point i has grid index ⌊i / S⌋ and draw i mod S
+// (S = samples, or 1 without distributions). The draws are a scrambled Sobol design
+// (analysis/roa_sampling.h's sobol_design, random digital shift) or std::mt19937_64 uniforms,
+// seeded; normal draws are the N(μ, σ²) quantile of the uniform (Boost.Math), so every point is a
+// function of (design, i) only — what makes the CSV identical for any split over ranks.
+#pragma once
+
+#include <cstdint>
+#include <optional>
+#include <string>
+#include <string_view>
+#include <vector>
+
+#include "model/errors.h"
+
+namespace quadcert::analysis::sweep {
+
+enum class SpecKind { kGrid, kLogGrid, kList, kUniform, kNormal, kRel };
+std::string_view to_string(SpecKind k);
+
+struct ParamSpec {
+  std::string path;  ///< the parameter's path in the file, e.g. "controller.C1[0]" (configs/param_path.h)
+  std::string spec;  ///< SPEC as written
+  SpecKind kind = SpecKind::kGrid;
+  std::vector<double> values;  ///< grid, log_grid, list: every value
+  double lo = 0, hi = 0;       ///< grid/log_grid/uniform/rel: the range
+  double mu = 0, sigma = 0;    ///< normal
+  double rel = 0;              ///< rel: the half-width as a fraction (0.1 for ±10 %)
+  double nominal = 0;          ///< the file's value (set by the caller; rel needs it)
+  bool is_grid() const { return kind == SpecKind::kGrid || kind == SpecKind::kLogGrid || kind == SpecKind::kList; }
+  /// rel: lo, hi from nominal (call after setting nominal).
+  void resolve_nominal(double v);
+};
+
+/// Parses "PATH=SPEC"; problems name `field` (e.g. "--param" or "sweep.params[1]").
+ParamSpec parse_param(const std::string& arg, const std::string& field, Problems& problems);
+
+enum class Sampler { kSobol, kRandom };
+std::string_view to_string(Sampler s);
+
+/// Upper bound on the number of points of one design (a typo such as 1:2:1e9 is refused).
+inline constexpr long kMaxPoints = 100'000'000;
+
+struct DesignParams {
+  std::vector<ParamSpec> params;
+  /// Draws per grid point when any parameter is a distribution (0: none allowed).
+  long samples = 0;
+  std::uint64_t seed = 1;
+  Sampler sampler = Sampler::kSobol;
+  Problems validate(std::string_view prefix = "sweep") const;
+};
+
+class Design {
+ public:
+  /// Throws InputError listing every problem of `p` (p.validate()).
+  explicit Design(DesignParams p);
+  long size() const { return grid_points_ * draws_; }
+  long grid_points() const { return grid_points_; }
+  long draws() const { return draws_; }
+  /// "grid", "monte_carlo" or "grid_monte_carlo".
+  std::string kind() const;
+  const DesignParams& params() const { return p_; }
+  /// The value of every parameter (in params() order) at point i, 0 <= i < size().
+  std::vector<double> point(long i) const;
+
+ private:
+  DesignParams p_;
+  long grid_points_ = 1, draws_ = 1;
+  std::vector<std::size_t> grid_index_, dist_index_;  ///< params() positions of each kind
+  std::vector<double> u_;                             ///< draws_ × dist params uniforms, row-major
+};
+
+}  // namespace quadcert::analysis::sweep

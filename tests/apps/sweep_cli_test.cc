@@ -1,0 +1,117 @@
+// `quadcert sweep` end to end (issue 16): bad --param values are all listed with exit 2 and nothing
+// written; a sweep killed mid-run and resumed writes the same CSV as an uninterrupted one while
+// computing only the missing chunks; under mpirun with 2 and 3 ranks the CSV is byte-identical to
+// the local run's (skipped with a message only when mpirun is not installed).
+#include <gmock/gmock.h>
+#include <gtest/gtest.h>
+#include <nlohmann/json.hpp>
+
+#include <chrono>
+#include <csignal>
+#include <cstdlib>
+#include <filesystem>
+#include <thread>
+
+#include "tests/apps/test_process.h"
+
+namespace quadcert::testing {
+namespace {
+
+namespace fs = std::filesystem;
+using ::testing::HasSubstr;
+
+const fs::path kS2 = fs::path(QUADCERT_SOURCE_DIR) / "configs/paper_s2.yaml";
+
+// paper_s2 on a 3-s horizon: a point is one ~20 ms simulation.
+fs::path short_s2(const fs::path& dir) {
+  std::string text = read_file(kS2);
+  text.replace(text.find("horizon: 10.0"), 13, "horizon: 3.0");
+  write_file(dir / "s2.yaml", text);
+  return dir / "s2.yaml";
+}
+
+TEST(SweepCli, BadParamsAreAllListedAndNothingIsWritten) {
+  const fs::path dir = scratch_dir("sweep_bad");
+  const auto r = run_quadcert({"sweep", kS2.string(), "--param", "controller.C9=1:2:3", "--param", "plant.J[0]=3:1:4",
+                               "--param", "observer.k=normal(1,-1)", "--param", "controller.aux_sign=1,2", "--param",
+                               "controller.C1[0]=1:2:0", "--out", (dir / "out").string()},
+                              dir);
+  EXPECT_EQ(r.exit_code, 2) << r.err;
+  EXPECT_THAT(r.err, HasSubstr("problems in the input"));
+  for (const char* what : {"controller.C9", "lo must be <= hi", "sigma > 0", "not a number or a list", "n must be an integer"})
+    EXPECT_THAT(r.err, HasSubstr(what)) << what;
+  EXPECT_FALSE(fs::exists(dir / "out"));
+}
+
+TEST(SweepCli, AKilledSweepResumesToTheSameCsv) {
+  const fs::path dir = scratch_dir("sweep_resume");
+  const fs::path cfg = short_s2(dir);
+  const std::vector<std::string> args = {"sweep", cfg.string(), "--param", "controller.C1[0]=2:6:24", "--param",
+                                         "controller.C3[1]=6,8", "--chunk", "1", "--jobs", "1"};
+  auto with_out = [&](const std::string& out, std::vector<std::string> extra = {}) {
+    std::vector<std::string> a = args;
+    a.insert(a.end(), {"--out", (dir / out).string()});
+    a.insert(a.end(), extra.begin(), extra.end());
+    return a;
+  };
+  const auto ref = run_quadcert(with_out("ref"), dir);
+  ASSERT_EQ(ref.exit_code, 0) << ref.err;
+  EXPECT_FALSE(fs::exists(dir / "ref/.sweep_checkpoint"));  // removed once complete
+
+  Child c(with_out("killed"), dir);
+  ASSERT_TRUE(c.started());
+  const fs::path ck = dir / "killed/.sweep_checkpoint";
+  const auto t0 = std::chrono::steady_clock::now();
+  while (c.running() && files_under(ck).size() < 5 && std::chrono::steady_clock::now() - t0 < std::chrono::seconds(120))
+    std::this_thread::sleep_for(std::chrono::milliseconds(5));
+  c.signal(SIGKILL);
+  const auto killed = c.wait();
+  ASSERT_EQ(killed.exit_code, 128 + SIGKILL) << "the sweep finished before it could be killed: " << killed.err;
+  const std::size_t done = files_under(ck).size();
+  ASSERT_GE(done, 5u);
+  ASSERT_LT(done, 48u);
+  EXPECT_FALSE(fs::exists(dir / "killed/sweep.csv"));
+
+  const auto resumed = run_quadcert(with_out("killed", {"--resume"}), dir);
+  ASSERT_EQ(resumed.exit_code, 0) << resumed.err;
+  EXPECT_EQ(read_file(dir / "killed/sweep.csv"), read_file(dir / "ref/sweep.csv"));
+  const auto j = nlohmann::json::parse(read_file(dir / "killed/sweep.json"));
+  EXPECT_EQ(j["resumed_chunks"].get<std::size_t>(), done);
+  EXPECT_EQ(j["computed_points"].get<std::size_t>(), 48 - done);
+  // a resume of another sweep's checkpoint is refused
+  Child again(with_out("again"), dir);
+  while (again.running() && files_under(dir / "again/.sweep_checkpoint").size() < 2) std::this_thread::sleep_for(std::chrono::milliseconds(5));
+  again.signal(SIGKILL);
+  again.wait();
+  std::vector<std::string> other = {"sweep", cfg.string(), "--param", "controller.C1[0]=2:6:48", "--chunk", "1",
+                                    "--out", (dir / "again").string(), "--resume"};
+  const auto foreign = run_quadcert(other, dir);
+  EXPECT_EQ(foreign.exit_code, 2) << foreign.err;
+  EXPECT_THAT(foreign.err, HasSubstr("belongs to another sweep"));
+}
+
+TEST(SweepCli, MpiRanksWriteTheLocalCsvByteForByte) {
+  if (std::system("command -v mpirun >/dev/null 2>&1") != 0) GTEST_SKIP() << "mpirun is not installed (scripts/setup.sh installs openmpi-bin)";
+  const fs::path dir = scratch_dir("sweep_mpi");
+  const fs::path cfg = short_s2(dir);
+  const std::string common = " sweep " + cfg.string() +
+                             " --param 'controller.C1[0]=2:6:5' --param 'plant.J[2]=rel(±10%)' --samples 4 --what metrics,spec";
+  const auto local = run_quadcert({"sweep", cfg.string(), "--param", "controller.C1[0]=2:6:5", "--param",
+                                   "plant.J[2]=rel(±10%)", "--samples", "4", "--what", "metrics,spec", "--out",
+                                   (dir / "local").string()},
+                                  dir);
+  ASSERT_EQ(local.exit_code, 0) << local.err;
+  for (int np : {2, 3}) {
+    const fs::path out = dir / ("np" + std::to_string(np));
+    const std::string cmd = "mpirun --allow-run-as-root --oversubscribe -np " + std::to_string(np) + " " + quadcert_binary() +
+                            common + " --out " + out.string() + " > " + (dir / "mpi.log").string() + " 2>&1";
+    ASSERT_EQ(std::system(cmd.c_str()), 0) << read_file(dir / "mpi.log");
+    EXPECT_EQ(read_file(out / "sweep.csv"), read_file(dir / "local/sweep.csv")) << np;
+    const auto j = nlohmann::json::parse(read_file(out / "sweep.json"));
+    EXPECT_EQ(j["ranks"], np);
+    EXPECT_EQ(j["computed_points"], 20);
+  }
+}
+
+}  // namespace
+}  // namespace quadcert::testing
