@@ -26,7 +26,7 @@ Problems RunnerParams::validate() const {
 
 long auto_chunk_size(long n, int workers) {
   const long per = n / (16L * std::max(workers, 1));
-  return std::clamp<long>(per, 1, 256);
+  return std::clamp<long>(per, 1, 64);
 }
 
 namespace detail {

@@ -31,7 +31,8 @@ namespace quadcert::analysis::sweep {
 using PointFn = std::function<std::string(long i)>;
 
 struct RunnerParams {
-  /// Points per chunk (0: automatic — about 16 chunks per worker, at most 256 points).
+  /// Points per chunk (0: automatic — about 16 chunks per worker, at most 64 points, so that the last
+  /// chunks of a run, when some workers are already idle, are short).
   long chunk_size = 0;
   /// Local worker processes (ignored under MPI: one process per rank).
   int jobs = 1;

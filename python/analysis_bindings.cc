@@ -23,6 +23,8 @@
 #include "reports/output_dir.h"
 #include "reports/reproduce.h"
 #include "reports/run_manifest.h"
+#include "reports/sweep.h"
+#include "configs/sweep_section.h"
 #include "reports/roa_outputs.h"
 
 namespace py = pybind11;
@@ -147,9 +149,34 @@ py::dict reproduce(std::optional<std::string> out, std::optional<std::string> co
                   "claims_total"_a = r.claims_total, "wall_s"_a = r.wall_s, "out"_a = out ? py::cast(*out) : py::none());
 }
 
+/// quadcert.sweep: reports::run_sweep on the local cores (the file's sweep: section, these
+/// overrides), as `quadcert sweep` computes it: the same sweep.csv text and sweep.json.
+py::dict sweep(const config::Config& cfg, std::optional<std::vector<std::string>> params, std::optional<long> samples,
+               std::optional<std::vector<std::string>> what, std::optional<std::string> run, std::optional<std::uint64_t> seed,
+               std::optional<std::string> sampler, std::optional<int> jobs, std::optional<double> time_limit) {
+  reports::SweepOptions o = config::read_sweep(cfg);
+  if (params) o.params = *params;
+  if (samples) o.samples = *samples;
+  if (what) o.what = *what;
+  if (run) o.run = *run;
+  if (seed) o.seed = *seed;
+  if (sampler) {
+    if (*sampler != "sobol" && *sampler != "random") throw InputError("sampler", *sampler, "must be sobol or random");
+    o.sampler = *sampler == "random" ? analysis::sweep::Sampler::kRandom : analysis::sweep::Sampler::kSobol;
+  }
+  if (jobs) o.runner.jobs = *jobs;
+  if (time_limit) o.time_limit = *time_limit;
+  const reports::SweepResult r = interruptible([&] { return reports::run_sweep(cfg, o); });
+  py::object json = py::module_::import("json").attr("loads")(r.json.dump());
+  return py::dict("csv"_a = r.csv, "json"_a = json);
+}
+
 }  // namespace
 
 void bind_analyses(py::module_& mod) {
+  mod.def("sweep", &sweep, "cfg"_a, "params"_a = py::none(), "samples"_a = py::none(), "what"_a = py::none(),
+          "run"_a = py::none(), "seed"_a = py::none(), "sampler"_a = py::none(), "jobs"_a = py::none(),
+          "time_limit"_a = py::none());
   mod.def("reproduce", &reproduce, "out"_a = py::none(), "configs"_a = py::none(), "jobs"_a = 1, "worst_case"_a = "config",
           "margins"_a = "config", "roa"_a = "quick", "force"_a = false, "progress"_a = py::none());
   mod.def("margins", &margins, "cfg"_a, "controller"_a = "", "margins"_a = py::none(), "scan_points"_a = py::none(),

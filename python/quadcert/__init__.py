@@ -19,7 +19,7 @@ from . import _quadcert
 from ._quadcert import (Config, DisturbanceParams, FacmGains, FdoParams, InitialState, IntegratorParams,
                         PlantParams, SimulationParams, load, loads)
 
-__all__ = ["load", "loads", "simulate", "certify", "worst_case", "margins", "roa", "reproduce", "Config", "SimulationResult", "Certificate",
+__all__ = ["load", "loads", "simulate", "certify", "worst_case", "margins", "roa", "reproduce", "sweep", "Config", "SimulationResult", "Certificate",
            "Check", "InputError", "NumericalError", "Problem", "COLUMNS"]
 
 #: The names of the columns of SimulationResult.data, in its (memory) order; each is a column name of
@@ -164,3 +164,14 @@ def reproduce(out: Optional[str] = None, *, configs: Optional[str] = None, jobs:
     "claims_total", "wall_s", "out"}. The GIL is released; Ctrl-C stops it midway and writes
     nothing. ``progress(line)`` receives its progress lines."""
     return _quadcert.reproduce(out, configs, jobs, worst_case, margins, roa, force, progress)
+
+
+def sweep(cfg: Config, params: Optional[List[str]] = None, *, samples: Optional[int] = None,
+          what: Optional[List[str]] = None, run: Optional[str] = None, seed: Optional[int] = None,
+          sampler: Optional[str] = None, jobs: Optional[int] = None, time_limit: Optional[float] = None) -> dict:
+    """``quadcert sweep`` on the local cores (reports::run_sweep): ``params`` as --param ("PATH=SPEC";
+    default: the file's sweep.params), the other settings likewise over the file's sweep: section.
+    Returns {"csv": the text of sweep.csv, "json": sweep.json as a dict}; the CSV is the command's,
+    byte for byte. Bad input raises InputError with every problem, before any point runs. The GIL
+    is released; Ctrl-C stops it midway."""
+    return _quadcert.sweep(cfg, params, samples, what, run, seed, sampler, jobs, time_limit)

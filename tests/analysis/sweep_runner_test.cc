@@ -91,8 +91,8 @@ TEST(SweepRunner, BadParamsAreListed) {
 
 TEST(SweepRunner, AutoChunkSize) {
   EXPECT_EQ(auto_chunk_size(10, 2), 1);        // few points: one per chunk
-  EXPECT_EQ(auto_chunk_size(3200, 2), 100);    // 16 chunks per worker
-  EXPECT_EQ(auto_chunk_size(10'000'000, 2), 256);  // capped
+  EXPECT_EQ(auto_chunk_size(1600, 2), 50);     // 16 chunks per worker
+  EXPECT_EQ(auto_chunk_size(10'000'000, 2), 64);  // capped
 }
 
 }  // namespace
