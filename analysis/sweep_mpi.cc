@@ -1,5 +1,6 @@
 // The MPI runner of analysis/sweep_runner.h (protocol described there). Built only with
 // QUADCERT_HAVE_MPI (OpenMPI found by CMake); without it mpi_world_size() is 1.
+#include <cstdio>
 #include <cstdlib>
 #include <deque>
 #include <filesystem>
@@ -74,8 +75,27 @@ int mpi_world_size() { return session().size; }
 int mpi_rank() { return session().rank; }
 
 namespace detail {
+RunnerResult run_points_mpi_unguarded(long n, const PointFn& fn, const RunnerParams& p);
 
+// A failure on one rank (a foreign checkpoint on rank 0, a checkpoint that cannot be written)
+// would leave the others waiting for messages forever: it ends the whole job with MPI_Abort,
+// after saying why (the exit code of an InputError is 2, of anything else 3, as the command's).
 RunnerResult run_points_mpi(long n, const PointFn& fn, const RunnerParams& p) {
+  try {
+    return run_points_mpi_unguarded(n, fn, p);
+  } catch (const InputError& e) {
+    std::fprintf(stderr, "error: %s (MPI rank %d: aborting every rank)\n", e.what(), session().rank);
+    std::fflush(stderr);
+    MPI_Abort(MPI_COMM_WORLD, 2);
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "error: numerical failure: %s (MPI rank %d: aborting every rank)\n", e.what(), session().rank);
+    std::fflush(stderr);
+    MPI_Abort(MPI_COMM_WORLD, 3);
+  }
+  return {};
+}
+
+RunnerResult run_points_mpi_unguarded(long n, const PointFn& fn, const RunnerParams& p) {
   const MpiSession& s = session();
   RunnerResult r;
   r.ranks = s.size;

@@ -111,6 +111,15 @@ TEST(SweepCli, MpiRanksWriteTheLocalCsvByteForByte) {
     EXPECT_EQ(j["ranks"], np);
     EXPECT_EQ(j["computed_points"], 20);
   }
+  // A failure on rank 0 alone (another sweep's checkpoint) ends every rank with its message, no hang.
+  const fs::path ck = dir / "np2/.sweep_checkpoint";
+  fs::create_directories(ck);
+  write_file(ck / "chunk_000000.csv", "# quadcert sweep chunk 0 points 0 1 key someoneelse\n0\n# end\n");
+  const std::string cmd = "mpirun --allow-run-as-root --oversubscribe -np 2 " + quadcert_binary() + common + " --out " +
+                          (dir / "np2").string() + " --resume --force > " + (dir / "mpi.log").string() + " 2>&1";
+  const int rc = std::system(cmd.c_str());
+  EXPECT_NE(rc, 0);
+  EXPECT_THAT(read_file(dir / "mpi.log"), HasSubstr("belongs to another sweep"));
 }
 
 }  // namespace
