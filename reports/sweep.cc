@@ -17,6 +17,7 @@
 #include "configs/worst_case_section.h"
 #include "model/interruption.h"
 #include "reports/csv_number.h"
+#include "reports/csv_table.h"
 #include "reports/run_json.h"
 
 namespace quadcert::reports {
@@ -132,7 +133,16 @@ std::vector<Column> columns_of(const config::Config& cfg, const SweepOptions& o)
 
 }  // namespace
 
-analysis::sweep::Design sweep_design(const config::Config& cfg, const SweepOptions& o) {
+namespace {
+
+/// The design with what a point needs to build its file: the file's YAML tree and the parsed paths.
+struct Resolved {
+  sw::Design design;
+  YAML::Node root;
+  std::vector<config::ParamPath> paths;
+};
+
+Resolved resolve(const config::Config& cfg, const SweepOptions& o) {
   Problems ps = o.validate();
   config::require_attitude_loop(cfg, "sweep");
   if (!o.run.empty()) (void)cfg.run(o.run);
@@ -179,17 +189,20 @@ analysis::sweep::Design sweep_design(const config::Config& cfg, const SweepOptio
     }
   }
   throw_if_any(ps);
-  return sw::Design(dp);
+  return {sw::Design(dp), root, paths};
 }
+
+}  // namespace
+
+analysis::sweep::Design sweep_design(const config::Config& cfg, const SweepOptions& o) { return resolve(cfg, o).design; }
 
 SweepResult run_sweep(const config::Config& cfg, const SweepOptions& o) {
   const auto t0 = std::chrono::steady_clock::now();
-  const sw::Design design = sweep_design(cfg, o);
+  const Resolved rs = resolve(cfg, o);
+  const sw::Design& design = rs.design;
+  const YAML::Node& root = rs.root;
+  const std::vector<config::ParamPath>& paths = rs.paths;
   const std::vector<Column> cols = columns_of(cfg, o);
-  const YAML::Node root = YAML::Load(cfg.text);
-  std::vector<config::ParamPath> paths;
-  Problems unused;
-  for (const auto& s : design.params().params) paths.push_back(config::parse_param_path(s.path, "", unused));
 
   // The key of the checkpoint: what determines every row.
   std::string key_text = cfg.text;
@@ -242,45 +255,25 @@ SweepResult run_sweep(const config::Config& cfg, const SweepOptions& o) {
   for (const auto& row : res.run.rows) csv += row + "\n";
   res.csv = std::move(csv);
 
-  // Statistics from the rows (the parsed CSV: what the file says is what is counted).
+  // Statistics from the CSV as written (what the file says is what is counted), read back by the
+  // report's own reader.
   const std::size_t np = design.params().params.size();
+  const CsvTable table = CsvTable::parse(
+      res.csv, "sweep.csv", {.allow_infinite = true, .text_columns = {"status", "message"}, .empty_is_nan = true, .quoted = true});
+  const std::vector<std::string>& statuses = table.text_column("status");
   std::map<std::string, long> counts = {{"ok", 0}, {"failed", 0}, {"timeout", 0}, {"invalid", 0}};
+  for (const auto& st : statuses) ++counts[st];
+  const long trials = design.size() - counts["invalid"];
   std::vector<long> successes(cols.size(), 0);
-  long trials = 0;
   std::vector<long> worst_index(cols.size(), -1);
   std::vector<double> worst_value(cols.size(), kNaN);
-  for (long i = 0; i < design.size(); ++i) {
-    // index, params..., status, message, quantities: the message is the only quoted cell
-    const std::string& row = res.run.rows[static_cast<std::size_t>(i)];
-    std::vector<std::string> cells;
-    std::string cur;
-    bool quoted = false;
-    for (std::size_t k = 0; k < row.size(); ++k) {
-      const char c = row[k];
-      if (quoted) {
-        if (c == '"' && k + 1 < row.size() && row[k + 1] == '"') cur += '"', ++k;
-        else if (c == '"') quoted = false;
-        else cur += c;
-      } else if (c == '"') {
-        quoted = true;
-      } else if (c == ',') {
-        cells.push_back(cur);
-        cur.clear();
-      } else {
-        cur += c;
-      }
-    }
-    cells.push_back(cur);
-    const std::string& status = cells[1 + np];
-    ++counts[status];
-    if (status != "invalid") ++trials;
-    for (std::size_t c = 0; c < cols.size(); ++c) {
-      const std::string& t = cells[3 + np + c];
-      if (t.empty()) continue;
-      const double v = std::stod(t);
-      if (cols[c].boolean && status == "ok" && v == 1.0) ++successes[c];
-      const bool worse = std::isnan(worst_value[c]) || (cols[c].smaller_is_worse ? v < worst_value[c] : v > worst_value[c]);
-      if (worse) {
+  for (std::size_t c = 0; c < cols.size(); ++c) {
+    const std::vector<double>& col = table.column(cols[c].name);
+    for (long i = 0; i < design.size(); ++i) {
+      const double v = col[static_cast<std::size_t>(i)];
+      if (std::isnan(v)) continue;
+      if (cols[c].boolean && statuses[static_cast<std::size_t>(i)] == "ok" && v == 1.0) ++successes[c];
+      if (std::isnan(worst_value[c]) || (cols[c].smaller_is_worse ? v < worst_value[c] : v > worst_value[c])) {
         worst_value[c] = v;
         worst_index[c] = i;
       }

@@ -2,9 +2,9 @@
 // (sweep_fixture.h): the summary, the probability table (the file's interval beside the one
 // recomputed here), one heat-map cell per grid point with the failed point marked, the line
 // plots of a one-parameter grid with the timed-out point marked, the Monte Carlo histograms
-// (every point with a value in one bin, the others counted), every string escaped, and the
-// refusal of files that disagree with each other. Also the CSV reading sweep.csv needs (quoted
-// fields, empty cells, true/false).
+// (every point with a value in one bin, the others counted), every string escaped. Also the CSV
+// reading sweep.csv needs (quoted fields, empty cells, true/false). The refusals of
+// reports/sweep_inputs.h are in sweep_inputs_test.cc.
 #include "reports/sweep_section.h"
 
 #include <gmock/gmock.h>
@@ -187,38 +187,6 @@ TEST(SweepSection, MonteCarloHasAHistogramPerQuantityAndTheProbabilities) {
   const Section bad = sweep_section(parse_sweep_inputs(j.dump(), files.at("sweep.csv"), "run"));
   EXPECT_THAT(between(bad.html, "<tr data-event=\"spec_pass\"", "</tr>"), HasSubstr("class=\"mismatch\""));
   EXPECT_THAT(bad.html, HasSubstr("differs from the file's"));
-}
-
-TEST(SweepInputs, FilesThatDisagreeAreRefusedNamingTheFile) {
-  const auto f = testing::sweep_grid_2d();
-  auto refused = [&](const std::string& js, const std::string& csv, const std::string& what) {
-    try {
-      parse_sweep_inputs(js, csv, "run");
-      ADD_FAILURE() << what << " was accepted";
-    } catch (const InputError& e) {
-      EXPECT_THAT(e.what(), HasSubstr("sweep.")) << what;
-    }
-  };
-  json j = json::parse(f.at("sweep.json"));
-  json c = j;
-  c["counts"]["failed"] = 0;
-  refused(c.dump(), f.at("sweep.csv"), "counts that disagree with the CSV");
-  c = j;
-  c["design"]["points"] = 7;
-  refused(c.dump(), f.at("sweep.csv"), "a CSV with fewer rows than points");
-  c = j;
-  c["columns"].push_back({{"name", "certified"}});
-  refused(c.dump(), f.at("sweep.csv"), "a column missing from the CSV");
-  refused(j.dump(), std::regex_replace(f.at("sweep.csv"), std::regex(",failed,"), ",crashed,"), "an unknown status");
-  refused(j.dump(), std::regex_replace(f.at("sweep.csv"), std::regex("\n5,"), "\n3,"), "indices out of order");
-  refused(j.dump(), f.at("sweep.csv").substr(0, f.at("sweep.csv").size() - 3), "a truncated CSV");
-  refused(j.dump(), std::regex_replace(f.at("sweep.csv"), std::regex("\n5,"), "\n1e300,"), "an index that is not an integer of a point");
-  refused(j.dump(), std::regex_replace(f.at("sweep.csv"), std::regex("\n5,"), "\n4.5,"), "a fractional index");
-  refused("{\"design\": {}}", f.at("sweep.csv"), "a sweep.json without a design");
-  // a point that is not on the grid sweep.json describes
-  c = j;
-  c["design"]["params"][0]["values"] = {2, 5, 9};
-  EXPECT_THROW(sweep_section(parse_sweep_inputs(c.dump(), f.at("sweep.csv"), "run")), InputError);
 }
 
 TEST(SweepSection, TheReportPageOfASweepDirectory) {
