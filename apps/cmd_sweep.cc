@@ -43,7 +43,7 @@ void add_sweep(CLI::App& app, CommandResult& result) {
   CLI::Option* f_samples = sub->add_option("--samples", o->samples, "draws per grid point for the distributions (sweep.samples)")
                                ->check(flags::integer(0, 100000000));
   CLI::Option* f_what = sub->add_option(
-      "--what", o->what, "quantities per point, comma-separated: metrics, spec, certificate, margins, worst_case (sweep.what)");
+      "--what", o->what, "quantities per point, comma-separated: metrics, spec, certificate, certificate_all, margins, worst_case (sweep.what)");
   CLI::Option* f_run = sub->add_option("--run", o->run, "run (controller) evaluated: ndi, facm, fdoacm or ccfntsm (sweep.run; default: the first)");
   CLI::Option* f_seed = sub->add_option("--seed", o->seed, "seed of the draws (sweep.seed)")->check(flags::integer(0, 4294967295LL));
   CLI::Option* f_sampler = sub->add_option("--sampler", o->sampler, "draws: sobol (scrambled low-discrepancy) or random (sweep.sampler)")

@@ -306,7 +306,7 @@ std::vector<SectionDoc> build() {
                 {"samples", "1", "", "0", "whole number ≥ 0; ≥ 1 when a SPEC is a distribution", "draws per grid point (flag --samples)"},
                 {"seed", "1", "", "1", "whole number ≥ 0", "seed of the draws (flag --seed)"},
                 {"sampler", "", "", "sobol", "sobol | random", "scrambled Sobol or pseudo-random draws (flag --sampler)"},
-                {"what", "", "", "[metrics]", "list of metrics, spec, certificate, margins, worst_case", "the quantities of every point (flag --what)"},
+                {"what", "", "", "[metrics]", "list of metrics, spec, certificate, certificate_all, margins, worst_case", "the quantities of every point (flag --what)"},
                 {"run", "", "", "the first run", "ndi | facm | fdoacm | ccfntsm (a run of the file)", "the run evaluated (flag --run)"},
                 {"chunk", "1", "", "0", "whole number ≥ 0", "points per chunk, the unit of scheduling and checkpointing (0: automatic; flag --chunk)"},
                 {"time_limit", "s", "", "0", "≥ 0", "per-point wall-time limit; a point over it is a timeout row (0: none; flag --time-limit)"},

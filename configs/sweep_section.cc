@@ -11,17 +11,17 @@
 namespace quadcert::config {
 
 const std::vector<std::string>& sweep_quantities() {
-  static const std::vector<std::string> q = {"metrics", "spec", "certificate", "margins", "worst_case"};
+  static const std::vector<std::string> q = {"metrics", "spec", "certificate", "certificate_all", "margins", "worst_case"};
   return q;
 }
 
 Problems SweepSettings::validate() const {
   Problems ps;
   if (params.empty()) ps.push_back({"--param", "", "name at least one parameter: --param PATH=SPEC (or sweep.params)"});
-  if (what.empty()) ps.push_back({"--what", "", "must list at least one of metrics, spec, certificate, margins, worst_case"});
+  if (what.empty()) ps.push_back({"--what", "", "must list at least one of metrics, spec, certificate, certificate_all, margins, worst_case"});
   for (const auto& w : what)
     if (std::find(sweep_quantities().begin(), sweep_quantities().end(), w) == sweep_quantities().end())
-      ps.push_back({"--what", w, "must be one of metrics, spec, certificate, margins, worst_case"});
+      ps.push_back({"--what", w, "must be one of metrics, spec, certificate, certificate_all, margins, worst_case"});
   if (!(time_limit >= 0) || !std::isfinite(time_limit))
     ps.push_back({"--time-limit", fmt::format("{}", time_limit), "must be >= 0 s (0: none)"});
   for (const auto& p : runner.validate()) ps.push_back(p);
@@ -61,7 +61,7 @@ SweepSettings read_sweep(const Config& cfg) {
     (void)analysis::sweep::parse_param(out.params[i], index_field("sweep.params", static_cast<int>(i)), ps);
   for (const auto& w : out.what)
     if (std::find(sweep_quantities().begin(), sweep_quantities().end(), w) == sweep_quantities().end())
-      ps.push_back({"sweep.what", w, "must be one of metrics, spec, certificate, margins, worst_case"});
+      ps.push_back({"sweep.what", w, "must be one of metrics, spec, certificate, certificate_all, margins, worst_case"});
   if (out.samples < 0) ps.push_back({"sweep.samples", std::to_string(out.samples), "must be >= 0"});
   if (!(out.time_limit >= 0)) ps.push_back({"sweep.time_limit", format_value(out.time_limit), "must be >= 0 s (0: none)"});
   if (out.runner.chunk_size < 0) ps.push_back({"sweep.chunk", std::to_string(out.runner.chunk_size), "must be >= 0 (0: automatic)"});

@@ -7,7 +7,7 @@
 //     samples: 100                  # draws per grid point for the distributions
 //     seed: 1
 //     sampler: sobol                # sobol | random
-//     what: [metrics, spec]         # metrics, spec, certificate, margins, worst_case
+//     what: [metrics, spec]         # metrics, spec, certificate, certificate_all, margins, worst_case
 //     run: fdoacm                   # the run evaluated ("" : the first)
 //     chunk: 0                      # points per chunk (0: automatic)
 //     time_limit: 0                 # s per point (0: none)
@@ -32,7 +32,7 @@ struct SweepSettings {
   long samples = 0;                 ///< draws per grid point (distributions)
   std::uint64_t seed = 1;
   analysis::sweep::Sampler sampler = analysis::sweep::Sampler::kSobol;
-  /// Quantities: metrics, spec, certificate, margins, worst_case (reports/sweep.h).
+  /// Quantities: metrics, spec, certificate, certificate_all, margins, worst_case (reports/sweep.h).
   std::vector<std::string> what = {"metrics"};
   std::string run;                  ///< controller of the run ("": the first run)
   double time_limit = 0;            ///< per point, s (0: none)

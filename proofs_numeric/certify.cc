@@ -8,6 +8,7 @@
 #include <stdexcept>
 
 #include "model/validate.h"
+#include "proofs_numeric/certify_conditions.h"
 #include "proofs_numeric/certify_hints.h"
 #include "proofs_numeric/certify_rows.h"
 #include "proofs_numeric/certify_scope.h"
@@ -55,61 +56,14 @@ Problems CertifyParams::validate(const std::string& prefix) const {
 
 
 CertifyResult certify(const controllers::Scenario& cfg, const CertifyParams& params, const CertifyOptions& opts) {
-  CertifyParams s = params;
-  throw_if_any(s.validate("certify"));
-  if (opts.require) {
-    if (opts.require->empty())
-      throw InputError("--require", "", "is empty (it would require no check and certify anything); use \"none\" "
-                                        "to require nothing on purpose");
-    s.policy.require = *opts.require;
-    throw_if_any(s.policy.validate("--require"));
-  }
-  // Every token of the policy must name a check: validated before any computation (exit 2 at once).
+  const CertifyParams s = resolve_certify_params(params, opts);
   const std::vector<std::string> known = known_check_ids();
-  {
-    std::vector<Check> probe;
-    for (const std::string& id : known)
-      for (const char* ch : {"p", "q", "r", "all"})
-        for (const char* form : {"printed", "optimised", "sound"}) {
-          Check c;
-          c.id = id;
-          c.channel = ch;
-          c.form = form;
-          probe.push_back(c);
-        }
-    for (const std::string& t : s.policy.require) {
-      const std::string tok = (!t.empty() && t[0] == '-') ? t.substr(1) : t;
-      if (tok == "printed" || tok == "optimised" || tok == "sound" || tok == "all" || tok == "none") continue;
-      apply_policy(probe, Policy{{tok}});
-      if (std::none_of(probe.begin(), probe.end(), [](const Check& c) { return c.required; }))
-        throw InputError(opts.require ? "--require" : "certify.require", t,
-                         "names no check (forms printed/optimised/sound, all, none, or ids such as T1s.direct, T2.Pi:q, "
-                         "T2s.*)");
-    }
-  }
-  if (opts.samples > 0) {
-    s.direct.samples = opts.samples;
-    s.direct.starts = std::min(s.direct.starts, opts.samples);
-  }
   std::vector<Check> checks;
 
   // ---------------------------------------------------------------- the simulated runs
-  const controllers::RunSpec* t1_run = nullptr;
-  for (const auto& r : cfg.runs)
-    if ((s.run.empty() && (r.controller == controllers::ControllerKind::kFacm ||
-                           r.controller == controllers::ControllerKind::kFdoacm)) ||
-        (!s.run.empty() && controllers::to_string(r.controller) == s.run)) {
-      t1_run = &r;
-      break;
-    }
-  controllers::RunSpec synth;
-  if (!t1_run) {
-    if (!s.run.empty()) throw InputError("certify.run", s.run, "names no run of the file");
-    synth.controller = controllers::ControllerKind::kFacm;
-    synth.dhat = controllers::DisturbanceEstimate::kKnown;
-    synth.label = "FACM (for Theorem 1)";
-    t1_run = &synth;
-  }
+  const CertifiedRuns runs = select_certified_runs(cfg, s);
+  const controllers::RunSpec* t1_run = runs.t1 >= 0 ? &cfg.runs[static_cast<std::size_t>(runs.t1)] : &runs.synth1;
+  const controllers::RunSpec& synth = runs.synth1;
   auto run_sim = [&](const controllers::RunSpec& run, controllers::ClosedLoopParams loop) {
     controllers::SimulationParams sp = cfg.simulation_for(run);
     if (sp.output_dt <= 0) sp.output_dt = 1e-3;
@@ -292,19 +246,8 @@ CertifyResult certify(const controllers::Scenario& cfg, const CertifyParams& par
   const model::Disturbance dist(cfg.loop.disturbance);
   const Vec3d vartheta = dist.rate_bound(t0, t0 + horizon);
   const auto jumps = dist.jumps(t0, t0 + horizon);
-  const controllers::RunSpec* t2_run = nullptr;
-  for (const auto& r : cfg.runs)
-    if (r.controller == controllers::ControllerKind::kFdoacm && r.dhat == controllers::DisturbanceEstimate::kObserver) {
-      t2_run = &r;
-      break;
-    }
-  controllers::RunSpec synth2;
-  if (!t2_run) {
-    synth2.controller = controllers::ControllerKind::kFdoacm;
-    synth2.dhat = controllers::DisturbanceEstimate::kObserver;
-    synth2.label = "FDOACM (for Theorem 2)";
-    t2_run = &synth2;
-  }
+  const controllers::RunSpec* t2_run = runs.t2 >= 0 ? &cfg.runs[static_cast<std::size_t>(runs.t2)] : &runs.synth2;
+  const controllers::RunSpec& synth2 = runs.synth2;
   const controllers::ClosedLoopParams loop2 = cfg.loop_for(*t2_run);
   const auto sim2 = (t2_run == t1_run) ? sim1 : run_sim(*t2_run, loop2);
   const std::string t2_note = fmt::format(" (trajectory: {}{})", t2_run->label, t2_run == &synth2 ? ", added" : "");
@@ -338,45 +281,14 @@ CertifyResult certify(const controllers::Scenario& cfg, const CertifyParams& par
 
   for (int j = 0; j < 3; ++j) {
     const std::string ch = kChannel[j];
-    {
-      std::string jn;
-      double worst = 0;
-      for (const auto& jp : jumps)
-        if (std::abs(jp.size[j]) > 0) {
-          jn += fmt::format("{}{} at t = {} s", jn.empty() ? "" : ", ", g4(jp.size[j]), g4(jp.time));
-          worst = std::max(worst, std::abs(jp.size[j]));
-        }
-      const bool ok = jn.empty();
-      checks.push_back({"A1.rate_bound", ch, "printed", vartheta[j], ok ? 0.0 : -worst, ok, false, "Assumption 1",
-                        ok ? fmt::format("|ḋ| <= ϑ = {} rad/s³ (analytic, {})", g4(vartheta[j]),
-                                         model::to_string(cfg.loop.disturbance.kind))
-                           : fmt::format("ϑ = {} rad/s³ between jumps, but d jumps by {}: |ḋ| is unbounded, "
-                                         "Assumption 1 fails (Theorem 2 applies only between jumps)",
-                                         g4(vartheta[j]), jn),
-                        R"(|\dot d_j|\le\vartheta_j)"});
-    }
+    a1_rate_row(checks, j, vartheta[j], jumps, std::string(model::to_string(cfg.loop.disturbance.kind)));
     const T2Channel c{loop2.fdo.A1[j], loop2.fdo.A2[j], loop2.fdo.k[j], vartheta[j]};
     const double p11_max = s.p11_max_factor * c.a1 * c.a1;
     const T2Printed pr = t2_analyse_printed(c, s.p11_min, p11_max);
     const Sym2 P = t2_P(c.a1, pr.P11);
     const std::string variant = sqrt_variant ? "; NOTE observer.sqrt_in_dhat is on: (32)–(33) are not its error "
                                                "system, these rows are for the printed (31)" : "";
-    checks.push_back({"T2.P", ch, "printed", P.lambda_min(), P.lambda_min(), P.positive_definite(), false,
-                      "Theorem 2, eq. (35)",
-                      fmt::format("P11 = {} (best for Π), 2P11 − a1² = {}", g4(pr.P11), g4(2 * pr.P11 - c.a1 * c.a1)),
-                      R"(P=\begin{bmatrix}P_{11}&-a_1\\-a_1&2\end{bmatrix}\succ0\iff 2P_{11}>a_1^2)"});
-    const double inf_eig = t2_min_eig_on(c, pr.P11, 0.0, 1.0, false);
-    Check pi{"T2.Pi", ch, "printed", inf_eig, inf_eig, pr.holds_on_all && inf_eig > 0, false, "Theorem 2, eq. (34)", "",
-             R"(\Pi(r)\succ0\ \ \forall r\in(0,1),\ r=\tanh(k|z_1|))"};
-    if (pr.r.empty)
-      pi.note = pr.why;
-    else
-      pi.note = fmt::format("inf over r∈(0,1) of λmin(Π) = {} (det Π → {} as r → 0); best P11 = {}: Π ≻ 0 only for "
-                            "r ∈ ({}, {}), i.e. {} <= |z1| < {} rad/s; {}",
-                            g4(inf_eig), g4(pr.det_at_0), g4(pr.P11), g4(pr.r.lo), g4(pr.r.hi), g4(pr.z1_lo),
-                            g4(pr.z1_hi), pr.why);
-    pi.note += variant;
-    checks.push_back(pi);
+    t2_printed_gain_rows(checks, ch, c, pr, variant);
 
     // sound replacement
     const T2Sound so = t2_optimise_sound(c, s.p11_min, p11_max);
@@ -504,23 +416,7 @@ CertifyResult certify(const controllers::Scenario& cfg, const CertifyParams& par
     }
 
     // sound rows
-    const Sym2 Ps = t2_P(c.a1, so.P11);
-    checks.push_back({"T2s.P", ch, "sound", Ps.lambda_min(), Ps.lambda_min(), Ps.positive_definite() && so.P11 > 0,
-                      false, ref2, fmt::format("P11 = {}", g4(so.P11)),
-                      R"(2P_{11}>a_1^2)"});
-    checks.push_back(
-        {"T2s.Pi", ch, "sound", so.pi0, so.pi0, so.pi0 > 0, false, ref2,
-         so.pi0 > 0 ? fmt::format("min over r∈[r0, 1] of λmin(Π_s(r)) with r0 = {} (|z1| >= δ = {} rad/s){}", g4(so.r0),
-                                  g4(so.delta), variant)
-                    : so.why + variant,
-         R"(\min_{r\in[r_0,1]}\lambda_{\min}(\Pi_s(r))>0,\ \Pi_s\text{ with }|P_{11}+(a_1^2-4a_2)r|+4\vartheta)"});
-    checks.push_back({"T2s.residual", ch, "sound", so.z2_bound, s.z2_target > 0 ? s.z2_target - so.z2_bound : kNaN,
-                      so.V_b > 0 && so.pi0 > 0 && (s.z2_target == 0 || so.z2_bound <= s.z2_target), false, ref2,
-                      fmt::format("ultimate |d − d̂| <= {} rad/s² (target {}), |z1| <= {} rad/s; V_b = {}, ρ = {}, "
-                                  "γ = {}; objective: smallest |z2| bound among (P11, r0) with γ >= γ_max/10{}",
-                                  g4(so.z2_bound), s.z2_target > 0 ? g4(s.z2_target) : std::string("none"), g4(so.z1_bound), g4(so.V_b), g4(so.rho),
-                                  g4(so.gamma), so.ok ? "" : "; " + so.why),
-                      R"(V_b=\delta\,(P_{11}+2a_1\rho+2\rho^2),\ |z_2|\le\sqrt{V_b\,P_{11}/\det P})"});
+    t2_sound_gain_rows(checks, ch, c, so, s, variant);
     checks.push_back(time_row(
         "T2s.time_bound", "sound", ref2, so.pi0 > 0, so.why, so.P11, so.V_b,
         [&](double V0) { return t2_sound_time(so, V0); },

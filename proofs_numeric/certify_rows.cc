@@ -1,5 +1,7 @@
 #include "proofs_numeric/certify_rows.h"
 
+#include "proofs_numeric/certify_conditions.h"
+
 #include <fmt/format.h>
 
 #include <algorithm>
@@ -84,9 +86,6 @@ std::string constants_text(const T1Constants& k, bool sound) {
   return s;
 }
 
-const char* const kLatexH1 = R"(h_1=\min\{2c_1-k_1^2\omega_1-b_1^2\omega_b,\;2c_3-k_3^2\omega_3\}>0)";
-const char* const kLatexH2 =
-    R"(h_2=2^{\frac{m+n}{2n}}\min\{c_2-k_2\tfrac{n}{m+n}d_{31}^{-m/n},\;c_4-k_4\tfrac{n}{m+n}d_{32}^{-m/n}\}>0)";
 const char* const kLatexRes = R"(V_{res}=\min\{\tfrac{\Delta}{(1-\theta)h_1},(\tfrac{\Delta}{(1-\theta)h_2})^{1/v}\},\ \Delta=\sup_t\Xi(t))";
 const char* const kLatexSettle = R"(T\le\max\{\tfrac{\ln((\theta h_1V_0^{1-v}+h_2)/h_2)}{\theta h_1(1-v)},\tfrac{\ln((h_1V_0^{1-v}+\theta h_2)/(\theta h_2))}{h_1(1-v)}\}\ \ge T_{sim})";
 const char* const kLatexDirect1 = R"(\max_{\text{box}}\ \dot V_1+h_1V_1+h_2V_1^{\frac{m+n}{2n}}-\Xi\le 0)";
@@ -99,12 +98,7 @@ void t1_channel_rows(std::vector<Check>& out, const std::string& form, int j, co
   const ChannelGains cg = ChannelGains::of(g, j);
   const T1Coefficients co = t1_printed_coefficients(cg, g.m, g.n, k);
   const double v = t1_exponent(g.m, g.n);
-  out.push_back({"T1.h1", ch, form, co.h1, co.h1, co.h1 > 0, false, kRefT1,
-                 fmt::format("min{{2c1 − k1²ω1 − b1²ωb, 2c3 − k3²ω3}} = min{{{}, {}}} with {}{}", g4(co.h1_e1),
-                             g4(co.h1_e2), constants_text(k, false), extra_note),
-                 kLatexH1});
-  out.push_back({"T1.h2", ch, form, co.h2, co.h2, co.h2 > 0, false, kRefT1,
-                 fmt::format("2^v·min{{{}, {}}}, v = (m+n)/(2n) = {}", g4(co.h2_e1), g4(co.h2_e2), g4(v)), kLatexH2});
+  t1_gain_rows(out, form, j, g, k, extra_note);
   // direct check of (27) on the true closed loop (d̂ = d: the theorem's hypothesis)
   const Box box = t1_box(s, t0, horizon, s.box_theta, Vec3d::Zero());
   const auto terms = [&](const std::vector<double>& y) {

@@ -5,6 +5,7 @@
 #include <chrono>
 #include <cmath>
 #include <limits>
+#include <algorithm>
 #include <set>
 
 #include "analysis/binomial.h"
@@ -15,6 +16,7 @@
 #include "configs/margins_section.h"
 #include "configs/param_path.h"
 #include "configs/worst_case_section.h"
+#include "proofs_numeric/certify_conditions.h"
 #include "model/interruption.h"
 #include "reports/csv_number.h"
 #include "reports/csv_table.h"
@@ -54,8 +56,20 @@ std::string csv_cell(const std::string& s) {
 
 std::string cell(double v) { return std::isfinite(v) ? csv_number(v) : std::string(); }
 
+/// "T2s.Pi[p]": the key of a certificate row in the sweep's column names.
+std::string row_key(const proofs::Check& c) { return c.id + "[" + c.channel + "]"; }
+
+/// The rows of the cheap certificate (proofs::certify_conditions) of the base file, in order: the
+/// columns every point fills (a point's row set is the same — it depends on the runs, not on
+/// the values; a key a point lacks stays empty).
+std::vector<std::string> condition_keys(const config::Config& cfg) {
+  std::vector<std::string> keys;
+  for (const auto& c : proofs::certify_conditions(cfg, cfg.certify).checks) keys.push_back(row_key(c));
+  return keys;
+}
+
 /// The quantities of one point (in `columns` order); throws on failure.
-std::vector<double> evaluate(const config::Config& pc, const SweepOptions& o) {
+std::vector<double> evaluate(const config::Config& pc, const SweepOptions& o, const std::vector<std::string>& keys) {
   std::vector<double> out;
   const auto& run = pc.run(o.run.empty() ? std::string(controllers::to_string(pc.runs.front().controller)) : o.run);
   const auto loop = pc.loop_for(run);
@@ -76,9 +90,21 @@ std::vector<double> evaluate(const config::Config& pc, const SweepOptions& o) {
     out.push_back(e.metric);
   }
   if (what.count("certificate")) {
-    const proofs::CertifyResult r = config::certify_config(pc).result;
+    const proofs::ConditionsResult r = proofs::certify_conditions(pc, pc.certify);
     int failing = 0;
     for (const auto& c : r.checks) failing += c.required && !c.holds;
+    out.push_back(r.hold ? 1.0 : 0.0);
+    out.push_back(failing);
+    for (const std::string& k : keys) {
+      const auto it = std::find_if(r.checks.begin(), r.checks.end(), [&](const proofs::Check& c) { return row_key(c) == k; });
+      out.push_back(it == r.checks.end() ? kNaN : it->holds ? 1.0 : 0.0);
+      out.push_back(it == r.checks.end() ? kNaN : it->margin);
+    }
+  }
+  if (what.count("certificate_all")) {
+    const proofs::CertifyResult r = config::certify_config(pc).result;
+    int failing = 0;
+    for (const auto& c : r.checks) failing += c.required && (!c.holds || c.vacuous);
     out.push_back(r.certified ? 1.0 : 0.0);
     out.push_back(failing);
   }
@@ -115,8 +141,23 @@ std::vector<Column> columns_of(const config::Config& cfg, const SweepOptions& o)
     cols.push_back({"spec_metric", "rad", "the spec's metric (largest error after margins.spec.error_after)"});
   }
   if (what.count("certificate")) {
-    cols.push_back({"certified", "0/1", "every required row of the certificate holds", true});
-    cols.push_back({"required_failing", "count", "required certificate rows that fail"});
+    const proofs::ConditionsResult base = proofs::certify_conditions(cfg, cfg.certify);
+    std::string missing;
+    for (const auto& id : base.not_evaluated) missing += (missing.empty() ? "" : ", ") + id;
+    cols.push_back({"conditions_hold", "0/1",
+                    "every required certificate row on the gains alone holds (NOT a certificate: " +
+                        (missing.empty() ? std::string("no required row is left out") : "not evaluated: " + missing) +
+                        "; --what certificate_all runs them)",
+                    true});
+    cols.push_back({"conditions_failing", "count", "required rows on the gains alone that fail"});
+    for (const auto& c : base.checks) {
+      cols.push_back({row_key(c) + ".holds", "0/1", c.id + " (" + c.form + ", " + c.ref + ") holds", true});
+      cols.push_back({row_key(c) + ".margin", "row's unit", "margin of " + c.id + " (> 0 when it holds)", false, true});
+    }
+  }
+  if (what.count("certificate_all")) {
+    cols.push_back({"certified", "0/1", "every required row of the full certificate holds (quadcert certify)", true});
+    cols.push_back({"required_failing", "count", "required certificate rows that fail or are vacuous"});
   }
   if (what.count("margins")) {
     const config::MarginsConfig mc = config::read_margins(cfg);
@@ -203,6 +244,8 @@ SweepResult run_sweep(const config::Config& cfg, const SweepOptions& o) {
   const YAML::Node& root = rs.root;
   const std::vector<config::ParamPath>& paths = rs.paths;
   const std::vector<Column> cols = columns_of(cfg, o);
+  const std::vector<std::string> cert_keys =
+      std::find(o.what.begin(), o.what.end(), "certificate") != o.what.end() ? condition_keys(cfg) : std::vector<std::string>{};
 
   // The key of the checkpoint: what determines every row.
   std::string key_text = cfg.text;
@@ -222,7 +265,7 @@ SweepResult run_sweep(const config::Config& cfg, const SweepOptions& o) {
       const auto deadline = std::chrono::steady_clock::now() + std::chrono::duration<double>(o.time_limit);
       std::optional<InterruptionScope> limit;
       if (o.time_limit > 0) limit.emplace([deadline] { return std::chrono::steady_clock::now() > deadline; });
-      q = evaluate(pc, o);
+      q = evaluate(pc, o, cert_keys);
     } catch (const Interrupted&) {
       status = "timeout";
       message = fmt::format("over the per-point time limit of {} s", o.time_limit);

@@ -9,7 +9,12 @@
 //                settling_time_c [s], overshoot_c [rad], iae_c [rad·s], ise_c [rad²·s],
 //                peak_u_ratio_c [1], time_saturated_c [s]
 //   spec         spec_pass [0/1], spec_metric: the file's margins.spec (analysis::evaluate_spec)
-//   certificate  certified [0/1], required_failing [count]: config::certify_config, every row
+//   certificate  the cheap certificate: proofs::certify_conditions, the rows that are functions of
+//                the gains alone (ms per point): conditions_hold [0/1], conditions_failing [count],
+//                and per row <id>[<channel>].holds [0/1], .margin — NOT a certificate (the
+//                sampled/simulated/proved rows are not evaluated; the column's description says which)
+//   certificate_all  certified [0/1], required_failing [count]: config::certify_config, every row
+//                (seconds per point)
 //   margins      M.<margin> for each margin of the file's margins: section (analysis::compute_margins)
 //   worst_case   worst_objective: analysis::worst_case with the file's worst_case: section
 // A point's status: ok; invalid (the values break a rule of the file — the loader's message);

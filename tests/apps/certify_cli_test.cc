@@ -7,11 +7,14 @@
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <nlohmann/json.hpp>
 #include <regex>
 #include <set>
 
+#include "configs/config.h"
 #include "proofs_numeric/certify.h"
+#include "proofs_numeric/certify_conditions.h"
 #include "test_process.h"
 
 namespace quadcert {
@@ -216,6 +219,32 @@ TEST_F(CertifyCli, DefaultPolicyRestsOnTheProvedLevelSetRowsAndCertifiesS2) {
     }
   }
   EXPECT_EQ(levels, 3);
+
+  // The cheap certificate of `quadcert sweep --what certificate` (proofs::certify_conditions) has
+  // the same rows as this full one: same value, margin, verdict and requirement, built by the
+  // same functions; only T2s.residual's evidence differs (its premise T2s.direct is proved here,
+  // not checked there).
+  const config::Config loaded = config::load_config(cfg.string());
+  const proofs::ConditionsResult cond = proofs::certify_conditions(loaded, loaded.certify);
+  ASSERT_GE(cond.checks.size(), 20u);
+  for (const auto& k : cond.checks) {
+    const auto it = std::find_if(j["checks"].begin(), j["checks"].end(), [&](const nlohmann::json& c) {
+      return c["id"] == k.id && c["channel"] == k.channel && c["form"] == k.form;
+    });
+    ASSERT_NE(it, j["checks"].end()) << k.id << "[" << k.channel << "] " << k.form;
+    EXPECT_DOUBLE_EQ((*it)["value"].get<double>(), k.value) << k.id << "[" << k.channel << "]";
+    if (!(*it)["margin"].is_null()) {
+      EXPECT_DOUBLE_EQ((*it)["margin"].get<double>(), k.margin) << k.id;
+    }
+    EXPECT_EQ((*it)["holds"].get<bool>(), k.holds) << k.id << "[" << k.channel << "]";
+    EXPECT_EQ((*it)["required"].get<bool>(), k.required) << k.id << "[" << k.channel << "]";
+    if (k.id == "T2s.residual") {
+      EXPECT_EQ((*it)["evidence"], "proved");
+      EXPECT_EQ(k.evidence, "computed");
+    } else {
+      EXPECT_EQ((*it)["evidence"], k.evidence) << k.id;
+    }
+  }
 }
 
 TEST_F(CertifyCli, TorqueAuthorityFailsWhenTheLimitCannotRejectTheDisturbance) {

@@ -7,12 +7,15 @@
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <filesystem>
 #include <sstream>
 
 #include "analysis/binomial.h"
 #include "analysis/metrics.h"
+#include "configs/certify_config.h"
 #include "configs/param_path.h"
+#include "proofs_numeric/certify_conditions.h"
 #include "reports/csv_number.h"
 #include "tests/apps/test_process.h"
 
@@ -139,6 +142,74 @@ TEST(Sweep, MonteCarloProbabilityIsThatOfTheRows) {
   EXPECT_EQ(p["ci95"][0].get<double>(), ci.lo);
   EXPECT_EQ(p["ci95"][1].get<double>(), ci.hi);
   EXPECT_EQ(r.json["design"]["kind"], "monte_carlo");
+}
+
+TEST(Sweep, CheapCertificateColumnsAreEachPointsConditionsOnTheGains) {
+  // --what certificate: proofs::certify_conditions of each point's file, column by column; a
+  // weak observer gain a1 = 3 (vs 100) makes the sound Π_s fail on channel p only.
+  const config::Config cfg = short_s2();
+  SweepOptions o;
+  o.params = {"observer.A1[0]=3,100"};
+  o.what = {"certificate"};
+  const SweepResult r = run_sweep(cfg, o);
+  const auto rows = rows_of(r.csv);
+  ASSERT_EQ(rows.size(), 3u);
+  const auto& head = rows[0];
+  EXPECT_EQ(head[4], "conditions_hold");
+  EXPECT_EQ(head[5], "conditions_failing");
+  const YAML::Node root = YAML::Load(cfg.text);
+  Problems ps;
+  const std::vector<config::ParamPath> paths = {config::parse_param_path("observer.A1[0]", "", ps)};
+  for (int i = 0; i < 2; ++i) {
+    const auto& row = rows[static_cast<std::size_t>(1 + i)];
+    ASSERT_EQ(row[2], "ok") << row[3];
+    const config::Config pc = config::parse_config(config::with_values(root, paths, {i == 0 ? 3.0 : 100.0}), "p");
+    const proofs::ConditionsResult c = proofs::certify_conditions(pc, pc.certify);
+    EXPECT_EQ(row[4], c.hold ? "1" : "0");
+    ASSERT_EQ(head.size(), 6 + 2 * c.checks.size());
+    for (std::size_t k = 0; k < c.checks.size(); ++k) {
+      const auto& ck = c.checks[k];
+      EXPECT_EQ(head[6 + 2 * k], ck.id + "[" + ck.channel + "].holds");
+      EXPECT_EQ(row[6 + 2 * k], ck.holds ? "1" : "0") << ck.id;
+      EXPECT_EQ(row[7 + 2 * k], std::isfinite(ck.margin) ? csv_number(ck.margin) : "") << ck.id;
+    }
+  }
+  const auto col = [&](const std::string& name) {
+    return static_cast<std::size_t>(std::find(head.begin(), head.end(), name) - head.begin());
+  };
+  EXPECT_EQ(rows[1][col("T2s.Pi[p].holds")], "0");
+  EXPECT_EQ(rows[2][col("T2s.Pi[p].holds")], "1");
+  EXPECT_EQ(rows[1][col("T2s.Pi[q].holds")], "1");
+  EXPECT_EQ(rows[1][4], "0");
+  EXPECT_EQ(rows[2][4], "1");
+  // honest about what it is: the description names the rows a full certificate would add
+  const auto& cols = r.json["columns"];
+  const auto it = std::find_if(cols.begin(), cols.end(), [](const nlohmann::json& c) { return c["name"] == "conditions_hold"; });
+  ASSERT_NE(it, cols.end());
+  EXPECT_THAT((*it)["description"].get<std::string>(), HasSubstr("NOT a certificate"));
+  EXPECT_THAT((*it)["description"].get<std::string>(), HasSubstr("T1s.direct"));
+}
+
+TEST(Sweep, FullCertificateColumnsAreThoseOfQuadcertCertify) {
+  // --what certificate_all runs config::certify_config (every row, seconds per point): one point,
+  // a small falsifier budget (the verdict of S2 does not depend on it, see certify_cli_test.cc).
+  std::string text = testing::read_file(std::filesystem::path(QUADCERT_SOURCE_DIR) / "configs/paper_s2.yaml");
+  text += "\ncertify:\n  direct: {samples: 300, starts: 1, max_iter: 10}\n";
+  const config::Config cfg = config::parse_config(text, "s2_fast.yaml");
+  SweepOptions o;
+  o.params = {"observer.A1[0]=100"};
+  o.what = {"certificate_all"};
+  const auto rows = rows_of(run_sweep(cfg, o).csv);
+  ASSERT_EQ(rows.size(), 2u);
+  EXPECT_EQ(rows[0][4], "certified");
+  EXPECT_EQ(rows[0][5], "required_failing");
+  ASSERT_EQ(rows[1][2], "ok") << rows[1][3];
+  const proofs::CertifyResult full = config::certify_config(cfg).result;
+  int failing = 0;
+  for (const auto& c : full.checks) failing += c.required && (!c.holds || c.vacuous);
+  EXPECT_EQ(rows[1][4], full.certified ? "1" : "0");
+  EXPECT_EQ(rows[1][5], std::to_string(failing));
+  EXPECT_TRUE(full.certified);  // S2 certifies under the default policy (README, certify_cli_test)
 }
 
 TEST(Sweep, BadOptionsAreAllListedBeforeAnyPoint) {
