@@ -1,7 +1,8 @@
 // `quadcert sweep` end to end (issue 16): bad --param values are all listed with exit 2 and nothing
 // written; a sweep killed mid-run and resumed writes the same CSV as an uninterrupted one while
 // computing only the missing chunks; under mpirun with 2 and 3 ranks the CSV is byte-identical to
-// the local run's (skipped with a message only when mpirun is not installed).
+// the local run's; a worker rank killed under mpirun loses no finished chunk and --resume completes the
+// same CSV (MPI tests skipped with a message only when mpirun is not installed).
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
@@ -11,6 +12,9 @@
 #include <cstdlib>
 #include <filesystem>
 #include <thread>
+
+#include <signal.h>
+#include <sys/types.h>
 
 #include "tests/apps/test_process.h"
 
@@ -120,6 +124,72 @@ TEST(SweepCli, MpiRanksWriteTheLocalCsvByteForByte) {
   const int rc = std::system(cmd.c_str());
   EXPECT_NE(rc, 0);
   EXPECT_THAT(read_file(dir / "mpi.log"), HasSubstr("belongs to another sweep"));
+}
+
+/// The pid of the MPI rank `rank` whose command line mentions `marker` (−1: none yet).
+pid_t mpi_rank_pid(int rank, const std::string& marker) {
+  for (const auto& e : fs::directory_iterator("/proc")) {
+    const std::string name = e.path().filename().string();
+    if (name.find_first_not_of("0123456789") != std::string::npos) continue;
+    std::string cmdline, env;
+    try {
+      cmdline = read_file(e.path() / "cmdline");
+      env = read_file(e.path() / "environ");
+    } catch (...) {
+      continue;  // exited meanwhile, or not ours
+    }
+    if (cmdline.find(marker) == std::string::npos || cmdline.find("mpirun") == 0 || cmdline.find("orterun") == 0) continue;
+    if (env.find("OMPI_COMM_WORLD_RANK=" + std::to_string(rank) + std::string(1, '\0')) != std::string::npos)
+      return static_cast<pid_t>(std::stol(name));
+  }
+  return -1;
+}
+
+TEST(SweepCli, AKilledMpiRankLosesNoFinishedChunk) {
+  // A node lost mid-run: worker rank 2 of 3 is killed with SIGKILL. mpirun then ends the job;
+  // every chunk finished before that is on disk, and --resume (here on one machine, without MPI)
+  // computes only the missing ones, to the CSV of an uninterrupted local run.
+  if (std::system("command -v mpirun >/dev/null 2>&1") != 0) GTEST_SKIP() << "mpirun is not installed (scripts/setup.sh installs openmpi-bin)";
+  const fs::path dir = scratch_dir("sweep_mpi_kill");
+  const fs::path cfg = short_s2(dir);
+  const std::vector<std::string> sweep = {"sweep", cfg.string(), "--param", "controller.C1[0]=2:6:24", "--param",
+                                          "controller.C3[1]=6,8", "--chunk", "1"};
+  auto with_out = [&](const std::string& out, std::vector<std::string> extra = {}) {
+    std::vector<std::string> a = sweep;
+    a.insert(a.end(), {"--out", (dir / out).string()});
+    a.insert(a.end(), extra.begin(), extra.end());
+    return a;
+  };
+  const auto ref = run_quadcert(with_out("ref", {"--jobs", "1"}), dir);
+  ASSERT_EQ(ref.exit_code, 0) << ref.err;
+
+  std::vector<std::string> mpi = {"--allow-run-as-root", "--oversubscribe", "-np", "3", quadcert_binary()};
+  const std::vector<std::string> rest = with_out("killed");
+  mpi.insert(mpi.end(), rest.begin(), rest.end());
+  Child job("/usr/bin/mpirun", mpi, dir);
+  ASSERT_TRUE(job.started());
+  const fs::path ck = dir / "killed/.sweep_checkpoint";
+  const std::string marker = (dir / "killed").string();
+  const auto t0 = std::chrono::steady_clock::now();
+  while (job.running() && files_under(ck).size() < 5 && std::chrono::steady_clock::now() - t0 < std::chrono::seconds(120))
+    std::this_thread::sleep_for(std::chrono::milliseconds(5));
+  const pid_t victim = mpi_rank_pid(2, marker);
+  ASSERT_GT(victim, 0) << "rank 2 not found (the job ended?): " << job.err_so_far();
+  ASSERT_EQ(::kill(victim, SIGKILL), 0);
+  const auto killed = job.wait();
+  EXPECT_NE(killed.exit_code, 0) << "the job finished although a rank was killed: " << killed.err;
+  const std::size_t done = files_under(ck).size();
+  ASSERT_GE(done, 5u);
+  ASSERT_LT(done, 48u) << "every chunk finished before the kill";
+  EXPECT_FALSE(fs::exists(dir / "killed/sweep.csv"));
+  EXPECT_EQ(mpi_rank_pid(0, marker), -1) << "rank 0 still runs after mpirun returned";
+
+  const auto resumed = run_quadcert(with_out("killed", {"--resume", "--jobs", "1"}), dir);
+  ASSERT_EQ(resumed.exit_code, 0) << resumed.err;
+  EXPECT_EQ(read_file(dir / "killed/sweep.csv"), read_file(dir / "ref/sweep.csv"));
+  const auto j = nlohmann::json::parse(read_file(dir / "killed/sweep.json"));
+  EXPECT_GE(j["resumed_chunks"].get<std::size_t>(), done);
+  EXPECT_EQ(j["computed_points"].get<std::size_t>() + j["resumed_chunks"].get<std::size_t>(), 48u);
 }
 
 }  // namespace

@@ -64,8 +64,10 @@ struct ProcessResult {
 /// A started child: quadcert with `args`, stdout/stderr into files of `dir`.
 class Child {
  public:
-  Child(const std::vector<std::string>& args, const std::filesystem::path& dir) : dir_(dir) {
-    std::vector<std::string> all{quadcert_binary()};
+  Child(const std::vector<std::string>& args, const std::filesystem::path& dir) : Child(quadcert_binary(), args, dir) {}
+  /// Another program (absolute path), e.g. mpirun running quadcert.
+  Child(const std::string& program, const std::vector<std::string>& args, const std::filesystem::path& dir) : dir_(dir) {
+    std::vector<std::string> all{program};
     all.insert(all.end(), args.begin(), args.end());
     std::vector<char*> argv;
     for (auto& a : all) argv.push_back(a.data());
