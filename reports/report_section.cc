@@ -25,11 +25,11 @@ std::string cell_text(const nlohmann::json& j, const char* key, const std::strin
   return j[key].dump();
 }
 
+double plot_value(double v) { return std::strtod(fmt::format("{:.{}g}", v, kPlotDigits).c_str(), nullptr); }
+
 nlohmann::json plot_column(const std::vector<double>& v) {
   nlohmann::json a = nlohmann::json::array();
-  for (double x : v)
-    a.push_back(std::isfinite(x) ? nlohmann::json(std::strtod(fmt::format("{:.{}g}", x, kPlotDigits).c_str(), nullptr))
-                                 : nlohmann::json(nullptr));
+  for (double x : v) a.push_back(std::isfinite(x) ? nlohmann::json(plot_value(x)) : nlohmann::json(nullptr));
   return a;
 }
 

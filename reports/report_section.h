@@ -23,6 +23,8 @@ struct Section {
 std::string cell_number(const nlohmann::json& v, int digits = 4);
 /// j[key] as text ("—" or `fallback` when absent or null).
 std::string cell_text(const nlohmann::json& j, const char* key, const std::string& fallback = "—");
+/// A plotted value: rounded to kPlotDigits significant digits.
+double plot_value(double v);
 /// A plotted column: every value rounded to kPlotDigits significant digits, non-finite → null (a gap).
 nlohmann::json plot_column(const std::vector<double>& v);
 /// The <div class="figure"> with one plot <div> per panel of `fig` (its "id" and "panels"), with

@@ -3,5 +3,6 @@
 set -euo pipefail
 cd "$(dirname "$0")/.."
 build=${QUADCERT_BUILD_DIR:-build}
-cmake -S . -B "$build" -DCMAKE_BUILD_TYPE=Release "$@" >/dev/null
+source scripts/ccache_args.sh
+cmake -S . -B "$build" -DCMAKE_BUILD_TYPE=Release "${ccache_args[@]}" "$@" >/dev/null
 cmake --build "$build" -j"$(nproc)"

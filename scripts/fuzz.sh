@@ -17,7 +17,8 @@ command -v "$cxx" >/dev/null || { echo "fuzz: $cxx not found (Debian: clang, lib
 
 mkdir -p "$build"
 echo "fuzz: configuring $build with $cxx"
-if ! cmake -S "$root/fuzz" -B "$build" -DCMAKE_CXX_COMPILER="$cxx" -DCMAKE_BUILD_TYPE=RelWithDebInfo \
+source "$root/scripts/ccache_args.sh"
+if ! cmake -S "$root/fuzz" -B "$build" "${ccache_args[@]}" -DCMAKE_CXX_COMPILER="$cxx" -DCMAKE_BUILD_TYPE=RelWithDebInfo \
      >"$build/configure.log" 2>&1; then
   cat "$build/configure.log" >&2; echo "fuzz: configure failed" >&2; exit 1
 fi

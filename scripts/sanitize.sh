@@ -37,7 +37,8 @@ echo "sanitize: configuring $build (ASan + UBSan)"
 # notably those around -Wmaybe-uninitialized" (GCC manual, Instrumentation Options); here GCC 12
 # reports it inside libstdc++'s <regex>/<functional>. The Release build (scripts/build.sh) keeps
 # that warning as an error for quadcert's code; every other warning stays an error here too.
-if ! cmake -S "$root" -B "$build" "${gen[@]}" -DCMAKE_BUILD_TYPE=Release \
+source "$root/scripts/ccache_args.sh"
+if ! cmake -S "$root" -B "$build" "${gen[@]}" "${ccache_args[@]}" -DCMAKE_BUILD_TYPE=Release \
      -DCMAKE_CXX_FLAGS_RELEASE="-O1 -g1 -Wno-maybe-uninitialized" \
      -DQUADCERT_SANITIZE=ON -DQUADCERT_WERROR=ON -DQUADCERT_BUILD_TESTS=ON -DQUADCERT_BUILD_BENCH=OFF \
      >"$build/configure.log" 2>&1; then

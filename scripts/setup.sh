@@ -6,7 +6,7 @@ set -euo pipefail
 cd "$(dirname "$0")/.."
 
 PKGS=(
-  build-essential cmake pkg-config git
+  build-essential cmake pkg-config git ccache
   libeigen3-dev coinor-libipopt-dev libcgal-dev libgmp-dev libmpfr-dev libsuitesparse-dev
   libyaml-cpp-dev libcli11-dev nlohmann-json3-dev libfmt-dev libspdlog-dev libboost-dev libssl-dev
   libgtest-dev libgmock-dev libbenchmark-dev
