@@ -1,5 +1,7 @@
 #include "analysis/adjoint.h"
 
+#include "analysis/closed_loop_vjp.h"
+
 #include "model/interruption.h"
 
 // Eigen's AutoDiff module needs Eigen/Core first.
@@ -7,6 +9,8 @@
 #include <unsupported/Eigen/AutoDiff>
 
 #include <cmath>
+#include <stdexcept>
+#include <string>
 
 namespace quadcert::analysis {
 namespace {
@@ -113,10 +117,29 @@ Der vjp_reverse(const ClosedLoopParams& p, const std::vector<int>& active, const
 
 }  // namespace
 
+void Rk4Adjoint::set_vjp_method(VjpMethod m) {
+  if (m == VjpMethod::kHand && !closed_loop_vjp_supported(loop_))
+    throw std::invalid_argument("Rk4Adjoint: the hand-derived product does not cover controller " +
+                                std::string(controllers::to_string(loop_.controller)));
+  vjp_method_ = m;
+}
+
+VjpMethod Rk4Adjoint::effective_vjp_method() const {
+  if (vjp_method_ != VjpMethod::kAuto) return vjp_method_;
+  return closed_loop_vjp_supported(loop_) ? VjpMethod::kHand : VjpMethod::kReverse;
+}
+
 Der Rk4Adjoint::vjp(const model::ReferenceSample& ref, const State& x, const Vec3d& d, const double* abar,
                     const Vec3d* seed) const {
-  if (vjp_method_ == VjpMethod::kForward) return vjp_forward(loop_, active_, ref, x, d, abar, seed, obj_.kind);
-  return vjp_reverse(loop_, active_, ref, x, d, abar, seed, obj_.kind, tape_, tape_adj_);
+  switch (effective_vjp_method()) {
+    case VjpMethod::kHand: {
+      Der out;
+      closed_loop_vjp(loop_, ref, x.data(), d, abar, seed, obj_.kind, out.data());
+      return out;
+    }
+    case VjpMethod::kForward: return vjp_forward(loop_, active_, ref, x, d, abar, seed, obj_.kind);
+    default: return vjp_reverse(loop_, active_, ref, x, d, abar, seed, obj_.kind, tape_, tape_adj_);
+  }
 }
 
 Rk4Adjoint::Rk4Adjoint(controllers::ClosedLoopParams loop, DisturbanceClass cls, ObjectiveParams obj)

@@ -20,7 +20,10 @@
 //   ∂Σ/∂z  += Σ_i ā_iᵀ ∂f/∂d(Y_i) ∂d(t_i)/∂z + (∂Σ/∂r_k) ∂r_k/∂d ∂d(t_k)/∂z
 // The products ā_iᵀ ∂f/∂(x, d) and (∂Σ/∂r_k) ∂r_k/∂(x, d) are vector–Jacobian products of the
 // same templated closed_loop_rhs the simulator runs, one per stage, by
-//  - VjpMethod::kReverse (default): reverse-mode AD — a tape of one evaluation of the RHS with the
+//  - VjpMethod::kHand (chosen by the default kAuto for every law but ccfntsm): the hand-derived
+//    adjoint of closed_loop_rhs, operation by operation (analysis/closed_loop_vjp.h) — the
+//    cheapest; the two AD methods below are its cross-checks;
+//  - VjpMethod::kReverse (kAuto's fallback, ccfntsm): reverse-mode AD — a tape of one evaluation of the RHS with the
 //    scalar rev::Var (analysis/reverse_ad.h), seeded with ā_i, swept backwards once. Its cost does
 //    not grow with the number of state slots; one gradient costs about the forward run's RK4 stages
 //    again, taped (docs/PERFORMANCE.md, "Worst case": measured in simulations);
@@ -54,7 +57,12 @@ struct DiscreteEvaluation {
 };
 
 /// How the stage vector–Jacobian products are computed (see the file comment).
-enum class VjpMethod { kReverse, kForward };
+enum class VjpMethod {
+  kAuto,     ///< kHand where closed_loop_vjp_supported (every law but ccfntsm), else kReverse (default)
+  kHand,     ///< the hand-derived product of analysis/closed_loop_vjp.h
+  kReverse,  ///< the reverse-mode AD tape of analysis/reverse_ad.h
+  kForward,  ///< forward-mode AD (Eigen AutoDiffScalar), the first method
+};
 
 /// The RK4-discretised closed loop under a member z of a DisturbanceClass, with its adjoint.
 /// Not thread-safe (keeps the last trajectory); make one per thread.
@@ -91,9 +99,12 @@ class Rk4Adjoint {
   long simulations() const { return sims_; }
   /// Backward (adjoint) sweeps so far.
   long adjoints() const { return adjoints_; }
-  /// Selects the vector–Jacobian products of the adjoint (default kReverse).
-  void set_vjp_method(VjpMethod m) { vjp_method_ = m; }
+  /// Selects the vector–Jacobian products of the adjoint (default kAuto). kHand on a loop that
+  /// closed_loop_vjp does not support (ccfntsm) throws std::invalid_argument.
+  void set_vjp_method(VjpMethod m);
   VjpMethod vjp_method() const { return vjp_method_; }
+  /// The method the products use (kAuto resolved).
+  VjpMethod effective_vjp_method() const;
 
   /// ∂/∂x (24 slots), then ∂/∂d_p, ∂/∂d_q, ∂/∂d_r.
   using Der = Eigen::Matrix<double, controllers::kStateDim + 3, 1>;
@@ -121,7 +132,7 @@ class Rk4Adjoint {
   std::vector<controllers::State> x_, y2_, y3_, y4_;
   std::vector<Vec3d> r_;
   long sims_ = 0, adjoints_ = 0;
-  VjpMethod vjp_method_ = VjpMethod::kReverse;
+  VjpMethod vjp_method_ = VjpMethod::kAuto;
   mutable rev::Tape tape_;               // reused by every reverse product
   mutable std::vector<double> tape_adj_;
 };

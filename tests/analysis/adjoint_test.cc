@@ -9,11 +9,15 @@
 // (b) at least 95 % of the components to agree to 1e-4 relative to the gradient's largest entry,
 // at several random points of the class. Each case also checks that the gradient is not trivially
 // zero (|g| > 1e-8), so that the saturation objectives see saturation.
-// The central-difference cases run with the default reverse-mode products (analysis/reverse_ad.h).
+// The central-difference cases run with the default products (VjpMethod::kAuto: hand-derived for
+// fdoacm/facm, analysis/closed_loop_vjp.h).
 // ReverseVsForward then compares the reverse-mode gradient with the forward-mode (Eigen
 // AutoDiffScalar) one for every controller, objective and the command filter: both differentiate
 // the same code exactly, so they may differ only by the round-off of summing the same products in
-// another order — required to 1e-10 relative in norm (observed ≤ 1e-14).
+// another order — required to 1e-10 relative in norm (observed ≤ 1e-14). The same bound holds for
+// the hand-derived products (VjpMethod::kHand, analysis/closed_loop_vjp.h; every law but ccfntsm)
+// against both, and the default kAuto must give exactly kHand's (resp. for ccfntsm the tape's)
+// gradient. The central-difference cases run with the default (kAuto).
 #include "analysis/adjoint.h"
 
 #include <gtest/gtest.h>
@@ -160,6 +164,23 @@ TEST_P(ReverseVsForward, GradientsAgreeToRoundOff) {
     const double rel = (rv.gradient - fw.gradient).norm() / fw.gradient.norm();
     std::printf("  trial %d: reverse vs forward rel %.2e, |g| %.3e\n", trial, rel, fw.gradient.norm());
     EXPECT_LT(rel, 1e-10) << "trial " << trial;
+    const bool hand = c.controller != controllers::ControllerKind::kCcfntsm;
+    adj.set_vjp_method(VjpMethod::kAuto);  // the default: hand-derived where supported, else the tape
+    const auto au = adj.evaluate(z, true);
+    if (!hand) {
+      EXPECT_EQ(au.gradient, rv.gradient);
+    }
+    if (hand) {  // the hand-derived products (closed_loop_vjp.h)
+      adj.set_vjp_method(VjpMethod::kHand);
+      const auto hd = adj.evaluate(z, true);
+      ASSERT_TRUE(hd.ok);
+      EXPECT_EQ(au.gradient, hd.gradient);
+      const double rel_hf = (hd.gradient - fw.gradient).norm() / fw.gradient.norm();
+      const double rel_hr = (hd.gradient - rv.gradient).norm() / rv.gradient.norm();
+      std::printf("  trial %d: hand vs forward rel %.2e, hand vs reverse rel %.2e\n", trial, rel_hf, rel_hr);
+      EXPECT_LT(rel_hf, 1e-10) << "trial " << trial;
+      EXPECT_LT(rel_hr, 1e-10) << "trial " << trial;
+    }
   }
 }
 
