@@ -3,8 +3,13 @@
 //   BM_Simulation       one forward RK4 run of the discretised objective
 //   BM_Gradient         forward run + discrete adjoint (the gradient); counter `ratio_vs_simulation`
 //                       is the gradient's cost in simulations (forward run included);
-//                       /0: reverse-mode products (the default, analysis/reverse_ad.h),
-//                       /1: forward-mode AD products (Eigen AutoDiffScalar, the previous method)
+//                       /0: hand-derived products (VjpMethod::kHand, analysis/closed_loop_vjp.h;
+//                           what the default kAuto uses for fdoacm),
+//                       /1: reverse-mode AD tape (kReverse, analysis/reverse_ad.h; the default before),
+//                       /2: forward-mode AD products (kForward, Eigen AutoDiffScalar, the first method)
+//   BM_StageProduct     one RK4 stage of the adjoint at a state of a run: /0 the double RHS (what a
+//                       simulation stage costs), /1 the hand-derived product, /2 the taped RHS plus
+//                       its sweep
 //   BM_WorstCaseSearch  the whole search (screening, Ipopt starts, dopri5 confirmation, random search),
 //                       /0: method slp (sequential LPs solved by Ipopt, the default), /1: method nlp
 //                       (Ipopt on the whole NLP, L-BFGS); objective peak_error, PeakMethod::kTarget
@@ -14,6 +19,7 @@
 #include <random>
 
 #include "analysis/adjoint.h"
+#include "analysis/closed_loop_vjp.h"
 #include "analysis/worst_case.h"
 
 namespace {
@@ -64,7 +70,9 @@ BENCHMARK(BM_Simulation)->Unit(benchmark::kMillisecond)->MinTime(2.0);
 
 void BM_Gradient(benchmark::State& state) {
   auto adj = make_adjoint();
-  adj.set_vjp_method(state.range(0) == 0 ? analysis::VjpMethod::kReverse : analysis::VjpMethod::kForward);
+  const analysis::VjpMethod methods[] = {analysis::VjpMethod::kHand, analysis::VjpMethod::kReverse,
+                                         analysis::VjpMethod::kForward};
+  adj.set_vjp_method(methods[state.range(0)]);
   std::mt19937_64 rng(1);
   Eigen::VectorXd z = adj.disturbance_class().bang_bang(rng);
   // the cost of one simulation, for the ratio; CPU time of this process (the 2-core machine is
@@ -93,7 +101,49 @@ void BM_Gradient(benchmark::State& state) {
   state.counters["ratio_vs_simulation"] = total / static_cast<double>(n) / sim_s;
   state.counters["fd_would_cost_simulations"] = 2.0 * adj.disturbance_class().size();
 }
-BENCHMARK(BM_Gradient)->Arg(0)->Arg(1)->Unit(benchmark::kMillisecond)->MinTime(3.0);
+BENCHMARK(BM_Gradient)->Arg(0)->Arg(1)->Arg(2)->Unit(benchmark::kMillisecond)->MinTime(3.0);
+
+void BM_StageProduct(benchmark::State& state) {
+  const controllers::ClosedLoopParams loop = scenario2_fdoacm();
+  const model::ReferenceSample ref = model::evaluate(loop.reference, 3.0);
+  controllers::State x = controllers::initial_state(loop, 0.0);
+  for (int i = 0; i < controllers::kStateDim; ++i) x[static_cast<std::size_t>(i)] += 1e-3 * (i + 1);  // off the zeros
+  const Vec3d d(2.0, -1.0, 0.5);
+  controllers::State abar{}, f{};
+  for (int i = 0; i < controllers::kStateDim; ++i) abar[static_cast<std::size_t>(i)] = 1.0 / (i + 1);
+  double out[analysis::kVjpDim];
+  analysis::rev::Tape tape;
+  std::vector<double> adj;
+  double sink = 0;
+  for (auto _ : state) {
+    benchmark::DoNotOptimize(x.data());
+    switch (state.range(0)) {
+      case 0: controllers::closed_loop_rhs(loop, ref, x.data(), d, f.data()); sink += f[4]; break;
+      case 1:
+        analysis::closed_loop_vjp(loop, ref, x.data(), d, abar.data(), nullptr, analysis::ObjectiveKind::kPeakError, out);
+        sink += out[4];
+        break;
+      default: {
+        using analysis::rev::Var;
+        analysis::rev::Scope scope(tape);
+        std::array<Var, controllers::kStateDim> xa, fa;
+        for (int i = 0; i < 18; ++i) xa[static_cast<std::size_t>(i)] = Var::input(x[static_cast<std::size_t>(i)]);
+        for (int i = 18; i < controllers::kStateDim; ++i) xa[static_cast<std::size_t>(i)] = Var(x[static_cast<std::size_t>(i)]);
+        Vec3<Var> da;
+        for (int j = 0; j < 3; ++j) da[j] = Var::input(d[j]);
+        controllers::closed_loop_rhs(loop, ref, xa.data(), da, fa.data());
+        adj.assign(static_cast<std::size_t>(tape.size()), 0.0);
+        for (int i = 0; i < controllers::kStateDim; ++i) adj[static_cast<std::size_t>(fa[static_cast<std::size_t>(i)].i)] += abar[static_cast<std::size_t>(i)];
+        adj[0] = 0.0;
+        tape.sweep(adj);
+        sink += adj[5];
+        state.counters["tape_nodes"] = tape.size();
+      }
+    }
+    benchmark::DoNotOptimize(sink);
+  }
+}
+BENCHMARK(BM_StageProduct)->Arg(0)->Arg(1)->Arg(2)->Unit(benchmark::kNanosecond)->MinTime(1.0);
 
 void BM_WorstCaseSearch(benchmark::State& state) {
   auto p = bench_params();
