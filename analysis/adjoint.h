@@ -22,16 +22,17 @@
 // same templated closed_loop_rhs the simulator runs, one per stage, by
 //  - VjpMethod::kHand (chosen by the default kAuto for every law but ccfntsm): the hand-derived
 //    adjoint of closed_loop_rhs, operation by operation (analysis/closed_loop_vjp.h) — the
-//    cheapest; the two AD methods below are its cross-checks;
-//  - VjpMethod::kReverse (kAuto's fallback, ccfntsm): reverse-mode AD — a tape of one evaluation of the RHS with the
-//    scalar rev::Var (analysis/reverse_ad.h), seeded with ā_i, swept backwards once. Its cost does
-//    not grow with the number of state slots; one gradient costs about the forward run's RK4 stages
-//    again, taped (docs/PERFORMANCE.md, "Worst case": measured in simulations);
+//    cheapest: one gradient (forward run included) costs ≈ 2.2 simulations (docs/PERFORMANCE.md,
+//    "Worst case"); the two AD methods below are its cross-checks;
+//  - VjpMethod::kReverse (kAuto's fallback, ccfntsm): reverse-mode AD — a tape of one evaluation
+//    of the RHS with the scalar rev::Var (analysis/reverse_ad.h), seeded with ā_i, swept backwards
+//    once. Its cost does not grow with the number of state slots, but recording ~300 nodes per
+//    stage makes one gradient ≈ 6–9 simulations;
 //  - VjpMethod::kForward: forward-mode AD (Eigen's AutoDiffScalar; one direction per state slot the
-//    loop uses — 18 for fdoacm — plus the 3 disturbance channels), the previous method, kept as the
-//    cross-check of the reverse tape (tests/analysis/adjoint_test.cc).
-// Both differentiate the code, not the equations: non-smooth terms take the derivative of the branch
-// taken (docs/worst_case.md: sat → 0/1, sign → 0, |·|^α and √|·| at 0 → 0).
+//    loop uses — 18 for fdoacm — plus the 3 disturbance channels), the first method, kept as the
+//    cross-check of both (tests/analysis/adjoint_test.cc).
+// All three differentiate the code, not the equations: non-smooth terms take the derivative of the
+// branch taken (docs/worst_case.md: sat → 0/1, sign → 0, |·|^α and √|·| at 0 → 0).
 #pragma once
 
 #include <string>
