@@ -8,13 +8,15 @@
 // round-off of evaluating the same chain rule in another order: required ≤ 1e-10 relative to the
 // product's norm, component by component (observed ≈ 1e-16; an error in any one partial shows up
 // as O(1)). Every slot is an input of the tape, so slots neither f nor r reads must be 0 in both.
-// The gradient-level comparisons (against forward mode, and against central differences) are in
-// tests/analysis/adjoint_test.cc.
+// MatchesCentralDifferencesAtSmoothPoints checks the product against central differences of the
+// double RHS itself (independent of any AD). The gradient-level comparisons (against forward mode,
+// and against central differences of the objective) are in tests/analysis/adjoint_test.cc.
 #include "analysis/closed_loop_vjp.h"
 
 #include <gtest/gtest.h>
 
 #include <array>
+#include <cmath>
 #include <cstdio>
 #include <random>
 
@@ -160,6 +162,80 @@ TEST(ClosedLoopVjp, MatchesTheTapeForEveryLoopVariant) {
   EXPECT_GT(cov.zero_z1, 0);
   EXPECT_GT(cov.zero_e1, 0);
   EXPECT_GT(cov.tiny_e1, 0);
+}
+
+// Central differences of wᵀf + sᵀr in each of the 27 inputs, at smooth points (no saturation,
+// |e1|, |e2|, |z1|, |λ| ≥ 0.02 so that the |·|^α terms are smooth within ±ε). ε = 1e-6: the
+// truncation ε²/6·|∂³| (|∂³| ≲ 1e4 here, powers 1/2 and 0.6 at ≥ 0.02 with gains ≤ 300) and the
+// round-off 1e-16·|wᵀf|/ε (|wᵀf| ≲ 1e4) are both ≲ 1e-6 absolute; required 1e-5 of the
+// product's largest entry (≥ 1 at these points), observed 8.8e-9.
+TEST(ClosedLoopVjp, MatchesCentralDifferencesAtSmoothPoints) {
+  std::mt19937_64 rng(7);
+  std::uniform_real_distribution<double> U(-1.0, 1.0);
+  double worst = 0.0;
+  int points = 0;
+  for (int variant = 0; variant < 12; ++variant) {
+    ClosedLoopParams p;
+    p.controller = variant % 3 == 0 ? ControllerKind::kNdi : (variant % 3 == 1 ? ControllerKind::kFacm : ControllerKind::kFdoacm);
+    p.dhat = variant % 3 == 1 ? DisturbanceEstimate::kKnown : DisturbanceEstimate::kObserver;
+    p.command_filter.enabled = variant & 4;
+    p.fdo.sqrt_in_dhat = variant & 8;
+    p.plant.u_max = Vec3d::Constant(1e6);
+    const ObjectiveKind kind = static_cast<ObjectiveKind>(variant % 5);
+    const model::ReferenceSample ref = model::evaluate(p.reference, 1.0 + variant);
+    for (int tries = 0; tries < 100 && points < (variant + 1) * 10; ++tries) {
+      std::array<double, kNx> x{};
+      for (auto& v : x) v = U(rng);
+      for (int j = 0; j < 3; ++j) x[static_cast<std::size_t>(j)] = ref.x1d[j] + 0.3 * U(rng);
+      const Vec3d d(5 * U(rng), 5 * U(rng), 5 * U(rng));
+      std::array<double, kNx> f{};
+      controllers::Signals<double> sig;
+      controllers::closed_loop_rhs(p, ref, x.data(), d, f.data(), &sig);
+      bool smooth = true;
+      for (int j = 0; j < 3; ++j) {
+        const auto ju = static_cast<std::size_t>(j);
+        smooth = smooth && std::abs(sig.e1[j]) > 0.02 && std::abs(sig.e2[j]) > 0.02 &&
+                 std::abs(x[3 + ju] - x[12 + ju]) > 0.02 && std::abs(x[6 + ju]) > 0.02 && std::abs(x[9 + ju]) > 0.02;
+      }
+      if (!smooth) continue;
+      std::array<double, kNx> abar{};
+      for (auto& v : abar) v = U(rng);
+      const Vec3d seed(U(rng), U(rng), U(rng));
+      auto scalar = [&](std::array<double, kNx> xx, Vec3d dd) {
+        std::array<double, kNx> ff{};
+        controllers::Signals<double> sg;
+        controllers::closed_loop_rhs(p, ref, xx.data(), dd, ff.data(), &sg);
+        double v = seed.dot(objective_signal(kind, sg, xx.data(), ref, dd));
+        for (int i = 0; i < kNx; ++i) v += abar[static_cast<std::size_t>(i)] * ff[static_cast<std::size_t>(i)];
+        return v;
+      };
+      Out hand{};
+      closed_loop_vjp(p, ref, x.data(), d, abar.data(), &seed, kind, hand.data());
+      double scale = 0.0;
+      for (double v : hand) scale = std::max(scale, std::abs(v));
+      ASSERT_GT(scale, 1.0);
+      const double eps = 1e-6;
+      for (int i = 0; i < kVjpDim; ++i) {
+        auto xp = x, xm = x;
+        Vec3d dp = d, dm = d;
+        if (i < kNx) {
+          xp[static_cast<std::size_t>(i)] += eps;
+          xm[static_cast<std::size_t>(i)] -= eps;
+        } else {
+          dp[i - kNx] += eps;
+          dm[i - kNx] -= eps;
+        }
+        const double fd = (scalar(xp, dp) - scalar(xm, dm)) / (2 * eps);
+        const double err = std::abs(fd - hand[static_cast<std::size_t>(i)]) / scale;
+        worst = std::max(worst, err);
+        EXPECT_LE(err, 1e-5) << "variant " << variant << " entry " << i << ": hand " << hand[static_cast<std::size_t>(i)]
+                             << " fd " << fd;
+      }
+      ++points;
+    }
+  }
+  std::printf("  %d smooth points, worst |hand − central difference| / max|hand| = %.2e\n", points, worst);
+  EXPECT_GE(points, 100);
 }
 
 TEST(ClosedLoopVjp, CcfntsmIsLeftToTheTape) {
