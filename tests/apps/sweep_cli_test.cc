@@ -34,6 +34,15 @@ fs::path short_s2(const fs::path& dir) {
   return dir / "s2.yaml";
 }
 
+/// The finished chunks of a checkpoint directory (chunk_NNNNNN.csv; not the temporary files of a
+/// write in progress, which a kill may leave behind).
+std::size_t chunk_files(const fs::path& ck) {
+  std::size_t n = 0;
+  for (const auto& f : files_under(ck))
+    if (f.rfind("chunk_", 0) == 0 && f.size() > 4 && f.compare(f.size() - 4, 4, ".csv") == 0) ++n;
+  return n;
+}
+
 TEST(SweepCli, BadParamsAreAllListedAndNothingIsWritten) {
   const fs::path dir = scratch_dir("sweep_bad");
   const auto r = run_quadcert({"sweep", kS2.string(), "--param", "controller.C9=1:2:3", "--param", "plant.J[0]=3:1:4",
@@ -66,12 +75,12 @@ TEST(SweepCli, AKilledSweepResumesToTheSameCsv) {
   ASSERT_TRUE(c.started());
   const fs::path ck = dir / "killed/.sweep_checkpoint";
   const auto t0 = std::chrono::steady_clock::now();
-  while (c.running() && files_under(ck).size() < 5 && std::chrono::steady_clock::now() - t0 < std::chrono::seconds(120))
+  while (c.running() && chunk_files(ck) < 5 && std::chrono::steady_clock::now() - t0 < std::chrono::seconds(120))
     std::this_thread::sleep_for(std::chrono::milliseconds(5));
   c.signal(SIGKILL);
   const auto killed = c.wait();
   ASSERT_EQ(killed.exit_code, 128 + SIGKILL) << "the sweep finished before it could be killed: " << killed.err;
-  const std::size_t done = files_under(ck).size();
+  const std::size_t done = chunk_files(ck);
   ASSERT_GE(done, 5u);
   ASSERT_LT(done, 48u);
   EXPECT_FALSE(fs::exists(dir / "killed/sweep.csv"));
@@ -84,7 +93,7 @@ TEST(SweepCli, AKilledSweepResumesToTheSameCsv) {
   EXPECT_EQ(j["computed_points"].get<std::size_t>(), 48 - done);
   // a resume of another sweep's checkpoint is refused
   Child again(with_out("again"), dir);
-  while (again.running() && files_under(dir / "again/.sweep_checkpoint").size() < 2) std::this_thread::sleep_for(std::chrono::milliseconds(5));
+  while (again.running() && chunk_files(dir / "again/.sweep_checkpoint") < 2) std::this_thread::sleep_for(std::chrono::milliseconds(5));
   again.signal(SIGKILL);
   again.wait();
   std::vector<std::string> other = {"sweep", cfg.string(), "--param", "controller.C1[0]=2:6:48", "--chunk", "1",
@@ -171,14 +180,14 @@ TEST(SweepCli, AKilledMpiRankLosesNoFinishedChunk) {
   const fs::path ck = dir / "killed/.sweep_checkpoint";
   const std::string marker = (dir / "killed").string();
   const auto t0 = std::chrono::steady_clock::now();
-  while (job.running() && files_under(ck).size() < 5 && std::chrono::steady_clock::now() - t0 < std::chrono::seconds(120))
+  while (job.running() && chunk_files(ck) < 5 && std::chrono::steady_clock::now() - t0 < std::chrono::seconds(120))
     std::this_thread::sleep_for(std::chrono::milliseconds(5));
   const pid_t victim = mpi_rank_pid(2, marker);
   ASSERT_GT(victim, 0) << "rank 2 not found (the job ended?): " << job.err_so_far();
   ASSERT_EQ(::kill(victim, SIGKILL), 0);
   const auto killed = job.wait();
   EXPECT_NE(killed.exit_code, 0) << "the job finished although a rank was killed: " << killed.err;
-  const std::size_t done = files_under(ck).size();
+  const std::size_t done = chunk_files(ck);
   ASSERT_GE(done, 5u);
   ASSERT_LT(done, 48u) << "every chunk finished before the kill";
   EXPECT_FALSE(fs::exists(dir / "killed/sweep.csv"));
@@ -188,7 +197,7 @@ TEST(SweepCli, AKilledMpiRankLosesNoFinishedChunk) {
   ASSERT_EQ(resumed.exit_code, 0) << resumed.err;
   EXPECT_EQ(read_file(dir / "killed/sweep.csv"), read_file(dir / "ref/sweep.csv"));
   const auto j = nlohmann::json::parse(read_file(dir / "killed/sweep.json"));
-  EXPECT_GE(j["resumed_chunks"].get<std::size_t>(), done);
+  EXPECT_EQ(j["resumed_chunks"].get<std::size_t>(), done);
   EXPECT_EQ(j["computed_points"].get<std::size_t>() + j["resumed_chunks"].get<std::size_t>(), 48u);
 }
 

@@ -154,8 +154,15 @@ inline std::vector<std::string> files_under(const std::filesystem::path& dir) {
   std::vector<std::string> out;
   std::error_code ec;
   if (!std::filesystem::exists(dir, ec)) return out;
-  for (const auto& e : std::filesystem::recursive_directory_iterator(dir, ec))
-    if (e.is_regular_file()) out.push_back(std::filesystem::relative(e.path(), dir).string());
+  // Another process may create, rename or remove files meanwhile (a running sweep's atomic
+  // checkpoint writes): an entry that vanishes is skipped, never an exception.
+  std::filesystem::recursive_directory_iterator it(dir, ec), end;
+  for (; !ec && it != end; it.increment(ec)) {
+    std::error_code fe;
+    if (!it->is_regular_file(fe) || fe) continue;
+    const std::filesystem::path rel = it->path().lexically_relative(dir);
+    if (!rel.empty()) out.push_back(rel.string());
+  }
   std::sort(out.begin(), out.end());
   return out;
 }
