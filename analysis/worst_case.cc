@@ -103,11 +103,22 @@ double objective_of_records(const ObjectiveParams& obj, const Vec3d& u_max, cons
   return aggregate(obj, u_max, t, r, false).exact;
 }
 
-WorstCaseResult worst_case(const controllers::ClosedLoopParams& loop, const WorstCaseParams& p, const ProgressFn& progress) {
-  throw_if_any(p.validate());
+WorstCaseResult worst_case(const controllers::ClosedLoopParams& loop, const WorstCaseParams& given, const ProgressFn& progress) {
+  throw_if_any(given.validate());
   const auto wall0 = Clock::now();
   auto say = [&](const std::string& s) { if (progress) progress(s); };
   WorstCaseResult res;
+  // the class searched: the file's own disturbance where no key is given (issue 15)
+  WorstCaseParams p = given;
+  {
+    const ResolvedClass rc = p.class_from_file
+                                 ? class_from_file(loop.disturbance, p.t0, p.horizon, p.disturbance_class, p.class_given)
+                                 : class_as_given(p.disturbance_class);
+    p.disturbance_class = rc.params;
+    throw_if_any(p.disturbance_class.validate("worst_case.class"));
+    res.disturbance_class = rc.params;
+    res.class_source = rc.source;
+  }
   res.kind = p.objective.kind;
   const double sense = objective_sense(p.objective.kind);
   const long m = steps_per_interval(p.horizon, p.disturbance_class.knots, p.dt);
@@ -133,6 +144,9 @@ WorstCaseResult worst_case(const controllers::ClosedLoopParams& loop, const Wors
                   res.file_rate[0], res.file_rate[1], res.file_rate[2],
                   res.file_jumps > 0 ? (", " + std::to_string(res.file_jumps) + " step(s): breaks Assumption 1").c_str() : "");
     say(line);
+    const ClassSources& src = res.class_source;
+    say("worst-case: class from: D " + src.D + "; rate " + src.rate + "; steps " + src.steps + "; step_height " + src.step_height +
+        "; step_times " + src.step_times + "; knots " + src.knots);
     res.warnings = authority_warnings(p.disturbance_class, loop.plant.J, loop.plant.u_max);
     for (int j = 0; j < 3; ++j)
       if (res.file_bound[j] > p.disturbance_class.bound[j] * (1 + 1e-12) || res.file_rate[j] > p.disturbance_class.rate[j] * (1 + 1e-12)) {

@@ -37,6 +37,7 @@
 #include "analysis/worst_case_slp.h"
 #include "analysis/worst_case_global.h"
 #include "analysis/worst_case_start.h"
+#include "analysis/class_from_file.h"
 #include "analysis/disturbance_class.h"
 #include "analysis/worst_case_objective.h"
 #include "controllers/simulation.h"
@@ -44,8 +45,16 @@
 namespace quadcert::analysis {
 
 struct WorstCaseParams {
-  /// The disturbance class searched.
+  /// The disturbance class searched (with class_from_file: the fields given explicitly).
   DisturbanceClassParams disturbance_class;
+  /// Derive the fields of disturbance_class that class_given does not name from the loop's own
+  /// disturbance over the horizon (analysis/class_from_file.h: its bound, rate and steps). The
+  /// parameter-file loader sets it (the class follows the file, issue 15); false: the class is
+  /// disturbance_class exactly as given.
+  bool class_from_file = false;
+  /// With class_from_file: which fields of disturbance_class were given, and by which key
+  /// ("worst_case.class.D", "--knots", ...); "" = not given.
+  ClassSources class_given;
   /// What is maximised (minimised for min_saturation_margin).
   ObjectiveParams objective;
   /// Start of the horizon, s.
@@ -126,6 +135,9 @@ struct FamilyBest {
 
 struct WorstCaseResult {
   bool ok = false;             ///< false: no start produced a result (see message)
+  /// The class searched (derived from the file where not given) and where each field came from.
+  DisturbanceClassParams disturbance_class;
+  ClassSources class_source;
   bool confirmed = false;      ///< resim_agrees && any_succeeded (else: inconclusive)
   bool resim_agrees = false;   ///< the dopri5 re-simulation agrees with E within confirm_rtol/atol
   bool any_succeeded = false;  ///< at least one start succeeded (StartResult::succeeded)

@@ -84,6 +84,7 @@ void add_worst_case(CLI::App& app, CommandResult& result) {
       else dst = v;
     };
     flag_int("--knots", o->knots, 2, 100000, p.disturbance_class.knots);
+    if (o->knots != -1) p.class_given.knots = "--knots";
     flag_int("--starts", o->starts, 1, 10000, p.starts);
     flag_int("--screen", o->screen, 0, 1000000, p.screen);
     flag_int("--max-iter", o->max_iter, 0, 100000, p.max_iter);

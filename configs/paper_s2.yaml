@@ -103,6 +103,10 @@ worst_case:                           # `quadcert worst-case` (ANALYSIS.md §C, 
   sharpness: 100                      # κ: the soft maximum uses β = κ / (objective at the start point)
   saturation_width: 0.02              # δ: logistic width of time_saturated, relative to u_max
   class:                              # Assumption 1 per channel: |d_j| <= D_j, |d'_j| <= rate_j, on N knots
+    # A key left out is derived from `disturbance:` above over the horizon (its sup |d|, sup |d'| and
+    # its jumps as steps). Here D, rate and steps are given on purpose: Table 1 would give
+    # D = (8, 8, 8.4), rate = (0.2π, 2π, 0.6π) and its two jumps (2 s, 6 s) as steps, while issue 15's
+    # targets and the numbers of docs/worst_case.md are for the class |d| <= 10, |d'| <= 2π without steps.
     knots: 50                         # N per channel (piecewise linear)
     D: [10, 10, 10]                   # rad/s²
     rate: [6.283185307179586, 6.283185307179586, 6.283185307179586]   # ϑ = 2π rad/s³

@@ -7,6 +7,7 @@ namespace quadcert::config {
 WorstCaseConfig read_worst_case(const Config& cfg) {
   WorstCaseConfig out;
   analysis::WorstCaseParams& p = out.params;
+  p.class_from_file = true;  // the class follows the file: keys not given are derived from its disturbance
   p.horizon = cfg.simulation.horizon;
   p.t0 = cfg.simulation.t0;
   YamlReader reader(cfg.text, cfg.path);
@@ -50,13 +51,15 @@ WorstCaseConfig read_worst_case(const Config& cfg) {
       m.get("structured", p.structured);
       m.get("global_evals", p.global_evals);
       {
+        // every key given replaces the value derived from the file's disturbance (issue 15)
         YamlMap c = m.map("class");
-        c.get("knots", p.disturbance_class.knots);
-        c.get("D", p.disturbance_class.bound);
-        c.get("rate", p.disturbance_class.rate);
-        c.get("steps", p.disturbance_class.steps);
-        c.get("step_height", p.disturbance_class.step_height);
-        c.get("step_times", p.disturbance_class.step_times);
+        analysis::ClassSources& g = p.class_given;
+        if (c.get("knots", p.disturbance_class.knots)) g.knots = "worst_case.class.knots";
+        if (c.get("D", p.disturbance_class.bound)) g.D = "worst_case.class.D";
+        if (c.get("rate", p.disturbance_class.rate)) g.rate = "worst_case.class.rate";
+        if (c.get("steps", p.disturbance_class.steps)) g.steps = "worst_case.class.steps";
+        if (c.get("step_height", p.disturbance_class.step_height)) g.step_height = "worst_case.class.step_height";
+        if (c.get("step_times", p.disturbance_class.step_times)) g.step_times = "worst_case.class.step_times";
         c.finish();
       }
       {

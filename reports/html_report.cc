@@ -534,7 +534,11 @@ std::string worst_case_section(const RunInputs& in, Figures& F) {
       klass.value("steps", 0) > 0 ? fmt::format(", plus {} step(s) of height ≤ {}", text_of(klass, "steps"),
                                                 triple(klass, "step_height", "rad/s²"))
                                   : "",
-      html_escape(text_of(klass, "note", "")));
+      html_escape(text_of(klass, "note", "")) +
+          (klass.contains("source") && klass["source"].is_object()
+               ? " D: " + html_escape(text_of(klass["source"], "D")) + "; ϑ: " + html_escape(text_of(klass["source"], "rate")) +
+                     "; steps: " + html_escape(text_of(klass["source"], "steps")) + "."
+               : std::string()));
   h += fmt::format(
       "<p class=\"wc-headline\">Worst found (Ipopt, exact adjoint gradients): <b>{} {}</b>; re-simulated with the "
       "error-controlled integrator: <b>{} {}</b> {}. Random search over the same class with the same number of "

@@ -49,10 +49,10 @@ WorstCaseFiles run_worst_case(const config::Config& cfg, const config::WorstCase
     const auto res = analysis::worst_case(loop, p, progress);
     if (!res.ok) throw NumericalError("worst-case search failed: " + res.message);
 
-    const long m = analysis::steps_per_interval(p.horizon, p.disturbance_class.knots, p.dt);
-    const analysis::DisturbanceClass cls(p.disturbance_class, p.t0, p.horizon,
-                                         p.horizon / (p.disturbance_class.knots - 1.0) / static_cast<double>(m));
-    const auto& dc = p.disturbance_class;
+    const auto& dc = res.disturbance_class;  // the class searched (derived from the file where no key is given)
+    const long m = analysis::steps_per_interval(p.horizon, dc.knots, p.dt);
+    const analysis::DisturbanceClass cls(dc, p.t0, p.horizon, p.horizon / (dc.knots - 1.0) / static_cast<double>(m));
+    const auto& src = res.class_source;
     nlohmann::json klass = {
         {"kind", "piecewise_linear_knots"},
         {"knots", dc.knots},
@@ -65,6 +65,11 @@ WorstCaseFiles run_worst_case(const config::Config& cfg, const config::WorstCase
         {"step_height", vec3(dc.step_height)},
         {"step_times", cls.step_times()},
         {"breaks_assumption1", res.breaks_assumption1},
+        {"source", {{"knots", src.knots}, {"D", src.D}, {"rate", src.rate}, {"steps", src.steps},
+                    {"step_height", src.step_height}, {"step_times", src.step_times}}},
+        {"source_rule", "each field is 'derived from disturbance' (the file's own disturbance over the horizon: "
+                        "sup |d_j|, sup |d'_j| between jumps, its jumps as steps with the largest |height| per axis) "
+                        "unless a key sets it (worst_case.class.<key>); docs/worst_case.md"},
         {"note", res.breaks_assumption1
                      ? "the class includes steps: |d'| is unbounded at a step, so Assumption 1 does NOT hold"
                      : "every member satisfies Assumption 1: |d_j| <= D_j and |d'_j| <= rate_j on [t0, t0 + T]"},

@@ -233,3 +233,47 @@ TEST(WorstCase, ClassLpFindsTheVertex) {
 
 }  // namespace
 }  // namespace quadcert::analysis
+
+namespace quadcert::analysis {
+namespace {
+
+// Issue 15, the class follows the file: with class_from_file the search explores the class of the
+// loop's own disturbance (here sines of 0.5 rad/s², slopes 0.5 and 1 rad/s³), not the library's
+// default |d| ≤ 10; the winner lies in that class and no "not a member" warning is raised.
+TEST(WorstCase, ClassFollowsTheLoopsDisturbance) {
+  controllers::ClosedLoopParams loop;
+  loop.controller = controllers::ControllerKind::kFdoacm;
+  loop.dhat = controllers::DisturbanceEstimate::kObserver;
+  loop.disturbance.kind = model::DisturbanceKind::kSines;
+  loop.disturbance.sines = {{0, 0.5, 1.0, 0.0}, {1, 0.5, 2.0, 0.0}, {2, 0.5, 1.0, 1.0}};
+  WorstCaseParams p;
+  p.disturbance_class.knots = 6;
+  p.horizon = 3.0;
+  p.dt = 2e-3;
+  p.objective.after = 1.0;
+  p.starts = 1;
+  p.screen = 2;
+  p.max_iter = 2;
+  p.structured = false;
+  p.random_samples = 4;
+  p.class_from_file = true;
+  p.class_given.knots = "test";
+  const WorstCaseResult r = worst_case(loop, p);
+  ASSERT_TRUE(r.ok) << r.message;
+  const ResolvedClass expect = class_from_file(loop.disturbance, p.t0, p.horizon, p.disturbance_class, p.class_given);
+  EXPECT_EQ(r.disturbance_class.bound, expect.params.bound);
+  EXPECT_EQ(r.disturbance_class.rate, expect.params.rate);
+  EXPECT_NEAR(r.disturbance_class.bound[0], 0.5, 1e-12);
+  EXPECT_NEAR(r.disturbance_class.rate[1], 1.0, 1e-12);
+  EXPECT_EQ(r.class_source.D, kDerivedFromDisturbance);
+  EXPECT_EQ(r.class_source.knots, "test");
+  EXPECT_EQ(r.file_bound, r.disturbance_class.bound);
+  EXPECT_TRUE(r.warnings.empty()) << r.warnings.front();
+  const long m = steps_per_interval(p.horizon, p.disturbance_class.knots, p.dt);
+  const DisturbanceClass cls(r.disturbance_class, p.t0, p.horizon, p.horizon / 5.0 / static_cast<double>(m));
+  EXPECT_LE(cls.max_violation(r.z), 1e-12);
+  EXPECT_LE(r.z.cwiseAbs().maxCoeff(), 0.5 + 1e-12);  // not the default D = 10
+}
+
+}  // namespace
+}  // namespace quadcert::analysis

@@ -194,6 +194,57 @@ TEST_F(WorstCaseCli, FailAboveAndTheThresholdKeyGateTheExitCode) {
   EXPECT_THAT(bad.err, HasSubstr("worst_case.threshold"));
 }
 
+// Issue 15, the class follows the file: with the class keys D, rate, steps, step_height left out of
+// paper_s2.yaml, the class is Table 1's own over T = 8 s (sup |d|, sup |d'| after 6 s, its jumps at
+// 2 s and 6 s as steps: Assumption 1 broken), printed on stderr and written with its sources; a key
+// given (D) is used and named; a zero disturbance leaves nothing to derive: exit 2, naming the keys.
+TEST_F(WorstCaseCli, TheClassFollowsTheFileUnlessAKeyIsGiven) {
+  std::string y = small_s2("  structured: false\n");
+  replace(y, "    D: [10, 10, 10]                   # rad/s²\n", "");
+  replace(y, "    rate: [6.283185307179586, 6.283185307179586, 6.283185307179586]   # ϑ = 2π rad/s³\n", "");
+  replace(y, "    steps: 0 ", "    #      ");
+  replace(y, "    step_height: [0, 0, 0] ", "    #                      ");
+  auto run_T8 = [&](const std::string& yaml) {
+    write_file(dir_ / "c.yaml", yaml);
+    return run_quadcert({"worst-case", (dir_ / "c.yaml").string(), "--horizon", "8", "--out", (dir_ / "out").string()}, dir_);
+  };
+  const auto r = run_T8(y);
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  auto j = result_json();
+  const auto& k = j["class"];
+  EXPECT_EQ(k["D"], j["file_disturbance"]["D"]);
+  EXPECT_EQ(k["rate"], j["file_disturbance"]["rate"]);
+  // Table 1's d_q = 2 + 10 sin(0.2πt + ·) after 6 s: on [6, 8] its slope stays below the peak 10·0.2π
+  EXPECT_GT(k["rate"][1].get<double>(), 1.0);
+  EXPECT_LT(k["rate"][1].get<double>(), 2 * M_PI);
+  EXPECT_EQ(k["steps"], 2);
+  EXPECT_EQ(k["breaks_assumption1"], true);
+  for (const char* f : {"D", "rate", "steps", "step_height", "step_times"}) EXPECT_EQ(k["source"][f], "derived from disturbance") << f;
+  EXPECT_EQ(k["source"]["knots"], "worst_case.class.knots");
+  EXPECT_THAT(r.err, HasSubstr("worst-case: class from: D derived from disturbance; rate derived from disturbance"));
+  EXPECT_THAT(r.err, HasSubstr("2 steps (breaks Assumption 1)"));
+  // one key given: that field is the key's, the others still follow the file
+  std::string yd = y;
+  replace(yd, "    knots: 8  ", "    D: [9, 9, 9]\n    knots: 8  ");
+  const auto rd = run_T8(yd);
+  ASSERT_EQ(rd.exit_code, 0) << rd.err;
+  j = result_json();
+  EXPECT_EQ(j["class"]["D"], nlohmann::json::array({9.0, 9.0, 9.0}));
+  EXPECT_EQ(j["class"]["source"]["D"], "worst_case.class.D");
+  EXPECT_EQ(j["class"]["source"]["rate"], "derived from disturbance");
+  // nothing to derive from a zero disturbance
+  std::string yz = y;
+  replace(yz, "  kind: table1 ", "  kind: zero   ");
+  replace(yz, "  table1_sign: -1 ", "  #             ");
+  fs::remove_all(dir_ / "out");
+  const auto rz = run_T8(yz);
+  EXPECT_EQ(rz.exit_code, 2) << rz.err;
+  EXPECT_THAT(rz.err, HasSubstr("worst_case.class.D = [0, 0, 0] (derived from disturbance)"));
+  EXPECT_THAT(rz.err, HasSubstr("give worst_case.class.D explicitly"));
+  EXPECT_THAT(rz.err, HasSubstr("worst_case.class.rate"));
+  EXPECT_TRUE(files_under(dir_ / "out").empty()) << "something was written";
+}
+
 TEST_F(WorstCaseCli, NoUsablePointExits3WithOneLine) {
   // |d| ≤ 1e5 rad/s², |ḋ| ≤ 1e6 rad/s³: every member of the class drives the attitude to a
   // non-finite state (u is saturated), so no start point exists.
