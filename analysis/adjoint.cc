@@ -1,5 +1,6 @@
 #include "analysis/adjoint.h"
 
+#include "analysis/plant_inertia_sensitivity.h"
 #include "model/interruption.h"
 
 // Eigen's AutoDiff module needs Eigen/Core first.
@@ -193,9 +194,21 @@ bool Rk4Adjoint::forward(const Eigen::VectorXd& z, std::string& message) {
   return true;
 }
 
-void Rk4Adjoint::backward(const Eigen::VectorXd& z, const std::vector<Vec3d>& seed, Eigen::VectorXd& grad) const {
+void Rk4Adjoint::backward(const Eigen::VectorXd& z, const std::vector<Vec3d>& seed, Eigen::VectorXd& grad, Vec3d& grad_J) const {
   ++const_cast<Rk4Adjoint*>(this)->adjoints_;
   grad = Eigen::VectorXd::Zero(cls_.size());
+  // ∂Σ/∂J_p += ā_iᵀ ∂f/∂J_p(Y_i) per stage (issue 15), with the applied torque u1 at the stage
+  grad_J = Vec3d::Zero();
+  const Vec3d Jp = loop_.perturbation.plant_J(loop_.plant.J);
+  auto add_J = [&](const double* abar, const model::ReferenceSample& ref, const State& y, const Vec3d& d) {
+    if (!inertia_gradient_) return;
+    State f;
+    controllers::Signals<double> sig;
+    controllers::closed_loop_rhs(loop_, ref, y.data(), d, f.data(), &sig);
+    constexpr int x2 = controllers::slot::kX2;
+    grad_J += plant_inertia_vjp(Jp, loop_.perturbation.effectiveness, Vec3d(y[x2], y[x2 + 1], y[x2 + 2]), sig.u1,
+                                Vec3d(abar[x2], abar[x2 + 1], abar[x2 + 2]));
+  };
   std::vector<std::pair<int, double>> basis;
   auto add_d = [&](const Der& g, double t, long k) {
     for (int j = 0; j < 3; ++j) {
@@ -224,19 +237,23 @@ void Rk4Adjoint::backward(const Eigen::VectorXd& z, const std::vector<Vec3d>& se
     // stage 4
     for (int i = 0; i < kNx; ++i) ab[static_cast<std::size_t>(i)] = h_ / 6.0 * a[static_cast<std::size_t>(i)];
     const Der m4 = vjp(ref_grid_[ku + 1], y4_[ku], d4, ab.data(), nullptr);
+    add_J(ab.data(), ref_grid_[ku + 1], y4_[ku], d4);
     add_d(m4, te, k);
     // stage 3
     for (int i = 0; i < kNx; ++i) ab[static_cast<std::size_t>(i)] = h_ / 3.0 * a[static_cast<std::size_t>(i)] + h_ * m4[i];
     const Der m3 = vjp(ref_mid_[ku], y3_[ku], d2, ab.data(), nullptr);
+    add_J(ab.data(), ref_mid_[ku], y3_[ku], d2);
     add_d(m3, tm, k);
     // stage 2
     for (int i = 0; i < kNx; ++i) ab[static_cast<std::size_t>(i)] = h_ / 3.0 * a[static_cast<std::size_t>(i)] + 0.5 * h_ * m3[i];
     const Der m2 = vjp(ref_mid_[ku], y2_[ku], d2, ab.data(), nullptr);
+    add_J(ab.data(), ref_mid_[ku], y2_[ku], d2);
     add_d(m2, tm, k);
     // stage 1, together with the objective's signal r_k = r(x_k, d(t_k))
     for (int i = 0; i < kNx; ++i) ab[static_cast<std::size_t>(i)] = h_ / 6.0 * a[static_cast<std::size_t>(i)] + 0.5 * h_ * m2[i];
     const bool seeded = seed[ku].squaredNorm() > 0.0;
     const Der m1 = vjp(ref_grid_[ku], x_[ku], d1, ab.data(), seeded ? &seed[ku] : nullptr);
+    add_J(ab.data(), ref_grid_[ku], x_[ku], d1);
     add_d(m1, t, k);
     for (int i = 0; i < kNx; ++i) a[static_cast<std::size_t>(i)] += m1[i] + m2[i] + m3[i] + m4[i];
   }
@@ -264,7 +281,7 @@ DiscreteEvaluation Rk4Adjoint::evaluate(const Eigen::VectorXd& z, bool gradient)
   ev.exact = agg.exact;
   ev.smooth = agg.smooth;
   ev.argmax = agg.argmax;
-  if (gradient) backward(z, agg.d_smooth, ev.gradient);
+  if (gradient) backward(z, agg.d_smooth, ev.gradient, ev.inertia_gradient);
   return ev;
 }
 

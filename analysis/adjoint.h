@@ -18,6 +18,8 @@
 //   ā1 = h/6 a + h/2 μ2,      μ1 = ā1ᵀ ∂f/∂x(Y1)
 //   ∂Σ/∂x_k = a + μ1 + μ2 + μ3 + μ4 + (∂Σ/∂r_k) ∂r_k/∂x_k
 //   ∂Σ/∂z  += Σ_i ā_iᵀ ∂f/∂d(Y_i) ∂d(t_i)/∂z + (∂Σ/∂r_k) ∂r_k/∂d ∂d(t_k)/∂z
+//   ∂Σ/∂J_p += Σ_i ā_iᵀ ∂f/∂J_p(Y_i)   (the plant's inertia, optional; only the ẋ2 rows depend on
+//              it: analysis/plant_inertia_sensitivity.h; r does not depend on J_p, nor does x_0)
 // The products ā_iᵀ ∂f/∂(x, d) and (∂Σ/∂r_k) ∂r_k/∂(x, d) are vector–Jacobian products of the
 // same templated closed_loop_rhs the simulator runs, one per stage, by
 //  - VjpMethod::kReverse (default): reverse-mode AD — a tape of one evaluation of the RHS with the
@@ -51,6 +53,8 @@ struct DiscreteEvaluation {
   double smooth = 0.0;   ///< Σ, the smoothed value the optimiser sees
   long argmax = -1;      ///< grid index where the peak/margin is attained (−1: integrals)
   Eigen::VectorXd gradient;  ///< ∂Σ/∂z (empty unless requested)
+  /// ∂Σ/∂J_p, the plant's inertia (zero unless requested with Rk4Adjoint::set_inertia_gradient)
+  Vec3d inertia_gradient = Vec3d::Zero();
 };
 
 /// How the stage vector–Jacobian products are computed (see the file comment).
@@ -91,6 +95,17 @@ class Rk4Adjoint {
   long simulations() const { return sims_; }
   /// Backward (adjoint) sweeps so far.
   long adjoints() const { return adjoints_; }
+  /// The PLANT's inertia J_p, kg·m² (issue 15: uncertain inertia): only the plant rows ẋ2 use it
+  /// (PlantPerturbation::inertia_factor = J_p / J); the controller and observer keep the nominal
+  /// loop().plant.J. Discards the cached forward run.
+  void set_plant_inertia(const Vec3d& Jp) {
+    loop_.perturbation.inertia_factor = Jp.cwiseQuotient(loop_.plant.J);
+    have_forward_ = false;
+  }
+  Vec3d plant_inertia() const { return loop_.perturbation.plant_J(loop_.plant.J); }
+  /// Also compute ∂Σ/∂J_p with every gradient (DiscreteEvaluation::inertia_gradient): the discrete
+  /// adjoint's parameter term Σ_k Σ_i ā_iᵀ ∂f/∂J_p(Y_i) (analysis/plant_inertia_sensitivity.h).
+  void set_inertia_gradient(bool on) { inertia_gradient_ = on; }
   /// Selects the vector–Jacobian products of the adjoint (default kReverse).
   void set_vjp_method(VjpMethod m) { vjp_method_ = m; }
   VjpMethod vjp_method() const { return vjp_method_; }
@@ -100,7 +115,7 @@ class Rk4Adjoint {
 
  private:
   bool forward(const Eigen::VectorXd& z, std::string& message);
-  void backward(const Eigen::VectorXd& z, const std::vector<Vec3d>& seed, Eigen::VectorXd& grad) const;
+  void backward(const Eigen::VectorXd& z, const std::vector<Vec3d>& seed, Eigen::VectorXd& grad, Vec3d& grad_J) const;
   // abarᵀ ∂f/∂(x, d) (+ seedᵀ ∂r/∂(x, d)) at one stage
   Der vjp(const model::ReferenceSample& ref, const controllers::State& x, const Vec3d& d, const double* abar,
           const Vec3d* seed) const;
@@ -122,6 +137,7 @@ class Rk4Adjoint {
   std::vector<Vec3d> r_;
   long sims_ = 0, adjoints_ = 0;
   VjpMethod vjp_method_ = VjpMethod::kReverse;
+  bool inertia_gradient_ = false;
   mutable rev::Tape tape_;               // reused by every reverse product
   mutable std::vector<double> tape_adj_;
 };

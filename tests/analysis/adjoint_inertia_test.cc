@@ -1,0 +1,89 @@
+// ∂Σ/∂J_p by the discrete adjoint's parameter term (analysis/adjoint.h, issue 15: uncertain plant
+// inertia, the controller keeping the nominal J) against central differences of the same discrete
+// map in J_p. Tolerance as in adjoint_test.cc: ε = 1e-6·J_m, truncation ε²/6·|∂³Σ| and round-off
+// 1e-16·|Σ|/ε are far below 1e-5 of the gradient on smooth pieces; the loop is only piecewise
+// smooth (sat, sign, |·|^α), so 1e-5 relative to the largest component is required (observed: see
+// the printed line), and the gradient must not be trivially zero.
+#include <gtest/gtest.h>
+
+#include <cstdio>
+#include <random>
+
+#include "analysis/adjoint.h"
+
+namespace quadcert::analysis {
+namespace {
+
+struct Case {
+  controllers::ControllerKind controller;
+  ObjectiveKind objective;
+  double u_max;
+};
+
+class AdjointInertia : public ::testing::TestWithParam<Case> {};
+
+TEST_P(AdjointInertia, MatchesCentralDifferencesInThePlantInertia) {
+  const Case c = GetParam();
+  DisturbanceClassParams cp;
+  cp.knots = 6;
+  cp.bound = Vec3d(10, 10, 10);
+  cp.rate = Vec3d(40, 40, 40);
+  const DisturbanceClass cls(cp, 0.0, 1.0, 2e-3);
+  ObjectiveParams op;
+  op.kind = c.objective;
+  op.after = 0.3;
+  op.beta = 200.0;
+  op.peak_method = PeakMethod::kSoftmax;
+  controllers::ClosedLoopParams loop;
+  loop.controller = c.controller;
+  loop.dhat = c.controller == controllers::ControllerKind::kFacm ? controllers::DisturbanceEstimate::kZero
+                                                                 : controllers::DisturbanceEstimate::kObserver;
+  loop.plant.u_max = Vec3d::Constant(c.u_max);
+  Rk4Adjoint adj(loop, cls, op);
+  const Vec3d J = loop.plant.J;
+  std::mt19937_64 rng(99);
+  for (int trial = 0; trial < 2; ++trial) {
+    const Eigen::VectorXd z = trial ? cls.bang_bang(rng) : cls.random_walk(rng);
+    const Vec3d Jp = J.cwiseProduct(trial ? Vec3d(1.08, 0.93, 1.02) : Vec3d(0.95, 1.04, 0.9));
+    adj.set_plant_inertia(Jp);
+    adj.set_inertia_gradient(false);
+    const auto off = adj.evaluate(z, true);
+    adj.set_inertia_gradient(true);
+    const auto ev = adj.evaluate(z, true);
+    ASSERT_TRUE(ev.ok) << ev.message;
+    // the parameter term leaves ∂Σ/∂z untouched
+    EXPECT_EQ((ev.gradient - off.gradient).cwiseAbs().maxCoeff(), 0.0);
+    EXPECT_EQ(off.inertia_gradient, Vec3d::Zero());
+    Vec3d fd;
+    for (int m = 0; m < 3; ++m) {
+      const double eps = 1e-6 * Jp[m];
+      Vec3d a = Jp, b = Jp;
+      a[m] += eps;
+      b[m] -= eps;
+      adj.set_plant_inertia(a);
+      const auto ea = adj.evaluate(z, false);
+      adj.set_plant_inertia(b);
+      const auto eb = adj.evaluate(z, false);
+      ASSERT_TRUE(ea.ok && eb.ok);
+      fd[m] = (ea.smooth - eb.smooth) / (2 * eps);
+    }
+    adj.set_plant_inertia(Jp);
+    const double scale = fd.cwiseAbs().maxCoeff();
+    const double err = (ev.inertia_gradient - fd).cwiseAbs().maxCoeff() / scale;
+    std::printf("  trial %d: dSigma/dJ_p = (%.6e, %.6e, %.6e), fd (%.6e, %.6e, %.6e), rel %.2e\n", trial,
+                ev.inertia_gradient[0], ev.inertia_gradient[1], ev.inertia_gradient[2], fd[0], fd[1], fd[2], err);
+    EXPECT_GT(scale, 1e-12);
+    EXPECT_LT(err, 1e-5) << "trial " << trial;
+  }
+}
+
+INSTANTIATE_TEST_SUITE_P(
+    Objectives, AdjointInertia,
+    ::testing::Values(Case{controllers::ControllerKind::kFdoacm, ObjectiveKind::kIse, 0.5},
+                      Case{controllers::ControllerKind::kFdoacm, ObjectiveKind::kPeakError, 0.5},
+                      Case{controllers::ControllerKind::kFacm, ObjectiveKind::kPeakError, 0.5},
+                      Case{controllers::ControllerKind::kFdoacm, ObjectiveKind::kPeakObserverError, 0.5},
+                      Case{controllers::ControllerKind::kFdoacm, ObjectiveKind::kTimeSaturated, 0.02}));
+
+}  // namespace
+}  // namespace quadcert::analysis
