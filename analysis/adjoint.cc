@@ -201,7 +201,7 @@ void Rk4Adjoint::backward(const Eigen::VectorXd& z, const std::vector<Vec3d>& se
   grad_J = Vec3d::Zero();
   const Vec3d Jp = loop_.perturbation.plant_J(loop_.plant.J);
   auto add_J = [&](const double* abar, const model::ReferenceSample& ref, const State& y, const Vec3d& d) {
-    if (!inertia_gradient_) return;
+    if (!inertia_gradient_ && !cls_.has_inertia()) return;
     State f;
     controllers::Signals<double> sig;
     controllers::closed_loop_rhs(loop_, ref, y.data(), d, f.data(), &sig);
@@ -265,6 +265,7 @@ DiscreteEvaluation Rk4Adjoint::evaluate(const Eigen::VectorXd& z, bool gradient)
   if (z.size() != cls_.size()) throw std::invalid_argument("Rk4Adjoint::evaluate: z has the wrong size");
   const bool same = have_forward_ && z_last_.size() == z.size() && (z_last_.array() == z.array()).all();
   if (!same) {
+    if (cls_.has_inertia()) loop_.perturbation.inertia_factor = cls_.inertia_factor(z);  // the plant's J_p at z
     fail_message_.clear();
     const bool ok = forward(z, fail_message_);
     z_last_ = z;
@@ -281,7 +282,13 @@ DiscreteEvaluation Rk4Adjoint::evaluate(const Eigen::VectorXd& z, bool gradient)
   ev.exact = agg.exact;
   ev.smooth = agg.smooth;
   ev.argmax = agg.argmax;
-  if (gradient) backward(z, agg.d_smooth, ev.gradient, ev.inertia_gradient);
+  if (gradient) {
+    backward(z, agg.d_smooth, ev.gradient, ev.inertia_gradient);
+    // θ_j of the class: J_p,j = J_j (1 + ρ θ_j), so ∂Σ/∂θ_j = ∂Σ/∂J_p,j · J_j ρ
+    if (cls_.has_inertia())
+      for (int j = 0; j < 3; ++j)
+        ev.gradient[cls_.inertia_index(j)] = ev.inertia_gradient[j] * loop_.plant.J[j] * cls_.params().inertia_rel;
+  }
   return ev;
 }
 

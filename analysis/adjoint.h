@@ -97,7 +97,9 @@ class Rk4Adjoint {
   long adjoints() const { return adjoints_; }
   /// The PLANT's inertia J_p, kg·m² (issue 15: uncertain inertia): only the plant rows ẋ2 use it
   /// (PlantPerturbation::inertia_factor = J_p / J); the controller and observer keep the nominal
-  /// loop().plant.J. Discards the cached forward run.
+  /// loop().plant.J. Discards the cached forward run. With a class that has inertia variables
+  /// (DisturbanceClass::has_inertia) every evaluation sets J_p from z instead, and ∂Σ/∂z includes
+  /// ∂Σ/∂θ_j = ∂Σ/∂J_p,j · J_j ρ.
   void set_plant_inertia(const Vec3d& Jp) {
     loop_.perturbation.inertia_factor = Jp.cwiseQuotient(loop_.plant.J);
     have_forward_ = false;

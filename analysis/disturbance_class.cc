@@ -20,6 +20,8 @@ Problems DisturbanceClassParams::validate(std::string_view prefix) const {
     out.push_back({join_field(prefix, "step_times"), std::to_string(step_times.size()) + " times",
                    "must list exactly `steps` = " + std::to_string(steps) + " times (or be left out)"});
   for (std::size_t i = 0; i < step_times.size(); ++i) check_finite(out, index_field(join_field(prefix, "step_times"), static_cast<int>(i)), step_times[i]);
+  if (!(inertia_rel >= 0.0 && inertia_rel <= 0.9))
+    out.push_back({join_field(prefix, "inertia_rel"), format_value(inertia_rel), "must be in [0, 0.9]"});
   return out;
 }
 
@@ -71,8 +73,16 @@ Eigen::VectorXd DisturbanceClass::upper() const {
   for (int j = 0; j < 3; ++j) {
     for (int i = 0; i < p_.knots; ++i) u[knot_index(j, i)] = p_.bound[j];
     for (int s = 0; s < p_.steps; ++s) u[step_index(s, j)] = p_.step_height[j];
+    if (has_inertia()) u[inertia_index(j)] = 1.0;
   }
   return u;
+}
+
+Vec3d DisturbanceClass::inertia_factor(const Eigen::VectorXd& z) const {
+  Vec3d f(1.0, 1.0, 1.0);
+  if (has_inertia())
+    for (int j = 0; j < 3; ++j) f[j] = 1.0 + p_.inertia_rel * z[inertia_index(j)];
+  return f;
 }
 
 Eigen::VectorXd DisturbanceClass::constraints(const Eigen::VectorXd& z) const {
@@ -146,6 +156,8 @@ Eigen::VectorXd DisturbanceClass::random_walk(std::mt19937_64& rng) const {
     }
     for (int s = 0; s < p_.steps; ++s) z[step_index(s, j)] = uniform(rng, -p_.step_height[j], p_.step_height[j]);
   }
+  if (has_inertia())
+    for (int j = 0; j < 3; ++j) z[inertia_index(j)] = uniform(rng, -1.0, 1.0);
   return z;
 }
 
@@ -177,6 +189,8 @@ Eigen::VectorXd DisturbanceClass::bang_bang(std::mt19937_64& rng) const {
     }
     for (int s = 0; s < p_.steps; ++s) z[step_index(s, j)] = (uniform(rng, 0, 1) < 0.5 ? -1.0 : 1.0) * p_.step_height[j];
   }
+  if (has_inertia())
+    for (int j = 0; j < 3; ++j) z[inertia_index(j)] = uniform(rng, 0, 1) < 0.5 ? -1.0 : 1.0;
   return z;
 }
 
@@ -196,6 +210,7 @@ Eigen::VectorXd repair(const DisturbanceClass& cls, Eigen::VectorXd z) {
       double& hgt = z[cls.step_index(s, j)];
       hgt = std::clamp(hgt, -p.step_height[j], p.step_height[j]);
     }
+    if (cls.has_inertia()) z[cls.inertia_index(j)] = std::clamp(z[cls.inertia_index(j)], -1.0, 1.0);
   }
   return z;
 }

@@ -9,7 +9,12 @@
 // kind). A step has an infinite ḋ: a class with steps BREAKS Assumption 1, and |d| may then exceed
 // D_j by Σ_s |H_{s,j}|; breaks_assumption1() says so and every report repeats it.
 //
-// Parameter vector z (size 3N + 3S): z[j·N + i] = c_{j,i}; z[3N + 3s + j] = H_{s,j}.
+// Optionally (inertia_rel = ρ > 0, issue 15: the joint worst case over uncertain inertia) three more
+// variables θ_j ∈ [−1, 1] give the PLANT's inertia J_{p,j} = J_j (1 + ρ θ_j), J the file's (the
+// controller and observer keep J); θ = 0 is the nominal plant.
+//
+// Parameter vector z (size 3N + 3S [+ 3]): z[j·N + i] = c_{j,i}; z[3N + 3s + j] = H_{s,j};
+// z[3N + 3S + j] = θ_j.
 #pragma once
 
 #include <cstdint>
@@ -39,6 +44,9 @@ struct DisturbanceClassParams {
   Vec3d step_height{0.0, 0.0, 0.0};
   /// Step times τ_s, s (empty: S times spread evenly in (t0, t0 + T)). Snapped onto the grid.
   std::vector<double> step_times;
+  /// ρ: the plant's inertia is free in J_j(1 ± ρ) per axis (0: the nominal plant only), 1.
+  /// Set from worst_case.inertia.rel (WorstCaseParams::inertia_rel).
+  double inertia_rel = 0.0;
 
   Problems validate(std::string_view prefix = "worst_case.class") const;
 };
@@ -53,7 +61,12 @@ class DisturbanceClass {
   const DisturbanceClassParams& params() const { return p_; }
   int knots() const { return p_.knots; }
   int num_steps() const { return p_.steps; }
-  int size() const { return 3 * p_.knots + 3 * p_.steps; }
+  int size() const { return 3 * p_.knots + 3 * p_.steps + (has_inertia() ? 3 : 0); }
+  /// The plant's inertia is a decision variable (inertia_rel > 0).
+  bool has_inertia() const { return p_.inertia_rel > 0; }
+  int inertia_index(int j) const { return 3 * p_.knots + 3 * p_.steps + j; }
+  /// 1 + ρ θ_j per axis: the plant's inertia factor J_p / J at z (1 without inertia variables).
+  Vec3d inertia_factor(const Eigen::VectorXd& z) const;
   double t0() const { return t0_; }
   double horizon() const { return T_; }
   double knot_spacing() const { return dt_; }
@@ -89,11 +102,12 @@ class DisturbanceClass {
   model::DisturbanceParams to_params(const Eigen::VectorXd& z) const;
 
   /// A random feasible member: per channel a random walk of the knots, start U(−D, D), each
-  /// increment U(−ϑΔt, ϑΔt), reflected into [−D, D]; step heights U(−H̄, H̄).
+  /// increment U(−ϑΔt, ϑΔt), reflected into [−D, D]; step heights U(−H̄, H̄); θ_j U(−1, 1)
+  /// (drawn after everything else, so a class without inertia draws the same numbers as before).
   Eigen::VectorXd random_walk(std::mt19937_64& rng) const;
   /// A bang-bang member: d moves at the rate limit ±ϑΔt per interval between ±D, reversing at
   /// random (mean dwell of a quarter horizon) and when it reaches a bound (after a random hold);
-  /// step heights ±H̄ at random.
+  /// step heights ±H̄ at random; θ_j = ±1 at random (drawn last).
   Eigen::VectorXd bang_bang(std::mt19937_64& rng) const;
 
  private:

@@ -78,6 +78,9 @@ Problems WorstCaseParams::validate(std::string_view prefix) const {
     out.push_back({join_field(prefix, "dt"), format_value(dt), "horizon / dt must stay below 1e7 grid steps"});
   if (!std::isnan(threshold) && !std::isfinite(threshold))
     out.push_back({join_field(prefix, "threshold"), format_value(threshold), "must be a finite number (or absent)"});
+  if (!(inertia_rel >= 0.0 && inertia_rel <= 0.9))
+    out.push_back({join_field(prefix, "inertia.rel"), format_value(inertia_rel),
+                   "must be in [0, 0.9] (the plant's inertia J_j(1 ± rel) stays positive; 0 = nominal plant)"});
   if (objective.after >= t0 + horizon)
     out.push_back({join_field(prefix, "after"), format_value(objective.after), "must lie before the end of the horizon"});
   const Problems opts = validate_ipopt_options(ipopt_options, prefix);
@@ -115,8 +118,9 @@ WorstCaseResult worst_case(const controllers::ClosedLoopParams& loop, const Wors
                                  ? class_from_file(loop.disturbance, p.t0, p.horizon, p.disturbance_class, p.class_given)
                                  : class_as_given(p.disturbance_class);
     p.disturbance_class = rc.params;
+    p.disturbance_class.inertia_rel = p.inertia_rel;
     throw_if_any(p.disturbance_class.validate("worst_case.class"));
-    res.disturbance_class = rc.params;
+    res.disturbance_class = p.disturbance_class;
     res.class_source = rc.source;
   }
   res.kind = p.objective.kind;
@@ -154,6 +158,13 @@ WorstCaseResult worst_case(const controllers::ClosedLoopParams& loop, const Wors
                                ": the file's own disturbance is not a member of the class searched (its bound or rate is larger)");
       }
     for (const auto& w : res.warnings) say("worst-case: WARNING: " + w);
+    if (cls.has_inertia()) {
+      const Vec3d& J = loop.plant.J;
+      say(fmt_reason("worst-case: joint search over the plant's inertia J_p in J(1 +- %.4g) = [%.4g, %.4g] x [%.4g, %.4g] x [%.4g, %.4g] "
+                     "kg m^2 (the controller and observer keep J)",
+                     p.inertia_rel, J[0] * (1 - p.inertia_rel), J[0] * (1 + p.inertia_rel), J[1] * (1 - p.inertia_rel),
+                     J[1] * (1 + p.inertia_rel), J[2] * (1 - p.inertia_rel), J[2] * (1 + p.inertia_rel)));
+    }
   }
 
   // ---- screening: the best `starts` of the screen become the start points ----
@@ -318,11 +329,21 @@ WorstCaseResult worst_case(const controllers::ClosedLoopParams& loop, const Wors
   res.ipopt_status_message = win.status_message;
   res.iterations = win.iterations;
   res.progress = win.progress;
+  res.worst_inertia_factor = cls.inertia_factor(res.z);
+  res.worst_inertia = loop.plant.J.cwiseProduct(res.worst_inertia_factor);
+  if (cls.has_inertia()) {
+    for (int j = 0; j < 3; ++j) res.inertia_at_bound[static_cast<std::size_t>(j)] = std::abs(res.z[cls.inertia_index(j)]) >= 1 - 1e-9;
+    say(fmt_reason("worst-case: worst plant inertia J_p = (%.6g, %.6g, %.6g) kg m^2 = J x (%.6g, %.6g, %.6g)%s",
+                   res.worst_inertia[0], res.worst_inertia[1], res.worst_inertia[2], res.worst_inertia_factor[0],
+                   res.worst_inertia_factor[1], res.worst_inertia_factor[2],
+                   res.inertia_at_bound[0] && res.inertia_at_bound[1] && res.inertia_at_bound[2] ? " (every axis on a bound)" : ""));
+  }
 
   // ---- confirmation with the error-controlled integrator, on the same grid ----
   {
     controllers::ClosedLoopParams l = loop;
     l.disturbance = cls.to_params(res.z);
+    if (cls.has_inertia()) l.perturbation.inertia_factor = cls.inertia_factor(res.z);  // the winner's plant
     controllers::SimulationParams sp;
     sp.t0 = p.t0;
     sp.horizon = p.horizon;

@@ -19,6 +19,7 @@
 // This file holds the top-level search that strings them together.
 #pragma once
 
+#include <array>
 #include <cmath>
 #include <cstdint>
 #include <functional>
@@ -55,6 +56,11 @@ struct WorstCaseParams {
   /// With class_from_file: which fields of disturbance_class were given, and by which key
   /// ("worst_case.class.D", "--knots", ...); "" = not given.
   ClassSources class_given;
+  /// ρ: the joint worst case over uncertain inertia (issue 15) — the PLANT's inertia is a decision
+  /// variable J_p,j ∈ [J_j(1 − ρ), J_j(1 + ρ)] per axis beside the disturbance (the controller and
+  /// observer keep the file's J); sampled in the screen and random search, a box in the LP/NLP,
+  /// differentiated by the adjoint. 0: the nominal plant only. In [0, 0.9]. worst_case.inertia.rel.
+  double inertia_rel = 0.0;
   /// What is maximised (minimised for min_saturation_margin).
   ObjectiveParams objective;
   /// Start of the horizon, s.
@@ -138,6 +144,10 @@ struct WorstCaseResult {
   /// The class searched (derived from the file where not given) and where each field came from.
   DisturbanceClassParams disturbance_class;
   ClassSources class_source;
+  /// With inertia_rel > 0: the plant's inertia of the winner, kg·m², its factor J_p / J, and per
+  /// axis whether it lies on a bound of the box (|θ_j| ≥ 1 − 1e-9).
+  Vec3d worst_inertia = Vec3d::Zero(), worst_inertia_factor = Vec3d::Ones();
+  std::array<bool, 3> inertia_at_bound{false, false, false};
   bool confirmed = false;      ///< resim_agrees && any_succeeded (else: inconclusive)
   bool resim_agrees = false;   ///< the dopri5 re-simulation agrees with E within confirm_rtol/atol
   bool any_succeeded = false;  ///< at least one start succeeded (StartResult::succeeded)

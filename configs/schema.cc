@@ -205,6 +205,7 @@ std::vector<SectionDoc> build() {
                 {"threshold", "objective unit", "", "absent (no gate)", fin, "CI gate: exit 1 when the worst case exceeds it (flag --fail-above)"},
                 {"class", "", "", "see worst_case.class", "see worst_case.class", "the disturbance class searched"},
                 {"resim", "", "", "see worst_case.resim", "see worst_case.resim", "the confirmation run (dopri5)"},
+                {"inertia", "", "", "absent (nominal plant)", "see worst_case.inertia", "joint worst case over the plant's inertia"},
                 {"ipopt", "", "", "none", "a mapping of Ipopt option names to scalars", "extra Ipopt options"}},
                {}});
   s.push_back({"worst_case.class", "the class of Assumption 1 per channel: |d_j| ≤ D_j, |ḋ_j| ≤ ϑ_j, piecewise linear on N knots; "
@@ -219,6 +220,10 @@ std::vector<SectionDoc> build() {
                 {"step_height", "rad/s²", "H̄_j", "derived: largest jump per axis (else [0, 0, 0])", "≥ 0" + v3, "bound on each step's height"},
                 {"step_times", "s", "τ_s", "derived: the jump times (else S times spread evenly)", "S times inside the horizon",
                  "step times (snapped onto the grid)"}},
+               {}});
+  s.push_back({"worst_case.inertia", "the plant's inertia as decision variables beside the disturbance: J_p,j ∈ J_j(1 ± rel); the controller and observer keep J",
+               "optional",
+               {{"rel", "1", "ρ", "0 (nominal plant)", "in [0, 0.9]", "relative half-width of the box per axis (0.1: ±10 %)"}},
                {}});
   s.push_back({"worst_case.resim", "the dopri5 re-simulation confirming the worst case", "optional",
                {{"rtol", "1", "", "1e-10", "in [1e-14, 0.1]", "relative tolerance"},

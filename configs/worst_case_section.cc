@@ -63,6 +63,11 @@ WorstCaseConfig read_worst_case(const Config& cfg) {
         c.finish();
       }
       {
+        YamlMap in = m.map("inertia");  // the joint worst case over the plant's inertia (issue 15)
+        in.get("rel", p.inertia_rel);
+        in.finish();
+      }
+      {
         YamlMap r = m.map("resim");
         r.get("rtol", p.resim.rtol);
         r.get("atol", p.resim.atol);

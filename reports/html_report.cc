@@ -539,6 +539,10 @@ std::string worst_case_section(const RunInputs& in, Figures& F) {
                ? " D: " + html_escape(text_of(klass["source"], "D")) + "; ϑ: " + html_escape(text_of(klass["source"], "rate")) +
                      "; steps: " + html_escape(text_of(klass["source"], "steps")) + "."
                : std::string()));
+  if (w.contains("inertia") && w["inertia"].is_object())
+    h += fmt::format("<p>Joint worst case over the plant's inertia J<sub>p</sub> ∈ J(1 ± {}) per axis (the controller "
+                     "keeps J): worst J<sub>p</sub> = {} (factor {}).</p>\n",
+                     text_of(w["inertia"], "rel"), triple(w["inertia"], "worst", "kg·m²"), triple(w["inertia"], "worst_factor", ""));
   h += fmt::format(
       "<p class=\"wc-headline\">Worst found (Ipopt, exact adjoint gradients): <b>{} {}</b>; re-simulated with the "
       "error-controlled integrator: <b>{} {}</b> {}. Random search over the same class with the same number of "

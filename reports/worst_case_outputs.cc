@@ -156,6 +156,15 @@ WorstCaseFiles run_worst_case(const config::Config& cfg, const config::WorstCase
              : nlohmann::json(nullptr)},
         {"breaks_assumption1", res.breaks_assumption1},
         {"class", klass},
+        {"inertia", p.inertia_rel > 0
+                        ? nlohmann::json{{"rel", p.inertia_rel},
+                                         {"nominal", vec3(loop.plant.J)},
+                                         {"worst", vec3(res.worst_inertia)},
+                                         {"worst_factor", vec3(res.worst_inertia_factor)},
+                                         {"at_bound", {res.inertia_at_bound[0], res.inertia_at_bound[1], res.inertia_at_bound[2]}},
+                                         {"note", "the plant's inertia J_p in J(1 +- rel) per axis is a decision variable; the "
+                                                  "controller and observer keep the nominal J"}}
+                        : nlohmann::json(nullptr)},
         {"seed", p.seed},
         {"starts_requested", p.starts},
         {"screen", p.screen},

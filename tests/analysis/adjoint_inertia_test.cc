@@ -87,3 +87,47 @@ INSTANTIATE_TEST_SUITE_P(
 
 }  // namespace
 }  // namespace quadcert::analysis
+
+namespace quadcert::analysis {
+namespace {
+
+// With inertia variables in the class (θ_j, J_p,j = J_j(1 + ρθ_j)), ∂Σ/∂z's last three entries are
+// ∂Σ/∂θ_j: against central differences in θ (ε = 1e-5, θ of order 1), same tolerance as above;
+// a class without inertia draws the same knots from the same generator (the θ draws come last).
+TEST(AdjointInertiaInZ, ThetaGradientMatchesCentralDifferences) {
+  DisturbanceClassParams cp;
+  cp.knots = 6;
+  cp.rate = Vec3d(40, 40, 40);
+  cp.inertia_rel = 0.1;
+  const DisturbanceClass cls(cp, 0.0, 1.0, 2e-3);
+  ASSERT_EQ(cls.size(), 3 * 6 + 3);
+  ObjectiveParams op;
+  op.kind = ObjectiveKind::kIse;
+  op.after = 0.3;
+  Rk4Adjoint adj(controllers::ClosedLoopParams{}, cls, op);
+  std::mt19937_64 rng(5), rng_plain(5);
+  const Eigen::VectorXd z = cls.random_walk(rng);
+  DisturbanceClassParams plain = cp;
+  plain.inertia_rel = 0;
+  const Eigen::VectorXd z_plain = DisturbanceClass(plain, 0.0, 1.0, 2e-3).random_walk(rng_plain);
+  EXPECT_EQ(z.head(18), z_plain);
+  const auto ev = adj.evaluate(z, true);
+  ASSERT_TRUE(ev.ok) << ev.message;
+  double scale = 0, err = 0;
+  Vec3d fd;
+  for (int j = 0; j < 3; ++j) {
+    Eigen::VectorXd a = z, b = z;
+    a[cls.inertia_index(j)] += 1e-5;
+    b[cls.inertia_index(j)] -= 1e-5;
+    fd[j] = (adj.evaluate(a, false).smooth - adj.evaluate(b, false).smooth) / 2e-5;
+    scale = std::max(scale, std::abs(fd[j]));
+  }
+  for (int j = 0; j < 3; ++j) err = std::max(err, std::abs(ev.gradient[cls.inertia_index(j)] - fd[j]) / scale);
+  std::printf("  dSigma/dtheta (%.6e, %.6e, %.6e), fd (%.6e, %.6e, %.6e), rel %.2e\n", ev.gradient[18], ev.gradient[19],
+              ev.gradient[20], fd[0], fd[1], fd[2], err);
+  EXPECT_GT(scale, 1e-14);
+  EXPECT_LT(err, 1e-5);
+}
+
+}  // namespace
+}  // namespace quadcert::analysis

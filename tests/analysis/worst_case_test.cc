@@ -277,3 +277,67 @@ TEST(WorstCase, ClassFollowsTheLoopsDisturbance) {
 
 }  // namespace
 }  // namespace quadcert::analysis
+
+namespace quadcert::analysis {
+namespace {
+
+// Issue 15, the joint worst case over the plant's inertia, on a loop where the worst inertia is at
+// the upper bound on every axis: FACM without disturbance estimate (d̂ = 0) commands u = J v with
+// the NOMINAL J, so the plant sees ẋ2 = (J/J_p) v + d + B_{J_p}(x2): a larger J_p scales the
+// feedback by J/J_p < 1 and weakens the rejection of d on each axis (for a constant d the
+// steady-state error grows ∝ J_p/J; the gyroscopic B_{J_p} is of second order in the small rates),
+// so the ISE over the three channels is largest at J_p = J(1 + ρ). The reference is held at 0 and
+// the loop starts at rest on it: with the paper's sinusoidal reference the feedforward J·ẍ_d is
+// mis-scaled by J/J_p too, an error ∝ |1 − J/J_p| that is larger for a SMALLER J_p (the first
+// version of this test, on that reference, found roll at J(1 − ρ) — correctly). The search must find
+// θ = +1 on every axis; the premise is checked too: at the disturbance found, the ISE grows along θ.
+TEST(WorstCase, JointInertiaWorstCaseIsAtTheUpperBound) {
+  controllers::ClosedLoopParams loop;
+  loop.controller = controllers::ControllerKind::kFacm;
+  loop.dhat = controllers::DisturbanceEstimate::kZero;
+  for (auto& c : loop.reference.channel) c = model::ReferenceChannel{};  // constant 0
+  loop.initial.x1 = Vec3d::Zero();
+  loop.initial.x2 = Vec3d::Zero();
+  WorstCaseParams p;
+  p.disturbance_class.knots = 6;
+  p.disturbance_class.bound = Vec3d(1, 1, 1);
+  p.disturbance_class.rate = Vec3d(2, 2, 2);
+  p.inertia_rel = 0.2;
+  p.horizon = 3.0;
+  p.dt = 2e-3;
+  p.objective.kind = ObjectiveKind::kIse;
+  p.objective.after = 0.5;
+  p.starts = 2;
+  p.screen = 8;
+  p.max_iter = 10;
+  p.structured = false;
+  p.seed = 3;
+  const WorstCaseResult r = worst_case(loop, p);
+  ASSERT_TRUE(r.ok) << r.message;
+  for (int j = 0; j < 3; ++j) {
+    EXPECT_TRUE(r.inertia_at_bound[static_cast<std::size_t>(j)]) << j;
+    EXPECT_NEAR(r.worst_inertia_factor[j], 1.2, 1e-8) << j;
+    EXPECT_NEAR(r.worst_inertia[j], 1.2 * loop.plant.J[j], 1e-8 * loop.plant.J[j]) << j;
+  }
+  EXPECT_EQ(r.random_search_simulations, r.simulations);  // the same budget
+  // the premise: at the worst disturbance, Σ grows with θ (all axes together)
+  DisturbanceClassParams cp = r.disturbance_class;
+  const long m = steps_per_interval(p.horizon, cp.knots, p.dt);
+  const DisturbanceClass cls(cp, p.t0, p.horizon, p.horizon / (cp.knots - 1.0) / static_cast<double>(m));
+  ASSERT_EQ(r.z.size(), cls.size());
+  EXPECT_LE(cls.max_violation(r.z), 1e-12);
+  Rk4Adjoint adj(loop, cls, p.objective);
+  for (int j = 0; j < 3; ++j) {  // axis by axis, the others at the worst found
+    double prev = -1;
+    for (double th : {-1.0, -0.5, 0.0, 0.5, 1.0}) {
+      Eigen::VectorXd z = r.z;
+      z[cls.inertia_index(j)] = th;
+      const double e = adj.evaluate(z, false).exact;
+      EXPECT_GT(e, prev) << "axis " << j << " theta " << th;
+      prev = e;
+    }
+  }
+}
+
+}  // namespace
+}  // namespace quadcert::analysis

@@ -245,6 +245,46 @@ TEST_F(WorstCaseCli, TheClassFollowsTheFileUnlessAKeyIsGiven) {
   EXPECT_TRUE(files_under(dir_ / "out").empty()) << "something was written";
 }
 
+// Issue 15, the joint worst case over inertia: worst_case.inertia is user input (exit 2, the field
+// and its rule, nothing written); with it the worst plant inertia is on stderr and in the JSON.
+TEST_F(WorstCaseCli, InertiaKeyIsCheckedAndItsWorstCaseReported) {
+  struct Bad {
+    const char* yaml;
+    const char* field;
+    const char* rule;
+  };
+  const Bad bad[] = {
+      {"  inertia: {rel: 1.5}\n", "worst_case.inertia.rel = 1.5", "must be in [0, 0.9]"},
+      {"  inertia: {rel: -0.1}\n", "worst_case.inertia.rel = -0.1", "must be in [0, 0.9]"},
+      {"  inertia: {rel: abc}\n", "worst_case.inertia.rel", "number"},
+      {"  inertia: {rell: 0.1}\n", "worst_case.inertia.rell", ""},
+  };
+  for (const Bad& b : bad) {
+    SCOPED_TRACE(b.yaml);
+    const auto r = run(small_s2(std::string("  structured: false\n") + b.yaml));
+    EXPECT_EQ(r.exit_code, 2) << r.err;
+    EXPECT_THAT(r.err, HasSubstr(b.field));
+    EXPECT_THAT(r.err, HasSubstr(b.rule));
+    EXPECT_TRUE(files_under(dir_ / "out").empty()) << "something was written";
+  }
+  const auto r = run(small_s2("  structured: false\n  inertia: {rel: 0.1}\n"));
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const auto j = result_json();
+  ASSERT_TRUE(j["inertia"].is_object());
+  EXPECT_EQ(j["inertia"]["rel"], 0.1);
+  for (int a = 0; a < 3; ++a) {
+    const double J = j["inertia"]["nominal"][a].get<double>(), Jp = j["inertia"]["worst"][a].get<double>();
+    EXPECT_GE(Jp, J * 0.9 * (1 - 1e-12));
+    EXPECT_LE(Jp, J * 1.1 * (1 + 1e-12));
+  }
+  EXPECT_THAT(r.err, HasSubstr("worst-case: worst plant inertia J_p = ("));
+  EXPECT_THAT(r.err, HasSubstr("the controller and observer keep J"));
+  // without the key: no inertia block
+  const auto n = run(small_s2("  structured: false\n"));
+  ASSERT_EQ(n.exit_code, 0) << n.err;
+  EXPECT_TRUE(result_json()["inertia"].is_null());
+}
+
 TEST_F(WorstCaseCli, NoUsablePointExits3WithOneLine) {
   // |d| ≤ 1e5 rad/s², |ḋ| ≤ 1e6 rad/s³: every member of the class drives the attitude to a
   // non-finite state (u is saturated), so no start point exists.
@@ -297,6 +337,20 @@ TEST_F(WorstCaseCli, IseWithStructuredScreenAndGateIsIdenticalForOneAndThreeJobs
   EXPECT_EQ(codes[0], 1);  // any non-zero ISE exceeds 1e-12
   EXPECT_EQ(codes[0], codes[1]);
   EXPECT_EQ(js[0]["families"].size(), 9u);
+  EXPECT_EQ(js[0].dump(), js[1].dump());
+}
+
+TEST_F(WorstCaseCli, JointInertiaSearchIsIdenticalForOneAndTwoJobs) {
+  // the plant's inertia free in J(1 ± 10 %): screen, starts and random search sample it in the
+  // forked pool; --jobs 1 and --jobs 2 must give the same JSON (timings aside)
+  std::vector<nlohmann::json> js;
+  for (const char* jobs : {"1", "2"}) {
+    const auto r = run(small_s2("  structured: false\n  inertia: {rel: 0.1}\n"), {"--jobs", jobs});
+    ASSERT_EQ(r.exit_code, 0) << r.err;
+    js.push_back(result_json());
+    drop_timing(js.back());
+  }
+  ASSERT_TRUE(js[0]["inertia"].is_object());
   EXPECT_EQ(js[0].dump(), js[1].dump());
 }
 
