@@ -127,6 +127,10 @@ Rk4Adjoint::Rk4Adjoint(controllers::ClosedLoopParams loop, DisturbanceClass cls,
   loop_.disturbance = model::DisturbanceParams{};
   throw_if_any(loop_.validate());
   throw_if_any(obj_.validate());
+  x1_file_ = loop_.initial.x1;
+  if (cls_.has_attitude() && loop_.command_filter.enabled && loop_.controller != controllers::ControllerKind::kCcfntsm)
+    throw InputError("worst_case.initial_attitude.box", format_value(cls_.params().attitude_box),
+                     "the initial attitude cannot be searched with the command filter on (its start depends on x1(t0))");
   if (loop_.sampled.enabled)
     throw InputError("simulation.sampled.enabled", "true",
                      "the worst-case search differentiates the continuous loop only; switch sampled-data mode off");
@@ -257,7 +261,11 @@ void Rk4Adjoint::backward(const Eigen::VectorXd& z, const std::vector<Vec3d>& se
     add_d(m1, t, k);
     for (int i = 0; i < kNx; ++i) a[static_cast<std::size_t>(i)] += m1[i] + m2[i] + m3[i] + m4[i];
   }
-  // x_0 does not depend on z: the sweep ends here.
+  // a = ∂Σ/∂x_0 now. x_0 depends on z only through the initial attitude x1(t0) = x1_file + a ψ
+  // (attitude variables; the command filter, whose start depends on x1(t0), is refused with them).
+  if (cls_.has_attitude())
+    for (int j = 0; j < 3; ++j)
+      grad[cls_.attitude_index(j)] += a[static_cast<std::size_t>(controllers::slot::kX1 + j)] * cls_.params().attitude_box;
 }
 
 DiscreteEvaluation Rk4Adjoint::evaluate(const Eigen::VectorXd& z, bool gradient) {
@@ -266,6 +274,7 @@ DiscreteEvaluation Rk4Adjoint::evaluate(const Eigen::VectorXd& z, bool gradient)
   const bool same = have_forward_ && z_last_.size() == z.size() && (z_last_.array() == z.array()).all();
   if (!same) {
     if (cls_.has_inertia()) loop_.perturbation.inertia_factor = cls_.inertia_factor(z);  // the plant's J_p at z
+    if (cls_.has_attitude()) loop_.initial.x1 = x1_file_ + cls_.attitude_offset(z);      // x1(t0) at z
     fail_message_.clear();
     const bool ok = forward(z, fail_message_);
     z_last_ = z;

@@ -20,6 +20,7 @@
 //   ∂Σ/∂z  += Σ_i ā_iᵀ ∂f/∂d(Y_i) ∂d(t_i)/∂z + (∂Σ/∂r_k) ∂r_k/∂d ∂d(t_k)/∂z
 //   ∂Σ/∂J_p += Σ_i ā_iᵀ ∂f/∂J_p(Y_i)   (the plant's inertia, optional; only the ẋ2 rows depend on
 //              it: analysis/plant_inertia_sensitivity.h; r does not depend on J_p, nor does x_0)
+//   ∂Σ/∂ψ_j = a ∂Σ/∂x1_j(t0)   (the initial attitude, optional: the adjoint left at k = 0)
 // The products ā_iᵀ ∂f/∂(x, d) and (∂Σ/∂r_k) ∂r_k/∂(x, d) are vector–Jacobian products of the
 // same templated closed_loop_rhs the simulator runs, one per stage, by
 //  - VjpMethod::kReverse (default): reverse-mode AD — a tape of one evaluation of the RHS with the
@@ -140,6 +141,7 @@ class Rk4Adjoint {
   long sims_ = 0, adjoints_ = 0;
   VjpMethod vjp_method_ = VjpMethod::kReverse;
   bool inertia_gradient_ = false;
+  Vec3d x1_file_ = Vec3d::Zero();  // the loop's own x1(t0) (attitude variables are offsets from it)
   mutable rev::Tape tape_;               // reused by every reverse product
   mutable std::vector<double> tape_adj_;
 };

@@ -22,6 +22,8 @@ Problems DisturbanceClassParams::validate(std::string_view prefix) const {
   for (std::size_t i = 0; i < step_times.size(); ++i) check_finite(out, index_field(join_field(prefix, "step_times"), static_cast<int>(i)), step_times[i]);
   if (!(inertia_rel >= 0.0 && inertia_rel <= 0.9))
     out.push_back({join_field(prefix, "inertia_rel"), format_value(inertia_rel), "must be in [0, 0.9]"});
+  if (!(attitude_box >= 0.0 && attitude_box <= 1.0))
+    out.push_back({join_field(prefix, "attitude_box"), format_value(attitude_box), "must be in [0, 1]"});
   return out;
 }
 
@@ -74,8 +76,16 @@ Eigen::VectorXd DisturbanceClass::upper() const {
     for (int i = 0; i < p_.knots; ++i) u[knot_index(j, i)] = p_.bound[j];
     for (int s = 0; s < p_.steps; ++s) u[step_index(s, j)] = p_.step_height[j];
     if (has_inertia()) u[inertia_index(j)] = 1.0;
+    if (has_attitude()) u[attitude_index(j)] = 1.0;
   }
   return u;
+}
+
+Vec3d DisturbanceClass::attitude_offset(const Eigen::VectorXd& z) const {
+  Vec3d a = Vec3d::Zero();
+  if (has_attitude())
+    for (int j = 0; j < 3; ++j) a[j] = p_.attitude_box * z[attitude_index(j)];
+  return a;
 }
 
 Vec3d DisturbanceClass::inertia_factor(const Eigen::VectorXd& z) const {
@@ -158,6 +168,8 @@ Eigen::VectorXd DisturbanceClass::random_walk(std::mt19937_64& rng) const {
   }
   if (has_inertia())
     for (int j = 0; j < 3; ++j) z[inertia_index(j)] = uniform(rng, -1.0, 1.0);
+  if (has_attitude())
+    for (int j = 0; j < 3; ++j) z[attitude_index(j)] = uniform(rng, -1.0, 1.0);
   return z;
 }
 
@@ -191,6 +203,8 @@ Eigen::VectorXd DisturbanceClass::bang_bang(std::mt19937_64& rng) const {
   }
   if (has_inertia())
     for (int j = 0; j < 3; ++j) z[inertia_index(j)] = uniform(rng, 0, 1) < 0.5 ? -1.0 : 1.0;
+  if (has_attitude())
+    for (int j = 0; j < 3; ++j) z[attitude_index(j)] = uniform(rng, 0, 1) < 0.5 ? -1.0 : 1.0;
   return z;
 }
 
@@ -211,6 +225,7 @@ Eigen::VectorXd repair(const DisturbanceClass& cls, Eigen::VectorXd z) {
       hgt = std::clamp(hgt, -p.step_height[j], p.step_height[j]);
     }
     if (cls.has_inertia()) z[cls.inertia_index(j)] = std::clamp(z[cls.inertia_index(j)], -1.0, 1.0);
+    if (cls.has_attitude()) z[cls.attitude_index(j)] = std::clamp(z[cls.attitude_index(j)], -1.0, 1.0);
   }
   return z;
 }

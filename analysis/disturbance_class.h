@@ -13,8 +13,11 @@
 // variables θ_j ∈ [−1, 1] give the PLANT's inertia J_{p,j} = J_j (1 + ρ θ_j), J the file's (the
 // controller and observer keep J); θ = 0 is the nominal plant.
 //
-// Parameter vector z (size 3N + 3S [+ 3]): z[j·N + i] = c_{j,i}; z[3N + 3s + j] = H_{s,j};
-// z[3N + 3S + j] = θ_j.
+// Optionally (attitude_box = a > 0) three more variables ψ_j ∈ [−1, 1] give the initial attitude
+// x1_j(t0) = x1_j,file + a ψ_j (rad).
+//
+// Parameter vector z (size 3N + 3S [+ 3] [+ 3]): z[j·N + i] = c_{j,i}; z[3N + 3s + j] = H_{s,j};
+// then θ_j (with inertia), then ψ_j (with the attitude box).
 #pragma once
 
 #include <cstdint>
@@ -47,6 +50,9 @@ struct DisturbanceClassParams {
   /// ρ: the plant's inertia is free in J_j(1 ± ρ) per axis (0: the nominal plant only), 1.
   /// Set from worst_case.inertia.rel (WorstCaseParams::inertia_rel).
   double inertia_rel = 0.0;
+  /// a: the initial attitude is free in x1(t0) ± a per axis (0: the file's x1(t0) only), rad.
+  /// Set from worst_case.initial_attitude.box (WorstCaseParams::attitude_box).
+  double attitude_box = 0.0;
 
   Problems validate(std::string_view prefix = "worst_case.class") const;
 };
@@ -61,7 +67,12 @@ class DisturbanceClass {
   const DisturbanceClassParams& params() const { return p_; }
   int knots() const { return p_.knots; }
   int num_steps() const { return p_.steps; }
-  int size() const { return 3 * p_.knots + 3 * p_.steps + (has_inertia() ? 3 : 0); }
+  int size() const { return 3 * p_.knots + 3 * p_.steps + (has_inertia() ? 3 : 0) + (has_attitude() ? 3 : 0); }
+  /// The initial attitude is a decision variable (attitude_box > 0).
+  bool has_attitude() const { return p_.attitude_box > 0; }
+  int attitude_index(int j) const { return 3 * p_.knots + 3 * p_.steps + (has_inertia() ? 3 : 0) + j; }
+  /// a ψ_j per axis: the offset of the initial attitude at z, rad (0 without attitude variables).
+  Vec3d attitude_offset(const Eigen::VectorXd& z) const;
   /// The plant's inertia is a decision variable (inertia_rel > 0).
   bool has_inertia() const { return p_.inertia_rel > 0; }
   int inertia_index(int j) const { return 3 * p_.knots + 3 * p_.steps + j; }
@@ -103,11 +114,12 @@ class DisturbanceClass {
 
   /// A random feasible member: per channel a random walk of the knots, start U(−D, D), each
   /// increment U(−ϑΔt, ϑΔt), reflected into [−D, D]; step heights U(−H̄, H̄); θ_j U(−1, 1)
-  /// (drawn after everything else, so a class without inertia draws the same numbers as before).
+  /// and ψ_j U(−1, 1) (drawn after everything else, so a class without them draws the same numbers
+  /// as before).
   Eigen::VectorXd random_walk(std::mt19937_64& rng) const;
   /// A bang-bang member: d moves at the rate limit ±ϑΔt per interval between ±D, reversing at
   /// random (mean dwell of a quarter horizon) and when it reaches a bound (after a random hold);
-  /// step heights ±H̄ at random; θ_j = ±1 at random (drawn last).
+  /// step heights ±H̄ at random; θ_j = ±1, then ψ_j = ±1 at random (drawn last).
   Eigen::VectorXd bang_bang(std::mt19937_64& rng) const;
 
  private:

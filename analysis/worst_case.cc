@@ -81,6 +81,9 @@ Problems WorstCaseParams::validate(std::string_view prefix) const {
   if (!(inertia_rel >= 0.0 && inertia_rel <= 0.9))
     out.push_back({join_field(prefix, "inertia.rel"), format_value(inertia_rel),
                    "must be in [0, 0.9] (the plant's inertia J_j(1 ± rel) stays positive; 0 = nominal plant)"});
+  if (!(attitude_box >= 0.0 && attitude_box <= 1.0))
+    out.push_back({join_field(prefix, "initial_attitude.box"), format_value(attitude_box),
+                   "must be in [0, 1] rad (x1(t0) in the file's x1(t0) +- box; 0 = the file's)"});
   if (objective.after >= t0 + horizon)
     out.push_back({join_field(prefix, "after"), format_value(objective.after), "must lie before the end of the horizon"});
   const Problems opts = validate_ipopt_options(ipopt_options, prefix);
@@ -119,6 +122,7 @@ WorstCaseResult worst_case(const controllers::ClosedLoopParams& loop, const Wors
                                  : class_as_given(p.disturbance_class);
     p.disturbance_class = rc.params;
     p.disturbance_class.inertia_rel = p.inertia_rel;
+    p.disturbance_class.attitude_box = p.attitude_box;
     throw_if_any(p.disturbance_class.validate("worst_case.class"));
     res.disturbance_class = p.disturbance_class;
     res.class_source = rc.source;
@@ -158,6 +162,9 @@ WorstCaseResult worst_case(const controllers::ClosedLoopParams& loop, const Wors
                                ": the file's own disturbance is not a member of the class searched (its bound or rate is larger)");
       }
     for (const auto& w : res.warnings) say("worst-case: WARNING: " + w);
+    if (cls.has_attitude())
+      say(fmt_reason("worst-case: joint search over the initial attitude x1(t0) in (%.4g, %.4g, %.4g) +- %.4g rad", loop.initial.x1[0],
+                     loop.initial.x1[1], loop.initial.x1[2], p.attitude_box));
     if (cls.has_inertia()) {
       const Vec3d& J = loop.plant.J;
       say(fmt_reason("worst-case: joint search over the plant's inertia J_p in J(1 +- %.4g) = [%.4g, %.4g] x [%.4g, %.4g] x [%.4g, %.4g] "
@@ -331,6 +338,12 @@ WorstCaseResult worst_case(const controllers::ClosedLoopParams& loop, const Wors
   res.progress = win.progress;
   res.worst_inertia_factor = cls.inertia_factor(res.z);
   res.worst_inertia = loop.plant.J.cwiseProduct(res.worst_inertia_factor);
+  res.worst_initial_attitude = loop.initial.x1 + cls.attitude_offset(res.z);
+  if (cls.has_attitude()) {
+    for (int j = 0; j < 3; ++j) res.attitude_at_bound[static_cast<std::size_t>(j)] = std::abs(res.z[cls.attitude_index(j)]) >= 1 - 1e-9;
+    say(fmt_reason("worst-case: worst initial attitude x1(t0) = (%.6g, %.6g, %.6g) rad (the file's +- %.4g)", res.worst_initial_attitude[0],
+                   res.worst_initial_attitude[1], res.worst_initial_attitude[2], p.attitude_box));
+  }
   if (cls.has_inertia()) {
     for (int j = 0; j < 3; ++j) res.inertia_at_bound[static_cast<std::size_t>(j)] = std::abs(res.z[cls.inertia_index(j)]) >= 1 - 1e-9;
     say(fmt_reason("worst-case: worst plant inertia J_p = (%.6g, %.6g, %.6g) kg m^2 = J x (%.6g, %.6g, %.6g)%s",
@@ -344,6 +357,7 @@ WorstCaseResult worst_case(const controllers::ClosedLoopParams& loop, const Wors
     controllers::ClosedLoopParams l = loop;
     l.disturbance = cls.to_params(res.z);
     if (cls.has_inertia()) l.perturbation.inertia_factor = cls.inertia_factor(res.z);  // the winner's plant
+    if (cls.has_attitude()) l.initial.x1 = res.worst_initial_attitude;                   // and initial attitude
     controllers::SimulationParams sp;
     sp.t0 = p.t0;
     sp.horizon = p.horizon;

@@ -61,6 +61,9 @@ struct WorstCaseParams {
   /// observer keep the file's J); sampled in the screen and random search, a box in the LP/NLP,
   /// differentiated by the adjoint. 0: the nominal plant only. In [0, 0.9]. worst_case.inertia.rel.
   double inertia_rel = 0.0;
+  /// a: the initial attitude joins the search, x1(t0) ∈ x1_file(t0) ± a per axis, rad (0: the
+  /// file's). In [0, 1]; refused with the command filter on. worst_case.initial_attitude.box.
+  double attitude_box = 0.0;
   /// What is maximised (minimised for min_saturation_margin).
   ObjectiveParams objective;
   /// Start of the horizon, s.
@@ -148,6 +151,9 @@ struct WorstCaseResult {
   /// axis whether it lies on a bound of the box (|θ_j| ≥ 1 − 1e-9).
   Vec3d worst_inertia = Vec3d::Zero(), worst_inertia_factor = Vec3d::Ones();
   std::array<bool, 3> inertia_at_bound{false, false, false};
+  /// With attitude_box > 0: the winner's initial attitude x1(t0), rad, and which axes sit on a bound.
+  Vec3d worst_initial_attitude = Vec3d::Zero();
+  std::array<bool, 3> attitude_at_bound{false, false, false};
   bool confirmed = false;      ///< resim_agrees && any_succeeded (else: inconclusive)
   bool resim_agrees = false;   ///< the dopri5 re-simulation agrees with E within confirm_rtol/atol
   bool any_succeeded = false;  ///< at least one start succeeded (StartResult::succeeded)

@@ -206,6 +206,7 @@ std::vector<SectionDoc> build() {
                 {"class", "", "", "see worst_case.class", "see worst_case.class", "the disturbance class searched"},
                 {"resim", "", "", "see worst_case.resim", "see worst_case.resim", "the confirmation run (dopri5)"},
                 {"inertia", "", "", "absent (nominal plant)", "see worst_case.inertia", "joint worst case over the plant's inertia"},
+                {"initial_attitude", "", "", "absent (the file's x1(t0))", "see worst_case.initial_attitude", "joint worst case over the initial attitude"},
                 {"ipopt", "", "", "none", "a mapping of Ipopt option names to scalars", "extra Ipopt options"}},
                {}});
   s.push_back({"worst_case.class", "the class of Assumption 1 per channel: |d_j| ≤ D_j, |ḋ_j| ≤ ϑ_j, piecewise linear on N knots; "
@@ -224,6 +225,10 @@ std::vector<SectionDoc> build() {
   s.push_back({"worst_case.inertia", "the plant's inertia as decision variables beside the disturbance: J_p,j ∈ J_j(1 ± rel); the controller and observer keep J",
                "optional",
                {{"rel", "1", "ρ", "0 (nominal plant)", "in [0, 0.9]", "relative half-width of the box per axis (0.1: ±10 %)"}},
+               {}});
+  s.push_back({"worst_case.initial_attitude", "the initial attitude as decision variables: x1_j(t0) ∈ initial.x1_j ± box (not with the command filter)",
+               "optional",
+               {{"box", "rad", "", "0 (the file's x1(t0))", "in [0, 1]", "half-width of the box per axis"}},
                {}});
   s.push_back({"worst_case.resim", "the dopri5 re-simulation confirming the worst case", "optional",
                {{"rtol", "1", "", "1e-10", "in [1e-14, 0.1]", "relative tolerance"},

@@ -66,6 +66,9 @@ WorstCaseConfig read_worst_case(const Config& cfg) {
         YamlMap in = m.map("inertia");  // the joint worst case over the plant's inertia (issue 15)
         in.get("rel", p.inertia_rel);
         in.finish();
+        YamlMap ia = m.map("initial_attitude");  // the initial attitude joins the search (issue 15)
+        ia.get("box", p.attitude_box);
+        ia.finish();
       }
       {
         YamlMap r = m.map("resim");

@@ -165,6 +165,12 @@ WorstCaseFiles run_worst_case(const config::Config& cfg, const config::WorstCase
                                          {"note", "the plant's inertia J_p in J(1 +- rel) per axis is a decision variable; the "
                                                   "controller and observer keep the nominal J"}}
                         : nlohmann::json(nullptr)},
+        {"initial_attitude", p.attitude_box > 0
+                                 ? nlohmann::json{{"box", p.attitude_box},
+                                                  {"nominal", vec3(loop.initial.x1)},
+                                                  {"worst", vec3(res.worst_initial_attitude)},
+                                                  {"at_bound", {res.attitude_at_bound[0], res.attitude_at_bound[1], res.attitude_at_bound[2]}}}
+                                 : nlohmann::json(nullptr)},
         {"seed", p.seed},
         {"starts_requested", p.starts},
         {"screen", p.screen},

@@ -131,3 +131,65 @@ TEST(AdjointInertiaInZ, ThetaGradientMatchesCentralDifferences) {
 
 }  // namespace
 }  // namespace quadcert::analysis
+
+namespace quadcert::analysis {
+namespace {
+
+// The initial attitude as decision variables (ψ_j, x1_j(t0) = x1_j,file + a ψ_j): ∂Σ/∂ψ is the
+// adjoint left at k = 0, against central differences in ψ (ε = 1e-5; tolerance as above). Also with
+// inertia variables in front of them, so the index arithmetic is exercised.
+TEST(AdjointInertiaInZ, InitialAttitudeGradientMatchesCentralDifferences) {
+  DisturbanceClassParams cp;
+  cp.knots = 6;
+  cp.rate = Vec3d(40, 40, 40);
+  cp.inertia_rel = 0.1;
+  cp.attitude_box = 0.05;
+  const DisturbanceClass cls(cp, 0.0, 1.0, 2e-3);
+  ASSERT_EQ(cls.size(), 3 * 6 + 6);
+  ObjectiveParams op;
+  op.kind = ObjectiveKind::kIse;
+  op.after = 0.0;
+  Rk4Adjoint adj(controllers::ClosedLoopParams{}, cls, op);
+  std::mt19937_64 rng(8);
+  const Eigen::VectorXd z = cls.random_walk(rng);
+  const auto ev = adj.evaluate(z, true);
+  ASSERT_TRUE(ev.ok) << ev.message;
+  double scale = 0, err = 0;
+  Eigen::VectorXd fd(6);
+  for (int k = 0; k < 6; ++k) {
+    const int i = cls.inertia_index(0) + k;  // θ then ψ
+    Eigen::VectorXd a = z, b = z;
+    a[i] += 1e-5;
+    b[i] -= 1e-5;
+    fd[k] = (adj.evaluate(a, false).smooth - adj.evaluate(b, false).smooth) / 2e-5;
+    scale = std::max(scale, std::abs(fd[k]));
+  }
+  for (int k = 0; k < 6; ++k) err = std::max(err, std::abs(ev.gradient[cls.inertia_index(0) + k] - fd[k]) / scale);
+  std::printf("  dSigma/dpsi (%.6e, %.6e, %.6e), fd (%.6e, %.6e, %.6e), rel %.2e (theta and psi)\n", ev.gradient[cls.attitude_index(0)],
+              ev.gradient[cls.attitude_index(1)], ev.gradient[cls.attitude_index(2)], fd[3], fd[4], fd[5], err);
+  EXPECT_GT(std::abs(fd[3]) + std::abs(fd[4]) + std::abs(fd[5]), 1e-12);
+  EXPECT_LT(err, 1e-5);
+}
+
+}  // namespace
+}  // namespace quadcert::analysis
+
+namespace quadcert::analysis {
+namespace {
+
+// The command filter starts at x2d(t0), a function of x1(t0) that the adjoint does not
+// differentiate: the initial attitude is refused as a decision variable with it (input error).
+TEST(AdjointInertiaInZ, InitialAttitudeWithTheCommandFilterIsRefused) {
+  DisturbanceClassParams cp;
+  cp.knots = 6;  // knot spacing 0.2 s: a whole multiple of the 2 ms grid
+  cp.attitude_box = 0.05;
+  const DisturbanceClass cls(cp, 0.0, 1.0, 2e-3);
+  controllers::ClosedLoopParams loop;
+  loop.command_filter.enabled = true;
+  EXPECT_THROW(Rk4Adjoint(loop, cls, ObjectiveParams{}), InputError);
+  loop.command_filter.enabled = false;
+  EXPECT_NO_THROW(Rk4Adjoint(loop, cls, ObjectiveParams{}));
+}
+
+}  // namespace
+}  // namespace quadcert::analysis

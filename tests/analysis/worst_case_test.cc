@@ -341,3 +341,56 @@ TEST(WorstCase, JointInertiaWorstCaseIsAtTheUpperBound) {
 
 }  // namespace
 }  // namespace quadcert::analysis
+
+namespace quadcert::analysis {
+namespace {
+
+// The joint worst case over the initial attitude, on a loop where it lies on the box's boundary:
+// zero reference, the file's x1(t0) = 0, a negligible disturbance class (|d| ≤ 1e-3): the ISE from
+// t0 is then set by the initial error e0 = x1(t0), and a stable loop's ISE grows with |e0_j| on
+// each axis (quadratically for a linear loop, ISE = e0ᵀ P e0; the finite-time terms are odd in e
+// and do not change that), so the worst has |ψ_j| = 1 on every axis. Checked: the search finds
+// it, and along ψ_j at the found point the ISE grows with |ψ_j|.
+TEST(WorstCase, JointInitialAttitudeWorstCaseIsOnTheBox) {
+  controllers::ClosedLoopParams loop;  // FDOACM with observer, the paper's gains
+  for (auto& c : loop.reference.channel) c = model::ReferenceChannel{};
+  loop.initial.x1 = Vec3d::Zero();
+  WorstCaseParams p;
+  p.disturbance_class.knots = 6;
+  p.disturbance_class.bound = Vec3d::Constant(1e-3);
+  p.disturbance_class.rate = Vec3d::Constant(1e-2);
+  p.attitude_box = 0.05;
+  p.horizon = 3.0;
+  p.dt = 2e-3;
+  p.objective.kind = ObjectiveKind::kIse;
+  p.objective.after = 0.0;
+  p.starts = 2;
+  p.screen = 8;
+  p.max_iter = 10;
+  p.structured = false;
+  const WorstCaseResult r = worst_case(loop, p);
+  ASSERT_TRUE(r.ok) << r.message;
+  for (int j = 0; j < 3; ++j) {
+    EXPECT_TRUE(r.attitude_at_bound[static_cast<std::size_t>(j)]) << j;
+    EXPECT_NEAR(std::abs(r.worst_initial_attitude[j]), 0.05, 1e-9) << j;
+  }
+  const DisturbanceClassParams& cp = r.disturbance_class;
+  const long m = steps_per_interval(p.horizon, cp.knots, p.dt);
+  const DisturbanceClass cls(cp, p.t0, p.horizon, p.horizon / (cp.knots - 1.0) / static_cast<double>(m));
+  ASSERT_EQ(r.z.size(), cls.size());
+  Rk4Adjoint adj(loop, cls, p.objective);
+  for (int j = 0; j < 3; ++j) {
+    const double s = r.z[cls.attitude_index(j)] >= 0 ? 1.0 : -1.0;
+    double prev = -1;
+    for (double psi : {0.0, 0.5, 1.0}) {
+      Eigen::VectorXd z = r.z;
+      z[cls.attitude_index(j)] = s * psi;
+      const double e = adj.evaluate(z, false).exact;
+      EXPECT_GT(e, prev) << "axis " << j << " psi " << psi;
+      prev = e;
+    }
+  }
+}
+
+}  // namespace
+}  // namespace quadcert::analysis

@@ -258,6 +258,7 @@ TEST_F(WorstCaseCli, InertiaKeyIsCheckedAndItsWorstCaseReported) {
       {"  inertia: {rel: -0.1}\n", "worst_case.inertia.rel = -0.1", "must be in [0, 0.9]"},
       {"  inertia: {rel: abc}\n", "worst_case.inertia.rel", "number"},
       {"  inertia: {rell: 0.1}\n", "worst_case.inertia.rell", ""},
+      {"  initial_attitude: {box: 2}\n", "worst_case.initial_attitude.box = 2", "must be in [0, 1]"},
   };
   for (const Bad& b : bad) {
     SCOPED_TRACE(b.yaml);
@@ -279,6 +280,16 @@ TEST_F(WorstCaseCli, InertiaKeyIsCheckedAndItsWorstCaseReported) {
   }
   EXPECT_THAT(r.err, HasSubstr("worst-case: worst plant inertia J_p = ("));
   EXPECT_THAT(r.err, HasSubstr("the controller and observer keep J"));
+  EXPECT_TRUE(j["initial_attitude"].is_null());
+  // the initial attitude too: its worst point in the box, on stderr and in the JSON
+  const auto a = run(small_s2("  structured: false\n  initial_attitude: {box: 0.02}\n"));
+  ASSERT_EQ(a.exit_code, 0) << a.err;
+  const auto ja = result_json();
+  ASSERT_TRUE(ja["initial_attitude"].is_object());
+  for (int k = 0; k < 3; ++k)
+    EXPECT_LE(std::abs(ja["initial_attitude"]["worst"][k].get<double>() - ja["initial_attitude"]["nominal"][k].get<double>()),
+              0.02 * (1 + 1e-12));
+  EXPECT_THAT(a.err, HasSubstr("worst-case: worst initial attitude x1(t0) = ("));
   // without the key: no inertia block
   const auto n = run(small_s2("  structured: false\n"));
   ASSERT_EQ(n.exit_code, 0) << n.err;
@@ -345,12 +356,13 @@ TEST_F(WorstCaseCli, JointInertiaSearchIsIdenticalForOneAndTwoJobs) {
   // forked pool; --jobs 1 and --jobs 2 must give the same JSON (timings aside)
   std::vector<nlohmann::json> js;
   for (const char* jobs : {"1", "2"}) {
-    const auto r = run(small_s2("  structured: false\n  inertia: {rel: 0.1}\n"), {"--jobs", jobs});
+    const auto r = run(small_s2("  structured: false\n  inertia: {rel: 0.1}\n  initial_attitude: {box: 0.02}\n"), {"--jobs", jobs});
     ASSERT_EQ(r.exit_code, 0) << r.err;
     js.push_back(result_json());
     drop_timing(js.back());
   }
   ASSERT_TRUE(js[0]["inertia"].is_object());
+  ASSERT_TRUE(js[0]["initial_attitude"].is_object());
   EXPECT_EQ(js[0].dump(), js[1].dump());
 }
 
