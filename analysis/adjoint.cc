@@ -1,6 +1,7 @@
 #include "analysis/adjoint.h"
 
 #include "analysis/closed_loop_vjp.h"
+#include "analysis/plant_inertia_sensitivity.h"
 
 #include "model/interruption.h"
 
@@ -149,6 +150,10 @@ Rk4Adjoint::Rk4Adjoint(controllers::ClosedLoopParams loop, DisturbanceClass cls,
   loop_.disturbance = model::DisturbanceParams{};
   throw_if_any(loop_.validate());
   throw_if_any(obj_.validate());
+  x1_file_ = loop_.initial.x1;
+  if (cls_.has_attitude() && loop_.command_filter.enabled && loop_.controller != controllers::ControllerKind::kCcfntsm)
+    throw InputError("worst_case.initial_attitude.box", format_value(cls_.params().attitude_box),
+                     "the initial attitude cannot be searched with the command filter on (its start depends on x1(t0))");
   if (loop_.sampled.enabled)
     throw InputError("simulation.sampled.enabled", "true",
                      "the worst-case search differentiates the continuous loop only; switch sampled-data mode off");
@@ -216,9 +221,21 @@ bool Rk4Adjoint::forward(const Eigen::VectorXd& z, std::string& message) {
   return true;
 }
 
-void Rk4Adjoint::backward(const Eigen::VectorXd& z, const std::vector<Vec3d>& seed, Eigen::VectorXd& grad) const {
+void Rk4Adjoint::backward(const Eigen::VectorXd& z, const std::vector<Vec3d>& seed, Eigen::VectorXd& grad, Vec3d& grad_J) const {
   ++const_cast<Rk4Adjoint*>(this)->adjoints_;
   grad = Eigen::VectorXd::Zero(cls_.size());
+  // ∂Σ/∂J_p += ā_iᵀ ∂f/∂J_p(Y_i) per stage (issue 15), with the applied torque u1 at the stage
+  grad_J = Vec3d::Zero();
+  const Vec3d Jp = loop_.perturbation.plant_J(loop_.plant.J);
+  auto add_J = [&](const double* abar, const model::ReferenceSample& ref, const State& y, const Vec3d& d) {
+    if (!inertia_gradient_ && !cls_.has_inertia()) return;
+    State f;
+    controllers::Signals<double> sig;
+    controllers::closed_loop_rhs(loop_, ref, y.data(), d, f.data(), &sig);
+    constexpr int x2 = controllers::slot::kX2;
+    grad_J += plant_inertia_vjp(Jp, loop_.perturbation.effectiveness, Vec3d(y[x2], y[x2 + 1], y[x2 + 2]), sig.u1,
+                                Vec3d(abar[x2], abar[x2 + 1], abar[x2 + 2]));
+  };
   std::vector<std::pair<int, double>> basis;
   auto add_d = [&](const Der& g, double t, long k) {
     for (int j = 0; j < 3; ++j) {
@@ -247,23 +264,31 @@ void Rk4Adjoint::backward(const Eigen::VectorXd& z, const std::vector<Vec3d>& se
     // stage 4
     for (int i = 0; i < kNx; ++i) ab[static_cast<std::size_t>(i)] = h_ / 6.0 * a[static_cast<std::size_t>(i)];
     const Der m4 = vjp(ref_grid_[ku + 1], y4_[ku], d4, ab.data(), nullptr);
+    add_J(ab.data(), ref_grid_[ku + 1], y4_[ku], d4);
     add_d(m4, te, k);
     // stage 3
     for (int i = 0; i < kNx; ++i) ab[static_cast<std::size_t>(i)] = h_ / 3.0 * a[static_cast<std::size_t>(i)] + h_ * m4[i];
     const Der m3 = vjp(ref_mid_[ku], y3_[ku], d2, ab.data(), nullptr);
+    add_J(ab.data(), ref_mid_[ku], y3_[ku], d2);
     add_d(m3, tm, k);
     // stage 2
     for (int i = 0; i < kNx; ++i) ab[static_cast<std::size_t>(i)] = h_ / 3.0 * a[static_cast<std::size_t>(i)] + 0.5 * h_ * m3[i];
     const Der m2 = vjp(ref_mid_[ku], y2_[ku], d2, ab.data(), nullptr);
+    add_J(ab.data(), ref_mid_[ku], y2_[ku], d2);
     add_d(m2, tm, k);
     // stage 1, together with the objective's signal r_k = r(x_k, d(t_k))
     for (int i = 0; i < kNx; ++i) ab[static_cast<std::size_t>(i)] = h_ / 6.0 * a[static_cast<std::size_t>(i)] + 0.5 * h_ * m2[i];
     const bool seeded = seed[ku].squaredNorm() > 0.0;
     const Der m1 = vjp(ref_grid_[ku], x_[ku], d1, ab.data(), seeded ? &seed[ku] : nullptr);
+    add_J(ab.data(), ref_grid_[ku], x_[ku], d1);
     add_d(m1, t, k);
     for (int i = 0; i < kNx; ++i) a[static_cast<std::size_t>(i)] += m1[i] + m2[i] + m3[i] + m4[i];
   }
-  // x_0 does not depend on z: the sweep ends here.
+  // a = ∂Σ/∂x_0 now. x_0 depends on z only through the initial attitude x1(t0) = x1_file + a ψ
+  // (attitude variables; the command filter, whose start depends on x1(t0), is refused with them).
+  if (cls_.has_attitude())
+    for (int j = 0; j < 3; ++j)
+      grad[cls_.attitude_index(j)] += a[static_cast<std::size_t>(controllers::slot::kX1 + j)] * cls_.params().attitude_box;
 }
 
 DiscreteEvaluation Rk4Adjoint::evaluate(const Eigen::VectorXd& z, bool gradient) {
@@ -271,6 +296,8 @@ DiscreteEvaluation Rk4Adjoint::evaluate(const Eigen::VectorXd& z, bool gradient)
   if (z.size() != cls_.size()) throw std::invalid_argument("Rk4Adjoint::evaluate: z has the wrong size");
   const bool same = have_forward_ && z_last_.size() == z.size() && (z_last_.array() == z.array()).all();
   if (!same) {
+    if (cls_.has_inertia()) loop_.perturbation.inertia_factor = cls_.inertia_factor(z);  // the plant's J_p at z
+    if (cls_.has_attitude()) loop_.initial.x1 = x1_file_ + cls_.attitude_offset(z);      // x1(t0) at z
     fail_message_.clear();
     const bool ok = forward(z, fail_message_);
     z_last_ = z;
@@ -287,7 +314,13 @@ DiscreteEvaluation Rk4Adjoint::evaluate(const Eigen::VectorXd& z, bool gradient)
   ev.exact = agg.exact;
   ev.smooth = agg.smooth;
   ev.argmax = agg.argmax;
-  if (gradient) backward(z, agg.d_smooth, ev.gradient);
+  if (gradient) {
+    backward(z, agg.d_smooth, ev.gradient, ev.inertia_gradient);
+    // θ_j of the class: J_p,j = J_j (1 + ρ θ_j), so ∂Σ/∂θ_j = ∂Σ/∂J_p,j · J_j ρ
+    if (cls_.has_inertia())
+      for (int j = 0; j < 3; ++j)
+        ev.gradient[cls_.inertia_index(j)] = ev.inertia_gradient[j] * loop_.plant.J[j] * cls_.params().inertia_rel;
+  }
   return ev;
 }
 

@@ -18,6 +18,9 @@
 //   ā1 = h/6 a + h/2 μ2,      μ1 = ā1ᵀ ∂f/∂x(Y1)
 //   ∂Σ/∂x_k = a + μ1 + μ2 + μ3 + μ4 + (∂Σ/∂r_k) ∂r_k/∂x_k
 //   ∂Σ/∂z  += Σ_i ā_iᵀ ∂f/∂d(Y_i) ∂d(t_i)/∂z + (∂Σ/∂r_k) ∂r_k/∂d ∂d(t_k)/∂z
+//   ∂Σ/∂J_p += Σ_i ā_iᵀ ∂f/∂J_p(Y_i)   (the plant's inertia, optional; only the ẋ2 rows depend on
+//              it: analysis/plant_inertia_sensitivity.h; r does not depend on J_p, nor does x_0)
+//   ∂Σ/∂ψ_j = a ∂Σ/∂x1_j(t0)   (the initial attitude, optional: the adjoint left at k = 0)
 // The products ā_iᵀ ∂f/∂(x, d) and (∂Σ/∂r_k) ∂r_k/∂(x, d) are vector–Jacobian products of the
 // same templated closed_loop_rhs the simulator runs, one per stage, by
 //  - VjpMethod::kHand (chosen by the default kAuto for every law but ccfntsm): the hand-derived
@@ -55,6 +58,8 @@ struct DiscreteEvaluation {
   double smooth = 0.0;   ///< Σ, the smoothed value the optimiser sees
   long argmax = -1;      ///< grid index where the peak/margin is attained (−1: integrals)
   Eigen::VectorXd gradient;  ///< ∂Σ/∂z (empty unless requested)
+  /// ∂Σ/∂J_p, the plant's inertia (zero unless requested with Rk4Adjoint::set_inertia_gradient)
+  Vec3d inertia_gradient = Vec3d::Zero();
 };
 
 /// How the stage vector–Jacobian products are computed (see the file comment).
@@ -100,6 +105,19 @@ class Rk4Adjoint {
   long simulations() const { return sims_; }
   /// Backward (adjoint) sweeps so far.
   long adjoints() const { return adjoints_; }
+  /// The PLANT's inertia J_p, kg·m² (issue 15: uncertain inertia): only the plant rows ẋ2 use it
+  /// (PlantPerturbation::inertia_factor = J_p / J); the controller and observer keep the nominal
+  /// loop().plant.J. Discards the cached forward run. With a class that has inertia variables
+  /// (DisturbanceClass::has_inertia) every evaluation sets J_p from z instead, and ∂Σ/∂z includes
+  /// ∂Σ/∂θ_j = ∂Σ/∂J_p,j · J_j ρ.
+  void set_plant_inertia(const Vec3d& Jp) {
+    loop_.perturbation.inertia_factor = Jp.cwiseQuotient(loop_.plant.J);
+    have_forward_ = false;
+  }
+  Vec3d plant_inertia() const { return loop_.perturbation.plant_J(loop_.plant.J); }
+  /// Also compute ∂Σ/∂J_p with every gradient (DiscreteEvaluation::inertia_gradient): the discrete
+  /// adjoint's parameter term Σ_k Σ_i ā_iᵀ ∂f/∂J_p(Y_i) (analysis/plant_inertia_sensitivity.h).
+  void set_inertia_gradient(bool on) { inertia_gradient_ = on; }
   /// Selects the vector–Jacobian products of the adjoint (default kAuto). kHand on a loop that
   /// closed_loop_vjp does not support (ccfntsm) throws std::invalid_argument.
   void set_vjp_method(VjpMethod m);
@@ -112,7 +130,7 @@ class Rk4Adjoint {
 
  private:
   bool forward(const Eigen::VectorXd& z, std::string& message);
-  void backward(const Eigen::VectorXd& z, const std::vector<Vec3d>& seed, Eigen::VectorXd& grad) const;
+  void backward(const Eigen::VectorXd& z, const std::vector<Vec3d>& seed, Eigen::VectorXd& grad, Vec3d& grad_J) const;
   // abarᵀ ∂f/∂(x, d) (+ seedᵀ ∂r/∂(x, d)) at one stage
   Der vjp(const model::ReferenceSample& ref, const controllers::State& x, const Vec3d& d, const double* abar,
           const Vec3d* seed) const;
@@ -134,6 +152,8 @@ class Rk4Adjoint {
   std::vector<Vec3d> r_;
   long sims_ = 0, adjoints_ = 0;
   VjpMethod vjp_method_ = VjpMethod::kAuto;
+  bool inertia_gradient_ = false;
+  Vec3d x1_file_ = Vec3d::Zero();  // the loop's own x1(t0) (attitude variables are offsets from it)
   mutable rev::Tape tape_;               // reused by every reverse product
   mutable std::vector<double> tape_adj_;
 };

@@ -78,6 +78,12 @@ Problems WorstCaseParams::validate(std::string_view prefix) const {
     out.push_back({join_field(prefix, "dt"), format_value(dt), "horizon / dt must stay below 1e7 grid steps"});
   if (!std::isnan(threshold) && !std::isfinite(threshold))
     out.push_back({join_field(prefix, "threshold"), format_value(threshold), "must be a finite number (or absent)"});
+  if (!(inertia_rel >= 0.0 && inertia_rel <= 0.9))
+    out.push_back({join_field(prefix, "inertia.rel"), format_value(inertia_rel),
+                   "must be in [0, 0.9] (the plant's inertia J_j(1 ± rel) stays positive; 0 = nominal plant)"});
+  if (!(attitude_box >= 0.0 && attitude_box <= 1.0))
+    out.push_back({join_field(prefix, "initial_attitude.box"), format_value(attitude_box),
+                   "must be in [0, 1] rad (x1(t0) in the file's x1(t0) +- box; 0 = the file's)"});
   if (objective.after >= t0 + horizon)
     out.push_back({join_field(prefix, "after"), format_value(objective.after), "must lie before the end of the horizon"});
   const Problems opts = validate_ipopt_options(ipopt_options, prefix);
@@ -103,11 +109,24 @@ double objective_of_records(const ObjectiveParams& obj, const Vec3d& u_max, cons
   return aggregate(obj, u_max, t, r, false).exact;
 }
 
-WorstCaseResult worst_case(const controllers::ClosedLoopParams& loop, const WorstCaseParams& p, const ProgressFn& progress) {
-  throw_if_any(p.validate());
+WorstCaseResult worst_case(const controllers::ClosedLoopParams& loop, const WorstCaseParams& given, const ProgressFn& progress) {
+  throw_if_any(given.validate());
   const auto wall0 = Clock::now();
   auto say = [&](const std::string& s) { if (progress) progress(s); };
   WorstCaseResult res;
+  // the class searched: the file's own disturbance where no key is given (issue 15)
+  WorstCaseParams p = given;
+  {
+    const ResolvedClass rc = p.class_from_file
+                                 ? class_from_file(loop.disturbance, p.t0, p.horizon, p.disturbance_class, p.class_given)
+                                 : class_as_given(p.disturbance_class);
+    p.disturbance_class = rc.params;
+    p.disturbance_class.inertia_rel = p.inertia_rel;
+    p.disturbance_class.attitude_box = p.attitude_box;
+    throw_if_any(p.disturbance_class.validate("worst_case.class"));
+    res.disturbance_class = p.disturbance_class;
+    res.class_source = rc.source;
+  }
   res.kind = p.objective.kind;
   const double sense = objective_sense(p.objective.kind);
   const long m = steps_per_interval(p.horizon, p.disturbance_class.knots, p.dt);
@@ -133,6 +152,9 @@ WorstCaseResult worst_case(const controllers::ClosedLoopParams& loop, const Wors
                   res.file_rate[0], res.file_rate[1], res.file_rate[2],
                   res.file_jumps > 0 ? (", " + std::to_string(res.file_jumps) + " step(s): breaks Assumption 1").c_str() : "");
     say(line);
+    const ClassSources& src = res.class_source;
+    say("worst-case: class from: D " + src.D + "; rate " + src.rate + "; steps " + src.steps + "; step_height " + src.step_height +
+        "; step_times " + src.step_times + "; knots " + src.knots);
     res.warnings = authority_warnings(p.disturbance_class, loop.plant.J, loop.plant.u_max);
     for (int j = 0; j < 3; ++j)
       if (res.file_bound[j] > p.disturbance_class.bound[j] * (1 + 1e-12) || res.file_rate[j] > p.disturbance_class.rate[j] * (1 + 1e-12)) {
@@ -140,6 +162,16 @@ WorstCaseResult worst_case(const controllers::ClosedLoopParams& loop, const Wors
                                ": the file's own disturbance is not a member of the class searched (its bound or rate is larger)");
       }
     for (const auto& w : res.warnings) say("worst-case: WARNING: " + w);
+    if (cls.has_attitude())
+      say(fmt_reason("worst-case: joint search over the initial attitude x1(t0) in (%.4g, %.4g, %.4g) +- %.4g rad", loop.initial.x1[0],
+                     loop.initial.x1[1], loop.initial.x1[2], p.attitude_box));
+    if (cls.has_inertia()) {
+      const Vec3d& J = loop.plant.J;
+      say(fmt_reason("worst-case: joint search over the plant's inertia J_p in J(1 +- %.4g) = [%.4g, %.4g] x [%.4g, %.4g] x [%.4g, %.4g] "
+                     "kg m^2 (the controller and observer keep J)",
+                     p.inertia_rel, J[0] * (1 - p.inertia_rel), J[0] * (1 + p.inertia_rel), J[1] * (1 - p.inertia_rel),
+                     J[1] * (1 + p.inertia_rel), J[2] * (1 - p.inertia_rel), J[2] * (1 + p.inertia_rel)));
+    }
   }
 
   // ---- screening: the best `starts` of the screen become the start points ----
@@ -304,11 +336,28 @@ WorstCaseResult worst_case(const controllers::ClosedLoopParams& loop, const Wors
   res.ipopt_status_message = win.status_message;
   res.iterations = win.iterations;
   res.progress = win.progress;
+  res.worst_inertia_factor = cls.inertia_factor(res.z);
+  res.worst_inertia = loop.plant.J.cwiseProduct(res.worst_inertia_factor);
+  res.worst_initial_attitude = loop.initial.x1 + cls.attitude_offset(res.z);
+  if (cls.has_attitude()) {
+    for (int j = 0; j < 3; ++j) res.attitude_at_bound[static_cast<std::size_t>(j)] = std::abs(res.z[cls.attitude_index(j)]) >= 1 - 1e-9;
+    say(fmt_reason("worst-case: worst initial attitude x1(t0) = (%.6g, %.6g, %.6g) rad (the file's +- %.4g)", res.worst_initial_attitude[0],
+                   res.worst_initial_attitude[1], res.worst_initial_attitude[2], p.attitude_box));
+  }
+  if (cls.has_inertia()) {
+    for (int j = 0; j < 3; ++j) res.inertia_at_bound[static_cast<std::size_t>(j)] = std::abs(res.z[cls.inertia_index(j)]) >= 1 - 1e-9;
+    say(fmt_reason("worst-case: worst plant inertia J_p = (%.6g, %.6g, %.6g) kg m^2 = J x (%.6g, %.6g, %.6g)%s",
+                   res.worst_inertia[0], res.worst_inertia[1], res.worst_inertia[2], res.worst_inertia_factor[0],
+                   res.worst_inertia_factor[1], res.worst_inertia_factor[2],
+                   res.inertia_at_bound[0] && res.inertia_at_bound[1] && res.inertia_at_bound[2] ? " (every axis on a bound)" : ""));
+  }
 
   // ---- confirmation with the error-controlled integrator, on the same grid ----
   {
     controllers::ClosedLoopParams l = loop;
     l.disturbance = cls.to_params(res.z);
+    if (cls.has_inertia()) l.perturbation.inertia_factor = cls.inertia_factor(res.z);  // the winner's plant
+    if (cls.has_attitude()) l.initial.x1 = res.worst_initial_attitude;                   // and initial attitude
     controllers::SimulationParams sp;
     sp.t0 = p.t0;
     sp.horizon = p.horizon;

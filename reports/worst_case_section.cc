@@ -69,7 +69,15 @@ std::string worst_case_section(const RunInputs& in, Figures& F) {
       klass.value("steps", 0) > 0 ? fmt::format(", plus {} step(s) of height ≤ {}", cell_text(klass, "steps"),
                                                 triple(klass, "step_height", "rad/s²"))
                                   : "",
-      html_escape(cell_text(klass, "note", "")));
+      html_escape(cell_text(klass, "note", "")) +
+          (klass.contains("source") && klass["source"].is_object()
+               ? " D: " + html_escape(cell_text(klass["source"], "D")) + "; ϑ: " + html_escape(cell_text(klass["source"], "rate")) +
+                     "; steps: " + html_escape(cell_text(klass["source"], "steps")) + "."
+               : std::string()));
+  if (w.contains("inertia") && w["inertia"].is_object())
+    h += fmt::format("<p>Joint worst case over the plant's inertia J<sub>p</sub> ∈ J(1 ± {}) per axis (the controller "
+                     "keeps J): worst J<sub>p</sub> = {} (factor {}).</p>\n",
+                     cell_text(w["inertia"], "rel"), triple(w["inertia"], "worst", "kg·m²"), triple(w["inertia"], "worst_factor", ""));
   h += fmt::format(
       "<p class=\"wc-headline\">Worst found (Ipopt, exact adjoint gradients): <b>{} {}</b>; re-simulated with the "
       "error-controlled integrator: <b>{} {}</b> {}. Random search over the same class with the same number of "
