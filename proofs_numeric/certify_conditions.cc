@@ -22,6 +22,21 @@ const char* const kLatexH1 = R"(h_1=\min\{2c_1-k_1^2\omega_1-b_1^2\omega_b,\;2c_
 const char* const kLatexH2 =
     R"(h_2=2^{\frac{m+n}{2n}}\min\{c_2-k_2\tfrac{n}{m+n}d_{31}^{-m/n},\;c_4-k_4\tfrac{n}{m+n}d_{32}^{-m/n}\}>0)";
 const char* const kRefT2s = "Theorem 2, sound replacement of (34)/(44) (docs/proofs/theorem2.md)";
+
+/// One stub row per (id, channel, form) certify can emit: what a policy token is matched against.
+std::vector<Check> every_check() {
+  std::vector<Check> out;
+  for (const std::string& id : known_check_ids())
+    for (const char* ch : {"p", "q", "r", "all"})
+      for (const char* form : {"printed", "optimised", "sound"}) {
+        Check c;
+        c.id = id;
+        c.channel = ch;
+        c.form = form;
+        out.push_back(c);
+      }
+  return out;
+}
 }  // namespace
 
 CertifyParams resolve_certify_params(const CertifyParams& params, const CertifyOptions& opts) {
@@ -35,16 +50,7 @@ CertifyParams resolve_certify_params(const CertifyParams& params, const CertifyO
     throw_if_any(s.policy.validate("--require"));
   }
   // Every token of the policy must name a check: validated before any computation (exit 2 at once).
-  std::vector<Check> probe;
-  for (const std::string& id : known_check_ids())
-    for (const char* ch : {"p", "q", "r", "all"})
-      for (const char* form : {"printed", "optimised", "sound"}) {
-        Check c;
-        c.id = id;
-        c.channel = ch;
-        c.form = form;
-        probe.push_back(c);
-      }
+  std::vector<Check> probe = every_check();
   for (const std::string& t : s.policy.require) {
     const std::string tok = (!t.empty() && t[0] == '-') ? t.substr(1) : t;
     if (tok == "printed" || tok == "optimised" || tok == "sound" || tok == "all" || tok == "none") continue;
@@ -212,16 +218,7 @@ ConditionsResult certify_conditions(const controllers::Scenario& cfg, const Cert
   out.hold = certified(checks);
   out.policy = s.policy;
   // the required rows of a full certificate that these rows do not include
-  std::vector<Check> full;
-  for (const std::string& id : known_check_ids())
-    for (const char* ch : {"p", "q", "r", "all"})
-      for (const char* form : {"printed", "optimised", "sound"}) {
-        Check k;
-        k.id = id;
-        k.channel = ch;
-        k.form = form;
-        full.push_back(k);
-      }
+  std::vector<Check> full = every_check();
   apply_policy(full, s.policy);
   for (const Check& k : full) {
     if (!k.required) continue;
