@@ -23,7 +23,7 @@ const char* const kLatexH2 =
     R"(h_2=2^{\frac{m+n}{2n}}\min\{c_2-k_2\tfrac{n}{m+n}d_{31}^{-m/n},\;c_4-k_4\tfrac{n}{m+n}d_{32}^{-m/n}\}>0)";
 const char* const kRefT2s = "Theorem 2, sound replacement of (34)/(44) (docs/proofs/theorem2.md)";
 
-/// One stub row per (id, channel, form) certify can emit: what a policy token is matched against.
+/// One empty row per (id, channel, form) certify can emit: the set a policy token is matched against.
 std::vector<Check> every_check() {
   std::vector<Check> out;
   for (const std::string& id : known_check_ids())

@@ -31,10 +31,7 @@ TEST(CertificateSection, CertificateTableHasOneRowPerCheck) {
 
 TEST(CertificateSection, VacuousChecksAreMarked) {
   auto f = testing::synthetic_run();
-  auto c = nlohmann::json::parse(testing::synthetic_certificate(3));
-  c["checks"][0]["holds"] = true;
-  c["checks"][0]["note"] = "bound 0 s; VACUOUS: the initial state is already inside the residual set";
-  c["checks"][1]["vacuous"] = true;
+  const auto c = testing::vacuous_certificate();
   f["certificate_paper_s2.json"] = c.dump();
   const std::string h = certificate_section(parse_run_inputs(f, "run"));
   EXPECT_TRUE(check_is_vacuous(c["checks"][0]));

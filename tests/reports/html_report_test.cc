@@ -101,10 +101,7 @@ TEST(HtmlReport, EscapesTextAndKeepsScriptDataInert) {
 
 TEST(HtmlReport, PageHeaderCountsVacuousRequiredRows) {
   auto f = testing::synthetic_run();
-  auto c = nlohmann::json::parse(testing::synthetic_certificate(3));
-  c["checks"][0]["holds"] = true;
-  c["checks"][0]["note"] = "bound 0 s; VACUOUS: the initial state is already inside the residual set";
-  c["checks"][1]["vacuous"] = true;
+  const auto c = testing::vacuous_certificate();
   f["certificate_paper_s2.json"] = c.dump();
   EXPECT_NE(page(f).find("2 required condition(s) hold only vacuously"), std::string::npos);
 }

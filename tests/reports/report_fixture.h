@@ -92,4 +92,14 @@ inline std::string synthetic_certificate(int checks) {
   return c.dump();
 }
 
+/// synthetic_certificate(3) with two required rows that hold only vacuously: row 0 by its note
+/// (VACUOUS), row 1 by its `vacuous` field; row 2 fails.
+inline nlohmann::json vacuous_certificate() {
+  auto c = nlohmann::json::parse(synthetic_certificate(3));
+  c["checks"][0]["holds"] = true;
+  c["checks"][0]["note"] = "bound 0 s; VACUOUS: the initial state is already inside the residual set";
+  c["checks"][1]["vacuous"] = true;
+  return c;
+}
+
 }  // namespace quadcert::reports::testing
