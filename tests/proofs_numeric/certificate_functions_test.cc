@@ -331,9 +331,10 @@ void check_derivatives(const F& f, const std::vector<double>& x, double magnitud
       const double fd = static_cast<double>((fp[o] - fm[o]) / (xp[iu] - xm[iu]));
       const double ad = ya[o].derivatives().size() == 0 ? 0.0 : ya[o].derivatives()[i];
       const double err = std::abs(ad - fd), scale = std::max(std::abs(ad), std::abs(fd));
-      ASSERT_LE(err, kFdRel * scale + kFdRoundUlps * kEpsLd * magnitude / static_cast<double>(h))
-          << what << ": d(output " << o << ")/d(x" << i << ") AD " << ad << " FD " << fd << " at x" << i << " = " << x[iu];
-      worst = std::max(worst, err / (kFdRel * scale + kFdRoundUlps * kEpsLd * magnitude / static_cast<double>(h)));
+      const double tol = kFdRel * scale + kFdRoundUlps * kEpsLd * magnitude / static_cast<double>(h);
+      ASSERT_LE(err, tol) << what << ": d(output " << o << ")/d(x" << i << ") AD " << ad << " FD " << fd << " at x"
+                          << i << " = " << x[iu];
+      worst = std::max(worst, err / tol);
     }
   }
 }
