@@ -29,6 +29,9 @@ struct SmoothProblem {
   std::vector<std::string> constraint_names;  ///< m names
   std::function<void(const std::vector<double>&, double&, std::vector<double>&)> eval;
   std::function<void(const std::vector<AD>&, AD&, std::vector<AD>&)> eval_ad;
+  /// The same in long double: the tests' central differences of badly scaled rows (Π_s has
+  /// entries of 1e9 beside a λmin of order 1) need its extra 11 bits.
+  std::function<void(const std::vector<long double>&, long double&, std::vector<long double>&)> eval_ld;
 };
 
 /// Wraps `F`, a functor with `template <class T> void operator()(const std::vector<T>& y, T& f,
@@ -44,6 +47,7 @@ SmoothProblem make_problem(int n, int m, std::vector<double> lo, std::vector<dou
   p.constraint_names = std::move(names);
   p.eval = [f](const std::vector<double>& y, double& v, std::vector<double>& g) { f(y, v, g); };
   p.eval_ad = [f](const std::vector<AD>& y, AD& v, std::vector<AD>& g) { f(y, v, g); };
+  p.eval_ld = [f](const std::vector<long double>& y, long double& v, std::vector<long double>& g) { f(y, v, g); };
   return p;
 }
 
