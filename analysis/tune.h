@@ -39,10 +39,12 @@
 //    derivative here), then Stage 2 as above.
 #pragma once
 
+#include <cstdint>
+#include <optional>
 #include <string>
+#include <string_view>
 #include <vector>
 
-#include <cstdint>
 #include "model/errors.h"
 #include "proofs_numeric/certificate.h"
 
@@ -55,6 +57,10 @@ enum class TuneObjective {
   kIse,       ///< "ise": minimise the tracking ISE of the file's first run (simulated, rad²·s)
 };
 std::string to_string(TuneObjective o);
+/// The objective named `s` ("margin", "residual", "ise"); nothing for any other text.
+std::optional<TuneObjective> parse_tune_objective(std::string_view s);
+/// The names parse_tune_objective accepts, in enum order.
+const std::vector<std::string>& tune_objective_names();
 
 /// One free gain (tune.free[i]).
 struct TuneVariable {

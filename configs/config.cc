@@ -13,6 +13,7 @@
 #include "configs/margins_section.h"
 #include "configs/roa_section.h"
 #include "configs/sweep_section.h"
+#include "configs/tune_section.h"
 #include "configs/plausibility.h"
 #include "configs/schema.h"
 #include "configs/worst_case_section.h"
@@ -328,7 +329,7 @@ void record_defaults(Config& c, const YAML::Node& root) {
     // belong to the command that reads them (certify, worst-case, margins, roa), not to every run of
     // the file: not listed here (as before they had key tables)
     if (sd.path.rfind("certify", 0) == 0 || sd.path.rfind("worst_case", 0) == 0 || sd.path.rfind("margins", 0) == 0 ||
-        sd.path.rfind("roa", 0) == 0 || sd.path.rfind("sweep", 0) == 0 || sd.path == "motors" || sd.path == "fig3")
+        sd.path.rfind("roa", 0) == 0 || sd.path.rfind("sweep", 0) == 0 || sd.path.rfind("tune", 0) == 0 || sd.path == "motors" || sd.path == "fig3")
       continue;
     const YAML::Node n = at(sd.path);
     const bool present = n.IsDefined() && n.IsMap();
@@ -455,6 +456,7 @@ Config parse_config(const std::string& text, const std::string& source) {
     c.motors = root.raw("motors");
     c.roa = root.raw("roa");
     c.sweep = root.raw("sweep");
+    c.tune = root.raw("tune");
     root.allow("report");
     root.finish();
   } catch (const InputError& e) {
@@ -521,6 +523,13 @@ Config parse_config(const std::string& text, const std::string& source) {
   if (c.sweep.IsDefined() && !c.sweep.IsNull()) {
     try {
       (void)read_sweep(c);
+    } catch (const InputError& e) {
+      for (const Problem& p : e.problems()) r.add(p);
+    }
+  }
+  if (c.tune.IsDefined() && !c.tune.IsNull() && !c.runs.empty()) {
+    try {
+      (void)read_tune(c, "");  // the default free list follows the first run (`quadcert tune` names its run)
     } catch (const InputError& e) {
       for (const Problem& p : e.problems()) r.add(p);
     }

@@ -42,6 +42,7 @@ struct Config : controllers::Scenario {
   YAML::Node motors;      ///< raw `motors:` section (validated at load; read by read_margins)
   YAML::Node roa;         ///< raw `roa:` section (validated at load; read by read_roa, configs/roa_section.h)
   YAML::Node sweep;       ///< raw `sweep:` section (validated at load; read by read_sweep, configs/sweep_section.h)
+  YAML::Node tune;        ///< raw `tune:` section (validated at load; read by read_tune, configs/tune_section.h)
 };
 
 /// Parses and validates the whole of `text` — every section, also those a command does not use

@@ -326,6 +326,26 @@ std::vector<SectionDoc> build() {
                 {"time_limit", "s", "", "0", "≥ 0", "per-point wall-time limit; a point over it is a timeout row (0: none; flag --time-limit)"},
                 {"jobs", "1", "", "1", "whole number in [1, 256]", "local worker processes (flag --jobs; under mpirun one per rank)"}},
                {}});
+  // tune: configs/tune_section.h (analysis::TuneParams), read by `quadcert tune` (reports/tune.h)
+  s.push_back({"tune", "settings of `quadcert tune` (analysis/tune.h): the gains searched so that the sound certificate holds with a margin; the flags override them",
+               "optional (numerical settings)",
+               {{"free", "", "", "every gain of the run's controller (see per_channel)",
+                 "list of PATH or {path, lo, hi}: PATH controller.{C1..C4, K1..K4, b1}, observer.{A1, A2, k} or a numeric ccfntsm key, optionally [channel]; "
+                 "no path twice or overlapping; 0 < lo < hi, the file's value in [lo, hi]; entries under a shared path equal",
+                 "the free gains; bounds default to [v/4, 4v] of the file's value v (flag --free)"},
+                {"per_channel", "", "", "false", "true | false; only without free", "default free list: shared paths (controller.C1) or one per channel (controller.C1[0], [1], [2])"},
+                {"objective", "", "", "margin", "margin | residual | ise", "maximise the smallest relative row margin, minimise T2s's residual bound, or minimise the ISE (flag --objective)"},
+                {"margin", "1", "μ", "0.05", "in [0, 1)", "every smooth certificate entry >= μ · max(1, |its value at the file's gains|)"},
+                {"u_margin", "1", "", "0", "in [0, 1)", "accepted only when peak |u_j| <= (1 − u_margin) · u_max_j"},
+                {"max_ise_ratio", "1", "", "2", "≥ 1", "accepted only when the ISE <= this × the ISE of the file's gains"},
+                {"starts", "1", "", "8", "whole number in [1, 256]", "Ipopt multi-starts (start 0 = the file's gains)"},
+                {"max_iter", "1", "", "200", "whole number ≥ 1", "Ipopt iterations per start"},
+                {"backtracks", "1", "", "6", "whole number ≥ 0", "pull-backs towards the file's gains per rejected candidate"},
+                {"candidates", "1", "", "3", "whole number ≥ 1", "Stage-1 solutions re-certified by Stage 2"},
+                {"ise_evaluations", "1", "", "400", "whole number ≥ 10", "Nelder–Mead simulations of objective ise"},
+                {"seed", "1", "", "1", "whole number ≥ 0", "seed of the multi-starts and of random search"},
+                {"jobs", "1", "", "1", "whole number ≥ 1", "parallel multi-starts (flag --jobs; the result does not depend on it)"}},
+               {}});
   s.push_back({"roa.box", "the 6-D box of initial tracking errors e_phi, e_theta, e_psi (rad) and body rates p, q, r (rad/s)", "optional",
                {{"lo", "rad, rad/s", "", "[-1.5, -1.5, -1.5, -20, -20, -20]", "6 numbers, each < hi", "lower corner"},
                 {"hi", "rad, rad/s", "", "[1.5, 1.5, 1.5, 20, 20, 20]", "6 numbers, each > lo", "upper corner"}},
