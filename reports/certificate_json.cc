@@ -53,8 +53,7 @@ std::string fmt_num(double v) {
 }
 }  // namespace
 
-nlohmann::json certificate_json(const std::string& config, const std::string& config_sha256,
-                                const std::vector<proofs::Check>& checks, const proofs::Policy& policy) {
+nlohmann::json checks_json(const std::vector<proofs::Check>& checks) {
   nlohmann::json arr = nlohmann::json::array();
   for (const proofs::Check& c : checks)
     arr.push_back({{"id", c.id},
@@ -71,9 +70,14 @@ nlohmann::json certificate_json(const std::string& config, const std::string& co
                    {"evidence", c.evidence},
                    {"ratio_to_simulation", num(c.ratio_to_simulation)},
                    {"hint", hint_json(c.hint)}});
+  return arr;
+}
+
+nlohmann::json certificate_json(const std::string& config, const std::string& config_sha256,
+                                const std::vector<proofs::Check>& checks, const proofs::Policy& policy) {
   return {{"config", config},           {"config_sha256", config_sha256},
           {"version", version()},       {"certified", proofs::certified(checks)},
-          {"policy", policy.require},   {"checks", arr}};
+          {"policy", policy.require},   {"checks", checks_json(checks)}};
 }
 
 std::vector<proofs::Check> checks_from_json(const nlohmann::json& j) {

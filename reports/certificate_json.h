@@ -19,6 +19,9 @@ namespace quadcert::reports {
 /// "derivative", "derivative_2h"}]}: proofs_numeric/certify_hints.h).
 nlohmann::json certificate_json(const std::string& config, const std::string& config_sha256,
                                 const std::vector<proofs::Check>& checks, const proofs::Policy& policy);
+/// The "checks" array alone (the rows as above), for files that hold certificate rows beside other
+/// results (tune.json's certificate_before/after); checks_from_json reads {"checks": it} back.
+nlohmann::json checks_json(const std::vector<proofs::Check>& checks);
 /// Parses the "checks" array back (for tests and for reports reading a saved certificate).
 /// Throws InputError when a field is missing or has the wrong type.
 std::vector<proofs::Check> checks_from_json(const nlohmann::json& j);
