@@ -176,9 +176,11 @@ analysis::TuneParams read_tune(const Config& cfg, const std::string& run_control
             TuneFreeSpec s{"", kNaN, kNaN};
             if (e.IsScalar()) {
               s.path = e.Scalar();
+              if (s.path.empty()) reader.add(e, at, "\"\"", "must name a gain of the file, e.g. controller.C1");
             } else if (e.IsMap()) {
               YamlMap im(reader, e, at);
-              im.get("path", s.path, true);
+              if (im.get("path", s.path, true) && s.path.empty())
+                reader.add(e, join_field(at, "path"), "\"\"", "must name a gain of the file, e.g. controller.C1");
               double lo = kNaN, hi = kNaN;
               if (im.get("lo", lo)) s.lo = lo;
               if (im.get("hi", hi)) s.hi = hi;

@@ -66,7 +66,7 @@ TEST(Schema, EveryKeyOfTheAnalysisSectionsIsAKeyTheLoaderReads) {
                                 {"motors", "airframes/crazyflie21.yaml"}, {"fig3", "paper_fig3.yaml"},
                                 {"margins", "paper_s2.yaml"},        {"margins.spec", "paper_s2.yaml"},
                                 {"roa", "paper_s2.yaml"},            {"roa.box", "paper_s2.yaml"},
-                                {"roa.cells", "paper_s2.yaml"}};
+                                {"roa.cells", "paper_s2.yaml"},      {"tune", "paper_s2.yaml"}};
   int keys = 0;
   for (const Case& c : cases) {
     const SectionDoc& d = section_doc(c.section);

@@ -241,6 +241,15 @@ TEST(TuneSection, UnknownKeySuggestsTheNearestOne) {
   EXPECT_THAT(find(ps, "tune.free[0].hl")->rule, HasSubstr("unknown key"));
 }
 
+TEST(TuneSection, MalformedItemsAreRefused) {
+  const Problems ps = problems_of("tune:\n  free:\n    - \"\"\n    - {path: \"\"}\n    - {lo: 1}\n    - [controller.C1]\n    - ~\n");
+  for (const char* f : {"tune.free[0]", "tune.free[1].path", "tune.free[2].path", "tune.free[3]", "tune.free[4]"})
+    EXPECT_NE(find(ps, f), nullptr) << f << " not refused:\n" << all(ps);
+  EXPECT_EQ(ps.size(), 5u) << all(ps);
+  EXPECT_EQ(find(problems_of("tune:\n  free: []\n"), "tune.free")->value, "[]");
+  EXPECT_NE(find(problems_of("tune:\n  free: controller.C1\n"), "tune.free"), nullptr);
+}
+
 TEST(TuneSection, PerChannelWithAFreeListIsRefused) {
   const Problems ps = problems_of("tune:\n  per_channel: true\n  free: [controller.C1]\n");
   ASSERT_EQ(ps.size(), 1u) << all(ps);
