@@ -33,7 +33,8 @@
 //    (1 − u_margin)·u_max_j, ISE <= max_ise_ratio · ISE(file's gains) and the `margins:` spec (when
 //    the file has one) holds. A rejected candidate is pulled back towards the file's gains
 //    (x_file + t(x* − x_file), t halved, `backtracks` times) — the file's gains are the end of that
-//    segment, so a file that certifies already always yields an accepted candidate.
+//    segment, so a file that certifies already always yields an accepted candidate. After the
+//    first accepted t < 1, `refine` bisections between t and the rejected 2t move it outward.
 //  - Objective "ise" is itself simulated: Stage 1 then minimises the ISE by Nelder–Mead in the
 //    log box with the smooth rows as an exact penalty (derivative-free: the ISE has no gain
 //    derivative here), then Stage 2 as above.
@@ -79,6 +80,7 @@ struct TuneParams {
   int starts = 8;              ///< Ipopt multi-starts (start 0 = the file's gains), >= 1
   int max_iter = 200;          ///< Ipopt iterations per start
   int backtracks = 6;          ///< Stage-2 pull-backs per candidate
+  int refine = 2;              ///< bisections between the first accepted pull-back t and the rejected 2t
   int candidates = 3;          ///< Stage-1 solutions tried by Stage 2
   int ise_evaluations = 400;   ///< "ise": Nelder–Mead simulations
   std::uint64_t seed = 1;      ///< multi-start and random-search seed

@@ -67,6 +67,7 @@ Problems TuneParams::validate(const std::string& prefix) const {
   if (starts < 1 || starts > 256) ps.push_back({join_field(prefix, "starts"), std::to_string(starts), "must lie in [1, 256]"});
   if (max_iter < 1) ps.push_back({join_field(prefix, "max_iter"), std::to_string(max_iter), "must be >= 1"});
   if (backtracks < 0) ps.push_back({join_field(prefix, "backtracks"), std::to_string(backtracks), "must be >= 0"});
+  if (refine < 0 || refine > 20) ps.push_back({join_field(prefix, "refine"), std::to_string(refine), "must be in [0, 20]"});
   if (candidates < 1) ps.push_back({join_field(prefix, "candidates"), std::to_string(candidates), "must be >= 1"});
   if (ise_evaluations < 10)
     ps.push_back({join_field(prefix, "ise_evaluations"), std::to_string(ise_evaluations), "must be >= 10 (Nelder–Mead simulations)"});

@@ -28,6 +28,18 @@ double file_gain(const SmoothInputs& in, int gain, int j) {
   return (*v[gain])[j];
 }
 
+/// A constant of the scalar type of `like`: for AD, a zero derivative vector of like's size
+/// (Eigen's AutoDiffScalar does not combine an empty derivative vector with a sized one in every
+/// operation).
+template <class T>
+T constant(double v, const T&) {
+  return T(v);
+}
+template <>
+AD constant<AD>(double v, const AD& like) {
+  return AD(v, Eigen::VectorXd::Zero(like.derivatives().size()));
+}
+
 }  // namespace
 
 std::optional<GainSlot> gain_slot(const std::string& path) {
@@ -63,10 +75,10 @@ struct CertificateProblem::Functor {
     const T& t = y[static_cast<std::size_t>(self->t_index_)];
     const bool res = self->in_.objective == TuneObjective::kResidual;
     for (std::size_t i = 0; i < raw.size(); ++i)
-      g[i] = raw[i] / self->scale_[i] - (res ? T(self->in_.margin) : t);
+      g[i] = raw[i] / self->scale_[i] - (res ? constant(self->in_.margin, t) : t);
     if (res)
       for (std::size_t j = 0; j < z2.size(); ++j) g[raw.size() + j] = t - z2[j] / self->z2_scale_;
-    f = res ? T(t) : T(-t);
+    f = res ? T(t) : T(-t);  // t carries the full derivative vector
   }
 };
 CertificateProblem::CertificateProblem(SmoothInputs in) : in_(std::move(in)) {
@@ -174,7 +186,8 @@ void CertificateProblem::rows(const std::vector<T>& y, std::vector<T>& g, std::v
   // gains[gain][channel] as T: the file's value unless a free variable sets it
   std::array<std::array<T, 3>, kGains> G;
   for (int i = 0; i < kGains; ++i)
-    for (int j = 0; j < 3; ++j) G[static_cast<std::size_t>(i)][static_cast<std::size_t>(j)] = T(file_gain(in_, i, j));
+    for (int j = 0; j < 3; ++j)
+      G[static_cast<std::size_t>(i)][static_cast<std::size_t>(j)] = constant(file_gain(in_, i, j), y.front());
   for (std::size_t v = 0; v < in_.variables.size(); ++v) {
     const int i = var_of_slot_[v];
     if (i < 0) continue;
@@ -206,7 +219,7 @@ void CertificateProblem::rows(const std::vector<T>& y, std::vector<T>& g, std::v
       const T &a1 = gain(GS::A1, j), &a2 = gain(GS::A2, j), &kk = gain(GS::k, j);
       g.push_back(proofs::smooth::t2s_det_P(a1, P11));
       for (const T& v : proofs::smooth::t2s_pi_lambda_mins(a1, a2, in_.vartheta[j], P11, r0)) g.push_back(v);
-      z2.push_back(proofs::smooth::t2s_ultimate_bound(a1, a2, kk, in_.vartheta[j], P11, r0, T(0.0)).z2_bound);
+      z2.push_back(proofs::smooth::t2s_ultimate_bound(a1, a2, kk, in_.vartheta[j], P11, r0, constant(0.0, y.front())).z2_bound);
     }
 }
 

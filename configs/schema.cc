@@ -341,6 +341,7 @@ std::vector<SectionDoc> build() {
                 {"starts", "1", "", "8", "whole number in [1, 256]", "Ipopt multi-starts (start 0 = the file's gains)"},
                 {"max_iter", "1", "", "200", "whole number ≥ 1", "Ipopt iterations per start"},
                 {"backtracks", "1", "", "6", "whole number ≥ 0", "pull-backs towards the file's gains per rejected candidate"},
+                {"refine", "1", "", "2", "whole number in [0, 20]", "bisections between the first accepted pull-back and the rejected one before it"},
                 {"candidates", "1", "", "3", "whole number ≥ 1", "Stage-1 solutions re-certified by Stage 2"},
                 {"ise_evaluations", "1", "", "400", "whole number ≥ 10", "Nelder–Mead simulations of objective ise"},
                 {"seed", "1", "", "1", "whole number ≥ 0", "seed of the multi-starts and of random search"},

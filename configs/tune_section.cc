@@ -201,6 +201,7 @@ analysis::TuneParams read_tune(const Config& cfg, const std::string& run_control
       m.get("starts", p.starts);
       m.get("max_iter", p.max_iter);
       m.get("backtracks", p.backtracks);
+      m.get("refine", p.refine);
       m.get("candidates", p.candidates);
       m.get("ise_evaluations", p.ise_evaluations);
       long seed = static_cast<long>(p.seed);

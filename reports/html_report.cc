@@ -15,6 +15,7 @@
 #include "reports/roa_section.h"
 #include "reports/run_section.h"
 #include "reports/sweep_section.h"
+#include "reports/tune_section.h"
 #include "reports/web_assets.h"
 #include "reports/worst_case_section.h"
 
@@ -277,6 +278,7 @@ std::string render_report_html(const RunInputs& in) {
   if (in.margins) add_section(margins_section(*in.margins));
   if (in.roa) add_section(roa_section(*in.roa));
   if (in.sweep) add_section(sweep_section(*in.sweep));
+  if (in.tune) add_section(tune_section(in.tune->result, in.tune->trajectories));
   if (reproduce) {
     body += config_section(s);
     nav.emplace_back("configuration", "Configuration");

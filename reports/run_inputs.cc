@@ -7,6 +7,8 @@
 #include "model/errors.h"
 #include "reports/run_manifest.h"
 #include "reports/sweep_inputs.h"
+#include "reports/tune_outputs.h"
+#include "reports/tune_json.h"
 
 namespace quadcert::reports {
 namespace {
@@ -213,6 +215,13 @@ RunInputs parse_run_inputs(const FileTexts& files, const std::string& dir) {
   }
   if (const auto j = files.find("sweep.json"); j != files.end())
     in.sweep = parse_sweep_inputs(j->second, text_of("sweep.csv", "sweep.json"), dir);
+  if (const auto j = files.find("tune.json"); j != files.end()) {
+    const nlohmann::json tj = parse_json(j->second, path_of("tune.json"));
+    TuneInputs ti;
+    ti.result = read_tune_json(tj);
+    ti.trajectories = read_tune_trajectories(tj, [&](const std::string& f) { return text_of(f, "tune.json"); });
+    in.tune = std::move(ti);
+  }
   return in;
 }
 
@@ -257,10 +266,13 @@ RunInputs load_run_dir(const std::filesystem::path& dir) {
     const std::string name = e.path().filename().string();
     if (!e.is_regular_file() || name.find(".tmp") != std::string::npos) continue;
     const bool cert = name.rfind("certificate", 0) == 0 && e.path().extension() == ".json";
-    if (cert || name == "worst_case.json" || name == "margins.json" || name == "roa.json" || name == "sweep.json")
+    if (cert || name == "worst_case.json" || name == "margins.json" || name == "roa.json" || name == "sweep.json" ||
+        name == "tune.json")
       read_if_there(files, name);
   }
   if (files.count("sweep.json")) read_if_there(files, "sweep.csv");
+  if (files.count("tune.json"))
+    for (const char* extra : {"tune_before.csv", "tune_after.csv"}) read_if_there(files, extra);
   if (files.count("worst_case.json"))
     for (const char* extra : {"worst_disturbance.csv", "trajectory.csv"}) read_if_there(files, extra);
   if (files.count("margins.json")) {

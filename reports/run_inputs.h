@@ -16,6 +16,9 @@
 #include <map>
 #include <nlohmann/json.hpp>
 #include <optional>
+
+#include "analysis/tune.h"
+#include "reports/tune_section.h"
 #include <string>
 #include <vector>
 
@@ -49,6 +52,12 @@ struct SweepInputs {
   CsvTable points;                             ///< sweep.csv: index, the swept values, status, message (text), the quantities
 };
 
+/// tune.json and the trajectories it names (written by `quadcert tune`, issue 14).
+struct TuneInputs {
+  analysis::TuneResult result;
+  TuneTrajectories trajectories;
+};
+
 struct RunInputs {
   std::optional<nlohmann::json> manifest;      ///< run.json (absent: a reproduce directory from before it)
   std::string command;                         ///< the command that wrote the directory ("reproduce" without run.json)
@@ -61,6 +70,7 @@ struct RunInputs {
   std::optional<MarginsInputs> margins;        ///< margins.json (+ scans, edges, torque distance)
   std::optional<RoaInputs> roa;                ///< roa.json (+ cell maps)
   std::optional<SweepInputs> sweep;            ///< sweep.json + sweep.csv
+  std::optional<TuneInputs> tune;              ///< tune.json + tune_before.csv / tune_after.csv
 
   /// summary.json of `quadcert reproduce` (runs[] with roles) is present.
   bool has_reproduce_summary() const { return summary.is_object() && summary.contains("runs"); }

@@ -48,7 +48,7 @@ const std::vector<std::string>& result_file_names() {
   static const std::vector<std::string> names{"summary.json",  "certificate.json",      "worst_case.json",
                                               "margins.json",  "trajectory.csv",        "worst_disturbance.csv",
                                               "index.html",    "certificate_paper_s2.json", "sweep.csv",
-                                              "sweep.json"};
+                                              "sweep.json",    "tune.json",             "tuned.yaml"};
   return names;
 }
 

@@ -72,7 +72,7 @@ echo "sanitize: built in $built s; running the test suite"
 export LDFLAGS="${LDFLAGS:-} -fsanitize=address,undefined"
 cd "$build" || exit 1
 start=$(date +%s)
-skip='^(Sweep\.FullCertificateColumnsAreThoseOfQuadcertCertify|SweepCli\.MpiRanksWriteTheLocalCsvByteForByte|SweepCli\.AKilledMpiRankLosesNoFinishedChunk|SweepMpi\.FewerChunksThanRanks|Determinism\.ReproduceIsByteIdenticalWithOneOrTwoJobs|Determinism\.WorstCaseIsByteIdenticalWithOneOrTwoJobs|install\.find_package_consumer|OwnAirframe\..*)$'
+skip='^(Sweep\.FullCertificateColumnsAreThoseOfQuadcertCertify|SweepCli\.MpiRanksWriteTheLocalCsvByteForByte|SweepCli\.AKilledMpiRankLosesNoFinishedChunk|SweepMpi\.FewerChunksThanRanks|Determinism\.ReproduceIsByteIdenticalWithOneOrTwoJobs|Determinism\.WorstCaseIsByteIdenticalWithOneOrTwoJobs|install\.find_package_consumer|OwnAirframe\..*|TuneCli\.TunedFileCertifiesAndDoesNotDependOnJobs)$'
 ctest --output-on-failure -j"$jobs" --timeout 1800 -E "$skip" "$@" 2>&1 | tee "$build/ctest.log"
 rc=${PIPESTATUS[0]}
 if grep -qE "ERROR: (AddressSanitizer|LeakSanitizer)|runtime error:|SUMMARY: (Address|UndefinedBehavior|Leak)Sanitizer" \

@@ -75,10 +75,25 @@ TEST(TuneProblem, FilePointRowsAreTheCertificatesNumbers) {
 // difference quotient at h = 1e-6 has a rounding error of ~1e-16·1e9/1e-6 = 0.1, in long double
 // (ε = 1.1e-19) ~1e-4 of the entry scale, while h = 1e-6 in the log coordinates keeps the
 // truncation error (h² times the third derivative) below 1e-9 relative.
-// Tolerance: 1e-6 relative + 1e-9 absolute.
+// The AD side is double: a partial that is a small difference of large chain terms (∂λmin/∂ln P11
+// sums terms of the size of the Π entries, 1e6 and more, to a result of 1e-3) carries their
+// rounding, ε·(the terms) ≈ 1e-16·1e7; the row's largest partial is of the size of those terms.
+// Tolerance: 1e-6 relative + 1e-9·(the row's largest partial) + 1e-9 absolute.
+// Also with only some gains free (the others are constants of the AD type: a zero derivative
+// vector, which Eigen's AutoDiffScalar needs to combine them with the variables).
+SmoothInputs some_free(TuneObjective o) {
+  SmoothInputs in = s2_inputs(o);
+  std::vector<TuneVariable> keep;
+  for (const auto& v : in.variables)
+    if (v.path == "controller.C1" || v.path == "controller.C3" || v.path == "observer.A2") keep.push_back(v);
+  in.variables = keep;
+  return in;
+}
+
 TEST(TuneProblem, DerivativesMatchCentralDifferences) {
-  for (TuneObjective o : {TuneObjective::kMargin, TuneObjective::kResidual}) {
-    const CertificateProblem cp(s2_inputs(o));
+  for (TuneObjective o : {TuneObjective::kMargin, TuneObjective::kResidual})
+   for (bool all : {true, false}) {
+    const CertificateProblem cp(all ? s2_inputs(o) : some_free(o));
     const auto& p = cp.problem();
     auto points = tune_starts(p, cp.file_point(), 3, 5);
     for (const auto& y : points) {
@@ -87,6 +102,10 @@ TEST(TuneProblem, DerivativesMatchCentralDifferences) {
       AD fa;
       std::vector<AD> ga(static_cast<std::size_t>(p.m));
       p.eval_ad(ya, fa, ga);
+      std::vector<double> row_max(static_cast<std::size_t>(p.m), 0.0);
+      for (std::size_t r = 0; r < row_max.size(); ++r)
+        for (Eigen::Index i = 0; i < ga[r].derivatives().size(); ++i)
+          row_max[r] = std::max(row_max[r], std::abs(ga[r].derivatives()[i]));
       for (std::size_t i = 0; i < y.size(); ++i) {
         const double h = 1e-6;
         std::vector<long double> yp(y.begin(), y.end()), ym(y.begin(), y.end());
@@ -101,7 +120,8 @@ TEST(TuneProblem, DerivativesMatchCentralDifferences) {
           if (!std::isfinite(gp[r]) || !std::isfinite(gm[r]) || ga[r].derivatives().size() == 0) continue;
           const double fd = static_cast<double>((gp[r] - gm[r]) / (2 * h));
           const double ad = ga[r].derivatives()[static_cast<Eigen::Index>(i)];
-          EXPECT_NEAR(ad, fd, 1e-6 * std::abs(fd) + 1e-9) << p.constraint_names[r] << " d/dy" << i;
+          EXPECT_NEAR(ad, fd, 1e-6 * std::abs(fd) + 1e-9 * row_max[r] + 1e-9)
+              << p.constraint_names[r] << " d/dy" << i << " (row's largest partial " << row_max[r] << ")";
         }
       }
     }

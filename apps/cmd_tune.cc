@@ -1,0 +1,84 @@
+// `quadcert tune CONFIG [--objective NAME] [--free LIST] [--out DIR] [--jobs N]` (issue 14): finds
+// gains that pass the sound certificate with the best objective (reports/tune.h; the method is
+// stated in analysis/tune.h). Writes tuned.yaml (only when tuned), tune.json and report.html
+// atomically. Exit 0: tuned.yaml certifies (re-certified by proofs::certify); 1: no certifiable
+// gains within the bounds (the closest constraint is printed); 2: bad input; 3: numerical failure.
+#include <fmt/format.h>
+
+#include <iostream>
+#include <memory>
+
+#include "apps/cli_flags.h"
+#include "apps/commands.h"
+#include "apps/config_warnings.h"
+#include "apps/exit_codes.h"
+#include "configs/config.h"
+#include "configs/tune_section.h"
+#include "reports/output_dir.h"
+#include "reports/tune.h"
+#include "reports/tune_outputs.h"
+
+namespace quadcert::apps {
+
+void add_tune(CLI::App& app, CommandResult& result) {
+  struct Opts {
+    std::string config, out = "out/tune", objective, free;
+    int jobs = 1;
+  };
+  auto o = std::make_shared<Opts>();
+  CLI::App* sub = app.add_subcommand("tune", "Find gains that pass the sound certificate with the best objective");
+  sub->add_option("CONFIG", o->config, "YAML parameter file (its tune: section; the flags override it)")->required();
+  CLI::Option* f_obj = sub->add_option("--objective", o->objective,
+                                       "margin (largest smallest relative margin of the certificate's closed-form rows), "
+                                       "residual (smallest observer ultimate bound) or ise (tracking ISE, simulated) "
+                                       "(tune.objective)");
+  CLI::Option* f_free = sub->add_option("--free", o->free,
+                                        "comma-separated gain paths to tune, e.g. controller.C1,observer.A1[0] "
+                                        "(tune.free; bounds default to [v/4, 4v])");
+  CLI::Option* f_jobs = sub->add_option("--jobs", o->jobs, "parallel Ipopt starts (tune.jobs); results do not depend on it")
+                            ->check(flags::integer(1, 256));
+  sub->add_option("--out", o->out, "output directory (tuned.yaml, tune.json, report.html)")->capture_default_str();
+  sub->callback([=, &result] {
+    config::Config cfg = config::load_config(o->config);
+    print_warnings(cfg, std::cerr);
+    // The flags are keys of the section: applied to it, then validated with it.
+    YAML::Node section = cfg.tune && cfg.tune.IsMap() ? YAML::Clone(cfg.tune) : YAML::Node(YAML::NodeType::Map);
+    if (f_obj->count()) section["objective"] = o->objective;
+    if (f_free->count()) {
+      YAML::Node list(YAML::NodeType::Sequence);
+      for (std::size_t a = 0, b; a <= o->free.size(); a = b + 1) {
+        b = o->free.find(',', a);
+        if (b == std::string::npos) b = o->free.size();
+        if (b > a) list.push_back(o->free.substr(a, b - a));
+      }
+      section["free"] = list;
+    }
+    if (f_jobs->count()) section["jobs"] = o->jobs;
+    cfg.tune = section;
+    const std::string run = std::string(controllers::to_string(cfg.runs.front().controller));
+    const analysis::TuneParams params = config::read_tune(cfg, run);
+    reports::OutputDir dir(o->out);  // created (and checked) before the long run
+    std::cerr << fmt::format("tune: {} free gain(s) of {}, objective {}, {} start(s) on {} process(es)\n", params.free.size(),
+                             cfg.name, analysis::to_string(params.objective), params.starts, params.jobs);
+    const reports::TuneRun tr = reports::run_tune(cfg, params);
+    const analysis::TuneResult& r = tr.result;
+    reports::stage_tune_outputs(dir, tr);
+    dir.commit();
+    for (std::size_t i = 0; i < r.variables.size() && !r.gains_after.empty(); ++i)
+      std::cerr << fmt::format("tune:   {:<22} {:>10.5g} -> {:<10.5g} [{:.4g}, {:.4g}]\n", r.variables[i].path,
+                               r.gains_before[i], r.gains_after[i], r.variables[i].lo, r.variables[i].hi);
+    std::cerr << fmt::format("tune: objective {} {:.6g} -> {:.6g}; random search on {} evaluations: {:.6g}; {:.1f} s\n",
+                             analysis::to_string(r.objective), r.objective_before, r.objective_after,
+                             r.random_search_evaluations, r.random_search_best, r.wall_seconds);
+    if (r.status == analysis::TuneResult::Status::kTuned) {
+      std::cerr << fmt::format("tune: {}\ntune: wrote {}/tuned.yaml (certified: `quadcert certify {}/tuned.yaml` exits 0)\n",
+                               r.message, o->out, o->out);
+      result.code = kExitOk;
+    } else {
+      std::cerr << fmt::format("tune: NOT CERTIFIABLE — {}\n", r.message);
+      result.code = kExitConditionFailed;
+    }
+  });
+}
+
+}  // namespace quadcert::apps

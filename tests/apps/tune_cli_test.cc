@@ -1,0 +1,98 @@
+// `quadcert tune` end to end (issue 14): bad `tune:` input lists every problem with exit 2 and
+// writes nothing; acceptance that no gains can meet exits 1 naming the closest constraint, with
+// tune.json and no tuned.yaml; a tuned file certifies (`quadcert certify` exits 0 on it), is the
+// same byte for byte with --jobs 1 and 2, and `quadcert report` renders its section.
+// (TuneCli.TunedFileCertifiesAndDoesNotDependOnJobs runs four certificates: scripts/sanitize.sh
+// leaves it to the Release suite; the rest of run_tune runs under the sanitizers in the other two.)
+#include <gmock/gmock.h>
+#include <gtest/gtest.h>
+#include <nlohmann/json.hpp>
+
+#include <filesystem>
+
+#include "tests/apps/test_process.h"
+
+namespace quadcert::testing {
+namespace {
+
+namespace fs = std::filesystem;
+using ::testing::HasSubstr;
+
+const fs::path kS2 = fs::path(QUADCERT_SOURCE_DIR) / "configs/paper_s2.yaml";
+
+/// paper_s2 on a shorter horizon with a `tune:` section appended.
+fs::path s2_with_tune(const fs::path& dir, const std::string& tune, const char* horizon = "horizon: 4.0") {
+  std::string text = read_file(kS2);
+  text.replace(text.find("horizon: 10.0"), 13, horizon);
+  write_file(dir / "s2.yaml", text + "\ntune:\n" + tune);
+  return dir / "s2.yaml";
+}
+
+TEST(TuneCli, BadTuneInputListsEveryProblemAndWritesNothing) {
+  const fs::path dir = scratch_dir("tune_bad");
+  const fs::path cfg = s2_with_tune(dir,
+                                    "  free: [controller.m, {path: controller.C1, lo: 5, hi: 2}, observer.A9]\n"
+                                    "  starts: 0\n  margin: 1.5\n  objectiv: ise\n");
+  const auto r = run_quadcert({"tune", cfg.string(), "--out", (dir / "out").string()}, dir);
+  EXPECT_EQ(r.exit_code, 2) << r.err;
+  for (const char* what : {"tune.free[0]", "tune.free[1]", "tune.free[2]", "tune.starts", "tune.margin", "objectiv"})
+    EXPECT_THAT(r.err, HasSubstr(what)) << what;
+  EXPECT_FALSE(fs::exists(dir / "out"));
+
+  const auto flag = run_quadcert({"tune", kS2.string(), "--objective", "fastest", "--out", (dir / "out2").string()}, dir);
+  EXPECT_EQ(flag.exit_code, 2) << flag.err;
+  EXPECT_THAT(flag.err, HasSubstr("tune.objective"));
+  EXPECT_FALSE(fs::exists(dir / "out2"));
+}
+
+// peak |u| <= 0.01·u_max cannot hold on Scenario 2 (the file's own peak is 0.38·u_max, and the
+// reference's first second needs torque): every trial fails it, so tune exits 1 and says which
+// constraint came closest.
+TEST(TuneCli, UnreachableAcceptanceExits1WithTheClosestConstraint) {
+  const fs::path dir = scratch_dir("tune_infeasible");
+  const fs::path cfg = s2_with_tune(dir, "  free: [controller.C1, controller.C3]\n  u_margin: 0.99\n  starts: 2\n"
+                                         "  candidates: 1\n  backtracks: 1\n");
+  const auto r = run_quadcert({"tune", cfg.string(), "--out", (dir / "out").string()}, dir);
+  EXPECT_EQ(r.exit_code, 1) << r.err;
+  EXPECT_THAT(r.err, HasSubstr("NOT CERTIFIABLE"));
+  EXPECT_THAT(r.err, HasSubstr("closest: peak |u|/u_max"));
+  EXPECT_FALSE(fs::exists(dir / "out/tuned.yaml"));
+  const auto j = nlohmann::json::parse(read_file(dir / "out/tune.json"));
+  EXPECT_EQ(j["status"], "not_certifiable");
+  EXPECT_THAT(j["closest"].get<std::string>(), HasSubstr("peak |u|/u_max"));
+  EXPECT_EQ(j["trials"].size(), 3u);  // t = 1, 1/2, then the file's gains
+}
+
+TEST(TuneCli, TunedFileCertifiesAndDoesNotDependOnJobs) {
+  const fs::path dir = scratch_dir("tune_ok");
+  const fs::path cfg = s2_with_tune(dir, "  free: [controller.C1, controller.C3, observer.A2]\n  starts: 3\n"
+                                         "  candidates: 1\n  backtracks: 3\n  refine: 1\n",
+                                    "horizon: 10.0");
+  const auto a = run_quadcert({"tune", cfg.string(), "--jobs", "1", "--out", (dir / "j1").string()}, dir);
+  ASSERT_EQ(a.exit_code, 0) << a.err;
+  const auto b = run_quadcert({"tune", cfg.string(), "--jobs", "2", "--out", (dir / "j2").string()}, dir);
+  ASSERT_EQ(b.exit_code, 0) << b.err;
+  const std::string tuned = read_file(dir / "j1/tuned.yaml");
+  EXPECT_EQ(tuned, read_file(dir / "j2/tuned.yaml"));
+  EXPECT_THAT(tuned, HasSubstr("# Tuned by `quadcert tune`"));
+  EXPECT_THAT(tuned, HasSubstr("controller.C1: 3.75 -> "));
+
+  const auto j = nlohmann::json::parse(read_file(dir / "j1/tune.json"));
+  EXPECT_EQ(j["status"], "tuned");
+  EXPECT_GE(j["objective_after"].get<double>(), j["objective_before"].get<double>());  // margin: maximised
+  EXPECT_LE(j["ise"]["after"].get<double>(), 2.0 * j["ise"]["before"].get<double>());
+  EXPECT_LE(j["peak_u"]["after"].get<double>(), 1.0);
+
+  // the same code path as `quadcert certify`, on the file as written
+  const auto c = run_quadcert({"certify", (dir / "j1/tuned.yaml").string(), "--out", (dir / "cert").string()}, dir);
+  EXPECT_EQ(c.exit_code, 0) << c.err;
+
+  const auto rep = run_quadcert({"report", (dir / "j1").string()}, dir);
+  ASSERT_EQ(rep.exit_code, 0) << rep.err;
+  const std::string html = read_file(dir / "j1/index.html");
+  EXPECT_THAT(html, HasSubstr("id=\"tune\""));
+  EXPECT_THAT(html, HasSubstr("controller.C3"));
+}
+
+}  // namespace
+}  // namespace quadcert::testing
