@@ -123,7 +123,7 @@ T2Printed t2_analyse_printed(const T2Channel& c, double P11_min, double P11_max)
     const double f = std::pow(hi / lo, 2.0 / N) , centre = out.P11;
     for (int i = -200; i <= 200; ++i) consider(std::clamp(centre * std::pow(f, i / 200.0), lo, hi));
   }
-  out.det_at_0 = -std::pow(0.5 * out.P11 + 2 * c.vartheta, 2);
+  out.det_at_0 = -2 * c.a1 * c.a1 * c.vartheta - std::pow(0.5 * out.P11 + 2 * c.vartheta, 2);
   out.holds_on_all = !out.r.empty && out.r.lo <= 0.0 && out.r.hi >= 1.0;
   if (out.r.empty) {
     out.z1_lo = kInf;

@@ -11,7 +11,7 @@
 // Π_s(r) uses |P11 + (a1² − 4a2) r| + 4ϑ. Since Π(r) is affine in r (Π_s piecewise affine),
 // {r : Π(r) ≻ 0} is an interval and λmin(Π(r)) is concave on each affine piece — so its
 // minimum over an interval is at the piece endpoints (exact, no sampling).
-// At r → 0, det Π → −(P11/2 + 2ϑ)² < 0 for every P11: the printed condition "Π ≻ 0 for
+// At r → 0, det Π → −2a1²ϑ − (P11/2 + 2ϑ)² < 0 for every P11: the printed condition "Π ≻ 0 for
 // r ∈ (0, 1)" cannot hold; it holds only for r ≥ r_lo, i.e. |z1| ≥ atanh(r_lo)/k.
 // Sound replacement (practical finite time, docs/proofs/theorem2.md): with r0 ∈ (r_lo, 1),
 // δ = atanh(r0)/k, π0 = min_{r∈[r0,1]} λmin(Π_s(r)) > 0, γ = π0/λmax(P)^{1/2} (sharper than the
@@ -57,7 +57,7 @@ struct T2Printed {
   RInterval r;             ///< where Π ≻ 0 for that P11
   double z1_lo = 0;        ///< |z1| >= z1_lo = atanh(r.lo)/k is where it holds (inf: nowhere)
   double z1_hi = 0;        ///< … and |z1| < atanh(r.hi)/k (inf when r.hi = 1)
-  double det_at_0 = 0;     ///< lim_{r→0} det Π = −(P11/2 + 2ϑ)²
+  double det_at_0 = 0;     ///< lim_{r→0} det Π = −2a1²ϑ − (P11/2 + 2ϑ)² (Π11(0) = −2a1ϑ, Π22 = a1)
   double r_ref = 0;        ///< the r maximising λmin(Π(r)) (the most favourable constant)
   double pi_ref = 0;       ///< λmin(Π(r_ref))
   bool holds_on_all = false;  ///< Π ≻ 0 on all of (0, 1) for some P11 (never: see det_at_0)

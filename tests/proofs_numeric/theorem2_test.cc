@@ -43,6 +43,12 @@ TEST(Theorem2, PrintedPiIsNeverPositiveDefinite) {
   const T2Printed pr = t2_analyse_printed({100, 300, 100, 6.28}, 0, 1e6);
   EXPECT_TRUE(pr.r.empty);
   EXPECT_FALSE(pr.holds_on_all);
+  // det_at_0 is the limit of det Π(r) at r → 0 for the reported P11: by hand, Π(0) =
+  // [[−2a1ϑ, −(P11/2 + 2ϑ)], [·, a1]], so det = −2a1²ϑ − (P11/2 + 2ϑ)²; and t2_Pi at r = 1e-12
+  // agrees to the O(r) term (relative 1e-6).
+  const T2Channel c{100, 300, 100, 6.28};
+  EXPECT_DOUBLE_EQ(pr.det_at_0, -2 * 100.0 * 100.0 * 6.28 - std::pow(0.5 * pr.P11 + 2 * 6.28, 2));
+  EXPECT_NEAR(t2_Pi(c, pr.P11, 1e-12, false).det(), pr.det_at_0, 1e-6 * std::abs(pr.det_at_0));
 }
 
 TEST(Theorem2, SoundIntervalMatchesBruteForce) {
