@@ -263,15 +263,34 @@ TuneRun run_tune(const config::Config& cfg, const analysis::TuneParams& params) 
   std::vector<double> accepted_gains;
   int accepted_candidate = -2;  // −2: none; −1: the file's gains
   double accepted_t = 0;
+  // Stage 1's point of a trial's gains: the pulled-back Stage-1 solution, the file's point, or for
+  // a Nelder–Mead candidate its gains with the certificate constants that search used.
+  const int offset = params.objective == TuneObjective::kIse && !candidates.empty() ? 1 : 0;
+  auto stage1_point = [&](int c, double t, const std::vector<double>& g) {
+    if (c < 0) return y_before;
+    if (c >= offset && c - offset < static_cast<int>(candidates.size()))
+      return between(candidates[static_cast<std::size_t>(c - offset)], t);
+    std::vector<double> y = si.y_constants;
+    std::size_t slot = 0;
+    for (std::size_t v = 0; v < params.free.size(); ++v)
+      if (analysis::tune::gain_slot(params.free[v].path)) y[slot++] = std::log(g[v]);
+    return y;
+  };
   // One trial: true when every acceptance test passes (then `accepted*` hold it).
   auto trial = [&](int c, double t, const std::vector<double>& g) {
     const std::string text = tuned_text(cfg, root, paths, params, r.gains_before, g);
+    // the stated margin μ on every smooth row, at this trial's Stage-1 point
+    std::vector<std::pair<std::string, double>> smooth_f;
+    for (const auto& [name, margin] : cp.margins_at(stage1_point(c, t, g)))
+      if (!(margin >= params.margin - analysis::tune::kFeasibilityTol))
+        smooth_f.emplace_back(fmt::format("{} relative margin {} < μ = {}", name, g6(margin), g6(params.margin)),
+                              (margin - params.margin) / std::max(params.margin, 1e-3));
     Measured m;
     try {
       const config::Config pc = config::parse_config(text, cfg.path + " (tuned)");
       // the cheap tests first (a simulation), the certificate only for a candidate that passes them
       m = measure(pc, with_spec, false);
-      if (failures(m, params, r.ise_before).empty()) m = c < 0 ? before : measure(pc, with_spec, true);
+      if (smooth_f.empty() && failures(m, params, r.ise_before).empty()) m = c < 0 ? before : measure(pc, with_spec, true);
     } catch (const InputError& e) {
       m.parsed = false;
       m.error = e.what();
@@ -279,7 +298,8 @@ TuneRun run_tune(const config::Config& cfg, const analysis::TuneParams& params) 
       m.parsed = true;
       m.error = e.what();
     }
-    const auto f = failures(m, params, r.ise_before);
+    auto f = failures(m, params, r.ise_before);
+    f.insert(f.end(), smooth_f.begin(), smooth_f.end());
     analysis::TuneTrial meta{c, t, f.empty(), f.empty() ? "" : f.front().first};
     r.trials.push_back(meta);
     if (f.empty()) {
@@ -326,27 +346,18 @@ TuneRun run_tune(const config::Config& cfg, const analysis::TuneParams& params) 
                         ss.violation, ss.violation == 0});
     cand_gains.push_back(ss.gains);
     if (ss.violation == 0) trial(static_cast<int>(cand_gains.size()) - 1, 1.0, ss.gains);
-    else
+    else if (std::isfinite(ss.violation))
       closest += fmt::format("; the derivative-free search for gains that pass the simulated tests ended at violation {} "
-                             "(cost {}) after {} simulations in {} evaluations",
-                             g6(ss.violation), g6(ss.cost), ss.simulations, ss.evaluations);
+                             "after {} simulations in {} evaluations",
+                             g6(ss.violation), ss.simulations, ss.evaluations);
+    else
+      closest += fmt::format("; the derivative-free search found no gains whose smooth rows hold with μ = {} "
+                             "({} evaluations)", g6(params.margin), ss.evaluations);
   }
 
   // Constraints before/after: the smooth rows (Stage 1's model), then Stage 2's tests.
   const bool tuned = accepted_candidate != -2;
-  // Stage 1's point of the accepted gains; a Nelder–Mead candidate has none, so its smooth rows
-  // are evaluated with the certificate constants that search used.
-  const int offset = params.objective == TuneObjective::kIse && !candidates.empty() ? 1 : 0;
-  const int stage1_candidate = accepted_candidate - offset;
-  std::vector<double> y_after = y_before;
-  if (tuned && accepted_candidate >= offset && stage1_candidate < static_cast<int>(candidates.size())) {
-    y_after = between(candidates[static_cast<std::size_t>(stage1_candidate)], accepted_t);
-  } else if (tuned && accepted_candidate >= 0) {
-    y_after = si.y_constants;
-    std::size_t slot = 0;
-    for (std::size_t v = 0; v < params.free.size(); ++v)
-      if (analysis::tune::gain_slot(params.free[v].path)) y_after[slot++] = std::log(accepted_gains[v]);
-  }
+  const std::vector<double> y_after = tuned ? stage1_point(accepted_candidate, accepted_t, accepted_gains) : y_before;
   {
     const auto mb = cp.margins_at(y_before), ma = cp.margins_at(y_after);
     for (std::size_t i = 0; i < mb.size(); ++i) {

@@ -63,6 +63,27 @@ TEST(TuneCli, UnreachableAcceptanceExits1WithTheClosestConstraint) {
   EXPECT_EQ(j["trials"].size(), 3u);  // t = 1, 1/2, then the file's gains
 }
 
+// Bounds in which the stated margin cannot hold: with only C1 free in [3, 4] (the others fixed),
+// T1s.h1's first entry 2c1 − k1²ω1 − … stays below μ = 0.9 of its scale for every constant. Stage
+// 1 finds no feasible point and the file's own gains (which certify) fail the margin, so tune
+// exits 1 and names that entry.
+TEST(TuneCli, InfeasibleBoundsExit1NamingTheClosestConstraint) {
+  const fs::path dir = scratch_dir("tune_bounds");
+  const fs::path cfg = s2_with_tune(dir, "  free: [{path: controller.C1, lo: 3, hi: 4}]\n  margin: 0.9\n  starts: 2\n");
+  const auto r = run_quadcert({"tune", cfg.string(), "--out", (dir / "out").string()}, dir);
+  EXPECT_EQ(r.exit_code, 1) << r.err;
+  EXPECT_THAT(r.err, HasSubstr("closest: T1s.h1[p].e1 relative margin"));
+  EXPECT_THAT(r.err, HasSubstr("< μ = 0.9"));
+  EXPECT_FALSE(fs::exists(dir / "out/tuned.yaml"));
+  const auto j = nlohmann::json::parse(read_file(dir / "out/tune.json"));
+  EXPECT_EQ(j["status"], "not_certifiable");
+  for (const auto& s : j["starts"]) {
+    if (s["status"] != "nelder_mead_feasibility") {
+      EXPECT_FALSE(s["feasible"].get<bool>());
+    }
+  }
+}
+
 TEST(TuneCli, TunedFileCertifiesAndDoesNotDependOnJobs) {
   const fs::path dir = scratch_dir("tune_ok");
   const fs::path cfg = s2_with_tune(dir, "  free: [controller.C1, controller.C3, observer.A2]\n  starts: 3\n"
