@@ -105,10 +105,21 @@ void add_sweep(CLI::App& app, CommandResult& result) {
     std::cerr << fmt::format("sweep: {} ok, {} failed, {} timeout, {} invalid; {} chunks ({} resumed); {:.1f} s; wrote {}/sweep.csv\n",
                              c["ok"].get<long>(), c["failed"].get<long>(), c["timeout"].get<long>(), c["invalid"].get<long>(),
                              r.run.chunks, r.run.resumed_chunks, r.json["wall_s"].get<double>(), o->out);
-    for (const auto& p : r.json["probabilities"])
-      std::cerr << fmt::format("sweep: P({}) = {:.4g}, 95 % CI [{:.4g}, {:.4g}] (Clopper-Pearson, {} of {})\n",
-                               p["name"].get<std::string>(), p["p"].get<double>(), p["ci95"][0].get<double>(),
-                               p["ci95"][1].get<double>(), p["successes"].get<long>(), p["trials"].get<long>());
+    // The per-row probabilities of the certificate's columns ("T2s.Pi[p].holds") are in sweep.json
+    // and the report; the terminal gets the summary ones.
+    long per_row = 0;
+    for (const auto& p : r.json["probabilities"]) {
+      const std::string name = p["name"].get<std::string>();
+      if (name.find('[') != std::string::npos) {
+        ++per_row;
+        continue;
+      }
+      std::cerr << fmt::format("sweep: P({}) = {:.4g}, 95 % CI [{:.4g}, {:.4g}] (Clopper-Pearson, {} of {})\n", name,
+                               p["p"].get<double>(), p["ci95"][0].get<double>(), p["ci95"][1].get<double>(),
+                               p["successes"].get<long>(), p["trials"].get<long>());
+    }
+    if (per_row > 0)
+      std::cerr << fmt::format("sweep: and {} per-row probabilities of the certificate in {}/sweep.json\n", per_row, o->out);
     result.code = kExitOk;
   });
 }

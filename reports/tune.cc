@@ -402,6 +402,12 @@ TuneRun run_tune(const config::Config& cfg, const analysis::TuneParams& params) 
                 (file_fails.empty() ? std::string("; the file's own gains certify")
                                     : "; the file's own certificate fails " + file_fails);
   }
+  if (!cp.not_in_stage1().empty()) {
+    std::string names;
+    for (const auto& n : cp.not_in_stage1()) names += (names.empty() ? "" : ", ") + n;
+    r.message += "; Ipopt's stage does not move " + names +
+                 " (no closed-form row depends on them): only the derivative-free search does";
+  }
   const double peak_limit = 1.0 - params.u_margin, ise_limit = params.max_ise_ratio * r.ise_before;
   r.constraints.push_back({"peak_u", "all", "", peak_limit - r.peak_u_before,
                            tuned ? peak_limit - r.peak_u_after : kNaN, false, "simulated"});

@@ -203,3 +203,26 @@ TEST(SweepCli, AKilledMpiRankLosesNoFinishedChunk) {
 
 }  // namespace
 }  // namespace quadcert::testing
+
+namespace quadcert::testing {
+namespace {
+
+// `--what certificate` has one probability per certificate row (sweep.json keeps them all); the
+// terminal prints the summary ones and counts the rest.
+TEST(SweepCli, CertificateSweepPrintsTheSummaryProbabilitiesOnly) {
+  const fs::path dir = scratch_dir("sweep_cert_terminal");
+  const auto r = run_quadcert({"sweep", kS2.string(), "--param", "observer.A1[0]=80,120", "--what", "certificate",
+                               "--out", (dir / "out").string()},
+                              dir);
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_THAT(r.err, HasSubstr("sweep: P(conditions_hold)"));
+  EXPECT_THAT(r.err, ::testing::Not(HasSubstr("P(T2s.")));
+  EXPECT_THAT(r.err, HasSubstr("per-row probabilities of the certificate"));
+  const auto j = nlohmann::json::parse(read_file(dir / "out/sweep.json"));
+  bool per_row = false;
+  for (const auto& p : j["probabilities"]) per_row |= p["name"].get<std::string>().find("T2s.Pi[p]") != std::string::npos;
+  EXPECT_TRUE(per_row);
+}
+
+}  // namespace
+}  // namespace quadcert::testing
