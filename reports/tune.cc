@@ -145,6 +145,10 @@ TuneRun run_tune(const config::Config& cfg, const analysis::TuneParams& params) 
   r.variables = params.free;
   r.source_file = cfg.path;
 
+  // TuneParams::validate leaves an empty list to the section reader (which refuses `free: []`);
+  // a library caller gets the same rule here.
+  if (params.free.empty()) throw InputError("tune.free", "[]", "must name at least one gain");
+  if (Problems ps = params.validate("tune"); !ps.empty()) throw InputError(ps);
   const YAML::Node root = YAML::Load(cfg.text);
   std::vector<config::ParamPath> paths;
   {
