@@ -96,6 +96,14 @@ struct TuneConstraint {
   double before = 0, after = 0;  ///< margins (>= 0 holds); NaN: not computable
   bool smooth = false;  ///< a Stage-1 constraint (else checked by Stage 2 only)
   std::string evidence; ///< as the certificate row's (computed, simulated, proved, …)
+  /// The verdicts, for the rows whose margin is not a number (a certificate row without one,
+  /// e.g. S.sampled_data or T2s.residual without a target; a vacuous row is false). Where the
+  /// margin is a number, holding is margin >= 0 (holds()).
+  bool holds_before = false, holds_after = false;
+  bool holds(bool after) const {
+    const double m = after ? this->after : before;
+    return m == m ? m >= 0 : (after ? holds_after : holds_before);
+  }
 };
 
 /// One Ipopt start (or the Nelder–Mead run for "ise").

@@ -375,6 +375,8 @@ TuneRun run_tune(const config::Config& cfg, const analysis::TuneParams& params) 
       tc.after = tuned ? ma[i].second - params.margin : kNaN;
       tc.smooth = true;
       tc.evidence = "computed";
+      tc.holds_before = tc.before >= 0;
+      tc.holds_after = tc.after >= 0;
       r.constraints.push_back(tc);
     }
   }
@@ -414,15 +416,20 @@ TuneRun run_tune(const config::Config& cfg, const analysis::TuneParams& params) 
   }
   const double peak_limit = 1.0 - params.u_margin, ise_limit = params.max_ise_ratio * r.ise_before;
   r.constraints.push_back({"peak_u", "all", "", peak_limit - r.peak_u_before,
-                           tuned ? peak_limit - r.peak_u_after : kNaN, false, "simulated"});
+                           tuned ? peak_limit - r.peak_u_after : kNaN, false, "simulated",
+                           r.peak_u_before <= peak_limit, tuned && r.peak_u_after <= peak_limit});
   r.constraints.push_back({"ise", "all", "", ise_limit - r.ise_before, tuned ? ise_limit - r.ise_after : kNaN,
-                           false, "simulated"});
+                           false, "simulated", true, tuned && r.ise_after <= ise_limit});
   for (const proofs::Check& c : r.certificate_before) {
     if (!c.required) continue;
     double after = kNaN;
+    bool holds_after = false;
     for (const proofs::Check& a : r.certificate_after)
-      if (a.id == c.id && a.channel == c.channel && a.form == c.form) after = a.vacuous ? kNaN : a.margin;
-    r.constraints.push_back({c.id, c.channel, "", c.vacuous ? kNaN : c.margin, after, false, c.evidence});
+      if (a.id == c.id && a.channel == c.channel && a.form == c.form) {
+        after = a.vacuous ? kNaN : a.margin;
+        holds_after = a.holds;
+      }
+    r.constraints.push_back({c.id, c.channel, "", c.vacuous ? kNaN : c.margin, after, false, c.evidence, c.holds, holds_after});
   }
   r.wall_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall0).count();
   return out;

@@ -101,7 +101,9 @@ json tune_json(const TuneResult& r) {
                     {"before", num(c.before)},
                     {"after", num(c.after)},
                     {"smooth", c.smooth},
-                    {"evidence", c.evidence}});
+                    {"evidence", c.evidence},
+                    {"holds_before", c.holds_before},
+                    {"holds_after", c.holds_after}});
   json starts = json::array();
   for (const analysis::TuneStart& s : r.starts)
     starts.push_back({{"index", s.index},
@@ -167,7 +169,7 @@ TuneResult read_tune_json(const json& j) {
   for (std::size_t i = 0; i < cons.size(); ++i) {
     const Reader c(cons[i], fmt::format("{}[{}]", top.field("constraints"), i));
     r.constraints.push_back({c.str("id"), c.str("channel"), c.str("entry"), c.number("before"), c.number("after"), c.boolean("smooth"),
-                             c.str("evidence")});
+                             c.str("evidence"), c.boolean("holds_before"), c.boolean("holds_after")});
   }
   r.closest = top.str("closest");
   const json& starts = top.array("starts");

@@ -25,8 +25,10 @@ constexpr std::size_t kMaxPlotted = 2000;
 
 std::string num(double v, int digits = 4) { return cell_number(std::isfinite(v) ? json(v) : json(nullptr), digits); }
 
-/// A margin cell: the number, marked when it does not hold (< 0) or is not computable (NaN).
-std::string margin_cell(double v) {
+/// A margin cell: the number, marked when it does not hold (< 0) or is not computable (NaN; a
+/// row without a numeric margin that holds says so instead).
+std::string margin_cell(double v, bool holds_without_margin = false) {
+  if (std::isnan(v) && holds_without_margin) return "<td class=\"num\">— <span class=\"badge holds\">holds</span></td>";
   if (std::isnan(v)) return "<td class=\"num fail\">— <span class=\"badge fails\">not computable</span></td>";
   if (v < 0) return fmt::format("<td class=\"num fail\">{} <span class=\"badge fails\">fails</span></td>", num(v));
   return fmt::format("<td class=\"num\">{}</td>", num(v));
@@ -83,7 +85,7 @@ std::string gains_html(const TuneResult& r) {
 std::string constraints_html(const TuneResult& r) {
   if (r.constraints.empty()) return "<h3>Constraints</h3><p class=\"note\">No constraints in the result.</p>\n";
   int failing = 0;
-  for (const auto& c : r.constraints) failing += !(c.after >= 0) ? 1 : 0;
+  for (const auto& c : r.constraints) failing += c.holds(true) ? 0 : 1;
   std::string h = fmt::format(
       "<h3>Constraints</h3><p class=\"note\">Margins (≥ 0 holds) at the file's gains and at the tuned gains; smooth rows are "
       "Stage 1's constraints (relative margins g<sub>i</sub>/s<sub>i</sub> − μ), the others are checked by Stage 2 only. "
@@ -93,8 +95,9 @@ std::string constraints_html(const TuneResult& r) {
       failing, r.constraints.size());
   for (const auto& c : r.constraints)
     h += fmt::format("<tr{}><td><code>{}</code></td><td>{}</td><td>{}</td><td>{}</td>{}{}<td>{}</td></tr>\n",
-                     !(c.after >= 0) ? " class=\"failing\"" : "", html_escape(c.id), html_escape(c.channel), html_escape(c.entry),
-                     c.smooth ? "1 (smooth)" : "2", margin_cell(c.before), margin_cell(c.after), html_escape(c.evidence));
+                     c.holds(true) ? "" : " class=\"failing\"", html_escape(c.id), html_escape(c.channel), html_escape(c.entry),
+                     c.smooth ? "1 (smooth)" : "2", margin_cell(c.before, c.holds_before), margin_cell(c.after, c.holds_after),
+                     html_escape(c.evidence));
   h += "</tbody></table>\n";
   return h;
 }

@@ -73,6 +73,8 @@ TEST(TuneJson, RoundTripsAFilledResult) {
     EXPECT_TRUE(same(y.after, x.after)) << i;
     EXPECT_EQ(y.smooth, x.smooth);
     EXPECT_EQ(y.evidence, x.evidence);
+    EXPECT_EQ(y.holds_before, x.holds_before) << i;
+    EXPECT_EQ(y.holds_after, x.holds_after) << i;
   }
   EXPECT_TRUE(std::isnan(b.constraints[1].after));  // written as null
   EXPECT_EQ(b.closest, a.closest);

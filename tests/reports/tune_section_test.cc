@@ -76,7 +76,12 @@ TEST(TuneSection, ShowsTheNumbersOfTheResult) {
 
 TEST(TuneSection, MarksFailingConstraintsAndRows) {
   const std::string h = tune_section(testing::filled_tune_result(), both()).html;
-  EXPECT_THAT(h, HasSubstr("2 of 3 do not hold after tuning"));  // S.authority < 0, T2s.Pi not computable
+  EXPECT_THAT(h, HasSubstr("2 of 4 do not hold after tuning"));  // S.authority < 0, T2s.Pi not computable
+  // a verdict without a numeric margin that holds is shown as holding, not as "not computable"
+  const std::string sd = row_with(h, "<code>S.sampled_data</code>");
+  EXPECT_THAT(sd, Not(HasSubstr("class=\"failing\"")));
+  EXPECT_THAT(sd, HasSubstr("<span class=\"badge holds\">holds</span>"));
+  EXPECT_THAT(sd, Not(HasSubstr("not computable")));
   const std::string auth = row_with(h, "<code>S.authority</code>");
   EXPECT_THAT(auth, HasSubstr("class=\"failing\""));
   EXPECT_THAT(auth, HasSubstr("-0.0417 <span class=\"badge fails\">fails</span>"));
