@@ -1,7 +1,7 @@
 // `quadcert tune CONFIG [--objective NAME] [--free LIST] [--out DIR] [--jobs N]` (issue 14): finds
 // gains that pass the sound certificate with the best objective (reports/tune.h; the method is
-// stated in analysis/tune.h). Writes tuned.yaml (only when tuned), tune.json and report.html
-// atomically. Exit 0: tuned.yaml certifies (re-certified by proofs::certify); 1: no certifiable
+// stated in analysis/tune.h). Writes tuned.yaml (only when tuned), tune.json and the trajectory
+// CSVs atomically; `quadcert report DIR` renders them. Exit 0: tuned.yaml certifies (re-certified by proofs::certify); 1: no certifiable
 // gains within the bounds (the closest constraint is printed); 2: bad input; 3: numerical failure.
 #include <fmt/format.h>
 
@@ -17,6 +17,7 @@
 #include "reports/output_dir.h"
 #include "reports/tune.h"
 #include "reports/tune_outputs.h"
+#include "proofs_numeric/certificate.h"
 
 namespace quadcert::apps {
 
@@ -37,26 +38,15 @@ void add_tune(CLI::App& app, CommandResult& result) {
                                         "(tune.free; bounds default to [v/4, 4v])");
   CLI::Option* f_jobs = sub->add_option("--jobs", o->jobs, "parallel Ipopt starts (tune.jobs); results do not depend on it")
                             ->check(flags::integer(1, 256));
-  sub->add_option("--out", o->out, "output directory (tuned.yaml, tune.json, report.html)")->capture_default_str();
+  sub->add_option("--out", o->out, "output directory (tuned.yaml, tune.json, tune_before.csv, tune_after.csv; `quadcert report DIR` renders them)")->capture_default_str();
   sub->callback([=, &result] {
-    config::Config cfg = config::load_config(o->config);
+    const config::Config cfg = config::load_config(o->config);
     print_warnings(cfg, std::cerr);
-    // The flags are keys of the section: applied to it, then validated with it.
-    YAML::Node section = cfg.tune && cfg.tune.IsMap() ? YAML::Clone(cfg.tune) : YAML::Node(YAML::NodeType::Map);
-    if (f_obj->count()) section["objective"] = o->objective;
-    if (f_free->count()) {
-      YAML::Node list(YAML::NodeType::Sequence);
-      for (std::size_t a = 0, b; a <= o->free.size(); a = b + 1) {
-        b = o->free.find(',', a);
-        if (b == std::string::npos) b = o->free.size();
-        if (b > a) list.push_back(o->free.substr(a, b - a));
-      }
-      section["free"] = list;
-    }
-    if (f_jobs->count()) section["jobs"] = o->jobs;
-    cfg.tune = section;
-    const std::string run = std::string(controllers::to_string(cfg.runs.front().controller));
-    const analysis::TuneParams params = config::read_tune(cfg, run);
+    config::TuneOverrides ov;  // the flags are keys of the section, validated with it
+    if (f_obj->count()) ov.objective = o->objective;
+    if (f_free->count()) ov.free = proofs::split_list(o->free);
+    if (f_jobs->count()) ov.jobs = o->jobs;
+    const analysis::TuneParams params = config::read_tune(cfg, ov);
     reports::OutputDir dir(o->out);  // created (and checked) before the long run
     std::cerr << fmt::format("tune: {} free gain(s) of {}, objective {}, {} start(s) on {} process(es)\n", params.free.size(),
                              cfg.name, analysis::to_string(params.objective), params.starts, params.jobs);
@@ -75,7 +65,8 @@ void add_tune(CLI::App& app, CommandResult& result) {
                                r.message, o->out, o->out);
       result.code = kExitOk;
     } else {
-      std::cerr << fmt::format("tune: NOT CERTIFIABLE — {}\n", r.message);
+      std::cerr << fmt::format("tune: NOT CERTIFIABLE — {}\ntune: wrote {}/tune.json (`quadcert report {}` shows it)\n",
+                               r.message, o->out, o->out);
       result.code = kExitConditionFailed;
     }
   });

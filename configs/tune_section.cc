@@ -275,4 +275,18 @@ analysis::TuneParams read_tune(const Config& cfg, const std::string& run_control
   return p;
 }
 
+analysis::TuneParams read_tune(const Config& cfg, const TuneOverrides& o) {
+  Config c = cfg;
+  YAML::Node section = cfg.tune && cfg.tune.IsMap() ? YAML::Clone(cfg.tune) : YAML::Node(YAML::NodeType::Map);
+  if (o.objective) section["objective"] = *o.objective;
+  if (o.free) {
+    YAML::Node list(YAML::NodeType::Sequence);
+    for (const auto& p : *o.free) list.push_back(p);
+    section["free"] = list;
+  }
+  if (o.jobs) section["jobs"] = *o.jobs;
+  c.tune = section;
+  return read_tune(c, std::string(controllers::to_string(cfg.runs.front().controller)));
+}
+
 }  // namespace quadcert::config

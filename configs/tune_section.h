@@ -25,6 +25,7 @@
 // run), like every other section: every problem at once, with line and column.
 #pragma once
 
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -56,5 +57,15 @@ std::vector<analysis::TuneVariable> resolve_tune_free(const Config& cfg, const s
 /// Reads and validates cfg.tune (absent: the defaults) for the run `run_controller` ("" : the
 /// file's first run). Throws InputError with every problem, with line and column.
 analysis::TuneParams read_tune(const Config& cfg, const std::string& run_controller);
+
+/// What `--objective`, `--free` (a comma-separated list) and `--jobs` override: they are keys of
+/// the section, set on a copy of cfg.tune and validated with it by read_tune (for the file's first
+/// run), so a flag breaks the same rules, with the same messages, as the key would.
+struct TuneOverrides {
+  std::optional<std::string> objective;
+  std::optional<std::vector<std::string>> free;
+  std::optional<int> jobs;
+};
+analysis::TuneParams read_tune(const Config& cfg, const TuneOverrides& overrides);
 
 }  // namespace quadcert::config

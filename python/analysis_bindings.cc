@@ -26,6 +26,9 @@
 #include "reports/sweep.h"
 #include "configs/sweep_section.h"
 #include "reports/roa_outputs.h"
+#include "configs/tune_section.h"
+#include "reports/tune.h"
+#include "reports/tune_json.h"
 
 namespace py = pybind11;
 using namespace pybind11::literals;
@@ -171,9 +174,21 @@ py::dict sweep(const config::Config& cfg, std::optional<std::vector<std::string>
   return py::dict("csv"_a = r.csv, "json"_a = json);
 }
 
+/// quadcert.tune: reports::run_tune with the file's tune: section and these overrides (the keys
+/// of `quadcert tune`'s flags): tune.json as a dict and tuned.yaml's text (None when not tuned).
+py::dict tune(const config::Config& cfg, std::optional<std::string> objective, std::optional<std::vector<std::string>> free,
+              std::optional<int> jobs) {
+  const analysis::TuneParams p = config::read_tune(cfg, config::TuneOverrides{objective, free, jobs});
+  const reports::TuneRun r = interruptible([&] { return reports::run_tune(cfg, p); });
+  py::object json = py::module_::import("json").attr("loads")(reports::tune_json(r.result).dump());
+  const bool tuned = r.result.status == analysis::TuneResult::Status::kTuned;
+  return py::dict("json"_a = json, "tuned"_a = tuned, "tuned_yaml"_a = tuned ? py::cast(r.result.tuned_yaml) : py::none());
+}
+
 }  // namespace
 
 void bind_analyses(py::module_& mod) {
+  mod.def("tune", &tune, "cfg"_a, "objective"_a = py::none(), "free"_a = py::none(), "jobs"_a = py::none());
   mod.def("sweep", &sweep, "cfg"_a, "params"_a = py::none(), "samples"_a = py::none(), "what"_a = py::none(),
           "run"_a = py::none(), "seed"_a = py::none(), "sampler"_a = py::none(), "jobs"_a = py::none(),
           "time_limit"_a = py::none());

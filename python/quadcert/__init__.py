@@ -19,7 +19,7 @@ from . import _quadcert
 from ._quadcert import (Config, DisturbanceParams, FacmGains, FdoParams, InitialState, IntegratorParams,
                         PlantParams, SimulationParams, load, loads)
 
-__all__ = ["load", "loads", "simulate", "certify", "worst_case", "margins", "roa", "reproduce", "sweep", "Config", "SimulationResult", "Certificate",
+__all__ = ["load", "loads", "simulate", "certify", "worst_case", "margins", "roa", "reproduce", "sweep", "tune", "Config", "SimulationResult", "Certificate",
            "Check", "InputError", "NumericalError", "Problem", "COLUMNS"]
 
 #: The names of the columns of SimulationResult.data, in its (memory) order; each is a column name of
@@ -175,3 +175,13 @@ def sweep(cfg: Config, params: Optional[List[str]] = None, *, samples: Optional[
     byte for byte. Bad input raises InputError with every problem, before any point runs. The GIL
     is released; Ctrl-C stops it midway."""
     return _quadcert.sweep(cfg, params, samples, what, run, seed, sampler, jobs, time_limit)
+
+
+def tune(cfg: Config, *, objective: Optional[str] = None, free: Optional[List[str]] = None,
+         jobs: Optional[int] = None) -> dict:
+    """``quadcert tune`` (reports::run_tune): the file's tune: section with ``objective`` ("margin",
+    "residual", "ise"), ``free`` (gain paths) and ``jobs`` over it, validated as the command's flags
+    are. Returns {"json": tune.json as a dict, "tuned": bool, "tuned_yaml": the tuned file's text
+    (None when nothing certifiable was found; json["closest"] says what came closest)}. Bad input
+    raises InputError with every problem. The GIL is released; Ctrl-C stops it midway."""
+    return _quadcert.tune(cfg, objective, free, jobs)
