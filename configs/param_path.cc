@@ -90,8 +90,8 @@ std::optional<std::vector<double>> numeric_values(const YAML::Node& root, const 
     const YAML::Node next = ccur[s.key];
     if (!next.IsDefined()) {
       problems.push_back({path.text, "",
-                          fmt::format("{} has no key '{}' in this file (its keys: {}); a sweep varies only what the file "
-                                      "sets — add the key to the file first",
+                          fmt::format("{} has no key '{}' in this file (its keys: {}); sweep and tune vary only what the "
+                                      "file sets — add the key to the file first",
                                       at.empty() ? "the file" : "'" + at + "'", s.key, keys_of(cur, s.key))});
       return std::nullopt;
     }
@@ -124,7 +124,7 @@ std::optional<std::vector<double>> numeric_values(const YAML::Node& root, const 
     }
   }
   if (out.empty()) {
-    problems.push_back({path.text, "", "is not a number or a list of numbers (a sweep varies numeric parameters only)"});
+    problems.push_back({path.text, "", "is not a number or a list of numbers (only numeric parameters can be varied)"});
     return std::nullopt;
   }
   return out;
