@@ -8,7 +8,9 @@
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
 
+#include <cmath>
 #include <filesystem>
+#include <sstream>
 
 #include "tests/apps/test_process.h"
 
@@ -113,6 +115,48 @@ TEST(TuneCli, TunedFileCertifiesAndDoesNotDependOnJobs) {
   const std::string html = read_file(dir / "j1/index.html");
   EXPECT_THAT(html, HasSubstr("id=\"tune\""));
   EXPECT_THAT(html, HasSubstr("controller.C3"));
+}
+
+// docs/tune.md's reason why S1 has no gains with peak |u| <= u_max in tune's default box: at t = 0
+// the yaw command is u_r(0) = −J_z(c3 e2 + c4 e2^α), e2 = c1 e1 + c2 e1^α, e1 = 0.3 rad (x2 = 0,
+// λ = 0, ψ̇d = 0, B_r = 0 since Jx = Jy), increasing in every c, so smallest at C/4. The simulated
+// command at that corner must equal the closed form (to the CSV's round-trip digits: 1e-12).
+TEST(TuneCli, ScenarioOnesYawCommandAtTheBoxCornerIsTheClosedForm) {
+  const fs::path dir = scratch_dir("tune_s1_corner");
+  std::string text = read_file(fs::path(QUADCERT_SOURCE_DIR) / "configs/paper_s1.yaml");
+  for (const char* k : {"C1", "C3"}) {
+    const std::string from = std::string(k) + ": [" + (k[1] == '1' ? "3.75, 3.75, 3.75" : "15, 15, 15") + "]";
+    const std::string to = std::string(k) + ": [" + (k[1] == '1' ? "0.9375, 0.9375, 0.9375" : "3.75, 3.75, 3.75") + "]";
+    ASSERT_NE(text.find(from), std::string::npos) << from;
+    text.replace(text.find(from), from.size(), to);
+  }
+  for (const char* k : {"C2: [1, 1, 1]", "C4: [1, 1, 1]"}) {
+    ASSERT_NE(text.find(k), std::string::npos) << k;
+    text.replace(text.find(k), std::string(k).size(), std::string(k).substr(0, 4) + "[0.25, 0.25, 0.25]");
+  }
+  text.replace(text.find("horizon: 10.0"), 13, "horizon: 0.01");
+  write_file(dir / "corner.yaml", text);
+  const auto r = run_quadcert({"simulate", (dir / "corner.yaml").string(), "--controller", "facm", "--out",
+                               (dir / "out").string()},
+                              dir);
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  std::istringstream csv(read_file(dir / "out/trajectory.csv"));
+  std::string header, row0;
+  std::getline(csv, header);
+  std::getline(csv, row0);
+  auto column = [&](const std::string& name) {
+    std::istringstream h(header), v(row0);
+    std::string hn, vn;
+    while (std::getline(h, hn, ',') && std::getline(v, vn, ','))
+      if (hn == name) return std::stod(vn);
+    ADD_FAILURE() << name << " not in trajectory.csv";
+    return 0.0;
+  };
+  const double alpha = 99.0 / 103.0, e1 = 0.3, Jz = 0.006564;
+  const double e2 = 0.9375 * e1 + 0.25 * std::pow(e1, alpha);
+  const double u_r0 = -Jz * (3.75 * e2 + 0.25 * std::pow(e2, alpha));
+  EXPECT_NEAR(column("u_r"), u_r0, 1e-12);
+  EXPECT_GT(std::abs(u_r0), 1.89 * 0.005);  // the docs' 1.89 × u_max,r
 }
 
 }  // namespace
