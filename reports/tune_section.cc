@@ -55,7 +55,8 @@ std::string summary_html(const TuneResult& r) {
     evaluations += s.evaluations;
   }
   const std::string stage1 = r.objective == analysis::TuneObjective::kIse
-                                 ? "Nelder–Mead on the simulated ISE with the smooth rows as an exact penalty"
+                                 ? "Ipopt (exact AD gradients, L-BFGS Hessian) multi-start on the smooth rows, then "
+                                   "Nelder–Mead on the simulated ISE with the smooth rows as an exact penalty"
                                  : "Ipopt (exact AD gradients, L-BFGS Hessian) multi-start";
   row("method", fmt::format("{} + outer re-certification; random search on the same budget: best {} in {} evaluations "
                             "(Stage 1: {} starts, {} feasible, {} evaluations; Stage 2: {} trials)",
