@@ -255,7 +255,7 @@ std::string trajectories_html(Section& S, const TuneTrajectories& t) {
   const json fig = {{"id", "tune"}, {"panels", panels}};
   S.figures.push_back(fig);
   if (!hb) h += "<p class=\"note\" id=\"tune-no-before\">No trajectory with the file's gains (not simulated): the tuned run alone.</p>\n";
-  if (!ha) h += "<p class=\"note\" id=\"tune-no-after\">No trajectory with the tuned gains (not simulated): the file's run alone.</p>\n";
+  if (!ha) h += "<p class=\"note\" id=\"tune-no-after\">No trajectory with tuned gains (none were accepted): the file's run alone.</p>\n";
   h += figure_html(fig, "Trajectories before and after" + (t.run.empty() ? std::string() : " (" + t.run + ")"),
                    "The file's gains dashed grey, the tuned gains in colour, on the same axes. Drag to zoom, double-click to reset.");
   return h;
