@@ -227,7 +227,9 @@ std::vector<double> CertificateProblem::gains_of(const std::vector<double>& y) c
   std::vector<double> out;
   for (std::size_t v = 0; v < in_.variables.size(); ++v) {
     const int i = var_of_slot_[v];
-    out.push_back(i < 0 ? in_.variables[v].file_value : std::exp(y[static_cast<std::size_t>(i)]));
+    // exp(ln hi) may round above hi: clamped, so a gain at its bound is inside it in the tuned file
+    const TuneVariable& tv = in_.variables[v];
+    out.push_back(i < 0 ? tv.file_value : std::clamp(std::exp(y[static_cast<std::size_t>(i)]), tv.lo, tv.hi));
   }
   return out;
 }

@@ -257,7 +257,8 @@ TuneRun run_tune(const config::Config& cfg, const analysis::TuneParams& params) 
   auto gains_at_t = [&](std::size_t c, double t) {
     std::vector<double> g(cand_gains[c].size());
     for (std::size_t i = 0; i < g.size(); ++i)
-      g[i] = std::exp(std::log(r.gains_before[i]) + t * (std::log(cand_gains[c][i]) - std::log(r.gains_before[i])));
+      g[i] = std::clamp(std::exp(std::log(r.gains_before[i]) + t * (std::log(cand_gains[c][i]) - std::log(r.gains_before[i]))),
+                        params.free[i].lo, params.free[i].hi);  // the rounding of exp(ln) stays inside the bounds
     return g;
   };
   double best_closeness = -std::numeric_limits<double>::infinity();

@@ -153,6 +153,18 @@ TEST(TuneProblem, ResidualObjectiveLowersTheObserverBound) {
   EXPECT_LT(cp.objective_at(sol.y), cp.objective_at(cp.file_point()));
 }
 
+// A gain at its upper bound stays inside it: exp(ln hi) can round to hi·(1 + ε), which the tuned
+// file's own `tune:` bounds would then refuse.
+TEST(TuneProblem, GainsAtTheirBoundsStayInside) {
+  SmoothInputs in = s2_inputs(TuneObjective::kMargin);
+  for (auto& v : in.variables) v.hi = v.file_value * 1.1;  // ln(1.1 v) is not exact
+  const CertificateProblem cp(in);
+  std::vector<double> y = cp.file_point();
+  for (std::size_t i = 0; i < in.variables.size(); ++i) y[i] = std::log(in.variables[i].hi);
+  const auto g = cp.gains_of(y);
+  for (std::size_t i = 0; i < g.size(); ++i) EXPECT_LE(g[i], in.variables[i].hi) << in.variables[i].path;
+}
+
 TEST(TuneProblem, PullBackEndsAtTheFile) {
   const CertificateProblem cp(s2_inputs(TuneObjective::kMargin));
   const auto sol = solve_smooth(cp.problem(), cp.file_point());
