@@ -88,11 +88,7 @@ MarginsConfig read_margins(const Config& cfg) {
     rules.insert(rules.end(), more.begin(), more.end());
   }
   reader.locate(rules);
-  for (auto& r : rules) {
-    bool dup = false;
-    for (const auto& q : ps) dup = dup || q.field == r.field;
-    if (!dup) ps.push_back(std::move(r));
-  }
+  append_new_fields(ps, std::move(rules));
   throw_if_any(ps);
   return out;
 }

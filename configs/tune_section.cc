@@ -266,11 +266,7 @@ analysis::TuneParams read_tune(const Config& cfg, const std::string& run_control
     rules.push_back(std::move(q));
   }
   reader.locate(rules);
-  for (auto& r : rules) {
-    bool dup = false;
-    for (const auto& q : ps) dup = dup || q.field == r.field;
-    if (!dup) ps.push_back(std::move(r));
-  }
+  append_new_fields(ps, std::move(rules));
   throw_if_any(ps);
   return p;
 }

@@ -473,4 +473,12 @@ YAML::Node YamlMap::raw(const std::string& key) {
   return n ? *n : YAML::Node();
 }
 
+void append_new_fields(Problems& into, Problems more) {
+  for (auto& r : more) {
+    bool dup = false;
+    for (const auto& q : into) dup = dup || q.field == r.field;
+    if (!dup) into.push_back(std::move(r));
+  }
+}
+
 }  // namespace quadcert::config

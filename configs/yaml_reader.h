@@ -101,4 +101,8 @@ std::string describe(const YAML::Node& n);
 /// Levenshtein distance (for "did you mean" suggestions).
 std::size_t edit_distance(const std::string& a, const std::string& b);
 
+/// Appends the problems of `more` (a Params::validate() list) whose field `into` has no problem
+/// for yet: the reader's own message for a field stands, validate()'s rule for it is not repeated.
+void append_new_fields(Problems& into, Problems more);
+
 }  // namespace quadcert::config

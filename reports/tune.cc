@@ -7,8 +7,6 @@
 #include <chrono>
 #include <cmath>
 #include <limits>
-#include <numeric>
-#include <set>
 
 #include "analysis/margins.h"
 #include "analysis/metrics.h"
@@ -38,7 +36,6 @@ struct Measured {
   std::string error;  ///< the parse / simulation error
   double ise = kNaN, peak_u = kNaN, spec_metric = kNaN;
   std::vector<proofs::Check> checks;
-  std::vector<analysis::ChannelMetrics> channels;
   std::vector<controllers::Record> records;
 };
 
@@ -382,7 +379,6 @@ TuneRun run_tune(const config::Config& cfg, const analysis::TuneParams& params) 
     }
   }
   r.objective_before = params.objective == TuneObjective::kIse ? r.ise_before : cp.objective_at(y_before);
-  r.wall_seconds = 0;
   if (tuned) {
     r.status = TuneResult::Status::kTuned;
     r.gains_after = accepted_gains;
