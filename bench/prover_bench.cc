@@ -5,6 +5,7 @@
 
 #include "model/disturbance.h"
 #include "proofs_numeric/comparison_bound.h"
+#include "proofs_numeric/theorem1_proof.h"
 #include "proofs_numeric/theorem2_proof.h"
 
 namespace {
@@ -50,5 +51,36 @@ void BM_ComparisonBound(benchmark::State& state) {
 BENCHMARK(BM_ComparisonBound)->Unit(benchmark::kMillisecond);
 
 }  // namespace
+
+// T1s.direct's premise proved (theorem1_proof.h) on Scenario 2's sound constants and set
+// (3.846 <= V <= 9.702, |λ1| <= 0.2, |λ2| <= 2, the run's |z| bounds), margin η = range(0)/1000.
+void BM_T1SoundPremiseProof(benchmark::State& state) {
+  T1ProofInput in;
+  in.constants.w1 = in.constants.wb = in.constants.w3 = 1e-4;
+  in.constants.d31 = in.constants.d32 = 1e4;
+  in.constants.wc = 0.5139;
+  in.constants.wl = 1e-4;
+  in.constants.wz = 18.91;
+  in.a = a_norm(1.0);
+  in.with_z = true;
+  const T1Coefficients co = t1_sound_joint(in.gains, in.constants, in.a, true);
+  in.h1 = co.h1;
+  in.h2 = co.h2;
+  in.v_target = 3.846;
+  in.c_top = 9.702;
+  in.lambda1 = 0.2;
+  in.lambda2 = 2.0;
+  in.z = Vec3d(12.1, 9.878, 14.4);
+  T1ProofParams p;
+  p.eta = static_cast<double>(state.range(0)) / 1000.0;
+  long boxes = 0;
+  for (auto _ : state) {
+    const T1ProofResult r = t1_prove_sound(in, p);
+    if (r.evidence != Evidence::kProved) state.SkipWithError("not proved");
+    boxes = r.boxes_evaluated;
+  }
+  state.counters["boxes"] = static_cast<double>(boxes);
+}
+BENCHMARK(BM_T1SoundPremiseProof)->Arg(50)->Arg(10)->Arg(3)->Unit(benchmark::kMillisecond)->UseRealTime();
 
 BENCHMARK_MAIN();

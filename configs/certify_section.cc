@@ -46,6 +46,13 @@ proofs::CertifyParams read_certify(const YAML::Node& node, const std::string& so
       d.get("tolerance", s.direct.tolerance);
       d.finish();
     }
+    {
+      YamlMap t = m.map("t1_proof");
+      t.get("eta", s.t1_proof.eta);
+      t.get("max_boxes", s.t1_proof.max_boxes);
+      t.get("max_depth", s.t1_proof.max_depth);
+      t.finish();
+    }
     if (!s.run.empty() && s.run != "facm" && s.run != "fdoacm")
       reader.add({"certify.run", s.run, "must be facm or fdoacm (a law with the auxiliary system)"});
     m.finish();

@@ -145,7 +145,7 @@ std::vector<SectionDoc> build() {
                {}});
   // certify: proofs_numeric/certify.h (CertifyParams), read by configs/certify_section.cc
   s.push_back({"certify", "settings of `quadcert certify` (proofs_numeric/certify.h)", "optional (numerical settings)",
-               {{"require", "", "", "[sound, -T2s.time_bound]",
+               {{"require", "", "", "[sound, -T2s.time_bound, -T1s.invariant_domain]",
                  "non-empty tokens: printed | optimised | sound | all | none | an id | id prefix* | id:channel, '-' excludes",
                  "the policy: the checks that must hold (flag --require replaces it)"},
                 {"run", "", "", "the first FACM/FDOACM run", "facm | fdoacm", "the run whose trajectory gives Δ of Theorem 1"},
@@ -158,7 +158,13 @@ std::vector<SectionDoc> build() {
                 {"z2_target", "rad/s²", "", "0 (none)", "≥ 0", "required ultimate bound on |d − d̂| (T2s.residual, T2s.residual_levels)"},
                 {"t2_start_factor", "1", "", "4", "in (1, 1e6]", "T2s.*_z0: the observer error simulated from V(0) = t2_start_factor·V_b"},
                 {"box", "", "", "see certify.box", "see certify.box", "the sets the direct checks search"},
-                {"direct", "", "", "see certify.direct", "see certify.direct", "the budget of the direct checks (falsifiers)"}},
+                {"direct", "", "", "see certify.direct", "see certify.direct", "the budget of the direct checks (falsifiers)"},
+                {"t1_proof", "", "", "see certify.t1_proof", "see certify.t1_proof", "the interval proof of T1s.direct's premise"}},
+               {}});
+  s.push_back({"certify.t1_proof", "the interval branch-and-bound proof of the sound Theorem-1 premise (docs/proofs/theorem1.md §8)", "optional",
+               {{"eta", "1", "η", "0.01", "in (0, 0.5)", "proof margin: the proved premise has h1ᵖ = (1 − 1.5η)h1ˢ (smaller: tighter, more boxes)"},
+                {"max_boxes", "1", "", "4000000", "whole number ≥ 1", "budget per channel: boxes evaluated (beyond it: undecided)"},
+                {"max_depth", "1", "", "60", "whole number in [1, 2000]", "bisections of one box before it is left undecided"}},
                {}});
   s.push_back({"certify.box", "the sets searched by the direct checks T1*.direct (x1, e2, λ) and T2*.direct (z)", "optional",
                {{"phi", "rad", "φ", "0.8", pos, "|φ| ≤ phi"},

@@ -54,20 +54,24 @@ Problems ReferenceParams::validate(std::string_view prefix) const {
     if (c.kind == ReferenceKind::kSmoothStep) check_positive(out, join_field(f, "duration"), c.duration);
     // A pitch reference must stay clear of the Euler singularity θ = ±π/2.
     if (j == 1) {
-      double peak = 0;
-      switch (c.kind) {
-        case ReferenceKind::kSinusoid: peak = std::abs(c.offset) + std::abs(scale * c.amplitude); break;
-        case ReferenceKind::kConstant: peak = std::abs(c.offset); break;
-        case ReferenceKind::kSmoothStep:
-          peak = std::max(std::abs(c.from), std::abs(c.from + scale * (c.to - c.from)));
-          break;
-      }
+      const double peak = peak_abs(*this, j);
       if (std::isfinite(peak) && peak >= 0.5 * std::numbers::pi - 0.05)
         out.push_back({f, format_value(peak) + " rad peak",
                        "the pitch reference must stay below pi/2 - 0.05 rad (Euler singularity)"});
     }
   }
   return out;
+}
+
+double peak_abs(const ReferenceParams& p, int j) {
+  const ReferenceChannel& c = p.channel[static_cast<std::size_t>(j)];
+  switch (c.kind) {
+    case ReferenceKind::kSinusoid: return std::abs(c.offset) + std::abs(p.scale * c.amplitude);
+    case ReferenceKind::kConstant: return std::abs(c.offset);
+    case ReferenceKind::kSmoothStep:  // the quintic ramp is monotone from v0 to v0 + scale·(v1 − v0)
+      return std::max(std::abs(c.from), std::abs(c.from + p.scale * (c.to - c.from)));
+  }
+  return std::abs(c.offset);
 }
 
 ReferenceSample evaluate(const ReferenceParams& p, double t) {

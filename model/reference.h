@@ -49,6 +49,10 @@ struct ReferenceSample {
   Vec3d x1d_dd; ///< ẍ1d, rad/s²
 };
 
+/// An upper bound of sup_t |x1d_j(t)| over all t, rad: |c| + |scale·a| (sinusoid; attained when
+/// the sine's sign can match c's), |value| (constant), max(|v0|, |v0 + scale(v1 − v0)|) (smooth step).
+double peak_abs(const ReferenceParams& p, int j);
+
 /// Evaluates x1d(t), ẋ1d(t), ẍ1d(t) analytically.
 ReferenceSample evaluate(const ReferenceParams& p, double t);
 

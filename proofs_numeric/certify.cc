@@ -7,6 +7,7 @@
 #include <limits>
 #include <stdexcept>
 
+#include "model/reference.h"
 #include "model/validate.h"
 #include "proofs_numeric/certify_conditions.h"
 #include "proofs_numeric/certify_hints.h"
@@ -51,6 +52,8 @@ Problems CertifyParams::validate(const std::string& prefix) const {
   check_positive(out, prefix + ".box.z2", box_z2);
   const Problems d = direct.validate(prefix + ".direct");
   out.insert(out.end(), d.begin(), d.end());
+  const Problems tp = t1_proof.validate(prefix + ".t1_proof");
+  out.insert(out.end(), tp.begin(), tp.end());
   return out;
 }
 
@@ -148,13 +151,53 @@ CertifyResult certify(const controllers::Scenario& cfg, const CertifyParams& par
     // with the same Δ: the validated time for v̇ = −h1v − h2v^ν + Δ from V0 to V_res, and the
     // exponential phase ln(V0/V_res)/(θh1). The ODE integration is validated (interval sums),
     // but the premise is only sampled (T1s.direct) and Δ, θ̄ come from the run: evidence sampled.
-    const ComparisonOde ode{co.h1, co.h2, t1_exponent(g.m, g.n), opt.delta};
+    // The interval proof of the premise (proofs_numeric/theorem1_proof.h, theorem1.md §8) on
+    // {V_res <= V <= max(V0, V_res)} with the box's λ bounds and the run's |d − d̂| bounds: when it
+    // proves, the comparison rows use its h1ᵖ = (1 − 1.5η)h1ˢ (the premise they then rest on).
+    T1ProofResult t1p;
+    bool t1_proved = false;
+    double lambda1_run = 0, lambda2_run = 0, V_run = 0;
+    for (const Record& r : sim1.records) {
+      lambda1_run = std::max(lambda1_run, r.lambda1.cwiseAbs().maxCoeff());
+      lambda2_run = std::max(lambda2_run, r.lambda2.cwiseAbs().maxCoeff());
+      V_run = std::max(V_run, v1_of(r, -1));
+    }
+    const double c_top = std::max(V0, b.applicable ? b.residual : 0.0);
+    std::string proof_scope;  // why the proved set covers the run (or does not)
+    double identity = kNaN;   // step (i): the largest relative residual of the identity at the samples
+    // rounding of a sum of O(10) terms of size <= |V̇|: far below 1e-9; a dropped term is O(1)
+    constexpr double kIdentityTol = 1e-9;
+    if (b.applicable && co.h1 > 0 && b.residual > 0) {
+      T1ProofInput pin;
+      pin.gains = g;
+      pin.constants = opt.constants;
+      pin.a = a;
+      pin.with_z = with_z;
+      pin.h1 = co.h1;
+      pin.h2 = co.h2;
+      pin.v_target = b.residual;
+      pin.c_top = c_top;
+      pin.lambda1 = s.box_lambda1;
+      pin.lambda2 = s.box_lambda2;
+      pin.z = with_z ? zmax : Vec3d::Zero();
+      t1p = t1_prove_sound(pin, s.t1_proof);
+      const bool covers = lambda1_run <= s.box_lambda1 && lambda2_run <= s.box_lambda2 && V_run <= c_top &&
+                          max_theta <= s.theta_max;
+      proof_scope = fmt::format("the run stays in the proved set: max |λ1| = {}, max |λ2| = {}, max V = {}, max |θ| = {}{}",
+                                g4(lambda1_run), g4(lambda2_run), g4(V_run), g4(max_theta),
+                                covers ? "" : " — NOT inside it, so the proof does not cover this run");
+      // step (i) of the proof, the identity V̇ = Σ_j Φ_j + e1ᵀA(x1)(e2 + λ2), on the simulator's field
+      identity = t1_identity_check(ap, t1_box(s, t0, horizon, theta, with_z ? zmax : Vec3d::Zero()), 2000,
+                                   s.direct.seed + 6000u);
+      t1_proved = t1p.evidence == Evidence::kProved && covers && identity <= kIdentityTol;
+    }
+    const ComparisonOde ode{t1_proved ? t1p.h1_proved : co.h1, co.h2, t1_exponent(g.m, g.n), opt.delta};
     auto bound_row = [&](const std::string& id, const ComparisonBound& cb, double target, const std::string& what,
                          const std::string& latex) {
       const double level_sim = std::max(target, 1e-6 * V0);
       const double t_sim = time_in_for_good(sim1.records, [](const Record& rec) { return v1_of(rec, -1); }, level_sim);
       Check c{id, "all", "sound", kNaN, kNaN, false, false, ref, "", latex};
-      c.evidence = "sampled";
+      c.evidence = t1_proved ? "simulated" : "sampled";
       if (!b.applicable || cb.evidence != Evidence::kProved) {
         c.evidence = "not_applicable";
         c.note = "not applicable: " + (b.applicable ? cb.message : std::string("h1 > 0 and h2 > 0 are needed"));
@@ -188,13 +231,18 @@ CertifyResult certify(const controllers::Scenario& cfg, const CertifyParams& par
         c.holds = false;
         c.note += "; not valid: the run leaves the domain |θ| <= θ̄";
       }
-      c.note += fmt::format("; Δ = {} and θ̄ from the run, premise (27)-sound sampled by T1s.direct (not proved)",
-                            g4(opt.delta));
+      if (t1_proved)
+        c.note += fmt::format("; premise PROVED (T1s.direct, interval arithmetic) with h1ᵖ = {} on V_res <= V <= {}; Δ = "
+                              "{}, θ̄ and the λ, z box from the run",
+                              g4(t1p.h1_proved), g4(c_top), g4(opt.delta));
+      else
+        c.note += fmt::format("; Δ = {} and θ̄ from the run, premise (27)-sound sampled by T1s.direct (not proved)",
+                              g4(opt.delta));
       return c;
     };
     if (b.applicable) {
       // the exponential phase holds above V_θ = Δ/((1−θ)h1) only: its target is max(V_res, V_θ)
-      const double v_theta = opt.delta / ((1 - s.lemma4_theta) * co.h1);
+      const double v_theta = opt.delta / ((1 - s.lemma4_theta) * ode.h1);
       const double target_e = std::max(b.residual, v_theta) * (1 + 1e-9);
       checks.push_back(bound_row("T1s.settling_comparison", comparison_time(ode, V0, b.residual, {}), b.residual,
                                  "comparison lemma, v̇ = −h1v − h2v^ν + Δ from V0 to V_res, validated integral",
@@ -237,9 +285,18 @@ CertifyResult certify(const controllers::Scenario& cfg, const CertifyParams& par
                                        g4(theta)),
                            R"(\max_{\text{box}}\ \dot V+h_1^sV+h_2^sV^{v}-\Xi^s\le0)");
     if (!r.argmax.empty()) row.note += fmt::format("; absolute violation there {}", g4(terms(r.argmax).absolute()));
+    if (b.applicable && co.h1 > 0 && b.residual > 0) {
+      const bool identity_ok = identity <= kIdentityTol;
+      row.note += fmt::format("; interval prover: {}; step (i), the identity V̇ = Σ_j Φ_j + e1ᵀA(e2 + λ2), checked on the "
+                              "simulator's field at 2000 points of the box: max relative residual {}{}; {}",
+                              t1p.message, g4(identity), identity_ok ? "" : " (FAILED: the proof does not apply)",
+                              proof_scope);
+      if (t1_proved && row.holds) row.evidence = "proved";
+    }
     if (row.evidence == "refuted")
       for (std::size_t i : {i_res, i_settle, i_cmp, i_exp}) premise_refuted(checks[i], "T1s.direct");
     checks.push_back(row);
+    checks.push_back(t1_invariant_domain_row(s, model::peak_abs(loop1.reference, 1), c_top, ref));
   }
 
   // ---------------------------------------------------------------- Assumption 1 and Theorem 2
@@ -653,7 +710,7 @@ CertifyResult certify(const controllers::Scenario& cfg, const CertifyParams& par
 std::vector<std::string> known_check_ids() {
   return {"T1.h1",          "T1.h2",          "T1.residual",       "T1.settling_bound",  "T1.direct",
           "T1s.domain",     "T1s.h1",         "T1s.h2",            "T1s.residual",       "T1s.settling_bound",
-          "T1s.direct",     "A1.rate_bound",  "T2.P",              "T2.Pi",              "T2.time_bound",
+          "T1s.direct",     "T1s.invariant_domain", "A1.rate_bound",  "T2.P",              "T2.Pi",              "T2.time_bound",
           "T2.time_bound_printed_eq",         "T2.direct",         "T2s.P",              "T2s.Pi",
           "T2s.residual",   "T2s.time_bound", "T2s.time_bound_z0", "T2s.direct",
           "T1s.settling_comparison",          "T1s.exponential_phase",              "T2s.residual_levels",

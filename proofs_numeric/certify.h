@@ -17,6 +17,7 @@
 #include "proofs_numeric/certificate.h"
 #include "proofs_numeric/direct_check.h"
 #include "proofs_numeric/theorem1.h"
+#include "proofs_numeric/theorem1_proof.h"
 
 namespace quadcert::proofs {
 
@@ -45,6 +46,8 @@ struct CertifyParams {
   double box_z1 = 0.5;       ///< |z1| <= box_z1 in the T2 direct check, rad/s
   double box_z2 = 50.0;      ///< |z2| <= box_z2, rad/s²
   DirectCheckParams direct;  ///< samples, starts, seed, max_iter, tolerance
+  /// The interval proof of T1s.direct's premise (proofs_numeric/theorem1_proof.h): margin η, budget.
+  T1ProofParams t1_proof;
   Problems validate(const std::string& prefix = "certify") const;
 };
 

@@ -1,8 +1,12 @@
 #include "proofs_numeric/certify_rows.h"
+#include "proofs_numeric/theorem1_proof.h"
+#include "proofs_numeric/interval.h"
 
 #include "proofs_numeric/certify_conditions.h"
 
 #include <fmt/format.h>
+
+#include <random>
 
 #include <algorithm>
 #include <cmath>
@@ -75,6 +79,37 @@ T1Point eval_t1(const controllers::ClosedLoopParams& p, const std::vector<double
   const Vec3d x1(y[1], y[2], y[3]), e2(y[4], y[5], y[6]), l1(y[7], y[8], y[9]), l2(y[10], y[11], y[12]),
       z(y[13], y[14], y[15]);
   return t1_true_field(p, y[0], x1, e2, l1, l2, z);
+}
+
+Check t1_invariant_domain_row(const CertifyParams& s, double theta_d_max, double c_top, const std::string& ref) {
+  const Interval room = Interval(s.theta_max) - Interval(theta_d_max) - Interval(s.box_lambda1);
+  const Interval c_theta = room.hi <= 0 ? Interval(0.0) : Interval(0.5) * sqr(max(room, Interval(0.0)));
+  Check c{"T1s.invariant_domain", "all", "sound", c_theta.lo, c_theta.lo - c_top, c_theta.lo >= c_top, false, ref, "",
+          R"(c_\theta=\tfrac12(\bar\theta-\max_t|\theta_d|-\bar\lambda_1)^2\ge c_{top}\ \Rightarrow\ \{V\le c_{top}\}\subset\{|\theta|\le\bar\theta\})"};
+  c.evidence = c.holds ? "proved" : "computed";
+  c.note = fmt::format(
+      "the largest {{V <= c}} inside |θ| <= θ̄ = {} for every |λ1| <= {} is c_θ = ½(θ̄ − max|θd| − λ̄1)² = {} (max|θd| "
+      "= {} rad, exact for the file's reference) vs the top of the proved set c_top = {}: {}",
+      g4(s.theta_max), g4(s.box_lambda1), g4(c_theta.lo), g4(theta_d_max), g4(c_top),
+      c.holds ? "the attitude domain follows from the invariance of {V <= c_top} (λ and z staying in the box remain "
+                "assumptions, checked on the run)"
+              : "NO sublevel set of this V inside the attitude domain contains the proved set, so |θ| <= θ̄ is an "
+                "assumption checked on the run (T1s.domain), not a theorem (not required by the default policy)");
+  return c;
+}
+
+double t1_identity_check(const controllers::ClosedLoopParams& analysis_loop, const Box& box, int samples,
+                         unsigned seed) {
+  std::mt19937_64 rng(seed);
+  double worst = 0;
+  std::vector<double> y(box.lo.size());
+  for (int k = 0; k < samples; ++k) {
+    for (std::size_t i = 0; i < y.size(); ++i)
+      y[i] = std::uniform_real_distribution<double>(box.lo[i], box.hi[i])(rng);
+    const T1Point q = eval_t1(analysis_loop, y);
+    worst = std::max(worst, t1_identity_residual(analysis_loop.gains, Vec3d(y[1], y[2], y[3]), q));
+  }
+  return worst;
 }
 
 /// V̇_FDO has |z1|^{-1/2}: evaluate at |z1| >= 1e-300 (the limit z1 → 0 is −∞ for z2 ≠ 0).

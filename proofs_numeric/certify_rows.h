@@ -47,6 +47,16 @@ Box t1_box(const CertifyParams& s, double t0, double horizon, double theta, cons
 
 /// The true closed-loop field of Theorem 1 at a point y of t1_box.
 T1Point eval_t1(const controllers::ClosedLoopParams& p, const std::vector<double>& y);
+/// T1s.invariant_domain (theorem1.md §8, "the domain"): on {V <= c}, |θ − θd − λ1,θ| = |e1,θ| <= (2c)^{1/2},
+/// so {V <= c} lies in |θ| <= θ̄ for every |λ1| <= λ̄1 and every t iff
+///   c <= c_θ = ½ max(0, θ̄ − max_t|θd| − λ̄1)²   (equality on the e1,θ axis).
+/// The row holds (evidence proved: outward-rounded) when c_θ >= c_top, the top of the proved set.
+Check t1_invariant_domain_row(const CertifyParams& s, double theta_d_max, double c_top, const std::string& ref);
+
+/// Step (i) of the proof of T1s.direct (theorem1_proof.h): the largest t1_identity_residual at
+/// `samples` uniform points of t1_box (deterministic for a seed).
+double t1_identity_check(const controllers::ClosedLoopParams& analysis_loop, const Box& box, int samples,
+                         unsigned seed);
 
 /// V̇_FDO has |z1|^{-1/2}: evaluate at |z1| >= 1e-300 (the limit z1 → 0 is −∞ for z2 ≠ 0).
 double nonzero(double z1);

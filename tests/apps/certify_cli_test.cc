@@ -81,9 +81,11 @@ TEST_F(CertifyCli, SoundPolicyExits1OnVacuousBoundsAndJsonJunitAgree) {
       certify({cfg.string(), "--out", (dir_ / "out").string(), "--junit", junit.string(), "--require", "sound"});
   // Policy = every sound form. In Scenario 2 every sound condition holds except that the
   // run-based T2s.time_bound is vacuous (the FDO error starts inside V <= V_b in each segment):
-  // a vacuous required check fails the certificate, and stderr says so in one line.
+  // a vacuous required check fails the certificate, and stderr says so in one line. The closed-form
+  // T1s.invariant_domain (required by "sound", not by the default policy) fails too.
   ASSERT_EQ(r.exit_code, 1) << r.err;
   EXPECT_THAT(r.err, HasSubstr("NOT CERTIFIED"));
+  EXPECT_THAT(r.err, HasSubstr("T1s.invariant_domain"));
   EXPECT_THAT(r.err, HasSubstr("T2s.time_bound[p] (vacuous)"));
   EXPECT_THAT(r.out, HasSubstr("VACUOUS*"));
 
@@ -111,11 +113,18 @@ TEST_F(CertifyCli, SoundPolicyExits1OnVacuousBoundsAndJsonJunitAgree) {
     if (c["required"] == true && (c["holds"] == false)) ++required_failing;
     if (c["required"] == true && c["vacuous"] == true) ++required_vacuous;
     EXPECT_FALSE(c["note"].get<std::string>().empty()) << id;
-    // every row states its evidence; Theorem 1 rests on a sampled premise and the run's Δ, so no
-    // Theorem-1 row may say proved
+    // every row states its evidence; Theorem 1's bounds rest on the run's Δ, θ̄ and box, so no
+    // Theorem-1 bound row may say proved: only the premise (T1s.direct, by the interval proof whose
+    // note says so) and the closed-form domain row can
     const std::string ev = c["evidence"];
     EXPECT_TRUE(proofs::is_evidence_name(ev)) << id << ": " << ev;
-    if (id.rfind("T1", 0) == 0) { EXPECT_NE(ev, "proved") << id; }
+    if (id.rfind("T1", 0) == 0 && id != "T1s.direct" && id != "T1s.invariant_domain") { EXPECT_NE(ev, "proved") << id; }
+    if (id == "T1s.direct" && ev == "proved") { EXPECT_THAT(c["note"].get<std::string>(), HasSubstr("): proved (")); }
+    if (id == "T1s.invariant_domain") {
+      // the paper's pitch reference reaches 0.82 rad of θ̄ = 1: no sublevel set fits (theorem1.md §8)
+      EXPECT_EQ(c["holds"], false) << c["note"];
+      EXPECT_LT(c["value"].get<double>(), 0.02) << c["note"];
+    }
     if (c["holds"] == true && id.find("direct") != std::string::npos) {
       EXPECT_TRUE(ev == "sampled" || ev == "proved") << id << ": " << ev;
     }
@@ -131,8 +140,8 @@ TEST_F(CertifyCli, SoundPolicyExits1OnVacuousBoundsAndJsonJunitAgree) {
                          "T1s.settling_comparison", "T1s.exponential_phase", "T1s.direct", "S.sampled_data",
                          "S.command_filter", "S.other_law"})
     EXPECT_TRUE(ids.count(std::string(id) + ":all")) << id << " missing";
-  EXPECT_EQ(required_vacuous, 3);                   // T2s.time_bound of p, q, r
-  EXPECT_EQ(required_failing, required_vacuous);    // … and nothing else required fails
+  EXPECT_EQ(required_vacuous, 3);                     // T2s.time_bound of p, q, r
+  EXPECT_EQ(required_failing, required_vacuous + 1);  // … and T1s.invariant_domain (a finding), nothing else
 
   // Printed-form findings that hold for any budget (closed form): h1 < 0, Π never PD, steps break A1.
   for (const auto& c : j["checks"]) {
@@ -176,7 +185,7 @@ TEST_F(CertifyCli, SoundPolicyExits1OnVacuousBoundsAndJsonJunitAgree) {
     }
   }
   EXPECT_EQ(vac, 3);
-  EXPECT_EQ(failed, 0);
+  EXPECT_EQ(failed, 1);  // T1s.invariant_domain, required by "sound"
 }
 
 TEST_F(CertifyCli, DefaultPolicyRestsOnTheProvedLevelSetRowsAndCertifiesS2) {
@@ -188,7 +197,7 @@ TEST_F(CertifyCli, DefaultPolicyRestsOnTheProvedLevelSetRowsAndCertifiesS2) {
   EXPECT_EQ(r.exit_code, 0) << r.err;
   EXPECT_THAT(r.err, HasSubstr("Theorem 1 on the run 'FDOACM' (from the file)"));
   const nlohmann::json j = nlohmann::json::parse(read_file(dir_ / "out/certificate.json"));
-  EXPECT_EQ(j["policy"], nlohmann::json::array({"sound", "-T2s.time_bound"}));
+  EXPECT_EQ(j["policy"], nlohmann::json::array({"sound", "-T2s.time_bound", "-T1s.invariant_domain"}));
   int levels = 0;
   for (const auto& c : j["checks"]) {
     const std::string id = c["id"];
@@ -212,8 +221,14 @@ TEST_F(CertifyCli, DefaultPolicyRestsOnTheProvedLevelSetRowsAndCertifiesS2) {
       EXPECT_LE(c["ratio_to_simulation"].get<double>(), 10.0) << c["note"];
       EXPECT_GE(c["ratio_to_simulation"].get<double>(), 1.0) << c["note"];
     }
+    if (id == "T1s.direct") {
+      // issue 11: the premise is proved by the interval proof (theorem1_proof.h) on S2
+      EXPECT_EQ(c["evidence"], "proved") << c["note"];
+    }
     if (id == "T1s.settling_comparison") {
-      EXPECT_EQ(c["evidence"], "sampled") << c["note"];
+      // premise proved, but Δ, θ̄ and the box come from the run: simulated, not proved
+      EXPECT_EQ(c["evidence"], "simulated") << c["note"];
+      EXPECT_THAT(c["note"].get<std::string>(), HasSubstr("premise PROVED")) << c["note"];
       EXPECT_GE(c["ratio_to_simulation"].get<double>(), 1.0) << c["note"];
       EXPECT_LE(c["ratio_to_simulation"].get<double>(), 10.0) << c["note"];
     }
@@ -294,11 +309,11 @@ TEST_F(CertifyCli, RequireSelectsTheChecksExit0And1) {
 
 TEST_F(CertifyCli, PolicyInTheConfigAndExclusions) {
   // The file's policy: the sound forms minus the run-based T2 time bounds (vacuous here) → exit 0.
-  const fs::path cfg = fast_config("s2", "  require: [sound, -T2s.time_bound]\n");
+  const fs::path cfg = fast_config("s2", "  require: [sound, -T2s.time_bound, -T1s.invariant_domain]\n");
   const auto r = certify({cfg.string(), "--out", (dir_ / "out").string()});
   EXPECT_EQ(r.exit_code, 0) << r.err;
   const nlohmann::json j = nlohmann::json::parse(read_file(dir_ / "out/certificate.json"));
-  EXPECT_EQ(j["policy"], nlohmann::json::array({"sound", "-T2s.time_bound"}));
+  EXPECT_EQ(j["policy"], nlohmann::json::array({"sound", "-T2s.time_bound", "-T1s.invariant_domain"}));
   for (const auto& c : j["checks"])
     if (c["id"] == "T2s.time_bound") {
       EXPECT_EQ(c["required"], false);

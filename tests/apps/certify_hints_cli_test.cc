@@ -83,7 +83,7 @@ TEST_F(CertifyHintsCli, WindTorqueAboveTheLimitFlipsTheLoopFailsAuthorityAndTheH
   EXPECT_THAT(r.err, HasSubstr("S.authority[p]"));
   EXPECT_THAT(r.err, HasSubstr("HINT: S.authority[p] fails"));
   const nlohmann::json a = nlohmann::json::parse(read_file(dir_ / "a/certificate.json"));
-  EXPECT_EQ(a["policy"], nlohmann::json::array({"sound", "-T2s.time_bound"}));  // the default policy
+  EXPECT_EQ(a["policy"], nlohmann::json::array({"sound", "-T2s.time_bound", "-T1s.invariant_domain"}));  // the default policy
   EXPECT_EQ(a["certified"], false);
   const auto& auth = row(a, "S.authority", "p");
   EXPECT_EQ(auth["required"], true);

@@ -56,7 +56,8 @@ TEST(OwnAirframe, StarterFailsForItsStatedReasonAndTheWindyFileCertifies) {
   }
   const nlohmann::json* t1 = row(good, "T1s.direct", "all");
   ASSERT_NE(t1, nullptr);
-  EXPECT_EQ((*t1)["evidence"], "sampled");  // Theorem 1 is not proved: the certificate says so
+  // Theorem 1's premise is proved by the interval proof on the file's set (theorem1.md §8)
+  EXPECT_EQ((*t1)["evidence"], "proved") << (*t1)["note"];
   EXPECT_EQ((*t1)["required"], true);
   fs::remove_all(dir);
 }

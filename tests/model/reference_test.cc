@@ -61,5 +61,24 @@ TEST(Reference, PitchNearSingularityIsRejected) {
   EXPECT_EQ(ps[0].field, "reference.channels[1]");
 }
 
+TEST(Reference, PeakAbsBoundsEveryChannelOverADenseGrid) {
+  // the bound is >= |x1d_j(t)| everywhere, and within 1e-6 of the sampled max for the paper's
+  // reference (θd = 0.32 sin(1.3t) + 0.5 reaches 0.82 at 1.3t = π/2)
+  ReferenceParams p;
+  p.channel[2] = {ReferenceKind::kSmoothStep, 0, 0, 0, 0, 0.1, -0.4, 1.0, 2.0};
+  p.scale = 1.5;  // step: from 0.1 to 0.1 + 1.5·(−0.5) = −0.65
+  double sampled[3] = {0, 0, 0};
+  for (int k = 0; k <= 200000; ++k) {
+    const ReferenceSample r = evaluate(p, 1e-4 * k);
+    for (int j = 0; j < 3; ++j) {
+      EXPECT_LE(std::abs(r.x1d[j]), peak_abs(p, j) + 1e-15) << j;
+      sampled[j] = std::max(sampled[j], std::abs(r.x1d[j]));
+    }
+  }
+  for (int j = 0; j < 3; ++j) EXPECT_NEAR(sampled[j], peak_abs(p, j), 1e-6) << j;
+  EXPECT_NEAR(peak_abs(p, 1), 1.5 * 0.32 + 0.5, 1e-15);
+  EXPECT_NEAR(peak_abs(p, 2), 0.65, 1e-15);
+}
+
 }  // namespace
 }  // namespace quadcert::model
