@@ -12,6 +12,7 @@
 #include "proofs_numeric/certify_hints.h"
 #include "proofs_numeric/certify_rows.h"
 #include "proofs_numeric/certify_scope.h"
+#include "proofs_numeric/bound_series.h"
 #include "proofs_numeric/comparison_bound.h"
 #include "proofs_numeric/settling_row.h"
 #include "proofs_numeric/theorem2.h"
@@ -59,6 +60,7 @@ CertifyResult certify(const controllers::Scenario& cfg, const CertifyParams& par
   const CertifyParams s = resolve_certify_params(params, opts);
   const std::vector<std::string> known = known_check_ids();
   std::vector<Check> checks;
+  std::vector<BoundSeries> series;  // the time bounds as curves for the report (bound_series.h)
 
   // ---------------------------------------------------------------- the simulated runs
   const CertifiedRuns runs = select_certified_runs(cfg, s);
@@ -213,6 +215,19 @@ CertifyResult certify(const controllers::Scenario& cfg, const CertifyParams& par
       }
     }
     const std::size_t i_cmp = checks.size() - 2, i_exp = checks.size() - 1;
+    if (b.applicable && checks[i_cmp].evidence != "not_applicable" && V0 > b.residual) {
+      // the comparison envelope against the simulated V (the report's plot); coarser pieces than
+      // the row's: each level's time is still a validated upper bound
+      BoundSeries sr = comparison_series(ode, b.residual, sim1.records, kT1EnvelopeLevels, ComparisonParams{200, 20000, 1e-3});
+      sr.check_id = "T1s.settling_comparison";
+      sr.channel = "all";
+      sr.title = fmt::format("Theorem 1 (sound): V = Σ_j(½e1_j² + ½e2_j²) from V0 = {} to V_res = {}{}", g4(V0),
+                             g4(b.residual), run_note);
+      sr.y_label = "V";
+      sr.premise = fmt::format("V̇ <= −h1V − h2V^ν + Δ (27)-sound, sampled by T1s.direct; Δ = {} and |θ| <= θ̄ from the run",
+                               g4(opt.delta));
+      series.push_back(std::move(sr));
+    }
     const Box box = t1_box(s, t0, horizon, theta, with_z ? zmax : Vec3d::Zero());
     const double v = t1_exponent(g.m, g.n);
     const auto k = opt.constants;
@@ -574,6 +589,29 @@ CertifyResult certify(const controllers::Scenario& cfg, const CertifyParams& par
                               g4(c_res), c_res < run_v0 ? "<" : ">=", g4(run_v0), g4(so.V_b)) + tb.note;
       }
       checks.push_back(tb);
+      if (proved) {  // the plot: the run's segment with the largest start, if above c_res
+        const std::vector<Seg> segs = segments(so.P11, c_res);
+        const auto top = std::max_element(segs.begin(), segs.end(), [](const Seg& a, const Seg& b2) { return a.V0 < b2.V0; });
+        if (top != segs.end() && top->V0 > c_res && top->V0 <= lr.c_max) {
+          std::vector<double> st, sv;
+          for (const Record& rec : sim2.records)
+            if (rec.t >= top->t_start && rec.t <= top->t_end) {
+              const auto [z1, z2] = z_of(rec);
+              st.push_back(rec.t);
+              sv.push_back(t2_V(c.a1, so.P11, z1, z2));
+            }
+          BoundSeries sr = t2_level_series(lr, top->V0, top->t_start, st, sv);
+          sr.check_id = "T2s.time_bound_levels";
+          sr.channel = ch;
+          sr.title = fmt::format("Theorem 2, channel {}: V_FDO along the run from t = {} s (V0 = {}){}", ch,
+                                 g4(top->t_start), g4(top->V0), t2_note);
+          sr.y_label = "V_FDO";
+          sr.premise = fmt::format("V̇_FDO <= −w_k proved on each slab c_(k+1) <= V <= c_k down to c_res = {}, "
+                                   "|ḋ| <= ϑ = {} (Assumption 1 on the segment)",
+                                   g4(c_res), g4(c.vartheta));
+          series.push_back(std::move(sr));
+        }
+      }
       Check z0{"T2s.time_bound_levels_z0", ch, "sound", kNaN, kNaN, false, false, lref, "",
                R"(T\le\sum_k\frac{c_k-c_{k+1}}{w_k}\ \ge\ T_{sim},\ V_0=f\,V_b)"};
       z0.evidence = "not_applicable";
@@ -588,12 +626,32 @@ CertifyResult certify(const controllers::Scenario& cfg, const CertifyParams& par
         std::string per;
         std::vector<double> rates{0.0};
         if (c.vartheta > 0) rates.insert(rates.end(), {c.vartheta, -c.vartheta});
+        T2SimulatedRun plotted;  // the run the plot shows: never entered, else the latest entry
+        double plotted_key = -INFINITY, plotted_dd = 0;
         for (double dd : rates) {
-          const double te = t2_simulated_entry(c, so.P11, 0.0, z2_0, dd, c_res, std::min(std::max(T, 1.0), 20.0), 1e-5);
+          T2SimulatedRun run =
+              t2_simulate(c, so.P11, 0.0, z2_0, dd, c_res, std::min(std::max(T, 1.0), 20.0), 1e-5, 20000);
+          const double te = run.entry;
           per += fmt::format("{}ḋ = {}: {} s", per.empty() ? "" : ", ", g4(dd), g4(te));
           if (std::isnan(te)) entered_all = false;
           else worst = std::max(worst, te);
+          if ((std::isnan(te) ? INFINITY : te) > plotted_key) {
+            plotted_key = std::isnan(te) ? INFINITY : te;
+            plotted_dd = dd;
+            plotted = std::move(run);
+          }
         }
+        BoundSeries sr = t2_level_series(lr, V0_z0, 0.0, plotted.t, plotted.V);
+        sr.check_id = "T2s.time_bound_levels_z0";
+        sr.channel = ch;
+        sr.title = fmt::format("Theorem 2, channel {}: V_FDO of the error system (32)–(33) from z1 = 0, z2 = {} rad/s² "
+                               "(V0 = {}·V_b), constant ḋ = {} ({})",
+                               ch, g4(z2_0), g4(s.t2_start_factor), g4(plotted_dd),
+                               std::isinf(plotted_key) ? "never inside V <= c_res" : "the latest entry of ḋ ∈ {0, ±ϑ}");
+        sr.y_label = "V_FDO";
+        sr.premise = fmt::format("V̇_FDO <= −w_k proved on each slab c_(k+1) <= V <= c_k down to c_res = {}, |ḋ| <= ϑ = {}",
+                                 g4(c_res), g4(c.vartheta));
+        series.push_back(std::move(sr));
         z0.value = T;
         z0.evidence = "proved";
         if (entered_all) {
@@ -635,6 +693,10 @@ CertifyResult certify(const controllers::Scenario& cfg, const CertifyParams& par
   for (Check& c : checks)
     if (c.required && (!c.holds || c.vacuous)) c.hint = hint_for(c, hints);
   CertifyResult out;
+  for (BoundSeries& sr : series)  // a series has its row's final evidence (after premise_refuted, …)
+    for (const Check& c : checks)
+      if (c.id == sr.check_id && c.channel == sr.channel) sr.evidence = c.evidence;
+  out.series = std::move(series);
   out.checks = checks;
   out.certified = certified(checks);
   for (const Check& c : checks)

@@ -4,9 +4,17 @@
 // reports/certificate_json.h writes the rows as certificate.json:
 //   {"config", "config_sha256", "version", "certified", "policy": [...],
 //    "checks": [{"id", "channel", "form", "value", "margin", "holds", "required", "ref", "note",
-//                "latex", "vacuous", "evidence", "ratio_to_simulation"}, ...]}
+//                "latex", "vacuous", "evidence", "ratio_to_simulation"}, ...],
+//    "series": [{"check_id", "channel", "title", "y_label", "premise", "evidence",
+//                "bound": {"t": [...], "v": [...]}, "simulated": {"t": [...], "v": [...]}}, ...]}
 // `value`/`margin` are null when not computable (the note says why). channel "all" marks the
 // channel-coupled sound forms of Theorem 1 (one Lyapunov function for all three channels).
+// "series" (CertifyResult::series, bound_series.h): the time-bound rows as curves for the report's
+// plots — "bound" is the guaranteed staircase envelope (V(t) <= v[k] for t >= t[k], valid under
+// the row's premise, with the row's evidence), "simulated" one simulated trajectory's V(t)
+// (max-keeping decimation): T1s.settling_comparison (channel "all") and, per channel,
+// T2s.time_bound_levels (the run's segment with the largest start) and T2s.time_bound_levels_z0
+// (the constant-ḋ run with the latest entry). Older certificates have no "series".
 #pragma once
 
 #include <optional>
@@ -14,6 +22,7 @@
 #include <vector>
 
 #include "controllers/scenario.h"
+#include "proofs_numeric/bound_series.h"
 #include "proofs_numeric/certificate.h"
 #include "proofs_numeric/direct_check.h"
 #include "proofs_numeric/theorem1.h"
@@ -63,6 +72,10 @@ struct CertifyResult {
   /// Which runs the theorems were checked on, and whether one was added because the file has
   /// none of the controller the theorem is about (e.g. an NDI-only file).
   std::string runs_note;
+  /// The time bounds of T1s.settling_comparison and T2s.time_bound_levels(_z0) as envelope vs
+  /// simulated V(t) (bound_series.h), for the report's plots; a row that is not applicable (or
+  /// has nothing to converge to) has no series. Each series' evidence is its row's.
+  std::vector<BoundSeries> series;
 };
 
 /// Runs every check on the scenario's gains. Throws InputError (invalid params, a policy token

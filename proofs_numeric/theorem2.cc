@@ -247,6 +247,11 @@ double t2_time_bound(double a1, double P11, double pi, double V0, bool printed_f
 
 double t2_simulated_entry(const T2Channel& c, double P11, double z1, double z2, double d_dot, double level,
                           double t_max, double h) {
+  return t2_simulate(c, P11, z1, z2, d_dot, level, t_max, h, 0).entry;
+}
+
+T2SimulatedRun t2_simulate(const T2Channel& c, double P11, double z1, double z2, double d_dot, double level,
+                           double t_max, double h, std::size_t max_points) {
   // RK4 on (32)–(33); the entry time is the first step end after which V stays <= level up to
   // t_max (NaN when V > level at t_max).
   auto rhs = [&](double a, double b, double& da, double& db) {
@@ -254,7 +259,19 @@ double t2_simulated_entry(const T2Channel& c, double P11, double z1, double z2, 
     da = -c.a1 * std::sqrt(std::abs(a)) * th + b;
     db = -c.a2 * th + d_dot;
   };
-  double t = 0.0, entry = t2_V(c.a1, P11, z1, z2) <= level ? 0.0 : NAN;
+  T2SimulatedRun out;
+  const double V_start = t2_V(c.a1, P11, z1, z2);
+  double t = 0.0, entry = V_start <= level ? 0.0 : NAN;
+  // recording: buckets of `per` steps, each keeping its largest V
+  const double n_steps = h > 0 ? std::ceil(t_max / h) : 0.0;
+  const long per = max_points > 0 ? std::max(1L, static_cast<long>(std::ceil(n_steps / static_cast<double>(max_points))))
+                                  : 0L;
+  if (max_points > 0) {
+    out.t.push_back(0.0);
+    out.V.push_back(V_start);
+  }
+  long in_bucket = 0;
+  double b_t = 0, b_V = -INFINITY;
   while (t < t_max) {
     double k1a, k1b, k2a, k2b, k3a, k3b, k4a, k4b;
     rhs(z1, z2, k1a, k1b);
@@ -264,12 +281,33 @@ double t2_simulated_entry(const T2Channel& c, double P11, double z1, double z2, 
     z1 += h / 6 * (k1a + 2 * k2a + 2 * k3a + k4a);
     z2 += h / 6 * (k1b + 2 * k2b + 2 * k3b + k4b);
     t += h;
-    if (!std::isfinite(z1) || !std::isfinite(z2)) return NAN;
-    const bool in = t2_V(c.a1, P11, z1, z2) <= level;
+    if (!std::isfinite(z1) || !std::isfinite(z2)) {
+      out.entry = NAN;
+      return out;
+    }
+    const double V = t2_V(c.a1, P11, z1, z2);
+    const bool in = V <= level;
     if (in && std::isnan(entry)) entry = t;
     if (!in) entry = NAN;
+    if (per > 0) {
+      if (V > b_V) {
+        b_V = V;
+        b_t = t;
+      }
+      if (++in_bucket == per) {
+        out.t.push_back(b_t);
+        out.V.push_back(b_V);
+        in_bucket = 0;
+        b_V = -INFINITY;
+      }
+    }
   }
-  return entry;
+  if (per > 0 && in_bucket > 0) {
+    out.t.push_back(b_t);
+    out.V.push_back(b_V);
+  }
+  out.entry = entry;
+  return out;
 }
 
 double t2_sound_time(const T2Sound& s, double V0) {

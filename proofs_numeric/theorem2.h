@@ -24,6 +24,7 @@
 #pragma once
 
 #include <string>
+#include <vector>
 
 #include "proofs_numeric/sym2.h"
 
@@ -96,6 +97,16 @@ double t2_time_bound(double a1, double P11, double pi, double V0, bool printed_f
 /// t_max): the time after which V_FDO <= level for good (NaN: still above at t_max or non-finite).
 double t2_simulated_entry(const T2Channel& c, double P11, double z1, double z2, double d_dot, double level,
                           double t_max, double h);
+/// The same run with V_FDO(t) recorded for plotting (bound_series.h): the steps are split into
+/// at most `max_points` buckets of consecutive steps and each bucket keeps its step with the
+/// largest V (time and value; the start V(0) is the first sample), so no peak is lost.
+/// `entry` is t2_simulated_entry's result (identical arithmetic).
+struct T2SimulatedRun {
+  double entry = 0;           ///< s (NaN: still above `level` at t_max or non-finite)
+  std::vector<double> t, V;   ///< recorded samples, s and V_FDO
+};
+T2SimulatedRun t2_simulate(const T2Channel& c, double P11, double z1, double z2, double d_dot, double level,
+                           double t_max, double h, std::size_t max_points);
 
 /// Sound: 2(V0^{1/2} − V_b^{1/2})/γ (0 when V0 <= V_b).
 double t2_sound_time(const T2Sound& s, double V0);

@@ -5,6 +5,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <random>
 
@@ -145,6 +146,33 @@ TEST(Theorem2, SoundBoundAgainstTheSimulatedObserverError) {
   }
   // A level the error never reaches (far below the boundary-layer band): NaN, not a time.
   EXPECT_TRUE(std::isnan(t2_simulated_entry(c, s.P11, 0.0, 30.0, c.vartheta, 1e-12, 0.2, 1e-5)));
+}
+
+// t2_simulate is t2_simulated_entry's run with V recorded: the same entry time, the start as the
+// first sample, and the bucket maxima: the recorded maximum after the start equals the maximum
+// over a recording of every step (max_points larger than the step count).
+TEST(Theorem2, SimulatedRunRecordsTheBucketMaxima) {
+  const T2Channel c{100, 300, 100, 2 * M_PI};
+  const double P11 = 2 * c.a1 * c.a1, z2 = 20.0, t_max = 0.2, h = 1e-5;
+  const double level = 0.01 * t2_V(c.a1, P11, 0.0, z2);
+  const T2SimulatedRun few = t2_simulate(c, P11, 0.0, z2, c.vartheta, level, t_max, h, 40);
+  const T2SimulatedRun all = t2_simulate(c, P11, 0.0, z2, c.vartheta, level, t_max, h, 100000);
+  EXPECT_EQ(few.entry, t2_simulated_entry(c, P11, 0.0, z2, c.vartheta, level, t_max, h));
+  EXPECT_EQ(all.entry, few.entry);
+  ASSERT_FALSE(std::isnan(few.entry));
+  EXPECT_EQ(few.t.front(), 0.0);
+  EXPECT_EQ(few.V.front(), t2_V(c.a1, P11, 0.0, z2));
+  EXPECT_LE(few.t.size(), 41u + 1u);  // the start + at most 40 buckets (+ a partial last one)
+  EXPECT_GT(all.t.size(), 19000u);   // every step: t_max/h = 20000 (to rounding of the step count)
+  // bucket b (b >= 1) holds the steps (b−1)·per + 1 … b·per, per = ⌈⌈t_max/h⌉/40⌉; its kept V is their maximum
+  const std::size_t per = static_cast<std::size_t>(std::ceil(std::ceil(t_max / h) / 40.0));
+  for (std::size_t b = 1; b < few.t.size(); ++b) {
+    const std::size_t lo = (b - 1) * per + 1, hi = std::min(b * per, all.t.size() - 1);
+    ASSERT_LE(lo, hi);
+    EXPECT_EQ(few.V[b], *std::max_element(all.V.begin() + static_cast<long>(lo), all.V.begin() + static_cast<long>(hi) + 1)) << b;
+  }
+  EXPECT_EQ(*std::max_element(few.V.begin() + 1, few.V.end()), *std::max_element(all.V.begin() + 1, all.V.end()));
+  EXPECT_TRUE(t2_simulate(c, P11, 0.0, z2, 0.0, level, t_max, h, 0).t.empty());
 }
 
 TEST(Theorem2, TimeBoundForms) {
