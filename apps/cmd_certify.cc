@@ -53,7 +53,7 @@ void add_certify(CLI::App& app, CommandResult& result) {
     std::cerr << "certify: " << r.runs_note << "\n";
     std::cout << reports::certificate_table(cfg, r.checks);
     reports::OutputDir out(o->out);
-    out.write("certificate.json", reports::certificate_json(cfg, r.checks, r.policy, r.runs_note).dump(2) + "\n");
+    out.write("certificate.json", reports::certificate_json(cfg, r.checks, r.policy, r.runs_note, r.series).dump(2) + "\n");
     out.commit();
     if (!o->junit.empty()) reports::write_file_atomically(o->junit, reports::junit_xml("quadcert certify " + cfg.name, r.checks), "--junit");
     std::cerr << fmt::format("certify: wrote {}/certificate.json{}\n", o->out,

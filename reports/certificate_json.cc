@@ -143,6 +143,70 @@ std::vector<proofs::Check> checks_from_json(const nlohmann::json& j) {
   return out;
 }
 
+nlohmann::json series_json(const std::vector<proofs::BoundSeries>& series) {
+  nlohmann::json arr = nlohmann::json::array();
+  auto curve = [](const std::vector<double>& t, const std::vector<double>& v) {
+    nlohmann::json jt = nlohmann::json::array(), jv = nlohmann::json::array();
+    for (double x : t) jt.push_back(num(x));
+    for (double x : v) jv.push_back(num(x));
+    return nlohmann::json{{"t", jt}, {"v", jv}};
+  };
+  for (const proofs::BoundSeries& s : series)
+    arr.push_back({{"check_id", s.check_id},
+                   {"channel", s.channel},
+                   {"title", s.title},
+                   {"y_label", s.y_label},
+                   {"premise", s.premise},
+                   {"evidence", s.evidence},
+                   {"bound", curve(s.bound_t, s.bound_v)},
+                   {"simulated", curve(s.sim_t, s.sim_v)}});
+  return arr;
+}
+
+std::vector<proofs::BoundSeries> series_from_json(const nlohmann::json& certificate) {
+  std::vector<proofs::BoundSeries> out;
+  if (!certificate.is_object() || !certificate.contains("series")) return out;
+  const nlohmann::json& arr = certificate["series"];
+  if (!arr.is_array()) throw InputError("series", arr.dump().substr(0, 60), "must be an array");
+  for (std::size_t i = 0; i < arr.size(); ++i) {
+    const std::string at = fmt::format("series[{}]", i);
+    const nlohmann::json& e = arr[i];
+    if (!e.is_object()) throw InputError(at, "", "must be an object");
+    auto str = [&](const char* k) {
+      if (!e.contains(k) || !e[k].is_string()) throw InputError(at + "." + k, "", "must be a string");
+      return e[k].get<std::string>();
+    };
+    auto curve = [&](const char* k, std::vector<double>& t, std::vector<double>& v) {
+      const std::string where = at + "." + k;
+      if (!e.contains(k) || !e[k].is_object()) throw InputError(where, "", "must be an object {\"t\": [...], \"v\": [...]}");
+      for (const auto& [name, dst] : {std::pair<const char*, std::vector<double>*>{"t", &t}, {"v", &v}}) {
+        const nlohmann::json& a = e[k].contains(name) ? e[k][name] : nlohmann::json();
+        if (!a.is_array()) throw InputError(where + "." + name, "", "must be an array of numbers");
+        for (std::size_t m = 0; m < a.size(); ++m) {
+          if (!a[m].is_number() || !std::isfinite(a[m].get<double>()))
+            throw InputError(fmt::format("{}.{}[{}]", where, name, m), a[m].dump(), "must be a finite number");
+          dst->push_back(a[m].get<double>());
+        }
+      }
+      if (t.size() != v.size())
+        throw InputError(where, fmt::format("{} times, {} values", t.size(), v.size()), "t and v must have the same length");
+    };
+    proofs::BoundSeries s;
+    s.check_id = str("check_id");
+    s.channel = str("channel");
+    s.title = str("title");
+    s.y_label = str("y_label");
+    s.premise = str("premise");
+    s.evidence = str("evidence");
+    if (!proofs::is_evidence_name(s.evidence))
+      throw InputError(at + ".evidence", s.evidence, "must be proved, refuted, sampled, simulated, computed or not_applicable");
+    curve("bound", s.bound_t, s.bound_v);
+    curve("simulated", s.sim_t, s.sim_v);
+    out.push_back(std::move(s));
+  }
+  return out;
+}
+
 std::string junit_xml(const std::string& suite, const std::vector<proofs::Check>& checks) {
   int failures = 0, skipped = 0;
   for (const auto& c : checks) {
@@ -229,10 +293,12 @@ std::string certificate_table(const config::Config& cfg, const std::vector<proof
 }
 
 nlohmann::json certificate_json(const config::Config& cfg, const std::vector<proofs::Check>& checks,
-                                const proofs::Policy& policy, const std::string& runs_note) {
+                                const proofs::Policy& policy, const std::string& runs_note,
+                                const std::vector<proofs::BoundSeries>& series) {
   nlohmann::json j = provenance_json(cfg);
   j.update(certificate_json(cfg.path, cfg.sha256, checks, policy));
   if (!runs_note.empty()) j["runs"] = runs_note;
+  j["series"] = series_json(series);
   j["command"] = "certify";
   return j;
 }

@@ -8,6 +8,7 @@
 #include <vector>
 
 #include "configs/config.h"
+#include "proofs_numeric/bound_series.h"
 #include "proofs_numeric/certificate.h"
 
 namespace quadcert::reports {
@@ -26,11 +27,22 @@ nlohmann::json checks_json(const std::vector<proofs::Check>& checks);
 /// Throws InputError when a field is missing or has the wrong type.
 std::vector<proofs::Check> checks_from_json(const nlohmann::json& j);
 /// The same with the provenance of `cfg` (reports/resolved_parameters.h: the resolved parameters
-/// — the certified gains among them —, defaults applied, warnings, version, git revision), and
+/// — the certified gains among them —, defaults applied, warnings, version, git revision),
 /// "runs": which runs the theorems were certified on and whether certify added one
-/// (CertifyResult::runs_note; omitted when empty).
+/// (CertifyResult::runs_note; omitted when empty), and "series" (series_json; always written,
+/// empty when there are none).
 nlohmann::json certificate_json(const config::Config& cfg, const std::vector<proofs::Check>& checks,
-                                const proofs::Policy& policy, const std::string& runs_note = "");
+                                const proofs::Policy& policy, const std::string& runs_note = "",
+                                const std::vector<proofs::BoundSeries>& series = {});
+
+/// The "series" array (proofs_numeric/bound_series.h): each {"check_id", "channel", "title",
+/// "y_label", "premise", "evidence", "bound": {"t": [...], "v": [...]}, "simulated": {"t", "v"}}
+/// — bound: V(t) <= v[k] for every t >= t[k] under the premise; simulated: one trajectory.
+nlohmann::json series_json(const std::vector<proofs::BoundSeries>& series);
+/// Reads the "series" array of a certificate back (empty when the certificate has none: older
+/// certificates). Throws InputError when it is not an array, a field is missing or has the wrong
+/// type, a number is not finite, or t and v differ in length.
+std::vector<proofs::BoundSeries> series_from_json(const nlohmann::json& certificate);
 
 /// JUnit XML: <testsuites><testsuite name=suite tests= failures=>
 ///   <testcase classname="quadcert.certify.<form>" name="<id>[<channel>]"> [<failure message=.../>]

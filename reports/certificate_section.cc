@@ -2,6 +2,10 @@
 
 #include <fmt/format.h>
 
+#include <algorithm>
+#include <cmath>
+
+#include "reports/certificate_json.h"
 #include "reports/html_report.h"
 #include "reports/report_section.h"
 #include "reports/run_section.h"
@@ -24,7 +28,100 @@ std::string note_html(const std::string& note) {
                      html_escape(note.substr(cut)));
 }
 
+/// A tick step of about range/n: 1, 2 or 5 × 10^k.
+double nice_step(double range, int n) {
+  const double raw = range / n, p = std::pow(10.0, std::floor(std::log10(raw)));
+  for (double m : {1.0, 2.0, 5.0})
+    if (m * p >= raw) return m * p;
+  return 10 * p;
+}
+
+/// The row of `cert` with this id and channel (null when none).
+json row_of(const json& cert, const std::string& id, const std::string& channel) {
+  for (const auto& k : cert["checks"])
+    if (k.value("id", "") == id && k.value("channel", "") == channel) return k;
+  return nullptr;
+}
+
 }  // namespace
+
+std::string bound_series_figure(const proofs::BoundSeries& s, const json& row, const std::string& id) {
+  constexpr double W = 640, H = 320, L = 64, R = 16, T = 14, B = 44;
+  // x: the run's window; y: log10 V over the decades of the data (at most kBoundPlotDecades)
+  double x0 = INFINITY, x1 = -INFINITY, vmax = 0, vmin = INFINITY;
+  for (const auto* ts : {&s.bound_t, &s.sim_t})
+    for (double t : *ts) {
+      x0 = std::min(x0, t);
+      x1 = std::max(x1, t);
+    }
+  for (const auto* vs : {&s.bound_v, &s.sim_v})
+    for (double v : *vs)
+      if (v > 0) {
+        vmax = std::max(vmax, v);
+        vmin = std::min(vmin, v);
+      }
+  if (!std::isfinite(x0)) x0 = 0, x1 = 1;
+  if (!(x1 > x0)) x1 = x0 + 1;
+  if (!(vmax > 0)) vmax = 1, vmin = 1;
+  const int d_hi = static_cast<int>(std::ceil(std::log10(vmax) - 1e-12));
+  int d_lo = static_cast<int>(std::floor(std::log10(vmin) + 1e-12));
+  const bool clipped = d_lo < d_hi - kBoundPlotDecades;
+  d_lo = std::max(d_lo, d_hi - kBoundPlotDecades);
+  if (d_lo >= d_hi) d_lo = d_hi - 1;
+  const double floor_v = std::pow(10.0, d_lo);
+  auto X = [&](double t) { return L + (t - x0) / (x1 - x0) * (W - L - R); };
+  auto Y = [&](double v) {
+    const double lv = v > floor_v ? std::log10(v) : static_cast<double>(d_lo);
+    return T + (d_hi - lv) / (d_hi - d_lo) * (H - T - B);
+  };
+  std::string h = fmt::format(
+      "<figure class=\"bound-series\" id=\"{}\" data-check=\"{}\" data-channel=\"{}\" data-evidence=\"{}\">"
+      "<svg viewBox=\"0 0 {} {}\" width=\"{}\" height=\"{}\" role=\"img\" aria-label=\"{}\">\n",
+      id, html_escape(s.check_id), html_escape(s.channel), html_escape(s.evidence), W, H, W, H, html_escape(s.title));
+  h += fmt::format("<rect x=\"{}\" y=\"{}\" width=\"{}\" height=\"{}\" fill=\"#fff\" stroke=\"#bbb\"/>\n", L, T, W - L - R,
+                   H - T - B);
+  const int every = (d_hi - d_lo) > 6 ? 2 : 1;
+  for (int d = d_lo; d <= d_hi; ++d) {
+    if ((d - d_lo) % every) continue;
+    h += fmt::format("<line x1=\"{0}\" x2=\"{1}\" y1=\"{2:.2f}\" y2=\"{2:.2f}\" stroke=\"#eee\"/>"
+                     "<text x=\"{3}\" y=\"{4:.2f}\" font-size=\"10\" text-anchor=\"end\">1e{5}</text>\n",
+                     L, W - R, Y(std::pow(10.0, d)), L - 4, Y(std::pow(10.0, d)) + 3, d);
+  }
+  const double step = nice_step(x1 - x0, 6);
+  for (double t = std::ceil(x0 / step) * step; t <= x1 + 1e-9 * step; t += step)
+    h += fmt::format("<line x1=\"{0:.2f}\" x2=\"{0:.2f}\" y1=\"{1}\" y2=\"{2}\" stroke=\"#eee\"/>"
+                     "<text x=\"{0:.2f}\" y=\"{3}\" font-size=\"10\" text-anchor=\"middle\">{4}</text>\n",
+                     X(t), T, H - B, H - B + 13, fmt::format("{:.4g}", std::abs(t) < 1e-12 * step ? 0.0 : t));
+  h += fmt::format("<text x=\"{}\" y=\"{}\" font-size=\"11\" text-anchor=\"middle\">t (s)</text>\n", (L + W - R) / 2,
+                   H - 8);
+  h += fmt::format("<text x=\"14\" y=\"{0}\" font-size=\"11\" text-anchor=\"middle\" transform=\"rotate(-90 14 {0})\">"
+                   "{1} (log scale)</text>\n",
+                   (T + H - B) / 2, html_escape(s.y_label));
+  if (!s.bound_t.empty()) {  // the staircase: V <= c_k on [t_k, t_{k+1}), the last level to the edge
+    std::string d = fmt::format("M{:.2f},{:.2f}", X(s.bound_t[0]), Y(s.bound_v[0]));
+    for (std::size_t k = 1; k < s.bound_t.size(); ++k)
+      d += fmt::format(" H{:.2f} V{:.2f}", X(s.bound_t[k]), Y(s.bound_v[k]));
+    d += fmt::format(" H{:.2f}", X(x1));
+    h += fmt::format("<path class=\"envelope\" d=\"{}\" fill=\"none\" stroke=\"#b3261e\" stroke-width=\"1.8\"/>\n", d);
+  }
+  if (!s.sim_t.empty()) {
+    std::string pts;
+    for (std::size_t i = 0; i < s.sim_t.size(); ++i) pts += fmt::format("{:.2f},{:.2f} ", X(s.sim_t[i]), Y(s.sim_v[i]));
+    h += fmt::format("<polyline class=\"simulated\" points=\"{}\" fill=\"none\" stroke=\"#1f6fd1\" stroke-width=\"1.3\"/>\n", pts);
+  }
+  h += "</svg>\n";
+  h += fmt::format("<div class=\"legend\"><span style=\"color:#b3261e\">━━</span> {} envelope (premise: {}){}<br>"
+                   "<span style=\"color:#1f6fd1\">━━</span> simulated {}(t) (one trajectory)</div>\n",
+                   html_escape(s.evidence), html_escape(s.premise), s.bound_t.empty() ? " — none: no proved level below the start" : "",
+                   html_escape(s.y_label));
+  const std::string ratio = row.is_object() ? cell_number(row.value("ratio_to_simulation", json())) : "—";
+  h += fmt::format("<figcaption>{} — row <code>{}[{}]</code>: ratio bound/simulated time {} (the row's; a row over several segments gives its largest, not necessarily this one's). The staircase bounds the "
+                   "true {} from each step on; the line is the simulated one, which stays below it unless the bound is "
+                   "contradicted.{}</figcaption></figure>\n",
+                   html_escape(s.title), html_escape(s.check_id), html_escape(s.channel), ratio, html_escape(s.y_label),
+                   clipped ? fmt::format(" Values below 1e{} are drawn on the bottom edge.", d_lo) : "");
+  return h;
+}
 
 std::string certificate_section(const RunInputs& in) {
   std::string h = "<section id=\"certificate\"><h2>Certificate: the theorems' conditions</h2>\n";
@@ -88,6 +185,17 @@ std::string certificate_section(const RunInputs& in) {
           html_escape(cell_text(k, "ref", "")), note_html(cell_text(k, "note", "")));
     }
     h += "</tbody></table></div>\n";
+    const std::vector<proofs::BoundSeries> series = series_from_json(c);
+    if (!series.empty()) {
+      h += "<div class=\"bound-plots\"><h4>Time bounds against the simulation</h4><p class=\"note\">Each time-bound "
+           "row as a curve: the guaranteed envelope of the Lyapunov function (red staircase: the bound holds from each "
+           "step on, for every trajectory satisfying the row's premise) and the simulated one (blue, one trajectory).</p>\n";
+      int n = 0;
+      for (const proofs::BoundSeries& sr : series)
+        h += bound_series_figure(sr, row_of(c, sr.check_id, sr.channel),
+                                 fmt::format("bound-{}-{}", html_escape(cert.file), n++));
+      h += "</div>\n";
+    }
     h += "</div>\n";
   }
   h += "</section>\n";

@@ -310,7 +310,7 @@ ReproduceResult reproduce(const ReproduceOptions& o, const ReproduceProgress& pr
             // as `quadcert certify`: the theorems plus the margin rows of margins.thresholds
             const config::Config& c = *cert_cfgs[t.index];
             const proofs::CertifyResult r = config::certify_config(c).result;
-            return certificate_json(c, r.checks, r.policy).dump();
+            return certificate_json(c, r.checks, r.policy, "", r.series).dump();
           }
           case Kind::kRoa: {
             const RoaOutputs r = roa_outputs(s2, *rc);

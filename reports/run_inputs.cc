@@ -5,6 +5,7 @@
 #include <sstream>
 
 #include "model/errors.h"
+#include "reports/certificate_json.h"
 #include "reports/run_manifest.h"
 #include "reports/sweep_inputs.h"
 #include "reports/tune_outputs.h"
@@ -165,6 +166,13 @@ RunInputs parse_run_inputs(const FileTexts& files, const std::string& dir) {
       for (std::size_t i = 0; i < nj.json["checks"].size(); ++i)
         if (!nj.json["checks"][i].is_object())
           throw InputError(path_of(name) + ".checks[" + std::to_string(i) + "]", "", "must be an object");
+      try {  // the bound-vs-simulation curves (certificate_json.h), read again by the certificate section
+        (void)series_from_json(nj.json);
+      } catch (const InputError& e) {
+        Problems p = e.problems();
+        for (Problem& q : p) q.field = path_of(name) + "." + q.field;
+        throw InputError(p);
+      }
       in.certificates.push_back(std::move(nj));
     }
   }

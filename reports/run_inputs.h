@@ -3,7 +3,7 @@
 // which command wrote it and lists its files; every listed file must be there and parse. Each
 // kind of file adds its sections, whichever command wrote it:
 //   summary.json   reproduce (runs[] + the CSVs they name) or simulate (one run, trajectory.csv)
-//   certificate*.json                      certify (and reproduce)
+//   certificate*.json                      certify (and reproduce); its "series" are checked on reading
 //   worst_case.json, worst_disturbance.csv, trajectory.csv   worst-case
 //   margins.json, scans/*.csv, edges/*.csv, torque_distance.csv   margins (or reproduce's S2 margins)
 //   roa.json, roa_cells_<slice>.csv        roa

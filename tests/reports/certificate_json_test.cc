@@ -141,5 +141,78 @@ TEST(CertificateJson, HintIsWrittenReadBackAndShownInTheTable) {
   EXPECT_THROW(checks_from_json(bad), InputError);
 }
 
+proofs::BoundSeries sample_series() {
+  proofs::BoundSeries s;
+  s.check_id = "T2s.time_bound_levels_z0";
+  s.channel = "q";
+  s.title = "Theorem 2, channel q: V_FDO from z1 = 0 <&>";
+  s.y_label = "V_FDO";
+  s.premise = "V̇ <= −w_k on each slab";
+  s.evidence = "proved";
+  s.bound_t = {0.0, 0.1, 0.25};
+  s.bound_v = {4.0, 1.0 / 3.0, 1e-3};
+  s.sim_t = {0.0, 0.05, 0.1 + 1e-17, 0.3};
+  s.sim_v = {4.0, 0.9, 0.1, 2.5e-7};
+  return s;
+}
+
+// "series" is written with certificate.json and read back exactly (JSON doubles round-trip).
+TEST(CertificateJson, SeriesRoundTripAndOldFilesWithoutThem) {
+  const proofs::BoundSeries a = sample_series();
+  proofs::BoundSeries b = a;
+  b.check_id = "T1s.settling_comparison";
+  b.channel = "all";
+  b.evidence = "sampled";
+  b.bound_t.clear();
+  b.bound_v.clear();
+  nlohmann::json cert = certificate_json("c.yaml", "sha", sample_checks(), proofs::Policy{});
+  EXPECT_FALSE(cert.contains("series"));
+  EXPECT_TRUE(series_from_json(cert).empty());  // an older certificate: no series, no error
+  cert["series"] = series_json({a, b});
+  const nlohmann::json back_json = nlohmann::json::parse(cert.dump(2));
+  ASSERT_EQ(back_json["series"][0]["bound"]["t"].size(), 3u);
+  const std::vector<proofs::BoundSeries> back = series_from_json(back_json);
+  ASSERT_EQ(back.size(), 2u);
+  for (std::size_t i = 0; i < 2; ++i) {
+    const proofs::BoundSeries& x = i == 0 ? a : b;
+    EXPECT_EQ(back[i].check_id, x.check_id);
+    EXPECT_EQ(back[i].channel, x.channel);
+    EXPECT_EQ(back[i].title, x.title);
+    EXPECT_EQ(back[i].y_label, x.y_label);
+    EXPECT_EQ(back[i].premise, x.premise);
+    EXPECT_EQ(back[i].evidence, x.evidence);
+    EXPECT_EQ(back[i].bound_t, x.bound_t);
+    EXPECT_EQ(back[i].bound_v, x.bound_v);
+    EXPECT_EQ(back[i].sim_t, x.sim_t);
+    EXPECT_EQ(back[i].sim_v, x.sim_v);
+  }
+}
+
+TEST(CertificateJson, MalformedSeriesAreInputErrors) {
+  const nlohmann::json good = {{"checks", nlohmann::json::array()}, {"series", series_json({sample_series()})}};
+  ASSERT_EQ(series_from_json(good).size(), 1u);
+  auto broken = [&](const auto& edit) {
+    nlohmann::json j = good;
+    edit(j["series"][0]);
+    return j;
+  };
+  EXPECT_THROW(series_from_json(broken([](nlohmann::json& e) { e["bound"]["v"].push_back(1.0); })), InputError);  // lengths
+  EXPECT_THROW(series_from_json(broken([](nlohmann::json& e) { e["simulated"]["t"][1] = nullptr; })), InputError);
+  EXPECT_THROW(series_from_json(broken([](nlohmann::json& e) { e["simulated"]["t"][1] = "0.1"; })), InputError);
+  EXPECT_THROW(series_from_json(broken([](nlohmann::json& e) { e.erase("premise"); })), InputError);
+  EXPECT_THROW(series_from_json(broken([](nlohmann::json& e) { e["evidence"] = "likely"; })), InputError);
+  EXPECT_THROW(series_from_json(broken([](nlohmann::json& e) { e.erase("bound"); })), InputError);
+  nlohmann::json not_array = good;
+  not_array["series"] = nlohmann::json::object();
+  EXPECT_THROW(series_from_json(not_array), InputError);
+  // the message names the field
+  try {
+    series_from_json(broken([](nlohmann::json& e) { e["bound"]["t"][2] = nullptr; }));
+    ADD_FAILURE() << "no InputError";
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("series[0].bound.t[2]"), std::string::npos) << e.what();
+  }
+}
+
 }  // namespace
 }  // namespace quadcert::reports

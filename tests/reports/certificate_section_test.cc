@@ -4,6 +4,7 @@
 #include <gtest/gtest.h>
 
 #include "model/errors.h"
+#include "reports/certificate_json.h"
 #include "reports/html_report.h"
 #include "report_fixture.h"
 
@@ -42,6 +43,77 @@ TEST(CertificateSection, VacuousChecksAreMarked) {
        p = h.find("<tr class=\"required vacuous\">", p + 1))
     ++marked;
   EXPECT_EQ(marked, 2u);
+}
+
+nlohmann::json series_entry(const std::string& id, const std::string& ch, std::vector<double> bt,
+                            std::vector<double> bv, std::vector<double> st, std::vector<double> sv) {
+  proofs::BoundSeries s;
+  s.check_id = id;
+  s.channel = ch;
+  s.title = "plot of " + id;
+  s.y_label = "V";
+  s.premise = "the premise <of the row>";
+  s.evidence = "sampled";
+  s.bound_t = std::move(bt);
+  s.bound_v = std::move(bv);
+  s.sim_t = std::move(st);
+  s.sim_v = std::move(sv);
+  return series_json({s})[0];
+}
+
+std::size_t count(const std::string& h, const std::string& what) {
+  std::size_t n = 0;
+  for (std::size_t p = h.find(what); p != std::string::npos; p = h.find(what, p + 1)) ++n;
+  return n;
+}
+
+// One <svg> per series of the certificate (the envelope as a staircase path, the simulation as a
+// polyline, the row's ratio in the caption), none without series.
+TEST(CertificateSection, OneSvgPlotPerSeries) {
+  auto f = testing::synthetic_run();
+  auto c = nlohmann::json::parse(testing::synthetic_certificate(3));
+  c["checks"][1]["ratio_to_simulation"] = 4.942;
+  f["certificate_paper_s2.json"] = c.dump();
+  std::string h = certificate_section(parse_run_inputs(f, "run"));
+  EXPECT_EQ(count(h, "<svg"), 0u);  // no "series": no plot
+  EXPECT_EQ(h.find("bound-plots"), std::string::npos);
+  c["series"] = nlohmann::json::array();
+  f["certificate_paper_s2.json"] = c.dump();
+  EXPECT_EQ(count(certificate_section(parse_run_inputs(f, "run")), "<svg"), 0u);  // empty: no plot
+  c["series"].push_back(series_entry("T1.h1", "p", {0, 0.1, 0.2}, {10, 1, 0.1}, {0, 0.05, 0.1, 0.3}, {10, 2, 0.5, 1e-30}));
+  c["series"].push_back(series_entry("T1.h2", "p", {}, {}, {0, 1}, {1, 0.5}));
+  f["certificate_paper_s2.json"] = c.dump();
+  h = certificate_section(parse_run_inputs(f, "run"));
+  EXPECT_EQ(count(h, "<svg"), 2u);
+  EXPECT_EQ(count(h, "<figure class=\"bound-series\""), 2u);
+  EXPECT_EQ(count(h, "class=\"envelope\""), 1u);  // the second has no proved level: no staircase
+  EXPECT_EQ(count(h, "class=\"simulated\""), 2u);
+  EXPECT_NE(h.find("data-check=\"T1.h1\" data-channel=\"p\""), std::string::npos);
+  // the staircase: start at (0, 10), a horizontal then a vertical segment per step
+  const auto path = h.find("class=\"envelope\" d=\"M");
+  ASSERT_NE(path, std::string::npos);
+  const std::string d = h.substr(path, h.find('"', path + 25) - path);
+  EXPECT_EQ(count(d, " H"), 3u) << d;
+  EXPECT_EQ(count(d, " V"), 2u) << d;
+  EXPECT_NE(h.find("ratio bound/simulated time 4.942"), std::string::npos);  // the row T1.h1[p]
+  EXPECT_NE(h.find("sampled envelope (premise: the premise &lt;of the row&gt;)"), std::string::npos);
+  EXPECT_NE(h.find("simulated V(t)"), std::string::npos);
+  EXPECT_NE(h.find("drawn on the bottom edge"), std::string::npos);  // 1e-30 is below the 10 decades shown
+}
+
+// A malformed series is refused when the run directory is read, with the file named.
+TEST(CertificateSection, MalformedSeriesIsAnInputErrorOnReading) {
+  auto f = testing::synthetic_run();
+  auto c = nlohmann::json::parse(testing::synthetic_certificate(1));
+  c["series"] = nlohmann::json::array({series_entry("T1.h0", "p", {0}, {1}, {0}, {1})});
+  c["series"][0]["bound"]["v"] = nlohmann::json::array();
+  f["certificate_paper_s2.json"] = c.dump();
+  try {
+    (void)parse_run_inputs(f, "run");
+    ADD_FAILURE() << "no InputError";
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("certificate_paper_s2.json.series[0].bound"), std::string::npos) << e.what();
+  }
 }
 
 }  // namespace
