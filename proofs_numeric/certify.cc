@@ -8,11 +8,11 @@
 #include <stdexcept>
 
 #include "model/validate.h"
+#include "proofs_numeric/bound_series.h"
 #include "proofs_numeric/certify_conditions.h"
 #include "proofs_numeric/certify_hints.h"
 #include "proofs_numeric/certify_rows.h"
 #include "proofs_numeric/certify_scope.h"
-#include "proofs_numeric/bound_series.h"
 #include "proofs_numeric/comparison_bound.h"
 #include "proofs_numeric/settling_row.h"
 #include "proofs_numeric/theorem2.h"
@@ -207,6 +207,20 @@ CertifyResult certify(const controllers::Scenario& cfg, const CertifyParams& par
                                              "max(V_res, V_θ)",
                                              g4(v_theta), g4(s.lemma4_theta)),
                                  R"(T\le\ln(V_0/V_{res})/(\theta h_1)\ \ge T_{sim})"));
+      if (checks[checks.size() - 2].evidence != "not_applicable" && V0 > b.residual) {
+        // the comparison envelope against the simulated V (the report's plot); coarser pieces than
+        // the row's: each level's time is still a validated upper bound
+        BoundSeries sr =
+            comparison_series(ode, b.residual, sim1.records, kT1EnvelopeLevels, ComparisonParams{200, 20000, 1e-3});
+        sr.check_id = "T1s.settling_comparison";
+        sr.channel = "all";
+        sr.title = fmt::format("Theorem 1 (sound): V = Σ_j(½e1_j² + ½e2_j²) from V0 = {} to V_res = {}{}", g4(V0),
+                               g4(b.residual), run_note);
+        sr.y_label = "V";
+        sr.premise = fmt::format("V̇ <= −h1V − h2V^ν + Δ (27)-sound, sampled by T1s.direct; Δ = {} and |θ| <= θ̄ from the run",
+                                 g4(opt.delta));
+        series.push_back(std::move(sr));
+      }
     } else {
       for (const char* id : {"T1s.settling_comparison", "T1s.exponential_phase"}) {
         Check c{id, "all", "sound", kNaN, kNaN, false, false, ref, "not applicable: h1 > 0 and h2 > 0 are needed", ""};
@@ -215,19 +229,6 @@ CertifyResult certify(const controllers::Scenario& cfg, const CertifyParams& par
       }
     }
     const std::size_t i_cmp = checks.size() - 2, i_exp = checks.size() - 1;
-    if (b.applicable && checks[i_cmp].evidence != "not_applicable" && V0 > b.residual) {
-      // the comparison envelope against the simulated V (the report's plot); coarser pieces than
-      // the row's: each level's time is still a validated upper bound
-      BoundSeries sr = comparison_series(ode, b.residual, sim1.records, kT1EnvelopeLevels, ComparisonParams{200, 20000, 1e-3});
-      sr.check_id = "T1s.settling_comparison";
-      sr.channel = "all";
-      sr.title = fmt::format("Theorem 1 (sound): V = Σ_j(½e1_j² + ½e2_j²) from V0 = {} to V_res = {}{}", g4(V0),
-                             g4(b.residual), run_note);
-      sr.y_label = "V";
-      sr.premise = fmt::format("V̇ <= −h1V − h2V^ν + Δ (27)-sound, sampled by T1s.direct; Δ = {} and |θ| <= θ̄ from the run",
-                               g4(opt.delta));
-      series.push_back(std::move(sr));
-    }
     const Box box = t1_box(s, t0, horizon, theta, with_z ? zmax : Vec3d::Zero());
     const double v = t1_exponent(g.m, g.n);
     const auto k = opt.constants;
