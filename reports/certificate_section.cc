@@ -115,10 +115,12 @@ std::string bound_series_figure(const proofs::BoundSeries& s, const json& row, c
                    html_escape(s.evidence), html_escape(s.premise), s.bound_t.empty() ? " — none: no proved level below the start" : "",
                    html_escape(s.y_label));
   const std::string ratio = row.is_object() ? cell_number(row.value("ratio_to_simulation", json())) : "—";
-  h += fmt::format("<figcaption>{} — row <code>{}[{}]</code>: ratio bound/simulated time {} (the row's; a row over several segments gives its largest, not necessarily this one's). The staircase bounds the "
+  h += fmt::format("<figcaption>{} — row <code>{}[{}]</code>: ratio bound/simulated time {}{}. The staircase bounds the "
                    "true {} from each step on; the line is the simulated one, which stays below it unless the bound is "
                    "contradicted.{}</figcaption></figure>\n",
-                   html_escape(s.title), html_escape(s.check_id), html_escape(s.channel), ratio, html_escape(s.y_label),
+                   html_escape(s.title), html_escape(s.check_id), html_escape(s.channel), ratio,
+                   s.check_id == "T2s.time_bound_levels" ? " (the row's largest over the run's segments, not necessarily this one's)" : "",
+                   html_escape(s.y_label),
                    clipped ? fmt::format(" Values below 1e{} are drawn on the bottom edge.", d_lo) : "");
   return h;
 }
