@@ -265,8 +265,12 @@ CertifyResult certify(const controllers::Scenario& cfg, const CertifyParams& par
         sr.title = fmt::format("Theorem 1 (sound): V = Σ_j(½e1_j² + ½e2_j²) from V0 = {} to V_res = {}{}", g4(V0),
                                g4(b.residual), run_note);
         sr.y_label = "V";
-        sr.premise = fmt::format("V̇ <= −h1V − h2V^ν + Δ (27)-sound, sampled by T1s.direct; Δ = {} and |θ| <= θ̄ from the run",
-                                 g4(opt.delta));
+        sr.premise = t1_proved ? fmt::format("V̇ <= −h1ᵖV − h2V^ν + Δ, h1ᵖ = {}, proved by T1s.direct's interval proof on "
+                                             "V_res <= V <= {}; Δ = {}, |θ| <= θ̄ and the λ, z box from the run",
+                                             g4(ode.h1), g4(c_top), g4(opt.delta))
+                               : fmt::format("V̇ <= −h1V − h2V^ν + Δ (27)-sound, sampled by T1s.direct; Δ = {} and |θ| <= "
+                                             "θ̄ from the run",
+                                             g4(opt.delta));
         series.push_back(std::move(sr));
       }
     } else {
