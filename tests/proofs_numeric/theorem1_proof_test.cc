@@ -48,9 +48,10 @@ double g_point(const T1ProofInput& in, int j, double eta, double e1, double e2, 
   const auto& g = in.gains;
   const auto& k = in.constants;
   const double al = g.alpha(), v = t1_exponent(g.m, g.n);
-  const double r1 = -g.C1[j] * e1 - g.C2[j] * sig(e1, al) + g.K1[j] * l1 + g.K2[j] * pow_abs_sign(l1, al, e1) -
-                    g.b1[j] * l2;
-  const double e2d = -g.C3[j] * e2 - g.C4[j] * sig(e2, al) + g.K3[j] * l2 + g.K4[j] * pow_abs_sign(l2, al, e2);
+  const bool self = g.aux_sign == controllers::AuxSign::kSelf;  // sign(λ) instead of sign(e), (12)–(13)
+  const double aux1 = self ? sig(l1, al) : pow_abs_sign(l1, al, e1), aux2 = self ? sig(l2, al) : pow_abs_sign(l2, al, e2);
+  const double r1 = -g.C1[j] * e1 - g.C2[j] * sig(e1, al) + g.K1[j] * l1 + g.K2[j] * aux1 - g.b1[j] * l2;
+  const double e2d = -g.C3[j] * e2 - g.C4[j] * sig(e2, al) + g.K3[j] * l2 + g.K4[j] * aux2;
   const double phi = e1 * r1 + e2 * e2d + (in.with_z ? e2 * z : 0.0);
   const double coupling = 0.5 * in.a * (k.wc + k.wl) * e1 * e1 + 0.5 * in.a / k.wc * e2 * e2 + 0.5 * in.a / k.wl * l2 * l2;
   const double Vj = 0.5 * (e1 * e1 + e2 * e2);
@@ -75,6 +76,26 @@ TEST(Theorem1Proof, IntervalFunctionEnclosesThePointwiseDefinition) {
     EXPECT_GE(f.hi, exact - tol) << i;
     EXPECT_LE(f.width(), 1e-9 * (1 + std::abs(exact))) << i;
   }
+}
+
+TEST(Theorem1Proof, SelfSignConventionIsEnclosedAndProved) {
+  // aux_sign: self (K2 e1 sig^α(λ1) instead of K2|λ1|^α|e1|): the same sound form bounds it, and
+  // the interval function follows the convention
+  T1ProofInput in = s2_input();
+  in.gains.aux_sign = controllers::AuxSign::kSelf;
+  std::mt19937 rng(9);
+  std::uniform_real_distribution<double> u(-1, 1);
+  for (int i = 0; i < 300; ++i) {
+    const double y[5] = {4 * u(rng), 4 * u(rng), 0.2 * u(rng), 2 * u(rng), 8 * u(rng)};
+    const double exact = g_point(in, i % 3, 0.01, y[0], y[1], y[2], y[3], y[4]);
+    const IBox pt{y[0], y[1], y[2], y[3], y[4]};
+    const Interval f = t1_channel_excess(in, i % 3, 0.01, 0.0, pt);
+    const double tol = 1e-12 * (1 + std::abs(exact));
+    EXPECT_LE(f.lo, exact + tol) << i;
+    EXPECT_GE(f.hi, exact - tol) << i;
+  }
+  const T1ProofResult r = t1_prove_sound(in, T1ProofParams{});
+  EXPECT_EQ(r.evidence, Evidence::kProved) << r.message;
 }
 
 TEST(Theorem1Proof, ShearedCoordinatesEncloseTheSameFunction) {
@@ -194,11 +215,13 @@ TEST(Theorem1Proof, BadInputNamesTheField) {
 TEST(Theorem1Proof, IdentityHoldsOnTheSimulatorsField) {
   // step (i): V̇ of the closed-loop right-hand side = Σ_j Φ_j + e1ᵀA(x1)(e2 + λ2) at attitudes where
   // A(x1) is far from I; with the coupling evaluated at a wrong attitude the residual is large.
-  const controllers::ClosedLoopParams p = t1_analysis_loop(controllers::ClosedLoopParams{});
+  controllers::ClosedLoopParams p = t1_analysis_loop(controllers::ClosedLoopParams{});
   std::mt19937 rng(3);
   std::uniform_real_distribution<double> u(-1, 1);
   double worst = 0, wrong_worst = 0;
   for (int i = 0; i < 300; ++i) {
+    // both sign conventions of (12)–(13)
+    p.gains.aux_sign = i % 2 ? controllers::AuxSign::kSelf : controllers::AuxSign::kError;
     const Vec3d x1(0.8 * u(rng), 0.95 * u(rng), 3 * u(rng));
     const Vec3d e2(2 * u(rng), 2 * u(rng), 2 * u(rng)), l1(0.1 * u(rng), 0.1 * u(rng), 0.1 * u(rng)),
         l2(u(rng), u(rng), u(rng)), z(3 * u(rng), 3 * u(rng), 3 * u(rng));
