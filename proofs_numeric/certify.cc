@@ -151,8 +151,8 @@ CertifyResult certify(const controllers::Scenario& cfg, const CertifyParams& par
     const std::size_t i_res = checks.size() - 2, i_settle = checks.size() - 1;
     // The comparison-lemma bounds (docs/proofs/theorem1.md §7) on the same premise (27)-sound
     // with the same Δ: the validated time for v̇ = −h1v − h2v^ν + Δ from V0 to V_res, and the
-    // exponential phase ln(V0/V_res)/(θh1). The ODE integration is validated (interval sums),
-    // but the premise is only sampled (T1s.direct) and Δ, θ̄ come from the run: evidence sampled.
+    // exponential phase ln(V0/V_res)/(θh1). The ODE integration is validated (interval sums); Δ, θ̄
+    // come from the run, so the evidence is simulated when the premise is proved, sampled otherwise.
     // The interval proof of the premise (proofs_numeric/theorem1_proof.h, theorem1.md §8) on
     // {V_res <= V <= max(V0, V_res)} with the box's λ bounds and the run's |d − d̂| bounds: when it
     // proves, the comparison rows use its h1ᵖ = (1 − 1.5η)h1ˢ (the premise they then rest on).

@@ -6,6 +6,7 @@
 #include <thread>
 #include <vector>
 
+#include "controllers/aux_system.h"
 #include "model/math.h"
 #include "model/plant.h"
 #include "model/validate.h"
@@ -247,9 +248,8 @@ T1ProofResult t1_prove_sound(const T1ProofInput& in, const T1ProofParams& params
   for (int j = 0; j < 3; ++j) distinct += same_as[j] == j;
   r.evidence = proved == 3 ? Evidence::kProved : (refuted ? Evidence::kRefuted : Evidence::kUndecided);
   const std::string set = fmt::format(
-      "{} <= V <= {}, |θ| <= θ̄ (‖A‖ <= {}), |λ1_j| <= {}, |λ2_j| <= {}{}", fmt::format("{:.4g}", in.v_target),
-      fmt::format("{:.4g}", in.c_top), fmt::format("{:.4g}", in.a), fmt::format("{:.4g}", in.lambda1),
-      fmt::format("{:.4g}", in.lambda2),
+      "{:.4g} <= V <= {:.4g}, |θ| <= θ̄ (‖A‖ <= {:.4g}), |λ1_j| <= {:.4g}, |λ2_j| <= {:.4g}{}", in.v_target, in.c_top,
+      in.a, in.lambda1, in.lambda2,
       in.with_z ? fmt::format(", |z| <= ({:.4g}, {:.4g}, {:.4g})", in.z[0], in.z[1], in.z[2]) : std::string());
   r.message = fmt::format("V̇ <= −h1ᵖV − h2V^v + Ξ^s with h1ᵖ = (1 − 1.5η)h1 = {:.6g} (η = {}) on {}: {} ({} boxes in "
                           "{} distinct 5-D channel proofs, ε = {:.3g}){}",
@@ -263,8 +263,7 @@ double t1_identity_residual(const controllers::FacmGains& g, const Vec3d& x1, co
   double phi_sum = 0, phi_abs = 0;
   for (int j = 0; j < 3; ++j) {
     const double e1 = q.e1[j], e2 = q.e2[j], l1 = q.lambda1[j], l2 = q.lambda2[j];
-    const double aux1 = g.aux_sign == controllers::AuxSign::kSelf ? sig(l1, al) : pow_abs_sign(l1, al, e1);
-    const double aux2 = g.aux_sign == controllers::AuxSign::kSelf ? sig(l2, al) : pow_abs_sign(l2, al, e2);
+    const double aux1 = controllers::aux_power_term(g, l1, e1), aux2 = controllers::aux_power_term(g, l2, e2);
     const double r1 = -g.C1[j] * e1 - g.C2[j] * sig(e1, al) + g.K1[j] * l1 + g.K2[j] * aux1 - g.b1[j] * l2;
     const double e2d = -g.C3[j] * e2 - g.C4[j] * sig(e2, al) + g.K3[j] * l2 + g.K4[j] * aux2;
     const double phi = e1 * r1 + e2 * e2d + e2 * q.z[j];

@@ -51,6 +51,11 @@ std::string fmt_num(double v) {
   if (std::isinf(v)) return v > 0 ? "inf" : "-inf";
   return fmt::format("{:.4g}", v);
 }
+/// e[k] as a string, or an InputError naming `at.k`.
+std::string string_field(const nlohmann::json& e, const std::string& at, const char* k) {
+  if (!e.contains(k) || !e[k].is_string()) throw InputError(at + "." + k, "", "must be a string");
+  return e[k].get<std::string>();
+}
 }  // namespace
 
 nlohmann::json checks_json(const std::vector<proofs::Check>& checks) {
@@ -87,10 +92,7 @@ std::vector<proofs::Check> checks_from_json(const nlohmann::json& j) {
   std::size_t i = 0;
   for (const auto& e : j["checks"]) {
     const std::string at = fmt::format("checks[{}]", i++);
-    auto str = [&](const char* k) {
-      if (!e.contains(k) || !e[k].is_string()) throw InputError(at + "." + k, "", "must be a string");
-      return e[k].get<std::string>();
-    };
+    auto str = [&](const char* k) { return string_field(e, at, k); };
     auto number = [&](const char* k) {
       if (!e.contains(k)) throw InputError(at + "." + k, "", "is missing");
       if (e[k].is_null()) return std::numeric_limits<double>::quiet_NaN();
@@ -172,10 +174,7 @@ std::vector<proofs::BoundSeries> series_from_json(const nlohmann::json& certific
     const std::string at = fmt::format("series[{}]", i);
     const nlohmann::json& e = arr[i];
     if (!e.is_object()) throw InputError(at, "", "must be an object");
-    auto str = [&](const char* k) {
-      if (!e.contains(k) || !e[k].is_string()) throw InputError(at + "." + k, "", "must be a string");
-      return e[k].get<std::string>();
-    };
+    auto str = [&](const char* k) { return string_field(e, at, k); };
     auto curve = [&](const char* k, std::vector<double>& t, std::vector<double>& v) {
       const std::string where = at + "." + k;
       if (!e.contains(k) || !e[k].is_object()) throw InputError(where, "", "must be an object {\"t\": [...], \"v\": [...]}");

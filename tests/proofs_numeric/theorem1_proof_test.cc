@@ -5,6 +5,7 @@
 #include <cmath>
 #include <random>
 
+#include "controllers/aux_system.h"
 #include "model/math.h"
 #include "model/plant.h"
 
@@ -48,8 +49,8 @@ double g_point(const T1ProofInput& in, int j, double eta, double e1, double e2, 
   const auto& g = in.gains;
   const auto& k = in.constants;
   const double al = g.alpha(), v = t1_exponent(g.m, g.n);
-  const bool self = g.aux_sign == controllers::AuxSign::kSelf;  // sign(λ) instead of sign(e), (12)–(13)
-  const double aux1 = self ? sig(l1, al) : pow_abs_sign(l1, al, e1), aux2 = self ? sig(l2, al) : pow_abs_sign(l2, al, e2);
+  // the controller's own K2/K4 term of (12)–(13) (sign(e), or sign(λ) with aux_sign: self)
+  const double aux1 = controllers::aux_power_term(g, l1, e1), aux2 = controllers::aux_power_term(g, l2, e2);
   const double r1 = -g.C1[j] * e1 - g.C2[j] * sig(e1, al) + g.K1[j] * l1 + g.K2[j] * aux1 - g.b1[j] * l2;
   const double e2d = -g.C3[j] * e2 - g.C4[j] * sig(e2, al) + g.K3[j] * l2 + g.K4[j] * aux2;
   const double phi = e1 * r1 + e2 * e2d + (in.with_z ? e2 * z : 0.0);
