@@ -14,7 +14,12 @@ set(_mpi_dep "")
 if(MPI_CXX_FOUND)
   set(_mpi_dep MPI::MPI_CXX)
 endif()
+# liblzma (ulog_events.cc: the xz-compressed event definitions in PX4 logs; Debian: liblzma-dev).
+# Linked by name outside the build tree, like gmp/mpfr: the installed package needs no FindLibLZMA.
+find_package(LibLZMA REQUIRED)
 quadcert_library(NAME quadcert_analysis DEPS quadcert_controllers quadcert_proofs_numeric
                  PRIVATE_DEPS ${_mpi_dep} PkgConfig::IPOPT $<BUILD_INTERFACE:CGAL::CGAL> gmp mpfr
-                              SuiteSparse::cxsparse SuiteSparse::umfpack)
+                              SuiteSparse::cxsparse SuiteSparse::umfpack
+                              $<BUILD_INTERFACE:LibLZMA::LibLZMA> $<INSTALL_INTERFACE:lzma>
+                              nlohmann_json::nlohmann_json)
 target_compile_definitions(quadcert_analysis PRIVATE QUADCERT_HAVE_MPI=$<BOOL:${MPI_CXX_FOUND}>)

@@ -20,3 +20,6 @@ if(TARGET sweep_bench)
   target_link_libraries(sweep_bench PRIVATE quadcert_reports)  # run_sweep reads configs/paper_s2.yaml
   target_compile_definitions(sweep_bench PRIVATE QUADCERT_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 endif()
+if(TARGET ulog_bench)
+  target_compile_definitions(ulog_bench PRIVATE QUADCERT_SOURCE_DIR="${PROJECT_SOURCE_DIR}")  # reads tests/data/ulog
+endif()

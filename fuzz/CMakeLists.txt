@@ -1,10 +1,11 @@
-# libFuzzer target for the parameter-file loader (docs/ROBUSTNESS.md, "Fuzzing"). Needs clang.
+# libFuzzer targets for the parameter-file loader and the ULog reader (docs/ROBUSTNESS.md,
+# "Fuzzing"). Needs clang.
 #
 # Two ways in:
 #  - standalone (what scripts/fuzz.sh does): this folder is the top-level project; it adds the
 #    quadcert tree below itself with the fuzzer's coverage instrumentation plus ASan/UBSan on
 #    every translation unit:
-#      cmake -S fuzz -B build-fuzz -DCMAKE_CXX_COMPILER=clang++ && cmake --build build-fuzz --target config_fuzzer
+#      cmake -S fuzz -B build-fuzz -DCMAKE_CXX_COMPILER=clang++ && cmake --build build-fuzz --target config_fuzzer ulog_fuzzer
 #  - from the top-level CMakeLists.txt when it adds this folder under QUADCERT_FUZZ=ON (it must
 #    then add -fsanitize=fuzzer-no-link,address,undefined to every target itself).
 if(CMAKE_SOURCE_DIR STREQUAL CMAKE_CURRENT_SOURCE_DIR)
@@ -34,3 +35,9 @@ target_link_libraries(config_fuzzer PRIVATE quadcert_config)
 target_compile_features(config_fuzzer PRIVATE cxx_std_20)
 set_target_properties(config_fuzzer PROPERTIES CXX_EXTENSIONS OFF)
 target_link_options(config_fuzzer PRIVATE -fsanitize=fuzzer)
+
+add_executable(ulog_fuzzer ${CMAKE_CURRENT_LIST_DIR}/ulog_fuzzer.cc)
+target_link_libraries(ulog_fuzzer PRIVATE quadcert_analysis)
+target_compile_features(ulog_fuzzer PRIVATE cxx_std_20)
+set_target_properties(ulog_fuzzer PROPERTIES CXX_EXTENSIONS OFF)
+target_link_options(ulog_fuzzer PRIVATE -fsanitize=fuzzer)

@@ -9,7 +9,7 @@ PKGS=(
   build-essential cmake pkg-config git ccache
   libeigen3-dev coinor-libipopt-dev libcgal-dev libgmp-dev libmpfr-dev libsuitesparse-dev
   libyaml-cpp-dev libcli11-dev nlohmann-json3-dev libfmt-dev libspdlog-dev libboost-dev libssl-dev
-  libgtest-dev libgmock-dev libbenchmark-dev
+  libgtest-dev libgmock-dev libbenchmark-dev liblzma-dev
   libopenmpi-dev openmpi-bin
   clang libclang-rt-14-dev
   chromium fonts-dejavu-core
