@@ -1,5 +1,6 @@
 #include "model/reference.h"
 
+#include <algorithm>
 #include <cmath>
 #include <numbers>
 
@@ -41,6 +42,15 @@ std::array<ReferenceChannel, 3> ReferenceParams::paper() {
 Problems ReferenceParams::validate(std::string_view prefix) const {
   Problems out;
   check_range(out, join_field(prefix, "scale"), scale, 0.0, 1e3);
+  if (sampled) {
+    const Problems sp = sampled->params().validate(prefix);
+    out.insert(out.end(), sp.begin(), sp.end());
+    const double peak = peak_abs(*this, 1);
+    if (std::isfinite(peak) && peak >= 0.5 * std::numbers::pi - 0.05)
+      out.push_back({join_field(prefix, "file"), format_value(peak) + " rad peak pitch setpoint",
+                     "the pitch reference must stay below pi/2 - 0.05 rad (Euler singularity)"});
+    return out;
+  }
   for (int j = 0; j < 3; ++j) {
     const std::string f = index_field(join_field(prefix, "channels"), j);
     const ReferenceChannel& c = channel[static_cast<std::size_t>(j)];
@@ -64,6 +74,12 @@ Problems ReferenceParams::validate(std::string_view prefix) const {
 }
 
 double peak_abs(const ReferenceParams& p, int j) {
+  if (p.sampled) {
+    const auto& pts = p.sampled->params().points;
+    double m = 0;
+    for (const Vec3d& c : pts) m = std::max(m, std::abs(pts.front()[j] + p.scale * (c[j] - pts.front()[j])));
+    return m * kHullRounding;  // the scaled signal is the same convex combination of the scaled points
+  }
   const ReferenceChannel& c = p.channel[static_cast<std::size_t>(j)];
   switch (c.kind) {
     case ReferenceKind::kSinusoid: return std::abs(c.offset) + std::abs(p.scale * c.amplitude);
@@ -76,6 +92,16 @@ double peak_abs(const ReferenceParams& p, int j) {
 
 ReferenceSample evaluate(const ReferenceParams& p, double t) {
   ReferenceSample s;
+  if (p.sampled) {
+    p.sampled->evaluate(t, s.x1d, s.x1d_d, s.x1d_dd);
+    if (p.scale != 1.0) {
+      const Vec3d& c0 = p.sampled->params().points.front();
+      s.x1d = c0 + p.scale * (s.x1d - c0);
+      s.x1d_d *= p.scale;
+      s.x1d_dd *= p.scale;
+    }
+    return s;
+  }
   for (int j = 0; j < 3; ++j) {
     const ReferenceChannel& c = p.channel[static_cast<std::size_t>(j)];
     switch (c.kind) {

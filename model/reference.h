@@ -6,11 +6,13 @@
 #pragma once
 
 #include <array>
+#include <memory>
 #include <string>
 #include <string_view>
 
 #include "model/errors.h"
 #include "model/math.h"
+#include "model/sampled_reference.h"
 
 namespace quadcert::model {
 
@@ -35,7 +37,11 @@ struct ReferenceParams {
   /// Channels φd, θd, ψd. Defaults: the paper's reference of Section 4.
   std::array<ReferenceChannel, 3> channel = paper();
   /// Factor on the sinusoid amplitudes and step heights (maneuver margins scale this), 1.
+  /// On a sampled reference it scales the deviation from the first sample: c_0 + scale·(x − c_0).
   double scale = 1.0;
+  /// A reference replayed from samples (`reference: {kind: log}`, model/sampled_reference.h);
+  /// when set, it replaces `channel` on all three axes.
+  std::shared_ptr<const SampledReference> sampled;
 
   /// The paper's desired attitude (Section 4, both scenarios).
   static std::array<ReferenceChannel, 3> paper();
@@ -50,7 +56,8 @@ struct ReferenceSample {
 };
 
 /// An upper bound of sup_t |x1d_j(t)| over all t, rad: |c| + |scale·a| (sinusoid; attained when
-/// the sine's sign can match c's), |value| (constant), max(|v0|, |v0 + scale(v1 − v0)|) (smooth step).
+/// the sine's sign can match c's), |value| (constant), max(|v0|, |v0 + scale(v1 − v0)|) (smooth step),
+/// max_k |c_0 + scale(c_k − c_0)| over the control points (sampled; the convex-hull property).
 double peak_abs(const ReferenceParams& p, int j);
 
 /// Evaluates x1d(t), ẋ1d(t), ẍ1d(t) analytically.
