@@ -7,6 +7,7 @@
 #include <cmath>
 #include <filesystem>
 #include <fstream>
+#include <limits>
 #include <sstream>
 
 #include "configs/certify_section.h"
@@ -30,8 +31,40 @@ void read_plant(YamlMap m, model::PlantParams& p) {
   m.get("cos_theta_min", p.cos_theta_min);
 }
 
-void read_reference(YamlReader& r, YamlMap m, model::ReferenceParams& p) {
+// What reading a `kind: log` reference or disturbance needs: the logs (read once), the `log:`
+// section's settings and the plant's inertia.
+struct LogReplay {
+  LogCache& cache;
+  const LogSection& section;
+  const Vec3d& J;
+};
+
+// `file`, `from`, `to` of a `kind: log` section; false when one of them is missing or bad (reported).
+bool read_log_window(YamlMap& m, std::string& file, analysis::FlightWindow& w) {
+  bool ok = m.get("file", file, true);
+  ok = m.get("from", w.from, true) && ok;
+  ok = m.get("to", w.to, true) && ok;
+  return ok;
+}
+
+void read_reference(YamlReader& r, YamlMap m, model::ReferenceParams& p, LogReplay& lr, std::string& log_path) {
+  std::string kind = "channels";
+  if (m.get_choice("kind", kind, {"channels", "log"})) check_kind_keys(r, m, "reference", kind);
   m.get("scale", p.scale);
+  if (kind == "log") {
+    std::string file;
+    analysis::FlightWindow w;
+    if (!read_log_window(m, file, w)) return;
+    try {
+      const auto log = lr.cache.get(file, join_field(m.path(), "file"));
+      p.sampled = std::make_shared<const model::SampledReference>(
+          analysis::flight_reference(*log, w, lr.section.params.reference_dt, join_field(m.path(), "from"), join_field(m.path(), "to")));
+      log_path = lr.cache.resolve(file);
+    } catch (const InputError& e) {
+      for (const Problem& pr : e.problems()) r.add(pr);
+    }
+    return;
+  }
   const YAML::Node raw = m.has("channels") ? m.raw("channels") : YAML::Node();
   auto chans = m.list("channels");
   if (raw.IsDefined() && raw.IsSequence() && chans.size() != 3)
@@ -58,11 +91,47 @@ void read_reference(YamlReader& r, YamlMap m, model::ReferenceParams& p) {
 }
 
 // Returns true when the file gives the disturbance as torques (`units: torque`, N·m).
-bool read_disturbance(YamlReader& r, YamlMap m, model::DisturbanceParams& p) {
+bool read_disturbance(YamlReader& r, YamlMap m, model::DisturbanceParams& p, LogReplay& lr, std::string& log_path) {
   std::string kind = std::string(model::to_string(p.kind));
-  if (m.get_choice("kind", kind, {"zero", "constant", "table1", "knots", "sines"}, m.present())) {
-    p.kind = model::parse_disturbance_kind(kind, "disturbance.kind");
+  if (m.get_choice("kind", kind, {"zero", "constant", "table1", "knots", "sines", "log"}, m.present())) {
     check_kind_keys(r, m, "disturbance", kind);
+    if (kind == "log") {
+      // d̂ of the flight (analysis/flight_log.h) as knots on the identification grid, t = 0 at `from`
+      // (the kind stays zero until it is identified: a failed identification is one problem, not two)
+      p.kind = model::DisturbanceKind::kZero;
+      std::string file;
+      analysis::FlightWindow w;
+      if (read_log_window(m, file, w) && lr.J.allFinite() && (lr.J.array() > 0).all()) {  // (plant.J's own problem is reported)
+        try {
+          const auto log = lr.cache.get(file, join_field(m.path(), "file"));
+          const analysis::FlightIdentification id =
+              analysis::identify_flight(*log, lr.J, lr.section.params, w, join_field(m.path(), "from"), join_field(m.path(), "to"));
+          p.kind = model::DisturbanceKind::kKnots;
+          p.knot_times.clear();
+          p.knot_values.clear();
+          for (std::size_t k = 0; k < id.signals.size(); ++k) {
+            p.knot_times.push_back(id.signals.t[k] - id.signals.t0);
+            p.knot_values.push_back(id.signals.d[k]);
+          }
+          log_path = lr.cache.resolve(file);
+        } catch (const InputError& e) {
+          for (const Problem& pr : e.problems()) r.add(pr);
+        }
+      }
+      std::string units = "acceleration";
+      if (m.get_choice("units", units, {"acceleration", "torque"}) && units == "torque")
+        r.add(Problem{join_field(m.path(), "units"), units, "kind log is identified in rad/s² (d̂ of the plant (8)); leave units out"});
+      m.get("scale", p.scale);
+      auto steps = m.list("steps");
+      for (auto& st : steps) {
+        model::DisturbanceStep ds;
+        st.get("time", ds.time, true);
+        st.get("height", ds.height, true);
+        p.steps.push_back(ds);
+      }
+      return false;
+    }
+    p.kind = model::parse_disturbance_kind(kind, "disturbance.kind");
   }
   std::string units = "acceleration";
   m.get_choice("units", units, {"acceleration", "torque"});
@@ -329,7 +398,8 @@ void record_defaults(Config& c, const YAML::Node& root) {
     // belong to the command that reads them (certify, worst-case, margins, roa), not to every run of
     // the file: not listed here (as before they had key tables)
     if (sd.path.rfind("certify", 0) == 0 || sd.path.rfind("worst_case", 0) == 0 || sd.path.rfind("margins", 0) == 0 ||
-        sd.path.rfind("roa", 0) == 0 || sd.path.rfind("sweep", 0) == 0 || sd.path.rfind("tune", 0) == 0 || sd.path == "motors" || sd.path == "fig3")
+        sd.path.rfind("roa", 0) == 0 || sd.path.rfind("sweep", 0) == 0 || sd.path.rfind("tune", 0) == 0 || sd.path == "motors" ||
+        sd.path == "fig3" || sd.path == "log")
       continue;
     const YAML::Node n = at(sd.path);
     const bool present = n.IsDefined() && n.IsMap();
@@ -346,6 +416,7 @@ void record_defaults(Config& c, const YAML::Node& root) {
     }
     for (const KeyDoc* k : keys) {
       if (k->def == "required" || k->def == "none" || (present && n[k->key].IsDefined())) continue;
+      if (sd.path == "reference" && k->key == "kind") continue;  // the form of the section, not a setting
       // sub-sections are listed on their own (controller.command_filter, simulation.integrator, ...)
       if (k->rule.rfind("see ", 0) == 0 || k->rule.front() == '{') continue;
       c.defaults_applied.push_back(sd.path + "." + k->key + " = " + k->def);
@@ -375,8 +446,20 @@ Config parse_config(const std::string& text, const std::string& source) {
     root.allow("description");
     const bool attitude = !root.has("fig3");  // a Fig.-3 file does not use the attitude sections
     read_plant(root.map("plant", true), c.loop.plant);
-    read_reference(r, root.map("reference"), c.loop.reference);
-    const bool torque = read_disturbance(r, root.map("disturbance", attitude), c.loop.disturbance);
+    {
+      double thrust_max = std::numeric_limits<double>::quiet_NaN();
+      // (read through a const node: operator[] on a mutable one would add the key to the document)
+      if (const YAML::Node mt = root.has("motors") ? root.raw("motors") : YAML::Node(); mt.IsMap()) {
+        const YAML::Node& cm = mt;
+        std::string why;
+        if (double v = 0; cm["thrust_max"] && cm["thrust_max"].IsScalar() && parse_number(cm["thrust_max"], v, why)) thrust_max = v;
+      }
+      c.log = read_log_section(r, root.map("log"), thrust_max);
+    }
+    LogCache logs(source);
+    LogReplay replay{logs, c.log, c.loop.plant.J};
+    read_reference(r, root.map("reference"), c.loop.reference, replay, c.reference_log);
+    const bool torque = read_disturbance(r, root.map("disturbance", attitude), c.loop.disturbance, replay, c.disturbance_log);
     read_gains(root.map("controller", attitude), c.loop);
     const bool has_observer = root.has("observer");
     read_fdo(root.map("observer"), c.loop.fdo);

@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "analysis/metrics.h"
+#include "configs/log_section.h"
 #include "configs/yaml_reader.h"
 #include "controllers/homogeneous_observer.h"
 #include "controllers/scenario.h"
@@ -29,6 +30,9 @@ struct Config : controllers::Scenario {
   analysis::MetricsParams metrics;
   std::optional<controllers::ScalarExampleParams> fig3;  ///< the Fig. 3 scalar comparison
   proofs::CertifyParams certify;  ///< the `certify:` section (defaults when absent)
+  LogSection log;                 ///< the `log:` section: how a flight log is identified (docs/log.md)
+  /// The flight logs replayed (`kind: log`), resolved paths; "" when the kind is not log.
+  std::string reference_log, disturbance_log;
   /// Every default the loader applied, as "field = value" (the schema's default, configs/schema.cc).
   /// What is certified — plant, controller gains, observer gains (when a run uses the FDO),
   /// initial x1/x2, disturbance kind — must be in the file; numerical settings and optional

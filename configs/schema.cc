@@ -23,9 +23,14 @@ std::vector<SectionDoc> build() {
                 {"cos_theta_min", "1", "", "1e-6", "in [1e-15, 0.5]", "stop the run when |cos θ| falls below this (A(x1) singular)"}},
                {}});
   s.push_back({"reference", "the desired attitude x1d = [φd, θd, ψd] (Section 4)", "optional (default: the paper's reference)",
-               {{"scale", "1", "", "1", "in [0, 1e3]", "factor on sinusoid amplitudes and step heights"},
-                {"channels", "", "", "the paper's", "exactly 3 mappings (φd, θd, ψd)", "one mapping per channel, see reference.channels[]"}},
-               {}});
+               {{"kind", "", "", "channels", "channels | log", "per-channel shapes, or a flight log's attitude setpoint replayed"},
+                {"scale", "1", "", "1", "in [0, 1e3]", "factor on sinusoid amplitudes and step heights (log: on the deviation from the first sample)"}},
+               {{"channels", "one shape per channel", {{"channels", "", "", "the paper's", "exactly 3 mappings (φd, θd, ψd)", "one mapping per channel, see reference.channels[]"}}},
+                {"log", "the attitude setpoint of a PX4 log (ZYX Euler angles of vehicle_attitude_setpoint) as a C² cubic B-spline "
+                        "with control points every log.reference_dt (docs/log.md); t = 0 is `from`",
+                 {{"file", "", "", "required", "a readable ULog file (relative to this file)", "the flight log"},
+                  {"from", "s", "", "required", "≥ 0, inside the logged span", "start of the replay, s since the log's start"},
+                  {"to", "s", "", "required", "> from, inside the logged span", "end of the replay"}}}}});
   s.push_back({"reference.channels[]", "one channel of the reference; the pitch channel θd must stay below π/2 − 0.05 rad (Euler singularity)", "3 entries when `channels` is given",
                {{"kind", "", "", "required", "sinusoid | constant | smooth_step", "the shape of the channel"}},
                {{"sinusoid", "a sin(ω t + φ) + c",
@@ -40,10 +45,10 @@ std::vector<SectionDoc> build() {
                   {"start", "s", "t0", "0", "≥ 0", "start of the ramp"},
                   {"duration", "s", "T", "1", pos, "ramp duration"}}}}});
   s.push_back({"disturbance", "the lumped disturbance d(t) of (2), per unit inertia unless `units: torque`", "required",
-               {{"kind", "", "", "required", "zero | constant | table1 | knots | sines", "the family of d(t)"},
+               {{"kind", "", "", "required", "zero | constant | table1 | knots | sines | log", "the family of d(t)"},
                 {"units", "", "", "acceleration", "acceleration | torque",
                  "acceleration: values in rad/s² (MODEL.md); torque: values in N·m, converted with J⁻¹ at load"},
-                {"scale", "1", "", "1", fin, "factor on the whole disturbance"},
+                {"scale", "1", "", "1", "in [0, 1e6]", "factor on the whole disturbance"},
                 {"steps", "", "", "none", "list of {time, height}", "steps added to any kind (see disturbance.steps[])"}},
                {{"zero", "d ≡ 0", {}},
                 {"constant", "d ≡ constant", {{"constant", "rad/s² (N·m with units: torque)", "d", "[0, 0, 0]", fin + v3, "the value"}}},
@@ -53,7 +58,12 @@ std::vector<SectionDoc> build() {
                   {"knot_values", "rad/s² (N·m with units: torque)", "d(t_i)", "required", "one [d_p, d_q, d_r] row per knot time", "knot values"}}},
                 {"sines", "offset + Σ a sin(ω t + φ) per channel",
                  {{"sine_offset", "rad/s² (N·m with units: torque)", "", "[0, 0, 0]", fin + v3, "constant offset"},
-                  {"sines", "", "", "required", "list of {channel, amplitude, omega, phase}", "the terms (see disturbance.sines[])"}}}}});
+                  {"sines", "", "", "required", "list of {channel, amplitude, omega, phase}", "the terms (see disturbance.sines[])"}}},
+                {"log", "d̂(t) identified from a PX4 log (analysis/flight_log.h, the `log:` section's settings, plant.J): "
+                        "piecewise linear through the grid values, t = 0 is `from`",
+                 {{"file", "", "", "required", "a readable ULog file (relative to this file)", "the flight log"},
+                  {"from", "s", "", "required", "≥ 0, inside the logged span", "start of the replay, s since the log's start"},
+                  {"to", "s", "", "required", "> from, inside the logged span", "end of the replay"}}}}});
   s.push_back({"disturbance.sines[]", "one sine term (kind sines)", "one entry per term",
                {{"channel", "", "", "required", "p | q | r", "the channel"},
                 {"amplitude", "rad/s² (N·m with units: torque)", "", "required", fin, "amplitude"},
@@ -276,6 +286,20 @@ std::vector<SectionDoc> build() {
     }
     s.push_back({"margins.thresholds", "thresholds of the certificate rows M.<margin> (measured with margins.spec, evidence simulated); a row exists for each margin given here and is required when certify.require (or --require) names it, e.g. M.disturbance or M.*", "optional", th, {}});
   }
+  // log: analysis/flight_log.h (FlightLogParams), read by configs/log_section.cc
+  s.push_back({"log", "identification of a PX4 flight log (`quadcert log`, reference/disturbance kind log; docs/log.md)", "optional",
+               {{"torque_source", "", "", "auto", "auto | vehicle_torque_setpoint | actuator_controls_0 | actuator_motors",
+                 "where the torque command comes from (auto: actuator_motors with thrust_max, else the setpoints with torque_scale)"},
+                {"torque_scale", "N·m", "", "none", pos + v3, "N·m per unit of the normalized torque setpoint (vehicle_torque_setpoint, actuator_controls_0)"},
+                {"thrust_max", "N", "T_max", "motors.thrust_max", pos, "thrust of one rotor at actuator_motors = 1 (rotor geometry from the log's CA_ROTORi_PX/PY/KM)"},
+                {"rate_hz", "Hz", "", "250", "in [1, 1e4]", "rate of the uniform grid every signal is resampled on"},
+                {"window", "s", "", "0.02", "in [2/rate_hz, 1]", "Savitzky–Golay window of the differentiator for ω̇ and ḋ"},
+                {"torque_delay", "s", "", "0", "in [0, 0.5]", "delay of the applied torque behind the logged command"},
+                {"reference_dt", "s", "h", "0.02", "in [1e-4, 1]", "spacing of the replayed setpoint's B-spline control points"},
+                {"quantiles", "1", "", "[0.5, 0.9, 0.99]", "each in (0, 1)", "quantiles of |d̂| and |ḋ̂| reported"},
+                {"step_factor", "1", "", "20", "in [1, 1e6]", "a step: |ḋ̂_j| above this × its median"},
+                {"start_tolerance", "rad, rad/s", "", "[0.01, 0.05]", "2 numbers ≥ 0", "envelope check: a flight start this close to initial.x1, x2 is the certified start"}},
+               {}});
   s.push_back({"motors", "rotor layout for the attainable moment set of `quadcert margins` (configs/airframes/)", "optional",
                {{"mixer", "", "", "required", "quad_x | quad_plus", "rotor layout"},
                 {"arm_length", "m", "l", "required", pos, "centre to rotor axis"},

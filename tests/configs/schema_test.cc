@@ -47,7 +47,8 @@ TEST(Schema, KindsAreTheLoadersChoices) {
     return s;
   };
   EXPECT_EQ(names("reference.channels[]"), "sinusoid, constant, smooth_step");
-  EXPECT_EQ(names("disturbance"), "zero, constant, table1, knots, sines");
+  EXPECT_EQ(names("disturbance"), "zero, constant, table1, knots, sines, log");
+  EXPECT_EQ(names("reference"), "channels, log");
   EXPECT_EQ(names("simulation.integrator"), "dopri5, rk4");
 }
 

@@ -1,0 +1,130 @@
+// Parameter files that replay a flight log (reference/disturbance kind log) and the `log:` section.
+#include "configs/log_section.h"
+
+#include <gmock/gmock.h>
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+
+#include "configs/config.h"
+#include "analysis/ulog.h"
+#include "model/reference.h"
+
+namespace quadcert::config {
+namespace {
+namespace fs = std::filesystem;
+using ::testing::HasSubstr;
+
+const fs::path kHopConfig = fs::path(QUADCERT_SOURCE_DIR) / "examples/flight_log/hop.yaml";
+const std::string kHop = (fs::path(QUADCERT_SOURCE_DIR) / "tests/data/ulog/sample_log_small.ulg").string();
+
+std::string hop_text() {
+  std::ifstream in(kHopConfig);
+  std::ostringstream ss;
+  ss << in.rdbuf();
+  return ss.str();
+}
+
+// The hop's file with its reference and disturbance replaced by `sections`.
+std::string hop_with(const std::string& sections) {
+  std::string t = hop_text();
+  std::vector<std::string> keys{"reference:", "disturbance:"};
+  if (sections.find("\nlog:") != std::string::npos || sections.rfind("log:", 0) == 0) keys.push_back("log:");
+  for (const std::string& key : keys) {
+    const auto a = t.find("\n" + key);
+    auto b = t.find("\n\n", a + 1);
+    t.erase(a, b - a);
+  }
+  return t + "\n" + sections;
+}
+
+std::vector<std::string> fields_of(const std::string& text) {
+  try {
+    (void)parse_config(text, kHopConfig.string());
+  } catch (const InputError& e) {
+    std::vector<std::string> f;
+    for (const Problem& p : e.problems()) f.push_back(p.field + ": " + p.rule);
+    return f;
+  }
+  return {};
+}
+
+TEST(LogSection, ReplaysTheLoggedSetpointAndTheIdentifiedDisturbance) {
+  const Config c = parse_config(hop_with("reference: {kind: log, file: " + kHop + ", from: 2.4, to: 3.4}\n"
+                                         "disturbance: {kind: log, file: " + kHop + ", from: 2.4, to: 3.4}\n"),
+                                kHopConfig.string());
+  ASSERT_TRUE(c.loop.reference.sampled);
+  EXPECT_EQ(c.loop.reference.sampled->params().points.size(), 51u);  // 1 s every 0.02 s
+  EXPECT_EQ(c.loop.disturbance.kind, model::DisturbanceKind::kKnots);
+  EXPECT_EQ(c.loop.disturbance.knot_times.size(), 251u);              // 1 s at 250 Hz
+  EXPECT_EQ(c.loop.disturbance.knot_times.front(), 0.0);
+  EXPECT_EQ(c.reference_log, fs::path(kHop).lexically_normal().string());
+  // the reference at t = 0 is the B-spline of the setpoint held at 2.40 s and 2.42 s: (5 c0 + c1)/6
+  // (the first control point repeated before it), c_k = yaw_body of the last sample at or before t
+  const analysis::UlogFile log = analysis::read_ulog(kHop);
+  const analysis::UlogTopic* sp = log.topic("vehicle_attitude_setpoint");
+  ASSERT_NE(sp, nullptr);
+  auto held = [&](double t) {
+    double v = std::nan("");
+    for (std::size_t k = 0; k < sp->size(); ++k)
+      if ((static_cast<double>(sp->timestamp[k]) - static_cast<double>(log.start_timestamp)) / 1e6 <= t) v = (*sp->column("yaw_body"))[k];
+    return v;
+  };
+  const double c0 = held(2.4), c1 = held(2.42);
+  ASSERT_TRUE(std::isfinite(c0) && std::isfinite(c1));
+  // the branch: ψd is shifted by 2πk onto the attitude's branch (here k = 0, |ψ| < 0.3 rad)
+  EXPECT_NEAR(model::evaluate(c.loop.reference, 0.0).x1d[2], (5 * c0 + c1) / 6, 1e-7);  // float32 samples
+}
+
+TEST(LogSection, RelativePathsAreResolvedAgainstTheParameterFile) {
+  // examples/flight_log/ → ../../tests/data/ulog/sample_log_small.ulg
+  const Config c = parse_config(hop_with("reference: {kind: log, file: ../../tests/data/ulog/sample_log_small.ulg, from: 2.4, to: 3.4}\n"
+                                         "disturbance: {kind: constant, constant: [0, 0, 0]}\n"),
+                                kHopConfig.string());
+  EXPECT_TRUE(c.loop.reference.sampled);
+}
+
+TEST(LogSection, EveryProblemNamesItsField) {
+  const auto f = fields_of(hop_with("reference: {kind: log, file: nowhere.ulg, from: 2.4, to: 3.4, channels: []}\n"
+                                    "disturbance: {kind: log, file: " + kHop + ", from: 3.0, to: 2.0, units: torque, constant: 1}\n"
+                                    "log: {rate_hz: 0, torque_scale: [1, -1, 1], quantiles: [2], bogus: 1}\n"));
+  auto has = [&](const std::string& s) { return std::any_of(f.begin(), f.end(), [&](const std::string& x) { return x.find(s) != std::string::npos; }); };
+  EXPECT_TRUE(has("reference.file: cannot be read as a ULog file")) << ::testing::PrintToString(f);
+  EXPECT_TRUE(has("reference.channels")) << ::testing::PrintToString(f);        // a key of kind channels
+  EXPECT_TRUE(has("disturbance.constant")) << ::testing::PrintToString(f);      // a key of kind constant
+  EXPECT_TRUE(has("disturbance.units: kind log")) << ::testing::PrintToString(f);
+  EXPECT_TRUE(has("log.rate_hz")) << ::testing::PrintToString(f);
+  EXPECT_TRUE(has("log.torque_scale[1]")) << ::testing::PrintToString(f);
+  EXPECT_TRUE(has("log.quantiles[0]")) << ::testing::PrintToString(f);
+  EXPECT_TRUE(has("log.bogus")) << ::testing::PrintToString(f);
+  // a window outside the logged span names the key
+  const auto g = fields_of(hop_with("reference: {kind: log, file: " + kHop + ", from: 2.4, to: 99}\n"
+                                    "disturbance: {kind: log, file: " + kHop + "}\n"));
+  EXPECT_TRUE(std::any_of(g.begin(), g.end(), [](const std::string& x) { return x.rfind("reference.to:", 0) == 0; })) << ::testing::PrintToString(g);
+  EXPECT_TRUE(std::any_of(g.begin(), g.end(), [](const std::string& x) { return x.rfind("disturbance.from:", 0) == 0; })) << ::testing::PrintToString(g);
+}
+
+TEST(LogSection, AirframeFilesReadOnlyWhatTheIdentificationNeeds) {
+  const Airframe a = read_airframe("name: quad\nplant: {J: [0.01, 0.01, 0.02], u_max: 0.2}\nmotors: {mixer: quad_x, thrust_max: 4.0}\n"
+                                   "log: {torque_scale: 0.2}\n",
+                                   "quad.yaml");
+  EXPECT_EQ(a.J, Vec3d(0.01, 0.01, 0.02));
+  EXPECT_EQ(a.log.params.thrust_max, 4.0);  // motors.thrust_max is its default
+  EXPECT_EQ(a.log.params.torque_scale, Vec3d::Constant(0.2));
+  try {
+    (void)read_airframe("plant: {J: [0.01, -1, 0.02]}\ninitial: {x1: [0, 0, 0]}\n", "quad.yaml");
+    FAIL();
+  } catch (const InputError& e) {
+    std::string all;
+    for (const Problem& p : e.problems()) all += p.str() + "\n";
+    EXPECT_THAT(all, HasSubstr("plant.J"));
+    EXPECT_THAT(all, HasSubstr("initial"));
+    EXPECT_THAT(all, HasSubstr("is not read from an airframe file"));
+  }
+}
+
+}  // namespace
+}  // namespace quadcert::config
