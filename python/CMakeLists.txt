@@ -4,7 +4,7 @@
 # interpreter and NumPy; docs: /work/shared/spec/DEPENDENCIES.md).
 set(_pkg ${CMAKE_CURRENT_BINARY_DIR}/quadcert)
 
-pybind11_add_module(_quadcert module.cc analysis_bindings.cc)
+pybind11_add_module(_quadcert module.cc analysis_bindings.cc ulog_bindings.cc)
 target_link_libraries(_quadcert PRIVATE quadcert_reports quadcert_config quadcert_analysis quadcert_proofs_numeric)
 quadcert_warnings(_quadcert)
 set_target_properties(_quadcert PROPERTIES LIBRARY_OUTPUT_DIRECTORY ${_pkg})
@@ -14,7 +14,7 @@ set_target_properties(quadcert_model quadcert_controllers quadcert_proofs_numeri
                       quadcert_config quadcert_reports PROPERTIES POSITION_INDEPENDENT_CODE ON)
 
 # The pure-Python part next to the extension, so PYTHONPATH=${CMAKE_CURRENT_BINARY_DIR} imports it.
-set(_py_srcs __init__.py _errors.py)
+set(_py_srcs __init__.py _errors.py _ulog.py)
 foreach(f ${_py_srcs})
   configure_file(${CMAKE_CURRENT_SOURCE_DIR}/quadcert/${f} ${_pkg}/${f} COPYONLY)
 endforeach()
@@ -24,7 +24,7 @@ endforeach()
 set(QUADCERT_PYTHON_INSTALL_DIR "lib/python${Python_VERSION_MAJOR}.${Python_VERSION_MINOR}/dist-packages"
     CACHE STRING "where cmake --install puts the quadcert Python package (relative to the prefix)")
 install(TARGETS _quadcert LIBRARY DESTINATION ${QUADCERT_PYTHON_INSTALL_DIR}/quadcert)
-install(FILES quadcert/__init__.py quadcert/_errors.py DESTINATION ${QUADCERT_PYTHON_INSTALL_DIR}/quadcert)
+install(FILES quadcert/__init__.py quadcert/_errors.py quadcert/_ulog.py DESTINATION ${QUADCERT_PYTHON_INSTALL_DIR}/quadcert)
 
 if(QUADCERT_BUILD_TESTS)
   set(_env "PYTHONPATH=${CMAKE_CURRENT_BINARY_DIR}" "QUADCERT_EXE=$<TARGET_FILE:quadcert>"

@@ -14,6 +14,8 @@ namespace quadcert::python {
 
 /// quadcert._quadcert.margins and .roa (python/analysis_bindings.cc).
 void bind_analyses(pybind11::module_& mod);
+/// quadcert._quadcert.read_ulog (python/ulog_bindings.cc).
+void bind_ulog(pybind11::module_& mod);
 
 /// Runs f() with the GIL released, under a model/interruption.h scope whose check takes the GIL
 /// and asks Python for pending signals: a Ctrl-C (KeyboardInterrupt) stops f at its next

@@ -451,6 +451,7 @@ PYBIND11_MODULE(_quadcert, mod) {
           "progress"_a = py::none());
   mod.attr("columns") = record_columns();
   bind_analyses(mod);
+  bind_ulog(mod);
 }
 
 }  // namespace quadcert::python

@@ -16,6 +16,7 @@
 #include "reports/run_section.h"
 #include "reports/sweep_section.h"
 #include "reports/tune_section.h"
+#include "reports/flight_log_section.h"
 #include "reports/web_assets.h"
 #include "reports/worst_case_section.h"
 
@@ -279,6 +280,7 @@ std::string render_report_html(const RunInputs& in) {
   if (in.roa) add_section(roa_section(*in.roa));
   if (in.sweep) add_section(sweep_section(*in.sweep));
   if (in.tune) add_section(tune_section(in.tune->result, in.tune->trajectories));
+  if (in.flight_log) add_section(flight_log_section(*in.flight_log));
   if (reproduce) {
     body += config_section(s);
     nav.emplace_back("configuration", "Configuration");

@@ -230,6 +230,18 @@ RunInputs parse_run_inputs(const FileTexts& files, const std::string& dir) {
     ti.trajectories = read_tune_trajectories(tj, [&](const std::string& f) { return text_of(f, "tune.json"); });
     in.tune = std::move(ti);
   }
+  if (const auto j = files.find("log.json"); j != files.end()) {
+    FlightLogInputs li;
+    li.json = parse_json(j->second, path_of("log.json"));
+    if (!li.json.is_object() || !li.json.contains("topics") || !li.json.contains("file"))
+      throw InputError(path_of("log.json"), "", "not a log.json written by `quadcert log` (no file or topics)");
+    if (li.json.contains("identification") && !li.json["identification"].is_null()) {
+      li.signals = CsvTable::parse(text_of("flight_signals.csv", "log.json"), path_of("flight_signals.csv"));
+      for (const char* c : {"t", "phi", "theta", "psi", "phi_d", "theta_d", "psi_d", "p", "q", "r", "tau_p", "tau_q", "tau_r", "d_p", "d_q", "d_r"})
+        (void)li.signals->column(c);
+    }
+    in.flight_log = std::move(li);
+  }
   return in;
 }
 
@@ -275,10 +287,11 @@ RunInputs load_run_dir(const std::filesystem::path& dir) {
     if (!e.is_regular_file() || name.find(".tmp") != std::string::npos) continue;
     const bool cert = name.rfind("certificate", 0) == 0 && e.path().extension() == ".json";
     if (cert || name == "worst_case.json" || name == "margins.json" || name == "roa.json" || name == "sweep.json" ||
-        name == "tune.json")
+        name == "tune.json" || name == "log.json")
       read_if_there(files, name);
   }
   if (files.count("sweep.json")) read_if_there(files, "sweep.csv");
+  if (files.count("log.json")) read_if_there(files, "flight_signals.csv");
   if (files.count("tune.json"))
     for (const char* extra : {"tune_before.csv", "tune_after.csv"}) read_if_there(files, extra);
   if (files.count("worst_case.json"))

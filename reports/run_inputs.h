@@ -8,6 +8,7 @@
 //   margins.json, scans/*.csv, edges/*.csv, torque_distance.csv   margins (or reproduce's S2 margins)
 //   roa.json, roa_cells_<slice>.csv        roa
 //   sweep.json, sweep.csv                  sweep
+//   log.json, flight_signals.csv           log
 // Without run.json the directory is read as one of `quadcert reproduce` from before run.json:
 // summary.json is required. The report reads only these files, never re-runs anything.
 #pragma once
@@ -52,6 +53,12 @@ struct SweepInputs {
   CsvTable points;                             ///< sweep.csv: index, the swept values, status, message (text), the quantities
 };
 
+/// log.json and flight_signals.csv (written by `quadcert log`).
+struct FlightLogInputs {
+  nlohmann::json json;                         ///< log.json
+  std::optional<CsvTable> signals;             ///< flight_signals.csv, when the flight was identified
+};
+
 /// tune.json and the trajectories it names (written by `quadcert tune`, issue 14).
 struct TuneInputs {
   analysis::TuneResult result;
@@ -71,6 +78,7 @@ struct RunInputs {
   std::optional<RoaInputs> roa;                ///< roa.json (+ cell maps)
   std::optional<SweepInputs> sweep;            ///< sweep.json + sweep.csv
   std::optional<TuneInputs> tune;              ///< tune.json + tune_before.csv / tune_after.csv
+  std::optional<FlightLogInputs> flight_log;   ///< log.json (+ flight_signals.csv)
 
   /// summary.json of `quadcert reproduce` (runs[] with roles) is present.
   bool has_reproduce_summary() const { return summary.is_object() && summary.contains("runs"); }

@@ -15,12 +15,13 @@ from typing import List, Optional
 import numpy as np
 
 from ._errors import InputError, NumericalError, Problem
+from ._ulog import ULog, read_ulog
 from . import _quadcert
 from ._quadcert import (Config, DisturbanceParams, FacmGains, FdoParams, InitialState, IntegratorParams,
                         PlantParams, SimulationParams, load, loads)
 
 __all__ = ["load", "loads", "simulate", "certify", "worst_case", "margins", "roa", "reproduce", "sweep", "tune", "Config", "SimulationResult", "Certificate",
-           "Check", "InputError", "NumericalError", "Problem", "COLUMNS"]
+           "Check", "InputError", "NumericalError", "Problem", "COLUMNS", "read_ulog", "ULog"]
 
 #: The names of the columns of SimulationResult.data, in its (memory) order; each is a column name of
 #: the CLI's trajectory.csv (reports/trajectory_csv.cc), which orders them differently.
