@@ -1,10 +1,12 @@
 #include "apps/interrupt.h"
 
+#include <fcntl.h>
 #include <pthread.h>
 #include <signal.h>
 #include <sys/prctl.h>
 #include <unistd.h>
 
+#include <cerrno>
 #include <cstdio>
 #include <cstring>
 #include <mutex>
@@ -26,10 +28,34 @@ State& state() {
   return *s;
 }
 
-void watch(sigset_t set) {
-  int sig = 0;
-  while (sigwait(&set, &sig) != 0) {
+// The self-pipe of the handler: whichever thread the kernel picks for a process-directed signal —
+// also a thread a library started before main() with SIGINT/SIGTERM unblocked (OpenBLAS's pthread
+// build starts its pool from a shared-library constructor) — runs handle(), which only write(2)s
+// the signal number into the pipe (async-signal-safe); the watcher thread reads it.
+int g_pipe[2] = {-1, -1};
+
+extern "C" void handle(int sig) {
+  const int saved = errno;
+  const unsigned char b = static_cast<unsigned char>(sig);
+  [[maybe_unused]] const ssize_t n = ::write(g_pipe[1], &b, 1);
+  errno = saved;
+}
+
+void watch() {
+  // the one thread of quadcert's own that takes SIGINT/SIGTERM (every other inherits them blocked)
+  sigset_t set;
+  sigemptyset(&set);
+  sigaddset(&set, SIGINT);
+  sigaddset(&set, SIGTERM);
+  pthread_sigmask(SIG_UNBLOCK, &set, nullptr);
+  unsigned char b = 0;
+  for (;;) {
+    const ssize_t n = ::read(g_pipe[0], &b, 1);
+    if (n == 1) break;
+    if (n < 0 && errno == EINTR) continue;  // the handler ran on this thread
+    if (n <= 0) return;                      // the pipe is gone: keep running without the watcher
   }
+  const int sig = b;
   const reports::AbandonReport rep = reports::abandon_all_staged();
   const std::string text = message(sig, rep.removed, rep.committed);
   // write(2) directly: stderr's FILE lock may be held by the interrupted thread
@@ -102,13 +128,21 @@ void install(int argc, char** argv) {
     }
     state().command = cmd;
   }
+  if (::pipe2(g_pipe, O_CLOEXEC) != 0) return;  // keep the default behaviour
   sigset_t set;
   sigemptyset(&set);
   sigaddset(&set, SIGINT);
   sigaddset(&set, SIGTERM);
-  if (pthread_sigmask(SIG_BLOCK, &set, nullptr) != 0) return;  // keep the default behaviour
+  // blocked in this thread and so in every thread quadcert starts; the watcher unblocks them
+  if (pthread_sigmask(SIG_BLOCK, &set, nullptr) != 0) return;
+  struct sigaction sa {};
+  sa.sa_handler = handle;
+  sigemptyset(&sa.sa_mask);
+  sa.sa_flags = SA_RESTART;
+  ::sigaction(SIGINT, &sa, nullptr);
+  ::sigaction(SIGTERM, &sa, nullptr);
   ::pthread_atfork(before_fork, nullptr, in_forked_child);
-  std::thread(watch, set).detach();
+  std::thread(watch).detach();
 }
 
 void set_stage(std::string_view what) {

@@ -1,8 +1,13 @@
 // SIGINT/SIGTERM handling for the `quadcert` command (docs/ROBUSTNESS.md, "Interrupts").
 //
-// install() blocks SIGINT and SIGTERM in the calling thread (call it first thing in main(),
-// before any thread exists, so every thread inherits the mask) and starts one watcher thread
-// that waits for them with sigwait(). On a signal the watcher — an ordinary thread, so it is
+// install() blocks SIGINT and SIGTERM in the calling thread (call it first thing in main(), so
+// every thread quadcert starts inherits the mask), installs a handler that writes the signal's
+// number to a pipe, and starts one watcher thread — the only one of quadcert's own with the two
+// signals unblocked — that reads the pipe. The handler, not sigwait(), is what makes this work on
+// every machine: a library may start threads before main() (OpenBLAS's pthread build does, from
+// its shared-library constructor) with the signals unblocked, and the kernel may deliver a
+// process-directed SIGTERM to one of them; the handler runs there and the pipe still reaches the
+// watcher. On a signal the watcher — an ordinary thread, so it is
 // not limited to async-signal-safe calls — removes every staged output temporary
 // (reports::abandon_all_staged(), which also stops any later write or commit), prints what the
 // run did not finish on stderr, and ends the process with exit code 130.

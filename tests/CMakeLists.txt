@@ -23,6 +23,15 @@ quadcert_test_folder(analysis quadcert_analysis)
 quadcert_test_folder(configs quadcert_config)
 quadcert_test_folder(reports quadcert_reports)
 quadcert_test_folder(apps quadcert_app)
+# A library that starts threads before main() with SIGINT/SIGTERM unblocked, as OpenBLAS's pthread
+# build does; the interrupt tests run quadcert under LD_PRELOAD of it (tests/apps/thread_before_main.cc).
+find_package(Threads REQUIRED)
+add_library(qc_thread_before_main SHARED ${CMAKE_CURRENT_SOURCE_DIR}/apps/thread_before_main.cc)
+target_link_libraries(qc_thread_before_main PRIVATE Threads::Threads)
+if(TARGET apps_tests)
+  add_dependencies(apps_tests qc_thread_before_main)
+  target_compile_definitions(apps_tests PRIVATE QUADCERT_THREAD_BEFORE_MAIN_LIB="$<TARGET_FILE:qc_thread_before_main>")
+endif()
 
 # cmake --install + find_package(quadcert) from a downstream project.
 add_test(NAME install.find_package_consumer

@@ -4,6 +4,7 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <cstdlib>
 #include <filesystem>
 #include <regex>
 
@@ -374,6 +375,22 @@ void interrupted_run_leaves_nothing(const fs::path& dir, int sig) {
 
 TEST_F(Cli, SigtermLeavesNoPartialFiles) { interrupted_run_leaves_nothing(dir_, SIGTERM); }
 TEST_F(Cli, SigintLeavesNoPartialFiles) { interrupted_run_leaves_nothing(dir_, SIGINT); }
+
+// Where the system BLAS is OpenBLAS's pthread build, threads exist before main() blocks the signals
+// and a SIGTERM may be delivered to one of them: with a sigwait()-only watcher that killed quadcert
+// with exit 143 and no message. The preloaded library does the same on every machine; the signal
+// must still reach the watcher, several times over (the kernel's choice of thread varies).
+TEST_F(Cli, InterruptsReachTheWatcherWithThreadsStartedBeforeMain) {
+  ASSERT_TRUE(fs::exists(QUADCERT_THREAD_BEFORE_MAIN_LIB));
+  ::setenv("LD_PRELOAD", QUADCERT_THREAD_BEFORE_MAIN_LIB, 1);
+  const char* asan = std::getenv("ASAN_OPTIONS");
+  const std::string saved_asan = asan ? asan : "";
+  // under the sanitizers the preloaded library precedes the ASan runtime (harmless here)
+  ::setenv("ASAN_OPTIONS", (saved_asan.empty() ? std::string("verify_asan_link_order=0") : saved_asan + ":verify_asan_link_order=0").c_str(), 1);
+  for (int sig : {SIGTERM, SIGINT, SIGTERM}) interrupted_run_leaves_nothing(dir_, sig);
+  ::unsetenv("LD_PRELOAD");
+  if (saved_asan.empty()) ::unsetenv("ASAN_OPTIONS"); else ::setenv("ASAN_OPTIONS", saved_asan.c_str(), 1);
+}
 
 // PIDs of live processes whose command line mentions `needle`.
 std::vector<int> processes_mentioning(const std::string& needle) {
