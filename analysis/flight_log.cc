@@ -593,10 +593,10 @@ EnvelopeCheck check_envelope(const FlightIdentification& id, const EnvelopeBound
   for (const EnvelopeItem& it : out.items)
     if (!it.inside) {
       out.inside = false;
-      bad.push_back(it.axis >= 0 ? fmt::format("{}[{}] from t = {:.3f} s ({:.3g} vs {:.3g})", it.what,
+      bad.push_back(it.axis >= 0 ? fmt::format("{}[{}] from t = {:.3f} s ({:.4g} vs {:.4g})", it.what,
                                                it.what == "attitude_domain" ? kAngle[it.axis] : kAxis[it.axis], it.first_time,
                                                it.flight, it.bound)
-                                 : fmt::format("{} ({:.3g} vs {:.3g})", it.what, it.flight, it.bound));
+                                 : fmt::format("{} ({:.4g} vs {:.4g})", it.what, it.flight, it.bound));
     }
   if (out.inside) {
     out.summary = "inside: the flight stayed within what was certified (class, attitude domain, start, torque)";

@@ -39,6 +39,7 @@ void add_report(CLI::App& app, CommandResult& result) {
     part(in.margins.has_value(), "the margins");
     part(in.roa.has_value(), "the region of attraction");
     part(in.sweep.has_value(), "the sweep");
+    part(in.flight_log.has_value(), "the flight log");
     std::cerr << fmt::format("report: wrote {}/index.html for `{}`: {}\n", *dir, in.command, parts);
     result.code = kExitOk;
   });

@@ -54,6 +54,9 @@ std::string page_title(const RunInputs& in) {
     if (!name_of(*j).empty()) return name_of(*j);
   if (in.manifest && in.manifest->contains("config") && (*in.manifest)["config"].is_string())
     return std::filesystem::path((*in.manifest)["config"].get<std::string>()).stem().string();
+  if (in.flight_log && in.flight_log->json.contains("file") && in.flight_log->json["file"].contains("path") &&
+      in.flight_log->json["file"]["path"].is_string())
+    return "flight log " + std::filesystem::path(in.flight_log->json["file"]["path"].get<std::string>()).filename().string();
   return "quadcert report";
 }
 

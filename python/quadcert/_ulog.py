@@ -48,7 +48,10 @@ class ULog:
         self.version: int = d["version"]
         self.start_timestamp: int = d["start_timestamp"]
         self.last_timestamp: int = d["last_timestamp"]
-        self.data_list: List[Dataset] = [Dataset(**t) for t in d["topics"]]
+        # as pyulog: a subscription without data is not a dataset (its names stay in empty_topics)
+        datasets = [Dataset(**t) for t in d["topics"]]
+        self.data_list: List[Dataset] = [ds for ds in datasets if len(ds) > 0]
+        self.empty_topics: List[Tuple[str, int]] = [(ds.name, ds.multi_id) for ds in datasets if len(ds) == 0]
         self.msg_info_dict: Dict[str, str] = d["info"]
         self.msg_info_multiple_dict: Dict[str, list] = d["info_multiple"]
         self.initial_parameters: Dict[str, float] = d["parameters"]

@@ -30,6 +30,8 @@ def test_counts_and_sizes_match_pyulog():
     assert expected, "the expected table was not found"
     got = {(d.name, d.multi_id): (d.message_size, len(d)) for d in log.data_list}
     assert got == expected
+    assert log.empty_topics, "the sample subscribes to topics it never logs"
+    assert not set(log.empty_topics) & set(expected)
 
 
 def test_datasets_are_numpy_arrays_in_the_fields_type():
@@ -59,6 +61,8 @@ def test_agrees_with_the_command(tmp_path):
     for d in log.data_list:
         key = d.name if d.multi_id == 0 else f"{d.name}/{d.multi_id}"
         assert j["topics"][key]["count"] == len(d)
+    for name, multi_id in log.empty_topics:
+        assert j["topics"][name if multi_id == 0 else f"{name}/{multi_id}"]["count"] == 0
     assert len(j["file"]["events"]) == len(log.events)
 
 
