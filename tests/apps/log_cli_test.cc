@@ -42,7 +42,7 @@ TEST(LogCli, IdentifiesTheHopChecksTheEnvelopeAndReplaysIt) {
   const auto r = run_quadcert({"log", kHop.string(), "--config", kHopConfig.string(), "--out", (dir / "out").string(), "--emit",
                                emitted.string()},
                               dir);
-  ASSERT_TRUE(r.exit_code == 0 || r.exit_code == 1) << r.err;
+  ASSERT_TRUE(r.exit_code == 0 || r.exit_code == 1) << r.err;  // 1: the flight left the envelope
   const auto j = nlohmann::json::parse(read_file(dir / "out/log.json"));
   // the window defaults to the time in the air (vehicle_land_detected: 2.36 s to 3.51 s)
   EXPECT_NEAR(j["identification"]["window"]["from"].get<double>(), 2.3647, 1e-3);
@@ -51,9 +51,12 @@ TEST(LogCli, IdentifiesTheHopChecksTheEnvelopeAndReplaysIt) {
     const double D = j["class"]["D"][a].get<double>();
     EXPECT_TRUE(std::isfinite(D) && D > 0) << a;
   }
-  // the envelope verdict and the exit code agree
+  // the envelope verdict and the exit code agree; hop.yaml (certified, as Scenario 2) assumes
+  // Table 1's |ḋ| <= 2π rad/s³ between its jumps, and the real flight's d̂ changes far faster
   ASSERT_TRUE(j["envelope"].is_object());
   EXPECT_EQ(j["envelope"]["inside"].get<bool>(), r.exit_code == 0);
+  EXPECT_EQ(r.exit_code, 1);
+  EXPECT_THAT(j["envelope"]["summary"].get<std::string>(), HasSubstr("disturbance_rate[p]"));
   EXPECT_THAT(r.out, HasSubstr(j["envelope"]["summary"].get<std::string>()));
   // class.yaml and the emitted file load; the emitted one replays the flight through simulate
   ASSERT_TRUE(fs::exists(dir / "out/class.yaml"));
