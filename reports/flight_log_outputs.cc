@@ -268,20 +268,26 @@ std::string emit_config(const config::Config& cfg, const analysis::FlightIdentif
   root["initial"]["x2"] = seq3(id.signals.x2.front());
   const double horizon = id.window.to - id.window.from;
   root["simulation"]["horizon"] = scalar(horizon);
-  // worst_case.after (default 2 s) must lie before the end of the horizon: a short flight moves it
+  // Times measured from the start that a short flight ends before — worst_case.after (must lie
+  // before the end of the horizon), the margins spec's error_after and settle_by (a spec that starts
+  // after the horizon checks nothing) — move to half the horizon, and the header says so.
   std::string moved;
-  {
-    const YAML::Node& wc = root["worst_case"];
-    double after = 2.0;
+  auto move_inside = [&](const char* section, const char* sub, const char* key, double def) {
+    const YAML::Node& sec = root[section];
+    const YAML::Node& n = sub ? (sec ? sec[sub] : YAML::Node()) : sec;
+    double v = def;
     std::string why;
-    if (wc && wc["after"]) (void)config::parse_number(wc["after"], after, why);
-    if (!(after < horizon)) {
-      const double to = std::floor(0.5 * horizon * 1e3) / 1e3;
-      root["worst_case"]["after"] = scalar(to);
-      moved = fmt::format("# worst_case.after moved from {} s to {} s (half the replayed horizon of {} s).\n", csv_number(after), csv_number(to),
-                          csv_number(horizon));
-    }
-  }
+    if (n && n[key]) (void)config::parse_number(n[key], v, why);
+    if (v < horizon) return;
+    const double to = std::floor(0.5 * horizon * 1e3) / 1e3;
+    if (sub) root[section][sub][key] = scalar(to);
+    else root[section][key] = scalar(to);
+    moved += fmt::format("# {}{}{}.{} moved from {} s to {} s (half the replayed horizon of {} s).\n", section, sub ? "." : "", sub ? sub : "", key,
+                         csv_number(v), csv_number(to), csv_number(horizon));
+  };
+  move_inside("worst_case", nullptr, "after", 2.0);
+  move_inside("margins", "spec", "error_after", 2.0);
+  move_inside("margins", "spec", "settle_by", 5.0);
   YAML::Node cls = root["worst_case"]["class"];
   cls["D"] = seq3(id.cls.D);
   cls["rate"] = seq3(id.cls.rate);

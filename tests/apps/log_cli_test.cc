@@ -63,6 +63,11 @@ TEST(LogCli, IdentifiesTheHopChecksTheEnvelopeAndReplaysIt) {
   ASSERT_TRUE(fs::exists(emitted));
   const std::string text = read_file(emitted);
   EXPECT_THAT(text, HasSubstr("kind: log"));
+  // hop.yaml's worst_case.after (2 s) and margins.spec (error after 2 s, settled by 5 s) lie beyond
+  // the 1.15-s flight: moved inside it, and said so
+  EXPECT_THAT(text, HasSubstr("# worst_case.after moved from 2 s to 0.574 s"));
+  EXPECT_THAT(text, HasSubstr("# margins.spec.error_after moved from 2 s to 0.574 s"));
+  EXPECT_THAT(text, HasSubstr("# margins.spec.settle_by moved from 5 s to 0.574 s"));
   const auto s = run_quadcert({"simulate", emitted.string(), "--out", (dir / "sim").string()}, dir);
   ASSERT_EQ(s.exit_code, 0) << s.err;
   const auto summary = nlohmann::json::parse(read_file(dir / "sim/summary.json"));
