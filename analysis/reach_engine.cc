@@ -1,0 +1,427 @@
+#include "analysis/reach_engine.h"
+
+#include <algorithm>
+#include <cassert>
+#include <chrono>
+#include <cmath>
+#include <fmt/format.h>
+
+#include "model/interruption.h"
+#include "model/validate.h"
+
+namespace quadcert::analysis {
+
+namespace {
+constexpr double kInf = std::numeric_limits<double>::infinity();
+
+/// A double strictly below / above x (x finite); ±∞ stays.
+double strictly_below(double x) { return std::isfinite(x) ? std::nextafter(x - 1e-13 * std::fabs(x), -kInf) : x; }
+double strictly_above(double x) { return std::isfinite(x) ? std::nextafter(x + 1e-13 * std::fabs(x), kInf) : x; }
+
+bool valid(const Interval& a) { return a.lo <= a.hi; }  // false for NaN ends
+
+/// a widened outward by a relative 1e-12 (and an absolute 1e-300): a closed neighbourhood of a.
+Interval widen(const Interval& a) {
+  const double m = 1e-12 * std::max(std::fabs(a.lo), std::fabs(a.hi)) + 1e-300;
+  return {std::nextafter(a.lo - m, -kInf), std::nextafter(a.hi + m, kInf)};
+}
+
+/// a ∩ b; `ok` is cleared when it is empty.
+Interval meet(const Interval& a, const Interval& b, bool& ok) {
+  const double lo = std::max(a.lo, b.lo), hi = std::min(a.hi, b.hi);
+  if (!(lo <= hi)) {
+    ok = false;
+    return a;
+  }
+  return {lo, hi};
+}
+
+/// The next a-priori candidate: P grown by `inflation` of its growth beyond X on each side, plus an
+/// absolute margin `floor` scaled to the component's magnitude, so that a component that does not
+/// move still has an interior. Not rigorous and need not be: a candidate counts only after the
+/// strict containment check. The margin grows tenfold per failed attempt (see apriori()): at a
+/// non-Lipschitz point such as |λ|^α at λ = 0 the field over a box of radius r is ~r^α ≫ r, so
+/// a box of ulps never contains its own image, one of radius 1e-9 does.
+Interval inflate(const Interval& P, const Interval& X, double inflation, double floor) {
+  const double grow = inflation * (std::max(P.hi - X.hi, 0.0) + std::max(X.lo - P.lo, 0.0)) +
+                      floor * std::max({std::fabs(P.lo), std::fabs(P.hi), 1.0});
+  return {std::nextafter(P.lo - grow, -kInf), std::nextafter(P.hi + grow, kInf)};
+}
+
+/// Evaluates the system's inclusion function and counts the calls.
+class Field {
+ public:
+  Field(const ReachSystem& sys, std::int64_t& count) : sys_(sys), count_(count), dx_(sys.dim) {}
+  const IBox& operator()(const Interval& t, const IBox& x) {
+    for (Interval& v : dx_) v = Interval::entire();
+    sys_.f(t, x, sys_.W, dx_);
+    ++count_;
+    for (Interval& v : dx_)
+      if (!valid(v)) v = Interval::entire();  // a NaN end encloses nothing: treat as unknown
+    return dx_;
+  }
+
+ private:
+  const ReachSystem& sys_;
+  std::int64_t& count_;
+  IBox dx_;
+};
+
+/// The outcome of one substep.
+struct Substep {
+  bool ok = false;
+  int component = -1;  ///< the state without an a-priori box when !ok
+  IBox over, end;
+};
+
+/// One validated substep [t, t_next] from the box X (reach_engine.h, steps 1–3).
+class Stepper {
+ public:
+  Stepper(const ReachSystem& sys, const ReachParams& p, std::int64_t& evals) : sys_(sys), p_(p), field_(sys, evals) {}
+
+  Substep step(double t, double t_next, const IBox& X) {
+    Substep out;
+    const Interval tt(t, t_next);
+    const Interval h = Interval(t_next) - Interval(t);  // encloses the exact length
+    const Interval sweep(0.0, h.hi);
+    IBox B;
+    if (!apriori(tt, sweep, X, B, out.component)) return out;
+    out.ok = true;
+    faces(tt, h, sweep, X, B, out.over, out.end);
+    for (int r = 0; r < p_.refinements; ++r) {
+      IBox over2, end2;
+      faces(tt, h, sweep, X, out.over, over2, end2);
+      for (int i = 0; i < sys_.dim; ++i) {
+        bool ok = true;
+        out.over[i] = meet(out.over[i], over2[i], ok);
+        out.end[i] = meet(out.end[i], end2[i], ok);
+        assert(ok && "two enclosures of the same solutions must intersect");
+      }
+    }
+    return out;
+  }
+
+ private:
+  /// Step 1: B = B̃ ∩ Inv with X + [0,h]·F(tt, B, W) ⊂ int B̃ (strictly, in every component).
+  bool apriori(const Interval& tt, const Interval& sweep, const IBox& X, IBox& B, int& failed) {
+    const int n = sys_.dim;
+    IBox Bt(n), P(n);
+    const IBox& F0 = field_(tt, X);
+    double floor = 1e-12;
+    for (int i = 0; i < n; ++i) Bt[i] = inflate(X[i] + sweep * F0[i], X[i], p_.apriori_inflation, floor);
+    B.assign(n, Interval());
+    for (int it = 0; it < p_.apriori_iterations; ++it, floor *= 10.0) {
+      bool ok = true;
+      for (int i = 0; i < n; ++i) B[i] = sys_.invariant.empty() ? Bt[i] : meet(Bt[i], sys_.invariant[i], ok);
+      if (!ok) break;  // the candidate left the invariant box entirely: no enclosure this way
+      const IBox& F = field_(tt, B);
+      bool inside = true;
+      failed = -1;
+      for (int i = 0; i < n; ++i) {
+        P[i] = X[i] + sweep * F[i];
+        if (!(P[i].lo > Bt[i].lo && P[i].hi < Bt[i].hi)) {
+          inside = false;
+          if (failed < 0) failed = i;
+        }
+      }
+      if (inside) return true;
+      for (int i = 0; i < n; ++i) Bt[i] = inflate(hull(Bt[i], P[i]), X[i], p_.apriori_inflation, floor * 10.0);
+    }
+    if (failed < 0) failed = 0;
+    return false;
+  }
+
+  /// Steps 2–3 with the enclosure B of the substep: the barrier slopes of each face, then the end
+  /// and over-step boxes.
+  void faces(const Interval& tt, const Interval& h, const Interval& sweep, const IBox& X, const IBox& B, IBox& over,
+             IBox& end) {
+    const int n = sys_.dim;
+    over.assign(n, Interval());
+    end.assign(n, Interval());
+    IBox Bf = B;
+    const IBox FB = field_(tt, B);  // copy: the face evaluations reuse the field's buffer
+    for (int i = 0; i < n; ++i) {
+      // f_i over B with x_i restricted to R ∩ B_i (the face's sweep).
+      auto range_of_fi = [&](const Interval& R) {
+        bool ok = true;
+        Bf[i] = meet(R, B[i], ok);
+        assert(ok && "a face's sweep starts at X_i, which lies in B_i");
+        const Interval fi = field_(tt, Bf)[i];
+        Bf[i] = B[i];
+        return fi;
+      };
+      const double lo_slope = slope(X[i].lo, sweep, FB[i].lo, range_of_fi, /*lower=*/true);
+      const double hi_slope = slope(X[i].hi, sweep, FB[i].hi, range_of_fi, /*lower=*/false);
+      const double lo_end = (Interval(X[i].lo) + h * Interval(lo_slope)).lo;
+      const double hi_end = (Interval(X[i].hi) + h * Interval(hi_slope)).hi;
+      Interval e(std::max(lo_end, B[i].lo), std::min(hi_end, B[i].hi));
+      Interval o(std::max(std::min(X[i].lo, lo_end), B[i].lo), std::min(std::max(X[i].hi, hi_end), B[i].hi));
+      if (!sys_.invariant.empty()) {
+        bool ok = true;
+        e = meet(e, sys_.invariant[i], ok);
+        o = meet(o, sys_.invariant[i], ok);
+        assert(ok);
+      }
+      end[i] = e;
+      over[i] = o;
+    }
+  }
+
+  /// A slope a of the barrier through the face value x0: lower side a < inf f_i over the face's
+  /// sweep R(a) = hull(x0, x0 + [0,h]a) (upper side: a > sup). `whole` is the bound of f_i over all
+  /// of B_i, the fallback that is always valid.
+  template <class RangeOf>
+  double slope(double x0, const Interval& sweep, double whole, RangeOf&& range_of_fi, bool lower) {
+    auto bound = [&](const Interval& R) { return lower ? range_of_fi(R).lo : range_of_fi(R).hi; };
+    auto loosen = [&](double v) { return lower ? strictly_below(v) : strictly_above(v); };
+    double c = loosen(bound(Interval(x0)));  // a guess only: validated below
+    for (int it = 0; it < p_.face_iterations && std::isfinite(c); ++it) {
+      // The sweep, widened by a few ulps: the bound then holds on a neighbourhood of every value
+      // the barrier takes, which is what the barrier argument needs when f jumps (sign, sat —
+      // reach.md §2: no continuity of f is assumed).
+      const Interval R = widen(Interval(x0) + sweep * Interval(std::min(c, 0.0), std::max(c, 0.0)));
+      const double v = bound(R);
+      if (lower ? v > c : v < c) return c;
+      c = loosen(v);
+    }
+    return loosen(whole);
+  }
+
+  const ReachSystem& sys_;
+  const ReachParams& p_;
+  Field field_;
+};
+
+double seconds_since(std::chrono::steady_clock::time_point t0) {
+  return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+}
+
+void hull_into(IBox& acc, const IBox& b) {
+  if (acc.empty()) {
+    acc = b;
+    return;
+  }
+  for (std::size_t i = 0; i < acc.size(); ++i) acc[i] = hull(acc[i], b[i]);
+}
+
+void check_box(Problems& out, std::string_view field, const IBox& box, int dim, const ReachSystem& sys) {
+  if (static_cast<int>(box.size()) != dim) {
+    out.push_back({std::string(field), std::to_string(box.size()) + " entries",
+                   "must have " + std::to_string(dim) + " entries"});
+    return;
+  }
+  for (int i = 0; i < dim; ++i) {
+    const Interval& b = box[i];
+    const std::string f = index_field(field, i) + (sys.names.empty() ? "" : " (" + sys.name(i) + ")");
+    if (!std::isfinite(b.lo) || !std::isfinite(b.hi) || !(b.lo <= b.hi))
+      out.push_back({f, fmt::format("[{}, {}]", b.lo, b.hi), "must be finite with lower <= upper"});
+  }
+}
+}  // namespace
+
+std::string_view to_string(ReachStatus s) { return s == ReachStatus::kComplete ? "complete" : "undecided"; }
+
+std::string ReachSystem::name(int i) const {
+  if (i >= 0 && i < static_cast<int>(names.size())) return names[i];
+  return "x" + std::to_string(i);
+}
+
+Problems ReachSystem::validate(std::string_view prefix) const {
+  Problems out;
+  if (dim <= 0) out.push_back({join_field(prefix, "dim"), std::to_string(dim), "must be > 0"});
+  if (!f) out.push_back({join_field(prefix, "f"), "", "must be set"});
+  if (!names.empty() && static_cast<int>(names.size()) != dim)
+    out.push_back({join_field(prefix, "names"), std::to_string(names.size()), "must have one name per state"});
+  for (std::size_t j = 0; j < W.size(); ++j)
+    if (!std::isfinite(W[j].lo) || !std::isfinite(W[j].hi) || !(W[j].lo <= W[j].hi))
+      out.push_back({index_field(join_field(prefix, "W"), static_cast<int>(j)),
+                     fmt::format("[{}, {}]", W[j].lo, W[j].hi), "must be finite with lower <= upper"});
+  if (!invariant.empty() && dim > 0) {
+    if (static_cast<int>(invariant.size()) != dim) {
+      out.push_back({join_field(prefix, "invariant"), std::to_string(invariant.size()) + " entries",
+                     "must be empty or have one interval per state"});
+    } else {
+      for (int i = 0; i < dim; ++i)
+        if (!(invariant[i].lo <= invariant[i].hi))
+          out.push_back({index_field(join_field(prefix, "invariant"), i), invariant[i].str(), "must have lower <= upper"});
+    }
+  }
+  return out;
+}
+
+Problems ReachParams::validate(int dim, std::string_view prefix) const {
+  Problems out;
+  check_finite(out, join_field(prefix, "t0"), t0);
+  if (!(std::isfinite(T) && T > t0))
+    out.push_back({join_field(prefix, "T"), fmt::format("{}", T), fmt::format("must be finite and > t0 = {}", t0)});
+  check_positive(out, join_field(prefix, "h"), h);
+  if (max_halvings < 0 || max_halvings > 40)
+    out.push_back({join_field(prefix, "max_halvings"), std::to_string(max_halvings), "must be in [0, 40]"});
+  if (apriori_iterations < 1)
+    out.push_back({join_field(prefix, "apriori_iterations"), std::to_string(apriori_iterations), "must be >= 1"});
+  check_positive(out, join_field(prefix, "apriori_inflation"), apriori_inflation);
+  if (face_iterations < 0)
+    out.push_back({join_field(prefix, "face_iterations"), std::to_string(face_iterations), "must be >= 0"});
+  if (refinements < 0) out.push_back({join_field(prefix, "refinements"), std::to_string(refinements), "must be >= 0"});
+  if (!max_width.empty() && static_cast<int>(max_width.size()) != dim)
+    out.push_back({join_field(prefix, "max_width"), std::to_string(max_width.size()) + " entries",
+                   "must be empty or have one width per state"});
+  for (std::size_t i = 0; i < max_width.size(); ++i)
+    if (!(max_width[i] > 0.0))
+      out.push_back({index_field(join_field(prefix, "max_width"), static_cast<int>(i)), fmt::format("{}", max_width[i]),
+                     "must be > 0"});
+  if (!(time_limit_s > 0.0))
+    out.push_back({join_field(prefix, "time_limit_s"), fmt::format("{}", time_limit_s), "must be > 0"});
+  if (record_every < 1) out.push_back({join_field(prefix, "record_every"), std::to_string(record_every), "must be >= 1"});
+  return out;
+}
+
+ReachResult reach(const ReachSystem& sys, const IBox& X0, const ReachParams& p) {
+  Problems problems = sys.validate();
+  Problems more = p.validate(sys.dim);
+  problems.insert(problems.end(), more.begin(), more.end());
+  if (sys.dim > 0) check_box(problems, "reach.X0", X0, sys.dim, sys);
+  if (problems.empty() && !sys.invariant.empty())
+    for (int i = 0; i < sys.dim; ++i)
+      if (X0[i].lo < sys.invariant[i].lo || X0[i].hi > sys.invariant[i].hi)
+        problems.push_back({index_field("reach.X0", i) + " (" + sys.name(i) + ")", X0[i].str(),
+                            "must lie in the invariant box " + sys.invariant[i].str()});
+  throw_if_any(problems);
+
+  ReachResult res;
+  res.t_reached = p.t0;
+  const auto wall0 = std::chrono::steady_clock::now();
+  Stepper stepper(sys, p, res.field_evaluations);
+  IBox X = X0;
+  const auto grid = [&](std::int64_t k) { return std::min(p.T, p.t0 + static_cast<double>(k) * p.h); };
+  const double h_min = p.h / std::ldexp(1.0, p.max_halvings);
+  double h_sub = p.h;
+  IBox group_over, over;  // the hull of the recorded group's steps; of the current grid step's substeps
+  double group_t0 = p.t0;
+  int in_group = 0;
+  auto stop = [&](double t, int component, std::string why) {
+    res.status = ReachStatus::kUndecided;
+    res.failed_component = component;
+    res.message = fmt::format("undecided at t = {:.6g} s{}: {}", t,
+                              component >= 0 ? " in " + sys.name(component) : std::string(), why);
+    hull_into(group_over, over);
+    if (!group_over.empty()) res.steps.push_back({group_t0, res.t_reached, group_over, X});
+    return res;
+  };
+  for (std::int64_t k = 0; grid(k) < p.T; ++k) {
+    const double t_grid = grid(k + 1);
+    double t = grid(k);
+    over.clear();
+    while (t < t_grid) {
+      const double t_next = std::min(t_grid, t + h_sub);
+      Substep s = stepper.step(t, t_next, X);
+      if (!s.ok) {
+        if (h_sub / 2.0 < h_min)
+          return stop(t, s.component,
+                      fmt::format("no a-priori enclosure with a step of {:.3g} s (the field grows too fast there)", h_sub));
+        h_sub /= 2.0;
+        continue;
+      }
+      for (int i = 0; i < sys.dim; ++i) {
+        const double w = s.end[i].width(), wo = s.over[i].width();
+        const double limit = p.max_width.empty() ? kInf : p.max_width[i];
+        if (!std::isfinite(wo) || !(w <= limit) || !(wo <= limit))
+          return stop(t, i, fmt::format("the enclosure's width {:.3g} exceeds max_width {:.3g}", std::max(w, wo), limit));
+      }
+      X = std::move(s.end);
+      hull_into(over, s.over);
+      ++res.substeps;
+      t = t_next;
+      res.t_reached = t;
+      if (h_sub < p.h) h_sub = std::min(p.h, 2.0 * h_sub);  // grow back after a success
+      interruption_point();
+      if (seconds_since(wall0) > p.time_limit_s)
+        return stop(t, -1, fmt::format("the time limit of {:.3g} s ran out", p.time_limit_s));
+    }
+    hull_into(group_over, over);
+    over.clear();
+    if (++in_group == p.record_every || t_grid >= p.T) {
+      res.steps.push_back({group_t0, t_grid, std::move(group_over), X});
+      group_over.clear();
+      group_t0 = t_grid;
+      in_group = 0;
+    }
+  }
+  return res;
+}
+
+IBox ReachResult::at(double t) const {
+  auto it = std::lower_bound(steps.begin(), steps.end(), t, [](const ReachStep& s, double v) { return s.t_hi < v; });
+  IBox out;
+  for (; it != steps.end() && it->t_lo <= t; ++it)
+    if (t <= it->t_hi) hull_into(out, it->over);
+  return out;
+}
+
+bool ReachResult::contains(double t, std::span<const double> x, int* component) const {
+  const IBox box = at(t);
+  if (component) *component = -1;
+  if (box.empty()) return false;
+  assert(box.size() == x.size());
+  for (std::size_t i = 0; i < box.size(); ++i)
+    if (!box[i].contains(x[i])) {
+      if (component) *component = static_cast<int>(i);
+      return false;
+    }
+  return true;
+}
+
+ReachResult reach_split(const ReachSystem& sys, const IBox& X0, std::span<const int> parts, const ReachParams& p) {
+  if (static_cast<int>(parts.size()) != sys.dim)
+    throw InputError("reach.split", std::to_string(parts.size()) + " entries", "must have one count per state");
+  std::int64_t pieces = 1;
+  for (std::size_t i = 0; i < parts.size(); ++i) {
+    if (parts[i] < 1 || parts[i] > 1024)
+      throw InputError(index_field("reach.split", static_cast<int>(i)), std::to_string(parts[i]), "must be in [1, 1024]");
+    pieces *= parts[i];
+    if (pieces > (1 << 20)) throw InputError("reach.split", std::to_string(pieces) + " pieces", "must be <= 2^20");
+  }
+  ReachResult all;
+  all.t_reached = p.T;
+  for (std::int64_t piece = 0; piece < pieces; ++piece) {
+    IBox box = X0;
+    std::int64_t rest = piece;
+    for (int i = 0; i < sys.dim; ++i) {
+      const int k = static_cast<int>(rest % parts[i]);
+      rest /= parts[i];
+      if (parts[i] == 1) continue;
+      const double w = (X0[i].hi - X0[i].lo) / parts[i];
+      // Neighbouring pieces share their boundary value, so the pieces cover X0 exactly.
+      const double lo = k == 0 ? X0[i].lo : X0[i].lo + k * w;
+      const double hi = k == parts[i] - 1 ? X0[i].hi : X0[i].lo + (k + 1) * w;
+      box[i] = Interval(lo, std::max(lo, hi));
+    }
+    ReachResult r = reach(sys, box, p);
+    all.substeps += r.substeps;
+    all.field_evaluations += r.field_evaluations;
+    if (piece == 0) {
+      all.steps = std::move(r.steps);
+    } else {
+      const std::size_t n = std::min(all.steps.size(), r.steps.size());
+      all.steps.resize(n);
+      for (std::size_t s = 0; s < n; ++s) {
+        hull_into(all.steps[s].over, r.steps[s].over);
+        hull_into(all.steps[s].end, r.steps[s].end);
+        all.steps[s].t_hi = std::min(all.steps[s].t_hi, r.steps[s].t_hi);
+      }
+    }
+    if (r.status != ReachStatus::kComplete && r.t_reached < all.t_reached) {
+      all.status = r.status;
+      all.failed_component = r.failed_component;
+      all.t_reached = r.t_reached;
+      all.message = fmt::format("piece {} of {}: {}", piece + 1, pieces, r.message);
+    }
+  }
+  if (all.status != ReachStatus::kComplete) {
+    // Keep only the steps every piece covered.
+    while (!all.steps.empty() && all.steps.back().t_hi > all.t_reached) all.steps.pop_back();
+  }
+  return all;
+}
+
+}  // namespace quadcert::analysis

@@ -1,0 +1,244 @@
+// The quadrotor loop in the tube's error coordinates (analysis/reach_quadrotor.h): consistency with
+// the simulated closed loop (controllers/closed_loop.h) point by point, then tubes that must hold
+// every simulated run of the class.
+#include "analysis/reach_quadrotor.h"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <random>
+
+#include "controllers/simulation.h"
+
+namespace quadcert::analysis {
+namespace {
+
+using controllers::ClosedLoopParams;
+using controllers::ControllerKind;
+using controllers::DisturbanceEstimate;
+
+/// The paper's loop (Section 4 gains and reference) with the given controller and d̂.
+ClosedLoopParams loop(ControllerKind c, DisturbanceEstimate dhat, Vec3d u_max) {
+  ClosedLoopParams p;
+  p.controller = c;
+  p.dhat = dhat;
+  p.plant.u_max = u_max;
+  return p;
+}
+
+// ---------------------------------------------------------------------------------------------
+// d/dt of the error coordinates along the simulated loop's own vector field, by central
+// differences, must lie in the interval rhs at the same point: the derivation of reach.md §4
+// (the exact NDI cancellation, Δu cancelling from ẽ2, the guard's σ_ε) against the code that runs.
+void check_consistency(const ClosedLoopParams& p, int seed) {
+  const QuadrotorReachLoop sys(p, {Vec3d::Constant(10.0), Vec3d::Constant(5.0)});
+  std::mt19937 rng(seed);
+  std::uniform_real_distribution<double> u(-1.0, 1.0);
+  int saturated = 0;
+  for (int k = 0; k < 400; ++k) {
+    const double t = 5.0 + 3.0 * u(rng);
+    // Every fourth sample puts all three |e1| inside the guard slab |e1| < eps = 1e-9, where the
+    // law's guarded x2d derivative differs from the true one at O(1); the others put |e1| in
+    // [1e-3, 0.3]. The differencing step keeps delta*|e1'| far from the kinks of sigma_eps at
+    // +-eps and of sig^alpha at 0: delta = 1e-7 outside, 5e-12 inside (rounding then limits the
+    // difference to ~1e-4 relative).
+    const bool slab = k % 4 == 0;
+    const double delta = slab ? 5e-12 : 1e-7;
+    const double tol_rel = slab ? 2e-3 : 1e-6;
+    controllers::State x{};
+    const model::ReferenceSample ref = model::evaluate(p.reference, t);
+    for (int j = 0; j < 3; ++j) {
+      const double mag = slab ? 1e-13 + 4e-10 * std::fabs(u(rng)) : std::pow(10.0, -3.0 + 2.5 * std::fabs(u(rng)));
+      x[controllers::slot::kLambda1 + j] = 0.05 * u(rng);
+      x[controllers::slot::kX1 + j] = ref.x1d[j] + x[controllers::slot::kLambda1 + j] + (u(rng) < 0 ? -mag : mag);
+      x[controllers::slot::kX2 + j] = 2.0 * u(rng);
+      x[controllers::slot::kLambda2 + j] = 0.2 * u(rng);
+    }
+    const Vec3d d(5 * u(rng), 5 * u(rng), 5 * u(rng)), ddot(3 * u(rng), 3 * u(rng), 3 * u(rng));
+    controllers::State xdot{};
+    controllers::Signals<double> sig;
+    controllers::closed_loop_rhs(p, ref, x.data(), d, xdot.data(), &sig);
+    for (int j = 0; j < 3; ++j) saturated += std::fabs(sig.u[j]) > p.plant.u_max[j];
+    controllers::State xp = x, xm = x;
+    for (int i = 0; i < controllers::kStateDim; ++i) xp[i] += delta * xdot[i], xm[i] -= delta * xdot[i];
+    const auto zp = sys.to_error(t + delta, xp, d + delta * ddot), zm = sys.to_error(t - delta, xm, d - delta * ddot);
+    const auto z = sys.to_error(t, x, d);
+    IBox X(kReachLoopDim), dx(kReachLoopDim);
+    for (int i = 0; i < kReachLoopDim; ++i) X[i] = Interval(z[i]);
+    IBox W{Interval(ddot[0]), Interval(ddot[1]), Interval(ddot[2])};
+    sys.rhs(Interval(t), X, W, dx);
+    for (int i = 0; i < kReachLoopDim; ++i) {
+      const double fd = (zp[i] - zm[i]) / (2 * delta);
+      // The central difference's own error: truncation delta^2 |z'''| and rounding 1e-16 |z| / delta.
+      const double tol = tol_rel * (1.0 + std::fabs(fd));
+      EXPECT_LE(dx[i].lo, fd + tol) << "state " << i << " sample " << k << " " << dx[i].str() << " fd " << fd << " u " << sig.u.transpose();
+      EXPECT_GE(dx[i].hi, fd - tol) << "state " << i << " sample " << k;
+      // A point gives a thin enclosure (no dependency blow-up in the derivation): the only wide
+      // terms are the sign jumps, and those only where their argument's enclosure straddles 0.
+      EXPECT_LT(dx[i].width(), 1e-6 * (1.0 + std::fabs(fd))) << "state " << i << " sample " << k << " " << dx[i].str();
+    }
+  }
+  EXPECT_GT(saturated, 50) << "the samples must exercise the saturation";
+}
+
+TEST(ReachQuadrotor, FacmRhsEnclosesTheSimulatedLoopsDerivativeEvenWhenSaturated) {
+  check_consistency(loop(ControllerKind::kFacm, DisturbanceEstimate::kKnown, {0.03, 0.03, 0.005}), 1);
+  check_consistency(loop(ControllerKind::kFacm, DisturbanceEstimate::kZero, {0.03, 0.03, 0.005}), 2);
+}
+
+TEST(ReachQuadrotor, NdiRhsEnclosesTheSimulatedLoopsDerivativeEvenWhenSaturated) {
+  check_consistency(loop(ControllerKind::kNdi, DisturbanceEstimate::kKnown, {0.03, 0.03, 0.005}), 3);
+  ClosedLoopParams p = loop(ControllerKind::kNdi, DisturbanceEstimate::kZero, {0.05, 0.05, 0.01});
+  p.gains.aux_sign = controllers::AuxSign::kSelf;
+  check_consistency(p, 4);
+}
+
+// ---------------------------------------------------------------------------------------------
+TEST(ReachQuadrotor, ReferenceEnclosureContainsTheReferenceOverTheSpan) {
+  model::ReferenceParams r;  // the paper's sinusoids and a constant
+  r.channel[2].kind = model::ReferenceKind::kSmoothStep;
+  r.channel[2].from = 0.1;
+  r.channel[2].to = 0.6;
+  r.channel[2].start = 1.0;
+  r.channel[2].duration = 0.5;
+  for (double t0 : {0.0, 0.99, 1.2, 1.49, 3.0}) {
+    const Interval span(t0, t0 + 0.02);
+    const ReferenceEnclosure e = reference_enclosure(r, span);
+    for (int k = 0; k <= 20; ++k) {
+      const model::ReferenceSample s = model::evaluate(r, t0 + 0.001 * k);
+      for (int j = 0; j < 3; ++j) {
+        EXPECT_TRUE(e.x1d[j].contains(s.x1d[j])) << j << " t " << t0 + 0.001 * k;
+        EXPECT_TRUE(e.x1d_d[j].contains(s.x1d_d[j])) << j << " t " << t0 + 0.001 * k;
+        EXPECT_TRUE(e.x1d_dd[j].contains(s.x1d_dd[j])) << j << " t " << t0 + 0.001 * k;
+      }
+    }
+  }
+}
+
+// ---------------------------------------------------------------------------------------------
+/// Simulates p from the given start and disturbance and returns the first recorded time at which
+/// the run's error coordinates leave the tube (−1: never, up to the tube's end).
+double first_exit(const QuadrotorReachLoop& sys, const ReachResult& tube, ClosedLoopParams p) {
+  controllers::SimulationParams s;
+  s.horizon = tube.t_reached;
+  s.output_dt = 1e-3;
+  s.integrator.rtol = 1e-12;
+  s.integrator.atol = 1e-14;
+  const controllers::SimulationResult r = controllers::simulate(p, s);
+  EXPECT_TRUE(r.ok) << r.message;
+  for (const controllers::Record& rec : r.records) {
+    controllers::State x{};
+    for (int j = 0; j < 3; ++j) {
+      x[controllers::slot::kX1 + j] = rec.x1[j];
+      x[controllers::slot::kX2 + j] = rec.x2[j];
+      x[controllers::slot::kLambda1 + j] = rec.lambda1[j];
+      x[controllers::slot::kLambda2 + j] = rec.lambda2[j];
+    }
+    const auto z = sys.to_error(rec.t, x, rec.d);
+    int c = -1;
+    if (!tube.contains(rec.t, z, &c)) {
+      ADD_FAILURE() << "leaves the tube at t = " << rec.t << " in " << sys.system().name(c) << " = " << z[c]
+                    << " outside " << tube.at(rec.t)[c].str();
+      return rec.t;
+    }
+  }
+  return -1.0;
+}
+
+TEST(ReachQuadrotor, Scenario1TubeHoldsEveryCornerStartThroughTheSaturation) {
+  // Scenario 1 (FACM, d known = 0, u_max = (0.03, 0.03, 0.005) N·m: it saturates at the start),
+  // starts in a box around the paper's x1(0) = (0, 0, 0.3) rad, x2(0) = 0.
+  ClosedLoopParams p = loop(ControllerKind::kFacm, DisturbanceEstimate::kKnown, {0.03, 0.03, 0.005});
+  const QuadrotorReachLoop sys(p, {});
+  const double r1 = 0.01, r2 = 0.02;
+  std::array<Interval, 3> x1b, x2b, zero;
+  for (int j = 0; j < 3; ++j) {
+    x1b[j] = Interval(p.initial.x1[j] - r1, p.initial.x1[j] + r1);
+    x2b[j] = Interval(-r2, r2);
+    zero[j] = Interval(0.0);
+  }
+  const IBox X0 = sys.error_box(0.0, x1b, x2b, zero, zero, zero);
+  ReachParams rp;
+  rp.T = 1.5;
+  rp.h = 1e-3;
+  rp.record_every = 5;
+  const ReachResult tube = reach(sys.system(), X0, rp);
+  // Saturated the whole way at first: the tube may stop, but never before the corners are tested.
+  ASSERT_GT(tube.t_reached, 0.2) << tube.message;
+  int runs = 0;
+  for (int corner = 0; corner < 64; ++corner) {
+    ClosedLoopParams q = p;
+    for (int j = 0; j < 3; ++j) {
+      q.initial.x1[j] += (corner >> j & 1) ? r1 : -r1;
+      q.initial.x2[j] = (corner >> (j + 3) & 1) ? r2 : -r2;
+    }
+    q.initial.xhat2 = q.initial.x2;
+    EXPECT_LT(first_exit(sys, tube, q), 0.0) << "corner " << corner;
+    ++runs;
+  }
+  EXPECT_EQ(runs, 64);
+  RecordProperty("t_reached", std::to_string(tube.t_reached));
+}
+
+TEST(ReachQuadrotor, FacmWithoutObserverTubeHoldsConstantAndSinusoidalDisturbancesOfTheClass) {
+  // Scenario 2's FACM without observer (d̂ = 0): every d with |d| <= D, |ḋ| <= L drives the loop.
+  ClosedLoopParams p = loop(ControllerKind::kFacm, DisturbanceEstimate::kZero, {0.5, 0.5, 0.5});
+  const ReachDisturbanceClass cls{Vec3d(3.0, 3.0, 2.0), Vec3d(2.0, 2.0, 2.0)};
+  const QuadrotorReachLoop sys(p, cls);
+  std::array<Interval, 3> x1b, x2b, zero, db;
+  for (int j = 0; j < 3; ++j) {
+    x1b[j] = Interval(p.initial.x1[j]);
+    x2b[j] = Interval(0.0);
+    zero[j] = Interval(0.0);
+    db[j] = Interval(-cls.D[j], cls.D[j]);
+  }
+  const IBox X0 = sys.error_box(0.0, x1b, x2b, zero, zero, db);
+  ReachParams rp;
+  rp.T = 1.0;
+  rp.h = 1e-3;
+  rp.record_every = 5;
+  const ReachResult tube = reach(sys.system(), X0, rp);
+  ASSERT_EQ(tube.status, ReachStatus::kComplete) << tube.message;
+  std::mt19937 rng(11);
+  std::uniform_real_distribution<double> u(-1.0, 1.0);
+  for (int run = 0; run < 12; ++run) {
+    ClosedLoopParams q = p;
+    if (run < 8) {  // the corners of the class's constants
+      q.disturbance.kind = model::DisturbanceKind::kConstant;
+      for (int j = 0; j < 3; ++j) q.disturbance.constant[j] = (run >> j & 1) ? cls.D[j] : -cls.D[j];
+    } else {  // d_j = a sin(ωt + φ) with a <= D, aω <= L
+      q.disturbance.kind = model::DisturbanceKind::kSines;
+      for (int j = 0; j < 3; ++j) {
+        const double a = cls.D[j] * (0.5 + 0.5 * std::fabs(u(rng)));
+        q.disturbance.sines.push_back({j, a, cls.L[j] / a, 3.0 * u(rng)});
+      }
+    }
+    EXPECT_LT(first_exit(sys, tube, q), 0.0) << "run " << run;
+  }
+}
+
+TEST(ReachQuadrotor, UnsupportedLoopsAreRefusedWithTheField) {
+  auto message = [](const ClosedLoopParams& p) {
+    try {
+      QuadrotorReachLoop sys(p, {});
+    } catch (const InputError& e) {
+      return std::string(e.what());
+    }
+    return std::string("accepted");
+  };
+  ClosedLoopParams p;  // fdoacm with its observer
+  EXPECT_NE(message(p).find("controller.kind"), std::string::npos);
+  EXPECT_NE(message(p).find("runs.dhat"), std::string::npos);
+  p = loop(ControllerKind::kFacm, DisturbanceEstimate::kKnown, {0.5, 0.5, 0.5});
+  p.sampled.enabled = true;
+  EXPECT_NE(message(p).find("simulation.sampled.enabled"), std::string::npos);
+  p.sampled.enabled = false;
+  p.perturbation.input_delay = 0.01;
+  EXPECT_NE(message(p).find("perturbation"), std::string::npos);
+  p.perturbation.input_delay = 0.0;
+  EXPECT_EQ(message(p), "accepted");
+  EXPECT_THROW(QuadrotorReachLoop(p, {Vec3d(-1.0, 0.0, 0.0), Vec3d::Zero()}), InputError);
+}
+
+}  // namespace
+}  // namespace quadcert::analysis
