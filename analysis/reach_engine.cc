@@ -6,6 +6,8 @@
 #include <cmath>
 #include <fmt/format.h>
 
+#include <Eigen/Dense>
+
 #include "model/interruption.h"
 #include "model/validate.h"
 
@@ -276,7 +278,9 @@ Problems ReachParams::validate(int dim, std::string_view prefix) const {
   return out;
 }
 
-ReachResult reach(const ReachSystem& sys, const IBox& X0, const ReachParams& p) {
+namespace {
+/// Every input problem of a reach()/reach_affine() call (thrown together).
+void check_inputs(const ReachSystem& sys, const IBox& X0, const ReachParams& p) {
   Problems problems = sys.validate();
   Problems more = p.validate(sys.dim);
   problems.insert(problems.end(), more.begin(), more.end());
@@ -287,11 +291,15 @@ ReachResult reach(const ReachSystem& sys, const IBox& X0, const ReachParams& p) 
         problems.push_back({index_field("reach.X0", i) + " (" + sys.name(i) + ")", X0[i].str(),
                             "must lie in the invariant box " + sys.invariant[i].str()});
   throw_if_any(problems);
+}
 
-  ReachResult res;
+/// The grid loop shared by both methods: substeps (halved when the a-priori box fails, grown back
+/// after a success), the blow-up and time checks, the recorded groups. `advance(t, t_next)`
+/// returns the substep's boxes and, when ok, has moved the method's own state to t_next.
+template <class Advance>
+void run_grid(const ReachSystem& sys, const ReachParams& p, const IBox& X0, ReachResult& res, Advance&& advance) {
   res.t_reached = p.t0;
   const auto wall0 = std::chrono::steady_clock::now();
-  Stepper stepper(sys, p, res.field_evaluations);
   IBox X = X0;
   const auto grid = [&](std::int64_t k) { return std::min(p.T, p.t0 + static_cast<double>(k) * p.h); };
   const double h_min = p.h / std::ldexp(1.0, p.max_halvings);
@@ -306,7 +314,6 @@ ReachResult reach(const ReachSystem& sys, const IBox& X0, const ReachParams& p) 
                               component >= 0 ? " in " + sys.name(component) : std::string(), why);
     hull_into(group_over, over);
     if (!group_over.empty()) res.steps.push_back({group_t0, res.t_reached, group_over, X});
-    return res;
   };
   for (std::int64_t k = 0; grid(k) < p.T; ++k) {
     const double t_grid = grid(k + 1);
@@ -314,7 +321,7 @@ ReachResult reach(const ReachSystem& sys, const IBox& X0, const ReachParams& p) 
     over.clear();
     while (t < t_grid) {
       const double t_next = std::min(t_grid, t + h_sub);
-      Substep s = stepper.step(t, t_next, X);
+      Substep s = advance(t, t_next);
       if (!s.ok) {
         if (h_sub / 2.0 < h_min)
           return stop(t, s.component,
@@ -347,7 +354,226 @@ ReachResult reach(const ReachSystem& sys, const IBox& X0, const ReachParams& p) 
       in_group = 0;
     }
   }
+}
+
+using Matrix = Eigen::MatrixXd;
+/// A row-major n×n interval matrix.
+struct IMatrix {
+  int n = 0;
+  std::vector<Interval> a;
+  explicit IMatrix(int n_, Interval fill = Interval(0.0)) : n(n_), a(static_cast<std::size_t>(n_ * n_), fill) {}
+  Interval& operator()(int i, int j) { return a[static_cast<std::size_t>(i * n + j)]; }
+  const Interval& operator()(int i, int j) const { return a[static_cast<std::size_t>(i * n + j)]; }
+};
+IMatrix identity(int n) {
+  IMatrix m(n);
+  for (int i = 0; i < n; ++i) m(i, i) = Interval(1.0);
+  return m;
+}
+IMatrix operator*(const IMatrix& x, const IMatrix& y) {
+  IMatrix out(x.n);
+  for (int i = 0; i < x.n; ++i)
+    for (int k = 0; k < x.n; ++k) {
+      const Interval& xik = x(i, k);
+      if (xik.lo == 0.0 && xik.hi == 0.0) continue;
+      for (int j = 0; j < x.n; ++j) out(i, j) += xik * y(k, j);
+    }
+  return out;
+}
+IMatrix operator*(const IMatrix& x, const Matrix& y) {
+  IMatrix out(x.n);
+  for (int i = 0; i < x.n; ++i)
+    for (int k = 0; k < x.n; ++k)
+      for (int j = 0; j < x.n; ++j) out(i, j) += x(i, k) * Interval(y(k, j));
+  return out;
+}
+IBox operator*(const IMatrix& x, const IBox& v) {
+  IBox out(static_cast<std::size_t>(x.n), Interval(0.0));
+  for (int i = 0; i < x.n; ++i)
+    for (int j = 0; j < x.n; ++j) out[i] += x(i, j) * v[j];
+  return out;
+}
+IBox times(const Matrix& q, const IBox& v) {
+  const int n = static_cast<int>(v.size());
+  IBox out(static_cast<std::size_t>(n), Interval(0.0));
+  for (int i = 0; i < n; ++i)
+    for (int j = 0; j < n; ++j) out[i] += Interval(q(i, j)) * v[j];
+  return out;
+}
+
+/// An enclosure of Q⁻¹ for a float matrix Q that is nearly orthogonal: with M = Qᵀ and
+/// E = I − MQ (enclosed), β = ‖E‖∞ < 1 gives Q⁻¹ = (I − E)⁻¹M ∈ (I + Δ)M, |Δ_ij| <= β/(1 − β)
+/// (the Neumann series; an entry is bounded by the ∞-norm). Returns false when β >= 1/2.
+bool inverse_enclosure(const Matrix& Q, IMatrix& out) {
+  const int n = static_cast<int>(Q.rows());
+  IMatrix E = identity(n);
+  for (int i = 0; i < n; ++i)
+    for (int j = 0; j < n; ++j)
+      for (int k = 0; k < n; ++k) E(i, j) -= Interval(Q(k, i)) * Interval(Q(k, j));  // (QᵀQ)_ij
+  double beta = 0.0;
+  for (int i = 0; i < n; ++i) {
+    Interval row(0.0);
+    for (int j = 0; j < n; ++j) row += proofs::abs(E(i, j));
+    beta = std::max(beta, row.hi);
+  }
+  if (!(beta < 0.5)) return false;
+  const double gamma = (Interval(beta) / (Interval(1.0) - Interval(beta))).hi;
+  IMatrix IpD(n, Interval(-gamma, gamma));
+  for (int i = 0; i < n; ++i) IpD(i, i) += Interval(1.0);
+  Matrix Mt = Q.transpose();
+  out = IpD * Mt;
+  return true;
+}
+/// An a-priori enclosure Φ_B of Φ(s), s ∈ [0, h], for Φ' = J̄(s)Φ, Φ(0) = I, J̄(s) ∈ J: first the
+/// Picard iteration Φ_B ← I + [0,h]·J·Φ_B until its image lies strictly inside (the first-exit
+/// argument of the state's a-priori box, reach.md §2, for the linear matrix equation), entrywise;
+/// else Grönwall's Φ_B = I + [−β, β], β = e^{h‖J‖∞} − 1. False when neither is finite.
+bool variational_apriori(const IMatrix& J, const Interval& sweep, IMatrix& PhiB) {
+  const int n = J.n;
+  IMatrix cand = identity(n);
+  for (int it = 0; it < 10; ++it) {
+    IMatrix img = J * cand;
+    for (Interval& v : img.a) v = sweep * v;
+    for (int i = 0; i < n; ++i) img(i, i) += Interval(1.0);
+    bool inside = it > 0;
+    for (std::size_t e = 0; e < img.a.size() && inside; ++e)
+      inside = img.a[e].lo > cand.a[e].lo && img.a[e].hi < cand.a[e].hi;
+    if (inside) {
+      PhiB = img;  // contained in cand, hence itself an enclosure
+      return true;
+    }
+    // The next candidate is the image itself, widened (not its hull with the old candidate: an
+    // entry that is already inside must not keep growing, or the entries it feeds never settle).
+    for (std::size_t e = 0; e < img.a.size(); ++e) {
+      const Interval v = it == 0 ? hull(img.a[e], cand.a[e]) : img.a[e];
+      const double grow = 0.25 * v.width() + 1e-15 * std::max(1.0, std::max(std::fabs(v.lo), std::fabs(v.hi)));
+      cand.a[e] = Interval(std::nextafter(v.lo - grow, -kInf), std::nextafter(v.hi + grow, kInf));
+    }
+  }
+  Interval norm(0.0);
+  for (int i = 0; i < n; ++i) {
+    Interval row(0.0);
+    for (int j = 0; j < n; ++j) row += proofs::abs(J(i, j));
+    norm = proofs::max(norm, row);
+  }
+  const double beta = (proofs::exp(Interval(sweep.hi) * Interval(norm.hi)) - Interval(1.0)).hi;
+  if (!std::isfinite(beta)) return false;
+  PhiB = IMatrix(n, Interval(-beta, beta));
+  for (int i = 0; i < n; ++i) PhiB(i, i) += Interval(1.0);
+  return true;
+}
+
+/// Evaluates the Jacobian enclosure into J (NaN ends become "unknown").
+void sys_jacobian(const IntervalJacobian& jac, const Interval& t, const IBox& x, const IBox& w, IMatrix& J) {
+  for (Interval& v : J.a) v = Interval::entire();
+  jac(t, x, w, J.a);
+  for (Interval& v : J.a)
+    if (!valid(v)) v = Interval::entire();
+}
+}  // namespace
+
+ReachResult reach(const ReachSystem& sys, const IBox& X0, const ReachParams& p) {
+  check_inputs(sys, X0, p);
+  ReachResult res;
+  Stepper stepper(sys, p, res.field_evaluations);
+  IBox X = X0;
+  run_grid(sys, p, X0, res, [&](double t, double t_next) {
+    Substep s = stepper.step(t, t_next, X);
+    if (s.ok) X = s.end;
+    return s;
+  });
   return res;
+}
+
+ReachResult reach_affine(const ReachSystem& sys, const IntervalJacobian& jac, const IBox& X0, const ReachParams& p) {
+  check_inputs(sys, X0, p);
+  if (!jac) throw InputError("reach.jacobian", "", "must be set for the affine method");
+  const int n = sys.dim;
+  ReachResult res;
+  Stepper stepper(sys, p, res.field_evaluations);
+  // x ∈ c + Q·R: c a point (as degenerate intervals), Q orthonormal (floats, exact as stored), R a box.
+  Eigen::VectorXd c(n);
+  IBox R(static_cast<std::size_t>(n));
+  for (int i = 0; i < n; ++i) {
+    c[i] = X0[i].mid();
+    R[i] = X0[i] - Interval(c[i]);
+  }
+  Matrix Q = Matrix::Identity(n, n);
+  IMatrix J(n);
+  run_grid(sys, p, X0, res, [&](double t, double t_next) {
+    IBox cbox(static_cast<std::size_t>(n));
+    for (int i = 0; i < n; ++i) cbox[i] = Interval(c[i]);
+    IBox Xhull = cbox;
+    const IBox QR = times(Q, R);
+    for (int i = 0; i < n; ++i) Xhull[i] = Xhull[i] + QR[i];
+    // All solutions from the hull (the over-step box B, and a box end) and the centre's solutions.
+    Substep all = stepper.step(t, t_next, Xhull);
+    if (!all.ok) return all;
+    Substep centre = stepper.step(t, t_next, cbox);
+    if (!centre.ok) return centre;
+    // Φ = ∂x(t_next)/∂x(t) along any segment of solutions in B solves Φ' = J̄Φ, Φ(0) = I with
+    // J̄(s) ∈ J(B); an a-priori enclosure Φ_B of Φ over the step, then Φ(h) ∈ I + h·J(B)·Φ_B
+    // (the mean value of the integral).
+    const Interval tt(t, t_next), h = Interval(t_next) - Interval(t);
+    sys_jacobian(jac, tt, all.over, sys.W, J);
+    Substep out;
+    out.component = 0;
+    IMatrix PhiB(n);
+    if (!variational_apriori(J, Interval(0.0, h.hi), PhiB)) return out;
+    IMatrix Phi = J * PhiB;
+    for (Interval& v : Phi.a) v = h * v;
+    for (int i = 0; i < n; ++i) Phi(i, i) += Interval(1.0);
+    const IMatrix PhiQ = Phi * Q;
+    // New frame: c' = mid(centre end), Q' = the orthonormal factor of mid(ΦQ)·diag(rad R) with
+    // its columns sorted by length (Lohner's QR with sorting): the frame follows the directions
+    // in which the set is long, so a thin set stays thin (without the sorting, a zero-width
+    // direction that the flow shears would turn the frame away from the set).
+    Eigen::VectorXd c2(n);
+    Matrix A(n, n);
+    for (int i = 0; i < n; ++i) {
+      c2[i] = centre.end[i].mid();
+      for (int j = 0; j < n; ++j) A(i, j) = PhiQ(i, j).mid() * (0.5 * R[j].width() + 1e-300);
+    }
+    std::vector<int> order(static_cast<std::size_t>(n));
+    for (int j = 0; j < n; ++j) order[j] = j;
+    std::stable_sort(order.begin(), order.end(), [&](int a, int b) { return A.col(a).norm() > A.col(b).norm(); });
+    Matrix Asorted(n, n);
+    for (int j = 0; j < n; ++j) Asorted.col(j) = A.col(order[j]);
+    Matrix Q2 = Eigen::HouseholderQR<Matrix>(Asorted).householderQ() * Matrix::Identity(n, n);
+    IMatrix P(n);
+    if (!inverse_enclosure(Q2, P)) return out;
+    // R' = P(C − c') + (P·ΦQ)·R.
+    IBox Cm = centre.end;
+    for (int i = 0; i < n; ++i) Cm[i] = Cm[i] - Interval(c2[i]);
+    const IBox part1 = P * Cm, part2 = (P * PhiQ) * R;
+    IBox R2(static_cast<std::size_t>(n));
+    for (int i = 0; i < n; ++i) R2[i] = part1[i] + part2[i];
+    // The boxes: end = hull(c' + Q'R') ∩ the box step's end; over = B ∩ (centre's over + Φ_B·Q·R).
+    const IBox hull2 = times(Q2, R2), spread = (PhiB * Q) * R;
+    out.ok = true;
+    out.component = -1;
+    out.end.resize(static_cast<std::size_t>(n));
+    out.over.resize(static_cast<std::size_t>(n));
+    for (int i = 0; i < n; ++i) {
+      bool ok = true;
+      out.end[i] = meet(Interval(c2[i]) + hull2[i], all.end[i], ok);
+      out.over[i] = meet(centre.over[i] + spread[i], all.over[i], ok);
+      assert(ok && "two enclosures of the same solutions must intersect");
+    }
+    c = c2;
+    Q = Q2;
+    R = R2;
+    return out;
+  });
+  return res;
+}
+
+IBox ReachResult::hull_over(double t_lo, double t_hi) const {
+  IBox out;
+  if (steps.empty() || t_lo < steps.front().t_lo || t_hi > steps.back().t_hi) return out;
+  auto it = std::lower_bound(steps.begin(), steps.end(), t_lo, [](const ReachStep& s, double v) { return s.t_hi < v; });
+  for (; it != steps.end() && it->t_lo <= t_hi; ++it) hull_into(out, it->over);
+  return out;
 }
 
 IBox ReachResult::at(double t) const {

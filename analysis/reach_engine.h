@@ -104,6 +104,9 @@ struct ReachResult {
   /// The over-step box at time t (the hull of the steps whose span contains t); empty when t is
   /// outside [t0, t_reached].
   IBox at(double t) const;
+  /// The hull of the over-step boxes of every step that meets [t_lo, t_hi] (an enclosure of x(t)
+  /// for all t in the span); empty when the span is not inside [t0, t_reached].
+  IBox hull_over(double t_lo, double t_hi) const;
   /// True when the state x at time t lies in the tube; else `component` (if given) is the first
   /// state outside (−1 when t is outside the tube's span).
   bool contains(double t, std::span<const double> x, int* component = nullptr) const;
@@ -118,6 +121,18 @@ ReachResult reach(const ReachSystem& sys, const IBox& X0, const ReachParams& p);
 /// reach() on each piece and returns the union tube (per recorded step the hull of the pieces'
 /// boxes); the status is the worst piece's, its message names the piece.
 ReachResult reach_split(const ReachSystem& sys, const IBox& X0, std::span<const int> parts, const ReachParams& p);
+
+/// ∂f/∂x enclosed: J (row-major n×n) ⊇ {∂f/∂x(t, x, w) : t ∈ t_box, x ∈ x_box, w ∈ w_box}.
+using IntervalJacobian = std::function<void(const Interval& t, std::span<const Interval> x,
+                                            std::span<const Interval> w, std::span<Interval> J)>;
+
+/// The tube of `sys` from X0 by an affine (Lohner) representation x ∈ c + Q·R (c a point, Q an
+/// orthonormal frame re-chosen every substep, R a box; reach.md §3): the spread of X is mapped by an
+/// enclosure of the flow's Jacobian Φ ∈ I + h·J(B)·Φ_B, the centre's solutions (and the input) by
+/// the box step of reach(). It removes the wrapping of rotating fields (an oscillator, the
+/// observer's error dynamics) that the box embedding cannot avoid; it costs O(n³) per substep.
+/// `jac` must enclose ∂f/∂x over the boxes it gets; the same settings and result as reach().
+ReachResult reach_affine(const ReachSystem& sys, const IntervalJacobian& jac, const IBox& X0, const ReachParams& p);
 
 /// Adapts a system whose right-hand side is a member template
 ///   template <class S> void rhs(const S& t, std::span<const S> x, std::span<const S> w, std::span<S> dx) const

@@ -1,6 +1,7 @@
 #include "analysis/reach_quadrotor.h"
 
 #include <cmath>
+#include <stdexcept>
 #include <fmt/format.h>
 
 #include "model/validate.h"
@@ -79,6 +80,7 @@ I deadzone(const I& U, double umax) {
 /// Everything one evaluation of the loop computes on a tube box.
 struct LoopEval {
   V3 e1, l1, et2, l2, d;
+  V3 z2;  ///< d − d̂ (0 for d̂ known, d for d̂ = 0, the observer's tube otherwise)
   V3 x1, x2, x1dot, e2, u, l1dot, l2dot, dhat, e1dot, et2dot;
 };
 
@@ -87,7 +89,14 @@ I aux_term(const controllers::FacmGains& g, const I& lambda, const I& e) {
                                                     : proofs::sig_pow(lambda, g.alpha());
 }
 
-void evaluate(const controllers::ClosedLoopParams& p, const I& t, std::span<const I> x, LoopEval& o) {
+/// d − d̂ over the span t from the observer's tubes (entire outside them).
+I observer_error(const ObserverTubes& obs, int j, const I& t) {
+  const IBox b = obs[static_cast<std::size_t>(j)].hull_over(t.lo, t.hi);
+  return b.empty() ? Interval::entire() : b[1];
+}
+
+void evaluate(const controllers::ClosedLoopParams& p, const ObserverTubes* obs, const I& t, std::span<const I> x,
+              LoopEval& o) {
   using namespace reach_slot;
   const controllers::FacmGains& g = p.gains;
   const bool aux = p.has_aux();
@@ -100,7 +109,12 @@ void evaluate(const controllers::ClosedLoopParams& p, const I& t, std::span<cons
     o.l2[j] = aux ? x[kLambda2 + j] : I(0.0);
     o.d[j] = x[kD + j];
     o.x1[j] = ref.x1d[j] + o.l1[j] + o.e1[j];
-    o.dhat[j] = p.dhat == controllers::DisturbanceEstimate::kKnown ? o.d[j] : I(0.0);
+    switch (p.dhat) {
+      case controllers::DisturbanceEstimate::kKnown: o.z2[j] = I(0.0); break;  // d − d: exactly 0
+      case controllers::DisturbanceEstimate::kZero: o.z2[j] = o.d[j]; break;
+      case controllers::DisturbanceEstimate::kObserver: o.z2[j] = observer_error(*obs, j, t); break;
+    }
+    o.dhat[j] = p.dhat == controllers::DisturbanceEstimate::kZero ? I(0.0) : o.d[j] - o.z2[j];
   }
   const Trig trig(o.x1);
   const M3 A = trig.A(), Ainv = trig.A_inv();
@@ -140,8 +154,7 @@ void evaluate(const controllers::ClosedLoopParams& p, const I& t, std::span<cons
     const I nu = nu_a[j] + nu_b[j];
     o.u[j] = I(J[j]) * (-B[j] - o.dhat[j] + nu - I(g.C3[j]) * o.e2[j] - I(g.C4[j]) * sig_e2);
     const I G_du = -deadzone(o.u[j], p.plant.u_max[j]) / I(J[j]);  // G Δu, Δu = sat(u) − u
-    // z2 = d − d̂: exactly 0 for d̂ known (d − d in interval arithmetic would be ±width(d)).
-    const I z2 = p.dhat == controllers::DisturbanceEstimate::kKnown ? I(0.0) : o.d[j] - o.dhat[j];
+    const I z2 = o.z2[j];
     if (aux) {
       o.l2dot[j] = -I(g.K3[j]) * o.l2[j] - I(g.K4[j]) * aux_term(g, o.l2[j], o.e2[j]) + G_du;
       // λ̇2's G Δu cancels the plant's: only the K3, K4 terms of λ̇2 remain.
@@ -199,17 +212,22 @@ ReferenceEnclosure reference_enclosure(const model::ReferenceParams& p, const In
   return r;
 }
 
-QuadrotorReachLoop::QuadrotorReachLoop(const controllers::ClosedLoopParams& p, const ReachDisturbanceClass& cls)
-    : p_(p), cls_(cls) {
+QuadrotorReachLoop::QuadrotorReachLoop(const controllers::ClosedLoopParams& p, const ReachDisturbanceClass& cls,
+                                       std::shared_ptr<const ObserverTubes> observer)
+    : p_(p), cls_(cls), observer_(std::move(observer)) {
   Problems problems = p.validate();
   const Problems more = cls.validate();
   problems.insert(problems.end(), more.begin(), more.end());
   using controllers::ControllerKind;
-  if (p.controller != ControllerKind::kNdi && p.controller != ControllerKind::kFacm)
-    problems.push_back({"controller.kind", std::string(controllers::to_string(p.controller)),
-                        "the reachable tube supports ndi and facm (observer loops: docs/proofs/reach.md §5)"});
-  if (p.dhat == controllers::DisturbanceEstimate::kObserver)
-    problems.push_back({"runs.dhat", "observer", "the reachable tube supports d̂ known or zero (docs/proofs/reach.md §5)"});
+  if (p.controller == ControllerKind::kCcfntsm)
+    problems.push_back({"controller.kind", "ccfntsm",
+                        "the reachable tube supports ndi, facm and fdoacm (docs/proofs/reach.md §5)"});
+  if (p.dhat == controllers::DisturbanceEstimate::kObserver && p.controller != ControllerKind::kCcfntsm) {
+    if (p.fdo.sqrt_in_dhat)
+      problems.push_back({"observer.sqrt_in_dhat", "true", "the reachable tube covers the FDO (31) as printed in §3"});
+    if (!observer_ && problems.empty())
+      throw std::invalid_argument("QuadrotorReachLoop: an FDO loop needs the observer's error tubes");
+  }
   if (p.command_filter.enabled)
     problems.push_back({"controller.command_filter.enabled", "true", "the reachable tube needs the analytic ẋ2d"});
   if (p.sampled.enabled)
@@ -227,7 +245,7 @@ void QuadrotorReachLoop::rhs(const Interval& t, std::span<const Interval> x, std
                              std::span<Interval> dx) const {
   using namespace reach_slot;
   LoopEval o;
-  evaluate(p_, t, x, o);
+  evaluate(p_, observer_.get(), t, x, o);
   const bool aux = p_.has_aux();
   for (int j = 0; j < 3; ++j) {
     dx[kE1 + j] = o.e1dot[j];
@@ -307,7 +325,7 @@ IBox QuadrotorReachLoop::error_box(double t, const std::array<Interval, 3>& x1_b
 
 ReachLoopSignals QuadrotorReachLoop::signals(const Interval& t, std::span<const Interval> x) const {
   LoopEval o;
-  evaluate(p_, t, x, o);
+  evaluate(p_, observer_.get(), t, x, o);
   ReachLoopSignals s;
   for (int j = 0; j < 3; ++j) {
     s.attitude_error[j] = o.e1[j] + o.l1[j];
@@ -317,6 +335,75 @@ ReachLoopSignals QuadrotorReachLoop::signals(const Interval& t, std::span<const 
     s.e2[j] = o.e2[j];
   }
   return s;
+}
+
+namespace {
+/// g(z) = |z|^{1/2} tanh(kz) at one point (an enclosure); g is odd and increasing.
+I g_point(double z, double k) {
+  const I s = proofs::pow_abs(I(z), 0.5), th = proofs::tanh(I(k) * I(z));
+  return s * th;
+}
+}  // namespace
+
+void ObserverErrorChannel::rhs(const Interval& /*t*/, std::span<const Interval> z, std::span<const Interval> w,
+                               std::span<Interval> dz) const {
+  const I g(g_point(z[0].lo, k).lo, g_point(z[0].hi, k).hi);
+  dz[0] = -(I(A1) * g) + z[1];
+  dz[1] = w[0] - I(A2) * proofs::tanh(I(k) * z[0]);
+}
+
+void ObserverErrorChannel::jacobian(const Interval& /*t*/, std::span<const Interval> z, std::span<const Interval> /*w*/,
+                                    std::span<Interval> J) const {
+  // g'(z) = ½ tanh(k|z|)/|z|^{1/2} + k |z|^{1/2} sech²(kz), even; on |z| ∈ [m, M]:
+  //   ½ tanh(k|z|)/|z|^{1/2} ∈ [½ tanh(km)/√M, ½ min(tanh(kM)/√m, k√M)]   (tanh x <= x)
+  //   k |z|^{1/2} sech²(kz)  ∈ [k√m sech²(kM), k√M sech²(km)]            (sech² decreasing on |z|)
+  const I mag = proofs::abs(z[0]);
+  const double m = mag.lo, M = mag.hi;
+  const I sm = proofs::sqrt(I(m)), sM = proofs::sqrt(I(M));
+  const I th = proofs::tanh(I(k) * mag);                       // [tanh km, tanh kM]
+  const I sech2 = I(1.0) - proofs::sqr(th);                    // [sech² kM, sech² km]
+  const double t1_lo = m == 0.0 ? 0.0 : (I(0.5) * I(th.lo) / sM).lo;
+  double t1_hi = (I(0.5) * I(k) * sM).hi;
+  if (m > 0.0) t1_hi = std::min(t1_hi, (I(0.5) * I(th.hi) / sm).hi);
+  const I t2 = I(k) * I((sm * I(sech2.lo)).lo, (sM * I(sech2.hi)).hi);
+  const I gprime = I(t1_lo, t1_hi) + t2;
+  J[0] = -(I(A1) * gprime);
+  J[1] = I(1.0);
+  J[2] = -(I(A2) * I(k) * sech2);
+  J[3] = I(0.0);
+}
+
+void ObserverErrorChannel::rhs_point(double z1, double z2, double ddot, double& dz1, double& dz2) const {
+  const double th = std::tanh(k * z1);
+  dz1 = -A1 * std::sqrt(std::fabs(z1)) * th + z2;
+  dz2 = ddot - A2 * th;
+}
+
+ObserverTubes observer_error_tubes(const controllers::FdoParams& fdo, const ReachDisturbanceClass& cls,
+                                   const std::array<Interval, 3>& z1_box, const std::array<Interval, 3>& z2_box,
+                                   const ReachParams& p) {
+  Problems problems = fdo.validate();
+  const Problems more = cls.validate();
+  problems.insert(problems.end(), more.begin(), more.end());
+  if (fdo.sqrt_in_dhat)
+    problems.push_back({"observer.sqrt_in_dhat", "true", "the reachable tube covers the FDO (31) as printed in §3"});
+  throw_if_any(problems);
+  ObserverTubes out;
+  static const char* const kAxis[3] = {"p", "q", "r"};
+  for (int j = 0; j < 3; ++j) {
+    const ObserverErrorChannel ch{fdo.A1[j], fdo.A2[j], fdo.k[j]};
+    ReachSystem s;
+    s.dim = 2;
+    s.f = [ch](const Interval& t, std::span<const Interval> z, std::span<const Interval> w, std::span<Interval> dz) {
+      ch.rhs(t, z, w, dz);
+    };
+    s.W = {I(-cls.L[j], cls.L[j])};
+    s.names = {fmt::format("z1_{}", kAxis[j]), fmt::format("z2_{}", kAxis[j])};
+    const IntervalJacobian jac = [ch](const Interval& t, std::span<const Interval> z, std::span<const Interval> w,
+                                      std::span<Interval> J) { ch.jacobian(t, z, w, J); };
+    out[static_cast<std::size_t>(j)] = reach_affine(s, jac, {z1_box[j], z2_box[j]}, p);
+  }
+  return out;
 }
 
 }  // namespace quadcert::analysis

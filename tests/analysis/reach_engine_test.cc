@@ -449,3 +449,113 @@ TEST(ReachEngine, BadInputNamesTheFieldAndTheRule) {
 
 }  // namespace
 }  // namespace quadcert::analysis
+
+namespace quadcert::analysis {
+namespace {
+
+// ---------------------------------------------------------------------------------------------
+// The affine (Lohner) method: constant Jacobians for the linear systems.
+IntervalJacobian constant_jacobian(const Eigen::Matrix2d& A) {
+  return [A](const Interval&, std::span<const Interval>, std::span<const Interval>, std::span<Interval> J) {
+    for (int i = 0; i < 2; ++i)
+      for (int j = 0; j < 2; ++j) J[static_cast<std::size_t>(2 * i + j)] = Interval(A(i, j));
+  };
+}
+
+/// The largest ratio of the tube's width to the exact hull's for the rotation, over three turns.
+double rotation_ratio(double h) {
+  const IBox X0{Interval(0.9, 1.1), Interval(-0.1, 0.1)};
+  ReachParams p;
+  p.T = 3 * 2 * std::numbers::pi;  // three turns: the box method would wrap by e^{6π} ≈ 1.5e8
+  p.h = h;
+  p.record_every = 100;
+  Rotation rot;
+  Eigen::Matrix2d A;
+  A << 0.0, -1.0, 1.0, 0.0;
+  const ReachResult r = reach_affine(system_of(rot, 2, {}), constant_jacobian(A), X0, p);
+  EXPECT_EQ(r.status, ReachStatus::kComplete) << r.message;
+  double worst_ratio = 0.0;
+  for (const ReachStep& s : r.steps) {
+    double lo[2] = {1e9, 1e9}, hi[2] = {-1e9, -1e9};
+    for (double a : {X0[0].lo, X0[0].hi})
+      for (double b : {X0[1].lo, X0[1].hi}) {
+        const double c = std::cos(s.t_hi), sn = std::sin(s.t_hi);
+        const double y[2] = {c * a - sn * b, sn * a + c * b};
+        for (int i = 0; i < 2; ++i) lo[i] = std::min(lo[i], y[i]), hi[i] = std::max(hi[i], y[i]);
+      }
+    for (int i = 0; i < 2; ++i) {
+      EXPECT_LE(s.end[i].lo, lo[i]);
+      EXPECT_GE(s.end[i].hi, hi[i]);
+      worst_ratio = std::max(worst_ratio, s.end[i].width() / (hi[i] - lo[i]));
+    }
+  }
+  return worst_ratio;
+}
+
+TEST(ReachEngine, AffineMethodFollowsARotationWithoutWrapping) {
+  // The frame turns with the flow; what remains is first order: the centre's box step and the
+  // O(h²) spread of Φ per step, accumulated over 19 s (measured 1.17 at h = 1e-3).
+  const double r1 = rotation_ratio(1e-3), r2 = rotation_ratio(5e-4);
+  EXPECT_LT(r1, 1.25);
+  EXPECT_NEAR((r2 - 1) / (r1 - 1), 0.5, 0.1) << r1 << " " << r2;
+}
+
+TEST(ReachEngine, AffineMethodProvesAWeaklyDampedSpiralWhereTheBoxMethodBlowsUp) {
+  // ẋ = Ax + w, eigenvalues −0.2 ± 5i: μ∞ = 4.8 > 0 for the box embedding in any scaling (a
+  // box norm cannot contract a rotation faster than its damping), so reach() blows up; the
+  // affine frame follows the rotation and the tube contracts at the damping rate.
+  Eigen::Matrix2d A;
+  A << -0.2, -5.0, 5.0, -0.2;
+  Linear sys{A};
+  const IBox X0{Interval(0.2, 0.6), Interval(-0.4, 0.1)}, W{Interval(-0.1, 0.1), Interval(-0.05, 0.05)};
+  ReachParams p;
+  p.T = 6.0;
+  p.h = 1e-3;
+  p.record_every = 50;
+  p.max_width = {10.0, 10.0};
+  const ReachSystem rs = system_of(sys, 2, W);
+  const ReachResult box = reach(rs, X0, p);
+  EXPECT_EQ(box.status, ReachStatus::kUndecided);
+  const ReachResult r = reach_affine(rs, constant_jacobian(A), X0, p);
+  ASSERT_EQ(r.status, ReachStatus::kComplete) << r.message;
+  double worst_ratio = 0.0;
+  for (const ReachStep& s : r.steps) {
+    for (int i = 0; i < 2; ++i) {
+      const Eigen::Vector2d e = Eigen::Vector2d::Unit(i);
+      const double hi = support(A, X0, W, e, s.t_hi), lo = -support(A, X0, W, -e, s.t_hi);
+      EXPECT_LE(s.end[i].lo, lo + 1e-6) << "x" << i << " t = " << s.t_hi;
+      EXPECT_GE(s.end[i].hi, hi - 1e-6) << "x" << i << " t = " << s.t_hi;
+      worst_ratio = std::max(worst_ratio, s.end[i].width() / (hi - lo));
+    }
+  }
+  // The input's box is added in the frame of each step, so the input part wraps once per step
+  // into a box — a bounded factor on the exact hull (measured below 1.5), not a growth.
+  EXPECT_LT(worst_ratio, 2.0) << worst_ratio;
+  RecordProperty("worst_ratio", std::to_string(worst_ratio));
+  // And every bang-bang or random trajectory stays inside.
+  std::mt19937 rng(5);
+  std::uniform_real_distribution<double> u(0.0, 1.0);
+  for (int run = 0; run < 100; ++run) {
+    auto pick = [&](const Interval& b) { return run % 2 ? (u(rng) < 0.5 ? b.lo : b.hi) : b.lo + u(rng) * b.width(); };
+    std::vector<double> w{pick(W[0]), pick(W[1])};
+    double next_switch = u(rng) * 0.6;
+    std::vector<double> ts;
+    const auto xs = simulate(sys, {pick(X0[0]), pick(X0[1])}, 0.0, 6.0, 1e-3, [&](double t) {
+      if (t >= next_switch) {
+        w = {pick(W[0]), pick(W[1])};
+        next_switch = t + u(rng) * 0.6;
+      }
+      return w;
+    }, &ts);
+    const auto [t_out, c] = first_exit(r, xs, ts);
+    ASSERT_LT(c, 0) << "run " << run << " leaves at t = " << t_out;
+  }
+}
+
+TEST(ReachEngine, AffineMethodNeedsAJacobian) {
+  Rotation rot;
+  EXPECT_THROW(reach_affine(system_of(rot, 2, {}), nullptr, {Interval(0.0), Interval(0.0)}, ReachParams{}), InputError);
+}
+
+}  // namespace
+}  // namespace quadcert::analysis

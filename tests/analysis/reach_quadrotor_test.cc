@@ -7,6 +7,7 @@
 
 #include <cmath>
 #include <random>
+#include <stdexcept>
 
 #include "controllers/simulation.h"
 
@@ -122,8 +123,8 @@ double first_exit(const QuadrotorReachLoop& sys, const ReachResult& tube, Closed
   controllers::SimulationParams s;
   s.horizon = tube.t_reached;
   s.output_dt = 1e-3;
-  s.integrator.rtol = 1e-12;
-  s.integrator.atol = 1e-14;
+  s.integrator.rtol = 1e-13;
+  s.integrator.atol = 1e-16;
   const controllers::SimulationResult r = controllers::simulate(p, s);
   EXPECT_TRUE(r.ok) << r.message;
   for (const controllers::Record& rec : r.records) {
@@ -135,11 +136,17 @@ double first_exit(const QuadrotorReachLoop& sys, const ReachResult& tube, Closed
       x[controllers::slot::kLambda2 + j] = rec.lambda2[j];
     }
     const auto z = sys.to_error(rec.t, x, rec.d);
-    int c = -1;
-    if (!tube.contains(rec.t, z, &c)) {
-      ADD_FAILURE() << "leaves the tube at t = " << rec.t << " in " << sys.system().name(c) << " = " << z[c]
-                    << " outside " << tube.at(rec.t)[c].str();
-      return rec.t;
+    // The simulated run carries its integrator's error (rtol 1e-13, atol 1e-16 over states of
+    // size <= 10: below 1e-11) and to_error's rounding; the tube's boundary is exact to far less
+    // where it has converged (~1e-10 on ẽ2), so the run is compared with that margin.
+    const IBox box = tube.at(rec.t);
+    for (int c = 0; c < kReachLoopDim; ++c) {
+      const double kSimulationError = 1e-11 * (1.0 + std::fabs(z[c]));
+      if (!(box[c].lo - kSimulationError <= z[c] && z[c] <= box[c].hi + kSimulationError)) {
+        ADD_FAILURE() << "leaves the tube at t = " << rec.t << " in " << sys.system().name(c) << " = " << z[c]
+                      << " outside " << box[c].str();
+        return rec.t;
+      }
     }
   }
   return -1.0;
@@ -226,9 +233,12 @@ TEST(ReachQuadrotor, UnsupportedLoopsAreRefusedWithTheField) {
     }
     return std::string("accepted");
   };
-  ClosedLoopParams p;  // fdoacm with its observer
+  ClosedLoopParams p;  // fdoacm with its observer: needs the observer's tubes
+  EXPECT_THROW(QuadrotorReachLoop(p, {}), std::invalid_argument);
+  p.fdo.sqrt_in_dhat = true;  // the printed (46) variant is not covered
+  EXPECT_NE(message(p).find("observer.sqrt_in_dhat"), std::string::npos);
+  p = loop(ControllerKind::kCcfntsm, DisturbanceEstimate::kObserver, {0.5, 0.5, 0.5});
   EXPECT_NE(message(p).find("controller.kind"), std::string::npos);
-  EXPECT_NE(message(p).find("runs.dhat"), std::string::npos);
   p = loop(ControllerKind::kFacm, DisturbanceEstimate::kKnown, {0.5, 0.5, 0.5});
   p.sampled.enabled = true;
   EXPECT_NE(message(p).find("simulation.sampled.enabled"), std::string::npos);
@@ -238,6 +248,143 @@ TEST(ReachQuadrotor, UnsupportedLoopsAreRefusedWithTheField) {
   p.perturbation.input_delay = 0.0;
   EXPECT_EQ(message(p), "accepted");
   EXPECT_THROW(QuadrotorReachLoop(p, {Vec3d(-1.0, 0.0, 0.0), Vec3d::Zero()}), InputError);
+}
+
+// ---------------------------------------------------------------------------------------------
+// The observer's error dynamics (32)–(33) and their tube (reach_affine).
+TEST(ReachQuadrotor, ObserverJacobianEnclosesCentralDifferencesOnBoxesThroughZero) {
+  const ObserverErrorChannel ch{100.0, 300.0, 100.0};
+  std::mt19937 rng(21);
+  std::uniform_real_distribution<double> u(0.0, 1.0);
+  for (int k = 0; k < 2000; ++k) {
+    // Boxes of z1 from 1e-6 to 0.1 wide, around points from 0 to 0.05 (through the kink of
+    // |z1|^{1/2} at 0 and the bend of tanh at |z1| ~ 1/k).
+    const double c = (u(rng) - 0.5) * 0.1, w = std::pow(10.0, -6.0 + 5.0 * u(rng));
+    const IBox Z{Interval(c - w, c + w), Interval(-3.0, 3.0)};
+    IBox J(4);
+    const IBox W0{Interval(0.0)};
+    ch.jacobian(Interval(0.0), Z, W0, J);
+    for (int s = 0; s < 5; ++s) {
+      const double z1 = c - w + 2 * w * u(rng), z2 = -3.0 + 6.0 * u(rng), d = 1e-9;
+      if (std::fabs(z1) < 2 * d) continue;  // the difference straddles the kink at 0
+      double a1, a2, b1, b2, c1, c2, e1, e2;
+      ch.rhs_point(z1 + d, z2, 0.0, a1, a2);
+      ch.rhs_point(z1 - d, z2, 0.0, b1, b2);
+      ch.rhs_point(z1, z2 + d, 0.0, c1, c2);
+      ch.rhs_point(z1, z2 - d, 0.0, e1, e2);
+      const double fd[4] = {(a1 - b1) / (2 * d), (c1 - e1) / (2 * d), (a2 - b2) / (2 * d), (c2 - e2) / (2 * d)};
+      for (int e = 0; e < 4; ++e) {
+        // Central differences at δ = 1e-9: rounding ~1e-16·|f|/δ ~ 1e-5 of |∂f| ~ 3e4, truncation smaller.
+        const double tol = 1e-5 * (1.0 + std::fabs(fd[e]));
+        EXPECT_LE(J[e].lo, fd[e] + tol) << "entry " << e << " at " << z1;
+        EXPECT_GE(J[e].hi, fd[e] - tol) << "entry " << e << " at " << z1;
+      }
+    }
+  }
+}
+
+TEST(ReachQuadrotor, ObserverErrorTubeHoldsSimulatedErrorsAndFeedsTheFdoacmTube) {
+  // Scenario 2's FDO (A1 = 100, A2 = 300, k = 100), z1(0) = 0, z2(0) = d(0) − d̂(0) ∈ ±0.05,
+  // |ḋ| <= 1. The affine tube follows the observer's 173-rad/s oscillation; how long it lasts
+  // is limited by the spread of the Jacobian of |z1|^{1/2} tanh(k z1) over the box (reach.md §5):
+  // here it is asked for 20 ms and must hold every simulated run there.
+  ClosedLoopParams p;  // fdoacm with the FDO, the paper's gains
+  const ReachDisturbanceClass cls{Vec3d::Constant(0.05), Vec3d::Constant(1.0)};
+  std::array<Interval, 3> z1b, z2b;
+  for (int j = 0; j < 3; ++j) z1b[j] = Interval(0.0), z2b[j] = Interval(-0.05, 0.05);
+  ReachParams op;
+  op.T = 0.02;
+  op.h = 1e-4;
+  const auto obs = std::make_shared<ObserverTubes>(observer_error_tubes(p.fdo, cls, z1b, z2b, op));
+  for (const ReachResult& r : *obs) ASSERT_EQ(r.status, ReachStatus::kComplete) << r.message;
+  // (z1, z2) by RK4 at 1e-6 s under ḋ = ±1 bang-bang and sines, from the corners of z2(0).
+  const ObserverErrorChannel ch{p.fdo.A1[0], p.fdo.A2[0], p.fdo.k[0]};
+  std::mt19937 rng(8);
+  std::uniform_real_distribution<double> u(0.0, 1.0);
+  for (int run = 0; run < 20; ++run) {
+    double z1 = 0.0, z2 = run % 2 ? 0.05 : -0.05 * u(rng);
+    const double omega = 50.0 + 500.0 * u(rng), phase = 6.283 * u(rng);
+    const double dt = 1e-6;
+    for (int k = 0; k <= 20000; ++k) {
+      const double t = k * dt;
+      if (k % 100 == 0) {
+        const double z[2] = {z1, z2};
+        int c = -1;
+        ASSERT_TRUE((*obs)[0].contains(t, z, &c)) << "run " << run << " leaves at t = " << t << " in z" << c + 1;
+      }
+      auto ddot = [&](double tt) { return run < 10 ? (std::sin(omega * tt + phase) > 0 ? 1.0 : -1.0) : std::sin(omega * tt + phase); };
+      double k1a, k1b, k2a, k2b, k3a, k3b, k4a, k4b;
+      ch.rhs_point(z1, z2, ddot(t), k1a, k1b);
+      ch.rhs_point(z1 + dt / 2 * k1a, z2 + dt / 2 * k1b, ddot(t + dt / 2), k2a, k2b);
+      ch.rhs_point(z1 + dt / 2 * k2a, z2 + dt / 2 * k2b, ddot(t + dt / 2), k3a, k3b);
+      ch.rhs_point(z1 + dt * k3a, z2 + dt * k3b, ddot(t + dt), k4a, k4b);
+      z1 += dt / 6 * (k1a + 2 * k2a + 2 * k3a + k4a);
+      z2 += dt / 6 * (k1b + 2 * k2b + 2 * k3b + k4b);
+    }
+  }
+  // The attitude loop's tube with d − d̂ from the observer's tube holds the simulated FDOACM loop
+  // (constant d at the class's corners, d̂(0) = 0).
+  const QuadrotorReachLoop sys(p, cls, obs);
+  std::array<Interval, 3> x1b, x2b, zero, db;
+  for (int j = 0; j < 3; ++j) {
+    x1b[j] = Interval(p.initial.x1[j]);
+    x2b[j] = Interval(0.0);
+    zero[j] = Interval(0.0);
+    db[j] = Interval(-cls.D[j], cls.D[j]);
+  }
+  ReachParams rp;
+  rp.T = 0.02;
+  rp.h = 1e-3;
+  const ReachResult tube = reach(sys.system(), sys.error_box(0.0, x1b, x2b, zero, zero, db), rp);
+  ASSERT_EQ(tube.status, ReachStatus::kComplete) << tube.message;
+  for (int corner = 0; corner < 8; ++corner) {
+    ClosedLoopParams q = p;
+    q.disturbance.kind = model::DisturbanceKind::kConstant;
+    for (int j = 0; j < 3; ++j) q.disturbance.constant[j] = (corner >> j & 1) ? cls.D[j] : -cls.D[j];
+    EXPECT_LT(first_exit(sys, tube, q), 0.0) << "corner " << corner;
+  }
+}
+
+}  // namespace
+}  // namespace quadcert::analysis
+
+namespace quadcert::analysis {
+namespace {
+
+TEST(ReachQuadrotor, FacmWithKnownDisturbanceIsProvedIntoABandForTheWholeClass) {
+  // Scenario 2's gains and u_max with d̂ = d (the observer's best case): for every d with
+  // |d| <= Table 1's peaks and |ḋ| <= its rates, the proved attitude error shrinks from the
+  // start's 0.62 rad to below 1e-2 rad by 1.5 s and the torque stays below 0.2 u_max; the
+  // simulated constant-corner runs sit inside (the closed form of the decay is not needed: the
+  // tube is checked against the runs, the band against the spec-like 1e-2).
+  ClosedLoopParams p = loop(ControllerKind::kFacm, DisturbanceEstimate::kKnown, {0.5, 0.5, 0.5});
+  const ReachDisturbanceClass cls{Vec3d(8.0, 10.0, 6.6), Vec3d(0.63, 6.3, 1.9)};
+  const QuadrotorReachLoop sys(p, cls);
+  std::array<Interval, 3> x1b, x2b, zero, db;
+  for (int j = 0; j < 3; ++j) {
+    x1b[j] = Interval(p.initial.x1[j]);
+    x2b[j] = Interval(0.0);
+    zero[j] = Interval(0.0);
+    db[j] = Interval(-cls.D[j], cls.D[j]);
+  }
+  ReachParams rp;
+  rp.T = 1.5;
+  rp.h = 2e-3;
+  rp.record_every = 5;
+  const ReachResult tube = reach(sys.system(), sys.error_box(0.0, x1b, x2b, zero, zero, db), rp);
+  ASSERT_EQ(tube.status, ReachStatus::kComplete) << tube.message;
+  const ReachStep& last = tube.steps.back();
+  const ReachLoopSignals s = sys.signals(Interval(last.t_lo, last.t_hi), last.over);
+  for (int j = 0; j < 3; ++j) {
+    EXPECT_LT(std::max(-s.attitude_error[j].lo, s.attitude_error[j].hi), 1e-2) << "axis " << j;
+    EXPECT_LT(std::max(-s.u[j].lo, s.u[j].hi), 0.2 * p.plant.u_max[j]) << "axis " << j;
+  }
+  for (int corner = 0; corner < 8; ++corner) {
+    ClosedLoopParams q = p;
+    q.disturbance.kind = model::DisturbanceKind::kConstant;
+    for (int j = 0; j < 3; ++j) q.disturbance.constant[j] = (corner >> j & 1) ? cls.D[j] : -cls.D[j];
+    EXPECT_LT(first_exit(sys, tube, q), 0.0) << "corner " << corner;
+  }
 }
 
 }  // namespace
