@@ -1,0 +1,109 @@
+// The validated tubes (analysis/reach_engine.h, analysis/reach_quadrotor.h; results in
+// docs/PERFORMANCE.md): the box engine on Scenario 2's loops over the full 10 s, the affine method
+// on a rotation, and the observer's error tube.
+#include <benchmark/benchmark.h>
+
+#include <cmath>
+#include <memory>
+#include <numbers>
+
+#include "analysis/reach_engine.h"
+#include "analysis/reach_quadrotor.h"
+
+namespace {
+using namespace quadcert;
+using namespace quadcert::analysis;
+
+/// Scenario 2 (paper gains, u_max = 0.5 N·m) with the given d̂, from the paper's start, for every d
+/// with |d| <= Table 1's peaks (8, 10, 6.6) rad/s² and |ḋ| <= its rates (0.63, 6.3, 1.9) rad/s³.
+void BM_ReachScenario2(benchmark::State& state) {
+  controllers::ClosedLoopParams p;
+  p.controller = controllers::ControllerKind::kFacm;
+  p.dhat = state.range(0) == 0 ? controllers::DisturbanceEstimate::kKnown : controllers::DisturbanceEstimate::kZero;
+  const ReachDisturbanceClass cls{Vec3d(8.0, 10.0, 6.6), Vec3d(0.63, 6.3, 1.9)};
+  const QuadrotorReachLoop sys(p, cls);
+  std::array<Interval, 3> x1b, x2b, zero, db;
+  for (int j = 0; j < 3; ++j) {
+    x1b[j] = Interval(p.initial.x1[j]);
+    x2b[j] = Interval(0.0);
+    zero[j] = Interval(0.0);
+    db[j] = Interval(-cls.D[j], cls.D[j]);
+  }
+  const IBox X0 = sys.error_box(0.0, x1b, x2b, zero, zero, db);
+  ReachParams rp;
+  rp.T = 10.0;
+  rp.h = 1e-3;
+  rp.record_every = 10;
+  double peak_after_5s = 0.0;
+  ReachResult r;
+  for (auto _ : state) {
+    r = reach(sys.system(), X0, rp);
+    benchmark::DoNotOptimize(r.t_reached);
+  }
+  for (const ReachStep& s : r.steps) {
+    if (s.t_lo < 5.0) continue;
+    const ReachLoopSignals sg = sys.signals(Interval(s.t_lo, s.t_hi), s.over);
+    for (int j = 0; j < 3; ++j)
+      peak_after_5s = std::max({peak_after_5s, -sg.attitude_error[j].lo, sg.attitude_error[j].hi});
+  }
+  state.counters["complete"] = r.status == ReachStatus::kComplete ? 1 : 0;
+  state.counters["peak_err_after_5s_rad"] = peak_after_5s;
+  state.counters["substeps"] = static_cast<double>(r.substeps);
+  state.counters["field_evals"] = static_cast<double>(r.field_evaluations);
+}
+BENCHMARK(BM_ReachScenario2)->Arg(0)->Arg(1)->Unit(benchmark::kSecond)->Iterations(1);
+
+/// ẋ1 = −x2, ẋ2 = x1.
+struct Rotation {
+  template <class S>
+  void rhs(const S&, std::span<const S> x, std::span<const S>, std::span<S> dx) const {
+    dx[0] = -x[1];
+    dx[1] = x[0];
+  }
+};
+
+/// A rotation over three turns by the affine method at h = 1e-3 (18,850 substeps).
+void BM_ReachAffineRotation(benchmark::State& state) {
+  const Rotation rot;
+  ReachSystem s;
+  s.dim = 2;
+  s.f = interval_field(rot);
+  const IntervalJacobian jac = [](const Interval&, std::span<const Interval>, std::span<const Interval>,
+                                  std::span<Interval> J) {
+    J[0] = Interval(0.0);
+    J[1] = Interval(-1.0);
+    J[2] = Interval(1.0);
+    J[3] = Interval(0.0);
+  };
+  ReachParams p;
+  p.T = 6 * std::numbers::pi;
+  p.h = 1e-3;
+  p.record_every = 100;
+  for (auto _ : state) {
+    const ReachResult r = reach_affine(s, jac, {Interval(0.9, 1.1), Interval(-0.1, 0.1)}, p);
+    benchmark::DoNotOptimize(r.t_reached);
+  }
+}
+BENCHMARK(BM_ReachAffineRotation)->Unit(benchmark::kMillisecond);
+
+/// The FDO's error tubes (three channels) for z2(0) ∈ ±0.05, |ḋ| <= 1, as far as they go in 1 s.
+void BM_ReachObserverErrorTube(benchmark::State& state) {
+  const controllers::FdoParams fdo;
+  const ReachDisturbanceClass cls{Vec3d::Constant(0.05), Vec3d::Constant(1.0)};
+  std::array<Interval, 3> z1b, z2b;
+  for (int j = 0; j < 3; ++j) z1b[j] = Interval(0.0), z2b[j] = Interval(-0.05, 0.05);
+  ReachParams p;
+  p.T = 1.0;
+  p.h = 1e-4;
+  double reached = 0.0;
+  for (auto _ : state) {
+    const ObserverTubes t = observer_error_tubes(fdo, cls, z1b, z2b, p);
+    reached = t[0].t_reached;
+  }
+  state.counters["t_reached_s"] = reached;
+}
+BENCHMARK(BM_ReachObserverErrorTube)->Unit(benchmark::kMillisecond);
+
+}  // namespace
+
+BENCHMARK_MAIN();
