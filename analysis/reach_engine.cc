@@ -401,15 +401,18 @@ IBox times(const Matrix& q, const IBox& v) {
   return out;
 }
 
-/// An enclosure of Q⁻¹ for a float matrix Q that is nearly orthogonal: with M = Qᵀ and
-/// E = I − MQ (enclosed), β = ‖E‖∞ < 1 gives Q⁻¹ = (I − E)⁻¹M ∈ (I + Δ)M, |Δ_ij| <= β/(1 − β)
-/// (the Neumann series; an entry is bounded by the ∞-norm). Returns false when β >= 1/2.
-bool inverse_enclosure(const Matrix& Q, IMatrix& out) {
+/// An enclosure of Q⁻¹ for an invertible float matrix Q: with M a float approximate inverse (Qᵀ
+/// when Q is nearly orthogonal, else LU) and E = I − MQ (enclosed), β = ‖E‖∞ < 1 gives
+/// Q⁻¹ = (I − E)⁻¹M ∈ (I + Δ)M, |Δ_ij| <= β/(1 − β) (the Neumann series; an entry is bounded by
+/// the ∞-norm). Returns false when β >= 1/2.
+bool inverse_enclosure(const Matrix& Q, IMatrix& out, bool orthogonal = true) {
   const int n = static_cast<int>(Q.rows());
+  const Matrix Mf = orthogonal ? Matrix(Q.transpose()) : Matrix(Q.partialPivLu().inverse());
+  if (!Mf.allFinite()) return false;
   IMatrix E = identity(n);
   for (int i = 0; i < n; ++i)
     for (int j = 0; j < n; ++j)
-      for (int k = 0; k < n; ++k) E(i, j) -= Interval(Q(k, i)) * Interval(Q(k, j));  // (QᵀQ)_ij
+      for (int k = 0; k < n; ++k) E(i, j) -= Interval(Mf(i, k)) * Interval(Q(k, j));  // (MQ)_ij
   double beta = 0.0;
   for (int i = 0; i < n; ++i) {
     Interval row(0.0);
@@ -420,10 +423,10 @@ bool inverse_enclosure(const Matrix& Q, IMatrix& out) {
   const double gamma = (Interval(beta) / (Interval(1.0) - Interval(beta))).hi;
   IMatrix IpD(n, Interval(-gamma, gamma));
   for (int i = 0; i < n; ++i) IpD(i, i) += Interval(1.0);
-  Matrix Mt = Q.transpose();
-  out = IpD * Mt;
+  out = IpD * Mf;
   return true;
 }
+
 /// An a-priori enclosure Φ_B of Φ(s), s ∈ [0, h], for Φ' = J̄(s)Φ, Φ(0) = I, J̄(s) ∈ J: first the
 /// Picard iteration Φ_B ← I + [0,h]·J·Φ_B until its image lies strictly inside (the first-exit
 /// argument of the state's a-priori box, reach.md §2, for the linear matrix equation), entrywise;
@@ -485,87 +488,157 @@ ReachResult reach(const ReachSystem& sys, const IBox& X0, const ReachParams& p) 
   return res;
 }
 
-ReachResult reach_affine(const ReachSystem& sys, const IntervalJacobian& jac, const IBox& X0, const ReachParams& p) {
-  check_inputs(sys, X0, p);
-  if (!jac) throw InputError("reach.jacobian", "", "must be set for the affine method");
-  const int n = sys.dim;
-  ReachResult res;
-  Stepper stepper(sys, p, res.field_evaluations);
-  // x ∈ c + Q·R: c a point (as degenerate intervals), Q orthonormal (floats, exact as stored), R a box.
-  Eigen::VectorXd c(n);
-  IBox R(static_cast<std::size_t>(n));
+IBox AffineSet::hull() const {
+  const int n = static_cast<int>(c.size());
+  IBox out = times(Q, R);
+  for (int i = 0; i < n; ++i) out[i] = Interval(c[i]) + out[i];
+  return out;
+}
+
+AffineSet AffineSet::from_box(const IBox& X) {
+  AffineSet s;
+  const int n = static_cast<int>(X.size());
+  s.c.resize(n);
+  s.R.resize(static_cast<std::size_t>(n));
   for (int i = 0; i < n; ++i) {
-    c[i] = X0[i].mid();
-    R[i] = X0[i] - Interval(c[i]);
+    s.c[i] = X[i].mid();
+    s.R[i] = X[i] - Interval(s.c[i]);
   }
-  Matrix Q = Matrix::Identity(n, n);
-  IMatrix J(n);
+  s.Q = Matrix::Identity(n, n);
+  return s;
+}
+
+bool affine_map(AffineSet& s, const IBox& C, std::span<const Interval> A_rowmajor, bool parallelepiped) {
+  const int n = static_cast<int>(s.c.size());
+  IMatrix A(n);
+  A.a.assign(A_rowmajor.begin(), A_rowmajor.end());
+  const IMatrix AQ = A * s.Q;
+  // New frame: c' = mid C, Q' = the orthonormal factor of mid(AQ)·diag(rad R) with its columns
+  // sorted by length (Lohner's QR with sorting): the frame follows the directions in which the set
+  // is long, so a thin set stays thin (without the sorting, a zero-width direction that the flow
+  // shears would turn the frame away from the set).
+  Eigen::VectorXd c2(n);
+  Matrix M(n, n);
+  for (int i = 0; i < n; ++i) {
+    c2[i] = C[i].mid();
+    for (int j = 0; j < n; ++j) M(i, j) = AQ(i, j).mid() * (0.5 * s.R[j].width() + 1e-300);
+  }
+  std::vector<int> order(static_cast<std::size_t>(n));
+  for (int j = 0; j < n; ++j) order[j] = j;
+  std::stable_sort(order.begin(), order.end(), [&](int a, int b) { return M.col(a).norm() > M.col(b).norm(); });
+  Matrix Msorted(n, n);
+  for (int j = 0; j < n; ++j) Msorted.col(j) = M.col(order[j]);
+  // First choice: the parallelepiped frame Q' = mid(AQ) itself (Lohner's method A): P·AQ ≈ I,
+  // so a linear flow maps R onto itself without wrapping. It is kept while well conditioned
+  // (κ∞ < 1e3); a flow that flattens the set makes it ill-conditioned, and the orthonormal frame
+  // takes over.
+  Matrix Q2(n, n);
+  IMatrix P(n);
+  bool framed = false;
+  if (parallelepiped) {
+    Matrix Pm(n, n);
+    for (int i = 0; i < n; ++i)
+      for (int j = 0; j < n; ++j) Pm(i, j) = AQ(i, j).mid();
+    // Normalise every column so the condition number measures shape, not scale; the columns of
+    // directions in which the set is (nearly) flat carry nothing of it — a fast stable mode
+    // squeezes them together and would trip the condition test — so they are replaced by an
+    // orthonormal completion of the others.
+    double wmax = 0.0;
+    for (int j = 0; j < n; ++j) wmax = std::max(wmax, s.R[j].width());
+    std::vector<int> thick, flat;
+    for (int j = 0; j < n; ++j) {
+      const double nj = Pm.col(j).norm();
+      if (nj > 0.0 && std::isfinite(nj)) Pm.col(j) /= nj;
+      (s.R[j].width() > 1e-9 * wmax && nj > 0.0 ? thick : flat).push_back(j);
+    }
+    if (!flat.empty() && !thick.empty()) {
+      Matrix T(n, static_cast<int>(thick.size()));
+      for (std::size_t k = 0; k < thick.size(); ++k) T.col(static_cast<int>(k)) = Pm.col(thick[k]);
+      const Matrix full = Eigen::HouseholderQR<Matrix>(T).householderQ() * Matrix::Identity(n, n);
+      for (std::size_t k = 0; k < flat.size(); ++k) Pm.col(flat[k]) = full.col(static_cast<int>(thick.size() + k));
+    }
+    const Matrix inv = Pm.partialPivLu().inverse();
+    const double kappa = Pm.lpNorm<Eigen::Infinity>() * inv.lpNorm<Eigen::Infinity>();
+    if (std::isfinite(kappa) && kappa < 1e3 && inverse_enclosure(Pm, P, /*orthogonal=*/false)) {
+      Q2 = Pm;
+      framed = true;
+    }
+  }
+  if (!framed) {
+    Q2 = Eigen::HouseholderQR<Matrix>(Msorted).householderQ() * Matrix::Identity(n, n);
+    if (!inverse_enclosure(Q2, P)) return false;
+  }
+  // R' = P(C − c') + (P·AQ)·R.
+  IBox Cm = C;
+  for (int i = 0; i < n; ++i) Cm[i] = Cm[i] - Interval(c2[i]);
+  const IBox part1 = P * Cm, part2 = (P * AQ) * s.R;
+  for (int i = 0; i < n; ++i) s.R[i] = part1[i] + part2[i];
+  s.c = c2;
+  s.Q = Q2;
+  return true;
+}
+
+bool box_step(const ReachSystem& sys, const ReachParams& p, double t, double t_next, const IBox& X, IBox& over, IBox& end,
+              std::int64_t& evals, int& component) {
+  Stepper stepper(sys, p, evals);
+  Substep s = stepper.step(t, t_next, X);
+  component = s.component;
+  if (!s.ok) return false;
+  over = std::move(s.over);
+  end = std::move(s.end);
+  return true;
+}
+
+ReachResult reach_with(const ReachSystem& sys, const IBox& X0, const ReachParams& p, const ReachAdvance& advance) {
+  check_inputs(sys, X0, p);
+  ReachResult res;
   run_grid(sys, p, X0, res, [&](double t, double t_next) {
+    Substep s;
+    s.ok = advance(t, t_next, s.over, s.end, s.component, res.field_evaluations);
+    return s;
+  });
+  return res;
+}
+
+ReachResult reach_affine(const ReachSystem& sys, const IntervalJacobian& jac, const IBox& X0, const ReachParams& p) {
+  if (!jac) throw InputError("reach.jacobian", "", "must be set for the affine method");
+  check_inputs(sys, X0, p);
+  const int n = sys.dim;
+  AffineSet set = AffineSet::from_box(X0);
+  IMatrix J(n);
+  return reach_with(sys, X0, p, [&](double t, double t_next, IBox& over, IBox& end, int& component, std::int64_t& evals) {
     IBox cbox(static_cast<std::size_t>(n));
-    for (int i = 0; i < n; ++i) cbox[i] = Interval(c[i]);
-    IBox Xhull = cbox;
-    const IBox QR = times(Q, R);
-    for (int i = 0; i < n; ++i) Xhull[i] = Xhull[i] + QR[i];
+    for (int i = 0; i < n; ++i) cbox[i] = Interval(set.c[i]);
     // All solutions from the hull (the over-step box B, and a box end) and the centre's solutions.
-    Substep all = stepper.step(t, t_next, Xhull);
-    if (!all.ok) return all;
-    Substep centre = stepper.step(t, t_next, cbox);
-    if (!centre.ok) return centre;
+    IBox all_over, all_end, c_over, c_end;
+    if (!box_step(sys, p, t, t_next, set.hull(), all_over, all_end, evals, component)) return false;
+    if (!box_step(sys, p, t, t_next, cbox, c_over, c_end, evals, component)) return false;
     // Φ = ∂x(t_next)/∂x(t) along any segment of solutions in B solves Φ' = J̄Φ, Φ(0) = I with
     // J̄(s) ∈ J(B); an a-priori enclosure Φ_B of Φ over the step, then Φ(h) ∈ I + h·J(B)·Φ_B
     // (the mean value of the integral).
     const Interval tt(t, t_next), h = Interval(t_next) - Interval(t);
-    sys_jacobian(jac, tt, all.over, sys.W, J);
-    Substep out;
-    out.component = 0;
+    sys_jacobian(jac, tt, all_over, sys.W, J);
+    component = 0;
     IMatrix PhiB(n);
-    if (!variational_apriori(J, Interval(0.0, h.hi), PhiB)) return out;
+    if (!variational_apriori(J, Interval(0.0, h.hi), PhiB)) return false;
     IMatrix Phi = J * PhiB;
     for (Interval& v : Phi.a) v = h * v;
     for (int i = 0; i < n; ++i) Phi(i, i) += Interval(1.0);
-    const IMatrix PhiQ = Phi * Q;
-    // New frame: c' = mid(centre end), Q' = the orthonormal factor of mid(ΦQ)·diag(rad R) with
-    // its columns sorted by length (Lohner's QR with sorting): the frame follows the directions
-    // in which the set is long, so a thin set stays thin (without the sorting, a zero-width
-    // direction that the flow shears would turn the frame away from the set).
-    Eigen::VectorXd c2(n);
-    Matrix A(n, n);
-    for (int i = 0; i < n; ++i) {
-      c2[i] = centre.end[i].mid();
-      for (int j = 0; j < n; ++j) A(i, j) = PhiQ(i, j).mid() * (0.5 * R[j].width() + 1e-300);
-    }
-    std::vector<int> order(static_cast<std::size_t>(n));
-    for (int j = 0; j < n; ++j) order[j] = j;
-    std::stable_sort(order.begin(), order.end(), [&](int a, int b) { return A.col(a).norm() > A.col(b).norm(); });
-    Matrix Asorted(n, n);
-    for (int j = 0; j < n; ++j) Asorted.col(j) = A.col(order[j]);
-    Matrix Q2 = Eigen::HouseholderQR<Matrix>(Asorted).householderQ() * Matrix::Identity(n, n);
-    IMatrix P(n);
-    if (!inverse_enclosure(Q2, P)) return out;
-    // R' = P(C − c') + (P·ΦQ)·R.
-    IBox Cm = centre.end;
-    for (int i = 0; i < n; ++i) Cm[i] = Cm[i] - Interval(c2[i]);
-    const IBox part1 = P * Cm, part2 = (P * PhiQ) * R;
-    IBox R2(static_cast<std::size_t>(n));
-    for (int i = 0; i < n; ++i) R2[i] = part1[i] + part2[i];
+    const IBox spread = (PhiB * set.Q) * set.R;  // x(t) − c_w(t) over the step, before the map
+    if (!affine_map(set, c_end, Phi.a)) return false;
     // The boxes: end = hull(c' + Q'R') ∩ the box step's end; over = B ∩ (centre's over + Φ_B·Q·R).
-    const IBox hull2 = times(Q2, R2), spread = (PhiB * Q) * R;
-    out.ok = true;
-    out.component = -1;
-    out.end.resize(static_cast<std::size_t>(n));
-    out.over.resize(static_cast<std::size_t>(n));
+    const IBox hull2 = set.hull();
+    end.resize(static_cast<std::size_t>(n));
+    over.resize(static_cast<std::size_t>(n));
     for (int i = 0; i < n; ++i) {
       bool ok = true;
-      out.end[i] = meet(Interval(c2[i]) + hull2[i], all.end[i], ok);
-      out.over[i] = meet(centre.over[i] + spread[i], all.over[i], ok);
+      end[i] = meet(hull2[i], all_end[i], ok);
+      over[i] = meet(c_over[i] + spread[i], all_over[i], ok);
       assert(ok && "two enclosures of the same solutions must intersect");
     }
-    c = c2;
-    Q = Q2;
-    R = R2;
-    return out;
+    component = -1;
+    return true;
   });
-  return res;
 }
 
 IBox ReachResult::hull_over(double t_lo, double t_hi) const {

@@ -35,6 +35,8 @@
 #include <string>
 #include <vector>
 
+#include <Eigen/Dense>
+
 #include "model/errors.h"
 #include "proofs_numeric/interval.h"
 
@@ -133,6 +135,35 @@ using IntervalJacobian = std::function<void(const Interval& t, std::span<const I
 /// observer's error dynamics) that the box embedding cannot avoid; it costs O(n³) per substep.
 /// `jac` must enclose ∂f/∂x over the boxes it gets; the same settings and result as reach().
 ReachResult reach_affine(const ReachSystem& sys, const IntervalJacobian& jac, const IBox& X0, const ReachParams& p);
+
+// ---- For methods built on the engine (reach_affine here, reach_taylor in reach_taylor.h) ----
+
+/// A set c + Q·R: c a point, Q a float matrix (exact as stored), R a box.
+struct AffineSet {
+  Eigen::VectorXd c;
+  Eigen::MatrixXd Q;
+  IBox R;
+  /// An enclosure of the set as a box.
+  IBox hull() const;
+  /// The box X as c = mid X, Q = I, R = X − c.
+  static AffineSet from_box(const IBox& X);
+};
+/// Replaces `s` by an enclosure of {C + A(x − c) : x ∈ s} (A row-major n×n, C a box) in a new frame:
+/// with `parallelepiped`, mid(A)·Q itself while it is well conditioned (no wrapping for a linear
+/// map; right when A is thin, as the Taylor method's is), else the orthonormal factor of Lohner's
+/// QR with sorting (reach.md §3). False when the frame's inverse cannot be enclosed.
+bool affine_map(AffineSet& s, const IBox& C, std::span<const Interval> A, bool parallelepiped = false);
+/// One box step (reach.md §2) from X over [t, t_next]: `over` and `end` as in ReachStep. False
+/// (with `component`) when no a-priori box was found.
+bool box_step(const ReachSystem& sys, const ReachParams& p, double t, double t_next, const IBox& X, IBox& over,
+              IBox& end, std::int64_t& evals, int& component);
+/// One substep of a method: fills `over`/`end` for [t, t_next] and moves the method's own state,
+/// or returns false (with `component`) so that the grid loop halves the step.
+using ReachAdvance = std::function<bool(double t, double t_next, IBox& over, IBox& end, int& component,
+                                        std::int64_t& field_evaluations)>;
+/// The grid loop every method shares (step halving, blow-up and time limits, recording) around
+/// `advance`; validates the inputs as reach() does.
+ReachResult reach_with(const ReachSystem& sys, const IBox& X0, const ReachParams& p, const ReachAdvance& advance);
 
 /// Adapts a system whose right-hand side is a member template
 ///   template <class S> void rhs(const S& t, std::span<const S> x, std::span<const S> w, std::span<S> dx) const

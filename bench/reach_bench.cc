@@ -7,8 +7,10 @@
 #include <memory>
 #include <numbers>
 
+#include "analysis/arch_quad.h"
 #include "analysis/reach_engine.h"
 #include "analysis/reach_quadrotor.h"
+#include "analysis/reach_taylor.h"
 
 namespace {
 using namespace quadcert;
@@ -103,6 +105,35 @@ void BM_ReachObserverErrorTube(benchmark::State& state) {
   state.counters["t_reached_s"] = reached;
 }
 BENCHMARK(BM_ReachObserverErrorTube)->Unit(benchmark::kMillisecond);
+
+/// The ARCH-COMP QUAD benchmark, Δ = range(0)/10, by the Taylor method (order 4, h = 10 ms).
+void BM_ReachArchQuad(benchmark::State& state) {
+  const ArchQuad q;
+  ReachSystem s;
+  s.dim = 12;
+  s.f = interval_field(q);
+  const double D = static_cast<double>(state.range(0)) / 10.0;
+  IBox X0(12, Interval(0.0));
+  for (int i = 0; i < 6; ++i) X0[i] = Interval(-D, D);
+  ReachParams p;
+  p.T = 5.0;
+  p.h = 1e-2;
+  ReachResult r;
+  for (auto _ : state) {
+    r = reach_taylor<12>(q, s, X0, p, 4);
+    benchmark::DoNotOptimize(r.t_reached);
+  }
+  double max_x3 = -1e300, min_after_1 = 1e300;
+  for (const ReachStep& st : r.steps) {
+    max_x3 = std::max(max_x3, st.over[2].hi);
+    if (st.t_lo >= 1.0 - 1e-12) min_after_1 = std::min(min_after_1, st.over[2].lo);
+  }
+  const Interval x5 = r.steps.back().end[2];
+  state.counters["max_x3"] = max_x3;
+  state.counters["min_x3_after_1s"] = min_after_1;
+  state.counters["verified"] = max_x3 < 1.4 && min_after_1 > 0.9 && x5.lo >= 0.98 && x5.hi <= 1.02;
+}
+BENCHMARK(BM_ReachArchQuad)->Arg(1)->Arg(4)->Arg(8)->Unit(benchmark::kSecond);
 
 }  // namespace
 
