@@ -96,11 +96,14 @@ ReachResult reach_taylor(const System& model, const ReachSystem& sys, const IBox
     end.resize(N);
     over.resize(N);
     for (int i = 0; i < N; ++i) {
-      const Interval e(std::max(hull2[i].lo, box_end[i].lo), std::min(hull2[i].hi, box_end[i].hi));
-      const Interval o(std::max(Cover[i].lo + spread[i].lo, B[i].lo), std::min(Cover[i].hi + spread[i].hi, B[i].hi));
-      if (!(e.lo <= e.hi) || !(o.lo <= o.hi)) return false;  // cannot happen for sound enclosures
-      end[i] = e;
-      over[i] = o;
+      const double e_lo = std::max(hull2[i].lo, box_end[i].lo), e_hi = std::min(hull2[i].hi, box_end[i].hi);
+      const Interval moved = Cover[i] + spread[i];  // outward rounded, as every bound here
+      const double o_lo = std::max(moved.lo, B[i].lo), o_hi = std::min(moved.hi, B[i].hi);
+      // Two enclosures of the same solutions intersect; if rounding ever made them touch from
+      // the wrong side, the substep is refused (halved) rather than an empty box recorded.
+      if (!(e_lo <= e_hi) || !(o_lo <= o_hi)) return false;
+      end[i] = Interval(e_lo, e_hi);
+      over[i] = Interval(o_lo, o_hi);
     }
     component = -1;
     return true;

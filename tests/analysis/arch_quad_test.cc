@@ -104,8 +104,7 @@ QuadVerdict verdict(const ReachResult& r) {
 /// The 64 corner runs (RK4, 1 ms): the largest x3, the smallest after 1 s; each checked to lie in the tube.
 QuadVerdict corners(double D, const ReachResult* tube) {
   QuadVerdict v;
-  v.x3_at_5 = Interval(1e300, -1e300);
-  v.x3_at_5.lo = 1e300;
+  v.x3_at_5.lo = 1e300;  // an empty accumulator, set by fields (the constructor asserts lo <= hi)
   v.x3_at_5.hi = -1e300;
   for (int c = 0; c < 64; ++c) {
     std::vector<double> x(12, 0.0), k1, k2, k3, k4, y(12);
