@@ -1,10 +1,10 @@
 #include "analysis/reach_engine.h"
 
 #include <algorithm>
-#include <cassert>
 #include <chrono>
 #include <cmath>
 #include <fmt/format.h>
+#include <stdexcept>
 
 #include <Eigen/Dense>
 
@@ -88,16 +88,17 @@ class Stepper {
     const Interval sweep(0.0, h.hi);
     IBox B;
     if (!apriori(tt, sweep, X, B, out.component)) return out;
-    out.ok = true;
-    faces(tt, h, sweep, X, B, out.over, out.end);
-    for (int r = 0; r < p_.refinements; ++r) {
+    // Enclosures of the same solutions always intersect; an empty intersection can only come from
+    // a field that is not an inclusion function (or from rounding that touched both ends): the
+    // substep is then refused, never recorded (the grid loop halves it, then stops undecided).
+    out.ok = faces(tt, h, sweep, X, B, out.over, out.end, out.component);
+    for (int r = 0; r < p_.refinements && out.ok; ++r) {
       IBox over2, end2;
-      faces(tt, h, sweep, X, out.over, over2, end2);
-      for (int i = 0; i < sys_.dim; ++i) {
-        bool ok = true;
-        out.over[i] = meet(out.over[i], over2[i], ok);
-        out.end[i] = meet(out.end[i], end2[i], ok);
-        assert(ok && "two enclosures of the same solutions must intersect");
+      out.ok = faces(tt, h, sweep, X, out.over, over2, end2, out.component);
+      for (int i = 0; i < sys_.dim && out.ok; ++i) {
+        out.over[i] = meet(out.over[i], over2[i], out.ok);
+        out.end[i] = meet(out.end[i], end2[i], out.ok);
+        if (!out.ok) out.component = i;
       }
     }
     return out;
@@ -135,8 +136,8 @@ class Stepper {
 
   /// Steps 2–3 with the enclosure B of the substep: the barrier slopes of each face, then the end
   /// and over-step boxes.
-  void faces(const Interval& tt, const Interval& h, const Interval& sweep, const IBox& X, const IBox& B, IBox& over,
-             IBox& end) {
+  bool faces(const Interval& tt, const Interval& h, const Interval& sweep, const IBox& X, const IBox& B, IBox& over,
+             IBox& end, int& component) {
     const int n = sys_.dim;
     over.assign(n, Interval());
     end.assign(n, Interval());
@@ -145,9 +146,10 @@ class Stepper {
     for (int i = 0; i < n; ++i) {
       // f_i over B with x_i restricted to R ∩ B_i (the face's sweep).
       auto range_of_fi = [&](const Interval& R) {
+        // R starts at X_i's face, which lies in B_i, so R ∩ B_i is not empty; were it, meet()
+        // keeps R, a superset, and the bound stays valid.
         bool ok = true;
         Bf[i] = meet(R, B[i], ok);
-        assert(ok && "a face's sweep starts at X_i, which lies in B_i");
         const Interval fi = field_(tt, Bf)[i];
         Bf[i] = B[i];
         return fi;
@@ -156,17 +158,26 @@ class Stepper {
       const double hi_slope = slope(X[i].hi, sweep, FB[i].hi, range_of_fi, /*lower=*/false);
       const double lo_end = (Interval(X[i].lo) + h * Interval(lo_slope)).lo;
       const double hi_end = (Interval(X[i].hi) + h * Interval(hi_slope)).hi;
-      Interval e(std::max(lo_end, B[i].lo), std::min(hi_end, B[i].hi));
-      Interval o(std::max(std::min(X[i].lo, lo_end), B[i].lo), std::min(std::max(X[i].hi, hi_end), B[i].hi));
-      if (!sys_.invariant.empty()) {
-        bool ok = true;
+      Interval e_raw, o_raw;  // built by fields: the constructor asserts lo <= hi
+      e_raw.lo = lo_end;
+      e_raw.hi = hi_end;
+      o_raw.lo = std::min(X[i].lo, lo_end);
+      o_raw.hi = std::max(X[i].hi, hi_end);
+      bool ok = e_raw.lo <= e_raw.hi && o_raw.lo <= o_raw.hi;
+      Interval e = ok ? meet(e_raw, B[i], ok) : B[i];
+      Interval o = ok ? meet(o_raw, B[i], ok) : B[i];
+      if (ok && !sys_.invariant.empty()) {
         e = meet(e, sys_.invariant[i], ok);
         o = meet(o, sys_.invariant[i], ok);
-        assert(ok);
+      }
+      if (!ok) {
+        component = i;
+        return false;
       }
       end[i] = e;
       over[i] = o;
     }
+    return true;
   }
 
   /// A slope a of the barrier through the face value x0: lower side a < inf f_i over the face's
@@ -634,7 +645,10 @@ ReachResult reach_affine(const ReachSystem& sys, const IntervalJacobian& jac, co
       bool ok = true;
       end[i] = meet(hull2[i], all_end[i], ok);
       over[i] = meet(c_over[i] + spread[i], all_over[i], ok);
-      assert(ok && "two enclosures of the same solutions must intersect");
+      if (!ok) {  // enclosures of the same solutions intersect: refuse the substep, as in Stepper::step
+        component = i;
+        return false;
+      }
     }
     component = -1;
     return true;
@@ -661,7 +675,9 @@ bool ReachResult::contains(double t, std::span<const double> x, int* component) 
   const IBox box = at(t);
   if (component) *component = -1;
   if (box.empty()) return false;
-  assert(box.size() == x.size());
+  if (box.size() != x.size())
+    throw std::invalid_argument("ReachResult::contains: the point has " + std::to_string(x.size()) + " entries, the tube " +
+                                std::to_string(box.size()));
   for (std::size_t i = 0; i < box.size(); ++i)
     if (!box[i].contains(x[i])) {
       if (component) *component = static_cast<int>(i);
