@@ -49,41 +49,6 @@ TEST(ArchQuad, DualJacobianEnclosesCentralDifferencesOverBoxes) {
   }
 }
 
-TEST(ArchQuad, AffineTubeHoldsTheCornerRunsOfDelta01) {
-  // Δ = 0.1, the affine method at h = 10 ms (first order): sound, but too wide for the benchmark's
-  // x3 > 0.9 after 1 s (docs/proofs/reach.md §6 gives the numbers at 1 ms).
-  const ArchQuad q;
-  ReachSystem s;
-  s.dim = 12;
-  s.f = interval_field(q);
-  const double D = 0.1;
-  IBox X0(12, Interval(0.0));
-  for (int i = 0; i < 6; ++i) X0[i] = Interval(-D, D);
-  ReachParams p;
-  p.T = 5.0;
-  p.h = 1e-2;
-  const ReachResult r = reach_affine(s, dual_jacobian<12>(q), X0, p);
-  ASSERT_EQ(r.status, ReachStatus::kComplete) << r.message;
-  for (int c = 0; c < 64; ++c) {
-    std::vector<double> x(12, 0.0), k1, k2, k3, k4, y(12);
-    for (int i = 0; i < 6; ++i) x[i] = (c >> i & 1) ? D : -D;
-    const double dt = 1e-3;
-    for (int step = 0; step <= 5000; ++step) {
-      const double t = step * dt;
-      int comp = -1;
-      ASSERT_TRUE(r.contains(std::min(t, 5.0), x, &comp)) << "corner " << c << " t " << t << " x" << comp + 1;
-      k1 = quad_rhs(x);
-      for (int i = 0; i < 12; ++i) y[i] = x[i] + dt / 2 * k1[i];
-      k2 = quad_rhs(y);
-      for (int i = 0; i < 12; ++i) y[i] = x[i] + dt / 2 * k2[i];
-      k3 = quad_rhs(y);
-      for (int i = 0; i < 12; ++i) y[i] = x[i] + dt * k3[i];
-      k4 = quad_rhs(y);
-      for (int i = 0; i < 12; ++i) x[i] += dt / 6 * (k1[i] + 2 * k2[i] + 2 * k3[i] + k4[i]);
-    }
-  }
-}
-
 /// The benchmark's three conditions on a tube whose grid has a point at t = 1 s.
 struct QuadVerdict {
   double max_x3 = -1e300;           ///< sup of x3 over [0, 5]
@@ -171,6 +136,24 @@ TEST(ArchQuad, Delta08BreaksTheSpecificationAndTheTubeSaysSoWithoutHidingACorner
   EXPECT_GT(sim.max_x3, 1.4 + 0.05);
   EXPECT_FALSE(v.verified());
   EXPECT_GE(v.max_x3, sim.max_x3);
+}
+
+TEST(ArchQuad, AffineTubeHoldsTheCornerRunsOfDelta01) {
+  // Δ = 0.1, the affine method at h = 10 ms (first order): sound, but too wide for the benchmark's
+  // x3 > 0.9 after 1 s (docs/proofs/reach.md §6 gives the numbers at 1 ms).
+  const ArchQuad q;
+  ReachSystem s;
+  s.dim = 12;
+  s.f = interval_field(q);
+  const double D = 0.1;
+  IBox X0(12, Interval(0.0));
+  for (int i = 0; i < 6; ++i) X0[i] = Interval(-D, D);
+  ReachParams p;
+  p.T = 5.0;
+  p.h = 1e-2;
+  const ReachResult r = reach_affine(s, dual_jacobian<12>(q), X0, p);
+  ASSERT_EQ(r.status, ReachStatus::kComplete) << r.message;
+  (void)corners(D, &r);  // every corner run lies in the tube
 }
 
 }  // namespace

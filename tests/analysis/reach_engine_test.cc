@@ -262,16 +262,10 @@ TEST(ReachEngine, RandomAndBangBangTrajectoriesOfALinearSystemStayInTheTube) {
 }
 
 // ---------------------------------------------------------------------------------------------
-TEST(ReachEngine, RotationIsEnclosedAndItsOwnFrameRemovesTheWrapping) {
-  const IBox X0{Interval(0.9, 1.1), Interval(-0.1, 0.1)};
-  ReachParams p;
-  p.T = std::numbers::pi / 2;
-  p.h = 1e-3;
-  p.record_every = 10;
-  Rotation rot;
-  const ReachResult r = reach(system_of(rot, 2, {}), X0, p);
-  ASSERT_EQ(r.status, ReachStatus::kComplete);
-  // The exact set at t is R(t)·X0; its hull is spanned by the images of the corners.
+/// For ẋ1 = −x2, ẋ2 = x1 from the box X0: checks that every recorded end box contains the exact
+/// set R(t)·X0 (its hull is spanned by the images of the corners) and returns the largest ratio
+/// of the tube's width to the hull's.
+double rotation_hull_ratio(const ReachResult& r, const IBox& X0) {
   double worst_ratio = 0.0;
   for (const ReachStep& s : r.steps) {
     double lo[2] = {1e9, 1e9}, hi[2] = {-1e9, -1e9};
@@ -287,6 +281,19 @@ TEST(ReachEngine, RotationIsEnclosedAndItsOwnFrameRemovesTheWrapping) {
       worst_ratio = std::max(worst_ratio, s.end[i].width() / (hi[i] - lo[i]));
     }
   }
+  return worst_ratio;
+}
+
+TEST(ReachEngine, RotationIsEnclosedAndItsOwnFrameRemovesTheWrapping) {
+  const IBox X0{Interval(0.9, 1.1), Interval(-0.1, 0.1)};
+  ReachParams p;
+  p.T = std::numbers::pi / 2;
+  p.h = 1e-3;
+  p.record_every = 10;
+  Rotation rot;
+  const ReachResult r = reach(system_of(rot, 2, {}), X0, p);
+  ASSERT_EQ(r.status, ReachStatus::kComplete);
+  const double worst_ratio = rotation_hull_ratio(r, X0);
   // The box embedding of a rotation grows the widths like cosh t + sinh t = e^t (reach.md §3):
   // the tube is sound but wraps, up to ~e^{π/2} ≈ 4.8 × the exact hull here.
   EXPECT_GT(worst_ratio, 2.0);
@@ -474,21 +481,7 @@ double rotation_ratio(double h) {
   A << 0.0, -1.0, 1.0, 0.0;
   const ReachResult r = reach_affine(system_of(rot, 2, {}), constant_jacobian(A), X0, p);
   EXPECT_EQ(r.status, ReachStatus::kComplete) << r.message;
-  double worst_ratio = 0.0;
-  for (const ReachStep& s : r.steps) {
-    double lo[2] = {1e9, 1e9}, hi[2] = {-1e9, -1e9};
-    for (double a : {X0[0].lo, X0[0].hi})
-      for (double b : {X0[1].lo, X0[1].hi}) {
-        const double c = std::cos(s.t_hi), sn = std::sin(s.t_hi);
-        const double y[2] = {c * a - sn * b, sn * a + c * b};
-        for (int i = 0; i < 2; ++i) lo[i] = std::min(lo[i], y[i]), hi[i] = std::max(hi[i], y[i]);
-      }
-    for (int i = 0; i < 2; ++i) {
-      EXPECT_LE(s.end[i].lo, lo[i]);
-      EXPECT_GE(s.end[i].hi, hi[i]);
-      worst_ratio = std::max(worst_ratio, s.end[i].width() / (hi[i] - lo[i]));
-    }
-  }
+  const double worst_ratio = rotation_hull_ratio(r, X0);
   return worst_ratio;
 }
 

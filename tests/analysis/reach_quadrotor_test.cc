@@ -117,6 +117,19 @@ TEST(ReachQuadrotor, ReferenceEnclosureContainsTheReferenceOverTheSpan) {
 }
 
 // ---------------------------------------------------------------------------------------------
+/// The tube's start for the loop's own initial state (x2(0) = 0, λ(0) = 0) and every d(0) of the class.
+IBox point_start(const QuadrotorReachLoop& sys) {
+  const controllers::ClosedLoopParams& p = sys.params();
+  std::array<Interval, 3> x1b, x2b, zero, db;
+  for (int j = 0; j < 3; ++j) {
+    x1b[j] = Interval(p.initial.x1[j]);
+    x2b[j] = Interval(p.initial.x2[j]);
+    zero[j] = Interval(0.0);
+    db[j] = Interval(-sys.disturbance_class().D[j], sys.disturbance_class().D[j]);
+  }
+  return sys.error_box(0.0, x1b, x2b, zero, zero, db);
+}
+
 /// Simulates p from the given start and disturbance and returns the first recorded time at which
 /// the run's error coordinates leave the tube (−1: never, up to the tube's end).
 double first_exit(const QuadrotorReachLoop& sys, const ReachResult& tube, ClosedLoopParams p) {
@@ -192,14 +205,7 @@ TEST(ReachQuadrotor, FacmWithoutObserverTubeHoldsConstantAndSinusoidalDisturbanc
   ClosedLoopParams p = loop(ControllerKind::kFacm, DisturbanceEstimate::kZero, {0.5, 0.5, 0.5});
   const ReachDisturbanceClass cls{Vec3d(3.0, 3.0, 2.0), Vec3d(2.0, 2.0, 2.0)};
   const QuadrotorReachLoop sys(p, cls);
-  std::array<Interval, 3> x1b, x2b, zero, db;
-  for (int j = 0; j < 3; ++j) {
-    x1b[j] = Interval(p.initial.x1[j]);
-    x2b[j] = Interval(0.0);
-    zero[j] = Interval(0.0);
-    db[j] = Interval(-cls.D[j], cls.D[j]);
-  }
-  const IBox X0 = sys.error_box(0.0, x1b, x2b, zero, zero, db);
+  const IBox X0 = point_start(sys);
   ReachParams rp;
   rp.T = 1.0;
   rp.h = 1e-3;
@@ -325,17 +331,10 @@ TEST(ReachQuadrotor, ObserverErrorTubeHoldsSimulatedErrorsAndFeedsTheFdoacmTube)
   // The attitude loop's tube with d − d̂ from the observer's tube holds the simulated FDOACM loop
   // (constant d at the class's corners, d̂(0) = 0).
   const QuadrotorReachLoop sys(p, cls, obs);
-  std::array<Interval, 3> x1b, x2b, zero, db;
-  for (int j = 0; j < 3; ++j) {
-    x1b[j] = Interval(p.initial.x1[j]);
-    x2b[j] = Interval(0.0);
-    zero[j] = Interval(0.0);
-    db[j] = Interval(-cls.D[j], cls.D[j]);
-  }
   ReachParams rp;
   rp.T = 0.02;
   rp.h = 1e-3;
-  const ReachResult tube = reach(sys.system(), sys.error_box(0.0, x1b, x2b, zero, zero, db), rp);
+  const ReachResult tube = reach(sys.system(), point_start(sys), rp);
   ASSERT_EQ(tube.status, ReachStatus::kComplete) << tube.message;
   for (int corner = 0; corner < 8; ++corner) {
     ClosedLoopParams q = p;
@@ -360,18 +359,11 @@ TEST(ReachQuadrotor, FacmWithKnownDisturbanceIsProvedIntoABandForTheWholeClass) 
   ClosedLoopParams p = loop(ControllerKind::kFacm, DisturbanceEstimate::kKnown, {0.5, 0.5, 0.5});
   const ReachDisturbanceClass cls{Vec3d(8.0, 10.0, 6.6), Vec3d(0.63, 6.3, 1.9)};
   const QuadrotorReachLoop sys(p, cls);
-  std::array<Interval, 3> x1b, x2b, zero, db;
-  for (int j = 0; j < 3; ++j) {
-    x1b[j] = Interval(p.initial.x1[j]);
-    x2b[j] = Interval(0.0);
-    zero[j] = Interval(0.0);
-    db[j] = Interval(-cls.D[j], cls.D[j]);
-  }
   ReachParams rp;
   rp.T = 1.5;
   rp.h = 2e-3;
   rp.record_every = 5;
-  const ReachResult tube = reach(sys.system(), sys.error_box(0.0, x1b, x2b, zero, zero, db), rp);
+  const ReachResult tube = reach(sys.system(), point_start(sys), rp);
   ASSERT_EQ(tube.status, ReachStatus::kComplete) << tube.message;
   const ReachStep& last = tube.steps.back();
   const ReachLoopSignals s = sys.signals(Interval(last.t_lo, last.t_hi), last.over);
