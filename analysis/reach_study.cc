@@ -1,0 +1,166 @@
+#include "analysis/reach_study.h"
+
+#include <chrono>
+#include <cmath>
+#include <fmt/format.h>
+#include <limits>
+#include <numbers>
+
+#include "model/validate.h"
+
+namespace quadcert::analysis {
+
+namespace {
+constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
+const char* const kAxis[3] = {"roll", "pitch", "yaw"};
+
+double mag(const Interval& a) { return std::max(std::fabs(a.lo), std::fabs(a.hi)); }
+
+/// d − d̂ over the step's span (the tube state d for d̂ = 0, the observer's tube for the FDO).
+Interval observer_error(const controllers::ClosedLoopParams& loop, const ReachStudyResult& r, const ReachStep& s, int j) {
+  switch (loop.dhat) {
+    case controllers::DisturbanceEstimate::kKnown: return Interval(0.0);
+    case controllers::DisturbanceEstimate::kZero: return s.over[reach_slot::kD + j];
+    case controllers::DisturbanceEstimate::kObserver: {
+      const IBox b = r.observer[static_cast<std::size_t>(j)].hull_over(s.t_lo, s.t_hi);
+      return b.empty() ? Interval::entire() : b[1];
+    }
+  }
+  return Interval::entire();
+}
+
+ReachRow row(std::string id, std::string claim, double value, double limit, bool complete, std::string note) {
+  ReachRow r;
+  r.id = std::move(id);
+  r.claim = std::move(claim);
+  r.evidence = complete ? "proved" : "undecided";
+  r.value = complete ? value : kNaN;
+  r.limit = limit;
+  r.holds = complete && value <= limit;
+  r.note = std::move(note);
+  return r;
+}
+}  // namespace
+
+Problems ReachStudyParams::validate(std::string_view prefix) const {
+  Problems out = disturbance.validate(join_field(prefix, "class"));
+  check_nonnegative(out, join_field(prefix, "start.attitude"), start_attitude);
+  check_nonnegative(out, join_field(prefix, "start.rates"), start_rates);
+  check_finite(out, join_field(prefix, "t0"), t0);
+  check_positive(out, join_field(prefix, "horizon"), horizon);
+  check_positive(out, join_field(prefix, "step"), step);
+  if (std::isfinite(step) && std::isfinite(horizon) && step > horizon)
+    out.push_back({join_field(prefix, "step"), fmt::format("{}", step), fmt::format("must be <= horizon = {}", horizon)});
+  check_positive(out, join_field(prefix, "observer_step"), observer_step);
+  if (record_every < 1)
+    out.push_back({join_field(prefix, "record_every"), std::to_string(record_every), "must be a whole number >= 1"});
+  check_positive(out, join_field(prefix, "time_limit"), time_limit);
+  check_positive(out, join_field(prefix, "band"), band);
+  if (!(settle_by >= 0.0 && settle_by < horizon))
+    out.push_back({join_field(prefix, "settle_by"), fmt::format("{}", settle_by), fmt::format("must be in [0, horizon = {})", horizon)});
+  if (!(theta_max > 0.0 && theta_max < 0.5 * std::numbers::pi))
+    out.push_back({join_field(prefix, "theta_max"), fmt::format("{}", theta_max), "must be in (0, pi/2) (the Euler singularity)"});
+  return out;
+}
+
+ReachStudyResult reach_study(const controllers::ClosedLoopParams& loop, const ReachStudyParams& p) {
+  throw_if_any(p.validate());
+  const auto wall0 = std::chrono::steady_clock::now();
+  auto seconds = [&] { return std::chrono::duration<double>(std::chrono::steady_clock::now() - wall0).count(); };
+  ReachStudyResult r;
+  const controllers::InitialState& in = loop.initial;
+  std::array<Interval, 3> x1b, x2b, l1b, l2b, db, z1b, z2b;
+  for (int j = 0; j < 3; ++j) {
+    x1b[j] = Interval(in.x1[j] - p.start_attitude[j], in.x1[j] + p.start_attitude[j]);
+    x2b[j] = Interval(in.x2[j] - p.start_rates[j], in.x2[j] + p.start_rates[j]);
+    l1b[j] = Interval(in.lambda1[j]);
+    l2b[j] = Interval(in.lambda2[j]);
+    db[j] = Interval(-p.disturbance.D[j], p.disturbance.D[j]);
+    // z1 = x2(0) − x̂2(0): 0 when x̂2(0) follows x2(0) (the default), else the start box minus it.
+    z1b[j] = in.xhat2 ? x2b[j] - Interval((*in.xhat2)[j]) : Interval(0.0);
+    z2b[j] = db[j] - Interval(in.dhat[j]);
+  }
+  std::shared_ptr<const ObserverTubes> obs;
+  if (loop.dhat == controllers::DisturbanceEstimate::kObserver && loop.controller != controllers::ControllerKind::kCcfntsm) {
+    ReachParams op;
+    op.t0 = p.t0;
+    op.T = p.t0 + p.horizon;
+    op.h = p.observer_step;
+    op.record_every = std::max(1, static_cast<int>(std::floor(p.step / p.observer_step)));
+    op.time_limit_s = 0.5 * p.time_limit;
+    auto tubes = std::make_shared<ObserverTubes>(observer_error_tubes(loop.fdo, p.disturbance, z1b, z2b, op));
+    r.observer = *tubes;
+    r.has_observer = true;
+    obs = tubes;
+  }
+  const QuadrotorReachLoop sys(loop, p.disturbance, obs);
+  const ReachSystem rs = sys.system();
+  r.state_names = rs.names;
+  ReachParams rp;
+  rp.t0 = p.t0;
+  rp.T = p.t0 + p.horizon;
+  rp.h = p.step;
+  rp.record_every = p.record_every;
+  rp.time_limit_s = std::max(1e-3, p.time_limit - seconds());
+  r.tube = reach(rs, sys.error_box(p.t0, x1b, x2b, l1b, l2b, db), rp);
+
+  // Bands per recorded step, and the rows.
+  const bool complete = r.tube.status == ReachStatus::kComplete;
+  const double t_spec = p.t0 + p.settle_by;
+  std::array<double, 3> peak_after{}, torque{}, obs_after{}, settle{};
+  double pitch = 0.0;
+  for (int j = 0; j < 3; ++j) settle[j] = p.t0;
+  for (const ReachStep& s : r.tube.steps) {
+    const ReachLoopSignals sg = sys.signals(Interval(s.t_lo, s.t_hi), s.over);
+    ReachBand b;
+    b.t_lo = s.t_lo;
+    b.t_hi = s.t_hi;
+    b.pitch = sg.x1[1];
+    pitch = std::max(pitch, mag(b.pitch));
+    for (int j = 0; j < 3; ++j) {
+      b.attitude_error[j] = sg.attitude_error[j];
+      b.torque_ratio[j] = sg.u[j] / Interval(loop.plant.u_max[j]);
+      b.observer_error[j] = observer_error(loop, r, s, j);
+      torque[j] = std::max(torque[j], mag(b.torque_ratio[j]));
+      if (s.t_hi > t_spec) {
+        peak_after[j] = std::max(peak_after[j], mag(b.attitude_error[j]));
+        obs_after[j] = std::max(obs_after[j], mag(b.observer_error[j]));
+      }
+      if (mag(b.attitude_error[j]) > p.band[j]) settle[j] = s.t_hi;  // the band is left (or not yet entered) here
+    }
+    r.bands.push_back(b);
+  }
+  const std::string why_not = complete ? "" : " (the tube stopped: " + r.tube.message + ")";
+  for (int j = 0; j < 3; ++j)
+    r.rows.push_back(row(fmt::format("R.peak_error[{}]", j),
+                         fmt::format("sup |x1 − x1d| of the {} channel after t = {:.3g} s, over every start and disturbance of the class", kAxis[j], t_spec),
+                         peak_after[j], p.band[j], complete, "rad; the limit is reach.band" + why_not));
+  for (int j = 0; j < 3; ++j)
+    r.rows.push_back(row(fmt::format("R.settle[{}]", j),
+                         fmt::format("the {} error stays within the band from this time to the horizon", kAxis[j]),
+                         settle[j] - p.t0, p.settle_by, complete, "s from t0; the limit is reach.settle_by" + why_not));
+  r.rows.push_back(row("R.attitude_domain", "sup |θ| over the tube (the Euler singularity is at π/2)", pitch, p.theta_max, complete,
+                       "rad; the limit is reach.theta_max" + why_not));
+  for (int j = 0; j < 3; ++j)
+    r.rows.push_back(row(fmt::format("R.torque[{}]", j), fmt::format("sup |u| / u_max of the {} channel over the tube", kAxis[j]),
+                         torque[j], 1.0, complete, "above 1: the commanded torque can saturate" + why_not));
+  for (int j = 0; j < 3; ++j)
+    r.rows.push_back(row(fmt::format("R.observer[{}]", j),
+                         fmt::format("sup |d − d̂| of the {} channel after t = {:.3g} s", kAxis[j], t_spec), obs_after[j],
+                         std::numeric_limits<double>::infinity(), complete, "rad/s²; informative (no limit)" + why_not));
+
+  // The verdict rests on the error, settling and domain rows; torque and observer rows inform.
+  r.status = "proved";
+  for (const ReachRow& row : r.rows) {
+    const bool required = row.id.rfind("R.peak_error", 0) == 0 || row.id.rfind("R.settle", 0) == 0 || row.id == "R.attitude_domain";
+    if (required && !row.holds) {
+      r.status = "undecided";
+      r.message = complete ? fmt::format("{} = {:.4g} exceeds {:.4g}", row.id, row.value, row.limit) : r.tube.message;
+      break;
+    }
+  }
+  r.seconds = seconds();
+  return r;
+}
+
+}  // namespace quadcert::analysis

@@ -1,0 +1,73 @@
+// The reachable-tube study of one closed loop (issue 23): the tube of analysis/reach_quadrotor.h
+// from a box of starts around the loop's initial state, for every disturbance of a class, and the
+// rows it proves — the attitude error after the spec time against the band, the settling time into
+// the band, the Euler domain, the torque, the observer's error (docs/proofs/reach.md).
+//
+// Evidence: a row is `proved` only when the tube reached the horizon and the bound meets the rule;
+// a tube that stopped early makes every row that needs the missing time `undecided`, never proved.
+#pragma once
+
+#include <string>
+#include <vector>
+
+#include "analysis/reach_engine.h"
+#include "analysis/reach_quadrotor.h"
+#include "controllers/closed_loop.h"
+
+namespace quadcert::analysis {
+
+struct ReachStudyParams {
+  ReachDisturbanceClass disturbance;        ///< |d_j| <= D_j, |ḋ_j| <= L_j, rad/s², rad/s³
+  Vec3d start_attitude = Vec3d::Zero();     ///< half-widths of the start box around initial.x1, rad
+  Vec3d start_rates = Vec3d::Zero();        ///< half-widths around initial.x2, rad/s
+  double t0 = 0.0;                          ///< start time, s (the file's simulation.t0)
+  double horizon = 10.0;                    ///< T − t0, s
+  double step = 1e-3;                       ///< h of the attitude tube, s
+  double observer_step = 1e-4;              ///< h of the observer's error tube (fdoacm), s
+  int record_every = 10;                    ///< grid steps per recorded box
+  double time_limit = 600.0;                ///< wall-time budget, s
+  Vec3d band{0.01, 0.01, 0.01};             ///< spec band on |x1_j − x1d_j| after settle_by, rad
+  double settle_by = 5.0;                   ///< the spec time, s (< horizon)
+  double theta_max = 1.4;                   ///< attitude domain |θ| <= θ̄ < π/2, rad
+  /// Every problem (field, value, rule), fields prefixed by `prefix`.
+  Problems validate(std::string_view prefix = "reach") const;
+};
+
+/// One proved (or not) statement of the study.
+struct ReachRow {
+  std::string id;        ///< "R.peak_error[0]", …
+  std::string claim;     ///< what it states, in words
+  std::string evidence;  ///< "proved" | "undecided"
+  bool holds = false;    ///< the rule is met on the whole tube (only with evidence proved)
+  double value = 0.0;    ///< the proved bound (NaN when the tube did not reach the time the row needs)
+  double limit = 0.0;    ///< the rule's limit
+  std::string note;
+};
+
+/// The derived bands of one recorded step.
+struct ReachBand {
+  double t_lo = 0.0, t_hi = 0.0;
+  std::array<Interval, 3> attitude_error;  ///< x1 − x1d, rad
+  std::array<Interval, 3> torque_ratio;    ///< u_j / u_max_j
+  std::array<Interval, 3> observer_error;  ///< d − d̂ (0 for d̂ known), rad/s²
+  Interval pitch;                          ///< θ, rad
+};
+
+struct ReachStudyResult {
+  std::string status;   ///< "proved" | "undecided"
+  std::string message;  ///< why not proved (the first row that fails or the tube's own stop)
+  ReachResult tube;     ///< the attitude loop's tube (tube states, analysis/reach_quadrotor.h)
+  ObserverTubes observer;  ///< fdoacm: the observer's tubes (empty otherwise)
+  bool has_observer = false;
+  std::vector<ReachBand> bands;
+  std::vector<ReachRow> rows;
+  std::vector<std::string> state_names;
+  double seconds = 0.0;  ///< wall time, s
+};
+
+/// Runs the study on `loop` (its controller, d̂, gains, reference and initial state). Throws
+/// InputError for what the tube does not support (reach_quadrotor.h) or invalid `p`; every
+/// numerical outcome is in the result.
+ReachStudyResult reach_study(const controllers::ClosedLoopParams& loop, const ReachStudyParams& p);
+
+}  // namespace quadcert::analysis

@@ -1,0 +1,128 @@
+// The reachable-tube study (analysis/reach_study.h): its rows on loops whose outcome is known from
+// reach_quadrotor_test.cc, and that a stopped tube never yields a proved row.
+#include "analysis/reach_study.h"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "controllers/simulation.h"
+
+namespace quadcert::analysis {
+namespace {
+
+controllers::ClosedLoopParams facm(controllers::DisturbanceEstimate dhat, Vec3d u_max) {
+  controllers::ClosedLoopParams p;
+  p.controller = controllers::ControllerKind::kFacm;
+  p.dhat = dhat;
+  p.plant.u_max = u_max;
+  return p;
+}
+
+const ReachRow& find(const ReachStudyResult& r, const std::string& id) {
+  for (const ReachRow& row : r.rows)
+    if (row.id == id) return row;
+  throw std::runtime_error("no row " + id);
+}
+
+TEST(ReachStudy, FacmWithKnownDisturbanceProvesTheBandAndItsRowsAgreeWithASimulatedRun) {
+  const auto loop = facm(controllers::DisturbanceEstimate::kKnown, {0.5, 0.5, 0.5});
+  ReachStudyParams p;
+  p.disturbance = {Vec3d(8.0, 10.0, 6.6), Vec3d(0.63, 6.3, 1.9)};
+  p.horizon = 1.5;
+  p.step = 2e-3;
+  p.record_every = 5;
+  p.settle_by = 1.2;
+  p.band = Vec3d::Constant(0.02);
+  const ReachStudyResult r = reach_study(loop, p);
+  ASSERT_EQ(r.status, "proved") << r.message;
+  for (int j = 0; j < 3; ++j) {
+    const ReachRow& pe = find(r, "R.peak_error[" + std::to_string(j) + "]");
+    EXPECT_EQ(pe.evidence, "proved");
+    EXPECT_TRUE(pe.holds);
+    EXPECT_LT(pe.value, 0.02);
+    EXPECT_LE(find(r, "R.settle[" + std::to_string(j) + "]").value, 1.2);
+    EXPECT_EQ(find(r, "R.observer[" + std::to_string(j) + "]").value, 0.0);  // d̂ = d
+  }
+  EXPECT_LT(find(r, "R.attitude_domain").value, 1.0);
+  // The file's own kind of run (constant d at a corner of the class) has its attitude error inside
+  // the proved band at every recorded time, and its peak after 1.2 s below R.peak_error.
+  controllers::ClosedLoopParams q = loop;
+  q.disturbance.kind = model::DisturbanceKind::kConstant;
+  q.disturbance.constant = p.disturbance.D;
+  controllers::SimulationParams s;
+  s.horizon = 1.5;
+  s.integrator.rtol = 1e-12;
+  const controllers::SimulationResult sim = controllers::simulate(q, s);
+  ASSERT_TRUE(sim.ok);
+  for (const controllers::Record& rec : sim.records) {
+    for (const ReachBand& b : r.bands) {
+      if (!(b.t_lo <= rec.t && rec.t <= b.t_hi)) continue;
+      for (int j = 0; j < 3; ++j) EXPECT_TRUE(b.attitude_error[j].contains(rec.x1[j] - rec.x1d[j])) << rec.t << " " << j;
+    }
+  }
+}
+
+TEST(ReachStudy, ABandTheLoopCannotMeetIsUndecidedWithTheRowNamed) {
+  // d̂ = 0 leaves |x1 − x1d| ~ D/C3 = 0.3 rad: a 0.01-rad band is not proved (and not refuted: the
+  // tube is an over-approximation, so exceeding the band proves nothing about the loop).
+  const auto loop = facm(controllers::DisturbanceEstimate::kZero, {0.5, 0.5, 0.5});
+  ReachStudyParams p;
+  p.disturbance = {Vec3d(3.0, 3.0, 2.0), Vec3d(2.0, 2.0, 2.0)};
+  p.horizon = 1.0;
+  p.settle_by = 0.5;
+  const ReachStudyResult r = reach_study(loop, p);
+  EXPECT_EQ(r.status, "undecided");
+  EXPECT_NE(r.message.find("R.peak_error[0]"), std::string::npos) << r.message;
+  EXPECT_EQ(find(r, "R.peak_error[0]").evidence, "proved");
+  EXPECT_FALSE(find(r, "R.peak_error[0]").holds);
+}
+
+TEST(ReachStudy, AStoppedTubeMakesEveryRowUndecided) {
+  // Scenario 1 saturates at the start; its tube stops at ≈ 0.44 s (reach.md §6).
+  const auto loop = facm(controllers::DisturbanceEstimate::kKnown, {0.03, 0.03, 0.005});
+  ReachStudyParams p;
+  p.horizon = 1.0;
+  p.settle_by = 0.5;
+  const ReachStudyResult r = reach_study(loop, p);
+  EXPECT_EQ(r.status, "undecided");
+  EXPECT_EQ(r.tube.status, ReachStatus::kUndecided);
+  for (const ReachRow& row : r.rows) {
+    EXPECT_EQ(row.evidence, "undecided") << row.id;
+    EXPECT_FALSE(row.holds) << row.id;
+    EXPECT_TRUE(std::isnan(row.value)) << row.id;
+  }
+  EXPECT_NE(r.message.find("undecided at t ="), std::string::npos) << r.message;
+}
+
+TEST(ReachStudy, FdoacmRunsTheObserversTubeAndSaysWhereItStops) {
+  controllers::ClosedLoopParams loop;  // fdoacm with the FDO
+  ReachStudyParams p;
+  p.disturbance = {Vec3d::Constant(0.05), Vec3d::Constant(1.0)};
+  p.horizon = 0.1;
+  p.settle_by = 0.05;
+  const ReachStudyResult r = reach_study(loop, p);
+  ASSERT_TRUE(r.has_observer);
+  EXPECT_EQ(r.status, "undecided");
+  EXPECT_LT(r.observer[0].t_reached, 0.1);  // reach.md §5: about one period of the observer
+  EXPECT_GT(r.tube.t_reached, 0.0);
+}
+
+TEST(ReachStudy, BadSettingsNameTheField) {
+  ReachStudyParams p;
+  p.horizon = -1.0;
+  p.band = Vec3d(0.01, 0.0, 0.01);
+  p.theta_max = 2.0;
+  p.disturbance.L = Vec3d(-1.0, 0.0, 0.0);
+  try {
+    reach_study(facm(controllers::DisturbanceEstimate::kKnown, {0.5, 0.5, 0.5}), p);
+    FAIL() << "accepted";
+  } catch (const InputError& e) {
+    const std::string m = e.what();
+    for (const char* f : {"reach.horizon", "reach.band[1]", "reach.theta_max", "reach.class.L[0]"})
+      EXPECT_NE(m.find(f), std::string::npos) << f << " in " << m;
+  }
+}
+
+}  // namespace
+}  // namespace quadcert::analysis
