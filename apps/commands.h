@@ -23,5 +23,6 @@ void add_init(CLI::App& app, CommandResult& result);        // cmd_init.cc
 void add_sweep(CLI::App& app, CommandResult& result);       // cmd_sweep.cc
 void add_tune(CLI::App& app, CommandResult& result);        // cmd_tune.cc
 void add_log(CLI::App& app, CommandResult& result);         // cmd_log.cc
+void add_reach(CLI::App& app, CommandResult& result);       // cmd_reach.cc
 
 }  // namespace quadcert::apps

@@ -39,6 +39,7 @@ int main(int argc, char** argv) {
   apps::add_sweep(app, result);
   apps::add_tune(app, result);
   apps::add_log(app, result);
+  apps::add_reach(app, result);
   // every --out is checked while the command line is parsed, before anything runs; a command with
   // --out also gets --force and the run context (reports/run_manifest.h: one run directory, one
   // run), checked against an explicit --out as soon as the subcommand is parsed

@@ -12,6 +12,7 @@
 
 #include "configs/certify_section.h"
 #include "configs/margins_section.h"
+#include "configs/reach_section.h"
 #include "configs/roa_section.h"
 #include "configs/sweep_section.h"
 #include "configs/tune_section.h"
@@ -398,7 +399,8 @@ void record_defaults(Config& c, const YAML::Node& root) {
     // belong to the command that reads them (certify, worst-case, margins, roa), not to every run of
     // the file: not listed here (as before they had key tables)
     if (sd.path.rfind("certify", 0) == 0 || sd.path.rfind("worst_case", 0) == 0 || sd.path.rfind("margins", 0) == 0 ||
-        sd.path.rfind("roa", 0) == 0 || sd.path.rfind("sweep", 0) == 0 || sd.path.rfind("tune", 0) == 0 || sd.path == "motors" ||
+        sd.path.rfind("roa", 0) == 0 || sd.path.rfind("sweep", 0) == 0 || sd.path.rfind("tune", 0) == 0 ||
+        sd.path.rfind("reach", 0) == 0 || sd.path == "motors" ||
         sd.path == "fig3" || sd.path == "log")
       continue;
     const YAML::Node n = at(sd.path);
@@ -540,6 +542,7 @@ Config parse_config(const std::string& text, const std::string& source) {
     c.roa = root.raw("roa");
     c.sweep = root.raw("sweep");
     c.tune = root.raw("tune");
+    c.reach = root.raw("reach");
     root.allow("report");
     root.finish();
   } catch (const InputError& e) {
@@ -606,6 +609,13 @@ Config parse_config(const std::string& text, const std::string& source) {
   if (c.sweep.IsDefined() && !c.sweep.IsNull()) {
     try {
       (void)read_sweep(c);
+    } catch (const InputError& e) {
+      for (const Problem& p : e.problems()) r.add(p);
+    }
+  }
+  if (c.reach.IsDefined() && !c.reach.IsNull() && !c.runs.empty() && !c.fig3) {
+    try {
+      (void)read_reach(c);
     } catch (const InputError& e) {
       for (const Problem& p : e.problems()) r.add(p);
     }

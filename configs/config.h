@@ -47,6 +47,7 @@ struct Config : controllers::Scenario {
   YAML::Node roa;         ///< raw `roa:` section (validated at load; read by read_roa, configs/roa_section.h)
   YAML::Node sweep;       ///< raw `sweep:` section (validated at load; read by read_sweep, configs/sweep_section.h)
   YAML::Node tune;        ///< raw `tune:` section (validated at load; read by read_tune, configs/tune_section.h)
+  YAML::Node reach;       ///< raw `reach:` section (validated at load; read by read_reach, configs/reach_section.h)
 };
 
 /// Parses and validates the whole of `text` — every section, also those a command does not use

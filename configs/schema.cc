@@ -389,6 +389,30 @@ std::vector<SectionDoc> build() {
                 {"gcm_amplitude", "rad/s²", "", "0", "≥ 0", "amplitude of the random constant disturbance of the generalised cell map"}},
                {}});
   // fig3: controllers/homogeneous_observer.h (ScalarExampleParams), read by configs/config.cc
+  // reach: analysis/reach_study.h (ReachStudyParams), read by configs/reach_section.cc
+  s.push_back({"reach", "settings of `quadcert reach` (analysis/reach_study.h, docs/proofs/reach.md): the validated tube of one run for every start in a box and every disturbance of a class",
+               "optional (numerical settings)",
+               {{"run", "", "", "the first run", "ndi | facm | fdoacm (a run of the file; ccfntsm is not supported)", "the run analysed (flag --run)"},
+                {"horizon", "s", "T", "simulation.horizon", pos, "length of the tube"},
+                {"step", "s", "h", "0.001", pos + ", <= horizon", "grid step of the attitude tube"},
+                {"observer_step", "s", "", "0.0001", pos, "step of the FDO error tube (runs with the observer)"},
+                {"record_every", "1", "", "10", "whole number >= 1", "grid steps per recorded box of reach.json/reach.csv"},
+                {"time_limit", "s", "", "600", pos, "wall-time budget; a tube that runs out is undecided"},
+                {"band", "rad", "", "metrics.settle_band on every axis", "3 numbers > 0", "spec band on |x1 − x1d| after settle_by (rows R.peak_error, R.settle)"},
+                {"settle_by", "s", "", "horizon / 2", "in [0, horizon)", "the spec time after t0"},
+                {"theta_max", "rad", "θ̄", "1.4", "in (0, π/2)", "attitude domain |θ| <= θ̄ (row R.attitude_domain)"},
+                {"class", "", "", "see reach.class", "see reach.class", "the disturbance class"},
+                {"start", "", "", "see reach.start", "see reach.start", "the box of starts"}},
+               {}});
+  s.push_back({"reach.class", "the disturbance class of the tube: every d with |d_j| <= D_j and |ḋ_j| <= L_j (Assumption 1 with a magnitude bound)",
+               "optional; required when the file's disturbance jumps within the horizon",
+               {{"D", "rad/s²", "D", "the file's disturbance's bound over the horizon", "3 numbers >= 0", "magnitude bound per axis"},
+                {"L", "rad/s³", "ϑ", "the file's disturbance's rate bound over the horizon", "3 numbers >= 0", "rate bound per axis"}},
+               {}});
+  s.push_back({"reach.start", "half-widths of the box of starts around initial.x1 and initial.x2 (λ, d̂ and x̂2 start as the file says)", "optional",
+               {{"attitude", "rad", "", "[0, 0, 0]", "3 numbers >= 0", "around initial.x1"},
+                {"rates", "rad/s", "", "[0, 0, 0]", "3 numbers >= 0", "around initial.x2"}},
+               {}});
   s.push_back({"fig3", "the Fig. 3 scalar observer comparison (controllers/homogeneous_observer.h, configs/paper_fig3.yaml); "
                        "a file with fig3 uses no attitude section",
                "optional (a Fig.-3 file)",

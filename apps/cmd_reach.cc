@@ -1,0 +1,59 @@
+// `quadcert reach CONFIG [--run NAME] [--out DIR] [--time-limit S]` (issue 23, docs/proofs/reach.md):
+// the validated tube of one run for every start in reach.start's box and every disturbance of
+// reach.class, and the rows it proves (reach.json, reach.csv). Exit 0 when every required row is
+// proved, 1 when not (undecided), 2 for bad input. The work is reports/reach_outputs.h.
+#include <fmt/format.h>
+
+#include <cmath>
+#include <iostream>
+#include <memory>
+
+#include "apps/commands.h"
+#include "apps/config_warnings.h"
+#include "apps/exit_codes.h"
+#include "configs/reach_section.h"
+#include "reports/output_dir.h"
+#include "reports/reach_outputs.h"
+
+namespace quadcert::apps {
+
+void add_reach(CLI::App& app, CommandResult& result) {
+  struct Opts {
+    std::string config, run, out = "out/reach";
+    double time_limit = 0.0;
+  };
+  auto o = std::make_shared<Opts>();
+  CLI::App* sub = app.add_subcommand("reach", "Prove a reachable tube of one run for every start in a box and every disturbance of a class");
+  sub->add_option("CONFIG", o->config, "parameter file (YAML) with an optional reach: section")->required();
+  sub->add_option("--run", o->run, "the run analysed: ndi, facm or fdoacm (default reach.run, else the first run)");
+  sub->add_option("--out", o->out, "output directory (reach.json, reach.csv)")->capture_default_str();
+  sub->add_option("--time-limit", o->time_limit, "wall-time budget in s (default reach.time_limit)");
+  sub->callback([o, &result] {
+    const config::Config cfg = config::load_config(o->config);
+    print_warnings(cfg, std::cerr);
+    config::require_attitude_loop(cfg, "reach");
+    config::ReachConfig rc = config::read_reach(cfg);
+    if (!o->run.empty()) rc.run = o->run;
+    if (o->time_limit != 0.0) {
+      if (!(o->time_limit > 0.0 && std::isfinite(o->time_limit)))
+        throw InputError("--time-limit", format_value(o->time_limit), "must be finite, > 0 (s)");
+      rc.study.time_limit = o->time_limit;
+    }
+    reports::OutputDir out(o->out);
+    const reports::ReachOutputs res = reports::reach_outputs(cfg, rc);
+    out.write("reach.json", res.json.dump(2) + "\n");
+    out.write("reach.csv", res.csv);
+    out.commit();
+    const analysis::ReachStudyResult& st = res.study;
+    std::cout << fmt::format("reach: {} — {}{}\n", res.run, st.status == "proved" ? "PROVED" : "UNDECIDED",
+                             st.message.empty() ? "" : ": " + st.message);
+    for (const analysis::ReachRow& r : st.rows)
+      std::cout << fmt::format("  {:<20} {:<9} {:>10}  limit {:<8} {}\n", r.id, r.evidence, std::isnan(r.value) ? "—" : fmt::format("{:.4g}", r.value),
+                               std::isfinite(r.limit) ? fmt::format("{:.4g}", r.limit) : "—", r.holds ? "holds" : "");
+    std::cerr << fmt::format("reach: tube {} to t = {:.4g} s in {:.1f} s; wrote {}/reach.json, reach.csv\n",
+                             analysis::to_string(st.tube.status), st.tube.t_reached, st.seconds, o->out);
+    result.code = st.status == "proved" ? kExitOk : kExitConditionFailed;
+  });
+}
+
+}  // namespace quadcert::apps

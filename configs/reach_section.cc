@@ -1,0 +1,70 @@
+#include "configs/reach_section.h"
+
+#include <cmath>
+#include <fmt/format.h>
+
+#include "model/disturbance.h"
+#include "model/validate.h"
+
+namespace quadcert::config {
+
+ReachConfig read_reach(const Config& cfg) {
+  ReachConfig out;
+  analysis::ReachStudyParams& p = out.study;
+  p.t0 = cfg.simulation.t0;
+  p.horizon = cfg.simulation.horizon;
+  p.band = Vec3d::Constant(cfg.metrics.settle_band);
+  bool settle_given = false, class_given = false;
+  YamlReader reader(cfg.text, cfg.path);
+  {
+    YamlMap m(reader, cfg.reach, "reach");
+    if (m.present()) {
+      m.get_choice("run", out.run, {"ndi", "facm", "fdoacm", "ccfntsm"});
+      m.get("horizon", p.horizon);
+      m.get("step", p.step);
+      m.get("observer_step", p.observer_step);
+      m.get("record_every", p.record_every);
+      m.get("time_limit", p.time_limit);
+      m.get("band", p.band);
+      settle_given = m.get("settle_by", p.settle_by);
+      m.get("theta_max", p.theta_max);
+      if (m.has("class")) {
+        YamlMap c = m.map("class");
+        c.get("D", p.disturbance.D, true);
+        c.get("L", p.disturbance.L, true);
+        c.finish();
+        class_given = true;
+      }
+      {
+        YamlMap s = m.map("start");
+        s.get("attitude", p.start_attitude);
+        s.get("rates", p.start_rates);
+        s.finish();
+      }
+    }
+    m.finish();
+  }
+  if (!settle_given) p.settle_by = 0.5 * p.horizon;
+  Problems ps = reader.problems();
+  if (!class_given && std::isfinite(p.horizon) && p.horizon > 0) {
+    const model::Disturbance d(cfg.loop.disturbance);
+    const auto jumps = d.jumps(p.t0, p.t0 + p.horizon);
+    if (!jumps.empty()) {
+      ps.push_back({"reach.class", "",
+                    fmt::format("must be declared: the file's disturbance jumps {} time(s) in the horizon (first at t = {:.4g} s), "
+                                "and steps are outside the tube's class (|d| <= D, |ḋ| <= L)",
+                                jumps.size(), jumps.front().time)});
+    } else {
+      p.disturbance.D = d.magnitude_bound(p.t0, p.t0 + p.horizon);
+      p.disturbance.L = d.rate_bound(p.t0, p.t0 + p.horizon);
+      out.class_from_file = true;
+    }
+  }
+  const Problems v = p.validate("reach");
+  ps.insert(ps.end(), v.begin(), v.end());
+  reader.locate(ps);
+  throw_if_any(ps);
+  return out;
+}
+
+}  // namespace quadcert::config

@@ -1,0 +1,116 @@
+#include "reports/reach_outputs.h"
+
+#include <cmath>
+#include <fmt/format.h>
+
+#include "reports/csv_number.h"
+#include "reports/resolved_parameters.h"
+
+namespace quadcert::reports {
+
+namespace {
+using nlohmann::json;
+
+json number(double v) { return std::isfinite(v) ? json(v) : json(nullptr); }
+json interval(const analysis::Interval& a) { return json::array({number(a.lo), number(a.hi)}); }
+json vec3(const Vec3d& v) { return json::array({v[0], v[1], v[2]}); }
+}  // namespace
+
+ReachOutputs reach_outputs(const config::Config& cfg, const config::ReachConfig& rc) {
+  const config::RunSpec& run = cfg.run(rc.run);
+  const controllers::ClosedLoopParams loop = cfg.loop_for(run);
+  ReachOutputs o;
+  o.run = run.label;
+  o.study = analysis::reach_study(loop, rc.study);
+  const analysis::ReachStudyResult& st = o.study;
+  const analysis::ReachStudyParams& p = rc.study;
+  json& j = o.json;
+  j["config"] = cfg.path;
+  j["config_sha256"] = cfg.sha256;
+  j.update(provenance_json(cfg));
+  j["name"] = cfg.name;
+  j["title"] = cfg.title;
+  j["run"] = run.label;
+  j["controller"] = controllers::to_string(loop.controller);
+  j["dhat"] = controllers::to_string(loop.dhat);
+  j["status"] = st.status;
+  j["message"] = st.message;
+  j["evidence"] = "proved rows rest on a validated tube (outward rounding; docs/proofs/reach.md); undecided rows prove nothing";
+  j["settings"] = {{"t0", p.t0},
+                   {"horizon", p.horizon},
+                   {"step", p.step},
+                   {"observer_step", p.observer_step},
+                   {"record_every", p.record_every},
+                   {"time_limit", p.time_limit},
+                   {"band", vec3(p.band)},
+                   {"settle_by", p.settle_by},
+                   {"theta_max", p.theta_max},
+                   {"class", {{"D", vec3(p.disturbance.D)}, {"L", vec3(p.disturbance.L)}, {"from_file", rc.class_from_file}}},
+                   {"start", {{"attitude", vec3(p.start_attitude)}, {"rates", vec3(p.start_rates)}}}};
+  json rows = json::array();
+  for (const analysis::ReachRow& r : st.rows)
+    rows.push_back({{"id", r.id}, {"claim", r.claim}, {"evidence", r.evidence}, {"holds", r.holds}, {"value", number(r.value)},
+                    {"limit", number(r.limit)}, {"note", r.note}});
+  j["rows"] = rows;
+  j["tube"] = {{"status", analysis::to_string(st.tube.status)},
+               {"message", st.tube.message},
+               {"t_reached", st.tube.t_reached},
+               {"failed_state", st.tube.failed_component >= 0 ? json(st.state_names[static_cast<std::size_t>(st.tube.failed_component)]) : json(nullptr)},
+               {"substeps", st.tube.substeps},
+               {"field_evaluations", st.tube.field_evaluations},
+               {"states", st.state_names}};
+  if (st.has_observer) {
+    json ob = json::array();
+    for (const analysis::ReachResult& t : st.observer)
+      ob.push_back({{"status", analysis::to_string(t.status)}, {"message", t.message}, {"t_reached", t.t_reached}});
+    j["observer_tube"] = ob;
+  }
+  j["seconds"] = st.seconds;
+  // The steps, as columns.
+  json steps = {{"t_lo", json::array()}, {"t_hi", json::array()}};
+  for (const std::string& n : st.state_names) steps[n] = json::array();
+  static const char* const kDerived[] = {"attitude_error", "torque_ratio", "observer_error"};
+  static const char* const kAxis[] = {"roll", "pitch", "yaw"};
+  for (const char* d : kDerived)
+    for (const char* a : kAxis) steps[fmt::format("{}_{}", d, a)] = json::array();
+  steps["theta"] = json::array();
+  fmt::memory_buffer csv;
+  fmt::format_to(std::back_inserter(csv), "t_lo,t_hi");
+  for (const std::string& n : st.state_names) fmt::format_to(std::back_inserter(csv), ",{0}_lo,{0}_hi", n);
+  for (const char* d : kDerived)
+    for (const char* a : kAxis) fmt::format_to(std::back_inserter(csv), ",{0}_{1}_lo,{0}_{1}_hi", d, a);
+  fmt::format_to(std::back_inserter(csv), ",theta_lo,theta_hi\n");
+  for (std::size_t k = 0; k < st.tube.steps.size() && k < st.bands.size(); ++k) {
+    const analysis::ReachStep& s = st.tube.steps[k];
+    const analysis::ReachBand& b = st.bands[k];
+    steps["t_lo"].push_back(s.t_lo);
+    steps["t_hi"].push_back(s.t_hi);
+    append_csv_number(csv, s.t_lo);
+    csv.push_back(',');
+    append_csv_number(csv, s.t_hi);
+    auto cell = [&](const analysis::Interval& a) {
+      csv.push_back(',');
+      append_csv_number(csv, a.lo);
+      csv.push_back(',');
+      append_csv_number(csv, a.hi);
+    };
+    for (std::size_t i = 0; i < st.state_names.size(); ++i) {
+      steps[st.state_names[i]].push_back(interval(s.over[i]));
+      cell(s.over[i]);
+    }
+    const std::array<const std::array<analysis::Interval, 3>*, 3> derived{&b.attitude_error, &b.torque_ratio, &b.observer_error};
+    for (int d = 0; d < 3; ++d)
+      for (int a = 0; a < 3; ++a) {
+        steps[fmt::format("{}_{}", kDerived[d], kAxis[a])].push_back(interval((*derived[static_cast<std::size_t>(d)])[static_cast<std::size_t>(a)]));
+        cell((*derived[static_cast<std::size_t>(d)])[static_cast<std::size_t>(a)]);
+      }
+    steps["theta"].push_back(interval(b.pitch));
+    cell(b.pitch);
+    csv.push_back('\n');
+  }
+  j["steps"] = steps;
+  o.csv = fmt::to_string(csv);
+  return o;
+}
+
+}  // namespace quadcert::reports
