@@ -39,8 +39,8 @@ void add_reach(CLI::App& app, CommandResult& result) {
         throw InputError("--time-limit", format_value(o->time_limit), "must be finite, > 0 (s)");
       rc.study.time_limit = o->time_limit;
     }
+    const reports::ReachOutputs res = reports::reach_outputs(cfg, rc);  // bad input throws before anything is written
     reports::OutputDir out(o->out);
-    const reports::ReachOutputs res = reports::reach_outputs(cfg, rc);
     out.write("reach.json", res.json.dump(2) + "\n");
     out.write("reach.csv", res.csv);
     out.commit();
