@@ -1,6 +1,8 @@
 #include "analysis/reach_quadrotor.h"
 
+#include <algorithm>
 #include <cmath>
+#include <limits>
 #include <stdexcept>
 #include <fmt/format.h>
 
@@ -89,13 +91,7 @@ I aux_term(const controllers::FacmGains& g, const I& lambda, const I& e) {
                                                     : proofs::sig_pow(lambda, g.alpha());
 }
 
-/// d − d̂ over the span t from the observer's tubes (entire outside them).
-I observer_error(const ObserverTubes& obs, int j, const I& t) {
-  const IBox b = obs[static_cast<std::size_t>(j)].hull_over(t.lo, t.hi);
-  return b.empty() ? Interval::entire() : b[1];
-}
-
-void evaluate(const controllers::ClosedLoopParams& p, const ObserverTubes* obs, const I& t, std::span<const I> x,
+void evaluate(const controllers::ClosedLoopParams& p, const ObserverErrorBound* obs, const I& t, std::span<const I> x,
               LoopEval& o) {
   using namespace reach_slot;
   const controllers::FacmGains& g = p.gains;
@@ -112,7 +108,7 @@ void evaluate(const controllers::ClosedLoopParams& p, const ObserverTubes* obs, 
     switch (p.dhat) {
       case controllers::DisturbanceEstimate::kKnown: o.z2[j] = I(0.0); break;  // d − d: exactly 0
       case controllers::DisturbanceEstimate::kZero: o.z2[j] = o.d[j]; break;
-      case controllers::DisturbanceEstimate::kObserver: o.z2[j] = observer_error(*obs, j, t); break;
+      case controllers::DisturbanceEstimate::kObserver: o.z2[j] = obs->over(j, t.lo, t.hi); break;
     }
     o.dhat[j] = p.dhat == controllers::DisturbanceEstimate::kZero ? I(0.0) : o.d[j] - o.z2[j];
   }
@@ -168,13 +164,6 @@ void evaluate(const controllers::ClosedLoopParams& p, const ObserverTubes* obs, 
 }
 }  // namespace
 
-Problems ReachDisturbanceClass::validate(std::string_view prefix) const {
-  Problems out;
-  check_nonnegative(out, join_field(prefix, "D"), D);
-  check_nonnegative(out, join_field(prefix, "L"), L);
-  return out;
-}
-
 ReferenceEnclosure reference_enclosure(const model::ReferenceParams& p, const Interval& t) {
   if (p.sampled)
     throw InputError("reference.kind", "log", "a sampled reference is not supported by the reachable tube yet");
@@ -213,7 +202,7 @@ ReferenceEnclosure reference_enclosure(const model::ReferenceParams& p, const In
 }
 
 QuadrotorReachLoop::QuadrotorReachLoop(const controllers::ClosedLoopParams& p, const ReachDisturbanceClass& cls,
-                                       std::shared_ptr<const ObserverTubes> observer)
+                                       std::shared_ptr<const ObserverErrorBound> observer)
     : p_(p), cls_(cls), observer_(std::move(observer)) {
   Problems problems = p.validate();
   const Problems more = cls.validate();
@@ -226,7 +215,7 @@ QuadrotorReachLoop::QuadrotorReachLoop(const controllers::ClosedLoopParams& p, c
     if (p.fdo.sqrt_in_dhat)
       problems.push_back({"observer.sqrt_in_dhat", "true", "the reachable tube covers the FDO (31) as printed in §3"});
     if (!observer_ && problems.empty())
-      throw std::invalid_argument("QuadrotorReachLoop: an FDO loop needs the observer's error tubes");
+      throw std::invalid_argument("QuadrotorReachLoop: an FDO loop needs a bound on the observer's error");
   }
   if (p.command_filter.enabled)
     problems.push_back({"controller.command_filter.enabled", "true", "the reachable tube needs the analytic ẋ2d"});
@@ -335,75 +324,6 @@ ReachLoopSignals QuadrotorReachLoop::signals(const Interval& t, std::span<const 
     s.e2[j] = o.e2[j];
   }
   return s;
-}
-
-namespace {
-/// g(z) = |z|^{1/2} tanh(kz) at one point (an enclosure); g is odd and increasing.
-I g_point(double z, double k) {
-  const I s = proofs::pow_abs(I(z), 0.5), th = proofs::tanh(I(k) * I(z));
-  return s * th;
-}
-}  // namespace
-
-void ObserverErrorChannel::rhs(const Interval& /*t*/, std::span<const Interval> z, std::span<const Interval> w,
-                               std::span<Interval> dz) const {
-  const I g(g_point(z[0].lo, k).lo, g_point(z[0].hi, k).hi);
-  dz[0] = -(I(A1) * g) + z[1];
-  dz[1] = w[0] - I(A2) * proofs::tanh(I(k) * z[0]);
-}
-
-void ObserverErrorChannel::jacobian(const Interval& /*t*/, std::span<const Interval> z, std::span<const Interval> /*w*/,
-                                    std::span<Interval> J) const {
-  // g'(z) = ½ tanh(k|z|)/|z|^{1/2} + k |z|^{1/2} sech²(kz), even; on |z| ∈ [m, M]:
-  //   ½ tanh(k|z|)/|z|^{1/2} ∈ [½ tanh(km)/√M, ½ min(tanh(kM)/√m, k√M)]   (tanh x <= x)
-  //   k |z|^{1/2} sech²(kz)  ∈ [k√m sech²(kM), k√M sech²(km)]            (sech² decreasing on |z|)
-  const I mag = proofs::abs(z[0]);
-  const double m = mag.lo, M = mag.hi;
-  const I sm = proofs::sqrt(I(m)), sM = proofs::sqrt(I(M));
-  const I th = proofs::tanh(I(k) * mag);                       // [tanh km, tanh kM]
-  const I sech2 = I(1.0) - proofs::sqr(th);                    // [sech² kM, sech² km]
-  const double t1_lo = m == 0.0 ? 0.0 : (I(0.5) * I(th.lo) / sM).lo;
-  double t1_hi = (I(0.5) * I(k) * sM).hi;
-  if (m > 0.0) t1_hi = std::min(t1_hi, (I(0.5) * I(th.hi) / sm).hi);
-  const I t2 = I(k) * I((sm * I(sech2.lo)).lo, (sM * I(sech2.hi)).hi);
-  const I gprime = I(t1_lo, t1_hi) + t2;
-  J[0] = -(I(A1) * gprime);
-  J[1] = I(1.0);
-  J[2] = -(I(A2) * I(k) * sech2);
-  J[3] = I(0.0);
-}
-
-void ObserverErrorChannel::rhs_point(double z1, double z2, double ddot, double& dz1, double& dz2) const {
-  const double th = std::tanh(k * z1);
-  dz1 = -A1 * std::sqrt(std::fabs(z1)) * th + z2;
-  dz2 = ddot - A2 * th;
-}
-
-ObserverTubes observer_error_tubes(const controllers::FdoParams& fdo, const ReachDisturbanceClass& cls,
-                                   const std::array<Interval, 3>& z1_box, const std::array<Interval, 3>& z2_box,
-                                   const ReachParams& p) {
-  Problems problems = fdo.validate();
-  const Problems more = cls.validate();
-  problems.insert(problems.end(), more.begin(), more.end());
-  if (fdo.sqrt_in_dhat)
-    problems.push_back({"observer.sqrt_in_dhat", "true", "the reachable tube covers the FDO (31) as printed in §3"});
-  throw_if_any(problems);
-  ObserverTubes out;
-  static const char* const kAxis[3] = {"p", "q", "r"};
-  for (int j = 0; j < 3; ++j) {
-    const ObserverErrorChannel ch{fdo.A1[j], fdo.A2[j], fdo.k[j]};
-    ReachSystem s;
-    s.dim = 2;
-    s.f = [ch](const Interval& t, std::span<const Interval> z, std::span<const Interval> w, std::span<Interval> dz) {
-      ch.rhs(t, z, w, dz);
-    };
-    s.W = {I(-cls.L[j], cls.L[j])};
-    s.names = {fmt::format("z1_{}", kAxis[j]), fmt::format("z2_{}", kAxis[j])};
-    const IntervalJacobian jac = [ch](const Interval& t, std::span<const Interval> z, std::span<const Interval> w,
-                                      std::span<Interval> J) { ch.jacobian(t, z, w, J); };
-    out[static_cast<std::size_t>(j)] = reach_affine(s, jac, {z1_box[j], z2_box[j]}, p);
-  }
-  return out;
 }
 
 }  // namespace quadcert::analysis

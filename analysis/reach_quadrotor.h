@@ -18,7 +18,7 @@
 // with λ ≡ 0 for ndi; u (16) is evaluated in full for Δu and for the torque bound.
 //
 // Supported today: ndi, facm and fdoacm with d̂ known, zero or the FDO (its error tube computed
-// apart, see ObserverErrorChannel), continuous control, the plant equal to the controller's model.
+// apart, analysis/reach_observer.h), continuous control, the plant equal to the controller's model.
 // ccfntsm, sampled-data control, plant perturbations and sampled references are refused with the
 // reason (reach.md §5 says what they need).
 #pragma once
@@ -28,16 +28,10 @@
 #include <span>
 
 #include "analysis/reach_engine.h"
+#include "analysis/reach_observer.h"
 #include "controllers/closed_loop.h"
 
 namespace quadcert::analysis {
-
-/// The disturbance class the tube covers: |d_j| <= D_j and |ḋ_j| <= L_j.
-struct ReachDisturbanceClass {
-  Vec3d D = Vec3d::Zero();  ///< magnitude bound, rad/s²
-  Vec3d L = Vec3d::Zero();  ///< rate bound, rad/s³
-  Problems validate(std::string_view prefix = "reach.class") const;
-};
 
 inline constexpr int kReachLoopDim = 15;
 namespace reach_slot {
@@ -53,39 +47,13 @@ struct ReachLoopSignals {
   std::array<Interval, 3> e2;              ///< the law's e2 (11), rad/s
 };
 
-/// The FDO's error dynamics (32)–(33) on one channel, z = (z1, z2) = (x2 − x̂2, d − d̂), input ḋ:
-///   ż1 = −A1 |z1|^{1/2} tanh(k z1) + z2,   ż2 = ḋ − A2 tanh(k z1).
-/// They do not depend on the rest of the loop (the observer sees the applied torque u1 that the
-/// plant gets, so saturation cancels) — the observer's tube is computed on its own, by the affine
-/// method (its linearisation at z = 0 is an undamped rotation at √(A2 k) rad/s, which no box
-/// embedding can follow), and enters the attitude loop's tube as the bound on d − d̂.
-struct ObserverErrorChannel {
-  double A1 = 100.0, A2 = 300.0, k = 100.0;
-  /// The right-hand side in interval arithmetic (reach_engine.h's IntervalField).
-  void rhs(const Interval& t, std::span<const Interval> z, std::span<const Interval> w, std::span<Interval> dz) const;
-  /// Its Jacobian ∂(ż1, ż2)/∂(z1, z2), enclosed (reach_engine.h's IntervalJacobian).
-  void jacobian(const Interval& t, std::span<const Interval> z, std::span<const Interval> w, std::span<Interval> J) const;
-  /// The same field in doubles (for simulations in tests).
-  void rhs_point(double z1, double z2, double ddot, double& dz1, double& dz2) const;
-};
-
-/// The observer's error tubes, one per channel (state (z1, z2)).
-using ObserverTubes = std::array<ReachResult, 3>;
-
-/// The three channels' tubes from z1(0) = x2(0) − x̂2(0) ∈ z1_box, z2(0) = d(0) − d̂(0) ∈ z2_box,
-/// for every ḋ with |ḋ_j| <= cls.L_j (reach_affine with `p`). Throws InputError for the printed
-/// (46) variant (`observer.sqrt_in_dhat`), which the tube does not cover yet.
-ObserverTubes observer_error_tubes(const controllers::FdoParams& fdo, const ReachDisturbanceClass& cls,
-                                   const std::array<Interval, 3>& z1_box, const std::array<Interval, 3>& z2_box,
-                                   const ReachParams& p);
-
 class QuadrotorReachLoop {
  public:
   /// Throws InputError naming the field when `p` is outside what the tube supports (see above)
-  /// or `cls` is invalid. fdoacm with its observer needs the observer's tubes (`observer`):
-  /// d − d̂ is then enclosed by them at every time.
+  /// or `cls` is invalid. fdoacm with its observer needs a bound on the observer's error
+  /// (`observer`): d − d̂ is then enclosed by it at every time.
   QuadrotorReachLoop(const controllers::ClosedLoopParams& p, const ReachDisturbanceClass& cls,
-                     std::shared_ptr<const ObserverTubes> observer = nullptr);
+                     std::shared_ptr<const ObserverErrorBound> observer = nullptr);
 
   /// The engine's system (the field refers to *this: keep the object alive).
   ReachSystem system() const;
@@ -108,7 +76,7 @@ class QuadrotorReachLoop {
  private:
   controllers::ClosedLoopParams p_;
   ReachDisturbanceClass cls_;
-  std::shared_ptr<const ObserverTubes> observer_;
+  std::shared_ptr<const ObserverErrorBound> observer_;
 };
 
 /// x1d, ẋ1d, ẍ1d enclosed over the time span t (sinusoid, constant and smooth-step channels).

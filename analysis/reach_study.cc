@@ -21,10 +21,8 @@ Interval observer_error(const controllers::ClosedLoopParams& loop, const ReachSt
   switch (loop.dhat) {
     case controllers::DisturbanceEstimate::kKnown: return Interval(0.0);
     case controllers::DisturbanceEstimate::kZero: return s.over[reach_slot::kD + j];
-    case controllers::DisturbanceEstimate::kObserver: {
-      const IBox b = r.observer[static_cast<std::size_t>(j)].hull_over(s.t_lo, s.t_hi);
-      return b.empty() ? Interval::entire() : b[1];
-    }
+    case controllers::DisturbanceEstimate::kObserver:
+      return r.observer ? r.observer->over(j, s.t_lo, s.t_hi) : Interval::entire();
   }
   return Interval::entire();
 }
@@ -52,6 +50,8 @@ Problems ReachStudyParams::validate(std::string_view prefix) const {
   if (std::isfinite(step) && std::isfinite(horizon) && step > horizon)
     out.push_back({join_field(prefix, "step"), fmt::format("{}", step), fmt::format("must be <= horizon = {}", horizon)});
   check_positive(out, join_field(prefix, "observer_step"), observer_step);
+  if (observer_bound != "levels" && observer_bound != "tube")
+    out.push_back({join_field(prefix, "observer_bound"), observer_bound, "must be one of levels, tube"});
   if (record_every < 1)
     out.push_back({join_field(prefix, "record_every"), std::to_string(record_every), "must be a whole number >= 1"});
   check_positive(out, join_field(prefix, "time_limit"), time_limit);
@@ -80,20 +80,21 @@ ReachStudyResult reach_study(const controllers::ClosedLoopParams& loop, const Re
     z1b[j] = in.xhat2 ? x2b[j] - Interval((*in.xhat2)[j]) : Interval(0.0);
     z2b[j] = db[j] - Interval(in.dhat[j]);
   }
-  std::shared_ptr<const ObserverTubes> obs;
   if (loop.dhat == controllers::DisturbanceEstimate::kObserver && loop.controller != controllers::ControllerKind::kCcfntsm) {
-    ReachParams op;
-    op.t0 = p.t0;
-    op.T = p.t0 + p.horizon;
-    op.h = p.observer_step;
-    op.record_every = std::max(1, static_cast<int>(std::floor(p.step / p.observer_step)));
-    op.time_limit_s = 0.5 * p.time_limit;
-    auto tubes = std::make_shared<ObserverTubes>(observer_error_tubes(loop.fdo, p.disturbance, z1b, z2b, op));
-    r.observer = *tubes;
+    if (p.observer_bound == "tube") {
+      ReachParams op;
+      op.t0 = p.t0;
+      op.T = p.t0 + p.horizon;
+      op.h = p.observer_step;
+      op.record_every = std::max(1, static_cast<int>(std::floor(p.step / p.observer_step)));
+      op.time_limit_s = 0.5 * p.time_limit;
+      r.observer = std::make_shared<ObserverTubeBound>(observer_error_tubes(loop.fdo, p.disturbance, z1b, z2b, op));
+    } else {
+      r.observer = std::make_shared<ObserverLevelBound>(observer_level_bound(loop.fdo, p.disturbance, z1b, z2b, p.t0));
+    }
     r.has_observer = true;
-    obs = tubes;
   }
-  const QuadrotorReachLoop sys(loop, p.disturbance, obs);
+  const QuadrotorReachLoop sys(loop, p.disturbance, r.observer);
   const ReachSystem rs = sys.system();
   r.state_names = rs.names;
   ReachParams rp;

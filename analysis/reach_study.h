@@ -23,7 +23,10 @@ struct ReachStudyParams {
   double t0 = 0.0;                          ///< start time, s (the file's simulation.t0)
   double horizon = 10.0;                    ///< T − t0, s
   double step = 1e-3;                       ///< h of the attitude tube, s
-  double observer_step = 1e-4;              ///< h of the observer's error tube (fdoacm), s
+  /// fdoacm: how d − d̂ is bounded — "levels" (Theorem 2's proved level sets, any horizon; the
+  /// default) or "tube" (the observer's own affine tube, tight but short-lived, reach.md §5).
+  std::string observer_bound = "levels";
+  double observer_step = 1e-4;              ///< h of the observer's error tube ("tube"), s
   int record_every = 10;                    ///< grid steps per recorded box
   double time_limit = 600.0;                ///< wall-time budget, s
   Vec3d band{0.01, 0.01, 0.01};             ///< spec band on |x1_j − x1d_j| after settle_by, rad
@@ -57,7 +60,8 @@ struct ReachStudyResult {
   std::string status;   ///< "proved" | "undecided"
   std::string message;  ///< why not proved (the first row that fails or the tube's own stop)
   ReachResult tube;     ///< the attitude loop's tube (tube states, analysis/reach_quadrotor.h)
-  ObserverTubes observer;  ///< fdoacm: the observer's tubes (empty otherwise)
+  /// fdoacm: the bound on d − d̂ the tube used (ObserverTubeBound or ObserverLevelBound), else null.
+  std::shared_ptr<const ObserverErrorBound> observer;
   bool has_observer = false;
   std::vector<ReachBand> bands;
   std::vector<ReachRow> rows;

@@ -22,6 +22,7 @@ ReachConfig read_reach(const Config& cfg) {
       m.get_choice("run", out.run, {"ndi", "facm", "fdoacm", "ccfntsm"});
       m.get("horizon", p.horizon);
       m.get("step", p.step);
+      m.get_choice("observer_bound", p.observer_bound, {"levels", "tube"});
       m.get("observer_step", p.observer_step);
       m.get("record_every", p.record_every);
       m.get("time_limit", p.time_limit);

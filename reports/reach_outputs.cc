@@ -59,11 +59,17 @@ ReachOutputs reach_outputs(const config::Config& cfg, const config::ReachConfig&
                {"substeps", st.tube.substeps},
                {"field_evaluations", st.tube.field_evaluations},
                {"states", st.state_names}};
-  if (st.has_observer) {
+  if (const auto* tb = dynamic_cast<const analysis::ObserverTubeBound*>(st.observer.get())) {
     json ob = json::array();
-    for (const analysis::ReachResult& t : st.observer)
+    for (const analysis::ReachResult& t : tb->tubes())
       ob.push_back({{"status", analysis::to_string(t.status)}, {"message", t.message}, {"t_reached", t.t_reached}});
     j["observer_tube"] = ob;
+  } else if (const auto* lb = dynamic_cast<const analysis::ObserverLevelBound*>(st.observer.get())) {
+    json ob = json::array();
+    for (const analysis::ObserverLevelChannel& c : lb->channels())
+      ob.push_back({{"proved", c.proved}, {"message", c.message}, {"P11", c.P11}, {"V0", c.V0},
+                    {"c_res", c.proved ? json(c.levels.c_res) : json(nullptr)}, {"t", c.t}, {"z2_bound", c.z2}});
+    j["observer_levels"] = ob;
   }
   j["seconds"] = st.seconds;
   // The steps, as columns.

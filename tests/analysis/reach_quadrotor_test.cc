@@ -6,6 +6,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <limits>
 #include <random>
 #include <stdexcept>
 
@@ -301,8 +302,8 @@ TEST(ReachQuadrotor, ObserverErrorTubeHoldsSimulatedErrorsAndFeedsTheFdoacmTube)
   ReachParams op;
   op.T = 0.02;
   op.h = 1e-4;
-  const auto obs = std::make_shared<ObserverTubes>(observer_error_tubes(p.fdo, cls, z1b, z2b, op));
-  for (const ReachResult& r : *obs) ASSERT_EQ(r.status, ReachStatus::kComplete) << r.message;
+  const auto obs = std::make_shared<ObserverTubeBound>(observer_error_tubes(p.fdo, cls, z1b, z2b, op));
+  for (const ReachResult& r : obs->tubes()) ASSERT_EQ(r.status, ReachStatus::kComplete) << r.message;
   // (z1, z2) by RK4 at 1e-6 s under ḋ = ±1 bang-bang and sines, from the corners of z2(0).
   const ObserverErrorChannel ch{p.fdo.A1[0], p.fdo.A2[0], p.fdo.k[0]};
   std::mt19937 rng(8);
@@ -316,7 +317,7 @@ TEST(ReachQuadrotor, ObserverErrorTubeHoldsSimulatedErrorsAndFeedsTheFdoacmTube)
       if (k % 100 == 0) {
         const double z[2] = {z1, z2};
         int c = -1;
-        ASSERT_TRUE((*obs)[0].contains(t, z, &c)) << "run " << run << " leaves at t = " << t << " in z" << c + 1;
+        ASSERT_TRUE(obs->tubes()[0].contains(t, z, &c)) << "run " << run << " leaves at t = " << t << " in z" << c + 1;
       }
       auto ddot = [&](double tt) { return run < 10 ? (std::sin(omega * tt + phase) > 0 ? 1.0 : -1.0) : std::sin(omega * tt + phase); };
       double k1a, k1b, k2a, k2b, k3a, k3b, k4a, k4b;
@@ -349,6 +350,90 @@ TEST(ReachQuadrotor, ObserverErrorTubeHoldsSimulatedErrorsAndFeedsTheFdoacmTube)
 
 namespace quadcert::analysis {
 namespace {
+
+/// One RK4 step (dt) of the FDO's error (32)–(33) under ḋ(t).
+template <class Ddot>
+void observer_rk4(const ObserverErrorChannel& ch, double t, double dt, const Ddot& ddot, double& z1, double& z2) {
+  double k1a, k1b, k2a, k2b, k3a, k3b, k4a, k4b;
+  ch.rhs_point(z1, z2, ddot(t), k1a, k1b);
+  ch.rhs_point(z1 + dt / 2 * k1a, z2 + dt / 2 * k1b, ddot(t + dt / 2), k2a, k2b);
+  ch.rhs_point(z1 + dt / 2 * k2a, z2 + dt / 2 * k2b, ddot(t + dt / 2), k3a, k3b);
+  ch.rhs_point(z1 + dt * k3a, z2 + dt * k3b, ddot(t + dt), k4a, k4b);
+  z1 += dt / 6 * (k1a + 2 * k2a + 2 * k3a + k4a);
+  z2 += dt / 6 * (k1b + 2 * k2b + 2 * k3b + k4b);
+}
+
+TEST(ReachQuadrotor, ObserverLevelBoundHoldsSimulatedErrorsForASecondAndDecreases) {
+  // Scenario 2's FDO and class (|d| <= 10, |ḋ| <= 6.3 on the pitch channel), d̂(0) = 0 so
+  // z2(0) = d(0) ∈ ±10, z1(0) = 0. Theorem 2's level sets give a nonincreasing bound on |z2| that
+  // lasts to any horizon; every simulated error (bang-bang ḋ at the observer's resonance and
+  // elsewhere, sines, constants) stays below it for 1 s, and the bound falls from its start.
+  ClosedLoopParams p;  // fdoacm with the FDO, the paper's gains
+  const ReachDisturbanceClass cls{Vec3d(8.0, 10.0, 6.6), Vec3d(0.63, 6.3, 1.9)};
+  std::array<Interval, 3> z1b, z2b;
+  for (int j = 0; j < 3; ++j) z1b[j] = Interval(0.0), z2b[j] = Interval(-cls.D[j], cls.D[j]);
+  const ObserverLevelBound bound = observer_level_bound(p.fdo, cls, z1b, z2b, 0.0);
+  for (int j = 0; j < 3; ++j) {
+    const ObserverLevelChannel& c = bound.channels()[static_cast<std::size_t>(j)];
+    ASSERT_TRUE(c.proved) << c.message;
+    for (std::size_t k = 1; k < c.t.size(); ++k) {
+      EXPECT_GT(c.t[k], c.t[k - 1]);
+      EXPECT_LE(c.z2[k], c.z2[k - 1]);
+    }
+    // From |z2| <= 10 the bound must come down (to the proved residual level).
+    EXPECT_LT(bound.over(j, 1.0, 1.0).hi, 0.9 * bound.over(j, 0.0, 0.0).hi) << c.message;
+    // At t0 it covers the start box.
+    EXPECT_GE(bound.over(j, 0.0, 0.0).hi, cls.D[j]);
+  }
+  const int j = 1;
+  const ObserverErrorChannel ch{p.fdo.A1[j], p.fdo.A2[j], p.fdo.k[j]};
+  const double L = cls.L[j], resonance = std::sqrt(p.fdo.A2[j] * p.fdo.k[j]);
+  std::mt19937 rng(11);
+  std::uniform_real_distribution<double> u(0.0, 1.0);
+  double closest = std::numeric_limits<double>::infinity();  // smallest bound − |z2| seen
+  for (int run = 0; run < 12; ++run) {
+    double z1 = 0.0, z2 = (run % 2 ? 1.0 : -1.0) * cls.D[j] * (run < 6 ? 1.0 : u(rng));
+    const double omega = run < 4 ? resonance : 1.0 + 400.0 * u(rng), phase = 6.283 * u(rng);
+    auto ddot = [&](double tt) {
+      if (run % 3 == 2) return (run % 2 ? 1.0 : -1.0) * L;  // constant rate
+      return run < 8 ? (std::sin(omega * tt + phase) > 0 ? L : -L) : L * std::sin(omega * tt + phase);
+    };
+    const double dt = 2e-6;
+    for (int k = 0; k <= 500000; ++k) {
+      const double t = k * dt;
+      if (k % 50 == 0) {
+        const double b = bound.over(j, t, t).hi;
+        closest = std::min(closest, b - std::fabs(z2));
+        ASSERT_LE(std::fabs(z2), b) << "run " << run << " at t = " << t;
+      }
+      observer_rk4(ch, t, dt, ddot, z1, z2);
+    }
+  }
+  EXPECT_GT(closest, 0.0);
+}
+
+TEST(ReachQuadrotor, FdoacmTubeWithTheLevelBoundLastsAndHoldsTheSimulatedLoop) {
+  // The FDOACM loop of Scenario 2's gains and class with d − d̂ from Theorem 2's level sets
+  // (not the observer's tube, which lasts ~30 ms): the tube reaches 0.3 s and every constant
+  // corner of the class, simulated with the FDO, stays inside.
+  ClosedLoopParams p;
+  const ReachDisturbanceClass cls{Vec3d(8.0, 10.0, 6.6), Vec3d(0.63, 6.3, 1.9)};
+  std::array<Interval, 3> z1b, z2b;
+  for (int j = 0; j < 3; ++j) z1b[j] = Interval(0.0), z2b[j] = Interval(-cls.D[j], cls.D[j]) - Interval(p.initial.dhat[j]);
+  const auto obs = std::make_shared<ObserverLevelBound>(observer_level_bound(p.fdo, cls, z1b, z2b, 0.0));
+  const QuadrotorReachLoop sys(p, cls, obs);
+  ReachParams rp;
+  rp.T = 0.3;
+  rp.h = 1e-3;
+  const ReachResult tube = reach(sys.system(), point_start(sys), rp);
+  ASSERT_EQ(tube.status, ReachStatus::kComplete) << tube.message;
+  for (int corner = 0; corner < 8; ++corner) {
+    ClosedLoopParams q = p;
+    q.disturbance.kind = model::DisturbanceKind::kConstant;
+    for (int j = 0; j < 3; ++j) q.disturbance.constant[j] = (corner >> j & 1) ? cls.D[j] : -cls.D[j];
+    EXPECT_LT(first_exit(sys, tube, q), 0.0) << "corner " << corner;
+  }
+}
 
 TEST(ReachQuadrotor, FacmWithKnownDisturbanceIsProvedIntoABandForTheWholeClass) {
   // Scenario 2's gains and u_max with d̂ = d (the observer's best case): for every d with

@@ -101,11 +101,35 @@ TEST(ReachStudy, FdoacmRunsTheObserversTubeAndSaysWhereItStops) {
   p.disturbance = {Vec3d::Constant(0.05), Vec3d::Constant(1.0)};
   p.horizon = 0.1;
   p.settle_by = 0.05;
+  p.observer_bound = "tube";
   const ReachStudyResult r = reach_study(loop, p);
   ASSERT_TRUE(r.has_observer);
   EXPECT_EQ(r.status, "undecided");
-  EXPECT_LT(r.observer[0].t_reached, 0.1);  // reach.md §5: about one period of the observer
+  const auto* tb = dynamic_cast<const ObserverTubeBound*>(r.observer.get());
+  ASSERT_NE(tb, nullptr);
+  EXPECT_LT(tb->tubes()[0].t_reached, 0.1);  // reach.md §5: about one period of the observer
   EXPECT_GT(r.tube.t_reached, 0.0);
+}
+
+TEST(ReachStudy, FdoacmWithTheLevelBoundReachesTheHorizonAndBoundsTheObserverRow) {
+  // The same loop with the default observer bound (Theorem 2's level sets): the tube reaches the
+  // horizon, so every row is decided, and R.observer reports the proved bound after settle_by.
+  controllers::ClosedLoopParams loop;
+  ReachStudyParams p;
+  p.disturbance = {Vec3d::Constant(0.05), Vec3d::Constant(1.0)};
+  p.horizon = 0.2;
+  p.settle_by = 0.1;
+  const ReachStudyResult r = reach_study(loop, p);
+  ASSERT_TRUE(r.has_observer);
+  const auto* lb = dynamic_cast<const ObserverLevelBound*>(r.observer.get());
+  ASSERT_NE(lb, nullptr);
+  EXPECT_EQ(r.tube.status, ReachStatus::kComplete) << r.tube.message;
+  for (int j = 0; j < 3; ++j) {
+    const ReachRow& o = find(r, "R.observer[" + std::to_string(j) + "]");
+    EXPECT_EQ(o.evidence, "proved");
+    EXPECT_LE(o.value, lb->over(j, p.t0 + p.settle_by, p.t0 + p.settle_by).hi);
+    EXPECT_GT(o.value, 0.0);
+  }
 }
 
 TEST(ReachStudy, BadSettingsNameTheField) {
@@ -113,13 +137,14 @@ TEST(ReachStudy, BadSettingsNameTheField) {
   p.horizon = -1.0;
   p.band = Vec3d(0.01, 0.0, 0.01);
   p.theta_max = 2.0;
+  p.observer_bound = "lyapunov";
   p.disturbance.L = Vec3d(-1.0, 0.0, 0.0);
   try {
     reach_study(facm(controllers::DisturbanceEstimate::kKnown, {0.5, 0.5, 0.5}), p);
     FAIL() << "accepted";
   } catch (const InputError& e) {
     const std::string m = e.what();
-    for (const char* f : {"reach.horizon", "reach.band[1]", "reach.theta_max", "reach.class.L[0]"})
+    for (const char* f : {"reach.horizon", "reach.band[1]", "reach.theta_max", "reach.observer_bound", "reach.class.L[0]"})
       EXPECT_NE(m.find(f), std::string::npos) << f << " in " << m;
   }
 }

@@ -1,0 +1,111 @@
+// The finite-time disturbance observer's error (32)–(33) in the reachable tube: what the attitude
+// loop's tube (analysis/reach_quadrotor.h) takes as its bound on d − d̂ for fdoacm
+// (docs/proofs/reach.md §5). Three bounds, all proved for every ḋ of the class and every start in
+// the box:
+//   - the observer's own affine tube (tight, but it lasts ~30 ms: the slope of |z1|^{1/2} spreads);
+//   - Theorem 2's level sets of V_FDO (any horizon, down to the proved residual level c_res);
+//   - from c_res on, a validated cell iteration of the 2-D error system that shrinks the set
+//     towards the observer's true residual.
+#pragma once
+
+#include <array>
+#include <memory>
+#include <span>
+#include <string>
+#include <vector>
+
+#include "analysis/reach_engine.h"
+#include "controllers/fdo.h"
+#include "proofs_numeric/theorem2_proof.h"
+
+namespace quadcert::analysis {
+
+/// The disturbance class the tube covers: |d_j| <= D_j and |ḋ_j| <= L_j.
+struct ReachDisturbanceClass {
+  Vec3d D = Vec3d::Zero();  ///< magnitude bound, rad/s²
+  Vec3d L = Vec3d::Zero();  ///< rate bound, rad/s³
+  Problems validate(std::string_view prefix = "reach.class") const;
+};
+
+/// The FDO's error dynamics (32)–(33) on one channel, z = (z1, z2) = (x2 − x̂2, d − d̂), input ḋ:
+///   ż1 = −A1 |z1|^{1/2} tanh(k z1) + z2,   ż2 = ḋ − A2 tanh(k z1).
+/// They do not depend on the rest of the loop (the observer sees the applied torque u1 that the
+/// plant gets, so saturation cancels) — the observer's tube is computed on its own, by the affine
+/// method (its linearisation at z = 0 is an undamped rotation at √(A2 k) rad/s, which no box
+/// embedding can follow), and enters the attitude loop's tube as the bound on d − d̂.
+struct ObserverErrorChannel {
+  double A1 = 100.0, A2 = 300.0, k = 100.0;
+  /// The right-hand side in interval arithmetic (reach_engine.h's IntervalField).
+  void rhs(const Interval& t, std::span<const Interval> z, std::span<const Interval> w, std::span<Interval> dz) const;
+  /// Its Jacobian ∂(ż1, ż2)/∂(z1, z2), enclosed (reach_engine.h's IntervalJacobian).
+  void jacobian(const Interval& t, std::span<const Interval> z, std::span<const Interval> w, std::span<Interval> J) const;
+  /// The same field in doubles (for simulations in tests).
+  void rhs_point(double z1, double z2, double ddot, double& dz1, double& dz2) const;
+};
+
+/// The observer's error tubes, one per channel (state (z1, z2)).
+using ObserverTubes = std::array<ReachResult, 3>;
+
+/// The three channels' tubes from z1(0) = x2(0) − x̂2(0) ∈ z1_box, z2(0) = d(0) − d̂(0) ∈ z2_box,
+/// for every ḋ with |ḋ_j| <= cls.L_j (reach_affine with `p`). Throws InputError for the printed
+/// (46) variant (`observer.sqrt_in_dhat`), which the tube does not cover yet.
+ObserverTubes observer_error_tubes(const controllers::FdoParams& fdo, const ReachDisturbanceClass& cls,
+                                   const std::array<Interval, 3>& z1_box, const std::array<Interval, 3>& z2_box,
+                                   const ReachParams& p);
+
+/// A proved enclosure of z2_j = d_j − d̂_j over time spans, per channel, for the attitude loop's
+/// tube (fdoacm with its observer).
+class ObserverErrorBound {
+ public:
+  virtual ~ObserverErrorBound() = default;
+  /// An enclosure of z2_j(t) for every t in [t_lo, t_hi] (entire where nothing is proved).
+  virtual Interval over(int j, double t_lo, double t_hi) const = 0;
+};
+
+/// The bound from the observer's own tubes (observer_error_tubes).
+class ObserverTubeBound final : public ObserverErrorBound {
+ public:
+  explicit ObserverTubeBound(ObserverTubes tubes) : tubes_(std::move(tubes)) {}
+  Interval over(int j, double t_lo, double t_hi) const override;
+  const ObserverTubes& tubes() const { return tubes_; }
+
+ private:
+  ObserverTubes tubes_;
+};
+
+/// Theorem 2's proved level sets on one channel (proofs_numeric/theorem2_proof.h, docs/proofs/theorem2.md §9)
+/// turned into a bound on |z2| that holds for every ḋ with |ḋ| <= L and every start in the box:
+///   V_{FDO}(t) \le c_k\ \forall t \ge t_0 + T_k,\qquad |z_2| \le (c_k P_{11}/\det P)^{1/2}\ \text{on}\ \{V \le c_k\}
+/// with T_k = t2_level_time(V0 → c_k), V0 the interval upper bound of V over the start box.
+struct ObserverLevelChannel {
+  bool proved = false;               ///< the level-set proof holds from V0 (else z2 is not bounded)
+  double P11 = 0.0;                  ///< P11 of (35)
+  double V0 = 0.0;                   ///< upper bound of V_FDO over the start box
+  proofs::T2LevelResult levels;      ///< the proof
+  std::vector<double> t;             ///< absolute times t_0 + T_k, s (increasing, t[0] = t0)
+  std::vector<double> z2;            ///< |z2(t')| <= z2[k] for every t' >= t[k], rad/s² (nonincreasing)
+  std::string message;
+};
+
+/// The bound from Theorem 2's level sets: a nonincreasing step function of t per channel.
+/// Unlike the observer's tube it lasts to any horizon; it stops decreasing at the proved residual
+/// level c_res (practical finite time: the FDO's tanh(k z1) is not exact near z1 = 0).
+class ObserverLevelBound final : public ObserverErrorBound {
+ public:
+  explicit ObserverLevelBound(std::array<ObserverLevelChannel, 3> ch) : ch_(std::move(ch)) {}
+  Interval over(int j, double t_lo, double t_hi) const override;
+  const std::array<ObserverLevelChannel, 3>& channels() const { return ch_; }
+
+ private:
+  std::array<ObserverLevelChannel, 3> ch_;
+};
+
+/// The level-set bound of each channel from z1(t0) ∈ z1_box, z2(t0) ∈ z2_box, |ḋ_j| <= cls.L_j.
+/// P11 is the sound replacement's (t2_optimise_sound over (a1²/2, 100 a1²]); the top level is
+/// max(V0, 4 V_b) so that a start at z = 0 still has an invariant level. Throws InputError as
+/// observer_error_tubes does.
+ObserverLevelBound observer_level_bound(const controllers::FdoParams& fdo, const ReachDisturbanceClass& cls,
+                                        const std::array<Interval, 3>& z1_box, const std::array<Interval, 3>& z2_box,
+                                        double t0);
+
+}  // namespace quadcert::analysis
