@@ -1,6 +1,7 @@
 #include "analysis/reach_observer.h"
 
 #include <algorithm>
+#include <chrono>
 #include <cmath>
 #include <fmt/format.h>
 #include <limits>
@@ -152,16 +153,250 @@ ObserverLevelBound observer_level_bound(const controllers::FdoParams& fdo, const
     // V <= max(V0, c_res) for all t >= t0; then the slab boundaries below V0, each from its time.
     o.t.push_back(t0);
     o.z2.push_back(z2_on_level(c.a1, o.P11, std::max(o.V0, o.levels.c_res)));
+    o.level.push_back(std::max(o.V0, o.levels.c_res));
     for (const proofs::T2EnvelopePoint& e : proofs::t2_level_envelope(o.levels, o.V0))
       if (e.t > 0.0 && std::isfinite(e.t)) {
         const double tk = t0 + e.t;
         o.t.push_back(std::nextafter(tk, std::numeric_limits<double>::infinity()));  // t0 + T_k rounded up
         o.z2.push_back(std::min(o.z2.back(), z2_on_level(c.a1, o.P11, e.level)));
+        o.level.push_back(e.level);
       }
     o.message = fmt::format("|d − d̂| <= {:.4g} rad/s² from t0, <= {:.4g} from t0 + {:.4g} s (c_res = {:.4g}, P11 = {:.4g})",
                             o.z2.front(), o.z2.back(), o.t.back() - t0, o.levels.c_res, o.P11);
   }
   return ObserverLevelBound(std::move(out));
+}
+
+Problems ObserverCellParams::validate(std::string_view prefix) const {
+  Problems out;
+  if (cells < 2 || cells > 2000)
+    out.push_back({join_field(prefix, "cells"), std::to_string(cells), "must be a whole number in [2, 2000]"});
+  check_positive(out, join_field(prefix, "tau"), tau);
+  if (substeps < 1) out.push_back({join_field(prefix, "substeps"), std::to_string(substeps), "must be a whole number >= 1"});
+  if (max_periods < 0) out.push_back({join_field(prefix, "max_periods"), std::to_string(max_periods), "must be a whole number >= 0"});
+  if (max_grids < 1) out.push_back({join_field(prefix, "max_grids"), std::to_string(max_grids), "must be a whole number >= 1"});
+  if (!(shrink > 0.0 && shrink < 1.0)) out.push_back({join_field(prefix, "shrink"), fmt::format("{}", shrink), "must be in (0, 1)"});
+  check_positive(out, join_field(prefix, "time_limit"), time_limit);
+  return out;
+}
+
+Interval ObserverCellBound::over(int j, double t_lo, double t_hi) const {
+  const Interval z = levels_.over(j, t_lo, t_hi);
+  const ObserverCellChannel& c = cells_[static_cast<std::size_t>(j)];
+  // The phases are contiguous on [from, end]; the tail holds on [tail_from, ∞), tail_from <= end.
+  // Their spans are sums of doubles: a query is matched with every phase within kSlack of it, so
+  // that a rounding of T_m never leaves an instant uncovered.
+  constexpr double kSlack = 1e-12;
+  if (!std::isfinite(c.from) || t_lo < c.from - kSlack) return z;
+  const double end = c.phases.empty() ? c.from : c.phases.back().t_hi;
+  Interval cell;
+  bool any = false;
+  auto it = std::lower_bound(c.phases.begin(), c.phases.end(), t_lo - kSlack,
+                             [](const ObserverCellPhase& ph, double t) { return ph.t_hi < t; });
+  for (; it != c.phases.end() && it->t_lo <= t_hi + kSlack; ++it) {
+    cell = any ? hull(cell, it->z2) : it->z2;
+    any = true;
+  }
+  if (t_hi + kSlack >= end) {
+    cell = any ? hull(cell, c.tail) : c.tail;
+    any = true;
+  }
+  if (any && t_lo >= c.tail_from) {
+    const double lo = std::max(cell.lo, c.tail.lo), hi = std::min(cell.hi, c.tail.hi);
+    if (lo <= hi) cell = Interval(lo, hi);  // both contain z2(t): an empty meet cannot happen
+  }
+  if (!any) return z;
+  const double lo = std::max(z.lo, cell.lo), hi = std::min(z.hi, cell.hi);
+  return lo <= hi ? Interval(lo, hi) : z;
+}
+
+namespace {
+
+/// The cell iteration of one channel from the box g0 = [−z1m, z1m] × [−z2m, z2m], valid from t_star.
+ObserverCellChannel cell_iteration(const ObserverErrorChannel& ch, double L, double z1m, double z2m, double t_star,
+                                   double P11, double c_level, const ObserverCellParams& p) {
+  const auto wall0 = std::chrono::steady_clock::now();
+  auto seconds = [&] { return std::chrono::duration<double>(std::chrono::steady_clock::now() - wall0).count(); };
+  ObserverCellChannel out;
+  out.from = t_star;
+  out.tail_from = t_star;
+  out.tail = I(-z2m, z2m);
+  ReachSystem sys;
+  sys.dim = 2;
+  sys.f = [ch](const Interval& t, std::span<const Interval> z, std::span<const Interval> w, std::span<Interval> dz) {
+    ch.rhs(t, z, w, dz);
+  };
+  sys.W = {I(-L, L)};
+  ReachParams rp;
+  rp.t0 = 0.0;
+  rp.T = p.tau;
+  rp.h = p.tau / p.substeps;
+  rp.record_every = p.substeps;
+  const int N = p.cells;
+  std::array<double, 2> glo{-z1m, -z2m}, ghi{z1m, z2m};
+  double t = t_star;
+  std::string stop = "the grid budget";
+  for (int grid = 0; grid < p.max_grids; ++grid) {
+    ++out.grids;
+    // Cell boundaries: b[a][i] = lo + i·w (the last one exactly hi), shared by neighbours, so the
+    // cells cover the grid with no gap.
+    std::array<std::vector<double>, 2> b;
+    for (int a = 0; a < 2; ++a) {
+      b[a].resize(static_cast<std::size_t>(N) + 1);
+      const double w = (ghi[a] - glo[a]) / N;
+      for (int i = 0; i <= N; ++i) b[a][static_cast<std::size_t>(i)] = glo[a] + i * w;
+      b[a][static_cast<std::size_t>(N)] = ghi[a];
+    }
+    auto index_range = [&](int a, const Interval& v, int& i0, int& i1) {
+      const std::vector<double>& e = b[a];
+      // first cell whose upper edge is >= v.lo, last whose lower edge is <= v.hi
+      i0 = static_cast<int>(std::lower_bound(e.begin() + 1, e.end(), v.lo) - (e.begin() + 1));
+      i1 = static_cast<int>(std::upper_bound(e.begin(), e.end() - 1, v.hi) - e.begin()) - 1;
+      i0 = std::clamp(i0, 0, N - 1);
+      i1 = std::clamp(i1, 0, N - 1);
+    };
+    struct Image {
+      bool done = false, ok = false;
+      int i0 = 0, i1 = -1, j0 = 0, j1 = -1;  // cells of G met by E(C) ∩ G
+      Interval z2over;
+    };
+    std::vector<Image> img(static_cast<std::size_t>(N) * static_cast<std::size_t>(N));
+    // Every error lies in {V <= c} from T* on: a cell whose V is above c everywhere holds none.
+    std::vector<char> in_level(img.size(), 0);
+    for (int i = 0; i < N; ++i)
+      for (int k = 0; k < N; ++k) {
+        const I z1(b[0][static_cast<std::size_t>(i)], b[0][static_cast<std::size_t>(i) + 1]);
+        const I z2(b[1][static_cast<std::size_t>(k)], b[1][static_cast<std::size_t>(k) + 1]);
+        const I V = I(P11) * proofs::abs(z1) - I(2.0 * ch.A1) * z2 * proofs::sig_pow(z1, 0.5) + I(2.0) * proofs::sqr(z2);
+        in_level[static_cast<std::size_t>(i) * static_cast<std::size_t>(N) + static_cast<std::size_t>(k)] = V.lo <= c_level;
+      }
+    std::vector<char> S = in_level, next(img.size(), 0);
+    bool invariant = false, failed = false;
+    while (out.periods < p.max_periods) {
+      if (seconds() > p.time_limit) {
+        stop = "the time limit";
+        failed = true;
+        break;
+      }
+      std::fill(next.begin(), next.end(), 0);
+      Interval z2span;
+      bool first = true;
+      for (int i = 0; i < N && !failed; ++i)
+        for (int k = 0; k < N; ++k) {
+          const std::size_t c = static_cast<std::size_t>(i) * static_cast<std::size_t>(N) + static_cast<std::size_t>(k);
+          if (!S[c]) continue;
+          Image& im = img[c];
+          if (!im.done) {
+            im.done = true;
+            const IBox X0 = {I(b[0][static_cast<std::size_t>(i)], b[0][static_cast<std::size_t>(i) + 1]),
+                             I(b[1][static_cast<std::size_t>(k)], b[1][static_cast<std::size_t>(k) + 1])};
+            const ReachResult r = reach(sys, X0, rp);
+            ++out.cell_tubes;
+            if (r.status == ReachStatus::kComplete && !r.steps.empty()) {
+              const IBox& E = r.steps.back().end;
+              const IBox H = r.hull_over(0.0, p.tau);
+              const double l1 = std::max(E[0].lo, glo[0]), h1 = std::min(E[0].hi, ghi[0]);
+              const double l2 = std::max(E[1].lo, glo[1]), h2 = std::min(E[1].hi, ghi[1]);
+              // E(C) ∩ G is empty only for a cell that holds no error (every error is in G at
+              // T_{m+1}); such a cell has no successor.
+              if (l1 <= h1 && l2 <= h2) {
+                index_range(0, I(l1, h1), im.i0, im.i1);
+                index_range(1, I(l2, h2), im.j0, im.j1);
+              }
+              im.z2over = H[1];
+              im.ok = true;
+            }
+          }
+          if (!im.ok) {
+            failed = true;
+            stop = "a cell's tube that did not complete";
+            break;
+          }
+          for (int a = im.i0; a <= im.i1; ++a)
+            for (int q = im.j0; q <= im.j1; ++q) {
+              const std::size_t n = static_cast<std::size_t>(a) * static_cast<std::size_t>(N) + static_cast<std::size_t>(q);
+              next[n] = in_level[n];
+            }
+          z2span = first ? im.z2over : hull(z2span, im.z2over);
+          first = false;
+        }
+      if (failed || first) break;
+      // S_0 is every cell of G in the level set, so S_1 ⊆ S_0 and by induction S_{m+1} ⊆ S_m: each union is
+      // invariant, and the bound of the latest period holds from it on (the tail).
+      const Interval z2g(std::max(z2span.lo, -z2m), std::min(z2span.hi, z2m));
+      out.phases.push_back({t, t + p.tau, z2g});
+      out.tail_from = t;
+      out.tail = z2g;
+      ++out.periods;
+      const bool stable = next == S;
+      S.swap(next);
+      t += p.tau;
+      if (stable) {
+        invariant = true;
+        break;
+      }
+      int lo0 = N, hi0 = -1, lo1 = N, hi1 = -1;
+      for (int i = 0; i < N; ++i)
+        for (int k = 0; k < N; ++k)
+          if (S[static_cast<std::size_t>(i) * static_cast<std::size_t>(N) + static_cast<std::size_t>(k)])
+            lo0 = std::min(lo0, i), hi0 = std::max(hi0, i), lo1 = std::min(lo1, k), hi1 = std::max(hi1, k);
+      if (hi0 - lo0 + 1 <= p.shrink * N || hi1 - lo1 + 1 <= p.shrink * N) {
+        invariant = true;  // regrid now
+        break;
+      }
+    }
+    if (!invariant) {
+      if (!failed) stop = "the period budget";
+      break;
+    }
+    // The hull of the invariant union: the next, finer grid.
+    std::array<int, 2> lo{N, N}, hi{-1, -1};
+    for (int i = 0; i < N; ++i)
+      for (int k = 0; k < N; ++k)
+        if (S[static_cast<std::size_t>(i) * static_cast<std::size_t>(N) + static_cast<std::size_t>(k)]) {
+          lo[0] = std::min(lo[0], i), hi[0] = std::max(hi[0], i);
+          lo[1] = std::min(lo[1], k), hi[1] = std::max(hi[1], k);
+        }
+    const std::array<double, 2> nlo{b[0][static_cast<std::size_t>(lo[0])], b[1][static_cast<std::size_t>(lo[1])]};
+    const std::array<double, 2> nhi{b[0][static_cast<std::size_t>(hi[0]) + 1], b[1][static_cast<std::size_t>(hi[1]) + 1]};
+    const bool smaller = nhi[0] - nlo[0] < ghi[0] - glo[0] || nhi[1] - nlo[1] < ghi[1] - glo[1];
+    glo = nlo;
+    ghi = nhi;
+    if (!smaller) {
+      stop = "a stable set that spans its grid";
+      break;
+    }
+  }
+  out.message = fmt::format("|d − d̂| ∈ [{:.4g}, {:.4g}] rad/s² from t = {:.4g} s ({} grids of {}², {} periods of {:.3g} s, "
+                            "{} cell tubes; stopped by {})",
+                            out.tail.lo, out.tail.hi, out.tail_from, out.grids, N, out.periods, p.tau, out.cell_tubes, stop);
+  return out;
+}
+
+}  // namespace
+
+ObserverCellBound observer_cell_bound(const controllers::FdoParams& fdo, const ReachDisturbanceClass& cls,
+                                      const std::array<Interval, 3>& z1_box, const std::array<Interval, 3>& z2_box,
+                                      double t0, const ObserverCellParams& p) {
+  throw_if_any(p.validate());
+  ObserverLevelBound levels = observer_level_bound(fdo, cls, z1_box, z2_box, t0);
+  std::array<ObserverCellChannel, 3> cells;
+  for (int j = 0; j < 3; ++j) {
+    const ObserverLevelChannel& lc = levels.channels()[static_cast<std::size_t>(j)];
+    ObserverCellChannel& cc = cells[static_cast<std::size_t>(j)];
+    if (!lc.proved || lc.t.empty()) {
+      cc.message = "not run: " + lc.message;
+      continue;
+    }
+    // On {V <= c}: |z1| <= 2c/det P and |z2| <= (c P11/det P)^{1/2}, rounded up.
+    const double c = lc.level.back();
+    const I detP = I(2.0) * I(lc.P11) - proofs::sqr(I(fdo.A1[j]));
+    const double z1m = (I(2.0) * I(c) / detP).hi;
+    const double z2m = lc.z2.back();
+    const ObserverErrorChannel ch{fdo.A1[j], fdo.A2[j], fdo.k[j]};
+    cc = cell_iteration(ch, cls.L[j], z1m, z2m, lc.t.back(), lc.P11, c, p);
+  }
+  return ObserverCellBound(std::move(levels), std::move(cells));
 }
 
 }  // namespace quadcert::analysis

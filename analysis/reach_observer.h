@@ -9,6 +9,7 @@
 #pragma once
 
 #include <array>
+#include <limits>
 #include <memory>
 #include <span>
 #include <string>
@@ -84,6 +85,7 @@ struct ObserverLevelChannel {
   proofs::T2LevelResult levels;      ///< the proof
   std::vector<double> t;             ///< absolute times t_0 + T_k, s (increasing, t[0] = t0)
   std::vector<double> z2;            ///< |z2(t')| <= z2[k] for every t' >= t[k], rad/s² (nonincreasing)
+  std::vector<double> level;         ///< V_FDO(t') <= level[k] for every t' >= t[k] (decreasing)
   std::string message;
 };
 
@@ -107,5 +109,63 @@ class ObserverLevelBound final : public ObserverErrorBound {
 ObserverLevelBound observer_level_bound(const controllers::FdoParams& fdo, const ReachDisturbanceClass& cls,
                                         const std::array<Interval, 3>& z1_box, const std::array<Interval, 3>& z2_box,
                                         double t0);
+
+/// Settings of the cell iteration (observer_cell_bound).
+struct ObserverCellParams {
+  int cells = 32;             ///< cells per axis of each grid, 1
+  double tau = 4e-3;          ///< period of the time-τ map, s (about a seventh of the observer's 36-ms turn)
+  int substeps = 8;           ///< box-method grid steps per period, 1
+  int max_periods = 400;      ///< periods iterated at most, 1
+  int max_grids = 40;         ///< grids at most, 1
+  double shrink = 0.8;        ///< regrid when an invariant set's hull spans at most this fraction of the grid on an axis, 1
+  double time_limit = 30.0;   ///< wall-time budget per channel, s
+  Problems validate(std::string_view prefix = "reach.observer_cells") const;
+};
+
+/// z2 ⊆ `z2` for every t in [t_lo, t_hi].
+struct ObserverCellPhase {
+  double t_lo = 0.0, t_hi = 0.0;
+  Interval z2;
+};
+
+/// One channel: Theorem 2's level sets until they stop, then the cell iteration.
+///
+/// Soundness (docs/proofs/reach.md §5). After T* (the level bound's last time) every error lies
+/// in G_0, the bounding box of the invariant level set {V <= c}. The error system is autonomous
+/// with ḋ ∈ [−L, L], so the box method's tube from a cell C over [0, τ] gives E(C) ∋ z(t + τ) and
+/// H(C) ∋ z(t + s), s ∈ [0, τ], for every solution with z(t) ∈ C. With G a box that holds every
+/// error at the times T_m = T_0 + mτ, and S_m a set of G's cells whose union holds them at T_m:
+///   S_{m+1} = {cells of G meeting E(C) ∩ G, C ∈ S_m},   z2(t) ∈ ∪_{C∈S_m} H(C)_{z2}, t ∈ [T_m, T_{m+1}].
+/// When S_{m+1} ⊆ S_m the union U = ∪S_m holds the errors at every later T_m (invariant), and
+/// ∪_{C∈U} H(C)_{z2} bounds z2 for all t >= T_m; the hull of U then becomes the next G (finer cells).
+struct ObserverCellChannel {
+  double from = std::numeric_limits<double>::infinity();  ///< T*: where the iteration starts (∞: not run)
+  std::vector<ObserverCellPhase> phases;  ///< contiguous periods from T* (the transients)
+  double tail_from = std::numeric_limits<double>::infinity();  ///< z2 ∈ tail for every t >= tail_from
+  Interval tail = Interval::entire();
+  int grids = 0;       ///< grids iterated (each ends in an invariant set or the budget)
+  int periods = 0;     ///< periods iterated
+  long cell_tubes = 0; ///< box-method tubes computed (one per cell and grid)
+  std::string message;
+};
+
+/// The level bound continued by the cell iteration: per channel the intersection of both.
+class ObserverCellBound final : public ObserverErrorBound {
+ public:
+  ObserverCellBound(ObserverLevelBound levels, std::array<ObserverCellChannel, 3> cells)
+      : levels_(std::move(levels)), cells_(std::move(cells)) {}
+  Interval over(int j, double t_lo, double t_hi) const override;
+  const ObserverLevelBound& levels() const { return levels_; }
+  const std::array<ObserverCellChannel, 3>& cells() const { return cells_; }
+
+ private:
+  ObserverLevelBound levels_;
+  std::array<ObserverCellChannel, 3> cells_;
+};
+
+/// observer_level_bound, then on each proved channel the cell iteration from its last level.
+ObserverCellBound observer_cell_bound(const controllers::FdoParams& fdo, const ReachDisturbanceClass& cls,
+                                      const std::array<Interval, 3>& z1_box, const std::array<Interval, 3>& z2_box,
+                                      double t0, const ObserverCellParams& p = {});
 
 }  // namespace quadcert::analysis

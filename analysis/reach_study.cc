@@ -50,8 +50,10 @@ Problems ReachStudyParams::validate(std::string_view prefix) const {
   if (std::isfinite(step) && std::isfinite(horizon) && step > horizon)
     out.push_back({join_field(prefix, "step"), fmt::format("{}", step), fmt::format("must be <= horizon = {}", horizon)});
   check_positive(out, join_field(prefix, "observer_step"), observer_step);
-  if (observer_bound != "levels" && observer_bound != "tube")
-    out.push_back({join_field(prefix, "observer_bound"), observer_bound, "must be one of levels, tube"});
+  if (observer_bound != "cells" && observer_bound != "levels" && observer_bound != "tube")
+    out.push_back({join_field(prefix, "observer_bound"), observer_bound, "must be one of cells, levels, tube"});
+  const Problems cells = observer_cells.validate(join_field(prefix, "observer_cells"));
+  out.insert(out.end(), cells.begin(), cells.end());
   if (record_every < 1)
     out.push_back({join_field(prefix, "record_every"), std::to_string(record_every), "must be a whole number >= 1"});
   check_positive(out, join_field(prefix, "time_limit"), time_limit);
@@ -89,8 +91,10 @@ ReachStudyResult reach_study(const controllers::ClosedLoopParams& loop, const Re
       op.record_every = std::max(1, static_cast<int>(std::floor(p.step / p.observer_step)));
       op.time_limit_s = 0.5 * p.time_limit;
       r.observer = std::make_shared<ObserverTubeBound>(observer_error_tubes(loop.fdo, p.disturbance, z1b, z2b, op));
-    } else {
+    } else if (p.observer_bound == "levels") {
       r.observer = std::make_shared<ObserverLevelBound>(observer_level_bound(loop.fdo, p.disturbance, z1b, z2b, p.t0));
+    } else {
+      r.observer = std::make_shared<ObserverCellBound>(observer_cell_bound(loop.fdo, p.disturbance, z1b, z2b, p.t0, p.observer_cells));
     }
     r.has_observer = true;
   }

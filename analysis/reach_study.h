@@ -23,9 +23,11 @@ struct ReachStudyParams {
   double t0 = 0.0;                          ///< start time, s (the file's simulation.t0)
   double horizon = 10.0;                    ///< T − t0, s
   double step = 1e-3;                       ///< h of the attitude tube, s
-  /// fdoacm: how d − d̂ is bounded — "levels" (Theorem 2's proved level sets, any horizon; the
-  /// default) or "tube" (the observer's own affine tube, tight but short-lived, reach.md §5).
-  std::string observer_bound = "levels";
+  /// fdoacm: how d − d̂ is bounded (reach_observer.h) — "cells" (Theorem 2's proved level sets,
+  /// then the cell iteration below them; the default), "levels" (the level sets alone) or "tube"
+  /// (the observer's own affine tube, tight but short-lived, reach.md §5).
+  std::string observer_bound = "cells";
+  ObserverCellParams observer_cells;        ///< settings of the cell iteration ("cells")
   double observer_step = 1e-4;              ///< h of the observer's error tube ("tube"), s
   int record_every = 10;                    ///< grid steps per recorded box
   double time_limit = 600.0;                ///< wall-time budget, s

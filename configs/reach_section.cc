@@ -22,7 +22,7 @@ ReachConfig read_reach(const Config& cfg) {
       m.get_choice("run", out.run, {"ndi", "facm", "fdoacm", "ccfntsm"});
       m.get("horizon", p.horizon);
       m.get("step", p.step);
-      m.get_choice("observer_bound", p.observer_bound, {"levels", "tube"});
+      m.get_choice("observer_bound", p.observer_bound, {"cells", "levels", "tube"});
       m.get("observer_step", p.observer_step);
       m.get("record_every", p.record_every);
       m.get("time_limit", p.time_limit);
@@ -35,6 +35,18 @@ ReachConfig read_reach(const Config& cfg) {
         c.get("L", p.disturbance.L, true);
         c.finish();
         class_given = true;
+      }
+      if (m.has("observer_cells")) {
+        YamlMap c = m.map("observer_cells");
+        analysis::ObserverCellParams& o = p.observer_cells;
+        c.get("cells", o.cells);
+        c.get("tau", o.tau);
+        c.get("substeps", o.substeps);
+        c.get("max_periods", o.max_periods);
+        c.get("max_grids", o.max_grids);
+        c.get("shrink", o.shrink);
+        c.get("time_limit", o.time_limit);
+        c.finish();
       }
       {
         YamlMap s = m.map("start");

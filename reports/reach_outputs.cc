@@ -64,12 +64,28 @@ ReachOutputs reach_outputs(const config::Config& cfg, const config::ReachConfig&
     for (const analysis::ReachResult& t : tb->tubes())
       ob.push_back({{"status", analysis::to_string(t.status)}, {"message", t.message}, {"t_reached", t.t_reached}});
     j["observer_tube"] = ob;
-  } else if (const auto* lb = dynamic_cast<const analysis::ObserverLevelBound*>(st.observer.get())) {
-    json ob = json::array();
-    for (const analysis::ObserverLevelChannel& c : lb->channels())
-      ob.push_back({{"proved", c.proved}, {"message", c.message}, {"P11", c.P11}, {"V0", c.V0},
-                    {"c_res", c.proved ? json(c.levels.c_res) : json(nullptr)}, {"t", c.t}, {"z2_bound", c.z2}});
-    j["observer_levels"] = ob;
+  } else {
+    const analysis::ObserverLevelBound* lb = dynamic_cast<const analysis::ObserverLevelBound*>(st.observer.get());
+    const auto* cb = dynamic_cast<const analysis::ObserverCellBound*>(st.observer.get());
+    if (cb) lb = &cb->levels();
+    if (lb) {
+      json ob = json::array();
+      for (const analysis::ObserverLevelChannel& c : lb->channels())
+        ob.push_back({{"proved", c.proved}, {"message", c.message}, {"P11", c.P11}, {"V0", c.V0},
+                      {"c_res", c.proved ? json(c.levels.c_res) : json(nullptr)}, {"t", c.t}, {"z2_bound", c.z2}});
+      j["observer_levels"] = ob;
+    }
+    if (cb) {
+      json ob = json::array();
+      for (const analysis::ObserverCellChannel& c : cb->cells()) {
+        const bool run = std::isfinite(c.from);
+        ob.push_back({{"message", c.message}, {"from", run ? json(c.from) : json(nullptr)},
+                      {"tail_from", run ? json(c.tail_from) : json(nullptr)},
+                      {"tail", run ? json::array({c.tail.lo, c.tail.hi}) : json(nullptr)},
+                      {"grids", c.grids}, {"periods", c.periods}, {"cell_tubes", c.cell_tubes}});
+      }
+      j["observer_cells"] = ob;
+    }
   }
   j["seconds"] = st.seconds;
   // The steps, as columns.
