@@ -258,38 +258,7 @@ TEST(ReachQuadrotor, UnsupportedLoopsAreRefusedWithTheField) {
 }
 
 // ---------------------------------------------------------------------------------------------
-// The observer's error dynamics (32)–(33) and their tube (reach_affine).
-TEST(ReachQuadrotor, ObserverJacobianEnclosesCentralDifferencesOnBoxesThroughZero) {
-  const ObserverErrorChannel ch{100.0, 300.0, 100.0};
-  std::mt19937 rng(21);
-  std::uniform_real_distribution<double> u(0.0, 1.0);
-  for (int k = 0; k < 2000; ++k) {
-    // Boxes of z1 from 1e-6 to 0.1 wide, around points from 0 to 0.05 (through the kink of
-    // |z1|^{1/2} at 0 and the bend of tanh at |z1| ~ 1/k).
-    const double c = (u(rng) - 0.5) * 0.1, w = std::pow(10.0, -6.0 + 5.0 * u(rng));
-    const IBox Z{Interval(c - w, c + w), Interval(-3.0, 3.0)};
-    IBox J(4);
-    const IBox W0{Interval(0.0)};
-    ch.jacobian(Interval(0.0), Z, W0, J);
-    for (int s = 0; s < 5; ++s) {
-      const double z1 = c - w + 2 * w * u(rng), z2 = -3.0 + 6.0 * u(rng), d = 1e-9;
-      if (std::fabs(z1) < 2 * d) continue;  // the difference straddles the kink at 0
-      double a1, a2, b1, b2, c1, c2, e1, e2;
-      ch.rhs_point(z1 + d, z2, 0.0, a1, a2);
-      ch.rhs_point(z1 - d, z2, 0.0, b1, b2);
-      ch.rhs_point(z1, z2 + d, 0.0, c1, c2);
-      ch.rhs_point(z1, z2 - d, 0.0, e1, e2);
-      const double fd[4] = {(a1 - b1) / (2 * d), (c1 - e1) / (2 * d), (a2 - b2) / (2 * d), (c2 - e2) / (2 * d)};
-      for (int e = 0; e < 4; ++e) {
-        // Central differences at δ = 1e-9: rounding ~1e-16·|f|/δ ~ 1e-5 of |∂f| ~ 3e4, truncation smaller.
-        const double tol = 1e-5 * (1.0 + std::fabs(fd[e]));
-        EXPECT_LE(J[e].lo, fd[e] + tol) << "entry " << e << " at " << z1;
-        EXPECT_GE(J[e].hi, fd[e] - tol) << "entry " << e << " at " << z1;
-      }
-    }
-  }
-}
-
+// The FDOACM loop with the observer's error bounds (analysis/reach_observer.h).
 TEST(ReachQuadrotor, ObserverErrorTubeHoldsSimulatedErrorsAndFeedsTheFdoacmTube) {
   // Scenario 2's FDO (A1 = 100, A2 = 300, k = 100), z1(0) = 0, z2(0) = d(0) − d̂(0) ∈ ±0.05,
   // |ḋ| <= 1. The affine tube follows the observer's 173-rad/s oscillation; how long it lasts
@@ -350,67 +319,6 @@ TEST(ReachQuadrotor, ObserverErrorTubeHoldsSimulatedErrorsAndFeedsTheFdoacmTube)
 
 namespace quadcert::analysis {
 namespace {
-
-/// One RK4 step (dt) of the FDO's error (32)–(33) under ḋ(t).
-template <class Ddot>
-void observer_rk4(const ObserverErrorChannel& ch, double t, double dt, const Ddot& ddot, double& z1, double& z2) {
-  double k1a, k1b, k2a, k2b, k3a, k3b, k4a, k4b;
-  ch.rhs_point(z1, z2, ddot(t), k1a, k1b);
-  ch.rhs_point(z1 + dt / 2 * k1a, z2 + dt / 2 * k1b, ddot(t + dt / 2), k2a, k2b);
-  ch.rhs_point(z1 + dt / 2 * k2a, z2 + dt / 2 * k2b, ddot(t + dt / 2), k3a, k3b);
-  ch.rhs_point(z1 + dt * k3a, z2 + dt * k3b, ddot(t + dt), k4a, k4b);
-  z1 += dt / 6 * (k1a + 2 * k2a + 2 * k3a + k4a);
-  z2 += dt / 6 * (k1b + 2 * k2b + 2 * k3b + k4b);
-}
-
-TEST(ReachQuadrotor, ObserverLevelBoundHoldsSimulatedErrorsForASecondAndDecreases) {
-  // Scenario 2's FDO and class (|d| <= 10, |ḋ| <= 6.3 on the pitch channel), d̂(0) = 0 so
-  // z2(0) = d(0) ∈ ±10, z1(0) = 0. Theorem 2's level sets give a nonincreasing bound on |z2| that
-  // lasts to any horizon; every simulated error (bang-bang ḋ at the observer's resonance and
-  // elsewhere, sines, constants) stays below it for 1 s, and the bound falls from its start.
-  ClosedLoopParams p;  // fdoacm with the FDO, the paper's gains
-  const ReachDisturbanceClass cls{Vec3d(8.0, 10.0, 6.6), Vec3d(0.63, 6.3, 1.9)};
-  std::array<Interval, 3> z1b, z2b;
-  for (int j = 0; j < 3; ++j) z1b[j] = Interval(0.0), z2b[j] = Interval(-cls.D[j], cls.D[j]);
-  const ObserverLevelBound bound = observer_level_bound(p.fdo, cls, z1b, z2b, 0.0);
-  for (int j = 0; j < 3; ++j) {
-    const ObserverLevelChannel& c = bound.channels()[static_cast<std::size_t>(j)];
-    ASSERT_TRUE(c.proved) << c.message;
-    for (std::size_t k = 1; k < c.t.size(); ++k) {
-      EXPECT_GT(c.t[k], c.t[k - 1]);
-      EXPECT_LE(c.z2[k], c.z2[k - 1]);
-    }
-    // From |z2| <= 10 the bound must come down (to the proved residual level).
-    EXPECT_LT(bound.over(j, 1.0, 1.0).hi, 0.9 * bound.over(j, 0.0, 0.0).hi) << c.message;
-    // At t0 it covers the start box.
-    EXPECT_GE(bound.over(j, 0.0, 0.0).hi, cls.D[j]);
-  }
-  const int j = 1;
-  const ObserverErrorChannel ch{p.fdo.A1[j], p.fdo.A2[j], p.fdo.k[j]};
-  const double L = cls.L[j], resonance = std::sqrt(p.fdo.A2[j] * p.fdo.k[j]);
-  std::mt19937 rng(11);
-  std::uniform_real_distribution<double> u(0.0, 1.0);
-  double closest = std::numeric_limits<double>::infinity();  // smallest bound − |z2| seen
-  for (int run = 0; run < 12; ++run) {
-    double z1 = 0.0, z2 = (run % 2 ? 1.0 : -1.0) * cls.D[j] * (run < 6 ? 1.0 : u(rng));
-    const double omega = run < 4 ? resonance : 1.0 + 400.0 * u(rng), phase = 6.283 * u(rng);
-    auto ddot = [&](double tt) {
-      if (run % 3 == 2) return (run % 2 ? 1.0 : -1.0) * L;  // constant rate
-      return run < 8 ? (std::sin(omega * tt + phase) > 0 ? L : -L) : L * std::sin(omega * tt + phase);
-    };
-    const double dt = 2e-6;
-    for (int k = 0; k <= 500000; ++k) {
-      const double t = k * dt;
-      if (k % 50 == 0) {
-        const double b = bound.over(j, t, t).hi;
-        closest = std::min(closest, b - std::fabs(z2));
-        ASSERT_LE(std::fabs(z2), b) << "run " << run << " at t = " << t;
-      }
-      observer_rk4(ch, t, dt, ddot, z1, z2);
-    }
-  }
-  EXPECT_GT(closest, 0.0);
-}
 
 TEST(ReachQuadrotor, FdoacmTubeWithTheLevelBoundLastsAndHoldsTheSimulatedLoop) {
   // The FDOACM loop of Scenario 2's gains and class with d − d̂ from Theorem 2's level sets

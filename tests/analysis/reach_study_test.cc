@@ -111,17 +111,18 @@ TEST(ReachStudy, FdoacmRunsTheObserversTubeAndSaysWhereItStops) {
   EXPECT_GT(r.tube.t_reached, 0.0);
 }
 
-TEST(ReachStudy, FdoacmWithTheLevelBoundReachesTheHorizonAndBoundsTheObserverRow) {
-  // The same loop with the default observer bound (Theorem 2's level sets): the tube reaches the
+TEST(ReachStudy, FdoacmWithTheDefaultObserverBoundReachesTheHorizonAndBoundsTheObserverRow) {
+  // The same loop with the default observer bound (the level sets, then the cells): the tube reaches the
   // horizon, so every row is decided, and R.observer reports the proved bound after settle_by.
   controllers::ClosedLoopParams loop;
   ReachStudyParams p;
   p.disturbance = {Vec3d::Constant(0.05), Vec3d::Constant(1.0)};
   p.horizon = 0.2;
   p.settle_by = 0.1;
+  p.observer_cells.max_grids = 4;  // the wiring is tested here; the bound's depth in reach_observer_test
   const ReachStudyResult r = reach_study(loop, p);
   ASSERT_TRUE(r.has_observer);
-  const auto* lb = dynamic_cast<const ObserverLevelBound*>(r.observer.get());
+  const auto* lb = dynamic_cast<const ObserverCellBound*>(r.observer.get());
   ASSERT_NE(lb, nullptr);
   EXPECT_EQ(r.tube.status, ReachStatus::kComplete) << r.tube.message;
   for (int j = 0; j < 3; ++j) {
