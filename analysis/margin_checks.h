@@ -21,11 +21,13 @@
 
 #include <array>
 #include <optional>
+
 #include <string>
 #include <string_view>
 #include <vector>
 
 #include "analysis/margins.h"
+#include "analysis/reach_study.h"
 #include "proofs_numeric/certify.h"
 
 namespace quadcert::analysis {
@@ -74,6 +76,7 @@ bool is_margin_token(const std::string& token);
 struct CertifyWithMargins {
   proofs::CertifyResult result;      ///< every row (the theorems' and M.*), verdict, summary, policy
   std::optional<MarginsResult> margins;  ///< the margins computed (none without thresholds)
+  std::optional<ReachStudyResult> reach;  ///< the reachable tube (configs/certify_config.h; none without reach:)
 };
 
 /// proofs::certify on the scenario plus one row per margin with a threshold (see above); the

@@ -1,11 +1,14 @@
 #include "analysis/reach_observer.h"
 
 #include <algorithm>
+#include <atomic>
 #include <chrono>
 #include <cmath>
 #include <fmt/format.h>
+#include <future>
 #include <limits>
 
+#include "model/interruption.h"
 #include "model/validate.h"
 #include "proofs_numeric/theorem2.h"
 
@@ -380,22 +383,35 @@ ObserverCellBound observer_cell_bound(const controllers::FdoParams& fdo, const R
                                       double t0, const ObserverCellParams& p) {
   throw_if_any(p.validate());
   ObserverLevelBound levels = observer_level_bound(fdo, cls, z1_box, z2_box, t0);
-  std::array<ObserverCellChannel, 3> cells;
+  // The channels are independent: one thread each (the result does not depend on the order).
+  // Each worker stops at its interruption points once the caller's scope asks to (the caller
+  // polls it while waiting), and the caller then throws Interrupted as a single thread would.
+  std::atomic<bool> stop{false};
+  std::array<std::future<ObserverCellChannel>, 3> work;
   for (int j = 0; j < 3; ++j) {
     const ObserverLevelChannel& lc = levels.channels()[static_cast<std::size_t>(j)];
-    ObserverCellChannel& cc = cells[static_cast<std::size_t>(j)];
-    if (!lc.proved || lc.t.empty()) {
-      cc.message = "not run: " + lc.message;
-      continue;
-    }
-    // On {V <= c}: |z1| <= 2c/det P and |z2| <= (c P11/det P)^{1/2}, rounded up.
-    const double c = lc.level.back();
-    const I detP = I(2.0) * I(lc.P11) - proofs::sqr(I(fdo.A1[j]));
-    const double z1m = (I(2.0) * I(c) / detP).hi;
-    const double z2m = lc.z2.back();
-    const ObserverErrorChannel ch{fdo.A1[j], fdo.A2[j], fdo.k[j]};
-    cc = cell_iteration(ch, cls.L[j], z1m, z2m, lc.t.back(), lc.P11, c, p);
+    work[static_cast<std::size_t>(j)] = std::async(std::launch::async, [&lc, &fdo, &cls, &p, &stop, j] {
+      const InterruptionScope scope([&stop] { return stop.load(); });
+      if (!lc.proved || lc.t.empty()) {
+        ObserverCellChannel cc;
+        cc.message = "not run: " + lc.message;
+        return cc;
+      }
+      // On {V <= c}: |z1| <= 2c/det P and |z2| <= (c P11/det P)^{1/2}, rounded up.
+      const double c = lc.level.back();
+      const I detP = I(2.0) * I(lc.P11) - proofs::sqr(I(fdo.A1[j]));
+      const double z1m = (I(2.0) * I(c) / detP).hi;
+      const double z2m = lc.z2.back();
+      const ObserverErrorChannel ch{fdo.A1[j], fdo.A2[j], fdo.k[j]};
+      return cell_iteration(ch, cls.L[j], z1m, z2m, lc.t.back(), lc.P11, c, p);
+    });
   }
+  for (auto& w : work)
+    while (w.wait_for(std::chrono::milliseconds(20)) != std::future_status::ready)
+      if (interruption_requested()) stop = true;
+  if (stop) throw Interrupted{};
+  std::array<ObserverCellChannel, 3> cells;
+  for (int j = 0; j < 3; ++j) cells[static_cast<std::size_t>(j)] = work[static_cast<std::size_t>(j)].get();
   return ObserverCellBound(std::move(levels), std::move(cells));
 }
 

@@ -1,17 +1,27 @@
 // `quadcert certify` of a loaded parameter file: the theorems' checks (proofs::certify with the
-// `certify:` section) plus the gateable margin rows M.<margin> of `margins.thresholds:`
-// (analysis/margin_checks.h), measured with the `margins:` section's spec and scan. The one entry
-// point of `quadcert certify`, `quadcert reproduce` and the Python module, so their certificates
-// agree.
+// `certify:` section), the gateable margin rows M.<margin> of `margins.thresholds:`
+// (analysis/margin_checks.h), measured with the `margins:` section's spec and scan, and — when
+// the file has a `reach:` section with `certify: true` (its default) — the rows R.* of the
+// reachable tube (analysis/reach_study.h, docs/proofs/reach.md). The one entry point of
+// `quadcert certify`, `quadcert reproduce`, `quadcert sweep` and the Python module, so their
+// certificates agree.
 #pragma once
 
 #include "analysis/margin_checks.h"
+#include "analysis/reach_study.h"
 #include "configs/config.h"
 
 namespace quadcert::config {
 
-/// Reads the margins settings (read_margins) and runs analysis::certify_with_margins. Throws
-/// InputError / NumericalError as those do.
+/// Reads the margins settings (read_margins) and runs analysis::certify_with_margins, then adds
+/// the reach rows (add_reach_rows). Throws InputError / NumericalError as those do.
 analysis::CertifyWithMargins certify_config(const Config& cfg, const proofs::CertifyOptions& opts = {});
+
+/// The study's rows as certificate rows, channel p/q/r from the row's [j] ("all" without):
+/// R.peak_error, R.settle and R.attitude_domain required (they are the study's verdict),
+/// R.torque and R.observer informative. Evidence `proved` when the tube reached the horizon,
+/// `not_applicable` when it stopped (the row then says nothing and fails if required). The
+/// certificate's verdict and failed summary are recomputed.
+void add_reach_rows(const analysis::ReachStudyResult& st, const std::string& run_label, proofs::CertifyResult& r);
 
 }  // namespace quadcert::config

@@ -129,7 +129,9 @@ worst_case:                           # `quadcert worst-case` (ANALYSIS.md §C, 
 
 reach:                                # `quadcert reach` (analysis/reach_study.h, docs/proofs/reach.md)
   run: fdoacm                         # the run whose tube is proved (flag --run)
-  step: 0.002                         # s: grid step of the attitude tube
+  certify: true                       # `quadcert certify` adds the rows R.* (about 10 s)
+  horizon: 10.0                       # s (set here: test copies of this file shorten simulation.horizon)
+  step: 0.01                          # s: grid step of the attitude tube (0.002 gives the same bounds to 3 digits)
   band: [0.05, 0.05, 0.05]            # rad: |x1 − x1d| within this after settle_by (the margins' spec)
   settle_by: 2.0                      # s
   # Every disturbance with |d_j| <= D_j and |d'_j| <= L_j: Table 1's bounds over the 10 s (its

@@ -20,6 +20,7 @@ ReachConfig read_reach(const Config& cfg) {
     YamlMap m(reader, cfg.reach, "reach");
     if (m.present()) {
       m.get_choice("run", out.run, {"ndi", "facm", "fdoacm", "ccfntsm"});
+      m.get("certify", out.certify);
       m.get("horizon", p.horizon);
       m.get("step", p.step);
       m.get_choice("observer_bound", p.observer_bound, {"cells", "levels", "tube"});

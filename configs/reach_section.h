@@ -1,6 +1,7 @@
 // The `reach:` section of a parameter file (issue 23; docs/proofs/reach.md, docs/CONFIG.md):
 //   reach:
 //     run: facm                  # the run analysed ("" : the first run; flag --run)
+//     certify: true              # `quadcert certify` adds the tube's rows R.* (required: error, settle, domain)
 //     horizon: 10                # s (default simulation.horizon)
 //     step: 0.001                # s, the attitude tube's grid step
 //     observer_step: 0.0001      # s, the FDO error tube's step (fdoacm)
@@ -27,6 +28,7 @@ struct ReachConfig {
   std::string run;  ///< "" = the first run
   analysis::ReachStudyParams study;
   bool class_from_file = false;  ///< true: `class` was derived from the file's disturbance
+  bool certify = true;           ///< `quadcert certify` adds the rows R.* (configs/certify_config.h)
 };
 
 /// Reads and validates cfg.reach (absent: the defaults above). Throws InputError with every problem.

@@ -393,6 +393,7 @@ std::vector<SectionDoc> build() {
   s.push_back({"reach", "settings of `quadcert reach` (analysis/reach_study.h, docs/proofs/reach.md): the validated tube of one run for every start in a box and every disturbance of a class",
                "optional (numerical settings)",
                {{"run", "", "", "the first run", "ndi | facm | fdoacm (a run of the file; ccfntsm is not supported)", "the run analysed (flag --run)"},
+                {"certify", "", "", "true", "true | false", "`quadcert certify` (and reproduce, sweep, Python) adds the tube's rows R.*: R.peak_error, R.settle, R.attitude_domain required (unless the policy is none), R.torque, R.observer informative"},
                 {"horizon", "s", "T", "simulation.horizon", pos, "length of the tube"},
                 {"step", "s", "h", "0.001", pos + ", <= horizon", "grid step of the attitude tube"},
                 {"observer_bound", "", "", "cells", "cells | levels | tube", "how d − d̂ is bounded for fdoacm (analysis/reach_observer.h): Theorem 2's proved level sets then a validated cell iteration below them, the level sets alone, or the observer's own tube (tight, lasts ~30 ms)"},
