@@ -144,6 +144,16 @@ bool is_margin_token(const std::string& token) {
   return t.rfind("M.", 0) == 0;
 }
 
+bool is_reach_token(const std::string& token) {
+  const std::string t = (!token.empty() && token[0] == '-') ? token.substr(1) : token;
+  return t.rfind("R.", 0) == 0;
+}
+
+const std::vector<std::string>& reach_row_families() {
+  static const std::vector<std::string> f{"R.peak_error", "R.settle", "R.attitude_domain", "R.torque", "R.observer"};
+  return f;
+}
+
 Problems validate_policy_tokens(const std::vector<std::string>& tokens, const MarginThresholds& th,
                                 const std::string& field, const std::string& thresholds_field) {
   Problems out = proofs::Policy{tokens}.validate(field);
@@ -169,6 +179,23 @@ Problems validate_policy_tokens(const std::vector<std::string>& tokens, const Ma
   for (const std::string& t : tokens) {
     const std::string tok = (!t.empty() && t[0] == '-') ? t.substr(1) : t;
     if (is_form_or_keyword(tok)) continue;
+    if (is_reach_token(tok)) {
+      std::string id = tok, channel;
+      if (const auto colon = tok.find(':'); colon != std::string::npos) {
+        id = tok.substr(0, colon);
+        channel = tok.substr(colon + 1);
+      }
+      const auto& fam = reach_row_families();
+      const bool prefix = !id.empty() && id.back() == '*';
+      const std::string stem = prefix ? id.substr(0, id.size() - 1) : id;
+      const bool known = prefix ? std::any_of(fam.begin(), fam.end(), [&](const std::string& f) { return f.rfind(stem, 0) == 0; })
+                                : std::find(fam.begin(), fam.end(), id) != fam.end();
+      if (!known)
+        out.push_back({field, t, "names no reachable-tube row (R.peak_error, R.settle, R.attitude_domain, R.torque, R.observer, R.*)"});
+      else if (!channel.empty() && channel != "p" && channel != "q" && channel != "r" && channel != "all")
+        out.push_back({field, t, "a reachable-tube row's channel is p, q, r or all"});
+      continue;
+    }
     if (is_margin_token(tok)) {
       std::string id = tok, channel;
       if (const auto colon = tok.find(':'); colon != std::string::npos) {
@@ -237,7 +264,7 @@ CertifyWithMargins certify_with_margins(const controllers::Scenario& scenario, c
   // the theorems' rows on the policy without its M tokens (they name rows certify does not make)
   std::vector<std::string> rest;
   for (const std::string& t : tokens)
-    if (!is_margin_token(t)) rest.push_back(t);
+    if (!is_margin_token(t) && !is_reach_token(t)) rest.push_back(t);
   if (rest.empty()) rest.push_back("none");
   proofs::CertifyParams p = params;
   proofs::CertifyOptions o = opts;

@@ -66,12 +66,18 @@ BisectionParams margin_scan(MarginKind k, const MarginsParams& mp);
 
 /// The problems of the policy tokens (`field`: "certify.require" or "--require"): a token
 /// naming an M row must name a margin (M.disturbance, or a prefix M.inertia_*, channel "all" or
-/// none) that has a threshold; every other token must name a check of proofs::known_check_ids().
+/// none) that has a threshold; a token naming an R row (the reachable tube's, configs/certify_config.h)
+/// must name one of reach_row_families() (or R.*), channel p/q/r/all; every other token must name a
+/// check of proofs::known_check_ids().
 Problems validate_policy_tokens(const std::vector<std::string>& tokens, const MarginThresholds& th,
                                 const std::string& field, const std::string& thresholds_field);
 
 /// True when a policy token ("M.x", "-M.x", "M.*:all") concerns only margin rows.
 bool is_margin_token(const std::string& token);
+/// True for a token (with or without the leading '-') naming reachable-tube rows: R.…
+bool is_reach_token(const std::string& token);
+/// The row families of the reachable tube: R.peak_error, R.settle, R.attitude_domain, R.torque, R.observer.
+const std::vector<std::string>& reach_row_families();
 
 struct CertifyWithMargins {
   proofs::CertifyResult result;      ///< every row (the theorems' and M.*), verdict, summary, policy

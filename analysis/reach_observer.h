@@ -118,7 +118,7 @@ struct ObserverCellParams {
   int max_periods = 400;      ///< periods iterated at most, 1
   int max_grids = 40;         ///< grids at most, 1
   double shrink = 0.8;        ///< regrid when an invariant set's hull spans at most this fraction of the grid on an axis, 1
-  double time_limit = 30.0;   ///< wall-time budget per channel, s
+  double time_limit = 120.0;  ///< wall-time budget per channel, s
   Problems validate(std::string_view prefix = "reach.observer_cells") const;
 };
 

@@ -6,6 +6,7 @@
 #include <limits>
 #include <numbers>
 
+#include "analysis/worst_case.h"
 #include "model/validate.h"
 
 namespace quadcert::analysis {
@@ -38,6 +39,73 @@ ReachRow row(std::string id, std::string claim, double value, double limit, bool
   r.note = std::move(note);
   return r;
 }
+/// The worst-case search in the study's class and, on its confirmed trajectory, the same
+/// quantities the rows bound: a lower bound beside each proved upper bound.
+void attack_rows(const controllers::ClosedLoopParams& loop, const ReachStudyParams& p, ReachStudyResult& r) {
+  WorstCaseParams wp;
+  wp.disturbance_class.knots = p.attack_knots;
+  wp.disturbance_class.bound = p.disturbance.D;
+  wp.disturbance_class.rate = p.disturbance.L;
+  wp.disturbance_class.steps = 0;
+  wp.class_from_file = false;
+  wp.objective.kind = ObjectiveKind::kPeakError;
+  wp.objective.after = p.t0 + p.settle_by;
+  wp.t0 = p.t0;
+  wp.horizon = p.horizon;
+  const WorstCaseResult w = worst_case(loop, wp);
+  if (!w.ok || w.resim.records.empty()) {
+    r.attack_message = "the worst-case search gave no trajectory: " + w.message;
+    return;
+  }
+  r.attack_objective = w.objective_true;
+  r.attack_run = w.resim.records;
+  const double t_spec = p.t0 + p.settle_by;
+  std::array<double, 3> peak{}, torque{}, obs{}, settle{};
+  double pitch = 0.0;
+  for (int j = 0; j < 3; ++j) settle[j] = p.t0;
+  for (const controllers::Record& rec : w.resim.records) {
+    pitch = std::max(pitch, std::fabs(rec.x1[1]));
+    for (int j = 0; j < 3; ++j) {
+      const double e = std::fabs(rec.x1[j] - rec.x1d[j]);
+      torque[j] = std::max(torque[j], std::fabs(rec.u[j]) / loop.plant.u_max[j]);
+      if (rec.t >= t_spec) {
+        peak[j] = std::max(peak[j], e);
+        obs[j] = std::max(obs[j], std::fabs(rec.d[j] - rec.dhat[j]));
+      }
+      if (e > p.band[j]) settle[j] = rec.t;
+    }
+  }
+  std::vector<std::string> contradictions;
+  for (ReachRow& row : r.rows) {
+    const std::size_t br = row.id.find('[');
+    const int j = br == std::string::npos ? -1 : row.id[br + 1] - '0';
+    const std::string fam = row.id.substr(0, br);
+    double a = kNaN;
+    if (fam == "R.peak_error") a = peak[static_cast<std::size_t>(j)];
+    else if (fam == "R.settle") a = settle[static_cast<std::size_t>(j)] - p.t0;
+    else if (fam == "R.attitude_domain") a = pitch;
+    else if (fam == "R.torque") a = torque[static_cast<std::size_t>(j)];
+    else if (fam == "R.observer") a = loop.dhat == controllers::DisturbanceEstimate::kKnown ? 0.0 : obs[static_cast<std::size_t>(j)];
+    row.attack = a;
+    row.ratio_to_attack = a > 0.0 && std::isfinite(row.value) ? row.value / a : kNaN;
+    // The attack's trajectory is one solution of the class: a proved bound below it is a bug (the
+    // settling row's grid is the tube's recorded steps: allow one of them).
+    const double slack = fam == "R.settle" ? p.step * p.record_every : 1e-9 * (1.0 + std::fabs(a));
+    if (row.evidence == "proved" && std::isfinite(a) && a > row.value + slack) {
+      contradictions.push_back(fmt::format("{}: attack {:.6g} > proved {:.6g}", row.id, a, row.value));
+      row.holds = false;
+    }
+  }
+  r.attack_message = fmt::format("worst-case search in the class ({} knots per channel, {}): peak error after {:.3g} s = {:.4g} rad ({})",
+                                 p.attack_knots, w.confirmed ? "confirmed by re-simulation" : "NOT confirmed: " + w.inconclusive_reason,
+                                 t_spec, w.objective_true, w.optimality);
+  if (!contradictions.empty()) {
+    r.contradiction = true;
+    std::string all;
+    for (const std::string& c : contradictions) all += (all.empty() ? "" : "; ") + c;
+    r.attack_message += "; CONTRADICTION (a solution of the class outside the tube — a bug): " + all;
+  }
+}
 }  // namespace
 
 Problems ReachStudyParams::validate(std::string_view prefix) const {
@@ -54,6 +122,8 @@ Problems ReachStudyParams::validate(std::string_view prefix) const {
     out.push_back({join_field(prefix, "observer_bound"), observer_bound, "must be one of cells, levels, tube"});
   const Problems cells = observer_cells.validate(join_field(prefix, "observer_cells"));
   out.insert(out.end(), cells.begin(), cells.end());
+  if (attack_knots < 2)
+    out.push_back({join_field(prefix, "attack_knots"), std::to_string(attack_knots), "must be a whole number >= 2"});
   if (record_every < 1)
     out.push_back({join_field(prefix, "record_every"), std::to_string(record_every), "must be a whole number >= 1"});
   check_positive(out, join_field(prefix, "time_limit"), time_limit);
@@ -154,6 +224,8 @@ ReachStudyResult reach_study(const controllers::ClosedLoopParams& loop, const Re
                          fmt::format("sup |d − d̂| of the {} channel after t = {:.3g} s", kAxis[j], t_spec), obs_after[j],
                          std::numeric_limits<double>::infinity(), complete, "rad/s²; informative (no limit)" + why_not));
 
+  if (p.attack) attack_rows(loop, p, r);
+
   // The verdict rests on the error, settling and domain rows; torque and observer rows inform.
   r.status = "proved";
   for (const ReachRow& row : r.rows) {
@@ -163,6 +235,10 @@ ReachStudyResult reach_study(const controllers::ClosedLoopParams& loop, const Re
       r.message = complete ? fmt::format("{} = {:.4g} exceeds {:.4g}", row.id, row.value, row.limit) : r.tube.message;
       break;
     }
+  }
+  if (r.contradiction) {
+    r.status = "undecided";
+    r.message = r.attack_message;
   }
   r.seconds = seconds();
   return r;

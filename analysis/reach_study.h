@@ -7,12 +7,14 @@
 // a tube that stopped early makes every row that needs the missing time `undecided`, never proved.
 #pragma once
 
+#include <limits>
 #include <string>
 #include <vector>
 
 #include "analysis/reach_engine.h"
 #include "analysis/reach_quadrotor.h"
 #include "controllers/closed_loop.h"
+#include "controllers/simulation.h"
 
 namespace quadcert::analysis {
 
@@ -34,6 +36,11 @@ struct ReachStudyParams {
   Vec3d band{0.01, 0.01, 0.01};             ///< spec band on |x1_j − x1d_j| after settle_by, rad
   double settle_by = 5.0;                   ///< the spec time, s (< horizon)
   double theta_max = 1.4;                   ///< attitude domain |θ| <= θ̄ < π/2, rad
+  /// Also run the worst-case search (analysis/worst_case.h, objective peak_error after settle_by)
+  /// in the same class: its confirmed trajectory gives each row a lower bound (`attack`) beside
+  /// the proved upper bound, and a trajectory outside the tube would be a contradiction.
+  bool attack = true;
+  int attack_knots = 50;                    ///< knots per channel of the attack's class, 1
   /// Every problem (field, value, rule), fields prefixed by `prefix`.
   Problems validate(std::string_view prefix = "reach") const;
 };
@@ -47,6 +54,10 @@ struct ReachRow {
   double value = 0.0;    ///< the proved bound (NaN when the tube did not reach the time the row needs)
   double limit = 0.0;    ///< the rule's limit
   std::string note;
+  /// The same quantity on the best attack's trajectory (a lower bound on the truth; NaN: no attack).
+  double attack = std::numeric_limits<double>::quiet_NaN();
+  /// value / attack: the two bracket the true worst case (NaN: no attack or attack = 0).
+  double ratio_to_attack = std::numeric_limits<double>::quiet_NaN();
 };
 
 /// The derived bands of one recorded step.
@@ -69,6 +80,10 @@ struct ReachStudyResult {
   std::vector<ReachRow> rows;
   std::vector<std::string> state_names;
   double seconds = 0.0;  ///< wall time, s
+  std::string attack_message;     ///< the worst-case search's outcome ("" when not run)
+  bool contradiction = false;     ///< the attack's trajectory left the tube (a bug; the status is then undecided)
+  std::vector<controllers::Record> attack_run;  ///< the attack's confirmed trajectory (empty: no attack)
+  double attack_objective = std::numeric_limits<double>::quiet_NaN();  ///< its peak error after settle_by, rad
 };
 
 /// Runs the study on `loop` (its controller, d̂, gains, reference and initial state). Throws

@@ -43,15 +43,22 @@ void add_reach(CLI::App& app, CommandResult& result) {
     reports::OutputDir out(o->out);
     out.write("reach.json", res.json.dump(2) + "\n");
     out.write("reach.csv", res.csv);
+    if (!res.attack_csv.empty()) out.write("reach_attack.csv", res.attack_csv);
+    out.write("reach_run.csv", res.run_csv);
     out.commit();
     const analysis::ReachStudyResult& st = res.study;
     std::cout << fmt::format("reach: {} — {}{}\n", res.run, st.status == "proved" ? "PROVED" : "UNDECIDED",
                              st.message.empty() ? "" : ": " + st.message);
     for (const analysis::ReachRow& r : st.rows)
-      std::cout << fmt::format("  {:<20} {:<9} {:>10}  limit {:<8} {}\n", r.id, r.evidence, std::isnan(r.value) ? "—" : fmt::format("{:.4g}", r.value),
-                               std::isfinite(r.limit) ? fmt::format("{:.4g}", r.limit) : "—", r.holds ? "holds" : "");
-    std::cerr << fmt::format("reach: tube {} to t = {:.4g} s in {:.1f} s; wrote {}/reach.json, reach.csv\n",
-                             analysis::to_string(st.tube.status), st.tube.t_reached, st.seconds, o->out);
+      std::cout << fmt::format("  {:<20} {:<9} {:>10}  limit {:<8} {:<5}  attack {:>10}  ratio {}\n", r.id, r.evidence,
+                               std::isnan(r.value) ? "—" : fmt::format("{:.4g}", r.value),
+                               std::isfinite(r.limit) ? fmt::format("{:.4g}", r.limit) : "—", r.holds ? "holds" : "",
+                               std::isnan(r.attack) ? "—" : fmt::format("{:.4g}", r.attack),
+                               std::isnan(r.ratio_to_attack) ? "—" : fmt::format("{:.3g}", r.ratio_to_attack));
+    if (!st.attack_message.empty()) std::cout << "  " << st.attack_message << "\n";
+    std::cerr << fmt::format("reach: tube {} to t = {:.4g} s in {:.1f} s; wrote {}/reach.json, reach.csv, reach_run.csv{} (quadcert report DIR draws them)\n",
+                             analysis::to_string(st.tube.status), st.tube.t_reached, st.seconds, o->out,
+                             res.attack_csv.empty() ? "" : ", reach_attack.csv");
     result.code = st.status == "proved" ? kExitOk : kExitConditionFailed;
   });
 }

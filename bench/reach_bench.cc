@@ -9,7 +9,9 @@
 
 #include "analysis/arch_quad.h"
 #include "analysis/reach_engine.h"
+#include "analysis/reach_observer.h"
 #include "analysis/reach_quadrotor.h"
+#include "analysis/reach_study.h"
 #include "analysis/reach_taylor.h"
 
 namespace {
@@ -105,6 +107,44 @@ void BM_ReachObserverErrorTube(benchmark::State& state) {
   state.counters["t_reached_s"] = reached;
 }
 BENCHMARK(BM_ReachObserverErrorTube)->Unit(benchmark::kMillisecond);
+
+/// The observer's error bound of Scenario 2's class (|d| <= (8, 8, 8.4), |ḋ| <= (0.63, 6.3, 1.9),
+/// d̂(0) = 0): Theorem 2's level sets, then the cell iteration (three channels in parallel).
+void BM_ReachObserverCellBound(benchmark::State& state) {
+  const controllers::FdoParams fdo;
+  const ReachDisturbanceClass cls{Vec3d(8.0, 8.0, 8.4), Vec3d(0.63, 6.3, 1.9)};
+  std::array<Interval, 3> z1b, z2b;
+  for (int j = 0; j < 3; ++j) z1b[j] = Interval(0.0), z2b[j] = Interval(-cls.D[j], cls.D[j]);
+  double q_tail = 0.0, from = 0.0;
+  for (auto _ : state) {
+    const ObserverCellBound b = observer_cell_bound(fdo, cls, z1b, z2b, 0.0);
+    q_tail = b.cells()[1].tail.hi;
+    from = b.cells()[1].tail_from;
+  }
+  state.counters["q_residual"] = q_tail;
+  state.counters["q_from_s"] = from;
+}
+BENCHMARK(BM_ReachObserverCellBound)->Unit(benchmark::kSecond)->Iterations(1);
+
+/// The study of `quadcert reach` on the default FDOACM loop with its observer over 10 s, h = 10 ms
+/// (range 0) or 2 ms (range 1), band 0.05 rad after 2 s.
+void BM_ReachStudyScenario2Fdoacm(benchmark::State& state) {
+  controllers::ClosedLoopParams loop;  // the default loop: fdoacm with the FDO (controllers/closed_loop.h)
+  ReachStudyParams p;
+  p.disturbance = {Vec3d(8.0, 8.0, 8.4), Vec3d(0.63, 6.3, 1.9)};
+  p.horizon = 10.0;
+  p.step = state.range(0) == 0 ? 0.01 : 0.002;
+  p.band = Vec3d::Constant(0.05);
+  p.settle_by = 2.0;
+  ReachStudyResult r;
+  for (auto _ : state) r = reach_study(loop, p);
+  state.counters["proved"] = r.status == "proved" ? 1 : 0;
+  double peak = 0.0;
+  for (const ReachRow& row : r.rows)
+    if (row.id.rfind("R.peak_error", 0) == 0) peak = std::max(peak, row.value);
+  state.counters["peak_err_after_2s_rad"] = peak;
+}
+BENCHMARK(BM_ReachStudyScenario2Fdoacm)->Arg(0)->Arg(1)->Unit(benchmark::kSecond)->Iterations(1);
 
 /// The ARCH-COMP QUAD benchmark, Δ = range(0)/10, by the Taylor method (order 4, h = 10 ms).
 void BM_ReachArchQuad(benchmark::State& state) {

@@ -1,7 +1,9 @@
 #include "configs/certify_config.h"
 
 #include <cmath>
+#include <fmt/format.h>
 #include <limits>
+#include <optional>
 
 #include "configs/margins_section.h"
 #include "configs/reach_section.h"
@@ -14,36 +16,57 @@ analysis::CertifyWithMargins certify_config(const Config& cfg, const proofs::Cer
   gate.controller = mc.controller;
   gate.params = mc.params;
   gate.thresholds = mc.thresholds;
+  const bool has_reach = cfg.reach.IsDefined() && !cfg.reach.IsNull() && !cfg.fig3;
+  std::optional<ReachConfig> rc;
+  if (has_reach) rc = read_reach(cfg);
+  const bool reach_rows = rc && rc->certify;
+  // A policy token naming R rows that will not exist would require nothing: bad input.
+  const std::vector<std::string>& tokens = opts.require ? *opts.require : cfg.certify.policy.require;
+  for (const std::string& t : tokens)
+    if (analysis::is_reach_token(t) && !reach_rows)
+      throw InputError(opts.require ? "--require" : "certify.require", t,
+                       has_reach ? "names a reachable-tube row, but reach.certify is false"
+                                 : "names a reachable-tube row, but the file has no reach: section");
   analysis::CertifyWithMargins out = analysis::certify_with_margins(cfg, cfg.certify, opts, gate);
-  if (cfg.reach.IsDefined() && !cfg.reach.IsNull() && !cfg.fig3) {
-    const ReachConfig rc = read_reach(cfg);
-    if (rc.certify) {
-      const RunSpec& run = cfg.run(rc.run);
-      out.reach = analysis::reach_study(cfg.loop_for(run), rc.study);
-      add_reach_rows(*out.reach, run.label, out.result);
-    }
+  if (reach_rows) {
+    const RunSpec& run = cfg.run(rc->run);
+    out.reach = analysis::reach_study(cfg.loop_for(run), rc->study);
+    const bool default_policy = !opts.require && cfg.certify.policy.require == proofs::Policy{}.require;
+    add_reach_rows(*out.reach, run.label, default_policy, out.result);
   }
   return out;
 }
 
-void add_reach_rows(const analysis::ReachStudyResult& st, const std::string& run_label, proofs::CertifyResult& r) {
+void add_reach_rows(const analysis::ReachStudyResult& st, const std::string& run_label, bool default_policy,
+                    proofs::CertifyResult& r) {
   static const char* const kChannel[3] = {"p", "q", "r"};
+  std::vector<proofs::Check> rows;
   for (const analysis::ReachRow& row : st.rows) {
     proofs::Check c;
     const std::size_t br = row.id.find('[');
     c.id = row.id.substr(0, br);
     c.channel = br == std::string::npos ? "all" : kChannel[row.id[br + 1] - '0'];
-    c.form = "sound";
+    c.form = "tube";
     c.value = row.value;
     c.margin = std::isfinite(row.limit) && std::isfinite(row.value) ? row.limit - row.value
                                                                       : std::numeric_limits<double>::quiet_NaN();
     c.holds = row.holds;
     c.ref = "reachable tube of the run '" + run_label + "' for every start and disturbance of reach: (docs/proofs/reach.md)";
     c.note = row.claim + "; " + row.note;
+    if (std::isfinite(row.attack))
+      c.note += fmt::format("; best attack in the class {:.4g} (ratio_to_attack {:.3g}): the truth lies in [attack, value]",
+                            row.attack, row.ratio_to_attack);
     c.evidence = row.evidence == "proved" ? "proved" : "not_applicable";
-    // "--require none" (the policy asks for nothing on purpose) leaves them informative too.
-    const bool none = r.policy.require.size() == 1 && r.policy.require.front() == "none";
-    c.required = !none && (c.id == "R.peak_error" || c.id == "R.settle" || c.id == "R.attitude_domain");
+    rows.push_back(c);
+  }
+  if (default_policy) {
+    for (proofs::Check& c : rows) c.required = c.id == "R.peak_error" || c.id == "R.settle" || c.id == "R.attitude_domain";
+  } else {
+    // The policy's own tokens, left to right, on the R rows alone (their form "tube" is matched by
+    // no form token: only all, none and R tokens touch them).
+    proofs::apply_policy(rows, r.policy);
+  }
+  for (const proofs::Check& c : rows) {
     r.checks.push_back(c);
     if (c.required && !c.holds) r.failed_summary += (r.failed_summary.empty() ? "" : ", ") + c.id + "[" + c.channel + "]";
   }

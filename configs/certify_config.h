@@ -17,11 +17,14 @@ namespace quadcert::config {
 /// the reach rows (add_reach_rows). Throws InputError / NumericalError as those do.
 analysis::CertifyWithMargins certify_config(const Config& cfg, const proofs::CertifyOptions& opts = {});
 
-/// The study's rows as certificate rows, channel p/q/r from the row's [j] ("all" without):
-/// R.peak_error, R.settle and R.attitude_domain required (they are the study's verdict),
-/// R.torque and R.observer informative. Evidence `proved` when the tube reached the horizon,
-/// `not_applicable` when it stopped (the row then says nothing and fails if required). The
-/// certificate's verdict and failed summary are recomputed.
-void add_reach_rows(const analysis::ReachStudyResult& st, const std::string& run_label, proofs::CertifyResult& r);
+/// The study's rows as certificate rows (form "tube"), channel p/q/r from the row's [j] ("all"
+/// without). Under the default policy R.peak_error, R.settle and R.attitude_domain are required
+/// (they are the study's verdict) and R.torque, R.observer informative; under an explicit policy
+/// (`--require` or certify.require) r.policy's tokens decide (R.*, R.peak_error:q, -R.settle,
+/// all, none). Evidence `proved` when the tube reached the horizon, `not_applicable` when it
+/// stopped (the row then says nothing and fails if required). The verdict and failed summary
+/// are recomputed.
+void add_reach_rows(const analysis::ReachStudyResult& st, const std::string& run_label, bool default_policy,
+                    proofs::CertifyResult& r);
 
 }  // namespace quadcert::config

@@ -82,6 +82,18 @@ runs:                                 # the loops of Fig. 7–9
     # vanishing steps, so this run uses fixed-step RK4 (documented in docs/DESIGN.md)
     integrator: {kind: rk4, dt: 1.0e-5}
 
+reach:                                # `quadcert reach` (analysis/reach_study.h, docs/proofs/reach.md)
+  run: fdoacm                         # the run whose tube is proved (flag --run)
+  certify: true                       # `quadcert certify` adds the rows R.* (about 18 s with the attack)
+  horizon: 10.0                       # s (set here: test copies of this file shorten simulation.horizon)
+  step: 0.01                          # s: grid step of the attitude tube (0.002 gives the same bounds to 3 digits)
+  band: [0.05, 0.05, 0.05]            # rad: |x1 − x1d| within this after settle_by (the margins' spec)
+  settle_by: 2.0                      # s
+  # Every disturbance with |d_j| <= D_j and |d'_j| <= L_j: Table 1's bounds over the 10 s (its
+  # peaks (8, 8, 8.4), its rates (0.2π, 2π, 0.6π) rounded up). Table 1's two jumps (2 s, 6 s) are
+  # outside this class: the tube proves the loop for every smooth disturbance of these bounds.
+  class: {D: [8.0, 8.0, 8.4], L: [0.63, 6.3, 1.9]}
+
 margins:                              # `quadcert margins` and `quadcert reproduce` (ANALYSIS.md §E, analysis/margins.h)
   controller: fdoacm                  # the run whose margins are measured (flag --run)
   # margins: [disturbance, sampling_period]   # which margins; absent = all 15
@@ -126,15 +138,3 @@ worst_case:                           # `quadcert worst-case` (ANALYSIS.md §C, 
   confirm_rtol: 1.0e-3                # |E_dopri5 − E_rk4| <= confirm_rtol·|E_rk4| + confirm_atol, else "inconclusive"
   confirm_atol: 1.0e-9
   resim: {rtol: 1.0e-10, atol: 1.0e-12, max_step: 0.01}   # the confirmation run (dopri5)
-
-reach:                                # `quadcert reach` (analysis/reach_study.h, docs/proofs/reach.md)
-  run: fdoacm                         # the run whose tube is proved (flag --run)
-  certify: true                       # `quadcert certify` adds the rows R.* (about 10 s)
-  horizon: 10.0                       # s (set here: test copies of this file shorten simulation.horizon)
-  step: 0.01                          # s: grid step of the attitude tube (0.002 gives the same bounds to 3 digits)
-  band: [0.05, 0.05, 0.05]            # rad: |x1 − x1d| within this after settle_by (the margins' spec)
-  settle_by: 2.0                      # s
-  # Every disturbance with |d_j| <= D_j and |d'_j| <= L_j: Table 1's bounds over the 10 s (its
-  # peaks (8, 8, 8.4), its rates (0.2π, 2π, 0.6π) rounded up). Table 1's two jumps (2 s, 6 s) are
-  # outside this class: the tube proves the loop for every smooth disturbance of these bounds.
-  class: {D: [8.0, 8.0, 8.4], L: [0.63, 6.3, 1.9]}

@@ -30,6 +30,8 @@ ReachConfig read_reach(const Config& cfg) {
       m.get("band", p.band);
       settle_given = m.get("settle_by", p.settle_by);
       m.get("theta_max", p.theta_max);
+      m.get("attack", p.attack);
+      m.get("attack_knots", p.attack_knots);
       if (m.has("class")) {
         YamlMap c = m.map("class");
         c.get("D", p.disturbance.D, true);

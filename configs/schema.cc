@@ -404,6 +404,8 @@ std::vector<SectionDoc> build() {
                 {"band", "rad", "", "metrics.settle_band on every axis", "3 numbers > 0", "spec band on |x1 − x1d| after settle_by (rows R.peak_error, R.settle)"},
                 {"settle_by", "s", "", "horizon / 2", "in [0, horizon)", "the spec time after t0"},
                 {"theta_max", "rad", "θ̄", "1.4", "in (0, π/2)", "attitude domain |θ| <= θ̄ (row R.attitude_domain)"},
+                {"attack", "", "", "true", "true | false", "also run the worst-case search in the same class: each row gets `attack` (a lower bound on the truth) and `ratio_to_attack`"},
+                {"attack_knots", "1", "", "50", "whole number >= 2", "knots per channel of the attack's piecewise-linear class"},
                 {"class", "", "", "see reach.class", "see reach.class", "the disturbance class"},
                 {"start", "", "", "see reach.start", "see reach.start", "the box of starts"}},
                {}});
@@ -415,7 +417,7 @@ std::vector<SectionDoc> build() {
                 {"max_periods", "1", "", "400", "whole number >= 0", "periods iterated at most"},
                 {"max_grids", "1", "", "40", "whole number >= 1", "grids at most (each the hull of the last invariant set)"},
                 {"shrink", "1", "", "0.8", "in (0, 1)", "regrid once the set spans at most this fraction of its grid on an axis"},
-                {"time_limit", "s", "", "30", pos, "wall-time budget per channel"}},
+                {"time_limit", "s", "", "120", pos, "wall-time budget per channel"}},
                {}});
   s.push_back({"reach.class", "the disturbance class of the tube: every d with |d_j| <= D_j and |ḋ_j| <= L_j (Assumption 1 with a magnitude bound)",
                "optional; required when the file's disturbance jumps within the horizon",

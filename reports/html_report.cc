@@ -15,6 +15,7 @@
 #include "reports/roa_section.h"
 #include "reports/run_section.h"
 #include "reports/sweep_section.h"
+#include "reports/tube_section.h"
 #include "reports/tune_section.h"
 #include "reports/flight_log_section.h"
 #include "reports/web_assets.h"
@@ -281,6 +282,7 @@ std::string render_report_html(const RunInputs& in) {
   if (in.sweep) add_section(sweep_section(*in.sweep));
   if (in.tune) add_section(tune_section(in.tune->result, in.tune->trajectories));
   if (in.flight_log) add_section(flight_log_section(*in.flight_log));
+  if (in.reach) add_section(tube_section(*in.reach));
   if (reproduce) {
     body += config_section(s);
     nav.emplace_back("configuration", "Configuration");

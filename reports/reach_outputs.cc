@@ -3,6 +3,7 @@
 #include <cmath>
 #include <fmt/format.h>
 
+#include "controllers/simulation.h"
 #include "reports/csv_number.h"
 #include "reports/resolved_parameters.h"
 
@@ -14,6 +15,21 @@ using nlohmann::json;
 json number(double v) { return std::isfinite(v) ? json(v) : json(nullptr); }
 json interval(const analysis::Interval& a) { return json::array({number(a.lo), number(a.hi)}); }
 json vec3(const Vec3d& v) { return json::array({v[0], v[1], v[2]}); }
+
+/// t, x1 − x1d, u/u_max, d − d̂ per axis of recorded samples.
+std::string trajectory_csv(const std::vector<controllers::Record>& records, const Vec3d& u_max) {
+  fmt::memory_buffer b;
+  fmt::format_to(std::back_inserter(b), "t,err_roll,err_pitch,err_yaw,u_ratio_roll,u_ratio_pitch,u_ratio_yaw,"
+                                        "obs_err_roll,obs_err_pitch,obs_err_yaw\n");
+  for (const controllers::Record& r : records) {
+    append_csv_number(b, r.t);
+    for (int j = 0; j < 3; ++j) b.push_back(','), append_csv_number(b, r.x1[j] - r.x1d[j]);
+    for (int j = 0; j < 3; ++j) b.push_back(','), append_csv_number(b, r.u[j] / u_max[j]);
+    for (int j = 0; j < 3; ++j) b.push_back(','), append_csv_number(b, r.d[j] - r.dhat[j]);
+    b.push_back('\n');
+  }
+  return fmt::to_string(b);
+}
 }  // namespace
 
 ReachOutputs reach_outputs(const config::Config& cfg, const config::ReachConfig& rc) {
@@ -50,8 +66,13 @@ ReachOutputs reach_outputs(const config::Config& cfg, const config::ReachConfig&
   json rows = json::array();
   for (const analysis::ReachRow& r : st.rows)
     rows.push_back({{"id", r.id}, {"claim", r.claim}, {"evidence", r.evidence}, {"holds", r.holds}, {"value", number(r.value)},
-                    {"limit", number(r.limit)}, {"note", r.note}});
+                    {"limit", number(r.limit)}, {"note", r.note}, {"attack", number(r.attack)},
+                    {"ratio_to_attack", number(r.ratio_to_attack)}});
   j["rows"] = rows;
+  j["attack"] = {{"message", st.attack_message}, {"peak_error", number(st.attack_objective)},
+                 {"contradiction", st.contradiction},
+                 {"meaning", "the worst-case search's confirmed trajectory in the same class: a lower bound on each row's true worst "
+                             "case; [attack, value] brackets it"}};
   j["tube"] = {{"status", analysis::to_string(st.tube.status)},
                {"message", st.tube.message},
                {"t_reached", st.tube.t_reached},
@@ -132,6 +153,19 @@ ReachOutputs reach_outputs(const config::Config& cfg, const config::ReachConfig&
   }
   j["steps"] = steps;
   o.csv = fmt::to_string(csv);
+  // The trajectories drawn against the tube: the attack (a member of the class) and the file's
+  // own run (its own disturbance, which may lie outside the class: reach.json says).
+  if (!st.attack_run.empty()) o.attack_csv = trajectory_csv(st.attack_run, loop.plant.u_max);
+  controllers::SimulationParams sp = cfg.simulation_for(run);
+  sp.t0 = p.t0;
+  sp.horizon = p.horizon;
+  const controllers::SimulationResult own = controllers::simulate(loop, sp);
+  o.run_csv = trajectory_csv(own.records, loop.plant.u_max);
+  j["trajectories"] = {{"attack", o.attack_csv.empty() ? json(nullptr) : json("reach_attack.csv")},
+                       {"run", "reach_run.csv"},
+                       {"run_ok", own.ok},
+                       {"run_disturbance", std::string(model::to_string(loop.disturbance.kind))},
+                       {"run_disturbance_in_class", rc.class_from_file}};
   return o;
 }
 

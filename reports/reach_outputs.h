@@ -7,6 +7,8 @@
 // t_reached, failed state), and per recorded step the bounds of every tube state and of the
 // derived quantities x1 − x1d, u/u_max, d − d̂ and θ. reach.csv: the same per step, one row each.
 // Numbers round-trip (reports/csv_number.h); a bound the tube could not give is null / "nan".
+// reach_attack.csv and reach_run.csv: the attack's and the file's own trajectories
+// (t,err_roll,err_pitch,err_yaw,u_ratio_roll,…,obs_err_roll,…) drawn against the tube.
 #pragma once
 
 #include <nlohmann/json.hpp>
@@ -23,6 +25,9 @@ struct ReachOutputs {
   analysis::ReachStudyResult study;
   nlohmann::json json;    ///< reach.json
   std::string csv;        ///< reach.csv
+  /// reach_attack.csv (the worst-case attack in the class; "" without one) and reach_run.csv
+  /// (the file's own run): t, x1 − x1d, u/u_max and d − d̂ per axis, for the report's plots.
+  std::string attack_csv, run_csv;
 };
 
 /// Runs the study of run `rc.run` of `cfg` ("" = the first). Throws InputError (unknown run, a

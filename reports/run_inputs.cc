@@ -186,6 +186,23 @@ RunInputs parse_run_inputs(const FileTexts& files, const std::string& dir) {
     if (const auto t = files.find("trajectory.csv"); t != files.end())
       in.worst_trajectory = CsvTable::parse(t->second, path_of("trajectory.csv"));
   }
+  if (const auto rj = files.find("reach.json"); rj != files.end()) {
+    ReachInputs ri;
+    ri.json = parse_json(rj->second, path_of("reach.json"));
+    if (!ri.json.is_object() || !ri.json.contains("rows") || !ri.json["rows"].is_array())
+      throw InputError(path_of("reach.json") + ".rows", "", "missing or not an array: not a reach.json written by `quadcert reach`");
+    CsvParseOptions infinite;
+    infinite.allow_infinite = true;  // a bound the tube could not give is ±inf (e.g. d − d̂ before the observer's bound starts)
+    ri.tube = CsvTable::parse(text_of("reach.csv", "reach.json"), path_of("reach.csv"), infinite);
+    for (const char* c : {"t_lo", "t_hi", "attitude_error_roll_lo", "attitude_error_roll_hi"}) ri.tube.column(c);
+    for (const char* f : {"reach_attack.csv", "reach_run.csv"})
+      if (const auto t = files.find(f); t != files.end()) {
+        CsvTable table = CsvTable::parse(t->second, path_of(f));
+        for (const char* c : {"t", "err_roll", "err_pitch", "err_yaw"}) table.column(c);
+        (std::string(f) == "reach_run.csv" ? ri.run : ri.attack) = std::move(table);
+      }
+    in.reach = std::move(ri);
+  }
   if (const auto m = files.find("margins.json"); m != files.end()) {
     MarginsInputs mi;
     mi.json = parse_json(m->second, path_of("margins.json"));
@@ -287,11 +304,13 @@ RunInputs load_run_dir(const std::filesystem::path& dir) {
     if (!e.is_regular_file() || name.find(".tmp") != std::string::npos) continue;
     const bool cert = name.rfind("certificate", 0) == 0 && e.path().extension() == ".json";
     if (cert || name == "worst_case.json" || name == "margins.json" || name == "roa.json" || name == "sweep.json" ||
-        name == "tune.json" || name == "log.json")
+        name == "tune.json" || name == "log.json" || name == "reach.json")
       read_if_there(files, name);
   }
   if (files.count("sweep.json")) read_if_there(files, "sweep.csv");
   if (files.count("log.json")) read_if_there(files, "flight_signals.csv");
+  if (files.count("reach.json"))
+    for (const char* extra : {"reach.csv", "reach_attack.csv", "reach_run.csv"}) read_if_there(files, extra);
   if (files.count("tune.json"))
     for (const char* extra : {"tune_before.csv", "tune_after.csv"}) read_if_there(files, extra);
   if (files.count("worst_case.json"))

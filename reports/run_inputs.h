@@ -9,6 +9,7 @@
 //   roa.json, roa_cells_<slice>.csv        roa
 //   sweep.json, sweep.csv                  sweep
 //   log.json, flight_signals.csv           log
+//   reach.json, reach.csv, reach_attack.csv, reach_run.csv   reach
 // Without run.json the directory is read as one of `quadcert reproduce` from before run.json:
 // summary.json is required. The report reads only these files, never re-runs anything.
 #pragma once
@@ -53,6 +54,14 @@ struct SweepInputs {
   CsvTable points;                             ///< sweep.csv: index, the swept values, status, message (text), the quantities
 };
 
+/// reach.json and its CSVs (written by `quadcert reach`).
+struct ReachInputs {
+  nlohmann::json json;                         ///< reach.json (status, rows, attack, steps)
+  CsvTable tube;                               ///< reach.csv: per recorded step the bounds (t_lo, t_hi, *_lo, *_hi)
+  std::optional<CsvTable> attack;              ///< reach_attack.csv (t, err_*, u_ratio_*, obs_err_*)
+  std::optional<CsvTable> run;                 ///< reach_run.csv (the file's own run, same columns)
+};
+
 /// log.json and flight_signals.csv (written by `quadcert log`).
 struct FlightLogInputs {
   nlohmann::json json;                         ///< log.json
@@ -79,6 +88,7 @@ struct RunInputs {
   std::optional<SweepInputs> sweep;            ///< sweep.json + sweep.csv
   std::optional<TuneInputs> tune;              ///< tune.json + tune_before.csv / tune_after.csv
   std::optional<FlightLogInputs> flight_log;   ///< log.json (+ flight_signals.csv)
+  std::optional<ReachInputs> reach;            ///< reach.json (+ reach.csv, reach_attack.csv, reach_run.csv)
 
   /// summary.json of `quadcert reproduce` (runs[] with roles) is present.
   bool has_reproduce_summary() const { return summary.is_object() && summary.contains("runs"); }

@@ -45,6 +45,19 @@ TEST(ReachStudy, FacmWithKnownDisturbanceProvesTheBandAndItsRowsAgreeWithASimula
     EXPECT_EQ(find(r, "R.observer[" + std::to_string(j) + "]").value, 0.0);  // d̂ = d
   }
   EXPECT_LT(find(r, "R.attitude_domain").value, 1.0);
+  // The worst-case search in the same class (on by default) is one solution of the class: every
+  // proved bound is at least its value, so [attack, value] brackets the truth.
+  EXPECT_FALSE(r.contradiction) << r.attack_message;
+  EXPECT_NE(r.attack_message.find("confirmed by re-simulation"), std::string::npos) << r.attack_message;
+  for (const ReachRow& row : r.rows) {
+    ASSERT_TRUE(std::isfinite(row.attack)) << row.id;
+    if (row.id.rfind("R.settle", 0) == 0) continue;  // a time: the attack may settle at t0 (ratio NaN)
+    EXPECT_GE(row.value, row.attack) << row.id;
+    if (row.attack > 0.0) {
+      EXPECT_GE(row.ratio_to_attack, 1.0) << row.id;
+    }
+  }
+  EXPECT_GT(find(r, "R.peak_error[0]").attack, 0.0);
   // The file's own kind of run (constant d at a corner of the class) has its attitude error inside
   // the proved band at every recorded time, and its peak after 1.2 s below R.peak_error.
   controllers::ClosedLoopParams q = loop;
@@ -68,6 +81,7 @@ TEST(ReachStudy, ABandTheLoopCannotMeetIsUndecidedWithTheRowNamed) {
   // tube is an over-approximation, so exceeding the band proves nothing about the loop).
   const auto loop = facm(controllers::DisturbanceEstimate::kZero, {0.5, 0.5, 0.5});
   ReachStudyParams p;
+  p.attack = false;  // the attack is tested above
   p.disturbance = {Vec3d(3.0, 3.0, 2.0), Vec3d(2.0, 2.0, 2.0)};
   p.horizon = 1.0;
   p.settle_by = 0.5;
@@ -82,6 +96,7 @@ TEST(ReachStudy, AStoppedTubeMakesEveryRowUndecided) {
   // Scenario 1 saturates at the start; its tube stops at ≈ 0.44 s (reach.md §6).
   const auto loop = facm(controllers::DisturbanceEstimate::kKnown, {0.03, 0.03, 0.005});
   ReachStudyParams p;
+  p.attack = false;  // the attack is tested above
   p.horizon = 1.0;
   p.settle_by = 0.5;
   const ReachStudyResult r = reach_study(loop, p);
@@ -98,6 +113,7 @@ TEST(ReachStudy, AStoppedTubeMakesEveryRowUndecided) {
 TEST(ReachStudy, FdoacmRunsTheObserversTubeAndSaysWhereItStops) {
   controllers::ClosedLoopParams loop;  // fdoacm with the FDO
   ReachStudyParams p;
+  p.attack = false;  // the attack is tested above
   p.disturbance = {Vec3d::Constant(0.05), Vec3d::Constant(1.0)};
   p.horizon = 0.1;
   p.settle_by = 0.05;
@@ -116,6 +132,7 @@ TEST(ReachStudy, FdoacmWithTheDefaultObserverBoundReachesTheHorizonAndBoundsTheO
   // horizon, so every row is decided, and R.observer reports the proved bound after settle_by.
   controllers::ClosedLoopParams loop;
   ReachStudyParams p;
+  p.attack = false;  // the attack is tested above
   p.disturbance = {Vec3d::Constant(0.05), Vec3d::Constant(1.0)};
   p.horizon = 0.2;
   p.settle_by = 0.1;
@@ -139,13 +156,14 @@ TEST(ReachStudy, BadSettingsNameTheField) {
   p.band = Vec3d(0.01, 0.0, 0.01);
   p.theta_max = 2.0;
   p.observer_bound = "lyapunov";
+  p.attack_knots = 1;
   p.disturbance.L = Vec3d(-1.0, 0.0, 0.0);
   try {
     reach_study(facm(controllers::DisturbanceEstimate::kKnown, {0.5, 0.5, 0.5}), p);
     FAIL() << "accepted";
   } catch (const InputError& e) {
     const std::string m = e.what();
-    for (const char* f : {"reach.horizon", "reach.band[1]", "reach.theta_max", "reach.observer_bound", "reach.class.L[0]"})
+    for (const char* f : {"reach.horizon", "reach.band[1]", "reach.theta_max", "reach.observer_bound", "reach.attack_knots", "reach.class.L[0]"})
       EXPECT_NE(m.find(f), std::string::npos) << f << " in " << m;
   }
 }

@@ -40,6 +40,8 @@ class CertifyCli : public ::testing::Test {
     std::string text = read_file(kConfigs / ("paper_" + s + ".yaml"));
     EXPECT_EQ(text.find("\ncertify:"), std::string::npos) << "the shipped config has a certify section now";
     text += "\ncertify:\n  direct: {samples: 400, starts: 1, max_iter: 15}\n" + extra;
+    // the theorems' rows only: the reachable tube's rows R.* are tested in reach_cli_test.cc
+    if (const auto at = text.find("\n  certify: true "); at != std::string::npos) text.replace(at, 16, "\n  certify: false");
     const fs::path p = dir_ / ("fast_" + s + "_" + std::to_string(++configs_) + ".yaml");
     write_file(p, text);
     return p;

@@ -4,6 +4,7 @@
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
 
+#include <algorithm>
 #include <filesystem>
 
 #include "tests/apps/test_process.h"
@@ -17,9 +18,14 @@ using testing::run_quadcert;
 using testing::scratch_dir;
 using testing::write_file;
 
-/// paper_s2.yaml with its FACM run switched to d̂ = d (known) and the given reach: section.
+/// paper_s2.yaml with its own reach: section replaced by the given one (appended at the end).
 std::string s2_with(const std::string& reach) {
   std::string s = read_file(fs::path(QUADCERT_SOURCE_DIR) / "configs/paper_s2.yaml");
+  const std::size_t at = s.find("\nreach:");
+  if (at != std::string::npos) {
+    const std::size_t end = s.find("\n\n", at + 1);  // the section ends at the next blank line
+    s.erase(at + 1, end == std::string::npos ? std::string::npos : end + 1 - at);
+  }
   if (!s.empty() && s.back() != '\n') s += '\n';
   return s + reach;
 }
@@ -82,6 +88,72 @@ TEST(ReachCli, BadInputExitsTwoNamingTheFieldAndWritesNothing) {
   EXPECT_EQ(r.exit_code, 2);
   EXPECT_THAT(r.err, HasSubstr("controller.kind"));
   EXPECT_FALSE(fs::exists(dir / "out"));
+}
+
+TEST(ReachCli, TheShippedScenario2FileIsProvedWithTheObserver) {
+  // configs/paper_s2.yaml as shipped: FDOACM with its FDO, every disturbance of Table 1's bounds.
+  const fs::path dir = scratch_dir("reach_s2");
+  const auto r = run_quadcert({"reach", (fs::path(QUADCERT_SOURCE_DIR) / "configs/paper_s2.yaml").string(), "--out",
+                               (dir / "out").string()},
+                              dir);
+  ASSERT_EQ(r.exit_code, 0) << r.out << r.err;
+  const auto j = nlohmann::json::parse(read_file(dir / "out/reach.json"));
+  EXPECT_EQ(j["status"], "proved");
+  EXPECT_EQ(j["controller"], "fdoacm");
+  ASSERT_TRUE(j.contains("observer_cells"));
+  // The worst-case search in the same class lies inside the tube; the proved peak error is
+  // within issue 23's factor 10 of that attack (the bracket [attack, proved] holds the truth).
+  EXPECT_FALSE(j["attack"]["contradiction"].get<bool>()) << j["attack"]["message"];
+  double worst_proved = 0.0;
+  for (const auto& row : j["rows"])
+    if (row["id"].get<std::string>().rfind("R.peak_error", 0) == 0) {
+      EXPECT_EQ(row["evidence"], "proved");
+      EXPECT_LT(row["value"].get<double>(), 0.05) << row["id"];
+      EXPECT_GE(row["ratio_to_attack"].get<double>(), 1.0) << row["id"];
+      worst_proved = std::max(worst_proved, row["value"].get<double>());
+    }
+  EXPECT_LE(worst_proved, 10.0 * j["attack"]["peak_error"].get<double>());
+  // The trajectories drawn against the tube, and the report's section.
+  EXPECT_TRUE(fs::exists(dir / "out/reach_attack.csv"));
+  EXPECT_TRUE(fs::exists(dir / "out/reach_run.csv"));
+  const auto rep = run_quadcert({"report", (dir / "out").string()}, dir);
+  ASSERT_EQ(rep.exit_code, 0) << rep.err;
+  const std::string html = read_file(dir / "out/index.html");
+  EXPECT_THAT(html, HasSubstr("id=\"reach-status\">PROVED"));
+  EXPECT_THAT(html, HasSubstr("reach_err_pitch"));
+}
+
+TEST(ReachCli, CertifyCarriesTheTubesRowsAndFailsOnABandTheTubeCannotMeet) {
+  // The reach: section's rows join the certificate (required: error, settling, domain). A band
+  // the no-observer loop cannot meet makes certify NOT CERTIFIED naming R.peak_error; with
+  // `certify: false` the rows are absent.
+  const fs::path dir = scratch_dir("reach_certify");
+  std::string cfg = s2_with(kShort);
+  cfg.replace(cfg.find("band: [0.6, 0.6, 0.6]"), 21, "band: [0.01, 0.6, 0.6]");
+  write_file(dir / "s2.yaml", cfg);
+  auto r = run_quadcert({"certify", (dir / "s2.yaml").string(), "--out", (dir / "out").string()}, dir);
+  EXPECT_EQ(r.exit_code, 1) << r.out << r.err;
+  auto j = nlohmann::json::parse(read_file(dir / "out/certificate.json"));
+  int rows = 0;
+  for (const auto& c : j["checks"])
+    if (c["id"].get<std::string>().rfind("R.", 0) == 0) {
+      ++rows;
+      EXPECT_EQ(c["evidence"], "proved") << c["id"];
+      if (c["id"] == "R.peak_error" && c["channel"] == "p") {
+        EXPECT_FALSE(c["holds"].get<bool>());
+        EXPECT_TRUE(c["required"].get<bool>());
+      }
+      if (c["id"] == "R.torque") {
+        EXPECT_FALSE(c["required"].get<bool>());
+      }
+    }
+  EXPECT_EQ(rows, 13);
+  EXPECT_THAT(r.out + r.err, HasSubstr("R.peak_error[p]"));
+  cfg.replace(cfg.find("reach:\n"), 7, "reach:\n  certify: false\n");
+  write_file(dir / "off.yaml", cfg);
+  r = run_quadcert({"certify", (dir / "off.yaml").string(), "--out", (dir / "off").string()}, dir);
+  j = nlohmann::json::parse(read_file(dir / "off/certificate.json"));
+  for (const auto& c : j["checks"]) EXPECT_NE(c["id"].get<std::string>().rfind("R.", 0), 0u) << c["id"];
 }
 
 }  // namespace

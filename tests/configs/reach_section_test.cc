@@ -18,6 +18,12 @@ std::string s2_text() {
   std::stringstream ss;
   ss << in.rdbuf();
   std::string s = ss.str();
+  // without its own reach: section (the tests append theirs)
+  const std::size_t at = s.find("\nreach:");
+  if (at != std::string::npos) {
+    const std::size_t end = s.find("\n\n", at + 1);
+    s.erase(at + 1, end == std::string::npos ? std::string::npos : end + 1 - at);
+  }
   if (!s.empty() && s.back() != '\n') s += '\n';
   return s;
 }
