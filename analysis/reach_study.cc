@@ -95,6 +95,15 @@ void attack_rows(const controllers::ClosedLoopParams& loop, const ReachStudyPara
       contradictions.push_back(fmt::format("{}: attack {:.6g} > proved {:.6g}", row.id, a, row.value));
       row.holds = false;
     }
+    // A confirmed attack that breaks a required row's rule is a verified counterexample: the
+    // statement "for every disturbance of the class" is false (reach_attack.csv is the run).
+    const bool required = fam == "R.peak_error" || fam == "R.settle" || fam == "R.attitude_domain";
+    if (required && w.confirmed && std::isfinite(a) && std::isfinite(row.limit) && a > row.limit) {
+      row.evidence = "refuted";
+      row.holds = false;
+      row.note += fmt::format("; REFUTED by the worst-case attack in the class: {:.6g} > {:.6g}", a, row.limit);
+      r.refuted.push_back(row.id);
+    }
   }
   r.attack_message = fmt::format("worst-case search in the class ({} knots per channel, {}): peak error after {:.3g} s = {:.4g} rad ({})",
                                  p.attack_knots, w.confirmed ? "confirmed by re-simulation" : "NOT confirmed: " + w.inconclusive_reason,
@@ -137,6 +146,13 @@ Problems ReachStudyParams::validate(std::string_view prefix) const {
 
 ReachStudyResult reach_study(const controllers::ClosedLoopParams& loop, const ReachStudyParams& p) {
   throw_if_any(p.validate());
+  // The box of starts must lie inside the attitude domain it is to be proved in.
+  const double theta0 = std::fabs(loop.initial.x1[1]) + p.start_attitude[1];
+  if (!(theta0 < p.theta_max))
+    throw InputError("reach.start.attitude", fmt::format("{}", p.start_attitude[1]),
+                     fmt::format("the box of starts reaches |θ| = {:.4g} (initial.x1[1] = {:.4g}): it must stay below "
+                                 "reach.theta_max = {:.4g}",
+                                 theta0, loop.initial.x1[1], p.theta_max));
   const auto wall0 = std::chrono::steady_clock::now();
   auto seconds = [&] { return std::chrono::duration<double>(std::chrono::steady_clock::now() - wall0).count(); };
   ReachStudyResult r;
@@ -235,6 +251,12 @@ ReachStudyResult reach_study(const controllers::ClosedLoopParams& loop, const Re
       r.message = complete ? fmt::format("{} = {:.4g} exceeds {:.4g}", row.id, row.value, row.limit) : r.tube.message;
       break;
     }
+  }
+  if (!r.refuted.empty()) {
+    r.status = "refuted";
+    std::string ids;
+    for (const std::string& id : r.refuted) ids += (ids.empty() ? "" : ", ") + id;
+    r.message = "refuted by a confirmed attack in the class (reach_attack.csv): " + ids;
   }
   if (r.contradiction) {
     r.status = "undecided";

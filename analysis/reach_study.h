@@ -49,7 +49,7 @@ struct ReachStudyParams {
 struct ReachRow {
   std::string id;        ///< "R.peak_error[0]", …
   std::string claim;     ///< what it states, in words
-  std::string evidence;  ///< "proved" | "undecided"
+  std::string evidence;  ///< "proved" | "undecided" | "refuted" (the attack, a member of the class, breaks the rule)
   bool holds = false;    ///< the rule is met on the whole tube (only with evidence proved)
   double value = 0.0;    ///< the proved bound (NaN when the tube did not reach the time the row needs)
   double limit = 0.0;    ///< the rule's limit
@@ -70,7 +70,7 @@ struct ReachBand {
 };
 
 struct ReachStudyResult {
-  std::string status;   ///< "proved" | "undecided"
+  std::string status;   ///< "proved" | "undecided" | "refuted" (a required row refuted by the confirmed attack)
   std::string message;  ///< why not proved (the first row that fails or the tube's own stop)
   ReachResult tube;     ///< the attitude loop's tube (tube states, analysis/reach_quadrotor.h)
   /// fdoacm: the bound on d − d̂ the tube used (ObserverTubeBound or ObserverLevelBound), else null.
@@ -82,6 +82,7 @@ struct ReachStudyResult {
   double seconds = 0.0;  ///< wall time, s
   std::string attack_message;     ///< the worst-case search's outcome ("" when not run)
   bool contradiction = false;     ///< the attack's trajectory left the tube (a bug; the status is then undecided)
+  std::vector<std::string> refuted;  ///< required rows the confirmed attack breaks (status refuted)
   std::vector<controllers::Record> attack_run;  ///< the attack's confirmed trajectory (empty: no attack)
   double attack_objective = std::numeric_limits<double>::quiet_NaN();  ///< its peak error after settle_by, rad
 };

@@ -47,7 +47,7 @@ void add_reach(CLI::App& app, CommandResult& result) {
     out.write("reach_run.csv", res.run_csv);
     out.commit();
     const analysis::ReachStudyResult& st = res.study;
-    std::cout << fmt::format("reach: {} — {}{}\n", res.run, st.status == "proved" ? "PROVED" : "UNDECIDED",
+    std::cout << fmt::format("reach: {} — {}{}\n", res.run, st.status == "proved" ? "PROVED" : st.status == "refuted" ? "REFUTED" : "UNDECIDED",
                              st.message.empty() ? "" : ": " + st.message);
     for (const analysis::ReachRow& r : st.rows)
       std::cout << fmt::format("  {:<20} {:<9} {:>10}  limit {:<8} {:<5}  attack {:>10}  ratio {}\n", r.id, r.evidence,

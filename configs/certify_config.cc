@@ -56,7 +56,7 @@ void add_reach_rows(const analysis::ReachStudyResult& st, const std::string& run
     if (std::isfinite(row.attack))
       c.note += fmt::format("; best attack in the class {:.4g} (ratio_to_attack {:.3g}): the truth lies in [attack, value]",
                             row.attack, row.ratio_to_attack);
-    c.evidence = row.evidence == "proved" ? "proved" : "not_applicable";
+    c.evidence = row.evidence == "proved" || row.evidence == "refuted" ? row.evidence : "not_applicable";
     rows.push_back(c);
   }
   if (default_policy) {

@@ -37,7 +37,8 @@ std::string rows_table(const json& rows) {
     const std::string ev = cell_text(r, "evidence");
     h += fmt::format("<tr><td><code>{}</code></td><td>{}</td><td><span class=\"badge {}\">{}</span></td><td>{}</td><td>{}</td>"
                      "<td><span class=\"badge {}\">{}</span></td><td>{}</td><td>{}</td></tr>\n",
-                     html_escape(cell_text(r, "id")), html_escape(cell_text(r, "claim")), ev == "proved" ? "holds" : "na",
+                     html_escape(cell_text(r, "id")), html_escape(cell_text(r, "claim")),
+                     ev == "proved" ? "holds" : ev == "refuted" ? "fails" : "na",
                      html_escape(ev), cell_number(r.value("value", json())), cell_number(r.value("limit", json())),
                      holds ? "holds" : "fails", holds ? "holds" : "does not hold", cell_number(r.value("attack", json())),
                      cell_number(r.value("ratio_to_attack", json()), 3));
@@ -57,7 +58,7 @@ Section tube_section(const ReachInputs& in) {
   std::string& h = S.html;
   h = "<section id=\"reach\"><h2>Reachable tube: every start of the box, every disturbance of the class</h2>\n";
   h += fmt::format("<p>Run <b>{}</b>: <span class=\"badge {}\" id=\"reach-status\">{}</span> {}</p>\n", html_escape(cell_text(j, "run")),
-                   proved ? "holds" : "fails", proved ? "PROVED" : "UNDECIDED",
+                   proved ? "holds" : "fails", proved ? "PROVED" : status == "refuted" ? "REFUTED" : "UNDECIDED",
                    html_escape(j.value("message", std::string())));
   h += "<p class=\"evidence\">Evidence: <b>proved</b> rows rest on a validated tube (interval arithmetic with outward rounding, "
        "docs/proofs/reach.md) that contains every solution for every start in the box and every disturbance of the class; "

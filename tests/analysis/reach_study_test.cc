@@ -150,6 +150,19 @@ TEST(ReachStudy, FdoacmWithTheDefaultObserverBoundReachesTheHorizonAndBoundsTheO
   }
 }
 
+TEST(ReachStudy, AStartBoxOutsideTheAttitudeDomainIsBadInput) {
+  const auto loop = facm(controllers::DisturbanceEstimate::kKnown, {0.5, 0.5, 0.5});
+  ReachStudyParams p;
+  p.attack = false;
+  p.start_attitude = Vec3d(0.0, 1.5 - std::fabs(loop.initial.x1[1]), 0.0);  // reaches |θ| = 1.5 > θ̄ = 1.4
+  try {
+    reach_study(loop, p);
+    FAIL() << "accepted";
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("reach.start.attitude"), std::string::npos) << e.what();
+  }
+}
+
 TEST(ReachStudy, BadSettingsNameTheField) {
   ReachStudyParams p;
   p.horizon = -1.0;

@@ -56,14 +56,26 @@ TEST(ReachCli, ProvesABandTheNoObserverLoopMeetsAndWritesTheTube) {
   EXPECT_EQ(j["steps"]["t_hi"].size(), static_cast<std::size_t>(std::count(csv.begin(), csv.end(), '\n') - 1));
 }
 
-TEST(ReachCli, ABandItCannotMeetIsUndecidedExitOne) {
+TEST(ReachCli, ABandItCannotMeetIsUndecidedOrRefutedExitOne) {
+  // The no-observer loop's roll error is ~0.3 rad: a 0.01-rad band is not proved; without the
+  // attack that is all (undecided), with it (the default) a confirmed member of the class breaks
+  // the band: refuted, the counterexample in reach_attack.csv.
   const fs::path dir = scratch_dir("reach_band");
   std::string cfg = s2_with(kShort);
   cfg.replace(cfg.find("band: [0.6, 0.6, 0.6]"), 21, "band: [0.01, 0.6, 0.6]");
   write_file(dir / "s2.yaml", cfg);
   const auto r = run_quadcert({"reach", (dir / "s2.yaml").string(), "--out", (dir / "out").string()}, dir);
   EXPECT_EQ(r.exit_code, 1) << r.err;
-  EXPECT_THAT(r.out, HasSubstr("UNDECIDED: R.peak_error[0]"));
+  EXPECT_THAT(r.out, HasSubstr("REFUTED: refuted by a confirmed attack in the class (reach_attack.csv): R.peak_error[0]"));
+  EXPECT_TRUE(fs::exists(dir / "out/reach_attack.csv"));
+  const auto j = nlohmann::json::parse(read_file(dir / "out/reach.json"));
+  EXPECT_EQ(j["status"], "refuted");
+  std::string off = cfg;
+  off.replace(off.find("band: [0.01, 0.6, 0.6]"), 22, "band: [0.01, 0.6, 0.6]\n  attack: false");
+  write_file(dir / "off.yaml", off);
+  const auto u = run_quadcert({"reach", (dir / "off.yaml").string(), "--out", (dir / "off").string()}, dir);
+  EXPECT_EQ(u.exit_code, 1) << u.err;
+  EXPECT_THAT(u.out, HasSubstr("UNDECIDED: R.peak_error[0]"));
   EXPECT_TRUE(fs::exists(dir / "out/reach.json"));
 }
 
@@ -138,8 +150,11 @@ TEST(ReachCli, CertifyCarriesTheTubesRowsAndFailsOnABandTheTubeCannotMeet) {
   for (const auto& c : j["checks"])
     if (c["id"].get<std::string>().rfind("R.", 0) == 0) {
       ++rows;
-      EXPECT_EQ(c["evidence"], "proved") << c["id"];
-      if (c["id"] == "R.peak_error" && c["channel"] == "p") {
+      // the band [0.01] on roll is broken by the attack: the roll error and settling rows are
+      // refuted, the others proved
+      const bool roll_error = (c["id"] == "R.peak_error" || c["id"] == "R.settle") && c["channel"] == "p";
+      EXPECT_EQ(c["evidence"], roll_error ? "refuted" : "proved") << c["id"] << c["channel"];
+      if (roll_error) {
         EXPECT_FALSE(c["holds"].get<bool>());
         EXPECT_TRUE(c["required"].get<bool>());
       }
