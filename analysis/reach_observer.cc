@@ -16,6 +16,17 @@ namespace quadcert::analysis {
 
 namespace {
 using I = Interval;
+
+/// Throws InputError with every problem of the observer's settings and the class, and for the
+/// printed (46) variant, which the bounds do not cover.
+void validate_observer(const controllers::FdoParams& fdo, const ReachDisturbanceClass& cls) {
+  Problems problems = fdo.validate();
+  const Problems more = cls.validate();
+  problems.insert(problems.end(), more.begin(), more.end());
+  if (fdo.sqrt_in_dhat)
+    problems.push_back({"observer.sqrt_in_dhat", "true", "the reachable tube covers the FDO (31) as printed in §3"});
+  throw_if_any(problems);
+}
 }  // namespace
 
 Problems ReachDisturbanceClass::validate(std::string_view prefix) const {
@@ -70,12 +81,7 @@ void ObserverErrorChannel::rhs_point(double z1, double z2, double ddot, double& 
 ObserverTubes observer_error_tubes(const controllers::FdoParams& fdo, const ReachDisturbanceClass& cls,
                                    const std::array<Interval, 3>& z1_box, const std::array<Interval, 3>& z2_box,
                                    const ReachParams& p) {
-  Problems problems = fdo.validate();
-  const Problems more = cls.validate();
-  problems.insert(problems.end(), more.begin(), more.end());
-  if (fdo.sqrt_in_dhat)
-    problems.push_back({"observer.sqrt_in_dhat", "true", "the reachable tube covers the FDO (31) as printed in §3"});
-  throw_if_any(problems);
+  validate_observer(fdo, cls);
   ObserverTubes out;
   static const char* const kAxis[3] = {"p", "q", "r"};
   for (int j = 0; j < 3; ++j) {
@@ -128,12 +134,7 @@ double z2_on_level(double a1, double P11, double c) {
 ObserverLevelBound observer_level_bound(const controllers::FdoParams& fdo, const ReachDisturbanceClass& cls,
                                         const std::array<Interval, 3>& z1_box, const std::array<Interval, 3>& z2_box,
                                         double t0) {
-  Problems problems = fdo.validate();
-  const Problems more = cls.validate();
-  problems.insert(problems.end(), more.begin(), more.end());
-  if (fdo.sqrt_in_dhat)
-    problems.push_back({"observer.sqrt_in_dhat", "true", "the reachable tube covers the FDO (31) as printed in §3"});
-  throw_if_any(problems);
+  validate_observer(fdo, cls);
   std::array<ObserverLevelChannel, 3> out;
   for (int j = 0; j < 3; ++j) {
     ObserverLevelChannel& o = out[static_cast<std::size_t>(j)];

@@ -166,6 +166,18 @@ double first_exit(const QuadrotorReachLoop& sys, const ReachResult& tube, Closed
   return -1.0;
 }
 
+/// The eight constant disturbances at the corners of the class, simulated from p's start: none
+/// leaves the tube.
+void expect_corners_inside(const QuadrotorReachLoop& sys, const ReachResult& tube, const ClosedLoopParams& p,
+                           const ReachDisturbanceClass& cls) {
+  for (int corner = 0; corner < 8; ++corner) {
+    ClosedLoopParams q = p;
+    q.disturbance.kind = model::DisturbanceKind::kConstant;
+    for (int j = 0; j < 3; ++j) q.disturbance.constant[j] = (corner >> j & 1) ? cls.D[j] : -cls.D[j];
+    EXPECT_LT(first_exit(sys, tube, q), 0.0) << "corner " << corner;
+  }
+}
+
 TEST(ReachQuadrotor, Scenario1TubeHoldsEveryCornerStartThroughTheSaturation) {
   // Scenario 1 (FACM, d known = 0, u_max = (0.03, 0.03, 0.005) N·m: it saturates at the start),
   // starts in a box around the paper's x1(0) = (0, 0, 0.3) rad, x2(0) = 0.
@@ -306,12 +318,7 @@ TEST(ReachQuadrotor, ObserverErrorTubeHoldsSimulatedErrorsAndFeedsTheFdoacmTube)
   rp.h = 1e-3;
   const ReachResult tube = reach(sys.system(), point_start(sys), rp);
   ASSERT_EQ(tube.status, ReachStatus::kComplete) << tube.message;
-  for (int corner = 0; corner < 8; ++corner) {
-    ClosedLoopParams q = p;
-    q.disturbance.kind = model::DisturbanceKind::kConstant;
-    for (int j = 0; j < 3; ++j) q.disturbance.constant[j] = (corner >> j & 1) ? cls.D[j] : -cls.D[j];
-    EXPECT_LT(first_exit(sys, tube, q), 0.0) << "corner " << corner;
-  }
+  expect_corners_inside(sys, tube, p, cls);
 }
 
 }  // namespace
@@ -335,12 +342,7 @@ TEST(ReachQuadrotor, FdoacmTubeWithTheLevelBoundLastsAndHoldsTheSimulatedLoop) {
   rp.h = 1e-3;
   const ReachResult tube = reach(sys.system(), point_start(sys), rp);
   ASSERT_EQ(tube.status, ReachStatus::kComplete) << tube.message;
-  for (int corner = 0; corner < 8; ++corner) {
-    ClosedLoopParams q = p;
-    q.disturbance.kind = model::DisturbanceKind::kConstant;
-    for (int j = 0; j < 3; ++j) q.disturbance.constant[j] = (corner >> j & 1) ? cls.D[j] : -cls.D[j];
-    EXPECT_LT(first_exit(sys, tube, q), 0.0) << "corner " << corner;
-  }
+  expect_corners_inside(sys, tube, p, cls);
 }
 
 TEST(ReachQuadrotor, FacmWithKnownDisturbanceIsProvedIntoABandForTheWholeClass) {
@@ -364,12 +366,7 @@ TEST(ReachQuadrotor, FacmWithKnownDisturbanceIsProvedIntoABandForTheWholeClass) 
     EXPECT_LT(std::max(-s.attitude_error[j].lo, s.attitude_error[j].hi), 1e-2) << "axis " << j;
     EXPECT_LT(std::max(-s.u[j].lo, s.u[j].hi), 0.2 * p.plant.u_max[j]) << "axis " << j;
   }
-  for (int corner = 0; corner < 8; ++corner) {
-    ClosedLoopParams q = p;
-    q.disturbance.kind = model::DisturbanceKind::kConstant;
-    for (int j = 0; j < 3; ++j) q.disturbance.constant[j] = (corner >> j & 1) ? cls.D[j] : -cls.D[j];
-    EXPECT_LT(first_exit(sys, tube, q), 0.0) << "corner " << corner;
-  }
+  expect_corners_inside(sys, tube, p, cls);
 }
 
 }  // namespace
