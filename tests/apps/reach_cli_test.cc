@@ -140,7 +140,9 @@ TEST(ReachCli, CertifyCarriesTheTubesRowsAndFailsOnABandTheTubeCannotMeet) {
   // the no-observer loop cannot meet makes certify NOT CERTIFIED naming R.peak_error; with
   // `certify: false` the rows are absent.
   const fs::path dir = scratch_dir("reach_certify");
-  std::string cfg = s2_with(kShort);
+  // the theorems' falsifier on a small budget (as certify_cli_test's fast configs): this test is
+  // about the R rows, and two full certificates exceed the sanitizer build's test timeout
+  std::string cfg = s2_with(kShort) + "certify:\n  direct: {samples: 400, starts: 1, max_iter: 15}\n";
   cfg.replace(cfg.find("band: [0.6, 0.6, 0.6]"), 21, "band: [0.01, 0.6, 0.6]");
   write_file(dir / "s2.yaml", cfg);
   auto r = run_quadcert({"certify", (dir / "s2.yaml").string(), "--out", (dir / "out").string()}, dir);
