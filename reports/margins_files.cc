@@ -7,6 +7,7 @@
 
 #include "analysis/attainable_moments.h"
 #include "analysis/saturation_profile.h"
+#include "reports/csv_number.h"
 #include "reports/resolved_parameters.h"
 #include "reports/trajectory_csv.h"
 
@@ -18,9 +19,10 @@ nlohmann::json vec(const Vec3d& v) { return {v[0], v[1], v[2]}; }
 
 std::string scan_csv(const analysis::EdgeResult& e) {
   std::string s = "value,metric,pass,phase\n";
-  for (const auto& p : e.scan) s += fmt::format("{:.10g},{:.10g},{},scan\n", p.value, p.eval.metric, p.eval.pass ? 1 : 0);
+  for (const auto& p : e.scan)
+    s += fmt::format("{},{},{},scan\n", csv_number(p.value), csv_number(p.eval.metric), p.eval.pass ? 1 : 0);
   for (const auto& p : e.bisection)
-    s += fmt::format("{:.10g},{:.10g},{},bisection\n", p.value, p.eval.metric, p.eval.pass ? 1 : 0);
+    s += fmt::format("{},{},{},bisection\n", csv_number(p.value), csv_number(p.eval.metric), p.eval.pass ? 1 : 0);
   return s;
 }
 
@@ -111,7 +113,8 @@ MarginsFiles margins_files(const config::Config& cfg, const config::MarginsConfi
     std::string csv = "t,distance,u1_p,u1_q,u1_r\n";
     for (std::size_t i = 0; i < td.t.size(); ++i) {
       const Vec3d& u1 = nominal.records[i].u1;
-      csv += fmt::format("{:.10g},{:.10g},{:.10g},{:.10g},{:.10g}\n", td.t[i], td.distance[i], u1[0], u1[1], u1[2]);
+      csv += fmt::format("{},{},{},{},{}\n", csv_number(td.t[i]), csv_number(td.distance[i]), csv_number(u1[0]),
+                         csv_number(u1[1]), csv_number(u1[2]));
     }
     out.files.emplace("torque_distance.csv", csv);
   }

@@ -5,6 +5,7 @@
 #include <chrono>
 #include <cmath>
 
+#include "reports/csv_number.h"
 #include "reports/resolved_parameters.h"
 
 namespace quadcert::reports {
@@ -40,9 +41,9 @@ json hull2_json(const Hull2& h) {
 std::string samples_csv(const SampledResult& box) {
   std::string csv = "e_phi,e_theta,e_psi,p,q,r,class,t_converge\n";
   for (std::size_t i = 0; i < box.outcome.size(); ++i) {
-    for (int j = 0; j < 6; ++j) csv += fmt::format("{:.9g},", box.points[i * 6 + static_cast<std::size_t>(j)]);
+    for (int j = 0; j < 6; ++j) csv += csv_number(box.points[i * 6 + static_cast<std::size_t>(j)]) + ",";
     csv += fmt::format("{},{}\n", to_string(box.outcome[i]),
-                       std::isnan(box.t_converge[i]) ? std::string() : fmt::format("{:.6g}", box.t_converge[i]));
+                       std::isnan(box.t_converge[i]) ? std::string() : csv_number(box.t_converge[i]));
   }
   return csv;
 }
@@ -67,8 +68,8 @@ std::string cells_csv(const SliceStudy& s) {
 std::string slice_csv(const SampledResult& sr) {
   std::string csv = "x,y,outcome,t_converge\n";
   for (std::size_t i = 0; i < sr.outcome.size(); ++i)
-    csv += fmt::format("{:.9g},{:.9g},{},{}\n", sr.points[2 * i], sr.points[2 * i + 1], static_cast<int>(sr.outcome[i]),
-                       std::isnan(sr.t_converge[i]) ? std::string("nan") : fmt::format("{:.6g}", sr.t_converge[i]));
+    csv += fmt::format("{},{},{},{}\n", csv_number(sr.points[2 * i]), csv_number(sr.points[2 * i + 1]),
+                       static_cast<int>(sr.outcome[i]), std::isnan(sr.t_converge[i]) ? std::string("nan") : csv_number(sr.t_converge[i]));
   return csv;
 }
 

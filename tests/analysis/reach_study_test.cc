@@ -110,7 +110,7 @@ TEST(ReachStudy, AStoppedTubeMakesEveryRowUndecided) {
   EXPECT_NE(r.message.find("undecided at t ="), std::string::npos) << r.message;
 }
 
-TEST(ReachStudy, FdoacmRunsTheObserversTubeAndSaysWhereItStops) {
+TEST(ReachStudy, FdoacmWithTheObserverOwnTubeSaysWhereItStops) {
   controllers::ClosedLoopParams loop;  // fdoacm with the FDO
   ReachStudyParams p;
   p.attack = false;  // the attack is tested above

@@ -7,10 +7,12 @@
 #include <nlohmann/json.hpp>
 
 #include <algorithm>
+#include <cmath>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
 
+#include "reports/csv_table.h"
 #include "tests/apps/test_process.h"
 
 namespace quadcert::reports {
@@ -45,6 +47,18 @@ TEST(MarginsFiles, EveryMarginHasItsScanAndEdgeAndTheJsonCarriesTheResult) {
     // header + one row per evaluation (scan points and bisection midpoints)
     EXPECT_EQ(std::count(scan.begin(), scan.end(), '\n'), 1 + static_cast<long>(m.edge.scan.size() + m.edge.bisection.size()));
     EXPECT_TRUE(f.files.count("edges/" + name + ".csv")) << name;
+    // the numbers round-trip (reports/csv_number.h): read back, the scan holds the same doubles
+    CsvParseOptions o;
+    o.allow_infinite = true;
+    o.text_columns = {"phase"};
+    const CsvTable t = CsvTable::parse(scan, name, o);
+    for (std::size_t k = 0; k < m.edge.scan.size(); ++k) {
+      EXPECT_EQ(t.column("value")[k], m.edge.scan[k].value) << name << " row " << k;
+      const double metric = m.edge.scan[k].eval.metric;
+      if (std::isfinite(metric)) {
+        EXPECT_EQ(t.column("metric")[k], metric) << name << " row " << k;
+      }
+    }
   }
   ASSERT_TRUE(f.files.count("torque_distance.csv"));
   EXPECT_EQ(f.files.at("torque_distance.csv").rfind("t,distance,u1_p,u1_q,u1_r\n", 0), 0u);
