@@ -55,10 +55,10 @@ std::string cells_csv(const SliceStudy& s) {
   for (int iy = 0; iy < cm.ny; ++iy)
     for (int ix = 0; ix < cm.nx; ++ix) {
       const int c = ix + cm.nx * iy;
-      cells += fmt::format("{},{},{:.9g},{:.9g},{},{}", ix, iy, s.slice.lo[0] + (ix + 0.5) * hx, s.slice.lo[1] + (iy + 0.5) * hy,
+      cells += fmt::format("{},{},{},{},{},{}", ix, iy, csv_number(s.slice.lo[0] + (ix + 0.5) * hx), csv_number(s.slice.lo[1] + (iy + 0.5) * hy),
                            static_cast<int>(cm.target[static_cast<std::size_t>(c)]),
                            static_cast<int>(cm.scm.reaches_target[static_cast<std::size_t>(c)]));
-      if (cm.has_gcm) cells += fmt::format(",{:.9g}", cm.gcm.capture[static_cast<std::size_t>(c)]);
+      if (cm.has_gcm) cells += "," + csv_number(cm.gcm.capture[static_cast<std::size_t>(c)]);
       cells += "\n";
     }
   return cells;

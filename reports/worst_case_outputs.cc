@@ -6,6 +6,7 @@
 #include <cmath>
 #include <sstream>
 
+#include "reports/csv_number.h"
 #include "reports/resolved_parameters.h"
 #include "reports/run_json.h"
 #include "reports/trajectory_csv.h"
@@ -205,7 +206,7 @@ WorstCaseFiles run_worst_case(const config::Config& cfg, const config::WorstCase
   f.progress_csv += "\n";
   for (std::size_t i = 0; i < longest; ++i) {
     f.progress_csv += std::to_string(i);
-    for (const auto& s : res.starts) f.progress_csv += i < s.progress.size() ? fmt::format(",{:.10g}", s.progress[i]) : ",";
+    for (const auto& s : res.starts) f.progress_csv += i < s.progress.size() ? "," + csv_number(s.progress[i]) : ",";
     f.progress_csv += "\n";
   }
   f.result = res;
