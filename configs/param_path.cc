@@ -30,7 +30,8 @@ std::string keys_of(const YAML::Node& m, const std::string& missing) {
   std::string list, suggestion;
   std::size_t best = std::string::npos;
   for (const auto& kv : m) {
-    const std::string k = kv.first.as<std::string>();
+    if (!kv.first.IsScalar()) continue;  // a mapping or sequence as a key names nothing a path can reach
+    const std::string k = kv.first.Scalar();
     list += (list.empty() ? "" : ", ") + k;
     if (const std::size_t d = edit_distance(k, missing); d < best) {
       best = d;

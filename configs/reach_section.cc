@@ -62,7 +62,9 @@ ReachConfig read_reach(const Config& cfg) {
   }
   if (!settle_given) p.settle_by = 0.5 * p.horizon;
   Problems ps = reader.problems();
-  if (!class_given && std::isfinite(p.horizon) && p.horizon > 0) {
+  // the class is read off the file's disturbance only when that is valid (its own problems are reported
+  // by the loader; an invalid one must not be evaluated)
+  if (!class_given && std::isfinite(p.horizon) && p.horizon > 0 && cfg.loop.disturbance.validate().empty()) {
     const model::Disturbance d(cfg.loop.disturbance);
     const auto jumps = d.jumps(p.t0, p.t0 + p.horizon);
     if (!jumps.empty()) {

@@ -83,10 +83,12 @@ WorstCaseConfig read_worst_case(const Config& cfg) {
           reader.add(ip, "worst_case.ipopt", "", "must be a mapping of Ipopt option names to values");
         } else {
           for (const auto& kv : ip) {
-            if (!kv.second.IsScalar())
-              reader.add(kv.second, "worst_case.ipopt." + kv.first.as<std::string>(), "", "must be a scalar");
+            if (!kv.first.IsScalar())
+              reader.add(kv.first, "worst_case.ipopt", "", "option names must be scalars (an Ipopt option's name)");
+            else if (!kv.second.IsScalar())
+              reader.add(kv.second, "worst_case.ipopt." + kv.first.Scalar(), "", "must be a scalar");
             else
-              p.ipopt_options.emplace_back(kv.first.as<std::string>(), kv.second.as<std::string>());
+              p.ipopt_options.emplace_back(kv.first.Scalar(), kv.second.Scalar());
           }
         }
       }

@@ -1,6 +1,7 @@
 #include "model/disturbance.h"
 
 #include <algorithm>
+#include <cassert>
 #include <cmath>
 #include <numbers>
 
@@ -110,6 +111,10 @@ Problems DisturbanceParams::validate(std::string_view prefix) const {
 }
 
 Disturbance::Disturbance(DisturbanceParams params) : p_(std::move(params)) {
+  // internal invariant (user input is validated by the loader before any Disturbance is built): the
+  // evaluators index knot_values by knot_times and Vec3d by a sine's channel
+  assert(p_.kind != DisturbanceKind::kKnots || p_.knot_values.size() == p_.knot_times.size());
+  assert(std::all_of(p_.sines.begin(), p_.sines.end(), [](const SineTerm& s) { return s.channel >= 0 && s.channel <= 2; }));
   std::sort(p_.steps.begin(), p_.steps.end(),
             [](const DisturbanceStep& a, const DisturbanceStep& b) { return a.time < b.time; });
 }
