@@ -16,8 +16,19 @@
 #   install.find_package_consumer                         (compiles a downstream project against the
 #                                                          library that CertifyCli.* exercises),
 #   OwnAirframe.*                                         (two whole certificates of the Crazyflie files;
-#                                                          CertifyCli.* certifies under the sanitizers).
-# Together they took 580 s of the 2,380 s of sanitized test time. The benchmarks are not built:
+#                                                          CertifyCli.* certifies under the sanitizers),
+#   reports.reproduce_run, reports.browser                (the whole reproduce job on both cores, 640 s
+#                                                          here, and Chromium on its report; Reproduce.*
+#                                                          runs the same runs and claims, Report*.* the
+#                                                          same report writers),
+#   Determinism.CertifyIsByteIdentical                    (certify twice and compare bytes: a property of
+#                                                          the Release binary; 410 s here),
+#   TuneCli.UnreachableAcceptanceExits1WithTheClosestConstraint
+#                                                          (the same failed-tune path as TuneCli.Infeasible*,
+#                                                          which stays; 315 s here),
+#   MarginGateCli.HalfTheMeasuredMarginHolds...           (the twin of MarginGateCli.TwiceThe*, which
+#                                                          stays; 177 s here).
+# Together they took about 2,100 s of the 4,300 s of sanitized test time (CI must stay under 60 min). The benchmarks are not built:
 # they are not tests, and the Release build compiles them with the same -Werror.
 # Environment: QUADCERT_SANITIZE_BUILD (build dir), JOBS (parallelism, default 2), CXX (compiler;
 # default the system c++, i.e. GCC 12 on Debian 12; clang++ works as well).
@@ -72,7 +83,7 @@ echo "sanitize: built in $built s; running the test suite"
 export LDFLAGS="${LDFLAGS:-} -fsanitize=address,undefined"
 cd "$build" || exit 1
 start=$(date +%s)
-skip='^(Sweep\.FullCertificateColumnsAreThoseOfQuadcertCertify|SweepCli\.MpiRanksWriteTheLocalCsvByteForByte|SweepCli\.AKilledMpiRankLosesNoFinishedChunk|SweepMpi\.FewerChunksThanRanks|Determinism\.ReproduceIsByteIdenticalWithOneOrTwoJobs|Determinism\.WorstCaseIsByteIdenticalWithOneOrTwoJobs|install\.find_package_consumer|OwnAirframe\..*|TuneCli\.TunedFileCertifiesAndDoesNotDependOnJobs)$'
+skip='^(Sweep\.FullCertificateColumnsAreThoseOfQuadcertCertify|SweepCli\.MpiRanksWriteTheLocalCsvByteForByte|SweepCli\.AKilledMpiRankLosesNoFinishedChunk|SweepMpi\.FewerChunksThanRanks|Determinism\.ReproduceIsByteIdenticalWithOneOrTwoJobs|Determinism\.WorstCaseIsByteIdenticalWithOneOrTwoJobs|install\.find_package_consumer|OwnAirframe\..*|TuneCli\.TunedFileCertifiesAndDoesNotDependOnJobs|reports\.reproduce_run|reports\.browser|Determinism\.CertifyIsByteIdentical|TuneCli\.UnreachableAcceptanceExits1WithTheClosestConstraint|MarginGateCli\.HalfTheMeasuredMarginHoldsWithTheValueOfQuadcertMargins)$'
 ctest --output-on-failure -j"$jobs" --timeout 1800 -E "$skip" "$@" 2>&1 | tee "$build/ctest.log"
 rc=${PIPESTATUS[0]}
 if grep -qE "ERROR: (AddressSanitizer|LeakSanitizer)|runtime error:|SUMMARY: (Address|UndefinedBehavior|Leak)Sanitizer" \

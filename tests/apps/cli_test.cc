@@ -270,8 +270,12 @@ TEST_F(Cli, CertifyJunitPathIsCheckedBeforeTheRun) {
     EXPECT_FALSE(fs::exists(dir_ / "out"));
   }
   // a JUnit file inside an --out that does not exist yet is fine
-  const fs::path small = config("small.yaml", s2_with("horizon: 10.0", "horizon: 3.0") +
-                                                   "\ncertify:\n  direct: {samples: 200, starts: 1, max_iter: 10}\n");
+  // (the tube's rows are left out: this is about the path, and they would double the run)
+  std::string text = s2_with("horizon: 10.0", "horizon: 3.0");
+  const auto reach_on = text.find("\n  certify: true ");
+  ASSERT_NE(reach_on, std::string::npos) << "paper_s2.yaml's reach section no longer says certify: true";
+  text.replace(reach_on, 16, "\n  certify: false");
+  const fs::path small = config("small.yaml", text + "\ncertify:\n  direct: {samples: 200, starts: 1, max_iter: 10}\n");
   const auto r = run({"certify", small.string(), "--junit", (dir_ / "out/sub/j.xml").string(), "--out", (dir_ / "out").string()});
   EXPECT_TRUE(r.exit_code == 0 || r.exit_code == 1) << r.err;
   EXPECT_TRUE(fs::exists(dir_ / "out/sub/j.xml"));
