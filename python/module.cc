@@ -21,6 +21,7 @@
 
 #include <memory>
 #include <optional>
+#include <type_traits>
 #include <string>
 #include <utility>
 #include <vector>
@@ -28,6 +29,7 @@
 #include "analysis/metrics.h"
 #include "analysis/worst_case.h"
 #include "configs/config.h"
+#include "configs/plausibility.h"
 #include "configs/worst_case_section.h"
 #include "controllers/simulation.h"
 #include "model/errors.h"
@@ -83,17 +85,58 @@ void assign_validated(T& self, F T::*m, V&& value) {
   self = std::move(copy);
 }
 
+/// The parameter file's section a Params struct is read from (for the names in errors).
+template <class T>
+constexpr const char* section_of() {
+  if constexpr (std::is_same_v<T, model::PlantParams>) return "plant";
+  else if constexpr (std::is_same_v<T, controllers::FacmGains>) return "controller";
+  else if constexpr (std::is_same_v<T, controllers::FdoParams>) return "observer";
+  else if constexpr (std::is_same_v<T, controllers::InitialState>) return "initial";
+  else if constexpr (std::is_same_v<T, model::DisturbanceParams>) return "disturbance";
+  else return "";
+}
+
+/// A 3-vector from Python as the parameter file reads it: a number (the same for p, q, r) or
+/// three numbers; anything else is an InputError naming the field, like the loader's.
+Vec3d vec3_from(const py::handle& v, const std::string& field) {
+  if (py::isinstance<py::bool_>(v))
+    throw InputError(field, py::str(py::repr(v)).cast<std::string>(), "must be a number or a list of 3 numbers");
+  if (py::isinstance<py::float_>(v) || py::isinstance<py::int_>(v)) return Vec3d::Constant(v.cast<double>());
+  try {
+    return v.cast<Vec3d>();
+  } catch (const py::cast_error&) {
+    std::string shown = py::str(py::repr(v)).cast<std::string>();
+    if (shown.size() > 60) shown = shown.substr(0, 57) + "...";
+    throw InputError(field, shown, "must be a number or a list of 3 numbers");
+  }
+}
+
 template <class T, class Cls>
 void def_vec3(Cls& cls, const char* name, Vec3d T::*m, const char* doc) {
+  const std::string field = std::string(section_of<T>()) + (*section_of<T>() ? "." : "") + name;
   cls.def_property(
       name, [m](const T& self) { return vec3_array(self.*m); },
-      [m](T& self, const Vec3d& v) { assign_validated(self, m, v); }, doc);
+      [m, field](T& self, const py::object& v) { assign_validated(self, m, vec3_from(v, field)); }, doc);
 }
 
 template <class T, class F, class Cls>
 void def_scalar(Cls& cls, const char* name, F T::*m, const char* doc) {
   cls.def_property(
       name, [m](const T& self) { return self.*m; }, [m](T& self, F v) { assign_validated(self, m, v); }, doc);
+}
+
+// ---- plausibility warnings --------------------------------------------------------------------
+
+/// Python UserWarnings for the plausibility warnings of `cfg` as it is now (edits included) that
+/// were not already among those of the file as loaded (`only_new`), or for all of them.
+void emit_warnings(const config::Config& cfg, bool only_new) {
+  const py::object warn = py::module_::import("warnings").attr("warn");
+  for (const Problem& w : config::plausibility_warnings(cfg)) {
+    const std::string text = w.str();
+    if (only_new && std::any_of(cfg.warnings.begin(), cfg.warnings.end(), [&](const Problem& o) { return o.str() == text; }))
+      continue;
+    warn("quadcert: " + text, py::module_::import("builtins").attr("UserWarning"), 2);
+  }
 }
 
 // ---- simulation -------------------------------------------------------------------------------
@@ -199,6 +242,7 @@ py::dict channel_metrics_dict(const analysis::ChannelMetrics& c) {
 /// simulate(cfg, controller, output_dt, check_signals_every) -> dict consumed by quadcert.SimulationResult.
 py::dict simulate(const config::Config& cfg, const std::string& controller, std::optional<double> output_dt,
                   long check_signals_every, bool metrics) {
+  emit_warnings(cfg, true);  // what an edit made implausible (the file's own were shown by load)
   const controllers::RunSpec& run = cfg.run(controller);
   controllers::SimulationParams sp = cfg.simulation_for(run);
   if (output_dt) {
@@ -256,6 +300,7 @@ py::dict simulate(const config::Config& cfg, const std::string& controller, std:
 
 py::dict certify(const config::Config& cfg, int samples, std::optional<std::vector<std::string>> require) {
   config::require_attitude_loop(cfg, "certify");
+  emit_warnings(cfg, true);
   proofs::CertifyOptions opts;
   opts.samples = samples;
   opts.require = std::move(require);
@@ -276,6 +321,8 @@ py::dict certify(const config::Config& cfg, int samples, std::optional<std::vect
     d["note"] = c.note;
     d["latex"] = c.latex;
     d["evidence"] = c.evidence;
+    d["ratio_to_simulation"] = c.ratio_to_simulation;  // NaN: no simulated counterpart
+    d["hint"] = c.hint.text.empty() ? py::object(py::none()) : py::object(py::str(c.hint.text));
     rows.append(d);
   }
   return py::dict("checks"_a = rows, "certified"_a = r.certified, "failed_summary"_a = r.failed_summary,
@@ -437,12 +484,34 @@ PYBIND11_MODULE(_quadcert, mod) {
   });
   cfg.def("validate", [](const Config& c) { throw_if_any(c.loop.validate()); },
           "runs the whole loop's validate() (cross-field rules); raises InputError");
+  cfg.def_property_readonly(
+      "warnings",
+      [](const Config& c) {
+        std::vector<std::string> out;
+        for (const Problem& w : config::plausibility_warnings(c)) out.push_back(w.str());
+        return out;
+      },
+      "plausibility warnings of the config as it is now (edits included): values valid but unlike a real multirotor");
   cfg.def("copy", [](const Config& c) { return Config(c); });
   cfg.def("__copy__", [](const Config& c) { return Config(c); });
   cfg.def("__deepcopy__", [](const Config& c, py::dict) { return Config(c); });
 
-  mod.def("load", &config::load_config, "path"_a, "reads and validates a parameter file");
-  mod.def("loads", &config::parse_config, "text"_a, "source"_a = "<string>", "parses a parameter file's text");
+  mod.def(
+      "load",
+      [](const std::string& path) {
+        config::Config c = config::load_config(path);
+        emit_warnings(c, false);
+        return c;
+      },
+      "path"_a, "reads and validates a parameter file (its plausibility warnings as UserWarning)");
+  mod.def(
+      "loads",
+      [](const std::string& text, const std::string& source) {
+        config::Config c = config::parse_config(text, source);
+        emit_warnings(c, false);
+        return c;
+      },
+      "text"_a, "source"_a = "<string>", "parses a parameter file's text (its plausibility warnings as UserWarning)");
   mod.def("simulate", &simulate, "cfg"_a, "controller"_a = "", "output_dt"_a = py::none(), "check_signals_every"_a = 100,
           "metrics"_a = true);
   mod.def("certify", &certify, "cfg"_a, "samples"_a = 0, "require"_a = py::none());

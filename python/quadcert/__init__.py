@@ -93,6 +93,10 @@ class Check:
     latex: str
     #: proved | refuted | sampled | simulated (e.g. the margin rows M.*) | computed | not_applicable
     evidence: str = "computed"
+    #: the row's value over the same quantity in the scenario's own simulation (NaN: none)
+    ratio_to_simulation: float = float("nan")
+    #: failing required rows: which parameter moves the margin, which way (None: no hint)
+    hint: Optional[str] = None
 
 
 @dataclass(frozen=True)

@@ -61,6 +61,10 @@ def test_certify_equals_cli_certificate_bit_for_bit(tmp_path, s2_path, quadcert_
             else:
                 # JSON carries the shortest round-trip form: parsing gives the very same double.
                 assert a == b, (got.id, field, a, b)
+        # the hint (its sentence) and the ratio to the simulation are the CLI's too
+        assert got.hint == (want["hint"]["text"] if want["hint"] is not None else None), got.id
+        r = want["ratio_to_simulation"]
+        assert (r is None and not math.isfinite(got.ratio_to_simulation)) or got.ratio_to_simulation == r, got.id
     assert cert.policy == cli["policy"]
 
 

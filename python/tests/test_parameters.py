@@ -179,3 +179,38 @@ def test_section_objects_refer_to_the_config():
     other = cfg.copy()
     other.controller.C1 = [5.0, 5.0, 5.0]
     assert cfg.controller.C1[0] == 4.5
+
+
+def test_a_number_sets_all_three_channels_as_in_the_file():
+    # the YAML file accepts `C1: 5` for [5, 5, 5]; the attribute does the same (issue 27: it raised
+    # a raw TypeError), and what is neither a number nor three numbers is an InputError naming it
+    cfg = quadcert.load(str(S2))
+    cfg.controller.C1 = 5
+    assert list(cfg.controller.C1) == [5.0, 5.0, 5.0]
+    cfg.plant.u_max = 0.4
+    assert list(cfg.plant.u_max) == [0.4, 0.4, 0.4]
+    for bad in ("five", [1.0, 2.0], True, {"p": 1}):
+        with pytest.raises(quadcert.InputError) as ei:
+            cfg.controller.C1 = bad
+        assert ei.value.problems[0].field == "controller.C1", ei.value.problems
+        assert "must be a number or a list of 3 numbers" in ei.value.problems[0].rule
+    assert list(cfg.controller.C1) == [5.0, 5.0, 5.0]
+
+
+def test_plausibility_warnings_reach_python():
+    import warnings
+    text = S2.read_text().replace("u_max: [0.5, 0.5, 0.5]", "u_max: [1000, 0.5, 0.5]")
+    assert text != S2.read_text(), "paper_s2.yaml no longer sets u_max: [0.5, 0.5, 0.5]"
+    with pytest.warns(UserWarning, match=r"plant\.u_max\[0\] = 1000: outside"):
+        cfg = quadcert.loads(text, "s2.yaml")
+    assert any(w.startswith("plant.u_max[0] = 1000") for w in cfg.warnings)
+    # the paper's file loads without one; an edit that makes it implausible is warned about when it runs
+    with warnings.catch_warnings():
+        warnings.simplefilter("error")
+        cfg = quadcert.load(str(S2))
+    assert cfg.warnings == []
+    cfg.plant.u_max = [0.5, 0.5, 1000]
+    cfg.simulation.horizon = 0.1
+    assert any(w.startswith("plant.u_max[2] = 1000") for w in cfg.warnings)
+    with pytest.warns(UserWarning, match=r"plant\.u_max\[2\] = 1000"):
+        quadcert.simulate(cfg)

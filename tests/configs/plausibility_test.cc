@@ -55,5 +55,34 @@ TEST(Plausibility, ReferenceNearTheEulerSingularity) {
   EXPECT_THAT(s, HasSubstr("within 0.3 rad of the Euler singularity"));
 }
 
+// Issue 27, "input mistakes that pass silently": a roll step to 20 rad (degrees by mistake), an
+// initial roll of 10 rad and J given as [Jz, Jx, Jy] for a quad-X each warn; in range they do not.
+TEST(Plausibility, AnglesThatReadLikeDegrees) {
+  Config c = paper_s2();
+  c.loop.reference.channel[0].offset = 20.0;  // φd ≈ 20 rad
+  c.loop.initial.x1 = Vec3d(10.0, 0.0, 0.3);
+  std::string s = all_of(plausibility_warnings(c));
+  EXPECT_THAT(s, HasSubstr("reference.channels[0] = max |φd| = "));
+  EXPECT_THAT(s, HasSubstr("above 1.5708 rad: attitudes are in radians (degrees given by mistake?)"));
+  EXPECT_THAT(s, HasSubstr("initial.x1[0] = 10 rad: |φ(0)| above 1.5708 rad"));
+  c = paper_s2();
+  c.loop.reference.channel[2].offset = 7.0;  // ψd beyond one turn
+  s = all_of(plausibility_warnings(c));
+  EXPECT_THAT(s, HasSubstr("reference.channels[2] = max |ψd| = "));
+  EXPECT_THAT(s, HasSubstr("above 6.2832 rad"));
+  c.loop.reference.channel[2].offset = 6.0 - std::abs(c.loop.reference.channel[2].amplitude);  // max |ψd| = 6 < 2π
+  c.loop.initial.x1 = Vec3d(1.5, 0.0, -6.0);
+  EXPECT_TRUE(plausibility_warnings(c).empty()) << all_of(plausibility_warnings(c));
+}
+
+TEST(Plausibility, YawInertiaBelowRollOrPitchIsAskedAbout) {
+  Config c = paper_s2();
+  c.loop.plant.J = Vec3d(0.029, 0.0155, 0.0155);  // the issue's F450, J given as [Jz, Jx, Jy]
+  const std::string s = all_of(plausibility_warnings(c));
+  EXPECT_THAT(s, HasSubstr("plant.J = [0.029, 0.0155, 0.0155]: J[2] (yaw, Jz) is not the largest moment"));
+  c.loop.plant.J = Vec3d(0.0155, 0.0155, 0.029);  // the right order
+  EXPECT_TRUE(plausibility_warnings(c).empty()) << all_of(plausibility_warnings(c));
+}
+
 }  // namespace
 }  // namespace quadcert::config
