@@ -42,6 +42,7 @@
 
 #include <cstdint>
 #include <optional>
+#include <limits>
 #include <string>
 #include <string_view>
 #include <vector>
@@ -131,7 +132,7 @@ struct TuneResult {
   Status status = Status::kNotCertifiable;
   std::string message;
   TuneObjective objective = TuneObjective::kMargin;
-  double objective_before = 0, objective_after = 0;
+  double objective_before = 0, objective_after = std::numeric_limits<double>::quiet_NaN();  ///< after: NaN when not tuned
   std::vector<TuneVariable> variables;  ///< the free gains
   std::vector<double> gains_before, gains_after;  ///< in `variables` order
   std::vector<TuneConstraint> constraints;
@@ -141,9 +142,11 @@ struct TuneResult {
   double random_search_best = 0;  ///< best feasible objective of random search (NaN: none)
   int random_search_evaluations = 0;
   double wall_seconds = 0;
+  /// certificate_after: of tuned.yaml (empty: no candidate was accepted, nothing to certify)
   std::vector<proofs::Check> certificate_before, certificate_after;
-  double ise_before = 0, ise_after = 0;        ///< rad²·s, the file's first run
-  double peak_u_before = 0, peak_u_after = 0;  ///< max_j peak|u_j|/u_max_j
+  /// The "after" numbers are of the accepted candidate; NaN (JSON null) when none was accepted.
+  double ise_before = 0, ise_after = std::numeric_limits<double>::quiet_NaN();  ///< rad²·s, the file's first run
+  double peak_u_before = 0, peak_u_after = std::numeric_limits<double>::quiet_NaN();  ///< max_j peak|u_j|/u_max_j
   std::string tuned_yaml;  ///< the complete tuned parameter file (kTuned; header included)
   std::string source_file;  ///< the file tuned (path as given)
 };

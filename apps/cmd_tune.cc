@@ -3,6 +3,7 @@
 // stated in analysis/tune.h). Writes tuned.yaml (only when tuned), tune.json and the trajectory
 // CSVs atomically; `quadcert report DIR` renders them. Exit 0: tuned.yaml certifies (re-certified by proofs::certify); 1: no certifiable
 // gains within the bounds (the closest constraint is printed); 2: bad input; 3: numerical failure.
+#include <cmath>
 #include <fmt/format.h>
 
 #include <iostream>
@@ -57,8 +58,10 @@ void add_tune(CLI::App& app, CommandResult& result) {
     for (std::size_t i = 0; i < r.variables.size() && !r.gains_after.empty(); ++i)
       std::cerr << fmt::format("tune:   {:<22} {:>10.5g} -> {:<10.5g} [{:.4g}, {:.4g}]\n", r.variables[i].path,
                                r.gains_before[i], r.gains_after[i], r.variables[i].lo, r.variables[i].hi);
-    std::cerr << fmt::format("tune: objective {} {:.6g} -> {:.6g}; random search on {} evaluations: {:.6g}; {:.1f} s\n",
-                             analysis::to_string(r.objective), r.objective_before, r.objective_after,
+    const std::string after = std::isfinite(r.objective_after) ? fmt::format(" -> {:.6g}", r.objective_after)
+                                                                 : " (no candidate accepted)";
+    std::cerr << fmt::format("tune: objective {} {:.6g}{}; random search on {} evaluations: {:.6g}; {:.1f} s\n",
+                             analysis::to_string(r.objective), r.objective_before, after,
                              r.random_search_evaluations, r.random_search_best, r.wall_seconds);
     if (r.status == analysis::TuneResult::Status::kTuned) {
       std::cerr << fmt::format("tune: {}\ntune: wrote {}/tuned.yaml (certified: `quadcert certify {}/tuned.yaml` exits 0)\n",

@@ -130,7 +130,8 @@ json tune_json(const TuneResult& r) {
           {"ise", {{"before", num(r.ise_before)}, {"after", num(r.ise_after)}}},
           {"peak_u", {{"before", num(r.peak_u_before)}, {"after", num(r.peak_u_after)}}},
           {"certificate_before", certificate(r.certificate_before)},
-          {"certificate_after", certificate(r.certificate_after)},
+          // null when no candidate was accepted: an empty row list is not a certificate
+          {"certificate_after", r.certificate_after.empty() ? json(nullptr) : certificate(r.certificate_after)},
           {"tuned_yaml", r.tuned_yaml},
           {"source_file", r.source_file}};
 }
@@ -194,7 +195,7 @@ TuneResult read_tune_json(const json& j) {
   r.peak_u_before = pu.number("before");
   r.peak_u_after = pu.number("after");
   r.certificate_before = read_certificate(top, "certificate_before");
-  r.certificate_after = read_certificate(top, "certificate_after");
+  if (!top.get("certificate_after").is_null()) r.certificate_after = read_certificate(top, "certificate_after");
   r.tuned_yaml = top.str("tuned_yaml");
   r.source_file = top.str("source_file");
   return r;

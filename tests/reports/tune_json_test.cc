@@ -125,6 +125,26 @@ TEST(TuneJson, WritesTheDocumentedShape) {
   EXPECT_EQ(j["certificate_after"]["checks"].size(), 3u);
 }
 
+// Issue 27: a failed tune wrote "certificate_after": {"certified": true, "checks": []} and 0.0 for
+// the after-numbers of a candidate that does not exist; now they are null and read back as absent.
+TEST(TuneJson, NothingAcceptedWritesNullAfterValues) {
+  analysis::TuneResult r;  // as run_tune leaves it when no candidate is accepted
+  r.status = analysis::TuneResult::Status::kNotCertifiable;
+  r.certificate_before = testing::filled_tune_result().certificate_before;
+  r.ise_before = 0.5;
+  r.peak_u_before = 0.9;
+  const nlohmann::json j = tune_json(r);
+  EXPECT_TRUE(j["certificate_after"].is_null()) << j["certificate_after"].dump();
+  EXPECT_TRUE(j["ise"]["after"].is_null());
+  EXPECT_TRUE(j["peak_u"]["after"].is_null());
+  EXPECT_TRUE(j["objective_after"].is_null());
+  EXPECT_EQ(j["ise"]["before"], 0.5);
+  const analysis::TuneResult back = read_tune_json(j);
+  EXPECT_TRUE(back.certificate_after.empty());
+  EXPECT_TRUE(std::isnan(back.ise_after) && std::isnan(back.peak_u_after) && std::isnan(back.objective_after));
+  EXPECT_EQ(back.certificate_before.size(), r.certificate_before.size());
+}
+
 TEST(TuneJson, AMissingOrMistypedKeyIsNamed) {
   const nlohmann::json good = tune_json(testing::filled_tune_result());
   EXPECT_EQ(error_field(good), "");
