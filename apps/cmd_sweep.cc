@@ -117,6 +117,8 @@ void add_sweep(CLI::App& app, CommandResult& result) {
       std::cerr << fmt::format("sweep: P({}) = {:.4g}, 95 % CI [{:.4g}, {:.4g}] (Clopper-Pearson, {} of {})\n", name,
                                p["p"].get<double>(), p["ci95"][0].get<double>(), p["ci95"][1].get<double>(),
                                p["successes"].get<long>(), p["trials"].get<long>());
+      // the conditions on the gains alone are not the certificate: say which rows they leave out
+      if (name == "conditions_hold") std::cerr << fmt::format("sweep:   conditions_hold = {}\n", p.value("description", ""));
     }
     if (per_row > 0)
       std::cerr << fmt::format("sweep: and {} per-row probabilities of the certificate in {}/sweep.json\n", per_row, o->out);

@@ -216,6 +216,9 @@ TEST(SweepCli, CertificateSweepPrintsTheSummaryProbabilitiesOnly) {
                               dir);
   ASSERT_EQ(r.exit_code, 0) << r.err;
   EXPECT_THAT(r.err, HasSubstr("sweep: P(conditions_hold)"));
+  // issue 27: the probability is not of certification — the caveat and the rows left out are on stdout too
+  EXPECT_THAT(r.err, HasSubstr("sweep:   conditions_hold = every required certificate row on the gains alone holds (NOT a certificate: "));
+  EXPECT_THAT(r.err, HasSubstr("--what certificate_all runs them)"));
   EXPECT_THAT(r.err, ::testing::Not(HasSubstr("P(T2s.")));
   EXPECT_THAT(r.err, HasSubstr("per-row probabilities of the certificate"));
   const auto j = nlohmann::json::parse(read_file(dir / "out/sweep.json"));
