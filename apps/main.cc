@@ -59,7 +59,7 @@ int main(int argc, char** argv) {
         reports::set_run_context(ctx);
         if (*force || out->count() == 0) return;  // the default --out is checked when it is opened
         const std::string dir = out->results().front();
-        if (const std::string why = reports::check_run_dir(dir, sub->get_name()); !why.empty())
+        if (const std::string why = reports::check_run_dir(dir, sub->get_name(), ctx.config); !why.empty())
           throw InputError("--out", dir, why);
       });
     }

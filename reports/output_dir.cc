@@ -75,7 +75,8 @@ OutputDir::OutputDir(fs::path dir) : dir_(std::move(dir)) {
   if (fs::exists(dir_, ec) && !fs::is_directory(dir_, ec))
     throw InputError("--out", dir_.string(), "exists and is not a directory");
   if (const RunContext* ctx = run_context(); ctx && !ctx->force)
-    if (const std::string why = check_run_dir(dir_, ctx->command); !why.empty()) throw InputError("--out", dir_.string(), why);
+    if (const std::string why = check_run_dir(dir_, ctx->command, ctx->config); !why.empty())
+      throw InputError("--out", dir_.string(), why);
   fs::create_directories(dir_, ec);
   if (ec) throw InputError("--out", dir_.string(), "cannot create the directory (" + ec.message() + ")");
 }
@@ -116,6 +117,13 @@ void OutputDir::commit() {
     std::vector<std::string> names = staged();
     names.push_back(kRunManifest);
     write(kRunManifest, manifest_json(*ctx, names));
+  } else if (!staged_.empty()) {
+    // a command without a run of its own (`quadcert report`) adds its files to the run's manifest,
+    // so that the directory's next run replaces them as well (no stale index.html of another run)
+    bool has_manifest = false;
+    for (const Staged& s : staged_) has_manifest = has_manifest || s.name == kRunManifest;
+    if (!has_manifest)
+      if (const std::string m = manifest_with_files(dir_, staged()); !m.empty()) write(kRunManifest, m);
   }
   Registry& r = registry();
   std::lock_guard<std::mutex> lock(r.mu);

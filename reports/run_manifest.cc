@@ -52,7 +52,17 @@ const std::vector<std::string>& result_file_names() {
   return names;
 }
 
-std::string check_run_dir(const fs::path& dir, const std::string& command) {
+namespace {
+/// The absolute, normalised form of a parameter file's path ("" for none).
+std::string absolute_config(const std::string& path) {
+  if (path.empty()) return {};
+  std::error_code ec;
+  const fs::path a = fs::weakly_canonical(fs::absolute(path, ec), ec);
+  return ec ? fs::absolute(path).lexically_normal().string() : a.string();
+}
+}  // namespace
+
+std::string check_run_dir(const fs::path& dir, const std::string& command, const std::string& config) {
   std::error_code ec;
   if (!fs::is_directory(dir, ec)) return {};
   bool unreadable = false;
@@ -60,7 +70,15 @@ std::string check_run_dir(const fs::path& dir, const std::string& command) {
   if (unreadable) return std::string("holds a run.json that is not a quadcert manifest");
   if (m) {
     const std::string other = (*m)["command"].get<std::string>();
-    if (other == command) return {};
+    if (other == command) {
+      // the same command: a re-run of the same file (edited or not) replaces it; another file's
+      // run is not overwritten silently
+      const std::string was = m->contains("config_path") && (*m)["config_path"].is_string()
+                                  ? (*m)["config_path"].get<std::string>() : std::string();
+      if (config.empty() || was.empty() || was == absolute_config(config)) return {};
+      return "holds the results of `quadcert " + other + "` on " + was +
+             " (see its run.json); one run directory holds one run of one file: use another --out or --force to replace them";
+    }
     return "holds the results of `quadcert " + other + "` (see its run.json); use another --out or --force to replace them";
   }
   // no manifest: a run directory of a version before run.json; its summary.json may still say
@@ -98,9 +116,22 @@ std::string manifest_json(const RunContext& ctx, const std::vector<std::string>&
                             {"version", tool_version()},
                             {"git_revision", git_revision()},
                             {"config", ctx.config},
+                            {"config_path", absolute_config(ctx.config)},
                             {"config_sha256", ctx.config_sha256},
                             {"files", sorted}};
   return j.dump(2) + "\n";
+}
+
+std::string manifest_with_files(const fs::path& dir, const std::vector<std::string>& added) {
+  bool unreadable = false;
+  auto m = read_manifest(dir, unreadable);
+  if (!m) return {};
+  std::vector<std::string> files = manifest_files(dir);
+  for (const auto& f : added)
+    if (std::find(files.begin(), files.end(), f) == files.end()) files.push_back(f);
+  std::sort(files.begin(), files.end());
+  (*m)["files"] = files;
+  return m->dump(2) + "\n";
 }
 
 }  // namespace quadcert::reports

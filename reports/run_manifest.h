@@ -42,12 +42,19 @@ const std::vector<std::string>& result_file_names();
 /// "" when `command` may write into `dir`; else why not: `dir` has a manifest of another
 /// command, an unreadable manifest, or result files and no manifest (unless its summary.json,
 /// written before run.json existed, names `command` as its "command").
-std::string check_run_dir(const std::filesystem::path& dir, const std::string& command);
+/// With `config` (the parameter file of this run, as given), a manifest of the same command on
+/// another parameter file (compared as absolute paths) is refused too: one run of one file.
+std::string check_run_dir(const std::filesystem::path& dir, const std::string& command, const std::string& config = "");
 
 /// The files listed in `dir`'s manifest ({} when there is none or it is unreadable).
 std::vector<std::string> manifest_files(const std::filesystem::path& dir);
 
 /// The manifest text of a run of `ctx` writing `files`.
 std::string manifest_json(const RunContext& ctx, const std::vector<std::string>& files);
+
+/// `dir`'s manifest text with `added` joined to its files (a command that adds to a run directory,
+/// `quadcert report`: the next run of the directory then replaces those files too); "" when `dir`
+/// has no readable manifest.
+std::string manifest_with_files(const std::filesystem::path& dir, const std::vector<std::string>& added);
 
 }  // namespace quadcert::reports

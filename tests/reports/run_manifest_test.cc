@@ -78,6 +78,44 @@ TEST_F(RunManifest, TheSameCommandReplacesItsOwnRun) {
   EXPECT_FALSE(fs::exists(dir_ / "scans/b.csv")) << "a file of the previous run stayed beside the new one";
 }
 
+// Issue 27: `simulate --out DIR` over a run of another parameter file replaced it silently; the same
+// file (edited: another SHA-256) is a re-run, another file is refused unless --force.
+TEST_F(RunManifest, AnotherFileOfTheSameCommandIsRefusedUnlessForced) {
+  const auto run_file = [&](const std::string& config, bool force) {
+    set_run_context(RunContext{"simulate", force, config, std::string(64, 'b')});
+    OutputDir out(dir_);
+    out.write("summary.json", config + "\n");
+    out.commit();
+  };
+  run_file("a.yaml", false);
+  const std::string why = check_run_dir(dir_, "simulate", "b.yaml");
+  EXPECT_NE(why.find("on " + fs::absolute("a.yaml").string()), std::string::npos) << why;
+  EXPECT_NE(why.find("one run of one file"), std::string::npos) << why;
+  EXPECT_EQ(check_run_dir(dir_, "simulate", "./a.yaml"), "");  // the same file by another spelling
+  EXPECT_EQ(check_run_dir(dir_, "simulate", fs::absolute("a.yaml").string()), "");
+  EXPECT_THROW(run_file("b.yaml", false), InputError);
+  EXPECT_EQ(slurp(dir_ / "summary.json"), "a.yaml\n");
+  run_file("a.yaml", false);  // a re-run
+  run_file("b.yaml", true);   // --force
+  EXPECT_EQ(slurp(dir_ / "summary.json"), "b.yaml\n");
+}
+
+// The report of a run (a command without a run context) joins its index.html to the run's
+// manifest, so the directory's next run removes it instead of leaving a page of the old run.
+TEST_F(RunManifest, AReportsFilesGoWithTheNextRun) {
+  run_as("simulate", false, {"trajectory.csv", "summary.json"});
+  set_run_context(std::nullopt);
+  {
+    OutputDir report(dir_);
+    report.write("index.html", "<html>old run</html>");
+    report.commit();
+  }
+  EXPECT_EQ(manifest_files(dir_), (std::vector<std::string>{"index.html", "run.json", "summary.json", "trajectory.csv"}));
+  EXPECT_EQ(nlohmann::json::parse(slurp(dir_ / "run.json"))["command"], "simulate");  // still simulate's run
+  run_as("simulate", false, {"trajectory.csv", "summary.json"});
+  EXPECT_FALSE(fs::exists(dir_ / "index.html")) << "the old run's page stayed beside the new run";
+}
+
 TEST_F(RunManifest, ResultsWithoutManifestAreRefused) {
   std::ofstream(dir_ / "summary.json") << "{}";
   EXPECT_NE(check_run_dir(dir_, "simulate").find("without a run.json"), std::string::npos);
