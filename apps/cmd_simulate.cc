@@ -1,4 +1,4 @@
-// `quadcert simulate CONFIG [--controller NAME] [--out DIR] [--dt-out S]`
+// `quadcert simulate CONFIG [--controller NAME] [--out DIR] [--dt-out S] [--allow-lost-control]`
 #include <fmt/format.h>
 
 #include <iostream>
@@ -18,6 +18,7 @@ void add_simulate(CLI::App& app, CommandResult& result) {
   struct Opts {
     std::string config, controller, out = "out/simulate";
     double dt_out = -1;
+    bool allow_lost_control = false;
   };
   auto o = std::make_shared<Opts>();
   CLI::App* sub = app.add_subcommand("simulate", "Simulate one closed loop of a parameter file");
@@ -27,6 +28,8 @@ void add_simulate(CLI::App& app, CommandResult& result) {
   sub->add_option("--out", o->out, "output directory (trajectory.csv, summary.json)")->capture_default_str();
   sub->add_option("--dt-out", o->dt_out, "output step in seconds (default: simulation.output_dt, 0.001)")
       ->check(flags::positive());
+  sub->add_flag("--allow-lost-control", o->allow_lost_control,
+               "exit 0 when the run loses control of the attitude (some |x1 - x1d| > pi/2 at the end; exit 1 otherwise)");
   sub->callback([o, &result] {
     config::Config cfg = config::load_config(o->config);
     print_warnings(cfg, std::cerr);
@@ -49,6 +52,15 @@ void add_simulate(CLI::App& app, CommandResult& result) {
     std::cerr << fmt::format("simulate: wrote {}/trajectory.csv and summary.json ({} rows, {} rhs evaluations)\n",
                              o->out, res.result.records.size(), res.result.stats.rhs_evals);
     result.code = kExitOk;
+    // a tumbling vehicle is the run's result: stated, and exit 1 unless the caller allows it
+    using Kind = analysis::ControlStatus::Kind;
+    if (res.control.kind == Kind::kNotSettled) std::cerr << "simulate: note: " << res.control.message << "\n";
+    if (res.control.kind == Kind::kLostControl) {
+      std::cerr << "simulate: LOST CONTROL — " << res.control.message.substr(std::string("lost control: ").size())
+                << (o->allow_lost_control ? " (--allow-lost-control: exit 0)" : "; exit 1 (--allow-lost-control to accept)")
+                << "\n";
+      if (!o->allow_lost_control) result.code = kExitConditionFailed;
+    }
   });
 }
 

@@ -26,6 +26,7 @@
 #include <utility>
 #include <vector>
 
+#include "analysis/control_status.h"
 #include "analysis/metrics.h"
 #include "analysis/worst_case.h"
 #include "configs/config.h"
@@ -283,6 +284,14 @@ py::dict simulate(const config::Config& cfg, const std::string& controller, std:
     out["metrics"] = md;
   } else {
     out["metrics"] = py::none();
+  }
+  if (metrics && res->ok) {  // as summary.json's "control" of `quadcert simulate`
+    const analysis::ControlStatus cs = analysis::control_status(res->records, m, cfg.metrics.settle_band);
+    out["control"] = py::dict("status"_a = analysis::to_string(cs.kind), "final_error"_a = vec3_array(cs.final_error),
+                              "first_lost"_a = cs.first_lost < 0 ? py::object(py::none()) : py::object(py::float_(cs.first_lost)),
+                              "message"_a = cs.message);
+  } else {
+    out["control"] = py::none();
   }
   // Zero copy: the NumPy array views the records vector, which the capsule owns.
   const auto n = static_cast<py::ssize_t>(res->records.size());

@@ -13,6 +13,8 @@ SimulationOutputs simulation_outputs(const config::Config& cfg, const config::Ru
   analysis::MetricsRun mr = analysis::simulate_with_metrics(loop, sim, cfg.metrics);
   if (!mr.result.ok) throw NumericalError(mr.result.message, mr.result.t_end, mr.result.variable);
   SimulationOutputs out;
+  out.control = analysis::control_status(mr.result.records, mr.metrics, cfg.metrics.settle_band);
+  const Vec3d& fe = out.control.final_error;
   out.summary = provenance_json(cfg);
   out.summary.update({
       {"command", "simulate"},
@@ -28,6 +30,13 @@ SimulationOutputs simulation_outputs(const config::Config& cfg, const config::Ru
       {"metrics_rate", "full: every accepted integrator step (independent of output_dt)"},
       {"simulation", simulation_status_json(mr.result)},
       {"metrics", metrics_json(mr.metrics)},
+      // tracking | not_settled | lost_control (some |x1_j − x1d_j| > π/2 at the end)
+      {"control",
+       {{"status", analysis::to_string(out.control.kind)},
+        {"final_error", {fe[0], fe[1], fe[2]}},
+        {"lost_control_error", analysis::kLostControlError},
+        {"first_lost", out.control.first_lost < 0 ? nlohmann::json(nullptr) : nlohmann::json(out.control.first_lost)},
+        {"message", out.control.message}}},
   });
   out.trajectory_csv = trajectory_csv(mr.result.records);
   out.metrics = mr.metrics;

@@ -6,6 +6,7 @@
 #include <nlohmann/json.hpp>
 #include <string>
 
+#include "analysis/control_status.h"
 #include "analysis/metrics.h"
 #include "configs/config.h"
 
@@ -14,6 +15,7 @@ namespace quadcert::reports {
 struct SimulationOutputs {
   controllers::SimulationResult result;
   analysis::RunMetrics metrics;
+  analysis::ControlStatus control;  ///< kept control of the attitude? (summary.json "control")
   nlohmann::json summary;      ///< summary.json
   std::string trajectory_csv;  ///< trajectory.csv (at sim.output_dt)
 };

@@ -40,6 +40,8 @@ class SimulationResult:
         self.variable: str = d["variable"]
         self.t_end: float = d["t_end"]
         self.metrics: Optional[dict] = d["metrics"]
+        #: tracking | not_settled | lost_control (as summary.json's "control"); None without metrics
+        self.control: Optional[dict] = d["control"]
         self.status = {k: d[k] for k in ("ok", "message", "t_end", "rhs_evals", "steps", "segments")}
         self.controller: str = d["controller"]
         self.label: str = d["label"]

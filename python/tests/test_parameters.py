@@ -214,3 +214,15 @@ def test_plausibility_warnings_reach_python():
     assert any(w.startswith("plant.u_max[2] = 1000") for w in cfg.warnings)
     with pytest.warns(UserWarning, match=r"plant\.u_max\[2\] = 1000"):
         quadcert.simulate(cfg)
+
+
+def test_a_lost_control_is_stated():
+    # issue 27: a disturbance torque above u_max tumbles the quad; the result says so
+    cfg = quadcert.load(str(S2))
+    cfg.simulation.horizon = 8.0
+    assert quadcert.simulate(cfg).control["status"] == "tracking"
+    cfg.plant.u_max = [0.01, 0.5, 0.5]  # J_x * 8 rad/s^2 = 0.032 N m > 0.01
+    res = quadcert.simulate(cfg)
+    assert res.control["status"] == "lost_control", res.control
+    assert abs(res.control["final_error"][0]) > np.pi / 2
+    assert "roll error" in res.control["message"]

@@ -73,9 +73,11 @@ TEST_F(CertifyHintsCli, WindTorqueAboveTheLimitFlipsTheLoopFailsAuthorityAndTheH
   const fs::path cfg = wind_config("0.07");
   // the loop flips over: the roll error swings past π/2 the other way
   const auto sim = run_quadcert({"simulate", cfg.string(), "--out", (dir_ / "sim").string()}, dir_);
-  ASSERT_EQ(sim.exit_code, 0) << sim.err;
+  ASSERT_EQ(sim.exit_code, 1) << sim.err;  // simulate says so: a lost control exits 1
+  EXPECT_THAT(sim.err, HasSubstr("simulate: LOST CONTROL — the roll error"));
   const nlohmann::json summary = nlohmann::json::parse(read_file(dir_ / "sim/summary.json"));
   EXPECT_GT(summary["metrics"]["p"]["overshoot"].get<double>(), M_PI / 2) << summary["metrics"]["p"].dump();
+  EXPECT_EQ(summary["control"]["status"], "lost_control");
 
   const auto r = run_quadcert({"certify", cfg.string(), "--out", (dir_ / "a").string()}, dir_);
   ASSERT_EQ(r.exit_code, 1) << r.err;
