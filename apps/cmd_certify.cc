@@ -59,7 +59,7 @@ void add_certify(CLI::App& app, CommandResult& result) {
     std::cerr << fmt::format("certify: wrote {}/certificate.json{}\n", o->out,
                              o->junit.empty() ? "" : " and " + o->junit);
     if (r.certified) {
-      std::cerr << "certify: CERTIFIED — every required check holds\n";
+      std::cerr << "certify: CERTIFIED — every required check holds; " << proofs::evidence_summary(r.checks).text << "\n";
       result.code = kExitOk;
     } else {
       std::cerr << "certify: NOT CERTIFIED — required checks fail: " << r.failed_summary << "\n";

@@ -69,6 +69,36 @@ bool is_evidence_name(const std::string& e) {
          e == "not_applicable";
 }
 
+EvidenceSummary evidence_summary(const std::vector<Check>& checks) {
+  EvidenceSummary s;
+  for (const Check& c : checks) {
+    if (!c.required) continue;
+    ++s.required;
+    if (c.evidence == "proved") ++s.proved;
+    else if (c.evidence == "refuted") ++s.refuted;
+    else if (c.evidence == "sampled") ++s.sampled;
+    else if (c.evidence == "simulated") ++s.simulated;
+    else if (c.evidence == "not_applicable") ++s.not_applicable;
+    else ++s.computed;
+  }
+  if (s.required == 0) {
+    s.text = "no required rows";
+    return s;
+  }
+  std::string parts;
+  auto part = [&](int n, const char* what) {
+    if (n > 0) parts += (parts.empty() ? "" : ", ") + std::to_string(n) + " " + what;
+  };
+  part(s.proved, "proved");
+  part(s.sampled, "sampled (no counterexample found)");
+  part(s.simulated, "simulated (one run)");
+  part(s.computed, "computed (evaluated in floating point)");
+  part(s.not_applicable, "not applicable");
+  part(s.refuted, "refuted");
+  s.text = "required rows: " + parts + " of " + std::to_string(s.required) + (s.all_proved() ? " — all proved" : " — NOT all proved");
+  return s;
+}
+
 bool certified(const std::vector<Check>& checks) {
   return std::all_of(checks.begin(), checks.end(), [](const Check& c) { return !c.required || (c.holds && !c.vacuous); });
 }

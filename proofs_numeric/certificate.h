@@ -82,6 +82,18 @@ void apply_policy(std::vector<Check>& checks, const Policy& policy);
 /// Overall verdict: every required check holds (a vacuous check never holds).
 bool certified(const std::vector<Check>& checks);
 
+/// How the required rows know what they claim (issue 27: exit 0 is not "proved"). Counts of the
+/// required rows by evidence; `text` is one line for the first line of the certificate, e.g.
+/// "required rows: 12 proved, 3 sampled (no counterexample found), 4 simulated (one run) of 19 —
+/// NOT all proved".
+struct EvidenceSummary {
+  int required = 0;
+  int proved = 0, refuted = 0, sampled = 0, simulated = 0, computed = 0, not_applicable = 0;
+  bool all_proved() const { return required > 0 && proved == required; }
+  std::string text;
+};
+EvidenceSummary evidence_summary(const std::vector<Check>& checks);
+
 /// Splits "a,b, c" into tokens.
 std::vector<std::string> split_list(const std::string& s);
 

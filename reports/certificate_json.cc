@@ -6,6 +6,7 @@
 #include <limits>
 
 #include "model/errors.h"
+#include "reports/attitude_guarantee.h"
 #include "reports/resolved_parameters.h"
 #include "reports/run_json.h"
 
@@ -80,9 +81,24 @@ nlohmann::json checks_json(const std::vector<proofs::Check>& checks) {
 
 nlohmann::json certificate_json(const std::string& config, const std::string& config_sha256,
                                 const std::vector<proofs::Check>& checks, const proofs::Policy& policy) {
-  return {{"config", config},           {"config_sha256", config_sha256},
-          {"version", version()},       {"certified", proofs::certified(checks)},
-          {"policy", policy.require},   {"checks", checks_json(checks)}};
+  const proofs::EvidenceSummary e = proofs::evidence_summary(checks);
+  return {{"config", config},
+          {"config_sha256", config_sha256},
+          {"version", version()},
+          {"certified", proofs::certified(checks)},
+          // how the required rows know it: exit 0 is "every required row holds", not "proved"
+          {"evidence_summary",
+           {{"required", e.required},
+            {"proved", e.proved},
+            {"sampled", e.sampled},
+            {"simulated", e.simulated},
+            {"computed", e.computed},
+            {"not_applicable", e.not_applicable},
+            {"refuted", e.refuted},
+            {"all_proved", e.all_proved()},
+            {"text", e.text}}},
+          {"policy", policy.require},
+          {"checks", checks_json(checks)}};
 }
 
 std::vector<proofs::Check> checks_from_json(const nlohmann::json& j) {
@@ -281,7 +297,14 @@ std::string certificate_table(const std::vector<proofs::Check>& checks) {
 std::string certificate_table(const config::Config& cfg, const std::vector<proofs::Check>& checks) {
   const controllers::FacmGains& g = cfg.loop.gains;
   auto v = [](const Vec3d& x) { return fmt::format("[{:g}, {:g}, {:g}]", x[0], x[1], x[2]); };
-  std::string s = fmt::format("certified gains of {} ({}):\n", cfg.name, cfg.path);
+  // the first line: the verdict and how the required rows know it
+  std::string s = wrap_text(fmt::format("certificate of {} ({}): {}; {}", cfg.name, cfg.path,
+                                        proofs::certified(checks) ? "CERTIFIED" : "NOT CERTIFIED",
+                                        proofs::evidence_summary(checks).text),
+                            0, kTableWidth);
+  // what it guarantees about the attitude, in radians of attitude error
+  s += wrap_text(attitude_guarantee(checks, cfg.certify.box_lambda1, cfg.metrics.settle_band).text, 0, kTableWidth);
+  s += "gains and limits:\n";
   s += wrap_text(fmt::format("controller: C1 {} C2 {} C3 {} C4 {} K1 {} K2 {} K3 {} K4 {} b1 {} alpha = {}/{}", v(g.C1),
                              v(g.C2), v(g.C3), v(g.C4), v(g.K1), v(g.K2), v(g.K3), v(g.K4), v(g.b1), g.m, g.n),
                  2, kTableWidth);
@@ -297,6 +320,17 @@ nlohmann::json certificate_json(const config::Config& cfg, const std::vector<pro
   nlohmann::json j = provenance_json(cfg);
   j.update(certificate_json(cfg.path, cfg.sha256, checks, policy));
   if (!runs_note.empty()) j["runs"] = runs_note;
+  const AttitudeGuarantee g = attitude_guarantee(checks, cfg.certify.box_lambda1, cfg.metrics.settle_band);
+  auto finite_or_null = [](double v) { return std::isfinite(v) ? nlohmann::json(v) : nlohmann::json(nullptr); };
+  nlohmann::json tube = nlohmann::json::array();
+  for (double v : g.tube) tube.push_back(finite_or_null(v));
+  j["guarantee"] = {{"text", g.text},
+                    {"theorem1_attitude_error", finite_or_null(g.theorem1)},
+                    {"theorem1_evidence", g.theorem1_evidence},
+                    {"tube_attitude_error", tube},
+                    {"tube_after", g.tube_after},
+                    {"tube_evidence", g.tube_evidence},
+                    {"settle_band", g.band}};
   j["series"] = series_json(series);
   j["command"] = "certify";
   return j;

@@ -5,6 +5,8 @@
 #include <algorithm>
 #include <cmath>
 
+#include "model/errors.h"
+#include "proofs_numeric/certificate.h"
 #include "reports/certificate_json.h"
 #include "reports/html_report.h"
 #include "reports/report_section.h"
@@ -159,6 +161,18 @@ std::string certificate_section(const RunInputs& in) {
         req_vacuous ? fmt::format(" <span class=\"badge vacuous\">{} required row(s) vacuous</span>", req_vacuous) : "",
         html_escape(cert.file), html_escape(cell_text(c, "config")), html_escape(cell_text(c, "config_sha256")),
         html_escape(cell_text(c, "version")), c["checks"].size(), holds, fails, req_fail, vacuous, req_vacuous);
+    // how the required rows know it (computed from the rows, so older files show it too)
+    std::string evidence;
+    try {
+      evidence = proofs::evidence_summary(checks_from_json(c)).text;
+    } catch (const InputError&) {
+      evidence = "the rows could not be read back";
+    }
+    h += "<p class=\"evidence-summary\"><b>Evidence:</b> " + html_escape(evidence) +
+         " (proved = rigorous, outward rounding; sampled = no counterexample found; simulated = one run)</p>\n";
+    if (c.contains("guarantee") && c["guarantee"].is_object() && c["guarantee"].contains("text") &&
+        c["guarantee"]["text"].is_string())
+      h += "<p class=\"guarantee\"><b>What it guarantees:</b> " + html_escape(c["guarantee"]["text"].get<std::string>()) + "</p>\n";
     if (c.contains("resolved_parameters") && c["resolved_parameters"].is_object())
       h += "<details class=\"gains\"><summary>The certified gains and limits: " + html_escape(gains_summary(c["resolved_parameters"])) +
            " (click for every parameter these checks were computed with, after defaults)</summary>\n" +

@@ -297,7 +297,26 @@ TEST_F(CertifyCli, RequireSelectsTheChecksExit0And1) {
   // The closed-form sound conditions hold: exit 0, every line of the verdict on stderr.
   auto r = certify({cfg.string(), "--out", (dir_ / "a").string(), "--require", "T2s.P,T2s.Pi,T1s.h1,T1s.h2"});
   EXPECT_EQ(r.exit_code, 0) << r.err;
-  EXPECT_THAT(r.err, HasSubstr("CERTIFIED — every required check holds"));
+  EXPECT_THAT(r.err, HasSubstr("CERTIFIED — every required check holds; required rows: "));
+  // the table's first line says the verdict and how the required rows know it (issue 27)
+  EXPECT_EQ(r.out.rfind("certificate of ", 0), 0u) << r.out.substr(0, 200);
+  const std::string head = r.out.substr(0, r.out.find("gains and limits:"));
+  EXPECT_THAT(head, HasSubstr("): CERTIFIED;"));
+  EXPECT_THAT(head, HasSubstr("required rows: "));
+  // and what it guarantees, in radians of attitude error against the file's settle band
+  EXPECT_THAT(head, HasSubstr("guaranteed attitude error: |x1 − x1d| <= "));
+  EXPECT_THAT(head, HasSubstr("the settle band 0.01 rad"));
+  {
+    const nlohmann::json a = nlohmann::json::parse(read_file(dir_ / "a/certificate.json"));
+    const auto& e = a["evidence_summary"];
+    int required = 0;
+    for (const auto& c : a["checks"]) required += c["required"] == true;
+    EXPECT_EQ(e["required"], required);
+    EXPECT_EQ(e["proved"].get<int>() + e["sampled"].get<int>() + e["simulated"].get<int>() + e["computed"].get<int>() +
+                  e["not_applicable"].get<int>() + e["refuted"].get<int>(),
+              required);
+    EXPECT_THAT(r.err, HasSubstr(e["text"].get<std::string>()));
+  }
   // The printed Π (34) is never positive definite: requiring it fails, and stderr names it.
   r = certify({cfg.string(), "--out", (dir_ / "b").string(), "--require", "T2.Pi:q"});
   EXPECT_EQ(r.exit_code, 1) << r.err;

@@ -282,6 +282,53 @@ TEST_F(Cli, CertifyJunitPathIsCheckedBeforeTheRun) {
   EXPECT_TRUE(fs::exists(dir_ / "out/certificate.json"));
 }
 
+// Issue 27: simulate into a directory holding a simulate-and-report of another file replaced the
+// data and left the other airframe's index.html beside it. Now: refused (exit 2, nothing changed);
+// --force replaces the whole run, its page included; the same file again is a plain re-run.
+TEST_F(Cli, ARunDirectoryHoldsOneRunOfOneFile) {
+  const fs::path a = config("a.yaml", s2_with("horizon: 10.0", "horizon: 3.0"));
+  const fs::path b = config("b.yaml", s2_with("horizon: 10.0", "horizon: 3.5"));
+  const std::string out = (dir_ / "out").string();
+  ASSERT_EQ(run({"simulate", a.string(), "--out", out}).exit_code, 0);
+  ASSERT_EQ(run({"report", out}).exit_code, 0);
+  const std::string page = read_file(dir_ / "out/index.html"), data = read_file(dir_ / "out/trajectory.csv");
+  auto r = run({"simulate", b.string(), "--out", out});
+  EXPECT_EQ(r.exit_code, 2) << r.err;
+  EXPECT_THAT(r.err, HasSubstr("holds the results of `quadcert simulate` on "));
+  EXPECT_THAT(r.err, HasSubstr("a.yaml"));
+  EXPECT_EQ(read_file(dir_ / "out/trajectory.csv"), data);
+  EXPECT_EQ(read_file(dir_ / "out/index.html"), page);
+  r = run({"simulate", b.string(), "--out", out, "--force"});
+  EXPECT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_FALSE(fs::exists(dir_ / "out/index.html")) << "the other file's page stayed beside the new run";
+  EXPECT_NE(read_file(dir_ / "out/trajectory.csv"), data);
+  EXPECT_EQ(run({"simulate", b.string(), "--out", out}).exit_code, 0);  // a re-run of the same file
+}
+
+// Issue 27: a tumbling quad (a disturbance torque above u_max) simulated to exit 0 without a
+// word. Now summary.json says lost_control, stderr says how, and the exit is 1 unless allowed.
+TEST_F(Cli, SimulateStatesALostControlAndExits1UnlessAllowed) {
+  const fs::path f = config("weak.yaml", s2_with("u_max: [0.5, 0.5, 0.5]", "u_max: [0.01, 0.5, 0.5]"));
+  const std::string out = (dir_ / "out").string();
+  auto r = run({"simulate", f.string(), "--out", out});
+  EXPECT_EQ(r.exit_code, 1) << r.err;
+  EXPECT_THAT(r.err, HasSubstr("simulate: LOST CONTROL — the roll error is "));
+  EXPECT_THAT(r.err, HasSubstr("--allow-lost-control to accept"));
+  auto j = nlohmann::json::parse(read_file(dir_ / "out/summary.json"));  // the data is the finding: written
+  EXPECT_EQ(j["control"]["status"], "lost_control");
+  EXPECT_GT(std::abs(j["control"]["final_error"][0].get<double>()), 1.5707963267948966);
+  EXPECT_TRUE(fs::exists(dir_ / "out/trajectory.csv"));
+  r = run({"simulate", f.string(), "--out", out, "--allow-lost-control"});
+  EXPECT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_THAT(r.err, HasSubstr("(--allow-lost-control: exit 0)"));
+  // the paper's S2 tracks
+  r = run({"simulate", kS2.string(), "--out", (dir_ / "s2").string()});
+  EXPECT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_THAT(r.err, ::testing::Not(HasSubstr("LOST CONTROL")));
+  j = nlohmann::json::parse(read_file(dir_ / "s2/summary.json"));
+  EXPECT_EQ(j["control"]["status"], "tracking");
+}
+
 TEST_F(Cli, OutIsAFile) {
   write_file(dir_ / "file", "x");
   const auto r = run({"simulate", kS2.string(), "--out", (dir_ / "file").string()});

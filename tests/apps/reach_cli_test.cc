@@ -166,6 +166,12 @@ TEST(ReachCli, CertifyCarriesTheTubesRowsAndFailsOnABandTheTubeCannotMeet) {
     }
   EXPECT_EQ(rows, 13);
   EXPECT_THAT(r.out + r.err, HasSubstr("R.peak_error[p]"));
+  // the guarantee in attitude terms (issue 27) carries the tube's proved bound on every channel
+  const auto& g = j["guarantee"];
+  ASSERT_EQ(g["tube_attitude_error"].size(), 3u) << g.dump();
+  for (const auto& v : g["tube_attitude_error"]) EXPECT_TRUE(v.is_number()) << g.dump();
+  EXPECT_THAT(g["text"].get<std::string>(), HasSubstr("for every start and disturbance of the class (reachable tube, proved)"));
+  EXPECT_THAT(r.out, HasSubstr("guaranteed attitude error: "));
   cfg.replace(cfg.find("reach:\n"), 7, "reach:\n  certify: false\n");
   write_file(dir / "off.yaml", cfg);
   r = run_quadcert({"certify", (dir / "off.yaml").string(), "--out", (dir / "off").string()}, dir);

@@ -70,5 +70,31 @@ TEST(Policy, AVacuousRequiredCheckFailsTheCertificate) {
   EXPECT_TRUE(certified(c));
 }
 
+// Issue 27: exit 0 said "certified" while required rows were sampled and simulated. The summary
+// counts the required rows by evidence and says when they are not all proved.
+TEST(EvidenceSummary, CountsTheRequiredRowsByEvidence) {
+  auto c = rows();
+  c[0].evidence = "computed";  // not required under the default policy
+  c[1].evidence = "proved";
+  c[2].evidence = "sampled";
+  c[3].evidence = "simulated";
+  apply_policy(c, Policy{});
+  EvidenceSummary e = evidence_summary(c);
+  EXPECT_EQ(e.required, 3);
+  EXPECT_EQ(e.proved, 1);
+  EXPECT_EQ(e.sampled, 1);
+  EXPECT_EQ(e.simulated, 1);
+  EXPECT_EQ(e.computed, 0);
+  EXPECT_FALSE(e.all_proved());
+  EXPECT_EQ(e.text, "required rows: 1 proved, 1 sampled (no counterexample found), 1 simulated (one run) of 3 — NOT all proved");
+  c[2].evidence = c[3].evidence = "proved";
+  e = evidence_summary(c);
+  EXPECT_TRUE(e.all_proved());
+  EXPECT_EQ(e.text, "required rows: 3 proved of 3 — all proved");
+  apply_policy(c, Policy{{"none"}});
+  EXPECT_EQ(evidence_summary(c).text, "no required rows");
+  EXPECT_FALSE(evidence_summary(c).all_proved());
+}
+
 }  // namespace
 }  // namespace quadcert::proofs

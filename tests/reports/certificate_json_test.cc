@@ -69,6 +69,23 @@ TEST(CertificateJson, TableShowsEvidenceAndRatio) {
   EXPECT_NE(t.find("3.5"), std::string::npos);
 }
 
+// Issue 27: certified: true alone read as "proved"; the file now says how the required rows know it.
+TEST(CertificateJson, CarriesTheEvidenceSummaryOfTheRequiredRows) {
+  auto checks = sample_checks();  // required: T2s.Pi (proved), T2s.time_bound (not_applicable, vacuous)
+  nlohmann::json j = certificate_json("c", "s", checks, proofs::Policy{});
+  const auto& e = j.at("evidence_summary");
+  EXPECT_EQ(e.at("required"), 2);
+  EXPECT_EQ(e.at("proved"), 1);
+  EXPECT_EQ(e.at("not_applicable"), 1);
+  EXPECT_EQ(e.at("sampled"), 0);
+  EXPECT_FALSE(e.at("all_proved").get<bool>());
+  EXPECT_EQ(e.at("text"), "required rows: 1 proved, 1 not applicable of 2 — NOT all proved");
+  checks[2].required = false;
+  j = certificate_json("c", "s", checks, proofs::Policy{});
+  EXPECT_TRUE(j["evidence_summary"]["all_proved"].get<bool>());
+  EXPECT_EQ(j["evidence_summary"]["text"], "required rows: 1 proved of 1 — all proved");
+}
+
 TEST(CertificateJson, MissingFieldIsAnInputError) {
   nlohmann::json j = certificate_json("c", "s", sample_checks(), proofs::Policy{});
   j["checks"][1].erase("holds");

@@ -1,0 +1,34 @@
+// What a certificate guarantees about the attitude, in the pilot's terms (issue 27: a certificate
+// whose only guarantee is |(e1, e2)| <= 1.33 rad says nothing a pilot can use, and certify did
+// not say so). One sentence for the first line of `certify`'s output, certificate.json and the
+// report, from the certificate's own rows.
+#pragma once
+
+#include <string>
+#include <vector>
+
+#include "proofs_numeric/certificate.h"
+
+namespace quadcert::reports {
+
+struct AttitudeGuarantee {
+  /// Theorem 1 (sound form): eventually V <= V_res, so |x1_j − x1d_j| <= |e1_j| + |λ1_j|
+  /// <= \sqrt{2 V_res} + λ̄1 by (10) (NaN: T1s.residual not applicable).
+  double theorem1 = 0;
+  std::string theorem1_evidence;  ///< T1s.residual's evidence ("sampled": Δ from the run)
+  /// The reachable tube (R.peak_error, per channel p, q, r; empty without reach rows): sup
+  /// |x1_j − x1d_j| after `tube_after` s over every start and disturbance of the class — the
+  /// rows' values when the tube was completed (proved, or refuted: the band was too tight, the
+  /// bound holds), NaN when it stopped (not_applicable).
+  std::vector<double> tube;
+  std::string tube_evidence;
+  std::string tube_after;  ///< "t = 2 s" (from the rows' claim)
+  double band = 0;         ///< metrics.settle_band, rad: the file's own spec band to compare with
+  std::string text;        ///< the sentence
+};
+
+/// The guarantee of `checks` (a certificate), with λ̄1 = certify.box_lambda1 (the bound on |λ1|
+/// the Theorem 1 proof assumes) and the file's settle band.
+AttitudeGuarantee attitude_guarantee(const std::vector<proofs::Check>& checks, double lambda1_bound, double band);
+
+}  // namespace quadcert::reports
