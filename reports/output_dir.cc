@@ -2,6 +2,7 @@
 
 #include <unistd.h>
 
+#include <algorithm>
 #include <cstdio>
 #include <fstream>
 #include <mutex>
@@ -22,6 +23,9 @@ struct Registry {
   std::mutex mu;
   std::set<std::string> temps;
   std::vector<std::string> committed;
+  /// Directories an OutputDir created that hold no committed file yet (deepest last): removed,
+  /// when empty, on an interrupt — an interrupted run leaves no empty --out behind.
+  std::vector<std::string> created_dirs;
 };
 Registry& registry() {
   static Registry* r = new Registry;  // never destroyed: usable until _exit, from any thread
@@ -77,9 +81,35 @@ OutputDir::OutputDir(fs::path dir) : dir_(std::move(dir)) {
   if (const RunContext* ctx = run_context(); ctx && !ctx->force)
     if (const std::string why = check_run_dir(dir_, ctx->command, ctx->config); !why.empty())
       throw InputError("--out", dir_.string(), why);
+  // the directories this creates (the missing ancestors of dir_, outermost first), so that a run
+  // that never commits leaves no empty --out behind
+  for (fs::path p = dir_; !p.empty() && !fs::exists(p, ec); p = p.parent_path()) {
+    created_.insert(created_.begin(), p);
+    if (p == p.parent_path()) break;
+  }
   fs::create_directories(dir_, ec);
   if (ec) throw InputError("--out", dir_.string(), "cannot create the directory (" + ec.message() + ")");
+  Registry& r = registry();
+  std::lock_guard<std::mutex> lock(r.mu);
+  for (const fs::path& p : created_) r.created_dirs.push_back(p.string());
 }
+
+namespace {
+// Removes the directories of `dirs` that are empty, deepest first (never a non-empty one).
+void remove_empty_dirs(const std::vector<std::string>& dirs) {
+  for (auto it = dirs.rbegin(); it != dirs.rend(); ++it) {
+    std::error_code ec;
+    if (fs::is_directory(*it, ec) && fs::is_empty(*it, ec)) fs::remove(*it, ec);
+  }
+}
+// Drops `created` from the registry's list (the caller holds the lock).
+void forget_created(Registry& r, const std::vector<fs::path>& created) {
+  for (const fs::path& p : created) {
+    const auto it = std::find(r.created_dirs.begin(), r.created_dirs.end(), p.string());
+    if (it != r.created_dirs.end()) r.created_dirs.erase(it);
+  }
+}
+}  // namespace
 
 OutputDir::~OutputDir() {
   if (committed_) return;
@@ -90,6 +120,11 @@ OutputDir::~OutputDir() {
     fs::remove(s.tmp, ec);
     r.temps.erase(s.tmp.string());
   }
+  // a run that failed before its commit leaves no directory it created
+  std::vector<std::string> mine;
+  for (const fs::path& p : created_) mine.push_back(p.string());
+  remove_empty_dirs(mine);
+  forget_created(r, created_);
 }
 
 void OutputDir::write(const std::string& name, const std::string& content) {
@@ -138,6 +173,7 @@ void OutputDir::commit() {
     std::error_code ec;
     fs::remove(dir_ / name, ec);
   }
+  forget_created(r, created_);  // it holds this run's files now
   committed_ = true;
 }
 
@@ -191,6 +227,7 @@ AbandonReport abandon_all_staged() {
     out.removed.push_back(t);
   }
   r.temps.clear();
+  remove_empty_dirs(r.created_dirs);  // an --out created for a run that never committed
   out.committed = r.committed;
   return out;
 }

@@ -24,7 +24,8 @@ class OutputDir {
   explicit OutputDir(std::filesystem::path dir);
   OutputDir(const OutputDir&) = delete;
   OutputDir& operator=(const OutputDir&) = delete;
-  /// Removes every staged file that was not committed.
+  /// Removes every staged file that was not committed, and the directories the constructor
+  /// created when they are still empty (a failed run leaves no empty --out).
   ~OutputDir();
 
   const std::filesystem::path& path() const { return dir_; }
@@ -44,6 +45,7 @@ class OutputDir {
   };
   std::filesystem::path dir_;
   std::vector<Staged> staged_;
+  std::vector<std::filesystem::path> created_;  ///< directories the constructor created (outermost first)
   bool committed_ = false;
 };
 
@@ -60,7 +62,8 @@ struct AbandonReport {
   std::vector<std::string> removed;    ///< temporaries removed (partial outputs)
   std::vector<std::string> committed;  ///< files this process completed before (kept)
 };
-/// Removes every staged temporary of the process and blocks every later write/commit forever
+/// Removes every staged temporary of the process (and the directories OutputDirs created that
+/// are still empty: an interrupted run leaves no empty --out) and blocks every later write/commit forever
 /// (the caller is about to exit). Safe to call from any thread that is not itself inside
 /// OutputDir (the interrupt watcher thread).
 AbandonReport abandon_all_staged();

@@ -398,14 +398,18 @@ TEST_F(Cli, StepSizeUnderflowExits3) {
 
 // ---- interrupts: exit 130, no temporary or partial file, a message saying what did not finish --
 
-void interrupted_run_leaves_nothing(const fs::path& dir, int sig) {
-  // fixed-step RK4 with a tiny step: ~1e9 steps, far longer than the test waits
+// S2 with fixed-step RK4 at a tiny step (~1e9 steps, far longer than a test waits) as DIR/slow.yaml.
+void write_slow_config(const fs::path& dir) {
   std::string text = read_file(kS2);
   const std::string from = "- {controller: fdoacm, dhat: observer, label: \"FDOACM\"}";
   ASSERT_NE(text.find(from), std::string::npos);
   text.replace(text.find(from), from.size(),
                "- {controller: fdoacm, dhat: observer, label: \"FDOACM\", integrator: {kind: rk4, dt: 1.0e-8, max_steps: 2000000000}}");
   write_file(dir / "slow.yaml", text);
+}
+
+void interrupted_run_leaves_nothing(const fs::path& dir, int sig) {
+  write_slow_config(dir);
   const fs::path out = dir / "out";
   fs::create_directories(out);  // the directory exists: it must stay empty
   testing::Child c({"simulate", (dir / "slow.yaml").string(), "--out", out.string()}, dir);
@@ -422,6 +426,24 @@ void interrupted_run_leaves_nothing(const fs::path& dir, int sig) {
   EXPECT_THAT(r.err, HasSubstr("did not finish `quadcert simulate"));
   EXPECT_THAT(r.err, HasSubstr("no output of this run was completed"));
   EXPECT_TRUE(files_under(out).empty()) << "files were left in --out";
+}
+
+// Issue 27: an interrupted margins (which opens --out before its long run) left an empty --out
+// behind. The directories quadcert created for the run go with it; one that existed stays.
+TEST_F(Cli, AnInterruptedRunLeavesNoDirectoryItCreated) {
+  write_slow_config(dir_);
+  const fs::path out = dir_ / "new" / "out";
+  testing::Child c({"margins", (dir_ / "slow.yaml").string(), "--out", out.string()}, dir_);
+  ASSERT_TRUE(c.started());
+  for (int i = 0; i < 200 && !fs::exists(out); ++i) std::this_thread::sleep_for(std::chrono::milliseconds(25));
+  std::this_thread::sleep_for(std::chrono::milliseconds(300));
+  ASSERT_TRUE(c.running()) << "the slow run finished before it could be interrupted";
+  ASSERT_TRUE(fs::exists(out)) << "margins opens --out before its run";
+  c.signal(SIGTERM);
+  const auto r = c.wait();
+  EXPECT_EQ(r.exit_code, 130) << r.err;
+  EXPECT_FALSE(fs::exists(dir_ / "new")) << "the directories created for the run stayed behind";
+  EXPECT_TRUE(fs::exists(dir_ / "slow.yaml"));
 }
 
 TEST_F(Cli, SigtermLeavesNoPartialFiles) { interrupted_run_leaves_nothing(dir_, SIGTERM); }

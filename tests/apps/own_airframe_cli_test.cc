@@ -8,6 +8,7 @@
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
 
+#include <cmath>
 #include <filesystem>
 
 #include "tests/apps/test_process.h"
@@ -60,6 +61,34 @@ TEST(OwnAirframe, StarterFailsForItsStatedReasonAndTheWindyFileCertifies) {
   EXPECT_EQ((*t1)["evidence"], "proved") << (*t1)["note"];
   EXPECT_EQ((*t1)["required"], true);
   fs::remove_all(dir);
+}
+
+// Issue 27's two airframes are example files (examples/airframes/): both track in simulation, and
+// certify's first lines state what the certificate guarantees in radians of attitude error —
+// Theorem 1's residual, from V_res, against the settle band (the theorems' budget kept small here:
+// this is about what is stated).
+TEST(OwnAirframe, ExampleAirframesTrackAndCertifyStatesTheGuaranteeInAttitudeTerms) {
+  const fs::path dir = testing::scratch_dir("example_airframes");
+  for (const std::string name : {"f450", "quad250"}) {
+    const fs::path src = fs::path(QUADCERT_SOURCE_DIR) / "examples/airframes" / (name + ".yaml");
+    auto r = testing::run_quadcert({"simulate", src.string(), "--out", (dir / ("sim_" + name)).string()}, dir);
+    ASSERT_EQ(r.exit_code, 0) << name << r.err;
+    EXPECT_EQ(nlohmann::json::parse(testing::read_file(dir / ("sim_" + name) / "summary.json"))["control"]["status"],
+              "tracking") << name;
+    const fs::path fast = dir / (name + ".yaml");
+    testing::write_file(fast, testing::read_file(src) + "certify:\n  direct: {samples: 200, starts: 1, max_iter: 10}\n");
+    r = testing::run_quadcert({"certify", fast.string(), "--out", (dir / ("cert_" + name)).string()}, dir);
+    ASSERT_TRUE(r.exit_code == 0 || r.exit_code == 1) << name << r.err;
+    EXPECT_EQ(r.out.rfind("certificate of " + name, 0), 0u) << r.out.substr(0, 300);
+    const std::string head = r.out.substr(0, r.out.find("gains and limits:"));
+    EXPECT_THAT(head, HasSubstr("guaranteed attitude error: |x1 − x1d| <= ")) << name;
+    EXPECT_THAT(head, HasSubstr("× the settle band 0.01 rad")) << name;
+    const auto cert = nlohmann::json::parse(testing::read_file(dir / ("cert_" + name) / "certificate.json"));
+    const double g = cert["guarantee"]["theorem1_attitude_error"].get<double>();
+    const nlohmann::json* res = row(cert, "T1s.residual", "all");
+    ASSERT_NE(res, nullptr);
+    EXPECT_NEAR(g, std::sqrt(2 * (*res)["value"].get<double>()) + 0.2, 1e-12) << name;  // (10), λ̄1 = certify.box_lambda1
+  }
 }
 
 }  // namespace
