@@ -300,7 +300,9 @@ TEST_F(CertifyCli, RequireSelectsTheChecksExit0And1) {
   EXPECT_THAT(r.err, HasSubstr("CERTIFIED — every required check holds; required rows: "));
   // the table's first line says the verdict and how the required rows know it (issue 27)
   EXPECT_EQ(r.out.rfind("certificate of ", 0), 0u) << r.out.substr(0, 200);
-  const std::string head = r.out.substr(0, r.out.find("gains and limits:"));
+  // (the table wraps at spaces, where the path's length puts the breaks: compare unwrapped)
+  std::string head = r.out.substr(0, r.out.find("gains and limits:"));
+  std::replace(head.begin(), head.end(), '\n', ' ');
   EXPECT_THAT(head, HasSubstr("): CERTIFIED;"));
   EXPECT_THAT(head, HasSubstr("required rows: "));
   // and what it guarantees, in radians of attitude error against the file's settle band

@@ -8,6 +8,7 @@
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
 
+#include <algorithm>
 #include <cmath>
 #include <filesystem>
 
@@ -80,7 +81,8 @@ TEST(OwnAirframe, ExampleAirframesTrackAndCertifyStatesTheGuaranteeInAttitudeTer
     r = testing::run_quadcert({"certify", fast.string(), "--out", (dir / ("cert_" + name)).string()}, dir);
     ASSERT_TRUE(r.exit_code == 0 || r.exit_code == 1) << name << r.err;
     EXPECT_EQ(r.out.rfind("certificate of " + name, 0), 0u) << r.out.substr(0, 300);
-    const std::string head = r.out.substr(0, r.out.find("gains and limits:"));
+    std::string head = r.out.substr(0, r.out.find("gains and limits:"));
+    std::replace(head.begin(), head.end(), '\n', ' ');  // wrapped at spaces where the path's length puts the breaks
     EXPECT_THAT(head, HasSubstr("guaranteed attitude error: |x1 − x1d| <= ")) << name;
     EXPECT_THAT(head, HasSubstr("× the settle band 0.01 rad")) << name;
     const auto cert = nlohmann::json::parse(testing::read_file(dir / ("cert_" + name) / "certificate.json"));

@@ -171,7 +171,9 @@ TEST(ReachCli, CertifyCarriesTheTubesRowsAndFailsOnABandTheTubeCannotMeet) {
   ASSERT_EQ(g["tube_attitude_error"].size(), 3u) << g.dump();
   for (const auto& v : g["tube_attitude_error"]) EXPECT_TRUE(v.is_number()) << g.dump();
   EXPECT_THAT(g["text"].get<std::string>(), HasSubstr("for every start and disturbance of the class (reachable tube, proved)"));
-  EXPECT_THAT(r.out, HasSubstr("guaranteed attitude error: "));
+  std::string table = r.out;
+  std::replace(table.begin(), table.end(), '\n', ' ');  // wrapped at spaces
+  EXPECT_THAT(table, HasSubstr("guaranteed attitude error: "));
   cfg.replace(cfg.find("reach:\n"), 7, "reach:\n  certify: false\n");
   write_file(dir / "off.yaml", cfg);
   r = run_quadcert({"certify", (dir / "off.yaml").string(), "--out", (dir / "off").string()}, dir);
