@@ -101,6 +101,7 @@ void add_sweep(CLI::App& app, CommandResult& result) {
     dir->commit();
     std::error_code ec;
     std::filesystem::remove_all(checkpoint, ec);  // the run is complete: nothing to resume
+    for (const auto& n : r.json["notes"]) std::cerr << "sweep: NOTE: " << n.get<std::string>() << "\n";
     const auto& c = r.json["counts"];
     std::cerr << fmt::format("sweep: {} ok, {} failed, {} timeout, {} invalid; {} chunks ({} resumed); {:.1f} s; wrote {}/sweep.csv\n",
                              c["ok"].get<long>(), c["failed"].get<long>(), c["timeout"].get<long>(), c["invalid"].get<long>(),

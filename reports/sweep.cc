@@ -104,7 +104,7 @@ std::vector<double> evaluate(const config::Config& pc, const SweepOptions& o, co
   if (what.count("certificate_all")) {
     const proofs::CertifyResult r = config::certify_config(pc).result;
     int failing = 0;
-    for (const auto& c : r.checks) failing += c.required && (!c.holds || c.vacuous);
+    for (const auto& c : r.checks) failing += c.required && !c.holds;
     out.push_back(r.certified ? 1.0 : 0.0);
     out.push_back(failing);
   }
@@ -157,7 +157,7 @@ std::vector<Column> columns_of(const config::Config& cfg, const SweepOptions& o)
   }
   if (what.count("certificate_all")) {
     cols.push_back({"certified", "0/1", "every required row of the full certificate holds (quadcert certify)", true});
-    cols.push_back({"required_failing", "count", "required certificate rows that fail or are vacuous"});
+    cols.push_back({"required_failing", "count", "required certificate rows that fail"});
   }
   if (what.count("margins")) {
     const config::MarginsConfig mc = config::read_margins(cfg);
@@ -181,6 +181,9 @@ struct Resolved {
   sw::Design design;
   YAML::Node root;
   std::vector<config::ParamPath> paths;
+  /// Ranges that cross a rule of the file (an end point invalid, the other valid): the points
+  /// beyond the rule become rows with status invalid (README), and this says so once.
+  std::vector<std::string> notes;
 };
 
 Resolved resolve(const config::Config& cfg, const SweepOptions& o) {
@@ -211,26 +214,40 @@ Resolved resolve(const config::Config& cfg, const SweepOptions& o) {
     parsed.push_back(ps.size() == before);
   }
   for (const auto& p : dp.validate("sweep")) ps.push_back(p);
-  // Every grid's end points (and distribution bounds where they exist) parsed as complete files,
-  // so that a range outside a rule is refused now, not as thousands of invalid rows.
+  // Every grid's end points (and distribution bounds where they exist) parsed as complete files:
+  // a range wholly outside a rule (both ends invalid) is refused now, not run as thousands of
+  // invalid rows; a range that crosses a rule (one end valid) runs, its points past the rule are
+  // rows with status invalid (issue 27: C1[0]=-1:5:4 refused the whole sweep), and a note says so.
+  std::vector<std::string> notes;
   for (std::size_t i = 0; i < dp.params.size(); ++i) {
     const sw::ParamSpec& s = dp.params[i];
     if (!parsed[i]) continue;
     std::vector<double> ends;
     if (s.is_grid()) ends = {*std::min_element(s.values.begin(), s.values.end()), *std::max_element(s.values.begin(), s.values.end())};
     if (s.kind == sw::SpecKind::kUniform || s.kind == sw::SpecKind::kRel) ends = {s.lo, s.hi};
+    Problems at_ends;
+    std::size_t bad_ends = 0;
     for (double v : ends) {
       std::vector<config::ParamPath> one = {paths[i]};
       try {
         (void)config::parse_config(config::with_values(root, one, {v}), cfg.path);
       } catch (const InputError& e) {
+        ++bad_ends;
         for (const auto& p : e.problems())
-          ps.push_back({"--param " + s.path, s.spec, fmt::format("at {} = {}: {} {}", s.path, v, p.field, p.rule)});
+          at_ends.push_back({"--param " + s.path, s.spec, fmt::format("at {} = {}: {} {}", s.path, v, p.field, p.rule)});
       }
+    }
+    if (bad_ends == ends.size()) {
+      ps.insert(ps.end(), at_ends.begin(), at_ends.end());
+    } else {
+      for (const Problem& p : at_ends)
+        notes.push_back(fmt::format("{} crosses a rule of the file ({}): its points past it are rows with status "
+                                    "invalid",
+                                    s.path, p.rule));
     }
   }
   throw_if_any(ps);
-  return {sw::Design(dp), root, paths};
+  return {sw::Design(dp), root, paths, notes};
 }
 
 }  // namespace
@@ -370,7 +387,8 @@ SweepResult run_sweep(const config::Config& cfg, const SweepOptions& o) {
               {"resumed_chunks", res.run.resumed_chunks},
               {"computed_points", res.run.computed_points},
               {"wall_s", std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count()},
-              {"evidence", "simulated"}};
+              {"evidence", "simulated"},
+              {"notes", rs.notes}};
   return res;
 }
 

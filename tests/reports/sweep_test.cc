@@ -104,6 +104,24 @@ TEST(Sweep, APointThatBreaksARuleIsAnInvalidRow) {
   EXPECT_EQ(r.json["counts"]["ok"], 2);
 }
 
+// Issue 27: C1[0]=-1:5:4 refused the whole sweep (exit 2) although README says invalid points
+// become rows. A range that crosses a rule runs; the points past it are invalid rows, and a note
+// in sweep.json names the rule once.
+TEST(Sweep, ARangeCrossingARuleRunsAndItsPointsPastTheRuleAreInvalidRows) {
+  const config::Config cfg = short_s2();
+  SweepOptions o;
+  o.params = {"controller.C1[0]=-1:5:4"};  // -1 (C1 must be > 0), 1, 3, 5
+  const SweepResult r = run_sweep(cfg, o);
+  const auto rows = rows_of(r.csv);
+  ASSERT_EQ(rows.size(), 5u);
+  EXPECT_EQ(rows[1][2], "invalid");
+  EXPECT_THAT(rows[1][3], HasSubstr("controller.C1[0] = -1"));
+  for (int i = 2; i <= 4; ++i) EXPECT_EQ(rows[static_cast<std::size_t>(i)][2], "ok") << i;
+  EXPECT_EQ(r.json["counts"]["invalid"], 1);
+  ASSERT_EQ(r.json["notes"].size(), 1u);
+  EXPECT_THAT(r.json["notes"][0].get<std::string>(), HasSubstr("controller.C1[0] crosses a rule of the file"));
+}
+
 TEST(Sweep, ATimeLimitMakesATimeoutRow) {
   const config::Config cfg = short_s2();
   SweepOptions o;
@@ -215,7 +233,7 @@ TEST(Sweep, FullCertificateColumnsAreThoseOfQuadcertCertify) {
 TEST(Sweep, BadOptionsAreAllListedBeforeAnyPoint) {
   const config::Config cfg = short_s2();
   SweepOptions o;
-  o.params = {"controller.C9=1:2:3", "plant.J[0]=uniform(2,1)", "controller.C1[0]=-4:4:3"};
+  o.params = {"controller.C9=1:2:3", "plant.J[0]=uniform(2,1)", "controller.C1[0]=-4:-1:3"};
   o.what = {"metrics", "speed"};
   o.time_limit = -1;
   try {
@@ -228,7 +246,9 @@ TEST(Sweep, BadOptionsAreAllListedBeforeAnyPoint) {
     EXPECT_THAT(all, HasSubstr("lo < hi"));
     EXPECT_THAT(all, HasSubstr("speed"));
     EXPECT_THAT(all, HasSubstr("--time-limit"));
-    EXPECT_THAT(all, HasSubstr("at controller.C1[0] = -4"));  // the grid's end point breaks the file's rule
+    // both of the grid's end points break the file's rule: the whole range is outside it
+    EXPECT_THAT(all, HasSubstr("at controller.C1[0] = -4"));
+    EXPECT_THAT(all, HasSubstr("at controller.C1[0] = -1"));
     EXPECT_THAT(all, HasSubstr("sweep.samples"));
   }
 }
