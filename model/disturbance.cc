@@ -1,7 +1,8 @@
 #include "model/disturbance.h"
 
 #include <algorithm>
-#include <cassert>
+#include <stdexcept>
+#include <string>
 #include <cmath>
 #include <numbers>
 
@@ -111,10 +112,15 @@ Problems DisturbanceParams::validate(std::string_view prefix) const {
 }
 
 Disturbance::Disturbance(DisturbanceParams params) : p_(std::move(params)) {
-  // internal invariant (user input is validated by the loader before any Disturbance is built): the
-  // evaluators index knot_values by knot_times and Vec3d by a sine's channel
-  assert(p_.kind != DisturbanceKind::kKnots || p_.knot_values.size() == p_.knot_times.size());
-  assert(std::all_of(p_.sines.begin(), p_.sines.end(), [](const SineTerm& s) { return s.channel >= 0 && s.channel <= 2; }));
+  // internal invariants (user input is validated by the loader before any Disturbance is built):
+  // the evaluators index knot_values by knot_times and Vec3d by a sine's channel. Checked in every
+  // build, not only with assertions on: a caller that skips validation (the fuzzer found one) gets
+  // a logic_error, never an out-of-bounds read in a Release binary.
+  if (p_.kind == DisturbanceKind::kKnots && p_.knot_values.size() != p_.knot_times.size())
+    throw std::logic_error("Disturbance: knot_values has " + std::to_string(p_.knot_values.size()) +
+                           " rows for " + std::to_string(p_.knot_times.size()) + " knot times (unvalidated params)");
+  if (!std::all_of(p_.sines.begin(), p_.sines.end(), [](const SineTerm& s) { return s.channel >= 0 && s.channel <= 2; }))
+    throw std::logic_error("Disturbance: a sine term's channel is outside 0..2 (unvalidated params)");
   std::sort(p_.steps.begin(), p_.steps.end(),
             [](const DisturbanceStep& a, const DisturbanceStep& b) { return a.time < b.time; });
 }

@@ -93,5 +93,22 @@ TEST(Disturbance, ValidateCollectsKnotProblems) {
   EXPECT_EQ(ps[1].field, "disturbance.knot_times[2]");
 }
 
+// The evaluators' invariants are checked in every build (they were assert()s, off in Release): a
+// caller that skips validate() gets a logic_error, not an out-of-bounds read.
+TEST(Disturbance, UnvalidatedParamsThatBreakTheEvaluatorsInvariantsThrowInEveryBuild) {
+  DisturbanceParams k;
+  k.kind = DisturbanceKind::kKnots;
+  k.knot_times = {0.0, 1.0, 2.0};
+  k.knot_values = {Vec3d::Zero(), Vec3d::Zero()};  // one row short
+  EXPECT_THROW(Disturbance{k}, std::logic_error);
+  DisturbanceParams s;
+  s.kind = DisturbanceKind::kSines;
+  s.sines.push_back(SineTerm{});
+  s.sines.back().channel = 3;
+  EXPECT_THROW(Disturbance{s}, std::logic_error);
+  k.knot_values.push_back(Vec3d::Zero());
+  EXPECT_NO_THROW(Disturbance{k});
+}
+
 }  // namespace
 }  // namespace quadcert::model
