@@ -17,6 +17,7 @@ Problems MetricsParams::validate(std::string_view prefix) const {
   Problems out;
   check_positive(out, join_field(prefix, "settle_band"), settle_band);
   check_nonnegative(out, join_field(prefix, "observer_after"), observer_after);
+  check_nonnegative(out, join_field(prefix, "steady_after"), steady_after);
   return out;
 }
 
@@ -39,10 +40,11 @@ RunMetrics compute_metrics(const std::vector<controllers::Record>& rec, const co
       if (std::abs(rec[i].x1[j] - rec[i].x1d[j]) > m.settle_band) last_out = static_cast<long>(i);
     if (last_out + 1 < static_cast<long>(rec.size())) {
       c.settling_time = rec[static_cast<std::size_t>(last_out + 1)].t - rec.front().t;
-      c.peak_error_after_settling = 0;
-      for (std::size_t i = static_cast<std::size_t>(last_out + 1); i < rec.size(); ++i)
-        c.peak_error_after_settling = std::max(c.peak_error_after_settling, std::abs(rec[i].x1[j] - rec[i].x1d[j]));
     }
+    for (const auto& r : rec)
+      if (r.t - rec.front().t >= m.steady_after)
+        c.steady_peak_error = std::isnan(c.steady_peak_error) ? std::abs(r.x1[j] - r.x1d[j])
+                                                              : std::max(c.steady_peak_error, std::abs(r.x1[j] - r.x1d[j]));
     for (const auto& r : rec)
       if (std::abs(r.x1[j] - r.x1d[j]) <= m.settle_band) {
         c.first_entry_time = r.t - rec.front().t;
@@ -182,10 +184,14 @@ void MetricsAccumulator::interval(Channel& c, double ta, double h, double ea, do
         if (!c.any_entry) c.first_entry = te;
         c.any_entry = true;
         c.last_entry = te;
-        c.peak_since_entry = band;
       }
     }
-    if (in_b) c.peak_since_entry = std::max(c.peak_since_entry, std::abs(fb));
+    // steady window: the piece clipped to t >= t0 + steady_after; monotone, so its ends are its peaks
+    const double s_start = (t0_ + mp_.steady_after - ta) / h;
+    if (b >= s_start) {
+      const double lo = std::max(a, s_start);
+      c.steady_peak = std::max({c.steady_peak, std::abs(f(lo)), std::abs(fb)});
+    }
     c.in_band = in_b;
   }
 }
@@ -216,7 +222,7 @@ bool MetricsAccumulator::on_step(const controllers::StepSample& s) {
       c.s0 = e > 0 ? 1.0 : (e < 0 ? -1.0 : 0.0);
       c.m.overshoot = c.s0 == 0 ? std::abs(e) : 0.0;
       c.in_band = c.started_in_band = std::abs(e) <= mp_.settle_band;
-      if (c.in_band) c.peak_since_entry = std::abs(e);
+      if (mp_.steady_after <= 0) c.steady_peak = std::abs(e);
       if (sat) c.m.last_saturated = t;
     } else if (t > t_prev_) {
       const double h = t - t_prev_;
@@ -264,13 +270,8 @@ RunMetrics MetricsAccumulator::metrics() const {
       continue;
     }
     m.first_entry_time = c.started_in_band ? 0.0 : (c.any_entry ? c.first_entry - t0_ : kNaN);
-    if (c.in_band) {
-      m.settling_time = c.any_entry ? c.last_entry - t0_ : 0.0;
-      m.peak_error_after_settling = c.peak_since_entry;
-    } else {
-      m.settling_time = kNaN;
-      m.peak_error_after_settling = kNaN;
-    }
+    m.settling_time = c.in_band ? (c.any_entry ? c.last_entry - t0_ : 0.0) : kNaN;
+    m.steady_peak_error = c.steady_peak >= 0 ? c.steady_peak : kNaN;
     m.peak_u_ratio = m.peak_u / p_.plant.u_max[static_cast<int>(j)];
     m.observer_peak_after = c.any_obs ? c.obs_peak : kNaN;
     m.observer_rms_after = c.any_obs ? (c.obs_t > 0 ? std::sqrt(c.obs_sq / c.obs_t) : 0.0) : kNaN;

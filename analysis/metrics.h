@@ -15,6 +15,8 @@ struct MetricsParams {
   double settle_band = 0.01;
   /// Observer errors are measured for t >= this time (after the initial transient), s.
   double observer_after = 1.0;
+  /// The steady window starts here (t − t0 >= steady_after): steady_peak_error, s.
+  double steady_after = 1.0;
   Problems validate(std::string_view prefix = "metrics") const;
 };
 
@@ -23,7 +25,10 @@ struct ChannelMetrics {
   double settling_time;     ///< first t after which |ε| <= band until the end, s (NaN: never)
   double first_entry_time;  ///< first t with |ε| <= band, s (NaN: never)
   double overshoot;         ///< largest excursion of ε past zero, opposite to its initial sign, rad
-  double peak_error_after_settling;  ///< max |ε| after settling_time, rad (NaN: never settled)
+  /// max |ε| over the steady window t − t0 >= metrics.steady_after, rad (NaN: the run ends
+  /// before it). It replaces "the peak after settling", which is the band itself whenever the
+  /// band is entered from outside (the crossing is its own maximum; issue 27).
+  double steady_peak_error;
   double iae;               ///< ∫|ε| dt, rad·s
   double ise;               ///< ∫ε² dt, rad²·s
   double peak_u;            ///< max |u| (commanded), N·m
@@ -64,7 +69,7 @@ RunMetrics compute_metrics(const std::vector<controllers::Record>& records, cons
 /// locates each crossing of |u| = u_max linearly between steps (as SaturationProfiler); the
 /// observer error d − d̂ is measured at every step (peak) and integrated by the trapezoid rule (RMS).
 /// settling_time is the time of the last entry into the band (0 when ε never leaves it);
-/// peak_error_after_settling is max |ε| from then on (>= band when the band was entered from outside).
+/// steady_peak_error is max |ε| over t − t0 >= steady_after (the cubic's pieces clipped there).
 class MetricsAccumulator final : public controllers::StepObserver {
  public:
   MetricsAccumulator(const controllers::ClosedLoopParams& p, const MetricsParams& m);
@@ -79,7 +84,7 @@ class MetricsAccumulator final : public controllers::StepObserver {
     double s0 = 0;                     // sign of the initial error
     double first_entry = 0, last_entry = 0;
     bool any_entry = false, in_band = false, started_in_band = false;
-    double peak_since_entry = 0;
+    double steady_peak = -1;  // < 0: no instant of the steady window seen yet
     ChannelMetrics m{};
     double obs_sq = 0, obs_t = 0, obs_peak = 0;
     bool any_obs = false;

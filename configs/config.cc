@@ -460,7 +460,7 @@ Config parse_config(const std::string& text, const std::string& source) {
     }
     LogCache logs(source);
     LogReplay replay{logs, c.log, c.loop.plant.J};
-    read_reference(r, root.map("reference"), c.loop.reference, replay, c.reference_log);
+    read_reference(r, root.map("reference", attitude), c.loop.reference, replay, c.reference_log);
     const bool torque = read_disturbance(r, root.map("disturbance", attitude), c.loop.disturbance, replay, c.disturbance_log);
     read_gains(root.map("controller", attitude), c.loop);
     const bool has_observer = root.has("observer");
@@ -472,6 +472,7 @@ Config parse_config(const std::string& text, const std::string& source) {
       auto m = root.map("metrics");
       m.get("settle_band", c.metrics.settle_band);
       m.get("observer_after", c.metrics.observer_after);
+      m.get("steady_after", c.metrics.steady_after);
     }
     const YAML::Node runs_node = root.has("runs") ? root.raw("runs") : YAML::Node();
     auto runs = root.list("runs", true);

@@ -22,7 +22,7 @@ std::vector<SectionDoc> build() {
                 {"u_max", "N·m", "u_j,max (9)", "required", pos + v3, "torque limits of the saturation"},
                 {"cos_theta_min", "1", "", "1e-6", "in [1e-15, 0.5]", "stop the run when |cos θ| falls below this (A(x1) singular)"}},
                {}});
-  s.push_back({"reference", "the desired attitude x1d = [φd, θd, ψd] (Section 4)", "optional (default: the paper's reference)",
+  s.push_back({"reference", "the desired attitude x1d = [φd, θd, ψd] (Section 4)", "required (it decides the certified attitude domain)",
                {{"kind", "", "", "channels", "channels | log", "per-channel shapes, or a flight log's attitude setpoint replayed"},
                 {"scale", "1", "", "1", "in [0, 1e3]", "factor on sinusoid amplitudes and step heights (log: on the deviation from the first sample)"}},
                {{"channels", "one shape per channel", {{"channels", "", "", "the paper's", "exactly 3 mappings (φd, θd, ψd)", "one mapping per channel, see reference.channels[]"}}},
@@ -145,7 +145,8 @@ std::vector<SectionDoc> build() {
                {}});
   s.push_back({"metrics", "how runs are scored", "optional (numerical settings)",
                {{"settle_band", "rad", "", "0.01", pos, "a channel has settled once |x1 − x1d| stays below this"},
-                {"observer_after", "s", "", "1", "≥ 0", "observer errors are measured from this time on"}},
+                {"observer_after", "s", "", "1", "≥ 0", "observer errors are measured from this time on"},
+                {"steady_after", "s", "", "1", "≥ 0", "the steady window: steady_peak_error = max |x1 − x1d| from this time on"}},
                {}});
   s.push_back({"runs[]", "the loops simulated (each controller at most once)", "required, at least one",
                {{"controller", "", "", "required", "ndi | facm | fdoacm | ccfntsm", "the control law"},

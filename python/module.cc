@@ -226,7 +226,7 @@ py::dict channel_metrics_dict(const analysis::ChannelMetrics& c) {
   d["settling_time"] = c.settling_time;
   d["first_entry_time"] = c.first_entry_time;
   d["overshoot"] = c.overshoot;
-  d["peak_error_after_settling"] = c.peak_error_after_settling;
+  d["steady_peak_error"] = c.steady_peak_error;
   d["iae"] = c.iae;
   d["ise"] = c.ise;
   d["peak_u"] = c.peak_u;

@@ -123,7 +123,8 @@ json resolved_parameters_json(const config::Config& cfg) {
         {"output_dt", num(cfg.simulation.output_dt)}, {"max_rows", cfg.simulation.max_rows},
         {"integrator", integrator_json(cfg.simulation.integrator)}}},
       {"runs", runs},
-      {"metrics", {{"settle_band", num(cfg.metrics.settle_band)}, {"observer_after", num(cfg.metrics.observer_after)}}},
+      {"metrics", {{"settle_band", num(cfg.metrics.settle_band)}, {"observer_after", num(cfg.metrics.observer_after)},
+                   {"steady_after", num(cfg.metrics.steady_after)}}},
       {"certify", certify_json(cfg.certify)},
   };
   return out;

@@ -19,7 +19,7 @@ nlohmann::json metrics_json(const analysis::RunMetrics& m) {
         {"settling_time", num(c.settling_time)},
         {"first_entry_time", num(c.first_entry_time)},
         {"overshoot", num(c.overshoot)},
-        {"peak_error_after_settling", num(c.peak_error_after_settling)},
+        {"steady_peak_error", num(c.steady_peak_error)},
         {"iae", num(c.iae)},
         {"ise", num(c.ise)},
         {"peak_u", num(c.peak_u)},

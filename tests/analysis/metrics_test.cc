@@ -79,7 +79,21 @@ TEST(FullRateMetrics, SettlingIsTheLastBandEntryLocatedInsideTheStep) {
   const ChannelMetrics& c = r.metrics.channel[0];
   EXPECT_NEAR(c.settling_time, t_in, kHermiteTol);
   EXPECT_EQ(c.first_entry_time, 0.0);  // ε(0) = 0 is inside the band
-  EXPECT_NEAR(c.peak_error_after_settling, 0.05, kHermiteTol);  // |ε| falls after the entry
+  // steady window from t = 1 s (the default): |0.1 sin 2t| falls on [1, 5π/12 + 0.1] (2t from 2
+  // to 2.82 rad, past the crest at π/2), so its peak is at the window's start: 0.1 sin 2
+  EXPECT_NEAR(c.steady_peak_error, 0.1 * std::sin(2.0), kHermiteTol);
+  // issue 27: the old "peak after settling" was the band itself (0.05 here), the crossing
+  EXPECT_GT(std::abs(c.steady_peak_error - m.settle_band), 0.01);
+  // a later window: 0.1 sin 2.4 at its start
+  m.steady_after = 1.2;
+  EXPECT_NEAR(simulate_with_metrics(p, s, m).metrics.channel[0].steady_peak_error, 0.1 * std::sin(2.4), kHermiteTol);
+  // a window past the horizon: NaN, not 0
+  m.steady_after = 10.0;
+  EXPECT_TRUE(std::isnan(simulate_with_metrics(p, s, m).metrics.channel[0].steady_peak_error));
+  // the records' version takes its own samples in the window (output_dt = 0.25: t = 1 s is one)
+  m.steady_after = 1.0;
+  const RunMetrics grid = compute_metrics(r.result.records, p, m);
+  EXPECT_NEAR(grid.channel[0].steady_peak_error, 0.1 * std::sin(2.0), 1e-6);
 }
 
 TEST(FullRateMetrics, UnchangedAcrossOutputSteps) {

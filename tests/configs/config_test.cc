@@ -33,7 +33,10 @@ const std::string kSections =
     "controller: {C1: 3.75, C2: 1, C3: 15, C4: 1, K1: 5, K2: 1, K3: 2, K4: 0.1, b1: 0.05, m: 99, n: 103}\n"
     "observer: {A1: 100, A2: 300, k: 100}\n"
     "initial: {x1: [0, 0, 0.3], x2: 0}\n";
-const std::string kComplete = kMinimal + kSections;
+// reference: is required too (issue 27: it decides the certified attitude domain)
+const std::string kReference =
+    "reference: {channels: [{kind: constant, offset: 0}, {kind: constant, offset: 0}, {kind: constant, offset: 0}]}\n";
+const std::string kComplete = kMinimal + kSections + kReference;
 
 // The problems of parsing `text` (empty when it parses).
 Problems problems_of(const std::string& text) {
@@ -69,6 +72,15 @@ TEST(Config, MinimalLoads) {
   EXPECT_EQ(c.name, "t");
   ASSERT_EQ(c.runs.size(), 1u);
   EXPECT_EQ(c.sha256.size(), 64u);
+}
+
+// Issue 27: a file without reference: was certified against the paper's sinusoid, listed only
+// under --defaults; the reference decides the certified attitude domain, so it is required.
+TEST(Config, AMissingReferenceIsRefusedNotDefaulted) {
+  const Problems ps = problems_of(kMinimal + kSections);
+  ASSERT_EQ(ps.size(), 1u);
+  EXPECT_EQ(ps[0].field, "reference");
+  EXPECT_THAT(ps[0].rule, HasSubstr("required"));
 }
 
 TEST(Config, SyntaxErrorHasLineAndColumn) {

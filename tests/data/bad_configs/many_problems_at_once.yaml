@@ -16,6 +16,7 @@ controller:
   K3: 1
   K4: 1
   b1: 1
+reference: {channels: [{kind: constant}, {kind: constant}, {kind: constant}]}
 disturbance: {kind: zero}
 initial: {x1: 0, x2: 0}
 runs:
