@@ -27,7 +27,15 @@
 #                                                          (the same failed-tune path as TuneCli.Infeasible*,
 #                                                          which stays; 315 s here),
 #   MarginGateCli.HalfTheMeasuredMarginHolds...           (the twin of MarginGateCli.TwiceThe*, which
-#                                                          stays; 177 s here).
+#                                                          stays; 177 s here),
+#   ReachCli.TheShippedScenario2FileIsProvedWithTheObserver
+#                                                          (the whole tube of the shipped S2, 161 s here;
+#                                                          the observer cells run in ReachObserver.*, the
+#                                                          tube in ReachStudy.*, the command in ReachCli.*),
+#   ReportCommands.CertifyRunShowsVerdictEvidenceAndTheCertifiedGains
+#                                                          (a whole S2 certificate with its tube and its
+#                                                          page, 103 s here; CertifyCli.*, ReachCli.Certify*
+#                                                          and CertificateSection.* run the same code).
 # Together they took about 2,100 s of the 4,300 s of sanitized test time (CI must stay under 60 min). The benchmarks are not built:
 # they are not tests, and the Release build compiles them with the same -Werror.
 # Environment: QUADCERT_SANITIZE_BUILD (build dir), JOBS (parallelism, default 2), CXX (compiler;
@@ -83,7 +91,7 @@ echo "sanitize: built in $built s; running the test suite"
 export LDFLAGS="${LDFLAGS:-} -fsanitize=address,undefined"
 cd "$build" || exit 1
 start=$(date +%s)
-skip='^(Sweep\.FullCertificateColumnsAreThoseOfQuadcertCertify|SweepCli\.MpiRanksWriteTheLocalCsvByteForByte|SweepCli\.AKilledMpiRankLosesNoFinishedChunk|SweepMpi\.FewerChunksThanRanks|Determinism\.ReproduceIsByteIdenticalWithOneOrTwoJobs|Determinism\.WorstCaseIsByteIdenticalWithOneOrTwoJobs|install\.find_package_consumer|OwnAirframe\..*|TuneCli\.TunedFileCertifiesAndDoesNotDependOnJobs|reports\.reproduce_run|reports\.browser|Determinism\.CertifyIsByteIdentical|TuneCli\.UnreachableAcceptanceExits1WithTheClosestConstraint|MarginGateCli\.HalfTheMeasuredMarginHoldsWithTheValueOfQuadcertMargins)$'
+skip='^(Sweep\.FullCertificateColumnsAreThoseOfQuadcertCertify|SweepCli\.MpiRanksWriteTheLocalCsvByteForByte|SweepCli\.AKilledMpiRankLosesNoFinishedChunk|SweepMpi\.FewerChunksThanRanks|Determinism\.ReproduceIsByteIdenticalWithOneOrTwoJobs|Determinism\.WorstCaseIsByteIdenticalWithOneOrTwoJobs|install\.find_package_consumer|OwnAirframe\..*|TuneCli\.TunedFileCertifiesAndDoesNotDependOnJobs|reports\.reproduce_run|reports\.browser|Determinism\.CertifyIsByteIdentical|TuneCli\.UnreachableAcceptanceExits1WithTheClosestConstraint|MarginGateCli\.HalfTheMeasuredMarginHoldsWithTheValueOfQuadcertMargins|ReachCli\.TheShippedScenario2FileIsProvedWithTheObserver|ReportCommands\.CertifyRunShowsVerdictEvidenceAndTheCertifiedGains)$'
 ctest --output-on-failure -j"$jobs" --timeout 1800 -E "$skip" "$@" 2>&1 | tee "$build/ctest.log"
 rc=${PIPESTATUS[0]}
 if grep -qE "ERROR: (AddressSanitizer|LeakSanitizer)|runtime error:|SUMMARY: (Address|UndefinedBehavior|Leak)Sanitizer" \
