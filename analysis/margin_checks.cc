@@ -2,6 +2,8 @@
 
 #include <algorithm>
 #include <cmath>
+
+#include <fmt/format.h>
 #include <cstdio>
 #include <limits>
 
@@ -136,7 +138,39 @@ proofs::Check margin_check(const MarginResult& r, double tau, const MarginSpec& 
     n += "; FAILS";
   }
   c.note = n;
+  if (!c.holds) c.hint = margin_hint(r.kind, c.value, tau, unit);
   return c;
+}
+
+proofs::Hint margin_hint(MarginKind kind, double value, double tau, const std::string& unit) {
+  // No derivative is computed for a simulated margin (each parameter would cost two more scans of
+  // bisections); the hint says what the row needs and what usually moves it, and that it is not
+  // computed (issue 27: M.input_delay had hint null).
+  const std::string u = unit == "1" ? "" : " " + unit;
+  std::string moves;
+  switch (kind) {
+    case MarginKind::kInputDelay:
+    case MarginKind::kSamplingPeriod:
+      moves = "a lower loop bandwidth usually buys delay and sampling tolerance (smaller C1, C3, or a smaller "
+              "observer.k), at the price of slower tracking";
+      break;
+    case MarginKind::kDisturbance:
+    case MarginKind::kManoeuvre:
+    case MarginKind::kTorqueLimit:
+      moves = "more torque authority (plant.u_max, within what motors: produce) or stiffer gains (C1, C3, observer.k) "
+              "usually raise it";
+      break;
+    default:
+      moves = "gains with more robustness to the plant's parameters (typically a faster observer, observer.k) usually "
+              "widen it";
+      break;
+  }
+  proofs::Hint h;
+  h.margin_unit = unit;
+  h.text = fmt::format("the measured v* = {}{} must reach the threshold {}{}; no derivative is computed for a simulated "
+                       "margin ({}); re-run quadcert margins after a change to see the new v*",
+                       g4(value), u, g4(tau), u, moves);
+  return h;
 }
 
 bool is_margin_token(const std::string& token) {

@@ -57,7 +57,13 @@ struct MarginGate {
   std::string thresholds_field = "margins.thresholds";  ///< where the file states them (for messages)
 };
 
-/// The certificate row M.<kind> of one measured margin against threshold `tau`.
+/// The hint of a failing M row (value v* against threshold τ, the margin's unit): what the row
+/// needs and what usually moves it — text only, no derivative (a simulated margin would cost two
+/// more scans per parameter), and it says so.
+proofs::Hint margin_hint(MarginKind kind, double value, double tau, const std::string& unit);
+
+/// The certificate row M.<kind> of one measured margin against threshold `tau` (with its hint
+/// when it fails).
 proofs::Check margin_check(const MarginResult& r, double tau, const MarginSpec& spec, const std::string& run_label,
                            const BisectionParams& scan);
 

@@ -5,7 +5,9 @@
 #include <limits>
 #include <optional>
 
+#include "analysis/attainable_moments.h"
 #include "configs/margins_section.h"
+#include "proofs_numeric/attitude_guarantee.h"
 #include "configs/reach_section.h"
 
 namespace quadcert::config {
@@ -34,7 +36,53 @@ analysis::CertifyWithMargins certify_config(const Config& cfg, const proofs::Cer
     const bool default_policy = !opts.require && cfg.certify.policy.require == proofs::Policy{}.require;
     add_reach_rows(*out.reach, run.label, default_policy, out.result);
   }
+  if (mc.motors) add_producible_row(*mc.motors, cfg.loop.plant.u_max, out.result);
+  add_attitude_band_row(cfg.certify.box_lambda1, cfg.metrics.settle_band, out.result);
   return out;
+}
+
+void add_producible_row(const analysis::MotorsParams& motors, const Vec3d& u_max, proofs::CertifyResult& r) {
+  proofs::Check c;
+  c.id = "S.producible";
+  c.channel = "all";
+  c.form = "sound";
+  c.ref = "the torque limit (9) against the rotors: the attainable moment set of motors: (analysis/attainable_moments.h)";
+  c.latex = R"(s^{*}=\max\{s: s\,[-u_{\max},u_{\max}]\subseteq\mathcal A\}\ge1)";
+  c.evidence = "computed";
+  try {
+    const analysis::AttainableSet a = analysis::attainable_moments(motors, u_max);
+    c.value = a.box_scale;
+    c.margin = a.box_scale - 1.0;
+    c.holds = a.box_scale >= 1.0;
+    c.note = fmt::format("the rotors produce {:.3g} of the u_max box [{:.4g}, {:.4g}, {:.4g}] N·m at hover (largest "
+                         "scale s* of the box inside the attainable set){}",
+                         a.box_scale, u_max[0], u_max[1], u_max[2],
+                         c.holds ? "" : " — the certificate's torque limit is NOT producible by the airframe: every row "
+                                        "above assumes torques it cannot make");
+    if (!c.holds)
+      c.hint.text = fmt::format("lower plant.u_max to at most [{:.4g}, {:.4g}, {:.4g}] N·m (s* × u_max, what the rotors "
+                                "produce), or state the real rotors (motors.thrust_max, motors.arm_length)",
+                                a.box_scale * u_max[0], a.box_scale * u_max[1], a.box_scale * u_max[2]);
+  } catch (const NumericalError& e) {
+    c.value = c.margin = std::numeric_limits<double>::quiet_NaN();
+    c.evidence = "not_applicable";
+    c.note = std::string("not applicable: the attainable moment set is degenerate: ") + e.what();
+  }
+  std::vector<proofs::Check> row{c};
+  proofs::apply_policy(row, r.policy);
+  if (!row[0].required) row[0].hint = {};
+  if (row[0].required && !row[0].holds) r.failed_summary += (r.failed_summary.empty() ? "" : ", ") + row[0].id + "[all]";
+  r.checks.push_back(row[0]);
+  r.certified = proofs::certified(r.checks);
+}
+
+void add_attitude_band_row(double lambda1_bound, double band, proofs::CertifyResult& r) {
+  std::vector<proofs::Check> row{proofs::attitude_band_row(r.checks, lambda1_bound, band)};
+  proofs::apply_policy(row, r.policy);
+  if (!row[0].required || row[0].holds) row[0].hint = {};
+  if (row[0].required && !row[0].holds) r.failed_summary += (r.failed_summary.empty() ? "" : ", ") + row[0].id + "[all]";
+  r.checks.push_back(row[0]);
+  r.certified = proofs::certified(r.checks);
 }
 
 void add_reach_rows(const analysis::ReachStudyResult& st, const std::string& run_label, bool default_policy,

@@ -7,6 +7,7 @@
 // certificates agree.
 #pragma once
 
+#include "analysis/attainable_moments.h"
 #include "analysis/margin_checks.h"
 #include "analysis/reach_study.h"
 #include "configs/config.h"
@@ -26,5 +27,16 @@ analysis::CertifyWithMargins certify_config(const Config& cfg, const proofs::Cer
 /// are recomputed.
 void add_reach_rows(const analysis::ReachStudyResult& st, const std::string& run_label, bool default_policy,
                     proofs::CertifyResult& r);
+
+/// Appends G.attitude_band (proofs::attitude_band_row: the certificate's best guarantee — the
+/// tube's R.peak_error when completed, else Theorem 1's residual — against the spec band), under
+/// r.policy (the default requires it: it is a sound row), and recomputes the verdict.
+void add_attitude_band_row(double lambda1_bound, double band, proofs::CertifyResult& r);
+
+/// Appends S.producible when the file has `motors:` (issue 27: certify ignored them and certified
+/// a u_max box the rotors produce 0.339 of): the largest scale s* of the box [−u_max, u_max]
+/// inside the rotors' attainable moment set at hover, holds iff s* >= 1 (evidence computed: a
+/// convex hull in floating point). Under r.policy (a sound row: required by default).
+void add_producible_row(const analysis::MotorsParams& motors, const Vec3d& u_max, proofs::CertifyResult& r);
 
 }  // namespace quadcert::config

@@ -9,7 +9,7 @@
 
 #include "proofs_numeric/certificate.h"
 
-namespace quadcert::reports {
+namespace quadcert::proofs {
 
 struct AttitudeGuarantee {
   /// Theorem 1 (sound form): eventually V <= V_res, so |x1_j − x1d_j| <= |e1_j| + |λ1_j|
@@ -29,6 +29,18 @@ struct AttitudeGuarantee {
 
 /// The guarantee of `checks` (a certificate), with λ̄1 = certify.box_lambda1 (the bound on |λ1|
 /// the Theorem 1 proof assumes) and the file's settle band.
-AttitudeGuarantee attitude_guarantee(const std::vector<proofs::Check>& checks, double lambda1_bound, double band);
+AttitudeGuarantee attitude_guarantee(const std::vector<Check>& checks, double lambda1_bound, double band);
 
-}  // namespace quadcert::reports
+/// The row G.attitude_band (form sound, so the default policy requires it): the guarantee fits
+/// the file's spec band (issue 27: the verdict must be about what the gains guarantee, not about
+/// where the run starts),
+///   \sup_{t \ge T}|x_{1,j}(t) − x_{1d,j}(t)| \le b_j \quad j = p, q, r,
+/// with the best bound the certificate has: the reachable tube's R.peak_error[j] when the tube
+/// was completed (evidence proved: every start and disturbance of the class, T = reach.settle_by,
+/// b_j = the row's band), else Theorem 1's \sqrt{2V_{res}} + λ̄1 from T1s.residual (evidence that
+/// row's, T = "eventually", b = metrics.settle_band). value = the largest bound (rad), margin =
+/// min_j (b_j − bound_j); not_applicable (fails) when neither bound exists. A failing row's hint
+/// says whether any gain can fix it (λ̄1 alone at or above the band: no).
+Check attitude_band_row(const std::vector<Check>& checks, double lambda1_bound, double band);
+
+}  // namespace quadcert::proofs

@@ -196,7 +196,10 @@ ProverResult prove_nonpositive(const ProverProblem& problem, const IBox& box, co
     interruption_point();
     Node n = queue.top();
     queue.pop();
-    if (n.upper <= 0.0) continue;  // certified (only pushed when evaluated)
+    if (n.upper <= 0.0) {  // certified (only pushed when evaluated)
+      out.proved_upper = std::max(out.proved_upper, n.upper);
+      continue;
+    }
     const std::vector<double> m = midpoint(n.box);
     const double lo = eng.verified_lower(m);
     ++out.boxes;
@@ -217,7 +220,11 @@ ProverResult prove_nonpositive(const ProverProblem& problem, const IBox& box, co
       const Eval e = eng.eval(child);
       ++out.boxes;
       out.depth = std::max(out.depth, n.depth + 1);
-      if (e.outside || e.F.hi <= 0.0) continue;
+      if (e.outside) continue;
+      if (e.F.hi <= 0.0) {
+        out.proved_upper = std::max(out.proved_upper, e.F.hi);
+        continue;
+      }
       queue.push({std::move(child), e.F.hi, n.depth + 1, seq++, e.grad});
     }
   }

@@ -25,6 +25,7 @@
 #pragma once
 
 #include <functional>
+#include <limits>
 #include <span>
 #include <string>
 #include <string_view>
@@ -66,6 +67,10 @@ struct ProverResult {
   double worst_upper = 0.0;         ///< sup F on worst_box (an upper bound of max f on S if undecided)
   std::vector<double> point;        ///< refuted: a point of S with f > 0
   double point_lower = 0.0;         ///< refuted: inf F([point, point]) > 0
+  /// proved: a rigorous upper bound of max f on S — the largest sup F over the certified boxes
+  /// (<= 0; −inf when S is empty). What is proved is max f <= proved_upper, so a certificate row
+  /// reports this, not a falsifier's sampled maximum (issue 27).
+  double proved_upper = -std::numeric_limits<double>::infinity();
   std::string message;
 };
 

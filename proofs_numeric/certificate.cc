@@ -100,7 +100,7 @@ EvidenceSummary evidence_summary(const std::vector<Check>& checks) {
 }
 
 bool certified(const std::vector<Check>& checks) {
-  return std::all_of(checks.begin(), checks.end(), [](const Check& c) { return !c.required || (c.holds && !c.vacuous); });
+  return std::all_of(checks.begin(), checks.end(), [](const Check& c) { return !c.required || c.holds; });
 }
 
 }  // namespace quadcert::proofs

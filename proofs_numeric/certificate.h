@@ -40,9 +40,11 @@ struct Check {
   std::string ref;      ///< the theorem/lemma/equation of the paper it comes from
   std::string note;     ///< one line: what was found, why it fails, numbers behind it
   std::string latex;    ///< the condition in LaTeX (for the HTML report)
-  /// The condition is satisfied only trivially and certifies nothing (e.g. a time bound whose
-  /// initial state is already inside the target set). Such a check has holds = false: a
-  /// vacuous required check fails the certificate (its note says VACUOUS and why).
+  /// The condition holds trivially: the run already starts inside the row's target set (a time
+  /// bound from V0 <= V_res). That is the best case, not a failure (issue 27: the same gains
+  /// from a worse start certified, from a realistic one they did not), so holds = true and a
+  /// required vacuous row passes; its note says VACUOUS and why (it measures no convergence
+  /// time). What the gains guarantee is then judged by G.attitude_band.
   bool vacuous = false;
   /// What the verdict rests on: "proved" (interval arithmetic with outward rounding on the whole
   /// stated set), "refuted" (a point or a run that violates it), "sampled" (a falsifier found no
@@ -79,7 +81,7 @@ struct Policy {
 /// Marks `required` on each check according to the policy (tokens applied left to right).
 void apply_policy(std::vector<Check>& checks, const Policy& policy);
 
-/// Overall verdict: every required check holds (a vacuous check never holds).
+/// Overall verdict: every required check holds (a vacuous one holds: its start is inside the target).
 bool certified(const std::vector<Check>& checks);
 
 /// How the required rows know what they claim (issue 27: exit 0 is not "proved"). Counts of the

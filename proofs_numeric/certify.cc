@@ -169,7 +169,19 @@ CertifyResult certify(const controllers::Scenario& cfg, const CertifyParams& par
     double identity = kNaN;   // step (i): the largest relative residual of the identity at the samples
     // rounding of a sum of O(10) terms of size <= |V̇|: far below 1e-9; a dropped term is O(1)
     constexpr double kIdentityTol = 1e-9;
-    if (b.applicable && co.h1 > 0 && b.residual > 0) {
+    // A start inside the residual set leaves the proof the single level V = V_res: a set no state of
+    // the run lies in (issue 27: it said "proved … on 0.5582 <= V <= 0.5582" and "the run stays in
+    // the proved set" below it). The prover is not run; the row keeps its falsifier's evidence.
+    const bool degenerate = b.applicable && b.residual > 0 && !(V0 > b.residual);
+    if (degenerate) {
+      t1p.message = fmt::format("not run: the set V_res <= V <= max(V0, V_res) is the single level V = V_res = {} "
+                                "(the run starts inside the residual set, V0 = {}), so a proof there covers no state of "
+                                "the run",
+                                g4(b.residual), g4(V0));
+      proof_scope = fmt::format("in simulation the run {} the residual set (max V = {} {} V_res = {})",
+                                V_run <= b.residual ? "stays inside" : "leaves", g4(V_run),
+                                V_run <= b.residual ? "<=" : ">", g4(b.residual));
+    } else if (b.applicable && co.h1 > 0 && b.residual > 0) {
       T1ProofInput pin;
       pin.gains = g;
       pin.constants = opt.constants;
@@ -226,8 +238,8 @@ CertifyResult certify(const controllers::Scenario& cfg, const CertifyParams& par
       if (!c.holds) {
         grade_contradicted(c);  // contradicted fails, even when V0 starts inside the target
       } else if (c.vacuous) {
-        c.holds = false;
-        c.note += fmt::format("; VACUOUS: V0 = {} is already inside V <= {}", g4(V0), g4(target));
+        c.note += fmt::format("; VACUOUS (holds trivially): V0 = {} is already inside V <= {}, the best case", g4(V0),
+                              g4(target));
       }
       if (max_theta > s.theta_max) {
         c.holds = false;
@@ -305,13 +317,33 @@ CertifyResult certify(const controllers::Scenario& cfg, const CertifyParams& par
                                        g4(theta)),
                            R"(\max_{\text{box}}\ \dot V+h_1^sV+h_2^sV^{v}-\Xi^s\le0)");
     if (!r.argmax.empty()) row.note += fmt::format("; absolute violation there {}", g4(terms(r.argmax).absolute()));
-    if (b.applicable && co.h1 > 0 && b.residual > 0) {
+    if (degenerate) {
+      row.note += "; interval prover: " + t1p.message + "; " + proof_scope;
+    } else if (b.applicable && co.h1 > 0 && b.residual > 0) {
       const bool identity_ok = identity <= kIdentityTol;
       row.note += fmt::format("; interval prover: {}; step (i), the identity V̇ = Σ_j Φ_j + e1ᵀA(e2 + λ2), checked on the "
                               "simulator's field at 2000 points of the box: max relative residual {}{}; {}",
                               t1p.message, g4(identity), identity_ok ? "" : " (FAILED: the proof does not apply)",
                               proof_scope);
-      if (t1_proved && row.holds) row.evidence = "proved";
+      if (t1_proved && row.holds) {
+        // the value is what is proved (issue 27), not the falsifier's sampled maximum: step (v)'s
+        // max_j sup (G_j − ε) over the stated set, an interval bound (<= 0)
+        double proved = -std::numeric_limits<double>::infinity();
+        for (const ProverResult& ch : t1p.channels) proved = std::max(proved, ch.proved_upper);
+        row.note = fmt::format("value = the proved bound: max_j (G_j − ε) <= {} on the stated set (step (v), interval "
+                               "arithmetic, so V̇ <= −h1ᵖV − h2V^ν + Ξ there); the falsifier's sampled maximum {} of "
+                               "the relative violation is a lower bound on the truth, not a maximum; ",
+                               g4(proved), g4(row.value)) +
+                   row.note;
+        row.value = proved;
+        row.margin = -proved;
+        row.evidence = "proved";
+        // what the proof excludes (issue 27; theorem1.md §8): off the guard slabs of ẋ2d
+        row.note += fmt::format("; proved off the slabs |e1,j| < gains.guard_eps = {} rad, where the implemented ẋ2d "
+                                "uses a guarded slope of sig^α, so ė2 differs from (17) there and the identity of step "
+                                "(i) does not hold (trajectories cross the slabs, they do not stay in them)",
+                                g4(g.guard_eps));
+      }
     }
     if (row.evidence == "refuted")
       for (std::size_t i : {i_res, i_settle, i_cmp, i_exp}) premise_refuted(checks[i], "T1s.direct");
@@ -442,11 +474,12 @@ CertifyResult certify(const controllers::Scenario& cfg, const CertifyParams& par
       if (worst_ratio > 0) r.ratio_to_simulation = worst_ratio;
       if (premise && !ok) r.evidence = "refuted";  // a simulated segment takes longer than the bound
       r.holds = premise && ok && std::isfinite(first_bound);
-      // vacuous only when not contradicted: a segment taking longer than its bound fails
-      if (ok && n_seg > 0 && inside == n_seg) {
-        seg_notes += "; VACUOUS: every segment starts inside the level set, so this certifies no convergence";
+      // vacuous only when not contradicted (a segment taking longer than its bound fails) and the
+      // premise holds (without it the row says nothing: not applicable, never "holds trivially")
+      if (premise && ok && n_seg > 0 && inside == n_seg) {
+        seg_notes += "; VACUOUS (holds trivially): every segment starts inside the level set, the best case — it "
+                     "measures no convergence time";
         r.vacuous = true;
-        r.holds = false;
       }
       r.note = fmt::format("level V <= {}{}{}{}", g4(level), seg_notes,
                            worst_ratio > 0 ? fmt::format("; largest ratio bound/simulated {}", g4(worst_ratio)) : "",
@@ -571,9 +604,25 @@ CertifyResult certify(const controllers::Scenario& cfg, const CertifyParams& par
         const T2DecreaseProof pf = t2_prove_sound_decrease(c, so, s.box_z1, s.box_z2, pp);
         row.note += fmt::format("; interval prover: {} ({} boxes): {}", evidence_name(pf.prover.evidence),
                                 pf.prover.boxes, pf.message);
-        if (pf.prover.evidence == Evidence::kProved && !row.vacuous) {
+        if (pf.prover.evidence == Evidence::kProved && row.evidence != "not_applicable") {
+          // the value is what is proved (issue 27): the prover's bound on the stated set, not
+          // the falsifier's sampled maximum (a lower bound on the truth)
+          row.note = fmt::format("value = the proved bound {} of the prover's function on the stated set (interval "
+                                 "arithmetic); the falsifier's sampled maximum {} is a lower bound on the truth; ",
+                                 g4(pf.prover.proved_upper), g4(row.value)) +
+                     row.note;
+          row.value = pf.prover.proved_upper;
+          row.margin = -pf.prover.proved_upper;
           row.evidence = "proved";
           row.holds = true;
+          // what the proof excludes (issue 27): Theorem 2 needs |ḋ| <= ϑ, which a jump of d breaks
+          int n_jumps = 0;
+          for (const auto& jp : jumps) n_jumps += std::abs(jp.size[j]) > 0;
+          if (n_jumps > 0)
+            row.note += fmt::format("; it holds BETWEEN the disturbance's {} jump(s) on this channel only: at a jump "
+                                    "|ḋ| is unbounded and Assumption 1 fails (A1.rate_bound), so the proof restarts "
+                                    "from the state after each jump",
+                                    n_jumps);
         } else if (pf.prover.evidence == Evidence::kRefuted) {
           row.evidence = "refuted";
           row.holds = false;
@@ -585,12 +634,26 @@ CertifyResult certify(const controllers::Scenario& cfg, const CertifyParams& par
         }
         // The rows resting on this decrease inequality inherit its evidence (on the box
         // |z1| <= box.z1, |z2| <= box.z2; their comparison with the simulation is in the note).
+        // T2s.time_bound_z0 starts at V0 = f·V_b: its trajectory stays in {V <= V0}, which on (35)
+        // (V = ζᵀPζ, ζ = (sig(z1)^{1/2}, z2)) reaches |z1| = 2V0/det P and |z2| = (V0 P11/det P)^{1/2};
+        // where that leaves the box the premise covers part of the trajectory only (issue 27: it
+        // reached |z1| ≈ 0.7 outside the box and still inherited "proved").
+        const Sym2 P = t2_P(c.a1, so.P11);
+        const double V0_z0 = s.t2_start_factor * so.V_b;
+        const double z1_reach = 2 * V0_z0 / P.det(), z2_reach = std::sqrt(V0_z0 * so.P11 / P.det());
+        const bool z0_in_box = z1_reach <= s.box_z1 && z2_reach <= s.box_z2;
         for (std::size_t i : {i_t2_res, i_t2_time, i_t2_z0})
           if (checks[i].evidence != "not_applicable" && checks[i].evidence != "refuted" && !checks[i].vacuous) {
-            checks[i].evidence = row.evidence == "proved" ? "proved" : row.evidence == "refuted" ? "not_applicable"
-                                                                                                  : "sampled";
+            const bool outside = i == i_t2_z0 && !z0_in_box;
+            checks[i].evidence = row.evidence == "refuted" ? "not_applicable"
+                                 : row.evidence == "proved" && !outside ? "proved"
+                                                                        : "sampled";
             checks[i].note += fmt::format("; premise T2s.direct {} on |z1| <= {}, |z2| <= {}", row.evidence,
                                           g4(s.box_z1), g4(s.box_z2));
+            if (outside)
+              checks[i].note += fmt::format(", but {{V <= V0}} reaches |z1| = {}, |z2| = {} outside that box: the premise "
+                                            "covers part of the trajectory only (enlarge certify.box.z1, certify.box.z2)",
+                                            g4(z1_reach), g4(z2_reach));
           }
         checks.push_back(row);
       } else {
@@ -753,7 +816,7 @@ CertifyResult certify(const controllers::Scenario& cfg, const CertifyParams& par
   hints.p11_max_factor = s.p11_max_factor;
   hints.z2_target = s.z2_target;
   for (Check& c : checks)
-    if (c.required && (!c.holds || c.vacuous)) c.hint = hint_for(c, hints);
+    if (c.required && !c.holds) c.hint = hint_for(c, hints);
   CertifyResult out;
   for (BoundSeries& sr : series)  // a series has its row's final evidence (after premise_refuted, …)
     for (const Check& c : checks)
@@ -762,9 +825,8 @@ CertifyResult certify(const controllers::Scenario& cfg, const CertifyParams& par
   out.checks = checks;
   out.certified = certified(checks);
   for (const Check& c : checks)
-    if (c.required && (!c.holds || c.vacuous))
-      out.failed_summary += fmt::format("{}{}[{}]{}", out.failed_summary.empty() ? "" : ", ", c.id, c.channel,
-                                        c.vacuous ? " (vacuous)" : "");
+    if (c.required && !c.holds)
+      out.failed_summary += fmt::format("{}{}[{}]", out.failed_summary.empty() ? "" : ", ", c.id, c.channel);
   out.policy = s.policy;
   out.runs_note = fmt::format("Theorem 1 on the run '{}'{}; Theorem 2 on the run '{}'{}", t1_run->label,
                               t1_run == &synth ? " (ADDED: the file has no FACM/FDOACM run; gains of the file's loop)"
@@ -776,7 +838,7 @@ CertifyResult certify(const controllers::Scenario& cfg, const CertifyParams& par
 
 std::vector<std::string> known_check_ids() {
   return {"T1.h1",          "T1.h2",          "T1.residual",       "T1.settling_bound",  "T1.direct",
-          "T1s.domain",     "T1s.h1",         "T1s.h2",            "T1s.residual",       "T1s.settling_bound",
+          "G.attitude_band", "S.producible", "T1s.domain",     "T1s.h1",         "T1s.h2",            "T1s.residual",       "T1s.settling_bound",
           "T1s.direct",     "T1s.invariant_domain", "A1.rate_bound",  "T2.P",              "T2.Pi",              "T2.time_bound",
           "T2.time_bound_printed_eq",         "T2.direct",         "T2s.P",              "T2s.Pi",
           "T2s.residual",   "T2s.time_bound", "T2s.time_bound_z0", "T2s.direct",

@@ -199,24 +199,12 @@ Hint hint_for(const Check& row, const HintContext& ctx) {
   if (row.id == "S.authority" && j >= 0) return authority_hint(row, j, ctx);
   if (row.id == "T1s.h1" || row.id == "T1s.h2") return t1s_hint(row, ctx);
   if ((row.id == "T2s.P" || row.id == "T2s.Pi" || row.id == "T2s.residual") && j >= 0) return t2s_hint(row, j, ctx);
+  // no derivative to give: the text says so, and what would move the row (never a worse start)
   Hint h;
-  if (!row.vacuous || j < 0) return h;
-  const bool levels = row.id == "T2s.time_bound_levels";
-  if (levels || row.id == "T2s.time_bound") {
-    const double level = levels ? ctx.t2_levels_c_res[j] : ctx.t2_V_b[j];
-    if (!(level > 0)) return h;
-    // (35) at z1 = 0: V = 2 z2², so a start above the level needs |z2(0)| > (level/2)^{1/2}
-    const double z2_needed = std::sqrt(level / 2);
-    h.margin_unit = "1";
-    h.text = fmt::format(
-        "{}[{}] is vacuous: every segment of the run starts inside V <= {} = {}{}; no gain moves the start, so "
-        "there is no derivative to give: the bound says something only for a run whose observer error starts "
-        "above the level, e.g. |d(0) − d̂(0)| > (level/2)^{{1/2}} = {} rad/s² with x̂2(0) = x2(0) (initial.dhat, "
-        "or the disturbance at t0); {} checks the same bound from such a start",
-        row.id, row.channel, levels ? "c_res" : "V_b", g3(level),
-        std::isfinite(ctx.t2_run_v0[j]) ? fmt::format(" (largest start V = {})", g3(ctx.t2_run_v0[j])) : "",
-        g3(z2_needed), levels ? "T2s.time_bound_levels_z0" : "T2s.time_bound_z0");
-  }
+  h.text = fmt::format("{}[{}]: no gain hint is computed for this row; its note says what fails ({})", row.id,
+                       row.channel, row.evidence == "not_applicable" ? "a premise is missing or refuted: fix that row first"
+                                : row.evidence == "refuted"      ? "a point or a run violates it"
+                                                                 : "the bound against its limit");
   return h;
 }
 

@@ -63,9 +63,10 @@ struct HintContext {
 };
 
 /// The hint of one failing row (S.authority, T1s.h1, T1s.h2, T2s.P, T2s.Pi, T2s.residual
-/// computed by differences; a vacuous T2s.time_bound / T2s.time_bound_levels gets the start the
-/// run would need: V_FDO(z1 = 0, z2) = 2 z2² (35) exceeds the level c iff |d(0) − d̂(0)| > (c/2)^{1/2};
-/// any other row: empty text, the note says why it fails).
+/// computed by differences). A hint only ever proposes a change that makes the system better (a
+/// gain, a limit, the class), never a worse initial condition (issue 27: a hint said "start the
+/// observer wrong"); any other failing row gets a text that says no gain hint is computed for it
+/// and what its note means.
 Hint hint_for(const Check& row, const HintContext& ctx);
 
 }  // namespace quadcert::proofs

@@ -2,6 +2,8 @@
 
 #include <fmt/format.h>
 
+#include <algorithm>
+#include <cmath>
 #include <limits>
 
 #include "model/plant.h"
@@ -24,6 +26,18 @@ AuthorityMaxima authority_rows(std::vector<Check>& out, const controllers::Close
     }
   const Vec3d& xdd = mx.xdd_max;
   const Vec3d& bmax = mx.b_max;
+  // the runs' own commanded torque (issue 27: S.authority held at 0.159 vs 0.175 N·m while the run
+  // commanded 5.43 × u_max and was clipped 89 ms, and the row did not say so)
+  Vec3d peak = Vec3d::Zero(), clipped = Vec3d::Zero();
+  for (const auto* recs : runs)
+    for (std::size_t i = 0; i < recs->size(); ++i) {
+      const controllers::Record& r = (*recs)[i];
+      const double dt = i + 1 < recs->size() ? (*recs)[i + 1].t - r.t : 0.0;
+      for (int j = 0; j < 3; ++j) {
+        peak[j] = std::max(peak[j], std::abs(r.u[j]) / loop.plant.u_max[j]);
+        if (std::abs(r.u[j]) > loop.plant.u_max[j]) clipped[j] += dt;
+      }
+    }
   for (int j = 0; j < 3; ++j) {
     const double need = loop.plant.J[j] * (D[j] + xdd[j] + bmax[j]);
     Check c{"S.authority", kChannel[j], "sound", need, loop.plant.u_max[j] - need, need <= loop.plant.u_max[j],
@@ -35,6 +49,14 @@ AuthorityMaxima authority_rows(std::vector<Check>& out, const controllers::Close
                                                      "the class — no gains can certify this loop"),
             R"(J_j(D_j+\max|\ddot x_{1d,j}|+\max|B_j(x_2)|)\le u_{j,\max})"};
     c.evidence = c.holds ? "simulated" : "refuted";
+    c.note += fmt::format("; a necessary condition (the torque that holds the reference against the class), not a "
+                          "bound on the feedback's transients: the runs' own commanded |u| peaks at {}× u_max{}",
+                          g4(peak[j]),
+                          clipped[j] > 0 ? fmt::format(" and is clipped by (9) for {} s (the auxiliary system λ "
+                                                       "absorbs the clipping; a reach: section's R.torque bounds "
+                                                       "|u| for every disturbance of the class)",
+                                                       g4(clipped[j]))
+                                         : ", never clipped");
     out.push_back(c);
   }
   return mx;

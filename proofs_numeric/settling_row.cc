@@ -50,8 +50,9 @@ Check settling_check(const std::string& id, const std::string& ch, const std::st
   c.value = b.time;
   const bool inside = V0 <= b.residual;
   const std::string vacuous =
-      inside ? fmt::format("; VACUOUS: the initial state (V0 = {}) is already inside the residual set V <= {}, so "
-                           "this certifies no convergence (Lemma-4 formula from V0 would give {} s)",
+      inside ? fmt::format("; VACUOUS (holds trivially): the initial state (V0 = {}) is already inside the residual "
+                           "set V <= {}, the best case — it measures no convergence time (Lemma-4 formula from V0 "
+                           "would give {} s)",
                            g4(V0), g4(b.residual), g4(b.time_formula))
              : "";
   bool contradicted = false;
@@ -74,7 +75,7 @@ Check settling_check(const std::string& id, const std::string& ch, const std::st
     grade_contradicted(c);
     return c;
   }
-  c.holds = !inside;
+  c.holds = true;
   c.vacuous = inside;
   c.note += vacuous;
   return c;

@@ -22,7 +22,8 @@ double v1_of(const controllers::Record& r, int j);
 /// V1 stays inside V <= max(V_res, 1e-6·V0):
 ///   T \ge T_{sim} holds; T < T_sim (or the run still outside at the horizon while T < horizon)
 ///   is CONTRADICTED: holds = false, evidence refuted, vacuous = false;
-///   V0 <= V_res with the bound not contradicted is VACUOUS (holds = false, certifies nothing).
+///   V0 <= V_res with the bound not contradicted is VACUOUS: it holds trivially (holds = true, the
+///   best case; it measures no convergence time).
 /// margin = T − T_sim (T − horizon when the run never settles).
 Check settling_check(const std::string& id, const std::string& ch, const std::string& form, const PracticalBound& b,
                      const std::vector<controllers::Record>& recs, int j, double horizon, const std::string& latex);

@@ -6,7 +6,7 @@
 #include <limits>
 
 #include "model/errors.h"
-#include "reports/attitude_guarantee.h"
+#include "proofs_numeric/attitude_guarantee.h"
 #include "reports/resolved_parameters.h"
 #include "reports/run_json.h"
 
@@ -225,7 +225,7 @@ std::vector<proofs::BoundSeries> series_from_json(const nlohmann::json& certific
 std::string junit_xml(const std::string& suite, const std::vector<proofs::Check>& checks) {
   int failures = 0, skipped = 0;
   for (const auto& c : checks) {
-    const bool fails = !c.holds || c.vacuous;
+    const bool fails = !c.holds;
     if (fails && c.required) ++failures;
     if (fails && !c.required) ++skipped;
   }
@@ -239,11 +239,9 @@ std::string junit_xml(const std::string& suite, const std::vector<proofs::Check>
                      xml_escape(c.id), xml_escape(c.channel));
     const std::string msg = xml_escape(fmt::format("{} (value {}, margin {}; {})", c.note, fmt_num(c.value),
                                                    fmt_num(c.margin), c.ref));
-    if (c.vacuous && c.required)
-      x += fmt::format("\n      <failure message=\"VACUOUS (certifies nothing): {}\" type=\"Vacuous\"/>\n    ", msg);
-    else if (!c.holds && c.required)
+    if (!c.holds && c.required)
       x += fmt::format("\n      <failure message=\"{}\" type=\"ConditionFailed\"/>\n    ", msg);
-    else if (!c.holds || c.vacuous)
+    else if (!c.holds)
       x += fmt::format("\n      <skipped message=\"not required by the policy; fails: {}\"/>\n    ", msg);
     x += "</testcase>\n";
   }
@@ -276,7 +274,7 @@ std::string certificate_table(const std::vector<proofs::Check>& checks) {
   std::string s = fmt::format("{:<26} {:<3} {:<9} {:>11} {:>11} {:<12} {:<14} {:>9} {}\n", "check", "ch", "form",
                               "value", "margin", "verdict", "evidence", "ratio", "note");
   for (const auto& c : checks) {
-    const std::string verdict = std::string(c.vacuous ? "VACUOUS" : c.holds ? "holds" : "FAILS") + (c.required ? "*" : "");
+    const std::string verdict = std::string(!c.holds ? "FAILS" : c.vacuous ? "holds(vac)" : "holds") + (c.required ? "*" : "");
     const std::string row = fmt::format("{:<26} {:<3} {:<9} {:>11} {:>11} {:<12} {:<14} {:>9}", c.id, c.channel, c.form,
                                         fmt_num(c.value), fmt_num(c.margin), verdict, c.evidence,
                                         fmt_num(c.ratio_to_simulation));
@@ -303,7 +301,7 @@ std::string certificate_table(const config::Config& cfg, const std::vector<proof
                                         proofs::evidence_summary(checks).text),
                             0, kTableWidth);
   // what it guarantees about the attitude, in radians of attitude error
-  s += wrap_text(attitude_guarantee(checks, cfg.certify.box_lambda1, cfg.metrics.settle_band).text, 0, kTableWidth);
+  s += wrap_text(proofs::attitude_guarantee(checks, cfg.certify.box_lambda1, cfg.metrics.settle_band).text, 0, kTableWidth);
   s += "gains and limits:\n";
   s += wrap_text(fmt::format("controller: C1 {} C2 {} C3 {} C4 {} K1 {} K2 {} K3 {} K4 {} b1 {} alpha = {}/{}", v(g.C1),
                              v(g.C2), v(g.C3), v(g.C4), v(g.K1), v(g.K2), v(g.K3), v(g.K4), v(g.b1), g.m, g.n),
@@ -320,7 +318,7 @@ nlohmann::json certificate_json(const config::Config& cfg, const std::vector<pro
   nlohmann::json j = provenance_json(cfg);
   j.update(certificate_json(cfg.path, cfg.sha256, checks, policy));
   if (!runs_note.empty()) j["runs"] = runs_note;
-  const AttitudeGuarantee g = attitude_guarantee(checks, cfg.certify.box_lambda1, cfg.metrics.settle_band);
+  const proofs::AttitudeGuarantee g = proofs::attitude_guarantee(checks, cfg.certify.box_lambda1, cfg.metrics.settle_band);
   auto finite_or_null = [](double v) { return std::isfinite(v) ? nlohmann::json(v) : nlohmann::json(nullptr); };
   nlohmann::json tube = nlohmann::json::array();
   for (double v : g.tube) tube.push_back(finite_or_null(v));

@@ -139,7 +139,8 @@ std::string certificate_section(const RunInputs& in) {
        "paper states it (or its sound replacement), the number checked, the margin to failing, and the verdict. "
        "<b>Required</b> rows decide the certificate (policy <code>certify.require</code>, default: the sound forms); "
        "the others are reported, not required. A row marked <span class=\"badge vacuous\">vacuous</span> holds "
-       "only trivially (e.g. a time bound from a state already inside the target set): it certifies nothing.</p>\n";
+       "trivially: the run starts inside the row's target set (the best case), so it measures no convergence time; "
+       "what the gains guarantee is row <code>G.attitude_band</code>.</p>\n";
   for (const auto& cert : in.certificates) {
     const json& c = cert.json;
     int holds = 0, fails = 0, req_fail = 0, vacuous = 0, req_vacuous = 0;
@@ -198,7 +199,13 @@ std::string certificate_section(const RunInputs& in) {
           vac ? " <span class=\"badge vacuous\">vacuous</span>" : "",
           req ? "<span class=\"req\">required</span>" : "<span class=\"adv\">not required</span>",
           k.contains("evidence") ? fmt::format("<br><span class=\"evidence\">evidence: {}</span>", html_escape(cell_text(k, "evidence"))) : "",
-          html_escape(cell_text(k, "ref", "")), note_html(cell_text(k, "note", "")));
+          html_escape(cell_text(k, "ref", "")),
+          note_html(cell_text(k, "note", "")) +
+              // the failing row's hint, as certify prints it (issue 27: the report showed none)
+              (k.contains("hint") && k["hint"].is_object() && k["hint"].contains("text") && k["hint"]["text"].is_string() &&
+                       !k["hint"]["text"].get<std::string>().empty()
+                   ? "<br><span class=\"hint\"><b>hint:</b> " + html_escape(k["hint"]["text"].get<std::string>()) + "</span>"
+                   : std::string()));
     }
     h += "</tbody></table></div>\n";
     const std::vector<proofs::BoundSeries> series = series_from_json(c);

@@ -310,8 +310,8 @@ std::string render_report_html(const RunInputs& in) {
                                 fail ? "a required condition fails" : "every required condition holds");
     }
     if (req_vacuous)
-      cert_badge += fmt::format("<a class=\"badge vacuous\" href=\"#certificate\">{} required condition(s) hold only "
-                                "vacuously</a>", req_vacuous);
+      cert_badge += fmt::format("<a class=\"badge vacuous\" href=\"#certificate\">{} required condition(s) hold "
+                                "trivially (start inside the target)</a>", req_vacuous);
   }
   std::string configs;
   if (reproduce) {

@@ -111,9 +111,8 @@ std::vector<std::pair<std::string, double>> failures(const Measured& m, const an
   for (const proofs::Check& c : m.checks) {
     if (!c.required || c.holds) continue;
     const double scale = std::max(1.0, std::isfinite(c.value) ? std::abs(c.value) : 1.0);
-    const double margin = c.vacuous || !std::isfinite(c.margin) ? -1.0 : c.margin / scale;
-    f.emplace_back(fmt::format("{}[{}] {} (margin {})", c.id, c.channel, c.vacuous ? "vacuous" : "fails", g6(c.margin)),
-                   margin);
+    const double margin = !std::isfinite(c.margin) ? -1.0 : c.margin / scale;
+    f.emplace_back(fmt::format("{}[{}] fails (margin {})", c.id, c.channel, g6(c.margin)), margin);
   }
   return f;
 }
@@ -400,9 +399,19 @@ TuneRun run_tune(const config::Config& cfg, const analysis::TuneParams& params) 
     std::string file_fails;
     for (const proofs::Check& c : r.certificate_before)
       if (c.required && !c.holds)
-        file_fails += fmt::format("{}{}[{}]{}", file_fails.empty() ? "" : ", ", c.id, c.channel, c.vacuous ? " (vacuous)" : "");
+        file_fails += fmt::format("{}{}[{}]", file_fails.empty() ? "" : ", ", c.id, c.channel);
+    // the file's own gains: what of tune's acceptance they fail (issue 27: "the file's own gains
+    // certify" read as a contradiction when their simulation saturated past tune's peak limit)
+    std::string file_tests;
+    for (const auto& [what, margin] : failures(before, params, r.ise_before))
+      file_tests += (file_tests.empty() ? "" : ", ") + what;
     r.message = "no certifiable gains found within the bounds; closest: " + closest +
-                (file_fails.empty() ? std::string("; the file's own gains certify")
+                (file_fails.empty() ? "; the file's own gains certify (the theorems' rows; quadcert certify adds the G, M "
+                                      "and R rows)" +
+                                          (file_tests.empty() ? std::string()
+                                                              : ", but fail tune's acceptance tests: " + file_tests +
+                                                                    " (docs/tune.md: accepted = certified AND the "
+                                                                    "simulated tests)")
                                     : "; the file's own certificate fails " + file_fails);
   }
   if (!cp.not_in_stage1().empty()) {
@@ -423,10 +432,10 @@ TuneRun run_tune(const config::Config& cfg, const analysis::TuneParams& params) 
     bool holds_after = false;
     for (const proofs::Check& a : r.certificate_after)
       if (a.id == c.id && a.channel == c.channel && a.form == c.form) {
-        after = a.vacuous ? kNaN : a.margin;
+        after = a.margin;
         holds_after = a.holds;
       }
-    r.constraints.push_back({c.id, c.channel, "", c.vacuous ? kNaN : c.margin, after, false, c.evidence, c.holds, holds_after});
+    r.constraints.push_back({c.id, c.channel, "", c.margin, after, false, c.evidence, c.holds, holds_after});
   }
   r.wall_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall0).count();
   return out;

@@ -46,6 +46,15 @@ TEST(MarginChecks, LargerIsBetterMarginIsValueMinusThreshold) {
   EXPECT_FALSE(bad.holds);
   EXPECT_DOUBLE_EQ(bad.margin, 1.502 - 2.0);
   EXPECT_THAT(bad.note, HasSubstr("the spec fails before the threshold"));
+  // issue 27: a failing M row had hint null; it says what it needs and that nothing is computed
+  EXPECT_TRUE(ok.hint.text.empty());
+  EXPECT_THAT(bad.hint.text, HasSubstr("v* = 1.502 must reach the threshold 2"));
+  EXPECT_THAT(bad.hint.text, HasSubstr("no derivative is computed"));
+  EXPECT_TRUE(bad.hint.terms.empty());
+  const auto delay = row(found(MarginKind::kInputDelay, 0.004, 0.0041), 0.01);
+  EXPECT_FALSE(delay.holds);
+  EXPECT_THAT(delay.hint.text, HasSubstr("s must reach the threshold 0.01 s"));
+  EXPECT_THAT(delay.hint.text, HasSubstr("lower loop bandwidth"));
 }
 
 TEST(MarginChecks, SmallerIsBetterMarginIsThresholdMinusValue) {

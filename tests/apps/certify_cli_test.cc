@@ -76,20 +76,22 @@ int attr(const std::string& xml, const std::string& tag, const std::string& name
   return std::stoi(m[1]);
 }
 
-TEST_F(CertifyCli, SoundPolicyExits1OnVacuousBoundsAndJsonJunitAgree) {
+TEST_F(CertifyCli, SoundPolicyExits1OnTheGuaranteeNotOnVacuousBoundsAndJsonJunitAgree) {
   const fs::path cfg = fast_config("s2");
   const fs::path junit = dir_ / "cert.xml";
   const auto r =
       certify({cfg.string(), "--out", (dir_ / "out").string(), "--junit", junit.string(), "--require", "sound"});
-  // Policy = every sound form. In Scenario 2 every sound condition holds except that the
-  // run-based T2s.time_bound is vacuous (the FDO error starts inside V <= V_b in each segment):
-  // a vacuous required check fails the certificate, and stderr says so in one line. The closed-form
-  // T1s.invariant_domain (required by "sound", not by the default policy) fails too.
+  // Policy = every sound form. The run-based T2s.time_bound is vacuous (the FDO error starts
+  // inside V <= V_b in each segment): the best case, so it holds (issue 27). What fails: the
+  // closed-form T1s.invariant_domain (required by "sound", not by the default policy), and
+  // G.attitude_band — without the tube (reach rows off here) the guarantee is Theorem 1's 2.97 rad
+  // against a 0.01-rad band. stderr says so in one line.
   ASSERT_EQ(r.exit_code, 1) << r.err;
   EXPECT_THAT(r.err, HasSubstr("NOT CERTIFIED"));
   EXPECT_THAT(r.err, HasSubstr("T1s.invariant_domain"));
-  EXPECT_THAT(r.err, HasSubstr("T2s.time_bound[p] (vacuous)"));
-  EXPECT_THAT(r.out, HasSubstr("VACUOUS*"));
+  EXPECT_THAT(r.err, HasSubstr("G.attitude_band[all]"));
+  EXPECT_THAT(r.err, ::testing::Not(HasSubstr("T2s.time_bound[p]")));
+  EXPECT_THAT(r.out, HasSubstr("holds(vac)*"));
 
   const nlohmann::json j = nlohmann::json::parse(read_file(dir_ / "out/certificate.json"));
   EXPECT_EQ(j["config"], cfg.string());
@@ -111,7 +113,7 @@ TEST_F(CertifyCli, SoundPolicyExits1OnVacuousBoundsAndJsonJunitAgree) {
     EXPECT_TRUE(ref.rfind("Theorem 1", 0) == 0 || ref.rfind("Theorem 2", 0) == 0 || ref == "Assumption 1") << id << ": " << ref;
     if (id.rfind("T1.", 0) == 0 || id == "T2.Pi" || id == "T2.P" || id == "T2.direct") { EXPECT_THAT(ref, HasSubstr("eq. (")); }
     EXPECT_EQ(c["required"], form == "sound") << id;
-    if (c["vacuous"] == true) { EXPECT_EQ(c["holds"], false) << id << ": a vacuous check must not hold"; }
+    if (c["vacuous"] == true) { EXPECT_EQ(c["holds"], true) << id << ": a vacuous check holds (trivially)"; }
     if (c["required"] == true && (c["holds"] == false)) ++required_failing;
     if (c["required"] == true && c["vacuous"] == true) ++required_vacuous;
     EXPECT_FALSE(c["note"].get<std::string>().empty()) << id;
@@ -140,10 +142,10 @@ TEST_F(CertifyCli, SoundPolicyExits1OnVacuousBoundsAndJsonJunitAgree) {
   for (const char* ch : {"p", "q", "r"}) EXPECT_TRUE(ids.count(std::string("S.authority:") + ch));
   for (const char* id : {"T1s.domain", "T1s.h1", "T1s.h2", "T1s.residual", "T1s.settling_bound",
                          "T1s.settling_comparison", "T1s.exponential_phase", "T1s.direct", "S.sampled_data",
-                         "S.command_filter", "S.other_law"})
+                         "S.command_filter", "S.other_law", "G.attitude_band"})
     EXPECT_TRUE(ids.count(std::string(id) + ":all")) << id << " missing";
-  EXPECT_EQ(required_vacuous, 3);                     // T2s.time_bound of p, q, r
-  EXPECT_EQ(required_failing, required_vacuous + 1);  // … and T1s.invariant_domain (a finding), nothing else
+  EXPECT_EQ(required_vacuous, 3);  // T2s.time_bound of p, q, r: they hold
+  EXPECT_EQ(required_failing, 2);  // T1s.invariant_domain (a finding) and G.attitude_band, nothing else
 
   // Printed-form findings that hold for any budget (closed form): h1 < 0, Π never PD, steps break A1.
   for (const auto& c : j["checks"]) {
@@ -175,7 +177,7 @@ TEST_F(CertifyCli, SoundPolicyExits1OnVacuousBoundsAndJsonJunitAgree) {
     ASSERT_TRUE(cases.count(name)) << name;
     const std::string kind = cases.at(name);
     if (c["required"] == true && c["vacuous"] == true) {
-      EXPECT_EQ(kind, "Vacuous") << name;
+      EXPECT_EQ(kind, "") << name;  // holds trivially: a passing test case
       ++vac;
     } else if (c["required"] == true && c["holds"] == false) {
       EXPECT_EQ(kind, "ConditionFailed") << name;
@@ -187,16 +189,21 @@ TEST_F(CertifyCli, SoundPolicyExits1OnVacuousBoundsAndJsonJunitAgree) {
     }
   }
   EXPECT_EQ(vac, 3);
-  EXPECT_EQ(failed, 1);  // T1s.invariant_domain, required by "sound"
+  EXPECT_EQ(failed, 2);  // T1s.invariant_domain, required by "sound", and G.attitude_band
 }
 
-TEST_F(CertifyCli, DefaultPolicyRestsOnTheProvedLevelSetRowsAndCertifiesS2) {
+TEST_F(CertifyCli, DefaultPolicyRestsOnTheProvedLevelSetRowsAndS2sOnlyFailingRowIsTheGuarantee) {
   // Default policy = sound minus the Lemma-style T2s.time_bound (vacuous: the runs start inside
   // V <= V_b). The observer's verdict rests on the level-set rows, proved by interval arithmetic
   // (their budget is the prover's, not the falsifier's, so the small budget here does not matter).
+  // Every theorem row holds; without the reachable tube (its rows are off here, reach_cli_test.cc
+  // certifies the shipped S2 with them) the only failing required row is G.attitude_band:
+  // Theorem 1 alone guarantees 2.97 rad against the 0.01-rad band, and its hint says no gain fixes it.
   const fs::path cfg = fast_config("s2");
   const auto r = certify({cfg.string(), "--out", (dir_ / "out").string()});
-  EXPECT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_EQ(r.exit_code, 1) << r.err;
+  EXPECT_THAT(r.err, HasSubstr("NOT CERTIFIED — required checks fail: G.attitude_band[all]\n"));
+  EXPECT_THAT(r.err, HasSubstr("no gain can fix this from Theorem 1 alone"));
   EXPECT_THAT(r.err, HasSubstr("Theorem 1 on the run 'FDOACM' (from the file)"));
   const nlohmann::json j = nlohmann::json::parse(read_file(dir_ / "out/certificate.json"));
   EXPECT_EQ(j["policy"], nlohmann::json::array({"sound", "-T2s.time_bound", "-T1s.invariant_domain"}));
@@ -226,6 +233,29 @@ TEST_F(CertifyCli, DefaultPolicyRestsOnTheProvedLevelSetRowsAndCertifiesS2) {
     if (id == "T1s.direct") {
       // issue 11: the premise is proved by the interval proof (theorem1_proof.h) on S2
       EXPECT_EQ(c["evidence"], "proved") << c["note"];
+      // issue 27: the value is what is proved (the prover's bound, <= 0), not the falsifier's
+      // sampled maximum, and the note names what the proof excludes (the guard slabs)
+      EXPECT_LE(c["value"].get<double>(), 0.0);
+      const std::string note = c["note"];
+      EXPECT_THAT(note, HasSubstr("value = the proved bound: max_j (G_j − ε) <="));
+      EXPECT_THAT(note, HasSubstr("is a lower bound on the truth, not a maximum"));
+      EXPECT_THAT(note, HasSubstr("proved off the slabs |e1,j| < gains.guard_eps = 1e-09 rad"));
+    }
+    if (id == "T2s.direct") {
+      // S2's disturbance steps (Table 1): the proof holds between the jumps, and says so
+      EXPECT_THAT(c["note"].get<std::string>(), HasSubstr("BETWEEN the disturbance's")) << c["note"];
+      EXPECT_THAT(c["note"].get<std::string>(), HasSubstr("value = the proved bound")) << c["note"];
+      EXPECT_LE(c["value"].get<double>(), 0.0);
+    }
+    if (id == "T2s.time_bound_z0") {
+      // {V <= 4 V_b} reaches |z1| ≈ 0.7 rad/s, outside T2s.direct's box |z1| <= 0.5: the premise
+      // covers part of the trajectory only, so the row is not graded proved
+      EXPECT_NE(c["evidence"], "proved") << c["note"];
+      EXPECT_THAT(c["note"].get<std::string>(), HasSubstr("outside that box")) << c["note"];
+    }
+    if (id == "S.authority") {
+      // the row is a necessary condition; the run's own clipping is stated beside it
+      EXPECT_THAT(c["note"].get<std::string>(), HasSubstr("the runs' own commanded |u| peaks at")) << c["note"];
     }
     if (id == "T1s.settling_comparison") {
       // premise proved, but Δ, θ̄ and the box come from the run: simulated, not proved
@@ -331,17 +361,29 @@ TEST_F(CertifyCli, RequireSelectsTheChecksExit0And1) {
 }
 
 TEST_F(CertifyCli, PolicyInTheConfigAndExclusions) {
-  // The file's policy: the sound forms minus the run-based T2 time bounds (vacuous here) → exit 0.
-  const fs::path cfg = fast_config("s2", "  require: [sound, -T2s.time_bound, -T1s.invariant_domain]\n");
+  // The file's policy: the sound forms minus the run-based T2 time bounds and the guarantee row
+  // (a user who accepts Theorem 1's residual as it is, and says so in the file) → exit 0.
+  const fs::path cfg =
+      fast_config("s2", "  require: [sound, -T2s.time_bound, -T1s.invariant_domain, -G.attitude_band]\n");
   const auto r = certify({cfg.string(), "--out", (dir_ / "out").string()});
   EXPECT_EQ(r.exit_code, 0) << r.err;
   const nlohmann::json j = nlohmann::json::parse(read_file(dir_ / "out/certificate.json"));
-  EXPECT_EQ(j["policy"], nlohmann::json::array({"sound", "-T2s.time_bound", "-T1s.invariant_domain"}));
-  for (const auto& c : j["checks"])
+  EXPECT_EQ(j["policy"],
+            nlohmann::json::array({"sound", "-T2s.time_bound", "-T1s.invariant_domain", "-G.attitude_band"}));
+  int seen = 0;
+  for (const auto& c : j["checks"]) {
     if (c["id"] == "T2s.time_bound") {
       EXPECT_EQ(c["required"], false);
       EXPECT_EQ(c["vacuous"], true);  // still reported as vacuous
     }
+    if (c["id"] == "G.attitude_band") {
+      ++seen;
+      EXPECT_EQ(c["required"], false);
+      EXPECT_EQ(c["holds"], false);  // still reported: the guarantee does not fit the band
+      EXPECT_TRUE(c["hint"].is_null());  // a row that is not required gets no hint
+    }
+  }
+  EXPECT_EQ(seen, 1);
 }
 
 TEST_F(CertifyCli, BadInputExits2AtOnceWithNothingWritten) {

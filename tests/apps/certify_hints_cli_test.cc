@@ -13,6 +13,7 @@
 #include <cmath>
 #include <nlohmann/json.hpp>
 #include <regex>
+#include <set>
 
 #include "test_process.h"
 
@@ -138,11 +139,12 @@ TEST_F(CertifyHintsCli, NdiOnlyFileSaysWhichRunWasCertifiedAndThatItWasAdded) {
   EXPECT_THAT(other["note"].get<std::string>(), HasSubstr("NDI only"));
 }
 
-TEST_F(CertifyHintsCli, ScenarioOneVacuousObserverBoundHintNamesTheStartAndThatStartMakesItCount) {
-  // paper_s1 fails the default policy: d ≡ 0 and x̂2(0) = x2(0), so the observer error starts at
-  // V = 0, inside the proved level c_res, and T2s.time_bound_levels is vacuous on every channel.
-  // The hint gives the start that would make it say something; certify again from 1.2× that
-  // start on roll (initial.dhat[p]): the row is no longer vacuous there (and holds).
+// Issue 27, "same gains, opposite verdicts": from its own start (observer error 0, inside the
+// proved level c_res: T2s.time_bound_levels vacuous) paper_s1 was NOT CERTIFIED, and from a worse
+// start (a wrong d̂(0), as the old hint proposed) the same gains certified. Now the start inside
+// the target is the best case: both starts give the same verdict for the same reason (the
+// guarantee row), the vacuous row holds, and no hint names a start.
+TEST_F(CertifyHintsCli, ScenarioOneSameGainsFromTwoStartsSameVerdictAndNoHintProposesAWorseStart) {
   auto s1 = [&](const std::string& dhat) {
     std::string text = read_file(kConfigs / "paper_s1.yaml");
     replace(text, "horizon: 10.0", "horizon: 2.0");
@@ -154,23 +156,26 @@ TEST_F(CertifyHintsCli, ScenarioOneVacuousObserverBoundHintNamesTheStartAndThatS
   };
   const auto r = run_quadcert({"certify", s1("").string(), "--out", (dir_ / "a").string()}, dir_);
   ASSERT_EQ(r.exit_code, 1) << r.err;
-  EXPECT_THAT(r.err, HasSubstr("HINT: T2s.time_bound_levels[p] is vacuous"));
+  EXPECT_THAT(r.err, HasSubstr("required checks fail: G.attitude_band[all]\n"));
+  EXPECT_THAT(r.err, ::testing::Not(HasSubstr("d(0)")));
   const nlohmann::json a = nlohmann::json::parse(read_file(dir_ / "a/certificate.json"));
   const auto& lv = row(a, "T2s.time_bound_levels", "p");
-  ASSERT_EQ(lv["vacuous"], true) << lv["note"];
-  ASSERT_TRUE(lv["hint"].is_object());
-  const std::string text = lv["hint"]["text"];
-  std::smatch m;
-  ASSERT_TRUE(std::regex_search(text, m, std::regex(R"re(\(level/2\)\^\{1/2\} = ([0-9.e+-]+) rad/s²)re"))) << text;
-  const double need = std::stod(m[1]);
-  EXPECT_GT(need, 0.0);
-  const auto r2 = run_quadcert({"certify", s1(std::to_string(-1.2 * need)).string(), "--out", (dir_ / "b").string()}, dir_);
+  EXPECT_EQ(lv["vacuous"], true) << lv["note"];
+  EXPECT_EQ(lv["holds"], true) << lv["note"];
+  EXPECT_TRUE(lv["hint"].is_null());
+  // 3.65 rad/s² on roll: 1.2× the start (c_res/2)^{1/2} = 3.04 above which the row is not vacuous
+  const auto r2 = run_quadcert({"certify", s1("-3.65").string(), "--out", (dir_ / "b").string()}, dir_);
+  EXPECT_EQ(r2.exit_code, r.exit_code) << r2.err;
   const nlohmann::json b = nlohmann::json::parse(read_file(dir_ / "b/certificate.json"));
   const auto& lv2 = row(b, "T2s.time_bound_levels", "p");
   EXPECT_EQ(lv2["vacuous"], false) << lv2["note"];
   EXPECT_EQ(lv2["holds"], true) << lv2["note"];
-  EXPECT_EQ(row(b, "T2s.time_bound_levels", "q")["vacuous"], true);  // unchanged channel
-  (void)r2;
+  EXPECT_EQ(a["certified"], b["certified"]);
+  std::set<std::string> fail_a, fail_b;
+  for (const auto& c : a["checks"]) if (c["required"] == true && c["holds"] == false) fail_a.insert(c["id"].get<std::string>());
+  for (const auto& c : b["checks"]) if (c["required"] == true && c["holds"] == false) fail_b.insert(c["id"].get<std::string>());
+  EXPECT_EQ(fail_a, fail_b);
+  EXPECT_EQ(fail_a, (std::set<std::string>{"G.attitude_band"}));
 }
 
 }  // namespace

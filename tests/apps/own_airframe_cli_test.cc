@@ -25,27 +25,43 @@ const nlohmann::json* row(const nlohmann::json& cert, const std::string& id, con
   return nullptr;
 }
 
-TEST(OwnAirframe, StarterFailsForItsStatedReasonAndTheWindyFileCertifies) {
+// Issue 27: the starter was NOT CERTIFIED because its yaw observer starts inside its proved level
+// (a vacuous row, now the best case: it holds), and crazyflie21_wind.yaml was CERTIFIED although
+// its own motors produce 0.339 of its u_max box. Both are now judged on what the gains guarantee
+// (G.attitude_band: Theorem 1 alone, 2.9 rad against 0.01) and on the rotors (S.producible).
+TEST(OwnAirframe, StarterAndWindyFileAreJudgedOnTheGuaranteeAndTheRotorsNotOnTheStart) {
   const fs::path dir = testing::scratch_dir("own_airframe");
   const fs::path starter = dir / "mine.yaml";
   ASSERT_EQ(testing::run_quadcert({"init", "--airframe", "crazyflie21", starter.string()}, dir).exit_code, 0);
   auto r = testing::run_quadcert({"certify", starter.string(), "--samples", "300", "--out", (dir / "starter").string()}, dir);
   ASSERT_EQ(r.exit_code, 1) << r.err;
   EXPECT_THAT(r.err, HasSubstr("NOT CERTIFIED"));
-  EXPECT_THAT(r.err, HasSubstr("T2s.time_bound_levels[r] (vacuous)"));
+  EXPECT_THAT(r.err, HasSubstr("G.attitude_band[all]"));
+  EXPECT_THAT(r.err, ::testing::Not(HasSubstr("T2s.time_bound_levels[r]")));
   const auto bad = nlohmann::json::parse(testing::read_file(dir / "starter/certificate.json"));
   EXPECT_EQ(bad["certified"], false);
   const nlohmann::json* yaw = row(bad, "T2s.time_bound_levels", "r");
   ASSERT_NE(yaw, nullptr);
   EXPECT_EQ((*yaw)["vacuous"], true);
-  EXPECT_EQ((*yaw)["holds"], false);
+  EXPECT_EQ((*yaw)["holds"], true);
 
   const fs::path windy = fs::path(QUADCERT_SOURCE_DIR) / "configs/crazyflie21_wind.yaml";
   r = testing::run_quadcert({"certify", windy.string(), "--samples", "300", "--out", (dir / "windy").string()}, dir);
-  ASSERT_EQ(r.exit_code, 0) << r.err;
-  EXPECT_THAT(r.err, HasSubstr("CERTIFIED — every required check holds"));
+  ASSERT_EQ(r.exit_code, 1) << r.err;
+  EXPECT_THAT(r.err, HasSubstr("required checks fail: S.producible[all], G.attitude_band[all]\n"));
   const auto good = nlohmann::json::parse(testing::read_file(dir / "windy/certificate.json"));
-  EXPECT_EQ(good["certified"], true);
+  EXPECT_EQ(good["certified"], false);
+  const nlohmann::json* prod = row(good, "S.producible", "all");
+  ASSERT_NE(prod, nullptr);
+  // the same number as `quadcert margins` on this file (box_scale of analysis/attainable_moments.h)
+  EXPECT_NEAR((*prod)["value"].get<double>(), 0.339, 5e-4);
+  EXPECT_EQ((*prod)["required"], true);
+  EXPECT_THAT((*prod)["hint"]["text"].get<std::string>(), HasSubstr("lower plant.u_max to at most"));
+  // every theorem row holds as before: the verdict is about the guarantee and the rotors
+  for (const auto& c : good["checks"])
+    if (c["required"] == true && c["id"] != "S.producible" && c["id"] != "G.attitude_band") {
+      EXPECT_EQ(c["holds"], true) << c["id"] << "[" << c["channel"] << "]: " << c["note"];
+    }
   for (const char* ch : {"p", "q", "r"}) {
     const nlohmann::json* t = row(good, "T2s.time_bound_levels", ch);
     ASSERT_NE(t, nullptr) << ch;
@@ -90,6 +106,26 @@ TEST(OwnAirframe, ExampleAirframesTrackAndCertifyStatesTheGuaranteeInAttitudeTer
     const nlohmann::json* res = row(cert, "T1s.residual", "all");
     ASSERT_NE(res, nullptr);
     EXPECT_NEAR(g, std::sqrt(2 * (*res)["value"].get<double>()) + 0.2, 1e-12) << name;  // (10), λ̄1 = certify.box_lambda1
+    // the verdict is the guarantee's (issue 27): NOT CERTIFIED on G.attitude_band alone, whose value is g
+    EXPECT_EQ(r.exit_code, 1) << name << r.err;
+    const nlohmann::json* band = row(cert, "G.attitude_band", "all");
+    ASSERT_NE(band, nullptr) << name;
+    EXPECT_DOUBLE_EQ((*band)["value"].get<double>(), g) << name;
+    EXPECT_EQ((*band)["holds"], false) << name;
+    EXPECT_THAT(r.err, HasSubstr("required checks fail: G.attitude_band[all]\n")) << name;
+    // F450 starts inside its residual set (V0 = 0.046 < V_res = 0.26): its time rows hold trivially,
+    // and T1s.direct's proof on the single level V = V_res is not run (it would cover no state)
+    if (name == "f450") {
+      const nlohmann::json* settle = row(cert, "T1s.settling_bound", "all");
+      ASSERT_NE(settle, nullptr);
+      EXPECT_EQ((*settle)["vacuous"], true);
+      EXPECT_EQ((*settle)["holds"], true);
+      const nlohmann::json* direct = row(cert, "T1s.direct", "all");
+      ASSERT_NE(direct, nullptr);
+      EXPECT_NE((*direct)["evidence"], "proved");
+      EXPECT_THAT((*direct)["note"].get<std::string>(), HasSubstr("is the single level V = V_res"));
+      EXPECT_THAT((*direct)["note"].get<std::string>(), ::testing::Not(HasSubstr("stays in the proved set")));
+    }
   }
 }
 

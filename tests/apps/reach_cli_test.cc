@@ -174,11 +174,31 @@ TEST(ReachCli, CertifyCarriesTheTubesRowsAndFailsOnABandTheTubeCannotMeet) {
   std::string table = r.out;
   std::replace(table.begin(), table.end(), '\n', ' ');  // wrapped at spaces
   EXPECT_THAT(table, HasSubstr("guaranteed attitude error: "));
+  // G.attitude_band (issue 27) decides with the tube: proved, its value the largest proved bound,
+  // failing because roll's bound exceeds its 0.01 band
+  auto band_row = [](const nlohmann::json& cert) -> nlohmann::json {
+    for (const auto& c : cert["checks"])
+      if (c["id"] == "G.attitude_band") return c;
+    return nullptr;
+  };
+  const nlohmann::json gb = band_row(j);
+  ASSERT_FALSE(gb.is_null());
+  EXPECT_EQ(gb["evidence"], "proved") << gb["note"];
+  EXPECT_EQ(gb["required"], true);
+  EXPECT_EQ(gb["holds"], false) << gb["note"];
+  double tube_max = 0;
+  for (const auto& v : g["tube_attitude_error"]) tube_max = std::max(tube_max, v.get<double>());
+  EXPECT_DOUBLE_EQ(gb["value"].get<double>(), tube_max);
   cfg.replace(cfg.find("reach:\n"), 7, "reach:\n  certify: false\n");
   write_file(dir / "off.yaml", cfg);
   r = run_quadcert({"certify", (dir / "off.yaml").string(), "--out", (dir / "off").string()}, dir);
   j = nlohmann::json::parse(read_file(dir / "off/certificate.json"));
   for (const auto& c : j["checks"]) EXPECT_NE(c["id"].get<std::string>().rfind("R.", 0), 0u) << c["id"];
+  // without the tube the guarantee is Theorem 1's, never graded above T1s.residual's evidence
+  const nlohmann::json gt = band_row(j);
+  ASSERT_FALSE(gt.is_null());
+  EXPECT_NE(gt["evidence"], "proved") << gt["note"];
+  EXPECT_THAT(gt["note"].get<std::string>(), HasSubstr("Theorem 1 (sound form)"));
 }
 
 }  // namespace

@@ -76,6 +76,9 @@ TEST(TuneCli, InfeasibleBoundsExit1NamingTheClosestConstraint) {
   EXPECT_EQ(r.exit_code, 1) << r.err;
   EXPECT_THAT(r.err, HasSubstr("closest: T1s.h1[p].e1 relative margin"));
   EXPECT_THAT(r.err, HasSubstr("< μ = 0.9"));
+  // issue 27: "NOT CERTIFIABLE … the file's own gains certify" read as a contradiction; the
+  // message says which rows that certificate has (here the file's gains fail μ, named above)
+  EXPECT_THAT(r.err, HasSubstr("the file's own gains certify (the theorems' rows; quadcert certify adds the G, M and R rows)"));
   EXPECT_FALSE(fs::exists(dir / "out/tuned.yaml"));
   const auto j = nlohmann::json::parse(read_file(dir / "out/tune.json"));
   EXPECT_EQ(j["status"], "not_certifiable");

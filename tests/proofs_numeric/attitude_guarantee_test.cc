@@ -1,19 +1,19 @@
-// reports/attitude_guarantee.h: Theorem 1's residual in radians of attitude error, and the tube's
+// proofs_numeric/attitude_guarantee.h: Theorem 1's residual in radians of attitude error, and the tube's
 // proved band when the certificate has R rows (known answers from the rows' own numbers).
-#include "reports/attitude_guarantee.h"
+#include "proofs_numeric/attitude_guarantee.h"
 
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
 #include <cmath>
 
-namespace quadcert::reports {
+namespace quadcert::proofs {
 namespace {
 
 using ::testing::HasSubstr;
 
-proofs::Check row(const std::string& id, const std::string& ch, double value, const std::string& evidence) {
-  proofs::Check c;
+Check row(const std::string& id, const std::string& ch, double value, const std::string& evidence) {
+  Check c;
   c.id = id;
   c.channel = ch;
   c.value = value;
@@ -34,7 +34,7 @@ TEST(AttitudeGuarantee, TheoremOnesResidualInRadiansOfAttitude) {
 }
 
 TEST(AttitudeGuarantee, TheTubesProvedBandIsAddedAndANotApplicableResidualSaysSo) {
-  std::vector<proofs::Check> rows{row("T1s.residual", "all", 0.0, "not_applicable")};
+  std::vector<Check> rows{row("T1s.residual", "all", 0.0, "not_applicable")};
   for (const auto& [ch, v] : {std::pair{"p", 1.8e-3}, {"q", 1.9e-3}, {"r", 2.0e-3}}) {
     rows.push_back(row("R.peak_error", ch, v, "proved"));
     rows.back().note = "sup |x1 − x1d| of the roll channel after t = 2 s, over every start and disturbance of the class; rad";
@@ -58,5 +58,63 @@ TEST(AttitudeGuarantee, TheTubesProvedBandIsAddedAndANotApplicableResidualSaysSo
   EXPECT_THAT(g.text, HasSubstr("the reachable tube bounds no attitude error"));
 }
 
+// G.attitude_band (issue 27): the verdict is about what the gains guarantee against the band.
+TEST(AttitudeBandRow, TheoremOneAloneFailsAnyBandBelowLambdaBarAndItsHintSaysNoGainCanFixIt) {
+  // sqrt(2 * 0.5) + 0.2 = 1.2 rad against 0.01: fails, and λ̄1 = 0.2 alone is above the band
+  const Check c = attitude_band_row({row("T1s.residual", "all", 0.5, "sampled")}, 0.2, 0.01);
+  EXPECT_EQ(c.id, "G.attitude_band");
+  EXPECT_EQ(c.form, "sound");  // so the default policy requires it
+  EXPECT_FALSE(c.holds);
+  EXPECT_DOUBLE_EQ(c.value, 1.2);
+  EXPECT_DOUBLE_EQ(c.margin, 0.01 - 1.2);
+  EXPECT_EQ(c.evidence, "sampled");  // the residual's own evidence, never more
+  EXPECT_THAT(c.hint.text, HasSubstr("no gain can fix this from Theorem 1 alone"));
+  EXPECT_THAT(c.hint.text, HasSubstr("reach:"));
+}
+
+TEST(AttitudeBandRow, TheoremOneFitsAWideBandAndAFixableOneSaysWhatVResMustReach) {
+  // V_res = 0.005: sqrt(0.01) + 0.01 = 0.11 rad
+  Check c = attitude_band_row({row("T1s.residual", "all", 0.005, "proved")}, 0.01, 0.2);
+  EXPECT_TRUE(c.holds);
+  EXPECT_NEAR(c.value, 0.11, 1e-12);
+  EXPECT_EQ(c.evidence, "proved");
+  EXPECT_TRUE(c.hint.text.empty());
+  // band 0.05 with λ̄1 = 0.01: fixable, V_res must fall below (0.05 − 0.01)²/2 = 8e-4
+  c = attitude_band_row({row("T1s.residual", "all", 0.005, "proved")}, 0.01, 0.05);
+  EXPECT_FALSE(c.holds);
+  EXPECT_THAT(c.hint.text, HasSubstr("below (band − λ̄1)²/2 = 0.0008"));
+}
+
+TEST(AttitudeBandRow, ACompletedTubeDecidesWithItsProvedBoundsAndBands) {
+  std::vector<Check> rows{row("T1s.residual", "all", 0.5, "sampled")};
+  for (const auto& [ch, v] : {std::pair{"p", 1.8e-3}, {"q", 1.9e-3}, {"r", 2.0e-3}}) {
+    rows.push_back(row("R.peak_error", ch, v, "proved"));
+    rows.back().margin = 0.01 - v;  // band 0.01
+    rows.back().note = "sup |x1 − x1d| after t = 2 s, over every start and disturbance of the class";
+  }
+  Check c = attitude_band_row(rows, 0.2, 0.01);
+  EXPECT_TRUE(c.holds);
+  EXPECT_EQ(c.evidence, "proved");
+  EXPECT_DOUBLE_EQ(c.value, 2.0e-3);
+  EXPECT_DOUBLE_EQ(c.margin, 0.01 - 2.0e-3);
+  EXPECT_THAT(c.note, HasSubstr("Theorem 1 alone guarantees 1.2 rad"));
+  // a channel whose proved bound exceeds its band fails the row (refuted: an attack broke the band)
+  rows[3].value = 0.02;
+  rows[3].margin = -0.01;
+  rows[3].evidence = "refuted";
+  c = attitude_band_row(rows, 0.2, 0.01);
+  EXPECT_FALSE(c.holds);
+  EXPECT_THAT(c.hint.text, HasSubstr("the proved tube exceeds the band"));
+  // a tube that stopped falls back on Theorem 1
+  rows[2].evidence = "not_applicable";
+  c = attitude_band_row(rows, 0.2, 0.01);
+  EXPECT_DOUBLE_EQ(c.value, 1.2);
+  EXPECT_THAT(c.note, HasSubstr("the reachable tube stopped"));
+  // neither bound: not applicable, fails
+  c = attitude_band_row({row("T1s.residual", "all", 0.0, "not_applicable")}, 0.2, 0.01);
+  EXPECT_EQ(c.evidence, "not_applicable");
+  EXPECT_FALSE(c.holds);
+}
+
 }  // namespace
-}  // namespace quadcert::reports
+}  // namespace quadcert::proofs

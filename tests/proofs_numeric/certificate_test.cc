@@ -34,7 +34,7 @@ TEST(Policy, DefaultLeavesOutTheLemmaStyleT2TimeBoundOnly) {
   EXPECT_FALSE(c[0].required);
   EXPECT_TRUE(c[1].required && c[2].required);
   EXPECT_TRUE(certified(c));
-  c[1].vacuous = true;  // a vacuous level-set bound fails the certificate
+  c[1].holds = false;  // a failing level-set bound fails the certificate
   EXPECT_FALSE(certified(c));
 }
 
@@ -59,12 +59,17 @@ TEST(Policy, TokensIdsPrefixesChannelsAndExclusions) {
   EXPECT_FALSE(Policy{{"bad id"}}.validate("x").empty());
 }
 
-TEST(Policy, AVacuousRequiredCheckFailsTheCertificate) {
+// Issue 27: the same gains from a realistic start (inside the residual set: vacuous time rows)
+// were NOT CERTIFIED and from a worse start CERTIFIED. A start inside the target is the best
+// case: a vacuous row holds; what the gains guarantee is G.attitude_band's to judge.
+TEST(Policy, AVacuousRequiredCheckHoldsTheStartIsTheBestCase) {
   auto c = rows();
   c[3].holds = true;  // T2s.direct now holds: the sound forms certify
   apply_policy(c, Policy{});
   EXPECT_TRUE(certified(c));
-  c[2].vacuous = true;  // a bound satisfied only trivially certifies nothing
+  c[2].vacuous = true;  // satisfied trivially from its start: still holds
+  EXPECT_TRUE(certified(c));
+  c[2].holds = false;  // a failing row fails, vacuous flag or not
   EXPECT_FALSE(certified(c));
   apply_policy(c, Policy{{"sound", "-T2s.Pi"}});  // unless the policy excludes it explicitly
   EXPECT_TRUE(certified(c));

@@ -149,25 +149,25 @@ TEST(CertifyHints, ObserverResidualHintSignAndSizeAgreeWithAFinitelyMovedGain) {
   std::cout << h.text << "\n";
 }
 
-TEST(CertifyHints, VacuousObserverTimeBoundGivesTheStartItNeeds) {
-  // Scenario 1's numbers: c_res = 18.43 proved, every start at V = 0 (d ≡ 0, x̂2(0) = x2(0)).
+// Issue 27: T2s.time_bound_levels[r] hinted |d(0) − d̂(0)| > 3.04 rad/s² — "start the observer
+// wrong" — and doing so made the row pass. A hint proposes only what makes the system better;
+// a row without a gain hint says so and never names a start.
+TEST(CertifyHints, NoHintProposesAWorseStartARowWithoutAGainHintSaysSo) {
   controllers::ClosedLoopParams loop;
   HintContext ctx;
   ctx.loop1 = ctx.loop2 = &loop;
   ctx.t2_levels_c_res = Vec3d::Constant(18.43);
   ctx.t2_run_v0 = Vec3d::Zero();
-  Check row = failing("T2s.time_bound_levels", "q", 0.0);
-  row.vacuous = true;
-  const Hint h = hint_for(row, ctx);
-  EXPECT_TRUE(h.terms.empty()) << "no derivative: no gain moves the start";
-  // the stated start lies on the level set: V_FDO(0, z2) = c_res at z2 = (c_res/2)^{1/2} = 3.036
-  const double z2 = std::sqrt(18.43 / 2);
-  EXPECT_NEAR(t2_V(100, 7506, 0.0, z2), 18.43, 1e-12);
-  EXPECT_THAT(h.text, HasSubstr("|d(0) − d̂(0)| > (level/2)^{1/2} = 3.04 rad/s²"));
-  EXPECT_THAT(h.text, HasSubstr("T2s.time_bound_levels[q] is vacuous"));
-  // a row that is not vacuous gets no such text
-  row.vacuous = false;
-  EXPECT_TRUE(hint_for(row, ctx).text.empty());
+  for (const bool vac : {true, false}) {
+    Check row = failing("T2s.time_bound_levels", "q", 0.0);
+    row.vacuous = vac;
+    row.evidence = "simulated";
+    const Hint h = hint_for(row, ctx);
+    EXPECT_TRUE(h.terms.empty());
+    EXPECT_THAT(h.text, HasSubstr("no gain hint is computed for this row"));
+    EXPECT_THAT(h.text, ::testing::Not(HasSubstr("d(0)")));
+    EXPECT_THAT(h.text, ::testing::Not(HasSubstr("initial")));
+  }
 }
 
 }  // namespace

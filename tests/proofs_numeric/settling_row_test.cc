@@ -52,10 +52,11 @@ TEST(SettlingRow, StartInsideThenLeavingIsContradictedNotVacuous) {
   EXPECT_NEAR(c.margin, -2.0, 1e-9);  // T − T_sim = 0 − 2 s
 }
 
-TEST(SettlingRow, StartInsideAndStayingInsideIsVacuous) {
+// Issue 27: a start inside the residual set is the best case: the row holds (trivially, vacuous).
+TEST(SettlingRow, StartInsideAndStayingInsideIsVacuousAndHolds) {
   const auto recs = planted([](double) { return 0.5; }, 5.0);
   const Check c = settling_check("T1s.settling_bound", "p", "sound", bound(1.0, 0.0), recs, 0, 5.0, "");
-  EXPECT_FALSE(c.holds);
+  EXPECT_TRUE(c.holds);
   EXPECT_TRUE(c.vacuous);
   EXPECT_EQ(c.evidence, "sampled");
   EXPECT_THAT(c.note, HasSubstr("VACUOUS"));

@@ -97,7 +97,10 @@ TEST(CertificateJson, JunitCountsOnlyRequiredFailures) {
   const std::string x = junit_xml("paper_s2", sample_checks());
   EXPECT_NE(x.find("tests=\"3\""), std::string::npos) << x;
   EXPECT_NE(x.find("failures=\"1\""), std::string::npos) << x;
-  EXPECT_NE(x.find("type=\"Vacuous\""), std::string::npos) << x;
+  // a required row that does not hold fails, whatever its vacuous flag (issue 27: a vacuous row
+  // holds trivially, so there is no "Vacuous" failure type any more)
+  EXPECT_NE(x.find("type=\"ConditionFailed\""), std::string::npos) << x;
+  EXPECT_EQ(x.find("type=\"Vacuous\""), std::string::npos) << x;
   EXPECT_NE(x.find("<skipped"), std::string::npos) << x;
 }
 

@@ -35,6 +35,19 @@ TEST(CertificateSection, CertificateTableHasOneRowPerCheck) {
   EXPECT_NE(h.find("NOT all proved"), std::string::npos);
 }
 
+// Issue 27: certify printed each failing required row's hint, the report showed none.
+TEST(CertificateSection, AFailingRowShowsItsHint) {
+  auto f = testing::synthetic_run();
+  auto c = nlohmann::json::parse(testing::synthetic_certificate(3));
+  c["checks"][1]["hint"] = {{"text", "raise plant.u_max[p] <by 0.1>"}, {"margin_unit", "N·m"}, {"terms", nlohmann::json::array()}};
+  f["certificate_paper_s2.json"] = c.dump();
+  const std::string h = certificate_section(parse_run_inputs(f, "run"));
+  EXPECT_NE(h.find("<span class=\"hint\"><b>hint:</b> raise plant.u_max[p] &lt;by 0.1&gt;</span>"), std::string::npos) << h;
+  std::size_t n = 0;
+  for (std::size_t p = h.find("<b>hint:</b>"); p != std::string::npos; p = h.find("<b>hint:</b>", p + 1)) ++n;
+  EXPECT_EQ(n, 1u);  // the rows without one show nothing
+}
+
 TEST(CertificateSection, VacuousChecksAreMarked) {
   auto f = testing::synthetic_run();
   const auto c = testing::vacuous_certificate();

@@ -103,7 +103,7 @@ TEST(HtmlReport, PageHeaderCountsVacuousRequiredRows) {
   auto f = testing::synthetic_run();
   const auto c = testing::vacuous_certificate();
   f["certificate_paper_s2.json"] = c.dump();
-  EXPECT_NE(page(f).find("2 required condition(s) hold only vacuously"), std::string::npos);
+  EXPECT_NE(page(f).find("2 required condition(s) hold trivially (start inside the target)"), std::string::npos);
 }
 
 }  // namespace
