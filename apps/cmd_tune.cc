@@ -60,9 +60,11 @@ void add_tune(CLI::App& app, CommandResult& result) {
                                r.gains_before[i], r.gains_after[i], r.variables[i].lo, r.variables[i].hi);
     const std::string after = std::isfinite(r.objective_after) ? fmt::format(" -> {:.6g}", r.objective_after)
                                                                  : " (no candidate accepted)";
-    std::cerr << fmt::format("tune: objective {} {:.6g}{}; random search on {} evaluations: {:.6g}; {:.1f} s\n",
+    const std::string random_best = std::isfinite(r.random_search_best) ? fmt::format("{:.6g}", r.random_search_best)
+                                                                         : std::string("none feasible");
+    std::cerr << fmt::format("tune: objective {} {:.6g}{}; random search on {} evaluations: {}; {:.1f} s\n",
                              analysis::to_string(r.objective), r.objective_before, after,
-                             r.random_search_evaluations, r.random_search_best, r.wall_seconds);
+                             r.random_search_evaluations, random_best, r.wall_seconds);
     if (r.status == analysis::TuneResult::Status::kTuned) {
       std::cerr << fmt::format("tune: {}\ntune: wrote {}/tuned.yaml (certified: `quadcert certify {}/tuned.yaml` exits 0)\n",
                                r.message, o->out, o->out);

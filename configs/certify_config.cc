@@ -11,6 +11,26 @@
 #include "configs/reach_section.h"
 
 namespace quadcert::config {
+namespace {
+
+/// Appends a row whose `required` is already decided: a failing required row joins the summary,
+/// and the verdict is recomputed.
+void append_row(const proofs::Check& c, proofs::CertifyResult& r) {
+  if (c.required && !c.holds) r.failed_summary += (r.failed_summary.empty() ? "" : ", ") + c.id + "[" + c.channel + "]";
+  r.checks.push_back(c);
+  r.certified = proofs::certified(r.checks);
+}
+
+/// Appends a row after the certificate's policy decides whether it is required; only a failing
+/// required row keeps its hint.
+void append_policy_row(proofs::Check c, proofs::CertifyResult& r) {
+  std::vector<proofs::Check> row{std::move(c)};
+  proofs::apply_policy(row, r.policy);
+  if (!row[0].required || row[0].holds) row[0].hint = {};
+  append_row(row[0], r);
+}
+
+}  // namespace
 
 analysis::CertifyWithMargins certify_config(const Config& cfg, const proofs::CertifyOptions& opts) {
   const MarginsConfig mc = read_margins(cfg);
@@ -68,21 +88,11 @@ void add_producible_row(const analysis::MotorsParams& motors, const Vec3d& u_max
     c.evidence = "not_applicable";
     c.note = std::string("not applicable: the attainable moment set is degenerate: ") + e.what();
   }
-  std::vector<proofs::Check> row{c};
-  proofs::apply_policy(row, r.policy);
-  if (!row[0].required) row[0].hint = {};
-  if (row[0].required && !row[0].holds) r.failed_summary += (r.failed_summary.empty() ? "" : ", ") + row[0].id + "[all]";
-  r.checks.push_back(row[0]);
-  r.certified = proofs::certified(r.checks);
+  append_policy_row(c, r);
 }
 
 void add_attitude_band_row(double lambda1_bound, double band, proofs::CertifyResult& r) {
-  std::vector<proofs::Check> row{proofs::attitude_band_row(r.checks, lambda1_bound, band)};
-  proofs::apply_policy(row, r.policy);
-  if (!row[0].required || row[0].holds) row[0].hint = {};
-  if (row[0].required && !row[0].holds) r.failed_summary += (r.failed_summary.empty() ? "" : ", ") + row[0].id + "[all]";
-  r.checks.push_back(row[0]);
-  r.certified = proofs::certified(r.checks);
+  append_policy_row(proofs::attitude_band_row(r.checks, lambda1_bound, band), r);
 }
 
 void add_reach_rows(const analysis::ReachStudyResult& st, const std::string& run_label, bool default_policy,
@@ -114,11 +124,7 @@ void add_reach_rows(const analysis::ReachStudyResult& st, const std::string& run
     // no form token: only all, none and R tokens touch them).
     proofs::apply_policy(rows, r.policy);
   }
-  for (const proofs::Check& c : rows) {
-    r.checks.push_back(c);
-    if (c.required && !c.holds) r.failed_summary += (r.failed_summary.empty() ? "" : ", ") + c.id + "[" + c.channel + "]";
-  }
-  r.certified = proofs::certified(r.checks);
+  for (const proofs::Check& c : rows) append_row(c, r);
   r.runs_note += "; reachable tube on the run '" + run_label + "' (" + st.status + ")";
 }
 

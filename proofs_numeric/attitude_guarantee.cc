@@ -105,7 +105,7 @@ Check attitude_band_row(const std::vector<Check>& checks, double lambda1_bound, 
             ? fmt::format("the proved tube exceeds the band: a gain that shrinks R.peak_error (see its rows), a smaller "
                           "disturbance class or start box (reach.class, reach.start), or a wider spec band (reach.band)")
         : gainless
-            ? fmt::format("no gain can fix this from Theorem 1 alone: its bound includes λ̄1 = certify.box_lambda1 = "
+            ? fmt::format("no gain can fix this from Theorem 1 alone: its bound includes λ̄1 = certify.box.lambda1 = "
                           "{:.3g} rad, already {} the band {:.3g} rad; add a reach: section (quadcert reach: the "
                           "reachable tube proves a band for every disturbance of the class), or state a wider "
                           "metrics.settle_band",

@@ -532,7 +532,6 @@ CertifyResult certify(const controllers::Scenario& cfg, const CertifyParams& par
         [&](double V0) { return t2_sound_time(so, V0); },
         R"(T_s=\tfrac{2}{\gamma}(V_0^{1/2}-V_b^{1/2})\ \text{to reach}\ V\le V_b)", "sampled"));
     const std::size_t i_t2_res = checks.size() - 2, i_t2_time = checks.size() - 1;
-    hints.t2_V_b[j] = so.V_b;
     // the same bound from a non-trivial start (the runs above start inside V <= V_b)
     {
       Check r{"T2s.time_bound_z0", ch, "sound", kNaN, kNaN, false, false, ref2, "",
@@ -707,8 +706,6 @@ CertifyResult certify(const controllers::Scenario& cfg, const CertifyParams& par
       if (proved) {
         double run_v0 = 0;
         for (const Seg& sg : segments(so.P11, c_res)) run_v0 = std::max(run_v0, sg.V0);
-        hints.t2_levels_c_res[j] = c_res;
-        hints.t2_run_v0[j] = run_v0;
         tb.note = fmt::format("the verdict on the observer's time rests on this row: c_res = {} {} the run's largest "
                               "start V = {} (T2s.time_bound measures to V_b = {} instead); ",
                               g4(c_res), c_res < run_v0 ? "<" : ">=", g4(run_v0), g4(so.V_b)) + tb.note;

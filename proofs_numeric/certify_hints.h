@@ -55,11 +55,6 @@ struct HintContext {
   T1Constants t1s_constants;       ///< the sound Theorem-1 constants found for the run
   double t1s_a = 1;                ///< ‖A(x1)‖ bound of the sound form
   bool t1s_with_z = false;
-  /// The Theorem-2 levels per channel (NaN: not computed): V_b of T2s.time_bound, the proved
-  /// c_res of T2s.time_bound_levels, and the run's largest observer-error start V.
-  Vec3d t2_V_b = Vec3d::Constant(std::numeric_limits<double>::quiet_NaN());
-  Vec3d t2_levels_c_res = Vec3d::Constant(std::numeric_limits<double>::quiet_NaN());
-  Vec3d t2_run_v0 = Vec3d::Constant(std::numeric_limits<double>::quiet_NaN());
 };
 
 /// The hint of one failing row (S.authority, T1s.h1, T1s.h2, T2s.P, T2s.Pi, T2s.residual

@@ -36,6 +36,9 @@ class MarginGateCli : public ::testing::Test {
     const auto at = text.find("horizon: 10.0");
     EXPECT_NE(at, std::string::npos);
     text.replace(at, 13, "horizon: 3.0");
+    // the margin rows are under test, not the tube: the reach rows stay out (they take most of the
+    // run, 150 s under ASan) and no row here needs them
+    if (const auto r = text.find("\n  certify: true "); r != std::string::npos) text.replace(r, 16, "\n  certify: false");
     // the shipped margins: section (if any) is replaced by this small one
     if (const auto m = text.find("\nmargins:"); m != std::string::npos) {
       auto end = text.find("\n", m + 1);

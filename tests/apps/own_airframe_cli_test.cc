@@ -105,7 +105,7 @@ TEST(OwnAirframe, ExampleAirframesTrackAndCertifyStatesTheGuaranteeInAttitudeTer
     const double g = cert["guarantee"]["theorem1_attitude_error"].get<double>();
     const nlohmann::json* res = row(cert, "T1s.residual", "all");
     ASSERT_NE(res, nullptr);
-    EXPECT_NEAR(g, std::sqrt(2 * (*res)["value"].get<double>()) + 0.2, 1e-12) << name;  // (10), λ̄1 = certify.box_lambda1
+    EXPECT_NEAR(g, std::sqrt(2 * (*res)["value"].get<double>()) + 0.2, 1e-12) << name;  // (10), λ̄1 = certify.box.lambda1
     // the verdict is the guarantee's (issue 27): NOT CERTIFIED on G.attitude_band alone, whose value is g
     EXPECT_EQ(r.exit_code, 1) << name << r.err;
     const nlohmann::json* band = row(cert, "G.attitude_band", "all");

@@ -19,6 +19,7 @@ namespace {
 
 namespace fs = std::filesystem;
 using ::testing::HasSubstr;
+using ::testing::Not;
 
 const fs::path kS2 = fs::path(QUADCERT_SOURCE_DIR) / "configs/paper_s2.yaml";
 
@@ -76,6 +77,9 @@ TEST(TuneCli, InfeasibleBoundsExit1NamingTheClosestConstraint) {
   EXPECT_EQ(r.exit_code, 1) << r.err;
   EXPECT_THAT(r.err, HasSubstr("closest: T1s.h1[p].e1 relative margin"));
   EXPECT_THAT(r.err, HasSubstr("< μ = 0.9"));
+  // no random point is feasible either: said in words, not printed as nan
+  EXPECT_THAT(r.err, HasSubstr("evaluations: none feasible;"));
+  EXPECT_THAT(r.err, Not(HasSubstr("nan")));
   // issue 27: "NOT CERTIFIABLE … the file's own gains certify" read as a contradiction; the
   // message says which rows that certificate has (here the file's gains fail μ, named above)
   EXPECT_THAT(r.err, HasSubstr("the file's own gains certify (the theorems' rows; quadcert certify adds the G, M and R rows)"));

@@ -156,8 +156,6 @@ TEST(CertifyHints, NoHintProposesAWorseStartARowWithoutAGainHintSaysSo) {
   controllers::ClosedLoopParams loop;
   HintContext ctx;
   ctx.loop1 = ctx.loop2 = &loop;
-  ctx.t2_levels_c_res = Vec3d::Constant(18.43);
-  ctx.t2_run_v0 = Vec3d::Zero();
   for (const bool vac : {true, false}) {
     Check row = failing("T2s.time_bound_levels", "q", 0.0);
     row.vacuous = vac;
