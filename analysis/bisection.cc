@@ -1,10 +1,12 @@
 #include "analysis/bisection.h"
 
+#include <algorithm>
 #include <cmath>
 #include <limits>
 
 #include "analysis/process_for.h"
 #include "analysis/wire.h"
+#include "model/interruption.h"
 #include "model/validate.h"
 
 namespace quadcert::analysis {
@@ -36,6 +38,12 @@ Problems BisectionParams::validate(std::string_view prefix) const {
   check_nonnegative(out, join_field(prefix, "atol"), atol);
   if (rtol == 0.0 && atol == 0.0)
     out.push_back({join_field(prefix, "rtol"), "0", "rtol and atol cannot both be 0"});
+  check_nonnegative(out, join_field(prefix, "resolution"), resolution);
+  check_range(out, join_field(prefix, "near"), near, 0.0, 1.0);
+  if (after_failure < 0 || after_failure > 1000000)
+    out.push_back({join_field(prefix, "after_failure"), std::to_string(after_failure), "must lie in [0, 1000000]"});
+  if (max_refinement < 1 || max_refinement > 1000000)
+    out.push_back({join_field(prefix, "max_refinement"), std::to_string(max_refinement), "must lie in [1, 1000000]"});
   if (max_bisections < 1 || max_bisections > 200)
     out.push_back({join_field(prefix, "max_bisections"), std::to_string(max_bisections), "must lie in [1, 200]"});
   const double f = first != 0.0 ? first : start;
@@ -104,6 +112,9 @@ void encode(const EdgeResult& e, wire::Writer& w) {
   w.d(e.tolerance);
   w.l(e.evaluations);
   encode_points(e.scan, w);
+  encode_points(e.refinement, w);
+  w.d(e.resolution);
+  w.b(e.refinement_truncated);
   encode_points(e.bisection, w);
   w.vec(e.passes_again);
 }
@@ -121,10 +132,68 @@ EdgeResult decode_edge(wire::Reader& r) {
   e.tolerance = r.d();
   e.evaluations = static_cast<int>(r.l());
   e.scan = decode_points(r);
+  e.refinement = decode_points(r);
+  e.resolution = r.d();
+  e.refinement_truncated = r.b();
   e.bisection = decode_points(r);
   e.passes_again = r.vec();
   return e;
 }
+
+namespace {
+
+/// Step 3 of find_edge (bisection.h): refines the scan intervals up to the first failing scan
+/// point `fi` on grids of step <= p.resolution. Updates the bracket [good, bad] (and `why`) to
+/// the first failing grid point and the point before it, records the grid in r.refinement and
+/// the passes after the first failure in r.passes_again. Returns whether a grid point failed.
+bool refine_first_failure(const Evaluator& f, const BisectionParams& p, std::size_t fi, EdgeResult& r, double& good,
+                          double& bad, std::string& why) {
+  r.resolution = p.resolution;
+  for (std::size_t i = 1; i <= fi; ++i) {
+    const ScanPoint& a = r.scan[i - 1];
+    const ScanPoint& b = r.scan[i];
+    const bool near = std::max(a.eval.metric, b.eval.metric) >= 1.0 - p.near || !b.eval.pass;
+    if (!near) continue;
+    const long n = static_cast<long>(std::ceil(std::abs(b.value - a.value) / p.resolution));
+    if (static_cast<long>(r.refinement.size()) + n > p.max_refinement) {
+      r.refinement_truncated = true;  // the guard: the rest stays the coarse scan's bracket
+      return false;
+    }
+    double prev = a.value;
+    bool failed = false;
+    long after = 0;
+    for (long k = 1; k < n && after < p.after_failure; ++k) {
+      interruption_point();
+      const double v = a.value + (b.value - a.value) * static_cast<double>(k) / static_cast<double>(n);
+      const Evaluation e = f(v);
+      r.refinement.push_back({v, e});
+      ++r.evaluations;
+      if (failed) {
+        ++after;
+        if (e.pass) r.passes_again.push_back(v);
+      } else if (!e.pass) {
+        failed = true;
+        good = prev;
+        bad = v;
+        why = e.why;
+      }
+      prev = v;
+    }
+    if (failed) {
+      for (std::size_t j = i; j < fi; ++j) r.passes_again.push_back(r.scan[j].value);  // coarse passes after it
+      return true;
+    }
+    if (i == fi) {  // every grid point of the failing interval passes: the bracket is its last step
+      good = prev;
+      bad = b.value;
+      why = b.eval.why;
+      return n > 1;
+    }
+  }
+  return false;
+}
+
+}  // namespace
 
 EdgeResult find_edge(const Evaluator& f, const BisectionParams& p, int jobs) {
   throw_if_any(p.validate());
@@ -161,12 +230,17 @@ EdgeResult find_edge(const Evaluator& f, const BisectionParams& p, int jobs) {
     r.message = "the spec holds on the whole scan up to " + format_value(p.limit) + ": the margin lies beyond";
     return r;
   }
+  double good = r.scan[fi - 1].value, bad = r.scan[fi].value;
+  std::string why = r.scan[fi].eval.why;
+  bool refined_bracket = false;  // the bracket is one step of the refinement grid
+  if (p.resolution > 0) refined_bracket = refine_first_failure(f, p, fi, r, good, bad, why);
   for (std::size_t i = fi + 1; i < r.scan.size(); ++i)
     if (r.scan[i].eval.pass) r.passes_again.push_back(r.scan[i].value);
-  double good = r.scan[fi - 1].value, bad = r.scan[fi].value;
-  const bool geo = p.spacing == ScanSpacing::kGeometric && good > 0 && bad > 0;
+  std::sort(r.passes_again.begin(), r.passes_again.end(), [&](double a, double b) {
+    return (a - p.start) * (p.limit - p.start) < (b - p.start) * (p.limit - p.start);
+  });
+  const bool geo = !refined_bracket && p.spacing == ScanSpacing::kGeometric && good > 0 && bad > 0;
   auto done = [&] { return std::abs(bad - good) <= p.rtol * std::abs(good) + p.atol; };
-  std::string why = r.scan[fi].eval.why;
   for (int k = 0; k < p.max_bisections && !done(); ++k) {
     const double mid = geo ? std::sqrt(good * bad) : 0.5 * (good + bad);
     const Evaluation e = f(mid);
@@ -183,12 +257,21 @@ EdgeResult find_edge(const Evaluator& f, const BisectionParams& p, int jobs) {
   r.failing = bad;
   r.tolerance = std::abs(bad - good);
   r.message = "fails at " + format_value(bad) + " (" + why + ")";
+  const std::string refined =
+      p.resolution > 0 ? "; first failure searched on a grid of step " + format_value(p.resolution) +
+                             " wherever the metric came within " + format_value(p.near) + " of the spec (" +
+                             std::to_string(r.refinement.size()) + " evaluations)"
+                       : std::string();
+  if (r.refinement_truncated)
+    r.message += "; the refinement stopped at max_refinement = " + std::to_string(p.max_refinement) +
+                 " evaluations: the intervals beyond were not refined";
   if (!r.passes_again.empty()) {
     r.status = EdgeStatus::kNonMonotone;
-    r.message = "non-monotone: the first failing scale is " + format_value(bad) + " (" + why +
-                "), but the spec holds again at " + std::to_string(r.passes_again.size()) + " later scan point(s), from " +
+    r.message = "non-monotone: the first failing value is " + format_value(bad) + " (" + why +
+                "), but the spec holds again at " + std::to_string(r.passes_again.size()) + " later point(s), from " +
                 format_value(r.passes_again.front());
   }
+  r.message += refined;
   if (!done()) r.message += "; bisection stopped at max_bisections before the tolerance";
   return r;
 }

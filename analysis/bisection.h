@@ -10,10 +10,21 @@
 // 2. The first failing scan point v_f and the passing v_{f−1} bracket the edge; any later scan
 //    point that passes again is reported (status kNonMonotone): the margin stays the FIRST
 //    failing scale, never a later edge that a bisection over [v_0, limit] might find.
-// 3. Bisection on [v_{f−1}, v_f] (geometric midpoints on a geometric scan) until
+// 3. First-failure refinement (resolution h > 0): a metric with narrow spikes (the input delay
+//    of Scenario 2: spikes about every 0.5 ms of delay, 0.1 ms wide, first failure at 18.75 ms
+//    under a coarse edge at 21.1 ms) hides failures between scan points. Walking the scan
+//    intervals [v_{i−1}, v_i], i <= f, from the nominal side, each interval whose metric comes
+//    within `near` of the spec at either end (max(m_{i−1}, m_i) >= 1 − near) or whose far end
+//    fails is scanned on a linear grid of step <= h. The first failing grid point is the new
+//    v_f (the point before it the new v_{f−1}); up to `after_failure` more points of that
+//    interval's grid are evaluated too, so a pass just after the first failure is seen and
+//    reported (kNonMonotone; later coarse scan points that pass are reported too). Statement:
+//    no point of those grids below the edge fails; a failure narrower than h, or inside an
+//    interval whose end metrics stay below 1 − near, can still be missed (evidence: simulated).
+// 4. Bisection on [v_{f−1}, v_f] (geometric midpoints on a geometric scan) until
 //    |v_fail − v_pass| <= rtol·|v_pass| + atol. The margin value reported is v_pass (the spec
-//    is met there); the bracket is [v_pass, v_fail]. Within the bracket of one scan step the
-//    spec is assumed monotone: a pass/fail alternation finer than the scan step is not seen.
+//    is met there); the bracket is [v_pass, v_fail]. Within the final bracket the spec is
+//    assumed monotone: a pass/fail alternation finer than the scan step (or h) is not seen.
 #pragma once
 
 #include <functional>
@@ -41,6 +52,10 @@ struct BisectionParams {
   double rtol = 2e-3;      ///< bisection stops at |v_fail − v_pass| <= rtol·|v_pass| + atol, 1
   double atol = 0.0;       ///< absolute part of the stopping rule, units of v
   int max_bisections = 60; ///< guard on the number of bisection steps
+  double resolution = 0.0; ///< h: step of the first-failure refinement grid, units of v (0: none)
+  double near = 0.35;      ///< an interval is refined when an end's metric is >= 1 − near, 1
+  int max_refinement = 20000;  ///< guard on the refinement's evaluations (past it: not refined, said)
+  int after_failure = 100;     ///< grid points evaluated past the first failure (to see passes again)
   Problems validate(std::string_view prefix = "bisection") const;
 };
 
@@ -74,6 +89,9 @@ struct EdgeResult {
   double tolerance = 0.0;      ///< the stopping rule's tolerance at the end, units of v
   int evaluations = 0;         ///< evaluations used (scan + bisection)
   std::vector<ScanPoint> scan;       ///< start and the N scan points, in scan order
+  std::vector<ScanPoint> refinement; ///< the first-failure refinement's grid points, in order
+  double resolution = 0.0;           ///< h used (0: no refinement)
+  bool refinement_truncated = false; ///< max_refinement stopped it (the message says so)
   std::vector<ScanPoint> bisection;  ///< the bisection midpoints, in order
   std::vector<double> passes_again;  ///< scan values beyond the first failing one that pass
 };

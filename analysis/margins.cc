@@ -104,6 +104,20 @@ BisectionParams default_scan(MarginKind k) {
   return b;
 }
 
+double default_resolution(MarginKind k) {
+  switch (k) {
+    case MarginKind::kInputDelay: return 5e-5;
+    case MarginKind::kSamplingPeriod: return 1e-6;
+    default: return 0.0;
+  }
+}
+
+std::array<double, kMarginKinds> default_resolutions() {
+  std::array<double, kMarginKinds> h{};
+  for (int i = 0; i < kMarginKinds; ++i) h[static_cast<std::size_t>(i)] = default_resolution(static_cast<MarginKind>(i));
+  return h;
+}
+
 Problems MarginSpec::validate(std::string_view prefix) const {
   Problems out;
   if (!error_enabled && !settle_enabled)
@@ -126,6 +140,15 @@ Problems MarginsParams::validate(std::string_view prefix) const {
     out.push_back({join_field(prefix, "scan_points"), std::to_string(scan_points), "must lie in [2, 1000]"});
   check_range(out, join_field(prefix, "rtol"), rtol, 1e-8, 0.5);
   if (jobs < 1 || jobs > 256) out.push_back({join_field(prefix, "jobs"), std::to_string(jobs), "must lie in [1, 256]"});
+  for (int i = 0; i < kMarginKinds; ++i) {
+    const double h = resolution[static_cast<std::size_t>(i)];
+    const BisectionParams d = default_scan(static_cast<MarginKind>(i));
+    const std::string field = join_field(join_field(prefix, "resolution"), to_string(static_cast<MarginKind>(i)));
+    if (!std::isfinite(h) || h < 0 || h >= std::abs(d.limit - d.start))
+      out.push_back({field, format_value(h), "must lie in [0, " + format_value(std::abs(d.limit - d.start)) +
+                                                 ") (units of the margin; 0: no first-failure refinement)"});
+  }
+  check_range(out, join_field(prefix, "refine_near"), refine_near, 0.0, 1.0);
   for (std::size_t i = 0; i < margins.size(); ++i)
     for (std::size_t k = 0; k < i; ++k)
       if (margins[i] == margins[k])
@@ -222,6 +245,8 @@ MarginsResult compute_margins(const controllers::ClosedLoopParams& base, const c
     b.scan_points = mp.scan_points;
     b.rtol = mp.rtol;
     if (b.start == 0.0) b.atol = 1e-3 * b.first * mp.rtol;  // margins below `first` stop on an absolute tolerance
+    b.resolution = mp.resolution[static_cast<std::size_t>(k)];
+    b.near = mp.refine_near;
     if (const auto& o = mp.scan[static_cast<std::size_t>(k)]) b = *o;
     return b;
   };

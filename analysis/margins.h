@@ -60,11 +60,23 @@ std::string_view margin_description(MarginKind k);
 /// The default scan of a margin (start, first, limit, spacing).
 BisectionParams default_scan(MarginKind k);
 
+/// The default first-failure resolution h of a margin (bisection.h step 3), units of v: 50 µs for
+/// the input delay (Scenario 2's delay metric spikes every ~0.5 ms, ~0.1 ms wide), 1 µs for the
+/// ZOH period (its metric flips between pass and fail on the µs scale near the edge), 0 (none)
+/// for the scale margins (an independent converged check reproduced them to <= 0.2 %).
+double default_resolution(MarginKind k);
+
+/// default_resolution(k) for every k, indexed by MarginKind.
+std::array<double, kMarginKinds> default_resolutions();
+
 struct MarginsParams {
   MarginSpec spec;
   std::vector<MarginKind> margins;  ///< which margins (empty: all 15)
   int scan_points = 16;             ///< N of every scan
   double rtol = 2e-3;               ///< bisection tolerance, relative to v
+  /// h per margin (MarginKind index): the first-failure refinement's grid step, units of v (0: none)
+  std::array<double, kMarginKinds> resolution = default_resolutions();
+  double refine_near = 0.35;        ///< refine where the metric comes within this of the spec, 1
   int jobs = 1;                     ///< forked worker processes over margins (analysis/process_for.h; the result does not depend on it)
   /// Per-margin scan replacing default_scan(k) (start, first, limit, spacing; its scan_points and
   /// rtol are used as given), indexed by MarginKind.

@@ -26,6 +26,11 @@ MarginsConfig read_margins(const Config& cfg) {
       m.get("scan_points", p.scan_points);
       m.get("rtol", p.rtol);
       m.get("jobs", p.jobs);
+      m.get("refine_near", p.refine_near);
+      YamlMap res = m.map("resolution");
+      for (int i = 0; i < analysis::kMarginKinds; ++i)
+        res.get(std::string(analysis::to_string(static_cast<analysis::MarginKind>(i))), p.resolution[static_cast<std::size_t>(i)]);
+      res.finish();
       YamlMap s = m.map("spec");
       s.get("error", p.spec.error_enabled);
       s.get("error_bound", p.spec.error_bound);

@@ -261,8 +261,23 @@ std::vector<SectionDoc> build() {
                 {"rtol", "1", "", "0.002", "in [1e-8, 0.5]", "bisection tolerance, relative to the margin"},
                 {"jobs", "1", "", "1", "whole number in [1, 256]", "worker processes over margins (flag --jobs; the result does not depend on it)"},
                 {"spec", "", "", "see margins.spec", "a mapping", "the performance spec every margin is measured against"},
+                {"resolution", "", "h", "see margins.resolution", "a mapping", "first-failure search grid per margin (analysis/bisection.h step 3)"},
+                {"refine_near", "1", "", "0.35", "in [0, 1]", "a scan interval is refined to the resolution where the metric comes within this of the spec (metric >= 1 − refine_near at an end)"},
                 {"thresholds", "", "", "none", "a mapping, see margins.thresholds", "gateable rows M.<margin> of `quadcert certify`"}},
                {}});
+  {
+    // one key per margin: the grid step of the first-failure refinement (analysis/margins.h)
+    std::vector<KeyDoc> res;
+    for (int i = 0; i < analysis::kMarginKinds; ++i) {
+      const auto k = static_cast<analysis::MarginKind>(i);
+      const analysis::BisectionParams b = analysis::default_scan(k);
+      res.push_back({std::string(analysis::to_string(k)), std::string(analysis::margin_unit(k)), "h",
+                     format_value(analysis::default_resolution(k)),
+                     "in [0, " + format_value(std::abs(b.limit - b.start)) + ") (0: no refinement)",
+                     "grid step of the first-failure search of " + std::string(analysis::margin_description(k))});
+    }
+    s.push_back({"margins.resolution", "the first-failure refinement per margin: every scan interval up to the first failure whose metric comes within margins.refine_near of the spec is scanned on a grid of this step, so a narrow failing spike between scan points is found (Scenario 2's input delay first fails at 18.75 ms, below the 21.1 ms a coarse scan and bisection find); up to 100 grid points past the first failure are run too, and a pass after it marks the margin non_monotone", "optional", res, {}});
+  }
   s.push_back({"margins.spec", "the performance spec: error bound after a time and/or settling by a time, and no divergence", "optional",
                {{"error", "", "", "true", "true | false", "check the error bound (at least one of error and settle)"},
                 {"error_bound", "rad", "E", "0.05", pos, "bound on |x1 − x1d| from error_after on"},

@@ -77,7 +77,8 @@ py::dict margins(const config::Config& cfg, const std::string& controller, std::
                          "status"_a = std::string(analysis::to_string(e.status)), "message"_a = e.message,
                          "value"_a = e.value, "bracket"_a = py::make_tuple(e.passing, e.failing),
                          "tolerance"_a = e.tolerance, "simulations"_a = e.evaluations, "passes_again"_a = e.passes_again,
-                         "scan"_a = points(e.scan), "bisection"_a = points(e.bisection), "evidence"_a = "simulated"));
+                         "scan"_a = points(e.scan), "refinement"_a = points(e.refinement),
+                         "resolution"_a = e.resolution, "bisection"_a = points(e.bisection), "evidence"_a = "simulated"));
   }
   return py::dict("run"_a = run.label, "nominal"_a = evaluation(r.nominal), "simulations"_a = r.simulations,
                   "margins"_a = rows, "evidence"_a = "simulated");

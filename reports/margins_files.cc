@@ -21,6 +21,8 @@ std::string scan_csv(const analysis::EdgeResult& e) {
   std::string s = "value,metric,pass,phase\n";
   for (const auto& p : e.scan)
     s += fmt::format("{},{},{},scan\n", csv_number(p.value), csv_number(p.eval.metric), p.eval.pass ? 1 : 0);
+  for (const auto& p : e.refinement)
+    s += fmt::format("{},{},{},refinement\n", csv_number(p.value), csv_number(p.eval.metric), p.eval.pass ? 1 : 0);
   for (const auto& p : e.bisection)
     s += fmt::format("{},{},{},bisection\n", csv_number(p.value), csv_number(p.eval.metric), p.eval.pass ? 1 : 0);
   return s;
@@ -82,6 +84,9 @@ MarginsFiles margins_files(const config::Config& cfg, const config::MarginsConfi
                   {"tolerance", e.tolerance},
                   {"simulations", e.evaluations},
                   {"passes_again", e.passes_again},
+                  // the first-failure search (analysis/bisection.h step 3): grid step, points, guard
+                  {"refinement", {{"resolution", e.resolution}, {"near", mc.params.refine_near},
+                                  {"simulations", e.refinement.size()}, {"truncated", e.refinement_truncated}}},
                   {"evidence", "simulated"},
                   {"scan_csv", "scans/" + name + ".csv"},
                   {"edge_trajectory_csv", "edges/" + name + ".csv"},

@@ -136,8 +136,11 @@ Section margins_section(const MarginsInputs& in) {
     std::string note = cell_text(r, "message", "");
     if (r.contains("passes_again") && r["passes_again"].is_array() && !r["passes_again"].empty()) {
       std::string again;
-      for (const auto& v : r["passes_again"]) again += (again.empty() ? "" : ", ") + cell_number(v);
-      note += " Non-monotone: the spec is met again at " + again + u + " (the value is the first failing scale).";
+      const json& pa = r["passes_again"];
+      for (std::size_t k = 0; k < pa.size() && k < 5; ++k) again += (again.empty() ? "" : ", ") + cell_number(pa[k]);
+      if (pa.size() > 5) again += fmt::format(", … ({} points in all)", pa.size());
+      note += " Non-monotone: the spec is met again at " + again + u +
+              " (the value is the last pass before the first failure).";
     }
     const std::string status = cell_text(r, "status");
     h += fmt::format(

@@ -26,6 +26,10 @@
 #   TuneCli.UnreachableAcceptanceExits1WithTheClosestConstraint
 #                                                          (the same failed-tune path as TuneCli.Infeasible*,
 #                                                          which stays; 315 s here),
+#   Margins.Scenario2DelayAndZohEdgesAreTheirFirstFailures
+#                                                          (S2's delay and ZOH first-failure searches,
+#                                                          ~1,600 simulations, 42 s in Release; the
+#                                                          refinement runs in Bisection.Refinement*),
 #   ReachCli.TheShippedScenario2FileIsProvedWithTheObserver
 #                                                          (the whole tube of the shipped S2, 161 s here;
 #                                                          the observer cells run in ReachObserver.*, the
@@ -89,7 +93,7 @@ echo "sanitize: built in $built s; running the test suite"
 export LDFLAGS="${LDFLAGS:-} -fsanitize=address,undefined"
 cd "$build" || exit 1
 start=$(date +%s)
-skip='^(Sweep\.FullCertificateColumnsAreThoseOfQuadcertCertify|SweepCli\.MpiRanksWriteTheLocalCsvByteForByte|SweepCli\.AKilledMpiRankLosesNoFinishedChunk|SweepMpi\.FewerChunksThanRanks|Determinism\.ReproduceIsByteIdenticalWithOneOrTwoJobs|Determinism\.WorstCaseIsByteIdenticalWithOneOrTwoJobs|install\.find_package_consumer|OwnAirframe\..*|TuneCli\.TunedFileCertifiesAndDoesNotDependOnJobs|reports\.reproduce_run|reports\.browser|Determinism\.CertifyIsByteIdentical|TuneCli\.UnreachableAcceptanceExits1WithTheClosestConstraint|ReachCli\.TheShippedScenario2FileIsProvedWithTheObserver|ReportCommands\.CertifyRunShowsVerdictEvidenceAndTheCertifiedGains)$'
+skip='^(Sweep\.FullCertificateColumnsAreThoseOfQuadcertCertify|SweepCli\.MpiRanksWriteTheLocalCsvByteForByte|SweepCli\.AKilledMpiRankLosesNoFinishedChunk|SweepMpi\.FewerChunksThanRanks|Determinism\.ReproduceIsByteIdenticalWithOneOrTwoJobs|Determinism\.WorstCaseIsByteIdenticalWithOneOrTwoJobs|install\.find_package_consumer|OwnAirframe\..*|TuneCli\.TunedFileCertifiesAndDoesNotDependOnJobs|reports\.reproduce_run|reports\.browser|Determinism\.CertifyIsByteIdentical|TuneCli\.UnreachableAcceptanceExits1WithTheClosestConstraint|Margins\.Scenario2DelayAndZohEdgesAreTheirFirstFailures|ReachCli\.TheShippedScenario2FileIsProvedWithTheObserver|ReportCommands\.CertifyRunShowsVerdictEvidenceAndTheCertifiedGains)$'
 ctest --output-on-failure -j"$jobs" --timeout 1800 -E "$skip" "$@" 2>&1 | tee "$build/ctest.log"
 rc=${PIPESTATUS[0]}
 if grep -qE "ERROR: (AddressSanitizer|LeakSanitizer)|runtime error:|SUMMARY: (Address|UndefinedBehavior|Leak)Sanitizer" \

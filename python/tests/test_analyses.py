@@ -10,7 +10,8 @@ import yaml
 
 import quadcert
 
-SMALL_MARGINS = {"margins": ["disturbance", "torque_limit"], "scan_points": 4, "jobs": 2}
+SMALL_MARGINS = {"margins": ["disturbance", "torque_limit"], "scan_points": 4, "jobs": 2,
+                 "resolution": {"disturbance": 0.1}}  # a first-failure grid on one margin
 SMALL_ROA = {"samples": 40, "slice_samples": 16, "horizon": 3.0, "jobs": 2,
              "slices": [{"name": "roll", "x": "e_phi", "y": "p", "x_range": [-1, 1], "y_range": [-10, 10]}],
              "cells": {"nx": 6, "ny": 5, "tau": 0.1}}
@@ -49,6 +50,12 @@ def test_margins_equal_the_cli(tmp_path, s2_path, quadcert_exe):
             assert math.isclose(v, float(row["value"]), rel_tol=1e-9)
             assert m == pytest.approx(float(row["metric"]), rel=1e-9) or (math.isinf(m) and "inf" in row["metric"])
             assert ok == float(row["pass"])
+        with open(out / cli_m["scan_csv"]) as f:
+            fine = [r for r in csv.DictReader(f) if r["phase"] == "refinement"]
+        assert py_m["refinement"].shape[0] == len(fine) == cli_m["refinement"]["simulations"]
+        assert [v for v, _, _ in py_m["refinement"].tolist()] == [float(row["value"]) for row in fine]
+        assert py_m["resolution"] == cli_m["refinement"]["resolution"]
+    assert r["margins"][0]["resolution"] == 0.1 and len(r["margins"][0]["refinement"]) > 0
     # the override selects margins; jobs does not change the numbers
     one = quadcert.margins(quadcert.load(path), margins=["disturbance"], jobs=1)
     assert one["margins"][0]["value"] == r["margins"][0]["value"]

@@ -131,6 +131,89 @@ TEST(Bisection, ResultDoesNotDependOnJobs) {
   }
 }
 
+// A metric with narrow failing spikes between scan points (the shape of Scenario 2's delay
+// metric, issue 24): m = 0.8 except on [1.795, 1.835] and [2.395, 2.425], where it is 1.1, and
+// m = 1.2 from 3 on. A linear scan of step 1 sees only the edge at 3; the refinement of step
+// h = 0.01 finds the first spike, reports the passes after it and bisects inside its grid step.
+Evaluation spiky(double v) {
+  const bool spike = (v >= 1.795 && v <= 1.835) || (v >= 2.395 && v <= 2.425);
+  const double m = v >= 3.0 ? 1.2 : spike ? 1.1 : 0.8;
+  return Evaluation{m <= 1.0, m, m <= 1.0 ? "" : "spike"};
+}
+
+BisectionParams spiky_scan() {
+  BisectionParams p;
+  p.start = 0.0;
+  p.limit = 5.0;
+  p.scan_points = 5;  // 1, 2, 3, 4, 5
+  p.spacing = ScanSpacing::kLinear;
+  p.rtol = 0;
+  p.atol = 1e-4;
+  return p;
+}
+
+TEST(Bisection, RefinementFindsANarrowFirstFailureBetweenScanPoints) {
+  BisectionParams p = spiky_scan();
+  const EdgeResult coarse = find_edge(spiky, p);
+  ASSERT_EQ(coarse.status, EdgeStatus::kFound) << coarse.message;
+  EXPECT_NEAR(coarse.failing, 3.0, 2e-4);  // the coarse edge steps over both spikes
+
+  p.resolution = 0.01;
+  const EdgeResult r = find_edge(spiky, p);
+  ASSERT_EQ(r.status, EdgeStatus::kNonMonotone) << r.message;
+  // the first failure, to the bisection's absolute tolerance 1e-4 inside one grid step
+  EXPECT_GE(r.failing, 1.795);
+  EXPECT_LE(r.failing, 1.795 + 1e-4 + 1e-12);
+  EXPECT_LT(r.passing, 1.795);
+  EXPECT_GE(r.passing, 1.795 - 1e-4 - 1e-12);
+  // every evaluated point before the first failure passes (the refinement's statement)
+  for (const auto* v : {&r.scan, &r.refinement, &r.bisection})
+    for (const ScanPoint& sp : *v)
+      if (sp.value < r.failing) {
+        EXPECT_TRUE(sp.eval.pass) << sp.value;
+      }
+  // the grid covers [0, 1] (metric 0.8 >= 1 − near) and [1, 2] up to its end, not [2, 3]:
+  // the failing interval's grid is completed so that the passes after the spike are seen
+  EXPECT_EQ(r.refinement.size(), 99u + 99u);
+  EXPECT_EQ(r.resolution, 0.01);
+  ASSERT_FALSE(r.passes_again.empty());
+  EXPECT_NEAR(r.passes_again.front(), 1.84, 1e-9);
+  EXPECT_EQ(r.passes_again.back(), 2.0);  // the coarse point after the spike passes too
+  EXPECT_TRUE(std::is_sorted(r.passes_again.begin(), r.passes_again.end()));
+  EXPECT_NE(r.message.find("first failure searched on a grid of step 0.01"), std::string::npos) << r.message;
+  EXPECT_EQ(r.evaluations, static_cast<int>(r.scan.size() + r.refinement.size() + r.bisection.size()));
+}
+
+TEST(Bisection, RefinementSkipsIntervalsFarFromTheSpecAndStopsAtItsGuard) {
+  // near = 0.1: only intervals with an end metric >= 0.9 are refined — here only [2, 3], whose
+  // far end fails: the spikes in [1, 2] (ends at 0.8) are not searched and the second spike at
+  // 2.395 is the first failure found (what the statement in bisection.h says can happen).
+  BisectionParams p = spiky_scan();
+  p.resolution = 0.01;
+  p.near = 0.1;
+  const EdgeResult r = find_edge(spiky, p);
+  EXPECT_EQ(r.refinement.size(), 99u);  // 2.01 … 2.99: the failing interval's whole grid
+  EXPECT_GE(r.failing, 2.395);
+  EXPECT_LE(r.failing, 2.395 + 1e-4 + 1e-12);
+  EXPECT_EQ(r.status, EdgeStatus::kNonMonotone);  // 2.43 … 2.99 pass again
+
+  // after_failure bounds the grid run past the first failure: 2 points after 2.40
+  p.after_failure = 2;
+  const EdgeResult w = find_edge(spiky, p);
+  EXPECT_EQ(w.refinement.size(), 40u + 2u);
+  EXPECT_EQ(w.failing, r.failing);
+
+  // the guard: a grid larger than max_refinement is not run, and the message says so
+  p = spiky_scan();
+  p.resolution = 0.01;
+  p.max_refinement = 50;
+  const EdgeResult g = find_edge(spiky, p);
+  EXPECT_TRUE(g.refinement_truncated);
+  EXPECT_TRUE(g.refinement.empty());
+  EXPECT_NEAR(g.failing, 3.0, 2e-4);
+  EXPECT_NE(g.message.find("the refinement stopped at max_refinement = 50"), std::string::npos) << g.message;
+}
+
 TEST(Bisection, EdgeResultSurvivesTheTripBetweenProcessesBitForBit) {
   const Evaluator f = [](double v) {
     const bool ok = v < 2.0 || (v >= 3.0 && v < 5.0);
@@ -139,7 +222,9 @@ TEST(Bisection, EdgeResultSurvivesTheTripBetweenProcessesBitForBit) {
   BisectionParams p;
   p.limit = 10.0;
   p.scan_points = 20;
+  p.resolution = 0.05;  // the refinement's grid travels too
   const EdgeResult a = find_edge(f, p);
+  ASSERT_FALSE(a.refinement.empty());
   wire::Writer w;
   encode(a, w);
   wire::Reader r{w.buf};
@@ -153,6 +238,13 @@ TEST(Bisection, EdgeResultSurvivesTheTripBetweenProcessesBitForBit) {
   EXPECT_EQ(b.tolerance, a.tolerance);
   EXPECT_EQ(b.evaluations, a.evaluations);
   EXPECT_EQ(b.passes_again, a.passes_again);
+  EXPECT_EQ(b.resolution, a.resolution);
+  EXPECT_EQ(b.refinement_truncated, a.refinement_truncated);
+  ASSERT_EQ(b.refinement.size(), a.refinement.size());
+  for (std::size_t i = 0; i < a.refinement.size(); ++i) {
+    EXPECT_EQ(b.refinement[i].value, a.refinement[i].value);
+    EXPECT_EQ(b.refinement[i].eval.metric, a.refinement[i].eval.metric);
+  }
   ASSERT_EQ(b.scan.size(), a.scan.size());
   ASSERT_EQ(b.bisection.size(), a.bisection.size());
   for (std::size_t i = 0; i < a.scan.size(); ++i) {
@@ -172,8 +264,13 @@ TEST(Bisection, ValidateReportsEveryProblem) {
   p.scan_points = 0;
   p.rtol = 0;
   p.max_bisections = 0;
+  p.resolution = -1;
+  p.near = 2;
+  p.max_refinement = 0;
   const Problems pr = p.validate();
-  EXPECT_GE(pr.size(), 4u);
+  EXPECT_GE(pr.size(), 7u);
+  for (const char* f : {"bisection.resolution", "bisection.near", "bisection.max_refinement"})
+    EXPECT_TRUE(std::any_of(pr.begin(), pr.end(), [&](const Problem& q) { return q.field == f; })) << f;
   EXPECT_THROW(find_edge([](double) { return Evaluation{}; }, p), InputError);
 }
 

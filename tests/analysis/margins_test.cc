@@ -3,6 +3,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <cstdio>
@@ -113,6 +114,10 @@ TEST(Margins, Scenario2MonotoneMarginsAreConsistentAt98And102Percent) {
   const SimulationParams s = s2_sim();
   MarginsParams mp;
   mp.jobs = 2;
+  // every margin but the input delay (its first-failure search is ~400 simulations of ~0.1 s;
+  // Scenario2DelayAndZohEdgesAreTheirFirstFailures below)
+  for (int i = 0; i < kMarginKinds; ++i)
+    if (static_cast<MarginKind>(i) != MarginKind::kInputDelay) mp.margins.push_back(static_cast<MarginKind>(i));
   const auto t0 = std::chrono::steady_clock::now();
   const auto r = compute_margins(p, s, mp);
   const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
@@ -132,6 +137,43 @@ TEST(Margins, Scenario2MonotoneMarginsAreConsistentAt98And102Percent) {
     // 1.072 at 3.45 ms), so 1.02× its edge may pass; the margin is the first failure on the scan.
     if (m.kind == MarginKind::kSamplingPeriod) continue;
     EXPECT_FALSE(evaluate_spec(apply_margin(p, m.kind, outside), s, mp.spec).pass) << to_string(m.kind) << " at " << outside;
+  }
+}
+
+// Issue 24: an independent check (own simulator, converged in step size) found Scenario 2's
+// input delay first failing at 18.75–18.80 ms while the default run reported 21.13 ms "found",
+// and the ZOH period first failing at 3.344 ms (reported 3.350, passes_again: []), the spec
+// flipping between pass and fail up to 3.43 ms. With the default first-failure resolution (50 µs,
+// 1 µs) the default run reports the first failure and flags both non-monotone. This simulator's
+// own fine scan: delay metric 0.894 at 18.70 ms, 1.005 at 18.75 ms; ZOH metric 0.997 at 3.350 ms
+// and 1.006 at 3.365 ms on a 5-µs grid, with failures between (the 1-µs grid finds 3.3428 ms).
+TEST(Margins, Scenario2DelayAndZohEdgesAreTheirFirstFailures) {
+  const ClosedLoopParams p = scenario2();
+  const SimulationParams s = s2_sim();
+  MarginsParams mp;
+  mp.jobs = 2;
+  mp.margins = {MarginKind::kInputDelay, MarginKind::kSamplingPeriod};
+  const auto r = compute_margins(p, s, mp);
+  ASSERT_EQ(r.margins.size(), 2u);
+  const EdgeResult& delay = r.margins[0].edge;
+  const EdgeResult& zoh = r.margins[1].edge;
+  std::printf("delay: %s\nzoh: %s\n", delay.message.c_str(), zoh.message.c_str());
+  EXPECT_EQ(delay.status, EdgeStatus::kNonMonotone) << delay.message;
+  EXPECT_GT(delay.failing, 0.01870);  // 18.70 ms passes (metric 0.894)
+  EXPECT_LE(delay.failing, 0.01880);  // the independent check's first-failure bracket
+  EXPECT_EQ(zoh.status, EdgeStatus::kNonMonotone) << zoh.message;
+  EXPECT_LE(zoh.failing, 0.003344);   // at or below the independent check's first failure
+  EXPECT_GT(zoh.failing, 0.0033);     // 3.30 ms passes (metric 0.964)
+  for (const EdgeResult* e : {&delay, &zoh}) {
+    EXPECT_FALSE(e->passes_again.empty());
+    EXPECT_GT(e->resolution, 0.0);
+    EXPECT_FALSE(e->refinement.empty());
+    // the statement: no evaluated point below the first failure fails
+    for (const auto* v : {&e->scan, &e->refinement, &e->bisection})
+      for (const ScanPoint& sp : *v)
+        if (sp.value < e->failing) {
+          EXPECT_TRUE(sp.eval.pass) << sp.value;
+        }
   }
 }
 
@@ -160,8 +202,13 @@ TEST(Margins, ValidateReportsEveryProblem) {
   mp.scan_points = 1;
   mp.jobs = 0;
   mp.margins = {MarginKind::kDisturbance, MarginKind::kDisturbance};
+  mp.resolution[static_cast<std::size_t>(MarginKind::kInputDelay)] = -1;
+  mp.resolution[static_cast<std::size_t>(MarginKind::kDisturbance)] = std::nan("");
+  mp.refine_near = 1.5;
   const Problems pr = mp.validate();
-  EXPECT_GE(pr.size(), 5u);
+  EXPECT_GE(pr.size(), 8u);
+  for (const char* f : {"margins.resolution.input_delay", "margins.resolution.disturbance", "margins.refine_near"})
+    EXPECT_TRUE(std::any_of(pr.begin(), pr.end(), [&](const Problem& q) { return q.field == f; })) << f;
   EXPECT_THROW(parse_margin_kind("gain", "margins.margins[0]"), InputError);
   EXPECT_EQ(parse_margin_kind("input_delay", "x"), MarginKind::kInputDelay);
 }

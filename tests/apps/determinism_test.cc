@@ -141,7 +141,8 @@ class Determinism : public ::testing::Test {
       }
       if (text.find("\nmargins:") != std::string::npos) {
         text = replaced(text, "  scan_points: 16 ", "  scan_points: 3 ");
-        text = replaced(text, "  rtol: 0.002 ", "  rtol: 0.05 ");
+        // the first-failure refinement stays on, on a coarse grid (the defaults take ~400 runs)
+        text = replaced(text, "  rtol: 0.002 ", "  resolution: {input_delay: 0.002, sampling_period: 0.0002}\n  rtol: 0.05 ");
       }
     }
     fs::create_directories(dir_ / "configs");

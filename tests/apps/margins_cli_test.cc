@@ -45,7 +45,10 @@ TEST(MarginsCli, BadSectionsExitTwoWithEveryProblem) {
 TEST(MarginsCli, SmallRunWritesEveryFile) {
   const fs::path dir = scratch_dir("margins_ok");
   std::string motors = read_file(kCrazyflie);
-  write_file(dir / "s2.yaml", s2_with("margins:\n  margins: [torque_limit, input_delay]\n  scan_points: 4\n  jobs: 2\n" + motors));
+  // the delay's first-failure search is off here (Margins.Scenario2DelayAndZoh* tests it; on this
+  // 4-point scan it would grid 1–63 ms at 50 µs): this test is about the files
+  write_file(dir / "s2.yaml", s2_with("margins:\n  margins: [torque_limit, input_delay]\n  scan_points: 4\n  jobs: 2\n"
+                                      "  resolution: {input_delay: 0}\n" + motors));
   const auto r = run_quadcert({"margins", (dir / "s2.yaml").string(), "--out", (dir / "out").string(), "--jobs", "2"}, dir);
   ASSERT_EQ(r.exit_code, 0) << r.err;
   const auto files = files_under(dir / "out");

@@ -65,5 +65,36 @@ TEST(MarginsFiles, EveryMarginHasItsScanAndEdgeAndTheJsonCarriesTheResult) {
   EXPECT_NE(f.summary.find("disturbance"), std::string::npos) << f.summary;
 }
 
+// The first-failure refinement (issue 24) is written out: its grid points are rows of phase
+// "refinement" of the scan CSV (read back as the same doubles) and margins.json states its step,
+// its threshold and its count.
+TEST(MarginsFiles, TheRefinementGridIsInTheScanCsvAndTheJson) {
+  const std::filesystem::path src(QUADCERT_SOURCE_DIR);
+  std::string text = testing::without_section(text_of(src / "configs/paper_s2.yaml"), "margins");
+  text.replace(text.find("horizon: 10.0"), 13, "horizon: 3.0");
+  text += "\nmargins:\n  margins: [disturbance]\n  scan_points: 4\n  spec: {error_after: 1.0}\n"
+          "  resolution: {disturbance: 0.1}\n";
+  const config::Config cfg = config::parse_config(text, "s2.yaml");
+  const MarginsFiles f = margins_files(cfg, config::read_margins(cfg));
+  const analysis::EdgeResult& e = f.result.margins.at(0).edge;
+  ASSERT_FALSE(e.refinement.empty()) << e.message;
+  const auto j = nlohmann::json::parse(f.files.at("margins.json"));
+  const auto& r = j["margins"][0]["refinement"];
+  EXPECT_EQ(r["resolution"].get<double>(), 0.1);
+  EXPECT_EQ(r["near"].get<double>(), 0.35);
+  EXPECT_EQ(r["simulations"].get<std::size_t>(), e.refinement.size());
+  EXPECT_FALSE(r["truncated"].get<bool>());
+  CsvParseOptions o;
+  o.allow_infinite = true;
+  o.text_columns = {"phase"};
+  const CsvTable t = CsvTable::parse(f.files.at("scans/disturbance.csv"), "scan", o);
+  ASSERT_EQ(t.rows(), e.scan.size() + e.refinement.size() + e.bisection.size());
+  for (std::size_t k = 0; k < e.refinement.size(); ++k) {
+    const std::size_t row = e.scan.size() + k;
+    EXPECT_EQ(t.text_column("phase")[row], "refinement") << row;
+    EXPECT_EQ(t.column("value")[row], e.refinement[k].value) << row;
+  }
+}
+
 }  // namespace
 }  // namespace quadcert::reports
