@@ -100,10 +100,16 @@ SampledResult classify_points(const OdeSystem& sys, std::vector<double> samples,
         evals[u] = rd.l();
         failed[u] = rd.b() ? 1 : 0;
       });
+  std::vector<double> x0(static_cast<std::size_t>(sys.dim()));
   for (int i = 0; i < n; ++i) {
-    ++r.counts[static_cast<std::size_t>(r.outcome[static_cast<std::size_t>(i)])];
-    r.rhs_evals += evals[static_cast<std::size_t>(i)];
-    r.step_failures += failed[static_cast<std::size_t>(i)];
+    const auto u = static_cast<std::size_t>(i);
+    ++r.counts[static_cast<std::size_t>(r.outcome[u])];
+    r.rhs_evals += evals[u];
+    r.step_failures += failed[u];
+    if (r.outcome[u] == Outcome::kSingular) {  // started outside the chart, or became singular?
+      sys.initial_state(r.points.data() + u * static_cast<std::size_t>(k), x0.data());
+      if (sys.singular(sys.t0(), x0.data())) ++r.singular_at_start;
+    }
   }
   r.wall_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   return r;

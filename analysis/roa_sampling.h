@@ -56,6 +56,9 @@ struct SampledResult {
   std::vector<double> t_converge;   ///< per point, s (NaN unless converged)
   std::array<long, kOutcomeCount> counts{};  ///< per Outcome
   long step_failures = 0;           ///< undecided runs that ended on a step-control failure
+  /// Singular runs whose start is singular already (singular(t0, x(t0))): for the quadrotor, a
+  /// start outside the Euler chart (|θ0| past the cos θ limit), not a run that became singular.
+  long singular_at_start = 0;
   double box_measure = 0.0;         ///< |box| (area for a slice)
   double converged_measure = 0.0;   ///< |box| · n_converged / n
   /// |box| · sqrt(f (1 − f) / n), the standard error were the points independent (a conservative

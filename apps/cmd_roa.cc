@@ -55,8 +55,9 @@ void add_roa(CLI::App& app, CommandResult& result) {
     dir.write("roa.json", r.json.dump(2) + "\n");
     dir.commit();
     const auto& c = r.study.box.counts;
-    std::cerr << fmt::format("roa: box: {} converged, {} diverged, {} singular, {} undecided of {} (sampled); wrote {}\n", c[0], c[1],
-                             c[2], c[3], r.study.box.outcome.size(), o->out);
+    std::cerr << fmt::format("roa: box: {} converged, {} diverged, {} singular ({} of them start outside the Euler chart, "
+                             "cos θ0 < plant.cos_theta_min), {} undecided of {} (sampled); wrote {}\n",
+                             c[0], c[1], c[2], r.study.box.singular_at_start, c[3], r.study.box.outcome.size(), o->out);
     const auto& cert = r.study.certified;
     std::cerr << "roa: certified (theorem-1 V): " << analysis::roa::to_string(cert.status) << ": " << cert.reason << "\n";
     if (cert.status == analysis::roa::CertifiedStatus::kSoundnessFailure) {

@@ -142,7 +142,7 @@ json slice_json(const SliceStudy& s, const config::RoaConfig& rc) {
           {"y_range", s.spec.y_range},
           {"base", s.slice.base},
           {"sampled",
-           {{"samples", s.params.samples}, {"counts", counts_json(s.sampled)}, {"area", s.sampled.box_measure},
+           {{"samples", s.params.samples}, {"counts", counts_json(s.sampled)}, {"singular_at_start", s.sampled.singular_at_start}, {"area", s.sampled.box_measure},
             {"converged_area", s.sampled.converged_measure}, {"iid_standard_error", s.sampled.iid_standard_error},
             {"wall_seconds", s.sampled.wall_seconds}, {"hulls", hull2_json(s.hulls)}}},
           {"cell_map",
@@ -191,7 +191,8 @@ RoaOutputs roa_outputs(const config::Config& cfg, const config::RoaConfig& rc, c
   j["classification"] = {
       {"converged", fmt::format("max_j |x1_j - x1d_j| < {} rad held for {} s", rc.system.settle_band, rc.box_params.trajectory.dwell)},
       {"diverged", fmt::format("max |x_i| > {} or non-finite", rc.system.divergence_bound)},
-      {"singular", fmt::format("cos(theta) < {}", loop.plant.cos_theta_min)},
+      {"singular", fmt::format("cos(theta) < {} (singular_at_start: of those, the start itself is past it, "
+                               "outside the Euler chart)", loop.plant.cos_theta_min)},
       {"undecided", fmt::format("horizon {} s reached (or step-control failure)", rc.box_params.trajectory.horizon)}};
   j["integrator"] = {{"method", "dopri5"}, {"rtol", rc.box_params.trajectory.rtol}, {"atol", rc.box_params.trajectory.atol},
                      {"max_step", rc.box_params.trajectory.max_step}};
@@ -201,6 +202,7 @@ RoaOutputs roa_outputs(const config::Config& cfg, const config::RoaConfig& rc, c
               {"samples", rc.box_params.samples},
               {"seed", rc.box_params.seed},
               {"counts", counts_json(st.box)},
+              {"singular_at_start", st.box.singular_at_start},  // of counts.singular: starts outside the chart
               {"step_failures", st.box.step_failures},
               {"measure", st.box.box_measure},
               {"converged_measure", st.box.converged_measure},

@@ -19,10 +19,16 @@ const char* outcome_colour(const std::string& o) {
   return "#d79b00";  // undecided
 }
 
-std::string counts_text(const json& c) {
+/// The counts of a sampled set (`set`: its JSON object with "counts" and "singular_at_start").
+std::string counts_text(const json& set) {
+  const json c = set.value("counts", json::object());
   std::string s;
-  for (const char* k : {"converged", "diverged", "singular", "undecided"})
+  for (const char* k : {"converged", "diverged", "singular", "undecided"}) {
     s += fmt::format("{}{} {}", s.empty() ? "" : ", ", cell_text(c, k, "0"), k);
+    if (std::string(k) == "singular" && set.contains("singular_at_start") && set["singular_at_start"].is_number() &&
+        c.value("singular", 0L) > 0)
+      s += fmt::format(" ({} of them start outside the Euler chart)", set["singular_at_start"].get<long>());
+  }
   return s;
 }
 
@@ -151,7 +157,7 @@ Section roa_section(const RoaInputs& in) {
       "measure {} of {} (i.i.d. standard error {}). Evidence: <span class=\"badge na\">sampled</span> — a finite design; a "
       "converged sample says nothing about its neighbours.</p>\n",
       html_escape(box.value("lo", json()).dump()), html_escape(box.value("hi", json()).dump()), html_escape(cell_text(box, "design")),
-      html_escape(cell_text(box, "seed")), html_escape(cell_text(box, "samples")), counts_text(box.value("counts", json::object())),
+      html_escape(cell_text(box, "seed")), html_escape(cell_text(box, "samples")), counts_text(box),
       cell_number(box.value("converged_measure", json())), cell_number(box.value("measure", json())),
       cell_number(box.value("iid_standard_error", json())));
   if (!p3.empty())
@@ -189,7 +195,7 @@ Section roa_section(const RoaInputs& in) {
           "<td class=\"num\">{}</td><td class=\"num\">{} ({})</td><td class=\"num\">{} / {}</td><td>{} × {}, τ = {} s</td>"
           "<td class=\"num\">{}</td><td class=\"num\">{}</td></tr>\n",
           html_escape(cell_text(sl, "name")), html_escape(cell_text(sl, "name")), html_escape(cell_text(sl, "x")), html_escape(cell_text(sl, "y")),
-          cell_text(sm, "samples"), counts_text(sm.value("counts", json::object())), cell_number(sm.value("converged_area", json())),
+          cell_text(sm, "samples"), counts_text(sm), cell_number(sm.value("converged_area", json())),
           cell_number(sm.value("area", json())), cell_number(hu.value("convex_area", json())), cell_number(hu.value("alpha_area", json())),
           cell_number(hu.value("alpha", json())), cell_text(hu, "nonconverged_inside_convex"), cell_text(hu, "nonconverged_inside_alpha"),
           cell_text(cm, "nx"), cell_text(cm, "ny"), cell_number(cm.value("tau", json())), cell_number(cm.value("basin_area", json())),

@@ -110,6 +110,38 @@ TEST(RoaSampling, SaturatedLoopBasinIsTheInvariantEllipse) {
   }
 }
 
+// ẋ = x with the chart edge at x = 1 (singular beyond it): a start in (1, 2] is singular at its
+// start, a start in (0, 1] grows and becomes singular later, a start below 0 diverges. Issue 24:
+// the quadrotor's "5.4 % singular" were all starts past θ = π/2; the count of those is apart.
+class GrowingToTheChartEdge final : public OdeSystem {
+ public:
+  int dim() const override { return 1; }
+  void rhs(double, const double* x, const double*, double* dx) const override { dx[0] = x[0]; }
+  bool converged(double, const double* x) const override { return std::fabs(x[0]) < 1e-9; }
+  double divergence_bound() const override { return 10.0; }
+  bool singular(double, const double* x) const override { return x[0] > 1.0; }
+};
+
+TEST(RoaSampling, SingularRunsThatStartOutsideTheChartAreCountedApart) {
+  const GrowingToTheChartEdge sys;
+  SampledParams p;
+  p.samples = 256;
+  p.trajectory.horizon = 30.0;
+  const SampledResult r = sample_box(sys, {-0.5}, {2.0}, p);
+  long at_start = 0, later = 0;
+  for (std::size_t i = 0; i < r.outcome.size(); ++i) {
+    if (r.points[i] > 1.0) ++at_start;
+    if (r.points[i] > 0.0 && r.points[i] <= 1.0) ++later;
+    if (r.points[i] > 0.0) {
+      EXPECT_EQ(r.outcome[i], Outcome::kSingular) << r.points[i];
+    }
+  }
+  ASSERT_GT(at_start, 0);
+  ASSERT_GT(later, 0);
+  EXPECT_EQ(r.counts[static_cast<int>(Outcome::kSingular)], at_start + later);
+  EXPECT_EQ(r.singular_at_start, at_start);
+}
+
 TEST(RoaSampling, SliceFixesTheOtherCoordinates) {
   // slice (y, x) of the cubic × stable system: basin |x| < 1 whatever y
   const testing::CubicTimesStable sys;

@@ -154,7 +154,8 @@ TEST_F(ReportCommands, WorstCaseRunShowsTheWorstCaseSection) {
 
 TEST_F(ReportCommands, MarginsRunShowsTableScansAttainableSetAndTorqueDistance) {
   const std::string h = run_and_report(
-      "margins", own_airframe("margins:\n  margins: [torque_limit, input_delay]\n  scan_points: 4\n  jobs: 2\n" +
+      "margins", own_airframe("margins:\n  margins: [torque_limit, input_delay]\n  scan_points: 4\n  jobs: 2\n"
+                              "  resolution: {input_delay: 0.002}\n" +  // a coarse first-failure grid
                               read_file(kConfigs / "airframes/crazyflie21.yaml")));
   const json m = out_json("margins.json");
   EXPECT_TRUE(contains(h, "<h1>My 1.2 kg hexa-less quad</h1>"));
@@ -211,9 +212,14 @@ TEST_F(ReportCommands, RoaRunShowsCountsAndTheSlicePlot) {
   EXPECT_TRUE(contains(h, "<h1>My 1.2 kg hexa-less quad</h1>"));
   EXPECT_TRUE(contains(h, "<section id=\"roa\">"));
   const json& c = r["box"]["counts"];
+  // a singular count says how many of its runs start outside the Euler chart (issue 24)
+  const long sing = c["singular"].get<long>();
+  const std::string apart =
+      sing > 0 ? " (" + std::to_string(r["box"]["singular_at_start"].get<long>()) + " of them start outside the Euler chart)" : "";
   EXPECT_TRUE(contains(h, std::to_string(c["converged"].get<int>()) + " converged, " + std::to_string(c["diverged"].get<int>()) +
-                           " diverged, " + std::to_string(c["singular"].get<int>()) + " singular, " +
-                           std::to_string(c["undecided"].get<int>()) + " undecided"));
+                           " diverged, " + std::to_string(sing) + " singular" + apart + ", " +
+                           std::to_string(c["undecided"].get<int>()) + " undecided"))
+      << h.substr(h.find("converged,") - 10, 200);
   EXPECT_TRUE(contains(h, ">sampled</span>"));  // the evidence
   EXPECT_TRUE(contains(h, "<figure class=\"roa-slice\" data-slice=\"roll\">"));
   EXPECT_EQ(count(h, "<circle class=\"sample "), 32u);  // every slice sample drawn
@@ -226,7 +232,7 @@ TEST_F(ReportCommands, RoaRunShowsCountsAndTheSlicePlot) {
 
 TEST_F(ReportCommands, AReproduceDirectoryWithMarginsShowsBothSections) {
   // margins' files, as reproduce writes them beside its own (same layout as `margins --out`)
-  run_and_report("margins", own_airframe("margins:\n  margins: [input_delay]\n  scan_points: 4\n"));
+  run_and_report("margins", own_airframe("margins:\n  margins: [input_delay]\n  scan_points: 4\n  resolution: {input_delay: 0.002}\n"));
   const fs::path rep = dir_ / "reproduce";
   fs::create_directories(rep / "scans");
   fs::create_directories(rep / "edges");
