@@ -1,5 +1,7 @@
 #include "analysis/cell_map.h"
 
+#include <fmt/format.h>
+
 #include <algorithm>
 #include <cassert>
 #include <chrono>
@@ -265,6 +267,17 @@ CellMapResult cell_map(const OdeSystem& sys, const Slice& slice, const CellMapPa
     for (int b = 0; b < r.scm.components; ++b)
       r.scm_other_attractors += r.scm.closed[static_cast<std::size_t>(b)] && !tc[static_cast<std::size_t>(b)] && b != sink_comp;
   }
+  if (r.target_cells == 1)
+    r.warnings.push_back(fmt::format(
+        "the target set covers a single cell (a cell is {:.3g} x {:.3g}): cell mapping cannot resolve a basin around a "
+        "target smaller than a cell; widen the target (the settle band) or use more cells",
+        (slice.hi[0] - slice.lo[0]) / p.nx, (slice.hi[1] - slice.lo[1]) / p.ny));
+  if (r.scm_other_attractors > 0)
+    r.warnings.push_back(fmt::format(
+        "{} closed class(es) that are neither the target nor the escape: spurious attractors of the discretisation "
+        "(or periodic orbits); cells trapped there are not counted in the basin (a longer tau or a finer grid removes "
+        "spurious ones)",
+        r.scm_other_attractors));
   if (M > 0) {
     r.has_gcm = true;
     t.clear();

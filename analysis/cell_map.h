@@ -95,6 +95,11 @@ struct CellMapResult {
   /// Non-empty when the result is degenerate, e.g. no cell in the target set (on a slice of a
   /// higher-dimensional system the base point's off-slice coordinates must lie in the target).
   std::string message;
+  /// What makes the map unreliable, one sentence each (`quadcert roa` prints them on stderr): a
+  /// target set of at most one cell (simple cell mapping of the reversed Van der Pol with a
+  /// 0.01-radius target finds 0.1 % of its basin), closed classes that are neither the target nor
+  /// the escape (spurious attractors of the discretisation, or periodic orbits).
+  std::vector<std::string> warnings;
   double map_seconds = 0.0;       ///< time spent integrating
   double graph_seconds = 0.0;     ///< time spent in CXSparse / UMFPACK
 };

@@ -2,8 +2,13 @@
 
 #include <algorithm>
 
+#include <fmt/format.h>
+
 namespace quadcert::analysis::roa {
 namespace {
+
+/// A slice whose samples and cell map disagree on more than this fraction gets a warning.
+constexpr double kDisagreementWarning = 0.10;
 
 // The converged and the other points of `r`, projected on `dims` of its coordinates.
 void split(const SampledResult& r, int dims, const std::array<int, 3>& axes, std::vector<double>& in,
@@ -84,6 +89,15 @@ QuadrotorRoaStudy study_quadrotor_roa(const controllers::ClosedLoopParams& loop,
     }
     s.disagreement =
         s.sampled.outcome.empty() ? 0.0 : static_cast<double>(disagree) / static_cast<double>(s.sampled.outcome.size());
+    s.warnings = cm.warnings;
+    if (s.disagreement > kDisagreementWarning) {
+      const bool same_base = s.slice.base == s.cell_slice.base;
+      s.warnings.push_back(fmt::format(
+          "the cell map disagrees with {:.1f} % of the slice's samples{}", 100 * s.disagreement,
+          same_base ? ""
+                    : ": the samples start from the file's initial state off the slice, the cell map from zero error "
+                      "and rates off it (its target must lie in the slice), so the two answer different questions"));
+    }
     if (has_level) {
       // certified ⊆ sampled-converged on the slice, and the mask of {V <= c} for the report
       std::vector<double> full = st.base;

@@ -60,6 +60,8 @@ struct SliceStudy {
   CellMapResult cells;
   /// Fraction of the slice's samples whose class differs from the cell-map basin of their cell.
   double disagreement = 0.0;
+  /// The cell map's warnings (CellMapResult::warnings) and, when disagreement > 10 %, that one.
+  std::vector<std::string> warnings;
   /// certified ⊆ sampled-converged: the slice's samples with V <= c, and how many converged.
   /// _failed: diverged, singular, or undecided although the settling bound fits in the horizon.
   long certified_inside = 0, certified_inside_converged = 0, certified_inside_failed = 0;

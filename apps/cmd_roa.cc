@@ -58,6 +58,8 @@ void add_roa(CLI::App& app, CommandResult& result) {
     std::cerr << fmt::format("roa: box: {} converged, {} diverged, {} singular ({} of them start outside the Euler chart, "
                              "cos θ0 < plant.cos_theta_min), {} undecided of {} (sampled); wrote {}\n",
                              c[0], c[1], c[2], r.study.box.singular_at_start, c[3], r.study.box.outcome.size(), o->out);
+    for (const auto& sl : r.study.slices)
+      for (const std::string& w : sl.warnings) std::cerr << "roa: WARNING: slice " << sl.spec.name << ": cell map: " << w << "\n";
     const auto& cert = r.study.certified;
     std::cerr << "roa: certified (theorem-1 V): " << analysis::roa::to_string(cert.status) << ": " << cert.reason << "\n";
     if (cert.status == analysis::roa::CertifiedStatus::kSoundnessFailure) {

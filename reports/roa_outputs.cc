@@ -150,6 +150,7 @@ json slice_json(const SliceStudy& s, const config::RoaConfig& rc) {
             {"nx", cm.nx}, {"ny", cm.ny}, {"tau", rc.cells.tau},
             {"base", s.cell_slice.base},
             {"caveat", "tau-map from t0 of a time-varying loop, off-slice coordinates projected out: an approximation"},
+            {"warnings", s.warnings},
             {"target_cells", cm.target_cells}, {"basin_area", cm.scm_basin_area},
             {"components", cm.scm.components}, {"closed_components", cm.scm.closed_components},
             {"other_attractors", cm.scm_other_attractors},

@@ -216,6 +216,12 @@ Section roa_section(const RoaInputs& in) {
       if (!cell_text(cm, "message", "").empty()) notes += (notes.empty() ? "" : ". ") + cell_text(cm, "message", "");
       if (!notes.empty())
         h += fmt::format("<p class=\"note\">Cell map of {}: {}</p>\n", html_escape(cell_text(sl, "name")), html_escape(notes));
+      // the warnings are not a grey caveat: each is a box of its own (issue 24)
+      if (cm.contains("warnings") && cm["warnings"].is_array())
+        for (const auto& w : cm["warnings"])
+          if (w.is_string())
+            h += fmt::format("<p class=\"warning\"><b>warning</b> (cell map of {}): {}</p>\n", html_escape(cell_text(sl, "name")),
+                             html_escape(w.get<std::string>()));
     }
   }
   h += "</section>\n";

@@ -157,6 +157,51 @@ TEST(CellMap, NoTargetCellIsReported) {
   EXPECT_FALSE(r.message.empty());
 }
 
+// Issue 24: simple cell mapping of the reversed Van der Pol with the tests' own target (|x| <
+// 0.01, one target cell on a coarse grid) finds a tiny fraction of the true basin and spurious
+// attractors without a word. The result says so: a target of one cell and the spurious closed
+// classes are warnings; with a target wider than a cell and τ = 0.5 s neither target warning is
+// given.
+TEST(CellMap, ATargetSmallerThanACellAndSpuriousAttractorsAreWarnings) {
+  const testing::ReversedVanDerPol sys;
+  Slice s;
+  s.name = "vdp";
+  s.axis = {0, 1};
+  s.lo = {-3.0, -3.0};
+  s.hi = {3.0, 3.0};
+  s.base = {0.0, 0.0};
+  CellMapParams p;
+  p.nx = 41;  // odd: the origin is a cell centre, the only one within 0.01 of it
+  p.ny = 41;
+  p.tau = 0.1;
+  const CellMapResult r = cell_map(sys, s, p);
+  ASSERT_EQ(r.target_cells, 1);
+  ASSERT_FALSE(r.warnings.empty());
+  EXPECT_NE(r.warnings[0].find("the target set covers a single cell"), std::string::npos) << r.warnings[0];
+  EXPECT_GT(r.scm_other_attractors, 0);  // measured: 120 closed classes, basin 0.02 of the true ~10
+  bool said = false;
+  for (const auto& w : r.warnings) said = said || w.find("spurious attractors") != std::string::npos;
+  EXPECT_TRUE(said);
+  std::printf("tiny target: basin %.4f of the true ~10.3, %d other attractors\n", r.scm_basin_area, r.scm_other_attractors);
+
+  // a target of radius 0.3 (several cells) and τ = 0.5 s: no target warning
+  class WideTarget final : public OdeSystem {
+   public:
+    int dim() const override { return 2; }
+    void rhs(double t, const double* x, const double* w, double* dx) const override { vdp_.rhs(t, x, w, dx); }
+    bool converged(double, const double* x) const override { return std::hypot(x[0], x[1]) < 0.3; }
+    double divergence_bound() const override { return 20.0; }
+
+   private:
+    testing::ReversedVanDerPol vdp_;
+  } wide;
+  p.tau = 0.5;
+  const CellMapResult w = cell_map(wide, s, p);
+  EXPECT_GT(w.target_cells, 1);
+  for (const auto& m : w.warnings) EXPECT_EQ(m.find("single cell"), std::string::npos) << m;
+  EXPECT_EQ(w.scm_other_attractors == 0, w.warnings.empty());
+}
+
 TEST(CellMap, BadParametersListEveryProblem) {
   CellMapParams p;
   p.nx = 1;

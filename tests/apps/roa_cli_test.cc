@@ -53,6 +53,12 @@ TEST(RoaCli, WritesEveryFileAndIsDeterministicInJobs) {
   EXPECT_EQ(total, 64);
   EXPECT_EQ(j["slices"].size(), 1u);
   EXPECT_EQ(j["slices"][0]["cell_map"]["nx"], 12);
+  // issue 24: the cell map's warnings are on stderr, not only in the file (this slice's samples
+  // start from the file's state, its cell map from zero off the slice: they disagree)
+  const auto& warnings = j["slices"][0]["cell_map"]["warnings"];
+  ASSERT_FALSE(warnings.empty());
+  for (const auto& w : warnings)
+    EXPECT_NE(a.err.find("roa: WARNING: slice roll: cell map: " + w.get<std::string>()), std::string::npos) << a.err;
   EXPECT_EQ(j["certified"]["status"], "not_applicable");
   // roa_samples.csv: header + 64 rows
   const std::string csv = read_file(dir / "j1/roa_samples.csv");
