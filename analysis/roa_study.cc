@@ -1,6 +1,7 @@
 #include "analysis/roa_study.h"
 
 #include <algorithm>
+#include <cmath>
 
 #include <fmt/format.h>
 
@@ -22,6 +23,42 @@ void split(const SampledResult& r, int dims, const std::array<int, 3>& axes, std
 
 }  // namespace
 
+std::string undecided_note(const SampledResult& box, const std::vector<double>& lo, const std::vector<double>& hi,
+                           const controllers::ClosedLoopParams& loop, double horizon, double fraction) {
+  const std::size_t n = box.outcome.size();
+  const long undecided = box.counts[static_cast<std::size_t>(Outcome::kUndecided)];
+  if (n == 0 || static_cast<double>(undecided) <= fraction * static_cast<double>(n)) return "";
+  const auto& names = quadrotor_sample_names();
+  int best = 0;
+  double best_share = -1;
+  for (int j = 0; j < 6; ++j) {
+    const double c = 0.5 * (lo[static_cast<std::size_t>(j)] + hi[static_cast<std::size_t>(j)]);
+    const double w = 0.5 * (hi[static_cast<std::size_t>(j)] - lo[static_cast<std::size_t>(j)]);
+    long outer = 0;
+    for (std::size_t i = 0; i < n; ++i)
+      if (box.outcome[i] == Outcome::kUndecided && std::abs(box.points[6 * i + static_cast<std::size_t>(j)] - c) > 0.5 * w) ++outer;
+    const double share = static_cast<double>(outer) / static_cast<double>(undecided);
+    if (share > best_share) best_share = share, best = j;
+  }
+  std::string note = fmt::format(
+      "{:.1f} % of the box is undecided at the horizon ({} s); {:.0f} % of those start in the outer half of {} (|{} − "
+      "centre| > half its half-width)",
+      100.0 * static_cast<double>(undecided) / static_cast<double>(n), horizon, 100 * best_share, names[static_cast<std::size_t>(best)],
+      names[static_cast<std::size_t>(best)]);
+  if (best >= 3) {  // a body rate: the time the axis' authority needs to stop it
+    const int a = best - 3;
+    const double J = loop.plant.J[a], u = loop.plant.u_max[a];
+    const double w = std::max(std::abs(lo[static_cast<std::size_t>(best)]), std::abs(hi[static_cast<std::size_t>(best)]));
+    note += fmt::format(": stopping |{}| = {:.3g} rad/s with the axis' whole authority takes J·|ω|/u_max = {:.3g} s "
+                        "(J = {:.3g} kg·m², plant.u_max[{}] = {:.3g} N·m); a longer roa.horizon decides the runs that only need "
+                        "time, more authority on that axis the rest",
+                        names[static_cast<std::size_t>(best)], w, J * w / u, J, a, u);
+  } else {
+    note += "; a longer roa.horizon decides the runs that only need time";
+  }
+  return note;
+}
+
 QuadrotorRoaStudy study_quadrotor_roa(const controllers::ClosedLoopParams& loop, const QuadrotorRoaStudyParams& p,
                                       const RoaProgressFn& progress) {
   auto say = [&](const std::string& line) {
@@ -39,6 +76,7 @@ QuadrotorRoaStudy study_quadrotor_roa(const controllers::ClosedLoopParams& loop,
     st.attitude_hulls = hulls_3d(in3, out3, p.alpha.value_or(0.0));
   }
   st.base = sys.file_sample();
+  st.undecided_note = undecided_note(st.box, p.lo, p.hi, used, p.box_params.trajectory.horizon);
   say("certified estimate (theorem-1 V): " + std::to_string(p.certified.confirm_samples) + " confirmation runs");
   st.certified = quadrotor_certified(sys, p.system, p.box_params.trajectory, p.box_params.jobs, p.certified);
   st.certified_v_base = theorem_v_of_sample(sys.loop(), p.system.t0, st.base.data());

@@ -79,7 +79,17 @@ struct QuadrotorRoaStudy {
   /// The 6-D box's samples with V <= c, and those that failed (as SliceStudy::certified_inside_failed).
   long certified_box_inside = 0, certified_box_failed = 0;
   double certified_v_base = 0.0;  ///< V at the file's initial state (the slices' base): > c means no slice meets the set
+  /// Where the box's undecided runs lie and what would decide them (undecided_note), when more
+  /// than 10 % of the box is undecided at the horizon; empty otherwise.
+  std::string undecided_note;
 };
+
+/// The note on a box's undecided runs: the sample coordinate whose outer half (|s_j − centre| >
+/// half its half-width) holds the largest share of them and, for a body rate, the time the axis'
+/// torque authority needs to stop the box's largest rate, J_jj·max|ω_j| / u_max,j, against the
+/// horizon. Empty when at most `fraction` of the box is undecided.
+std::string undecided_note(const SampledResult& box, const std::vector<double>& lo, const std::vector<double>& hi,
+                           const controllers::ClosedLoopParams& loop, double horizon, double fraction = 0.10);
 
 using RoaProgressFn = std::function<void(const std::string&)>;
 

@@ -55,9 +55,12 @@ void add_roa(CLI::App& app, CommandResult& result) {
     dir.write("roa.json", r.json.dump(2) + "\n");
     dir.commit();
     const auto& c = r.study.box.counts;
-    std::cerr << fmt::format("roa: box: {} converged, {} diverged, {} singular ({} of them start outside the Euler chart, "
-                             "cos θ0 < plant.cos_theta_min), {} undecided of {} (sampled); wrote {}\n",
-                             c[0], c[1], c[2], r.study.box.singular_at_start, c[3], r.study.box.outcome.size(), o->out);
+    const std::string apart = c[2] > 0 ? fmt::format(" ({} of them start outside the Euler chart, cos θ0 < plant.cos_theta_min)",
+                                                     r.study.box.singular_at_start)
+                                       : std::string();
+    std::cerr << fmt::format("roa: box: {} converged, {} diverged, {} singular{}, {} undecided of {} (sampled); wrote {}\n", c[0],
+                             c[1], c[2], apart, c[3], r.study.box.outcome.size(), o->out);
+    if (!r.study.undecided_note.empty()) std::cerr << "roa: NOTE: box: " << r.study.undecided_note << "\n";
     for (const auto& sl : r.study.slices)
       for (const std::string& w : sl.warnings) std::cerr << "roa: WARNING: slice " << sl.spec.name << ": cell map: " << w << "\n";
     const auto& cert = r.study.certified;

@@ -204,6 +204,7 @@ RoaOutputs roa_outputs(const config::Config& cfg, const config::RoaConfig& rc, c
               {"seed", rc.box_params.seed},
               {"counts", counts_json(st.box)},
               {"singular_at_start", st.box.singular_at_start},  // of counts.singular: starts outside the chart
+              {"undecided_note", st.undecided_note},
               {"step_failures", st.box.step_failures},
               {"measure", st.box.box_measure},
               {"converged_measure", st.box.converged_measure},

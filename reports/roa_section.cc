@@ -160,6 +160,8 @@ Section roa_section(const RoaInputs& in) {
       html_escape(cell_text(box, "seed")), html_escape(cell_text(box, "samples")), counts_text(box),
       cell_number(box.value("converged_measure", json())), cell_number(box.value("measure", json())),
       cell_number(box.value("iid_standard_error", json())));
+  if (!cell_text(box, "undecided_note", "").empty())
+    h += fmt::format("<p class=\"warning\"><b>undecided</b>: {}</p>\n", html_escape(cell_text(box, "undecided_note", "")));
   if (!p3.empty())
     h += fmt::format("<p class=\"note\">Converged points projected on the attitude errors: convex hull volume {}, alpha shape (α = {}) "
                      "volume {} in {} component(s); non-converged samples inside them: {} (hull), {} (alpha shape). {}</p>\n",

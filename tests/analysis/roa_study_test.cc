@@ -113,6 +113,33 @@ TEST(RoaStudy, ZeroDisturbanceCertifiedSetLiesInsideTheSampledConvergedSet) {
   EXPECT_LT(inside, 100);
 }
 
+// Issue 27: 53 % of S2's 6-D box was undecided, all at |r| > 10 rad/s, with no pointer to the yaw
+// authority or the horizon. The note names the coordinate and the time the axis needs to stop
+// the box's largest rate: J_z·|r|/u_max,z.
+TEST(RoaStudy, UndecidedNoteNamesTheRateAndTheTimeItsAuthorityNeedsToStopIt) {
+  SampledResult box;
+  box.dim = 6;
+  // 10 samples: 4 undecided, all with |r| in the outer half of [-20, 20]; the others near zero
+  for (int i = 0; i < 10; ++i) {
+    const bool und = i < 4;
+    const double r = und ? (i % 2 ? 15.0 : -18.0) : 1.0;
+    box.points.insert(box.points.end(), {0.1 * i - 0.5, 0.0, 0.0, 0.0, 0.0, r});
+    box.outcome.push_back(und ? Outcome::kUndecided : Outcome::kConverged);
+    ++box.counts[static_cast<std::size_t>(box.outcome.back())];
+  }
+  controllers::ClosedLoopParams loop;
+  loop.plant.J = Vec3d(0.004, 0.004, 0.006);
+  loop.plant.u_max = Vec3d(0.5, 0.5, 0.05);
+  const std::vector<double> lo = {-1.5, -1.5, -1.5, -20, -20, -20}, hi = {1.5, 1.5, 1.5, 20, 20, 20};
+  const std::string note = undecided_note(box, lo, hi, loop, 6.0);
+  EXPECT_NE(note.find("40.0 % of the box is undecided at the horizon (6 s)"), std::string::npos) << note;
+  EXPECT_NE(note.find("100 % of those start in the outer half of r"), std::string::npos) << note;
+  EXPECT_NE(note.find("J·|ω|/u_max = 2.4 s"), std::string::npos) << note;  // 0.006 · 20 / 0.05
+  EXPECT_NE(note.find("plant.u_max[2] = 0.05 N·m"), std::string::npos) << note;
+  // at most 10 % undecided: no note
+  EXPECT_EQ(undecided_note(box, lo, hi, loop, 6.0, 0.5), "");
+}
+
 TEST(RoaStudy, SampledDataLoopIsRefused) {
   auto loop = fdoacm();
   loop.sampled.enabled = true;
