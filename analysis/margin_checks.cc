@@ -142,6 +142,41 @@ proofs::Check margin_check(const MarginResult& r, double tau, const MarginSpec& 
   return c;
 }
 
+proofs::Check proved_margin_check(const MarginResult& r, double tau, const MarginSpec& spec, const std::string& run_label,
+                                  const BisectionParams& scan) {
+  proofs::Check c = margin_check(r, tau, spec, run_label, scan);  // id, form, latex; the simulated side for the note
+  const std::string unit(margin_unit(r.kind));
+  const std::string u = unit == "1" ? "" : " " + unit;
+  const bool down = smaller_is_better(r.kind);
+  c.ref = "issue 24: margin proved by bisection over reachable tubes (analysis/margin_proof.h, docs/proofs/reach.md)";
+  const std::string simulated_note = c.note;
+  c.hint = {};
+  if (!r.proved) {  // compute_margins was not asked for the proved side: an internal error of the caller
+    c.evidence = "undecided";
+    c.value = c.margin = kNaN;
+    c.holds = false;
+    c.note = "no proved edge was computed";
+    return c;
+  }
+  const ProvedEdge& p = *r.proved;
+  const bool decided = p.status == "found" || p.status == "at_simulated" || p.status == "beyond_simulated" ||
+                       p.status == "no_simulated_edge";
+  c.evidence = decided ? "proved" : "undecided";
+  c.value = decided ? p.edge : kNaN;
+  c.margin = down ? tau - c.value : c.value - tau;
+  c.holds = decided && std::isfinite(c.margin) && c.margin >= 0;
+  c.note = fmt::format("PROVED edge v* = {}{} for every disturbance of the class and every start of reach.start ({}, {} tubes, "
+                       "{:.1f} s): {}; {}. Simulated side: {}",
+                       g4(p.edge), u, p.status, p.proofs.size(), p.seconds, p.message, p.class_note, simulated_note);
+  if (!c.holds) {
+    c.hint = margin_hint(r.kind, c.value, tau, unit);
+    c.hint.text = fmt::format("the proved v* = {}{} must reach the threshold {}{}; the simulated side gives {}{} (a proved edge "
+                              "is at most what the tube can enclose: a finer reach.step or a smaller start box can raise it)",
+                              g4(c.value), u, g4(tau), u, g4(r.edge.value), u);
+  }
+  return c;
+}
+
 proofs::Hint margin_hint(MarginKind kind, double value, double tau, const std::string& unit) {
   // No derivative is computed for a simulated margin (each parameter would cost two more scans of
   // bisections); the hint says what the row needs and what usually moves it, and that it is not
@@ -310,11 +345,17 @@ CertifyWithMargins certify_with_margins(const controllers::Scenario& scenario, c
   if (!kinds.empty()) {
     MarginsParams mp = gate.params;
     mp.margins = kinds;
+    if (gate.evidence != "proved") mp.proved.reset();  // the proved side only when the rows use it
+    else if (!mp.proved)
+      throw InputError("margins.evidence", "proved", "needs the proved side's settings (MarginsParams::proved, from reach:)");
     const controllers::ClosedLoopParams loop = scenario.loop_for(*run);
     out.margins = compute_margins(loop, scenario.simulation_for(*run), mp);
-    for (const MarginResult& m : out.margins->margins)
-      out.result.checks.push_back(margin_check(m, *gate.thresholds.value[static_cast<std::size_t>(m.kind)], mp.spec,
-                                               run->label, margin_scan(m.kind, mp)));
+    for (const MarginResult& m : out.margins->margins) {
+      const double tau = *gate.thresholds.value[static_cast<std::size_t>(m.kind)];
+      out.result.checks.push_back(gate.evidence == "proved"
+                                      ? proved_margin_check(m, tau, mp.spec, run->label, margin_scan(m.kind, mp))
+                                      : margin_check(m, tau, mp.spec, run->label, margin_scan(m.kind, mp)));
+    }
   }
   // the whole policy on all rows: the non-M tokens mark the theorems' rows as before (an M token
   // matches M rows only), so certify's own verdict on them, and its summary, stand

@@ -55,6 +55,9 @@ struct MarginGate {
   MarginsParams params;          ///< spec, scan, tolerance, jobs (params.margins is ignored)
   MarginThresholds thresholds;   ///< rows exist for these only
   std::string thresholds_field = "margins.thresholds";  ///< where the file states them (for messages)
+  /// "simulated" (rows take the simulated edge) or "proved" (the tube's proved edge; params.proved
+  /// must be set, analysis/margin_proof.h).
+  std::string evidence = "simulated";
 };
 
 /// The hint of a failing M row (value v* against threshold τ, the margin's unit): what the row
@@ -66,6 +69,12 @@ proofs::Hint margin_hint(MarginKind kind, double value, double tau, const std::s
 /// when it fails).
 proofs::Check margin_check(const MarginResult& r, double tau, const MarginSpec& spec, const std::string& run_label,
                            const BisectionParams& scan);
+
+/// The row M.<kind> with evidence `proved` (margins.evidence: proved): the value is the proved
+/// edge r.proved->edge (undecided, failing, when the nominal loop is not proved or the search met
+/// a contradiction); the note gives the proved search and the simulated side.
+proofs::Check proved_margin_check(const MarginResult& r, double tau, const MarginSpec& spec, const std::string& run_label,
+                                  const BisectionParams& scan);
 
 /// The scan compute_margins uses for kind k under `mp` (default_scan or the override).
 BisectionParams margin_scan(MarginKind k, const MarginsParams& mp);

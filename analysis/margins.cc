@@ -4,6 +4,7 @@
 #include <cmath>
 #include <limits>
 
+#include "analysis/margin_proof.h"
 #include "analysis/process_for.h"
 #include "analysis/wire.h"
 #include "model/validate.h"
@@ -149,6 +150,10 @@ Problems MarginsParams::validate(std::string_view prefix) const {
                                                  ") (units of the margin; 0: no first-failure refinement)"});
   }
   check_range(out, join_field(prefix, "refine_near"), refine_near, 0.0, 1.0);
+  if (proved) {
+    const Problems pp = proved->validate(prefix);
+    out.insert(out.end(), pp.begin(), pp.end());
+  }
   for (std::size_t i = 0; i < margins.size(); ++i)
     for (std::size_t k = 0; k < i; ++k)
       if (margins[i] == margins[k])
@@ -290,6 +295,9 @@ MarginsResult compute_margins(const controllers::ClosedLoopParams& base, const c
   }
   out.simulations = 1;
   for (const auto& r : out.margins) out.simulations += r.edge.evaluations;
+  // The proved side, in this process (each tube already uses the threads of its observer bound).
+  if (mp.proved)
+    for (MarginResult& r : out.margins) r.proved = proved_edge(base, sim, mp.spec, r.kind, r.edge, *mp.proved);
   return out;
 }
 

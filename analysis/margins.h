@@ -8,7 +8,8 @@
 //   no divergence: the run reaches the horizon (no non-finite state, no Euler singularity, no
 //                  step budget exhausted) and \max_{j,t} |ε_j(t)| \le ε_div (the run stops there).
 // Its metric (what the scans plot) is m = max(peak_after_te / E, peak_after_ts / b) (<= 1: met).
-// Evidence of every margin: `simulated` (a finite scan and bisection of simulations).
+// Evidence of every margin: `simulated` (a finite scan and bisection of simulations); with
+// MarginsParams::proved, also a `proved` edge from the reachable tube (analysis/margin_proof.h).
 //
 // Margins (v = 1 is the file's loop unless said otherwise):
 //   disturbance       d(t) → v·d(t)                    largest v         (upward)
@@ -28,6 +29,7 @@
 #include <vector>
 
 #include "analysis/bisection.h"
+#include "analysis/margin_proof_params.h"
 #include "controllers/simulation.h"
 
 namespace quadcert::analysis {
@@ -81,6 +83,9 @@ struct MarginsParams {
   /// Per-margin scan replacing default_scan(k) (start, first, limit, spacing; its scan_points and
   /// rtol are used as given), indexed by MarginKind.
   std::array<std::optional<BisectionParams>, kMarginKinds> scan{};
+  /// The proved side of every bracket (analysis/margin_proof.h): set, each margin also gets the
+  /// tube's proved edge for the class in proved->reach (absent: simulated only).
+  std::optional<ProvedMarginParams> proved;
   Problems validate(std::string_view prefix = "margins") const;
 };
 
@@ -98,6 +103,9 @@ struct MarginResult {
   EdgeResult edge;   ///< value, bracket, tolerance, evaluations (= simulations), scan, status, message
   /// The loops at both ends of the bracket (re-run them for the trajectory at the edge).
   controllers::ClosedLoopParams at_passing, at_failing;
+  /// The proved side (with MarginsParams::proved; status not_supported for the margins the tube
+  /// cannot carry).
+  std::optional<ProvedEdge> proved;
 };
 
 struct MarginsResult {

@@ -144,7 +144,35 @@ Problems ReachStudyParams::validate(std::string_view prefix) const {
   return out;
 }
 
-ReachStudyResult reach_study(const controllers::ClosedLoopParams& loop, const ReachStudyParams& p) {
+std::shared_ptr<const ObserverErrorBound> reach_observer_bound(const controllers::ClosedLoopParams& loop,
+                                                               const ReachStudyParams& p) {
+  if (loop.dhat != controllers::DisturbanceEstimate::kObserver || loop.controller == controllers::ControllerKind::kCcfntsm)
+    return nullptr;
+  const controllers::InitialState& in = loop.initial;
+  std::array<Interval, 3> z1b, z2b;
+  for (int j = 0; j < 3; ++j) {
+    const Interval x2b(in.x2[j] - p.start_rates[j], in.x2[j] + p.start_rates[j]);
+    const Interval db(-p.disturbance.D[j], p.disturbance.D[j]);
+    // z1 = x2(0) − x̂2(0): 0 when x̂2(0) follows x2(0) (the default), else the start box minus it.
+    z1b[j] = in.xhat2 ? x2b - Interval((*in.xhat2)[j]) : Interval(0.0);
+    z2b[j] = db - Interval(in.dhat[j]);
+  }
+  if (p.observer_bound == "tube") {
+    ReachParams op;
+    op.t0 = p.t0;
+    op.T = p.t0 + p.horizon;
+    op.h = p.observer_step;
+    op.record_every = std::max(1, static_cast<int>(std::floor(p.step / p.observer_step)));
+    op.time_limit_s = 0.5 * p.time_limit;
+    return std::make_shared<ObserverTubeBound>(observer_error_tubes(loop.fdo, p.disturbance, z1b, z2b, op));
+  }
+  if (p.observer_bound == "levels")
+    return std::make_shared<ObserverLevelBound>(observer_level_bound(loop.fdo, p.disturbance, z1b, z2b, p.t0));
+  return std::make_shared<ObserverCellBound>(observer_cell_bound(loop.fdo, p.disturbance, z1b, z2b, p.t0, p.observer_cells));
+}
+
+ReachStudyResult reach_study(const controllers::ClosedLoopParams& loop, const ReachStudyParams& p,
+                             std::shared_ptr<const ObserverErrorBound> observer) {
   throw_if_any(p.validate());
   // The box of starts must lie inside the attitude domain it is to be proved in.
   const double theta0 = std::fabs(loop.initial.x1[1]) + p.start_attitude[1];
@@ -157,33 +185,18 @@ ReachStudyResult reach_study(const controllers::ClosedLoopParams& loop, const Re
   auto seconds = [&] { return std::chrono::duration<double>(std::chrono::steady_clock::now() - wall0).count(); };
   ReachStudyResult r;
   const controllers::InitialState& in = loop.initial;
-  std::array<Interval, 3> x1b, x2b, l1b, l2b, db, z1b, z2b;
+  std::array<Interval, 3> x1b, x2b, l1b, l2b, db;
   for (int j = 0; j < 3; ++j) {
     x1b[j] = Interval(in.x1[j] - p.start_attitude[j], in.x1[j] + p.start_attitude[j]);
     x2b[j] = Interval(in.x2[j] - p.start_rates[j], in.x2[j] + p.start_rates[j]);
     l1b[j] = Interval(in.lambda1[j]);
     l2b[j] = Interval(in.lambda2[j]);
     db[j] = Interval(-p.disturbance.D[j], p.disturbance.D[j]);
-    // z1 = x2(0) − x̂2(0): 0 when x̂2(0) follows x2(0) (the default), else the start box minus it.
-    z1b[j] = in.xhat2 ? x2b[j] - Interval((*in.xhat2)[j]) : Interval(0.0);
-    z2b[j] = db[j] - Interval(in.dhat[j]);
   }
-  if (loop.dhat == controllers::DisturbanceEstimate::kObserver && loop.controller != controllers::ControllerKind::kCcfntsm) {
-    if (p.observer_bound == "tube") {
-      ReachParams op;
-      op.t0 = p.t0;
-      op.T = p.t0 + p.horizon;
-      op.h = p.observer_step;
-      op.record_every = std::max(1, static_cast<int>(std::floor(p.step / p.observer_step)));
-      op.time_limit_s = 0.5 * p.time_limit;
-      r.observer = std::make_shared<ObserverTubeBound>(observer_error_tubes(loop.fdo, p.disturbance, z1b, z2b, op));
-    } else if (p.observer_bound == "levels") {
-      r.observer = std::make_shared<ObserverLevelBound>(observer_level_bound(loop.fdo, p.disturbance, z1b, z2b, p.t0));
-    } else {
-      r.observer = std::make_shared<ObserverCellBound>(observer_cell_bound(loop.fdo, p.disturbance, z1b, z2b, p.t0, p.observer_cells));
-    }
-    r.has_observer = true;
-  }
+  const bool uses_observer =
+      loop.dhat == controllers::DisturbanceEstimate::kObserver && loop.controller != controllers::ControllerKind::kCcfntsm;
+  if (uses_observer) r.observer = observer ? std::move(observer) : reach_observer_bound(loop, p);
+  r.has_observer = r.observer != nullptr;
   const QuadrotorReachLoop sys(loop, p.disturbance, r.observer);
   const ReachSystem rs = sys.system();
   r.state_names = rs.names;

@@ -89,7 +89,15 @@ struct ReachStudyResult {
 
 /// Runs the study on `loop` (its controller, d̂, gains, reference and initial state). Throws
 /// InputError for what the tube does not support (reach_quadrotor.h) or invalid `p`; every
-/// numerical outcome is in the result.
-ReachStudyResult reach_study(const controllers::ClosedLoopParams& loop, const ReachStudyParams& p);
+/// numerical outcome is in the result. `observer`: a bound on d − d̂ computed before by
+/// reach_observer_bound(loop', p) for a loop' with the same observer, initial state and class (it
+/// depends on nothing else: the observer sees the applied torque, reach_observer.h) — reused, not
+/// recomputed; null: computed here.
+ReachStudyResult reach_study(const controllers::ClosedLoopParams& loop, const ReachStudyParams& p,
+                             std::shared_ptr<const ObserverErrorBound> observer = nullptr);
+
+/// The bound on d − d̂ the study of `loop` under `p` uses (null when the loop has no observer).
+std::shared_ptr<const ObserverErrorBound> reach_observer_bound(const controllers::ClosedLoopParams& loop,
+                                                               const ReachStudyParams& p);
 
 }  // namespace quadcert::analysis

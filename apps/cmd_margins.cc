@@ -24,6 +24,7 @@ void add_margins(CLI::App& app, CommandResult& result) {
   struct Opts {
     std::string config, run, out = "out/margins";
     int jobs = -1;
+    bool proved = false;
   };
   auto o = std::make_shared<Opts>();
   CLI::App* sub = app.add_subcommand("margins", "Saturation profile, scale margins by bisection and the motor-level attainable moment set");
@@ -32,6 +33,9 @@ void add_margins(CLI::App& app, CommandResult& result) {
   sub->add_option("--jobs", o->jobs, "worker processes over margins (default: margins.jobs); the result does not depend on it")
       ->check(flags::integer(1, 256));
   sub->add_option("--out", o->out, "output directory")->capture_default_str();
+  sub->add_flag("--proved", o->proved,
+                "also the proved side of every bracket (as margins.proved: true): the reachable tube of the file's reach: "
+                "section, by bisection over tubes (disturbance, manoeuvre, torque_limit)");
   sub->callback([o, &result] {
     const config::Config cfg = config::load_config(o->config);
     print_warnings(cfg, std::cerr);
@@ -42,6 +46,7 @@ void add_margins(CLI::App& app, CommandResult& result) {
       mc.controller = o->run;
     }
     if (o->jobs != -1) mc.params.jobs = o->jobs;
+    if (o->proved) config::enable_proved_margins(cfg, mc, "--proved");
     (void)cfg.run(mc.controller);  // a run that does not exist: exit 2 before the output directory is made
     reports::OutputDir out(o->out);  // created (and checked) before the long run
     const reports::MarginsFiles mf = reports::margins_files(cfg, mc);  // reports/margins_files.h
@@ -51,6 +56,13 @@ void add_margins(CLI::App& app, CommandResult& result) {
     std::cerr << fmt::format("margins: {} simulations in {:.2f} s; wrote {}/margins.json\n", mf.result.simulations,
                              mf.wall_s, o->out);
     result.code = kExitOk;
+    // A tube that proves the spec where a member of its own class fails in simulation is a bug in
+    // one of the two: said, and the exit is not 0.
+    for (const auto& m : mf.result.margins)
+      if (m.proved && m.proved->status == "contradiction") {
+        std::cerr << "margins: CONTRADICTION: " << analysis::to_string(m.kind) << ": " << m.proved->message << "\n";
+        result.code = kExitNumerical;
+      }
   });
 }
 

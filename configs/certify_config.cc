@@ -38,6 +38,7 @@ analysis::CertifyWithMargins certify_config(const Config& cfg, const proofs::Cer
   gate.controller = mc.controller;
   gate.params = mc.params;
   gate.thresholds = mc.thresholds;
+  gate.evidence = mc.evidence;
   const bool has_reach = cfg.reach.IsDefined() && !cfg.reach.IsNull() && !cfg.fig3;
   std::optional<ReachConfig> rc;
   if (has_reach) rc = read_reach(cfg);

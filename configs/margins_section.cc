@@ -1,5 +1,7 @@
 #include "configs/margins_section.h"
 
+#include "analysis/margin_proof.h"
+#include "configs/reach_section.h"
 #include "model/validate.h"
 
 namespace quadcert::config {
@@ -7,6 +9,8 @@ namespace quadcert::config {
 MarginsConfig read_margins(const Config& cfg) {
   MarginsConfig out;
   Problems names_bad;  // unknown margin names (located with the rules below)
+  bool proved = false, rtol_given = false, max_given = false;
+  analysis::ProvedMarginParams proved_params;
   analysis::MarginsParams& p = out.params;
   YamlReader reader(cfg.text, cfg.path);
   {
@@ -27,6 +31,10 @@ MarginsConfig read_margins(const Config& cfg) {
       m.get("rtol", p.rtol);
       m.get("jobs", p.jobs);
       m.get("refine_near", p.refine_near);
+      m.get("proved", proved);
+      rtol_given = m.get("proved_rtol", proved_params.rtol);
+      max_given = m.get("proved_max_proofs", proved_params.max_proofs);
+      m.get_choice("evidence", out.evidence, {"simulated", "proved"});
       YamlMap res = m.map("resolution");
       for (int i = 0; i < analysis::kMarginKinds; ++i)
         res.get(std::string(analysis::to_string(static_cast<analysis::MarginKind>(i))), p.resolution[static_cast<std::size_t>(i)]);
@@ -84,6 +92,27 @@ MarginsConfig read_margins(const Config& cfg) {
   // sections (a field the reader already rejected kept its default and is not reported twice)
   Problems ps = reader.problems();
   Problems rules = names_bad;
+  // The proved side (analysis/margin_proof.h) proves with the reach: section's class and start box.
+  const bool want_proved = proved || out.evidence == "proved";
+  if (!want_proved && (rtol_given || max_given))
+    rules.push_back({rtol_given ? "margins.proved_rtol" : "margins.proved_max_proofs", "",
+                     "is used only with margins.proved: true or margins.evidence: proved"});
+  if (want_proved) {
+    const bool has_reach = cfg.reach.IsDefined() && !cfg.reach.IsNull();
+    if (!has_reach) {
+      rules.push_back({proved ? "margins.proved" : "margins.evidence", proved ? "true" : "proved",
+                       "needs a reach: section (the disturbance class and the start box the tube proves, docs/proofs/reach.md)"});
+    } else {
+      proved_params.reach = read_reach(cfg).study;  // throws with the reach section's own problems
+      p.proved = proved_params;
+    }
+  }
+  if (out.evidence == "proved")
+    for (const analysis::MarginKind k : out.thresholds.kinds())
+      if (const std::string why = analysis::proved_margin_unsupported(k); !why.empty())
+        rules.push_back({join_field("margins.thresholds", analysis::to_string(k)), "",
+                         "cannot have evidence proved (margins.evidence: proved): " + why +
+                             "; drop the threshold or use margins.evidence: simulated"});
   const Problems mrules = p.validate("margins");
   rules.insert(rules.end(), mrules.begin(), mrules.end());
   const Problems trules = out.thresholds.validate(p, "margins.thresholds");
@@ -96,6 +125,15 @@ MarginsConfig read_margins(const Config& cfg) {
   append_new_fields(ps, std::move(rules));
   throw_if_any(ps);
   return out;
+}
+
+void enable_proved_margins(const Config& cfg, MarginsConfig& mc, const std::string& field) {
+  if (mc.params.proved) return;
+  if (!(cfg.reach.IsDefined() && !cfg.reach.IsNull()))
+    throw InputError(field, "", "needs a reach: section (the disturbance class and the start box the tube proves, docs/proofs/reach.md)");
+  analysis::ProvedMarginParams pp;
+  pp.reach = read_reach(cfg).study;
+  mc.params.proved = pp;
 }
 
 }  // namespace quadcert::config

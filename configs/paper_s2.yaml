@@ -100,6 +100,10 @@ margins:                              # `quadcert margins` and `quadcert reprodu
   scan_points: 16                     # coarse scan points before each bisection
   rtol: 0.002                         # bisection tolerance, relative to the margin
   jobs: 2                             # threads over margins (the result does not depend on it)
+  # The proved side of each bracket (analysis/margin_proof.h, docs/proofs/reach.md §9): the tube of
+  # the reach: section's class proves the spec up to this factor — disturbance, manoeuvre and
+  # torque_limit; ~160 s for the three (10 tubes each), which `quadcert reproduce` pays too.
+  proved: true                        # also the proved edge of every margin (flag --proved)
   spec: {error: true, error_bound: 0.05, error_after: 2.0, settle: false, settle_band: 0.01, settle_by: 5.0}
   # Gateable certificate rows M.* (analysis/margin_checks.h): a threshold per margin adds its row
   # to `quadcert certify`; certify.require (or --require) M.disturbance / M.* makes it required.

@@ -263,7 +263,11 @@ std::vector<SectionDoc> build() {
                 {"spec", "", "", "see margins.spec", "a mapping", "the performance spec every margin is measured against"},
                 {"resolution", "", "h", "see margins.resolution", "a mapping", "first-failure search grid per margin (analysis/bisection.h step 3)"},
                 {"refine_near", "1", "", "0.35", "in [0, 1]", "a scan interval is refined to the resolution where the metric comes within this of the spec (metric >= 1 − refine_near at an end)"},
-                {"thresholds", "", "", "none", "a mapping, see margins.thresholds", "gateable rows M.<margin> of `quadcert certify`"}},
+                {"thresholds", "", "", "none", "a mapping, see margins.thresholds", "gateable rows M.<margin> of `quadcert certify`"},
+                {"proved", "", "", "false", "true | false (true needs a reach: section)", "also the proved side of every bracket: the largest (torque_limit: smallest) factor at which the reachable tube proves the spec for every disturbance of reach.class and every start of reach.start, by bisection over tubes (analysis/margin_proof.h); disturbance, manoeuvre and torque_limit only, the others say not_supported"},
+                {"proved_rtol", "1", "", "0.01", "in (0, 1) (only with proved or evidence: proved)", "bisection tolerance of the proved edge, relative to the margin"},
+                {"proved_max_proofs", "1", "", "10", "whole number >= 2 (only with proved or evidence: proved)", "tubes per margin (each as long as `quadcert reach` on the file without its attack)"},
+                {"evidence", "", "", "simulated", "simulated | proved (proved needs a reach: section and thresholds on disturbance, manoeuvre, torque_limit only)", "what the rows M.* of `quadcert certify` rest on: the simulated edge, or the tube's proved edge (evidence proved)"}},
                {}});
   {
     // one key per margin: the grid step of the first-failure refinement (analysis/margins.h)

@@ -16,6 +16,7 @@
 
 #include "analysis/margins.h"
 #include "configs/config.h"
+#include "analysis/margin_proof.h"
 #include "configs/margins_section.h"
 #include "configs/roa_section.h"
 #include "python/bindings.h"
@@ -51,9 +52,24 @@ py::array_t<double> points(const std::vector<analysis::ScanPoint>& v) {
   return a;
 }
 
+/// The proved side of one margin (analysis/margin_proof.h), or None.
+py::object proved_dict(const std::optional<analysis::ProvedEdge>& p) {
+  if (!p) return py::none();
+  py::list tubes;
+  for (const analysis::MarginProof& q : p->proofs)
+    tubes.append(py::dict("value"_a = q.value, "proved"_a = q.proved, "metric"_a = q.metric, "why"_a = q.why,
+                          "wall_s"_a = q.seconds));
+  const bool decided = p->status == "found" || p->status == "at_simulated" || p->status == "beyond_simulated" ||
+                       p->status == "no_simulated_edge";
+  return py::dict("status"_a = p->status, "message"_a = p->message, "edge"_a = p->edge, "not_proved"_a = p->not_proved,
+                  "evidence"_a = decided ? "proved" : "undecided", "comparable"_a = p->comparable,
+                  "class_note"_a = p->class_note, "tubes"_a = tubes, "wall_s"_a = p->seconds);
+}
+
 py::dict margins(const config::Config& cfg, const std::string& controller, std::optional<std::vector<std::string>> which,
-                 std::optional<int> scan_points, std::optional<int> jobs) {
+                 std::optional<int> scan_points, std::optional<int> jobs, bool proved) {
   config::MarginsConfig mc = config::read_margins(cfg);
+  if (proved) config::enable_proved_margins(cfg, mc, "proved");
   if (!controller.empty()) mc.controller = controller;
   if (which) {
     mc.params.margins.clear();
@@ -78,7 +94,8 @@ py::dict margins(const config::Config& cfg, const std::string& controller, std::
                          "value"_a = e.value, "bracket"_a = py::make_tuple(e.passing, e.failing),
                          "tolerance"_a = e.tolerance, "simulations"_a = e.evaluations, "passes_again"_a = e.passes_again,
                          "scan"_a = points(e.scan), "refinement"_a = points(e.refinement),
-                         "resolution"_a = e.resolution, "bisection"_a = points(e.bisection), "evidence"_a = "simulated"));
+                         "resolution"_a = e.resolution, "bisection"_a = points(e.bisection), "evidence"_a = "simulated",
+                         "proved"_a = proved_dict(m.proved)));
   }
   return py::dict("run"_a = run.label, "nominal"_a = evaluation(r.nominal), "simulations"_a = r.simulations,
                   "margins"_a = rows, "evidence"_a = "simulated");
@@ -196,7 +213,7 @@ void bind_analyses(py::module_& mod) {
   mod.def("reproduce", &reproduce, "out"_a = py::none(), "configs"_a = py::none(), "jobs"_a = 1, "worst_case"_a = "config",
           "margins"_a = "config", "roa"_a = "quick", "force"_a = false, "progress"_a = py::none());
   mod.def("margins", &margins, "cfg"_a, "controller"_a = "", "margins"_a = py::none(), "scan_points"_a = py::none(),
-          "jobs"_a = py::none());
+          "jobs"_a = py::none(), "proved"_a = false);
   mod.def("roa", &roa, "cfg"_a, "controller"_a = "", "samples"_a = py::none(), "jobs"_a = py::none(), "seed"_a = py::none());
 }
 

@@ -6,6 +6,7 @@
 #include <nlohmann/json.hpp>
 
 #include "analysis/attainable_moments.h"
+#include "analysis/margin_proof.h"
 #include "analysis/saturation_profile.h"
 #include "reports/csv_number.h"
 #include "reports/resolved_parameters.h"
@@ -26,6 +27,25 @@ std::string scan_csv(const analysis::EdgeResult& e) {
   for (const auto& p : e.bisection)
     s += fmt::format("{},{},{},bisection\n", csv_number(p.value), csv_number(p.eval.metric), p.eval.pass ? 1 : 0);
   return s;
+}
+
+/// The proved side of one margin's bracket (analysis/margin_proof.h), or null without it.
+nlohmann::json proved_json(const std::optional<analysis::ProvedEdge>& p) {
+  if (!p) return nullptr;
+  nlohmann::json proofs = nlohmann::json::array();
+  for (const analysis::MarginProof& q : p->proofs)
+    proofs.push_back({{"value", q.value}, {"proved", q.proved}, {"metric", q.metric}, {"why", q.why}, {"wall_s", q.seconds}});
+  const bool decided = p->status == "found" || p->status == "at_simulated" || p->status == "beyond_simulated" ||
+                       p->status == "no_simulated_edge";
+  return {{"status", p->status},
+          {"message", p->message},
+          {"edge", p->edge},
+          {"not_proved", p->not_proved},
+          {"evidence", decided ? "proved" : "undecided"},
+          {"comparable", p->comparable},
+          {"class_note", p->class_note},
+          {"tubes", proofs},
+          {"wall_s", p->seconds}};
 }
 
 nlohmann::json spec_json(const analysis::MarginSpec& s) {
@@ -88,6 +108,7 @@ MarginsFiles margins_files(const config::Config& cfg, const config::MarginsConfi
                   {"refinement", {{"resolution", e.resolution}, {"near", mc.params.refine_near},
                                   {"simulations", e.refinement.size()}, {"truncated", e.refinement_truncated}}},
                   {"evidence", "simulated"},
+                  {"proved", proved_json(m.proved)},
                   {"scan_csv", "scans/" + name + ".csv"},
                   {"edge_trajectory_csv", "edges/" + name + ".csv"},
                   {"rerun", "analysis::apply_margin(loop, " + name + ", bracket[0])"}});
@@ -124,9 +145,12 @@ MarginsFiles margins_files(const config::Config& cfg, const config::MarginsConfi
     out.files.emplace("torque_distance.csv", csv);
   }
   out.files.emplace("margins.json", j.dump(2) + "\n");
-  for (const auto& m : mr.margins)
-    out.summary += fmt::format("margins: {:<17} {:<13} {:.6g} {}\n", analysis::to_string(m.kind),
+  for (const auto& m : mr.margins) {
+    out.summary += fmt::format("margins: {:<17} {:<13} {:.6g} {}", analysis::to_string(m.kind),
                                analysis::to_string(m.edge.status), m.edge.value, analysis::margin_unit(m.kind));
+    if (m.proved) out.summary += "  " + analysis::bracket_text(m.kind, m.edge, *m.proved);
+    out.summary += "\n";
+  }
   out.wall_s = wall;
   out.result = mr;
   return out;

@@ -115,15 +115,25 @@ Section margins_section(const MarginsInputs& in) {
       "<p>Run <b>{}</b> of <code>{}</code>. Each margin moves one parameter of the loop away from the file's value and "
       "bisects, after a coarse scan, for where the performance spec first fails (analysis/margins.h). Spec: {}. Its "
       "metric m = max(peak error after t<sub>e</sub> / E, peak after t<sub>s</sub> / b) is met iff m ≤ 1. The file's "
-      "own loop: m = {} (<b>{}</b>{}). {} simulations in {} s. Evidence of every margin: <b>{}</b> — a finite scan and "
-      "bisection of simulations, not a proof.</p>\n",
+      "own loop: m = {} (<b>{}</b>{}). {} simulations in {} s. Evidence of every margin's value: <b>{}</b> — a finite "
+      "scan and bisection of simulations, not a proof.</p>\n",
       html_escape(cell_text(m, "run")), html_escape(cell_text(m, "config")), spec_text(spec), cell_number(nominal.value("metric", json())),
       nominal.value("pass", false) ? "meets the spec" : "fails the spec",
       nominal.value("why", std::string()).empty() ? "" : ": " + html_escape(nominal.value("why", std::string())),
       cell_text(m, "simulations"), cell_number(m.value("wall_s", json()), 3), html_escape(cell_text(m, "evidence")));
 
   // the table
-  h += "<table class=\"margins\"><thead><tr><th>margin</th><th>what</th><th>value</th><th>bracket [passing, failing]</th>"
+  bool any_proved = false;
+  for (const auto& r : m["margins"]) any_proved = any_proved || (r.contains("proved") && r["proved"].is_object());
+  if (any_proved)
+    h += "<p>The <b>proved</b> column is the other side of each bracket: the largest (torque_limit: smallest) factor at "
+         "which the reachable tube (docs/proofs/reach.md) proves the same spec for <em>every</em> disturbance of the "
+         "class <code>reach.class</code> and every start of <code>reach.start</code>, found by bisection over tubes "
+         "(analysis/margin_proof.h; evidence <b>proved</b>, outward rounding). When the file's own disturbance is not a "
+         "member of the class (a jump, a bound or a rate outside it) the two sides bracket different perturbations, and "
+         "the row says so.</p>\n";
+  h += std::string("<table class=\"margins\"><thead><tr><th>margin</th><th>what</th><th>value</th><th>bracket [passing, failing]</th>") +
+       (any_proved ? "<th>proved</th>" : "") +
        "<th>tolerance</th><th>simulations</th><th>status</th><th>evidence</th><th>note</th></tr></thead><tbody>\n";
   for (std::size_t i = 0; i < m["margins"].size(); ++i) {
     const json& r = m["margins"][i];
@@ -143,11 +153,25 @@ Section margins_section(const MarginsInputs& in) {
               " (the value is the last pass before the first failure).";
     }
     const std::string status = cell_text(r, "status");
+    std::string proved_cell;
+    if (any_proved) {
+      const json pr = r.value("proved", json());
+      if (!pr.is_object()) {
+        proved_cell = "<td>—</td>";
+      } else {
+        const std::string ps = cell_text(pr, "status");
+        // the edge, then the status on its own line (the cell wraps: the table stays within the page)
+        proved_cell = fmt::format("<td class=\"proved {}\">{}{}<br><span class=\"note\">{}{}</span></td>",
+                                  ps == "contradiction" ? "fails" : "", cell_number(pr.value("edge", json()), 5), html_escape(u),
+                                  html_escape(ps), pr.value("comparable", false) ? "" : "; the file's disturbance is not in the class");
+        note += " Proved side: " + cell_text(pr, "message", "") + ".";
+      }
+    }
     h += fmt::format(
-        "<tr data-margin=\"{}\"><td class=\"mono\">{}</td><td>{}</td><td class=\"num\">{}{}</td><td class=\"num\">{}</td>"
+        "<tr data-margin=\"{}\"><td class=\"mono\">{}</td><td>{}</td><td class=\"num\">{}{}</td><td class=\"num\">{}</td>{}"
         "<td class=\"num\">{}{}</td><td class=\"num\">{}</td><td class=\"verdict {}\">{}</td><td>{}</td><td class=\"note\">{}</td></tr>\n",
         html_escape(cell_text(r, "margin")), html_escape(cell_text(r, "id")), html_escape(cell_text(r, "description", "")),
-        cell_number(r.value("value", json()), 6), html_escape(u), html_escape(bracket), cell_number(r.value("tolerance", json()), 3),
+        cell_number(r.value("value", json()), 6), html_escape(u), html_escape(bracket), proved_cell, cell_number(r.value("tolerance", json()), 3),
         html_escape(u), html_escape(cell_text(r, "simulations")), status == "found" ? "holds" : "na", html_escape(status),
         html_escape(cell_text(r, "evidence")), html_escape(note));
     (void)where;
@@ -198,26 +222,60 @@ Section margins_section(const MarginsInputs& in) {
     json a = series(ds, "pass", "meets the spec", "#17703a"), b = series(ds, "fail", "fails", "#b3261e");
     a["points"] = b["points"] = true;
     a["width"] = b["width"] = 0;
+    json all_series = json::array({a, b});
+    json vlines = json::array();
+    if (r.contains("value") && r["value"].is_number()) vlines.push_back({{"x", r["value"]}, {"label", "simulated edge"}, {"color", "#7b3fb5"}});
+    // the proved side: each tube's proved metric m̄(v) (an upper bound on the simulated metric of
+    // every member of the class) and the proved edge
+    if (r.contains("proved") && r["proved"].is_object() && r["proved"].contains("tubes")) {
+      const json& pr = r["proved"];
+      std::vector<std::pair<double, std::pair<double, bool>>> tubes;
+      for (const auto& q : pr["tubes"])
+        if (q.value("value", json()).is_number() && q.value("metric", json()).is_number())
+          tubes.push_back({q["value"].get<double>(), {q["metric"].get<double>(), q.value("proved", false)}});
+      std::sort(tubes.begin(), tubes.end());
+      std::vector<double> tx, tp, tn;
+      for (const auto& [x, mp] : tubes) {
+        if (!tx.empty() && tx.back() == x) continue;
+        tx.push_back(x);
+        tp.push_back(mp.second ? mp.first : std::nan(""));
+        tn.push_back(mp.second ? std::nan("") : mp.first);
+        if (!(x > 0)) positive = false;
+      }
+      if (!tx.empty()) {
+        const std::string dsp = "proved_" + name;
+        S.datasets[dsp] = {{"t", plot_column(tx)}, {"columns", {{"proved", plot_column(tp)}, {"not_proved", plot_column(tn)}}}};
+        json c = series(dsp, "proved", "tube proves (m̄ ≤ 1)", "#1f5fa8"), d = series(dsp, "not_proved", "tube does not prove", "#e08a1e");
+        c["points"] = d["points"] = true;
+        c["width"] = d["width"] = 0;
+        all_series.push_back(c);
+        all_series.push_back(d);
+      }
+      if (pr.value("edge", json()).is_number()) vlines.push_back({{"x", pr["edge"]}, {"label", "proved edge"}, {"color", "#1f5fa8"}});
+    }
     const std::string unit = cell_text(r, "unit", "");
     json p = {{"id", "scan-" + name},
               {"title", fmt::format("{}: spec metric against v (edge {} {})", name, cell_number(r.value("value", json()), 5),
                                     unit == "1" ? "" : unit)},
               {"xlabel", unit == "1" || unit.empty() ? "v (scale factor)" : "v (" + unit + ")"},
               {"ylabel", "metric m (≤ 1: met)"},
-              {"series", json::array({a, b})},
+              {"series", all_series},
               {"hlines", json::array({{{"y", 1.0}, {"label", "spec: m = 1"}, {"color", "#555"}}})},
               {"xlog", positive},
               {"ylog", true},
               {"min_points", 2},
               {"height", 240}};
-    if (r.contains("value") && r["value"].is_number()) p["vlines"] = json::array({{{"x", r["value"]}, {"label", "edge"}, {"color", "#7b3fb5"}}});
+    if (!vlines.empty()) p["vlines"] = vlines;
     scan_fig["panels"].push_back(p);
   }
   if (!scan_fig["panels"].empty()) {
     h += figure_html(scan_fig, "The spec metric against each scaled parameter",
                      "Every simulation of each margin's scan and bisection (scans/<margin>.csv): green meets the spec, red "
                      "fails it; the dashed line is the spec m = 1 and the purple line the edge found (the passing end of "
-                     "the final bracket). Logarithmic axes; a run that diverged has m = ∞ and is not drawn (it is in the CSV).");
+                     "the final bracket). With the proved side, blue points are tubes that prove the spec (their proved "
+                     "metric m̄, an upper bound for every member of the class), orange ones tubes that do not, and the blue "
+                     "line is the proved edge: the bracket is the interval between the two lines. Logarithmic axes; a run "
+                     "that diverged (or a tube that stopped) has m = ∞ and is not drawn (it is in the CSV and margins.json).");
     S.figures.push_back(scan_fig);
   }
 

@@ -111,6 +111,7 @@ std::vector<double> evaluate(const config::Config& pc, const SweepOptions& o, co
   if (what.count("margins")) {
     config::MarginsConfig mc = config::read_margins(pc);
     mc.params.jobs = 1;
+    mc.params.proved.reset();  // the columns are the simulated edges (a proved side costs tens of tubes per point)
     const analysis::MarginsResult r = analysis::compute_margins(loop, sim, mc.params);
     for (const auto& m : r.margins) out.push_back(m.edge.value);
   }

@@ -139,14 +139,17 @@ def worst_case(cfg: Config, controller: str = "", *, starts: Optional[int] = Non
 
 
 def margins(cfg: Config, controller: str = "", *, margins: Optional[List[str]] = None,
-            scan_points: Optional[int] = None, jobs: Optional[int] = None) -> dict:
+            scan_points: Optional[int] = None, jobs: Optional[int] = None, proved: bool = False) -> dict:
     """analysis::compute_margins on the run ``controller`` with the file's margins: section
     (config::read_margins) and these overrides — the numbers of ``quadcert margins``' margins.json.
     Returns {"run", "nominal", "simulations", "evidence": "simulated", "margins": [{"id", "margin",
     "unit", "status", "value", "bracket", "tolerance", "simulations", "scan": (n, 3) array of
-    (value, metric, pass), ...}]}. The GIL is released; Ctrl-C stops the run midway (at the next
-    simulation step, or while it waits for its worker processes, which are then killed)."""
-    return _quadcert.margins(cfg, controller, margins, scan_points, jobs)
+    (value, metric, pass), ..., "proved"}]}. ``proved=True`` (as ``quadcert margins --proved``, or
+    margins.proved: true in the file) adds each margin's proved side from the reachable tube of the
+    file's reach: section: "proved" = {"status", "edge", "not_proved", "evidence", "comparable",
+    "class_note", "tubes", ...} (None without it). The GIL is released; Ctrl-C stops the run midway
+    (at the next simulation step, or while it waits for its worker processes, which are then killed)."""
+    return _quadcert.margins(cfg, controller, margins, scan_points, jobs, proved)
 
 
 def roa(cfg: Config, controller: str = "", *, samples: Optional[int] = None, jobs: Optional[int] = None,

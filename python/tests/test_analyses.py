@@ -61,6 +61,29 @@ def test_margins_equal_the_cli(tmp_path, s2_path, quadcert_exe):
     assert one["margins"][0]["value"] == r["margins"][0]["value"]
 
 
+def test_margins_proved_side(tmp_path, s2_path):
+    # proved=True (quadcert margins --proved): each margin gets its proved side; a margin the tube
+    # cannot carry says why and runs no tube; without the flag "proved" is None
+    path = _with_section(tmp_path, s2_path, "margins", {"margins": ["input_delay"], "scan_points": 4,
+                                                       "resolution": {"input_delay": 0}})
+    cfg = quadcert.load(path)
+    r = quadcert.margins(cfg, proved=True)
+    p = r["margins"][0]["proved"]
+    assert p["status"] == "not_supported" and p["evidence"] == "undecided"
+    assert "delay" in p["message"] and p["tubes"] == [] and math.isnan(p["edge"])
+    assert quadcert.margins(cfg)["margins"][0]["proved"] is None
+    # the proved side needs the file's reach: section
+    with open(path) as f:
+        data = yaml.safe_load(f)
+    del data["reach"]
+    bare = tmp_path / "no_reach.yaml"
+    with open(bare, "w") as f:
+        yaml.safe_dump(data, f, sort_keys=False)
+    with pytest.raises(quadcert.InputError) as ei:
+        quadcert.margins(quadcert.load(str(bare)), proved=True)
+    assert any(q.field == "proved" and "reach" in q.rule for q in ei.value.problems)
+
+
 def test_margins_bad_name_is_an_input_error(s2_path):
     with pytest.raises(quadcert.InputError) as ei:
         quadcert.margins(quadcert.load(s2_path), margins=["no_such_margin"])

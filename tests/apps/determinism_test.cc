@@ -143,6 +143,8 @@ class Determinism : public ::testing::Test {
         text = replaced(text, "  scan_points: 16 ", "  scan_points: 3 ");
         // the first-failure refinement stays on, on a coarse grid (the defaults take ~400 runs)
         text = replaced(text, "  rtol: 0.002 ", "  resolution: {input_delay: 0.002, sampling_period: 0.0002}\n  rtol: 0.05 ");
+        // the proved side (30 tubes on S2) is deterministic code of its own, tested in MarginProof.*
+        text = replaced(text, "  proved: true ", "  proved: false ");
       }
     }
     fs::create_directories(dir_ / "configs");

@@ -122,6 +122,34 @@ TEST_F(MarginGateCli, TwiceTheMeasuredMarginFailsFromTheFilesPolicy) {
   EXPECT_EQ(sp["evidence"], "simulated");
 }
 
+TEST_F(MarginGateCli, ProvedEvidenceTakesTheTubesEdgeTheSameAsQuadcertMarginsProved) {
+  // margins.evidence: proved (issue 24): the row's value is the tube's proved edge, evidence
+  // proved, and the note says what the proof covers; `quadcert margins --proved` on the same file
+  // finds the same edge. Scenario 2's disturbance jumps at 2 s: it is not a member of the class of
+  // reach.class, and both outputs say so.
+  const auto cfg = config("  thresholds: {disturbance: 1.1}\n  evidence: proved\n  proved_max_proofs: 3\n");
+  const auto r = run_quadcert({"certify", cfg.string(), "--require", "M.disturbance", "--out", (dir_ / "c").string()}, dir_);
+  EXPECT_EQ(r.exit_code, 0) << r.err;
+  const auto c = row(dir_ / "c", "M.disturbance");
+  EXPECT_EQ(c["evidence"], "proved");
+  EXPECT_TRUE(c["holds"].get<bool>());
+  EXPECT_GE(c["value"].get<double>(), 1.1);
+  EXPECT_THAT(c["note"].get<std::string>(), HasSubstr("PROVED edge"));
+  EXPECT_THAT(c["note"].get<std::string>(), HasSubstr("jumps at 2 s"));
+  EXPECT_THAT(c["note"].get<std::string>(), HasSubstr("Simulated side"));
+
+  const auto m = run_quadcert({"margins", cfg.string(), "--proved", "--out", (dir_ / "m").string()}, dir_);
+  ASSERT_EQ(m.exit_code, 0) << m.err;
+  EXPECT_THAT(m.err, HasSubstr("bracket ["));
+  const auto j = nlohmann::json::parse(read_file(dir_ / "m/margins.json"));
+  const auto& p = j["margins"][0]["proved"];
+  EXPECT_EQ(p["evidence"], "proved");
+  EXPECT_FALSE(p["comparable"].get<bool>());
+  EXPECT_EQ(p["edge"].get<double>(), c["value"].get<double>());
+  EXPECT_LE(p["tubes"].size(), 3u);
+  for (const auto& t : p["tubes"]) EXPECT_TRUE(t.contains("metric") && t.contains("why"));
+}
+
 TEST_F(MarginGateCli, RequiredMarginWithoutThresholdAndBadThresholdsExit2) {
   const auto cfg = config("  thresholds: {disturbance: 1.5}\n");
   auto r = run_quadcert({"certify", cfg.string(), "--require", "M.disturbance,M.sampling_period", "--out",

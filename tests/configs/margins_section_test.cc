@@ -12,6 +12,7 @@ namespace quadcert::config {
 namespace {
 
 using ::testing::HasSubstr;
+using ::testing::Not;
 
 const std::string kFile =
     "name: t\n"
@@ -61,6 +62,42 @@ TEST(MarginsSection, EveryBadRefinementKeyIsReportedAtOnce) {
   EXPECT_THAT(err, HasSubstr("margins.resolution.gain"));  // not a margin
   EXPECT_THAT(err, HasSubstr("margins.refine_near = 1.5"));
   EXPECT_THAT(err, HasSubstr("margins.thresholds.disturbance = -1"));
+}
+
+TEST(MarginsSection, ProvedSideTakesTheReachSectionsClassAndStartBox) {
+  const MarginsConfig mc = read_margins(parse_config(
+      kFile + "margins:\n  proved: true\n  proved_rtol: 0.05\n  proved_max_proofs: 4\n  evidence: proved\n"
+              "  thresholds: {disturbance: 1.2}\n"
+              "reach:\n  class: {D: [1, 2, 3], L: [0.1, 0.2, 0.3]}\n  start: {attitude: [0.01, 0.01, 0.01]}\n"
+              "  step: 0.005\n  settle_by: 1.0\n",
+      "m.yaml"));
+  ASSERT_TRUE(mc.params.proved.has_value());
+  EXPECT_EQ(mc.params.proved->rtol, 0.05);
+  EXPECT_EQ(mc.params.proved->max_proofs, 4);
+  EXPECT_EQ(mc.params.proved->reach.disturbance.D, Vec3d(1, 2, 3));
+  EXPECT_EQ(mc.params.proved->reach.start_attitude, Vec3d::Constant(0.01));
+  EXPECT_EQ(mc.params.proved->reach.step, 0.005);
+  EXPECT_EQ(mc.evidence, "proved");
+  // absent: simulated only
+  const MarginsConfig plain = read_margins(parse_config(kFile, "m.yaml"));
+  EXPECT_FALSE(plain.params.proved.has_value());
+  EXPECT_EQ(plain.evidence, "simulated");
+}
+
+TEST(MarginsSection, EveryBadProvedKeyIsReportedAtOnce) {
+  // proved without reach:, an evidence that is no choice
+  const std::string no_reach = problems_text(kFile + "margins:\n  proved: true\n  evidence: sampled\n");
+  EXPECT_THAT(no_reach, HasSubstr("margins.proved = true: needs a reach: section"));
+  EXPECT_THAT(no_reach, HasSubstr("margins.evidence"));
+  // settings of the proved side without it; evidence proved on a margin the tube cannot carry
+  const std::string unused = problems_text(kFile + "margins:\n  proved_rtol: 0.1\n");
+  EXPECT_THAT(unused, HasSubstr("margins.proved_rtol: is used only with margins.proved: true or margins.evidence: proved"));
+  const std::string delay = problems_text(
+      kFile + "margins:\n  evidence: proved\n  proved_rtol: 0\n  thresholds: {input_delay: 0.01, disturbance: 1.1}\n"
+              "reach:\n  class: {D: [1, 1, 1], L: [1, 1, 1]}\n  settle_by: 1.0\n");
+  EXPECT_THAT(delay, HasSubstr("margins.thresholds.input_delay: cannot have evidence proved"));
+  EXPECT_THAT(delay, HasSubstr("margins.proved_rtol = 0: must be in (0, 1)"));
+  EXPECT_THAT(delay, Not(HasSubstr("margins.thresholds.disturbance")));
 }
 
 }  // namespace

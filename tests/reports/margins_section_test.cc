@@ -47,5 +47,50 @@ TEST(MarginsSection, RefusesAnAttainableSetThatIsNotAPolytope) {
   EXPECT_THROW(margins_section(in), InputError);
 }
 
+// One margin of margins.json with its proved side (reports/margins_files.cc's shape): the table
+// gets the proved column with the edge and status, the note the proved search's message, and the
+// scan plot the tubes' proved metrics and both edges as vertical lines — the bracket.
+MarginsInputs one_margin(bool with_proved) {
+  MarginsInputs in;
+  nlohmann::json m = {{"id", "M.disturbance"}, {"margin", "disturbance"}, {"unit", "1"}, {"status", "found"},
+                      {"value", 1.5}, {"bracket", {1.5, 1.51}}, {"tolerance", 0.003}, {"simulations", 5},
+                      {"evidence", "simulated"}, {"scan_csv", "scans/disturbance.csv"}};
+  if (with_proved)
+    m["proved"] = {{"status", "found"}, {"message", "proved at 1.2, not at 1.25 (4 tubes)"}, {"edge", 1.2},
+                   {"not_proved", 1.25}, {"evidence", "proved"}, {"comparable", true},
+                   {"tubes", {{{"value", 1.0}, {"proved", true}, {"metric", 0.5}, {"why", ""}},
+                              {{"value", 1.25}, {"proved", false}, {"metric", 1.1}, {"why", "proved error bound"}},
+                              {{"value", 1.2}, {"proved", true}, {"metric", 0.97}, {"why", ""}}}}};
+  in.json = {{"margins", nlohmann::json::array({m})}};
+  in.scans.emplace("scans/disturbance.csv",
+                   CsvTable::parse("value,metric,pass,phase\n1,0.3,1,scan\n2,1.4,0,scan\n1.5,0.99,1,bisection\n", "scan",
+                                   CsvParseOptions{true, {"phase"}}));
+  return in;
+}
+
+TEST(MarginsSection, TheProvedSideIsAColumnAndTheBracketIsDrawn) {
+  const Section s = margins_section(one_margin(true));
+  EXPECT_NE(s.html.find("<th>proved</th>"), std::string::npos);
+  EXPECT_NE(s.html.find("1.2<br><span class=\"note\">found</span>"), std::string::npos) << s.html;
+  EXPECT_NE(s.html.find("Proved side: proved at 1.2, not at 1.25"), std::string::npos);
+  ASSERT_TRUE(s.datasets.contains("proved_disturbance"));
+  EXPECT_EQ(s.datasets["proved_disturbance"]["t"].size(), 3u);  // the tubes, sorted by v
+  EXPECT_EQ(s.datasets["proved_disturbance"]["t"][0], 1.0);
+  const auto& panel = s.figures[0]["panels"][0];
+  EXPECT_EQ(panel["series"].size(), 4u);
+  ASSERT_EQ(panel["vlines"].size(), 2u);
+  EXPECT_EQ(panel["vlines"][0]["label"], "simulated edge");
+  EXPECT_EQ(panel["vlines"][1]["label"], "proved edge");
+  EXPECT_EQ(panel["vlines"][1]["x"], 1.2);
+  // without it: no column, one line
+  const Section plain = margins_section(one_margin(false));
+  EXPECT_EQ(plain.html.find("<th>proved</th>"), std::string::npos);
+  EXPECT_EQ(plain.figures[0]["panels"][0]["vlines"].size(), 1u);
+  // a file's disturbance outside the class is said in the cell
+  MarginsInputs outside = one_margin(true);
+  outside.json["margins"][0]["proved"]["comparable"] = false;
+  EXPECT_NE(margins_section(outside).html.find("the file's disturbance is not in the class"), std::string::npos);
+}
+
 }  // namespace
 }  // namespace quadcert::reports
