@@ -97,8 +97,9 @@ struct CellMapResult {
   std::string message;
   /// What makes the map unreliable, one sentence each (`quadcert roa` prints them on stderr): a
   /// target set of at most one cell (simple cell mapping of the reversed Van der Pol with a
-  /// 0.01-radius target finds 0.1 % of its basin), closed classes that are neither the target nor
-  /// the escape (spurious attractors of the discretisation, or periodic orbits).
+  /// 0.01-radius target on 41 × 41 cells finds a basin of 0.02 of ~10, 0.2 %, with 120 spurious
+  /// classes), closed classes that are neither the target nor the escape (spurious attractors of
+  /// the discretisation, or periodic orbits).
   std::vector<std::string> warnings;
   double map_seconds = 0.0;       ///< time spent integrating
   double graph_seconds = 0.0;     ///< time spent in CXSparse / UMFPACK

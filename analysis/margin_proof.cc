@@ -4,7 +4,6 @@
 #include <cmath>
 #include <fmt/format.h>
 
-#include "model/disturbance.h"
 #include "model/validate.h"
 
 namespace quadcert::analysis {
@@ -23,41 +22,6 @@ ReachDisturbanceClass class_at(const ReachDisturbanceClass& cls, MarginKind k, d
     c.L = cls.L * v;
   }
   return c;
-}
-
-/// Is the file's disturbance (at the base loop's scale) a member of `cls` on [t0, t1]? Scaling d
-/// by v and the class by v keeps membership, so one answer serves every v of every margin here.
-bool file_in_class(const model::DisturbanceParams& file, const ReachDisturbanceClass& cls, double t0, double t1,
-                   std::string& note) {
-  const model::Disturbance d(file);
-  const std::vector<model::DisturbanceJump> jumps = d.jumps(t0, t1);
-  if (!jumps.empty()) {
-    std::string times;
-    for (const model::DisturbanceJump& j : jumps) times += (times.empty() ? "" : ", ") + fmt::format("{:.4g} s", j.time);
-    note = fmt::format("the file's disturbance jumps at {} (a step has an unbounded rate): it is not a member of the class, "
-                       "so the simulated edge is not an upper bound on the proved one",
-                       times);
-    return false;
-  }
-  const Vec3d D = d.magnitude_bound(t0, t1), L = d.rate_bound(t0, t1);
-  for (int j = 0; j < 3; ++j) {
-    if (!(D[j] <= cls.D[j])) {
-      note = fmt::format("sup |d_{}| of the file's disturbance = {:.6g} exceeds the class's D = {:.6g}: it is not shown to be a "
-                         "member of the class",
-                         j, D[j], cls.D[j]);
-      return false;
-    }
-    if (!(L[j] <= cls.L[j])) {
-      note = fmt::format("sup |d'_{}| of the file's disturbance = {:.6g} exceeds the class's L = {:.6g}: it is not shown to be a "
-                         "member of the class",
-                         j, L[j], cls.L[j]);
-      return false;
-    }
-  }
-  note = fmt::format("the file's disturbance is a member of the class (sup |d| = [{:.4g}, {:.4g}, {:.4g}], sup |d'| = [{:.4g}, "
-                     "{:.4g}, {:.4g}], no jump): the simulated run at each v is one solution the tube covers",
-                     D[0], D[1], D[2], L[0], L[1], L[2]);
-  return true;
 }
 
 }  // namespace
@@ -159,7 +123,7 @@ ProvedEdge proved_edge(const controllers::ClosedLoopParams& base, const controll
     out.message = why;
     return finish();
   }
-  out.comparable = file_in_class(base.disturbance, pp.reach.disturbance, sim.t0, sim.t0 + sim.horizon, out.class_note);
+  out.comparable = disturbance_in_class(base.disturbance, pp.reach.disturbance, sim.t0, sim.t0 + sim.horizon, out.class_note);
   // The observer's error bound depends on the class, the observer and the start only (not on
   // u_max or the reference): computed once for the margins that keep the class.
   std::shared_ptr<const ObserverErrorBound> shared_observer;

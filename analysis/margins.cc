@@ -143,6 +143,9 @@ Problems MarginsParams::validate(std::string_view prefix) const {
   if (jobs < 1 || jobs > 256) out.push_back({join_field(prefix, "jobs"), std::to_string(jobs), "must lie in [1, 256]"});
   for (int i = 0; i < kMarginKinds; ++i) {
     const double h = resolution[static_cast<std::size_t>(i)];
+    // an overridden scan (a library caller's) brings its own resolution, which find_edge checks
+    // against its own range: resolution[i] is then unused and not judged against the default range
+    if (scan[static_cast<std::size_t>(i)]) continue;
     const BisectionParams d = default_scan(static_cast<MarginKind>(i));
     const std::string field = join_field(join_field(prefix, "resolution"), to_string(static_cast<MarginKind>(i)));
     if (!std::isfinite(h) || h < 0 || h >= std::abs(d.limit - d.start))

@@ -7,6 +7,7 @@
 #include <numbers>
 
 #include "analysis/worst_case.h"
+#include "model/disturbance.h"
 #include "model/validate.h"
 
 namespace quadcert::analysis {
@@ -116,6 +117,40 @@ void attack_rows(const controllers::ClosedLoopParams& loop, const ReachStudyPara
   }
 }
 }  // namespace
+
+bool disturbance_in_class(const model::DisturbanceParams& file, const ReachDisturbanceClass& cls, double t0, double t1,
+                   std::string& note) {
+  const model::Disturbance d(file);
+  const std::vector<model::DisturbanceJump> jumps = d.jumps(t0, t1);
+  if (!jumps.empty()) {
+    std::string times;
+    for (const model::DisturbanceJump& j : jumps) times += (times.empty() ? "" : ", ") + fmt::format("{:.4g} s", j.time);
+    note = fmt::format("the file's disturbance jumps at {} (a step has an unbounded rate): it is not a member of the class, "
+                       "so its simulated runs are not among the solutions the tube covers (a simulated edge or sample does not "
+                       "bound the proved statement)",
+                       times);
+    return false;
+  }
+  const Vec3d D = d.magnitude_bound(t0, t1), L = d.rate_bound(t0, t1);
+  for (int j = 0; j < 3; ++j) {
+    if (!(D[j] <= cls.D[j])) {
+      note = fmt::format("sup |d_{}| of the file's disturbance = {:.6g} exceeds the class's D = {:.6g}: it is not shown to be a "
+                         "member of the class",
+                         j, D[j], cls.D[j]);
+      return false;
+    }
+    if (!(L[j] <= cls.L[j])) {
+      note = fmt::format("sup |d'_{}| of the file's disturbance = {:.6g} exceeds the class's L = {:.6g}: it is not shown to be a "
+                         "member of the class",
+                         j, L[j], cls.L[j]);
+      return false;
+    }
+  }
+  note = fmt::format("the file's disturbance is a member of the class (sup |d| = [{:.4g}, {:.4g}, {:.4g}], sup |d'| = [{:.4g}, "
+                     "{:.4g}, {:.4g}], no jump): the simulated run at each v is one solution the tube covers",
+                     D[0], D[1], D[2], L[0], L[1], L[2]);
+  return true;
+}
 
 Problems ReachStudyParams::validate(std::string_view prefix) const {
   Problems out = disturbance.validate(join_field(prefix, "class"));

@@ -96,6 +96,13 @@ struct ReachStudyResult {
 ReachStudyResult reach_study(const controllers::ClosedLoopParams& loop, const ReachStudyParams& p,
                              std::shared_ptr<const ObserverErrorBound> observer = nullptr);
 
+/// Is the disturbance `file` a member of `cls` on [t0, t1]: no jump in (t0, t1], sup |d_j| <= D_j
+/// and sup |ḋ_j| <= L_j (model::Disturbance's analytic bounds, exact for every kind but sums of
+/// several sines)? `note` says why or why not, in words. Scaling d and the class by one factor
+/// keeps the answer.
+bool disturbance_in_class(const model::DisturbanceParams& file, const ReachDisturbanceClass& cls, double t0, double t1,
+                          std::string& note);
+
 /// The bound on d − d̂ the study of `loop` under `p` uses (null when the loop has no observer).
 std::shared_ptr<const ObserverErrorBound> reach_observer_bound(const controllers::ClosedLoopParams& loop,
                                                                const ReachStudyParams& p);

@@ -23,6 +23,10 @@ void split(const SampledResult& r, int dims, const std::array<int, 3>& axes, std
 
 }  // namespace
 
+/// The share of the undecided runs in one coordinate's outer half from which the note names it
+/// (a uniform spread puts 50 % there).
+constexpr double kPointerShare = 0.7;
+
 std::string undecided_note(const SampledResult& box, const std::vector<double>& lo, const std::vector<double>& hi,
                            const controllers::ClosedLoopParams& loop, double horizon, double fraction) {
   const std::size_t n = box.outcome.size();
@@ -40,11 +44,20 @@ std::string undecided_note(const SampledResult& box, const std::vector<double>& 
     const double share = static_cast<double>(outer) / static_cast<double>(undecided);
     if (share > best_share) best_share = share, best = j;
   }
-  std::string note = fmt::format(
-      "{:.1f} % of the box is undecided at the horizon ({} s); {:.0f} % of those start in the outer half of {} (|{} − "
-      "centre| > half its half-width)",
-      100.0 * static_cast<double>(undecided) / static_cast<double>(n), horizon, 100 * best_share, names[static_cast<std::size_t>(best)],
-      names[static_cast<std::size_t>(best)]);
+  std::string note = fmt::format("{:.1f} % of the box is undecided at the horizon ({} s)",
+                                 100.0 * static_cast<double>(undecided) / static_cast<double>(n), horizon);
+  // Under a uniform design half of any coordinate's points lie in its outer half: a share is a
+  // pointer only when it stands clearly above that baseline.
+  if (best_share < kPointerShare) {
+    note += fmt::format("; they are spread over the box: no coordinate's outer half holds more than {:.0f} % of them "
+                        "(half of a uniform spread lies there; {} would need {:.0f} %); a longer roa.horizon decides "
+                        "the runs that only need time",
+                        100 * best_share, names[static_cast<std::size_t>(best)], 100 * kPointerShare);
+    return note;
+  }
+  note += fmt::format("; {:.0f} % of those start in the outer half of {} (|{} − centre| > half its half-width; half of a "
+                      "uniform spread lies there)",
+                      100 * best_share, names[static_cast<std::size_t>(best)], names[static_cast<std::size_t>(best)]);
   if (best >= 3) {  // a body rate: the time the axis' authority needs to stop it
     const int a = best - 3;
     const double J = loop.plant.J[a], u = loop.plant.u_max[a];
@@ -109,6 +122,11 @@ QuadrotorRoaStudy study_quadrotor_roa(const controllers::ClosedLoopParams& loop,
     say("slice " + spec.name + " (" + spec.x + " x " + spec.y + "): " + std::to_string(s.params.samples) + " samples, " +
         std::to_string(p.cells.nx) + " x " + std::to_string(p.cells.ny) + " cells");
     s.sampled = sample_slice(sys, s.slice, s.params);
+    if (p.proved) {
+      say("slice " + spec.name + ": proved cells (reachable tubes, at most " + std::to_string(p.proved->max_tubes) + ")");
+      s.proved = prove_slice_cells(sys, s.slice, s.sampled, p.box_params.trajectory.horizon, p.system.settle_band,
+                                   p.box_params.trajectory.dwell, *p.proved);
+    }
     std::vector<double> in2, out2;
     split(s.sampled, 2, {0, 1, 2}, in2, out2);
     s.hulls = hulls_2d(in2, out2, p.alpha.value_or(0.0));

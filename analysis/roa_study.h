@@ -21,6 +21,7 @@
 
 #include "analysis/cell_map.h"
 #include "analysis/roa_geometry.h"
+#include "analysis/roa_proved.h"
 #include "analysis/roa_quadrotor.h"
 #include "analysis/roa_quadrotor_certified.h"
 #include "analysis/roa_sampling.h"
@@ -48,6 +49,8 @@ struct QuadrotorRoaStudyParams {
   bool zero_disturbance = false;
   QuadCertifiedParams certified;  ///< the certified estimate's search and confirmation
   int certified_grid = 48;        ///< cells per axis of the {V <= c} mask drawn per slice
+  /// Proved cells per slice from the reachable tube (analysis/roa_proved.h; absent: none).
+  std::optional<ProvedCellsParams> proved;
 };
 
 struct SliceStudy {
@@ -68,6 +71,8 @@ struct SliceStudy {
   /// {V <= c} on a certified_grid² grid of cell centres over the slice (row-major, x fastest);
   /// empty when there is no certified level.
   std::vector<char> certified_mask;
+  /// The slice's proved cells (with QuadrotorRoaStudyParams::proved).
+  std::optional<ProvedCellsResult> proved;
 };
 
 struct QuadrotorRoaStudy {
@@ -85,9 +90,11 @@ struct QuadrotorRoaStudy {
 };
 
 /// The note on a box's undecided runs: the sample coordinate whose outer half (|s_j − centre| >
-/// half its half-width) holds the largest share of them and, for a body rate, the time the axis'
-/// torque authority needs to stop the box's largest rate, J_jj·max|ω_j| / u_max,j, against the
-/// horizon. Empty when at most `fraction` of the box is undecided.
+/// half its half-width) holds the largest share of them — named only when that share is at least
+/// 70 % (a uniform spread puts 50 % in any outer half), else "spread over the box" — and, for a
+/// named body rate, the time the axis' torque authority needs to stop the box's largest rate,
+/// J_jj·max|ω_j| / u_max,j, against the horizon. Empty when at most `fraction` of the box is
+/// undecided.
 std::string undecided_note(const SampledResult& box, const std::vector<double>& lo, const std::vector<double>& hi,
                            const controllers::ClosedLoopParams& loop, double horizon, double fraction = 0.10);
 

@@ -61,8 +61,14 @@ void add_roa(CLI::App& app, CommandResult& result) {
     std::cerr << fmt::format("roa: box: {} converged, {} diverged, {} singular{}, {} undecided of {} (sampled); wrote {}\n", c[0],
                              c[1], c[2], apart, c[3], r.study.box.outcome.size(), o->out);
     if (!r.study.undecided_note.empty()) std::cerr << "roa: NOTE: box: " << r.study.undecided_note << "\n";
-    for (const auto& sl : r.study.slices)
+    bool contradiction = false;
+    for (const auto& sl : r.study.slices) {
       for (const std::string& w : sl.warnings) std::cerr << "roa: WARNING: slice " << sl.spec.name << ": cell map: " << w << "\n";
+      if (!sl.proved) continue;
+      std::cerr << "roa: slice " << sl.spec.name << ": proved cells: "
+                << (sl.proved->status == "ok" ? "" : sl.proved->status + ": ") << sl.proved->message << "\n";
+      contradiction = contradiction || sl.proved->contradictions > 0;
+    }
     const auto& cert = r.study.certified;
     std::cerr << "roa: certified (theorem-1 V): " << analysis::roa::to_string(cert.status) << ": " << cert.reason << "\n";
     if (cert.status == analysis::roa::CertifiedStatus::kSoundnessFailure) {
@@ -71,6 +77,10 @@ void add_roa(CLI::App& app, CommandResult& result) {
       return;
     }
     result.code = kExitOk;
+    if (contradiction) {  // a certified cell holds a failed run of a member of its class: a bug
+      std::cerr << "roa: *** CONTRADICTION: a proved cell holds a sample that failed ***\n";
+      result.code = kExitNumerical;
+    }
   });
 }
 

@@ -3,6 +3,7 @@
 #include <cctype>
 #include <cmath>
 
+#include "configs/reach_section.h"
 #include "model/validate.h"
 
 namespace quadcert::config {
@@ -18,6 +19,7 @@ std::vector<RoaSliceSpec> default_slices() {
 
 RoaConfig read_roa(const Config& cfg) {
   RoaConfig out;
+  Problem proved_problem;  // roa.proved without a reach: section
   out.system.settle_band = cfg.metrics.settle_band;
   out.system.t0 = cfg.simulation.t0;
   out.box_params.trajectory.horizon = 6.0;
@@ -52,6 +54,20 @@ RoaConfig read_roa(const Config& cfg) {
       m.allow("alpha");  // a key the section reads (for "did you mean" when it is misspelt)
       m.allow("slices");
       if (m.has("alpha") && m.get("alpha", alpha)) out.alpha = alpha;
+      m.allow("proved");      // read below when present (for "did you mean" when it is misspelt)
+      if (m.has("proved")) {  // proved cells per slice (analysis/roa_proved.h): the tube of reach:
+        YamlMap c = m.map("proved");
+        analysis::roa::ProvedCellsParams pc;
+        c.get("max_tubes", pc.max_tubes);
+        c.get("min_width", pc.min_width);
+        c.get("time_limit", pc.time_limit);
+        c.finish();
+        if (!(cfg.reach.IsDefined() && !cfg.reach.IsNull()))
+          proved_problem = {"roa.proved", "", "needs a reach: section (the disturbance class, step and observer settings of the tubes)"};
+        else
+          pc.reach = read_reach(cfg).study;
+        out.proved = pc;
+      }
       {
         YamlMap b = m.map("box");
         b.get("lo", out.lo);
@@ -108,6 +124,11 @@ RoaConfig read_roa(const Config& cfg) {
   out.cells.trajectory = out.box_params.trajectory;
   out.system.horizon = std::max(out.box_params.trajectory.horizon, out.cells.tau);
   Problems ps = reader.problems();
+  if (!proved_problem.field.empty()) ps.push_back(proved_problem);
+  if (out.proved && proved_problem.field.empty()) {
+    const Problems pv = out.proved->validate("roa.proved");
+    ps.insert(ps.end(), pv.begin(), pv.end());
+  }
   // value rules (all of them, even with schema problems: every problem at once)
   Problems v = out.box_params.validate("roa");
   ps.insert(ps.end(), v.begin(), v.end());

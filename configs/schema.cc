@@ -353,7 +353,14 @@ std::vector<SectionDoc> build() {
                  "the 2-D slices (other coordinates at the file's initial state)"},
                 {"cells", "", "", "see roa.cells", "see roa.cells", "the cell mapping of each slice"},
                 {"certified", "", "", "see roa.certified", "see roa.certified",
-                 "the certified estimate with Theorem 1's V (docs/proofs/roa_certified.md)"}},
+                 "the certified estimate with Theorem 1's V (docs/proofs/roa_certified.md)"},
+                {"proved", "", "", "none", "see roa.proved (needs a reach: section)",
+                 "proved cells of each slice: branch and bound with the reachable tube of reach:'s class (analysis/roa_proved.h)"}},
+               {}});
+  s.push_back({"roa.proved", "proved cells per slice (analysis/roa_proved.h): each cell's reachable tube, for every disturbance of reach.class and every start of the cell, certifies it when it converges (inside metrics.settle_band for the dwell, |θ| <= reach.theta_max); a failed sample of the slice's design refutes a cell; the rest is split until the budget", "optional",
+               {{"max_tubes", "1", "", "48", "whole number >= 1", "tubes per slice"},
+                {"min_width", "1", "", "1/32", "in (0, 1]", "smallest cell side, as a fraction of the slice's side"},
+                {"time_limit", "s", "", "100", pos, "wall time per slice"}},
                {}});
   s.push_back({"roa.certified", "the certified inner estimate {V <= c} with Theorem 1's V (analysis/roa_quadrotor_certified.h)", "optional",
                {{"theta_max", "rad", "θ̄", "1", "in (0, π/2)", "attitude domain |θ| <= θ̄ on which ‖A(x1)‖ <= a; larger: a larger c_θ, a smaller h1"},

@@ -133,6 +133,33 @@ json mask_json(const SliceStudy& s, const config::RoaConfig& rc) {
                    "the file's initial state"}};
 }
 
+/// The slice's proved cells (analysis/roa_proved.h), or null without roa.proved.
+json proved_json(const SliceStudy& s) {
+  if (!s.proved) return nullptr;
+  const ProvedCellsResult& p = *s.proved;
+  json cells = json::array();
+  for (const ProvedCell& c : p.cells)
+    cells.push_back({{"x", {c.lo[0], c.hi[0]}}, {"y", {c.lo[1], c.hi[1]}}, {"verdict", std::string(to_string(c.verdict))},
+                     {"why", c.why}});
+  return {{"status", p.status},
+          {"message", p.message},
+          {"evidence", {{"certified", "proved"}, {"refuted", "simulated"}}},
+          {"certified", p.certified},
+          {"refuted", p.refuted},
+          {"undecided", p.undecided},
+          {"sampled_converged", p.sampled_converged},
+          {"certified_over_sampled_converged", p.sampled_converged > 0 ? json(p.certified / p.sampled_converged) : json(nullptr)},
+          {"tubes", p.tubes},
+          {"wall_s", p.seconds},
+          {"budget_exhausted", p.budget_exhausted},
+          {"comparable", p.comparable},
+          {"class_note", p.class_note},
+          {"contradictions", p.contradictions},
+          {"conflicts", p.conflicts},
+          {"converged_in_refuted", p.converged_in_refuted},
+          {"cells", cells}};
+}
+
 json slice_json(const SliceStudy& s, const config::RoaConfig& rc) {
   const CellMapResult& cm = s.cells;
   return {{"name", s.spec.name},
@@ -163,7 +190,8 @@ json slice_json(const SliceStudy& s, const config::RoaConfig& rc) {
             {"note", "fraction of the slice's samples whose class differs from the cell-map basin of their cell (the cell map's "
                      "base is zero off the slice, the samples' base is the file's initial state)"},
             {"certified_in_sampled", certified_inclusion_json(s)}}},
-          {"certified_mask", s.certified_mask.empty() ? json(nullptr) : mask_json(s, rc)}};
+          {"certified_mask", s.certified_mask.empty() ? json(nullptr) : mask_json(s, rc)},
+          {"proved", proved_json(s)}};
 }
 
 }  // namespace

@@ -62,6 +62,20 @@ std::string slice_svg(const json& sl, const CsvTable& cells, const CsvTable* sam
                      H - pad - (iy[i] + 1) * ch, cw + 0.2, ch + 0.2, fill, op);
   }
   s += fmt::format("<rect class=\"frame\" x=\"{}\" y=\"{}\" width=\"{}\" height=\"{}\" fill=\"none\" stroke=\"#888\"/>\n", pad, pad, W - 2 * pad, H - 2 * pad);
+  // the proved cells (roa.json: proved.cells), under the samples: certified blue, refuted outlined red
+  bool drew_proved = false;
+  if (sl.contains("proved") && sl["proved"].is_object() && sl["proved"].contains("cells") && sl["proved"]["cells"].is_array()) {
+    for (const auto& c : sl["proved"]["cells"]) {
+      const std::string v = c.value("verdict", std::string());
+      if (v != "certified" && v != "refuted") continue;
+      const double ax = c["x"][0].get<double>(), bx = c["x"][1].get<double>(), ay = c["y"][0].get<double>(), by = c["y"][1].get<double>();
+      s += fmt::format("<rect class=\"proved-cell {}\" x=\"{:.2f}\" y=\"{:.2f}\" width=\"{:.2f}\" height=\"{:.2f}\" {}/>\n", v, X(ax), Y(by),
+                       X(bx) - X(ax), Y(ay) - Y(by),
+                       v == "certified" ? "fill=\"#1f5fa8\" fill-opacity=\"0.45\" stroke=\"#1f5fa8\" stroke-width=\"0.6\""
+                                        : "fill=\"none\" stroke=\"#b3261e\" stroke-width=\"0.8\"");
+      drew_proved = true;
+    }
+  }
   if (samples) {
     const auto& sx = samples->column("x");
     const auto& sy = samples->column("y");
@@ -129,7 +143,10 @@ std::string slice_svg(const json& sl, const CsvTable& cells, const CsvTable* sam
                    samples ? "; dots: the slice's samples (green converged, red diverged, purple singular, amber undecided)" : "",
                    std::string(drew_hull ? "; dashed: convex hull of the converged samples" : "") +
                        (drew_alpha ? fmt::format("; dark line: their alpha shape (α = {})", cell_number(hu.value("alpha", json()))) : "") +
-                       (drew_cert ? "; blue: the certified level set {V ≤ c} (Theorem 1's V, on the mask grid)" : ""));
+                       (drew_cert ? "; blue: the certified level set {V ≤ c} (Theorem 1's V, on the mask grid)" : "") +
+                       (drew_proved ? "; blue cells: PROVED by the reachable tube for every disturbance of reach.class, red "
+                                      "outlines: cells holding a failed sample (roa.json proved)"
+                                    : ""));
   return s;
 }
 
@@ -224,6 +241,16 @@ Section roa_section(const RoaInputs& in) {
           if (w.is_string())
             h += fmt::format("<p class=\"warning\"><b>warning</b> (cell map of {}): {}</p>\n", html_escape(cell_text(sl, "name")),
                              html_escape(w.get<std::string>()));
+      // the proved cells: what they state, in numbers
+      if (sl.contains("proved") && sl["proved"].is_object()) {
+        const json& pr = sl["proved"];
+        const bool bad = pr.value("contradictions", 0L) > 0;
+        h += fmt::format("<p class=\"{}\"><b>Proved cells</b> of {} (evidence <b>proved</b>: the reachable tube from every start "
+                         "of a cell, for every disturbance of reach.class; refuted cells hold a failed sample, evidence "
+                         "simulated): {}{}</p>\n",
+                         bad ? "warning" : "note", html_escape(cell_text(sl, "name")), html_escape(cell_text(pr, "message", "")),
+                         pr.value("comparable", true) ? "" : ". " + html_escape(cell_text(pr, "class_note", "")));
+      }
     }
   }
   h += "</section>\n";

@@ -211,6 +211,16 @@ TEST(Margins, ValidateReportsEveryProblem) {
     EXPECT_TRUE(std::any_of(pr.begin(), pr.end(), [&](const Problem& q) { return q.field == f; })) << f;
   EXPECT_THROW(parse_margin_kind("gain", "margins.margins[0]"), InputError);
   EXPECT_EQ(parse_margin_kind("input_delay", "x"), MarginKind::kInputDelay);
+  // A scan override brings its own resolution: resolution[k] is unused for it and not judged
+  // against the default range (a delay scan to 2 s with a 0.6-s step was refused before).
+  MarginsParams wide;
+  BisectionParams b = default_scan(MarginKind::kInputDelay);
+  b.limit = 2.0;
+  wide.scan[static_cast<std::size_t>(MarginKind::kInputDelay)] = b;
+  wide.resolution[static_cast<std::size_t>(MarginKind::kInputDelay)] = 0.6;
+  EXPECT_TRUE(wide.validate().empty());
+  wide.scan[static_cast<std::size_t>(MarginKind::kInputDelay)].reset();
+  EXPECT_FALSE(wide.validate().empty());  // 0.6 s >= the default range of 0.5 s
 }
 
 }  // namespace

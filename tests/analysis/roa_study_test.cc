@@ -138,6 +138,21 @@ TEST(RoaStudy, UndecidedNoteNamesTheRateAndTheTimeItsAuthorityNeedsToStopIt) {
   EXPECT_NE(note.find("plant.u_max[2] = 0.05 N·m"), std::string::npos) << note;
   // at most 10 % undecided: no note
   EXPECT_EQ(undecided_note(box, lo, hi, loop, 6.0, 0.5), "");
+  // Undecided runs spread as a uniform design spreads them (half of them in every outer half):
+  // no coordinate is named, the note says they are spread (the F450 example's 57 % at |r| > 10
+  // was such a non-pointer).
+  SampledResult spread;
+  spread.dim = 6;
+  for (int i = 0; i < 8; ++i) {
+    const double s = (i % 2) ? 1.0 : 0.2;  // outer half on every coordinate for odd i only: 50 %
+    spread.points.insert(spread.points.end(), {1.5 * s, -1.5 * s, 1.5 * s, 20 * s, -20 * s, 20 * s});
+    spread.outcome.push_back(Outcome::kUndecided);
+    ++spread.counts[static_cast<std::size_t>(Outcome::kUndecided)];
+  }
+  const std::string flat = undecided_note(spread, lo, hi, loop, 6.0);
+  EXPECT_NE(flat.find("spread over the box"), std::string::npos) << flat;
+  EXPECT_NE(flat.find("more than 50 %"), std::string::npos) << flat;
+  EXPECT_EQ(flat.find("J·|ω|/u_max"), std::string::npos) << flat;
 }
 
 TEST(RoaStudy, SampledDataLoopIsRefused) {

@@ -84,6 +84,37 @@ TEST(RoaCli, ZeroDisturbanceIsCertifiedWithTheoremOnesV) {
   EXPECT_TRUE(j["slices"][0]["inclusion"]["certified_in_sampled"]["holds"].get<bool>());
 }
 
+TEST(RoaCli, ProvedCellsAreInRoaJsonOnStderrAndInTheReport) {
+  // roa.proved (issue 24) on a small roll slice of S2 with its reach: class: the tubes from cells
+  // of ±0.1 rad × ±1 rad/s prove convergence for every disturbance of the class; roa.json has the
+  // partition, stderr the line, and the report draws the cells under the samples.
+  const fs::path dir = scratch_dir("roa_cli_proved");
+  std::string small = kSmall;
+  small.replace(small.find("x_range: [-1, 1], y_range: [-10, 10]"), 36, "x_range: [-0.2, 0.2], y_range: [-2, 2]");
+  small += "  proved: {max_tubes: 6, min_width: 0.5}\n";
+  write_file(dir / "s2.yaml", with_roa(small));
+  const auto r = run_quadcert({"roa", (dir / "s2.yaml").string(), "--out", (dir / "out").string()}, dir);
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_THAT(r.err, HasSubstr("roa: slice roll: proved cells: "));
+  const auto j = nlohmann::json::parse(read_file(dir / "out/roa.json"));
+  const auto& p = j["slices"][0]["proved"];
+  ASSERT_TRUE(p.is_object());
+  EXPECT_EQ(p["status"], "ok");
+  EXPECT_GT(p["certified"].get<double>(), 0.0) << p["message"];
+  EXPECT_NEAR(p["certified"].get<double>() + p["refuted"].get<double>() + p["undecided"].get<double>(), 1.0, 1e-12);
+  EXPECT_LE(p["tubes"].get<int>(), 6);
+  EXPECT_EQ(p["contradictions"], 0);
+  EXPECT_FALSE(p["comparable"].get<bool>());  // Table 1 jumps at 2 s
+  EXPECT_THAT(p["class_note"].get<std::string>(), HasSubstr("jumps at 2 s"));
+  ASSERT_FALSE(p["cells"].empty());
+  for (const auto& c : p["cells"]) EXPECT_TRUE(c.contains("x") && c.contains("y") && c.contains("verdict"));
+  const auto rep = run_quadcert({"report", (dir / "out").string()}, dir);
+  ASSERT_EQ(rep.exit_code, 0) << rep.err;
+  const std::string html = read_file(dir / "out/index.html");
+  EXPECT_THAT(html, HasSubstr("class=\"proved-cell certified\""));
+  EXPECT_THAT(html, HasSubstr("Proved cells</b> of roll"));
+}
+
 TEST(RoaCli, BadRoaSectionListsEveryProblem) {
   const fs::path dir = scratch_dir("roa_cli_bad");
   write_file(dir / "bad.yaml", with_roa("roa:\n"

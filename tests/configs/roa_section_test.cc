@@ -77,5 +77,38 @@ TEST(RoaSection, TheLoaderRefusesABadSectionWithEveryProblem) {
   }
 }
 
+TEST(RoaSection, ProvedCellsTakeTheReachSectionAndNeedIt) {
+  // paper_s2.yaml has a reach: section: roa.proved takes its class and step
+  const RoaConfig rc = read_roa(parse_config(s2_text() + "roa:\n  proved: {max_tubes: 5, min_width: 0.5, time_limit: 20}\n", "s2.yaml"));
+  ASSERT_TRUE(rc.proved.has_value());
+  EXPECT_EQ(rc.proved->max_tubes, 5);
+  EXPECT_EQ(rc.proved->min_width, 0.5);
+  EXPECT_EQ(rc.proved->time_limit, 20.0);
+  EXPECT_EQ(rc.proved->reach.disturbance.D, Vec3d(8.0, 8.0, 8.4));
+  EXPECT_EQ(rc.proved->reach.step, 0.01);
+  EXPECT_FALSE(read_roa(parse_config(s2_text(), "s2.yaml")).proved.has_value());
+  // without reach: exit 2 naming roa.proved; bad settings name their fields
+  std::string bare = s2_text();
+  const auto at = bare.find("\nreach:");
+  ASSERT_NE(at, std::string::npos);
+  auto end = bare.find("\n", at + 1);
+  while (end != std::string::npos && end + 1 < bare.size() && (bare[end + 1] == ' ' || bare[end + 1] == '#')) end = bare.find("\n", end + 1);
+  bare.erase(at, end == std::string::npos ? std::string::npos : end - at);
+  try {
+    (void)parse_config(bare + "roa:\n  proved: {max_tubes: 5}\n", "s2.yaml");
+    FAIL() << "roa.proved without reach: was accepted";
+  } catch (const InputError& e) {
+    EXPECT_THAT(e.what(), ::testing::HasSubstr("roa.proved: needs a reach: section"));
+  }
+  try {
+    (void)parse_config(s2_text() + "roa:\n  proved: {max_tubes: 0, min_width: 2, tubes: 3}\n", "s2.yaml");
+    FAIL() << "bad roa.proved settings were accepted";
+  } catch (const InputError& e) {
+    std::vector<std::string> fields;
+    for (const Problem& p : e.problems()) fields.push_back(p.field);
+    EXPECT_THAT(fields, ::testing::IsSupersetOf({"roa.proved.max_tubes", "roa.proved.min_width", "roa.proved.tubes"})) << e.what();
+  }
+}
+
 }  // namespace
 }  // namespace quadcert::config
