@@ -35,7 +35,7 @@
 #include <string>
 #include <vector>
 
-#include <Eigen/Dense>
+#include <Eigen/Core>
 
 #include "model/errors.h"
 #include "proofs_numeric/interval.h"

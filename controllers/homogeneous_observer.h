@@ -15,7 +15,7 @@
 #include <vector>
 
 #include "model/errors.h"
-#include "model/integrator.h"
+#include "model/integrator_params.h"
 
 namespace quadcert::controllers {
 

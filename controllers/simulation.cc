@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 
+#include "model/integrator.h"
 #include "model/interruption.h"
 #include "model/validate.h"
 

@@ -6,7 +6,7 @@
 #include <vector>
 
 #include "controllers/closed_loop.h"
-#include "model/integrator.h"
+#include "model/integrator_params.h"
 
 namespace quadcert::controllers {
 

@@ -13,7 +13,14 @@
 
 #include <algorithm>
 #include <array>
-#include <boost/numeric/odeint.hpp>
+// Only the steppers and algebra used below: the umbrella <boost/numeric/odeint.hpp> also pulls in
+// uBLAS, Boost.MultiArray and every other stepper (~90 k more preprocessed lines per file).
+#include <boost/numeric/odeint/algebra/array_algebra.hpp>
+#include <boost/numeric/odeint/algebra/default_operations.hpp>
+#include <boost/numeric/odeint/stepper/controlled_runge_kutta.hpp>
+#include <boost/numeric/odeint/stepper/dense_output_runge_kutta.hpp>
+#include <boost/numeric/odeint/stepper/runge_kutta4.hpp>
+#include <boost/numeric/odeint/stepper/runge_kutta_dopri5.hpp>
 #include <cmath>
 #include <stdexcept>
 #include <string>
@@ -21,39 +28,9 @@
 #include <vector>
 
 #include "model/errors.h"
+#include "model/integrator_params.h"
 
 namespace quadcert::model {
-
-enum class IntegratorKind { kDopri5, kRk4 };
-IntegratorKind parse_integrator_kind(std::string_view s, std::string_view field);
-std::string_view to_string(IntegratorKind k);
-
-struct IntegratorParams {
-  /// The method.
-  IntegratorKind kind = IntegratorKind::kDopri5;
-  /// Relative tolerance of the step-size control (kDopri5), 1.
-  double rtol = 1e-8;
-  /// Absolute tolerance of the step-size control (kDopri5), state units.
-  double atol = 1e-10;
-  /// kRk4: the fixed step; kDopri5: the first trial step, s.
-  double dt = 1e-4;
-  /// kDopri5: the largest step allowed, s (0: no limit).
-  double max_step = 0.0;
-  /// Upper bound on accepted steps over the whole run (a guard against stiffness/chattering).
-  long max_steps = 20'000'000;
-  /// kDopri5: norm of the scaled error estimate: true = RMS over the state (Hairer's and SciPy's
-  /// convention), false = max norm (Odeint's default, stricter by up to sqrt(dim)).
-  bool rms_norm = true;
-
-  Problems validate(std::string_view prefix = "simulation.integrator") const;
-};
-
-/// What the integration cost.
-struct IntegrationStats {
-  long rhs_evals = 0;  ///< right-hand-side evaluations
-  long steps = 0;      ///< accepted steps
-  long segments = 0;   ///< breakpoint-to-breakpoint segments
-};
 
 /// Integrates `sys` from (t0, x) to t1. `System` provides
 ///   static constexpr int kDim;  using State = std::array<double, kDim>;

@@ -1,4 +1,4 @@
-#include "model/integrator.h"
+#include "model/integrator_params.h"
 
 #include "model/validate.h"
 
