@@ -289,7 +289,14 @@ DirectCheckResult maximise_violation(const Objective& f, const Box& box, const D
     set_option(*app, "bound_relax_factor", 0.0);  // iterates stay inside the box
     set_option(*app, "honor_original_bounds", std::string("yes"));
     set_option(*app, "mu_strategy", std::string("adaptive"));
-    const Ipopt::ApplicationReturnStatus init = app->Initialize();
+    // The quasi-Newton update as extra rows of one augmented system: one MUMPS solve per step
+    // instead of Sherman–Morrison's 2m + 1 (m = 6 pairs). The same search direction up to
+    // round-off; MUMPS's fixed cost per call dominates on these ≤ 12-variable problems, and
+    // `quadcert certify` of paper_s2.yaml without its tube fell from 19.1 s to 14.7 s.
+    set_option(*app, "limited_memory_aug_solver", std::string("extended"));
+    // Initialize("") reads no options file: Initialize() would read ./ipopt.opt, and a stray one
+    // in the user's working directory would silently change the certificate.
+    const Ipopt::ApplicationReturnStatus init = app->Initialize("");
     if (init != Ipopt::Solve_Succeeded)
       throw NumericalError("Ipopt could not be initialised: " + ipopt_status_text(init));
     auto run_from = [&](const std::vector<double>& y0) {

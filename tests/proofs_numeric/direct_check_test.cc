@@ -4,6 +4,9 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <unistd.h>
 
 namespace quadcert::proofs {
 namespace {
@@ -34,6 +37,34 @@ TEST(DirectCheck, FindsAPlantedViolation) {
   EXPECT_NEAR(r.worst, 1e-3, 1e-8);
   for (double v : r.argmax) EXPECT_NEAR(v, 0.3, 1e-3);
   EXPECT_LT(r.worst_sampled, r.worst);
+}
+
+// Ipopt's Initialize() reads ./ipopt.opt when there is one: a file left in the user's working
+// directory must not change a certificate. With the file's max_iter 0 obeyed, no start would
+// climb to the planted violation (the samples almost never hit it).
+TEST(DirectCheck, AnIpoptOptFileInTheWorkingDirectoryIsIgnored) {
+  namespace fs = std::filesystem;
+  const auto f = [](const std::vector<double>& y) {
+    double s = 0;
+    for (double v : y) s += (v - 0.3) * (v - 0.3);
+    return 1e-3 - s;
+  };
+  DirectCheckParams p;
+  p.samples = 200;
+  p.starts = 3;
+  const DirectCheckResult clean = maximise_violation(f, unit(3), p);
+  const fs::path here = fs::current_path();
+  const fs::path dir = fs::temp_directory_path() / ("quadcert_ipopt_opt_" + std::to_string(::getpid()));
+  fs::create_directories(dir);
+  std::ofstream(dir / "ipopt.opt") << "max_iter 0\nprint_level 12\n";
+  fs::current_path(dir);
+  const DirectCheckResult with_file = maximise_violation(f, unit(3), p);
+  fs::current_path(here);
+  fs::remove_all(dir);
+  EXPECT_EQ(with_file.status, DirectStatus::kViolated) << with_file.message;
+  EXPECT_EQ(with_file.worst, clean.worst);
+  EXPECT_EQ(with_file.argmax, clean.argmax);
+  EXPECT_EQ(with_file.message, clean.message);
 }
 
 TEST(DirectCheck, ConvergedMaximumIsConfirmedByARestart) {
