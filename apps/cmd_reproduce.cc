@@ -40,7 +40,7 @@ void add_reproduce(CLI::App& app, CommandResult& result) {
       ->check(CLI::IsMember({"quick", "config", "none"}));
   sub->add_option("--margins", o->lib.margins,
                   "margins of Scenario 2 (reports/margins_files.h, as `quadcert margins`): config (paper_s2.yaml's "
-                  "margins: section; all 15 margins take ~6 s CPU) or none")
+                  "margins: section, with the proved edges of its reach: section; about 2 min on 2 cores) or none")
       ->capture_default_str()
       ->check(CLI::IsMember({"config", "none"}));
   sub->add_option("--roa", o->lib.roa,

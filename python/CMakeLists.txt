@@ -29,10 +29,23 @@ install(FILES quadcert/__init__.py quadcert/_errors.py quadcert/_ulog.py DESTINA
 if(QUADCERT_BUILD_TESTS)
   set(_env "PYTHONPATH=${CMAKE_CURRENT_BINARY_DIR}" "QUADCERT_EXE=$<TARGET_FILE:quadcert>"
            "QUADCERT_SOURCE_DIR=${PROJECT_SOURCE_DIR}" "MPLBACKEND=Agg")
-  add_test(NAME python.pytest
-           COMMAND ${Python_EXECUTABLE} -m pytest -q -p no:cacheprovider ${CMAKE_CURRENT_SOURCE_DIR}/tests
-           WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
-  set_tests_properties(python.pytest PROPERTIES ENVIRONMENT "${_env}" TIMEOUT 900 PROCESSORS 2)
+  # One ctest entry per test file (python.test_<file>), so that ctest -j spreads them over the
+  # cores beside the C++ tests (one pytest session of all files held both cores for 3.5 min).
+  # Each session has its own --basetemp. The files whose tests interrupt a run midway, or start
+  # worker processes, reserve both cores, as the whole session did.
+  file(GLOB _py_tests CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/tests/test_*.py)
+  foreach(_file IN LISTS _py_tests)
+    get_filename_component(_name ${_file} NAME_WE)
+    add_test(NAME python.${_name}
+             COMMAND ${Python_EXECUTABLE} -m pytest -q -p no:cacheprovider
+                     --basetemp=${CMAKE_CURRENT_BINARY_DIR}/pytest_${_name} ${_file}
+             WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
+    set(_processors 1)
+    if(_name MATCHES "^test_(threads_and_interrupts|worst_case|reproduce)$")
+      set(_processors 2)
+    endif()
+    set_tests_properties(python.${_name} PROPERTIES ENVIRONMENT "${_env}" TIMEOUT 900 PROCESSORS ${_processors})
+  endforeach()
   add_test(NAME python.example_gain_sweep
            COMMAND ${Python_EXECUTABLE} ${PROJECT_SOURCE_DIR}/examples/gain_sweep.py
                    ${PROJECT_SOURCE_DIR}/configs/paper_s2.yaml ${CMAKE_CURRENT_BINARY_DIR}/gain_sweep --points 4

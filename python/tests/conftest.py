@@ -1,4 +1,4 @@
-"""Shared fixtures of the Python tests (run by ctest: python.pytest, PYTHONPATH = the build's module dir)."""
+"""Shared fixtures of the Python tests (run by ctest, one entry per file: python.test_<file>; PYTHONPATH = the build's module dir)."""
 import os
 import pathlib
 

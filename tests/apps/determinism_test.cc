@@ -176,7 +176,10 @@ TEST_F(Determinism, CertifyIsByteIdentical) {
 // index.html must be the same bytes.
 TEST_F(Determinism, ReproduceIsByteIdenticalWithOneOrTwoJobs) {
   small_config("paper_s1.yaml", "1.0", true);
-  small_config("paper_s2.yaml", "3.0", true);  // worst_case.after = 2 s must lie inside the horizon
+  const fs::path s2 = small_config("paper_s2.yaml", "3.0", true);  // worst_case.after = 2 s must lie inside the horizon
+  // without the tube's rows R.*: CertifyIsByteIdentical certifies them twice (the tube runs in one
+  // process, whichever worker reproduce gives the certificate), and they took half of this test
+  write_file(s2, replaced(read_file(s2), "  certify: true ", "  certify: false"));
   small_config("paper_fig3.yaml", "1.0", false);
   // --roa none: roa.json carries measured durations; the ROA study is deterministic in --jobs on
   // its own (RoaCli.WritesEveryFileAndIsDeterministicInJobs)

@@ -72,7 +72,10 @@ TEST(TuneCli, UnreachableAcceptanceExits1WithTheClosestConstraint) {
 // exits 1 and names that entry.
 TEST(TuneCli, InfeasibleBoundsExit1NamingTheClosestConstraint) {
   const fs::path dir = scratch_dir("tune_bounds");
-  const fs::path cfg = s2_with_tune(dir, "  free: [{path: controller.C1, lo: 3, hi: 4}]\n  margin: 0.9\n  starts: 2\n");
+  // one candidate and one backtrack per step: no point of the box is feasible, so the search's
+  // length changes nothing that is checked here (the default search took 5 min under the sanitizers)
+  const fs::path cfg = s2_with_tune(dir, "  free: [{path: controller.C1, lo: 3, hi: 4}]\n  margin: 0.9\n  starts: 2\n"
+                                         "  candidates: 1\n  backtracks: 1\n");
   const auto r = run_quadcert({"tune", cfg.string(), "--out", (dir / "out").string()}, dir);
   EXPECT_EQ(r.exit_code, 1) << r.err;
   EXPECT_THAT(r.err, HasSubstr("closest: T1s.h1[p].e1 relative margin"));

@@ -12,11 +12,13 @@ cmake --build "$tmp/consumer" -j2 >/dev/null
 "$tmp/prefix/bin/quadcert" --help >/dev/null
 "$tmp/prefix/bin/quadcert" --version | grep -q '^quadcert '
 # the installed data: configs and docs under share/, and reproduce finds its configs relative to the
-# executable from any working directory (issue 9); the worst-case search is skipped to keep it short
+# executable from any working directory (issue 9); the worst-case search, the margins and the
+# region of attraction are skipped to keep it short (reports.reproduce_run runs them all)
 test -f "$tmp/prefix/share/quadcert/configs/paper_s2.yaml"
 test -f "$tmp/prefix/share/doc/quadcert/README.md"
 mkdir "$tmp/elsewhere"
-(cd "$tmp/elsewhere" && "$tmp/prefix/bin/quadcert" reproduce --out run --worst-case none --jobs 2 2>"$tmp/reproduce.err") \
+(cd "$tmp/elsewhere" && "$tmp/prefix/bin/quadcert" reproduce --out run --worst-case none --margins none --roa none --jobs 2 \
+   2>"$tmp/reproduce.err") \
   || { cat "$tmp/reproduce.err"; exit 1; }
 test -f "$tmp/elsewhere/run/index.html"
 grep -q "$tmp/prefix/share/quadcert/configs/paper_s2.yaml" "$tmp/elsewhere/run/summary.json"

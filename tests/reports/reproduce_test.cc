@@ -40,6 +40,9 @@ fs::path small_configs() {
     text.replace(text.find("horizon: 10.0"), 13, std::string("horizon: ") + horizon);
     if (std::string(name) != "paper_fig3.yaml" && text.find("\ncertify:") == std::string::npos)
       text += "\ncertify:\n  direct: {samples: 300, starts: 1, max_iter: 10}\n";
+    // The claims come from the runs; S2's reachable tube (its R.* rows) is proved in ReachCli.*
+    // and ReachStudy.*, and would take three of this test's four minutes under the sanitizers.
+    if (const auto at = text.find("  certify: true "); at != std::string::npos) text.replace(at, 16, "  certify: false");
     std::ofstream(dir / name) << text;
   }
   return dir;
