@@ -79,6 +79,8 @@ MarginProof prove_margin_at(const controllers::ClosedLoopParams& p, const ReachD
   rp.t0 = sim.t0;
   rp.horizon = sim.horizon;
   rp.attack = false;
+  // only the tube and its bands are used; the simulated edge is compared with the proved one instead
+  rp.own_run.reset();
   // The rows of the study are not used: only its tube and bands. Its band and settle_by must be
   // valid; the spec below is evaluated on the bands directly.
   rp.band = Vec3d::Constant(spec.error_enabled ? spec.error_bound : spec.settle_band);

@@ -121,7 +121,62 @@ void attack_rows(const controllers::ClosedLoopParams& loop, const ReachStudyPara
     r.attack_message += "; CONTRADICTION (a solution of the class outside the tube — a bug): " + all;
   }
 }
+
+// The loop's own run from the box's centre (ReachStudyParams::own_run): when its disturbance is a
+// member of the class it is one solution the tube covers, so its attitude error must lie in the
+// proved band at every recorded time, beyond the simulator's own error.
+void own_run_check(const controllers::ClosedLoopParams& loop, const ReachStudyParams& p, ReachStudyResult& r) {
+  ReachOwnRun& o = r.own_run;
+  controllers::SimulationParams sp = *p.own_run;
+  sp.t0 = p.t0;
+  sp.horizon = p.horizon;
+  controllers::SimulationResult sim = controllers::simulate(loop, sp);
+  o.simulated = true;
+  o.ok = sim.ok;
+  o.records = std::move(sim.records);
+  o.member = disturbance_in_class(loop.disturbance, p.disturbance, p.t0, p.t0 + p.horizon, o.member_note);
+  const model::IntegratorParams& ip = sp.integrator;
+  if (!o.member) o.not_checked = "its disturbance is not a member of the class";
+  else if (!o.ok) o.not_checked = "the simulation stopped before the horizon: " + sim.message;
+  else if (ip.kind != model::IntegratorKind::kDopri5 || !(ip.rtol <= 1e-6))
+    o.not_checked = fmt::format("the simulation's integrator ({}, rtol {:.3g}) is not tight enough to compare with the tube "
+                                "(dopri5 with rtol <= 1e-6 is)", model::to_string(ip.kind), ip.rtol);
+  if (!o.not_checked.empty()) return;
+  o.checked = true;
+  o.allowance = std::max(1e-6, 100.0 * (ip.atol + ip.rtol * std::numbers::pi));
+  const BandExcursion ex = outside_band(o.records, r.bands, o.allowance);
+  o.outside = ex.outside;
+  o.first_outside = ex.first;
+  if (o.outside > 0) {
+    r.contradiction = true;
+    for (ReachRow& row : r.rows) {
+      row.holds = false;
+      if (row.evidence == "proved") row.evidence = "undecided";
+      row.note += fmt::format("; CONTRADICTION: the loop's own run, a member of the class, leaves the band at t = {:.6g} s",
+                              o.first_outside);
+    }
+  }
+}
 }  // namespace
+
+BandExcursion outside_band(const std::vector<controllers::Record>& records, const std::vector<ReachBand>& bands,
+                           double allowance) {
+  BandExcursion out;
+  std::size_t b = 0;
+  for (const controllers::Record& rec : records) {
+    while (b < bands.size() && bands[b].t_hi < rec.t) ++b;
+    if (b == bands.size()) break;
+    for (int a = 0; a < 3; ++a) {
+      const Interval& e = bands[b].attitude_error[static_cast<std::size_t>(a)];
+      const double v = rec.x1[a] - rec.x1d[a];
+      if (v < e.lo - allowance || v > e.hi + allowance) {
+        if (out.outside++ == 0) out.first = rec.t;
+        break;
+      }
+    }
+  }
+  return out;
+}
 
 bool disturbance_in_class(const model::DisturbanceParams& file, const ReachDisturbanceClass& cls, double t0, double t1,
                    std::string& note) {
@@ -195,6 +250,10 @@ Problems ReachStudyParams::validate(std::string_view prefix) const {
     out.push_back({join_field(prefix, "settle_by"), fmt::format("{}", settle_by), fmt::format("must be in [0, horizon = {})", horizon)});
   if (!(theta_max > 0.0 && theta_max < 0.5 * std::numbers::pi))
     out.push_back({join_field(prefix, "theta_max"), fmt::format("{}", theta_max), "must be in (0, pi/2) (the Euler singularity)"});
+  if (own_run) {
+    const Problems q = own_run->validate("simulation");
+    out.insert(out.end(), q.begin(), q.end());
+  }
   return out;
 }
 
@@ -365,6 +424,7 @@ ReachStudyResult reach_study(const controllers::ClosedLoopParams& loop, const Re
                          std::numeric_limits<double>::infinity(), complete, "rad/s²; informative (no limit)" + why_not));
 
   if (p.attack) attack_rows(loop, p, r);
+  if (p.own_run) own_run_check(loop, p, r);
 
   // The verdict rests on the error, settling and domain rows; torque and observer rows inform.
   r.status = "proved";
@@ -384,7 +444,11 @@ ReachStudyResult reach_study(const controllers::ClosedLoopParams& loop, const Re
   }
   if (r.contradiction) {
     r.status = "undecided";
-    r.message = r.attack_message;
+    r.message = r.own_run.outside > 0
+                    ? fmt::format("CONTRADICTION (a bug): the loop's own run, a member of the class, leaves the proved band "
+                                  "at t = {:.6g} s ({} recorded times)",
+                                  r.own_run.first_outside, r.own_run.outside)
+                    : r.attack_message;
   }
   r.seconds = seconds();
   return r;

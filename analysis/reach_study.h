@@ -8,6 +8,7 @@
 #pragma once
 
 #include <limits>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -42,6 +43,13 @@ struct ReachStudyParams {
   /// the proved upper bound, and a trajectory outside the tube would be a contradiction.
   bool attack = true;
   int attack_knots = 50;                    ///< knots per channel of the attack's class, 1
+  /// The loop's own run against the tube: when set, the study simulates the loop with these
+  /// settings (t0 and horizon replaced by the study's) and, when its disturbance is a member of
+  /// the class, checks its attitude error against the proved band at every record. A record
+  /// outside is a contradiction (a bug in the tube or the simulator), and the status is then
+  /// undecided. Not a key of the file: configs/reach_section.cc sets the file's simulation
+  /// settings of the chosen run. Empty: no own run.
+  std::optional<controllers::SimulationParams> own_run;
   /// Every problem (field, value, rule), fields prefixed by `prefix`.
   Problems validate(std::string_view prefix = "reach") const;
 };
@@ -70,6 +78,22 @@ struct ReachBand {
   Interval pitch;                          ///< θ, rad
 };
 
+/// The loop's own run checked against the tube (ReachStudyParams::own_run).
+struct ReachOwnRun {
+  bool simulated = false;   ///< own_run was set and the run was simulated
+  bool ok = false;          ///< the simulation reached the horizon
+  bool member = false;      ///< its disturbance is a member of the class (disturbance_in_class)
+  std::string member_note;  ///< why or why not, in words
+  bool checked = false;     ///< its records were checked against the band
+  std::string not_checked;  ///< why they were not, in words ("" when checked)
+  /// rad: what is allowed beyond the band for the simulator's own error (a tolerance, not a bound:
+  /// 100 (atol + rtol π), at least 1e-6, for DoPri5 with rtol <= 1e-6; other settings are not checked).
+  double allowance = 0.0;
+  long outside = 0;         ///< records outside the band by more than the allowance
+  double first_outside = std::numeric_limits<double>::quiet_NaN();  ///< the first one's time, s
+  std::vector<controllers::Record> records;  ///< the run (empty when not simulated)
+};
+
 struct ReachStudyResult {
   std::string status;   ///< "proved" | "undecided" | "refuted" (a required row refuted by the confirmed attack)
   std::string message;  ///< why not proved (the first row that fails or the tube's own stop)
@@ -82,10 +106,13 @@ struct ReachStudyResult {
   std::vector<std::string> state_names;
   double seconds = 0.0;  ///< wall time, s
   std::string attack_message;     ///< the worst-case search's outcome ("" when not run)
-  bool contradiction = false;     ///< the attack's trajectory left the tube (a bug; the status is then undecided)
+  /// The attack's trajectory, or the loop's own run (a member of the class), left the tube: a bug;
+  /// the status is then undecided and `message` says which.
+  bool contradiction = false;
   std::vector<std::string> refuted;  ///< required rows the confirmed attack breaks (status refuted)
   std::vector<controllers::Record> attack_run;  ///< the attack's confirmed trajectory (empty: no attack)
   double attack_objective = std::numeric_limits<double>::quiet_NaN();  ///< its peak error after settle_by, rad
+  ReachOwnRun own_run;  ///< the loop's own run against the tube (ReachStudyParams::own_run)
 };
 
 /// Runs the study on `loop` (its controller, d̂, gains, reference and initial state). Throws
@@ -104,6 +131,16 @@ ReachStudyResult reach_study(const controllers::ClosedLoopParams& loop, const Re
 /// factor keeps the answer.
 bool disturbance_in_class(const model::DisturbanceParams& file, const ReachDisturbanceClass& cls, double t0, double t1,
                           std::string& note);
+
+/// Records whose attitude error x1 − x1d lies outside the band of their time by more than
+/// `allowance` (rad): how many, and the first one's time (NaN: none). A record at a time between
+/// two bands is judged against the later one; records after the last band are not judged.
+struct BandExcursion {
+  long outside = 0;
+  double first = std::numeric_limits<double>::quiet_NaN();
+};
+BandExcursion outside_band(const std::vector<controllers::Record>& records, const std::vector<ReachBand>& bands,
+                           double allowance);
 
 /// The bound on d − d̂ the study of `loop` under `p` uses (null when the loop has no observer).
 std::shared_ptr<const ObserverErrorBound> reach_observer_bound(const controllers::ClosedLoopParams& loop,

@@ -54,6 +54,9 @@ bool certify_cell(const QuadrotorSystem& sys, const Slice& slice, const ProvedCe
   rp.t0 = sys.t0();
   rp.horizon = horizon;
   rp.attack = false;
+  // only the tube and its bands are used; the sampled runs are checked against the certified cells
+  // instead (a failed member in a certified cell is a contradiction)
+  rp.own_run.reset();
   rp.band = Vec3d::Constant(band);
   rp.settle_by = 0.0;
   ReachStudyResult r;

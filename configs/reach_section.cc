@@ -81,6 +81,13 @@ ReachConfig read_reach(const Config& cfg) {
     }
     out.class_from_file = true;
   }
+  // The chosen run's own simulation is checked against its tube (ReachStudyParams::own_run); a
+  // run the file does not have is reported by the caller that simulates it.
+  for (const controllers::RunSpec& r : cfg.runs)
+    if (out.run.empty() || controllers::to_string(r.controller) == out.run) {
+      p.own_run = cfg.simulation_for(r);
+      break;
+    }
   const Problems v = p.validate("reach");
   ps.insert(ps.end(), v.begin(), v.end());
   reader.locate(ps);

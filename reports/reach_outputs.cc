@@ -180,46 +180,21 @@ ReachOutputs reach_outputs(const config::Config& cfg, const config::ReachConfig&
   // The trajectories drawn against the tube: the attack (a member of the class) and the file's
   // own run (its own disturbance, which may lie outside the class: reach.json says).
   if (!st.attack_run.empty()) o.attack_csv = trajectory_csv(st.attack_run, loop.plant.u_max);
-  controllers::SimulationParams sp = cfg.simulation_for(run);
-  sp.t0 = p.t0;
-  sp.horizon = p.horizon;
-  const controllers::SimulationResult own = controllers::simulate(loop, sp);
+  // The file's own run (reach_study checked it against the tube: ReachStudyParams::own_run).
+  const analysis::ReachOwnRun& own = st.own_run;
   o.run_csv = trajectory_csv(own.records, loop.plant.u_max);
-  std::string member_note;
-  const bool member = analysis::disturbance_in_class(loop.disturbance, p.disturbance, p.t0, p.t0 + p.horizon, member_note);
-  // A member's run from the box's centre is one solution the tube covers: its attitude error must
-  // lie in the proved band at every recorded time (beyond the simulator's own error).
-  constexpr double kSimulationError = 1e-6;  // rad: the integrator's tolerance on x1 (rtol 1e-8 over |x1| <= 2)
-  long outside = 0;
-  double first_outside = std::numeric_limits<double>::quiet_NaN();
-  if (member && own.ok) {
-    std::size_t b = 0;
-    for (const controllers::Record& rec : own.records) {
-      while (b < st.bands.size() && st.bands[b].t_hi < rec.t) ++b;
-      if (b == st.bands.size()) break;
-      for (int a = 0; a < 3; ++a) {
-        const analysis::Interval& e = st.bands[b].attitude_error[a];
-        const double v = rec.x1[a] - rec.x1d[a];
-        if (v < e.lo - kSimulationError || v > e.hi + kSimulationError) {
-          if (outside++ == 0) first_outside = rec.t;
-          break;
-        }
-      }
-    }
-  }
   j["trajectories"] = {{"attack", o.attack_csv.empty() ? json(nullptr) : json("reach_attack.csv")},
                        {"run", "reach_run.csv"},
                        {"run_ok", own.ok},
                        {"run_disturbance", std::string(model::to_string(loop.disturbance.kind))},
-                       {"run_disturbance_in_class", member},
-                       {"run_disturbance_note", member_note},
-                       {"run_checked_inside", member && own.ok},
-                       {"run_outside_records", outside},
-                       {"run_first_outside", std::isfinite(first_outside) ? json(first_outside) : json(nullptr)}};
-  if (outside > 0)
-    o.warnings.push_back(fmt::format("CONTRADICTION (a bug): the file's own run, a member of the class, leaves the proved band "
-                                     "at t = {:.6g} s ({} recorded times)",
-                                     first_outside, outside));
+                       {"run_disturbance_in_class", own.member},
+                       {"run_disturbance_note", own.member_note},
+                       {"run_checked_inside", own.checked},
+                       {"run_not_checked", own.not_checked},
+                       {"run_allowance", own.allowance},
+                       {"run_outside_records", own.outside},
+                       {"run_first_outside", std::isfinite(own.first_outside) ? json(own.first_outside) : json(nullptr)}};
+  if (own.outside > 0) o.warnings.push_back(st.message);
   return o;
 }
 

@@ -48,6 +48,50 @@ std::string rows_table(const json& rows) {
 
 }  // namespace
 
+namespace {
+/// What reach_study's check of the file's own run found (reach.json `trajectories`).
+std::string own_run_html(const json& tr) {
+  std::string text;
+  if (tr.value("run_checked_inside", false)) {
+    const long outside = tr.value("run_outside_records", 0L);
+    text = outside == 0
+               ? fmt::format("The file's own run is a member of the class, and its attitude error lies inside the proved band at "
+                             "every recorded time (allowed {} rad for the simulator's own error).",
+                             cell_number(tr.value("run_allowance", json()), 2))
+               : fmt::format("CONTRADICTION (a bug): the file's own run, a member of the class, leaves the proved band at t = {} s "
+                             "({} recorded times).",
+                             cell_number(tr.value("run_first_outside", json()), 6), outside);
+  } else {
+    const std::string why = tr.value("run_not_checked", std::string());
+    text = "The file's own run is not checked against the band" + (why.empty() ? std::string(".") : ": " + why + ".");
+    if (!tr.value("run_disturbance_in_class", false) && tr.contains("run_disturbance_note"))
+      text += " " + tr.value("run_disturbance_note", std::string());
+  }
+  return "<p id=\"reach-own-run\">" + html_escape(text) + "</p>\n";
+}
+
+/// The class's declared steps and the observer bound's segments (reach.md §11), when there are any.
+std::string steps_html(const json& settings, const json& j) {
+  const json cls = settings.value("class", json::object());
+  const json st = cls.value("steps", json::object());
+  const json times = st.value("times", json::array());
+  if (!times.is_array() || times.empty()) return "";
+  std::string ts;
+  for (const json& t : times) ts += (ts.empty() ? "" : ", ") + cell_number(t, 6);
+  const json hgt = st.value("height", json::array());
+  std::string hs;
+  if (hgt.is_array())
+    for (const json& v : hgt) hs += (hs.empty() ? "" : ", ") + cell_number(v, 4);
+  const std::size_t segments = j.contains("observer_segments") && j["observer_segments"].is_array() ? j["observer_segments"].size() : 0;
+  return "<p id=\"reach-steps\">" +
+         html_escape(fmt::format("The class declares steps of d at t = {} s (heights up to [{}] rad/s²): the tube restarts at each "
+                                 "from the last box with d widened by the height{} (docs/proofs/reach.md §11).",
+                                 ts, hs,
+                                 segments > 0 ? fmt::format(", and the observer's bound has {} segments", segments) : "")) +
+         "</p>\n";
+}
+}  // namespace
+
 Section tube_section(const ReachInputs& in) {
   Section S;
   S.id = "reach";
@@ -121,6 +165,8 @@ Section tube_section(const ReachInputs& in) {
                                "its own disturbance ({}){}.",
                                stride, stride > 1 ? "s" : "", html_escape(tr.value("run_disturbance", std::string("?"))),
                                own_in_class ? ", a member of the class" : ", which need not be in the class (e.g. Table 1's jumps)"));
+  h += own_run_html(tr);
+  h += steps_html(settings, j);
   h += "</section>\n";
   return S;
 }

@@ -77,6 +77,65 @@ TEST(ReachStudy, FacmWithKnownDisturbanceProvesTheBandAndItsRowsAgreeWithASimula
   }
 }
 
+// ReachStudyParams::own_run: the loop's own run (a constant d at the class's corner, a member) is
+// simulated and checked inside the proved band; moved by 0.05 rad — what a bug in the tube or the
+// simulator would look like — its records are outside, and a run that is no member, or an
+// integrator too loose to compare with, is not checked and says why.
+TEST(ReachStudy, TheLoopsOwnRunIsCheckedInsideTheBandWhenItIsAMember) {
+  auto loop = facm(controllers::DisturbanceEstimate::kKnown, {0.5, 0.5, 0.5});
+  loop.disturbance.kind = model::DisturbanceKind::kConstant;
+  loop.disturbance.constant = Vec3d(8.0, 10.0, 6.6);
+  ReachStudyParams p;
+  p.attack = false;  // tested above
+  p.disturbance = {Vec3d(8.0, 10.0, 6.6), Vec3d(0.63, 6.3, 1.9)};
+  p.horizon = 1.5;
+  p.step = 2e-3;
+  p.record_every = 5;
+  p.settle_by = 1.2;
+  p.band = Vec3d::Constant(0.02);
+  p.own_run = controllers::SimulationParams{};
+  const ReachStudyResult r = reach_study(loop, p);
+  ASSERT_EQ(r.status, "proved") << r.message;
+  const ReachOwnRun& o = r.own_run;
+  EXPECT_TRUE(o.simulated && o.ok && o.member) << o.member_note;
+  ASSERT_TRUE(o.checked) << o.not_checked;
+  EXPECT_EQ(o.outside, 0);
+  EXPECT_FALSE(r.contradiction);
+  EXPECT_GT(o.records.size(), 100u);
+  EXPECT_DOUBLE_EQ(o.records.back().t, 1.5);
+  EXPECT_GE(o.allowance, 1e-6);
+  EXPECT_LT(o.allowance, 1e-4);
+
+  // the check itself: the same records moved by 0.05 rad on one axis leave the band at once
+  std::vector<controllers::Record> moved = o.records;
+  for (controllers::Record& rec : moved) rec.x1[1] += 0.05;
+  const BandExcursion ex = outside_band(moved, r.bands, o.allowance);
+  EXPECT_GT(ex.outside, static_cast<long>(moved.size()) / 2);
+  EXPECT_EQ(ex.first, moved.front().t);
+  EXPECT_EQ(outside_band(o.records, r.bands, o.allowance).outside, 0);
+
+  // not a member (d above D): simulated, not checked, and the reason is given
+  auto big = loop;
+  big.disturbance.constant = Vec3d(9.0, 10.0, 6.6);
+  ReachStudyParams q = p;
+  q.horizon = 0.3;
+  q.settle_by = 0.2;
+  const ReachStudyResult rb = reach_study(big, q);
+  EXPECT_TRUE(rb.own_run.simulated);
+  EXPECT_FALSE(rb.own_run.member);
+  EXPECT_FALSE(rb.own_run.checked);
+  EXPECT_NE(rb.own_run.not_checked.find("not a member"), std::string::npos) << rb.own_run.not_checked;
+  // RK4 (no error control): not compared with the tube
+  q.own_run->integrator.kind = model::IntegratorKind::kRk4;
+  const ReachStudyResult rk = reach_study(loop, q);
+  EXPECT_TRUE(rk.own_run.member);
+  EXPECT_FALSE(rk.own_run.checked);
+  EXPECT_NE(rk.own_run.not_checked.find("rk4"), std::string::npos) << rk.own_run.not_checked;
+  // without own_run, nothing is simulated
+  q.own_run.reset();
+  EXPECT_FALSE(reach_study(loop, q).own_run.simulated);
+}
+
 TEST(ReachStudy, ABandTheLoopCannotMeetIsUndecidedWithTheRowNamed) {
   // d̂ = 0 leaves |x1 − x1d| ~ D/C3 = 0.3 rad: a 0.01-rad band is not proved (and not refuted: the
   // tube is an over-approximation, so exceeding the band proves nothing about the loop).

@@ -231,8 +231,10 @@ TEST(ReachCli, Scenario2WithTable1sJumpsDeclaredAsStepsCoversItsOwnRun) {
   EXPECT_EQ(j["observer_segments"][2]["from"], 6.0);
   const auto& tr = j["trajectories"];
   EXPECT_TRUE(tr["run_disturbance_in_class"].get<bool>()) << tr["run_disturbance_note"];
-  EXPECT_TRUE(tr["run_checked_inside"].get<bool>());
+  EXPECT_TRUE(tr["run_checked_inside"].get<bool>()) << tr["run_not_checked"];
+  EXPECT_EQ(tr["run_not_checked"], "");
   EXPECT_EQ(tr["run_outside_records"], 0);
+  EXPECT_GE(tr["run_allowance"].get<double>(), 1e-6);
   EXPECT_THAT(r.err, ::testing::Not(HasSubstr("WARNING")));
   for (const auto& row : j["rows"]) {
     if (row["id"].get<std::string>().rfind("R.peak_error", 0) == 0) {

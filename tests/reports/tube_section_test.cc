@@ -45,6 +45,33 @@ TEST(TubeSection, TheVerdictTheRowsAndTheBracketAreShownEscaped) {
   EXPECT_NE(s.html.find("need not be in the class"), std::string::npos);  // the file's run is labelled
 }
 
+// The own-run check (reach.json trajectories) and the class's declared steps are said in words.
+TEST(TubeSection, TheOwnRunsCheckAndTheDeclaredStepsAreStated) {
+  ReachInputs in = inputs(true);
+  // not a member: not checked, and why
+  in.json["trajectories"]["run_disturbance_note"] = "Table 1 jumps at t = 2 s, which the class does not declare";
+  Section s = tube_section(in);
+  EXPECT_NE(s.html.find("id=\"reach-own-run\">The file&#39;s own run is not checked"), std::string::npos) << s.html;
+  EXPECT_NE(s.html.find("which the class does not declare"), std::string::npos);
+  EXPECT_EQ(s.html.find("id=\"reach-steps\""), std::string::npos);  // no steps declared
+  // a member inside the band, with Table 1's steps declared
+  in.json["trajectories"] = {{"run_disturbance", "table1"}, {"run_disturbance_in_class", true},
+                             {"run_checked_inside", true}, {"run_outside_records", 0}, {"run_allowance", 3.1e-6}};
+  in.json["settings"]["class"] = {{"steps", {{"times", {2.0, 6.0}}, {"height", {12.1, 9.9, 14.4}}}}};
+  in.json["observer_segments"] = json::array({json::object(), json::object(), json::object()});
+  s = tube_section(in);
+  EXPECT_NE(s.html.find("lies inside the proved band at every recorded time"), std::string::npos) << s.html;
+  EXPECT_NE(s.html.find("at t = 2, 6 s"), std::string::npos) << s.html;
+  EXPECT_NE(s.html.find("12.1, 9.9, 14.4"), std::string::npos) << s.html;
+  EXPECT_NE(s.html.find("3 segments"), std::string::npos) << s.html;
+  // a member outside: the contradiction is stated with its time
+  in.json["trajectories"]["run_outside_records"] = 4;
+  in.json["trajectories"]["run_first_outside"] = 2.125;
+  s = tube_section(in);
+  EXPECT_NE(s.html.find("CONTRADICTION (a bug)"), std::string::npos) << s.html;
+  EXPECT_NE(s.html.find("t = 2.125 s (4 recorded times)"), std::string::npos) << s.html;
+}
+
 TEST(TubeSection, TheBandIsAStaircaseOverTheStepsWithTheRunsInside) {
   const Section s = tube_section(inputs(true));
   const json& tube = s.datasets.at("reach_tube");
