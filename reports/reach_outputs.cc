@@ -74,7 +74,11 @@ ReachOutputs reach_outputs(const config::Config& cfg, const config::ReachConfig&
   const controllers::ClosedLoopParams loop = cfg.loop_for(run);
   ReachOutputs o;
   o.run = run.label;
-  o.study = analysis::reach_study(loop, rc.study);
+  // The run actually studied (`quadcert reach --run` may name another than reach.run): its own
+  // simulation settings for the check of its run against the tube.
+  analysis::ReachStudyParams study = rc.study;
+  study.own_run = cfg.simulation_for(run);
+  o.study = analysis::reach_study(loop, study);
   const analysis::ReachStudyResult& st = o.study;
   const analysis::ReachStudyParams& p = rc.study;
   json& j = o.json;

@@ -56,6 +56,30 @@ TEST(ReachCli, ProvesABandTheNoObserverLoopMeetsAndWritesTheTube) {
   EXPECT_EQ(j["steps"]["t_hi"].size(), static_cast<std::size_t>(std::count(csv.begin(), csv.end(), '\n') - 1));
 }
 
+// The run the study checks against its tube is the one --run names, with that run's own
+// simulation settings: here FACM's RK4 override, which is not compared with a tube (reach.run,
+// FDOACM, integrates with DoPri5 and would be). On 1 s the class read off the file has no step,
+// so Table 1's disturbance is a member and only the integrator keeps the run from the check.
+TEST(ReachCli, TheOwnRunIsTheOneRunNamesWithItsOwnIntegrator) {
+  const fs::path dir = scratch_dir("reach_own_run");
+  std::string text = s2_with("reach:\n  run: fdoacm\n  horizon: 1.0\n  step: 0.002\n  settle_by: 0.8\n"
+                             "  band: [0.6, 0.6, 0.6]\n  attack: false\n");
+  const std::string facm = R"y(- {controller: facm, dhat: zero, label: "FACM (no observer)"})y";
+  ASSERT_NE(text.find(facm), std::string::npos);
+  text.replace(text.find(facm), facm.size(),
+               R"y(- {controller: facm, dhat: zero, label: "FACM (no observer)", integrator: {kind: rk4, dt: 1.0e-4}})y");
+  write_file(dir / "s2.yaml", text);
+  const auto r = run_quadcert({"reach", (dir / "s2.yaml").string(), "--run", "facm", "--out", (dir / "out").string()}, dir);
+  ASSERT_TRUE(r.exit_code == 0 || r.exit_code == 1) << r.out << r.err;
+  const auto j = nlohmann::json::parse(read_file(dir / "out/reach.json"));
+  EXPECT_EQ(j["run"], "FACM (no observer)");
+  const auto& tr = j["trajectories"];
+  EXPECT_TRUE(tr["run_disturbance_in_class"].get<bool>()) << tr["run_disturbance_note"];
+  EXPECT_FALSE(tr["run_checked_inside"].get<bool>());
+  EXPECT_THAT(tr["run_not_checked"].get<std::string>(), HasSubstr("rk4"));
+  EXPECT_TRUE(fs::exists(dir / "out/reach_run.csv"));
+}
+
 TEST(ReachCli, ABandItCannotMeetIsUndecidedOrRefutedExitOne) {
   // The no-observer loop's roll error is ~0.3 rad: a 0.01-rad band is not proved; without the
   // attack that is all (undecided), with it (the default) a confirmed member of the class breaks
