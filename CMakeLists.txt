@@ -3,7 +3,7 @@ project(quadcert VERSION 0.1.0 LANGUAGES CXX)
 
 # quadcert: certify the gains of the quadrotor attitude controller of
 # Zhang, Li, Zhang, Appl. Sci. 2024, 14, 3639 (NDI + FDO + anti-saturation).
-# Libraries depend one way: model <- controllers <- proofs_numeric <- analysis <- configs <- reports <- apps.
+# Libraries depend one way: common <- model <- controllers <- proofs_numeric <- analysis <- configs <- reports <- apps.
 
 set(CMAKE_CXX_STANDARD 20)
 set(CMAKE_CXX_STANDARD_REQUIRED ON)
@@ -47,6 +47,7 @@ if(QUADCERT_SANITIZE)
   add_link_options(-fsanitize=address,undefined)
 endif()
 
+add_subdirectory(common)
 add_subdirectory(model)
 add_subdirectory(controllers)
 add_subdirectory(proofs_numeric)

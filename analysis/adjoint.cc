@@ -3,7 +3,7 @@
 #include "analysis/closed_loop_vjp.h"
 #include "analysis/plant_inertia_sensitivity.h"
 
-#include "model/interruption.h"
+#include "common/interruption.h"
 
 // Eigen's AutoDiff module needs Eigen/Core first.
 #include <Eigen/Core>
@@ -182,7 +182,7 @@ bool Rk4Adjoint::forward(const Eigen::VectorXd& z, std::string& message) {
   controllers::Signals<double> sig;
   const ObjectiveKind kind = obj_.kind;
   for (long k = 0; k < K_; ++k) {
-    interruption_point();  // model/interruption.h (Ctrl-C from Python)
+    interruption_point();  // common/interruption.h (Ctrl-C from Python)
     const auto ku = static_cast<std::size_t>(k);
     const double t = t_[ku];
     x_[ku] = x;

@@ -12,7 +12,7 @@
 #include <Eigen/SVD>
 #include <limits>
 
-#include "model/validate.h"
+#include "common/validate.h"
 
 namespace quadcert::analysis {
 

@@ -20,7 +20,7 @@
 #include <vector>
 
 #include "controllers/simulation.h"
-#include "model/errors.h"
+#include "common/errors.h"
 #include "model/math.h"
 
 namespace quadcert::analysis {

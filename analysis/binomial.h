@@ -11,7 +11,7 @@
 // interval for a sign-off: it never claims more than the trials show. Evidence: `sampled`.
 #pragma once
 
-#include "model/errors.h"
+#include "common/errors.h"
 
 namespace quadcert::analysis {
 

@@ -4,10 +4,10 @@
 #include <cmath>
 #include <limits>
 
-#include "analysis/process_for.h"
-#include "analysis/wire.h"
-#include "model/interruption.h"
-#include "model/validate.h"
+#include "common/process_for.h"
+#include "common/wire.h"
+#include "common/interruption.h"
+#include "common/validate.h"
 
 namespace quadcert::analysis {
 

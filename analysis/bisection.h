@@ -5,7 +5,7 @@
 // first failing value met when v moves from v_0 towards `limit`:
 //   v^* = \inf \{ v \text{ beyond } v_0 : \neg pass(v) \}.
 // 1. Scan: v_0 and N points v_1 … v_N between `first` and `limit` (geometric or linear),
-//    all evaluated (in parallel on `jobs` forked workers, analysis/process_for.h; the result
+//    all evaluated (in parallel on `jobs` forked workers, common/process_for.h; the result
 //    does not depend on it).
 // 2. The first failing scan point v_f and the passing v_{f−1} bracket the edge; any later scan
 //    point that passes again is reported (status kNonMonotone): the margin stays the FIRST
@@ -32,14 +32,14 @@
 #include <string_view>
 #include <vector>
 
-#include "model/errors.h"
+#include "common/errors.h"
 
-namespace quadcert::analysis {
-
-namespace wire {
+namespace quadcert::wire {
 struct Writer;
 struct Reader;
-}  // namespace wire
+}  // namespace quadcert::wire
+
+namespace quadcert::analysis {
 
 enum class ScanSpacing { kGeometric, kLinear };
 

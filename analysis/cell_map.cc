@@ -3,7 +3,6 @@
 #include <fmt/format.h>
 
 #include <algorithm>
-#include <cassert>
 #include <chrono>
 #include <cmath>
 #include <memory>
@@ -12,9 +11,10 @@
 #include <cs.h>  // CXSparse (defines a macro `cs`: keep it in this file)
 #include <umfpack.h>
 
-#include "analysis/process_for.h"
-#include "analysis/wire.h"
-#include "model/validate.h"
+#include "common/check.h"
+#include "common/process_for.h"
+#include "common/wire.h"
+#include "common/validate.h"
 
 namespace quadcert::analysis::roa {
 namespace {
@@ -86,7 +86,7 @@ std::vector<double> solve_capture(const cs_di* P, const ChainAnalysis& c, const 
 
 ChainAnalysis analyse_chain(int n, const std::vector<Transition>& transitions, const std::vector<char>& target,
                             bool solve) {
-  assert(static_cast<int>(target.size()) == n);
+  QUADCERT_DEMAND(static_cast<int>(target.size()) == n, "one target flag per state");
   std::vector<Transition> t;
   t.reserve(transitions.size() + static_cast<std::size_t>(n));
   for (const auto& e : transitions)
@@ -94,13 +94,11 @@ ChainAnalysis analyse_chain(int n, const std::vector<Transition>& transitions, c
   for (int i = 0; i < n; ++i)
     if (target[static_cast<std::size_t>(i)]) t.push_back({i, i, 1.0});
   CsPtr P = transition_matrix(n, t);
-#ifndef NDEBUG
   for (int i = 0; i < n; ++i) {
     double s = 0.0;
     for (int k = P->p[i]; k < P->p[i + 1]; ++k) s += P->x[k];
-    assert(std::fabs(s - 1.0) < 1e-9 && "outgoing probabilities must sum to 1");
+    QUADCERT_DEMAND(std::fabs(s - 1.0) < 1e-9, "a cell's outgoing probabilities sum to 1");
   }
-#endif
   ChainAnalysis c;
   c.states = n;
   c.component.assign(static_cast<std::size_t>(n), -1);

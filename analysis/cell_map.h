@@ -70,7 +70,7 @@ struct CellMapParams {
   double gcm_amplitude = 0.0;
   /// Seed of the GCM points and parameters (cell i uses its own stream: deterministic for any jobs).
   std::uint64_t seed = 1;
-  /// Forked worker processes (analysis/process_for.h; the result does not depend on it).
+  /// Forked worker processes (common/process_for.h; the result does not depend on it).
   int jobs = 1;
   /// Integration tolerances and steps (horizon and dwell are not used).
   TrajectoryParams trajectory;

@@ -3,7 +3,7 @@
 #include <algorithm>
 #include <cmath>
 
-#include "model/validate.h"
+#include "common/validate.h"
 
 namespace quadcert::analysis {
 namespace {

@@ -1,6 +1,6 @@
 #include "analysis/closed_loop_vjp.h"
+#include "common/check.h"
 
-#include <cassert>
 #include <cmath>
 
 namespace quadcert::analysis {
@@ -92,7 +92,7 @@ bool closed_loop_vjp_supported(const ClosedLoopParams& p) { return p.controller 
 
 void closed_loop_vjp(const ClosedLoopParams& p, const model::ReferenceSample& ref, const double* x, const Vec3d& d,
                      const double* abar, const Vec3d* seed, ObjectiveKind kind, double* out) {
-  assert(closed_loop_vjp_supported(p));
+  QUADCERT_DEMAND(closed_loop_vjp_supported(p), "the adjoint exists for this controller");
   const controllers::FacmGains& g = p.gains;
   const double a = g.alpha();
   const bool aux = p.has_aux();

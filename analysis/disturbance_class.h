@@ -29,7 +29,7 @@
 #include <Eigen/Core>
 
 #include "model/disturbance.h"
-#include "model/errors.h"
+#include "common/errors.h"
 #include "model/math.h"
 
 namespace quadcert::analysis {

@@ -8,7 +8,7 @@
 #include <numeric>
 
 #include "model/plant.h"
-#include "model/validate.h"
+#include "common/validate.h"
 
 namespace quadcert::analysis {
 namespace {

@@ -25,7 +25,7 @@
 #include <vector>
 
 #include "analysis/ulog.h"
-#include "model/errors.h"
+#include "common/errors.h"
 #include "model/math.h"
 #include "model/sampled_reference.h"
 

@@ -9,7 +9,7 @@
 #include <limits>
 
 #include "analysis/ipopt_app.h"
-#include "model/validate.h"
+#include "common/validate.h"
 
 namespace quadcert::analysis {
 namespace {

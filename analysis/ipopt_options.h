@@ -8,7 +8,7 @@
 #include <utility>
 #include <vector>
 
-#include "model/errors.h"
+#include "common/errors.h"
 
 namespace quadcert::analysis {
 

@@ -7,7 +7,7 @@
 #include <cstdio>
 #include <limits>
 
-#include "model/validate.h"
+#include "common/validate.h"
 
 namespace quadcert::analysis {
 

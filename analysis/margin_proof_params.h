@@ -17,7 +17,7 @@ struct ProvedMarginParams {
   ReachStudyParams reach;
   double rtol = 1e-2;   ///< bisection stops when the bracket is within rtol·v, 1
   int max_proofs = 10;  ///< tubes per margin (the nominal one included)
-  /// Threads over the margins' proved edges (analysis/thread_map.h); 0: MarginsParams::jobs. The
+  /// Threads over the margins' proved edges (common/thread_map.h); 0: MarginsParams::jobs. The
   /// result does not depend on it.
   int jobs = 0;
   /// Every problem; the search's fields as margins.proved_rtol, margins.proved_max_proofs.

@@ -5,10 +5,10 @@
 #include <limits>
 
 #include "analysis/margin_proof.h"
-#include "analysis/process_for.h"
-#include "analysis/thread_map.h"
-#include "analysis/wire.h"
-#include "model/validate.h"
+#include "common/process_for.h"
+#include "common/thread_map.h"
+#include "common/wire.h"
+#include "common/validate.h"
 
 namespace quadcert::analysis {
 
@@ -259,7 +259,7 @@ MarginsResult compute_margins(const controllers::ClosedLoopParams& base, const c
     if (const auto& o = mp.scan[static_cast<std::size_t>(k)]) b = *o;
     return b;
   };
-  // One margin per task on forked workers (analysis/process_for.h): each finds its edge with its
+  // One margin per task on forked workers (common/process_for.h): each finds its edge with its
   // own serial scan, so the result does not depend on mp.jobs.
   process_for(
       static_cast<long>(kinds.size()), mp.jobs,

@@ -79,7 +79,7 @@ struct MarginsParams {
   /// h per margin (MarginKind index): the first-failure refinement's grid step, units of v (0: none)
   std::array<double, kMarginKinds> resolution = default_resolutions();
   double refine_near = 0.35;        ///< refine where the metric comes within this of the spec, 1
-  int jobs = 1;                     ///< forked worker processes over margins (analysis/process_for.h), threads over the proved edges (analysis/thread_map.h); the result does not depend on it
+  int jobs = 1;                     ///< forked worker processes over margins (common/process_for.h), threads over the proved edges (common/thread_map.h); the result does not depend on it
   /// Per-margin scan replacing default_scan(k) (start, first, limit, spacing; its scan_points and
   /// rtol are used as given), indexed by MarginKind.
   std::array<std::optional<BisectionParams>, kMarginKinds> scan{};

@@ -9,7 +9,7 @@
 #include "model/reference.h"
 
 #include "model/saturation.h"
-#include "model/validate.h"
+#include "common/validate.h"
 
 namespace quadcert::analysis {
 

@@ -8,8 +8,8 @@
 
 #include <Eigen/Dense>
 
-#include "model/interruption.h"
-#include "model/validate.h"
+#include "common/interruption.h"
+#include "common/validate.h"
 
 namespace quadcert::analysis {
 

@@ -37,7 +37,7 @@
 
 #include <Eigen/Core>
 
-#include "model/errors.h"
+#include "common/errors.h"
 #include "proofs_numeric/interval.h"
 
 namespace quadcert::analysis {

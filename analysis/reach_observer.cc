@@ -9,8 +9,8 @@
 #include <limits>
 #include <stdexcept>
 
-#include "model/interruption.h"
-#include "model/validate.h"
+#include "common/interruption.h"
+#include "common/validate.h"
 #include "proofs_numeric/theorem2.h"
 
 namespace quadcert::analysis {

@@ -6,7 +6,7 @@
 #include <stdexcept>
 #include <fmt/format.h>
 
-#include "model/validate.h"
+#include "common/validate.h"
 
 namespace quadcert::analysis {
 

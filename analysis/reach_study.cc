@@ -9,7 +9,7 @@
 
 #include "analysis/worst_case.h"
 #include "model/disturbance.h"
-#include "model/validate.h"
+#include "common/validate.h"
 
 namespace quadcert::analysis {
 

@@ -12,7 +12,7 @@
 #include <limits>
 #include <numbers>
 
-#include "model/validate.h"
+#include "common/validate.h"
 
 namespace quadcert::analysis::roa {
 

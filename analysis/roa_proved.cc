@@ -5,9 +5,9 @@
 #include <deque>
 #include <fmt/format.h>
 
-#include "analysis/thread_map.h"
+#include "common/thread_map.h"
 #include "model/reference.h"
-#include "model/validate.h"
+#include "common/validate.h"
 
 namespace quadcert::analysis::roa {
 

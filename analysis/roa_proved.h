@@ -36,7 +36,7 @@ struct ProvedCellsParams {
   int max_tubes = 48;        ///< tubes per slice, 1
   double min_width = 1.0 / 32;  ///< smallest cell side, as a fraction of the slice's side, 1
   double time_limit = 100.0;  ///< wall time per slice, s
-  int jobs = 1;  ///< threads over the cells' tubes (analysis/thread_map.h; the partition does not depend on it)
+  int jobs = 1;  ///< threads over the cells' tubes (common/thread_map.h; the partition does not depend on it)
   Problems validate(std::string_view prefix = "roa.proved") const;
 };
 

@@ -11,7 +11,7 @@
 
 #include "controllers/ndi.h"
 #include "model/disturbance.h"
-#include "model/validate.h"
+#include "common/validate.h"
 #include "proofs_numeric/theorem1.h"
 
 namespace quadcert::analysis::roa {

@@ -5,9 +5,9 @@
 #include <cmath>
 #include <random>
 
-#include "analysis/process_for.h"
-#include "analysis/wire.h"
-#include "model/validate.h"
+#include "common/process_for.h"
+#include "common/wire.h"
+#include "common/validate.h"
 
 namespace quadcert::analysis::roa {
 

@@ -32,7 +32,7 @@ struct SampledParams {
   int samples = 4096;
   /// Seed of the digital shift.
   std::uint64_t seed = 1;
-  /// Forked worker processes (analysis/process_for.h; the result does not depend on it).
+  /// Forked worker processes (common/process_for.h; the result does not depend on it).
   int jobs = 1;
   /// How each run is integrated and classified.
   TrajectoryParams trajectory;

@@ -17,7 +17,7 @@
 #include <vector>
 
 #include "analysis/roa_system.h"
-#include "model/errors.h"
+#include "common/errors.h"
 
 namespace quadcert::analysis::roa {
 

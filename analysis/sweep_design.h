@@ -23,7 +23,7 @@
 #include <string_view>
 #include <vector>
 
-#include "model/errors.h"
+#include "common/errors.h"
 
 namespace quadcert::analysis::sweep {
 

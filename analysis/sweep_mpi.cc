@@ -8,7 +8,7 @@
 #include <vector>
 
 #include "analysis/sweep_runner.h"
-#include "analysis/wire.h"
+#include "common/wire.h"
 
 #if QUADCERT_HAVE_MPI
 #include <mpi.h>

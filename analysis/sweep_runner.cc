@@ -4,13 +4,13 @@
 #include <unistd.h>
 
 #include <algorithm>
-#include <cassert>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
 
-#include "analysis/process_pool.h"
-#include "analysis/wire.h"
+#include "common/check.h"
+#include "common/process_pool.h"
+#include "common/wire.h"
 
 namespace quadcert::analysis::sweep {
 
@@ -36,7 +36,7 @@ std::string chunk_file_name(long k) { return fmt::format("chunk_{:06d}.csv", k);
 std::string chunk_text(long k, long a, long b, const std::string& key, const std::vector<std::string>& rows) {
   std::string t = fmt::format("# quadcert sweep chunk {} points {} {} key {}\n", k, a, b, key);
   for (const auto& r : rows) {
-    assert(r.find('\n') == std::string::npos);
+    QUADCERT_DEMAND(r.find('\n') == std::string::npos, "a chunk row is one line");
     t += r;
     t += '\n';
   }

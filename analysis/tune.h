@@ -47,7 +47,7 @@
 #include <string_view>
 #include <vector>
 
-#include "model/errors.h"
+#include "common/errors.h"
 #include "proofs_numeric/certificate.h"
 
 namespace quadcert::analysis {

@@ -4,7 +4,7 @@
 #include <cmath>
 
 #include "analysis/tune.h"
-#include "model/validate.h"
+#include "common/validate.h"
 
 namespace quadcert::analysis {
 

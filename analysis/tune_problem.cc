@@ -2,10 +2,10 @@
 
 #include <algorithm>
 #include <array>
-#include <cassert>
 #include <cmath>
 #include <limits>
 
+#include "common/check.h"
 #include "proofs_numeric/certificate_functions.h"
 #include "proofs_numeric/theorem2.h"
 
@@ -82,7 +82,7 @@ struct CertificateProblem::Functor {
   }
 };
 CertificateProblem::CertificateProblem(SmoothInputs in) : in_(std::move(in)) {
-  assert(in_.objective != TuneObjective::kIse);
+  QUADCERT_DEMAND(in_.objective != TuneObjective::kIse, "the ISE objective is simulated, not smooth");
   for (const TuneVariable& v : in_.variables) {
     if (gain_slot(v.path)) {
       var_of_slot_.push_back(n_++);

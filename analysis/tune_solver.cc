@@ -5,14 +5,14 @@
 #include <IpTNLP.hpp>
 
 #include <algorithm>
-#include <cassert>
 #include <cmath>
 #include <limits>
 #include <random>
 
 #include "analysis/ipopt_app.h"
 #include "analysis/ipopt_options.h"
-#include "analysis/process_for.h"
+#include "common/check.h"
+#include "common/process_for.h"
 #include "analysis/roa_sampling.h"  // sobol_design
 
 namespace quadcert::analysis::tune {
@@ -147,8 +147,8 @@ void evaluate_at(const SmoothProblem& p, SmoothSolution& s) {
 }  // namespace
 
 SmoothSolution solve_smooth(const SmoothProblem& p, const std::vector<double>& y0, const SolveParams& s) {
-  assert(static_cast<int>(p.lo.size()) == p.n && static_cast<int>(p.hi.size()) == p.n);
-  assert(static_cast<int>(y0.size()) == p.n);
+  QUADCERT_DEMAND(static_cast<int>(p.lo.size()) == p.n && static_cast<int>(p.hi.size()) == p.n, "one bound pair per variable");
+  QUADCERT_DEMAND(static_cast<int>(y0.size()) == p.n, "one start value per variable");
   std::vector<double> start(y0);
   for (std::size_t i = 0; i < start.size(); ++i) start[i] = std::clamp(start[i], p.lo[i], p.hi[i]);
 
@@ -165,8 +165,7 @@ SmoothSolution solve_smooth(const SmoothProblem& p, const std::vector<double>& y
   options_ok &= app->Options()->SetNumericValue("tol", s.tol);
   options_ok &= app->Options()->SetNumericValue("bound_relax_factor", 0.0);  // stay in the gain bounds
   options_ok &= app->Options()->SetStringValue("mu_strategy", "adaptive");
-  assert(options_ok);
-  (void)options_ok;
+  QUADCERT_DEMAND(options_ok, "Ipopt accepts every option set here");
   if (const auto init = app->Initialize(""); init != Ipopt::Solve_Succeeded) {
     out.status = ipopt_status_name(init);
     evaluate_at(p, out);

@@ -73,7 +73,7 @@ struct SolveParams {
 /// status says what happened and `feasible` is computed at the returned point.
 SmoothSolution solve_smooth(const SmoothProblem& p, const std::vector<double>& y0, const SolveParams& s = {});
 
-/// solve_smooth from every start, on `jobs` forked workers (analysis/process_for.h); results in
+/// solve_smooth from every start, on `jobs` forked workers (common/process_for.h); results in
 /// start order and bit-identical for every jobs.
 std::vector<SmoothSolution> solve_multistart(const SmoothProblem& p, const std::vector<std::vector<double>>& starts,
                                              const SolveParams& s, int jobs);

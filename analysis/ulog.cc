@@ -15,7 +15,7 @@
 #include <utility>
 
 #include "analysis/ulog_events.h"
-#include "model/errors.h"
+#include "common/errors.h"
 
 namespace quadcert::analysis {
 namespace {

@@ -11,7 +11,7 @@
 #include <nlohmann/json.hpp>
 #include <unordered_map>
 
-#include "model/errors.h"
+#include "common/errors.h"
 
 namespace quadcert::analysis {
 namespace {

@@ -7,9 +7,9 @@
 #include <limits>
 
 #include "analysis/class_samples.h"
-#include "analysis/wire.h"
+#include "common/wire.h"
 #include "model/disturbance.h"
-#include "model/validate.h"
+#include "common/validate.h"
 
 namespace quadcert::analysis {
 namespace {

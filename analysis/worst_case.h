@@ -15,7 +15,7 @@
 // The pieces, one concept per file (issue 10): analysis/class_samples.h (screen and random
 // members of the class), analysis/worst_case_slp.h and analysis/worst_case_nlp.h (the two local
 // methods, each one start → StartResult of analysis/worst_case_start.h), analysis/ipopt_options.h
-// (user Ipopt options as input), analysis/process_pool.h + analysis/wire.h (the forked workers).
+// (user Ipopt options as input), common/process_pool.h + common/wire.h (the forked workers).
 // This file holds the top-level search that strings them together.
 #pragma once
 
@@ -33,7 +33,7 @@
 #include "analysis/adjoint.h"
 #include "analysis/class_samples.h"
 #include "analysis/ipopt_options.h"
-#include "analysis/process_pool.h"
+#include "common/process_pool.h"
 #include "analysis/worst_case_nlp.h"
 #include "analysis/worst_case_slp.h"
 #include "analysis/worst_case_global.h"

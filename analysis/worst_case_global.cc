@@ -5,7 +5,7 @@
 #include <limits>
 #include <vector>
 
-#include "proofs_numeric/nelder_mead.h"
+#include "common/nelder_mead.h"
 
 namespace quadcert::analysis {
 namespace {
@@ -75,12 +75,12 @@ GlobalStageResult global_stage(const std::function<double(const Eigen::VectorXd&
   // 2. Nelder–Mead from the best grid point with what is left of the budget
   const int left = p.max_evals - static_cast<int>(out.evaluations);
   if (left > 4) {
-    proofs::NelderMeadParams nm;
+    NelderMeadParams nm;
     nm.max_evals = left;
     nm.initial_step = 1.0 / 32.0;  // half a grid cell in φ; 3 % of the amplitude; 0.125 rise times of hold
     nm.ftol = 1e-9;
     nm.restarts = 1;
-    proofs::nelder_mead(f, y_best, nm);
+    nelder_mead(f, y_best, nm);
   }
   if (!have) out.best = std::nan("");
   return out;

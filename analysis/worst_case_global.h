@@ -14,7 +14,7 @@
 // period of the response has its own phase optimum). Two steps:
 //   1. a coarse grid: a = 1, η ∈ {0, 1}, φ ∈ {0, 1/16, …, 15/16} (32 simulations) — global in the
 //      phase at the grid's resolution; x0 is evaluated too;
-//   2. Nelder–Mead (proofs_numeric/nelder_mead.h; on the box by clamping) from the best grid point
+//   2. Nelder–Mead (common/nelder_mead.h; on the box by clamping) from the best grid point
 //      with the remaining budget — the local refinement in (a, η, φ).
 #pragma once
 

@@ -25,7 +25,7 @@
 #include <Eigen/Core>
 
 #include "controllers/closed_loop.h"
-#include "model/errors.h"
+#include "common/errors.h"
 
 namespace quadcert::analysis {
 

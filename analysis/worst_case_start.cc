@@ -2,7 +2,7 @@
 
 #include <cstdlib>
 
-#include "analysis/wire.h"
+#include "common/wire.h"
 
 namespace quadcert::analysis {
 

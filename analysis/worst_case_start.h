@@ -1,5 +1,5 @@
 // One local search of the worst-case disturbance search (a "start"): its result, and its
-// encoding for analysis/process_pool.h (split from worst_case.cc, issue 10). The two local
+// encoding for common/process_pool.h (split from worst_case.cc, issue 10). The two local
 // methods that produce it are in analysis/worst_case_slp.h and analysis/worst_case_nlp.h.
 #pragma once
 
@@ -38,7 +38,7 @@ struct StartResult {
   int target_channel = -1;      ///< and its channel j* (−1: softmax)
 };
 
-/// The result as bytes (analysis/wire.h; doubles bit-exact) and back.
+/// The result as bytes (common/wire.h; doubles bit-exact) and back.
 std::string encode_start(const StartResult& r);
 StartResult decode_start(const std::string& bytes);
 

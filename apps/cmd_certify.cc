@@ -52,7 +52,7 @@ void add_certify(CLI::App& app, CommandResult& result) {
     const proofs::CertifyResult r = config::certify_config(cfg, opts).result;
     std::cerr << "certify: " << r.runs_note << "\n";
     std::cout << reports::certificate_table(cfg, r.checks);
-    reports::OutputDir out(o->out);
+    reports::OutputDir out(o->out, result.run);
     out.write("certificate.json", reports::certificate_json(cfg, r.checks, r.policy, r.runs_note, r.series).dump(2) + "\n");
     out.commit();
     if (!o->junit.empty()) reports::write_file_atomically(o->junit, reports::junit_xml("quadcert certify " + cfg.name, r.checks), "--junit");

@@ -7,7 +7,7 @@
 #include "apps/commands.h"
 #include "apps/exit_codes.h"
 #include "configs/starter.h"
-#include "model/errors.h"
+#include "common/errors.h"
 
 namespace quadcert::apps {
 

@@ -38,7 +38,7 @@ void add_log(CLI::App& app, CommandResult& result) {
     if (!o->emit.empty()) reports::check_writable_file(o->emit, "--emit");
     reports::LogOptions lo{o->ulog, o->config, {o->from, o->to}, o->emit};
     const reports::LogOutputs res = reports::log_outputs(lo);
-    reports::OutputDir out(o->out);
+    reports::OutputDir out(o->out, result.run);
     out.write("log.json", res.log_json.dump(2) + "\n");
     if (!res.signals_csv.empty()) out.write("flight_signals.csv", res.signals_csv);
     if (!res.class_yaml.empty()) out.write("class.yaml", res.class_yaml);

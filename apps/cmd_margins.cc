@@ -48,7 +48,7 @@ void add_margins(CLI::App& app, CommandResult& result) {
     if (o->jobs != -1) mc.params.jobs = o->jobs;
     if (o->proved) config::enable_proved_margins(cfg, mc, "--proved");
     (void)cfg.run(mc.controller);  // a run that does not exist: exit 2 before the output directory is made
-    reports::OutputDir out(o->out);  // created (and checked) before the long run
+    reports::OutputDir out(o->out, result.run);  // created (and checked) before the long run
     const reports::MarginsFiles mf = reports::margins_files(cfg, mc);  // reports/margins_files.h
     for (const auto& [name, text] : mf.files) out.write(name, text);
     out.commit();

@@ -40,7 +40,7 @@ void add_reach(CLI::App& app, CommandResult& result) {
       rc.study.time_limit = o->time_limit;
     }
     const reports::ReachOutputs res = reports::reach_outputs(cfg, rc);  // bad input throws before anything is written
-    reports::OutputDir out(o->out);
+    reports::OutputDir out(o->out, result.run);
     out.write("reach.json", res.json.dump(2) + "\n");
     out.write("reach.csv", res.csv);
     if (!res.attack_csv.empty()) out.write("reach_attack.csv", res.attack_csv);

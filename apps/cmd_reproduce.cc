@@ -53,7 +53,7 @@ void add_reproduce(CLI::App& app, CommandResult& result) {
     reports::ReproduceOptions opts = o->lib;
     opts.configs_dir = o->configs.empty() ? reports::paper_configs_dir().string() : o->configs;
     opts.out_label = o->out;
-    reports::OutputDir out(o->out);  // refused (exit 2) before the work, written all or nothing after it
+    reports::OutputDir out(o->out, result.run);  // refused (exit 2) before the work, written all or nothing after it
     const reports::ReproduceResult r =
         reports::reproduce(opts, [](const std::string& line) { std::cerr << "reproduce: " << line << '\n'; });
     reports::write_reproduce(r, out);

@@ -45,7 +45,7 @@ void add_roa(CLI::App& app, CommandResult& result) {
     if (o->samples > 0) rc.box_params.samples = o->samples;
     if (o->jobs > 0) rc.box_params.jobs = rc.cells.jobs = o->jobs;
     if (o->seed >= 0) rc.box_params.seed = rc.cells.seed = static_cast<std::uint64_t>(o->seed);
-    reports::OutputDir dir(o->out);  // created (and checked) before the long run
+    reports::OutputDir dir(o->out, result.run);  // created (and checked) before the long run
     const std::string who = cfg.name + " / " + cfg.run(rc.controller).label;
     const reports::RoaOutputs r =
         reports::roa_outputs(cfg, rc, [&](const std::string& line) { std::cerr << "roa: " << who << ": " << line << "\n"; });

@@ -45,7 +45,7 @@ void add_simulate(CLI::App& app, CommandResult& result) {
     }
     std::cerr << fmt::format("simulate: {} / {} over {} s\n", cfg.name, run.label, sp.horizon);
     const reports::SimulationOutputs res = reports::simulation_outputs(cfg, run, sp);
-    reports::OutputDir out(o->out);
+    reports::OutputDir out(o->out, result.run);
     out.write("trajectory.csv", res.trajectory_csv);
     out.write("summary.json", res.summary.dump(2) + "\n");
     out.commit();

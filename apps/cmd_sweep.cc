@@ -85,7 +85,7 @@ void add_sweep(CLI::App& app, CommandResult& result) {
     const analysis::sweep::Design design = reports::sweep_design(cfg, opts);  // every problem, before any rank computes
     std::optional<reports::OutputDir> dir;
     if (rank == 0) {
-      dir.emplace(o->out);  // created (and checked) before the long run
+      dir.emplace(o->out, result.run);  // created (and checked) before the long run
       std::cerr << fmt::format("sweep: {} points ({}) of {}, {} on {}\n", design.size(), design.kind(), cfg.name, what_text,
                                analysis::sweep::mpi_world_size() > 1
                                    ? fmt::format("{} MPI ranks", analysis::sweep::mpi_world_size())

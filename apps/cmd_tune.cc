@@ -48,7 +48,7 @@ void add_tune(CLI::App& app, CommandResult& result) {
     if (f_free->count()) ov.free = proofs::split_list(o->free);
     if (f_jobs->count()) ov.jobs = o->jobs;
     const analysis::TuneParams params = config::read_tune(cfg, ov);
-    reports::OutputDir dir(o->out);  // created (and checked) before the long run
+    reports::OutputDir dir(o->out, result.run);  // created (and checked) before the long run
     std::cerr << fmt::format("tune: {} free gain(s) of {}, objective {}, {} start(s) on {} process(es)\n", params.free.size(),
                              cfg.name, analysis::to_string(params.objective), params.starts, params.jobs);
     const reports::TuneRun tr = reports::run_tune(cfg, params);

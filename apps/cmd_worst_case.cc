@@ -100,7 +100,7 @@ void add_worst_case(CLI::App& app, CommandResult& result) {
 
     const reports::WorstCaseFiles files = reports::run_worst_case(cfg, wc, [](const std::string& s) { std::cerr << s << "\n"; });
     const auto& res = files.result;
-    reports::OutputDir out(o->out);
+    reports::OutputDir out(o->out, result.run);
     out.write("worst_case.json", files.json.dump(2) + "\n");
     out.write("worst_disturbance.csv", files.disturbance_csv);
     out.write("trajectory.csv", files.trajectory_csv);

@@ -12,7 +12,7 @@
 #include "apps/exit_codes.h"
 #include "apps/interrupt.h"
 #include "configs/config.h"
-#include "model/errors.h"
+#include "common/errors.h"
 #include "reports/output_dir.h"
 #include "reports/build_info.h"
 #include "reports/run_manifest.h"
@@ -48,7 +48,7 @@ int main(int argc, char** argv) {
       out->check(apps::flags::output_dir());
       auto force = std::make_shared<bool>(false);
       sub->add_flag("--force", *force, "replace the results of another command in --out (each run directory holds one run)");
-      sub->parse_complete_callback([sub, out, force] {
+      sub->parse_complete_callback([sub, out, force, &result] {
         reports::RunContext ctx{sub->get_name(), *force, {}, {}};
         if (const CLI::Option* c = sub->get_option_no_throw("CONFIG"); c && c->count() > 0) {
           ctx.config = c->results().front();
@@ -56,7 +56,7 @@ int main(int argc, char** argv) {
           if (std::filesystem::is_regular_file(ctx.config, ec))  // (an unreadable file is the command's error)
             ctx.config_sha256 = config::sha256_hex(reports::read_text_file(ctx.config));
         }
-        reports::set_run_context(ctx);
+        result.run = ctx;
         if (*force || out->count() == 0) return;  // the default --out is checked when it is opened
         const std::string dir = out->results().front();
         if (const std::string why = reports::check_run_dir(dir, sub->get_name(), ctx.config); !why.empty())

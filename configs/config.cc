@@ -19,7 +19,7 @@
 #include "configs/plausibility.h"
 #include "configs/schema.h"
 #include "configs/worst_case_section.h"
-#include "model/validate.h"
+#include "common/validate.h"
 
 namespace quadcert::config {
 namespace {

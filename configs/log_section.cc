@@ -3,7 +3,7 @@
 #include <cmath>
 #include <filesystem>
 
-#include "model/validate.h"
+#include "common/validate.h"
 
 namespace quadcert::config {
 

@@ -2,7 +2,7 @@
 
 #include "analysis/margin_proof.h"
 #include "configs/reach_section.h"
-#include "model/validate.h"
+#include "common/validate.h"
 
 namespace quadcert::config {
 

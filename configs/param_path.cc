@@ -2,10 +2,10 @@
 
 #include <fmt/format.h>
 
-#include <cassert>
 #include <cctype>
 #include <cmath>
 
+#include "common/check.h"
 #include "configs/yaml_reader.h"
 
 namespace quadcert::config {
@@ -136,7 +136,7 @@ void set_numeric(YAML::Node root, const ParamPath& path, double value) {
   cur.reset(root);
   for (const PathStep& s : path.steps) {
     YAML::Node next = cur[s.key];
-    assert(next.IsDefined());
+    QUADCERT_DEMAND(next.IsDefined(), "a resolved path exists in the file it was resolved against");
     if (s.index) next.reset(next[*s.index]);
     cur.reset(next);
   }
@@ -149,7 +149,7 @@ void set_numeric(YAML::Node root, const ParamPath& path, double value) {
 }
 
 std::string with_values(const YAML::Node& root, const std::vector<ParamPath>& paths, const std::vector<double>& values) {
-  assert(paths.size() == values.size());
+  QUADCERT_DEMAND(paths.size() == values.size(), "one value per path");
   YAML::Node copy = YAML::Clone(root);
   for (std::size_t i = 0; i < paths.size(); ++i) set_numeric(copy, paths[i], values[i]);
   YAML::Emitter out;

@@ -20,7 +20,7 @@
 #include <string>
 #include <vector>
 
-#include "model/errors.h"
+#include "common/errors.h"
 
 namespace quadcert::config {
 

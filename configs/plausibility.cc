@@ -7,7 +7,7 @@
 
 #include "model/disturbance.h"
 #include "model/reference.h"
-#include "model/validate.h"
+#include "common/validate.h"
 
 namespace quadcert::config {
 namespace {

@@ -3,7 +3,7 @@
 #pragma once
 
 #include "controllers/scenario.h"
-#include "model/errors.h"
+#include "common/errors.h"
 
 namespace quadcert::config {
 

@@ -4,7 +4,7 @@
 #include <fmt/format.h>
 
 #include "model/disturbance.h"
-#include "model/validate.h"
+#include "common/validate.h"
 
 namespace quadcert::config {
 

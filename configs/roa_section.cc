@@ -4,7 +4,7 @@
 #include <cmath>
 
 #include "configs/reach_section.h"
-#include "model/validate.h"
+#include "common/validate.h"
 
 namespace quadcert::config {
 namespace {

@@ -1,12 +1,11 @@
 #include "configs/schema.h"
 
 #include <algorithm>
-#include <cassert>
 #include <sstream>
 
 #include "analysis/margin_checks.h"
 #include "analysis/margins.h"
-#include "model/validate.h"
+#include "common/validate.h"
 
 namespace quadcert::config {
 namespace {
@@ -506,8 +505,7 @@ const std::vector<SectionDoc>& schema() {
 const SectionDoc& section_doc(const std::string& path) {
   for (const SectionDoc& d : schema())
     if (d.path == path) return d;
-  assert(false && "section missing from the schema");
-  return schema().front();
+  throw InternalError("section_doc: the section \"" + path + "\" is not in the schema");
 }
 
 void check_kind_keys(YamlReader& r, YamlMap& m, const std::string& section, const std::string& kind) {

@@ -1,6 +1,6 @@
 #include "configs/starter.h"
 
-#include "model/errors.h"
+#include "common/errors.h"
 
 namespace quadcert::config {
 namespace {

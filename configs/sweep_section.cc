@@ -6,7 +6,7 @@
 #include <cmath>
 
 #include "configs/yaml_reader.h"
-#include "model/validate.h"
+#include "common/validate.h"
 
 namespace quadcert::config {
 

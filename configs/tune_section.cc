@@ -9,7 +9,7 @@
 
 #include "configs/param_path.h"
 #include "configs/yaml_reader.h"
-#include "model/validate.h"
+#include "common/validate.h"
 
 namespace quadcert::config {
 

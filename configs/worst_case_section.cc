@@ -1,6 +1,6 @@
 #include "configs/worst_case_section.h"
 
-#include "model/validate.h"
+#include "common/validate.h"
 
 namespace quadcert::config {
 

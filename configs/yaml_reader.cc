@@ -6,7 +6,7 @@
 #include <cmath>
 #include <limits>
 
-#include "model/validate.h"
+#include "common/validate.h"
 
 namespace quadcert::config {
 

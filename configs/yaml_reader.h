@@ -11,7 +11,7 @@
 #include <string>
 #include <vector>
 
-#include "model/errors.h"
+#include "common/errors.h"
 #include "model/math.h"
 
 namespace quadcert::config {

@@ -14,7 +14,7 @@
 #include <cmath>
 #include <string_view>
 
-#include "model/errors.h"
+#include "common/errors.h"
 #include "model/plant.h"
 #include "model/reference.h"
 

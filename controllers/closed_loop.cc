@@ -1,6 +1,6 @@
 #include "controllers/closed_loop.h"
 
-#include "model/validate.h"
+#include "common/validate.h"
 
 namespace quadcert::controllers {
 

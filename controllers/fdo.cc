@@ -1,6 +1,6 @@
 #include "controllers/fdo.h"
 
-#include "model/validate.h"
+#include "common/validate.h"
 
 namespace quadcert::controllers {
 

@@ -8,7 +8,7 @@
 #include <cmath>
 #include <string_view>
 
-#include "model/errors.h"
+#include "common/errors.h"
 #include "model/math.h"
 
 namespace quadcert::controllers {

@@ -5,7 +5,7 @@
 #include <string>
 #include <string_view>
 
-#include "model/errors.h"
+#include "common/errors.h"
 #include "model/math.h"
 
 namespace quadcert::controllers {

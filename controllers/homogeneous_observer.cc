@@ -5,7 +5,7 @@
 
 #include "model/integrator.h"
 #include "model/math.h"
-#include "model/validate.h"
+#include "common/validate.h"
 
 namespace quadcert::controllers {
 namespace {

@@ -4,8 +4,8 @@
 #include <cmath>
 
 #include "model/integrator.h"
-#include "model/interruption.h"
-#include "model/validate.h"
+#include "common/interruption.h"
+#include "common/validate.h"
 
 namespace quadcert::controllers {
 namespace {
@@ -73,7 +73,7 @@ class ClosedLoopSystem {
   // After every accepted step (and at t0 and the breakpoints): the Euler check, the delay history
   // and the step observer.
   void check(double t, const State& x) {
-    interruption_point();  // model/interruption.h: a scope's owner (Python) may stop the run here
+    interruption_point();  // common/interruption.h: a scope's owner (Python) may stop the run here
     model::check_euler_singularity(p_.plant, get3(x, slot::kX1), t);
     if (delay_ <= 0 && observer_ == nullptr) return;
     Signals<double> sig{};

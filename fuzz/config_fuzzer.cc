@@ -10,7 +10,7 @@
 #include <string>
 
 #include "configs/config.h"
-#include "model/errors.h"
+#include "common/errors.h"
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
   const std::string text(reinterpret_cast<const char*>(data), size);

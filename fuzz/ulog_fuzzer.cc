@@ -11,7 +11,7 @@
 #include <string_view>
 
 #include "analysis/ulog.h"
-#include "model/errors.h"
+#include "common/errors.h"
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
   const std::string_view bytes(reinterpret_cast<const char*>(data), size);

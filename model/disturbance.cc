@@ -6,7 +6,7 @@
 #include <cmath>
 #include <numbers>
 
-#include "model/validate.h"
+#include "common/validate.h"
 
 namespace quadcert::model {
 namespace {

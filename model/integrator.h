@@ -27,7 +27,7 @@
 #include <string_view>
 #include <vector>
 
-#include "model/errors.h"
+#include "common/errors.h"
 #include "model/integrator_params.h"
 
 namespace quadcert::model {

@@ -1,6 +1,6 @@
 #include "model/integrator_params.h"
 
-#include "model/validate.h"
+#include "common/validate.h"
 
 namespace quadcert::model {
 

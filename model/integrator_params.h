@@ -6,7 +6,7 @@
 #include <string>
 #include <string_view>
 
-#include "model/errors.h"
+#include "common/errors.h"
 
 namespace quadcert::model {
 

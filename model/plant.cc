@@ -3,7 +3,7 @@
 #include <Eigen/Geometry>
 #include <cmath>
 
-#include "model/validate.h"
+#include "common/validate.h"
 
 namespace quadcert::model {
 

@@ -10,7 +10,7 @@
 
 #include <cmath>
 
-#include "model/errors.h"
+#include "common/errors.h"
 #include "model/math.h"
 
 namespace quadcert::model {

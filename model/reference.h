@@ -10,7 +10,7 @@
 #include <string>
 #include <string_view>
 
-#include "model/errors.h"
+#include "common/errors.h"
 #include "model/math.h"
 #include "model/sampled_reference.h"
 

@@ -17,7 +17,7 @@
 #include <string_view>
 #include <vector>
 
-#include "model/errors.h"
+#include "common/errors.h"
 #include "model/math.h"
 
 namespace quadcert::model {

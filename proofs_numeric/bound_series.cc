@@ -1,16 +1,16 @@
 #include "proofs_numeric/bound_series.h"
 
 #include <algorithm>
-#include <cassert>
 #include <cmath>
 #include <limits>
 
+#include "common/check.h"
 #include "proofs_numeric/settling_row.h"
 
 namespace quadcert::proofs {
 
 Samples decimate_max(const std::vector<double>& t, const std::vector<double>& v, std::size_t max_points) {
-  assert(t.size() == v.size());
+  QUADCERT_DEMAND(t.size() == v.size(), "one value per time");
   Samples out;
   const std::size_t n = t.size();
   if (n == 0 || max_points == 0) return out;
@@ -71,7 +71,7 @@ void set_series_curves(BoundSeries& s, const std::vector<std::pair<double, doubl
 }
 
 std::vector<double> geometric_levels(double hi, double lo, int n) {
-  assert(n >= 2 && lo > 0 && hi > lo);
+  QUADCERT_DEMAND(n >= 2 && lo > 0 && hi > lo, "at least two positive, increasing levels");
   std::vector<double> out;
   const double L = std::log(lo / hi);
   for (int i = 0; i < n; ++i) out.push_back(i == 0 ? hi : i + 1 == n ? lo : hi * std::exp(L * i / (n - 1)));

@@ -1,16 +1,16 @@
 #include "proofs_numeric/box_prover.h"
 
-#include "model/interruption.h"
+#include "common/check.h"
+#include "common/interruption.h"
 
 #include <fmt/format.h>
 
 #include <algorithm>
-#include <cassert>
 #include <cmath>
 #include <limits>
 #include <queue>
 
-#include "model/validate.h"
+#include "common/validate.h"
 
 namespace quadcert::proofs {
 
@@ -163,7 +163,7 @@ Problems MaxParams::validate(std::string_view prefix) const {
 ProverResult prove_nonpositive(const ProverProblem& problem, const IBox& box, const ProverParams& params) {
   throw_if_any(params.validate("prover"));
   check_box(box, params.seeds);
-  assert(problem.f);
+  QUADCERT_DEMAND(problem.f, "the prover is given an objective");
   const Engine eng(problem, box);
   ProverResult out;
   auto refute = [&](std::vector<double> y, double lo, const char* where) {
@@ -260,7 +260,7 @@ ProverResult prove_nonpositive(const ProverProblem& problem, const IBox& box, co
 MaxResult bound_maximum(const ProverProblem& problem, const IBox& box, const MaxParams& params) {
   throw_if_any(params.validate("prover"));
   check_box(box, {});
-  assert(problem.f);
+  QUADCERT_DEMAND(problem.f, "the prover is given an objective");
   const Engine eng(problem, box);
   MaxResult out;
   out.lower = -kInf;

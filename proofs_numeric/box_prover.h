@@ -31,7 +31,7 @@
 #include <string_view>
 #include <vector>
 
-#include "model/errors.h"
+#include "common/errors.h"
 #include "proofs_numeric/interval.h"
 
 namespace quadcert::proofs {

@@ -8,7 +8,7 @@
 #include <stdexcept>
 
 #include "model/reference.h"
-#include "model/validate.h"
+#include "common/validate.h"
 #include "proofs_numeric/bound_series.h"
 #include "proofs_numeric/certify_conditions.h"
 #include "proofs_numeric/certify_hints.h"

@@ -6,7 +6,7 @@
 #include <cmath>
 #include <limits>
 
-#include "model/validate.h"
+#include "common/validate.h"
 #include "proofs_numeric/certify_rows.h"
 #include "proofs_numeric/certify_scope.h"
 #include "proofs_numeric/sym2.h"

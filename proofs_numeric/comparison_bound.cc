@@ -7,7 +7,7 @@
 #include <optional>
 #include <vector>
 
-#include "model/validate.h"
+#include "common/validate.h"
 
 namespace quadcert::proofs {
 

@@ -29,7 +29,7 @@
 #include <string_view>
 #include <vector>
 
-#include "model/errors.h"
+#include "common/errors.h"
 #include "proofs_numeric/box_prover.h"
 
 namespace quadcert::proofs {

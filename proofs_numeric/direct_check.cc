@@ -1,6 +1,6 @@
 #include "proofs_numeric/direct_check.h"
 
-#include "model/interruption.h"
+#include "common/interruption.h"
 
 #include <IpIpoptApplication.hpp>
 #include <IpTNLP.hpp>
@@ -10,7 +10,7 @@
 #include <map>
 #include <random>
 
-#include "model/validate.h"
+#include "common/validate.h"
 
 namespace quadcert::proofs {
 

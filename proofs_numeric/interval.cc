@@ -6,10 +6,11 @@
 #include <CGAL/Interval_nt.h>
 
 #include <algorithm>
-#include <cassert>
 #include <cmath>
 #include <cstdio>
 #include <limits>
+
+#include "common/check.h"
 
 namespace quadcert::proofs {
 
@@ -41,7 +42,7 @@ Interval mul_point(double x, double y) {
 }
 /// Enclosure of the exact quotient x/y (y ≠ 0); ±∞/±∞ is reported as "unknown" (entire).
 Interval div_point(double x, double y) {
-  assert(y != 0.0);
+  QUADCERT_DEMAND(y != 0.0, "a point quotient's divisor is not zero");
   if (std::isinf(x) && std::isinf(y)) return Interval::entire();
   if (std::isinf(y)) return {0.0, 0.0};
   if (std::isinf(x)) {
@@ -62,8 +63,6 @@ bool may_contain_lattice(const Interval& a, const Interval& c, const Interval& p
   return std::floor(t.hi) >= std::ceil(t.lo);
 }
 }  // namespace
-
-Interval::Interval(double l, double h) : lo(l), hi(h) { assert(l <= h); }
 
 double Interval::mid() const {
   if (std::isfinite(lo) && std::isfinite(hi)) return std::clamp(0.5 * lo + 0.5 * hi, lo, hi);
@@ -119,7 +118,7 @@ Interval sqr(const Interval& a) {
 }
 
 Interval sqrt(const Interval& a) {
-  assert(a.hi >= 0.0);
+  QUADCERT_DEMAND(a.hi >= 0.0, "sqrt's argument meets its domain [0, inf)");
   const double lo = std::max(0.0, a.lo);
   if (std::isinf(a.hi)) return {from(CGAL::sqrt(CI(lo))).lo, kInf};
   return from(CGAL::sqrt(CI(lo, a.hi)));
@@ -138,7 +137,7 @@ Interval sign(const Interval& a) {
 }
 
 Interval sat(const Interval& a, double L) {
-  assert(L >= 0.0);
+  QUADCERT_DEMAND(L >= 0.0, "a saturation limit is not negative");
   return {std::clamp(a.lo, -L, L), std::clamp(a.hi, -L, L)};
 }
 
@@ -148,7 +147,7 @@ Interval max(const Interval& a, const Interval& b) { return {std::max(a.lo, b.lo
 Interval exp(const Interval& a) { return {std::max(0.0, dn(std::exp(a.lo))), up(std::exp(a.hi))}; }
 
 Interval log(const Interval& a) {
-  assert(a.hi > 0.0);
+  QUADCERT_DEMAND(a.hi > 0.0, "log's argument meets its domain (0, inf)");
   return {a.lo <= 0.0 ? -kInf : dn(std::log(a.lo)), up(std::log(a.hi))};
 }
 
@@ -157,14 +156,14 @@ Interval tanh(const Interval& a) {
 }
 
 Interval pow_abs(const Interval& a, double p) {
-  assert(p > 0.0);
+  QUADCERT_DEMAND(p > 0.0, "the exponent is positive");
   const Interval m = abs(a);
   const double lo = m.lo == 0.0 ? 0.0 : std::max(0.0, dn(std::pow(m.lo, p)));
   return {lo, up(std::pow(m.hi, p))};
 }
 
 Interval sig_pow(const Interval& a, double p) {
-  assert(p > 0.0);
+  QUADCERT_DEMAND(p > 0.0, "the exponent is positive");
   auto lower = [&](double x) {
     if (x == 0.0) return 0.0;
     return x > 0.0 ? std::max(0.0, dn(std::pow(x, p))) : -up(std::pow(-x, p));
@@ -202,7 +201,7 @@ Interval tan(const Interval& a) {
 }
 
 Interval atanh(const Interval& a) {
-  assert(a.hi > -1.0 && a.lo < 1.0);
+  QUADCERT_DEMAND(a.hi > -1.0 && a.lo < 1.0, "atanh's argument meets its domain (-1, 1)");
   const double lo = a.lo <= -1.0 ? -kInf : dn(std::atanh(a.lo));
   const double hi = a.hi >= 1.0 ? kInf : up(std::atanh(a.hi));
   return {lo, hi};

@@ -21,6 +21,8 @@
 #include <string>
 #include <vector>
 
+#include "common/check.h"
+
 namespace quadcert::proofs {
 
 /// ulps of widening applied to every libm result (exp, log, tanh, pow, sin, cos, tan, atanh).
@@ -31,8 +33,12 @@ struct Interval {
   Interval() = default;
   /// The degenerate interval [x, x] (x is exact: it is the double itself).
   Interval(double x) : lo(x), hi(x) {}  // NOLINT: implicit, so constants mix with intervals
-  /// [l, h]; asserts l <= h.
-  Interval(double l, double h);
+  /// [l, h]. Checked in every build type (common/check.h): l <= h and neither is NaN. Inline, so
+  /// that the compiler drops the check where it can see the order (the check costs ~7 % of the
+  /// prover's time out of line, docs/PERFORMANCE.md).
+  Interval(double l, double h) : lo(l), hi(h) {
+    QUADCERT_DEMAND(l <= h, "an interval's bounds are ordered and not NaN");
+  }
   double width() const { return hi - lo; }
   /// A double inside the interval near its midpoint (finite if both ends are finite).
   double mid() const;

@@ -4,8 +4,8 @@
 #include <cmath>
 
 #include "controllers/ndi.h"
-#include "model/validate.h"
-#include "proofs_numeric/nelder_mead.h"
+#include "common/validate.h"
+#include "common/nelder_mead.h"
 
 namespace quadcert::proofs {
 

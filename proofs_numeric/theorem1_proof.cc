@@ -9,7 +9,7 @@
 #include "controllers/aux_system.h"
 #include "model/math.h"
 #include "model/plant.h"
-#include "model/validate.h"
+#include "common/validate.h"
 
 namespace quadcert::proofs {
 

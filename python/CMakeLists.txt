@@ -10,7 +10,7 @@ quadcert_warnings(_quadcert)
 set_target_properties(_quadcert PROPERTIES LIBRARY_OUTPUT_DIRECTORY ${_pkg})
 
 # The static libraries linked into the shared module must be position-independent.
-set_target_properties(quadcert_model quadcert_controllers quadcert_proofs_numeric quadcert_analysis
+set_target_properties(quadcert_common quadcert_model quadcert_controllers quadcert_proofs_numeric quadcert_analysis
                       quadcert_config quadcert_reports PROPERTIES POSITION_INDEPENDENT_CODE ON)
 
 # The pure-Python part next to the extension, so PYTHONPATH=${CMAKE_CURRENT_BINARY_DIR} imports it.

@@ -137,18 +137,9 @@ py::dict reproduce(std::optional<std::string> out, std::optional<std::string> co
   throw_if_any(o.validate());
   // With `out`, the directory gets the command's manifest run.json (reports/run_manifest.h), so
   // that `quadcert report` reads it and another command's results are not replaced unless `force`.
-  struct ContextReset {
-    bool set = false;
-    ~ContextReset() {
-      if (set) reports::set_run_context(std::nullopt);
-    }
-  } reset;
+  // The context is the directory's own: a second thread running another call sees none of it.
   std::optional<reports::OutputDir> dir;
-  if (out) {
-    reports::set_run_context(reports::RunContext{"reproduce", force, "", ""});
-    reset.set = true;
-    dir.emplace(*out);  // refused before the work
-  }
+  if (out) dir.emplace(*out, reports::RunContext{"reproduce", force, "", ""});  // refused before the work
   const pid_t parent = getpid();
   const reports::ReproduceProgress fn = [&progress, parent](const std::string& line) {
     if (getpid() != parent || progress.is_none()) return;

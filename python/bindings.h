@@ -8,7 +8,7 @@
 #include <optional>
 #include <utility>
 
-#include "model/interruption.h"
+#include "common/interruption.h"
 
 namespace quadcert::python {
 
@@ -17,7 +17,7 @@ void bind_analyses(pybind11::module_& mod);
 /// quadcert._quadcert.read_ulog (python/ulog_bindings.cc).
 void bind_ulog(pybind11::module_& mod);
 
-/// Runs f() with the GIL released, under a model/interruption.h scope whose check takes the GIL
+/// Runs f() with the GIL released, under a common/interruption.h scope whose check takes the GIL
 /// and asks Python for pending signals: a Ctrl-C (KeyboardInterrupt) stops f at its next
 /// interruption point — a step of a simulation, a box of the prover, a sample of a direct check,
 /// a task of the process pool or its wait for the workers — and is raised here, with nothing

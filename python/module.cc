@@ -33,7 +33,7 @@
 #include "configs/plausibility.h"
 #include "configs/worst_case_section.h"
 #include "controllers/simulation.h"
-#include "model/errors.h"
+#include "common/errors.h"
 #include "configs/certify_config.h"
 #include "proofs_numeric/certify.h"
 #include "python/bindings.h"

@@ -5,7 +5,7 @@
 #include <cmath>
 #include <limits>
 
-#include "model/errors.h"
+#include "common/errors.h"
 #include "proofs_numeric/attitude_guarantee.h"
 #include "reports/resolved_parameters.h"
 #include "reports/run_json.h"

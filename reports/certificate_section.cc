@@ -5,7 +5,7 @@
 #include <algorithm>
 #include <cmath>
 
-#include "model/errors.h"
+#include "common/errors.h"
 #include "proofs_numeric/certificate.h"
 #include "reports/certificate_json.h"
 #include "reports/html_report.h"

@@ -5,7 +5,7 @@
 #include <cmath>
 #include <string_view>
 
-#include "model/errors.h"
+#include "common/errors.h"
 
 namespace quadcert::reports {
 namespace {

@@ -3,7 +3,7 @@
 #include <string>
 #include <system_error>
 
-#include "model/errors.h"
+#include "common/errors.h"
 
 namespace quadcert::reports {
 namespace fs = std::filesystem;

@@ -7,7 +7,7 @@
 #include <stdexcept>
 
 #include "analysis/worst_case.h"
-#include "model/errors.h"
+#include "common/errors.h"
 #include "reports/certificate_section.h"
 #include "reports/margins_section.h"
 #include "reports/report_figures.h"

@@ -8,7 +8,7 @@
 #include <boost/geometry/geometries/polygon.hpp>
 #include <cmath>
 
-#include "model/errors.h"
+#include "common/errors.h"
 #include "reports/html_report.h"
 
 namespace quadcert::reports {

@@ -10,7 +10,7 @@
 #include <sstream>
 #include <system_error>
 
-#include "model/errors.h"
+#include "common/errors.h"
 #include "reports/run_manifest.h"
 
 namespace quadcert::reports {
@@ -73,13 +73,13 @@ bool escapes(const fs::path& name) {
 
 }  // namespace
 
-OutputDir::OutputDir(fs::path dir) : dir_(std::move(dir)) {
+OutputDir::OutputDir(fs::path dir, std::optional<RunContext> run) : dir_(std::move(dir)), run_(std::move(run)) {
   std::error_code ec;
   if (dir_.empty()) throw InputError("--out", "", "must name a directory");
   if (fs::exists(dir_, ec) && !fs::is_directory(dir_, ec))
     throw InputError("--out", dir_.string(), "exists and is not a directory");
-  if (const RunContext* ctx = run_context(); ctx && !ctx->force)
-    if (const std::string why = check_run_dir(dir_, ctx->command, ctx->config); !why.empty())
+  if (run_ && !run_->force)
+    if (const std::string why = check_run_dir(dir_, run_->command, run_->config); !why.empty())
       throw InputError("--out", dir_.string(), why);
   // the directories this creates (the missing ancestors of dir_, outermost first), so that a run
   // that never commits leaves no empty --out behind
@@ -143,7 +143,7 @@ void OutputDir::write(const std::string& name, const std::string& content) {
 void OutputDir::commit() {
   // the manifest (run.json) goes in with the files; files of the previous run not rewritten go out
   std::vector<std::string> stale;
-  if (const RunContext* ctx = run_context()) {
+  if (const RunContext* ctx = run_ ? &*run_ : nullptr) {
     for (const auto& old : manifest_files(dir_)) {
       bool rewritten = old == kRunManifest;
       for (const Staged& s : staged_) rewritten = rewritten || s.name == old;

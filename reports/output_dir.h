@@ -12,16 +12,20 @@
 
 #include <cstddef>
 #include <filesystem>
+#include <optional>
 #include <string>
 #include <vector>
+
+#include "reports/run_manifest.h"
 
 namespace quadcert::reports {
 
 class OutputDir {
  public:
   /// Creates `dir` (and parents) if missing. Throws InputError when it cannot be created or
-  /// is not a directory.
-  explicit OutputDir(std::filesystem::path dir);
+  /// is not a directory. With a run context, it also throws InputError when `dir` holds another
+  /// run that the context may not replace (check_run_dir), and commit() writes the manifest.
+  explicit OutputDir(std::filesystem::path dir, std::optional<RunContext> run = std::nullopt);
   OutputDir(const OutputDir&) = delete;
   OutputDir& operator=(const OutputDir&) = delete;
   /// Removes every staged file that was not committed, and the directories the constructor
@@ -44,6 +48,7 @@ class OutputDir {
     std::string name;
   };
   std::filesystem::path dir_;
+  std::optional<RunContext> run_;  ///< the run this directory holds (none: no manifest, no check)
   std::vector<Staged> staged_;
   std::vector<std::filesystem::path> created_;  ///< directories the constructor created (outermost first)
   bool committed_ = false;

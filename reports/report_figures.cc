@@ -5,7 +5,7 @@
 #include <algorithm>
 #include <string>
 
-#include "model/errors.h"
+#include "common/errors.h"
 #include "reports/report_section.h"
 
 namespace quadcert::reports {

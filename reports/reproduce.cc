@@ -8,8 +8,8 @@
 #include <type_traits>
 
 #include "analysis/metrics.h"
-#include "analysis/process_pool.h"
-#include "analysis/wire.h"
+#include "common/process_pool.h"
+#include "common/wire.h"
 #include "configs/certify_config.h"
 #include "configs/config.h"
 #include "configs/margins_section.h"
@@ -53,10 +53,10 @@ json config_json(const config::Config& c) {
   return {{"name", c.name}, {"title", c.title}, {"path", c.path}, {"sha256", c.sha256}, {"text", c.text}};
 }
 
-// ---- a simulation's result through the worker pipe (analysis/wire.h: doubles bit-exact) --------
+// ---- a simulation's result through the worker pipe (common/wire.h: doubles bit-exact) --------
 
-void put(analysis::wire::Writer& w, const Vec3d& v) { w.raw(v.data(), 3 * sizeof(double)); }
-Vec3d get3(analysis::wire::Reader& r) {
+void put(wire::Writer& w, const Vec3d& v) { w.raw(v.data(), 3 * sizeof(double)); }
+Vec3d get3(wire::Reader& r) {
   Vec3d v;
   r.raw(v.data(), 3 * sizeof(double));
   return v;
@@ -66,7 +66,7 @@ Vec3d get3(analysis::wire::Reader& r) {
 static_assert(sizeof(controllers::Record) == 43 * sizeof(double), "controllers::Record changed: update encode/decode");
 static_assert(std::is_trivially_copyable_v<analysis::RunMetrics>);
 
-void encode_records(analysis::wire::Writer& w, const std::vector<controllers::Record>& rs) {
+void encode_records(wire::Writer& w, const std::vector<controllers::Record>& rs) {
   w.l(static_cast<long>(rs.size()));
   for (const auto& r : rs) {
     w.d(r.t);
@@ -76,7 +76,7 @@ void encode_records(analysis::wire::Writer& w, const std::vector<controllers::Re
   }
 }
 
-std::vector<controllers::Record> decode_records(analysis::wire::Reader& rd) {
+std::vector<controllers::Record> decode_records(wire::Reader& rd) {
   std::vector<controllers::Record> rs(static_cast<std::size_t>(rd.l()));
   for (auto& r : rs) {
     r.t = rd.d();
@@ -104,7 +104,7 @@ std::string simulate_run(const Run& j) {
   const analysis::MetricsRun mr = analysis::simulate_with_metrics(loop, sp, j.cfg->metrics);  // full-rate metrics
   const controllers::SimulationResult& r = mr.result;
   if (!r.ok) throw NumericalError(fmt::format("{} ({}): {}", j.role, j.spec->label, r.message), r.t_end, r.variable);
-  analysis::wire::Writer w;
+  wire::Writer w;
   encode_records(w, r.records);
   w.d(r.t_end);
   for (long v : {r.stats.rhs_evals, r.stats.steps, r.stats.segments}) w.l(v);
@@ -117,7 +117,7 @@ std::string simulate_run(const Run& j) {
 }
 
 void decode_run(const std::string& blob, Run& j) {
-  analysis::wire::Reader r{blob};
+  wire::Reader r{blob};
   j.result.records = decode_records(r);
   j.result.t_end = r.d();
   j.result.stats.rhs_evals = r.l();
@@ -139,7 +139,7 @@ std::string simulate_fig3(const config::Config& f3) {
   const auto t0 = Clock::now();
   const controllers::ScalarResult r = controllers::simulate_fig3(*f3.fig3);
   if (!r.ok) throw NumericalError("fig3: " + r.message);
-  analysis::wire::Writer w;
+  wire::Writer w;
   w.l(static_cast<long>(r.records.size()));
   for (const auto& s : r.records)
     for (double v : {s.t, s.x, s.d, s.dhat_fdo, s.dhat_hom}) w.d(v);
@@ -151,7 +151,7 @@ std::string simulate_fig3(const config::Config& f3) {
 }
 
 Fig3Run decode_fig3(const std::string& blob) {
-  analysis::wire::Reader r{blob};
+  wire::Reader r{blob};
   Fig3Run f;
   f.records.resize(static_cast<std::size_t>(r.l()));
   for (auto& s : f.records) {
@@ -303,7 +303,7 @@ ReproduceResult reproduce(const ReproduceOptions& o, const ReproduceProgress& pr
                        rc ? ", region of attraction (" + o.roa + ")" : "", std::min<std::size_t>(o.jobs, tasks.size())));
 
   const std::vector<std::string> blobs =
-      analysis::process_map(static_cast<int>(tasks.size()), o.jobs, [&](int i) -> std::string {
+      process_map(static_cast<int>(tasks.size()), o.jobs, [&](int i) -> std::string {
         const Task& t = tasks[static_cast<std::size_t>(i)];
         switch (t.kind) {
           case Kind::kRun: return simulate_run(runs[t.index]);

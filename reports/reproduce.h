@@ -11,7 +11,7 @@
 //   roa.json roa_*.csv                Scenario 2's FDOACM region of attraction (roa)
 //   summary.json                      configs (text + SHA-256), runs, claims of MODEL.md §7, certificate verdicts
 //   index.html                        the report, rendered from exactly these texts (as `quadcert report`)
-// Every task (simulation, certificate, analysis) is one item of analysis::process_map, so with
+// Every task (simulation, certificate, analysis) is one item of process_map, so with
 // jobs > 1 they run in forked workers (Ipopt's MUMPS is not thread-safe) and the texts are
 // byte-identical for every `jobs`. Bad settings in the files are found before any work starts.
 // Nothing is printed: progress lines go to the optional callback.
@@ -23,7 +23,7 @@
 
 #include <nlohmann/json.hpp>
 
-#include "model/errors.h"
+#include "common/errors.h"
 #include "reports/run_inputs.h"
 
 namespace quadcert::reports {

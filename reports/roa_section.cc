@@ -4,7 +4,7 @@
 
 #include <cmath>
 
-#include "model/errors.h"
+#include "common/errors.h"
 #include "reports/html_report.h"
 
 namespace quadcert::reports {

@@ -4,7 +4,7 @@
 #include <fstream>
 #include <sstream>
 
-#include "model/errors.h"
+#include "common/errors.h"
 #include "reports/certificate_json.h"
 #include "reports/run_manifest.h"
 #include "reports/sweep_inputs.h"

@@ -13,11 +13,6 @@ namespace quadcert::reports {
 namespace fs = std::filesystem;
 namespace {
 
-std::optional<RunContext>& context() {
-  static std::optional<RunContext> c;
-  return c;
-}
-
 std::optional<nlohmann::json> read_manifest(const fs::path& dir, bool& unreadable) {
   unreadable = false;
   std::error_code ec;
@@ -36,13 +31,6 @@ std::optional<nlohmann::json> read_manifest(const fs::path& dir, bool& unreadabl
 
 }  // namespace
 
-void set_run_context(std::optional<RunContext> ctx) { context() = std::move(ctx); }
-const RunContext* run_context() { return context() ? &*context() : nullptr; }
-void set_run_config(const std::string& path, const std::string& sha256) {
-  if (!context()) return;
-  context()->config = path;
-  context()->config_sha256 = sha256;
-}
 
 const std::vector<std::string>& result_file_names() {
   static const std::vector<std::string> names{"summary.json",  "certificate.json",      "worst_case.json",

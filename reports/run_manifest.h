@@ -7,9 +7,12 @@
 // old manifest lists and the new run does not write are removed at commit, so the directory
 // never mixes two runs.
 //
-// The context is process-wide: apps/main.cc sets it once from the parsed subcommand (its name,
-// --force; not the command line, whose --out differs between otherwise identical runs); the command adds its config with set_run_config(). Without a
-// context (library users, tests of OutputDir) nothing is checked and no manifest is written.
+// The context belongs to one OutputDir, passed to its constructor (there is no process-wide
+// state: two threads writing two runs — the Python module releases the GIL — cannot see each
+// other's context). apps/main.cc builds it from the parsed subcommand (its name, --force and the
+// parameter file; not the command line, whose --out differs between otherwise identical runs).
+// Without a context (library users, `quadcert report`, tests of OutputDir) nothing is checked and
+// no manifest is written.
 #pragma once
 
 #include <filesystem>
@@ -26,12 +29,6 @@ struct RunContext {
   std::string config_sha256;      ///< its SHA-256
 };
 
-/// Sets (or, with nullopt, clears) the process's run context.
-void set_run_context(std::optional<RunContext> ctx);
-/// The process's run context, if any.
-const RunContext* run_context();
-/// Records the parameter file of the run in the context (no-op without a context).
-void set_run_config(const std::string& path, const std::string& sha256);
 
 /// The name of the manifest file.
 inline constexpr const char* kRunManifest = "run.json";

@@ -1,7 +1,7 @@
 #include "reports/signal_measures.h"
+#include "common/check.h"
 
 #include <algorithm>
-#include <cassert>
 #include <cmath>
 #include <limits>
 
@@ -13,7 +13,7 @@ bool in(double x, double t0, double t1) { return x >= t0 && x <= t1; }
 
 double settle_time_within(const std::vector<double>& t, const std::vector<double>& v, double band, double t0,
                           double t1) {
-  assert(t.size() == v.size());
+  QUADCERT_DEMAND(t.size() == v.size(), "one value per time");
   double settle = kNaN;  // stays NaN only when no sample lies in the window
   // Walk backwards from the window's end while the samples stay inside the band.
   for (std::size_t k = t.size(); k-- > 0;) {

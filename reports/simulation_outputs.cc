@@ -1,6 +1,6 @@
 #include "reports/simulation_outputs.h"
 
-#include "model/errors.h"
+#include "common/errors.h"
 #include "reports/resolved_parameters.h"
 #include "reports/run_json.h"
 #include "reports/trajectory_csv.h"

@@ -17,7 +17,7 @@
 #include "configs/param_path.h"
 #include "configs/worst_case_section.h"
 #include "proofs_numeric/certify_conditions.h"
-#include "model/interruption.h"
+#include "common/interruption.h"
 #include "reports/csv_number.h"
 #include "reports/csv_table.h"
 #include "reports/run_json.h"

@@ -19,7 +19,7 @@
 //   worst_case   worst_objective: analysis::worst_case with the file's worst_case: section
 // A point's status: ok; invalid (the values break a rule of the file — the loader's message);
 // failed (a simulation or analysis could not produce a result — its message); timeout (over the
-// per-point time limit: stopped at an interruption point, model/interruption.h). Every point is a
+// per-point time limit: stopped at an interruption point, common/interruption.h). Every point is a
 // row; nothing is dropped. Evidence: simulated (the certificate's own rows carry theirs).
 //
 // Probabilities (Monte Carlo designs): for each 0/1 quantity, successes among the points that are

@@ -5,7 +5,7 @@
 #include <filesystem>
 #include <map>
 
-#include "model/errors.h"
+#include "common/errors.h"
 
 namespace quadcert::reports {
 namespace {

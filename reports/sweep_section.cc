@@ -8,7 +8,7 @@
 #include <map>
 
 #include "analysis/binomial.h"
-#include "model/errors.h"
+#include "common/errors.h"
 #include "reports/html_report.h"
 #include "reports/sweep_inputs.h"
 

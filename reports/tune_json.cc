@@ -5,7 +5,7 @@
 #include <cmath>
 #include <limits>
 
-#include "model/errors.h"
+#include "common/errors.h"
 #include "reports/certificate_json.h"
 
 namespace quadcert::reports {

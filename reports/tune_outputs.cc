@@ -1,6 +1,6 @@
 #include "reports/tune_outputs.h"
 
-#include "model/errors.h"
+#include "common/errors.h"
 #include "reports/csv_number.h"
 #include "reports/csv_table.h"
 #include "reports/tune_json.h"

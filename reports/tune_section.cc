@@ -7,7 +7,7 @@
 #include <map>
 #include <utility>
 
-#include "model/errors.h"
+#include "common/errors.h"
 #include "reports/html_report.h"
 
 namespace quadcert::reports {

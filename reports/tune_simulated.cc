@@ -4,7 +4,7 @@
 #include <cmath>
 
 #include "analysis/metrics.h"
-#include "proofs_numeric/nelder_mead.h"
+#include "common/nelder_mead.h"
 
 namespace quadcert::reports {
 namespace {
@@ -60,11 +60,11 @@ SimulatedSearch simulated_search(const SimulatedSearchInputs& in, const analysis
   };
   std::vector<double> lg0;
   for (std::size_t i = 0; i < start.size(); ++i) lg0.push_back(std::log(std::clamp(start[i], free[i].lo, free[i].hi)));
-  proofs::NelderMeadParams nm;
+  NelderMeadParams nm;
   nm.max_evals = params.ise_evaluations;
   nm.initial_step = 0.3;  // ≈ ×1.35 per edge in each gain: the box is [v/4, 4v] by default
   nm.restarts = 1;
-  const auto res = proofs::nelder_mead(cost, lg0, nm);
+  const auto res = nelder_mead(cost, lg0, nm);
   out.gains = gains_at(res.x);
   const int evals = out.evaluations, sims = out.simulations;
   out.cost = cost(res.x);  // re-evaluated: sets last_violation / last_simulated for this point

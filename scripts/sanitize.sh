@@ -63,7 +63,8 @@ gen=()
 if command -v ninja >/dev/null && [ ! -f "$build/Makefile" ]; then gen=(-G Ninja); fi
 echo "sanitize: configuring $build (ASan + UBSan)"
 # -O1 -g1: reports with line numbers, a build that fits 2 cores, tests at usable speed.
-# -DNDEBUG is kept off so that assert()s are checked as well.
+# -DNDEBUG is kept off so that any assert() (the tests', third-party headers') is checked as well;
+# the libraries' own invariants use QUADCERT_DEMAND (common/check.h), armed in every build.
 # -Wno-maybe-uninitialized: "sanitizers tend to increase the rate of false positive warnings, most
 # notably those around -Wmaybe-uninitialized" (GCC manual, Instrumentation Options); here GCC 12
 # reports it inside libstdc++'s <regex>/<functional>. The Release build (scripts/build.sh) keeps

@@ -14,6 +14,7 @@ function(quadcert_test_folder folder)
   gtest_discover_tests(${_exe} DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600)
 endfunction()
 
+quadcert_test_folder(common quadcert_common)
 quadcert_test_folder(model quadcert_model)
 quadcert_test_folder(controllers quadcert_controllers)
 if(TARGET quadcert_proofs_numeric)

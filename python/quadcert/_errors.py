@@ -6,7 +6,7 @@ from dataclasses import dataclass
 
 @dataclass(frozen=True)
 class Problem:
-    """One problem found in user input (model/errors.h): which field, its value, the rule broken."""
+    """One problem found in user input (common/errors.h): which field, its value, the rule broken."""
 
     field: str
     value: str

@@ -1,7 +1,7 @@
 // Scan + bisection for the edge of a pass/fail spec (analysis/bisection.h).
 #include "analysis/bisection.h"
 
-#include "analysis/wire.h"
+#include "common/wire.h"
 
 #include <gtest/gtest.h>
 

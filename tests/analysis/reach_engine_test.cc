@@ -14,7 +14,7 @@
 #include <numbers>
 #include <random>
 
-#include "model/interruption.h"
+#include "common/interruption.h"
 
 namespace quadcert::analysis {
 namespace {

@@ -13,7 +13,7 @@
 #include <sstream>
 
 #include "analysis/ulog_events.h"
-#include "model/errors.h"
+#include "common/errors.h"
 
 namespace quadcert::analysis {
 namespace {

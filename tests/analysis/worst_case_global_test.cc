@@ -17,7 +17,7 @@
 #include <algorithm>
 #include <cmath>
 
-#include "proofs_numeric/nelder_mead.h"
+#include "common/nelder_mead.h"
 
 namespace quadcert::analysis {
 namespace {
@@ -60,13 +60,13 @@ TEST(GlobalStage, FindsTheGlobalOptimumHiddenBehindALocalOne) {
   EXPECT_LT(e0, 0.7);
   // a local method alone — Nelder–Mead from x0 with the same budget, no grid — stays on the local bump
   {
-    proofs::NelderMeadParams nm;
+    NelderMeadParams nm;
     nm.max_evals = 80;
     nm.initial_step = 1.0 / 32.0;
     auto f = [&](const std::vector<double>& y) {
       return -E(trapezoid_member(cls, 0, std::clamp(y[0], 0.05, 1.0), std::clamp(4 * y[1], 0.0, 4.0), y[2] - std::floor(y[2])));
     };
-    const auto local = proofs::nelder_mead(f, {1.0, 0.0, 0.0}, nm);
+    const auto local = nelder_mead(f, {1.0, 0.0, 0.0}, nm);
     EXPECT_LT(-local.f, 0.7) << "the local method found the global bump: the toy does not test the grid";
   }
   calls = 0;

@@ -12,7 +12,7 @@
 
 #include "apps/cli_flags.h"
 #include "apps/interrupt.h"
-#include "model/errors.h"
+#include "common/errors.h"
 #include "reports/output_dir.h"
 #include "tests/apps/test_process.h"
 

@@ -11,6 +11,7 @@
 #include <fstream>
 #include <sstream>
 
+#include "common/errors.h"
 #include "configs/config.h"
 #include "configs/schema.h"
 #include "configs/yaml_reader.h"
@@ -19,6 +20,12 @@ namespace quadcert::config {
 namespace {
 
 using ::testing::HasSubstr;
+
+TEST(Schema, AnUnknownSectionIsAnInternalErrorNotTheFirstSection) {
+  // It used to assert (compiled out in Release) and return the first section silently.
+  EXPECT_THROW(section_doc("no_such_section"), InternalError);
+  EXPECT_EQ(section_doc("plant").path, "plant");
+}
 
 TEST(Schema, CheckedInConfigMdIsTheGeneratedOne) {
   std::ifstream in(std::string(QUADCERT_SOURCE_DIR) + "/docs/CONFIG.md", std::ios::binary);

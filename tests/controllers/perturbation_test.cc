@@ -6,7 +6,7 @@
 #include <vector>
 
 #include "controllers/simulation.h"
-#include "model/errors.h"
+#include "common/errors.h"
 #include "tests/controllers/test_loops.h"
 
 namespace quadcert::controllers {

@@ -7,7 +7,7 @@
 #include <chrono>
 #include <cmath>
 
-#include "model/interruption.h"
+#include "common/interruption.h"
 
 #include "test_loops.h"
 
@@ -165,7 +165,7 @@ TEST(Simulation, CcfntsmBaselineConverges) {
   EXPECT_LT((res.records.back().x1 - res.records.back().x1d).cwiseAbs().maxCoeff(), 0.01);
 }
 
-// model/interruption.h: a scope that asks to stop after 0.2 s ends a run of 10⁵ s of simulated
+// common/interruption.h: a scope that asks to stop after 0.2 s ends a run of 10⁵ s of simulated
 // time (minutes of CPU) with Interrupted, thrown from an interruption point of the step loop; a
 // scope that never asks leaves the run bit-identical to one without a scope.
 TEST(Simulation, AnInterruptionScopeStopsALongRun) {

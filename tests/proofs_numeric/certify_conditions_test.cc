@@ -9,7 +9,7 @@
 
 #include <algorithm>
 
-#include "model/errors.h"
+#include "common/errors.h"
 
 namespace quadcert::proofs {
 namespace {

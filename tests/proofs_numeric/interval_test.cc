@@ -8,6 +8,8 @@
 #include <random>
 #include <tuple>
 
+#include "common/errors.h"
+
 namespace quadcert::proofs {
 namespace {
 
@@ -46,6 +48,18 @@ void check_unary(const char* name, const std::function<Interval(const Interval&)
     ASSERT_TRUE(inside(f(X.lo), Y)) << name << " at lo of " << X.str();
     ASSERT_TRUE(inside(f(X.hi), Y)) << name << " at hi of " << X.str();
   }
+}
+
+// The prover's invariants are checked in Release too (common/check.h): a NaN or reversed bound, or
+// an argument outside a function's domain, is a bug that must stop the proof, not pass through it.
+TEST(Interval, BrokenInvariantsThrowInEveryBuildType) {
+  const double nan = std::numeric_limits<double>::quiet_NaN();
+  EXPECT_THROW(Interval(nan, 1.0), InternalError);
+  EXPECT_THROW(Interval(2.0, 1.0), InternalError);
+  EXPECT_THROW(sqrt(Interval(-2.0, -1.0)), InternalError);
+  EXPECT_THROW(log(Interval(-2.0, 0.0)), InternalError);
+  EXPECT_THROW(atanh(Interval(1.0, 2.0)), InternalError);
+  EXPECT_NO_THROW(Interval(1.0, 1.0));
 }
 
 TEST(Interval, ArithmeticContainsTheLongDoubleValue) {

@@ -3,7 +3,7 @@
 
 #include <gtest/gtest.h>
 
-#include "model/errors.h"
+#include "common/errors.h"
 #include "reports/certificate_json.h"
 #include "reports/html_report.h"
 #include "report_fixture.h"

@@ -7,7 +7,7 @@
 
 #include <filesystem>
 
-#include "model/errors.h"
+#include "common/errors.h"
 
 namespace quadcert::reports {
 namespace {

@@ -9,7 +9,7 @@
 #include <fstream>
 #include <unistd.h>
 
-#include "model/errors.h"
+#include "common/errors.h"
 
 namespace quadcert::reports {
 namespace {

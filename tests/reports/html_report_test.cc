@@ -4,7 +4,7 @@
 
 #include <regex>
 
-#include "model/errors.h"
+#include "common/errors.h"
 #include "reports/web_assets.h"
 #include "report_fixture.h"
 

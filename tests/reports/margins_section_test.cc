@@ -6,7 +6,7 @@
 
 #include <cmath>
 
-#include "model/errors.h"
+#include "common/errors.h"
 
 namespace quadcert::reports {
 namespace {

@@ -3,7 +3,7 @@
 
 #include <gtest/gtest.h>
 
-#include "model/errors.h"
+#include "common/errors.h"
 #include "report_fixture.h"
 
 namespace quadcert::reports {

@@ -1,6 +1,6 @@
 // reports/reproduce.h: bad options are listed together before any work; a missing file is an
 // InputError naming it; the claims of summary.json — computed in the parent from the records that
-// travelled back from the worker processes (analysis/wire.h) — equal the claims of the same runs
+// travelled back from the worker processes (common/wire.h) — equal the claims of the same runs
 // simulated here, so not a bit of a record is lost on the way; the files are the documented set.
 #include "reports/reproduce.h"
 

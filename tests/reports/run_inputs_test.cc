@@ -6,7 +6,7 @@
 #include <filesystem>
 #include <fstream>
 
-#include "model/errors.h"
+#include "common/errors.h"
 #include "report_fixture.h"
 
 namespace quadcert::reports {

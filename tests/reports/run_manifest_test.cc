@@ -8,9 +8,10 @@
 #include <filesystem>
 #include <fstream>
 #include <sstream>
+#include <thread>
 #include <unistd.h>
 
-#include "model/errors.h"
+#include "common/errors.h"
 #include "reports/output_dir.h"
 
 namespace quadcert::reports {
@@ -33,13 +34,9 @@ class RunManifest : public ::testing::Test {
     fs::remove_all(dir_);
     fs::create_directories(dir_);
   }
-  void TearDown() override {
-    set_run_context(std::nullopt);
-    fs::remove_all(dir_);
-  }
+  void TearDown() override { fs::remove_all(dir_); }
   void run_as(const std::string& command, bool force, const std::vector<std::string>& files) {
-    set_run_context(RunContext{command, force, "cfg.yaml", std::string(64, 'a')});
-    OutputDir out(dir_);
+    OutputDir out(dir_, RunContext{command, force, "cfg.yaml", std::string(64, 'a')});
     for (const auto& f : files) out.write(f, command + "\n");
     out.commit();
   }
@@ -60,9 +57,8 @@ TEST_F(RunManifest, WritesRunJsonListingTheFiles) {
 
 TEST_F(RunManifest, AnotherCommandIsRefusedUnlessForced) {
   run_as("simulate", false, {"trajectory.csv", "summary.json"});
-  set_run_context(RunContext{"worst-case", false, "", ""});
   EXPECT_NE(check_run_dir(dir_, "worst-case").find("quadcert simulate"), std::string::npos);
-  EXPECT_THROW(OutputDir{dir_}, InputError);
+  EXPECT_THROW((OutputDir{dir_, RunContext{"worst-case", false, "", ""}}), InputError);
   EXPECT_EQ(slurp(dir_ / "trajectory.csv"), "simulate\n");  // untouched
   // --force: the worst case replaces the run, and simulate's summary.json goes with it
   run_as("worst-case", true, {"trajectory.csv", "worst_case.json"});
@@ -82,8 +78,7 @@ TEST_F(RunManifest, TheSameCommandReplacesItsOwnRun) {
 // file (edited: another SHA-256) is a re-run, another file is refused unless --force.
 TEST_F(RunManifest, AnotherFileOfTheSameCommandIsRefusedUnlessForced) {
   const auto run_file = [&](const std::string& config, bool force) {
-    set_run_context(RunContext{"simulate", force, config, std::string(64, 'b')});
-    OutputDir out(dir_);
+    OutputDir out(dir_, RunContext{"simulate", force, config, std::string(64, 'b')});
     out.write("summary.json", config + "\n");
     out.commit();
   };
@@ -104,7 +99,6 @@ TEST_F(RunManifest, AnotherFileOfTheSameCommandIsRefusedUnlessForced) {
 // manifest, so the directory's next run removes it instead of leaving a page of the old run.
 TEST_F(RunManifest, AReportsFilesGoWithTheNextRun) {
   run_as("simulate", false, {"trajectory.csv", "summary.json"});
-  set_run_context(std::nullopt);
   {
     OutputDir report(dir_);
     report.write("index.html", "<html>old run</html>");
@@ -130,12 +124,33 @@ TEST_F(RunManifest, ResultsWithoutManifestAreRefused) {
 }
 
 TEST_F(RunManifest, WithoutContextNothingIsCheckedOrWritten) {
-  set_run_context(std::nullopt);
   std::ofstream(dir_ / "summary.json") << "{}";
   OutputDir out(dir_);
   out.write("x.csv", "1\n");
   out.commit();
   EXPECT_FALSE(fs::exists(dir_ / "run.json"));
+}
+
+// Each OutputDir carries its own run context (there is no process-wide one): two threads that
+// write two runs at once — the Python module releases the GIL — each get their own manifest.
+// With the old process-wide context, the second set_run_context() renamed the first thread's run.
+TEST_F(RunManifest, TwoThreadsWriteTwoRunsWithTheirOwnManifests) {
+  const std::vector<std::string> commands{"simulate", "margins"};
+  std::vector<std::thread> threads;
+  for (const std::string& c : commands)
+    threads.emplace_back([&, c] {
+      for (int i = 0; i < 20; ++i) {
+        OutputDir out(dir_ / c, RunContext{c, false, c + ".yaml", std::string(64, 'c')});
+        out.write("result.txt", c + "\n");
+        out.commit();
+      }
+    });
+  for (std::thread& t : threads) t.join();
+  for (const std::string& c : commands) {
+    const auto j = nlohmann::json::parse(slurp(dir_ / c / "run.json"));
+    EXPECT_EQ(j["command"], c);
+    EXPECT_EQ(j["config"], c + ".yaml");
+  }
 }
 
 }  // namespace

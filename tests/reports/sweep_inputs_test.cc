@@ -8,7 +8,7 @@
 #include <filesystem>
 #include <regex>
 
-#include "model/errors.h"
+#include "common/errors.h"
 #include "reports/sweep.h"
 #include "reports/sweep_section.h"
 #include "sweep_fixture.h"

@@ -15,7 +15,7 @@
 #include <regex>
 #include <sstream>
 
-#include "model/errors.h"
+#include "common/errors.h"
 #include "reports/html_report.h"
 #include "reports/sweep_inputs.h"
 #include "reports/web_assets.h"

@@ -8,7 +8,7 @@
 
 #include <cmath>
 
-#include "model/errors.h"
+#include "common/errors.h"
 #include "tune_fixture.h"
 
 namespace quadcert::reports {

@@ -4,7 +4,7 @@
 
 #include <gtest/gtest.h>
 
-#include "model/errors.h"
+#include "common/errors.h"
 #include "report_fixture.h"
 #include "reports/report_section.h"
 

@@ -1,8 +1,8 @@
-// analysis/process_for.h: the arrays the items fill are bit-identical for jobs 1, 2, 5 and more
+// common/process_for.h: the arrays the items fill are bit-identical for jobs 1, 2, 5 and more
 // jobs than items; with jobs <= 1 nothing is encoded and an item's exception keeps its type; with
 // jobs > 1 a throwing item surfaces as NumericalError; a worker that writes more than its items
 // is caught.
-#include "analysis/process_for.h"
+#include "common/process_for.h"
 
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>

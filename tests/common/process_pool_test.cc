@@ -1,7 +1,7 @@
-// analysis/process_pool.h: results in index order and identical for jobs 1, 2, 3 (and more jobs
+// common/process_pool.h: results in index order and identical for jobs 1, 2, 3 (and more jobs
 // than tasks); a task that throws and a worker that crashes both surface as NumericalError
 // naming the task index (the lowest failing one, whatever `jobs` is); no worker is left behind.
-#include "analysis/process_pool.h"
+#include "common/process_pool.h"
 
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
@@ -15,9 +15,9 @@
 #include <cmath>
 #include <stdexcept>
 
-#include "analysis/wire.h"
-#include "model/errors.h"
-#include "model/interruption.h"
+#include "common/wire.h"
+#include "common/errors.h"
+#include "common/interruption.h"
 
 namespace quadcert::analysis {
 namespace {
@@ -121,7 +121,7 @@ TEST(Wire, TruncatedInputThrows) {
   EXPECT_THROW(rd.vec(), NumericalError);
 }
 
-// model/interruption.h: under a scope that asks to stop, a parallel map whose tasks would run for
+// common/interruption.h: under a scope that asks to stop, a parallel map whose tasks would run for
 // ten minutes returns within seconds by throwing Interrupted, and leaves no worker behind; the
 // serial path stops before the next task.
 TEST(ProcessPool, AnInterruptionScopeStopsTheWaitAndReapsTheWorkers) {

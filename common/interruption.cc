@@ -1,4 +1,4 @@
-#include "model/interruption.h"
+#include "common/interruption.h"
 
 #include <utility>
 

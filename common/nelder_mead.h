@@ -6,7 +6,7 @@
 #include <functional>
 #include <vector>
 
-namespace quadcert::proofs {
+namespace quadcert {
 
 struct NelderMeadParams {
   int max_evals = 4000;      ///< objective evaluations, 1
@@ -24,4 +24,4 @@ struct NelderMeadResult {
 NelderMeadResult nelder_mead(const std::function<double(const std::vector<double>&)>& f, std::vector<double> x0,
                              const NelderMeadParams& p = {});
 
-}  // namespace quadcert::proofs
+}  // namespace quadcert

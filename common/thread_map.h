@@ -23,9 +23,9 @@
 #include <type_traits>
 #include <vector>
 
-#include "model/interruption.h"
+#include "common/interruption.h"
 
-namespace quadcert::analysis {
+namespace quadcert {
 
 template <class Fn>
 auto thread_map(int n, int jobs, Fn&& fn) -> std::vector<std::invoke_result_t<Fn&, int>> {
@@ -63,4 +63,4 @@ auto thread_map(int n, int jobs, Fn&& fn) -> std::vector<std::invoke_result_t<Fn
   return out;
 }
 
-}  // namespace quadcert::analysis
+}  // namespace quadcert

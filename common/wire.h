@@ -1,4 +1,4 @@
-// The byte strings that analysis/process_pool.h carries from worker processes to the parent:
+// The byte strings that common/process_pool.h carries from worker processes to the parent:
 // a minimal, host-format (same binary, same machine) encoding of integers, doubles, strings and
 // vectors. Doubles travel as their 8 bytes, so a result decoded in the parent is bit-identical to
 // the one computed in the child — what makes a parallel analysis independent of `jobs`.
@@ -10,9 +10,9 @@
 
 #include <Eigen/Core>
 
-#include "model/errors.h"
+#include "common/errors.h"
 
-namespace quadcert::analysis::wire {
+namespace quadcert::wire {
 
 /// Appends values to a byte string.
 struct Writer {
@@ -72,4 +72,4 @@ struct Reader {
   }
 };
 
-}  // namespace quadcert::analysis::wire
+}  // namespace quadcert::wire

@@ -6,7 +6,7 @@
 // thread with a `should_stop` check. Long computations call interruption_point() at safe points
 // — after every accepted integrator step of controllers::simulate and of the worst case's RK4
 // adjoint, between the boxes of the interval prover, between the samples of the direct checks —
-// and analysis::process_map asks interruption_requested() before each task and while it waits
+// and process_map asks interruption_requested() before each task and while it waits
 // for its worker processes. Without a scope on the
 // thread interruption_point() is one thread-local load and a branch.
 //
@@ -20,7 +20,7 @@
 // libraries turns it into a result, a failed run or an error message; it reaches the scope's
 // owner, which catches it by type.
 //
-// Forked worker processes (analysis/process_pool.h) clear the scope of the thread they copied
+// Forked worker processes (common/process_pool.h) clear the scope of the thread they copied
 // (clear_interruption_scope_in_child), so a worker never calls its parent's check.
 #pragma once
 

@@ -1,7 +1,8 @@
 // Error types shared by every quadcert library.
 //
 // Two tiers of checks (see docs/DESIGN.md): user input throws InputError (exit code 2), a run
-// that cannot produce a result throws NumericalError (exit code 3); internal invariants assert.
+// that cannot produce a result throws NumericalError (exit code 3); a broken internal invariant
+// throws InternalError through QUADCERT_DEMAND (common/check.h), armed in every build type.
 #pragma once
 
 #include <stdexcept>
@@ -46,6 +47,13 @@ class NumericalError : public std::runtime_error {
  private:
   double t_;
   std::string variable_;
+};
+
+/// A broken internal invariant: a bug in quadcert, never the user's input. Thrown only by
+/// QUADCERT_DEMAND (common/check.h); `quadcert` reports it as "error: internal: …" (exit code 3).
+class InternalError : public std::logic_error {
+ public:
+  using std::logic_error::logic_error;
 };
 
 /// Throws InputError when `problems` is not empty.

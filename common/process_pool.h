@@ -2,7 +2,7 @@
 // component every analysis uses — worst case, ROA, margins, sweeps).
 //
 // Why processes, not threads: Ipopt 3.11's MUMPS (Debian 12) is not thread-safe; forked
-// processes are. Each task returns its result as a byte string (analysis/wire.h encodes numbers
+// processes are. Each task returns its result as a byte string (common/wire.h encodes numbers
 // bit-exactly), so the parent sees exactly what the worker computed.
 //
 // Contract:
@@ -19,7 +19,7 @@
 //    watcher thread (apps/interrupt.h), which exits and so takes the workers down with it;
 //  - call it while no other thread of the process runs work that the child would need (fork()
 //    copies only the calling thread).
-//  - interruption (model/interruption.h): with an InterruptionScope on the calling thread, the
+//  - interruption (common/interruption.h): with an InterruptionScope on the calling thread, the
 //    serial path calls interruption_point() before each task and the parallel wait asks the scope
 //    every 50 ms; on a request the workers are killed and reaped and Interrupted is thrown. The
 //    workers run without the parent's scope.
@@ -32,7 +32,7 @@
 #include <utility>
 #include <vector>
 
-namespace quadcert::analysis {
+namespace quadcert {
 
 /// Runs task(0..n−1) and returns the results in index order (see the contract above).
 std::vector<std::string> process_map(int n, int jobs, const std::function<std::string(int)>& task);
@@ -43,4 +43,4 @@ inline std::pair<long, long> chunk_bounds(long n, int chunks, int c) {
   return {n * c / chunks, n * (c + 1) / chunks};
 }
 
-}  // namespace quadcert::analysis
+}  // namespace quadcert

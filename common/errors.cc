@@ -1,4 +1,4 @@
-#include "model/errors.h"
+#include "common/errors.h"
 
 #include <charconv>
 #include <cmath>

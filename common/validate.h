@@ -4,8 +4,9 @@
 #include <string>
 #include <string_view>
 
-#include "model/errors.h"
-#include "model/math.h"
+#include <Eigen/Core>
+
+#include "common/errors.h"
 
 namespace quadcert {
 
@@ -23,8 +24,8 @@ void check_finite(Problems& out, std::string_view field, double v);
 /// Appends a problem unless lo <= v <= hi (and finite).
 void check_range(Problems& out, std::string_view field, double v, double lo, double hi);
 /// Elementwise check_positive with fields "field[0]", "field[1]", "field[2]".
-void check_positive(Problems& out, std::string_view field, const Vec3d& v);
-void check_nonnegative(Problems& out, std::string_view field, const Vec3d& v);
-void check_finite(Problems& out, std::string_view field, const Vec3d& v);
+void check_positive(Problems& out, std::string_view field, const Eigen::Vector3d& v);
+void check_nonnegative(Problems& out, std::string_view field, const Eigen::Vector3d& v);
+void check_finite(Problems& out, std::string_view field, const Eigen::Vector3d& v);
 
 }  // namespace quadcert

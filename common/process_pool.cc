@@ -1,4 +1,4 @@
-#include "analysis/process_pool.h"
+#include "common/process_pool.h"
 
 #include <poll.h>
 #include <sys/prctl.h>
@@ -14,10 +14,10 @@
 #include <exception>
 #include <limits>
 
-#include "model/errors.h"
-#include "model/interruption.h"
+#include "common/errors.h"
+#include "common/interruption.h"
 
-namespace quadcert::analysis {
+namespace quadcert {
 namespace {
 
 /// How often a wait for the workers asks an interruption scope, ms.
@@ -134,7 +134,7 @@ std::vector<std::string> process_map(int n, int jobs, const std::function<std::s
   int open = started;
   std::string poll_failure;
   char buf[65536];
-  // With an interruption scope on this thread (model/interruption.h) the wait wakes every
+  // With an interruption scope on this thread (common/interruption.h) the wait wakes every
   // kInterruptPollMs to ask it; on a request every worker is killed and reaped, and Interrupted
   // is thrown (nothing of the tasks is returned).
   const bool interruptible = detail::current_interruption_scope != nullptr;
@@ -211,4 +211,4 @@ std::vector<std::string> process_map(int n, int jobs, const std::function<std::s
   return out;
 }
 
-}  // namespace quadcert::analysis
+}  // namespace quadcert

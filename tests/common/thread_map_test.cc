@@ -1,6 +1,6 @@
-// analysis/thread_map.h: the same results in index order for every `jobs`, the exception of the
+// common/thread_map.h: the same results in index order for every `jobs`, the exception of the
 // lowest failing index after every thread has joined, and Interrupted from the caller's scope.
-#include "analysis/thread_map.h"
+#include "common/thread_map.h"
 
 #include <gtest/gtest.h>
 

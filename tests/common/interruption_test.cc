@@ -1,6 +1,6 @@
-// model/interruption.h: the check is asked only under a scope, at most every kCallsPerCheck
+// common/interruption.h: the check is asked only under a scope, at most every kCallsPerCheck
 // points; a request is sticky; scopes nest and restore; without a scope nothing throws.
-#include "model/interruption.h"
+#include "common/interruption.h"
 
 #include <gtest/gtest.h>
 

@@ -1,10 +1,10 @@
-#include "proofs_numeric/nelder_mead.h"
+#include "common/nelder_mead.h"
 
 #include <algorithm>
 #include <cmath>
 #include <numeric>
 
-namespace quadcert::proofs {
+namespace quadcert {
 
 NelderMeadResult nelder_mead(const std::function<double(const std::vector<double>&)>& f, std::vector<double> x0,
                              const NelderMeadParams& p) {
@@ -77,4 +77,4 @@ NelderMeadResult nelder_mead(const std::function<double(const std::vector<double
   return best;
 }
 
-}  // namespace quadcert::proofs
+}  // namespace quadcert

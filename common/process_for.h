@@ -1,4 +1,4 @@
-// A parallel for-loop on analysis/process_pool.h's forked workers, for analyses whose items write
+// A parallel for-loop on common/process_pool.h's forked workers, for analyses whose items write
 // their results into arrays the caller owns (ROA samples, cell maps, margin edges): issue 10's
 // "one reusable component that every parallel analysis uses".
 //
@@ -10,7 +10,7 @@
 // in the worker each run(i) is followed by encode(i, writer), which writes item i's results (from
 // the worker's copy of the caller's arrays) to the byte string that travels back; the parent then
 // calls decode(i, reader) for every i in index order to store them in its own arrays. Doubles
-// travel as their 8 bytes (analysis/wire.h), so the arrays end up bit-identical for every `jobs`
+// travel as their 8 bytes (common/wire.h), so the arrays end up bit-identical for every `jobs`
 // as long as run(i) depends on i only (not on the items run before it in the same process).
 //
 // Errors: with jobs <= 1 an exception of run(i) propagates unchanged; with jobs > 1 a throwing
@@ -23,11 +23,11 @@
 #include <utility>
 #include <vector>
 
-#include "analysis/process_pool.h"
-#include "analysis/wire.h"
-#include "model/errors.h"
+#include "common/process_pool.h"
+#include "common/wire.h"
+#include "common/errors.h"
 
-namespace quadcert::analysis {
+namespace quadcert {
 
 /// Chunks handed to each worker by default: enough for the slow items (a diverging ROA sample
 /// runs to its horizon) to even out under process_map's static interleaved assignment.
@@ -61,4 +61,4 @@ void process_for(long n, int jobs, Run&& run, Encode&& encode, Decode&& decode, 
   }
 }
 
-}  // namespace quadcert::analysis
+}  // namespace quadcert

@@ -1,5 +1,5 @@
 // The Nelder–Mead simplex used for the free proof constants: known minima first.
-#include "proofs_numeric/nelder_mead.h"
+#include "common/nelder_mead.h"
 
 #include <gtest/gtest.h>
 

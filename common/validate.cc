@@ -1,4 +1,4 @@
-#include "model/validate.h"
+#include "common/validate.h"
 
 #include <cmath>
 
@@ -33,13 +33,13 @@ void check_range(Problems& out, std::string_view field, double v, double lo, dou
                    "must lie in [" + format_value(lo) + ", " + format_value(hi) + "]"});
 }
 
-void check_positive(Problems& out, std::string_view field, const Vec3d& v) {
+void check_positive(Problems& out, std::string_view field, const Eigen::Vector3d& v) {
   for (int j = 0; j < 3; ++j) check_positive(out, index_field(field, j), v[j]);
 }
-void check_nonnegative(Problems& out, std::string_view field, const Vec3d& v) {
+void check_nonnegative(Problems& out, std::string_view field, const Eigen::Vector3d& v) {
   for (int j = 0; j < 3; ++j) check_nonnegative(out, index_field(field, j), v[j]);
 }
-void check_finite(Problems& out, std::string_view field, const Vec3d& v) {
+void check_finite(Problems& out, std::string_view field, const Eigen::Vector3d& v) {
   for (int j = 0; j < 3; ++j) check_finite(out, index_field(field, j), v[j]);
 }
 
