@@ -3,7 +3,8 @@ project(quadcert VERSION 0.1.0 LANGUAGES CXX)
 
 # quadcert: certify the gains of the quadrotor attitude controller of
 # Zhang, Li, Zhang, Appl. Sci. 2024, 14, 3639 (NDI + FDO + anti-saturation).
-# Libraries depend one way: common <- model <- controllers <- proofs_numeric <- analysis <- configs <- reports <- apps.
+# Libraries depend one way: common <- model <- controllers <- proofs_numeric <- analysis <- configs <- reports
+# <- studies <- apps/python.
 
 set(CMAKE_CXX_STANDARD 20)
 set(CMAKE_CXX_STANDARD_REQUIRED ON)
@@ -54,6 +55,7 @@ add_subdirectory(proofs_numeric)
 add_subdirectory(analysis)
 add_subdirectory(configs)
 add_subdirectory(reports)
+add_subdirectory(studies)
 add_subdirectory(apps)
 
 if(QUADCERT_BUILD_TESTS)

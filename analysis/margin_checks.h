@@ -81,7 +81,7 @@ BisectionParams margin_scan(MarginKind k, const MarginsParams& mp);
 
 /// The problems of the policy tokens (`field`: "certify.require" or "--require"): a token
 /// naming an M row must name a margin (M.disturbance, or a prefix M.inertia_*, channel "all" or
-/// none) that has a threshold; a token naming an R row (the reachable tube's, configs/certify_config.h)
+/// none) that has a threshold; a token naming an R row (the reachable tube's, studies/certify.h)
 /// must name one of reach_row_families() (or R.*), channel p/q/r/all; every other token must name a
 /// check of proofs::known_check_ids().
 Problems validate_policy_tokens(const std::vector<std::string>& tokens, const MarginThresholds& th,
@@ -97,7 +97,7 @@ const std::vector<std::string>& reach_row_families();
 struct CertifyWithMargins {
   proofs::CertifyResult result;      ///< every row (the theorems' and M.*), verdict, summary, policy
   std::optional<MarginsResult> margins;  ///< the margins computed (none without thresholds)
-  std::optional<ReachStudyResult> reach;  ///< the reachable tube (configs/certify_config.h; none without reach:)
+  std::optional<ReachStudyResult> reach;  ///< the reachable tube (studies/certify.h; none without reach:)
 };
 
 /// proofs::certify on the scenario plus one row per margin with a threshold (see above); the

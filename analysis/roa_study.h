@@ -2,7 +2,7 @@
 // Python module): the 6-D box sampled and its attitude projection hulled (CGAL), then per named
 // 2-D slice a sampled estimate with its hulls and a simple (and optionally generalised) cell map
 // (SuiteSparse), and the disagreement between the two. Everything is returned; nothing is
-// printed or written (reports/roa_outputs.h turns the study into roa.json and the CSVs).
+// printed or written (studies/roa.h turns the study into roa.json and the CSVs).
 //
 // What the study is and is not: the sampled sets are "no counterexample among N samples"
 // (evidence `sampled`); the cell map is a τ-map from t0 of a time-varying loop with the off-slice

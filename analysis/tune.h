@@ -152,7 +152,7 @@ struct TuneResult {
 };
 
 // The whole command (parameter file in, TuneResult out: path resolution, Stage 2, tuned.yaml)
-// is reports/tune.h's run_tune, beside run_sweep, because it parses candidate files
+// is studies/tune.h's run_tune, beside run_sweep, because it parses candidate files
 // (configs/ depends on analysis/, not the other way round).
 
 }  // namespace quadcert::analysis

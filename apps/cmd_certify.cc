@@ -10,7 +10,7 @@
 #include "apps/cli_flags.h"
 #include "apps/commands.h"
 #include "apps/config_warnings.h"
-#include "configs/certify_config.h"
+#include "studies/certify.h"
 #include "configs/config.h"
 #include "apps/exit_codes.h"
 #include "reports/certificate_json.h"
@@ -48,8 +48,8 @@ void add_certify(CLI::App& app, CommandResult& result) {
     // before the run: a JUnit path that cannot be written must not leave certificate.json alone
     if (!o->junit.empty()) reports::check_writable_file(o->junit, "--junit");
     std::cerr << fmt::format("certify: {} ({})\n", cfg.name, cfg.path);
-    // the theorems plus the margin rows M.* of margins.thresholds (configs/certify_config.h)
-    const proofs::CertifyResult r = config::certify_config(cfg, opts).result;
+    // the theorems plus the margin rows M.* of margins.thresholds (studies/certify.h)
+    const proofs::CertifyResult r = studies::run_certify(cfg, opts).result;
     std::cerr << "certify: " << r.runs_note << "\n";
     std::cout << reports::certificate_table(cfg, r.checks);
     reports::OutputDir out(o->out, result.run);

@@ -3,7 +3,7 @@
 // with --config the flight identified (flight_signals.csv, class.yaml, the class in log.json),
 // with a parameter file that has gains the envelope check against its assumptions (exit 1 when
 // the flight left it), and with --emit a parameter file that replays the flight. The outputs are
-// made by reports/flight_log_outputs.h; this file only maps flags.
+// made by studies/log.h; this file only maps flags.
 #include <fmt/format.h>
 
 #include <cmath>
@@ -13,7 +13,7 @@
 
 #include "apps/commands.h"
 #include "apps/exit_codes.h"
-#include "reports/flight_log_outputs.h"
+#include "studies/log.h"
 #include "reports/output_dir.h"
 
 namespace quadcert::apps {
@@ -36,8 +36,8 @@ void add_log(CLI::App& app, CommandResult& result) {
     for (const auto& [flag, v] : {std::pair{"--from", o->from}, std::pair{"--to", o->to}})
       if (!std::isnan(v) && !(std::isfinite(v) && v >= 0)) throw InputError(flag, format_value(v), "must be finite, >= 0 (s since the log's start)");
     if (!o->emit.empty()) reports::check_writable_file(o->emit, "--emit");
-    reports::LogOptions lo{o->ulog, o->config, {o->from, o->to}, o->emit};
-    const reports::LogOutputs res = reports::log_outputs(lo);
+    studies::LogOptions lo{o->ulog, o->config, {o->from, o->to}, o->emit};
+    const studies::LogOutputs res = studies::run_log(lo);
     reports::OutputDir out(o->out, result.run);
     out.write("log.json", res.log_json.dump(2) + "\n");
     if (!res.signals_csv.empty()) out.write("flight_signals.csv", res.signals_csv);

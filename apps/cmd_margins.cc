@@ -3,7 +3,7 @@
 // run. Writes margins.json, scans/<margin>.csv (every evaluation: value, metric, pass, phase),
 // edges/<margin>.csv (the trajectory at the passing end of each bracket, every 10th output row)
 // and, with motors, torque_distance.csv — all atomically (reports/output_dir.h). The files are
-// made by reports/margins_files.h (shared with `quadcert reproduce`).
+// made by studies/margins.h (shared with `quadcert reproduce`).
 #include <fmt/format.h>
 
 #include <iostream>
@@ -15,7 +15,7 @@
 #include "configs/config.h"
 #include "apps/exit_codes.h"
 #include "configs/margins_section.h"
-#include "reports/margins_files.h"
+#include "studies/margins.h"
 #include "reports/output_dir.h"
 
 namespace quadcert::apps {
@@ -49,7 +49,7 @@ void add_margins(CLI::App& app, CommandResult& result) {
     if (o->proved) config::enable_proved_margins(cfg, mc, "--proved");
     (void)cfg.run(mc.controller);  // a run that does not exist: exit 2 before the output directory is made
     reports::OutputDir out(o->out, result.run);  // created (and checked) before the long run
-    const reports::MarginsFiles mf = reports::margins_files(cfg, mc);  // reports/margins_files.h
+    const studies::MarginsFiles mf = studies::run_margins(cfg, mc);  // studies/margins.h
     for (const auto& [name, text] : mf.files) out.write(name, text);
     out.commit();
     std::cerr << mf.summary;

@@ -1,7 +1,7 @@
 // `quadcert reach CONFIG [--run NAME] [--out DIR] [--time-limit S]` (issue 23, docs/proofs/reach.md):
 // the validated tube of one run for every start in reach.start's box and every disturbance of
 // reach.class, and the rows it proves (reach.json, reach.csv). Exit 0 when every required row is
-// proved, 1 when not (undecided), 2 for bad input. The work is reports/reach_outputs.h.
+// proved, 1 when not (undecided), 2 for bad input. The work is studies/reach.h.
 #include <fmt/format.h>
 
 #include <cmath>
@@ -13,7 +13,7 @@
 #include "apps/exit_codes.h"
 #include "configs/reach_section.h"
 #include "reports/output_dir.h"
-#include "reports/reach_outputs.h"
+#include "studies/reach.h"
 
 namespace quadcert::apps {
 
@@ -39,7 +39,7 @@ void add_reach(CLI::App& app, CommandResult& result) {
         throw InputError("--time-limit", format_value(o->time_limit), "must be finite, > 0 (s)");
       rc.study.time_limit = o->time_limit;
     }
-    const reports::ReachOutputs res = reports::reach_outputs(cfg, rc);  // bad input throws before anything is written
+    const studies::ReachOutputs res = studies::run_reach(cfg, rc);  // bad input throws before anything is written
     reports::OutputDir out(o->out, result.run);
     out.write("reach.json", res.json.dump(2) + "\n");
     out.write("reach.csv", res.csv);

@@ -1,7 +1,7 @@
 // `quadcert reproduce [--out DIR] [--jobs N] [--configs DIR] [--worst-case M] [--margins M] [--roa M]`:
 // everything of the paper's Section 4 (Scenario 1, Scenario 2, Fig. 3), the claims of MODEL.md §7
 // checked, both gain sets certified, Scenario 2's worst case, margins and ROA, and the HTML report.
-// The work is reports::reproduce (reports/reproduce.h, which lists the files); this maps the flags
+// The work is studies::run_reproduce (studies/reproduce.h, which lists the files); this maps the flags
 // and prints its progress lines on stderr.
 #include <fmt/format.h>
 
@@ -13,14 +13,14 @@
 #include "apps/exit_codes.h"
 #include "reports/data_dirs.h"
 #include "reports/output_dir.h"
-#include "reports/reproduce.h"
+#include "studies/reproduce.h"
 
 namespace quadcert::apps {
 
 void add_reproduce(CLI::App& app, CommandResult& result) {
   struct Opts {
     std::string out = "out/reproduce", configs;
-    reports::ReproduceOptions lib;
+    studies::ReproduceOptions lib;
   };
   auto o = std::make_shared<Opts>();
   CLI::App* sub = app.add_subcommand(
@@ -39,24 +39,24 @@ void add_reproduce(CLI::App& app, CommandResult& result) {
       ->capture_default_str()
       ->check(CLI::IsMember({"quick", "config", "none"}));
   sub->add_option("--margins", o->lib.margins,
-                  "margins of Scenario 2 (reports/margins_files.h, as `quadcert margins`): config (paper_s2.yaml's "
+                  "margins of Scenario 2 (studies/margins.h, as `quadcert margins`): config (paper_s2.yaml's "
                   "margins: section, with the proved edges of its reach: section; about 2 min on 2 cores) or none")
       ->capture_default_str()
       ->check(CLI::IsMember({"config", "none"}));
   sub->add_option("--roa", o->lib.roa,
-                  "region of attraction of Scenario 2's FDOACM run (reports/roa_outputs.h, as `quadcert roa`): quick "
+                  "region of attraction of Scenario 2's FDOACM run (studies/roa.h, as `quadcert roa`): quick "
                   "(paper_s2.yaml's roa: settings at 2,048 box samples, 512 per slice, 100 x 100 cells), config "
                   "(the section as it is) or none")
       ->capture_default_str()
       ->check(CLI::IsMember({"quick", "config", "none"}));
   sub->callback([o, &result] {
-    reports::ReproduceOptions opts = o->lib;
+    studies::ReproduceOptions opts = o->lib;
     opts.configs_dir = o->configs.empty() ? reports::paper_configs_dir().string() : o->configs;
     opts.out_label = o->out;
     reports::OutputDir out(o->out, result.run);  // refused (exit 2) before the work, written all or nothing after it
-    const reports::ReproduceResult r =
-        reports::reproduce(opts, [](const std::string& line) { std::cerr << "reproduce: " << line << '\n'; });
-    reports::write_reproduce(r, out);
+    const studies::ReproduceResult r =
+        studies::run_reproduce(opts, [](const std::string& line) { std::cerr << "reproduce: " << line << '\n'; });
+    studies::write_reproduce(r, out);
     std::cerr << fmt::format("reproduce: wrote {} files to {}/ (index.html) in {:.1f} s\n", r.files.size(), o->out,
                              r.wall_s);
     result.code = kExitOk;

@@ -1,7 +1,7 @@
 // `quadcert roa CONFIG [--run NAME] [--samples N] [--out DIR] [--jobs N] [--seed S]` (issue 12):
 // region of attraction of one run of the file — sampled (6-D box and named 2-D slices, CGAL hulls)
 // and cell mapping per slice, side by side, with the inclusion check cell map vs sampled
-// (reports::roa_outputs over analysis::roa::study_quadrotor_roa). Writes roa.json,
+// (studies::run_roa over analysis::roa::study_quadrotor_roa). Writes roa.json,
 // roa_samples.csv, roa_slice_<slice>.csv (x, y, outcome code, t_converge) and
 // roa_cells_<slice>.csv atomically (reports/output_dir.h).
 #include <fmt/format.h>
@@ -17,7 +17,7 @@
 #include "configs/config.h"
 #include "configs/roa_section.h"
 #include "reports/output_dir.h"
-#include "reports/roa_outputs.h"
+#include "studies/roa.h"
 
 namespace quadcert::apps {
 
@@ -47,8 +47,8 @@ void add_roa(CLI::App& app, CommandResult& result) {
     if (o->seed >= 0) rc.box_params.seed = rc.cells.seed = static_cast<std::uint64_t>(o->seed);
     reports::OutputDir dir(o->out, result.run);  // created (and checked) before the long run
     const std::string who = cfg.name + " / " + cfg.run(rc.controller).label;
-    const reports::RoaOutputs r =
-        reports::roa_outputs(cfg, rc, [&](const std::string& line) { std::cerr << "roa: " << who << ": " << line << "\n"; });
+    const studies::RoaOutputs r =
+        studies::run_roa(cfg, rc, [&](const std::string& line) { std::cerr << "roa: " << who << ": " << line << "\n"; });
     dir.write("roa_samples.csv", r.samples_csv);
     for (const auto& [name, text] : r.cell_csvs) dir.write(name, text);
     for (const auto& [name, text] : r.slice_csvs) dir.write(name, text);

@@ -1,6 +1,6 @@
 // `quadcert sweep CONFIG --param PATH=SPEC [--param ...] [--samples N] [--what LIST] [--run NAME]
 //  [--seed S] [--sampler sobol|random] [--chunk N] [--time-limit S] [--jobs N] [--out DIR] [--resume]`
-// (issue 16): a parameter sweep / Monte Carlo of the file (reports/sweep.h). Writes sweep.csv and
+// (issue 16): a parameter sweep / Monte Carlo of the file (studies/sweep.h). Writes sweep.csv and
 // sweep.json atomically; finished chunks are checkpointed in DIR/.sweep_checkpoint/ as they
 // complete, so `--resume` after a killed run computes only what is missing. Under
 // `mpirun -np N quadcert sweep ...` rank 0 hands out the chunks and writes the files; the CSV is
@@ -18,7 +18,7 @@
 #include "apps/exit_codes.h"
 #include "configs/config.h"
 #include "reports/output_dir.h"
-#include "reports/sweep.h"
+#include "studies/sweep.h"
 
 namespace quadcert::apps {
 
@@ -60,7 +60,7 @@ void add_sweep(CLI::App& app, CommandResult& result) {
     const int rank = analysis::sweep::mpi_world_size() > 1 ? analysis::sweep::mpi_rank() : 0;
     const config::Config cfg = config::load_config(o->config);
     if (rank == 0) print_warnings(cfg, std::cerr);
-    reports::SweepOptions opts = config::read_sweep(cfg);  // the section, then the flags over it
+    studies::SweepOptions opts = config::read_sweep(cfg);  // the section, then the flags over it
     if (f_param->count()) opts.params = o->params;
     if (f_samples->count()) opts.samples = o->samples;
     if (f_seed->count()) opts.seed = static_cast<std::uint64_t>(o->seed);
@@ -82,7 +82,7 @@ void add_sweep(CLI::App& app, CommandResult& result) {
     const std::filesystem::path checkpoint = std::filesystem::path(o->out) / ".sweep_checkpoint";
     opts.runner.checkpoint_dir = checkpoint.string();
     opts.runner.resume = o->resume;
-    const analysis::sweep::Design design = reports::sweep_design(cfg, opts);  // every problem, before any rank computes
+    const analysis::sweep::Design design = studies::sweep_design(cfg, opts);  // every problem, before any rank computes
     std::optional<reports::OutputDir> dir;
     if (rank == 0) {
       dir.emplace(o->out, result.run);  // created (and checked) before the long run
@@ -91,7 +91,7 @@ void add_sweep(CLI::App& app, CommandResult& result) {
                                    ? fmt::format("{} MPI ranks", analysis::sweep::mpi_world_size())
                                    : fmt::format("{} process(es)", opts.runner.jobs));
     }
-    const reports::SweepResult r = reports::run_sweep(cfg, opts);
+    const studies::SweepResult r = studies::run_sweep(cfg, opts);
     if (!r.root) {
       result.code = kExitOk;
       return;

@@ -1,5 +1,5 @@
 // `quadcert tune CONFIG [--objective NAME] [--free LIST] [--out DIR] [--jobs N]` (issue 14): finds
-// gains that pass the sound certificate with the best objective (reports/tune.h; the method is
+// gains that pass the sound certificate with the best objective (studies/tune.h; the method is
 // stated in analysis/tune.h). Writes tuned.yaml (only when tuned), tune.json and the trajectory
 // CSVs atomically; `quadcert report DIR` renders them. Exit 0: tuned.yaml certifies (re-certified by proofs::certify); 1: no certifiable
 // gains within the bounds (the closest constraint is printed); 2: bad input; 3: numerical failure.
@@ -16,7 +16,7 @@
 #include "configs/config.h"
 #include "configs/tune_section.h"
 #include "reports/output_dir.h"
-#include "reports/tune.h"
+#include "studies/tune.h"
 #include "reports/tune_outputs.h"
 #include "proofs_numeric/certificate.h"
 
@@ -51,9 +51,9 @@ void add_tune(CLI::App& app, CommandResult& result) {
     reports::OutputDir dir(o->out, result.run);  // created (and checked) before the long run
     std::cerr << fmt::format("tune: {} free gain(s) of {}, objective {}, {} start(s) on {} process(es)\n", params.free.size(),
                              cfg.name, analysis::to_string(params.objective), params.starts, params.jobs);
-    const reports::TuneRun tr = reports::run_tune(cfg, params);
+    const studies::TuneRun tr = studies::run_tune(cfg, params);
     const analysis::TuneResult& r = tr.result;
-    reports::stage_tune_outputs(dir, tr);
+    reports::stage_tune_outputs(dir, tr.result, tr.trajectories);
     dir.commit();
     for (std::size_t i = 0; i < r.variables.size() && !r.gains_after.empty(); ++i)
       std::cerr << fmt::format("tune:   {:<22} {:>10.5g} -> {:<10.5g} [{:.4g}, {:.4g}]\n", r.variables[i].path,

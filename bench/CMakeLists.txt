@@ -13,11 +13,11 @@ if(TARGET roa_bench)
   target_link_libraries(roa_bench PRIVATE quadcert_config)  # roa_bench reads configs/paper_s2.yaml
 endif()
 if(TARGET tune_bench)
-  target_link_libraries(tune_bench PRIVATE quadcert_reports)  # run_tune reads configs/paper_s*.yaml
+  target_link_libraries(tune_bench PRIVATE quadcert_studies)  # run_tune reads configs/paper_s*.yaml
   target_compile_definitions(tune_bench PRIVATE QUADCERT_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 endif()
 if(TARGET sweep_bench)
-  target_link_libraries(sweep_bench PRIVATE quadcert_reports)  # run_sweep reads configs/paper_s2.yaml
+  target_link_libraries(sweep_bench PRIVATE quadcert_studies)  # run_sweep reads configs/paper_s2.yaml
   target_compile_definitions(sweep_bench PRIVATE QUADCERT_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 endif()
 if(TARGET ulog_bench)

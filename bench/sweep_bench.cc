@@ -1,4 +1,4 @@
-// Sweeps (issue 16), reports/sweep.h and analysis/sweep_runner.h:
+// Sweeps (issue 16), studies/sweep.h and analysis/sweep_runner.h:
 //   BM_SweepScenario2/<jobs>     200 Scenario-2 points (controller.C1[0] grid, FDOACM, 10 s, metrics)
 //                                on 1 and 2 worker processes: points/s, the throughput target's numerator
 //   BM_PointFile                 what a point costs beyond its simulation: set the values in the
@@ -16,7 +16,7 @@
 #include "analysis/sweep_runner.h"
 #include "configs/config.h"
 #include "configs/param_path.h"
-#include "reports/sweep.h"
+#include "studies/sweep.h"
 
 namespace {
 
@@ -33,13 +33,13 @@ const config::Config& s2() {
 }
 
 void BM_SweepScenario2(benchmark::State& state) {
-  reports::SweepOptions o;
+  studies::SweepOptions o;
   o.params = {"controller.C1[0]=2:6:200"};
   o.run = "fdoacm";
   o.runner.jobs = static_cast<int>(state.range(0));
   long points = 0;
   for (auto _ : state) {
-    const reports::SweepResult r = reports::run_sweep(s2(), o);
+    const studies::SweepResult r = studies::run_sweep(s2(), o);
     points += static_cast<long>(r.run.rows.size());
   }
   state.counters["points_per_s"] = benchmark::Counter(static_cast<double>(points), benchmark::Counter::kIsRate);

@@ -1,4 +1,4 @@
-// Gain tuning (issue 14), reports/tune.h and analysis/tune_solver.h:
+// Gain tuning (issue 14), studies/tune.h and analysis/tune_solver.h:
 //   BM_TuneScenario/<file>/<jobs>   the whole `quadcert tune` on configs/paper_s2.yaml (0) or
 //                                   configs/paper_s1.yaml (1) with the file's tune: settings (defaults):
 //                                   Stage 1 multi-start, random search, Stage 2 re-certification.
@@ -15,7 +15,7 @@
 #include "configs/tune_section.h"
 #include "model/disturbance.h"
 #include "proofs_numeric/certify_conditions.h"
-#include "reports/tune.h"
+#include "studies/tune.h"
 
 namespace {
 
@@ -34,7 +34,7 @@ void BM_TuneScenario(benchmark::State& state) {
   p.jobs = static_cast<int>(state.range(1));
   int tuned = 0, trials = 0;
   for (auto _ : state) {
-    const reports::TuneRun r = reports::run_tune(cfg, p);
+    const studies::TuneRun r = studies::run_tune(cfg, p);
     tuned = r.result.status == analysis::TuneResult::Status::kTuned;
     trials = static_cast<int>(r.result.trials.size());
   }

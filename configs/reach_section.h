@@ -28,7 +28,7 @@ struct ReachConfig {
   std::string run;  ///< "" = the first run
   analysis::ReachStudyParams study;
   bool class_from_file = false;  ///< true: `class` was derived from the file's disturbance
-  bool certify = true;           ///< `quadcert certify` adds the rows R.* (configs/certify_config.h)
+  bool certify = true;           ///< `quadcert certify` adds the rows R.* (studies/certify.h)
 };
 
 /// Reads and validates cfg.reach (absent: the defaults above). Throws InputError with every problem.

@@ -368,8 +368,8 @@ std::vector<SectionDoc> build() {
                 {"confirm_samples", "1", "", "48", "whole number ≥ 0", "confirmation runs uniform in {V <= c}; one that fails is a soundness failure (exit 1)"},
                 {"grid", "1", "", "48", "whole number in [2, 1000]", "cells per axis of the {V <= c} mask drawn on each slice"}},
                {}});
-  // sweep: configs/sweep_section.h (SweepSettings), read by `quadcert sweep` (reports/sweep.h)
-  s.push_back({"sweep", "settings of `quadcert sweep` (reports/sweep.h): a parameter sweep or Monte Carlo of the file; the flags override them",
+  // sweep: configs/sweep_section.h (SweepSettings), read by `quadcert sweep` (studies/sweep.h)
+  s.push_back({"sweep", "settings of `quadcert sweep` (studies/sweep.h): a parameter sweep or Monte Carlo of the file; the flags override them",
                "optional (numerical settings)",
                {{"params", "", "", "none (give --param)", "list of PATH=SPEC: PATH a numeric parameter of the file, SPEC lo:hi:n, lo:hi:n:log, a,b,c, uniform(lo,hi), normal(mu,sigma) or rel(±x%)",
                  "the swept parameters (flag --param, which replaces the list)"},
@@ -382,7 +382,7 @@ std::vector<SectionDoc> build() {
                 {"time_limit", "s", "", "0", "≥ 0", "per-point wall-time limit; a point over it is a timeout row (0: none; flag --time-limit)"},
                 {"jobs", "1", "", "1", "whole number in [1, 256]", "local worker processes (flag --jobs; under mpirun one per rank)"}},
                {}});
-  // tune: configs/tune_section.h (analysis::TuneParams), read by `quadcert tune` (reports/tune.h)
+  // tune: configs/tune_section.h (analysis::TuneParams), read by `quadcert tune` (studies/tune.h)
   s.push_back({"tune", "settings of `quadcert tune` (analysis/tune.h): the gains searched so that the sound certificate holds with a margin; the flags override them",
                "optional (numerical settings)",
                {{"free", "", "", "every gain of the run's controller (see per_channel)",

@@ -32,7 +32,7 @@ struct SweepSettings {
   long samples = 0;                 ///< draws per grid point (distributions)
   std::uint64_t seed = 1;
   analysis::sweep::Sampler sampler = analysis::sweep::Sampler::kSobol;
-  /// Quantities: metrics, spec, certificate, certificate_all, margins, worst_case (reports/sweep.h).
+  /// Quantities: metrics, spec, certificate, certificate_all, margins, worst_case (studies/sweep.h).
   std::vector<std::string> what = {"metrics"};
   std::string run;                  ///< controller of the run ("": the first run)
   double time_limit = 0;            ///< per point, s (0: none)

@@ -5,13 +5,13 @@
 set(_pkg ${CMAKE_CURRENT_BINARY_DIR}/quadcert)
 
 pybind11_add_module(_quadcert module.cc analysis_bindings.cc ulog_bindings.cc)
-target_link_libraries(_quadcert PRIVATE quadcert_reports quadcert_config quadcert_analysis quadcert_proofs_numeric)
+target_link_libraries(_quadcert PRIVATE quadcert_studies quadcert_reports quadcert_config quadcert_analysis quadcert_proofs_numeric)
 quadcert_warnings(_quadcert)
 set_target_properties(_quadcert PROPERTIES LIBRARY_OUTPUT_DIRECTORY ${_pkg})
 
 # The static libraries linked into the shared module must be position-independent.
 set_target_properties(quadcert_common quadcert_model quadcert_controllers quadcert_proofs_numeric quadcert_analysis
-                      quadcert_config quadcert_reports PROPERTIES POSITION_INDEPENDENT_CODE ON)
+                      quadcert_config quadcert_reports quadcert_studies PROPERTIES POSITION_INDEPENDENT_CODE ON)
 
 # The pure-Python part next to the extension, so PYTHONPATH=${CMAKE_CURRENT_BINARY_DIR} imports it.
 set(_py_srcs __init__.py _errors.py _ulog.py)

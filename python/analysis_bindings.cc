@@ -1,7 +1,7 @@
 // The analyses of the Python module (issue 10): quadcert.margins (analysis::compute_margins on
 // the file's `margins:` section, as `quadcert margins` runs it), quadcert.roa
-// (reports::roa_outputs, as `quadcert roa` runs it: the same study and the same roa.json) and
-// quadcert.reproduce (reports::reproduce, the same files as `quadcert reproduce`).
+// (studies::run_roa, as `quadcert roa` runs it: the same study and the same roa.json) and
+// quadcert.reproduce (studies::run_reproduce, the same files as `quadcert reproduce`).
 // Nothing here computes: every number comes from the C++ library. Both release the GIL and stop
 // midway on Ctrl-C (python/bindings.h, interruptible).
 #include <pybind11/numpy.h>
@@ -22,13 +22,13 @@
 #include "python/bindings.h"
 #include "reports/data_dirs.h"
 #include "reports/output_dir.h"
-#include "reports/reproduce.h"
+#include "studies/reproduce.h"
 #include "reports/run_manifest.h"
-#include "reports/sweep.h"
+#include "studies/sweep.h"
 #include "configs/sweep_section.h"
-#include "reports/roa_outputs.h"
+#include "studies/roa.h"
 #include "configs/tune_section.h"
-#include "reports/tune.h"
+#include "studies/tune.h"
 #include "reports/tune_json.h"
 
 namespace py = pybind11;
@@ -108,7 +108,7 @@ py::dict roa(const config::Config& cfg, const std::string& controller, std::opti
   if (jobs) rc.box_params.jobs = rc.cells.jobs = *jobs;
   if (seed) rc.box_params.seed = rc.cells.seed = *seed;
   // Ctrl-C stops the study at its next interruption point (python/bindings.h)
-  const reports::RoaOutputs out = interruptible([&] { return reports::roa_outputs(cfg, rc); });
+  const studies::RoaOutputs out = interruptible([&] { return studies::run_roa(cfg, rc); });
   const auto& box = out.study.box;
   const auto n = static_cast<py::ssize_t>(box.outcome.size());
   py::array_t<double> pts({n, static_cast<py::ssize_t>(6)});
@@ -121,13 +121,13 @@ py::dict roa(const config::Config& cfg, const std::string& controller, std::opti
   return py::dict("json"_a = json, "points"_a = pts, "classes"_a = classes, "t_converge"_a = tconv);
 }
 
-/// quadcert.reproduce: reports::reproduce, as `quadcert reproduce` runs it (the same files, byte
+/// quadcert.reproduce: studies::run_reproduce, as `quadcert reproduce` runs it (the same files, byte
 /// for byte); with `out` they are written there, all or nothing. Progress lines go to the
 /// optional callable, under the GIL.
 py::dict reproduce(std::optional<std::string> out, std::optional<std::string> configs, int jobs,
                    const std::string& worst_case, const std::string& margins, const std::string& roa, bool force,
                    py::object progress) {
-  reports::ReproduceOptions o;
+  studies::ReproduceOptions o;
   o.configs_dir = configs ? *configs : reports::paper_configs_dir().string();
   o.jobs = jobs;
   o.worst_case = worst_case;
@@ -141,7 +141,7 @@ py::dict reproduce(std::optional<std::string> out, std::optional<std::string> co
   std::optional<reports::OutputDir> dir;
   if (out) dir.emplace(*out, reports::RunContext{"reproduce", force, "", ""});  // refused before the work
   const pid_t parent = getpid();
-  const reports::ReproduceProgress fn = [&progress, parent](const std::string& line) {
+  const studies::ReproduceProgress fn = [&progress, parent](const std::string& line) {
     if (getpid() != parent || progress.is_none()) return;
     py::gil_scoped_acquire gil;
     try {
@@ -151,8 +151,8 @@ py::dict reproduce(std::optional<std::string> out, std::optional<std::string> co
       throw Interrupted{};
     }
   };
-  const reports::ReproduceResult r = interruptible([&] { return reports::reproduce(o, fn); });
-  if (dir) reports::write_reproduce(r, *dir);
+  const studies::ReproduceResult r = interruptible([&] { return studies::run_reproduce(o, fn); });
+  if (dir) studies::write_reproduce(r, *dir);
   py::list files;
   for (const auto& [name, text] : r.files) files.append(name);
   py::object summary = py::module_::import("json").attr("loads")(r.summary.dump());
@@ -160,12 +160,12 @@ py::dict reproduce(std::optional<std::string> out, std::optional<std::string> co
                   "claims_total"_a = r.claims_total, "wall_s"_a = r.wall_s, "out"_a = out ? py::cast(*out) : py::none());
 }
 
-/// quadcert.sweep: reports::run_sweep on the local cores (the file's sweep: section, these
+/// quadcert.sweep: studies::run_sweep on the local cores (the file's sweep: section, these
 /// overrides), as `quadcert sweep` computes it: the same sweep.csv text and sweep.json.
 py::dict sweep(const config::Config& cfg, std::optional<std::vector<std::string>> params, std::optional<long> samples,
                std::optional<std::vector<std::string>> what, std::optional<std::string> run, std::optional<std::uint64_t> seed,
                std::optional<std::string> sampler, std::optional<int> jobs, std::optional<double> time_limit) {
-  reports::SweepOptions o = config::read_sweep(cfg);
+  studies::SweepOptions o = config::read_sweep(cfg);
   if (params) o.params = *params;
   if (samples) o.samples = *samples;
   if (what) o.what = *what;
@@ -177,17 +177,17 @@ py::dict sweep(const config::Config& cfg, std::optional<std::vector<std::string>
   }
   if (jobs) o.runner.jobs = *jobs;
   if (time_limit) o.time_limit = *time_limit;
-  const reports::SweepResult r = interruptible([&] { return reports::run_sweep(cfg, o); });
+  const studies::SweepResult r = interruptible([&] { return studies::run_sweep(cfg, o); });
   py::object json = py::module_::import("json").attr("loads")(r.json.dump());
   return py::dict("csv"_a = r.csv, "json"_a = json);
 }
 
-/// quadcert.tune: reports::run_tune with the file's tune: section and these overrides (the keys
+/// quadcert.tune: studies::run_tune with the file's tune: section and these overrides (the keys
 /// of `quadcert tune`'s flags): tune.json as a dict and tuned.yaml's text (None when not tuned).
 py::dict tune(const config::Config& cfg, std::optional<std::string> objective, std::optional<std::vector<std::string>> free,
               std::optional<int> jobs) {
   const analysis::TuneParams p = config::read_tune(cfg, config::TuneOverrides{objective, free, jobs});
-  const reports::TuneRun r = interruptible([&] { return reports::run_tune(cfg, p); });
+  const studies::TuneRun r = interruptible([&] { return studies::run_tune(cfg, p); });
   py::object json = py::module_::import("json").attr("loads")(reports::tune_json(r.result).dump());
   const bool tuned = r.result.status == analysis::TuneResult::Status::kTuned;
   return py::dict("json"_a = json, "tuned"_a = tuned, "tuned_yaml"_a = tuned ? py::cast(r.result.tuned_yaml) : py::none());

@@ -34,7 +34,7 @@
 #include "configs/worst_case_section.h"
 #include "controllers/simulation.h"
 #include "common/errors.h"
-#include "configs/certify_config.h"
+#include "studies/certify.h"
 #include "proofs_numeric/certify.h"
 #include "python/bindings.h"
 
@@ -314,7 +314,7 @@ py::dict certify(const config::Config& cfg, int samples, std::optional<std::vect
   opts.samples = samples;
   opts.require = std::move(require);
   // the theorems plus margin rows M.* (margins.thresholds); Ctrl-C stops it midway
-  const proofs::CertifyResult r = interruptible([&] { return config::certify_config(cfg, opts).result; });
+  const proofs::CertifyResult r = interruptible([&] { return studies::run_certify(cfg, opts).result; });
   py::list rows;
   for (const proofs::Check& c : r.checks) {
     py::dict d;

@@ -57,7 +57,7 @@ std::string claims_section(const json& summary) {
   h += fmt::format(
       "<p>{} claims of the paper's Section 4 (MODEL.md §7), each checked against our simulation: "
       "<span class=\"badge holds\">{} hold</span> <span class=\"badge fails\">{} do not hold</span>{}. "
-      "The verdicts are computed by <code>reports/claims.cc</code> from the full-rate runs; the thresholds that make "
+      "The verdicts are computed by <code>studies/paper/claims.cc</code> from the full-rate runs; the thresholds that make "
       "the paper's words quantitative are listed under the table.</p>\n",
       claims.size(), hold, fail, und ? fmt::format(" <span class=\"badge na\">{} undetermined</span>", und) : "");
   h += "<table class=\"claims\"><thead><tr><th>claim</th><th>figure</th><th>the paper says</th><th>we measured</th>"

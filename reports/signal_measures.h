@@ -1,4 +1,4 @@
-// Measures of sampled signals used by the "paper says / we measured" claims (reports/claims.h).
+// Measures of sampled signals used by the "paper says / we measured" claims (studies/paper/claims.h).
 // Each works on samples (t_i, v_i) with t increasing; a window [t0, t1] selects the samples with
 // t0 <= t_i <= t1. Definitions are exact and documented, so a verdict can be recomputed by hand.
 #pragma once

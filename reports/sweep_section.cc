@@ -140,7 +140,7 @@ std::string probabilities_html(const json& j, std::size_t points) {
   if (fewer)
     h += fmt::format("<p class=\"note\">An event with fewer trials than the {} points leaves out the invalid points (values "
                      "that break a rule of the file); a failed or timed-out point is a trial in which the event does not "
-                     "hold (reports/sweep.h).</p>\n", points);
+                     "hold (studies/sweep.h).</p>\n", points);
   return h;
 }
 

@@ -21,16 +21,16 @@ std::string trajectory_csv(const TuneTrajectory& t) {
 
 }  // namespace
 
-void stage_tune_outputs(OutputDir& dir, const TuneRun& run) {
-  nlohmann::json j = tune_json(run.result);
-  j["trajectories"] = {{"run", run.trajectories.run},
-                       {"u_max", run.trajectories.u_max},
+void stage_tune_outputs(OutputDir& dir, const analysis::TuneResult& result, const TuneTrajectories& trajectories) {
+  nlohmann::json j = tune_json(result);
+  j["trajectories"] = {{"run", trajectories.run},
+                       {"u_max", trajectories.u_max},
                        {"before", "tune_before.csv"},
-                       {"after", run.trajectories.after.t.empty() ? nlohmann::json(nullptr) : nlohmann::json("tune_after.csv")}};
+                       {"after", trajectories.after.t.empty() ? nlohmann::json(nullptr) : nlohmann::json("tune_after.csv")}};
   dir.write("tune.json", j.dump(2) + "\n");
-  dir.write("tune_before.csv", trajectory_csv(run.trajectories.before));
-  if (!run.trajectories.after.t.empty()) dir.write("tune_after.csv", trajectory_csv(run.trajectories.after));
-  if (run.result.status == analysis::TuneResult::Status::kTuned) dir.write("tuned.yaml", run.result.tuned_yaml);
+  dir.write("tune_before.csv", trajectory_csv(trajectories.before));
+  if (!trajectories.after.t.empty()) dir.write("tune_after.csv", trajectory_csv(trajectories.after));
+  if (result.status == analysis::TuneResult::Status::kTuned) dir.write("tuned.yaml", result.tuned_yaml);
 }
 
 TuneTrajectories read_tune_trajectories(const nlohmann::json& tune, const std::function<std::string(const std::string&)>& text_of) {

@@ -9,15 +9,15 @@
 #include <functional>
 #include <string>
 
+#include "analysis/tune.h"
 #include "reports/output_dir.h"
-#include "reports/tune.h"
 #include "reports/tune_section.h"
 
 namespace quadcert::reports {
 
 /// Stages tuned.yaml (kTuned only), tune.json and the trajectory CSVs in `dir`; the caller
 /// commits (reports/output_dir.h: all or nothing).
-void stage_tune_outputs(OutputDir& dir, const TuneRun& run);
+void stage_tune_outputs(OutputDir& dir, const analysis::TuneResult& result, const TuneTrajectories& trajectories);
 
 /// The trajectories tune.json's "trajectories" names ({"run", "u_max", "before", "after"}),
 /// read through `text_of` (a file name → its text). Throws InputError naming the key.

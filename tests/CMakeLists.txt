@@ -1,6 +1,6 @@
 # One test executable per library folder; every *_test.cc of tests/<folder>/ belongs to it.
 function(quadcert_test_folder folder)
-  file(GLOB _srcs CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/${folder}/*_test.cc)
+  file(GLOB_RECURSE _srcs CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/${folder}/*_test.cc)
   if(NOT _srcs)
     return()
   endif()
@@ -22,7 +22,9 @@ if(TARGET quadcert_proofs_numeric)
 endif()
 quadcert_test_folder(analysis quadcert_analysis)
 quadcert_test_folder(configs quadcert_config)
-quadcert_test_folder(reports quadcert_reports)
+# some reports tests make their input with a study (the section of a real run)
+quadcert_test_folder(reports quadcert_reports quadcert_studies)
+quadcert_test_folder(studies quadcert_studies)
 quadcert_test_folder(apps quadcert_app)
 # A library that starts threads before main() with SIGINT/SIGTERM unblocked, as OpenBLAS's pthread
 # build does; the interrupt tests run quadcert under LD_PRELOAD of it (tests/apps/thread_before_main.cc).

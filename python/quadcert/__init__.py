@@ -154,7 +154,7 @@ def margins(cfg: Config, controller: str = "", *, margins: Optional[List[str]] =
 
 def roa(cfg: Config, controller: str = "", *, samples: Optional[int] = None, jobs: Optional[int] = None,
         seed: Optional[int] = None) -> dict:
-    """The region-of-attraction study of ``quadcert roa`` (reports::roa_outputs) with the file's roa:
+    """The region-of-attraction study of ``quadcert roa`` (studies::run_roa) with the file's roa:
     section and these overrides. Returns {"json": roa.json as a dict, "points": (N, 6) array of the
     box samples (e_phi, e_theta, e_psi, p, q, r), "classes": their outcome per sample, "t_converge":
     (N,) array, NaN where not converged}. Evidence: sampled. The GIL is released; Ctrl-C stops the
@@ -164,7 +164,7 @@ def roa(cfg: Config, controller: str = "", *, samples: Optional[int] = None, job
 
 def reproduce(out: Optional[str] = None, *, configs: Optional[str] = None, jobs: int = 1, worst_case: str = "config",
               margins: str = "config", roa: str = "quick", force: bool = False, progress=None) -> dict:
-    """``quadcert reproduce`` as a call (reports::reproduce): the paper's Section 4 simulated, both
+    """``quadcert reproduce`` as a call (studies::run_reproduce): the paper's Section 4 simulated, both
     gain sets certified, Scenario 2's worst case / margins / ROA (each "none" to skip; worst_case
     "quick", roa "config"), the claims of MODEL.md §7 and the HTML report. With ``out`` every file
     is written there, all or nothing — the same bytes as the command's, its run.json included (a
@@ -179,7 +179,7 @@ def reproduce(out: Optional[str] = None, *, configs: Optional[str] = None, jobs:
 def sweep(cfg: Config, params: Optional[List[str]] = None, *, samples: Optional[int] = None,
           what: Optional[List[str]] = None, run: Optional[str] = None, seed: Optional[int] = None,
           sampler: Optional[str] = None, jobs: Optional[int] = None, time_limit: Optional[float] = None) -> dict:
-    """``quadcert sweep`` on the local cores (reports::run_sweep): ``params`` as --param ("PATH=SPEC";
+    """``quadcert sweep`` on the local cores (studies::run_sweep): ``params`` as --param ("PATH=SPEC";
     default: the file's sweep.params), the other settings likewise over the file's sweep: section.
     Returns {"csv": the text of sweep.csv, "json": sweep.json as a dict}; the CSV is the command's,
     byte for byte. Bad input raises InputError with every problem, before any point runs. The GIL
@@ -189,7 +189,7 @@ def sweep(cfg: Config, params: Optional[List[str]] = None, *, samples: Optional[
 
 def tune(cfg: Config, *, objective: Optional[str] = None, free: Optional[List[str]] = None,
          jobs: Optional[int] = None) -> dict:
-    """``quadcert tune`` (reports::run_tune): the file's tune: section with ``objective`` ("margin",
+    """``quadcert tune`` (studies::run_tune): the file's tune: section with ``objective`` ("margin",
     "residual", "ise"), ``free`` (gain paths) and ``jobs`` over it, validated as the command's flags
     are. Returns {"json": tune.json as a dict, "tuned": bool, "tuned_yaml": the tuned file's text
     (None when nothing certifiable was found; json["closest"] says what came closest)}. Bad input

@@ -1,4 +1,4 @@
-"""quadcert.reproduce (reports::reproduce): the same files as `quadcert reproduce`, byte for byte
+"""quadcert.reproduce (studies::run_reproduce): the same files as `quadcert reproduce`, byte for byte
 (JSON with measured durations removed, as tests/apps/determinism_test.cc does; index.html shows the
 durations and is compared by its presence); bad options raise InputError; Ctrl-C stops it midway
 and writes nothing."""

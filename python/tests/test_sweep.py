@@ -1,4 +1,4 @@
-"""quadcert.sweep (reports::run_sweep): the CSV of `quadcert sweep` byte for byte, its rows parse to
+"""quadcert.sweep (studies::run_sweep): the CSV of `quadcert sweep` byte for byte, its rows parse to
 the design's points, a Monte-Carlo probability comes with its interval, and bad parameters raise
 InputError naming every one of them."""
 import csv

@@ -1,14 +1,14 @@
 // A downstream project using the installed headers and libraries only (issue 10):
 //  1. one short Scenario-2 FDOACM simulation through quadcert::quadcert_controllers;
 //  2. the certificate of the installed configs/paper_s2.yaml through the library alone
-//     (config::load_config + config::certify_config: the theorems' rows and the reachable tube's
+//     (config::load_config + studies::run_certify: the theorems' rows and the reachable tube's
 //     R.* rows of its reach: section), compared field by field with the certificate.json
 //     that the installed `quadcert certify` writes for the same file and settings: the library and
 //     the command are one code path, so every number must be identical (JSON doubles round-trip).
 #include <quadcert/controllers/simulation.h>  // the installed path …
 #include "controllers/simulation.h"           // … and the include-root form both resolve
 #include "configs/config.h"
-#include "configs/certify_config.h"
+#include "studies/certify.h"
 #include "proofs_numeric/certify.h"
 
 #include <cmath>
@@ -46,7 +46,7 @@ int main() {
   const auto cfg = quadcert::config::load_config(config.string());
   quadcert::proofs::CertifyOptions opts;
   opts.samples = 2000;
-  const auto lib = quadcert::config::certify_config(cfg, opts).result;
+  const auto lib = quadcert::studies::run_certify(cfg, opts).result;
 
   const fs::path out = fs::temp_directory_path() / ("quadcert_consumer_" + std::to_string(::getpid()));
   const std::string cmd = (prefix / "bin/quadcert").string() + " certify " + config.string() +

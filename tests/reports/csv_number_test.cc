@@ -13,7 +13,7 @@
 #include <random>
 
 #include "reports/csv_table.h"
-#include "reports/fig3_csv.h"
+#include "studies/paper/fig3_csv.h"
 #include "reports/trajectory_csv.h"
 
 namespace quadcert::reports {
@@ -73,7 +73,7 @@ TEST(CsvNumber, TrajectoryAndFig3CsvReadBackIdentically) {
   std::vector<controllers::ScalarRecord> s(2);
   s[0] = {1.0 / 3.0, u(rng), u(rng), u(rng), u(rng)};
   s[1] = {2.0 / 3.0, u(rng), u(rng), u(rng), u(rng)};
-  const CsvTable f = CsvTable::parse(fig3_csv(s), "fig3.csv");
+  const CsvTable f = CsvTable::parse(studies::fig3_csv(s), "fig3.csv");
   EXPECT_EQ(f.column("t")[0], s[0].t);
   EXPECT_EQ(f.column("dhat_hom")[1], s[1].dhat_hom);
 }

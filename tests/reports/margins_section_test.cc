@@ -47,7 +47,7 @@ TEST(MarginsSection, RefusesAnAttainableSetThatIsNotAPolytope) {
   EXPECT_THROW(margins_section(in), InputError);
 }
 
-// One margin of margins.json with its proved side (reports/margins_files.cc's shape): the table
+// One margin of margins.json with its proved side (studies/margins.cc's shape): the table
 // gets the proved column with the edge and status, the note the proved search's message, and the
 // scan plot the tubes' proved metrics and both edges as vertical lines — the bracket.
 MarginsInputs one_margin(bool with_proved) {

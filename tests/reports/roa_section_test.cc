@@ -10,7 +10,7 @@
 #include <sstream>
 
 #include "reports/csv_table.h"
-#include "reports/roa_outputs.h"
+#include "studies/roa.h"
 
 namespace quadcert::reports {
 namespace {
@@ -27,7 +27,7 @@ config::Config small_s2(const std::string& extra = "") {
   return config::parse_config(s, "s2.yaml");
 }
 
-RoaInputs inputs_of(const RoaOutputs& o) {
+RoaInputs inputs_of(const studies::RoaOutputs& o) {
   RoaInputs in;
   in.json = o.json;
   for (const auto& [file, text] : o.cell_csvs) in.cells["roll"] = CsvTable::parse(text, file);
@@ -43,7 +43,7 @@ std::size_t count(const std::string& h, const std::string& what) {
 
 TEST(RoaSection, SlicePlotDrawsTheHullAndTheAlphaBoundaryOfRoaJson) {
   const config::Config cfg = small_s2();
-  const RoaOutputs o = roa_outputs(cfg, config::read_roa(cfg));
+  const studies::RoaOutputs o = studies::run_roa(cfg, config::read_roa(cfg));
   const auto& hu = o.json["slices"][0]["sampled"]["hulls"];
   ASSERT_GE(hu["convex_hull_vertices"].size(), 3u) << "the fixture must have converged samples to outline";
   ASSERT_FALSE(hu["alpha_boundary_edges"].empty());
@@ -67,7 +67,7 @@ TEST(RoaSection, CertifiedMaskBoundaryIsDrawnCellEdgeByCellEdge) {
   // (2 per side); on the slice [-1, 1]² of the 360 x 300 plot (pad 40) the block spans
   // x in [-0.5, 0.5] -> [110, 250] px
   const config::Config cfg = small_s2();
-  RoaInputs in = inputs_of(roa_outputs(cfg, config::read_roa(cfg)));
+  RoaInputs in = inputs_of(studies::run_roa(cfg, config::read_roa(cfg)));
   auto& sl = in.json["slices"][0];
   sl["x_range"] = {-1.0, 1.0};
   sl["y_range"] = {-1.0, 1.0};

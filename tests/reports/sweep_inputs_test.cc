@@ -1,5 +1,5 @@
 // reports/sweep_inputs.h: the files `quadcert sweep` writes are read back as they are (the engine's
-// own output, reports/sweep.h), and files that disagree with each other are refused naming the file.
+// own output, studies/sweep.h), and files that disagree with each other are refused naming the file.
 #include "reports/sweep_inputs.h"
 
 #include <gmock/gmock.h>
@@ -9,7 +9,7 @@
 #include <regex>
 
 #include "common/errors.h"
-#include "reports/sweep.h"
+#include "studies/sweep.h"
 #include "reports/sweep_section.h"
 #include "sweep_fixture.h"
 #include "tests/apps/test_process.h"
@@ -24,9 +24,9 @@ TEST(SweepInputs, TheEnginesOwnFilesAreReadBack) {
   std::string text = quadcert::testing::read_file(std::filesystem::path(QUADCERT_SOURCE_DIR) / "configs/paper_s2.yaml");
   text.replace(text.find("horizon: 10.0"), 13, "horizon: 3.0");
   const config::Config cfg = config::parse_config(text, "s2.yaml");
-  SweepOptions o;
+  studies::SweepOptions o;
   o.params = {"controller.m=97,98,99", "plant.J[2]=0.006,0.007"};  // m = 98 is an invalid row
-  const SweepResult r = run_sweep(cfg, o);
+  const studies::SweepResult r = studies::run_sweep(cfg, o);
   const SweepInputs in = parse_sweep_inputs(r.json.dump(2) + "\n", r.csv, "run");
   EXPECT_EQ(in.points.rows(), 6u);
   EXPECT_EQ(in.points.text_column("status")[2], "invalid");

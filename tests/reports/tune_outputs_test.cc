@@ -9,6 +9,7 @@
 #include <sstream>
 
 #include "reports/output_dir.h"
+#include "studies/tune.h"
 #include "tests/reports/tune_fixture.h"
 
 namespace quadcert::reports {
@@ -35,8 +36,8 @@ TuneTrajectory ramp(double scale, int n) {
   return t;
 }
 
-TuneRun filled_run() {
-  TuneRun r;
+studies::TuneRun filled_run() {
+  studies::TuneRun r;
   r.result = testing::filled_tune_result();
   r.trajectories.run = "FDOACM";
   r.trajectories.before = ramp(0.3, 7);
@@ -53,10 +54,10 @@ fs::path fresh(const std::string& name) {
 
 TEST(TuneOutputs, WrittenTrajectoriesReadBackExactly) {
   const fs::path d = fresh("tune_outputs_tuned");
-  const TuneRun run = filled_run();
+  const studies::TuneRun run = filled_run();
   {
     OutputDir dir(d);
-    stage_tune_outputs(dir, run);
+    stage_tune_outputs(dir, run.result, run.trajectories);
     dir.commit();
   }
   for (const char* f : {"tune.json", "tune_before.csv", "tune_after.csv", "tuned.yaml"}) EXPECT_TRUE(fs::exists(d / f)) << f;
@@ -79,12 +80,12 @@ TEST(TuneOutputs, WrittenTrajectoriesReadBackExactly) {
 
 TEST(TuneOutputs, NotTunedWritesNoTunedFileAndNoAfterTrajectory) {
   const fs::path d = fresh("tune_outputs_not_tuned");
-  TuneRun run = filled_run();
+  studies::TuneRun run = filled_run();
   run.result.status = analysis::TuneResult::Status::kNotCertifiable;
   run.trajectories.after = {};
   {
     OutputDir dir(d);
-    stage_tune_outputs(dir, run);
+    stage_tune_outputs(dir, run.result, run.trajectories);
     dir.commit();
   }
   EXPECT_FALSE(fs::exists(d / "tuned.yaml"));
