@@ -1,4 +1,4 @@
-// ∂Σ/∂J_p by the discrete adjoint's parameter term (analysis/adjoint.h, issue 15: uncertain plant
+// ∂Σ/∂J_p by the discrete adjoint's parameter term (analysis/adjoint.h: uncertain plant
 // inertia, the controller keeping the nominal J) against central differences of the same discrete
 // map in J_p. Tolerance as in adjoint_test.cc: ε = 1e-6·J_m, truncation ε²/6·|∂³Σ| and round-off
 // 1e-16·|Σ|/ε are far below 1e-5 of the gradient on smooth pieces; the loop is only piecewise

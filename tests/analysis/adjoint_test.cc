@@ -107,7 +107,8 @@ TEST_P(AdjointVsFd, MatchesCentralDifferencesAtRandomPoints) {
         if (std::abs(r[k]) > std::abs(r[j])) j = k;
       adj.set_target(ev.argmax, j, r[j] >= 0 ? 1.0 : -1.0);
       // Σ is the signed signal at the target, so it equals the true peak E there.
-      EXPECT_NEAR(adj.evaluate(z, false).smooth, ev.exact, 1e-15 * std::max(1.0, ev.exact));
+      constexpr double kSameValueRelTol = 1e-15;  // the same double by two code paths: a few ulps
+      EXPECT_NEAR(adj.evaluate(z, false).smooth, ev.exact, kSameValueRelTol * std::max(1.0, ev.exact));
     }
     const FdCheck r = compare(adj, z, 1e-4);
     std::printf("  trial %d: rel %.2e  frac %.3f  |g| %.3e\n", trial, r.rel_norm, r.frac_ok, r.gnorm);
@@ -197,6 +198,7 @@ INSTANTIATE_TEST_SUITE_P(
 
 TEST(ReverseAd, ElementaryDerivatives) {
   // d/dx of each elementary function against its closed form, through a one-node sweep
+  constexpr double kClosedFormRoundoffTol = 1e-14;  // O(1) derivatives: chain-rule vs closed-form rounding
   using rev::Var;
   rev::Tape tape;
   auto grad = [&](auto f, double x0) {
@@ -211,9 +213,10 @@ TEST(ReverseAd, ElementaryDerivatives) {
   const double x = 0.7;
   EXPECT_DOUBLE_EQ(grad([](const Var& v) { return sin(v) * cos(v); }, x), std::cos(2 * x));
   EXPECT_DOUBLE_EQ(grad([](const Var& v) { return tanh(v); }, x), 1 - std::tanh(x) * std::tanh(x));
-  EXPECT_NEAR(grad([](const Var& v) { return pow(abs(v), 0.6); }, -x), -0.6 * std::pow(x, -0.4), 1e-14);
+  EXPECT_NEAR(grad([](const Var& v) { return pow(abs(v), 0.6); }, -x), -0.6 * std::pow(x, -0.4),
+              kClosedFormRoundoffTol);
   EXPECT_NEAR(grad([](const Var& v) { return sqrt(v) / (2.0 - v); }, x),
-              0.5 / std::sqrt(x) / (2 - x) + std::sqrt(x) / ((2 - x) * (2 - x)), 1e-14);
+              0.5 / std::sqrt(x) / (2 - x) + std::sqrt(x) / ((2 - x) * (2 - x)), kClosedFormRoundoffTol);
   EXPECT_DOUBLE_EQ(grad([](const Var& v) { return v * v * v - 3.0 * v; }, x), 3 * x * x - 3);  // reuse of one node
 }
 

@@ -70,7 +70,7 @@ TEST(AttainableMoments, TorqueDistanceAlongARampCrossesAtTheVertex) {
     rec[static_cast<std::size_t>(i)].u1 = Vec3d(2 * A * 0.1 * i, 0, 0);  // crosses ∂A at t = 0.5
   }
   const TorqueDistance d = torque_distance(a, rec);
-  EXPECT_NEAR(d.time_outside, 0.5, 1e-12);
+  EXPECT_NEAR(d.time_outside, 0.5, kTol);  // linear interpolation of a linear distance: exact but for round-off
   EXPECT_EQ(d.time_of_min, 1.0);
   EXPECT_LT(d.min_distance, 0.0);
   EXPECT_EQ(d.distance.size(), 11u);

@@ -15,6 +15,14 @@ namespace {
 
 // R prints 7 significant digits: a printed value of order 0.1–1 is within 5e-8 of the exact one.
 constexpr double kPrinted7 = 1e-7;
+// The same 7 significant digits of a printed value of order 1e-3 are within 5e-10 of the exact one.
+constexpr double kPrinted7Small = 1e-9;
+// clopper_pearson uses this very pow() at k = 0 and k = n: the two differ by a few ulps at most.
+constexpr double kSameFormulaTol = 1e-15;
+// Two ibeta_inv solves (each ~1e-15 relative) of O(1) quantiles compared through 1 − x: round-off.
+constexpr double kIbetaInvTol = 1e-13;
+// Boost's ibeta_inv at k = 1 against the closed form 1 − (1 − α/2)^{1/n}: a few ulps of O(1) terms.
+constexpr double kIbetaClosedFormTol = 1e-14;
 // The tails at lo and hi are solved by Boost to ~1e-15 relative; the term-by-term sum of ≤ 101
 // terms in double loses at most ~1e-13.
 constexpr double kTail = 1e-11;
@@ -46,7 +54,7 @@ TEST(ClopperPearson, RBinomTestValues) {
   EXPECT_NEAR(r.hi, 0.8129140, kPrinted7);
   // binom.test(1, 20): 0.001265089 0.248732762
   r = clopper_pearson(1, 20);
-  EXPECT_NEAR(r.lo, 0.001265089, 1e-9);
+  EXPECT_NEAR(r.lo, 0.001265089, kPrinted7Small);
   EXPECT_NEAR(r.hi, 0.2487328, kPrinted7);
   // binom.test(10, 10): 0.6915029 1.0000000
   r = clopper_pearson(10, 10);
@@ -65,17 +73,17 @@ TEST(ClopperPearson, ClosedFormsAtTheEdges) {
       const double a2 = (1 - conf) / 2;
       const auto zero = clopper_pearson(0, n, conf);
       EXPECT_EQ(zero.lo, 0.0);
-      EXPECT_NEAR(zero.hi, 1 - std::pow(a2, 1.0 / n), 1e-15);
+      EXPECT_NEAR(zero.hi, 1 - std::pow(a2, 1.0 / n), kSameFormulaTol);
       const auto all = clopper_pearson(n, n, conf);
-      EXPECT_NEAR(all.lo, std::pow(a2, 1.0 / n), 1e-15);
+      EXPECT_NEAR(all.lo, std::pow(a2, 1.0 / n), kSameFormulaTol);
       EXPECT_EQ(all.hi, 1.0);
       // symmetry: k successes ↔ n − k failures
       if (n >= 2) {
         const auto a = clopper_pearson(1, n, conf), b = clopper_pearson(n - 1, n, conf);
-        EXPECT_NEAR(a.lo, 1 - b.hi, 1e-13);
-        EXPECT_NEAR(a.hi, 1 - b.lo, 1e-13);
+        EXPECT_NEAR(a.lo, 1 - b.hi, kIbetaInvTol);
+        EXPECT_NEAR(a.hi, 1 - b.lo, kIbetaInvTol);
         // k = 1: P(X >= 1 | lo) = 1 − (1 − lo)^n = α/2 gives lo = 1 − (1 − α/2)^{1/n}
-        EXPECT_NEAR(a.lo, 1 - std::pow(1 - a2, 1.0 / n), 1e-14);
+        EXPECT_NEAR(a.lo, 1 - std::pow(1 - a2, 1.0 / n), kIbetaClosedFormTol);
       }
     }
   }

@@ -15,7 +15,7 @@ namespace {
 // First-order loop with saturation, ẋ = sat(−k x) + d, x(0) = 0, constant d >= 0, in closed
 // form: while k x < u_max, x = (d/k)(1 − e^{−kt}); if d > u_max the torque saturates at
 // t_1 = −ln(1 − u_max/d)/k and then x = u_max/k + (d − u_max)(t − t_1) grows without bound.
-// A constant disturbance is rejected iff |d| <= u_max (the analytic margin of the issue).
+// A constant disturbance is rejected iff |d| <= u_max (the analytic margin).
 double first_order_x(double d, double k, double u_max, double t) {
   if (d <= u_max) return d / k * (1 - std::exp(-k * t));
   const double t1 = -std::log(1 - u_max / d) / k;
@@ -92,7 +92,7 @@ TEST(Bisection, GeometricScanFromZeroStartsAtFirst) {
   EXPECT_EQ(grid.back(), 0.1);
   const EdgeResult r = find_edge(f, p);
   ASSERT_EQ(r.status, EdgeStatus::kFound);
-  EXPECT_NEAR(r.value, 0.0123, 1e-6);
+  EXPECT_NEAR(r.value, 0.0123, p.atol);  // the bisection stops within its absolute tolerance
 }
 
 TEST(Bisection, StatusesWithoutAnEdge) {
@@ -132,7 +132,7 @@ TEST(Bisection, ResultDoesNotDependOnJobs) {
 }
 
 // A metric with narrow failing spikes between scan points (the shape of Scenario 2's delay
-// metric, issue 24): m = 0.8 except on [1.795, 1.835] and [2.395, 2.425], where it is 1.1, and
+// metric): m = 0.8 except on [1.795, 1.835] and [2.395, 2.425], where it is 1.1, and
 // m = 1.2 from 3 on. A linear scan of step 1 sees only the edge at 3; the refinement of step
 // h = 0.01 finds the first spike, reports the passes after it and bisects inside its grid step.
 Evaluation spiky(double v) {
@@ -140,6 +140,9 @@ Evaluation spiky(double v) {
   const double m = v >= 3.0 ? 1.2 : spike ? 1.1 : 0.8;
   return Evaluation{m <= 1.0, m, m <= 1.0 ? "" : "spike"};
 }
+
+// The coarse edge at 3 is bracketed to spiky_scan()'s atol = 1e-4; twice that bounds the bracket's end.
+constexpr double kCoarseEdgeTol = 2e-4;
 
 BisectionParams spiky_scan() {
   BisectionParams p;
@@ -156,7 +159,7 @@ TEST(Bisection, RefinementFindsANarrowFirstFailureBetweenScanPoints) {
   BisectionParams p = spiky_scan();
   const EdgeResult coarse = find_edge(spiky, p);
   ASSERT_EQ(coarse.status, EdgeStatus::kFound) << coarse.message;
-  EXPECT_NEAR(coarse.failing, 3.0, 2e-4);  // the coarse edge steps over both spikes
+  EXPECT_NEAR(coarse.failing, 3.0, kCoarseEdgeTol);  // the coarse edge steps over both spikes
 
   p.resolution = 0.01;
   const EdgeResult r = find_edge(spiky, p);
@@ -177,7 +180,8 @@ TEST(Bisection, RefinementFindsANarrowFirstFailureBetweenScanPoints) {
   EXPECT_EQ(r.refinement.size(), 99u + 99u);
   EXPECT_EQ(r.resolution, 0.01);
   ASSERT_FALSE(r.passes_again.empty());
-  EXPECT_NEAR(r.passes_again.front(), 1.84, 1e-9);
+  constexpr double kGridPointTol = 1e-9;  // the grid point a + (b − a)·k/n is 1.84 but for round-off
+  EXPECT_NEAR(r.passes_again.front(), 1.84, kGridPointTol);
   EXPECT_EQ(r.passes_again.back(), 2.0);  // the coarse point after the spike passes too
   EXPECT_TRUE(std::is_sorted(r.passes_again.begin(), r.passes_again.end()));
   EXPECT_NE(r.message.find("first failure searched on a grid of step 0.01"), std::string::npos) << r.message;
@@ -210,7 +214,7 @@ TEST(Bisection, RefinementSkipsIntervalsFarFromTheSpecAndStopsAtItsGuard) {
   const EdgeResult g = find_edge(spiky, p);
   EXPECT_TRUE(g.refinement_truncated);
   EXPECT_TRUE(g.refinement.empty());
-  EXPECT_NEAR(g.failing, 3.0, 2e-4);
+  EXPECT_NEAR(g.failing, 3.0, kCoarseEdgeTol);
   EXPECT_NE(g.message.find("the refinement stopped at max_refinement = 50"), std::string::npos) << g.message;
 }
 

@@ -1,5 +1,5 @@
 // Sparse Markov-chain analysis on hand-made chains with known answers, and cell mapping of the
-// cubic × stable system (basin |x| < 1) (issue 12).
+// cubic × stable system (basin |x| < 1).
 #include "analysis/cell_map.h"
 
 #include <gtest/gtest.h>
@@ -11,6 +11,10 @@
 
 namespace quadcert::analysis::roa {
 namespace {
+
+// The basin test leaves the cells within 0.05 of x = ±1 open; its band has area 2 · 0.1 · 2 = 0.4.
+constexpr double kOpenBandHalfWidth = 0.05;
+constexpr double kOpenBandArea = 0.4;
 
 TEST(CellMapChain, GamblersRuinCaptureProbabilities) {
   // states 0..N, step +1 with probability p, −1 with q = 1 − p; 0 and N absorbing; target N.
@@ -25,13 +29,14 @@ TEST(CellMapChain, GamblersRuinCaptureProbabilities) {
   }
   std::vector<char> target(N + 1, 0);
   target[N] = 1;
+  constexpr double kLuSolveTol = 1e-12;  // a direct sparse LU solve of an 11-state chain: round-off
   const ChainAnalysis c = analyse_chain(N + 1, t, target, true);
   EXPECT_EQ(c.closed_components, 2);  // {0} and {N}
   EXPECT_EQ(c.target_components, 1);
   EXPECT_EQ(c.components, 3);         // {0}, {1..N−1}, {N}
   for (int i = 0; i <= N; ++i) {
     const double exact = (1 - std::pow(q / p, i)) / (1 - std::pow(q / p, N));
-    EXPECT_NEAR(c.capture[static_cast<std::size_t>(i)], exact, 1e-12) << i;  // a direct sparse LU solve
+    EXPECT_NEAR(c.capture[static_cast<std::size_t>(i)], exact, kLuSolveTol) << i;
     EXPECT_EQ(c.reaches_target[static_cast<std::size_t>(i)], i > 0);
   }
 }
@@ -40,13 +45,14 @@ TEST(CellMapChain, ClosedCycleIsAnotherAttractor) {
   // 0 → 1 or 2 (½ each); 1 ↔ 3 a closed 2-cycle (a periodic attractor); 2 the target; 4 → 0 or 3
   std::vector<Transition> t = {{0, 1, 0.5}, {0, 2, 0.5}, {1, 3, 1.0}, {3, 1, 1.0}, {2, 0, 1.0}, {4, 0, 0.5}, {4, 3, 0.5}};
   const std::vector<char> target = {0, 0, 1, 0, 0};  // 2 → 0 is dropped: targets are absorbing
+  constexpr double kDyadicTol = 1e-15;  // ½ and ¼ from products of ½: exact but for an ulp of the solve
   const ChainAnalysis c = analyse_chain(5, t, target, true);
   EXPECT_EQ(c.closed_components, 2);
   EXPECT_EQ(c.component[1], c.component[3]);
   EXPECT_TRUE(c.closed[static_cast<std::size_t>(c.component[1])]);
   EXPECT_FALSE(c.closed[static_cast<std::size_t>(c.component[0])]);
-  EXPECT_NEAR(c.capture[0], 0.5, 1e-15);
-  EXPECT_NEAR(c.capture[4], 0.25, 1e-15);
+  EXPECT_NEAR(c.capture[0], 0.5, kDyadicTol);
+  EXPECT_NEAR(c.capture[4], 0.25, kDyadicTol);
   EXPECT_EQ(c.capture[1], 0.0);
   EXPECT_EQ(c.capture[2], 1.0);
   const std::vector<char> reach = {1, 0, 1, 0, 1};
@@ -84,7 +90,7 @@ TEST(CellMap, SimpleCellMappingFindsTheCubicBasin) {
   }
   EXPECT_EQ(wrong, 0);
   // the cells within 0.05 of x = ±1 (area 2 · 0.1 · 2 = 0.4) are the only ones the test leaves open
-  EXPECT_NEAR(r.scm_basin_area, 4.0, 0.4);
+  EXPECT_NEAR(r.scm_basin_area, 4.0, kOpenBandArea);
   // any other attractor (a closed class that is neither the target nor the escape) must be a
   // discretisation artefact at an equilibrium: the unstable ones x = ±1 (cells that map onto
   // themselves) — never elsewhere
@@ -95,7 +101,7 @@ TEST(CellMap, SimpleCellMappingFindsTheCubicBasin) {
     if (r.scm.closed[static_cast<std::size_t>(b)] && b != sink_comp && !r.target[static_cast<std::size_t>(c)] &&
         !r.scm.reaches_target[static_cast<std::size_t>(c)]) {
       ++artefact_cells;
-      EXPECT_NEAR(std::fabs(centre_x(r, c)), 1.0, 0.05) << c;
+      EXPECT_NEAR(std::fabs(centre_x(r, c)), 1.0, kOpenBandHalfWidth) << c;
     }
   }
   std::printf("SCM basin area %.4f (exact 4), other attractors %d (%d cells)\n", r.scm_basin_area,
@@ -110,6 +116,8 @@ TEST(CellMap, SimpleCellMappingFindsTheCubicBasin) {
 TEST(CellMap, GeneralisedCellMappingCaptureProbabilities) {
   // ẋ = −x + x³ + w, |w| <= 0.02: the unstable equilibria move by at most 0.01 from ±1, the stable
   // one stays inside the target disk. Capture is sure well inside, impossible well outside.
+  // capture is left free on 0.9 < |x| < 1.1 (area 0.8); its total there may be off by half of that
+  constexpr double kGcmOpenBandTol = 0.4;
   const testing::CubicTimesStable sys;
   CellMapParams p;
   p.nx = 100;
@@ -134,7 +142,7 @@ TEST(CellMap, GeneralisedCellMappingCaptureProbabilities) {
     strictly_between += v > 1e-6 && v < 1 - 1e-6;
   }
   EXPECT_GT(strictly_between, 0);
-  EXPECT_NEAR(r.gcm_capture_area, 4.0, 0.4);
+  EXPECT_NEAR(r.gcm_capture_area, 4.0, kGcmOpenBandTol);
   EXPECT_LE(r.gcm_sure_area, r.gcm_capture_area);
   EXPECT_GT(r.gcm_nonzeros, p.nx * p.ny);  // cells with more than one image
   std::printf("GCM capture area %.4f (exact 4 for w = 0), sure area %.4f\n", r.gcm_capture_area, r.gcm_sure_area);
@@ -157,7 +165,7 @@ TEST(CellMap, NoTargetCellIsReported) {
   EXPECT_FALSE(r.message.empty());
 }
 
-// Issue 24: simple cell mapping of the reversed Van der Pol with the tests' own target (|x| <
+// Simple cell mapping of the reversed Van der Pol with the tests' own target (|x| <
 // 0.01, one target cell on a coarse grid) finds a tiny fraction of the true basin and spurious
 // attractors without a word. The result says so: a target of one cell and the spurious closed
 // classes are warnings; with a target wider than a cell and τ = 0.5 s neither target warning is

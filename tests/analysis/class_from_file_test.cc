@@ -1,4 +1,4 @@
-// The class follows the file (issue 15): the default class of the worst-case search is the file's
+// The class follows the file: the default class of the worst-case search is the file's
 // own disturbance's bound, rate and steps (analysis/class_from_file.h). Known solutions: a single
 // sine a sin(ωt + φ) over a horizon containing its extremes has sup|d| = |a| and sup|ḋ| = |a|ω;
 // a constant c has sup|d| = |c| and ḋ = 0; Table 1's jumps (and an added step) are evaluated here
@@ -14,6 +14,9 @@ namespace {
 
 const std::string kDerived = kDerivedFromDisturbance;
 
+// Bounds, rates and jump sizes are closed forms of O(1–10) values evaluated in double: round-off.
+constexpr double kClosedFormTol = 1e-12;
+
 bool names_field(const InputError& e, const std::string& field, const std::string& in_rule) {
   for (const Problem& p : e.problems())
     if (p.field == field && p.rule.find(in_rule) != std::string::npos) return true;
@@ -27,13 +30,12 @@ TEST(ClassFromFile, SinesGiveTheirAmplitudeAndSlope) {
   d.sine_offset = Vec3d(0, 0, 0.5);
   // T = 10 s contains the extremes of every sine and of every derivative (for r: cos(0.5t) is 1 at t = 0)
   const ResolvedClass r = class_from_file(d, 0.0, 10.0, DisturbanceClassParams{}, ClassSources{});
-  // relative 1e-12: the bounds are closed forms evaluated in double precision
-  EXPECT_NEAR(r.params.bound[0], 2.0, 1e-12);
-  EXPECT_NEAR(r.params.bound[1], 3.0, 1e-12);
-  EXPECT_NEAR(r.params.bound[2], 1.5, 1e-12);  // offset + amplitude
-  EXPECT_NEAR(r.params.rate[0], 2.0, 1e-12);
-  EXPECT_NEAR(r.params.rate[1], 6.0, 1e-12);
-  EXPECT_NEAR(r.params.rate[2], 0.5, 1e-12);
+  EXPECT_NEAR(r.params.bound[0], 2.0, kClosedFormTol);
+  EXPECT_NEAR(r.params.bound[1], 3.0, kClosedFormTol);
+  EXPECT_NEAR(r.params.bound[2], 1.5, kClosedFormTol);  // offset + amplitude
+  EXPECT_NEAR(r.params.rate[0], 2.0, kClosedFormTol);
+  EXPECT_NEAR(r.params.rate[1], 6.0, kClosedFormTol);
+  EXPECT_NEAR(r.params.rate[2], 0.5, kClosedFormTol);
   EXPECT_EQ(r.params.steps, 0);
   EXPECT_EQ(r.params.knots, 50);  // never derived
   EXPECT_TRUE(r.derived);
@@ -57,12 +59,12 @@ TEST(ClassFromFile, Table1WithAStepGivesItsJumpsAsStepsBreakingAssumption1) {
   EXPECT_EQ(r.params.rate, m.rate_bound(0.0, T));
   // Table 1 (sign −1) alone: sup |d| = (8, 8, 8.4) (docs/worst_case.md), plus |H| of the step by
   // the triangle inequality; sup |ḋ| = (2·0.1π, 10·0.2π, 2.4·0.25π) from its sines after 6 s
-  EXPECT_NEAR(r.params.bound[0], 9.0, 1e-12);
-  EXPECT_NEAR(r.params.bound[1], 10.0, 1e-12);
-  EXPECT_NEAR(r.params.bound[2], 8.9, 1e-12);
-  EXPECT_NEAR(r.params.rate[0], 0.2 * M_PI, 1e-12);
-  EXPECT_NEAR(r.params.rate[1], 2.0 * M_PI, 1e-12);
-  EXPECT_NEAR(r.params.rate[2], 0.6 * M_PI, 1e-12);
+  EXPECT_NEAR(r.params.bound[0], 9.0, kClosedFormTol);
+  EXPECT_NEAR(r.params.bound[1], 10.0, kClosedFormTol);
+  EXPECT_NEAR(r.params.bound[2], 8.9, kClosedFormTol);
+  EXPECT_NEAR(r.params.rate[0], 0.2 * M_PI, kClosedFormTol);
+  EXPECT_NEAR(r.params.rate[1], 2.0 * M_PI, kClosedFormTol);
+  EXPECT_NEAR(r.params.rate[2], 0.6 * M_PI, kClosedFormTol);
   // three steps: Table 1's switches at 2 s and 6 s, and the file's step at 4 s
   ASSERT_EQ(r.params.steps, 3);
   ASSERT_EQ(r.params.step_times.size(), 3u);
@@ -71,7 +73,7 @@ TEST(ClassFromFile, Table1WithAStepGivesItsJumpsAsStepsBreakingAssumption1) {
   EXPECT_DOUBLE_EQ(r.params.step_times[2], 6.0);
   Vec3d hmax = Vec3d::Zero();
   for (double t : {2.0, 4.0, 6.0}) hmax = hmax.cwiseMax((m.value(t, t + 1e-7) - m.value(t, t - 1e-7)).cwiseAbs());
-  for (int j = 0; j < 3; ++j) EXPECT_NEAR(r.params.step_height[j], hmax[j], 1e-12) << j;
+  for (int j = 0; j < 3; ++j) EXPECT_NEAR(r.params.step_height[j], hmax[j], kClosedFormTol) << j;
   EXPECT_GE(r.params.step_height[1], 2.0);  // at least the added step's |H_q|
   EXPECT_EQ(r.source.step_height, kDerived);
   const DisturbanceClass cls(r.params, 0.0, T, T / 49 / 205);
@@ -130,7 +132,7 @@ TEST(ClassFromFile, ExplicitKeysOverridePerFieldAndTheStepKeysGoTogether) {
   keys.steps = "worst_case.class.steps";
   const ResolvedClass r = class_from_file(d, 0.0, 10.0, given, keys);
   EXPECT_EQ(r.params.bound, Vec3d(10, 10, 10));
-  EXPECT_NEAR(r.params.rate[1], 2.0 * M_PI, 1e-12);  // still derived
+  EXPECT_NEAR(r.params.rate[1], 2.0 * M_PI, kClosedFormTol);  // still derived
   EXPECT_EQ(r.params.steps, 0);                      // Table 1's jumps are not added
   EXPECT_EQ(r.params.step_height, Vec3d::Zero());
   EXPECT_TRUE(r.params.step_times.empty());

@@ -1,6 +1,6 @@
 // analysis/class_samples.h: the structured members lie in the class (bounds and rate rows, up to
 // round-off 1e-12), each family reaches the rate limit ϑ somewhere (they are the "at the rate
-// limit" members the issue asks for), all 8 sign patterns appear, and class_sample() is a pure
+// limit" members of the class), all 8 sign patterns appear, and class_sample() is a pure
 // function of (seed, stream, i).
 #include "analysis/class_samples.h"
 

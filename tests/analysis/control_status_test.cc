@@ -1,4 +1,4 @@
-// Control status of a run (analysis/control_status.h) on known records. The loop the issue reported
+// Control status of a run (analysis/control_status.h) on known records. A loop that loses control
 // (a disturbance torque above u_max tumbles the vehicle) is simulated end to end in
 // tests/apps/cli_test.cc (Cli.SimulateStatesALostControlAndExits1UnlessAllowed) and python/tests.
 #include "analysis/control_status.h"

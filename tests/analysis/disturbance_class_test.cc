@@ -9,6 +9,9 @@
 namespace quadcert::analysis {
 namespace {
 
+// Values and bounds of magnitude <= 10 computed by two code paths (class vs model): round-off.
+constexpr double kTwoPathsTol = 1e-12;
+
 DisturbanceClassParams params(int knots, int steps = 0) {
   DisturbanceClassParams p;
   p.knots = knots;
@@ -69,11 +72,11 @@ TEST(DisturbanceClass, AgreesWithModelDisturbanceIncludingSteps) {
       const double hint = 0.5 + (static_cast<double>(k) + 0.5) * h;  // the step's own side
       const Vec3d a = cls.value(z, t, k), b = d.value(t, hint);
       for (int j = 0; j < 3; ++j) {
-        EXPECT_NEAR(a[j], b[j], 1e-12) << "t = " << t << " channel " << j;
+        EXPECT_NEAR(a[j], b[j], kTwoPathsTol) << "t = " << t << " channel " << j;
         cls.basis(t, k, j, basis);
         double s = 0;
         for (const auto& [idx, w] : basis) s += w * z[idx];
-        EXPECT_NEAR(s, a[j], 1e-12);
+        EXPECT_NEAR(s, a[j], kTwoPathsTol);
       }
     }
   }
@@ -84,10 +87,10 @@ TEST(DisturbanceClass, BoundsAreTheKnotConstraints) {
   Eigen::VectorXd z = Eigen::VectorXd::Zero(cls.size());
   EXPECT_EQ(cls.max_violation(z), 0.0);
   z[cls.knot_index(1, 2)] = 8.5;  // |d_q| bound 8 broken by 0.5, and the rate bound 3·1 by 5.5
-  EXPECT_NEAR(cls.max_violation(z), 8.5 - 3.0, 1e-12);
+  EXPECT_NEAR(cls.max_violation(z), 8.5 - 3.0, kTwoPathsTol);
   const model::Disturbance d(cls.to_params(z));
-  EXPECT_NEAR(d.magnitude_bound(0, 4)[1], 8.5, 1e-12);
-  EXPECT_NEAR(d.rate_bound(0, 4)[1], 8.5, 1e-12);  // 8.5 over one 1-s interval
+  EXPECT_NEAR(d.magnitude_bound(0, 4)[1], 8.5, kTwoPathsTol);
+  EXPECT_NEAR(d.rate_bound(0, 4)[1], 8.5, kTwoPathsTol);  // 8.5 over one 1-s interval
 }
 
 TEST(DisturbanceClass, RejectsBadParameters) {

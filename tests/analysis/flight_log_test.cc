@@ -109,6 +109,8 @@ FlightLogParams params_for(const Truth& tr) {
 // the torque (|τ̇|/J·0.5 ms ≈ 0.01 rad/s²) enters once more through the window's average; 0.05 rad/s²
 // leaves a factor of ~4 (against |d| up to 2 rad/s²).
 constexpr double kIdentificationTolerance = 0.05;  // rad/s²
+// An angle through the log's quaternion (float fields in a real log: ~7 digits, 3.1 to ~2e-7).
+constexpr double kLoggedAngleTol = 1e-6;  // rad
 
 TEST(FlightLog, IdentifiesTheDisturbanceThePlantWasFlownWith) {
   const Truth tr;
@@ -131,7 +133,7 @@ TEST(FlightLog, IdentifiesTheDisturbanceThePlantWasFlownWith) {
   // ψ is continuous although it crosses π
   for (std::size_t k = 1; k < id.signals.size(); ++k) EXPECT_LT(std::abs(id.signals.x1[k][2] - id.signals.x1[k - 1][2]), 0.05);
   // the setpoint's ψ sits on the attitude's branch (3.1 rad, not 3.1 − 2π)
-  EXPECT_NEAR(id.signals.x1d.front()[2], 3.1, 1e-6);
+  EXPECT_NEAR(id.signals.x1d.front()[2], 3.1, kLoggedAngleTol);
 }
 
 // A pulse of 3 rad/s² in d_p on [2, 2.5) s of simulation time (window time 1.5 s to 2.0 s): two
@@ -143,10 +145,11 @@ TEST(FlightLog, StepsInTheDisturbanceAreFoundWithTheirTimesAndHeights) {
   const UlogFile f = synthetic_log(tr, [&](double t) {
     return Vec3d((t >= 2.0 && t < 2.5 ? 3.0 : 0.0), -0.5 * std::cos(0.9 * t), 0.4 * std::cos(0.7 * t));
   });
+  constexpr double kStepTimeTol = 0.012;  // s: the differentiator's half-width, 3 grid points of 4 ms
   const FlightIdentification id = identify_flight(f, tr.J, params_for(tr), FlightWindow{1.5, 4.5});
   ASSERT_EQ(id.cls.steps.size(), 2u);
-  EXPECT_NEAR(id.cls.steps[0].time, 1.5, 0.012);
-  EXPECT_NEAR(id.cls.steps[1].time, 2.0, 0.012);
+  EXPECT_NEAR(id.cls.steps[0].time, 1.5, kStepTimeTol);
+  EXPECT_NEAR(id.cls.steps[1].time, 2.0, kStepTimeTol);
   EXPECT_NEAR(id.cls.steps[0].height[0], 3.0, 2 * kIdentificationTolerance);
   EXPECT_NEAR(id.cls.steps[1].height[0], -3.0, 2 * kIdentificationTolerance);
   EXPECT_NEAR(id.cls.step_height[0], 3.0, 2 * kIdentificationTolerance);
@@ -155,6 +158,7 @@ TEST(FlightLog, StepsInTheDisturbanceAreFoundWithTheirTimesAndHeights) {
 }
 
 TEST(FlightLog, SavitzkyGolayIsExactOnQuadratics) {
+  constexpr double kExactFitTol = 1e-9;  // exact on quadratics: only round-off of Σ y/dt (~1e-13) remains
   std::vector<Vec3d> y;
   const double dt = 0.004;
   for (int i = 0; i < 50; ++i) {
@@ -164,22 +168,24 @@ TEST(FlightLog, SavitzkyGolayIsExactOnQuadratics) {
   const auto d = savitzky_golay_derivative(y, dt, 3);
   for (int i = 3; i < 47; ++i) {
     const double t = i * dt;
-    EXPECT_NEAR(d[static_cast<std::size_t>(i)][0], 6 * t - 1, 1e-9);
-    EXPECT_NEAR(d[static_cast<std::size_t>(i)][1], 2.0, 1e-9);
-    EXPECT_NEAR(d[static_cast<std::size_t>(i)][2], -10 * t, 1e-9);
+    EXPECT_NEAR(d[static_cast<std::size_t>(i)][0], 6 * t - 1, kExactFitTol);
+    EXPECT_NEAR(d[static_cast<std::size_t>(i)][1], 2.0, kExactFitTol);
+    EXPECT_NEAR(d[static_cast<std::size_t>(i)][2], -10 * t, kExactFitTol);
   }
   // a wider window has a lower bandwidth
   EXPECT_GT(savitzky_golay_bandwidth_hz(dt, 2), savitzky_golay_bandwidth_hz(dt, 6));
-  // the 3-point central difference (k = 1) is within 3 dB up to ~0.18 of the sample rate
-  EXPECT_NEAR(savitzky_golay_bandwidth_hz(dt, 1) * dt, 0.2, 0.03);
+  // the 3-point central difference (k = 1): sin(2πf dt)/(2πf dt) = 1/√2 at f dt ≈ 0.2215
+  constexpr double kBandwidthTol = 0.03;  // a loose band around 0.2 of the sample rate
+  EXPECT_NEAR(savitzky_golay_bandwidth_hz(dt, 1) * dt, 0.2, kBandwidthTol);
 }
 
 TEST(FlightLog, EulerAnglesOfKnownQuaternions) {
   const Vec3d id = euler_zyx(1, 0, 0, 0);
   EXPECT_EQ(id, Vec3d::Zero());
+  constexpr double kAtan2UlpsTol = 1e-15;  // π/2 from atan2 of rounded cos/sin products: a few ulps
   const double c = std::cos(std::numbers::pi / 4), s = std::sin(std::numbers::pi / 4);
-  EXPECT_NEAR(euler_zyx(c, 0, 0, s)[2], std::numbers::pi / 2, 1e-15);   // 90° yaw
-  EXPECT_NEAR(euler_zyx(c, s, 0, 0)[0], std::numbers::pi / 2, 1e-15);   // 90° roll
+  EXPECT_NEAR(euler_zyx(c, 0, 0, s)[2], std::numbers::pi / 2, kAtan2UlpsTol);  // 90° yaw
+  EXPECT_NEAR(euler_zyx(c, s, 0, 0)[0], std::numbers::pi / 2, kAtan2UlpsTol);  // 90° roll
   const Vec3d e(0.3, -0.4, 2.0);
   const auto q = quaternion(e);
   EXPECT_TRUE(euler_zyx(q[0], q[1], q[2], q[3]).isApprox(e, 1e-14));
@@ -259,8 +265,8 @@ TEST(FlightLog, ReferenceFromTheSetpointIsHeldAndOnTheAttitudesBranch) {
   const model::SampledReferenceParams r = flight_reference(f, FlightWindow{1.5, 3.5}, 0.02);
   EXPECT_EQ(r.points.size(), 101u);
   EXPECT_EQ(r.t0, 0.0);
-  EXPECT_NEAR(r.points.front()[2], 3.1, 1e-6);
-  EXPECT_NEAR(r.points.front()[1], 0.05, 1e-6);
+  EXPECT_NEAR(r.points.front()[2], 3.1, kLoggedAngleTol);
+  EXPECT_NEAR(r.points.front()[1], 0.05, kLoggedAngleTol);
   EXPECT_THROW((void)flight_reference(f, FlightWindow{1.5, std::nan("")}, 0.02), InputError);
 }
 

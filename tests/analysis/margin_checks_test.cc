@@ -46,7 +46,7 @@ TEST(MarginChecks, LargerIsBetterMarginIsValueMinusThreshold) {
   EXPECT_FALSE(bad.holds);
   EXPECT_DOUBLE_EQ(bad.margin, 1.502 - 2.0);
   EXPECT_THAT(bad.note, HasSubstr("the spec fails before the threshold"));
-  // issue 27: a failing M row had hint null; it says what it needs and that nothing is computed
+  // a failing M row has a hint: it says what it needs and that nothing is computed
   EXPECT_TRUE(ok.hint.text.empty());
   EXPECT_THAT(bad.hint.text, HasSubstr("v* = 1.502 must reach the threshold 2"));
   EXPECT_THAT(bad.hint.text, HasSubstr("no derivative is computed"));

@@ -140,10 +140,10 @@ TEST(Margins, Scenario2MonotoneMarginsAreConsistentAt98And102Percent) {
   }
 }
 
-// Issue 24: an independent check (own simulator, converged in step size) found Scenario 2's
-// input delay first failing at 18.75–18.80 ms while the default run reported 21.13 ms "found",
-// and the ZOH period first failing at 3.344 ms (reported 3.350, passes_again: []), the spec
-// flipping between pass and fail up to 3.43 ms. With the default first-failure resolution (50 µs,
+// An independent check (own simulator, converged in step size) puts Scenario 2's input delay's
+// first failure at 18.75–18.80 ms (a scan without refinement reports 21.13 ms "found") and the
+// ZOH period's at 3.344 ms (without refinement: 3.350, passes_again: []), the spec flipping
+// between pass and fail up to 3.43 ms. With the default first-failure resolution (50 µs,
 // 1 µs) the default run reports the first failure and flags both non-monotone. This simulator's
 // own fine scan: delay metric 0.894 at 18.70 ms, 1.005 at 18.75 ms; ZOH metric 0.997 at 3.350 ms
 // and 1.006 at 3.365 ms on a 5-µs grid, with failures between (the 1-µs grid finds 3.3428 ms).

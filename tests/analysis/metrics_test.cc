@@ -1,4 +1,4 @@
-// Run metrics at full rate (analysis/metrics.h, MetricsAccumulator; issue 9): known solutions
+// Run metrics at full rate (analysis/metrics.h, MetricsAccumulator): known solutions
 // first, then independence of the output step.
 #include "analysis/metrics.h"
 
@@ -82,7 +82,7 @@ TEST(FullRateMetrics, SettlingIsTheLastBandEntryLocatedInsideTheStep) {
   // steady window from t = 1 s (the default): |0.1 sin 2t| falls on [1, 5π/12 + 0.1] (2t from 2
   // to 2.82 rad, past the crest at π/2), so its peak is at the window's start: 0.1 sin 2
   EXPECT_NEAR(c.steady_peak_error, 0.1 * std::sin(2.0), kHermiteTol);
-  // issue 27: the old "peak after settling" was the band itself (0.05 here), the crossing
+  // the steady peak is not the band itself (0.05 here), the value at the band crossing
   EXPECT_GT(std::abs(c.steady_peak_error - m.settle_band), 0.01);
   // a later window: 0.1 sin 2.4 at its start
   m.steady_after = 1.2;
@@ -93,7 +93,8 @@ TEST(FullRateMetrics, SettlingIsTheLastBandEntryLocatedInsideTheStep) {
   // the records' version takes its own samples in the window (output_dt = 0.25: t = 1 s is one)
   m.steady_after = 1.0;
   const RunMetrics grid = compute_metrics(r.result.records, p, m);
-  EXPECT_NEAR(grid.channel[0].steady_peak_error, 0.1 * std::sin(2.0), 1e-6);
+  constexpr double kRecordSampleTol = 1e-6;  // the record at t = 1 s: the solution up to ~4e-11 (above)
+  EXPECT_NEAR(grid.channel[0].steady_peak_error, 0.1 * std::sin(2.0), kRecordSampleTol);
 }
 
 TEST(FullRateMetrics, UnchangedAcrossOutputSteps) {
@@ -133,7 +134,8 @@ TEST(FullRateMetrics, UnchangedAcrossOutputSteps) {
   EXPECT_FALSE(near(grid.front().channel[0].ise, grid.back().channel[0].ise));
   EXPECT_FALSE(near(grid.front().channel[0].settling_time, grid.back().channel[0].settling_time));
   // and the fine grid converges to the full-rate value
-  EXPECT_NEAR(grid.front().channel[0].iae, full[0].channel[0].iae, 1e-6);
+  constexpr double kFineTrapezoidTol = 1e-6;  // trapezoid at 1e-4 s: error T h²/12 |ε''| ≈ 4e-9 |ε''|
+  EXPECT_NEAR(grid.front().channel[0].iae, full[0].channel[0].iae, kFineTrapezoidTol);
 }
 
 }  // namespace

@@ -29,6 +29,7 @@ TEST(PlantInertiaSensitivity, MatchesCentralDifferencesOfThePlantPart) {
   base.perturbation.effectiveness = Vec3d(0.9, 1.0, 1.1);
   std::mt19937_64 rng(3);
   std::uniform_real_distribution<double> U(-1.0, 1.0);
+  constexpr double kCentralDiffRelTol = 1e-6;  // the central difference's ~1e-9 relative error, with margin
   for (int trial = 0; trial < 20; ++trial) {
     const Vec3d Jp = base.plant.J.cwiseProduct(Vec3d(1 + 0.2 * U(rng), 1 + 0.2 * U(rng), 1 + 0.2 * U(rng)));
     const Vec3d x2(3 * U(rng), 3 * U(rng), 3 * U(rng));
@@ -42,7 +43,7 @@ TEST(PlantInertiaSensitivity, MatchesCentralDifferencesOfThePlantPart) {
       a[m] += eps;
       b[m] -= eps;
       const double fd = (wf(base, a, x2, u1, w) - wf(base, b, x2, u1, w)) / (2 * eps);
-      EXPECT_NEAR(g[m], fd, 1e-6 * std::max(1.0, std::abs(fd))) << "trial " << trial << " J_" << m;
+      EXPECT_NEAR(g[m], fd, kCentralDiffRelTol * std::max(1.0, std::abs(fd))) << "trial " << trial << " J_" << m;
     }
   }
 }

@@ -19,6 +19,9 @@
 namespace quadcert::analysis {
 namespace {
 
+// First order in h: halving h halves the excess; ±0.1 about 0.5 tolerates the O(h²) part.
+constexpr double kFirstOrderRatioTol = 0.1;
+
 /// ẋ = −x + s·w (s = −1: the deliberate sign error of the soundness tests).
 struct Scalar {
   double s = 1.0;
@@ -155,8 +158,8 @@ TEST(ReachEngine, ScalarContractionEnclosesTheExactIntervalAndConvergesAtFirstOr
   // First order: halving h halves the excess (the O(h) sweep of the face, reach.md §2); the
   // window [0.4, 0.6] tolerates the O(h²) part at these steps.
   EXPECT_GT(e1, 0.0);
-  EXPECT_NEAR(e2 / e1, 0.5, 0.1) << e1 << " " << e2;
-  EXPECT_NEAR(e3 / e2, 0.5, 0.1) << e2 << " " << e3;
+  EXPECT_NEAR(e2 / e1, 0.5, kFirstOrderRatioTol) << e1 << " " << e2;
+  EXPECT_NEAR(e3 / e2, 0.5, kFirstOrderRatioTol) << e2 << " " << e3;
   // And it is small in absolute terms: below h·max|ẋ| (1.2) at h = 1e-2.
   EXPECT_LT(e1, 1e-2 * 1.2);
 }
@@ -215,7 +218,7 @@ TEST(ReachEngine, MetzlerLinearSystemWithBoxInputMatchesTheSupportFunctionHull) 
   const IBox X0{Interval(0.2, 0.6), Interval(-0.4, 0.1)}, W{Interval(-0.1, 0.1), Interval(0.0, 0.2)};
   const double e1 = linear_check(A, X0, W, 2.0, 1e-2, 10), e2 = linear_check(A, X0, W, 2.0, 5e-3, 20);
   EXPECT_LT(e1, 5e-3);  // measured 1.8e-3 at h = 1e-2
-  EXPECT_NEAR(e2 / e1, 0.5, 0.1);
+  EXPECT_NEAR(e2 / e1, 0.5, kFirstOrderRatioTol);
 }
 
 TEST(ReachEngine, NonMonotoneLinearSystemIsEnclosedWithABoundedWrappingExcess) {
@@ -302,9 +305,10 @@ TEST(ReachEngine, RotationIsEnclosedAndItsOwnFrameRemovesTheWrapping) {
   RotationFrame frame;
   const ReachResult z = reach(system_of(frame, 2, {}), X0, p);
   ASSERT_EQ(z.status, ReachStatus::kComplete);
+  constexpr double kInflationUlpsTol = 1e-9;  // the a-priori inflation's ulps over 1571 steps of 1e-3 s
   for (int i = 0; i < 2; ++i) {
     EXPECT_LE(z.steps.back().end[i].lo, X0[i].lo);
-    EXPECT_NEAR(z.steps.back().end[i].width(), X0[i].width(), 1e-9);  // the a-priori inflation's ulps
+    EXPECT_NEAR(z.steps.back().end[i].width(), X0[i].width(), kInflationUlpsTol);
   }
 }
 
@@ -490,7 +494,7 @@ TEST(ReachEngine, AffineMethodFollowsARotationWithoutWrapping) {
   // O(h²) spread of Φ per step, accumulated over 19 s (measured 1.17 at h = 1e-3).
   const double r1 = rotation_ratio(1e-3), r2 = rotation_ratio(5e-4);
   EXPECT_LT(r1, 1.25);
-  EXPECT_NEAR((r2 - 1) / (r1 - 1), 0.5, 0.1) << r1 << " " << r2;
+  EXPECT_NEAR((r2 - 1) / (r1 - 1), 0.5, kFirstOrderRatioTol) << r1 << " " << r2;
 }
 
 TEST(ReachEngine, AffineMethodProvesAWeaklyDampedSpiralWhereTheBoxMethodBlowsUp) {

@@ -1,4 +1,4 @@
-// "No heap allocation per run beyond the first" (issue 12): operator new is counted around the
+// "No heap allocation per run beyond the first": operator new is counted around the
 // second and later runs of one Workspace, on the cubic and on the 24-state quadrotor loop.
 #include <gtest/gtest.h>
 

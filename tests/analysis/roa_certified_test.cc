@@ -1,5 +1,5 @@
-// Certified inner estimate on systems whose largest certified level is known in closed form
-// (issue 12): ẋ = −x + x³ with Q = 2 (V = x², level 1: Drake's region_of_attraction test) and the
+// Certified inner estimate on systems whose largest certified level is known in closed form:
+// ẋ = −x + x³ with Q = 2 (V = x², level 1: Drake's region_of_attraction test) and the
 // saturated loop with the invariant ellipse (V = |Tx|², level 4).
 #include "analysis/roa_certified.h"
 
@@ -24,6 +24,8 @@ TEST(RoaCertified, LyapunovEquationResidual) {
 }
 
 TEST(RoaCertified, CubicLevelIsOne) {
+  constexpr double kFdJacobianTol = 1e-8;  // central differences of a cubic: h² = 1e-12, round-off 1e-10
+  constexpr double kLevelTol = 1e-6;  // Ipopt's tol 1e-10 puts the level within ~1e-9; measure = 2√level
   const testing::Cubic sys(1e-3);
   CertifiedParams p;
   p.equilibrium = {0.0};
@@ -32,10 +34,10 @@ TEST(RoaCertified, CubicLevelIsOne) {
   p.trajectory.horizon = 40.0;
   const CertifiedResult r = certified_estimate(sys, p);
   ASSERT_EQ(r.status, CertifiedStatus::kCertified) << r.message;
-  EXPECT_NEAR(r.A(0, 0), -1.0, 1e-8);  // central differences of a cubic: error h² = 1e-12
-  EXPECT_NEAR(r.P(0, 0), 1.0, 1e-8);
+  EXPECT_NEAR(r.A(0, 0), -1.0, kFdJacobianTol);
+  EXPECT_NEAR(r.P(0, 0), 1.0, kFdJacobianTol);
   // exact level 1: Ipopt's tolerance 1e-10 on V̇ = −2x²(1 − x²) puts it within ~1e-9
-  EXPECT_NEAR(r.level, 1.0, 1e-6);
+  EXPECT_NEAR(r.level, 1.0, kLevelTol);
   std::printf("cubic: certified level %.12f (exact 1), sampled %.6f\n", r.level, r.level_sampled);
   EXPECT_LE(r.level, 1.0 + 1e-8);
   EXPECT_GE(r.ipopt_solved, 1);
@@ -45,11 +47,13 @@ TEST(RoaCertified, CubicLevelIsOne) {
   EXPECT_LE(r.level_sampled, (1 + p.ds) * (1 + p.ds) + 1e-12);
   EXPECT_FALSE(r.limited_by_search);
   EXPECT_EQ(r.evidence, "sampled");
-  EXPECT_NEAR(r.measure, 2.0, 1e-6);  // {x² <= 1} = [−1, 1]
+  EXPECT_NEAR(r.measure, 2.0, kLevelTol);  // {x² <= 1} = [−1, 1]
   EXPECT_EQ(r.confirm_counts[static_cast<int>(Outcome::kConverged)], 500);
 }
 
 TEST(RoaCertified, SaturatedLoopLevelIsTheInvariantEllipse) {
+  constexpr double kLevelTol = 1e-5;    // Ipopt's tol 1e-10 on V̇ at the ellipse |Tx| = 2, with margin
+  constexpr double kMeasureTol = 1e-4;  // area π·level/det T: the level's tolerance times π/2, with margin
   const testing::SaturatedEllipse sys;
   CertifiedParams p;
   p.equilibrium = {0.0, 0.0};
@@ -64,15 +68,15 @@ TEST(RoaCertified, SaturatedLoopLevelIsTheInvariantEllipse) {
   Eigen::Matrix2d TtT;
   TtT << a * a, a * b, a * b, b * b + c * c;
   EXPECT_LT((r.P - TtT).cwiseAbs().maxCoeff(), 1e-7);  // the saturation is inactive near 0: A is exact up to h²
-  EXPECT_NEAR(r.level, 4.0, 1e-5);
+  EXPECT_NEAR(r.level, 4.0, kLevelTol);
   std::printf("saturated loop: certified level %.10f (exact 4), sampled %.6f, Ipopt solved %d\n", r.level, r.level_sampled,
               r.ipopt_solved);
   EXPECT_LE(r.level, 4.0 + 1e-7);
-  EXPECT_NEAR(r.measure, 4 * std::numbers::pi / sys.det(), 1e-4);
+  EXPECT_NEAR(r.measure, 4 * std::numbers::pi / sys.det(), kMeasureTol);
   EXPECT_EQ(r.confirm_counts[static_cast<int>(Outcome::kConverged)], 1000);
   // the counterexample that set c lies on the ellipse |Tx| = 2
   ASSERT_EQ(r.counterexample.size(), 2u);
-  EXPECT_NEAR(sys.v(r.counterexample[0], r.counterexample[1]), 4.0, 1e-5);
+  EXPECT_NEAR(sys.v(r.counterexample[0], r.counterexample[1]), 4.0, kLevelTol);
 }
 
 TEST(RoaCertified, NonConvergingSampleIsASoundnessFailure) {

@@ -1,4 +1,4 @@
-// CGAL hulls and alpha shapes on shapes of known measure (issue 12).
+// CGAL hulls and alpha shapes on shapes of known measure.
 #include "analysis/roa_geometry.h"
 
 #include <gtest/gtest.h>
@@ -14,6 +14,8 @@ namespace quadcert::analysis::roa {
 namespace {
 
 constexpr double kPi = std::numbers::pi;
+// Areas, lengths and volumes of order 1 with exact answers (vertices on the shape): round-off.
+constexpr double kRoundoffTol = 1e-12;
 
 TEST(RoaGeometry, SquareWithCornersHasUnitHullArea) {
   // the convex hull of points in [0,1]² that include the four corners is the square: area 1
@@ -23,7 +25,7 @@ TEST(RoaGeometry, SquareWithCornersHasUnitHullArea) {
   in.insert(in.end(), u.begin(), u.end());
   const std::vector<double> out = {0.5, 0.5, 2.0, 2.0, -0.1, 0.5};  // one inside, two outside
   const Hull2 h = hulls_2d(in, out);
-  EXPECT_NEAR(h.convex_area, 1.0, 1e-12);
+  EXPECT_NEAR(h.convex_area, 1.0, kRoundoffTol);
   EXPECT_EQ(h.convex_vertices, 4);
   EXPECT_EQ(h.outside_in_convex, 1);
   EXPECT_EQ(h.alpha_components, 1);
@@ -37,7 +39,7 @@ TEST(RoaGeometry, GridSquareOutlinesAreItsCornersAndItsPerimeter) {
   // an 11 x 11 grid on [0,1]^2: the hull polygon is the 4 corners (CGAL convex_hull_2 drops the
   // 36 collinear boundary points), and at alpha = 0.25 (radius 0.5, far above the spacing 0.1)
   // every Delaunay face is interior, so the alpha boundary is the perimeter: 40 segments of
-  // length 0.1, total 4, every endpoint on the square's boundary. Tolerance 1e-12: round-off.
+  // length 0.1, total 4, every endpoint on the square's boundary, up to round-off.
   std::vector<double> in;
   for (int i = 0; i <= 10; ++i)
     for (int k = 0; k <= 10; ++k) {
@@ -53,7 +55,7 @@ TEST(RoaGeometry, GridSquareOutlinesAreItsCornersAndItsPerimeter) {
     EXPECT_TRUE((a[0] == 0.0 || a[0] == 1.0) && (a[1] == 0.0 || a[1] == 1.0)) << a[0] << " " << a[1];
     signed_area += 0.5 * (a[0] * b[1] - b[0] * a[1]);
   }
-  EXPECT_NEAR(signed_area, 1.0, 1e-12);  // counter-clockwise
+  EXPECT_NEAR(signed_area, 1.0, kRoundoffTol);  // counter-clockwise
   EXPECT_EQ(h.alpha_boundary.size(), 40u);
   double length = 0;
   for (const auto& e : h.alpha_boundary) {
@@ -63,7 +65,7 @@ TEST(RoaGeometry, GridSquareOutlinesAreItsCornersAndItsPerimeter) {
       EXPECT_LT(std::min({std::fabs(x), std::fabs(1 - x), std::fabs(y), std::fabs(1 - y)}), 1e-12) << x << " " << y;
     }
   }
-  EXPECT_NEAR(length, 4.0, 1e-12);
+  EXPECT_NEAR(length, 4.0, kRoundoffTol);
 }
 
 TEST(RoaGeometry, RegularPolygonOnTheCircle) {
@@ -77,7 +79,7 @@ TEST(RoaGeometry, RegularPolygonOnTheCircle) {
   in.push_back(0.0);
   in.push_back(0.0);
   const Hull2 h = hulls_2d(in, {});
-  EXPECT_NEAR(h.convex_area, 0.5 * n * std::sin(2 * kPi / n), 1e-12);
+  EXPECT_NEAR(h.convex_area, 0.5 * n * std::sin(2 * kPi / n), kRoundoffTol);
   EXPECT_EQ(h.convex_vertices, n);
 }
 
@@ -129,7 +131,8 @@ TEST(RoaGeometry, AlphaShapeSeesTheAnnulusHole) {
   // α ≥ the hole's squared radius: no hole; only skinny triangles on the outer hull (circumradius²
   // above 4) stay out
   EXPECT_LE(big.alpha_area, big.convex_area);
-  EXPECT_NEAR(big.alpha_area, big.convex_area, 1e-3 * big.convex_area);
+  constexpr double kSkinnyTrianglesRelTol = 1e-3;  // the left-out outer triangles: below 0.1 % of the area
+  EXPECT_NEAR(big.alpha_area, big.convex_area, kSkinnyTrianglesRelTol * big.convex_area);
 }
 
 TEST(RoaGeometry, CubeAndBallVolumes) {
@@ -137,7 +140,7 @@ TEST(RoaGeometry, CubeAndBallVolumes) {
   const auto u = sobol_design(4096, 3, 9);
   cube.insert(cube.end(), u.begin(), u.end());
   const Hull3 c = hulls_3d(cube, {0.5, 0.5, 0.5, 1.5, 0.5, 0.5});
-  EXPECT_NEAR(c.convex_volume, 1.0, 1e-12);
+  EXPECT_NEAR(c.convex_volume, 1.0, kRoundoffTol);
   EXPECT_EQ(c.outside_in_convex, 1);
   EXPECT_EQ(c.alpha_components, 1);
   EXPECT_LE(c.alpha_volume, 1.0 + 1e-12);

@@ -61,17 +61,20 @@ SampledResult no_samples() {
 
 TEST(RoaProved, CertifiedCellsTileTheSliceAndHoldOnlyConvergingRunsOfTheClass) {
   const QuadrotorSystem sys(facm_known(), false, roa_params());
+  // sums over the leaves (bisections of the slice): round-off of fractions of 1 and of the area 3.6
+  constexpr double kFractionSumTol = 1e-12;
+  constexpr double kAreaSumTol = 1e-9;
   const Slice slice = roll_slice(0.3, 3.0);
   const ProvedCellsResult r = prove_slice_cells(sys, slice, no_samples(), kHorizon, 0.02, kDwell, settings());
   ASSERT_EQ(r.status, "ok") << r.message;
   EXPECT_TRUE(r.comparable) << r.class_note;
   EXPECT_GT(r.certified, 0.0) << r.message;
-  EXPECT_NEAR(r.certified + r.refuted + r.undecided, 1.0, 1e-12);  // the leaves tile the slice
+  EXPECT_NEAR(r.certified + r.refuted + r.undecided, 1.0, kFractionSumTol);  // the leaves tile the slice
   EXPECT_EQ(r.refuted, 0.0);  // no design sample to refute with
   EXPECT_LE(r.tubes, 12);
   double area = 0.0;
   for (const ProvedCell& c : r.cells) area += (c.hi[0] - c.lo[0]) * (c.hi[1] - c.lo[1]);
-  EXPECT_NEAR(area, 0.6 * 6.0, 1e-9);
+  EXPECT_NEAR(area, 0.6 * 6.0, kAreaSumTol);
   // Every start of a certified cell converges for members of the class: corners and centre, with
   // the constant disturbances ±D of the class (the sampled study's own classifier).
   int checked = 0;

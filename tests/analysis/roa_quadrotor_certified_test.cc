@@ -1,5 +1,5 @@
-// The certified inner estimate of the quadrotor loop with Theorem 1's V (issue 12,
-// docs/proofs/roa_certified.md): known levels first (attitude-limited: c = ½(θ_lim − |θd|)² in
+// The certified inner estimate of the quadrotor loop with Theorem 1's V
+// (docs/proofs/roa_certified.md): known levels first (attitude-limited: c = ½(θ_lim − |θd|)² in
 // closed form; torque-limited: below the hand-computed roll-rate-axis value), the decrease
 // V̇ <= −h1V − h2V^v checked on the TRUE closed-loop field, a planted unsound level caught by the
 // confirmation, and the loops it must refuse.
@@ -66,6 +66,7 @@ TEST(RoaQuadrotorCertified, AttitudeLimitedLevelIsTheClosedForm) {
   // u_max huge: only |θ| <= θ_lim binds, and V >= ½e_θ² with equality on the e_θ axis, so
   // c = ½(θ_lim − |θd|)² exactly (tolerance: round-off)
   // (third case: θ̄ = 1.3 and cos θ >= 0.5 binds first, θ_lim = acos 0.5 = π/3)
+  constexpr double kClosedFormTol = 1e-12;  // c and h1 are closed forms (eigenvalue of a 2×2): round-off
   for (const auto& [theta_d, cos_min, theta_max, theta_lim] :
        {std::tuple{0.0, 1e-6, 1.0, 1.0}, std::tuple{0.3, 1e-6, 1.0, 1.0}, std::tuple{0.0, 0.5, 1.3, std::acos(0.5)}}) {
     controllers::ClosedLoopParams loop = constant_loop(theta_d);
@@ -74,9 +75,9 @@ TEST(RoaQuadrotorCertified, AttitudeLimitedLevelIsTheClosedForm) {
     c.theta_max = theta_max;
     const QuadCertifiedResult r = run(loop, c);
     ASSERT_EQ(r.status, CertifiedStatus::kCertified) << r.reason;
-    EXPECT_NEAR(r.level, 0.5 * (theta_lim - theta_d) * (theta_lim - theta_d), 1e-12) << theta_d << " " << cos_min;
+    EXPECT_NEAR(r.level, 0.5 * (theta_lim - theta_d) * (theta_lim - theta_d), kClosedFormTol) << theta_d << " " << cos_min;
     EXPECT_EQ(r.limited_by, "attitude");
-    EXPECT_NEAR(r.h1, h1_by_eigen(loop.gains, theta_max), 1e-12);
+    EXPECT_NEAR(r.h1, h1_by_eigen(loop.gains, theta_max), kClosedFormTol);
     EXPECT_EQ(r.confirm_runs, 16);
     EXPECT_EQ(r.confirm_failures, 0);
     EXPECT_EQ(r.confirm_counts[static_cast<std::size_t>(Outcome::kConverged)], 16) << "t_settle " << r.t_settle;
@@ -96,8 +97,10 @@ TEST(RoaQuadrotorCertified, TorqueLimitedLevelIsBelowTheRollRateAxisValue) {
   double lo = 0, hi = 10;
   for (int i = 0; i < 200; ++i) (u_axis(0.5 * (lo + hi)) < u_max ? lo : hi) = 0.5 * (lo + hi);
   const double c_axis = 0.5 * hi * hi;
-  // the formula agrees with the law's own torque on the axis (relative 1e-12: same arithmetic)
-  EXPECT_NEAR(std::fabs(certified_torque(loop, 0.0, Vec3d::Zero(), Vec3d(hi, 0, 0))[0]), u_max, 1e-12 * u_max);
+  // the formula agrees with the law's own torque on the axis
+  constexpr double kSameArithmeticRelTol = 1e-12;  // the same arithmetic in another order: round-off
+  EXPECT_NEAR(std::fabs(certified_torque(loop, 0.0, Vec3d::Zero(), Vec3d(hi, 0, 0))[0]), u_max,
+              kSameArithmeticRelTol * u_max);
   QuadCertifiedParams c = quick();
   c.confirm_samples = 8;
   const QuadCertifiedResult r = run(loop, c);
@@ -110,7 +113,8 @@ TEST(RoaQuadrotorCertified, TorqueLimitedLevelIsBelowTheRollRateAxisValue) {
   ASSERT_EQ(r.counterexample.size(), 8u);
   const Vec3d e1(r.counterexample[1], r.counterexample[2], r.counterexample[3]);
   const Vec3d e2(r.counterexample[4], r.counterexample[5], r.counterexample[6]);
-  EXPECT_NEAR(0.5 * (e1.squaredNorm() + e2.squaredNorm()), r.level, 1e-8 * r.level);
+  constexpr double kBisectedLevelRelTol = 1e-8;  // radius to 1e-9: V = ½|e|² within ~2e-9 relative
+  EXPECT_NEAR(0.5 * (e1.squaredNorm() + e2.squaredNorm()), r.level, kBisectedLevelRelTol * r.level);
   const int ch = static_cast<int>(r.counterexample[7]);
   ASSERT_GE(ch, 0);
   EXPECT_GE(std::fabs(certified_torque(loop, r.counterexample[0], e1, e2)[ch]), u_max * (1 - 1e-12));

@@ -1,4 +1,4 @@
-// The quadrotor loop as an roa::OdeSystem (issue 12): its trajectories agree with
+// The quadrotor loop as an roa::OdeSystem: its trajectories agree with
 // controllers::simulate, and the three verdicts occur where they must.
 #include "analysis/roa_quadrotor.h"
 
@@ -23,6 +23,9 @@ controllers::ClosedLoopParams scenario2() {
 }
 
 TEST(RoaQuadrotor, FlowAgreesWithTheSimulator) {
+  constexpr double kOneRoundingTol = 1e-15;  // O(1) states equal up to one rounding
+  // two error-controlled integrations at rtol 1e-10 of the same field: agreement to ~1e-7
+  constexpr double kTwoIntegrationsRelTol = 1e-7;
   controllers::ClosedLoopParams loop = scenario2();
   loop.initial.x1 = Vec3d(0.2, 0.1, -0.1);
   loop.initial.x2 = Vec3d(0.5, -0.3, 0.2);
@@ -34,7 +37,7 @@ TEST(RoaQuadrotor, FlowAgreesWithTheSimulator) {
   sys.initial_state(s.data(), x0.data());
   const controllers::State ref0 = controllers::initial_state(loop, 0.0);
   for (int i = 0; i < 24; ++i)  // x1 = x1d(0) + (x1(0) − x1d(0)): equal up to one rounding
-    EXPECT_NEAR(x0[static_cast<std::size_t>(i)], ref0[static_cast<std::size_t>(i)], 1e-15) << i;
+    EXPECT_NEAR(x0[static_cast<std::size_t>(i)], ref0[static_cast<std::size_t>(i)], kOneRoundingTol) << i;
 
   Workspace ws(sys);
   TrajectoryParams tp;
@@ -52,10 +55,9 @@ TEST(RoaQuadrotor, FlowAgreesWithTheSimulator) {
   sp.integrator.max_step = 0.01;
   const controllers::SimulationResult sim = controllers::simulate(loop, sp);
   ASSERT_TRUE(sim.ok) << sim.message;
-  // two error-controlled integrations at rtol 1e-10 of the same field: agreement to ~1e-7
   for (int i = 0; i < 24; ++i)
     EXPECT_NEAR(ws.state()[static_cast<std::size_t>(i)], sim.final_state[static_cast<std::size_t>(i)],
-                1e-7 * std::max(1.0, std::fabs(sim.final_state[static_cast<std::size_t>(i)])))
+                kTwoIntegrationsRelTol * std::max(1.0, std::fabs(sim.final_state[static_cast<std::size_t>(i)])))
         << controllers::state_name(i);
   // w = 0 is the file's disturbance; a constant w added to d changes the flow
   const std::vector<double> final_w0(ws.state());
@@ -67,7 +69,7 @@ TEST(RoaQuadrotor, FlowAgreesWithTheSimulator) {
   // sample_of inverts initial_state
   std::vector<double> back(6);
   sys.sample_of(0.0, x0.data(), back.data());
-  for (int j = 0; j < 6; ++j) EXPECT_NEAR(back[static_cast<std::size_t>(j)], s[static_cast<std::size_t>(j)], 1e-15);
+  for (int j = 0; j < 6; ++j) EXPECT_NEAR(back[static_cast<std::size_t>(j)], s[static_cast<std::size_t>(j)], kOneRoundingTol);
 }
 
 TEST(RoaQuadrotor, Verdicts) {

@@ -1,4 +1,4 @@
-// Sampled ROA estimate on systems with known basins (issue 12): the cubic (basin (−1, 1)), the
+// Sampled ROA estimate on systems with known basins: the cubic (basin (−1, 1)), the
 // reversed-time Van der Pol oscillator (basin = inside the limit cycle, reference area from
 // scripts/vdp_limit_cycle_area.py in tests/data/roa/vdp_area.txt) and the saturated loop with the
 // invariant ellipse |Tx| < 2.
@@ -18,6 +18,9 @@
 
 namespace quadcert::analysis::roa {
 namespace {
+
+// The sampled area's error is a boundary strip of about one design spacing (see the tests): 1 %.
+constexpr double kBoundaryStripRelTol = 0.01;
 
 double read_reference(const std::string& key) {
   std::ifstream in(std::string(QUADCERT_SOURCE_DIR) + "/tests/data/roa/vdp_area.txt");
@@ -66,13 +69,15 @@ TEST(RoaSampling, CubicBasinIsMinusOneToOne) {
   // end), so |measure − 2| <= 4·2/N.
   EXPECT_NEAR(r.converged_measure, 2.0, 8.0 / p.samples);
   EXPECT_EQ(r.counts[static_cast<int>(Outcome::kConverged)] + r.counts[static_cast<int>(Outcome::kDiverged)], 1024);
+  ASSERT_FALSE(r.outcome.empty());
   for (std::size_t i = 0; i < r.outcome.size(); ++i)
     EXPECT_EQ(r.outcome[i] == Outcome::kConverged, std::fabs(r.points[i]) < 1.0) << r.points[i];
 }
 
 TEST(RoaSampling, ReversedVanDerPolAreaMatchesTheLimitCycleReference) {
   const double reference = read_reference("area");
-  ASSERT_NEAR(reference, 13.72, 0.01);  // sanity: the file was read
+  constexpr double kTwoDecimalsTol = 0.01;  // the file's 13.7222… to two decimals: the file was read
+  ASSERT_NEAR(reference, 13.72, kTwoDecimalsTol);
   const testing::ReversedVanDerPol sys;
   SampledParams p;
   p.samples = 1 << 14;
@@ -82,7 +87,7 @@ TEST(RoaSampling, ReversedVanDerPolAreaMatchesTheLimitCycleReference) {
   // Tolerance 1 % of the area: with spacing h = sqrt(42/N) ≈ 0.05 and perimeter ≈ 15, about 300
   // design points lie within h of the cycle; their ±h²/2 errors with random signs give an error
   // of order 0.02 (0.15 %), so 1 % is about six of those.
-  EXPECT_NEAR(r.converged_measure, reference, 0.01 * reference);
+  EXPECT_NEAR(r.converged_measure, reference, kBoundaryStripRelTol * reference);
   std::printf("reversed Van der Pol: sampled area %.5f, reference %.10f, iid s.e. %.4f\n", r.converged_measure, reference,
               r.iid_standard_error);
   EXPECT_EQ(r.counts[static_cast<int>(Outcome::kUndecided)], 0);
@@ -98,8 +103,9 @@ TEST(RoaSampling, SaturatedLoopBasinIsTheInvariantEllipse) {
   const SampledResult r = sample_box(sys, {-3.0, -1.5}, {3.0, 1.5}, p);
   const double area = 4.0 * std::numbers::pi / sys.det();
   // same boundary-strip argument as for Van der Pol (h ≈ 0.047, perimeter ≈ 10): 1 %
-  EXPECT_NEAR(r.converged_measure, area, 0.01 * area);
+  EXPECT_NEAR(r.converged_measure, area, kBoundaryStripRelTol * area);
   std::printf("saturated loop: sampled area %.5f, exact 4π/det T = %.5f\n", r.converged_measure, area);
+  ASSERT_FALSE(r.outcome.empty());
   for (std::size_t i = 0; i < r.outcome.size(); ++i) {
     const double v = sys.v(r.points[2 * i], r.points[2 * i + 1]);
     if (v < 4.0 - 1e-6) {
@@ -111,8 +117,8 @@ TEST(RoaSampling, SaturatedLoopBasinIsTheInvariantEllipse) {
 }
 
 // ẋ = x with the chart edge at x = 1 (singular beyond it): a start in (1, 2] is singular at its
-// start, a start in (0, 1] grows and becomes singular later, a start below 0 diverges. Issue 24:
-// the quadrotor's "5.4 % singular" were all starts past θ = π/2; the count of those is apart.
+// start, a start in (0, 1] grows and becomes singular later, a start below 0 diverges. Starts
+// outside the chart (for the quadrotor: past θ = π/2) are counted apart from later singular runs.
 class GrowingToTheChartEdge final : public OdeSystem {
  public:
   int dim() const override { return 1; }
@@ -156,6 +162,7 @@ TEST(RoaSampling, SliceFixesTheOtherCoordinates) {
   const SampledResult r = sample_slice(sys, s, p);
   ASSERT_EQ(r.dim, 2);
   EXPECT_DOUBLE_EQ(r.box_measure, 8.0);
+  ASSERT_FALSE(r.outcome.empty());
   for (std::size_t i = 0; i < r.outcome.size(); ++i)
     EXPECT_EQ(r.outcome[i] == Outcome::kConverged, std::fabs(r.points[2 * i + 1]) < 1.0);
   // (0, m, 1)-net in the x coordinate: |fraction − 1/2| <= 2/N

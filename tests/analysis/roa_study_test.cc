@@ -113,9 +113,9 @@ TEST(RoaStudy, ZeroDisturbanceCertifiedSetLiesInsideTheSampledConvergedSet) {
   EXPECT_LT(inside, 100);
 }
 
-// Issue 27: 53 % of S2's 6-D box was undecided, all at |r| > 10 rad/s, with no pointer to the yaw
-// authority or the horizon. The note names the coordinate and the time the axis needs to stop
-// the box's largest rate: J_z·|r|/u_max,z.
+// When the undecided samples of a box (e.g. S2's 6-D box: 53 %, all at |r| > 10 rad/s) share a
+// coordinate, the note points to the axis's authority and the horizon: it names the coordinate and
+// the time the axis needs to stop the box's largest rate: J_z·|r|/u_max,z.
 TEST(RoaStudy, UndecidedNoteNamesTheRateAndTheTimeItsAuthorityNeedsToStopIt) {
   SampledResult box;
   box.dim = 6;

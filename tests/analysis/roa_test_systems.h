@@ -1,4 +1,4 @@
-// Systems with known basins for the region-of-attraction tests (issue 12).
+// Systems with known basins for the region-of-attraction tests.
 #pragma once
 
 #include <cmath>

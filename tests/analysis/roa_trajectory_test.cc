@@ -81,7 +81,10 @@ TEST(RoaTrajectory, ConstantParameterShiftsTheEquilibrium) {
   const TrajectoryResult r = ws.run(&x0, &w, p);
   EXPECT_EQ(r.outcome, Outcome::kUndecided);
   const double xe = ws.state()[0];
-  EXPECT_NEAR(xe * xe * xe - xe + 0.2, 0.0, 1e-6);
+  // after 30 s the transient (rate 1 − 3x² ≈ 0.87) is gone: the state is the root to the
+  // integrator's default rtol 1e-6, and the residual (slope ≈ 0.87) no larger
+  constexpr double kIntegratorRtolTol = 1e-6;
+  EXPECT_NEAR(xe * xe * xe - xe + 0.2, 0.0, kIntegratorRtolTol);
 }
 
 TEST(RoaTrajectory, ValidateListsEveryProblem) {

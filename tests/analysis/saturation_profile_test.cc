@@ -72,7 +72,8 @@ TEST(SaturationProfile, MatchesTheClosedFormPatternOfASinusoidalTorque) {
   // crossings from linear interpolation of |u| − u_max over steps h = 1e-3 s: error ~ h²·|g''|/|g'|
   // ≈ 1e-6·ω·tan(π/6)… ≲ 1e-5 s per crossing
   const double kCrossTol = 1e-5;
-  EXPECT_NEAR(c.peak_u_ratio, 2.0, 1e-6);  // the peak between steps is missed by ≤ ω²h²/8·2
+  constexpr double kSampledPeakTol = 1e-6;  // the peak between steps is missed by ≤ ω²h²/8·2
+  EXPECT_NEAR(c.peak_u_ratio, 2.0, kSampledPeakTol);
   EXPECT_EQ(c.episodes, static_cast<int>(ep.size()));
   EXPECT_NEAR(c.first_entry, ep.front().first, kCrossTol);
   EXPECT_NEAR(c.time_to_leave, ep.front().second - ep.front().first, 2 * kCrossTol);

@@ -31,7 +31,8 @@ TEST(SweepDesign, EverySpecFormParses) {
   ASSERT_EQ(lg.values.size(), 5u);
   EXPECT_EQ(lg.values.front(), 0.1);  // end points exact, not exp(log(.))
   EXPECT_EQ(lg.values.back(), 1000.0);
-  EXPECT_NEAR(lg.values[2], 10.0, 1e-12);  // the geometric midpoint
+  constexpr double kExpLogRoundoffTol = 1e-12;  // exp of a sum of logs, of magnitude 10: round-off
+  EXPECT_NEAR(lg.values[2], 10.0, kExpLogRoundoffTol);  // the geometric midpoint
   EXPECT_EQ(parsed("a=1.5, 2 ,3e-1").values, (std::vector<double>{1.5, 2, 0.3}));
   EXPECT_EQ(parsed("a=4").values, (std::vector<double>{4}));
   const ParamSpec u = parsed("a=uniform(-1, 2)");
@@ -114,6 +115,7 @@ TEST(SweepDesign, TheSameDrawsAtEveryGridPoint) {
 // within 3 standard errors of the true values (the Sobol design is much closer than that; the
 // bound is what an i.i.d. sample would meet, so it cannot fail by bad luck more than 0.3 % of the time).
 TEST(SweepDesign, DrawsHaveTheirDistributions) {
+  constexpr double kStandardErrors = 3;  // an i.i.d. sample exceeds 3 s.e. 0.3 % of the time
   for (Sampler sampler : {Sampler::kSobol, Sampler::kRandom}) {
     DesignParams dp;
     dp.params = {parsed("n=normal(0.5,0.1)"), parsed("u=uniform(-1,3)")};
@@ -136,11 +138,11 @@ TEST(SweepDesign, DrawsHaveTheirDistributions) {
     const double mean[2] = {s1[0] / n, s1[1] / n};
     const double sd[2] = {std::sqrt(s2[0] / n - mean[0] * mean[0]), std::sqrt(s2[1] / n - mean[1] * mean[1])};
     const double true_sd[2] = {0.1, 4.0 / std::sqrt(12.0)};
-    EXPECT_NEAR(mean[0], 0.5, 3 * true_sd[0] / std::sqrt(n)) << to_string(sampler);
-    EXPECT_NEAR(mean[1], 1.0, 3 * true_sd[1] / std::sqrt(n)) << to_string(sampler);
+    EXPECT_NEAR(mean[0], 0.5, kStandardErrors * true_sd[0] / std::sqrt(n)) << to_string(sampler);
+    EXPECT_NEAR(mean[1], 1.0, kStandardErrors * true_sd[1] / std::sqrt(n)) << to_string(sampler);
     // s.e. of the sample sd ≈ σ/√(2n) (normal); for the uniform, σ·√((κ−1)/(4n)), κ = 1.8
-    EXPECT_NEAR(sd[0], true_sd[0], 3 * true_sd[0] / std::sqrt(2 * n)) << to_string(sampler);
-    EXPECT_NEAR(sd[1], true_sd[1], 3 * true_sd[1] * std::sqrt(0.8 / (4 * n))) << to_string(sampler);
+    EXPECT_NEAR(sd[0], true_sd[0], kStandardErrors * true_sd[0] / std::sqrt(2 * n)) << to_string(sampler);
+    EXPECT_NEAR(sd[1], true_sd[1], kStandardErrors * true_sd[1] * std::sqrt(0.8 / (4 * n))) << to_string(sampler);
   }
 }
 

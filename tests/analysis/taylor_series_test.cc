@@ -16,17 +16,18 @@ double factorial(int k) { return k <= 1 ? 1.0 : k * factorial(k - 1); }
 
 TEST(TaylorSeries, KnownSeriesOfProductsQuotientsAndTrigonometry) {
   // t ↦ 0.3 + t: sin and cos about 0.3 have coefficients sin^{(k)}(0.3)/k!.
+  constexpr double kRecurrenceRoundoffTol = 1e-15;  // coefficients <= 1 from a few-term recurrence
   const Taylor<double> t(std::vector<double>{0.3, 1.0, 0.0, 0.0, 0.0, 0.0});
   const Taylor<double> s = sin(t), c = cos(t);
   const double d[4] = {std::sin(0.3), std::cos(0.3), -std::sin(0.3), -std::cos(0.3)};
   for (int k = 0; k < 6; ++k) {
-    EXPECT_NEAR(s.c[k], d[k % 4] / factorial(k), 1e-15) << k;
-    EXPECT_NEAR(c.c[k], d[(k + 1) % 4] / factorial(k), 1e-15) << k;
+    EXPECT_NEAR(s.c[k], d[k % 4] / factorial(k), kRecurrenceRoundoffTol) << k;
+    EXPECT_NEAR(c.c[k], d[(k + 1) % 4] / factorial(k), kRecurrenceRoundoffTol) << k;
   }
   // 1/(1 − t) = Σ t^k; (1 + t)² = 1 + 2t + t².
   const Taylor<double> u(std::vector<double>{0.0, 1.0, 0.0, 0.0, 0.0});
   const Taylor<double> g = Taylor<double>(1.0) / (Taylor<double>(1.0) - u);
-  for (int k = 0; k < 5; ++k) EXPECT_NEAR(g.c[k], 1.0, 1e-15);
+  for (int k = 0; k < 5; ++k) EXPECT_NEAR(g.c[k], 1.0, kRecurrenceRoundoffTol);
   const Taylor<double> sq = (Taylor<double>(1.0) + u) * (Taylor<double>(1.0) + u);
   EXPECT_DOUBLE_EQ(sq.c[0], 1.0);
   EXPECT_DOUBLE_EQ(sq.c[1], 2.0);

@@ -51,14 +51,16 @@ TEST(TuneProblem, GainSlotsOfPaths) {
 // printed constants (all 1) equal t1_sound_coefficients, and Theorem 2's smallest λmin over the
 // four ends equals t2_sound's π0 for the same (P11, r0) — the same functions, so to rounding.
 TEST(TuneProblem, FilePointRowsAreTheCertificatesNumbers) {
+  constexpr double kSameFunctionRelTol = 1e-12;  // the same functions on the same inputs: rounding
+  constexpr double kNormalisedPiTol = 1e-9;      // λmin rows normalised to <= 1: rounding of the solve
   const CertificateProblem cp(s2_inputs(TuneObjective::kMargin));
   const auto m = cp.margins_at(cp.file_point());
   ASSERT_EQ(m.size(), 12u + 15u);
   const auto co = proofs::t1_sound_coefficients(proofs::ChannelGains::of(controllers::FacmGains{}, 0), 99, 103,
                                                 proofs::T1Constants{}, proofs::a_norm(1.0), true);
   EXPECT_EQ(m[0].first, "T1s.h1[p].e1");
-  EXPECT_NEAR(m[0].second * std::max(1.0, std::abs(co.h1_e1)), co.h1_e1, 1e-12 * std::abs(co.h1_e1));
-  EXPECT_NEAR(m[1].second * std::max(1.0, std::abs(co.h1_e2)), co.h1_e2, 1e-12 * std::abs(co.h1_e2));
+  EXPECT_NEAR(m[0].second * std::max(1.0, std::abs(co.h1_e1)), co.h1_e1, kSameFunctionRelTol * std::abs(co.h1_e1));
+  EXPECT_NEAR(m[1].second * std::max(1.0, std::abs(co.h1_e2)), co.h1_e2, kSameFunctionRelTol * std::abs(co.h1_e2));
   const proofs::T2Channel c{100, 300, 100, 2 * M_PI};
   const auto so = proofs::t2_optimise_sound(c, 0.0, 100.0 * 1e4);
   ASSERT_TRUE(so.ok);
@@ -66,7 +68,7 @@ TEST(TuneProblem, FilePointRowsAreTheCertificatesNumbers) {
   EXPECT_EQ(m[17].first, "T2s.P[q]");
   double pi_min = INFINITY;
   for (int i = 18; i < 22; ++i) pi_min = std::min(pi_min, m[static_cast<std::size_t>(i)].second);
-  EXPECT_NEAR(pi_min, so.pi0 / std::max(1.0, so.pi0), 1e-9);
+  EXPECT_NEAR(pi_min, so.pi0 / std::max(1.0, so.pi0), kNormalisedPiTol);
 }
 
 // The assembled problem's AD derivatives against central differences in every coordinate, at
@@ -91,11 +93,14 @@ SmoothInputs some_free(TuneObjective o) {
 }
 
 TEST(TuneProblem, DerivativesMatchCentralDifferences) {
+  // the tolerance argued above: relative, times the row's largest partial, absolute
+  constexpr double kFdRelTol = 1e-6, kChainRoundoffTol = 1e-9, kFdAbsTol = 1e-9;
   for (TuneObjective o : {TuneObjective::kMargin, TuneObjective::kResidual})
    for (bool all : {true, false}) {
     const CertificateProblem cp(all ? s2_inputs(o) : some_free(o));
     const auto& p = cp.problem();
     auto points = tune_starts(p, cp.file_point(), 3, 5);
+    ASSERT_FALSE(points.empty());
     for (const auto& y : points) {
       std::vector<AD> ya(y.size());
       for (std::size_t i = 0; i < y.size(); ++i) ya[i] = AD(y[i], static_cast<Eigen::Index>(y.size()), static_cast<Eigen::Index>(i));
@@ -120,7 +125,7 @@ TEST(TuneProblem, DerivativesMatchCentralDifferences) {
           if (!std::isfinite(gp[r]) || !std::isfinite(gm[r]) || ga[r].derivatives().size() == 0) continue;
           const double fd = static_cast<double>((gp[r] - gm[r]) / (2 * h));
           const double ad = ga[r].derivatives()[static_cast<Eigen::Index>(i)];
-          EXPECT_NEAR(ad, fd, 1e-6 * std::abs(fd) + 1e-9 * row_max[r] + 1e-9)
+          EXPECT_NEAR(ad, fd, kFdRelTol * std::abs(fd) + kChainRoundoffTol * row_max[r] + kFdAbsTol)
               << p.constraint_names[r] << " d/dy" << i << " (row's largest partial " << row_max[r] << ")";
         }
       }
@@ -170,7 +175,10 @@ TEST(TuneProblem, PullBackEndsAtTheFile) {
   const auto sol = solve_smooth(cp.problem(), cp.file_point());
   EXPECT_EQ(cp.toward_file(sol.y, 0.0), cp.file_point());
   const auto end = cp.toward_file(sol.y, 1.0);
-  for (std::size_t i = 0; i < end.size(); ++i) EXPECT_NEAR(end[i], sol.y[i], 1e-12 * (1 + std::abs(sol.y[i]))) << i;
+  constexpr double kEndpointRoundoffTol = 1e-12;  // the path's end point is sol.y up to rounding
+  ASSERT_FALSE(end.empty());
+  for (std::size_t i = 0; i < end.size(); ++i)
+    EXPECT_NEAR(end[i], sol.y[i], kEndpointRoundoffTol * (1 + std::abs(sol.y[i]))) << i;
 }
 
 }  // namespace

@@ -76,7 +76,10 @@ TEST(TuneSolver, InfeasibleProblemIsReportedNotFeasible) {
   const auto rs = random_search(p, 50, 3);
   EXPECT_FALSE(rs.feasible);
   EXPECT_TRUE(std::isnan(rs.f));
-  EXPECT_NEAR(rs.worst_g, -5.0, 0.5);  // the closest point is the upper bound y = 5
+  // the closest point is the upper bound y = 5; of 50 uniform draws on [−5, 5] the largest lies
+  // within 0.5 of it (seed 3; an i.i.d. draw would miss that with probability 0.95^50 ≈ 8 %)
+  constexpr double kLargestDrawTol = 0.5;
+  EXPECT_NEAR(rs.worst_g, -5.0, kLargestDrawTol);
 }
 
 TEST(TuneSolver, MultistartIsTheSameForAnyNumberOfWorkers) {

@@ -192,10 +192,11 @@ TEST(UlogTopics, SmallLogCountsAndSizesMatchAnIndependentScan) {
   EXPECT_EQ(att->column("q[4]"), nullptr);
   EXPECT_EQ(att->field_names.front(), "timestamp");
   // unit quaternions, to the float32 precision they were logged with
+  constexpr double kFloat32NormTol = 1e-5;  // |q|² of float32 components: ~1e-7 rounding, with margin
   for (std::size_t k = 0; k < att->size(); ++k) {
     double n = 0;
     for (int i = 0; i < 4; ++i) n += std::pow((*att->column("q[" + std::to_string(i) + "]"))[k], 2);
-    ASSERT_NEAR(n, 1.0, 1e-5) << k;
+    ASSERT_NEAR(n, 1.0, kFloat32NormTol) << k;
   }
   const auto* ts = att->column("timestamp");
   ASSERT_NE(ts, nullptr);

@@ -41,7 +41,8 @@ TEST(GlobalStage, TrapezoidMembersAreInTheClass) {
   const Eigen::VectorXd z = trapezoid_member(cls, 0, 1.0, 0.0, 0.1);
   double fastest = 0;
   for (int i = 0; i + 1 < cls.knots(); ++i) fastest = std::max(fastest, std::abs(z[i + 1] - z[i]) / cls.knot_spacing());
-  EXPECT_NEAR(fastest, 2 * M_PI, 1e-9);
+  constexpr double kRateRoundoffTol = 1e-9;  // knot differences <= 10 over a spacing of 0.2: round-off
+  EXPECT_NEAR(fastest, 2 * M_PI, kRateRoundoffTol);
 }
 
 TEST(GlobalStage, FindsTheGlobalOptimumHiddenBehindALocalOne) {
@@ -73,7 +74,8 @@ TEST(GlobalStage, FindsTheGlobalOptimumHiddenBehindALocalOne) {
   GlobalStageParams p;  // x0 = (1, 0, 0): the local bump
   const GlobalStageResult r = global_stage(E, cls, +1.0, p);
   EXPECT_GT(r.best, 0.98);
-  EXPECT_NEAR(r.x[2], 0.4, 0.01);
+  constexpr double kPhaseTol = 0.01;  // a sixth of the phase grid's cell 1/16: Nelder–Mead refines it
+  EXPECT_NEAR(r.x[2], 0.4, kPhaseTol);
   EXPECT_EQ(r.evaluations, calls);
   EXPECT_LE(r.evaluations, p.max_evals + 1);  // Nelder–Mead may finish its last step
   EXPECT_LE(cls.max_violation(r.z), 1e-12);

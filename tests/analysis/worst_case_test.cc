@@ -224,9 +224,10 @@ TEST(WorstCase, ClassLpFindsTheVertex) {
   Eigen::VectorXd y;
   std::string status;
   ASSERT_TRUE(class_lp(cls, c, y, status)) << status;
+  constexpr double kInteriorPointTol = 1e-6;  // Ipopt's LP (tol 1e-9) ends just inside the vertex
   for (int i = 0; i < 5; ++i) {
-    EXPECT_NEAR(y[cls.knot_index(0, i)], 1.0, 1e-6);
-    EXPECT_NEAR(y[cls.knot_index(1, i)], -1.0, 1e-6);
+    EXPECT_NEAR(y[cls.knot_index(0, i)], 1.0, kInteriorPointTol);
+    EXPECT_NEAR(y[cls.knot_index(1, i)], -1.0, kInteriorPointTol);
   }
   EXPECT_LE(cls.max_violation(y), 1e-12);
 }
@@ -237,7 +238,7 @@ TEST(WorstCase, ClassLpFindsTheVertex) {
 namespace quadcert::analysis {
 namespace {
 
-// Issue 15, the class follows the file: with class_from_file the search explores the class of the
+// The class follows the file: with class_from_file the search explores the class of the
 // loop's own disturbance (here sines of 0.5 rad/s², slopes 0.5 and 1 rad/s³), not the library's
 // default |d| ≤ 10; the winner lies in that class and no "not a member" warning is raised.
 TEST(WorstCase, ClassFollowsTheLoopsDisturbance) {
@@ -263,8 +264,9 @@ TEST(WorstCase, ClassFollowsTheLoopsDisturbance) {
   const ResolvedClass expect = class_from_file(loop.disturbance, p.t0, p.horizon, p.disturbance_class, p.class_given);
   EXPECT_EQ(r.disturbance_class.bound, expect.params.bound);
   EXPECT_EQ(r.disturbance_class.rate, expect.params.rate);
-  EXPECT_NEAR(r.disturbance_class.bound[0], 0.5, 1e-12);
-  EXPECT_NEAR(r.disturbance_class.rate[1], 1.0, 1e-12);
+  constexpr double kClosedFormTol = 1e-12;  // sup|d| = |a|, sup|ḋ| = |a|ω in double: round-off
+  EXPECT_NEAR(r.disturbance_class.bound[0], 0.5, kClosedFormTol);
+  EXPECT_NEAR(r.disturbance_class.rate[1], 1.0, kClosedFormTol);
   EXPECT_EQ(r.class_source.D, kDerivedFromDisturbance);
   EXPECT_EQ(r.class_source.knots, "test");
   EXPECT_EQ(r.file_bound, r.disturbance_class.bound);
@@ -281,7 +283,7 @@ TEST(WorstCase, ClassFollowsTheLoopsDisturbance) {
 namespace quadcert::analysis {
 namespace {
 
-// Issue 15, the joint worst case over the plant's inertia, on a loop where the worst inertia is at
+// The joint worst case over the plant's inertia, on a loop where the worst inertia is at
 // the upper bound on every axis: FACM without disturbance estimate (d̂ = 0) commands u = J v with
 // the NOMINAL J, so the plant sees ẋ2 = (J/J_p) v + d + B_{J_p}(x2): a larger J_p scales the
 // feedback by J/J_p < 1 and weakens the rejection of d on each axis (for a constant d the
@@ -314,10 +316,12 @@ TEST(WorstCase, JointInertiaWorstCaseIsAtTheUpperBound) {
   p.seed = 3;
   const WorstCaseResult r = worst_case(loop, p);
   ASSERT_TRUE(r.ok) << r.message;
+  // at a bound means |θ| >= 1 − 1e-9, so the factor 1 + 0.2θ is within 2e-10 of 1.2
+  constexpr double kAtBoundTol = 1e-8;
   for (int j = 0; j < 3; ++j) {
     EXPECT_TRUE(r.inertia_at_bound[static_cast<std::size_t>(j)]) << j;
-    EXPECT_NEAR(r.worst_inertia_factor[j], 1.2, 1e-8) << j;
-    EXPECT_NEAR(r.worst_inertia[j], 1.2 * loop.plant.J[j], 1e-8 * loop.plant.J[j]) << j;
+    EXPECT_NEAR(r.worst_inertia_factor[j], 1.2, kAtBoundTol) << j;
+    EXPECT_NEAR(r.worst_inertia[j], 1.2 * loop.plant.J[j], kAtBoundTol * loop.plant.J[j]) << j;
   }
   EXPECT_EQ(r.random_search_simulations, r.simulations);  // the same budget
   // the premise: at the worst disturbance, Σ grows with θ (all axes together)
@@ -370,9 +374,11 @@ TEST(WorstCase, JointInitialAttitudeWorstCaseIsOnTheBox) {
   p.structured = false;
   const WorstCaseResult r = worst_case(loop, p);
   ASSERT_TRUE(r.ok) << r.message;
+  // at a bound means |z| >= 1 − 1e-9, so the attitude 0.05·z is within 5e-11 of ±0.05
+  constexpr double kAtBoundTol = 1e-9;
   for (int j = 0; j < 3; ++j) {
     EXPECT_TRUE(r.attitude_at_bound[static_cast<std::size_t>(j)]) << j;
-    EXPECT_NEAR(std::abs(r.worst_initial_attitude[j]), 0.05, 1e-9) << j;
+    EXPECT_NEAR(std::abs(r.worst_initial_attitude[j]), 0.05, kAtBoundTol) << j;
   }
   const DisturbanceClassParams& cp = r.disturbance_class;
   const long m = steps_per_interval(p.horizon, cp.knots, p.dt);

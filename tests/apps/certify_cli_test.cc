@@ -82,7 +82,7 @@ TEST_F(CertifyCli, SoundPolicyExits1OnTheGuaranteeNotOnVacuousBoundsAndJsonJunit
   const auto r =
       certify({cfg.string(), "--out", (dir_ / "out").string(), "--junit", junit.string(), "--require", "sound"});
   // Policy = every sound form. The run-based T2s.time_bound is vacuous (the FDO error starts
-  // inside V <= V_b in each segment): the best case, so it holds (issue 27). What fails: the
+  // inside V <= V_b in each segment): the best case, so it holds. What fails: the
   // closed-form T1s.invariant_domain (required by "sound", not by the default policy), and
   // G.attitude_band — without the tube (reach rows off here) the guarantee is Theorem 1's 2.97 rad
   // against a 0.01-rad band. stderr says so in one line.
@@ -108,6 +108,10 @@ TEST_F(CertifyCli, SoundPolicyExits1OnTheGuaranteeNotOnVacuousBoundsAndJsonJunit
     ids.insert(id + ":" + ch);
     EXPECT_TRUE(forms.count(form)) << id << " form " << form;
     EXPECT_TRUE(channels.count(ch)) << id << " channel " << ch;
+    // proofs::certify throws on its own rows whose id is missing from known_check_ids(), but
+    // studies/certify.cc appends G.attitude_band (and S.producible with motors:) after that
+    // check; --require validates its tokens against known_check_ids(), so an appended row
+    // missing there could be printed yet not be required by name. This guards those rows.
     EXPECT_NE(std::find(known.begin(), known.end(), id), known.end()) << id;
     // every verdict traces back to the paper: a theorem or assumption, with an equation where one exists
     EXPECT_TRUE(ref.rfind("Theorem 1", 0) == 0 || ref.rfind("Theorem 2", 0) == 0 || ref == "Assumption 1") << id << ": " << ref;
@@ -148,8 +152,15 @@ TEST_F(CertifyCli, SoundPolicyExits1OnTheGuaranteeNotOnVacuousBoundsAndJsonJunit
   EXPECT_EQ(required_failing, 2);  // T1s.invariant_domain (a finding) and G.attitude_band, nothing else
 
   // Printed-form findings that hold for any budget (closed form): h1 < 0, Π never PD, steps break A1.
+  // T1.h1 with the printed constants is a polynomial in them equal to −17.5025 up to round-off
+  // (|h1| ~ 20, a few ulps); certificate.json writes round-trip digits
+  constexpr double kPrintedH1Tol = 1e-9;
+  int printed_h1 = 0;
   for (const auto& c : j["checks"]) {
-    if (c["id"] == "T1.h1" && c["form"] == "printed") { EXPECT_NEAR(c["value"].get<double>(), -17.5025, 1e-9); }
+    if (c["id"] == "T1.h1" && c["form"] == "printed") {
+      ++printed_h1;
+      EXPECT_NEAR(c["value"].get<double>(), -17.5025, kPrintedH1Tol);
+    }
     if (c["id"] == "T2.Pi") { EXPECT_EQ(c["holds"], false); }
     if (c["id"] == "A1.rate_bound") { EXPECT_EQ(c["holds"], false); }
     if (c["id"] == "T2s.time_bound_z0") { EXPECT_EQ(c["holds"], true) << c["note"]; }
@@ -163,6 +174,7 @@ TEST_F(CertifyCli, SoundPolicyExits1OnTheGuaranteeNotOnVacuousBoundsAndJsonJunit
           EXPECT_THAT(d["note"].get<std::string>(), HasSubstr("not applicable: premise refuted"));
         }
   }
+  EXPECT_EQ(printed_h1, 3);  // one per channel: the closed-form value above was checked
 
   // JUnit: one test case per check, the same verdicts.
   const std::string xml = read_file(junit);
@@ -213,7 +225,7 @@ TEST_F(CertifyCli, DefaultPolicyRestsOnTheProvedLevelSetRowsAndS2sOnlyFailingRow
     if (id == "T2s.time_bound") { EXPECT_EQ(c["required"], false); }
     if (id == "T2s.direct") { EXPECT_EQ(c["evidence"], "proved") << c["note"]; }
     if (id == "T2s.residual_levels") {
-      // issue 11's target: guaranteed observer residual <= 10 rad/s² on Scenario 2 (was 25)
+      // the level-set proof's target: guaranteed observer residual <= 10 rad/s² on Scenario 2
       EXPECT_EQ(c["evidence"], "proved") << c["note"];
       EXPECT_LE(c["value"].get<double>(), 10.0) << c["note"];
       ++levels;
@@ -225,15 +237,15 @@ TEST_F(CertifyCli, DefaultPolicyRestsOnTheProvedLevelSetRowsAndS2sOnlyFailingRow
       EXPECT_EQ(c["evidence"], "proved");
     }
     if (id == "T2s.time_bound_levels_z0") {
-      // issue 11's target: sound T2 time bound <= 10× simulation (the Lemma-style one is ~4e5×)
+      // the level-set proof's target: sound T2 time bound <= 10× simulation (the Lemma-style one is ~4e5×)
       EXPECT_EQ(c["holds"], true) << c["note"];
       EXPECT_LE(c["ratio_to_simulation"].get<double>(), 10.0) << c["note"];
       EXPECT_GE(c["ratio_to_simulation"].get<double>(), 1.0) << c["note"];
     }
     if (id == "T1s.direct") {
-      // issue 11: the premise is proved by the interval proof (theorem1_proof.h) on S2
+      // the premise is proved by the interval proof (theorem1_proof.h) on S2
       EXPECT_EQ(c["evidence"], "proved") << c["note"];
-      // issue 27: the value is what is proved (the prover's bound, <= 0), not the falsifier's
+      // the value is what is proved (the prover's bound, <= 0), not the falsifier's
       // sampled maximum, and the note names what the proof excludes (the guard slabs)
       EXPECT_LE(c["value"].get<double>(), 0.0);
       const std::string note = c["note"];
@@ -295,9 +307,12 @@ TEST_F(CertifyCli, DefaultPolicyRestsOnTheProvedLevelSetRowsAndS2sOnlyFailingRow
 }
 
 TEST_F(CertifyCli, TorqueAuthorityFailsWhenTheLimitCannotRejectTheDisturbance) {
-  // Known answer (issue 9): yaw needs J_z·D_z = 0.006564 N·m·s²·8.4 rad/s² = 0.0551 N·m to reject
+  // Known answer: yaw needs J_z·D_z = 0.006564 N·m·s²·8.4 rad/s² = 0.0551 N·m to reject
   // the worst disturbance of Scenario 2 (ẍ1d,ψ = 0, B_r = 0 since Jx = Jy); roll and pitch need
   // ≈ 0.04 N·m. With u_max = 0.045 N·m only S.authority[r] fails — required by default: exit 1.
+  // the row's value is the closed-form product J_z·D_z (~0.055 N·m): only round-off separates it
+  // from the same product here
+  constexpr double kAuthorityTol = 1e-9;
   std::string text = read_file(fast_config("s2"));
   const std::string from = "u_max: [0.5, 0.5, 0.5]";
   const auto at = text.find(from);
@@ -316,7 +331,7 @@ TEST_F(CertifyCli, TorqueAuthorityFailsWhenTheLimitCannotRejectTheDisturbance) {
       if (c["channel"] == "r") {
         EXPECT_EQ(c["holds"], false) << c["note"];
         EXPECT_EQ(c["evidence"], "refuted");
-        EXPECT_NEAR(c["value"].get<double>(), 0.006564 * 8.4, 1e-9) << c["note"];
+        EXPECT_NEAR(c["value"].get<double>(), 0.006564 * 8.4, kAuthorityTol) << c["note"];
       }
     }
   EXPECT_EQ(seen, 3);
@@ -328,7 +343,7 @@ TEST_F(CertifyCli, RequireSelectsTheChecksExit0And1) {
   auto r = certify({cfg.string(), "--out", (dir_ / "a").string(), "--require", "T2s.P,T2s.Pi,T1s.h1,T1s.h2"});
   EXPECT_EQ(r.exit_code, 0) << r.err;
   EXPECT_THAT(r.err, HasSubstr("CERTIFIED — every required check holds; required rows: "));
-  // the table's first line says the verdict and how the required rows know it (issue 27)
+  // the table's first line says the verdict and how the required rows know it (their evidence)
   EXPECT_EQ(r.out.rfind("certificate of ", 0), 0u) << r.out.substr(0, 200);
   // (the table wraps at spaces, where the path's length puts the breaks: compare unwrapped)
   std::string head = r.out.substr(0, r.out.find("gains and limits:"));

@@ -1,4 +1,4 @@
-// `quadcert certify` on the user cases of issue 9 (owned by the hints helper):
+// `quadcert certify` on two user cases (owned by the hints helper):
 //  * a loop whose torque limit u_max = 0.07 N·m is below a constant 0.09 N·m wind torque on roll
 //    (disturbance given as a torque): the simulated loop flips over, S.authority[p] fails, the
 //    certificate fails under the default policy, and the row carries a computed hint whose
@@ -98,15 +98,20 @@ TEST_F(CertifyHintsCli, WindTorqueAboveTheLimitFlipsTheLoopFailsAuthorityAndTheH
   EXPECT_LT(m1, -0.02) << auth["note"];
   // the computed hint: ∂m/∂u_max = 1 and ∂m/∂scale = −J·D = −0.09 N·m (the formula is linear in
   // both, so the difference is exact up to round-off: 1e-6 of the margin's scale 0.1 N·m)
+  // (central differences at h = 1e-4·p, certify_hints.cc: for a margin linear in p their
+  // round-off is ~ε·|m|/h ~ 1e-12, so each tolerance below leaves room while a wrong slope fails)
+  constexpr double kStepHalvingTol = 1e-7;      // the difference at h against the one at 2h
+  constexpr double kUnitSlopeTol = 1e-6;        // ∂m/∂u_max = 1, slope of order 1
+  constexpr double kDisturbanceSlopeTol = 1e-7; // ∂m/∂scale = −0.09 N·m
   ASSERT_TRUE(auth["hint"].is_object()) << auth.dump();
   double d_umax = NAN, d_scale = NAN;
   for (const auto& t : auth["hint"]["terms"]) {
-    EXPECT_NEAR(t["derivative_2h"].get<double>(), t["derivative"].get<double>(), 1e-7) << t.dump();
+    EXPECT_NEAR(t["derivative_2h"].get<double>(), t["derivative"].get<double>(), kStepHalvingTol) << t.dump();
     if (t["parameter"] == "plant.u_max[p]") d_umax = t["derivative"];
     if (t["parameter"] == "disturbance.scale") d_scale = t["derivative"];
   }
-  EXPECT_NEAR(d_umax, 1.0, 1e-6) << auth["hint"]["text"];
-  EXPECT_NEAR(d_scale, -0.09, 1e-7) << auth["hint"]["text"];
+  EXPECT_NEAR(d_umax, 1.0, kUnitSlopeTol) << auth["hint"]["text"];
+  EXPECT_NEAR(d_scale, -0.09, kDisturbanceSlopeTol) << auth["hint"]["text"];
   EXPECT_EQ(auth["hint"]["margin_unit"], "N·m");
 
   // Move u_max[p] the way the hint says (+0.01 N·m) and certify again: the margin rises, by about
@@ -117,7 +122,8 @@ TEST_F(CertifyHintsCli, WindTorqueAboveTheLimitFlipsTheLoopFailsAuthorityAndTheH
   const nlohmann::json b = nlohmann::json::parse(read_file(dir_ / "b/certificate.json"));
   const double m2 = row(b, "S.authority", "p")["margin"].get<double>();
   EXPECT_GT(m2, m1) << "moved u_max[p] up, margin " << m1 << " -> " << m2;
-  EXPECT_NEAR(m2 - m1, d_umax * 0.01, 0.005) << m1 << " -> " << m2;
+  constexpr double kRecertifiedMoveTol = 0.005;  // N·m: the run-dependent terms, as said above
+  EXPECT_NEAR(m2 - m1, d_umax * 0.01, kRecertifiedMoveTol) << m1 << " -> " << m2;
 }
 
 TEST_F(CertifyHintsCli, NdiOnlyFileSaysWhichRunWasCertifiedAndThatItWasAdded) {
@@ -139,11 +145,11 @@ TEST_F(CertifyHintsCli, NdiOnlyFileSaysWhichRunWasCertifiedAndThatItWasAdded) {
   EXPECT_THAT(other["note"].get<std::string>(), HasSubstr("NDI only"));
 }
 
-// Issue 27, "same gains, opposite verdicts": from its own start (observer error 0, inside the
-// proved level c_res: T2s.time_bound_levels vacuous) paper_s1 was NOT CERTIFIED, and from a worse
-// start (a wrong d̂(0), as the old hint proposed) the same gains certified. Now the start inside
-// the target is the best case: both starts give the same verdict for the same reason (the
-// guarantee row), the vacuous row holds, and no hint names a start.
+// Same gains, same verdict, whatever the start: paper_s1 from its own start (observer error 0,
+// inside the proved level c_res: T2s.time_bound_levels vacuous) and from a worse start (a wrong
+// d̂(0)) are judged alike. The start inside the target is the best case: both starts give the same
+// verdict for the same reason (the guarantee row), the vacuous row holds, and no hint proposes a
+// worse start.
 TEST_F(CertifyHintsCli, ScenarioOneSameGainsFromTwoStartsSameVerdictAndNoHintProposesAWorseStart) {
   auto s1 = [&](const std::string& dhat) {
     std::string text = read_file(kConfigs / "paper_s1.yaml");

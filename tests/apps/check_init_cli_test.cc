@@ -51,7 +51,7 @@ TEST(CheckInit, CheckReportsEveryProblemAndTheWarnings) {
   const fs::path good = dir / "good.yaml";
   ASSERT_EQ(testing::run_quadcert({"init", good.string()}, dir).exit_code, 0);
   std::string text = testing::read_file(good);
-  // J = [11, 11, 21] (the airframe): valid, but warned about
+  // J = [11, 11, 21] kg·m² (implausible for a multirotor): valid, but warned about
   text.replace(text.find("J: [0.004021, 0.004021, 0.006564]"), 34, "J: [11, 11, 21]");
   text.replace(text.find("horizon: 10.0"), 13, "horizon: 0.05");  // the simulate below stays short
   testing::write_file(dir / "heavy.yaml", text);

@@ -86,7 +86,7 @@ TEST_F(Cli, VersionPrintsVersionAndRevision) {
   EXPECT_TRUE(std::regex_search(r.out, std::regex(R"(quadcert 0\.1\.0 \(git ([0-9a-f]{7,}|unknown)\))"))) << r.out;
 }
 
-// issue 9: summary.json states what ran, and its metrics do not depend on --dt-out
+// summary.json states what ran, and its metrics do not depend on --dt-out (they are at full rate)
 TEST_F(Cli, SummaryStatesTheParametersAndFullRateMetrics) {
   const auto cfg = config("s2.yaml", s2_with("C1: [3.75, 3.75, 3.75]", "C1: [3.5, 3.75, 3.75]"));
   const auto a = run({"simulate", cfg.string(), "--out", (dir_ / "a").string()});
@@ -101,7 +101,8 @@ TEST_F(Cli, SummaryStatesTheParametersAndFullRateMetrics) {
   EXPECT_TRUE(ja["defaults_applied"].is_array());
   EXPECT_TRUE(ja["warnings"].is_array());
   EXPECT_EQ(ja["config_sha256"].get<std::string>().size(), 64u);
-  // before issue 9, --dt-out 0.5 moved roll IAE 0.178 → 0.203, overshoot 0.026 → 0.006, peak |u| 0.30 → 0.09
+  // metrics taken on the output grid would move with it: at --dt-out 0.5, roll IAE 0.178 → 0.203,
+  // overshoot 0.026 → 0.006, peak |u| 0.30 → 0.09
   constexpr double kTol = 1e-8;  // the integrator's rtol
   for (const char* ch : {"p", "q", "r"})
     for (const char* m : {"iae", "ise", "overshoot", "peak_u", "time_saturated"}) {
@@ -110,7 +111,7 @@ TEST_F(Cli, SummaryStatesTheParametersAndFullRateMetrics) {
     }
 }
 
-// issue 9: one run directory, one run
+// one run directory, one run
 TEST_F(Cli, AnOutDirOfAnotherCommandIsRefusedUnlessForced) {
   fs::create_directories(dir_ / "out");
   write_file(dir_ / "out/run.json", R"({"command": "certify", "files": ["certificate.json", "run.json"]})");
@@ -282,8 +283,8 @@ TEST_F(Cli, CertifyJunitPathIsCheckedBeforeTheRun) {
   EXPECT_TRUE(fs::exists(dir_ / "out/certificate.json"));
 }
 
-// Issue 27: simulate into a directory holding a simulate-and-report of another file replaced the
-// data and left the other airframe's index.html beside it. Now: refused (exit 2, nothing changed);
+// simulate into a directory holding a simulate-and-report of another file must not replace the
+// data and leave the other airframe's index.html beside it: refused (exit 2, nothing changed);
 // --force replaces the whole run, its page included; the same file again is a plain re-run.
 TEST_F(Cli, ARunDirectoryHoldsOneRunOfOneFile) {
   const fs::path a = config("a.yaml", s2_with("horizon: 10.0", "horizon: 3.0"));
@@ -305,8 +306,8 @@ TEST_F(Cli, ARunDirectoryHoldsOneRunOfOneFile) {
   EXPECT_EQ(run({"simulate", b.string(), "--out", out}).exit_code, 0);  // a re-run of the same file
 }
 
-// Issue 27: a tumbling quad (a disturbance torque above u_max) simulated to exit 0 without a
-// word. Now summary.json says lost_control, stderr says how, and the exit is 1 unless allowed.
+// A tumbling quad (a disturbance torque above u_max) must not simulate to exit 0 without a word:
+// summary.json says lost_control, stderr says how, and the exit is 1 unless allowed.
 TEST_F(Cli, SimulateStatesALostControlAndExits1UnlessAllowed) {
   const fs::path f = config("weak.yaml", s2_with("u_max: [0.5, 0.5, 0.5]", "u_max: [0.01, 0.5, 0.5]"));
   const std::string out = (dir_ / "out").string();
@@ -428,8 +429,8 @@ void interrupted_run_leaves_nothing(const fs::path& dir, int sig) {
   EXPECT_TRUE(files_under(out).empty()) << "files were left in --out";
 }
 
-// Issue 27: an interrupted margins (which opens --out before its long run) left an empty --out
-// behind. The directories quadcert created for the run go with it; one that existed stays.
+// An interrupted margins (which opens --out before its long run) must not leave an empty --out
+// behind: the directories quadcert created for the run go with it; one that existed stays.
 TEST_F(Cli, AnInterruptedRunLeavesNoDirectoryItCreated) {
   write_slow_config(dir_);
   const fs::path out = dir_ / "new" / "out";

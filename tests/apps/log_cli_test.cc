@@ -44,9 +44,12 @@ TEST(LogCli, IdentifiesTheHopChecksTheEnvelopeAndReplaysIt) {
                               dir);
   ASSERT_TRUE(r.exit_code == 0 || r.exit_code == 1) << r.err;  // 1: the flight left the envelope
   const auto j = nlohmann::json::parse(read_file(dir / "out/log.json"));
-  // the window defaults to the time in the air (vehicle_land_detected: 2.36 s to 3.51 s)
-  EXPECT_NEAR(j["identification"]["window"]["from"].get<double>(), 2.3647, 1e-3);
-  EXPECT_NEAR(j["identification"]["window"]["to"].get<double>(), 3.5134, 1e-3);
+  // the window defaults to the time in the air (vehicle_land_detected: 2.36 s to 3.51 s); its
+  // edges are that topic's µs time stamps, written here to 4 decimals: 1 ms pins them to the
+  // landed/in-air switches without depending on the stamps' last digits
+  constexpr double kWindowEdgeTol = 1e-3;
+  EXPECT_NEAR(j["identification"]["window"]["from"].get<double>(), 2.3647, kWindowEdgeTol);
+  EXPECT_NEAR(j["identification"]["window"]["to"].get<double>(), 3.5134, kWindowEdgeTol);
   for (int a = 0; a < 3; ++a) {
     const double D = j["class"]["D"][a].get<double>();
     EXPECT_TRUE(std::isfinite(D) && D > 0) << a;
@@ -71,7 +74,9 @@ TEST(LogCli, IdentifiesTheHopChecksTheEnvelopeAndReplaysIt) {
   const auto s = run_quadcert({"simulate", emitted.string(), "--out", (dir / "sim").string()}, dir);
   ASSERT_EQ(s.exit_code, 0) << s.err;
   const auto summary = nlohmann::json::parse(read_file(dir / "sim/summary.json"));
-  EXPECT_NEAR(summary["horizon"].get<double>(), 3.5134 - 2.3647, 2e-3);
+  // the replayed horizon is to − from: the two edges' tolerances added
+  constexpr double kHorizonTol = 2e-3;
+  EXPECT_NEAR(summary["horizon"].get<double>(), 3.5134 - 2.3647, kHorizonTol);
   // the report of the log's run directory has the flight-log section
   const auto rep = run_quadcert({"report", (dir / "out").string()}, dir);
   ASSERT_EQ(rep.exit_code, 0) << rep.err;

@@ -1,4 +1,4 @@
-// Margins gateable in `quadcert certify` (issue 13): rows M.<margin> with thresholds from
+// Margins gateable in `quadcert certify`: rows M.<margin> with thresholds from
 // margins.thresholds, required by --require or certify.require. On a short Scenario 2 (3 s, the
 // FDOACM run, the disturbance margin only, a 4-point scan): the margin that `quadcert margins`
 // measures is the row's value (same settings, same number); a threshold at half of it holds (exit 0),
@@ -123,7 +123,7 @@ TEST_F(MarginGateCli, TwiceTheMeasuredMarginFailsFromTheFilesPolicy) {
 }
 
 TEST_F(MarginGateCli, ProvedEvidenceTakesTheTubesEdgeTheSameAsQuadcertMarginsProved) {
-  // margins.evidence: proved (issue 24): the row's value is the tube's proved edge, evidence
+  // margins.evidence: proved: the row's value is the tube's proved edge, evidence
   // proved, and the note says what the proof covers; `quadcert margins --proved` on the same file
   // finds the same edge. Scenario 2's disturbance jumps at 2 s: it is not a member of the class of
   // reach.class, and both outputs say so.

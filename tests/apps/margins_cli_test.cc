@@ -77,7 +77,7 @@ TEST(MarginsCli, SmallRunWritesEveryFile) {
 }
 
 TEST(MarginsCli, ProvedSideOfScenario2WithAMemberOfItsClassNeverPassesTheSimulatedEdge) {
-  // proved ⊆ simulated (issue 24) on the shipped Scenario 2 with its reach: class: Table 1 jumps at
+  // proved ⊆ simulated on the shipped Scenario 2 with its reach: class: Table 1 jumps at
   // 2 s and 6 s and is no member of that class (the shipped run says "not comparable"), so d(t) is
   // replaced by smooth sines inside the class (|d| <= (8, 8, 8.4), |d'| <= (0.63, 6.3, 1.9)):
   // every simulated run of each margin is then one solution the tube covers, and a proved edge

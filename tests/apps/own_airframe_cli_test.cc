@@ -1,4 +1,4 @@
-// A user's own airframe end to end (issues 9 and 11): the starter of `quadcert init --airframe
+// A user's own airframe end to end: the starter of `quadcert init --airframe
 // crazyflie21` is refused a certificate for a stated reason (no yaw disturbance: the yaw observer
 // starts inside its residual level set, so its time bound certifies nothing), and
 // configs/crazyflie21_wind.yaml — the same airframe in a three-axis wind — is CERTIFIED, a
@@ -25,10 +25,10 @@ const nlohmann::json* row(const nlohmann::json& cert, const std::string& id, con
   return nullptr;
 }
 
-// Issue 27: the starter was NOT CERTIFIED because its yaw observer starts inside its proved level
-// (a vacuous row, now the best case: it holds), and crazyflie21_wind.yaml was CERTIFIED although
-// its own motors produce 0.339 of its u_max box. Both are now judged on what the gains guarantee
-// (G.attitude_band: Theorem 1 alone, 2.9 rad against 0.01) and on the rotors (S.producible).
+// The starter's yaw observer starts inside its proved level: a vacuous row, the best case, so it
+// holds and is not what fails; crazyflie21_wind.yaml's own motors produce only 0.339 of its u_max
+// box. Both are judged on what the gains guarantee (G.attitude_band: Theorem 1 alone, 2.9 rad
+// against 0.01) and on the rotors (S.producible), not on the start.
 TEST(OwnAirframe, StarterAndWindyFileAreJudgedOnTheGuaranteeAndTheRotorsNotOnTheStart) {
   const fs::path dir = testing::scratch_dir("own_airframe");
   const fs::path starter = dir / "mine.yaml";
@@ -53,8 +53,10 @@ TEST(OwnAirframe, StarterAndWindyFileAreJudgedOnTheGuaranteeAndTheRotorsNotOnThe
   EXPECT_EQ(good["certified"], false);
   const nlohmann::json* prod = row(good, "S.producible", "all");
   ASSERT_NE(prod, nullptr);
-  // the same number as `quadcert margins` on this file (box_scale of analysis/attainable_moments.h)
-  EXPECT_NEAR((*prod)["value"].get<double>(), 0.339, 5e-4);
+  // the same number as `quadcert margins` on this file (box_scale of analysis/attainable_moments.h),
+  // which prints it to 3 significant digits: half a unit of the third digit
+  constexpr double kThreeDigitsTol = 5e-4;
+  EXPECT_NEAR((*prod)["value"].get<double>(), 0.339, kThreeDigitsTol);
   EXPECT_EQ((*prod)["required"], true);
   EXPECT_THAT((*prod)["hint"]["text"].get<std::string>(), HasSubstr("lower plant.u_max to at most"));
   // every theorem row holds as before: the verdict is about the guarantee and the rotors
@@ -80,11 +82,14 @@ TEST(OwnAirframe, StarterAndWindyFileAreJudgedOnTheGuaranteeAndTheRotorsNotOnThe
   fs::remove_all(dir);
 }
 
-// Issue 27's two airframes are example files (examples/airframes/): both track in simulation, and
+// Two user airframes are example files (examples/airframes/): both track in simulation, and
 // certify's first lines state what the certificate guarantees in radians of attitude error —
 // Theorem 1's residual, from V_res, against the settle band (the theorems' budget kept small here:
 // this is about what is stated).
 TEST(OwnAirframe, ExampleAirframesTrackAndCertifyStatesTheGuaranteeInAttitudeTerms) {
+  // the guarantee is the closed form √(2 V_res) + λ̄1 of the row's value (certificate.json writes
+  // round-trip digits): only the round-off of the square root and the sum (|g| ~ 3) separates them
+  constexpr double kGuaranteeTol = 1e-12;
   const fs::path dir = testing::scratch_dir("example_airframes");
   for (const std::string name : {"f450", "quad250"}) {
     const fs::path src = fs::path(QUADCERT_SOURCE_DIR) / "examples/airframes" / (name + ".yaml");
@@ -105,8 +110,8 @@ TEST(OwnAirframe, ExampleAirframesTrackAndCertifyStatesTheGuaranteeInAttitudeTer
     const double g = cert["guarantee"]["theorem1_attitude_error"].get<double>();
     const nlohmann::json* res = row(cert, "T1s.residual", "all");
     ASSERT_NE(res, nullptr);
-    EXPECT_NEAR(g, std::sqrt(2 * (*res)["value"].get<double>()) + 0.2, 1e-12) << name;  // (10), λ̄1 = certify.box.lambda1
-    // the verdict is the guarantee's (issue 27): NOT CERTIFIED on G.attitude_band alone, whose value is g
+    EXPECT_NEAR(g, std::sqrt(2 * (*res)["value"].get<double>()) + 0.2, kGuaranteeTol) << name;  // (10), λ̄1 = certify.box.lambda1
+    // the verdict is the guarantee's: NOT CERTIFIED on G.attitude_band alone, whose value is g
     EXPECT_EQ(r.exit_code, 1) << name << r.err;
     const nlohmann::json* band = row(cert, "G.attitude_band", "all");
     ASSERT_NE(band, nullptr) << name;

@@ -144,7 +144,7 @@ TEST(ReachCli, TheShippedScenario2FileIsProvedWithTheObserver) {
   EXPECT_EQ(j["controller"], "fdoacm");
   ASSERT_TRUE(j.contains("observer_cells"));
   // The worst-case search in the same class lies inside the tube; the proved peak error is
-  // within issue 23's factor 10 of that attack (the bracket [attack, proved] holds the truth).
+  // within a factor 10 of that attack, the tube's accuracy target (the bracket [attack, proved] holds the truth).
   EXPECT_FALSE(j["attack"]["contradiction"].get<bool>()) << j["attack"]["message"];
   double worst_proved = 0.0;
   for (const auto& row : j["rows"])
@@ -196,7 +196,7 @@ TEST(ReachCli, CertifyCarriesTheTubesRowsAndFailsOnABandTheTubeCannotMeet) {
     }
   EXPECT_EQ(rows, 13);
   EXPECT_THAT(r.out + r.err, HasSubstr("R.peak_error[p]"));
-  // the guarantee in attitude terms (issue 27) carries the tube's proved bound on every channel
+  // the guarantee in attitude terms carries the tube's proved bound on every channel
   const auto& g = j["guarantee"];
   ASSERT_EQ(g["tube_attitude_error"].size(), 3u) << g.dump();
   for (const auto& v : g["tube_attitude_error"]) EXPECT_TRUE(v.is_number()) << g.dump();
@@ -204,7 +204,7 @@ TEST(ReachCli, CertifyCarriesTheTubesRowsAndFailsOnABandTheTubeCannotMeet) {
   std::string table = r.out;
   std::replace(table.begin(), table.end(), '\n', ' ');  // wrapped at spaces
   EXPECT_THAT(table, HasSubstr("guaranteed attitude error: "));
-  // G.attitude_band (issue 27) decides with the tube: proved, its value the largest proved bound,
+  // G.attitude_band decides with the tube: proved, its value the largest proved bound,
   // failing because roll's bound exceeds its 0.01 band
   auto band_row = [](const nlohmann::json& cert) -> nlohmann::json {
     for (const auto& c : cert["checks"])

@@ -1,4 +1,4 @@
-// `quadcert report RUN_DIR` on the output of every command (issue 9: the report for every run):
+// `quadcert report RUN_DIR` on the output of every command (every run has its report):
 // each command is run small, then `report`; the page must hold that command's sections with the
 // numbers of its JSON, a user's own parameter file gives its own title, and a corrupt or missing
 // file of the run gives exit 2 naming it, with index.html not written. The margins section comes
@@ -212,7 +212,7 @@ TEST_F(ReportCommands, RoaRunShowsCountsAndTheSlicePlot) {
   EXPECT_TRUE(contains(h, "<h1>My 1.2 kg hexa-less quad</h1>"));
   EXPECT_TRUE(contains(h, "<section id=\"roa\">"));
   const json& c = r["box"]["counts"];
-  // a singular count says how many of its runs start outside the Euler chart (issue 24)
+  // a singular count says how many of its runs start outside the Euler chart
   const long sing = c["singular"].get<long>();
   const std::string apart =
       sing > 0 ? " (" + std::to_string(r["box"]["singular_at_start"].get<long>()) + " of them start outside the Euler chart)" : "";

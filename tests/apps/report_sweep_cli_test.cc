@@ -1,4 +1,4 @@
-// `quadcert report RUN_DIR` on a sweep's run directory (issue 16), from the hand-written files of
+// `quadcert report RUN_DIR` on a sweep's run directory, from the hand-written files of
 // tests/reports/sweep_fixture.h (the engine is not needed): the page is written with the sweep
 // section, and a corrupt or missing sweep.csv gives exit 2 naming it, index.html not written.
 #include <gmock/gmock.h>

@@ -1,4 +1,4 @@
-// `quadcert roa` end to end on a small problem (issue 12): the files it writes, determinism with
+// `quadcert roa` end to end on a small problem: the files it writes, determinism with
 // --jobs 1 vs --jobs 2, and bad roa: input (exit 2, every problem listed, nothing written).
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
@@ -53,7 +53,7 @@ TEST(RoaCli, WritesEveryFileAndIsDeterministicInJobs) {
   EXPECT_EQ(total, 64);
   EXPECT_EQ(j["slices"].size(), 1u);
   EXPECT_EQ(j["slices"][0]["cell_map"]["nx"], 12);
-  // issue 24: the cell map's warnings are on stderr, not only in the file (this slice's samples
+  // the cell map's warnings are on stderr, not only in the file (this slice's samples
   // start from the file's state, its cell map from zero off the slice: they disagree)
   const auto& warnings = j["slices"][0]["cell_map"]["warnings"];
   ASSERT_FALSE(warnings.empty());
@@ -85,7 +85,7 @@ TEST(RoaCli, ZeroDisturbanceIsCertifiedWithTheoremOnesV) {
 }
 
 TEST(RoaCli, ProvedCellsAreInRoaJsonOnStderrAndInTheReport) {
-  // roa.proved (issue 24) on a small roll slice of S2 with its reach: class: the tubes from cells
+  // roa.proved on a small roll slice of S2 with its reach: class: the tubes from cells
   // of ±0.1 rad × ±1 rad/s prove convergence for every disturbance of the class; roa.json has the
   // partition, stderr the line, and the report draws the cells under the samples.
   const fs::path dir = scratch_dir("roa_cli_proved");
@@ -101,7 +101,9 @@ TEST(RoaCli, ProvedCellsAreInRoaJsonOnStderrAndInTheReport) {
   ASSERT_TRUE(p.is_object());
   EXPECT_EQ(p["status"], "ok");
   EXPECT_GT(p["certified"].get<double>(), 0.0) << p["message"];
-  EXPECT_NEAR(p["certified"].get<double>() + p["refuted"].get<double>() + p["undecided"].get<double>(), 1.0, 1e-12);
+  // the three fractions partition the slice: they sum to 1 up to the round-off of their sums
+  constexpr double kFractionSumTol = 1e-12;
+  EXPECT_NEAR(p["certified"].get<double>() + p["refuted"].get<double>() + p["undecided"].get<double>(), 1.0, kFractionSumTol);
   EXPECT_LE(p["tubes"].get<int>(), 6);
   EXPECT_EQ(p["contradictions"], 0);
   EXPECT_FALSE(p["comparable"].get<bool>());  // Table 1 jumps at 2 s

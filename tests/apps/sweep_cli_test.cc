@@ -1,4 +1,4 @@
-// `quadcert sweep` end to end (issue 16): bad --param values are all listed with exit 2 and nothing
+// `quadcert sweep` end to end: bad --param values are all listed with exit 2 and nothing
 // written; a sweep killed mid-run and resumed writes the same CSV as an uninterrupted one while
 // computing only the missing chunks; under mpirun with 2 and 3 ranks the CSV is byte-identical to
 // the local run's; a worker rank killed under mpirun loses no finished chunk and --resume completes the
@@ -216,7 +216,7 @@ TEST(SweepCli, CertificateSweepPrintsTheSummaryProbabilitiesOnly) {
                               dir);
   ASSERT_EQ(r.exit_code, 0) << r.err;
   EXPECT_THAT(r.err, HasSubstr("sweep: P(conditions_hold)"));
-  // issue 27: the probability is not of certification — the caveat and the rows left out are on stdout too
+  // the probability is not of certification — the caveat and the rows left out are on stdout too
   EXPECT_THAT(r.err, HasSubstr("sweep:   conditions_hold = every required certificate row on the gains alone holds (NOT a certificate: "));
   EXPECT_THAT(r.err, HasSubstr("--what certificate_all runs them)"));
   EXPECT_THAT(r.err, ::testing::Not(HasSubstr("P(T2s.")));

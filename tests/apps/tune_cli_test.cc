@@ -1,4 +1,4 @@
-// `quadcert tune` end to end (issue 14): bad `tune:` input lists every problem with exit 2 and
+// `quadcert tune` end to end: bad `tune:` input lists every problem with exit 2 and
 // writes nothing; acceptance that no gains can meet exits 1 naming the closest constraint, with
 // tune.json and no tuned.yaml; a tuned file certifies (`quadcert certify` exits 0 on it), is the
 // same byte for byte with --jobs 1 and 2, and `quadcert report` renders its section.
@@ -83,17 +83,24 @@ TEST(TuneCli, InfeasibleBoundsExit1NamingTheClosestConstraint) {
   // no random point is feasible either: said in words, not printed as nan
   EXPECT_THAT(r.err, HasSubstr("evaluations: none feasible;"));
   EXPECT_THAT(r.err, Not(HasSubstr("nan")));
-  // issue 27: "NOT CERTIFIABLE … the file's own gains certify" read as a contradiction; the
+  // "NOT CERTIFIABLE … the file's own gains certify" alone would read as a contradiction, so the
   // message says which rows that certificate has (here the file's gains fail μ, named above)
   EXPECT_THAT(r.err, HasSubstr("the file's own gains certify (the theorems' rows; quadcert certify adds the G, M and R rows)"));
   EXPECT_FALSE(fs::exists(dir / "out/tuned.yaml"));
   const auto j = nlohmann::json::parse(read_file(dir / "out/tune.json"));
   EXPECT_EQ(j["status"], "not_certifiable");
+  // every Stage-1 start (tune_starts: `starts: 2` of them, the file's point first) ended
+  // infeasible; the derivative-free search's own entry is not a Stage-1 start
+  ASSERT_TRUE(j["starts"].is_array());
+  ASSERT_FALSE(j["starts"].empty());
+  int stage1_starts = 0;
   for (const auto& s : j["starts"]) {
     if (s["status"] != "nelder_mead_feasibility") {
-      EXPECT_FALSE(s["feasible"].get<bool>());
+      ++stage1_starts;
+      EXPECT_FALSE(s["feasible"].get<bool>()) << s.dump();
     }
   }
+  EXPECT_EQ(stage1_starts, 2);
 }
 
 TEST(TuneCli, TunedFileCertifiesAndDoesNotDependOnJobs) {
@@ -165,7 +172,10 @@ TEST(TuneCli, ScenarioOnesYawCommandAtTheBoxCornerIsTheClosedForm) {
   const double alpha = 99.0 / 103.0, e1 = 0.3, Jz = 0.006564;
   const double e2 = 0.9375 * e1 + 0.25 * std::pow(e1, alpha);
   const double u_r0 = -Jz * (3.75 * e2 + 0.25 * std::pow(e2, alpha));
-  EXPECT_NEAR(column("u_r"), u_r0, 1e-12);
+  // trajectory.csv prints round-trip digits, so only the round-off of evaluating the same closed
+  // form in another order separates the two (|u_r0| ~ 1e-2)
+  constexpr double kClosedFormTol = 1e-12;
+  EXPECT_NEAR(column("u_r"), u_r0, kClosedFormTol);
   EXPECT_GT(std::abs(u_r0), 1.89 * 0.005);  // the docs' 1.89 × u_max,r
 }
 

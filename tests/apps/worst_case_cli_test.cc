@@ -148,7 +148,7 @@ TEST_F(WorstCaseCli, NoSucceededStartIsInconclusiveNotConfirmed) {
   EXPECT_EQ(j["confirmed"], true);
   EXPECT_TRUE(j["inconclusive_reason"].is_null());
   EXPECT_THAT(ok.err, HasSubstr("verdict confirmed"));
-  // issue 15: where the worst case lives, and whether it is only a local optimum
+  // where the worst case lives, and whether it is only a local optimum
   EXPECT_THAT(std::vector<std::string>({"local optimum", "two strategies agree"}),
               ::testing::Contains(j["optimality"].get<std::string>()));
   EXPECT_THAT(ok.err, HasSubstr("(" + j["optimality"].get<std::string>() + ")"));
@@ -194,7 +194,7 @@ TEST_F(WorstCaseCli, FailAboveAndTheThresholdKeyGateTheExitCode) {
   EXPECT_THAT(bad.err, HasSubstr("worst_case.threshold"));
 }
 
-// Issue 15, the class follows the file: with the class keys D, rate, steps, step_height left out of
+// The class follows the file: with the class keys D, rate, steps, step_height left out of
 // paper_s2.yaml, the class is Table 1's own over T = 8 s (sup |d|, sup |d'| after 6 s, its jumps at
 // 2 s and 6 s as steps: Assumption 1 broken), printed on stderr and written with its sources; a key
 // given (D) is used and named; a zero disturbance leaves nothing to derive: exit 2, naming the keys.
@@ -245,7 +245,7 @@ TEST_F(WorstCaseCli, TheClassFollowsTheFileUnlessAKeyIsGiven) {
   EXPECT_TRUE(files_under(dir_ / "out").empty()) << "something was written";
 }
 
-// Issue 15, the joint worst case over inertia: worst_case.inertia is user input (exit 2, the field
+// The joint worst case over inertia: worst_case.inertia is user input (exit 2, the field
 // and its rule, nothing written); with it the worst plant inertia is on stderr and in the JSON.
 TEST_F(WorstCaseCli, InertiaKeyIsCheckedAndItsWorstCaseReported) {
   struct Bad {
@@ -334,7 +334,7 @@ void drop_timing(nlohmann::json& j) {
 }
 
 TEST_F(WorstCaseCli, IseWithStructuredScreenAndGateIsIdenticalForOneAndThreeJobs) {
-  // The issue-15 additions (structured screen, families, optimality, threshold) under the
+  // The structured screen, families, optimality and threshold under the
   // process pool: --jobs 1 and --jobs 3 must give the same JSON (timings aside) and exit code.
   std::vector<nlohmann::json> js;
   std::vector<int> codes;

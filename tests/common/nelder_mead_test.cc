@@ -16,9 +16,10 @@ TEST(NelderMead, FindsRosenbrocksMinimum) {
     return 100.0 * std::pow(v[1] - v[0] * v[0], 2) + std::pow(1.0 - v[0], 2);
   };
   const NelderMeadResult r = nelder_mead(f, {-1.2, 1.0});
+  constexpr double kRosenbrockXTol = 1e-4;  // ftol = 1e-12 ⇒ δ ~ 1e-6 (above): 100× inside it
   ASSERT_EQ(r.x.size(), 2u);
-  EXPECT_NEAR(r.x[0], 1.0, 1e-4);
-  EXPECT_NEAR(r.x[1], 1.0, 1e-4);
+  EXPECT_NEAR(r.x[0], 1.0, kRosenbrockXTol);
+  EXPECT_NEAR(r.x[1], 1.0, kRosenbrockXTol);
   EXPECT_LT(r.f, 1e-8);
   EXPECT_LE(r.evals, NelderMeadParams{}.max_evals * (NelderMeadParams{}.restarts + 1));
 }
@@ -27,10 +28,13 @@ TEST(NelderMead, FindsRosenbrocksMinimum) {
 // f(x) = max(|x0 − 2|, |x1 + 1|) has its minimum 0 at (2, −1).
 TEST(NelderMead, HandlesNonSmoothMaxObjectives) {
   const auto f = [](const std::vector<double>& v) { return std::max(std::abs(v[0] - 2.0), std::abs(v[1] + 1.0)); };
+  // f bounds both coordinates' errors, so one tolerance serves x and f; at the kinks the simplex
+  // converges only linearly and may stop short of ftol's accuracy, so 1e-4 of the unit-scale start
+  constexpr double kNonSmoothTol = 1e-4;
   const NelderMeadResult r = nelder_mead(f, {0.0, 0.0});
-  EXPECT_NEAR(r.x[0], 2.0, 1e-4);
-  EXPECT_NEAR(r.x[1], -1.0, 1e-4);
-  EXPECT_NEAR(r.f, 0.0, 1e-4);
+  EXPECT_NEAR(r.x[0], 2.0, kNonSmoothTol);
+  EXPECT_NEAR(r.x[1], -1.0, kNonSmoothTol);
+  EXPECT_NEAR(r.f, 0.0, kNonSmoothTol);
 }
 
 // The evaluation budget is honoured: with max_evals = 20 and no restarts it stops early, and the

@@ -33,7 +33,7 @@ const std::string kSections =
     "controller: {C1: 3.75, C2: 1, C3: 15, C4: 1, K1: 5, K2: 1, K3: 2, K4: 0.1, b1: 0.05, m: 99, n: 103}\n"
     "observer: {A1: 100, A2: 300, k: 100}\n"
     "initial: {x1: [0, 0, 0.3], x2: 0}\n";
-// reference: is required too (issue 27: it decides the certified attitude domain)
+// reference: is required too (it decides the certified attitude domain)
 const std::string kReference =
     "reference: {channels: [{kind: constant, offset: 0}, {kind: constant, offset: 0}, {kind: constant, offset: 0}]}\n";
 const std::string kComplete = kMinimal + kSections + kReference;
@@ -74,8 +74,8 @@ TEST(Config, MinimalLoads) {
   EXPECT_EQ(c.sha256.size(), 64u);
 }
 
-// Issue 27: a file without reference: was certified against the paper's sinusoid, listed only
-// under --defaults; the reference decides the certified attitude domain, so it is required.
+// A file without reference: must not be certified against a default (the paper's sinusoid, listed
+// only under --defaults): the reference decides the certified attitude domain, so it is required.
 TEST(Config, AMissingReferenceIsRefusedNotDefaulted) {
   const Problems ps = problems_of(kMinimal + kSections);
   ASSERT_EQ(ps.size(), 1u);
@@ -264,7 +264,7 @@ TEST(Config, SameBytesSameHash) {
 namespace quadcert::config {
 namespace {
 
-// Issue 9: no silent defaults for what is certified. Each of these sections, left out of an
+// No silent defaults for what is certified. Each of these sections, left out of an
 // otherwise complete file, is refused by name.
 TEST(Config, CertifiedSectionsAreRequired) {
   for (const char* section : {"disturbance", "controller", "initial"}) {
@@ -291,7 +291,7 @@ TEST(Config, DefaultsAppliedAreListed) {
   const Config c = parse_config(kComplete, "t.yaml");
   auto has = [&](const std::string& d) { return std::find(c.defaults_applied.begin(), c.defaults_applied.end(), d) != c.defaults_applied.end(); };
   EXPECT_TRUE(has("simulation.horizon = 10")) << ::testing::PrintToString(c.defaults_applied);
-  EXPECT_TRUE(has("simulation.integrator.rtol = 1e-8"));
+  EXPECT_TRUE(has("simulation.integrator.rtol = 1e-8"));  // the value used, printed shortest round-trip
   EXPECT_TRUE(has("initial.lambda1 = [0, 0, 0]"));
   EXPECT_TRUE(has("runs[0].dhat = observer"));
   // the schema's default strings are the structs' defaults
@@ -303,7 +303,7 @@ TEST(Config, DefaultsAppliedAreListed) {
   for (const std::string& d : s2.defaults_applied) EXPECT_THAT(d, ::testing::Not(HasSubstr("simulation.horizon"))) << d;
 }
 
-// Issue 9: keys of another kind were silently unused (φd ≡ 0, d ≡ 0).
+// Keys of another kind are refused: silently unused, they would leave φd ≡ 0, d ≡ 0.
 TEST(Config, KeysOfAnotherKindAreRefused) {
   std::string s = all_of(problems_of(kMinimal + kSections +
                                      "reference: {channels: [{kind: smooth_step, amplitude: 0.3, start: 0.5}, "
@@ -321,14 +321,14 @@ TEST(Config, KeysOfAnotherKindAreRefused) {
   EXPECT_TRUE(problems_of(kComplete + "simulation: {integrator: {kind: rk4, dt: 1.0e-4, max_steps: 1000000}}\n").empty());
 }
 
-// Issue 9: every command validates every section, also those it does not use.
+// Every command validates every section, also those it does not use.
 TEST(Config, WorstCaseAndMarginsSectionsAreValidatedAtLoad) {
   EXPECT_THAT(all_of(problems_of(kComplete + "worst_case: {tol: -1}\n")), HasSubstr("worst_case.tol"));
   EXPECT_THAT(all_of(problems_of(kComplete + "margins: {scan_ponts: 3}\n")), HasSubstr("margins.scan_ponts: unknown key"));
   EXPECT_THAT(all_of(problems_of(kComplete + "motors: {mixer: hexa}\n")), HasSubstr("motors.mixer"));
 }
 
-// Issue 9: the CCFNTSM observer chatters; dopri5 would run ~60 s into max_steps.
+// The CCFNTSM observer chatters; dopri5 would run ~60 s into max_steps.
 TEST(Config, CcfntsmWithAdaptiveIntegratorIsRefusedWithTheFix) {
   const std::string text = kComplete + "ccfntsm: {}\n";
   std::string t = text;
@@ -346,20 +346,22 @@ TEST(Config, DisturbanceGivenAsTorqueIsDividedByJ) {
   text.replace(text.find("disturbance: {kind: zero}"), 25,
                "disturbance: {kind: constant, units: torque, constant: [0.002, 0.004, 0.003], "
                "steps: [{time: 1, height: [0.004, 0, 0]}]}");
+  // τ/J of decimal values not exact in binary: one division, a few ulps of values <= 1.5
+  constexpr double kDivisionTol = 1e-15;
   const Config c = parse_config(text, "t.yaml");  // J = [0.004, 0.004, 0.006]
-  EXPECT_NEAR(c.loop.disturbance.constant[0], 0.5, 1e-15);
-  EXPECT_NEAR(c.loop.disturbance.constant[1], 1.0, 1e-15);
-  EXPECT_NEAR(c.loop.disturbance.constant[2], 0.5, 1e-15);
-  EXPECT_NEAR(c.loop.disturbance.steps.at(0).height[0], 1.0, 1e-15);
+  EXPECT_NEAR(c.loop.disturbance.constant[0], 0.5, kDivisionTol);
+  EXPECT_NEAR(c.loop.disturbance.constant[1], 1.0, kDivisionTol);
+  EXPECT_NEAR(c.loop.disturbance.constant[2], 0.5, kDivisionTol);
+  EXPECT_NEAR(c.loop.disturbance.steps.at(0).height[0], 1.0, kDivisionTol);
   text.replace(text.find("units: torque"), 13, "units: acceleration");
   EXPECT_DOUBLE_EQ(parse_config(text, "t.yaml").loop.disturbance.constant[0], 0.002);
   std::string sines = kComplete;
   sines.replace(sines.find("disturbance: {kind: zero}"), 25,
                 "disturbance: {kind: sines, units: torque, sine_offset: 0.006, sines: [{channel: r, amplitude: 0.003, omega: 1}]}");
   const Config cs = parse_config(sines, "t.yaml");
-  EXPECT_NEAR(cs.loop.disturbance.sine_offset[0], 1.5, 1e-15);
-  EXPECT_NEAR(cs.loop.disturbance.sine_offset[2], 1.0, 1e-15);
-  EXPECT_NEAR(cs.loop.disturbance.sines.at(0).amplitude, 0.5, 1e-15);
+  EXPECT_NEAR(cs.loop.disturbance.sine_offset[0], 1.5, kDivisionTol);
+  EXPECT_NEAR(cs.loop.disturbance.sine_offset[2], 1.0, kDivisionTol);
+  EXPECT_NEAR(cs.loop.disturbance.sines.at(0).amplitude, 0.5, kDivisionTol);
 }
 
 }  // namespace

@@ -76,7 +76,10 @@ TEST(LogSection, ReplaysTheLoggedSetpointAndTheIdentifiedDisturbance) {
   const double c0 = held(2.4), c1 = held(2.42);
   ASSERT_TRUE(std::isfinite(c0) && std::isfinite(c1));
   // the branch: ψd is shifted by 2πk onto the attitude's branch (here k = 0, |ψ| < 0.3 rad)
-  EXPECT_NEAR(model::evaluate(c.loop.reference, 0.0).x1d[2], (5 * c0 + c1) / 6, 1e-7);  // float32 samples
+  // the log's samples are float32: their ulp at |ψ| < 0.3 rad is ~3e-8, so the reference built
+  // from them and this double average of the same samples agree to a few of those
+  constexpr double kFloat32SampleTol = 1e-7;
+  EXPECT_NEAR(model::evaluate(c.loop.reference, 0.0).x1d[2], (5 * c0 + c1) / 6, kFloat32SampleTol);
 }
 
 TEST(LogSection, RelativePathsAreResolvedAgainstTheParameterFile) {

@@ -1,5 +1,5 @@
 // configs/margins_section.h: the margins: and motors: sections read into MarginsParams, with the
-// first-failure refinement per margin (margins.resolution, margins.refine_near; issue 24) and
+// first-failure refinement per margin (margins.resolution, margins.refine_near) and
 // every problem of both sections at once.
 #include "configs/margins_section.h"
 

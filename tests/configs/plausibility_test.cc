@@ -1,4 +1,4 @@
-// Plausibility warnings: the issue-9 airframe cases warn, the paper's scenarios do not.
+// Plausibility warnings: implausible airframe inputs warn, the paper's scenarios do not.
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
@@ -28,7 +28,7 @@ TEST(Plausibility, PaperScenariosHaveNoWarnings) {
 
 TEST(Plausibility, InertiaAndLimitsOutsideRealMultirotors) {
   Config c = paper_s2();
-  c.loop.plant.J = Vec3d(11, 11, 21);  // the issue's J = [11, 11, 21] kg·m² (peak |u|/u_max = 95,682)
+  c.loop.plant.J = Vec3d(11, 11, 21);  // J = [11, 11, 21] kg·m², a user's airframe (peak |u|/u_max = 95,682)
   c.loop.plant.u_max = Vec3d(0.5, 0.5, 1e-4);
   const std::string s = all_of(plausibility_warnings(c));
   EXPECT_THAT(s, HasSubstr("plant.J[0] = 11: outside 1e-05 … 1 kg·m²"));
@@ -55,7 +55,7 @@ TEST(Plausibility, ReferenceNearTheEulerSingularity) {
   EXPECT_THAT(s, HasSubstr("within 0.3 rad of the Euler singularity"));
 }
 
-// Issue 27, "input mistakes that pass silently": a roll step to 20 rad (degrees by mistake), an
+// Input mistakes that would pass silently: a roll step to 20 rad (degrees by mistake), an
 // initial roll of 10 rad and J given as [Jz, Jx, Jy] for a quad-X each warn; in range they do not.
 TEST(Plausibility, AnglesThatReadLikeDegrees) {
   Config c = paper_s2();
@@ -77,7 +77,7 @@ TEST(Plausibility, AnglesThatReadLikeDegrees) {
 
 TEST(Plausibility, YawInertiaBelowRollOrPitchIsAskedAbout) {
   Config c = paper_s2();
-  c.loop.plant.J = Vec3d(0.029, 0.0155, 0.0155);  // the issue's F450, J given as [Jz, Jx, Jy]
+  c.loop.plant.J = Vec3d(0.029, 0.0155, 0.0155);  // an F450 with J given as [Jz, Jx, Jy]
   const std::string s = all_of(plausibility_warnings(c));
   EXPECT_THAT(s, HasSubstr("plant.J = [0.029, 0.0155, 0.0155]: J[2] (yaw, Jz) is not the largest moment"));
   c.loop.plant.J = Vec3d(0.0155, 0.0155, 0.029);  // the right order

@@ -25,8 +25,10 @@ TEST(Starter, AirframeValues) {
   EXPECT_DOUBLE_EQ(p.loop.plant.u_max[0], 0.5);
   const Config cf = parse_config(starter_config("crazyflie21"), "c.yaml");
   EXPECT_DOUBLE_EQ(cf.loop.plant.J[0], 1.395e-5);
-  // the disturbance is written as a torque (N·m) and stored as J⁻¹ τ (rad/s²)
-  EXPECT_NEAR(cf.loop.disturbance.constant[0], 2.0e-4 / 1.395e-5, 1e-9);
+  // the disturbance is written as a torque (N·m) and stored as J⁻¹ τ (rad/s²): one division
+  // (~14.3 rad/s², round-off ~1e-15), with the starter's printed digits parsed back
+  constexpr double kTorqueToAccelTol = 1e-9;
+  EXPECT_NEAR(cf.loop.disturbance.constant[0], 2.0e-4 / 1.395e-5, kTorqueToAccelTol);
 }
 
 TEST(Starter, UnknownAirframeNamesTheKnownOnes) {

@@ -1,5 +1,5 @@
-// Issue 2: "no allocation inside the right-hand side or the step loop". Every heap allocation of
-// this test executable is counted (a replaced global operator new); a run that records nothing
+// The rule "no allocation inside the right-hand side or the step loop" is checked: every heap
+// allocation of this test executable is counted (a replaced global operator new); a run that records nothing
 // must allocate the same number of times whatever its length, i.e. nothing per step.
 #include <gtest/gtest.h>
 

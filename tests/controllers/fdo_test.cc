@@ -46,8 +46,13 @@ TEST(Fdo, ErrorSystemIsDrivenByTheDisturbanceRate) {
   Vec3d xd, dd;
   fdo_rhs(p, x2, xhat2, dhat, accel, xd, dd);
   const double z1 = 1e-3;
-  EXPECT_NEAR(xd[0], accel[0] + dhat[0] + p.A1[0] * std::sqrt(z1) * std::tanh(p.k[0] * z1), 1e-14);
-  EXPECT_NEAR(dd[0], p.A2[0] * std::tanh(p.k[0] * z1), 1e-12);
+  // the same closed forms evaluated in another order, with the code's z1 (a difference of two
+  // decimals) off the literal 1e-3 by ~1e-17: round-off only, a few ulps of ẋ̂2 ~ 1.5 and of
+  // ḋ̂ = A2 tanh(k z1) ~ 30
+  constexpr double kXhat2RateTol = 1e-14;
+  constexpr double kDhatRateTol = 1e-12;
+  EXPECT_NEAR(xd[0], accel[0] + dhat[0] + p.A1[0] * std::sqrt(z1) * std::tanh(p.k[0] * z1), kXhat2RateTol);
+  EXPECT_NEAR(dd[0], p.A2[0] * std::tanh(p.k[0] * z1), kDhatRateTol);
   EXPECT_EQ(dd[1], 0.0);
   EXPECT_LT(dd[2], 0.0);  // z1 < 0 pushes d̂ down
 }

@@ -48,7 +48,8 @@ TEST(Ndi, UnsaturatedLawReproducesCommandedAcceleration) {
     for (int j = 0; j < 3; ++j) {
       const double commanded = terms.x2d_dot[j] - p.gains.C3[j] * sig.e2[j] - p.gains.C4[j] * quadcert::sig(sig.e2[j], alpha);
       // both sides are sums of O(10..100) terms: 1e-9 relative is round-off
-      EXPECT_NEAR(dx[slot::kX2 + j], commanded, 1e-9 * (1 + std::abs(commanded)));
+      constexpr double kRelRoundOffTol = 1e-9;
+      EXPECT_NEAR(dx[slot::kX2 + j], commanded, kRelRoundOffTol * (1 + std::abs(commanded)));
     }
   }
 }
@@ -77,7 +78,9 @@ TEST(Facm, ErrorDynamicsMatchEquation17WhenUnsaturated) {
       const double e2_dot = dx[slot::kX2 + j] - terms.x2d_dot[j] - dx[slot::kLambda2 + j];
       const double eq17 = -p.gains.C3[j] * sig.e2[j] - p.gains.C4[j] * quadcert::sig(sig.e2[j], alpha) +
                           p.gains.K3[j] * l2 + p.gains.K4[j] * pow_abs_sign(l2, alpha, sig.e2[j]);
-      EXPECT_NEAR(e2_dot, eq17, 1e-9 * (1 + std::abs(eq17)));
+      // (17) and the right-hand side are sums of O(10..100) terms: 1e-9 relative is round-off
+      constexpr double kRelRoundOffTol = 1e-9;
+      EXPECT_NEAR(e2_dot, eq17, kRelRoundOffTol * (1 + std::abs(eq17)));
     }
   }
 }

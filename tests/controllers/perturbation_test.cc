@@ -1,5 +1,5 @@
 // Plant perturbations (controllers/closed_loop.h PlantPerturbation) and the per-step observer of
-// simulate() (issue 13).
+// simulate().
 #include <gtest/gtest.h>
 
 #include <cmath>

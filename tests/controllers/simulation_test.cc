@@ -22,7 +22,7 @@ double max_x1_difference(const SimulationResult& a, const SimulationResult& b) {
   return worst;
 }
 
-// Issue 2: the Scenario-2 FDOACM run at two tolerances agrees to better than 1e-6 rad, and both
+// The Scenario-2 FDOACM run at two tolerances agrees to better than 1e-6 rad, and both
 // agree with an independent fixed-step RK4 solution (h = 2e-5 s, global error ~ h^4 ≪ 1e-6).
 TEST(Simulation, Scenario2FdoacmIsConvergedInTolerance) {
   const ClosedLoopParams p = testing::scenario2(ControllerKind::kFdoacm, DisturbanceEstimate::kObserver);

@@ -1,5 +1,5 @@
 // StepObserver: every accepted integrator step is seen once, in order, from t0 to the horizon,
-// and what it sees does not depend on the output grid (issue 9: metrics at full rate).
+// and what it sees does not depend on the output grid (the metrics are taken at full rate).
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -42,7 +42,9 @@ TEST(StepObserver, SeesEveryStepInOrderFromT0ToTheHorizon) {
     ASSERT_GE(rec.times.size(), 10u);
     EXPECT_EQ(rec.times.front(), 0.0);
     for (std::size_t i = 1; i < rec.times.size(); ++i) EXPECT_LE(rec.times[i - 1], rec.times[i]) << "step " << i;
-    EXPECT_NEAR(rec.times.back(), 3.0, 1e-12);
+    // the last step ends on the horizon; step times are sums of ~1e3..1e4 steps: round-off only
+    constexpr double kHorizonEndTol = 1e-12;
+    EXPECT_NEAR(rec.times.back(), 3.0, kHorizonEndTol);
     // every accepted step, plus t0 and the breakpoints (Table 1 switches at 2 s)
     EXPECT_GE(static_cast<long>(rec.times.size()), res.stats.steps);
   }

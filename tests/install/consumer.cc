@@ -1,4 +1,4 @@
-// A downstream project using the installed headers and libraries only (issue 10):
+// A downstream project using the installed headers and libraries only:
 //  1. one short Scenario-2 FDOACM simulation through quadcert::quadcert_controllers;
 //  2. the certificate of the installed configs/paper_s2.yaml through the library alone
 //     (config::load_config + studies::run_certify: the theorems' rows and the reachable tube's

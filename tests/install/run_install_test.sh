@@ -12,7 +12,7 @@ cmake --build "$tmp/consumer" -j2 >/dev/null
 "$tmp/prefix/bin/quadcert" --help >/dev/null
 "$tmp/prefix/bin/quadcert" --version | grep -q '^quadcert '
 # the installed data: configs and docs under share/, and reproduce finds its configs relative to the
-# executable from any working directory (issue 9); the worst-case search, the margins and the
+# executable from any working directory; the worst-case search, the margins and the
 # region of attraction are skipped to keep it short (reports.reproduce_run runs them all)
 test -f "$tmp/prefix/share/quadcert/configs/paper_s2.yaml"
 test -f "$tmp/prefix/share/doc/quadcert/README.md"

@@ -9,6 +9,8 @@ namespace {
 constexpr double kPi = std::numbers::pi;
 
 TEST(Disturbance, Table1ValuesAndPieces) {
+  // values of size <= 10 from one sin() each: a few ulps (ulp(8) ≈ 1.8e-15)
+  constexpr double kRoundoffTol = 1e-14;
   DisturbanceParams p;
   p.kind = DisturbanceKind::kTable1;
   const Disturbance d(p);
@@ -17,14 +19,16 @@ TEST(Disturbance, Table1ValuesAndPieces) {
   EXPECT_TRUE(d.value(2.0, 2.5).isApprox(Vec3d(-8, 6, -6)));      // right side of the switch
   EXPECT_TRUE(d.value(4.0).isApprox(Vec3d(-8, 6, -6)));
   const Vec3d at7 = d.value(7.0);
-  EXPECT_NEAR(at7[0], 6 - 2 * std::sin(0.7 * kPi), 1e-14);         // minus: the [choice]
-  EXPECT_NEAR(at7[1], 2 + 10 * std::sin(1.4 * kPi), 1e-14);
-  EXPECT_NEAR(at7[2], 6 - 2.4 * std::sin(1.75 * kPi), 1e-14);
+  EXPECT_NEAR(at7[0], 6 - 2 * std::sin(0.7 * kPi), kRoundoffTol);         // minus: the [choice]
+  EXPECT_NEAR(at7[1], 2 + 10 * std::sin(1.4 * kPi), kRoundoffTol);
+  EXPECT_NEAR(at7[2], 6 - 2.4 * std::sin(1.75 * kPi), kRoundoffTol);
   p.table1_sign = 1.0;
-  EXPECT_NEAR(Disturbance(p).value(7.0)[0], 6 + 2 * std::sin(0.7 * kPi), 1e-14);
+  EXPECT_NEAR(Disturbance(p).value(7.0)[0], 6 + 2 * std::sin(0.7 * kPi), kRoundoffTol);
 }
 
 TEST(Disturbance, Table1BreakpointsJumpsAndBounds) {
+  // the bounds are π products and sin() at a critical point: round-off ~1e-15, with margin
+  constexpr double kBoundRoundoffTol = 1e-12;
   DisturbanceParams p;
   p.kind = DisturbanceKind::kTable1;
   const Disturbance d(p);
@@ -34,15 +38,15 @@ TEST(Disturbance, Table1BreakpointsJumpsAndBounds) {
   EXPECT_TRUE(jumps[0].size.isApprox(Vec3d(-5, 1, -3)));
   // rate bound over [0, 10]: |ḋ_p| <= 0.2π (reached at t = 10), |ḋ_q| <= 2π (t = 10), |ḋ_r| <= 0.6π (t = 8)
   const Vec3d rb = d.rate_bound(0, 10);
-  EXPECT_NEAR(rb[0], 0.2 * kPi, 1e-12);
-  EXPECT_NEAR(rb[1], 2 * kPi, 1e-12);
-  EXPECT_NEAR(rb[2], 0.6 * kPi, 1e-12);
+  EXPECT_NEAR(rb[0], 0.2 * kPi, kBoundRoundoffTol);
+  EXPECT_NEAR(rb[1], 2 * kPi, kBoundRoundoffTol);
+  EXPECT_NEAR(rb[2], 0.6 * kPi, kBoundRoundoffTol);
   // over [0, 6] the disturbance is piecewise constant
   EXPECT_EQ(d.rate_bound(0, 6), Vec3d::Zero());
   // magnitude on [6, 10]: 0.2πt ∈ [1.2π, 2π] so sin(0.2πt) ∈ [−1, 0] and |d_q| peaks at |2 − 10| = 8
   // (t = 7.5); over [0, 10] the constant pieces (5, 6) stay below that; on [0, 6] the max is 6
-  EXPECT_NEAR(d.magnitude_bound(0, 10)[1], 8.0, 1e-12);
-  EXPECT_NEAR(d.magnitude_bound(0, 6)[1], 6.0, 1e-12);
+  EXPECT_NEAR(d.magnitude_bound(0, 10)[1], 8.0, kBoundRoundoffTol);
+  EXPECT_NEAR(d.magnitude_bound(0, 6)[1], 6.0, kBoundRoundoffTol);
 }
 
 TEST(Disturbance, RateMatchesFiniteDifferences) {

@@ -87,6 +87,8 @@ struct Switched {
 };
 
 TEST(Integrator, StepsExactlyOntoBreakpointsAndAppliesJumps) {
+  // ẋ is constant on each segment, so both methods are exact up to round-off of the step sums
+  constexpr double kRoundoffTol = 1e-12;
   for (IntegratorKind k : {IntegratorKind::kDopri5, IntegratorKind::kRk4}) {
     Switched s;
     Switched::State x{0.0};
@@ -96,11 +98,11 @@ TEST(Integrator, StepsExactlyOntoBreakpointsAndAppliesJumps) {
     std::vector<double> seen;
     integrate(s, x, 0.0, 2.0, {1.0, 1.5}, {0.0, 1.0, 1.5, 2.0}, p,
               [&](double, const Switched::State& xs) { seen.push_back(xs[0]); });
-    EXPECT_NEAR(x[0], 10.0, 1e-12) << to_string(k);  // 1 − 1 + 10
+    EXPECT_NEAR(x[0], 10.0, kRoundoffTol) << to_string(k);  // 1 − 1 + 10
     EXPECT_EQ(s.jumps, 1);
     ASSERT_EQ(seen.size(), 4u);
-    EXPECT_NEAR(seen[1], 1.0, 1e-12);
-    EXPECT_NEAR(seen[2], 10.5, 1e-12);  // emitted after the jump at t = 1.5
+    EXPECT_NEAR(seen[1], 1.0, kRoundoffTol);
+    EXPECT_NEAR(seen[2], 10.5, kRoundoffTol);  // emitted after the jump at t = 1.5
   }
 }
 

@@ -78,8 +78,9 @@ TEST(Plant, TorqueFreeMotionConservesEnergyAndMomentum) {
   integrate(sys, x, 0.0, 5.0, {}, {}, ip, [](double, const TorqueFree::State&) {});
   const Vec3d x1(x[0], x[1], x[2]), x2(x[3], x[4], x[5]);
   // the drift of a 5(4) method at rtol 1e-11 over ~5 rad of tumbling stays below 1e-9 relative
-  EXPECT_NEAR(kinetic_energy(sys.p, x2) / E0, 1.0, 1e-9);
-  EXPECT_LT((inertial_angular_momentum(sys.p, x1, x2) - H0).norm() / H0.norm(), 1e-9);
+  constexpr double kRelativeDriftTol = 1e-9;
+  EXPECT_NEAR(kinetic_energy(sys.p, x2) / E0, 1.0, kRelativeDriftTol);
+  EXPECT_LT((inertial_angular_momentum(sys.p, x1, x2) - H0).norm() / H0.norm(), kRelativeDriftTol);
 }
 
 TEST(Plant, SingularityGuardThrowsWithTimeAndVariable) {

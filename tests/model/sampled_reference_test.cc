@@ -25,9 +25,15 @@ SampledReferenceParams points_of(double h, int n, auto f) {
 // reproduction of polynomials): Σ_k (a + b t_k) B3((t − t_k)/h) = a + b t exactly, and
 // Σ_k t_k² B3((t − t_k)/h) = t² + h²/3 (the second moment of B3 is 1/3), away from the padded ends.
 constexpr double kRoundoff = 1e-12;  // a few ulps of O(1) values through Eigen's de Boor recursion
+// a few ulps of an O(1) value with no recursion in between (a held control point, an affine rescaling)
+constexpr double kFewUlpsTol = 1e-14;
 
 TEST(SampledReference, ReproducesLinesAndShiftsParabolasByHSquaredOverThree) {
   const double h = 0.05;
+  // derivatives divide O(1) control-point differences by h (ẋ) and h² (ẍ): round-off ~1e-14 and
+  // ~1e-13, bounded with margin
+  constexpr double kRateRoundoffTol = 1e-10;
+  constexpr double kAccelRoundoffTol = 1e-8;
   const SampledReference lin(points_of(h, 60, [](double t, int j) { return 0.1 + (j + 1) * 0.3 * t; }));
   const SampledReference par(points_of(h, 60, [](double t, int) { return t * t; }));
   for (double t : {0.2, 0.731, 1.5, 2.7}) {
@@ -35,13 +41,13 @@ TEST(SampledReference, ReproducesLinesAndShiftsParabolasByHSquaredOverThree) {
     lin.evaluate(t, x, xd, xdd);
     for (int j = 0; j < 3; ++j) {
       EXPECT_NEAR(x[j], 0.1 + (j + 1) * 0.3 * t, kRoundoff);
-      EXPECT_NEAR(xd[j], (j + 1) * 0.3, 1e-10);
-      EXPECT_NEAR(xdd[j], 0.0, 1e-8);
+      EXPECT_NEAR(xd[j], (j + 1) * 0.3, kRateRoundoffTol);
+      EXPECT_NEAR(xdd[j], 0.0, kAccelRoundoffTol);
     }
     par.evaluate(t, x, xd, xdd);
     EXPECT_NEAR(x[0], t * t + h * h / 3, kRoundoff);
-    EXPECT_NEAR(xd[0], 2 * t, 1e-10);
-    EXPECT_NEAR(xdd[0], 2.0, 1e-8);
+    EXPECT_NEAR(xd[0], 2 * t, kRateRoundoffTol);
+    EXPECT_NEAR(xdd[0], 2.0, kAccelRoundoffTol);
   }
 }
 
@@ -57,14 +63,16 @@ TEST(SampledReference, DerivativesMatchFiniteDifferences) {
   for (int k = 0; k < 200; ++k) p.points.push_back(Vec3d(u(rng), u(rng), u(rng)));
   const SampledReference s(p);
   const double e = 1e-6;
+  constexpr double kRateFiniteDifferenceTol = 1e-4;        // ẋ: the loose bound above
+  constexpr double kAccelFiniteDifferenceRelTol = 1e-2;  // ẍ: 1 % of max(1, |ẍ|), above
   for (double t : {-0.05, 0.0, 0.013, 0.5011, 1.777, 3.97, 3.99, 4.05}) {
     Vec3d a, ad, add, b, bd, bdd, x, xd, xdd;
     s.evaluate(t - e, a, ad, add);
     s.evaluate(t + e, b, bd, bdd);
     s.evaluate(t, x, xd, xdd);
     for (int j = 0; j < 3; ++j) {
-      EXPECT_NEAR(xd[j], (b[j] - a[j]) / (2 * e), 1e-4) << "t " << t;
-      EXPECT_NEAR(xdd[j], (bd[j] - ad[j]) / (2 * e), 1e-2 * std::max(1.0, std::abs(xdd[j]))) << "t " << t;
+      EXPECT_NEAR(xd[j], (b[j] - a[j]) / (2 * e), kRateFiniteDifferenceTol) << "t " << t;
+      EXPECT_NEAR(xdd[j], (bd[j] - ad[j]) / (2 * e), kAccelFiniteDifferenceRelTol * std::max(1.0, std::abs(xdd[j]))) << "t " << t;
     }
   }
 }
@@ -73,15 +81,19 @@ TEST(SampledReference, EndsAreHeldWithZeroDerivativesAndTheSignalIsC2There) {
   const SampledReference s(points_of(0.1, 10, [](double t, int) { return std::sin(3 * t); }));
   Vec3d x, xd, xdd;
   s.evaluate(-5.0, x, xd, xdd);
-  EXPECT_NEAR(x[0], 0.0, 1e-14);  // c_0 = sin 0
+  EXPECT_NEAR(x[0], 0.0, kFewUlpsTol);  // c_0 = sin 0
   EXPECT_EQ(xd[0], 0.0);
   EXPECT_EQ(xdd[0], 0.0);
   // just inside the held region's edge t0 − h the spline's own derivatives vanish as well
+  // δ = 1e-9 inside, only c_1 − c_0 ≈ 0.3 enters, with weight (δ/h)³/6: ẋ ~ 1e-16, ẍ ~ 3e-7;
+  // a kink at the edge would give ẋ ~ Δc/h ≈ 3 and ẍ ~ Δc/h² ≈ 30
+  constexpr double kEdgeRateTol = 1e-6;
+  constexpr double kEdgeAccelTol = 1e-3;
   s.evaluate(-0.1 + 1e-9, x, xd, xdd);
-  EXPECT_NEAR(xd[0], 0.0, 1e-6);
-  EXPECT_NEAR(xdd[0], 0.0, 1e-3);
+  EXPECT_NEAR(xd[0], 0.0, kEdgeRateTol);
+  EXPECT_NEAR(xdd[0], 0.0, kEdgeAccelTol);
   s.evaluate(100.0, x, xd, xdd);
-  EXPECT_NEAR(x[0], std::sin(3 * 0.9), 1e-14);
+  EXPECT_NEAR(x[0], std::sin(3 * 0.9), kFewUlpsTol);
   EXPECT_EQ(xd[0], 0.0);
 }
 
@@ -89,19 +101,23 @@ TEST(SampledReference, EndsAreHeldWithZeroDerivativesAndTheSignalIsC2There) {
 // a setpoint step is smoothed without overshoot.
 TEST(SampledReference, NoOvershootOnAStepAndPeakAbsBounds) {
   const SampledReference s(points_of(0.02, 100, [](double t, int j) { return t < 1.0 ? 0.0 : 0.3 * (j + 1); }));
+  // the spline leaves the hull only by rounding: a few ulps of values <= 0.9
+  constexpr double kHullRoundoffTol = 1e-15;
+  // peak_abs widens the largest control point by 16 ulps (kHullRounding); 32 ulps bound that
+  constexpr double kHullWideningTol = 0.9 * 32 * std::numeric_limits<double>::epsilon();
   double mx[3] = {0, 0, 0};
   for (double t = -0.1; t < 2.2; t += 1e-3) {
     Vec3d x, xd, xdd;
     s.evaluate(t, x, xd, xdd);
     for (int j = 0; j < 3; ++j) {
-      EXPECT_GE(x[j], -1e-15);
-      EXPECT_LE(x[j], 0.3 * (j + 1) + 1e-15);
+      EXPECT_GE(x[j], -kHullRoundoffTol);
+      EXPECT_LE(x[j], 0.3 * (j + 1) + kHullRoundoffTol);
       mx[j] = std::max(mx[j], std::abs(x[j]));
     }
   }
   for (int j = 0; j < 3; ++j) EXPECT_LE(mx[j], s.peak_abs(j));
   EXPECT_GE(s.peak_abs(2), 0.9);               // the largest control point, widened outward
-  EXPECT_NEAR(s.peak_abs(2), 0.9, 0.9 * 32 * std::numeric_limits<double>::epsilon());
+  EXPECT_NEAR(s.peak_abs(2), 0.9, kHullWideningTol);
 }
 
 TEST(SampledReference, ValidateReportsEveryProblem) {
@@ -125,10 +141,13 @@ TEST(SampledReference, ScaleOnReferenceParams) {
   const ReferenceSample a = evaluate(r, 0.8);
   r.scale = 1.0;
   const ReferenceSample b = evaluate(r, 0.8);
-  EXPECT_NEAR(a.x1d[0] - 0.2, 2 * (b.x1d[0] - 0.2), 1e-14);
-  EXPECT_NEAR(a.x1d_d[0], 2 * b.x1d_d[0], 1e-14);
+  EXPECT_NEAR(a.x1d[0] - 0.2, 2 * (b.x1d[0] - 0.2), kFewUlpsTol);
+  EXPECT_NEAR(a.x1d_d[0], 2 * b.x1d_d[0], kFewUlpsTol);
   r.scale = 3.0;
-  EXPECT_NEAR(peak_abs(r, 0), 0.2 + 3 * 0.1 * std::sin(2 * 0.75), 0.03);  // the largest control point, 0.75 s ≈ π/4
+  // the largest sample (at 0.80 s) and sin(2·0.75) differ by 0.3·(sin 1.6 − sin 1.5) ≈ 6e-4; a wrong
+  // scale (1 instead of 3) would be off by 0.2
+  constexpr double kControlPointTol = 0.03;
+  EXPECT_NEAR(peak_abs(r, 0), 0.2 + 3 * 0.1 * std::sin(2 * 0.75), kControlPointTol);  // the largest control point, near π/4
   EXPECT_TRUE(r.validate().empty());
 }
 

@@ -58,7 +58,7 @@ TEST(AttitudeGuarantee, TheTubesProvedBandIsAddedAndANotApplicableResidualSaysSo
   EXPECT_THAT(g.text, HasSubstr("the reachable tube bounds no attitude error"));
 }
 
-// G.attitude_band (issue 27): the verdict is about what the gains guarantee against the band.
+// G.attitude_band: the verdict is about what the gains guarantee against the band.
 TEST(AttitudeBandRow, TheoremOneAloneFailsAnyBandBelowLambdaBarAndItsHintSaysNoGainCanFixIt) {
   // sqrt(2 * 0.5) + 0.2 = 1.2 rad against 0.01: fails, and λ̄1 = 0.2 alone is above the band
   const Check c = attitude_band_row({row("T1s.residual", "all", 0.5, "sampled")}, 0.2, 0.01);
@@ -74,9 +74,10 @@ TEST(AttitudeBandRow, TheoremOneAloneFailsAnyBandBelowLambdaBarAndItsHintSaysNoG
 
 TEST(AttitudeBandRow, TheoremOneFitsAWideBandAndAFixableOneSaysWhatVResMustReach) {
   // V_res = 0.005: sqrt(0.01) + 0.01 = 0.11 rad
+  constexpr double kRoundoffTol = 1e-12;  // one sqrt and one sum of O(0.1) values: a few ulps
   Check c = attitude_band_row({row("T1s.residual", "all", 0.005, "proved")}, 0.01, 0.2);
   EXPECT_TRUE(c.holds);
-  EXPECT_NEAR(c.value, 0.11, 1e-12);
+  EXPECT_NEAR(c.value, 0.11, kRoundoffTol);
   EXPECT_EQ(c.evidence, "proved");
   EXPECT_TRUE(c.hint.text.empty());
   // band 0.05 with λ̄1 = 0.01: fixable, V_res must fall below (0.05 − 0.01)²/2 = 8e-4

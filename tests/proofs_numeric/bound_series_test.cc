@@ -140,8 +140,9 @@ TEST(BoundSeries, LevelSetEnvelopeAgainstTheSlowestAllowedTrajectory) {
   ASSERT_EQ(s.bound_t.size(), 4u);
   expect_monotone(s);
   const std::vector<double> at{t0, t0 + 1.5, t0 + 4.5, t0 + 6.5}, lv{8.0, 5.0, 2.0, 1.0};
+  constexpr double kUpwardRoundingTol = 1e-12;  // upward-rounded sums of exact binary fractions: a few ulps
   for (std::size_t k = 0; k < 4; ++k) {
-    EXPECT_NEAR(s.bound_t[k], at[k], 1e-12) << k;  // upward-rounded sums of exact binary fractions
+    EXPECT_NEAR(s.bound_t[k], at[k], kUpwardRoundingTol) << k;
     EXPECT_GE(s.bound_t[k], at[k]) << k;
     EXPECT_EQ(s.bound_v[k], lv[k]) << k;
   }

@@ -101,11 +101,13 @@ TEST(BoxProver, FindsAPlantedViolation) {
     const Interval r2 = sqr(y[0] - Interval(0.3)) + sqr(y[1] + Interval(0.2));
     return Interval(-1.0) + Interval(2.0) * exp(-r2 / Interval(1e-4));
   };
+  // f > 0 only where r² < 1e-4·ln 2, i.e. within 0.0083 of the bump's centre
+  constexpr double kBumpRadiusTol = 0.01;
   const IBox box{Interval(-1, 1), Interval(-1, 1)};
   const ProverResult r = prove_nonpositive({f, {}, {}}, box, {});
   ASSERT_EQ(r.evidence, Evidence::kRefuted) << r.message;
-  EXPECT_NEAR(r.point[0], 0.3, 0.01);
-  EXPECT_NEAR(r.point[1], -0.2, 0.01);
+  EXPECT_NEAR(r.point[0], 0.3, kBumpRadiusTol);
+  EXPECT_NEAR(r.point[1], -0.2, kBumpRadiusTol);
   ProverParams seeded;
   seeded.seeds = {{0.3, -0.2}};
   const ProverResult s = prove_nonpositive({f, {}, {}}, box, seeded);

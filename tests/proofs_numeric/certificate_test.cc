@@ -59,9 +59,9 @@ TEST(Policy, TokensIdsPrefixesChannelsAndExclusions) {
   EXPECT_FALSE(Policy{{"bad id"}}.validate("x").empty());
 }
 
-// Issue 27: the same gains from a realistic start (inside the residual set: vacuous time rows)
-// were NOT CERTIFIED and from a worse start CERTIFIED. A start inside the target is the best
-// case: a vacuous row holds; what the gains guarantee is G.attitude_band's to judge.
+// A start inside the target is the best case: a vacuous row holds (so a realistic start inside
+// the residual set cannot fail gains that a worse start would certify); what the gains guarantee
+// is G.attitude_band's to judge.
 TEST(Policy, AVacuousRequiredCheckHoldsTheStartIsTheBestCase) {
   auto c = rows();
   c[3].holds = true;  // T2s.direct now holds: the sound forms certify
@@ -75,7 +75,7 @@ TEST(Policy, AVacuousRequiredCheckHoldsTheStartIsTheBestCase) {
   EXPECT_TRUE(certified(c));
 }
 
-// Issue 27: exit 0 said "certified" while required rows were sampled and simulated. The summary
+// "Certified" must not hide that required rows were only sampled or simulated: the summary
 // counts the required rows by evidence and says when they are not all proved.
 TEST(EvidenceSummary, CountsTheRequiredRowsByEvidence) {
   auto c = rows();

@@ -18,6 +18,9 @@ using ::testing::Contains;
 using ::testing::HasSubstr;
 using ::testing::Not;
 
+// closed-form rows of the gains (sizes <= 20): a few ulps
+constexpr double kRoundoffTol = 1e-12;
+
 /// The default loop (the paper's gains, controllers/gains.h) with one FDOACM run and a sine
 /// disturbance of known rate bound (amplitude 1, ω = 2 → ϑ = 2 rad/s³).
 controllers::Scenario fdoacm_scenario() {
@@ -45,7 +48,7 @@ TEST(CertifyConditions, PrintedTheorem1CoefficientsOfThePaperGains) {
   const ConditionsResult r = certify_conditions(fdoacm_scenario(), CertifyParams{});
   for (const char* ch : {"p", "q", "r"}) {
     const Check& h1 = row(r, "T1.h1", ch);
-    EXPECT_NEAR(h1.value, -17.5025, 1e-12);
+    EXPECT_NEAR(h1.value, -17.5025, kRoundoffTol);
     EXPECT_FALSE(h1.holds);
     EXPECT_EQ(h1.form, "printed");
     EXPECT_EQ(h1.evidence, "computed");
@@ -55,7 +58,7 @@ TEST(CertifyConditions, PrintedTheorem1CoefficientsOfThePaperGains) {
 TEST(CertifyConditions, AssumptionOneRateOfASineAndTheObserverConditions) {
   const ConditionsResult r = certify_conditions(fdoacm_scenario(), CertifyParams{});
   const Check& a1 = row(r, "A1.rate_bound", "p");
-  EXPECT_NEAR(a1.value, 2.0, 1e-12);  // |ḋ| = Aω |cos| <= 2
+  EXPECT_NEAR(a1.value, 2.0, kRoundoffTol);  // |ḋ| = Aω |cos| <= 2
   EXPECT_TRUE(a1.holds);
   // The paper's observer gains: Π ≻ 0 fails near r = 0 for the printed (34) (det Π → −(P11/2 + 2ϑ)²),
   // the sound replacement holds on [r0, 1] (docs/proofs/theorem2.md).
@@ -77,6 +80,7 @@ TEST(CertifyConditions, ConditionsHoldIsNotACertificateAndSaysWhatIsLeftOut) {
     EXPECT_THAT(r.not_evaluated, Contains(std::string(id)));
   for (const char* id : {"T2s.Pi", "T2s.residual", "S.sampled_data", "T2s.time_bound"})
     EXPECT_THAT(r.not_evaluated, Not(Contains(std::string(id))));
+  ASSERT_FALSE(r.checks.empty());  // else the loop below checks nothing
   for (const Check& c : r.checks) {
     EXPECT_NE(c.evidence, "sampled") << c.id;
     EXPECT_NE(c.evidence, "simulated") << c.id;

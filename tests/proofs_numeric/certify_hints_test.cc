@@ -34,6 +34,9 @@ TEST(CertifyHints, CentralDifferencesOfKnownDerivativesAndTheLargestRelativeEffe
   // m(a, b, c) = 0.1 a + 3 b² − 4 at a = 10, b = 1, c = 5 (c does not enter): ∂m/∂a = 0.1
   // (effect 0.1·10 = 1), ∂m/∂b = 6 (effect 6·1 = 6). A central difference of a quadratic is
   // exact up to round-off: 1e-9 relative.
+  constexpr double kSlopeBTol = 6e-9;   // 1e-9 × |∂m/∂b| = 6
+  constexpr double kSlopeATol = 1e-10;  // 1e-9 × |∂m/∂a| = 0.1
+  constexpr double kSlopeUTol = 4e-9;   // 1e-9 × |d(−u²)/du| = 4 at u = 2
   const double a = 10, b = 1, c = 5;
   auto m = [](double x, double y) { return 0.1 * x + 3 * y * y - 4; };
   std::vector<HintParameter> ps{{"a", "N·m", a, [&](double x) { return m(x, b); }},
@@ -42,18 +45,18 @@ TEST(CertifyHints, CentralDifferencesOfKnownDerivativesAndTheLargestRelativeEffe
   const Hint h = compute_hint(failing("X.row", "p", m(a, b)), "rad", "test margin", ps);
   ASSERT_EQ(h.terms.size(), 2u) << h.text;
   EXPECT_EQ(h.terms[0].parameter, "b");
-  EXPECT_NEAR(h.terms[0].derivative, 6.0, 6e-9);
-  EXPECT_NEAR(h.terms[0].derivative_2h, 6.0, 6e-9);
+  EXPECT_NEAR(h.terms[0].derivative, 6.0, kSlopeBTol);
+  EXPECT_NEAR(h.terms[0].derivative_2h, 6.0, kSlopeBTol);
   EXPECT_DOUBLE_EQ(h.terms[0].step, kHintRelativeStep * 1.0);
   EXPECT_EQ(h.terms[1].parameter, "a");
-  EXPECT_NEAR(h.terms[1].derivative, 0.1, 1e-10);
+  EXPECT_NEAR(h.terms[1].derivative, 0.1, kSlopeATol);
   EXPECT_THAT(h.text, HasSubstr("X.row[p] fails"));
   EXPECT_THAT(h.text, HasSubstr("raising b (now 1 1/s) raises it: +6 rad per 1/s"));
   EXPECT_EQ(h.text.find("raising c"), std::string::npos) << "c does not move the margin";
   // a decreasing margin says "lowers"
   const Hint d = compute_hint(failing("X.row", "q", -1), "rad", "test", {{"u", "1", 2.0, [](double x) { return -x * x; }}});
   ASSERT_EQ(d.terms.size(), 1u);
-  EXPECT_NEAR(d.terms[0].derivative, -4.0, 4e-9);
+  EXPECT_NEAR(d.terms[0].derivative, -4.0, kSlopeUTol);
   EXPECT_THAT(d.text, HasSubstr("lowers it: -4 rad per unit"));
   // nothing moves the margin: said so, no terms
   const Hint z = compute_hint(failing("X.row", "r", -1), "rad", "test", {{"u", "1", 2.0, [](double) { return -1.0; }}});
@@ -65,6 +68,9 @@ TEST(CertifyHints, AMinimumOfTiedTermsIsNotRaisedByOneOfThem) {
   // m = min(a, b) at a = b = 1: raising either alone leaves m at 1 (the central difference
   // would say +0.5 each); lowering either lowers it. m = min(2a, b) at a = 1, b = 3: no tie,
   // ∂m/∂a = 2, b does not move it.
+  // Differences on a linear piece are exact up to round-off: 1e-9 relative of the known slope.
+  constexpr double kUntiedSlopeTol = 2e-9;  // 1e-9 × 2
+  constexpr double kKinkSlopeTol = 1e-9;    // 1e-9 × |−1|
   std::vector<HintParameter> tied{{"a", "1", 1.0, [](double x) { return std::min(x, 1.0); }},
                                   {"b", "1", 1.0, [](double y) { return std::min(1.0, y); }}};
   const Hint h = compute_hint(failing("T1s.h1", "all", -1e-8), "1/s", "test", tied);
@@ -75,13 +81,13 @@ TEST(CertifyHints, AMinimumOfTiedTermsIsNotRaisedByOneOfThem) {
                                     {"b", "1", 3.0, [](double y) { return std::min(2.0, y); }}};
   const Hint u = compute_hint(failing("T1s.h1", "all", -1), "1/s", "test", untied);
   ASSERT_EQ(u.terms.size(), 1u) << u.text;
-  EXPECT_NEAR(u.terms[0].derivative, 2.0, 2e-9);
+  EXPECT_NEAR(u.terms[0].derivative, 2.0, kUntiedSlopeTol);
   // a kink with both one-sided slopes nonzero: m = a − 2|a − 1| at a = 1 has forward slope −1
   // and backward slope +3; "raising a" is the forward slope (the central one would say +1)
   const Hint k = compute_hint(failing("X", "p", -1), "1", "test",
                               {{"a", "1", 1.0, [](double x) { return x - 2 * std::abs(x - 1); }}});
   ASSERT_EQ(k.terms.size(), 1u) << k.text;
-  EXPECT_NEAR(k.terms[0].derivative, -1.0, 1e-9);
+  EXPECT_NEAR(k.terms[0].derivative, -1.0, kKinkSlopeTol);
   EXPECT_THAT(k.text, HasSubstr("forward difference"));
   EXPECT_THAT(k.text, HasSubstr("a tie here: lowering it changes the margin by +3"));
 }
@@ -102,10 +108,14 @@ TEST(CertifyHints, AuthorityHintAgreesWithTheMovedFormula) {
   const Hint h = hint_for(failing("S.authority", "p", m0), ctx);
   ASSERT_EQ(h.terms.size(), 2u) << h.text;
   // known answers: ∂m/∂scale = −J·D = −0.09 N·m (effect 0.09), ∂m/∂u_max = 1 (effect 0.07)
+  // m is linear in both, so the differences carry round-off only (~eps·|m|/step); the u_max step,
+  // 1e-4 × 0.07, is 14× smaller than the scale's, so its quotient is allowed more
+  constexpr double kScaleSlopeTol = 1e-9;
+  constexpr double kUmaxSlopeTol = 1e-8;
   EXPECT_EQ(h.terms[0].parameter, "disturbance.scale");
-  EXPECT_NEAR(h.terms[0].derivative, -0.09, 1e-9);
+  EXPECT_NEAR(h.terms[0].derivative, -0.09, kScaleSlopeTol);
   EXPECT_EQ(h.terms[1].parameter, "plant.u_max[p]");
-  EXPECT_NEAR(h.terms[1].derivative, 1.0, 1e-8);
+  EXPECT_NEAR(h.terms[1].derivative, 1.0, kUmaxSlopeTol);
   EXPECT_EQ(h.margin_unit, "N·m");
 }
 
@@ -149,9 +159,9 @@ TEST(CertifyHints, ObserverResidualHintSignAndSizeAgreeWithAFinitelyMovedGain) {
   std::cout << h.text << "\n";
 }
 
-// Issue 27: T2s.time_bound_levels[r] hinted |d(0) − d̂(0)| > 3.04 rad/s² — "start the observer
-// wrong" — and doing so made the row pass. A hint proposes only what makes the system better;
-// a row without a gain hint says so and never names a start.
+// A hint proposes only what makes the system better: never a worse start such as
+// |d(0) − d̂(0)| > 3.04 rad/s² ("start the observer wrong"), even where that would make
+// T2s.time_bound_levels pass; a row without a gain hint says so and never names a start.
 TEST(CertifyHints, NoHintProposesAWorseStartARowWithoutAGainHintSaysSo) {
   controllers::ClosedLoopParams loop;
   HintContext ctx;

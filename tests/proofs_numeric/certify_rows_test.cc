@@ -11,15 +11,16 @@ namespace {
 
 TEST(CertifyRows, InvariantDomainIsTheClosedFormLevel) {
   // c_θ = ½(θ̄ − max|θd| − λ̄1)²: θ̄ = 1, max|θd| = 0.5, λ̄1 = 0.1 → ½·0.4² = 0.08
+  constexpr double kRoundoffTol = 1e-15;  // outward rounding of O(0.1) values: a few ulps
   CertifyParams s;
   s.theta_max = 1.0;
   s.box_lambda1 = 0.1;
   const Check fits = t1_invariant_domain_row(s, 0.5, 0.05, "Theorem 1");
-  EXPECT_NEAR(fits.value, 0.08, 1e-15);
+  EXPECT_NEAR(fits.value, 0.08, kRoundoffTol);
   EXPECT_LE(fits.value, 0.08);  // outward: the lower end of the enclosure
   EXPECT_TRUE(fits.holds);
   EXPECT_EQ(fits.evidence, "proved");
-  EXPECT_NEAR(fits.margin, 0.03, 1e-15);
+  EXPECT_NEAR(fits.margin, 0.03, kRoundoffTol);
   const Check too_big = t1_invariant_domain_row(s, 0.5, 0.1, "Theorem 1");
   EXPECT_FALSE(too_big.holds);
   EXPECT_EQ(too_big.evidence, "computed");

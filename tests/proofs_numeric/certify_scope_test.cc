@@ -12,6 +12,7 @@ using ::testing::HasSubstr;
 TEST(CertifyScope, AuthorityKnownAnswerForAConstantWindTorque) {
   // d_p = 0.09 N·m / J_x as an acceleration, no runs (max|ẍ1d| = max|B| = 0): J·D = 0.09 N·m
   // exactly (to round-off, 1e-15), against u_max = 0.07 (fails by 0.02) and 0.1 (holds).
+  constexpr double kRoundoffTol = 1e-15;  // J·(0.09/J) and its differences from u_max: a few ulps of 0.1
   controllers::ClosedLoopParams loop;
   loop.plant.J = Vec3d(0.004021, 0.004021, 0.006564);
   loop.plant.u_max = Vec3d(0.07, 0.1, 0.1);
@@ -21,13 +22,13 @@ TEST(CertifyScope, AuthorityKnownAnswerForAConstantWindTorque) {
   const AuthorityMaxima mx = authority_rows(out, loop, model::Disturbance(loop.disturbance), 0.0, 2.0, {});
   ASSERT_EQ(out.size(), 3u);
   EXPECT_EQ(mx.b_max, Vec3d::Zero());
-  EXPECT_NEAR(out[0].value, 0.09, 1e-15);
-  EXPECT_NEAR(out[0].margin, -0.02, 1e-15);
+  EXPECT_NEAR(out[0].value, 0.09, kRoundoffTol);
+  EXPECT_NEAR(out[0].margin, -0.02, kRoundoffTol);
   EXPECT_FALSE(out[0].holds);
   EXPECT_EQ(out[0].evidence, "refuted");
   EXPECT_THAT(out[0].note, HasSubstr("cannot reject"));
   EXPECT_TRUE(out[1].holds);
-  EXPECT_NEAR(out[1].margin, 0.01, 1e-15);
+  EXPECT_NEAR(out[1].margin, 0.01, kRoundoffTol);
   EXPECT_EQ(out[1].evidence, "simulated");
   EXPECT_EQ(out[2].value, 0.0);  // no disturbance on yaw
 }

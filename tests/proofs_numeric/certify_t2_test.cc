@@ -63,8 +63,9 @@ TEST(CertifyT2, SegmentsAreCutAtTheJumpsAndStartWithTheirOwnV) {
   EXPECT_DOUBLE_EQ(segs[0].t_start, 0.0);
   EXPECT_DOUBLE_EQ(segs[0].V0, v_of(1.0));
   // a later segment starts strictly after its cut and has the V of its own first record
+  constexpr double kRoundoffTol = 1e-12;  // the same V formula on values <= 2: a few ulps
   EXPECT_GT(segs[1].t_start, 1.0);
-  EXPECT_NEAR(segs[1].V0, v_of(std::exp(-segs[1].t_start)), 1e-12);
+  EXPECT_NEAR(segs[1].V0, v_of(std::exp(-segs[1].t_start)), kRoundoffTol);
   EXPECT_GT(segs[2].t_start, 2.0005);
 }
 
@@ -128,7 +129,9 @@ TEST(CertifyT2, ARunThatNeverEntersIsComparedWithItsSegmentsLength) {
   const Check longer = t2_time_row(f.in(), "T2s.time_bound", "sound", "ref", true, "", kA1, kP11, v_of(1.0) / 4,
                                    [](double) { return 5.0; }, "", "sampled");
   EXPECT_TRUE(longer.holds);  // not contradicted: the run is shorter than the bound
-  EXPECT_NEAR(longer.margin, 3.0, 1e-9);
+  // margin = 5 − (t_end − t_start), record times i·1e-3: round-off only (~1e-15), with margin
+  constexpr double kRecordTimeRoundoffTol = 1e-9;
+  EXPECT_NEAR(longer.margin, 3.0, kRecordTimeRoundoffTol);
 }
 
 }  // namespace

@@ -17,6 +17,8 @@ constexpr double kTight = 2e-4;
 
 // Known answer: v̇ = −a v + b (h2 = 0) from v0 reaches v_t > b/a at T = ln((v0 − b/a)/(v_t − b/a))/a.
 TEST(ComparisonBound, LinearOdeAgainstTheClosedForm) {
+  // v_eq comes from a bisection stopped at 1e-15·hi on outward-rounded signs: a few ulps of b/a
+  constexpr double kBisectionRelTol = 1e-12;
   for (const auto& [a, b, v0, vt] : {std::tuple{2.0, 1.0, 10.0, 0.6}, std::tuple{0.5, 0.0, 3.0, 1e-3},
                                     std::tuple{7.0, 3.0, 100.0, 3.0 / 7.0 + 1e-3}}) {
     const ComparisonOde ode{a, 0.0, 0.5, b};
@@ -26,13 +28,14 @@ TEST(ComparisonBound, LinearOdeAgainstTheClosedForm) {
     EXPECT_LE(r.time_lower, exact);
     EXPECT_GE(r.time_upper, exact);
     EXPECT_LT(r.time_upper / exact - 1, kTight) << r.message;
-    EXPECT_NEAR(r.v_eq, b / a, 1e-12 * std::max(1.0, b / a));
+    EXPECT_NEAR(r.v_eq, b / a, kBisectionRelTol * std::max(1.0, b / a));
   }
 }
 
 // Known answer: Δ = 0, v̇ = −h1 v − h2 v^ν reaches 0 at the Yu et al. 2005 time
 // ln((h1 V0^{1−ν} + h2)/h2)/(h1(1−ν)) (= lemma4_bound's Δ = 0 form, lemmas.h).
 TEST(ComparisonBound, FiniteTimeAgainstYu2005) {
+  constexpr double kClosedFormRelTol = 1e-9;  // lemma4_bound evaluates the same closed form: round-off only
   for (const auto& [h1, h2, nu, V0] : {std::tuple{4.48, 1.86, 0.9806, 9.7}, std::tuple{1.0, 1.0, 0.5, 2.0},
                                       std::tuple{0.1, 5.0, 0.2, 100.0}}) {
     const ComparisonOde ode{h1, h2, nu, 0.0};
@@ -43,7 +46,7 @@ TEST(ComparisonBound, FiniteTimeAgainstYu2005) {
     EXPECT_GE(r.time_upper, yu);
     EXPECT_LT(r.time_upper / yu - 1, kTight) << r.message;
     const PracticalBound l4 = lemma4_bound(h1, h2, nu, 0.0, 0.5, V0);
-    EXPECT_NEAR(l4.time, yu, 1e-9 * yu);
+    EXPECT_NEAR(l4.time, yu, kClosedFormRelTol * yu);
   }
 }
 
@@ -86,9 +89,10 @@ TEST(ComparisonBound, NotApplicableBelowTheEquilibrium) {
 TEST(ComparisonBound, ExponentialPhase) {
   const ComparisonOde ode{2.0, 1.0, 0.5, 1.0};
   const double theta = 0.5;  // V_θ = Δ/((1−θ)h1) = 1
+  constexpr double kOutwardRoundingTol = 1e-12;  // upper end of an interval log(20)/(θh1) ≈ 3: a few ulps
   const ComparisonBound e = exponential_phase_time(ode, theta, 20.0, 1.0);
   ASSERT_EQ(e.evidence, Evidence::kProved);
-  EXPECT_NEAR(e.time_upper, std::log(20.0) / (theta * 2.0), 1e-12);
+  EXPECT_NEAR(e.time_upper, std::log(20.0) / (theta * 2.0), kOutwardRoundingTol);
   EXPECT_GE(e.time_upper, std::log(20.0) / (theta * 2.0));
   // it is a valid bound: at least the comparison time to the same level
   EXPECT_GE(e.time_upper, comparison_time(ode, 20.0, 1.0, {}).time_upper);
@@ -106,14 +110,16 @@ TEST(ComparisonBound, PaperScenariosSoundTheorem1Coefficients) {
     const char* name;
     double h1, h2, V_res, lemma4, t_sim;
   };
+  constexpr double kRecordedDigitsTol = 1e-9;  // V_res recorded to 16 digits from the same formula: round-off
+  constexpr double kQuotedTimeTol = 1e-3;      // the Lemma-4 times are quoted to 3–4 decimals (20.669, 16.8015)
   for (const Case& k : {Case{"S1", 4.483147602507993, 1.8573022753006192, 3.045704474313529, 20.669, 0.041},
                         Case{"S2", 6.206537128948299, 1.9731181188223275, 3.8460153411245326, 16.8015, 0.031}}) {
     const double theta = 0.5, V0 = 9.702;
     const ComparisonOde ode{k.h1, k.h2, 202.0 / 206.0, k.V_res * (1 - theta) * k.h1};
     const PracticalBound l4 = lemma4_bound(k.h1, k.h2, ode.nu, ode.delta, theta, V0);
     ASSERT_TRUE(l4.applicable);
-    EXPECT_NEAR(l4.residual, k.V_res, 1e-9);
-    EXPECT_NEAR(l4.time, k.lemma4, 1e-3);
+    EXPECT_NEAR(l4.residual, k.V_res, kRecordedDigitsTol);
+    EXPECT_NEAR(l4.time, k.lemma4, kQuotedTimeTol);
     const ComparisonBound cmp = comparison_time(ode, V0, l4.residual, {});
     ASSERT_EQ(cmp.evidence, Evidence::kProved) << cmp.message;
     // V_res = V_θ here: the enclosure of V_θ is a few ulps above it, so the phase is asked for

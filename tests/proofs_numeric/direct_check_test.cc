@@ -24,6 +24,10 @@ Box unit(int n) {
 TEST(DirectCheck, FindsAPlantedViolation) {
   // f = 1e-3 − Σ(y_i − 0.3)²: positive only in a ball of radius 0.032 around (0.3, 0.3, 0.3),
   // which 200 random samples of [−1, 1]³ almost never hit; Ipopt must climb to it.
+  // Ipopt stops at a KKT error of 1e-10 (direct_check.cc): f is then within ~1e-10 of its maximum
+  constexpr double kIpoptMaximumTol = 1e-8;
+  // f >= 1e-3 − 1e-8 already puts each coordinate within sqrt(1e-8) = 1e-4 of 0.3
+  constexpr double kArgmaxTol = 1e-3;
   const auto f = [](const std::vector<double>& y) {
     double s = 0;
     for (double v : y) s += (v - 0.3) * (v - 0.3);
@@ -34,8 +38,9 @@ TEST(DirectCheck, FindsAPlantedViolation) {
   p.starts = 3;
   const DirectCheckResult r = maximise_violation(f, unit(3), p);
   EXPECT_EQ(r.status, DirectStatus::kViolated) << r.message;
-  EXPECT_NEAR(r.worst, 1e-3, 1e-8);
-  for (double v : r.argmax) EXPECT_NEAR(v, 0.3, 1e-3);
+  EXPECT_NEAR(r.worst, 1e-3, kIpoptMaximumTol);
+  ASSERT_EQ(r.argmax.size(), 3u);  // a point of [−1, 1]³, so the loop below checks something
+  for (double v : r.argmax) EXPECT_NEAR(v, 0.3, kArgmaxTol);
   EXPECT_LT(r.worst_sampled, r.worst);
 }
 
@@ -86,7 +91,7 @@ TEST(DirectCheck, ConvergedMaximumIsConfirmedByARestart) {
 TEST(DirectCheck, StoppedStartsAreReportedAndRestartsGetCloser) {
   // Rosenbrock's valley, shifted: max f = −0.01 at (1, 1) (a known maximum). Two Ipopt iterations
   // per run cannot reach it: with no restarts the maximum must be reported NOT CONFIRMED with the
-  // count of unconverged runs (issue 11: the S2 falsifier's six starts all stopped at the limit);
+  // count of unconverged runs (as when every start of a falsifier stops at the iteration limit);
   // restarting from the best point gets strictly closer to the true maximum.
   const auto f = [](const std::vector<double>& y) {
     return -0.01 - (1 - y[0]) * (1 - y[0]) - 100 * (y[1] - y[0] * y[0]) * (y[1] - y[0] * y[0]);
@@ -129,7 +134,10 @@ TEST(DirectCheck, RespectsTheConstraintAndBounds) {
   p.samples = 300;
   p.starts = 2;
   const DirectCheckResult r = maximise_violation(f, unit(2), p, g);
-  EXPECT_NEAR(r.worst, 1.0, 1e-6);
+  // Ipopt's tol 1e-10 on an interior-point iterate kept just inside g >= 0: the maximum's shortfall
+  // is far below this
+  constexpr double kIpoptConstrainedTol = 1e-6;
+  EXPECT_NEAR(r.worst, 1.0, kIpoptConstrainedTol);
   EXPECT_GE(g(r.argmax), -1e-9);
 }
 

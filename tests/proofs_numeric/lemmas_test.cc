@@ -13,6 +13,10 @@ namespace {
 // Relative slack for round-off in sums of a few powers: 1e-12 (|terms| <= 1e3 here, so the
 // absolute round-off is < 1e-12·|rhs|).
 constexpr double kRel = 1e-12;
+// hand values of size ~1–2 from one sqrt or a division: a few ulps (ulp(2) ≈ 4.4e-16)
+constexpr double kRoundoffTol = 1e-15;
+// closed forms of size <= 10 through pow/log, or sides summed in a different order: a few ulps
+constexpr double kClosedFormTol = 1e-12;
 
 TEST(Lemmas, Lemma1OnRandomVectors) {
   std::mt19937_64 rng(3);
@@ -31,9 +35,9 @@ TEST(Lemmas, Lemma1OnRandomVectors) {
 TEST(Lemmas, Lemma1HandValues) {
   // g = (1, 1), v1 = 1/2: (1+1)^{1/2} = 1.41421 <= 1 + 1 = 2 <= 2^{1/2}·2^{1/2} = 2.
   const std::vector<double> g{1.0, 1.0};
-  EXPECT_NEAR(lemma1_sub_lower(g, 0.5).lhs, std::sqrt(2.0), 1e-15);
-  EXPECT_NEAR(lemma1_sub_lower(g, 0.5).rhs, 2.0, 1e-15);
-  EXPECT_NEAR(lemma1_sub_upper(g, 0.5).rhs, 2.0, 1e-15);
+  EXPECT_NEAR(lemma1_sub_lower(g, 0.5).lhs, std::sqrt(2.0), kRoundoffTol);
+  EXPECT_NEAR(lemma1_sub_lower(g, 0.5).rhs, 2.0, kRoundoffTol);
+  EXPECT_NEAR(lemma1_sub_upper(g, 0.5).rhs, 2.0, kRoundoffTol);
 }
 
 TEST(Lemmas, Lemma2YoungOnRandomInputs) {
@@ -45,7 +49,7 @@ TEST(Lemmas, Lemma2YoungOnRandomInputs) {
   }
   // Equality case p = q = 2, ξ = 1, a = b = 3: |ab| = 9 = 9/2 + 9/2.
   const Sides e = lemma2_young(3, 3, 1, 2);
-  EXPECT_NEAR(e.lhs, e.rhs, 1e-12);
+  EXPECT_NEAR(e.lhs, e.rhs, kClosedFormTol);
 }
 
 TEST(Lemmas, Lemma3OnRandomInputs) {
@@ -57,7 +61,7 @@ TEST(Lemmas, Lemma3OnRandomInputs) {
   }
   // Equality when |φ| = |γ| and ζ3 = 1: |φ|^{ζ1+ζ2} on both sides.
   const Sides e = lemma3(2, 2, 0.7, 1.0, 1.0);
-  EXPECT_NEAR(e.lhs, e.rhs, 1e-12);
+  EXPECT_NEAR(e.lhs, e.rhs, kClosedFormTol);
 }
 
 /// Integrates V̇ = −h1 V − h2 V^v + Δ (the worst case Lemma 4 allows) and returns the time V
@@ -92,16 +96,17 @@ TEST(Lemmas, Lemma4BoundIsAnUpperBoundOfTheWorstCase) {
 TEST(Lemmas, Lemma4HandValueWithoutResidual) {
   // Δ = 0, h1 = h2 = 1, v = 1/2, V0 = 1: T = ln((1·1 + 1)/1)/(1·(1/2)) = 2 ln 2 = 1.386294.
   const PracticalBound b = lemma4_bound(1, 1, 0.5, 0, 0.5, 1);
-  EXPECT_NEAR(b.time, 2 * std::log(2.0), 1e-12);
+  EXPECT_NEAR(b.time, 2 * std::log(2.0), kClosedFormTol);
   EXPECT_EQ(b.residual, 0.0);
   // and the exact solution of V̇ = −V − V^{1/2} from 1 reaches 0 at exactly 2 ln 2
-  EXPECT_NEAR(time_to_reach(1, 1, 0.5, 0, 1, 1e-12), 2 * std::log(2.0), 2e-3);
+  constexpr double kRk4ReachTimeTol = 2e-3;  // time_to_reach counts RK4 steps of 1e-4: 20 steps of slack
+  EXPECT_NEAR(time_to_reach(1, 1, 0.5, 0, 1, 1e-12), 2 * std::log(2.0), kRk4ReachTimeTol);
 }
 
 TEST(Lemmas, Lemma5IsExactForTheComparisonEquation) {
   // V̇ = −γ V^p: V^{1−p}(t) = V0^{1−p} − γ(1−p)t, zero at V0^{1−p}/(γ(1−p)).
   // γ = 2, p = 1/2, V0 = 4: T = 2/(2·0.5) = 2.
-  EXPECT_NEAR(lemma5_time(2, 0.5, 4), 2.0, 1e-15);
+  EXPECT_NEAR(lemma5_time(2, 0.5, 4), 2.0, kRoundoffTol);
   EXPECT_TRUE(std::isnan(lemma5_time(-1, 0.5, 4)));
 }
 
@@ -113,7 +118,7 @@ TEST(Lemma4, VacuousBoundKeepsTheFormulaForTheOptimiser) {
   ASSERT_TRUE(b.applicable);
   EXPECT_DOUBLE_EQ(b.residual, 2.0);
   EXPECT_EQ(b.time, 0.0);
-  EXPECT_NEAR(b.time_formula, 2 * std::log(3.0), 1e-12);
+  EXPECT_NEAR(b.time_formula, 2 * std::log(3.0), kClosedFormTol);
   const PracticalBound c = lemma4_bound(1, 1, 0.5, 1, 0.5, 9);  // V0 = 9 > V_res: time = formula
   EXPECT_EQ(c.time, c.time_formula);
   EXPECT_GT(c.time, 0.0);

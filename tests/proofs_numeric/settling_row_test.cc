@@ -1,5 +1,5 @@
-// The settling-bound row against planted trajectories (issue 9: a bound the simulation
-// contradicts is graded FAILS, never VACUOUS). V1 of channel p is set directly through e1:
+// The settling-bound row against planted trajectories (a bound the simulation contradicts is
+// graded FAILS, never VACUOUS). V1 of channel p is set directly through e1:
 // V = ½ e1², e1 = sqrt(2V), e2 = 0.
 #include "proofs_numeric/settling_row.h"
 
@@ -14,6 +14,9 @@ namespace {
 
 using controllers::Record;
 using ::testing::HasSubstr;
+
+// the simulated entry is a record time 0.1·i, which carries a few ulps of round-off
+constexpr double kRecordTimeTol = 1e-9;
 
 /// Records at t = 0, 0.1, …, with V1_p(t) = v(t).
 template <class F>
@@ -41,18 +44,18 @@ PracticalBound bound(double residual, double time) {
 
 TEST(SettlingRow, StartInsideThenLeavingIsContradictedNotVacuous) {
   // V0 = 0.5 inside V_res = 1, so the bound claims T = 0; the run leaves (V = 4 at t = 1) and is
-  // back inside for good only from t = 2: the bound is contradicted. Before issue 9's rule this
-  // row was graded VACUOUS (the start inside the set) instead of FAILS.
+  // back inside for good only from t = 2: the bound is contradicted. The start inside the set
+  // must not make the row VACUOUS: it FAILS.
   const auto recs = planted([](double t) { return t < 0.5 || t >= 2 ? 0.5 : 4.0; }, 5.0);
   const Check c = settling_check("T1s.settling_bound", "p", "sound", bound(1.0, 0.0), recs, 0, 5.0, "");
   EXPECT_FALSE(c.holds);
   EXPECT_FALSE(c.vacuous) << c.note;
   EXPECT_EQ(c.evidence, "refuted");
   EXPECT_THAT(c.note, HasSubstr("CONTRADICTED"));
-  EXPECT_NEAR(c.margin, -2.0, 1e-9);  // T − T_sim = 0 − 2 s
+  EXPECT_NEAR(c.margin, -2.0, kRecordTimeTol);  // T − T_sim = 0 − 2 s
 }
 
-// Issue 27: a start inside the residual set is the best case: the row holds (trivially, vacuous).
+// A start inside the residual set that stays inside is the best case: the row holds (trivially, vacuous).
 TEST(SettlingRow, StartInsideAndStayingInsideIsVacuousAndHolds) {
   const auto recs = planted([](double) { return 0.5; }, 5.0);
   const Check c = settling_check("T1s.settling_bound", "p", "sound", bound(1.0, 0.0), recs, 0, 5.0, "");
@@ -68,7 +71,7 @@ TEST(SettlingRow, BoundAboveTheSimulatedEntryHolds) {
   const Check c = settling_check("T1s.settling_bound", "p", "sound", bound(1.0, 3.0), recs, 0, 5.0, "");
   EXPECT_TRUE(c.holds) << c.note;
   EXPECT_FALSE(c.vacuous);
-  EXPECT_NEAR(c.margin, 3.0 - 2.4, 1e-9);
+  EXPECT_NEAR(c.margin, 3.0 - 2.4, kRecordTimeTol);
   // the same run against a bound of 2 s: contradicted
   const Check d = settling_check("T1s.settling_bound", "p", "sound", bound(1.0, 2.0), recs, 0, 5.0, "");
   EXPECT_FALSE(d.holds);
@@ -81,7 +84,8 @@ TEST(SettlingRow, NeverSettlingWithinTheHorizonContradictsAShorterBound) {
   EXPECT_FALSE(c.holds);
   EXPECT_FALSE(c.vacuous);
   EXPECT_EQ(c.evidence, "refuted");
-  EXPECT_NEAR(c.margin, 3.0 - 5.0, 1e-12);
+  constexpr double kExactInputsTol = 1e-12;  // margin = T − horizon of exact inputs: round-off only
+  EXPECT_NEAR(c.margin, 3.0 - 5.0, kExactInputsTol);
   const Check d = settling_check("T1s.settling_bound", "p", "sound", bound(1.0, 8.0), recs, 0, 5.0, "");
   EXPECT_TRUE(d.holds) << d.note;  // 8 s > the 5 s horizon: not contradicted
 }

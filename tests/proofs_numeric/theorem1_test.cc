@@ -15,33 +15,38 @@
 namespace quadcert::proofs {
 namespace {
 
+// closed forms of size <= 20 through pow and sums: a few ulps, with margin
+constexpr double kClosedFormTol = 1e-12;
+
 ChannelGains small() { return {2, 1, 3, 2, 1, 0.5, 1, 0.5, 0.5}; }  // c1..c4, k1..k4, b1
 
 TEST(Theorem1, PrintedCoefficientsByHand) {
   // m = 1, n = 3 (α = 1/3, v = (m+n)/(2n) = 2/3), printed constants (ω = 1, d31 = d32 = 1):
   //   h1 = min{2·2 − 1² − 0.5², 2·3 − 1²} = min{2.75, 5} = 2.75
   //   h2 = 2^{2/3}·min{1 − 0.5·(3/4)·1, 2 − 0.5·(3/4)·1} = 1.587401·0.625 = 0.992126
+  constexpr double kRoundoffTol = 1e-15;     // the same pow product of size ~1: a few ulps
+  constexpr double kSixDecimalsTol = 1e-6;   // hand values above are written to 6 decimals (±5e-7)
   const T1Coefficients c = t1_printed_coefficients(small(), 1, 3, T1Constants{});
   EXPECT_DOUBLE_EQ(c.h1_e1, 2.75);
   EXPECT_DOUBLE_EQ(c.h1_e2, 5.0);
   EXPECT_DOUBLE_EQ(c.h1, 2.75);
   EXPECT_DOUBLE_EQ(c.h2_e1, 0.625);
   EXPECT_DOUBLE_EQ(c.h2_e2, 1.625);
-  EXPECT_NEAR(c.h2, std::pow(2.0, 2.0 / 3.0) * 0.625, 1e-15);
-  EXPECT_NEAR(c.h2, 0.992126, 1e-6);
+  EXPECT_NEAR(c.h2, std::pow(2.0, 2.0 / 3.0) * 0.625, kRoundoffTol);
+  EXPECT_NEAR(c.h2, 0.992126, kSixDecimalsTol);
   // Ξ(λ1 = 2, λ2 = 1) = ½·4 + 1 + 0.5·(1/4)·1·2^{4/3} + 0.5·(1/4)·1·1 = 3.125 + 0.125·2.519842 = 3.439980
-  EXPECT_NEAR(t1_printed_xi(small(), 1, 3, T1Constants{}, 2.0, 1.0), 3.439980, 1e-6);
+  EXPECT_NEAR(t1_printed_xi(small(), 1, 3, T1Constants{}, 2.0, 1.0), 3.439980, kSixDecimalsTol);
   // d31 = 2: c2 − k2·(3/4)·2^{−1/3} = 1 − 0.375·0.793701 = 0.702362
   T1Constants k;
   k.d31 = 2;
-  EXPECT_NEAR(t1_printed_coefficients(small(), 1, 3, k).h2_e1, 0.702362, 1e-6);
+  EXPECT_NEAR(t1_printed_coefficients(small(), 1, 3, k).h2_e1, 0.702362, kSixDecimalsTol);
 }
 
 TEST(Theorem1, PaperGainsFailThePrintedH1) {
   // C1 = 3.75, K1 = 5, b1 = 0.05: 2·3.75 − 25 − 0.0025 = −17.5025 < 0 (C3 = 15, K3 = 2: 30 − 4 = 26).
   const ChannelGains g = ChannelGains::of(controllers::FacmGains{}, 0);
   const T1Coefficients c = t1_printed_coefficients(g, 99, 103, T1Constants{});
-  EXPECT_NEAR(c.h1, -17.5025, 1e-12);
+  EXPECT_NEAR(c.h1, -17.5025, kClosedFormTol);
   EXPECT_LT(c.h1, 0.0);
   EXPECT_GT(c.h2, 0.0);
 }
@@ -52,17 +57,18 @@ TEST(Theorem1, SoundCoefficientsByHand) {
   EXPECT_DOUBLE_EQ(c.h1_e1, -1.25);
   EXPECT_DOUBLE_EQ(c.h1_e2, 2.0);
   // Ξ^s(λ1 = 0, λ2 = 1, z = 2) = (½ + ½ + 2/2)·1 + 4/2 + 0.5·¼·1 = 2 + 2 + 0.125 = 4.125
-  EXPECT_NEAR(t1_sound_xi(small(), 1, 3, T1Constants{}, 2.0, true, 0.0, 1.0, 2.0), 4.125, 1e-12);
+  EXPECT_NEAR(t1_sound_xi(small(), 1, 3, T1Constants{}, 2.0, true, 0.0, 1.0, 2.0), 4.125, kClosedFormTol);
 }
 
 TEST(Theorem1, NormOfAMatchesTheSvd) {
   std::mt19937_64 rng(2);
   std::uniform_real_distribution<double> ang(-1.4, 1.4), psi(-3, 3);
+  constexpr double kSvdRelTol = 1e-12;  // Jacobi SVD of a 3x3: a few ulps relative, with margin
   for (int i = 0; i < 200; ++i) {
     const Vec3d x1(ang(rng), ang(rng), psi(rng));
     const Mat3d A = model::A(x1);
     const double s = Eigen::JacobiSVD<Mat3d>(A).singularValues()(0);
-    EXPECT_NEAR(a_norm(x1[1]), s, 1e-12 * s);
+    EXPECT_NEAR(a_norm(x1[1]), s, kSvdRelTol * s);
   }
   EXPECT_DOUBLE_EQ(a_norm(0.0), 1.0);
 }
@@ -75,15 +81,20 @@ TEST(Theorem1, TrueFieldHasTheCouplingTermTheProofDrops) {
   const double al = g.alpha();
   const Vec3d x1(0, 0, 0.2), e2(0.3, -0.2, 0.1), l1(0.05, -0.02, 0.01), l2(0.4, 0.1, -0.3), z(0.5, -1, 2);
   const T1Point q = t1_true_field(p, 0.7, x1, e2, l1, l2, z);
+  // ė1, ė2 are differences of the closed loop's rates and of x2d's derivative, each a sum of many
+  // gain-weighted terms: round-off with cancellation, bounded with wide margin
+  constexpr double kRateRoundoffTol = 1e-9;
+  // e2 comes back from x2 = x2d + λ2 + e2: one cancellation against x2d
+  constexpr double kRoundTripTol = 1e-12;
   for (int j = 0; j < 3; ++j) {
     const double e1 = q.e1[j];
     const double r1 = -g.C1[j] * e1 - g.C2[j] * sig(e1, al) + g.K1[j] * l1[j] +
                       g.K2[j] * pow_abs_sign(l1[j], al, e1) - g.b1[j] * l2[j];
-    EXPECT_NEAR(q.e1_dot[j], r1 + e2[j] + l2[j], 1e-9) << j;
+    EXPECT_NEAR(q.e1_dot[j], r1 + e2[j] + l2[j], kRateRoundoffTol) << j;
     const double e2d = -g.C3[j] * e2[j] - g.C4[j] * sig(e2[j], al) + g.K3[j] * l2[j] +
                        g.K4[j] * pow_abs_sign(l2[j], al, e2[j]) + z[j];
-    EXPECT_NEAR(q.e2_dot[j], e2d, 1e-9) << j;
-    EXPECT_NEAR(q.e2[j], e2[j], 1e-12);
+    EXPECT_NEAR(q.e2_dot[j], e2d, kRateRoundoffTol) << j;
+    EXPECT_NEAR(q.e2[j], e2[j], kRoundTripTol);
   }
 }
 

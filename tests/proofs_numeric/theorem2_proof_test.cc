@@ -27,16 +27,20 @@ TEST(Theorem2Field, TemplateMatchesTheChainRuleAndIsSymmetric) {
   const double P11 = 7506;
   std::mt19937_64 rng(3);
   std::uniform_real_distribution<double> le(-12, -0.3), uz(-60, 60);
+  // the same few terms grouped differently, with cancellation: ~100 ulps of the largest term
+  constexpr double kVdotRelTol = 1e-11;
+  // V: three terms, the cross term bounded by the other two (2·P11 > a1²): a few ulps of the scale
+  constexpr double kVRelTol = 1e-12;
   for (int i = 0; i < 5000; ++i) {
     const double z1 = std::pow(10.0, le(rng)), z2 = uz(rng), w = std::sqrt(z1);
     const double best = std::max(t2_Vdot(c, P11, z1, z2, c.vartheta), t2_Vdot(c, P11, z1, z2, -c.vartheta));
     const double tmpl = t2_Vdot_sup_w(c, P11, w, z2);
     // both are sums of terms up to a1 z2²/w ~ 1e12: compare relative to the largest term
     const double scale = std::abs(c.a1 * z2 * z2 / w) + c.a1 * c.a1 * std::abs(z2) + 1e5;
-    ASSERT_NEAR(best, tmpl, 1e-11 * scale) << "z1 = " << z1 << ", z2 = " << z2;
-    ASSERT_NEAR(t2_V(c.a1, P11, z1, z2), t2_V_w(c.a1, P11, w, z2), 1e-12 * (P11 * z1 + 2 * z2 * z2 + 1));
+    ASSERT_NEAR(best, tmpl, kVdotRelTol * scale) << "z1 = " << z1 << ", z2 = " << z2;
+    ASSERT_NEAR(t2_V(c.a1, P11, z1, z2), t2_V_w(c.a1, P11, w, z2), kVRelTol * (P11 * z1 + 2 * z2 * z2 + 1));
     // the symmetry the proofs use to restrict to z1 > 0
-    ASSERT_NEAR(t2_Vdot(c, P11, -z1, -z2, -1.0), t2_Vdot(c, P11, z1, z2, 1.0), 1e-11 * scale);
+    ASSERT_NEAR(t2_Vdot(c, P11, -z1, -z2, -1.0), t2_Vdot(c, P11, z1, z2, 1.0), kVdotRelTol * scale);
   }
 }
 
@@ -47,6 +51,7 @@ TEST(Theorem2Field, GradientMatchesFiniteDifferences) {
   const double P11 = 7506;
   std::mt19937_64 rng(5);
   std::uniform_real_distribution<double> uw(0.005, 0.7), uz(-50, 50);
+  constexpr double kFiniteDifferenceRelTol = 1e-6;  // the truncation + round-off bound above
   for (int i = 0; i < 2000; ++i) {
     const double w = uw(rng), z2 = uz(rng);
     if (std::abs(4 * z2 - 2 * c.a1 * w) < 1e-3) continue;  // the kink of |·|
@@ -57,8 +62,8 @@ TEST(Theorem2Field, GradientMatchesFiniteDifferences) {
     const double fz = (t2_Vdot_sup_w(c, P11, w, z2 + hz) - t2_Vdot_sup_w(c, P11, w, z2 - hz)) / (2 * hz);
     const double sw = c.a1 * z2 * z2 / (w * w) + c.a1 * (P11 + 2 * c.a2) * (1 + 2 * c.k * w * w) + 1e4;
     const double sz = 2 * c.a1 * std::abs(z2) / w + P11 + c.a1 * c.a1 + 4 * c.a2;
-    ASSERT_NEAR(gw, fw, 1e-6 * sw) << "w = " << w << ", z2 = " << z2;
-    ASSERT_NEAR(gz, fz, 1e-6 * sz) << "w = " << w << ", z2 = " << z2;
+    ASSERT_NEAR(gw, fw, kFiniteDifferenceRelTol * sw) << "w = " << w << ", z2 = " << z2;
+    ASSERT_NEAR(gz, fz, kFiniteDifferenceRelTol * sz) << "w = " << w << ", z2 = " << z2;
   }
 }
 
@@ -121,6 +126,7 @@ TEST(Theorem2Proof, LevelSetBoundsOnScenario2) {
     const T2LevelResult r = t2_level_set_bounds(c, s.P11, lp);
     ASSERT_EQ(r.evidence, Evidence::kProved) << r.message;
     // consecutive slabs, each proved with a margin
+    ASSERT_FALSE(r.slabs.empty());  // else the loop below checks nothing
     for (std::size_t k = 0; k < r.slabs.size(); ++k) {
       EXPECT_LT(r.slabs[k].vdot_upper, 0.0);
       EXPECT_LE(r.slabs[k].vdot_lower, r.slabs[k].vdot_upper);
@@ -173,9 +179,10 @@ TEST(Theorem2Proof, LevelTimeArithmetic) {
   r.c_max = 10;
   r.c_res = 1;
   r.slabs = {{5, 10, -5, -6, 0}, {1, 5, -2, -3, 0}};
-  EXPECT_NEAR(t2_level_time(r, 10, 1), 5.0 / 5 + 4.0 / 2, 1e-12);
+  constexpr double kRoundoffTol = 1e-12;  // upward-rounded sums of slab widths over rates: a few ulps of 3
+  EXPECT_NEAR(t2_level_time(r, 10, 1), 5.0 / 5 + 4.0 / 2, kRoundoffTol);
   EXPECT_GE(t2_level_time(r, 10, 1), 3.0);
-  EXPECT_NEAR(t2_level_time(r, 7, 3), 2.0 / 5 + 2.0 / 2, 1e-12);
+  EXPECT_NEAR(t2_level_time(r, 7, 3), 2.0 / 5 + 2.0 / 2, kRoundoffTol);
   EXPECT_TRUE(std::isnan(t2_level_time(r, 11, 1)));
   EXPECT_TRUE(std::isnan(t2_level_time(r, 10, 0.5)));
   EXPECT_EQ(t2_level_time(r, 2, 3), 0.0);

@@ -48,8 +48,9 @@ TEST(Theorem2, PrintedPiIsNeverPositiveDefinite) {
   // [[−2a1ϑ, −(P11/2 + 2ϑ)], [·, a1]], so det = −2a1²ϑ − (P11/2 + 2ϑ)²; and t2_Pi at r = 1e-12
   // agrees to the O(r) term (relative 1e-6).
   const T2Channel c{100, 300, 100, 6.28};
+  constexpr double kSmallRRelTol = 1e-6;  // the O(r) term at r = 1e-12, relative, with margin
   EXPECT_DOUBLE_EQ(pr.det_at_0, -2 * 100.0 * 100.0 * 6.28 - std::pow(0.5 * pr.P11 + 2 * 6.28, 2));
-  EXPECT_NEAR(t2_Pi(c, pr.P11, 1e-12, false).det(), pr.det_at_0, 1e-6 * std::abs(pr.det_at_0));
+  EXPECT_NEAR(t2_Pi(c, pr.P11, 1e-12, false).det(), pr.det_at_0, kSmallRRelTol * std::abs(pr.det_at_0));
 }
 
 TEST(Theorem2, SoundIntervalMatchesBruteForce) {
@@ -84,6 +85,8 @@ TEST(Theorem2, VdotMatchesTheChainRule) {
   // central difference of V along the flow direction (ż1, ż2) of (32)–(33): O(h²) accurate.
   const T2Channel c{100, 300, 100, 5};
   const double P11 = 8000;
+  // h ≈ 1e-7·|z1|/|ż1|: O(h²) truncation and ε|V|/h round-off, both below 1e-5 relative
+  constexpr double kFiniteDifferenceRelTol = 1e-5;
   for (double z1 : {0.3, -0.02, 1e-3}) {
     for (double z2 : {4.0, -7.0}) {
       const double dd = 3.0;
@@ -93,7 +96,7 @@ TEST(Theorem2, VdotMatchesTheChainRule) {
       const double fd =
           (t2_V(c.a1, P11, z1 + h * z1d, z2 + h * z2d) - t2_V(c.a1, P11, z1 - h * z1d, z2 - h * z2d)) / (2 * h);
       const double an = t2_Vdot(c, P11, z1, z2, dd);
-      EXPECT_NEAR(an, fd, 1e-5 * (1 + std::abs(an))) << z1 << " " << z2;
+      EXPECT_NEAR(an, fd, kFiniteDifferenceRelTol * (1 + std::abs(an))) << z1 << " " << z2;
     }
   }
 }
@@ -134,10 +137,12 @@ TEST(Theorem2, SoundBoundAgainstTheSimulatedObserverError) {
   const T2Channel c{100, 300, 100, 2 * M_PI};
   const T2Sound s = t2_optimise_sound(c, 0, 100 * c.a1 * c.a1);
   ASSERT_TRUE(s.ok);
-  EXPECT_NEAR(s.gamma, s.pi0 / std::sqrt(t2_P(c.a1, s.P11).lambda_max()), 1e-15);
+  constexpr double kSameFormulaTol = 1e-15;  // t2_optimise_sound evaluates this same expression
+  constexpr double kRelRoundoffTol = 1e-9;   // T_s from a sqrt, a difference and a division: round-off
+  EXPECT_NEAR(s.gamma, s.pi0 / std::sqrt(t2_P(c.a1, s.P11).lambda_max()), kSameFormulaTol);
   const double V0 = 4 * s.V_b, T = t2_sound_time(s, V0);
   // T_s = 2(V0^{1/2} − V_b^{1/2})/γ = 2·V_b^{1/2}/γ for V0 = 4V_b
-  EXPECT_NEAR(T, 2 * std::sqrt(s.V_b) / s.gamma, 1e-9 * T);
+  EXPECT_NEAR(T, 2 * std::sqrt(s.V_b) / s.gamma, kRelRoundoffTol * T);
   for (double dd : {0.0, c.vartheta, -c.vartheta}) {
     const double te = t2_simulated_entry(c, s.P11, 0.0, std::sqrt(V0 / 2), dd, s.V_b, 2.0, 1e-5);
     ASSERT_FALSE(std::isnan(te)) << dd;
@@ -166,6 +171,7 @@ TEST(Theorem2, SimulatedRunRecordsTheBucketMaxima) {
   EXPECT_GT(all.t.size(), 19000u);   // every step: t_max/h = 20000 (to rounding of the step count)
   // bucket b (b >= 1) holds the steps (b−1)·per + 1 … b·per, per = ⌈⌈t_max/h⌉/40⌉; its kept V is their maximum
   const std::size_t per = static_cast<std::size_t>(std::ceil(std::ceil(t_max / h) / 40.0));
+  ASSERT_GT(few.t.size(), 1u);  // at least one bucket after the start, else the loop checks nothing
   for (std::size_t b = 1; b < few.t.size(); ++b) {
     const std::size_t lo = (b - 1) * per + 1, hi = std::min(b * per, all.t.size() - 1);
     ASSERT_LE(lo, hi);
@@ -176,11 +182,13 @@ TEST(Theorem2, SimulatedRunRecordsTheBucketMaxima) {
 }
 
 TEST(Theorem2, TimeBoundForms) {
+  // λ(P) are written to 6 decimals below: the expected times are off by <= 2e-5 (≈ 1e-6 relative)
+  constexpr double kSixDecimalsTol = 1e-4;
   // P11 = 3, a1 = 2: P = [[3, −2], [−2, 2]], λ = (5 ± sqrt(17))/2 = 4.5616, 0.4384.
   // derived (45): 2·4.5616/(π·0.4384^{1/2}) V0^{1/2}; with π = 1, V0 = 4: 2·4.5616·2/0.66212 = 27.557
-  EXPECT_NEAR(t2_time_bound(2, 3, 1, 4, false), 2 * 4.561553 * 2 / std::sqrt(0.438447), 1e-4);
+  EXPECT_NEAR(t2_time_bound(2, 3, 1, 4, false), 2 * 4.561553 * 2 / std::sqrt(0.438447), kSixDecimalsTol);
   // printed: λmin(P) instead: 2·4.5616·2/0.4384 = 41.616
-  EXPECT_NEAR(t2_time_bound(2, 3, 1, 4, true), 2 * 4.561553 * 2 / 0.438447, 1e-4);
+  EXPECT_NEAR(t2_time_bound(2, 3, 1, 4, true), 2 * 4.561553 * 2 / 0.438447, kSixDecimalsTol);
   EXPECT_TRUE(std::isnan(t2_time_bound(2, 3, -1, 4, false)));
 }
 

@@ -69,7 +69,7 @@ TEST(CertificateJson, TableShowsEvidenceAndRatio) {
   EXPECT_NE(t.find("3.5"), std::string::npos);
 }
 
-// Issue 27: certified: true alone read as "proved"; the file now says how the required rows know it.
+// certified: true alone would read as "proved": the file also says how the required rows know it.
 TEST(CertificateJson, CarriesTheEvidenceSummaryOfTheRequiredRows) {
   auto checks = sample_checks();  // required: T2s.Pi (proved), T2s.time_bound (not_applicable, vacuous)
   nlohmann::json j = certificate_json("c", "s", checks, proofs::Policy{});
@@ -97,8 +97,8 @@ TEST(CertificateJson, JunitCountsOnlyRequiredFailures) {
   const std::string x = junit_xml("paper_s2", sample_checks());
   EXPECT_NE(x.find("tests=\"3\""), std::string::npos) << x;
   EXPECT_NE(x.find("failures=\"1\""), std::string::npos) << x;
-  // a required row that does not hold fails, whatever its vacuous flag (issue 27: a vacuous row
-  // holds trivially, so there is no "Vacuous" failure type any more)
+  // a required row that does not hold fails, whatever its vacuous flag (a vacuous row holds
+  // trivially, so there is no "Vacuous" failure type)
   EXPECT_NE(x.find("type=\"ConditionFailed\""), std::string::npos) << x;
   EXPECT_EQ(x.find("type=\"Vacuous\""), std::string::npos) << x;
   EXPECT_NE(x.find("<skipped"), std::string::npos) << x;
@@ -110,7 +110,7 @@ TEST(CertificateJson, JunitCountsOnlyRequiredFailures) {
 namespace quadcert::reports {
 namespace {
 
-// issue 9: certify lines were up to 713 characters; every line of the table now fits kTableWidth,
+// unwrapped, certify's lines reach 713 characters; every line of the table fits kTableWidth,
 // and a long note keeps all its words (wrapped onto indented lines below its row)
 TEST(CertificateTable, LongNotesAreWrappedAndKeepEveryWord) {
   std::string note;

@@ -28,14 +28,14 @@ TEST(CertificateSection, CertificateTableHasOneRowPerCheck) {
   EXPECT_EQ(table.find("vacuous"), std::string::npos);  // no check of the synthetic certificate is vacuous
   EXPECT_NE(table.find("data-tex=\"h_1 = \\min\\{2c_1"), std::string::npos);
   EXPECT_NE(h.find("a required condition fails"), std::string::npos);  // checks 1..3 fail and are required
-  // how the required rows know it (issue 27), from the rows themselves (the synthetic ones carry no
+  // how the required rows know it, from the rows themselves (the synthetic ones carry no
   // evidence: "computed", the default)
   EXPECT_NE(h.find("<b>Evidence:</b> required rows: "), std::string::npos);
   EXPECT_NE(h.find("computed (evaluated in floating point) of "), std::string::npos);
   EXPECT_NE(h.find("NOT all proved"), std::string::npos);
 }
 
-// Issue 27: certify printed each failing required row's hint, the report showed none.
+// certify prints each failing required row's hint; the report shows it too.
 TEST(CertificateSection, AFailingRowShowsItsHint) {
   auto f = testing::synthetic_run();
   auto c = nlohmann::json::parse(testing::synthetic_certificate(3));

@@ -1,6 +1,6 @@
 // CSV numbers round-trip (reports/csv_number.h): every double written by the CSV writers parses
-// back (CsvTable, std::from_chars) to the identical bits. Before issue 9 they were printed at
-// 10 significant digits, which moved worst-case knots on the class's rate bound off it by 1.6e-8.
+// back (CsvTable, std::from_chars) to the identical bits. At 10 significant digits a worst-case
+// knot on the class's rate bound would move off it by 1.6e-8.
 #include "reports/csv_number.h"
 
 #include <gtest/gtest.h>

@@ -1,4 +1,4 @@
-// The paper's configs are found from any working directory (reports/data_dirs.h, issue 9): a
+// The paper's configs are found from any working directory (reports/data_dirs.h): a
 // binary of the build tree falls back to the source tree's configs/ (the installed layout,
 // <prefix>/share/quadcert/configs, is exercised by tests/install/run_install_test.sh).
 #include "reports/data_dirs.h"

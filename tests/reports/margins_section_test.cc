@@ -35,7 +35,8 @@ TEST(ProjectedOutline, OctahedronInteriorVerticesAreDropped) {
   const std::vector<std::array<double, 3>> v = {{1, 0, 0}, {-1, 0, 0}, {0, 2, 0}, {0, -2, 0}, {0, 0, 3}, {0, 0, -3}};
   const auto ring = projected_outline(v, 0, 2);
   EXPECT_EQ(ring.size(), 5u);
-  EXPECT_NEAR(shoelace_area(ring), 6.0, 1e-12);
+  constexpr double kShoelaceTol = 1e-12;  // integer vertices: the area sum is exact but for round-off
+  EXPECT_NEAR(shoelace_area(ring), 6.0, kShoelaceTol);
 }
 
 TEST(MarginsSection, RefusesAnAttainableSetThatIsNotAPolytope) {

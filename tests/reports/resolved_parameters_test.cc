@@ -1,4 +1,4 @@
-// Every output states what it describes (issue 9): resolved_parameters_json lists the values the
+// Every output states what it describes: resolved_parameters_json lists the values the
 // run used — the file's own and the defaults — and provenance_json adds the config's SHA-256,
 // the version, the git revision, the defaults applied and the warnings.
 #include "reports/resolved_parameters.h"

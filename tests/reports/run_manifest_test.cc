@@ -1,4 +1,4 @@
-// One run directory, one run (reports/run_manifest.h, issue 9): with a run context, OutputDir
+// One run directory, one run (reports/run_manifest.h): with a run context, OutputDir
 // refuses a directory holding another command's results, writes run.json with its files, and
 // removes the files a previous run of the same command wrote and this one did not.
 #include "reports/run_manifest.h"
@@ -74,7 +74,7 @@ TEST_F(RunManifest, TheSameCommandReplacesItsOwnRun) {
   EXPECT_FALSE(fs::exists(dir_ / "scans/b.csv")) << "a file of the previous run stayed beside the new one";
 }
 
-// Issue 27: `simulate --out DIR` over a run of another parameter file replaced it silently; the same
+// `simulate --out DIR` over a run of another parameter file must not replace it silently: the same
 // file (edited: another SHA-256) is a re-run, another file is refused unless --force.
 TEST_F(RunManifest, AnotherFileOfTheSameCommandIsRefusedUnlessForced) {
   const auto run_file = [&](const std::string& config, bool force) {

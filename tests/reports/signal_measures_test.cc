@@ -14,14 +14,16 @@ std::vector<double> grid(double t1, double dt) {
 }
 
 TEST(SettleTimeWithin, FirstTimeAfterWhichTheSignalStaysInTheBand) {
+  // a settle time is a grid time i·dt: equal to the decimal up to the round-off of that product
+  constexpr double kGridTimeTol = 1e-9;
   const auto t = grid(10, 0.01);
   std::vector<double> v;
   for (double x : t) v.push_back(std::exp(-x));  // |v| <= 0.01 from t = ln 100 = 4.605 on
-  EXPECT_NEAR(settle_time_within(t, v, 0.01, 0, 10), 4.61, 1e-9);
+  EXPECT_NEAR(settle_time_within(t, v, 0.01, 0, 10), 4.61, kGridTimeTol);
   // A late excursion resets it; a window ending before the excursion does not see it.
   v[800] = 0.5;
-  EXPECT_NEAR(settle_time_within(t, v, 0.01, 0, 10), 8.01, 1e-9);
-  EXPECT_NEAR(settle_time_within(t, v, 0.01, 0, 7.0), 4.61, 1e-9);
+  EXPECT_NEAR(settle_time_within(t, v, 0.01, 0, 10), 8.01, kGridTimeTol);
+  EXPECT_NEAR(settle_time_within(t, v, 0.01, 0, 7.0), 4.61, kGridTimeTol);
   // Outside the band at the window's end: never (+inf, so that "settles by X" fails).
   const double never = settle_time_within(t, v, 0.01, 0, 8.0);
   EXPECT_TRUE(std::isinf(never) && never > 0);
@@ -49,7 +51,10 @@ TEST(ExcessVariation, ZeroForAFaithfulEstimateLargeForAChatteringOne) {
     smooth.push_back(std::sin(t[i] - 0.05));  // lagging, not chattering
     chatter.push_back(std::sin(t[i]) + ((i % 2) ? 0.01 : -0.01));
   }
-  EXPECT_NEAR(excess_variation(t, smooth, d, 1, 10), 0.0, 0.02);
+  // a lag δ = 0.05 changes the variation inside [1, 10] only at the window's two ends, by at most
+  // 2δ against the signal's own variation ≈ 5.8 there: |excess| <= 0.017 (it is −0.0026)
+  constexpr double kLagEndsTol = 0.02;
+  EXPECT_NEAR(excess_variation(t, smooth, d, 1, 10), 0.0, kLagEndsTol);
   EXPECT_GT(excess_variation(t, chatter, d, 1, 10), 1.0);
   const std::vector<double> flat(t.size(), 1.0);
   EXPECT_TRUE(std::isnan(excess_variation(t, d, flat, 1, 10)));
@@ -69,6 +74,9 @@ TEST(SlopeReversals, CountsOscillationsAboveTheDeadBand) {
 }
 
 TEST(StepOvershoot, FractionOfTheStepPastTheNewValue) {
+  // the Gaussian peak of the overshooting estimate lies on the 1-ms grid; were it 1 ms off, the
+  // sampled peak would be exp(−(0.001/0.02)²) ≈ 1 − 2.5e-3 of it, an overshoot 0.2 − 5e-4
+  constexpr double kSampledPeakTol = 1e-3;
   const auto t = grid(4, 0.001);
   std::vector<double> d, est, late;
   for (double x : t) {
@@ -78,14 +86,17 @@ TEST(StepOvershoot, FractionOfTheStepPastTheNewValue) {
     est.push_back(s);
     late.push_back(x <= 2 ? -3.0 : -3.0 - 5.0 * (1 - std::exp(-(x - 2) / 0.1)));  // first order: none
   }
-  EXPECT_NEAR(step_overshoot(t, est, d, 2.0, 0.5), 0.2, 1e-3);
-  EXPECT_NEAR(step_overshoot(t, late, d, 2.0, 0.5), 0.0, 1e-12);
+  // a first-order approach stays on its side of the new value: the overshoot is max(0, negatives),
+  // exactly 0 but for round-off
+  constexpr double kNoOvershootTol = 1e-12;
+  EXPECT_NEAR(step_overshoot(t, est, d, 2.0, 0.5), 0.2, kSampledPeakTol);
+  EXPECT_NEAR(step_overshoot(t, late, d, 2.0, 0.5), 0.0, kNoOvershootTol);
   EXPECT_TRUE(std::isnan(step_overshoot(t, est, d, 1.0, 0.5)));  // no step at t = 1
   // A sample exactly at the step time that already shows the new value changes nothing.
   std::vector<double> d2 = d;
   d2[2000] = -8.0;
   ASSERT_DOUBLE_EQ(t[2000], 2.0);
-  EXPECT_NEAR(step_overshoot(t, est, d2, 2.0, 0.5), 0.2, 1e-3);
+  EXPECT_NEAR(step_overshoot(t, est, d2, 2.0, 0.5), 0.2, kSampledPeakTol);
 }
 
 }  // namespace

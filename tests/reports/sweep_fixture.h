@@ -1,4 +1,4 @@
-// Hand-written sweep run directories (as texts) in the format `quadcert sweep` writes (issue 16):
+// Hand-written sweep run directories (as texts) in the format `quadcert sweep` writes:
 // a 3 × 2 grid over two parameters with one failed point, a one-parameter grid, and a Monte
 // Carlo design of 20 points (one timeout, one invalid). The numbers are made up; the layout is
 // the engine's: sweep.csv `index,<paths>,status,message,<quantities>`, an empty cell for a value

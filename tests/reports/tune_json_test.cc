@@ -125,8 +125,8 @@ TEST(TuneJson, WritesTheDocumentedShape) {
   EXPECT_EQ(j["certificate_after"]["checks"].size(), 3u);
 }
 
-// Issue 27: a failed tune wrote "certificate_after": {"certified": true, "checks": []} and 0.0 for
-// the after-numbers of a candidate that does not exist; now they are null and read back as absent.
+// A failed tune must not write "certificate_after": {"certified": true, "checks": []} nor 0.0 for
+// the after-numbers of a candidate that does not exist: they are null and read back as absent.
 TEST(TuneJson, NothingAcceptedWritesNullAfterValues) {
   analysis::TuneResult r;  // as run_tune leaves it when no candidate is accepted
   r.status = analysis::TuneResult::Status::kNotCertifiable;

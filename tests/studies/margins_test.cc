@@ -65,7 +65,7 @@ TEST(MarginsFiles, EveryMarginHasItsScanAndEdgeAndTheJsonCarriesTheResult) {
   EXPECT_NE(f.summary.find("disturbance"), std::string::npos) << f.summary;
 }
 
-// The first-failure refinement (issue 24) is written out: its grid points are rows of phase
+// The first-failure refinement is written out: its grid points are rows of phase
 // "refinement" of the scan CSV (read back as the same doubles) and margins.json states its step,
 // its threshold and its count.
 TEST(MarginsFiles, TheRefinementGridIsInTheScanCsvAndTheJson) {

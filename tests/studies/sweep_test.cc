@@ -1,4 +1,4 @@
-// studies/sweep.h: the CSV of a small grid equals a loop over simulate of the same files (issue 16's
+// studies/sweep.h: the CSV of a small grid equals a loop over simulate of the same files (the
 // known answer: every metric cell is the simulation's value, bit for bit); the per-point statuses
 // (invalid, timeout) are rows with their message; the Monte-Carlo probability and its
 // Clopper–Pearson interval are those of the rows; bad options are all listed before any point.
@@ -104,8 +104,8 @@ TEST(Sweep, APointThatBreaksARuleIsAnInvalidRow) {
   EXPECT_EQ(r.json["counts"]["ok"], 2);
 }
 
-// Issue 27: C1[0]=-1:5:4 refused the whole sweep (exit 2) although README says invalid points
-// become rows. A range that crosses a rule runs; the points past it are invalid rows, and a note
+// C1[0]=-1:5:4 must not refuse the whole sweep (exit 2): README says invalid points become rows.
+// A range that crosses a rule runs; the points past it are invalid rows, and a note
 // in sweep.json names the rule once.
 TEST(Sweep, ARangeCrossingARuleRunsAndItsPointsPastTheRuleAreInvalidRows) {
   const config::Config cfg = short_s2();

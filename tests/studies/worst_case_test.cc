@@ -1,7 +1,7 @@
 // studies/worst_case.h (what `quadcert worst-case` writes, as a library call): the JSON
 // states its provenance and the result's numbers; worst_disturbance.csv holds every knot with
 // shortest round-trip numbers, so the knots read back are the search's point and lie in the
-// class exactly (at 10 digits they broke the rate bound by 1.6e-8, issue 9).
+// class exactly (at 10 digits they would break the rate bound by 1.6e-8).
 #include "studies/worst_case.h"
 
 #include <gtest/gtest.h>

@@ -105,6 +105,7 @@ TEST(Claims, OneRowPerClaimOfModelSection7PlusFig8) {
 
 TEST(Claims, AllHoldOnSignalsBuiltToSatisfyThem) {
   const auto cs = evaluate_claims(baseline());
+  ASSERT_FALSE(cs.empty());
   for (const auto& c : cs) EXPECT_EQ(c.verdict, Verdict::kHolds) << c.id << ": " << c.measured;
 }
 
@@ -122,7 +123,8 @@ TEST(Claims, Scenario1VerdictsFollowTheNumbers) {
   EXPECT_EQ(find(cs, "S1.saturation").verdict, Verdict::kFails);
   EXPECT_EQ(find(cs, "S1.overshoot").verdict, Verdict::kFails);
   EXPECT_EQ(find(cs, "S1.settle").verdict, Verdict::kFails);
-  EXPECT_NEAR(find(cs, "S1.settle").values["ndi"][0].get<double>(), 3.6, 1e-9);
+  constexpr double kGridTimeTol = 1e-9;  // the settle time is a grid time i·dt: round-off of the product
+  EXPECT_NEAR(find(cs, "S1.settle").values["ndi"][0].get<double>(), 3.6, kGridTimeTol);
 }
 
 TEST(Claims, LambdaMustLeaveZeroAndComeBack) {
@@ -144,15 +146,18 @@ TEST(Claims, Scenario2ObserverVerdictsSwapWhenTheObserversSwap) {
 }
 
 TEST(Claims, SharpStartNeedsMoreThanTwiceTheTruePeak) {
+  // the bump's top (t = 0.05) is a sample of the 1-ms grid, so the sampled ratio is the closed form
+  // but for round-off; a neighbouring sample as the peak (7.79 instead of 8.2) would be 0.14 off
+  constexpr double kPeakSampleTol = 0.01;
   auto in = baseline();
   const auto& c = find(evaluate_claims(in), "S2.ccfntsm_start");
   // jumpy(): −3 − 5 − 0.2 at t = 0.05 against a true peak |d| = 3.
-  EXPECT_NEAR(c.values[1]["ratio"].get<double>(), (3 + 5 + 0.2) / 3.0, 0.01);
+  EXPECT_NEAR(c.values[1]["ratio"].get<double>(), (3 + 5 + 0.2) / 3.0, kPeakSampleTol);
   EXPECT_EQ(c.verdict, Verdict::kHolds);
   for (std::size_t i = 0; i < in.s2_ccfntsm.t.size(); ++i)  // halve every excursion from d
     in.s2_ccfntsm.ch[1].dhat_obs[i] = 0.5 * (in.s2_ccfntsm.ch[1].dhat_obs[i] + in.s2_ccfntsm.ch[1].d[i]);
   const auto& c2 = find(evaluate_claims(in), "S2.ccfntsm_start");
-  EXPECT_NEAR(c2.values[1]["ratio"].get<double>(), (3 + 2.6) / 3.0, 0.01);
+  EXPECT_NEAR(c2.values[1]["ratio"].get<double>(), (3 + 2.6) / 3.0, kPeakSampleTol);
   EXPECT_EQ(c2.verdict, Verdict::kFails);
 }
 
