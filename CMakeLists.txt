@@ -64,7 +64,7 @@ if(QUADCERT_BUILD_TESTS)
   include(GoogleTest)
   add_subdirectory(tests)
 endif()
-# ---- the Python module `quadcert` (issue 10): Debian's pybind11 for Debian's /usr/bin/python3 ----
+# ---- the Python module `quadcert`: Debian's pybind11 for Debian's /usr/bin/python3 ----
 # (python3 on PATH may be a pyenv shim; see docs/DEPENDENCIES.md)
 if(NOT DEFINED Python_EXECUTABLE AND EXISTS /usr/bin/python3)
   set(Python_EXECUTABLE /usr/bin/python3 CACHE FILEPATH "Python interpreter of the quadcert module")

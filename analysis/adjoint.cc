@@ -224,7 +224,7 @@ bool Rk4Adjoint::forward(const Eigen::VectorXd& z, std::string& message) {
 void Rk4Adjoint::backward(const Eigen::VectorXd& z, const std::vector<Vec3d>& seed, Eigen::VectorXd& grad, Vec3d& grad_J) const {
   ++const_cast<Rk4Adjoint*>(this)->adjoints_;
   grad = Eigen::VectorXd::Zero(cls_.size());
-  // ∂Σ/∂J_p += ā_iᵀ ∂f/∂J_p(Y_i) per stage (issue 15), with the applied torque u1 at the stage
+  // ∂Σ/∂J_p += ā_iᵀ ∂f/∂J_p(Y_i) per stage, with the applied torque u1 at the stage
   grad_J = Vec3d::Zero();
   const Vec3d Jp = loop_.perturbation.plant_J(loop_.plant.J);
   auto add_J = [&](const double* abar, const model::ReferenceSample& ref, const State& y, const Vec3d& d) {

@@ -105,7 +105,7 @@ class Rk4Adjoint {
   long simulations() const { return sims_; }
   /// Backward (adjoint) sweeps so far.
   long adjoints() const { return adjoints_; }
-  /// The PLANT's inertia J_p, kg·m² (issue 15: uncertain inertia): only the plant rows ẋ2 use it
+  /// The PLANT's inertia J_p, kg·m² (uncertain inertia): only the plant rows ẋ2 use it
   /// (PlantPerturbation::inertia_factor = J_p / J); the controller and observer keep the nominal
   /// loop().plant.J. Discards the cached forward run. With a class that has inertia variables
   /// (DisturbanceClass::has_inertia) every evaluation sets J_p from z instead, and ∂Σ/∂z includes

@@ -1,4 +1,4 @@
-// Motor level of the saturation margins (issue 13, ANALYSIS.md §E): the body torques four
+// Motor level of the saturation margins (ANALYSIS.md §E): the body torques four
 // thrust-limited rotors can produce at the hover collective thrust, as a convex polytope (CGAL),
 // and the signed distance of a commanded torque to its boundary along a run.
 //

@@ -1,5 +1,5 @@
 // Exact (Clopper–Pearson) confidence interval of a binomial proportion: the probability that a
-// sweep's spec or certificate holds, from k successes in n Monte Carlo trials (issue 16).
+// sweep's spec or certificate holds, from k successes in n Monte Carlo trials.
 //
 // With α = 1 − confidence, the interval [lo, hi] is the set of p that a two-sided test at level α
 // (α/2 in each tail) does not reject (Clopper & Pearson 1934, Biometrika 26(4) 404–413):

@@ -1,4 +1,4 @@
-// The edge of a pass/fail specification along one scalar parameter (issue 13, ANALYSIS.md §E):
+// The edge of a pass/fail specification along one scalar parameter (ANALYSIS.md §E):
 // a coarse scan first, then bisection to a stated tolerance.
 //
 // Given pass(v) with pass(v_0) expected (v_0 = `start`, the nominal value), the margin is the

@@ -1,4 +1,4 @@
-// Region of attraction by cell mapping on a 2-D slice (ANALYSIS.md §D, issue 12; Hsu, "Cell-to-Cell
+// Region of attraction by cell mapping on a 2-D slice (ANALYSIS.md §D; Hsu, "Cell-to-Cell
 // Mapping", 1987). cell_map.cc is the only translation unit that includes SuiteSparse.
 //
 // The slice's box is cut into nx × ny cells; one extra "sink" cell stands for everything outside

@@ -1,5 +1,5 @@
 // The default disturbance class of the worst-case search, derived from the parameter file's own
-// disturbance (issue 15: "the class follows the file").
+// disturbance ("the class follows the file").
 //
 // Over the search horizon [t0, t0 + T], with d the file's disturbance (loop.disturbance, in rad/s²):
 //   D_j = sup_t |d_j(t)|     (model::Disturbance::magnitude_bound of the kind: exact for every kind

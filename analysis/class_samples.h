@@ -1,5 +1,5 @@
 // Reproducible members of the disturbance class that the worst-case search screens, starts from
-// and samples at random (split from worst_case.cc, issue 10).
+// and samples at random.
 //
 // Sample i of stream `stream` under `seed` depends on (seed, stream, i) only — never on which
 // process draws it or in what order — so screening and random search are identical for any
@@ -27,7 +27,7 @@ Eigen::VectorXd class_sample(const DisturbanceClass& cls, std::uint64_t seed, st
 /// The family name of sample i ("bang_bang" or "random_walk").
 const char* class_sample_kind(std::uint64_t i);
 
-/// Structured members of the class (issue 15): the disturbances a control engineer tries first.
+/// Structured members of the class: the disturbances a control engineer tries first.
 /// Every channel j gets the same shape f(t) scaled to its own D_j, ϑ_j, times a sign s_j; the 8
 /// sign patterns s ∈ {±1}³ are all enumerated. Shapes (t measured from t0, T the horizon):
 ///  - "ramp":      −D until t_s, then up at the rate limit ϑ to +D, held; t_s = T·p/8, p = 0..7;

@@ -1,4 +1,4 @@
-// A hand-derived vector–Jacobian product of controllers::closed_loop_rhs (issue 15): the stage
+// A hand-derived vector–Jacobian product of controllers::closed_loop_rhs: the stage
 // product the discrete adjoint of RK4 needs (analysis/adjoint.h),
 //   out = w̄ᵀ ∂f/∂(x, d)  (+ s̄ᵀ ∂r/∂(x, d) for the objective's signal r when seeded),
 // for every law except ccfntsm — ndi, facm, fdoacm, with or without the command filter, any d̂

@@ -1,6 +1,6 @@
 // Whether a simulated run kept control of the attitude: a tumbling vehicle is a result to state,
-// not a run that "completed" (issue 27: 2.55 N·m of wind against u_max = 1.75 N·m ended 29 rad off
-// in roll and −257 rad in yaw, saturated 7.8 of 8 s, and simulate exited 0 without a word).
+// not a run that "completed" (e.g. 2.55 N·m of wind against u_max = 1.75 N·m ends 29 rad off in
+// roll and −257 rad in yaw, saturated 7.8 of 8 s: such a run must not exit 0 without a word).
 #pragma once
 
 #include <string>

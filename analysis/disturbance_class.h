@@ -9,7 +9,7 @@
 // kind). A step has an infinite ḋ: a class with steps BREAKS Assumption 1, and |d| may then exceed
 // D_j by Σ_s |H_{s,j}|; breaks_assumption1() says so and every report repeats it.
 //
-// Optionally (inertia_rel = ρ > 0, issue 15: the joint worst case over uncertain inertia) three more
+// Optionally (inertia_rel = ρ > 0: the joint worst case over uncertain inertia) three more
 // variables θ_j ∈ [−1, 1] give the PLANT's inertia J_{p,j} = J_j (1 + ρ θ_j), J the file's (the
 // controller and observer keep J); θ = 0 is the nominal plant.
 //

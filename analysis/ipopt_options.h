@@ -1,6 +1,5 @@
-// Ipopt user options and return statuses, as user input and as text (issue 5, split from
-// worst_case.cc for issue 10). Ipopt-free header: the Ipopt application helpers that the solver
-// code shares are in analysis/ipopt_app.h.
+// Ipopt user options and return statuses, as user input and as text. Ipopt-free header: the
+// Ipopt application helpers that the solver code shares are in analysis/ipopt_app.h.
 #pragma once
 
 #include <string>

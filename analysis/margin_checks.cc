@@ -104,7 +104,7 @@ proofs::Check margin_check(const MarginResult& r, double tau, const MarginSpec& 
   c.id = "M." + name;
   c.channel = "all";
   c.form = "margin";
-  c.ref = "issue 13; ANALYSIS.md §E: margin by scan + bisection (analysis/margins.h)";
+  c.ref = "ANALYSIS.md §E: margin by scan + bisection (analysis/margins.h)";
   c.latex = std::string("v^*_{\\mathrm{") + name + "}} " + (down ? "\\le" : "\\ge") + " \\tau = " + g4(tau);
   c.evidence = "simulated";
   c.value = e.status == EdgeStatus::kNominalFails ? kNaN : e.value;
@@ -148,7 +148,7 @@ proofs::Check proved_margin_check(const MarginResult& r, double tau, const Margi
   const std::string unit(margin_unit(r.kind));
   const std::string u = unit == "1" ? "" : " " + unit;
   const bool down = smaller_is_better(r.kind);
-  c.ref = "issue 24: margin proved by bisection over reachable tubes (analysis/margin_proof.h, docs/proofs/reach.md)";
+  c.ref = "margin proved by bisection over reachable tubes (analysis/margin_proof.h, docs/proofs/reach.md)";
   const std::string simulated_note = c.note;
   c.hint = {};
   if (!r.proved) {  // compute_margins was not asked for the proved side: an internal error of the caller
@@ -179,7 +179,7 @@ proofs::Check proved_margin_check(const MarginResult& r, double tau, const Margi
 proofs::Hint margin_hint(MarginKind kind, double value, double tau, const std::string& unit) {
   // No derivative is computed for a simulated margin (each parameter would cost two more scans of
   // bisections); the hint says what the row needs and what usually moves it, and that it is not
-  // computed (issue 27: M.input_delay had hint null).
+  // computed; every margin row, M.input_delay included, gets one (no hint is null).
   const std::string u = unit == "1" ? "" : " " + unit;
   std::string moves;
   switch (kind) {

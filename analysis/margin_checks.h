@@ -1,4 +1,4 @@
-// Margins as certificate rows (issue 13, "margins become gateable"): `certify.require` (and
+// Margins as certificate rows, so that margins are gateable: `certify.require` (and
 // `--require`) may name rows M.<margin> (M.disturbance, M.sampling_period, …, the names of
 // analysis/margins.h) whose thresholds the file states (`margins.thresholds:`), so that a CI job
 // fails when a parameter change eats a margin.

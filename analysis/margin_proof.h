@@ -1,4 +1,4 @@
-// The proved side of a margin's bracket (issue 24): the largest (for torque_limit the smallest)
+// The proved side of a margin's bracket: the largest (for torque_limit the smallest)
 // factor v at which the reachable tube (analysis/reach_study.h, docs/proofs/reach.md) proves the
 // margins' spec for EVERY disturbance of the class and every start of the box — found by bisection
 // over proofs, beside the simulated edge of analysis/margins.h.

@@ -1,4 +1,4 @@
-// Scale margins of a closed loop by scan + bisection (issue 13, ANALYSIS.md §E).
+// Scale margins of a closed loop by scan + bisection (ANALYSIS.md §E).
 //
 // Each margin moves one parameter v of the loop away from the file's value and finds where the
 // performance spec first fails (analysis/bisection.h). The spec, on the tracking error

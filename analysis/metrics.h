@@ -27,7 +27,7 @@ struct ChannelMetrics {
   double overshoot;         ///< largest excursion of ε past zero, opposite to its initial sign, rad
   /// max |ε| over the steady window t − t0 >= metrics.steady_after, rad (NaN: the run ends
   /// before it). It replaces "the peak after settling", which is the band itself whenever the
-  /// band is entered from outside (the crossing is its own maximum; issue 27).
+  /// band is entered from outside (the crossing is its own maximum).
   double steady_peak_error;
   double iae;               ///< ∫|ε| dt, rad·s
   double ise;               ///< ∫ε² dt, rad²·s

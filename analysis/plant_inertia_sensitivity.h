@@ -1,4 +1,4 @@
-// The sensitivity of the closed loop's vector field to the PLANT's inertia J_p (issue 15: the
+// The sensitivity of the closed loop's vector field to the PLANT's inertia J_p (for the
 // joint worst case over uncertain inertia, the controller and observer keeping the nominal J).
 //
 // Only the plant rows see J_p (MODEL.md eq. (2), the paper's (8), with controllers::PlantPerturbation):

@@ -1,4 +1,4 @@
-// The reachable-tube study of one closed loop (issue 23): the tube of analysis/reach_quadrotor.h
+// The reachable-tube study of one closed loop: the tube of analysis/reach_quadrotor.h
 // from a box of starts around the loop's initial state, for every disturbance of a class, and the
 // rows it proves — the attitude error after the spec time against the band, the settling time into
 // the band, the Euler domain, the torque, the observer's error (docs/proofs/reach.md).

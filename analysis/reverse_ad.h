@@ -1,5 +1,5 @@
 // A minimal reverse-mode automatic differentiation tape for the templated closed-loop right-hand
-// side (issue 15): one recorded evaluation of f plus one backward sweep over the tape give the
+// side: one recorded evaluation of f plus one backward sweep over the tape give the
 // vector–Jacobian product w̄ᵀ ∂f/∂(x, d) for any w̄ — the product the discrete adjoint of RK4
 // needs (analysis/adjoint.h) — at a cost independent of the number of inputs.
 //

@@ -1,4 +1,4 @@
-// Region of attraction, certified inner estimate (ANALYSIS.md §D, issue 12).
+// Region of attraction, certified inner estimate (ANALYSIS.md §D).
 //
 // Lyapunov candidate: the quadratic V(x) = eᵀPe, e = x − x*, with P from the Lyapunov equation of
 // the linearisation A = ∂f/∂x(t0, x*) (central differences):

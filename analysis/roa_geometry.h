@@ -1,4 +1,4 @@
-// Region of attraction: geometry of the converged samples (ANALYSIS.md §D, issue 12), by CGAL.
+// Region of attraction: geometry of the converged samples (ANALYSIS.md §D), by CGAL.
 // This header is plain; roa_geometry.cc is the only translation unit of the ROA code that
 // includes CGAL (~17 s and ~1 GB per TU, docs/DEPENDENCIES.md).
 //

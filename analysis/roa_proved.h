@@ -1,4 +1,4 @@
-// Proved cells of a region-of-attraction slice (issue 24): branch and bound over the slice's two
+// Proved cells of a region-of-attraction slice: branch and bound over the slice's two
 // sample coordinates, each cell's reachable tube (analysis/reach_study.h, docs/proofs/reach.md)
 // from every start of the cell (the other coordinates at the slice's base) for every disturbance
 // of the class `reach.class`.

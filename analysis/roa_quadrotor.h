@@ -1,4 +1,4 @@
-// Region of attraction of the configured quadrotor loop (issue 12): the closed loop of
+// Region of attraction of the configured quadrotor loop: the closed loop of
 // controllers/closed_loop.h as an roa::OdeSystem.
 //
 // Sample coordinates (6): s = (e_φ, e_θ, e_ψ, p, q, r) — the initial attitude error

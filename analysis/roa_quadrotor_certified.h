@@ -1,5 +1,5 @@
 // Region of attraction of the quadrotor loop, certified inner estimate with Theorem 1's V
-// (issue 12; derivation and caveats: docs/proofs/roa_certified.md).
+// (derivation and caveats: docs/proofs/roa_certified.md).
 //
 // V(e) = \sum_j ½e_{1,j}^2 + ½e_{2,j}^2,  e_1 = x_1 − x_{1d} − λ_1,  e_2 = x_2 − x_{2d} − λ_2  (10)–(11), (18).
 // On the set where no torque saturates (|u_j| < u_{max,j}, so Δu = 0 in (13)) and λ(t0) = 0, λ ≡ 0

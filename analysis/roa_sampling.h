@@ -1,4 +1,4 @@
-// Region of attraction, sampled estimate (ANALYSIS.md §D, issue 12): a scrambled low-discrepancy
+// Region of attraction, sampled estimate (ANALYSIS.md §D): a scrambled low-discrepancy
 // design over a box of the sample coordinates or over a named 2-D slice, every point classified
 // by analysis/roa_trajectory.h in parallel (deterministic by sample index).
 //

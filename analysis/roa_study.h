@@ -1,4 +1,4 @@
-// The region-of-attraction study of one run of the quadrotor loop (issue 12; `quadcert roa`, the
+// The region-of-attraction study of one run of the quadrotor loop (`quadcert roa`, the
 // Python module): the 6-D box sampled and its attitude projection hulled (CGAL), then per named
 // 2-D slice a sampled estimate with its hulls and a simple (and optionally generalised) cell map
 // (SuiteSparse), and the disagreement between the two. Everything is returned; nothing is

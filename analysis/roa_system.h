@@ -1,4 +1,4 @@
-// Region of attraction (ANALYSIS.md §D, issue 12): the ODE system every estimator works on.
+// Region of attraction (ANALYSIS.md §D): the ODE system every estimator works on.
 //
 // The estimators (sampled, cell mapping, certified) are generic over this interface so that each
 // is tested on systems with known basins (tests/analysis/roa_*_test.cc) before it is applied to

@@ -1,4 +1,4 @@
-// Region of attraction: one trajectory of an OdeSystem, integrated until a verdict (issue 12).
+// Region of attraction: one trajectory of an OdeSystem, integrated until a verdict.
 //
 // Dormand–Prince 5(4) with step-size control (Boost.Odeint's controlled runge_kutta_dopri5, the
 // library the simulator uses) stepping onto the system's breakpoints, with early termination:

@@ -1,4 +1,4 @@
-// Saturation profile of a run at full rate (issue 13, ANALYSIS.md §E): per channel, from the
+// Saturation profile of a run at full rate (ANALYSIS.md §E): per channel, from the
 // integrator's own accepted steps (controllers::StepObserver), not from the output grid.
 //
 // With g_j(t) = |u_j(t)| − u_{j,max} (u the commanded torque (16), u_max of (9)), channel j is

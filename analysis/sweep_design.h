@@ -1,4 +1,4 @@
-// The design of a parameter sweep or Monte-Carlo study (issue 16, `quadcert sweep --param PATH=SPEC`).
+// The design of a parameter sweep or Monte-Carlo study (`quadcert sweep --param PATH=SPEC`).
 //
 // SPEC, per parameter:
 //   lo:hi:n        n values evenly spaced from lo to hi (n = 1: lo)              grid

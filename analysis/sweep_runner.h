@@ -1,4 +1,4 @@
-// Runs the points of a sweep (issue 16) in chunks, on the local cores (common/process_pool.h)
+// Runs the points of a sweep in chunks, on the local cores (common/process_pool.h)
 // or on MPI ranks, with checkpointing, so that the rows come out identical — byte for byte, in
 // point order — whatever the number of workers or ranks, and a killed run can be resumed.
 //

@@ -1,4 +1,4 @@
-// Gain tuning against the sound certificate (issue 14, `quadcert tune`).
+// Gain tuning against the sound certificate (`quadcert tune`).
 //
 // The problem. x = the free gains (paths of the file, configs/param_path.h; a path without an
 // index is one value shared by the three channels) together with the certificate's own free

@@ -1,4 +1,4 @@
-// The certificate's smooth problem for `quadcert tune` (issue 14, Stage 1 of analysis/tune.h).
+// The certificate's smooth problem for `quadcert tune` (Stage 1 of analysis/tune.h).
 //
 // Coordinates y (all bounded):
 //   ln g_v          for every free gain v that a closed-form row depends on (controller C1..C4,

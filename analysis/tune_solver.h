@@ -1,4 +1,4 @@
-// The smooth stage of `quadcert tune` (issue 14): a small dense NLP
+// The smooth stage of `quadcert tune`: a small dense NLP
 //
 //   \min_{y}\ f(y) \quad\text{s.t.}\quad g_i(y) \ge 0\ (i = 1..m),\qquad lo \le y \le hi,
 //

@@ -1,4 +1,4 @@
-// The cheap global stage of the worst-case search (issue 15): a derivative-free search over a
+// The cheap global stage of the worst-case search: a derivative-free search over a
 // low-dimensional family of the class, before the SLP/NLP refinement.
 //
 // The family: trapezoid waves at the rate limit, every channel with the same shape at its own

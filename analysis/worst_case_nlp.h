@@ -1,5 +1,5 @@
 // The worst-case search's local method `nlp` (WorstCaseParams::Method::kNlp): Ipopt on the whole
-// discretised problem (split from worst_case.cc, issue 10).
+// discretised problem.
 //
 // The NLP Ipopt solves for one start:
 //

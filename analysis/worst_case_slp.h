@@ -1,5 +1,5 @@
 // The worst-case search's local method `slp` (WorstCaseParams::Method::kSlp, the default):
-// sequential linear programming over the disturbance class (split from worst_case.cc, issue 10).
+// sequential linear programming over the disturbance class.
 //
 // At z_k, with s = objective_sense (+1 maximise, −1 minimise):
 //   (peak objectives, PeakMethod::kTarget) aim Σ at the current peak (t*, j*, sign);

@@ -1,5 +1,5 @@
 // One local search of the worst-case disturbance search (a "start"): its result, and its
-// encoding for common/process_pool.h (split from worst_case.cc, issue 10). The two local
+// encoding for common/process_pool.h. The two local
 // methods that produce it are in analysis/worst_case_slp.h and analysis/worst_case_nlp.h.
 #pragma once
 

@@ -1,4 +1,4 @@
-// `quadcert margins CONFIG [--run NAME] [--out DIR] [--jobs N]` (issue 13): the saturation
+// `quadcert margins CONFIG [--run NAME] [--out DIR] [--jobs N]`: the saturation
 // profile, the 15 scale margins and (with a `motors:` section) the attainable moment set of one
 // run. Writes margins.json, scans/<margin>.csv (every evaluation: value, metric, pass, phase),
 // edges/<margin>.csv (the trajectory at the passing end of each bracket, every 10th output row)

@@ -1,4 +1,4 @@
-// `quadcert reach CONFIG [--run NAME] [--out DIR] [--time-limit S]` (issue 23, docs/proofs/reach.md):
+// `quadcert reach CONFIG [--run NAME] [--out DIR] [--time-limit S]` (docs/proofs/reach.md):
 // the validated tube of one run for every start in reach.start's box and every disturbance of
 // reach.class, and the rows it proves (reach.json, reach.csv). Exit 0 when every required row is
 // proved, 1 when not (undecided), 2 for bad input. The work is studies/reach.h.

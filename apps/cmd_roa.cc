@@ -1,4 +1,4 @@
-// `quadcert roa CONFIG [--run NAME] [--samples N] [--out DIR] [--jobs N] [--seed S]` (issue 12):
+// `quadcert roa CONFIG [--run NAME] [--samples N] [--out DIR] [--jobs N] [--seed S]`:
 // region of attraction of one run of the file — sampled (6-D box and named 2-D slices, CGAL hulls)
 // and cell mapping per slice, side by side, with the inclusion check cell map vs sampled
 // (studies::run_roa over analysis::roa::study_quadrotor_roa). Writes roa.json,

@@ -1,6 +1,6 @@
 // `quadcert sweep CONFIG --param PATH=SPEC [--param ...] [--samples N] [--what LIST] [--run NAME]
 //  [--seed S] [--sampler sobol|random] [--chunk N] [--time-limit S] [--jobs N] [--out DIR] [--resume]`
-// (issue 16): a parameter sweep / Monte Carlo of the file (studies/sweep.h). Writes sweep.csv and
+// — a parameter sweep / Monte Carlo of the file (studies/sweep.h). Writes sweep.csv and
 // sweep.json atomically; finished chunks are checkpointed in DIR/.sweep_checkpoint/ as they
 // complete, so `--resume` after a killed run computes only what is missing. Under
 // `mpirun -np N quadcert sweep ...` rank 0 hands out the chunks and writes the files; the CSV is

@@ -1,4 +1,4 @@
-// `quadcert tune CONFIG [--objective NAME] [--free LIST] [--out DIR] [--jobs N]` (issue 14): finds
+// `quadcert tune CONFIG [--objective NAME] [--free LIST] [--out DIR] [--jobs N]`: finds
 // gains that pass the sound certificate with the best objective (studies/tune.h; the method is
 // stated in analysis/tune.h). Writes tuned.yaml (only when tuned), tune.json and the trajectory
 // CSVs atomically; `quadcert report DIR` renders them. Exit 0: tuned.yaml certifies (re-certified by proofs::certify); 1: no certifiable

@@ -1,5 +1,5 @@
 // Full margins run of Scenario 2 (configs/paper_s2.yaml, FDOACM; all 15 margins, default scans
-// and tolerances, dopri5 rtol 1e-8, max_step 0.01 s), issue 13's target: <= 20 s on 2 cores.
+// and tolerances, dopri5 rtol 1e-8, max_step 0.01 s), target: <= 20 s on 2 cores.
 //   BM_MarginsScenario2/<jobs>  wall time; counters: simulations in total and per margin
 //   BM_SpecEvaluation           one simulation of the spec at the nominal loop
 #include <benchmark/benchmark.h>

@@ -1,4 +1,4 @@
-// The interval-arithmetic proofs of issue 11 (results in the report; docs/PERFORMANCE.md is the
+// The interval-arithmetic proofs (results in the report; docs/PERFORMANCE.md is the
 // lead's): Theorem 2's level-set bounds on one Scenario-2 channel, the T2s decrease proof, and
 // the comparison-lemma settling bound on Scenario 1's sound Theorem-1 coefficients.
 #include <benchmark/benchmark.h>

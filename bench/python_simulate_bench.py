@@ -1,5 +1,5 @@
 #!/usr/bin/env python3
-"""Overhead of calling simulate from Python (issue 10: <= 5 % over the C++ run).
+"""Overhead of calling simulate from Python (target: <= 5 % over the C++ run).
 
 Times 100 runs of the 10-s Scenario-2 FDOACM loop through quadcert.simulate and compares them
 with bench/simulate_bench.cc's BM_Scenario2Fdoacm/1/8 (the same loop: Table-1 disturbance,

@@ -1,4 +1,4 @@
-// Region-of-attraction throughput (issue 12's performance bars; numbers in docs/PERFORMANCE.md):
+// Region-of-attraction throughput (performance bars; numbers in docs/PERFORMANCE.md):
 // 100,000 sampled initial states of configs/paper_s2.yaml's FDOACM loop in <= 60 s on 2 cores,
 // and a 200 × 200 simple cell map of one slice in <= 30 s.
 //

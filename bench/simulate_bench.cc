@@ -1,4 +1,4 @@
-// Closed-loop simulation throughput (issue 2's performance bar; results in docs/PERFORMANCE.md).
+// Closed-loop simulation throughput (against its performance bar; results in docs/PERFORMANCE.md).
 #include <benchmark/benchmark.h>
 
 #include <cmath>

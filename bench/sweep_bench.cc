@@ -1,4 +1,4 @@
-// Sweeps (issue 16), studies/sweep.h and analysis/sweep_runner.h:
+// Sweeps, studies/sweep.h and analysis/sweep_runner.h:
 //   BM_SweepScenario2/<jobs>     200 Scenario-2 points (controller.C1[0] grid, FDOACM, 10 s, metrics)
 //                                on 1 and 2 worker processes: points/s, the throughput target's numerator
 //   BM_PointFile                 what a point costs beyond its simulation: set the values in the

@@ -1,8 +1,8 @@
-// Gain tuning (issue 14), studies/tune.h and analysis/tune_solver.h:
+// Gain tuning, studies/tune.h and analysis/tune_solver.h:
 //   BM_TuneScenario/<file>/<jobs>   the whole `quadcert tune` on configs/paper_s2.yaml (0) or
 //                                   configs/paper_s1.yaml (1) with the file's tune: settings (defaults):
 //                                   Stage 1 multi-start, random search, Stage 2 re-certification.
-//                                   The issue's target: under 5 minutes on 2 cores.
+//                                   The target: under 5 minutes on 2 cores.
 //   BM_SmoothStage/<jobs>           Stage 1 alone on Scenario 2: the certificate's smooth problem
 //                                   from the default 8 starts.
 #include <benchmark/benchmark.h>

@@ -1,4 +1,4 @@
-// Cooperative interruption of long computations (issue 10: Ctrl-C from Python stops certify,
+// Cooperative interruption of long computations (Ctrl-C from Python stops certify,
 // margins and reproduce midway, with nothing half-written).
 //
 // A caller that can be interrupted (the Python module; the command line does not need it: its

@@ -1,6 +1,6 @@
 // A parallel for-loop on common/process_pool.h's forked workers, for analyses whose items write
-// their results into arrays the caller owns (ROA samples, cell maps, margin edges): issue 10's
-// "one reusable component that every parallel analysis uses".
+// their results into arrays the caller owns (ROA samples, cell maps, margin edges): the
+// one reusable component that every parallel analysis uses.
 //
 //   process_for(n, jobs, run, encode, decode)
 //

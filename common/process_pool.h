@@ -1,4 +1,4 @@
-// A pool of forked worker processes that maps a task over 0..n−1 (issue 10: the one parallel
+// A pool of forked worker processes that maps a task over 0..n−1 (the one parallel
 // component every analysis uses — worst case, ROA, margins, sweeps).
 //
 // Why processes, not threads: Ipopt 3.11's MUMPS (Debian 12) is not thread-safe; forked

@@ -1,4 +1,4 @@
-// The `margins:` and `motors:` sections of a parameter file (issue 13). Keys:
+// The `margins:` and `motors:` sections of a parameter file. Keys:
 //   margins:
 //     controller: fdoacm            # the run (default: the first)
 //     margins: [disturbance, ...]   # which (default: all 15, analysis/margins.h)

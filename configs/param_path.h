@@ -1,4 +1,4 @@
-// A numeric parameter of a parameter file named by its path (issue 16, `quadcert sweep --param`):
+// A numeric parameter of a parameter file named by its path (`quadcert sweep --param`):
 //   controller.C1        every entry of a numeric list (a value given for it sets all entries)
 //   controller.C1[0]     one entry of a list (0-based)
 //   plant.J[2]           likewise

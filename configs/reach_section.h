@@ -1,4 +1,4 @@
-// The `reach:` section of a parameter file (issue 23; docs/proofs/reach.md, docs/CONFIG.md):
+// The `reach:` section of a parameter file (docs/proofs/reach.md, docs/CONFIG.md):
 //   reach:
 //     run: facm                  # the run analysed ("" : the first run; flag --run)
 //     certify: true              # `quadcert certify` adds the tube's rows R.* (required: error, settle, domain)

@@ -1,4 +1,4 @@
-// The `roa:` section of a parameter file (issue 12; every key is optional):
+// The `roa:` section of a parameter file (every key is optional):
 //   roa:
 //     controller: fdoacm          # the run analysed ("" : the first run)
 //     samples: 4096               # N of the 6-D box design

@@ -1,4 +1,4 @@
-// The settings of a sweep (issue 16) and the `sweep:` section of a parameter file that holds them
+// The settings of a sweep and the `sweep:` section of a parameter file that holds them
 // (every key optional; the flags of `quadcert sweep` override it, and --param replaces params):
 //   sweep:
 //     params:                       # PATH=SPEC, as --param (analysis/sweep_design.h)

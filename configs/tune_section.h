@@ -1,4 +1,4 @@
-// The `tune:` section of a parameter file (issue 14, `quadcert tune`; analysis/tune.h holds the
+// The `tune:` section of a parameter file (`quadcert tune`; analysis/tune.h holds the
 // problem and the method). Every key is optional:
 //   tune:
 //     free:                         # the gains searched (default: every gain of the run's controller)

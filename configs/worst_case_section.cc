@@ -51,7 +51,7 @@ WorstCaseConfig read_worst_case(const Config& cfg) {
       m.get("structured", p.structured);
       m.get("global_evals", p.global_evals);
       {
-        // every key given replaces the value derived from the file's disturbance (issue 15)
+        // every key given replaces the value derived from the file's disturbance
         YamlMap c = m.map("class");
         analysis::ClassSources& g = p.class_given;
         if (c.get("knots", p.disturbance_class.knots)) g.knots = "worst_case.class.knots";
@@ -63,10 +63,10 @@ WorstCaseConfig read_worst_case(const Config& cfg) {
         c.finish();
       }
       {
-        YamlMap in = m.map("inertia");  // the joint worst case over the plant's inertia (issue 15)
+        YamlMap in = m.map("inertia");  // the joint worst case over the plant's inertia
         in.get("rel", p.inertia_rel);
         in.finish();
-        YamlMap ia = m.map("initial_attitude");  // the initial attitude joins the search (issue 15)
+        YamlMap ia = m.map("initial_attitude");  // the initial attitude joins the search
         ia.get("box", p.attitude_box);
         ia.finish();
       }

@@ -56,7 +56,7 @@ struct SampledParams {
 };
 
 /// Perturbations of the plant against the controller's model, for the robustness margins of
-/// ANALYSIS.md §E (issue 13). Default: none (the plant is the controller's model; bit-identical
+/// ANALYSIS.md §E. Default: none (the plant is the controller's model; bit-identical
 /// results). The controller (law, λ, observer) always uses plant.J and its own u1; only the plant
 /// part (7)–(8) sees the perturbation:
 ///   \dot x_2 = B_{J_p}(x_2) + J_p^{-1}\,(k \circ u_1(t-τ)) + d,   J_p = (1+δ)\circ J.

@@ -69,7 +69,7 @@ class StepObserver {
 /// and the variable. Throws InputError when `p` or `s` is invalid. `observer` (optional) is called
 /// after every accepted step; it costs one law evaluation per step in continuous mode.
 ///
-/// Input delay τ = p.perturbation.input_delay > 0 (issue 13): the plant receives
+/// Input delay τ = p.perturbation.input_delay > 0: the plant receives
 /// u1(t − τ) = sat(u(x(t − τ), t − τ)), u1 = 0 before t0. The state history is kept at every
 /// accepted step as (t_k, x_k, f(t_k, x_k)); x(t − τ) is the quintic Hermite interpolant through
 /// three consecutive accepted steps of one smooth piece around t − τ (error O(h⁶), above the

@@ -1,6 +1,6 @@
-// What a certificate guarantees about the attitude, in the pilot's terms (issue 27: a certificate
-// whose only guarantee is |(e1, e2)| <= 1.33 rad says nothing a pilot can use, and certify did
-// not say so). One sentence for the first line of `certify`'s output, certificate.json and the
+// What a certificate guarantees about the attitude, in the pilot's terms (a certificate
+// whose only guarantee is |(e1, e2)| <= 1.33 rad says nothing a pilot can use, and certify must
+// say so). One sentence for the first line of `certify`'s output, certificate.json and the
 // report, from the certificate's own rows.
 #pragma once
 
@@ -32,7 +32,7 @@ struct AttitudeGuarantee {
 AttitudeGuarantee attitude_guarantee(const std::vector<Check>& checks, double lambda1_bound, double band);
 
 /// The row G.attitude_band (form sound, so the default policy requires it): the guarantee fits
-/// the file's spec band (issue 27: the verdict must be about what the gains guarantee, not about
+/// the file's spec band (the verdict must be about what the gains guarantee, not about
 /// where the run starts),
 ///   \sup_{t \ge T}|x_{1,j}(t) − x_{1d,j}(t)| \le b_j \quad j = p, q, r,
 /// with the best bound the certificate has: the reachable tube's R.peak_error[j] when the tube

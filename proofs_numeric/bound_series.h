@@ -1,5 +1,5 @@
 // A certificate row's time bound as a curve, for the report's plot of the bound against the
-// simulation (issue 11, item 4): the guaranteed envelope of the Lyapunov function next to the
+// simulation: the guaranteed envelope of the Lyapunov function next to the
 // simulated one.
 //
 // The envelope is a staircase of pairs (t_k, c_k), t_k increasing, c_k decreasing:

@@ -69,7 +69,7 @@ struct ProverResult {
   double point_lower = 0.0;         ///< refuted: inf F([point, point]) > 0
   /// proved: a rigorous upper bound of max f on S — the largest sup F over the certified boxes
   /// (<= 0; −inf when S is empty). What is proved is max f <= proved_upper, so a certificate row
-  /// reports this, not a falsifier's sampled maximum (issue 27).
+  /// reports this, not a falsifier's sampled maximum.
   double proved_upper = -std::numeric_limits<double>::infinity();
   std::string message;
 };

@@ -41,8 +41,8 @@ struct Check {
   std::string note;     ///< one line: what was found, why it fails, numbers behind it
   std::string latex;    ///< the condition in LaTeX (for the HTML report)
   /// The condition holds trivially: the run already starts inside the row's target set (a time
-  /// bound from V0 <= V_res). That is the best case, not a failure (issue 27: the same gains
-  /// from a worse start certified, from a realistic one they did not), so holds = true and a
+  /// bound from V0 <= V_res). That is the best case, not a failure (otherwise the same gains
+  /// would certify from a worse start and not from a realistic one), so holds = true and a
   /// required vacuous row passes; its note says VACUOUS and why (it measures no convergence
   /// time). What the gains guarantee is then judged by G.attitude_band.
   bool vacuous = false;
@@ -84,7 +84,7 @@ void apply_policy(std::vector<Check>& checks, const Policy& policy);
 /// Overall verdict: every required check holds (a vacuous one holds: its start is inside the target).
 bool certified(const std::vector<Check>& checks);
 
-/// How the required rows know what they claim (issue 27: exit 0 is not "proved"). Counts of the
+/// How the required rows know what they claim (exit 0 is not "proved"). Counts of the
 /// required rows by evidence; `text` is one line for the first line of the certificate, e.g.
 /// "required rows: 12 proved, 3 sampled (no counterexample found), 4 simulated (one run) of 19 —
 /// NOT all proved".

@@ -1,6 +1,6 @@
 // The smooth quantities of the sound certificate as templates on the scalar type, so that one
-// formula gives both the certificate's double value and its exact derivative (issue 14, `quadcert
-// tune`, analysis/tune.h: Stage 1 hands Ipopt these functions' gradients from forward-mode AD).
+// formula gives both the certificate's double value and its exact derivative (`quadcert tune`,
+// analysis/tune.h: Stage 1 hands Ipopt these functions' gradients from forward-mode AD).
 //
 // T is `double` or `Eigen::AutoDiffScalar<Eigen::VectorXd>` (<unsupported/Eigen/AutoDiff>, which
 // the caller includes; this header does not need it). Every function evaluates the same

@@ -115,7 +115,7 @@ CertifyResult certify(const controllers::Scenario& cfg, const CertifyParams& par
   for (const auto& jp : jumps) cuts.push_back(jp.time);
   cuts.push_back(t0 + horizon + 1.0);
 
-  // ---------------------------------------------------------------- torque authority (issue 9)
+  // ---------------------------------------------------------------- torque authority
   {
     const AuthorityMaxima mx = authority_rows(checks, loop1, dist, t0, horizon, {&sim1.records, &sim2.records});
     hints.xdd_max = mx.xdd_max;
@@ -147,7 +147,7 @@ CertifyResult certify(const controllers::Scenario& cfg, const CertifyParams& par
   for (const Check& c : checks)
     if (std::find(known.begin(), known.end(), c.id) == known.end())
       throw std::logic_error("certify: check id " + c.id + " missing from known_check_ids()");
-  // a row the simulation refutes is failed, never "vacuous" (issue 9)
+  // a row the simulation refutes is failed, never "vacuous"
   for (Check& c : checks)
     if (c.evidence == "refuted" && c.vacuous) grade_contradicted(c);
   apply_policy(checks, s.policy);

@@ -1,4 +1,4 @@
-// The certificate's conditions on the gains alone (issue 16's cheap certificate): the rows that
+// The certificate's conditions on the gains alone (the cheap certificate): the rows that
 // need no simulation, no falsifier and no interval prover — closed-form functions of the gains,
 // the plant and the declared disturbance. `certify` emits the same rows (built by the same
 // functions below) among the others; `certify_conditions` emits only these, in milliseconds,

@@ -1,4 +1,4 @@
-// Hints for failing certificate rows (issue 9): which parameter of the parameter file moves a
+// Hints for failing certificate rows: which parameter of the parameter file moves a
 // failing row's margin m, in which direction and by how much. The derivative is computed, not
 // written by hand: central differences of the row's own computation with respect to the
 // parameters that enter its formula,
@@ -59,7 +59,7 @@ struct HintContext {
 
 /// The hint of one failing row (S.authority, T1s.h1, T1s.h2, T2s.P, T2s.Pi, T2s.residual
 /// computed by differences). A hint only ever proposes a change that makes the system better (a
-/// gain, a limit, the class), never a worse initial condition (issue 27: a hint said "start the
+/// gain, a limit, the class), never a worse initial condition (such as "start the
 /// observer wrong"); any other failing row gets a text that says no gain hint is computed for it
 /// and what its note means.
 Hint hint_for(const Check& row, const HintContext& ctx);

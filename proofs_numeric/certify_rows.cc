@@ -36,7 +36,7 @@ Check direct_row(const std::string& id, const std::string& ch, const std::string
   if (r.status == DirectStatus::kNumericalFailure)
     throw NumericalError(fmt::format("direct check {}[{}] ({}): {}", id, ch, form, r.message));
   if (r.status == DirectStatus::kVacuous) {
-    // the stated set is empty: a claim on it says nothing (issue 27), so not applicable, not "holds"
+    // the stated set is empty: a claim on it says nothing, so not applicable, not "holds"
     Check c{id, ch, form, kNaN, kNaN, false, false, ref,
             "not applicable: " + what + " is an empty set: " + r.message +
                 " (the box lies inside the claimed residual set; enlarge certify.box)",

@@ -26,8 +26,8 @@ AuthorityMaxima authority_rows(std::vector<Check>& out, const controllers::Close
     }
   const Vec3d& xdd = mx.xdd_max;
   const Vec3d& bmax = mx.b_max;
-  // the runs' own commanded torque (issue 27: S.authority held at 0.159 vs 0.175 N·m while the run
-  // commanded 5.43 × u_max and was clipped 89 ms, and the row did not say so)
+  // the runs' own commanded torque: S.authority can hold (e.g. 0.159 vs 0.175 N·m) while a run
+  // commands 5.43 × u_max and is clipped for 89 ms, so the row's note states the peak and the clipping
   Vec3d peak = Vec3d::Zero(), clipped = Vec3d::Zero();
   for (const auto* recs : runs)
     for (std::size_t i = 0; i < recs->size(); ++i) {

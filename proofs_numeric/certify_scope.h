@@ -1,4 +1,4 @@
-// The certificate rows about what the theorems assume and cover (issue 9): S.authority (can the
+// The certificate rows about what the theorems assume and cover: S.authority (can the
 // torque limit reject the declared disturbance class and follow the reference?) and the scope
 // rows S.sampled_data, S.command_filter, S.other_law (a certified run outside the continuous
 // FACM/FDOACM law of Theorems 1–2 is not covered and fails unless the policy excludes it).

@@ -107,8 +107,8 @@ T1PremiseProof t1s_prove_premise(const T1SoundInputs& in, const T1SoundBasis& ba
   }
   pf.c_top = std::max(V0, b.applicable ? b.residual : 0.0);
   // A start inside the residual set leaves the proof the single level V = V_res: a set no state of
-  // the run lies in (issue 27: it said "proved … on 0.5582 <= V <= 0.5582" and "the run stays in
-  // the proved set" below it). The prover is not run; the row keeps its falsifier's evidence.
+  // the run lies in (a proof there would read "proved … on 0.5582 <= V <= 0.5582" with "the run
+  // stays in the proved set" below it). The prover is not run; the row keeps its falsifier's evidence.
   pf.degenerate = b.applicable && b.residual > 0 && !(V0 > b.residual);
   if (pf.degenerate) {
     pf.result.message = fmt::format("not run: the set V_res <= V <= max(V0, V_res) is the single level V = V_res = {} "
@@ -287,7 +287,7 @@ Check t1s_direct_row(const T1SoundInputs& in, const T1SoundBasis& basis, const T
                           pf.result.message, g4(pf.identity), identity_ok ? "" : " (FAILED: the proof does not apply)",
                           pf.scope);
   if (pf.proved && row.holds) {
-    // the value is what is proved (issue 27), not the falsifier's sampled maximum: step (v)'s
+    // the value is what is proved, not the falsifier's sampled maximum: step (v)'s
     // max_j sup (G_j − ε) over the stated set, an interval bound (<= 0)
     double proved = -std::numeric_limits<double>::infinity();
     for (const ProverResult& ch : pf.result.channels) proved = std::max(proved, ch.proved_upper);
@@ -299,7 +299,7 @@ Check t1s_direct_row(const T1SoundInputs& in, const T1SoundBasis& basis, const T
     row.value = proved;
     row.margin = -proved;
     row.evidence = "proved";
-    // what the proof excludes (issue 27; theorem1.md §8): off the guard slabs of ẋ2d
+    // what the proof excludes (theorem1.md §8): off the guard slabs of ẋ2d
     row.note += fmt::format("; proved off the slabs |e1,j| < gains.guard_eps = {} rad, where the implemented ẋ2d "
                             "uses a guarded slope of sig^α, so ė2 differs from (17) there and the identity of step "
                             "(i) does not hold (trajectories cross the slabs, they do not stay in them)",

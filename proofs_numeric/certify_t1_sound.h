@@ -54,7 +54,7 @@ void t1s_premise_rows(const T1SoundInputs& in, const T1SoundBasis& b, std::vecto
 struct T1PremiseProof {
   T1ProofResult result;  ///< the prover's answer (its message says "not run: …" when degenerate)
   bool attempted = false;   ///< the prover ran (the bound applies, h1 > 0, V_res > 0, not degenerate)
-  bool degenerate = false;  ///< V0 <= V_res: the set is the single level V = V_res (issue 27), not run
+  bool degenerate = false;  ///< V0 <= V_res: the set is the single level V = V_res, not run
   bool proved = false;      ///< proved, the run stays in the proved set and step (i)'s identity holds
   double c_top = 0;         ///< the top of the proved set, rad²
   double identity = std::numeric_limits<double>::quiet_NaN();  ///< step (i): largest relative residual
@@ -74,7 +74,7 @@ void t1s_comparison_rows(const T1SoundInputs& in, const T1SoundBasis& b, const T
                          std::vector<Check>& checks, std::vector<BoundSeries>& series);
 
 /// Step 5: T1s.direct, the falsifier of (27)-sound on the true loop; with the premise proved its
-/// value is the proved bound (issue 27), and its note says what the proof excludes.
+/// value is the proved bound, and its note says what the proof excludes.
 Check t1s_direct_row(const T1SoundInputs& in, const T1SoundBasis& b, const T1PremiseProof& pf);
 
 /// Every sound Theorem-1 row, appended in the certificate's order; a refuted T1s.direct makes the

@@ -37,7 +37,7 @@ struct DirectCheckParams {
   /// evaluation is ~1e-15·scale per term, so 1e-9 (absolute, plus 1e-9·|terms| via the caller's
   /// normalisation) separates round-off from a real violation by six orders of magnitude.
   double tolerance = 1e-9;
-  /// Honest maximum (issue 11): after the starts, Ipopt is restarted from the best point found
+  /// Honest maximum: after the starts, Ipopt is restarted from the best point found
   /// while the best run did not converge or the last two best values disagree, at most this
   /// many times, 1. The result says whether two runs agreed and how many did not converge.
   int restarts = 4;

@@ -1,6 +1,6 @@
 // The certificate row of a Theorem-1 settling bound compared with the simulation (certify.cc's
 // T1.settling_bound, T1s.settling_bound), and the grading rule for bounds contradicted by the
-// simulation (issue 9): a bound the simulation contradicts fails (holds = false, evidence
+// simulation: a bound the simulation contradicts fails (holds = false, evidence
 // refuted) and is never graded vacuous, even when the initial state is inside the residual set
 // (then the bound claims T = 0, and a run that leaves the set and re-enters later, or never
 // re-enters, contradicts it).

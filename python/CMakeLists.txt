@@ -1,4 +1,4 @@
-# python: the `quadcert` Python module (issue 10) — pybind11 bindings of the library calls
+# python: the `quadcert` Python module — pybind11 bindings of the library calls
 # (module.cc → quadcert/_quadcert*.so) plus the pure-Python package quadcert/ (exceptions,
 # result classes). Built for Debian's /usr/bin/python3 (a pyenv shim on PATH would pick another
 # interpreter and NumPy; docs: /work/shared/spec/DEPENDENCIES.md).

@@ -1,4 +1,4 @@
-// The analyses of the Python module (issue 10): quadcert.margins (analysis::compute_margins on
+// The analyses of the Python module: quadcert.margins (analysis::compute_margins on
 // the file's `margins:` section, as `quadcert margins` runs it), quadcert.roa
 // (studies::run_roa, as `quadcert roa` runs it: the same study and the same roa.json) and
 // quadcert.reproduce (studies::run_reproduce, the same files as `quadcert reproduce`).

@@ -4,9 +4,9 @@ if(TARGET quadcert_proofs_numeric)
   list(APPEND _reports_deps quadcert_proofs_numeric)
 endif()
 quadcert_library(NAME quadcert_reports DEPS ${_reports_deps} PRIVATE_DEPS fmt::fmt)
-include(${CMAKE_CURRENT_SOURCE_DIR}/web/web_assets.cmake)  # the HTML report front-end (issue 4)
+include(${CMAKE_CURRENT_SOURCE_DIR}/web/web_assets.cmake)  # the HTML report front-end
 
-# The build's provenance in every output (issue 9): version and `git rev-parse --short HEAD` at
+# The build's provenance in every output: version and `git rev-parse --short HEAD` at
 # configure time ("unknown" outside a git tree), into a header of the build tree that only
 # reports/build_info.cc includes (no installed header depends on it).
 set(QUADCERT_GIT_REVISION "unknown")

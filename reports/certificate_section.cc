@@ -201,7 +201,7 @@ std::string certificate_section(const RunInputs& in) {
           k.contains("evidence") ? fmt::format("<br><span class=\"evidence\">evidence: {}</span>", html_escape(cell_text(k, "evidence"))) : "",
           html_escape(cell_text(k, "ref", "")),
           note_html(cell_text(k, "note", "")) +
-              // the failing row's hint, as certify prints it (issue 27: the report showed none)
+              // the failing row's hint, as certify prints it
               (k.contains("hint") && k["hint"].is_object() && k["hint"].contains("text") && k["hint"]["text"].is_string() &&
                        !k["hint"]["text"].get<std::string>().empty()
                    ? "<br><span class=\"hint\"><b>hint:</b> " + html_escape(k["hint"]["text"].get<std::string>()) + "</span>"

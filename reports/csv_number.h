@@ -2,7 +2,7 @@
 // the shortest decimal text that parses back to the same double (fmt's default "{}" format,
 // Ryu/Dragonbox shortest round-trip), so a file read back — by the report, by a user's script,
 // by a re-run of the worst case — holds bit-identical values. At 10 significant digits a
-// worst-case knot on the rate bound read back broke that bound by 1.6e-8 (issue 9).
+// worst-case knot on the rate bound read back breaks that bound by 1.6e-8.
 #pragma once
 
 #include <fmt/format.h>

@@ -1,6 +1,6 @@
 // Where the installed data of quadcert is: the paper's parameter files, found relative to the
 // executable so that `quadcert reproduce` works from any working directory and from the
-// installed prefix (issue 9).
+// installed prefix.
 #pragma once
 
 #include <filesystem>

@@ -1,4 +1,4 @@
-// The report's margins section (issue 13), from margins.json and the files it names, whichever
+// The report's margins section, from margins.json and the files it names, whichever
 // command wrote them (`quadcert margins`, or reproduce's Scenario 2 margins):
 //   - the spec the margins were bisected against and the nominal run's metric;
 //   - a table of the margins: value, bracket [passing, failing], tolerance, simulations, status,

@@ -1,7 +1,7 @@
 // The parameters a run actually used, after every default was applied, as JSON: written into
 // every output (summary.json, certificate.json, worst_case.json, margins.json) beside the config's
 // SHA-256, the tool version and the build's git revision, so that an output states exactly what
-// it describes even when the parameter file left a numerical setting to its default (issue 9).
+// it describes even when the parameter file left a numerical setting to its default.
 #pragma once
 
 #include <nlohmann/json.hpp>

@@ -235,7 +235,7 @@ Section roa_section(const RoaInputs& in) {
       if (!cell_text(cm, "message", "").empty()) notes += (notes.empty() ? "" : ". ") + cell_text(cm, "message", "");
       if (!notes.empty())
         h += fmt::format("<p class=\"note\">Cell map of {}: {}</p>\n", html_escape(cell_text(sl, "name")), html_escape(notes));
-      // the warnings are not a grey caveat: each is a box of its own (issue 24)
+      // the warnings are not a grey caveat: each is a box of its own
       if (cm.contains("warnings") && cm["warnings"].is_array())
         for (const auto& w : cm["warnings"])
           if (w.is_string())

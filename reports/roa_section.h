@@ -1,4 +1,4 @@
-// The report's region-of-attraction section (issue 12), from roa.json and the files it names:
+// The report's region-of-attraction section, from roa.json and the files it names:
 // the classification rule, the 6-D box's counts and converged measure (evidence `sampled`: a
 // finite design, no counterexample search), the 3-D attitude hulls, the certified estimate's
 // status, and per slice a table (sampled counts and areas, CGAL hull and alpha-shape areas with the

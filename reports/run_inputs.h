@@ -1,5 +1,5 @@
 // What the HTML report is made from: the files of a run directory, written by any command
-// (issue 9: the report for every run). The directory's run.json (reports/run_manifest.h) says
+// (there is a report for every run). The directory's run.json (reports/run_manifest.h) says
 // which command wrote it and lists its files; every listed file must be there and parse. Each
 // kind of file adds its sections, whichever command wrote it:
 //   summary.json   reproduce (runs[] + the CSVs they name) or simulate (one run, trajectory.csv)
@@ -48,7 +48,7 @@ struct RoaInputs {
   std::map<std::string, CsvTable> samples;     ///< roa_slice_<slice>.csv (x, y, outcome, t_converge), when written
 };
 
-/// sweep.json and sweep.csv (written by `quadcert sweep`, issue 16).
+/// sweep.json and sweep.csv (written by `quadcert sweep`).
 struct SweepInputs {
   nlohmann::json json;                         ///< sweep.json (design, columns, counts, probabilities, worst points)
   CsvTable points;                             ///< sweep.csv: index, the swept values, status, message (text), the quantities
@@ -68,7 +68,7 @@ struct FlightLogInputs {
   std::optional<CsvTable> signals;             ///< flight_signals.csv, when the flight was identified
 };
 
-/// tune.json and the trajectories it names (written by `quadcert tune`, issue 14).
+/// tune.json and the trajectories it names (written by `quadcert tune`).
 struct TuneInputs {
   analysis::TuneResult result;
   TuneTrajectories trajectories;

@@ -1,4 +1,4 @@
-// One run directory, one run (issue 9): every command that writes an --out directory leaves a
+// One run directory, one run: every command that writes an --out directory leaves a
 // manifest, run.json — {"command", "version", "git_revision", "config", "config_sha256",
 // "files": [...]} — committed with its files by OutputDir::commit(). A later command refuses
 // (InputError, exit 2) a directory that holds another command's results unless --force, so that

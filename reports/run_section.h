@@ -1,4 +1,4 @@
-// The report's sections for any run directory that is not a reproduce one (issue 9: the report
+// The report's sections for any run directory that is not a reproduce one (there is a report
 // for every run): the one run of `quadcert simulate` (trajectories and metrics from summary.json
 // and trajectory.csv), the parameters a result was computed with (every JSON output embeds its
 // resolved parameters: the certified gains are shown beside the certificate), and the run's

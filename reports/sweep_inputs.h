@@ -1,4 +1,4 @@
-// Reading a sweep's two files back for the report (issue 16): sweep.json (the design, the
+// Reading a sweep's two files back for the report: sweep.json (the design, the
 // quantity columns, counts per status, Clopper–Pearson probabilities, worst points) and
 // sweep.csv (`index,<param paths>,status,message,<quantities>`, one row per point in index
 // order, an empty cell for a value a point does not have, message CSV-quoted).

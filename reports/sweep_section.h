@@ -1,4 +1,4 @@
-// The report's sweep section (issue 16), from sweep.json and sweep.csv (reports/sweep_inputs.h):
+// The report's sweep section, from sweep.json and sweep.csv (reports/sweep_inputs.h):
 //  - a summary (design kind, sampler and seed, points, counts per status, ranks/jobs/chunks,
 //    wall time, evidence) and the swept parameters;
 //  - the probability table: successes / trials, p and the Clopper–Pearson 95 % interval of the

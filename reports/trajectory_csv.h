@@ -1,4 +1,4 @@
-// trajectory.csv: the columns `simulate` promises (issue 2), then extra columns.
+// trajectory.csv: the columns `simulate` promises, then extra columns.
 #pragma once
 
 #include <string>

@@ -1,4 +1,4 @@
-// What `quadcert tune` writes and `quadcert report` reads back (issue 14): tune.json (reports/
+// What `quadcert tune` writes and `quadcert report` reads back: tune.json (reports/
 // tune_json.h, plus a "trajectories" object naming the CSVs), tune_before.csv / tune_after.csv
 // (t, e_p, e_q, e_r, u_p, u_q, u_r: the file's first run with the file's and the tuned gains)
 // and tuned.yaml when tuned.

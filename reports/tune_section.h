@@ -1,4 +1,4 @@
-// The report's gain-tuning section (issue 14, `quadcert tune`): what was tuned and how, the gains
+// The report's gain-tuning section (`quadcert tune`): what was tuned and how, the gains
 // before and after, every constraint of the tune problem before and after with its evidence (the
 // failing ones marked), the certificate's required rows before and after, the ISE and peak |u|
 // of the file's first run, and that run's trajectories before and after on the same axes. It

@@ -1,6 +1,6 @@
 #!/usr/bin/env python3
 """Reference for tests/analysis/roa_sampling_test.cc: the area enclosed by the Van der Pol limit
-cycle (issue 12; the basin of the origin of the reversed-time oscillator is the cycle's interior).
+cycle (the basin of the origin of the reversed-time oscillator is the cycle's interior).
 
 Van der Pol: x' = y, y' = mu (1 - x^2) y - x. The cycle is found by integrating forward from
 (2, 0) for 50 periods (it attracts at rate ~exp(-mu T) per period), then one period is integrated

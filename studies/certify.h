@@ -33,8 +33,8 @@ void add_reach_rows(const analysis::ReachStudyResult& st, const std::string& run
 /// r.policy (the default requires it: it is a sound row), and recomputes the verdict.
 void add_attitude_band_row(double lambda1_bound, double band, proofs::CertifyResult& r);
 
-/// Appends S.producible when the file has `motors:` (issue 27: certify ignored them and certified
-/// a u_max box the rotors produce 0.339 of): the largest scale s* of the box [−u_max, u_max]
+/// Appends S.producible when the file has `motors:` (without it certify would ignore them and could certify
+/// a u_max box the rotors produce only 0.339 of): the largest scale s* of the box [−u_max, u_max]
 /// inside the rotors' attainable moment set at hover, holds iff s* >= 1 (evidence computed: a
 /// convex hull in floating point). Under r.policy (a sound row: required by default).
 void add_producible_row(const analysis::MotorsParams& motors, const Vec3d& u_max, proofs::CertifyResult& r);

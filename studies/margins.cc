@@ -69,7 +69,7 @@ MarginsFiles run_margins(const config::Config& cfg, const config::MarginsConfig&
   nlohmann::json j;
   j["config"] = cfg.path;
   j["config_sha256"] = cfg.sha256;
-  j.update(reports::provenance_json(cfg));  // resolved parameters, revision, defaults, warnings (issue 9)
+  j.update(reports::provenance_json(cfg));  // resolved parameters, revision, defaults, warnings
   j["run"] = std::string(controllers::to_string(run.controller));
   j["spec"] = spec_json(mr.spec);
   j["nominal"] = {{"pass", mr.nominal.pass}, {"metric", mr.nominal.metric}, {"why", mr.nominal.why}};

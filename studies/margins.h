@@ -1,4 +1,4 @@
-// The files of a margins run (issue 13), as `quadcert margins --out DIR` and `quadcert reproduce`
+// The files of a margins run, as `quadcert margins --out DIR` and `quadcert reproduce`
 // write them: margins.json (the saturation profile, every margin with value, bracket, tolerance,
 // simulations, status, the spec, provenance; with motors the attainable moment set),
 // scans/<margin>.csv (every evaluation: value, metric, pass, phase), edges/<margin>.csv (the

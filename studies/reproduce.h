@@ -1,4 +1,4 @@
-// The paper's Section 4 reproduced as one library call (issue 10): `quadcert reproduce`, the
+// The paper's Section 4 reproduced as one library call: `quadcert reproduce`, the
 // Python module's quadcert.reproduce and any C++ user call run_reproduce() and get every file of the
 // run directory as text; write_reproduce() writes them all or nothing (reports/output_dir.h).
 //

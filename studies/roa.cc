@@ -208,7 +208,7 @@ RoaOutputs run_roa(const config::Config& cfg, const config::RoaConfig& rc, const
   json& j = o.json;
   j["config"] = cfg.path;
   j["config_sha256"] = cfg.sha256;
-  j.update(reports::provenance_json(cfg));  // resolved parameters, revision, defaults, warnings (issue 9)
+  j.update(reports::provenance_json(cfg));  // resolved parameters, revision, defaults, warnings
   j["name"] = cfg.name;  // the report's title
   j["title"] = cfg.title;
   j["run"] = run.label;

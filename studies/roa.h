@@ -1,5 +1,5 @@
-// What `quadcert roa` computes and writes, as a library call (issue 10: the app only maps flags;
-// issue 12: the study): the region-of-attraction study of one run of a parameter file
+// What `quadcert roa` computes and writes, as a library call (the app only maps flags): the
+// region-of-attraction study of one run of a parameter file
 // (analysis/roa_study.h) and the texts of roa.json, roa_samples.csv, roa_slice_<slice>.csv and
 // roa_cells_<slice>.csv.
 //

@@ -218,7 +218,7 @@ Resolved resolve(const config::Config& cfg, const SweepOptions& o) {
   // Every grid's end points (and distribution bounds where they exist) parsed as complete files:
   // a range wholly outside a rule (both ends invalid) is refused now, not run as thousands of
   // invalid rows; a range that crosses a rule (one end valid) runs, its points past the rule are
-  // rows with status invalid (issue 27: C1[0]=-1:5:4 refused the whole sweep), and a note says so.
+  // rows with status invalid (e.g. C1[0]=-1:5:4 runs rather than refusing the whole sweep), and a note says so.
   std::vector<std::string> notes;
   for (std::size_t i = 0; i < dp.params.size(); ++i) {
     const sw::ParamSpec& s = dp.params[i];

@@ -1,4 +1,4 @@
-// A parameter sweep / uncertainty Monte Carlo of one parameter file (issue 16, `quadcert sweep`):
+// A parameter sweep / uncertainty Monte Carlo of one parameter file (`quadcert sweep`):
 // the design of analysis/sweep_design.h over parameters named by path (configs/param_path.h),
 // every point a complete parameter file — the original with the point's values set — parsed and
 // validated by the same loader, then evaluated; the points run on analysis/sweep_runner.h (local

@@ -1,4 +1,4 @@
-// `quadcert tune` as a library call (issue 14): a parameter file and its `tune:` settings in, a
+// `quadcert tune` as a library call: a parameter file and its `tune:` settings in, a
 // TuneResult (analysis/tune.h) and the before/after trajectories out. The method — Ipopt on the
 // certificate's smooth rows (analysis/tune_problem.h), random search on the same budget, then the
 // outer acceptance loop that re-certifies each candidate with proofs::certify — is stated in

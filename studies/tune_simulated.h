@@ -1,4 +1,4 @@
-// The derivative-free stage of `quadcert tune` (issue 14; the method is stated in analysis/tune.h):
+// The derivative-free stage of `quadcert tune` (the method is stated in analysis/tune.h):
 // Nelder–Mead in the log box of the free gains on quantities that only a simulation gives.
 //
 //   cost(g) = 10⁶(1 + Σ_i max(0, μ − m_i(g)))        when a smooth certificate row fails

@@ -192,7 +192,7 @@ WorstCaseFiles run_worst_case(const config::Config& cfg, const config::WorstCase
         {"starts", starts},
         {"worst_disturbance_knots", std::vector<double>(res.z.data(), res.z.data() + res.z.size())},
     };
-  j.update(reports::provenance_json(cfg));  // resolved parameters, revision, defaults, warnings (issue 9)
+  j.update(reports::provenance_json(cfg));  // resolved parameters, revision, defaults, warnings
   WorstCaseFiles f;
   f.json = std::move(j);
   f.disturbance_csv = disturbance_csv(cls, res.z);

@@ -1,4 +1,4 @@
-// What `quadcert worst-case` computes and writes, as a library call (issue 10: the app only maps
+// What `quadcert worst-case` computes and writes, as a library call (the app only maps
 // flags; also used by `quadcert reproduce`): the search of analysis/worst_case.h on one run of a
 // parameter file and the texts of its output files.
 #pragma once
