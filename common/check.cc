@@ -7,7 +7,7 @@
 namespace quadcert::detail {
 
 void demand_failed(const char* condition, const char* reason, const char* file, int line) {
-  throw InternalError(std::string("internal invariant broken: ") + condition + " (" + reason + ") at " + file + ":" +
+  throw InternalError(std::string("invariant broken: ") + condition + " (" + reason + ") at " + file + ":" +
                       std::to_string(line));
 }
 

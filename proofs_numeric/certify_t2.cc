@@ -143,6 +143,27 @@ Check t2_direct_row(const T2ChannelInputs& in, const T2Channel& c, const T2Print
                     R"(\max_{|z_1|\le\bar z_1,|z_2|\le\bar z_2,|\dot d|\le\vartheta}\dot V_{FDO}+\gamma V_{FDO}^{1/2}\le0)");
 }
 
+T2ConstantRateEntries t2_constant_rate_entries(const T2Channel& c, double P11, double z2_0, double level,
+                                               double t_max, std::size_t max_points) {
+  T2ConstantRateEntries e;
+  double latest_key = -INFINITY;  // the run kept: never entered (+inf), else the latest entry
+  for (double dd : constant_rates(c.vartheta)) {
+    T2SimulatedRun run = t2_simulate(c, P11, 0.0, z2_0, dd, level, t_max, 1e-5, max_points);
+    const double te = run.entry;
+    e.per_rate += fmt::format("{}ḋ = {}: {} s", e.per_rate.empty() ? "" : ", ", g4(dd), g4(te));
+    if (std::isnan(te)) e.entered_all = false;
+    else e.worst = std::max(e.worst, te);
+    const double key = std::isnan(te) ? INFINITY : te;
+    if (key > latest_key) {
+      latest_key = key;
+      e.latest_rate = dd;
+      e.latest = std::move(run);
+    }
+  }
+  e.latest_never_entered = std::isinf(latest_key);
+  return e;
+}
+
 // the same bound from a non-trivial start (the runs start inside V <= V_b)
 Check t2s_time_bound_z0_row(const T2ChannelInputs& in, const T2Channel& c, const T2Sound& so) {
   const CertifyParams& s = in.s;
@@ -155,15 +176,10 @@ Check t2s_time_bound_z0_row(const T2ChannelInputs& in, const T2Channel& c, const
   const double V0 = s.t2_start_factor * so.V_b, z2_0 = std::sqrt(V0 / 2);  // z1 = 0: V = 2 z2²
   const double T = t2_sound_time(so, V0);
   const double t_sim_max = std::min(T, 20.0);
-  double worst = -1;
-  std::string per;
-  bool entered_all = true;
-  for (double dd : constant_rates(c.vartheta)) {
-    const double te = t2_simulated_entry(c, so.P11, 0.0, z2_0, dd, so.V_b, t_sim_max, 1e-5);
-    per += fmt::format("{}ḋ = {}: {} s", per.empty() ? "" : ", ", g4(dd), g4(te));
-    if (std::isnan(te)) entered_all = false;
-    else worst = std::max(worst, te);
-  }
+  const T2ConstantRateEntries e = t2_constant_rate_entries(c, so.P11, z2_0, so.V_b, t_sim_max, 0);
+  const double worst = e.worst;
+  const bool entered_all = e.entered_all;
+  const std::string& per = e.per_rate;
   r.value = T;
   r.evidence = "sampled";
   if (entered_all) {
@@ -187,7 +203,7 @@ Check t2s_time_bound_z0_row(const T2ChannelInputs& in, const T2Channel& c, const
 }
 
 void t2s_direct_rows(const T2ChannelInputs& in, const T2Channel& c, const T2Sound& so,
-                     const std::vector<std::size_t>& inheritors, std::vector<Check>& checks) {
+                     const std::vector<std::string>& inheritor_ids, std::vector<Check>& checks) {
   const CertifyParams& s = in.s;
   const int j = in.j;
   const std::string ch = kChannel[j];
@@ -255,8 +271,10 @@ void t2s_direct_rows(const T2ChannelInputs& in, const T2Channel& c, const T2Soun
   const double V0_z0 = s.t2_start_factor * so.V_b;
   const double z1_reach = 2 * V0_z0 / P.det(), z2_reach = std::sqrt(V0_z0 * so.P11 / P.det());
   const bool z0_in_box = z1_reach <= s.box_z1 && z2_reach <= s.box_z2;
-  for (std::size_t i : inheritors) {
-    Check& inh = checks[i];
+  for (Check& inh : checks) {
+    if (inh.channel != ch ||
+        std::find(inheritor_ids.begin(), inheritor_ids.end(), inh.id) == inheritor_ids.end())
+      continue;
     if (inh.evidence == "not_applicable" || inh.evidence == "refuted" || inh.vacuous) continue;
     const bool outside = inh.id == "T2s.time_bound_z0" && !z0_in_box;
     inh.evidence = row.evidence == "refuted"                 ? "not_applicable"
@@ -291,30 +309,19 @@ Check t2_levels_z0_row(const T2ChannelInputs& in, const T2Channel& c, const T2So
   const double z2_0 = std::sqrt(V0_z0 / 2);  // z1 = 0: V = 2 z2²
   const double T = t2_level_time(lr, V0_z0, c_res);
   const double T_vb = so.V_b >= lr.c_res ? t2_level_time(lr, V0_z0, so.V_b) : kNaN;
-  double worst = -1;
-  bool entered_all = true;
-  std::string per;
-  T2SimulatedRun plotted;  // the run the plot shows: never entered, else the latest entry
-  double plotted_key = -INFINITY, plotted_dd = 0;
-  for (double dd : constant_rates(c.vartheta)) {
-    T2SimulatedRun run = t2_simulate(c, so.P11, 0.0, z2_0, dd, c_res, std::min(std::max(T, 1.0), 20.0), 1e-5, 20000);
-    const double te = run.entry;
-    per += fmt::format("{}ḋ = {}: {} s", per.empty() ? "" : ", ", g4(dd), g4(te));
-    if (std::isnan(te)) entered_all = false;
-    else worst = std::max(worst, te);
-    if ((std::isnan(te) ? INFINITY : te) > plotted_key) {
-      plotted_key = std::isnan(te) ? INFINITY : te;
-      plotted_dd = dd;
-      plotted = std::move(run);
-    }
-  }
+  T2ConstantRateEntries e =
+      t2_constant_rate_entries(c, so.P11, z2_0, c_res, std::min(std::max(T, 1.0), 20.0), 20000);
+  const double worst = e.worst;
+  const bool entered_all = e.entered_all;
+  const std::string& per = e.per_rate;
+  const T2SimulatedRun& plotted = e.latest;
   BoundSeries sr = t2_level_series(lr, V0_z0, 0.0, plotted.t, plotted.V);
   sr.check_id = "T2s.time_bound_levels_z0";
   sr.channel = ch;
   sr.title = fmt::format("Theorem 2, channel {}: V_FDO of the error system (32)–(33) from z1 = 0, z2 = {} rad/s² "
                          "(V0 = {}·V_b), constant ḋ = {} ({})",
-                         ch, g4(z2_0), g4(s.t2_start_factor), g4(plotted_dd),
-                         std::isinf(plotted_key) ? "never inside V <= c_res" : "the latest entry of ḋ ∈ {0, ±ϑ}");
+                         ch, g4(z2_0), g4(s.t2_start_factor), g4(e.latest_rate),
+                         e.latest_never_entered ? "never inside V <= c_res" : "the latest entry of ḋ ∈ {0, ±ϑ}");
   sr.y_label = "V_FDO";
   sr.premise = fmt::format("V̇_FDO <= −w_k proved on each slab c_(k+1) <= V <= c_k down to c_res = {}, |ḋ| <= ϑ = {}",
                            g4(c_res), g4(c.vartheta));
@@ -454,18 +461,13 @@ void t2_channel_rows(const T2ChannelInputs& in, std::vector<Check>& checks, std:
   checks.push_back(t2_direct_row(in, c, pr));
 
   // sound rows
-  const std::size_t first_sound = checks.size();
   t2_sound_gain_rows(checks, ch, c, so, s, variant);
   checks.push_back(t2_time_row(in, "T2s.time_bound", "sound", kRefSound, so.pi0 > 0, so.why, c.a1, so.P11, so.V_b,
                                [&](double V0) { return t2_sound_time(so, V0); },
                                R"(T_s=\tfrac{2}{\gamma}(V_0^{1/2}-V_b^{1/2})\ \text{to reach}\ V\le V_b)", "sampled"));
   checks.push_back(t2s_time_bound_z0_row(in, c, so));
-  // the rows that rest on T2s.direct's decrease inequality
-  std::vector<std::size_t> inheritors;
-  for (std::size_t i = first_sound; i < checks.size(); ++i)
-    if (checks[i].id == "T2s.residual" || checks[i].id == "T2s.time_bound" || checks[i].id == "T2s.time_bound_z0")
-      inheritors.push_back(i);
-  t2s_direct_rows(in, c, so, inheritors, checks);
+  // the rows that rest on T2s.direct's decrease inequality inherit its evidence
+  t2s_direct_rows(in, c, so, {"T2s.residual", "T2s.time_bound", "T2s.time_bound_z0"}, checks);
   t2_level_rows(in, c, so, checks, series);
 }
 

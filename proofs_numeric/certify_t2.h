@@ -54,6 +54,21 @@ Check t2_time_row(const T2ChannelInputs& in, const std::string& id, const std::s
                   bool premise, const std::string& premise_note, double a1, double P11, double level,
                   const std::function<double(double)>& bound, const std::string& latex, const std::string& evidence);
 
+/// The error system (32)–(33) from z1 = 0, z2 = z2_0 simulated (t2_simulate, RK4 step 1e-5 s, up
+/// to t_max) with each constant ḋ ∈ {0, ±ϑ}: the worst time after which V_FDO <= level for good.
+/// The z0 time rows compare their bounds with it.
+struct T2ConstantRateEntries {
+  double worst = -1;            ///< s, the latest entry among the runs that entered (−1: none entered)
+  bool entered_all = true;      ///< every run entered {V_FDO <= level} within t_max
+  std::string per_rate;         ///< "ḋ = 0: 0.01 s, ḋ = 5: 0.02 s, …", for the row's note
+  T2SimulatedRun latest;        ///< the run that never entered, else the one with the latest entry
+  double latest_rate = 0;       ///< rad/s³, ḋ of `latest`
+  bool latest_never_entered = false;  ///< `latest` never entered {V_FDO <= level}
+};
+/// `max_points` > 0 records `latest` for a plot (t2_simulate's buckets); 0 records nothing.
+T2ConstantRateEntries t2_constant_rate_entries(const T2Channel& c, double P11, double z2_0, double level,
+                                               double t_max, std::size_t max_points);
+
 /// T2s.time_bound_z0: the sound bound from V0 = f·V_b (z1 = 0) against the error system (32)–(33)
 /// simulated with constant ḋ ∈ {0, ±ϑ}.
 Check t2s_time_bound_z0_row(const T2ChannelInputs& in, const T2Channel& c, const T2Sound& so);
@@ -62,10 +77,11 @@ Check t2s_time_bound_z0_row(const T2ChannelInputs& in, const T2Channel& c, const
 Check t2_direct_row(const T2ChannelInputs& in, const T2Channel& c, const T2Printed& pr);
 
 /// T2s.direct: the falsifier of the sound decrease inequality on {V >= V_b}, then the interval
-/// branch-and-bound on the same set; the rows at `inheritors` (T2s.residual, T2s.time_bound,
-/// T2s.time_bound_z0) inherit its evidence. Appends the row.
+/// branch-and-bound on the same set; this channel's rows already in `checks` whose id is in
+/// `inheritor_ids` (T2s.residual, T2s.time_bound, T2s.time_bound_z0) inherit its evidence.
+/// Appends the row.
 void t2s_direct_rows(const T2ChannelInputs& in, const T2Channel& c, const T2Sound& so,
-                     const std::vector<std::size_t>& inheritors, std::vector<Check>& checks);
+                     const std::vector<std::string>& inheritor_ids, std::vector<Check>& checks);
 
 /// The level-set rows T2s.residual_levels, T2s.time_bound_levels and T2s.time_bound_levels_z0
 /// (theorem2_proof.h, theorem2.md §9), with their plots when proved.
