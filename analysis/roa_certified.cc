@@ -174,46 +174,16 @@ class LevelNlp : public Ipopt::TNLP {
   double r0_;
 };
 
-}  // namespace
+// A counterexample of V̇ < 0 found on a ray: at s along the ray (V = s²), the point x.
+struct Cand {
+  double s;
+  Eigen::VectorXd x;
+};
 
-CertifiedResult certified_estimate(const OdeSystem& sys, const CertifiedParams& p) {
-  const int n = sys.dim();
-  Problems problems = p.validate(n);
-  if (sys.sample_dim() != n)
-    problems.push_back({"roa.certified", std::to_string(sys.sample_dim()),
-                        "the certified estimate needs sample coordinates = the full state (dim " + std::to_string(n) + ")"});
-  throw_if_any(problems);
-  const auto start = std::chrono::steady_clock::now();
-  CertifiedResult r;
-  Lyap l{&sys, sys.t0(), {}, Eigen::Map<const Eigen::VectorXd>(p.equilibrium.data(), n), Eigen::VectorXd(n),
-         Eigen::VectorXd(n), Eigen::VectorXd(n), Eigen::VectorXd(n)};
-  r.equilibrium = l.xs;
-  r.A = l.jacobian(l.xs);
-  const Eigen::MatrixXd Q = p.Q.empty() ? Eigen::MatrixXd::Identity(n, n)
-                                        : Eigen::Map<const Eigen::Matrix<double, -1, -1, Eigen::RowMajor>>(p.Q.data(), n, n).eval();
-  auto finish = [&]() {
-    r.wall_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-    return r;
-  };
-  const double max_re = r.A.eigenvalues().real().maxCoeff();
-  if (!(max_re < 0)) {
-    r.message = "the linearisation at x* is not Hurwitz (max Re λ = " + format_value(max_re) + "): no quadratic V";
-    return finish();
-  }
-  r.P = lyapunov(r.A, Q);
-  l.P = r.P;
-  const Eigen::LLT<Eigen::MatrixXd> llt(r.P);
-  if (llt.info() != Eigen::Success) {
-    r.message = "P of the Lyapunov equation is not positive definite (Q not positive definite?)";
-    return finish();
-  }
-  const Eigen::MatrixXd Lt_inv = llt.matrixL().transpose().toDenseMatrix().inverse();  // d = L⁻ᵀ u: V(s d) = s²|u|²
-
-  // 1. rays
-  struct Cand {
-    double s;
-    Eigen::VectorXd x;
-  };
+// 1. rays: from the ball of radius ball_radius outwards in steps of ds up to the best s so far, the
+// first point of each ray where V̇ < 0 fails; the sampled level is the smallest such s².
+std::vector<Cand> sample_level_on_rays(const Lyap& l, const Eigen::MatrixXd& Lt_inv, const CertifiedParams& p, int n,
+                                       CertifiedResult& r) {
   std::vector<Cand> cands;
   double s_best = p.s_max;
   {
@@ -251,7 +221,13 @@ CertifiedResult certified_estimate(const OdeSystem& sys, const CertifiedParams& 
     const auto it = std::min_element(cands.begin(), cands.end(), [](const Cand& a, const Cand& b) { return a.s < b.s; });
     r.counterexample.assign(it->x.data(), it->x.data() + n);
   }
-  // 2. Ipopt from the best candidates (this thread only)
+  return cands;
+}
+
+// 2. Ipopt from the best candidates (this thread only): lowers the level to a (near-)counterexample
+// it finds.
+void refine_level_with_ipopt(const Lyap& l, std::vector<Cand>& cands, const CertifiedParams& p, int n,
+                             CertifiedResult& r) {
   r.level_ipopt = std::numeric_limits<double>::infinity();
   std::sort(cands.begin(), cands.end(), [](const Cand& a, const Cand& b) { return a.s < b.s; });
   for (int k = 0; k < std::min<int>(p.starts, static_cast<int>(cands.size())); ++k) {
@@ -284,6 +260,10 @@ CertifiedResult certified_estimate(const OdeSystem& sys, const CertifiedParams& 
       }
     }
   }
+}
+
+// The measure of the certified set, and the prover's verdict on it (when there is a prover).
+void measure_and_prove(const CertifiedParams& p, int n, CertifiedResult& r) {
   // measure of {V <= c}
   r.measure = std::pow(std::numbers::pi, 0.5 * n) / std::tgamma(0.5 * n + 1) * std::pow(r.level, 0.5 * n) /
               std::sqrt(r.P.determinant());
@@ -292,6 +272,10 @@ CertifiedResult certified_estimate(const OdeSystem& sys, const CertifiedParams& 
     if (p.prover(r.P, r.equilibrium, r.level, p.ball_radius, detail)) r.evidence = "proved";
     r.proof_detail = detail;
   }
+}
+
+void confirm_by_sampling(const OdeSystem& sys, const Lyap& l, const Eigen::MatrixXd& Lt_inv, const CertifiedParams& p,
+                         int n, CertifiedResult& r) {
   // 3. confirmation: uniform in {V <= c}
   if (p.confirm_samples > 0) {
     std::vector<double> pts;
@@ -326,6 +310,10 @@ CertifiedResult certified_estimate(const OdeSystem& sys, const CertifiedParams& 
         break;
       }
   }
+}
+
+// The status and message: a soundness failure when a confirmation run did not converge.
+void state_verdict(CertifiedResult& r) {
   const long failures = r.confirm_runs - r.confirm_counts[static_cast<std::size_t>(Outcome::kConverged)];
   if (failures > 0) {
     r.status = CertifiedStatus::kSoundnessFailure;
@@ -337,6 +325,48 @@ CertifiedResult certified_estimate(const OdeSystem& sys, const CertifiedParams& 
                  std::to_string(r.confirm_runs) + " confirmation runs all converged" +
                  (r.limited_by_search ? "; no counterexample up to s_max: c is the search limit" : "");
   }
+}
+
+}  // namespace
+
+CertifiedResult certified_estimate(const OdeSystem& sys, const CertifiedParams& p) {
+  const int n = sys.dim();
+  Problems problems = p.validate(n);
+  if (sys.sample_dim() != n)
+    problems.push_back({"roa.certified", std::to_string(sys.sample_dim()),
+                        "the certified estimate needs sample coordinates = the full state (dim " + std::to_string(n) + ")"});
+  throw_if_any(problems);
+  const auto start = std::chrono::steady_clock::now();
+  CertifiedResult r;
+  Lyap l{&sys, sys.t0(), {}, Eigen::Map<const Eigen::VectorXd>(p.equilibrium.data(), n), Eigen::VectorXd(n),
+         Eigen::VectorXd(n), Eigen::VectorXd(n), Eigen::VectorXd(n)};
+  r.equilibrium = l.xs;
+  r.A = l.jacobian(l.xs);
+  const Eigen::MatrixXd Q = p.Q.empty() ? Eigen::MatrixXd::Identity(n, n)
+                                        : Eigen::Map<const Eigen::Matrix<double, -1, -1, Eigen::RowMajor>>(p.Q.data(), n, n).eval();
+  auto finish = [&]() {
+    r.wall_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    return r;
+  };
+  const double max_re = r.A.eigenvalues().real().maxCoeff();
+  if (!(max_re < 0)) {
+    r.message = "the linearisation at x* is not Hurwitz (max Re λ = " + format_value(max_re) + "): no quadratic V";
+    return finish();
+  }
+  r.P = lyapunov(r.A, Q);
+  l.P = r.P;
+  const Eigen::LLT<Eigen::MatrixXd> llt(r.P);
+  if (llt.info() != Eigen::Success) {
+    r.message = "P of the Lyapunov equation is not positive definite (Q not positive definite?)";
+    return finish();
+  }
+  const Eigen::MatrixXd Lt_inv = llt.matrixL().transpose().toDenseMatrix().inverse();  // d = L⁻ᵀ u: V(s d) = s²|u|²
+
+  std::vector<Cand> cands = sample_level_on_rays(l, Lt_inv, p, n, r);
+  refine_level_with_ipopt(l, cands, p, n, r);
+  measure_and_prove(p, n, r);
+  confirm_by_sampling(sys, l, Lt_inv, p, n, r);
+  state_verdict(r);
   return finish();
 }
 

@@ -15,11 +15,8 @@ std::vector<RoaSliceSpec> default_slices() {
           {"roll_pitch", "e_phi", "e_theta", {-1.5, 1.5}, {-1.5, 1.5}}};
 }
 
-}  // namespace
-
-RoaConfig read_roa(const Config& cfg) {
-  RoaConfig out;
-  Problem proved_problem;  // roa.proved without a reach: section
+// The defaults that hold when a key is absent (some taken from the metrics: and simulation: sections).
+void set_defaults(const Config& cfg, RoaConfig& out) {
   out.system.settle_band = cfg.metrics.settle_band;
   out.system.t0 = cfg.simulation.t0;
   out.box_params.trajectory.horizon = 6.0;
@@ -28,101 +25,133 @@ RoaConfig read_roa(const Config& cfg) {
   out.box_params.jobs = 2;
   out.cells.tau = 0.1;
   out.slices = default_slices();
-  YamlReader reader(cfg.text, cfg.path);
-  Problems extra;
-  {
-    YamlMap m(reader, cfg.roa, "roa");
-    if (m.present()) {
-      m.get_choice("controller", out.controller, {"ndi", "facm", "fdoacm", "ccfntsm"});
-      m.get("samples", out.box_params.samples);
-      m.get("slice_samples", out.slice_samples);
-      long seed = 1;
-      if (m.get("seed", seed)) {
-        if (seed < 0) reader.add({"roa.seed", std::to_string(seed), "must be >= 0"});
-        out.box_params.seed = static_cast<std::uint64_t>(seed);
-      }
-      m.get("jobs", out.box_params.jobs);
-      m.get("horizon", out.box_params.trajectory.horizon);
-      m.get("dwell", out.box_params.trajectory.dwell);
-      m.get("divergence_bound", out.system.divergence_bound);
-      m.get("rtol", out.box_params.trajectory.rtol);
-      m.get("atol", out.box_params.trajectory.atol);
-      m.get("max_step", out.box_params.trajectory.max_step);
-      std::string disturbance = "file";
-      if (m.get_choice("disturbance", disturbance, {"file", "zero"})) out.zero_disturbance = disturbance == "zero";
-      double alpha = 0;
-      m.allow("alpha");  // a key the section reads (for "did you mean" when it is misspelt)
-      m.allow("slices");
-      if (m.has("alpha") && m.get("alpha", alpha)) out.alpha = alpha;
-      m.allow("proved");      // read below when present (for "did you mean" when it is misspelt)
-      if (m.has("proved")) {  // proved cells per slice (analysis/roa_proved.h): the tube of reach:
-        YamlMap c = m.map("proved");
-        analysis::roa::ProvedCellsParams pc;
-        c.get("max_tubes", pc.max_tubes);
-        c.get("min_width", pc.min_width);
-        c.get("time_limit", pc.time_limit);
-        c.finish();
-        if (!(cfg.reach.IsDefined() && !cfg.reach.IsNull()))
-          proved_problem = {"roa.proved", "", "needs a reach: section (the disturbance class, step and observer settings of the tubes)"};
-        else
-          pc.reach = read_reach(cfg).study;
-        out.proved = pc;
-      }
-      {
-        YamlMap b = m.map("box");
-        b.get("lo", out.lo);
-        b.get("hi", out.hi);
-        b.finish();
-      }
-      if (m.has("slices")) {
-        out.slices.clear();
-        int k = 0;
-        for (YamlMap& s : m.list("slices")) {
-          RoaSliceSpec spec;
-          spec.name = "slice" + std::to_string(k);
-          s.get("name", spec.name);
-          s.get("x", spec.x, true);
-          s.get("y", spec.y, true);
-          std::vector<double> xr, yr;
-          const std::string at = index_field("roa.slices", k);
-          if (s.get("x_range", xr)) {
-            if (xr.size() == 2) spec.x_range = {xr[0], xr[1]};
-            else reader.add({join_field(at, "x_range"), std::to_string(xr.size()) + " numbers", "must be [lo, hi]"});
-          }
-          if (s.get("y_range", yr)) {
-            if (yr.size() == 2) spec.y_range = {yr[0], yr[1]};
-            else reader.add({join_field(at, "y_range"), std::to_string(yr.size()) + " numbers", "must be [lo, hi]"});
-          }
-          s.finish();
-          out.slices.push_back(spec);
-          ++k;
-        }
-      }
-      {
-        YamlMap c = m.map("certified");
-        c.get("theta_max", out.certified.theta_max);
-        c.get("directions", out.certified.directions);
-        c.get("times", out.certified.times);
-        c.get("confirm_samples", out.certified.confirm_samples);
-        c.get("grid", out.certified_grid);
-        c.finish();
-      }
-      {
-        YamlMap c = m.map("cells");
-        c.get("nx", out.cells.nx);
-        c.get("ny", out.cells.ny);
-        c.get("tau", out.cells.tau);
-        c.get("gcm_samples", out.cells.gcm_samples);
-        c.get("gcm_amplitude", out.cells.gcm_amplitude);
-        c.finish();
-      }
-    }
-    m.finish();
+}
+
+// The run, sample, trajectory and disturbance keys of roa:.
+void read_run_keys(YamlMap& m, YamlReader& reader, RoaConfig& out) {
+  m.get_choice("controller", out.controller, {"ndi", "facm", "fdoacm", "ccfntsm"});
+  m.get("samples", out.box_params.samples);
+  m.get("slice_samples", out.slice_samples);
+  long seed = 1;
+  if (m.get("seed", seed)) {
+    if (seed < 0) reader.add({"roa.seed", std::to_string(seed), "must be >= 0"});
+    out.box_params.seed = static_cast<std::uint64_t>(seed);
   }
+  m.get("jobs", out.box_params.jobs);
+  m.get("horizon", out.box_params.trajectory.horizon);
+  m.get("dwell", out.box_params.trajectory.dwell);
+  m.get("divergence_bound", out.system.divergence_bound);
+  m.get("rtol", out.box_params.trajectory.rtol);
+  m.get("atol", out.box_params.trajectory.atol);
+  m.get("max_step", out.box_params.trajectory.max_step);
+  std::string disturbance = "file";
+  if (m.get_choice("disturbance", disturbance, {"file", "zero"})) out.zero_disturbance = disturbance == "zero";
+  double alpha = 0;
+  m.allow("alpha");  // a key the section reads (for "did you mean" when it is misspelt)
+  m.allow("slices");
+  if (m.has("alpha") && m.get("alpha", alpha)) out.alpha = alpha;
+}
+
+// roa.proved: the proved-cells settings (a problem in proved_problem when there is no reach: section).
+void read_proved(YamlMap& m, const Config& cfg, RoaConfig& out, Problem& proved_problem) {
+  m.allow("proved");      // read below when present (for "did you mean" when it is misspelt)
+  if (m.has("proved")) {  // proved cells per slice (analysis/roa_proved.h): the tube of reach:
+    YamlMap c = m.map("proved");
+    analysis::roa::ProvedCellsParams pc;
+    c.get("max_tubes", pc.max_tubes);
+    c.get("min_width", pc.min_width);
+    c.get("time_limit", pc.time_limit);
+    c.finish();
+    if (!(cfg.reach.IsDefined() && !cfg.reach.IsNull()))
+      proved_problem = {"roa.proved", "", "needs a reach: section (the disturbance class, step and observer settings of the tubes)"};
+    else
+      pc.reach = read_reach(cfg).study;
+    out.proved = pc;
+  }
+}
+
+// roa.box: the 6-D box of the box design.
+void read_box(YamlMap& m, RoaConfig& out) {
+  YamlMap b = m.map("box");
+  b.get("lo", out.lo);
+  b.get("hi", out.hi);
+  b.finish();
+}
+
+// roa.slices: the slices (replacing the defaults when present).
+void read_slices(YamlMap& m, YamlReader& reader, RoaConfig& out) {
+  if (m.has("slices")) {
+    out.slices.clear();
+    int k = 0;
+    for (YamlMap& s : m.list("slices")) {
+      RoaSliceSpec spec;
+      spec.name = "slice" + std::to_string(k);
+      s.get("name", spec.name);
+      s.get("x", spec.x, true);
+      s.get("y", spec.y, true);
+      std::vector<double> xr, yr;
+      const std::string at = index_field("roa.slices", k);
+      if (s.get("x_range", xr)) {
+        if (xr.size() == 2) spec.x_range = {xr[0], xr[1]};
+        else reader.add({join_field(at, "x_range"), std::to_string(xr.size()) + " numbers", "must be [lo, hi]"});
+      }
+      if (s.get("y_range", yr)) {
+        if (yr.size() == 2) spec.y_range = {yr[0], yr[1]};
+        else reader.add({join_field(at, "y_range"), std::to_string(yr.size()) + " numbers", "must be [lo, hi]"});
+      }
+      s.finish();
+      out.slices.push_back(spec);
+      ++k;
+    }
+  }
+}
+
+// roa.certified: the certified estimate's settings.
+void read_certified(YamlMap& m, RoaConfig& out) {
+  YamlMap c = m.map("certified");
+  c.get("theta_max", out.certified.theta_max);
+  c.get("directions", out.certified.directions);
+  c.get("times", out.certified.times);
+  c.get("confirm_samples", out.certified.confirm_samples);
+  c.get("grid", out.certified_grid);
+  c.finish();
+}
+
+// roa.cells: the cell map's settings.
+void read_cells(YamlMap& m, RoaConfig& out) {
+  YamlMap c = m.map("cells");
+  c.get("nx", out.cells.nx);
+  c.get("ny", out.cells.ny);
+  c.get("tau", out.cells.tau);
+  c.get("gcm_samples", out.cells.gcm_samples);
+  c.get("gcm_amplitude", out.cells.gcm_amplitude);
+  c.finish();
+}
+
+// The YAML reading of roa: and its subsections, in reading order (problems go to reader).
+void read_roa_section(const Config& cfg, YamlReader& reader, RoaConfig& out, Problem& proved_problem) {
+  YamlMap m(reader, cfg.roa, "roa");
+  if (m.present()) {
+    read_run_keys(m, reader, out);
+    read_proved(m, cfg, out, proved_problem);
+    read_box(m, out);
+    read_slices(m, reader, out);
+    read_certified(m, out);
+    read_cells(m, out);
+  }
+  m.finish();
+}
+
+// The settings the cell map and the system take from the box design's.
+void copy_shared_settings(RoaConfig& out) {
   out.cells.jobs = out.box_params.jobs;
   out.cells.seed = out.box_params.seed;
   out.cells.trajectory = out.box_params.trajectory;
   out.system.horizon = std::max(out.box_params.trajectory.horizon, out.cells.tau);
+}
+
+// The problems of the reader, of roa.proved, and of the value rules except box and slices.
+Problems collect_problems(YamlReader& reader, const Problem& proved_problem, RoaConfig& out) {
   Problems ps = reader.problems();
   if (!proved_problem.field.empty()) ps.push_back(proved_problem);
   if (out.proved && proved_problem.field.empty()) {
@@ -144,6 +173,11 @@ RoaConfig read_roa(const Config& cfg) {
   ps.insert(ps.end(), v.begin(), v.end());
   if (out.alpha && !(*out.alpha > 0 && std::isfinite(*out.alpha)))
     ps.push_back({"roa.alpha", format_value(*out.alpha), "must be > 0 (omit it for 2 x CGAL's optimal alpha)"});
+  return ps;
+}
+
+// roa.box: lo and hi of 6 numbers each, lo < hi.
+void check_box(const RoaConfig& out, Problems& ps) {
   if (out.lo.size() != 6 || out.hi.size() != 6) {
     ps.push_back({"roa.box", std::to_string(out.lo.size()) + "/" + std::to_string(out.hi.size()) + " entries",
                   "lo and hi must each list 6 numbers (e_phi, e_theta, e_psi, p, q, r)"});
@@ -155,6 +189,10 @@ RoaConfig read_roa(const Config& cfg) {
                       "must be > lo = " + format_value(l) + (l == h ? " (the box is empty)" : "")});
     }
   }
+}
+
+// roa.slices: known, distinct states, non-empty ranges, unique file-safe names.
+void check_slices(const RoaConfig& out, Problems& ps) {
   for (std::size_t k = 0; k < out.slices.size(); ++k) {
     const RoaSliceSpec& s = out.slices[k];
     const std::string at = index_field("roa.slices", static_cast<int>(k));
@@ -172,6 +210,21 @@ RoaConfig read_roa(const Config& cfg) {
     for (std::size_t q = 0; q < k; ++q)
       if (out.slices[q].name == s.name) ps.push_back({join_field(at, "name"), s.name, "slice names must be unique"});
   }
+}
+
+}  // namespace
+
+RoaConfig read_roa(const Config& cfg) {
+  RoaConfig out;
+  Problem proved_problem;  // roa.proved without a reach: section
+  set_defaults(cfg, out);
+  YamlReader reader(cfg.text, cfg.path);
+  Problems extra;
+  read_roa_section(cfg, reader, out, proved_problem);
+  copy_shared_settings(out);
+  Problems ps = collect_problems(reader, proved_problem, out);
+  check_box(out, ps);
+  check_slices(out, ps);
   reader.locate(ps);
   throw_if_any(ps);
   return out;

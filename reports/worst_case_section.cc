@@ -26,25 +26,12 @@ double number_or_nan(const json& j, const char* key) {
   return j.is_object() && j.contains(key) && j[key].is_number() ? j[key].get<double>() : std::nan("");
 }
 
-}  // namespace
+/// The channels' colours (p, q, r) in the worst-case figure.
+constexpr const char* kColours[3] = {"#1f6fd1", "#e4572e", "#2a9d5c"};
 
-std::string worst_case_section(const RunInputs& in, Figures& F) {
-  std::string h = "<section id=\"worst-case\"><h2>Worst-case disturbance</h2>\n";
-  if (!in.worst_case) {
-    h += "<p class=\"notrun\" id=\"worst-case-not-run\">Worst-case search: <b>not run</b> — no worst_case.json in the run "
-         "directory (run <code>quadcert worst-case CONFIG --out RUN_DIR</code>, then <code>quadcert report RUN_DIR</code>)."
-         "</p>\n</section>\n";
-    return h;
-  }
-  const json& w = in.worst_case->json;
-  const json klass = w.value("class", json::object());
-  const std::string unit = cell_text(w, "objective_unit", "");
-  const std::string name = cell_text(w, "objective_name", "objective");
-  const double E = number_or_nan(w, "objective"), Et = number_or_nan(w, "objective_true"),
-               R = number_or_nan(w, "random_search_best");
-  const bool maximise = cell_text(w, "sense", "maximise") != "minimise";
-  const bool breaks = klass.value("breaks_assumption1", false);
-  const bool confirmed = w.value("confirmed", false);
+/// The badge comparing Ipopt's worst case E with random search's best R (empty unless both are
+/// finite and R ≠ 0).
+std::string verdict_badge(double E, double R, bool maximise) {
   std::string verdict;
   if (std::isfinite(E) && std::isfinite(R) && R != 0) {
     const double rel = (maximise ? E - R : R - E) / std::abs(R);
@@ -57,6 +44,14 @@ std::string worst_case_section(const RunInputs& in, Figures& F) {
               : v == "win" ? fmt::format("<span class=\"badge holds\">Ipopt beats random search by {} %</span>", cell_number(100 * rel, 3))
                         : fmt::format("<span class=\"badge fails\">random search beats Ipopt by {} %</span>", cell_number(-100 * rel, 3));
   }
+  return verdict;
+}
+
+/// The opening paragraph: what is searched for, over which disturbance class (and whether the
+/// class breaks Assumption 1).
+std::string search_paragraph(const json& w, const json& klass, const std::string& name, const std::string& unit, bool maximise,
+                             bool breaks) {
+  std::string h;
   h += fmt::format(
       "<p>{} the <b>{}</b> ({}{}) of <b>{}</b> ({}) over the disturbance class {} — {} knots per channel, "
       "|d<sub>j</sub>| ≤ D = {}, |ḋ<sub>j</sub>| ≤ ϑ = {}{}. {}</p>\n",
@@ -74,10 +69,23 @@ std::string worst_case_section(const RunInputs& in, Figures& F) {
                ? " D: " + html_escape(cell_text(klass["source"], "D")) + "; ϑ: " + html_escape(cell_text(klass["source"], "rate")) +
                      "; steps: " + html_escape(cell_text(klass["source"], "steps")) + "."
                : std::string()));
+  return h;
+}
+
+/// The joint worst case over the plant's inertia (nothing when the search had none).
+std::string inertia_paragraph(const json& w) {
+  std::string h;
   if (w.contains("inertia") && w["inertia"].is_object())
     h += fmt::format("<p>Joint worst case over the plant's inertia J<sub>p</sub> ∈ J(1 ± {}) per axis (the controller "
                      "keeps J): worst J<sub>p</sub> = {} (factor {}).</p>\n",
                      cell_text(w["inertia"], "rel"), triple(w["inertia"], "worst", "kg·m²"), triple(w["inertia"], "worst_factor", ""));
+  return h;
+}
+
+/// The headline: the worst found, its re-simulation, random search's best and the verdict.
+std::string headline_paragraph(const json& w, double E, double Et, double R, const std::string& unit, bool confirmed,
+                               const std::string& verdict) {
+  std::string h;
   h += fmt::format(
       "<p class=\"wc-headline\">Worst found (Ipopt, exact adjoint gradients): <b>{} {}</b>; re-simulated with the "
       "error-controlled integrator: <b>{} {}</b> {}. Random search over the same class with the same number of "
@@ -87,6 +95,12 @@ std::string worst_case_section(const RunInputs& in, Figures& F) {
                 : "<span class=\"badge fails\" id=\"worst-case-inconclusive\">verdict: INCONCLUSIVE</span> (" +
                       html_escape(cell_text(w, "inconclusive_reason", "not confirmed")) + ")",
       html_escape(cell_text(w, "random_search_simulations")), cell_number(R, 6), html_escape(unit), verdict);
+  return h;
+}
+
+/// The note on the method and on random search as a baseline.
+std::string method_note(const json& w) {
+  std::string h;
   h += fmt::format(
       "<p class=\"note\">Method <code>{}</code>{}. {}The random search draws from the same structured class samples as "
       "the starts (half of them bang-bang at the rate limit), so it is a strong baseline. Where the objective has a "
@@ -101,7 +115,12 @@ std::string worst_case_section(const RunInputs& in, Figures& F) {
       w.contains("mode") && w["mode"] == "quick"
           ? "This is the quick search of <code>quadcert reproduce --worst-case quick</code>. "
           : "");
-  // Key numbers.
+  return h;
+}
+
+/// The key numbers of the search as a key-value table.
+std::string key_numbers_table(const json& w, bool confirmed) {
+  std::string h;
   h += "<table class=\"kv\"><tbody>\n";
   const json cost = w.value("cost", json::object());
   const std::pair<std::string, std::string> rows[] = {
@@ -123,9 +142,13 @@ std::string worst_case_section(const RunInputs& in, Figures& F) {
   };
   for (const auto& [k, v] : rows) h += fmt::format("<tr><th>{}</th><td class=\"mono\">{}</td></tr>\n", html_escape(k), html_escape(v));
   h += "</tbody></table>\n";
-  // Starts.
-  json progress_cols = json::object();
-  std::size_t longest = 0;
+  return h;
+}
+
+/// The table of the starts (nothing without starts); collects each start's progress in
+/// `progress_cols` and the length of the longest in `longest`.
+std::string starts_table(const json& w, json& progress_cols, std::size_t& longest) {
+  std::string h;
   if (w.contains("starts") && w["starts"].is_array() && !w["starts"].empty()) {
     h += "<table class=\"starts\"><thead><tr><th>start</th><th>from</th><th>objective at start</th><th>final objective</th>"
          "<th>Ipopt status</th><th>iterations</th><th>simulations</th><th>gradients</th></tr></thead><tbody>\n";
@@ -146,13 +169,12 @@ std::string worst_case_section(const RunInputs& in, Figures& F) {
     }
     h += "</tbody></table>\n";
   }
-  if (progress_cols.empty() && w.contains("progress") && w["progress"].is_array()) {
-    progress_cols["start" + cell_text(w, "winner")] = w["progress"];
-    longest = w["progress"].size();
-  }
+  return h;
+}
 
-  const char* colours[3] = {"#1f6fd1", "#e4572e", "#2a9d5c"};
-  json panels = json::array();
+/// The panels of the worst disturbance and its rate against the class bounds (none without
+/// worst_disturbance.csv).
+void add_disturbance_panels(const RunInputs& in, const json& klass, Figures& F, json& panels) {
   if (in.worst_disturbance) {
     const double D = klass.contains("D") && klass["D"].is_array() && klass["D"][0].is_number() ? klass["D"][0].get<double>() : std::nan("");
     const double th = klass.contains("rate") && klass["rate"].is_array() && klass["rate"][0].is_number() ? klass["rate"][0].get<double>() : std::nan("");
@@ -160,11 +182,11 @@ std::string worst_case_section(const RunInputs& in, Figures& F) {
     for (int j = 0; j < 3; ++j) {
       json a = F.ref("worst_disturbance", "worst_disturbance.csv", std::string("d_") + kRateCol[j]);
       a["label"] = std::string("d_") + kRateCol[j];
-      a["color"] = colours[j];
+      a["color"] = kColours[j];
       s.push_back(a);
       json b = F.ref("worst_disturbance", "worst_disturbance.csv", std::string("rate_d_") + kRateCol[j]);
       b["label"] = std::string("dd_") + kRateCol[j] + "/dt";
-      b["color"] = colours[j];
+      b["color"] = kColours[j];
       b["stepped"] = true;
       r.push_back(b);
     }
@@ -183,12 +205,17 @@ std::string worst_case_section(const RunInputs& in, Figures& F) {
     panels.push_back(p1);
     panels.push_back(p2);
   }
+}
+
+/// The panels of the tracking error under the worst disturbance and of the same for t ≥ after
+/// (none without trajectory.csv's phi and phi_d).
+void add_error_panels(const RunInputs& in, const json& w, Figures& F, json& panels) {
   if (in.worst_trajectory && in.worst_trajectory->has("phi") && in.worst_trajectory->has("phi_d")) {
     json e = json::array();
     for (int j = 0; j < 3; ++j) {
       json r = F.ref("worst_trajectory", "trajectory.csv", std::string("err_") + kAngleCol[j]);
       r["label"] = fmt::format("{} − {}_d", kAngleCol[j], kAngleCol[j]);
-      r["color"] = colours[j];
+      r["color"] = kColours[j];
       e.push_back(r);
     }
     panels.push_back(panel("worst_err", "tracking error under it (trajectory.csv, dopri5)", "rad", e));
@@ -210,7 +237,7 @@ std::string worst_case_section(const RunInputs& in, Figures& F) {
         for (int j = 0; j < 3; ++j) {
           cols[kAngleCol[j]] = plot_column(v[j]);
           es.push_back({{"ds", "worst_after"}, {"col", kAngleCol[j]}, {"label", fmt::format("{} − {}_d", kAngleCol[j], kAngleCol[j])},
-                        {"color", colours[j]}});
+                        {"color", kColours[j]}});
         }
         F.raw_dataset("worst_after", tx, cols);
         panels.push_back(panel("worst_err_after", fmt::format("the same for t ≥ {} s, where the objective counts", cell_number(after)),
@@ -218,6 +245,11 @@ std::string worst_case_section(const RunInputs& in, Figures& F) {
       }
     }
   }
+}
+
+/// The panel of the search's progress per iteration (none with fewer than 2 iterations).
+void add_progress_panel(const json& w, const std::string& unit, const json& progress_cols, std::size_t longest, Figures& F,
+                        json& panels) {
   if (!progress_cols.empty() && longest >= 2) {
     json it = json::array();
     for (std::size_t i = 0; i < longest; ++i) it.push_back(static_cast<double>(i));
@@ -228,7 +260,7 @@ std::string worst_case_section(const RunInputs& in, Figures& F) {
       json c = json::array();
       for (std::size_t i = 0; i < longest; ++i) c.push_back(i < v.size() && v[i].is_number() ? json(plot_value(v[i].get<double>())) : json(nullptr));
       cols[key] = c;
-      series.push_back({{"ds", "worst_progress"}, {"col", key}, {"label", key}, {"color", colours[k++ % 3]}});
+      series.push_back({{"ds", "worst_progress"}, {"col", key}, {"label", key}, {"color", kColours[k++ % 3]}});
     }
     F.raw_dataset("worst_progress", it, cols);
     json p = panel("worst_progress", "Ipopt progress: what it maximised (Σ) per iteration", html_escape(unit), series);
@@ -236,6 +268,11 @@ std::string worst_case_section(const RunInputs& in, Figures& F) {
     p["min_points"] = 2;
     panels.push_back(p);
   }
+}
+
+/// The worst-case figure (added to F) and its place in the page (nothing without panels).
+std::string worst_figure(const json& panels, Figures& F) {
+  std::string h;
   if (!panels.empty()) {
     F.add({{"id", "worst"}, {"title", "The worst disturbance found"}, {"paper", "not in the paper"},
            {"caption", "worst_disturbance.csv against the class bounds (piecewise linear between knots; the rate is "
@@ -249,6 +286,49 @@ std::string worst_case_section(const RunInputs& in, Figures& F) {
                        p.value("min_points", 100));
     h += "</div></div>\n";
   }
+  return h;
+}
+
+}  // namespace
+
+std::string worst_case_section(const RunInputs& in, Figures& F) {
+  std::string h = "<section id=\"worst-case\"><h2>Worst-case disturbance</h2>\n";
+  if (!in.worst_case) {
+    h += "<p class=\"notrun\" id=\"worst-case-not-run\">Worst-case search: <b>not run</b> — no worst_case.json in the run "
+         "directory (run <code>quadcert worst-case CONFIG --out RUN_DIR</code>, then <code>quadcert report RUN_DIR</code>)."
+         "</p>\n</section>\n";
+    return h;
+  }
+  const json& w = in.worst_case->json;
+  const json klass = w.value("class", json::object());
+  const std::string unit = cell_text(w, "objective_unit", "");
+  const std::string name = cell_text(w, "objective_name", "objective");
+  const double E = number_or_nan(w, "objective"), Et = number_or_nan(w, "objective_true"),
+               R = number_or_nan(w, "random_search_best");
+  const bool maximise = cell_text(w, "sense", "maximise") != "minimise";
+  const bool breaks = klass.value("breaks_assumption1", false);
+  const bool confirmed = w.value("confirmed", false);
+  const std::string verdict = verdict_badge(E, R, maximise);
+  h += search_paragraph(w, klass, name, unit, maximise, breaks);
+  h += inertia_paragraph(w);
+  h += headline_paragraph(w, E, Et, R, unit, confirmed, verdict);
+  h += method_note(w);
+  // Key numbers.
+  h += key_numbers_table(w, confirmed);
+  // Starts.
+  json progress_cols = json::object();
+  std::size_t longest = 0;
+  h += starts_table(w, progress_cols, longest);
+  if (progress_cols.empty() && w.contains("progress") && w["progress"].is_array()) {
+    progress_cols["start" + cell_text(w, "winner")] = w["progress"];
+    longest = w["progress"].size();
+  }
+
+  json panels = json::array();
+  add_disturbance_panels(in, klass, F, panels);
+  add_error_panels(in, w, F, panels);
+  add_progress_panel(w, unit, progress_cols, longest, F, panels);
+  h += worst_figure(panels, F);
   h += "</section>\n";
   return h;
 }

@@ -231,27 +231,21 @@ Problems ReproduceOptions::validate() const {
   return ps;
 }
 
-ReproduceResult run_reproduce(const ReproduceOptions& o, const ReproduceProgress& progress_fn) {
-  const auto t_start = Clock::now();
-  auto progress = [&](const std::string& line) {
-    if (progress_fn) progress_fn(line);
-  };
-  throw_if_any(o.validate());
-  const config::Config s1 = config::load_config(o.configs_dir + "/paper_s1.yaml");
-  const config::Config s2 = config::load_config(o.configs_dir + "/paper_s2.yaml");
-  const config::Config f3 = config::load_config(o.configs_dir + "/paper_fig3.yaml");
-  if (!f3.fig3) throw InputError(f3.path + ": fig3", "", "missing: the Fig. 3 comparison needs a `fig3:` section");
+namespace {
 
-  // Scenario 2's FACM is the run without observer; each run is found by its controller.
-  std::vector<Run> runs = {{"s1_facm", &s1, &s1.run("facm"), {}, {}, {}, {}, {}},
-                           {"s1_ndi", &s1, &s1.run("ndi"), {}, {}, {}, {}, {}},
-                           {"s2_fdoacm", &s2, &s2.run("fdoacm"), {}, {}, {}, {}, {}},
-                           {"s2_facm", &s2, &s2.run("facm"), {}, {}, {}, {}, {}},
-                           {"s2_ccfntsm", &s2, &s2.run("ccfntsm"), {}, {}, {}, {}, {}}};
-  const std::vector<const config::Config*> cert_cfgs = {&s1, &s2};
-
-  // The analyses' settings are read (and bad ones refused) here, before any work.
+// The analyses reproduce runs beside the simulations, read (and bad settings refused) before any
+// work, as set by the options.
+struct Analyses {
   std::optional<config::WorstCaseConfig> wc;
+  std::optional<config::MarginsConfig> mc;
+  std::optional<config::RoaConfig> rc;
+};
+
+Analyses read_analyses(const ReproduceOptions& o, const config::Config& s2) {
+  Analyses a;
+  std::optional<config::WorstCaseConfig>& wc = a.wc;
+  std::optional<config::MarginsConfig>& mc = a.mc;
+  std::optional<config::RoaConfig>& rc = a.rc;
   if (o.worst_case != "none") {
     wc = config::read_worst_case(s2);
     if (o.worst_case == "quick") {  // the report shows these settings next to the result
@@ -261,14 +255,12 @@ ReproduceResult run_reproduce(const ReproduceOptions& o, const ReproduceProgress
     }
     wc->params.jobs = 1;  // inside one worker process
   }
-  std::optional<config::MarginsConfig> mc;
   if (o.margins != "none") {
     mc = config::read_margins(s2);
     mc->params.jobs = 1;  // inside one worker process (the result does not depend on it)
     if (mc->params.proved) mc->params.proved->jobs = o.jobs;  // its tubes on threads, once the short tasks are done
     (void)s2.run(mc->controller);
   }
-  std::optional<config::RoaConfig> rc;
   if (o.roa != "none") {
     rc = config::read_roa(s2);
     rc->controller = "fdoacm";
@@ -282,65 +274,83 @@ ReproduceResult run_reproduce(const ReproduceOptions& o, const ReproduceProgress
     if (rc->proved) rc->proved->jobs = o.jobs;  // the cells' tubes on threads
     (void)s2.run(rc->controller);
   }
+  return a;
+}
 
-  // The tasks, slowest first: process_map gives worker w the tasks w, w + W, …, so the long
-  // analyses spread over the workers and the short simulations fill in behind them.
-  enum class Kind { kRoa, kMargins, kCertificate, kWorstCase, kRun, kFig3 };
-  struct Task {
-    Kind kind;
-    std::size_t index = 0;  ///< certificate or run index
-  };
+// The tasks, slowest first: process_map gives worker w the tasks w, w + W, …, so the long
+// analyses spread over the workers and the short simulations fill in behind them.
+enum class Kind { kRoa, kMargins, kCertificate, kWorstCase, kRun, kFig3 };
+struct Task {
+  Kind kind;
+  std::size_t index = 0;  ///< certificate or run index
+};
+
+std::vector<Task> plan_tasks(const Analyses& a) {
   std::vector<Task> tasks;
-  if (rc) tasks.push_back({Kind::kRoa});
-  if (mc) tasks.push_back({Kind::kMargins});
+  if (a.rc) tasks.push_back({Kind::kRoa});
+  if (a.mc) tasks.push_back({Kind::kMargins});
   tasks.push_back({Kind::kCertificate, 1});
   tasks.push_back({Kind::kCertificate, 0});
-  if (wc) tasks.push_back({Kind::kWorstCase});
+  if (a.wc) tasks.push_back({Kind::kWorstCase});
   for (std::size_t k : {4, 0, 1, 2, 3}) tasks.push_back({Kind::kRun, k});  // CCFNTSM (RK4 at 1e-5 s) first
   tasks.push_back({Kind::kFig3});
-  progress(fmt::format("{} tasks (6 simulations, 2 certificates{}{}{}) on {} process(es)", tasks.size(),
-                       wc ? ", worst case (" + o.worst_case + ")" : "", mc ? ", margins" : "",
-                       rc ? ", region of attraction (" + o.roa + ")" : "", std::min<std::size_t>(o.jobs, tasks.size())));
+  return tasks;
+}
 
-  const std::vector<std::string> blobs =
-      process_map(static_cast<int>(tasks.size()), o.jobs, [&](int i) -> std::string {
-        const Task& t = tasks[static_cast<std::size_t>(i)];
-        switch (t.kind) {
-          case Kind::kRun: return simulate_run(runs[t.index]);
-          case Kind::kFig3: return simulate_fig3(f3);
-          case Kind::kCertificate: {
-            // as `quadcert certify`: the theorems plus the margin rows of margins.thresholds
-            const config::Config& c = *cert_cfgs[t.index];
-            const proofs::CertifyResult r = run_certify(c).result;
-            return reports::certificate_json(c, r.checks, r.policy, "", r.series).dump();
-          }
-          case Kind::kRoa: {
-            const RoaOutputs r = run_roa(s2, *rc);
-            json files = {{"roa.json", r.json.dump(2) + "\n"}, {"roa_samples.csv", r.samples_csv}};
-            for (const auto& [name, text] : r.cell_csvs) files[name] = text;
-            for (const auto& [name, text] : r.slice_csvs) files[name] = text;
-            const auto& c = r.study.box.counts;
-            return json{{"files", files}, {"counts", {c[0], c[1], c[2], c[3]}}}.dump();
-          }
-          case Kind::kMargins: {
-            const MarginsFiles m = run_margins(s2, *mc);
-            return json{{"files", m.files}, {"summary", m.summary}, {"simulations", m.result.simulations},
-                        {"wall_s", m.wall_s}}.dump();
-          }
-          case Kind::kWorstCase: {
-            const WorstCaseFiles f = run_worst_case(s2, *wc, {});
-            return json{{"json", f.json}, {"disturbance_csv", f.disturbance_csv}, {"trajectory_csv", f.trajectory_csv},
-                        {"progress_csv", f.progress_csv}}.dump();
-          }
-        }
-        return {};
-      });
+// The scenario files and the runs of the paper's Section 4.
+struct Scenarios {
+  const config::Config& s2;
+  const config::Config& f3;
+  const std::vector<const config::Config*>& cert_cfgs;
+};
 
-  ReproduceResult out;
-  reports::FileTexts& files = out.files;
+// One task, in a worker process: its result as a blob for the parent.
+std::string run_task(const Task& t, const Scenarios& sc, const std::vector<Run>& runs, const Analyses& a) {
+  const config::Config& s2 = sc.s2;
+  switch (t.kind) {
+    case Kind::kRun: return simulate_run(runs[t.index]);
+    case Kind::kFig3: return simulate_fig3(sc.f3);
+    case Kind::kCertificate: {
+      // as `quadcert certify`: the theorems plus the margin rows of margins.thresholds
+      const config::Config& c = *sc.cert_cfgs[t.index];
+      const proofs::CertifyResult r = run_certify(c).result;
+      return reports::certificate_json(c, r.checks, r.policy, "", r.series).dump();
+    }
+    case Kind::kRoa: {
+      const RoaOutputs r = run_roa(s2, *a.rc);
+      json files = {{"roa.json", r.json.dump(2) + "\n"}, {"roa_samples.csv", r.samples_csv}};
+      for (const auto& [name, text] : r.cell_csvs) files[name] = text;
+      for (const auto& [name, text] : r.slice_csvs) files[name] = text;
+      const auto& c = r.study.box.counts;
+      return json{{"files", files}, {"counts", {c[0], c[1], c[2], c[3]}}}.dump();
+    }
+    case Kind::kMargins: {
+      const MarginsFiles m = run_margins(s2, *a.mc);
+      return json{{"files", m.files}, {"summary", m.summary}, {"simulations", m.result.simulations},
+                  {"wall_s", m.wall_s}}.dump();
+    }
+    case Kind::kWorstCase: {
+      const WorstCaseFiles f = run_worst_case(s2, *a.wc, {});
+      return json{{"json", f.json}, {"disturbance_csv", f.disturbance_csv}, {"trajectory_csv", f.trajectory_csv},
+                  {"progress_csv", f.progress_csv}}.dump();
+    }
+  }
+  return {};
+}
+
+// What the parent gathers from the workers' blobs (the runs are decoded in place).
+struct Collected {
   Fig3Run fig3;
   json cert_summary = json::array(), worst_summary = nullptr;
-  std::vector<json> certificates(cert_cfgs.size());
+};
+
+Collected collect(const ReproduceOptions& o, const Scenarios& sc, const std::vector<Task>& tasks,
+                  const std::vector<std::string>& blobs, std::vector<Run>& runs, reports::FileTexts& files,
+                  const std::function<void(const std::string&)>& progress) {
+  const config::Config& s2 = sc.s2;
+  Collected out;
+  Fig3Run& fig3 = out.fig3;
+  std::vector<json> certificates(sc.cert_cfgs.size());
   for (std::size_t i = 0; i < tasks.size(); ++i) {
     const Task& t = tasks[i];
     const std::string& blob = blobs[i];
@@ -379,18 +389,21 @@ ReproduceResult run_reproduce(const ReproduceOptions& o, const ReproduceProgress
       files["worst_disturbance.csv"] = w["disturbance_csv"].get<std::string>();
       files["trajectory.csv"] = w["trajectory_csv"].get<std::string>();
       files["worst_progress.csv"] = w["progress_csv"].get<std::string>();
-      worst_summary = worst_case_summary(wj, o.worst_case);
+      out.worst_summary = worst_case_summary(wj, o.worst_case);
     }
   }
   for (std::size_t i = 0; i < certificates.size(); ++i) {
-    const std::string file = "certificate_" + cert_cfgs[i]->name + ".json";
+    const std::string file = "certificate_" + sc.cert_cfgs[i]->name + ".json";
     files[file] = certificates[i].dump(2) + "\n";
     std::string line;
-    cert_summary.push_back(certificate_summary(certificates[i], cert_cfgs[i]->name, file, line));
+    out.cert_summary.push_back(certificate_summary(certificates[i], sc.cert_cfgs[i]->name, file, line));
     progress(line);
   }
+  return out;
+}
 
-  // Claims of MODEL.md §7, from the full-rate signals.
+// The claims of MODEL.md §7, from the full-rate signals.
+ClaimInputs claim_inputs(const config::Config& s2, const std::vector<Run>& runs, const Fig3Run& fig3) {
   ClaimInputs ci;
   auto sig = [&](std::size_t k) { return run_signals(runs[k].role, runs[k].spec->label, runs[k].result.records, runs[k].metrics); };
   ci.s1_facm = sig(0);
@@ -405,15 +418,17 @@ ReproduceResult run_reproduce(const ReproduceOptions& o, const ReproduceProgress
   ci.fig3 = fig3_signals(fig3.records);
   ci.settle_band = s2.metrics.settle_band;
   ci.observer_after = s2.metrics.observer_after;
-  const ClaimThresholds th;
-  const auto claims = evaluate_claims(ci, th);
+  return ci;
+}
 
-  json runs_json = json::array();
+// summary.json's "runs": one entry per run; each run's plotted CSV goes into `files`.
+json runs_json(const std::vector<Run>& runs, reports::FileTexts& files) {
+  json out = json::array();
   for (const Run& j : runs) {
     const auto loop = j.cfg->loop_for(*j.spec);
     const auto sp = j.cfg->simulation_for(*j.spec);
     const std::string csv = j.role + ".csv";
-    runs_json.push_back({{"role", j.role},
+    out.push_back({{"role", j.role},
                          {"scenario", j.cfg->name},
                          {"scenario_title", j.cfg->title},
                          {"controller", std::string(controllers::to_string(j.spec->controller))},
@@ -431,6 +446,47 @@ ReproduceResult run_reproduce(const ReproduceOptions& o, const ReproduceProgress
                          {"metrics", reports::metrics_json(j.metrics)}});
     files[csv] = j.csv;
   }
+  return out;
+}
+
+}  // namespace
+
+ReproduceResult run_reproduce(const ReproduceOptions& o, const ReproduceProgress& progress_fn) {
+  const auto t_start = Clock::now();
+  const std::function<void(const std::string&)> progress = [&](const std::string& line) {
+    if (progress_fn) progress_fn(line);
+  };
+  throw_if_any(o.validate());
+  const config::Config s1 = config::load_config(o.configs_dir + "/paper_s1.yaml");
+  const config::Config s2 = config::load_config(o.configs_dir + "/paper_s2.yaml");
+  const config::Config f3 = config::load_config(o.configs_dir + "/paper_fig3.yaml");
+  if (!f3.fig3) throw InputError(f3.path + ": fig3", "", "missing: the Fig. 3 comparison needs a `fig3:` section");
+
+  // Scenario 2's FACM is the run without observer; each run is found by its controller.
+  std::vector<Run> runs = {{"s1_facm", &s1, &s1.run("facm"), {}, {}, {}, {}, {}},
+                           {"s1_ndi", &s1, &s1.run("ndi"), {}, {}, {}, {}, {}},
+                           {"s2_fdoacm", &s2, &s2.run("fdoacm"), {}, {}, {}, {}, {}},
+                           {"s2_facm", &s2, &s2.run("facm"), {}, {}, {}, {}, {}},
+                           {"s2_ccfntsm", &s2, &s2.run("ccfntsm"), {}, {}, {}, {}, {}}};
+  const std::vector<const config::Config*> cert_cfgs = {&s1, &s2};
+  const Scenarios sc{s2, f3, cert_cfgs};
+  const Analyses a = read_analyses(o, s2);
+  const std::vector<Task> tasks = plan_tasks(a);
+  progress(fmt::format("{} tasks (6 simulations, 2 certificates{}{}{}) on {} process(es)", tasks.size(),
+                       a.wc ? ", worst case (" + o.worst_case + ")" : "", a.mc ? ", margins" : "",
+                       a.rc ? ", region of attraction (" + o.roa + ")" : "", std::min<std::size_t>(o.jobs, tasks.size())));
+  const std::vector<std::string> blobs = process_map(static_cast<int>(tasks.size()), o.jobs, [&](int i) -> std::string {
+    return run_task(tasks[static_cast<std::size_t>(i)], sc, runs, a);
+  });
+
+  ReproduceResult out;
+  reports::FileTexts& files = out.files;
+  const Collected got = collect(o, sc, tasks, blobs, runs, files, progress);
+  const Fig3Run& fig3 = got.fig3;
+  const ClaimInputs ci = claim_inputs(s2, runs, fig3);
+  const ClaimThresholds th;
+  const auto claims = evaluate_claims(ci, th);
+  const json runs_entries = runs_json(runs, files);
   files["fig3.csv"] = fig3.csv;
   out.summary = {
       {"command", "quadcert reproduce"},
@@ -439,7 +495,7 @@ ReproduceResult run_reproduce(const ReproduceOptions& o, const ReproduceProgress
       {"configs", json::array({config_json(s1), config_json(s2), config_json(f3)})},
       {"settle_band", s2.metrics.settle_band},
       {"observer_after", s2.metrics.observer_after},
-      {"runs", runs_json},
+      {"runs", runs_entries},
       {"s2_disturbance_steps", ci.s2_steps},
       {"fig3",
        {{"csv", "fig3.csv"},
@@ -450,8 +506,8 @@ ReproduceResult run_reproduce(const ReproduceOptions& o, const ReproduceProgress
         {"rhs_evals", fig3.rhs_evals}}},
       {"claim_thresholds", th.to_json()},
       {"claims", claims_json(claims)},
-      {"certificates", cert_summary},
-      {"worst_case", worst_summary},
+      {"certificates", got.cert_summary},
+      {"worst_case", got.worst_summary},
   };
   files["summary.json"] = out.summary.dump(2) + "\n";
 
