@@ -11,6 +11,7 @@
 #include <sstream>
 
 #include "configs/certify_section.h"
+#include "configs/fields.h"
 #include "configs/margins_section.h"
 #include "configs/reach_section.h"
 #include "configs/roa_section.h"
@@ -26,11 +27,7 @@ namespace {
 
 using controllers::ClosedLoopParams;
 
-void read_plant(YamlMap m, model::PlantParams& p) {
-  m.get("J", p.J, true);
-  m.get("u_max", p.u_max, true);
-  m.get("cos_theta_min", p.cos_theta_min);
-}
+void read_plant(YamlMap m, model::PlantParams& p) { read_fields(plant_fields(), m, p); }
 
 // What reading a `kind: log` reference or disturbance needs: the logs (read once), the `log:`
 // section's settings and the plant's inertia.
@@ -202,71 +199,29 @@ void torque_to_acceleration(model::DisturbanceParams& p, const Vec3d& J) {
 
 // The gains are what is certified: every one must be in the file (no paper defaults).
 void read_gains(YamlMap m, ClosedLoopParams& p) {
-  auto& g = p.gains;
-  const bool q = m.present();  // an absent section is reported once, not key by key
-  m.get("C1", g.C1, q); m.get("C2", g.C2, q); m.get("C3", g.C3, q); m.get("C4", g.C4, q);
-  m.get("K1", g.K1, q); m.get("K2", g.K2, q); m.get("K3", g.K3, q); m.get("K4", g.K4, q);
-  m.get("b1", g.b1, q);
-  m.get("m", g.m, q);
-  m.get("n", g.n, q);
-  std::string s = std::string(controllers::to_string(g.aux_sign));
-  if (m.get_choice("aux_sign", s, {"error", "self"})) g.aux_sign = controllers::parse_aux_sign(s, "aux_sign");
-  m.get("guard_eps", g.guard_eps);
+  read_fields(controller_fields(), m, p.gains);
   auto f = m.map("command_filter");
-  f.get("enabled", p.command_filter.enabled);
-  f.get("omega", p.command_filter.omega);
-  f.get("zeta", p.command_filter.zeta);
+  read_fields(command_filter_fields(), f, p.command_filter);
 }
 
-void read_fdo(YamlMap m, controllers::FdoParams& p) {
-  const bool q = m.present();
-  m.get("A1", p.A1, q);
-  m.get("A2", p.A2, q);
-  m.get("k", p.k, q);
-  m.get("sqrt_in_dhat", p.sqrt_in_dhat);
-}
+void read_fdo(YamlMap m, controllers::FdoParams& p) { read_fields(observer_fields(), m, p); }
 
-void read_ccfntsm(YamlMap m, controllers::CcfntsmParams& p) {
-  m.get("beta1", p.beta1); m.get("beta2", p.beta2);
-  m.get("gamma1", p.gamma1); m.get("gamma2", p.gamma2);
-  m.get("k1", p.k1); m.get("k2", p.k2);
-  m.get("rho", p.rho);
-  m.get("l1", p.l1); m.get("l2", p.l2);
-  m.get("L", p.L);
-}
+void read_ccfntsm(YamlMap m, controllers::CcfntsmParams& p) { read_fields(ccfntsm_fields(), m, p); }
 
-void read_initial(YamlMap m, controllers::InitialState& p) {
-  const bool q = m.present();
-  m.get("x1", p.x1, q);
-  m.get("x2", p.x2, q);
-  m.get("lambda1", p.lambda1);
-  m.get("lambda2", p.lambda2);
-  Vec3d xh;
-  if (m.get("xhat2", xh)) p.xhat2 = xh;
-  m.get("dhat", p.dhat);
-}
+void read_initial(YamlMap m, controllers::InitialState& p) { read_fields(initial_fields(), m, p); }
 
 void read_integrator(YamlReader& r, YamlMap m, model::IntegratorParams& p) {
-  std::string k = std::string(model::to_string(p.kind));
-  if (m.get_choice("kind", k, {"dopri5", "rk4"})) p.kind = model::parse_integrator_kind(k, "kind");
-  check_kind_keys(r, m, "simulation.integrator", k);
-  m.get("rtol", p.rtol);
-  m.get("atol", p.atol);
-  m.get("dt", p.dt);
-  m.get("max_step", p.max_step);
-  m.get("max_steps", p.max_steps);
-  std::string norm = p.rms_norm ? "rms" : "max";
-  if (m.get_choice("error_norm", norm, {"rms", "max"})) p.rms_norm = norm == "rms";
+  const std::vector<Field<model::IntegratorParams>>& fields = integrator_fields();
+  fields.front().read(m, p);  // `kind` first: the other keys are checked against it
+  check_kind_keys(r, m, "simulation.integrator", std::string(model::to_string(p.kind)));
+  for (std::size_t i = 1; i < fields.size(); ++i) fields[i].read(m, p);
 }
 
 void read_simulation(YamlReader& r, YamlMap m, controllers::SimulationParams& s, controllers::SampledParams& sp) {
-  m.get("t0", s.t0);
-  m.get("horizon", s.horizon);
-  m.get("output_dt", s.output_dt);
+  read_fields(simulation_fields(), m, s);
   read_integrator(r, m.map("integrator"), s.integrator);
   auto smp = m.map("sampled");
-  smp.get("enabled", sp.enabled);
-  smp.get("rate_hz", sp.rate_hz);
+  read_fields(sampled_fields(), smp, sp);
 }
 
 void read_fig3(YamlReader& r, YamlMap m, controllers::ScalarExampleParams& p) {
@@ -373,6 +328,22 @@ void check_resources(const Config& c, Problems& ps) {
   }
 }
 
+// The value the loaded config holds for `section`.`key`, for the sections with a field table
+// (configs/fields.h); "" for the others.
+std::string value_used(const Config& c, const std::string& section, const std::string& key) {
+  if (section == "plant") return field_value(plant_fields(), key, c.loop.plant);
+  if (section == "controller") return field_value(controller_fields(), key, c.loop.gains);
+  if (section == "controller.command_filter") return field_value(command_filter_fields(), key, c.loop.command_filter);
+  if (section == "observer") return field_value(observer_fields(), key, c.loop.fdo);
+  if (section == "ccfntsm") return field_value(ccfntsm_fields(), key, c.loop.ccfntsm);
+  if (section == "initial") return field_value(initial_fields(), key, c.loop.initial);
+  if (section == "simulation") return field_value(simulation_fields(), key, c.simulation);
+  if (section == "simulation.integrator") return field_value(integrator_fields(), key, c.simulation.integrator);
+  if (section == "simulation.sampled") return field_value(sampled_fields(), key, c.loop.sampled);
+  if (section == "metrics") return field_value(metrics_fields(), key, c.metrics);
+  return {};
+}
+
 // Lists in c.defaults_applied every key of the schema (configs/schema.cc) that the file leaves
 // out and that has a default: the numerical settings, and the optional parts of what is
 // certified (e.g. λ(0) = 0). Sections that are absent and required are errors, not defaults.
@@ -421,7 +392,8 @@ void record_defaults(Config& c, const YAML::Node& root) {
       if (sd.path == "reference" && k->key == "kind") continue;  // the form of the section, not a setting
       // sub-sections are listed on their own (controller.command_filter, simulation.integrator, ...)
       if (k->rule.rfind("see ", 0) == 0 || k->rule.front() == '{') continue;
-      c.defaults_applied.push_back(sd.path + "." + k->key + " = " + k->def);
+      const std::string used = value_used(c, sd.path, k->key);  // the value, not the schema's text
+      c.defaults_applied.push_back(sd.path + "." + k->key + " = " + (used.empty() ? k->def : used));
     }
   }
   const YAML::Node runs = root["runs"];
@@ -432,6 +404,103 @@ void record_defaults(Config& c, const YAML::Node& root) {
 }
 
 }  // namespace
+
+// runs: each controller at most once, with its d̂ (default per controller, MODEL.md §4), label
+// and own integrator; then the rules between a run and the other sections. `run_ok[i]`: run i's
+// controller was read (only those are validated further).
+void read_runs(YamlReader& r, YamlMap& root, Config& c, std::vector<bool>& run_ok, bool has_observer, bool attitude) {
+  auto runs = root.list("runs", true);
+  for (auto& rm : runs) {
+    RunSpec rs;
+    std::string ctrl = "fdoacm";
+    const bool ok = rm.get_choice("controller", ctrl, {"ndi", "facm", "fdoacm", "ccfntsm"}, true);
+    if (ok) rs.controller = controllers::parse_controller_kind(ctrl, "controller");
+    // default d̂ per controller (MODEL.md §4): observer for fdoacm/ccfntsm, known otherwise
+    std::string dh = (rs.controller == controllers::ControllerKind::kFdoacm ||
+                      rs.controller == controllers::ControllerKind::kCcfntsm)
+                         ? "observer"
+                         : "known";
+    rm.get_choice("dhat", dh, {"known", "zero", "observer"});
+    rs.dhat = controllers::parse_disturbance_estimate(dh, "dhat");
+    rs.label = std::string(controllers::to_string(rs.controller));
+    rm.get("label", rs.label);
+    if (rm.has("integrator")) {
+      model::IntegratorParams ip = c.simulation.integrator;
+      read_integrator(r, rm.map("integrator"), ip);
+      rs.integrator = ip;
+    }
+    for (std::size_t k = 0; k < c.runs.size(); ++k)
+      if (ok && run_ok[k] && c.runs[k].controller == rs.controller)
+        r.add(Problem{join_field(rm.path(), "controller"), ctrl,
+                      "each controller may appear in runs only once (also in " + index_field("runs", static_cast<int>(k)) + ")"});
+    c.runs.push_back(rs);
+    run_ok.push_back(ok);
+  }
+  for (std::size_t i = 0; i < c.runs.size(); ++i) {
+    const RunSpec& rs = c.runs[i];
+    if (!run_ok[i]) continue;
+    const std::string pre = index_field("runs", static_cast<int>(i));
+    // the FDO (30)-(31) is used by every observer run except ccfntsm (its own super-twisting observer)
+    if (rs.dhat == controllers::DisturbanceEstimate::kObserver && rs.controller != controllers::ControllerKind::kCcfntsm &&
+        !has_observer && attitude)
+      r.add(Problem{"observer", "",
+                    "required key is missing: " + pre + " (" + std::string(controllers::to_string(rs.controller)) +
+                        ", dhat: observer) uses the FDO (30)-(31), whose gains A1, A2, k must be in the file"});
+    const model::IntegratorParams& ip = rs.integrator ? *rs.integrator : c.simulation.integrator;
+    if (rs.controller == controllers::ControllerKind::kCcfntsm && ip.kind == model::IntegratorKind::kDopri5 && attitude)
+      r.add(Problem{rs.integrator ? join_field(pre, "integrator.kind") : join_field(pre, "controller"), rs.integrator ? "dopri5" : "ccfntsm",
+                    "a ccfntsm run cannot use the adaptive dopri5 integrator: its super-twisting observer's sign() "
+                    "chatters, so an error-controlled method needs vanishing steps and runs into max_steps; fix: " +
+                        pre + ".integrator: {kind: rk4, dt: 1e-5}"});
+  }
+}
+
+// Every analysis section is validated by every command, also the ones this command does not use
+// (their problems join the file's).
+void validate_analysis_sections(const Config& c, YamlReader& r) {
+  if (c.worst_case.IsDefined() && !c.worst_case.IsNull()) {
+    try {
+      (void)read_worst_case(c);
+    } catch (const InputError& e) {
+      for (const Problem& p : e.problems()) r.add(p);
+    }
+  }
+  if (((c.margins.IsDefined() && !c.margins.IsNull()) || (c.motors.IsDefined() && !c.motors.IsNull()))) {
+    try {
+      (void)read_margins(c);
+    } catch (const InputError& e) {
+      for (const Problem& p : e.problems()) r.add(p);
+    }
+  }
+  if (c.roa.IsDefined() && !c.roa.IsNull()) {
+    try {
+      (void)read_roa(c);
+    } catch (const InputError& e) {
+      for (const Problem& p : e.problems()) r.add(p);
+    }
+  }
+  if (c.sweep.IsDefined() && !c.sweep.IsNull()) {
+    try {
+      (void)read_sweep(c);
+    } catch (const InputError& e) {
+      for (const Problem& p : e.problems()) r.add(p);
+    }
+  }
+  if (c.reach.IsDefined() && !c.reach.IsNull() && !c.runs.empty() && !c.fig3) {
+    try {
+      (void)read_reach(c);
+    } catch (const InputError& e) {
+      for (const Problem& p : e.problems()) r.add(p);
+    }
+  }
+  if (c.tune.IsDefined() && !c.tune.IsNull() && !c.runs.empty()) {
+    try {
+      (void)read_tune(c, "");  // the default free list follows the first run (`quadcert tune` names its run)
+    } catch (const InputError& e) {
+      for (const Problem& p : e.problems()) r.add(p);
+    }
+  }
+}
 
 Config parse_config(const std::string& text, const std::string& source) {
   Config c;
@@ -470,58 +539,13 @@ Config parse_config(const std::string& text, const std::string& source) {
     read_simulation(r, root.map("simulation"), c.simulation, c.loop.sampled);
     {
       auto m = root.map("metrics");
-      m.get("settle_band", c.metrics.settle_band);
-      m.get("observer_after", c.metrics.observer_after);
-      m.get("steady_after", c.metrics.steady_after);
+      read_fields(metrics_fields(), m, c.metrics);
     }
     const YAML::Node runs_node = root.has("runs") ? root.raw("runs") : YAML::Node();
-    auto runs = root.list("runs", true);
-    for (auto& rm : runs) {
-      RunSpec rs;
-      std::string ctrl = "fdoacm";
-      const bool ok = rm.get_choice("controller", ctrl, {"ndi", "facm", "fdoacm", "ccfntsm"}, true);
-      if (ok) rs.controller = controllers::parse_controller_kind(ctrl, "controller");
-      // default d̂ per controller (MODEL.md §4): observer for fdoacm/ccfntsm, known otherwise
-      std::string dh = (rs.controller == controllers::ControllerKind::kFdoacm ||
-                        rs.controller == controllers::ControllerKind::kCcfntsm)
-                           ? "observer"
-                           : "known";
-      rm.get_choice("dhat", dh, {"known", "zero", "observer"});
-      rs.dhat = controllers::parse_disturbance_estimate(dh, "dhat");
-      rs.label = std::string(controllers::to_string(rs.controller));
-      rm.get("label", rs.label);
-      if (rm.has("integrator")) {
-        model::IntegratorParams ip = c.simulation.integrator;
-        read_integrator(r, rm.map("integrator"), ip);
-        rs.integrator = ip;
-      }
-      for (std::size_t k = 0; k < c.runs.size(); ++k)
-        if (ok && run_ok[k] && c.runs[k].controller == rs.controller)
-          r.add(Problem{join_field(rm.path(), "controller"), ctrl,
-                        "each controller may appear in runs only once (also in " + index_field("runs", static_cast<int>(k)) + ")"});
-      c.runs.push_back(rs);
-      run_ok.push_back(ok);
-    }
-    for (std::size_t i = 0; i < c.runs.size(); ++i) {
-      const RunSpec& rs = c.runs[i];
-      if (!run_ok[i]) continue;
-      const std::string pre = index_field("runs", static_cast<int>(i));
-      // the FDO (30)-(31) is used by every observer run except ccfntsm (its own super-twisting observer)
-      if (rs.dhat == controllers::DisturbanceEstimate::kObserver && rs.controller != controllers::ControllerKind::kCcfntsm &&
-          !has_observer && attitude)
-        r.add(Problem{"observer", "",
-                      "required key is missing: " + pre + " (" + std::string(controllers::to_string(rs.controller)) +
-                          ", dhat: observer) uses the FDO (30)-(31), whose gains A1, A2, k must be in the file"});
-      const model::IntegratorParams& ip = rs.integrator ? *rs.integrator : c.simulation.integrator;
-      if (rs.controller == controllers::ControllerKind::kCcfntsm && ip.kind == model::IntegratorKind::kDopri5 && attitude)
-        r.add(Problem{rs.integrator ? join_field(pre, "integrator.kind") : join_field(pre, "controller"), rs.integrator ? "dopri5" : "ccfntsm",
-                      "a ccfntsm run cannot use the adaptive dopri5 integrator: its super-twisting observer's sign() "
-                      "chatters, so an error-controlled method needs vanishing steps and runs into max_steps; fix: " +
-                          pre + ".integrator: {kind: rk4, dt: 1e-5}"});
-    }
+    read_runs(r, root, c, run_ok, has_observer, attitude);
     if (torque && c.loop.plant.J.allFinite() && (c.loop.plant.J.array() > 0).all())
       torque_to_acceleration(c.loop.disturbance, c.loop.plant.J);
-    if (runs_node.IsDefined() && runs_node.IsSequence() && runs.empty())
+    if (runs_node.IsDefined() && runs_node.IsSequence() && c.runs.empty())
       r.add(runs_node, "runs", "[]", "must list at least one run");
     if (root.has("fig3")) {
       controllers::ScalarExampleParams f;
@@ -585,49 +609,7 @@ Config parse_config(const std::string& text, const std::string& source) {
   if (c.fig3)
     for (Problem& p : c.fig3->validate("fig3")) add_unique(std::move(p));
   check_resources(c, ps);
-  // every section is validated by every command, also the ones this command does not use
-  if (c.worst_case.IsDefined() && !c.worst_case.IsNull()) {
-    try {
-      (void)read_worst_case(c);
-    } catch (const InputError& e) {
-      for (const Problem& p : e.problems()) r.add(p);
-    }
-  }
-  if (((c.margins.IsDefined() && !c.margins.IsNull()) || (c.motors.IsDefined() && !c.motors.IsNull()))) {
-    try {
-      (void)read_margins(c);
-    } catch (const InputError& e) {
-      for (const Problem& p : e.problems()) r.add(p);
-    }
-  }
-  if (c.roa.IsDefined() && !c.roa.IsNull()) {
-    try {
-      (void)read_roa(c);
-    } catch (const InputError& e) {
-      for (const Problem& p : e.problems()) r.add(p);
-    }
-  }
-  if (c.sweep.IsDefined() && !c.sweep.IsNull()) {
-    try {
-      (void)read_sweep(c);
-    } catch (const InputError& e) {
-      for (const Problem& p : e.problems()) r.add(p);
-    }
-  }
-  if (c.reach.IsDefined() && !c.reach.IsNull() && !c.runs.empty() && !c.fig3) {
-    try {
-      (void)read_reach(c);
-    } catch (const InputError& e) {
-      for (const Problem& p : e.problems()) r.add(p);
-    }
-  }
-  if (c.tune.IsDefined() && !c.tune.IsNull() && !c.runs.empty()) {
-    try {
-      (void)read_tune(c, "");  // the default free list follows the first run (`quadcert tune` names its run)
-    } catch (const InputError& e) {
-      for (const Problem& p : e.problems()) r.add(p);
-    }
-  }
+  validate_analysis_sections(c, r);
   r.locate(ps);
   for (Problem& p : ps) {
     const bool shadowed = std::any_of(schema.begin(), schema.end(), [&](const Problem& q) {

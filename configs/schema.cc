@@ -5,22 +5,19 @@
 
 #include "analysis/margin_checks.h"
 #include "analysis/margins.h"
+#include "configs/fields.h"
 #include "common/validate.h"
 
 namespace quadcert::config {
 namespace {
 
-std::vector<SectionDoc> build() {
-  const std::string pos = "finite, > 0";
-  const std::string fin = "finite";
-  const std::string v3 = " (a list of 3 numbers [p, q, r], or one number for all three)";
-  std::vector<SectionDoc> s;
-  s.push_back({"plant", "the rigid body and its torque limits (MODEL.md §2)", "required",
-               {{"J", "kg·m²", "J = diag(Jx, Jy, Jz), G = J⁻¹ (2)", "required", pos + ", triangle inequality" + v3,
-                 "principal moments of inertia"},
-                {"u_max", "N·m", "u_j,max (9)", "required", pos + v3, "torque limits of the saturation"},
-                {"cos_theta_min", "1", "", "1e-6", "in [1e-15, 0.5]", "stop the run when |cos θ| falls below this (A(x1) singular)"}},
-               {}});
+const std::string pos = "finite, > 0";
+const std::string fin = "finite";
+const std::string v3 = " (a list of 3 numbers [p, q, r], or one number for all three)";
+
+// The sections of the scenario: the plant, the reference, the disturbance, the loop and its runs.
+void add_scenario_sections(std::vector<SectionDoc>& s) {
+  s.push_back({"plant", "the rigid body and its torque limits (MODEL.md §2)", "required", key_docs(plant_fields()), {}});
   s.push_back({"reference", "the desired attitude x1d = [φd, θd, ψd] (Section 4)", "required (it decides the certified attitude domain)",
                {{"kind", "", "", "channels", "channels | log", "per-channel shapes, or a flight log's attitude setpoint replayed"},
                 {"scale", "1", "", "1", "in [0, 1e3]", "factor on sinusoid amplitudes and step heights (log: on the deviation from the first sample)"}},
@@ -74,85 +71,32 @@ std::vector<SectionDoc> build() {
                 {"height", "rad/s² (N·m with units: torque)", "", "required", fin + v3, "jump d(t+) − d(t−)"}},
                {}});
   s.push_back({"controller", "the gains of the NDI + anti-saturation law (12)–(16), diagonal [p, q, r]", "required",
-               {{"C1", "1/s", "C1 (12)", "required", pos + v3, "gain on e1"},
-                {"C2", "1/s", "C2 (12)", "required", pos + v3, "gain on |λ1|^α"},
-                {"C3", "1/s", "C3 (14)", "required", pos + v3, "gain on e2"},
-                {"C4", "1/s", "C4 (14)", "required", pos + v3, "gain on |λ2|^α"},
-                {"K1", "1/s", "K1 (13)", "required", pos + v3, "auxiliary system 1"},
-                {"K2", "1/s", "K2 (13)", "required", pos + v3, "auxiliary system 1"},
-                {"K3", "1/s", "K3 (15)", "required", pos + v3, "auxiliary system 2"},
-                {"K4", "1/s", "K4 (15)", "required", pos + v3, "auxiliary system 2"},
-                {"b1", "1", "b1 (13)", "required", pos + v3, "saturation coupling"},
-                {"m", "1", "α = m/n", "required", "odd whole numbers, 0 < m < n", "numerator of the exponent α"},
-                {"n", "1", "α = m/n", "required", "odd whole number", "denominator of the exponent α"},
-                {"aux_sign", "", "", "error", "error | self", "|λ|^α sign(e) as printed in (12)–(13), or sig^α(λ)"},
-                {"guard_eps", "rad", "ε", "1e-9", pos, "guard of d/de |e|^α at max(|e|, ε)"},
-                {"command_filter", "", "", "disabled", "{enabled, omega, zeta}", "2nd-order filter for x2d (see controller.command_filter)"}},
-               {}});
+               key_docs(controller_fields()), {}});
   s.push_back({"controller.command_filter", "second-order command filter for x2d", "optional",
-               {{"enabled", "", "", "false", "true | false", "use the filter"},
-                {"omega", "rad/s", "ω_n", "100", pos, "natural frequency"},
-                {"zeta", "1", "ζ", "0.9", pos, "damping ratio"}},
-               {}});
+               key_docs(command_filter_fields()), {}});
   s.push_back({"observer", "the finite-time disturbance observer FDO (30)–(31)",
-               "required when a run uses controller fdoacm with dhat: observer",
-               {{"A1", "1/s", "A1 (30)", "required", pos + v3, "observer gain"},
-                {"A2", "1/s²", "A2 (31)", "required", pos + v3, "observer gain"},
-                {"k", "1", "k (31)", "required", pos + v3, "observer gain"},
-                {"sqrt_in_dhat", "", "", "false", "true | false", "(31) as printed, or with the square root"}},
-               {}});
+               "required when a run uses controller fdoacm with dhat: observer", key_docs(observer_fields()), {}});
   s.push_back({"ccfntsm", "the CCFNTSM baseline of [46] (MODEL.md §6)", "optional (used by ccfntsm runs)",
-               {{"beta1", "1", "β1", "[1, 1, 1]", pos + v3, "sliding surface"},
-                {"beta2", "1", "β2", "[0.15, 0.15, 0.15]", pos + v3, "sliding surface"},
-                {"gamma1", "1", "γ1", "[2, 2, 2]", "γ1 > γ2", "exponent"},
-                {"gamma2", "1", "γ2", "[1.5, 1.5, 1.5]", "1 < γ2 < 2", "exponent"},
-                {"k1", "1", "k1", "[12, 12, 12]", pos + v3, "reaching law"},
-                {"k2", "1", "k2", "[6, 6, 6]", pos + v3, "reaching law"},
-                {"rho", "1", "ρ", "0.5", "0 < ρ < 1", "reaching-law exponent"},
-                {"l1", "1", "l1", "1.5", pos, "super-twisting constant"},
-                {"l2", "1", "l2", "1.1", pos, "super-twisting constant"},
-                {"L", "rad/s³", "L", "[400, 400, 400]", pos + v3, "bound on |ḋ| used by the observer"}},
-               {}});
-  s.push_back({"initial", "the initial state (MODEL.md §3)", "required",
-               {{"x1", "rad", "Θ(0) = [φ, θ, ψ]", "required", fin + ", |θ| < π/2" + v3, "initial attitude"},
-                {"x2", "rad/s", "Ω(0)", "required", fin + v3, "initial body rates"},
-                {"lambda1", "rad", "λ1(0)", "[0, 0, 0]", fin + v3, "auxiliary state 1"},
-                {"lambda2", "rad/s", "λ2(0)", "[0, 0, 0]", fin + v3, "auxiliary state 2"},
-                {"xhat2", "rad/s", "x̂2(0)", "x2", fin + v3, "observer state"},
-                {"dhat", "rad/s²", "d̂(0)", "[0, 0, 0]", fin + v3, "observer estimate"}},
-               {}});
+               key_docs(ccfntsm_fields()), {}});
+  s.push_back({"initial", "the initial state (MODEL.md §3)", "required", key_docs(initial_fields()), {}});
   s.push_back({"simulation", "horizon, output grid, integrator", "optional (numerical settings)",
-               {{"t0", "s", "", "0", "in [0, 1e6]", "start time"},
-                {"horizon", "s", "", "10", "in [1e-6, 1e5]", "length of every run"},
-                {"output_dt", "s", "", "0.001", "in [0, 1e3], horizon/output_dt ≤ the row cap", "output grid of trajectory.csv"},
-                {"integrator", "", "", "dopri5", "see simulation.integrator", "the integrator of every run"},
-                {"sampled", "", "", "disabled", "{enabled, rate_hz}", "sampled-data control with zero-order hold"}},
-               {}});
+               key_docs(simulation_fields()), {}});
   s.push_back({"simulation.integrator", "the ODE integrator (also runs[].integrator, which starts from this one)", "optional",
-               {{"kind", "", "", "dopri5", "dopri5 | rk4", "the method"},
-                {"dt", "s", "", "1e-4", "in [1e-9, 1]", "rk4: the fixed step; dopri5: the first trial step"},
-                {"max_steps", "1", "", "20000000", "whole number in [1, 2e9], ≥ horizon/step", "guard against stiffness/chattering"}},
-               {{"dopri5", "Dormand–Prince 5(4), error-controlled",
-                 {{"rtol", "1", "", "1e-8", "in [1e-14, 0.1]", "relative tolerance"},
-                  {"atol", "state units", "", "1e-10", "in [1e-16, 0.1]", "absolute tolerance"},
-                  {"max_step", "s", "", "0 (no limit)", "in [0, 1e3]", "largest step"},
-                  {"error_norm", "", "", "rms", "rms | max", "norm of the scaled error estimate"}}},
+               key_docs(integrator_fields()),
+               {{"dopri5", "Dormand–Prince 5(4), error-controlled", key_docs(integrator_fields(), "dopri5")},
                 {"rk4", "classical Runge–Kutta, fixed step dt (required for ccfntsm runs)", {}}}});
-  s.push_back({"simulation.sampled", "sampled-data control (zero-order hold)", "optional",
-               {{"enabled", "", "", "false", "true | false", "hold the control between samples"},
-                {"rate_hz", "Hz", "", "1000", pos + ", horizon·rate ≤ 1e7", "sampling rate"}},
-               {}});
-  s.push_back({"metrics", "how runs are scored", "optional (numerical settings)",
-               {{"settle_band", "rad", "", "0.01", pos, "a channel has settled once |x1 − x1d| stays below this"},
-                {"observer_after", "s", "", "1", "≥ 0", "observer errors are measured from this time on"},
-                {"steady_after", "s", "", "1", "≥ 0", "the steady window: steady_peak_error = max |x1 − x1d| from this time on"}},
-               {}});
+  s.push_back({"simulation.sampled", "sampled-data control (zero-order hold)", "optional", key_docs(sampled_fields()), {}});
+  s.push_back({"metrics", "how runs are scored", "optional (numerical settings)", key_docs(metrics_fields()), {}});
   s.push_back({"runs[]", "the loops simulated (each controller at most once)", "required, at least one",
                {{"controller", "", "", "required", "ndi | facm | fdoacm | ccfntsm", "the control law"},
                 {"dhat", "", "", "observer (fdoacm, ccfntsm), known (ndi, facm)", "known | zero | observer", "the disturbance estimate used"},
                 {"label", "", "", "the controller's name", "", "name in plots and tables"},
                 {"integrator", "", "", "simulation.integrator", "see simulation.integrator", "this run's own integrator"}},
                {}});
+}
+
+// The sections of `quadcert certify`.
+void add_certify_sections(std::vector<SectionDoc>& s) {
   // certify: proofs_numeric/certify.h (CertifyParams), read by configs/certify_section.cc
   s.push_back({"certify", "settings of `quadcert certify` (proofs_numeric/certify.h)", "optional (numerical settings)",
                {{"require", "", "", "[sound, -T2s.time_bound, -T1s.invariant_domain]",
@@ -193,6 +137,10 @@ std::vector<SectionDoc> build() {
                 {"seed", "1", "", "1", "whole number ≥ 0", "RNG seed (results are reproducible)"},
                 {"tolerance", "1", "", "1e-9", pos, "a point violates when the normalised excess is above this"}},
                {}});
+}
+
+// The sections of `quadcert worst-case`.
+void add_worst_case_sections(std::vector<SectionDoc>& s) {
   // worst_case: analysis/worst_case.h (WorstCaseParams), read by configs/worst_case_section.cc
   s.push_back({"worst_case", "settings of `quadcert worst-case` (analysis/worst_case.h, docs/worst_case.md)",
                "optional (numerical settings)",
@@ -252,6 +200,10 @@ std::vector<SectionDoc> build() {
                 {"max_step", "s", "", "0.01", "in [0, 1e3]", "largest step"},
                 {"dt", "s", "", "1e-5", "in [1e-9, 1]", "first trial step"}},
                {}});
+}
+
+// The sections of `quadcert margins` and the margin rows (and the rotor layout).
+void add_margins_sections(std::vector<SectionDoc>& s) {
   // margins, motors: analysis/margins.h, analysis/attainable_moments.h, read by configs/margins_section.cc
   s.push_back({"margins", "settings of `quadcert margins` (analysis/margins.h, docs/PERFORMANCE.md) and of the margin rows M.* of `quadcert certify`", "optional",
                {{"controller", "", "", "the first run", "ndi | facm | fdoacm | ccfntsm (a run of the file)", "the run whose margins are measured (flag --run)"},
@@ -305,6 +257,10 @@ std::vector<SectionDoc> build() {
     }
     s.push_back({"margins.thresholds", "thresholds of the certificate rows M.<margin> (measured with margins.spec, evidence simulated); a row exists for each margin given here and is required when certify.require (or --require) names it, e.g. M.disturbance or M.*", "optional", th, {}});
   }
+}
+
+// The sections of the flight-log identification and the rotor layout.
+void add_log_sections(std::vector<SectionDoc>& s) {
   // log: analysis/flight_log.h (FlightLogParams), read by configs/log_section.cc
   s.push_back({"log", "identification of a PX4 flight log (`quadcert log`, reference/disturbance kind log; docs/log.md)", "optional",
                {{"torque_source", "", "", "auto", "auto | vehicle_torque_setpoint | actuator_controls_0 | actuator_motors",
@@ -329,6 +285,10 @@ std::vector<SectionDoc> build() {
                 {"gravity", "m/s²", "g", "9.81", pos, "gravitational acceleration"},
                 {"source", "", "", "\"\"", "", "where the numbers come from"}},
                {}});
+}
+
+// The sections of `quadcert roa`, `quadcert sweep`, `quadcert tune`.
+void add_roa_sweep_tune_sections(std::vector<SectionDoc>& s) {
   // roa: analysis/roa_study.h (QuadrotorRoaStudyParams), read by configs/roa_section.cc
   s.push_back({"roa", "settings of `quadcert roa` (analysis/roa_study.h): the region of attraction of one run, sampled and by cell mapping",
                "optional (numerical settings)",
@@ -414,6 +374,10 @@ std::vector<SectionDoc> build() {
                 {"gcm_samples", "1", "", "0 (simple cell mapping only)", "whole number ≥ 0", "random points per cell of the generalised cell map"},
                 {"gcm_amplitude", "rad/s²", "", "0", "≥ 0", "amplitude of the random constant disturbance of the generalised cell map"}},
                {}});
+}
+
+// The sections of `quadcert reach` and the Fig. 3 comparison.
+void add_reach_fig3_sections(std::vector<SectionDoc>& s) {
   // fig3: controllers/homogeneous_observer.h (ScalarExampleParams), read by configs/config.cc
   // reach: analysis/reach_study.h (ReachStudyParams), read by configs/reach_section.cc
   s.push_back({"reach", "settings of `quadcert reach` (analysis/reach_study.h, docs/proofs/reach.md): the validated tube of one run for every start in a box and every disturbance of a class",
@@ -481,6 +445,17 @@ std::vector<SectionDoc> build() {
                 {"output_dt", "s", "", "0.001", "in [1e-6, 10]", "output grid"},
                 {"integrator", "", "", "dopri5", "see simulation.integrator", "the integrator"}},
                {}});
+}
+
+std::vector<SectionDoc> build() {
+  std::vector<SectionDoc> s;
+  add_scenario_sections(s);
+  add_certify_sections(s);
+  add_worst_case_sections(s);
+  add_margins_sections(s);
+  add_log_sections(s);
+  add_roa_sweep_tune_sections(s);
+  add_reach_fig3_sections(s);
   return s;
 }
 

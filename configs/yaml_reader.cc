@@ -326,8 +326,11 @@ bool YamlMap::get(const std::string& key, long& dst, bool required) {
 
 bool YamlMap::get(const std::string& key, int& dst, bool required) {
   long v = dst;
-  auto n = node_.IsDefined() ? node_[key] : YAML::Node();
   if (!get(key, v, required)) return false;
+  // (through a const node: operator[] on a mutable null node would turn it into a map, and the
+  // absent section would then count as present)
+  const YAML::Node& cn = node_;
+  const YAML::Node n = cn[key];
   if (v > std::numeric_limits<int>::max() || v < std::numeric_limits<int>::min()) {
     r_.add(n, join_field(path_, key), std::to_string(v), "is out of range for an integer");
     return false;

@@ -22,11 +22,11 @@ namespace quadcert::controllers {
 
 struct CcfntsmParams {
   Vec3d beta1{1.0, 1.0, 1.0};     ///< β1 of the surface, rad^(1−γ1)
-  Vec3d beta2{0.15, 0.15, 0.15};  ///< β2 of the surface
+  Vec3d beta2{0.15, 0.15, 0.15};  ///< β2 of the surface, rad^(1−γ2)·s^γ2
   Vec3d gamma1{2.0, 2.0, 2.0};    ///< γ1 > γ2
   Vec3d gamma2{1.5, 1.5, 1.5};    ///< γ2 ∈ (1, 2)
-  Vec3d k1{12.0, 12.0, 12.0};     ///< linear reaching gain, 1/s (tuned: ~1 s settling on Scenario 2)
-  Vec3d k2{6.0, 6.0, 6.0};        ///< power reaching gain
+  Vec3d k1{12.0, 12.0, 12.0};     ///< linear reaching gain, 1/s² (tuned: ~1 s settling on Scenario 2)
+  Vec3d k2{6.0, 6.0, 6.0};        ///< power reaching gain, rad^(1−ρ)/s²
   double rho = 0.5;               ///< reaching-law power ρ ∈ (0, 1)
   double l1 = 1.5;                ///< super-twisting λ1 (standard 1.5)
   double l2 = 1.1;                ///< super-twisting λ0 (standard 1.1)

@@ -23,11 +23,11 @@ struct FacmGains {
   Vec3d C1{3.75, 3.75, 3.75};  ///< c1 of (14), 1/s
   Vec3d C2{1, 1, 1};           ///< c2 of (14), rad^(1−α)/s
   Vec3d C3{15, 15, 15};        ///< c3 of (16), 1/s
-  Vec3d C4{1, 1, 1};           ///< c4 of (16)
+  Vec3d C4{1, 1, 1};           ///< c4 of (16), rad^(1−α)·s^(α−2)
   Vec3d K1{5, 5, 5};           ///< k1 of (12), 1/s
-  Vec3d K2{1, 1, 1};           ///< k2 of (12)
+  Vec3d K2{1, 1, 1};           ///< k2 of (12), rad^(1−α)/s
   Vec3d K3{2, 2, 2};           ///< k3 of (13), 1/s
-  Vec3d K4{0.1, 0.1, 0.1};     ///< k4 of (13)
+  Vec3d K4{0.1, 0.1, 0.1};     ///< k4 of (13), rad^(1−α)·s^(α−2)
   Vec3d b1{0.05, 0.05, 0.05};  ///< b1 of (12), coupling λ2 -> λ̇1, 1
   int m = 99;                  ///< numerator of α = m/n (positive odd, m < n)
   int n = 103;                 ///< denominator of α = m/n (positive odd)

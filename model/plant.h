@@ -17,7 +17,7 @@ namespace quadcert::model {
 
 /// Constant parameters of the plant.
 struct PlantParams {
-  /// Principal moments of inertia J = diag(Jx, Jy, Jz), kg·m² (paper: "G"; G = J⁻¹ here).
+  /// Principal moments of inertia J = diag(Jx, Jy, Jz), kg·m² (the paper's (2) calls it "G"; G = J⁻¹ here).
   Vec3d J{0.004021, 0.004021, 0.006564};
   /// Torque limits u_j,max of the saturation (9), N·m.
   Vec3d u_max{0.5, 0.5, 0.5};

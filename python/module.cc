@@ -1,4 +1,4 @@
-// The Python extension `quadcert._quadcert` (issue 10): pybind11 bindings of the library calls
+// The Python extension `quadcert._quadcert`: pybind11 bindings of the library calls
 // (config::load_config/parse_config, controllers::simulate, proofs::certify, analysis::worst_case).
 // The pure-Python package python/quadcert/__init__.py re-exports them with the exception classes
 // of python/quadcert/_errors.py. Nothing here computes: every number comes from the C++ library.
@@ -30,6 +30,7 @@
 #include "analysis/metrics.h"
 #include "analysis/worst_case.h"
 #include "configs/config.h"
+#include "configs/fields.h"
 #include "configs/plausibility.h"
 #include "configs/worst_case_section.h"
 #include "controllers/simulation.h"
@@ -406,37 +407,37 @@ PYBIND11_MODULE(_quadcert, mod) {
 
   using model::PlantParams;
   py::class_<PlantParams> plant(mod, "PlantParams", "plant: inertia and torque limits (validated on assignment)");
-  def_vec3<PlantParams>(plant, "J", &PlantParams::J, "principal moments of inertia J, kg m^2");
-  def_vec3<PlantParams>(plant, "u_max", &PlantParams::u_max, "torque limits u_max of (9), N m");
-  def_scalar<PlantParams>(plant, "cos_theta_min", &PlantParams::cos_theta_min, "Euler-singularity guard, 1");
+  def_vec3<PlantParams>(plant, "J", &PlantParams::J, config::field_docstring(config::plant_fields(), "J"));
+  def_vec3<PlantParams>(plant, "u_max", &PlantParams::u_max, config::field_docstring(config::plant_fields(), "u_max"));
+  def_scalar<PlantParams>(plant, "cos_theta_min", &PlantParams::cos_theta_min, config::field_docstring(config::plant_fields(), "cos_theta_min"));
 
   using controllers::FacmGains;
   py::class_<FacmGains> gains(mod, "FacmGains", "controller gains of (12)-(16) (validated on assignment)");
-  def_vec3<FacmGains>(gains, "C1", &FacmGains::C1, "c1 of (14), 1/s");
-  def_vec3<FacmGains>(gains, "C2", &FacmGains::C2, "c2 of (14), rad^(1-alpha)/s");
-  def_vec3<FacmGains>(gains, "C3", &FacmGains::C3, "c3 of (16), 1/s");
-  def_vec3<FacmGains>(gains, "C4", &FacmGains::C4, "c4 of (16)");
-  def_vec3<FacmGains>(gains, "K1", &FacmGains::K1, "k1 of (12), 1/s");
-  def_vec3<FacmGains>(gains, "K2", &FacmGains::K2, "k2 of (12)");
-  def_vec3<FacmGains>(gains, "K3", &FacmGains::K3, "k3 of (13), 1/s");
-  def_vec3<FacmGains>(gains, "K4", &FacmGains::K4, "k4 of (13)");
-  def_vec3<FacmGains>(gains, "b1", &FacmGains::b1, "b1 of (12), 1");
-  def_scalar<FacmGains>(gains, "m", &FacmGains::m, "numerator of alpha = m/n (positive odd)");
-  def_scalar<FacmGains>(gains, "n", &FacmGains::n, "denominator of alpha = m/n (positive odd)");
+  def_vec3<FacmGains>(gains, "C1", &FacmGains::C1, config::field_docstring(config::controller_fields(), "C1"));
+  def_vec3<FacmGains>(gains, "C2", &FacmGains::C2, config::field_docstring(config::controller_fields(), "C2"));
+  def_vec3<FacmGains>(gains, "C3", &FacmGains::C3, config::field_docstring(config::controller_fields(), "C3"));
+  def_vec3<FacmGains>(gains, "C4", &FacmGains::C4, config::field_docstring(config::controller_fields(), "C4"));
+  def_vec3<FacmGains>(gains, "K1", &FacmGains::K1, config::field_docstring(config::controller_fields(), "K1"));
+  def_vec3<FacmGains>(gains, "K2", &FacmGains::K2, config::field_docstring(config::controller_fields(), "K2"));
+  def_vec3<FacmGains>(gains, "K3", &FacmGains::K3, config::field_docstring(config::controller_fields(), "K3"));
+  def_vec3<FacmGains>(gains, "K4", &FacmGains::K4, config::field_docstring(config::controller_fields(), "K4"));
+  def_vec3<FacmGains>(gains, "b1", &FacmGains::b1, config::field_docstring(config::controller_fields(), "b1"));
+  def_scalar<FacmGains>(gains, "m", &FacmGains::m, config::field_docstring(config::controller_fields(), "m"));
+  def_scalar<FacmGains>(gains, "n", &FacmGains::n, config::field_docstring(config::controller_fields(), "n"));
 
   using controllers::FdoParams;
   py::class_<FdoParams> fdo(mod, "FdoParams", "finite-time disturbance observer (30)-(31)");
-  def_vec3<FdoParams>(fdo, "A1", &FdoParams::A1, "a1 of (30), (rad/s)^(1/2)/s");
-  def_vec3<FdoParams>(fdo, "A2", &FdoParams::A2, "a2 of (31), rad/s^3");
-  def_vec3<FdoParams>(fdo, "k", &FdoParams::k, "k of (30)-(31), s/rad");
+  def_vec3<FdoParams>(fdo, "A1", &FdoParams::A1, config::field_docstring(config::observer_fields(), "A1"));
+  def_vec3<FdoParams>(fdo, "A2", &FdoParams::A2, config::field_docstring(config::observer_fields(), "A2"));
+  def_vec3<FdoParams>(fdo, "k", &FdoParams::k, config::field_docstring(config::observer_fields(), "k"));
 
   using controllers::InitialState;
   py::class_<InitialState> init(mod, "InitialState", "initial state of the loop");
-  def_vec3<InitialState>(init, "x1", &InitialState::x1, "attitude x1(0), rad");
-  def_vec3<InitialState>(init, "x2", &InitialState::x2, "rate x2(0), rad/s");
-  def_vec3<InitialState>(init, "lambda1", &InitialState::lambda1, "lambda1(0), rad");
-  def_vec3<InitialState>(init, "lambda2", &InitialState::lambda2, "lambda2(0), rad/s");
-  def_vec3<InitialState>(init, "dhat", &InitialState::dhat, "dhat(0), rad/s^2");
+  def_vec3<InitialState>(init, "x1", &InitialState::x1, config::field_docstring(config::initial_fields(), "x1"));
+  def_vec3<InitialState>(init, "x2", &InitialState::x2, config::field_docstring(config::initial_fields(), "x2"));
+  def_vec3<InitialState>(init, "lambda1", &InitialState::lambda1, config::field_docstring(config::initial_fields(), "lambda1"));
+  def_vec3<InitialState>(init, "lambda2", &InitialState::lambda2, config::field_docstring(config::initial_fields(), "lambda2"));
+  def_vec3<InitialState>(init, "dhat", &InitialState::dhat, config::field_docstring(config::initial_fields(), "dhat"));
 
   using model::IntegratorParams;
   py::class_<IntegratorParams> integ(mod, "IntegratorParams", "integrator settings");
@@ -446,16 +447,16 @@ PYBIND11_MODULE(_quadcert, mod) {
         assign_validated(s, &IntegratorParams::kind, model::parse_integrator_kind(v, "simulation.integrator.kind"));
       },
       "dopri5 or rk4");
-  def_scalar<IntegratorParams>(integ, "rtol", &IntegratorParams::rtol, "relative tolerance, 1");
-  def_scalar<IntegratorParams>(integ, "atol", &IntegratorParams::atol, "absolute tolerance");
-  def_scalar<IntegratorParams>(integ, "dt", &IntegratorParams::dt, "rk4 step / dopri5 first step, s");
-  def_scalar<IntegratorParams>(integ, "max_step", &IntegratorParams::max_step, "dopri5 largest step, s");
+  def_scalar<IntegratorParams>(integ, "rtol", &IntegratorParams::rtol, config::field_docstring(config::integrator_fields(), "rtol"));
+  def_scalar<IntegratorParams>(integ, "atol", &IntegratorParams::atol, config::field_docstring(config::integrator_fields(), "atol"));
+  def_scalar<IntegratorParams>(integ, "dt", &IntegratorParams::dt, config::field_docstring(config::integrator_fields(), "dt"));
+  def_scalar<IntegratorParams>(integ, "max_step", &IntegratorParams::max_step, config::field_docstring(config::integrator_fields(), "max_step"));
 
   using controllers::SimulationParams;
   py::class_<SimulationParams> sim(mod, "SimulationParams", "simulation settings");
-  def_scalar<SimulationParams>(sim, "t0", &SimulationParams::t0, "start time, s");
-  def_scalar<SimulationParams>(sim, "horizon", &SimulationParams::horizon, "duration, s");
-  def_scalar<SimulationParams>(sim, "output_dt", &SimulationParams::output_dt, "recording step, s");
+  def_scalar<SimulationParams>(sim, "t0", &SimulationParams::t0, config::field_docstring(config::simulation_fields(), "t0"));
+  def_scalar<SimulationParams>(sim, "horizon", &SimulationParams::horizon, config::field_docstring(config::simulation_fields(), "horizon"));
+  def_scalar<SimulationParams>(sim, "output_dt", &SimulationParams::output_dt, config::field_docstring(config::simulation_fields(), "output_dt"));
   def_scalar<SimulationParams>(sim, "max_rows", &SimulationParams::max_rows, "recorded-row cap");
   sim.def_property_readonly(
       "integrator", [](SimulationParams& s) -> IntegratorParams& { return s.integrator; },
