@@ -103,10 +103,10 @@ proofs::Check margin_check(const MarginResult& r, double tau, const MarginSpec& 
   proofs::Check c;
   c.id = "M." + name;
   c.channel = "all";
-  c.form = "margin";
+  c.form = proofs::CheckForm::kMargin;
   c.ref = "ANALYSIS.md §E: margin by scan + bisection (analysis/margins.h)";
   c.latex = std::string("v^*_{\\mathrm{") + name + "}} " + (down ? "\\le" : "\\ge") + " \\tau = " + g4(tau);
-  c.evidence = "simulated";
+  c.evidence = proofs::CheckEvidence::kSimulated;
   c.value = e.status == EdgeStatus::kNominalFails ? kNaN : e.value;
   c.margin = down ? tau - c.value : c.value - tau;
   c.holds = std::isfinite(c.margin) && c.margin >= 0;
@@ -114,7 +114,7 @@ proofs::Check margin_check(const MarginResult& r, double tau, const MarginSpec& 
                   spec_text(spec) + ": ";
   switch (e.status) {
     case EdgeStatus::kNominalFails:
-      if (e.message.rfind("not applicable", 0) == 0) c.evidence = "not_applicable";
+      if (e.message.rfind("not applicable", 0) == 0) c.evidence = proofs::CheckEvidence::kNotApplicable;
       n += "no margin: " + e.message;
       break;
     case EdgeStatus::kNoEdge:
@@ -152,7 +152,7 @@ proofs::Check proved_margin_check(const MarginResult& r, double tau, const Margi
   const std::string simulated_note = c.note;
   c.hint = {};
   if (!r.proved) {  // compute_margins was not asked for the proved side: an internal error of the caller
-    c.evidence = "undecided";
+    c.evidence = proofs::CheckEvidence::kNotApplicable;  // no proof either way
     c.value = c.margin = kNaN;
     c.holds = false;
     c.note = "no proved edge was computed";
@@ -160,7 +160,8 @@ proofs::Check proved_margin_check(const MarginResult& r, double tau, const Margi
   }
   const ProvedEdge& p = *r.proved;
   const bool is_decided = decided(p.status);
-  c.evidence = is_decided ? "proved" : "undecided";
+  // an undecided bisection proves nothing either way: not_applicable, the note gives the status
+  c.evidence = is_decided ? proofs::CheckEvidence::kProved : proofs::CheckEvidence::kNotApplicable;
   c.value = is_decided ? p.edge : kNaN;
   c.margin = down ? tau - c.value : c.value - tau;
   c.holds = is_decided && std::isfinite(c.margin) && c.margin >= 0;
@@ -234,7 +235,7 @@ Problems validate_policy_tokens(const std::vector<std::string>& tokens, const Ma
         proofs::Check c;
         c.id = id;
         c.channel = ch;
-        c.form = form;
+        c.form = *proofs::parse_check_form(form);
         probe.push_back(c);
       }
   std::vector<std::string> with;  // the M rows that would exist

@@ -96,7 +96,7 @@ struct TuneConstraint {
   std::string entry;    ///< which entry of the row ("e1", "r0,+", …; "" for whole rows)
   double before = 0, after = 0;  ///< margins (>= 0 holds); NaN: not computable
   bool smooth = false;  ///< a Stage-1 constraint (else checked by Stage 2 only)
-  std::string evidence; ///< as the certificate row's (computed, simulated, proved, …)
+  proofs::CheckEvidence evidence = proofs::CheckEvidence::kComputed;  ///< the certificate row's
   /// The verdicts, for the rows whose margin is not a number (a certificate row without one,
   /// e.g. S.sampled_data or T2s.residual without a target; a vacuous row is false). Where the
   /// margin is a number, holding is margin >= 0 (holds()).

@@ -14,7 +14,7 @@ AttitudeGuarantee attitude_guarantee(const std::vector<Check>& checks, double la
   g.band = band;
   double v_res = std::numeric_limits<double>::quiet_NaN();
   for (const Check& c : checks) {
-    if (c.id == "T1s.residual" && c.evidence != "not_applicable" && std::isfinite(c.value) && c.value >= 0) {
+    if (c.id == "T1s.residual" && c.evidence != CheckEvidence::kNotApplicable && std::isfinite(c.value) && c.value >= 0) {
       v_res = c.value;
       g.theorem1 = std::sqrt(2 * c.value) + lambda1_bound;
       g.theorem1_evidence = c.evidence;
@@ -23,9 +23,9 @@ AttitudeGuarantee attitude_guarantee(const std::vector<Check>& checks, double la
       // the value is the tube's bound whenever the tube was completed — also when an attack
       // refuted the row's band (the band was too tight, the bound still holds); not_applicable:
       // the tube stopped, it bounds nothing
-      const bool bound = (c.evidence == "proved" || c.evidence == "refuted") && std::isfinite(c.value);
+      const bool bound = (c.evidence == CheckEvidence::kProved || c.evidence == CheckEvidence::kRefuted) && std::isfinite(c.value);
       g.tube.push_back(bound ? c.value : std::numeric_limits<double>::quiet_NaN());
-      g.tube_evidence = "proved";
+      g.tube_evidence = CheckEvidence::kProved;
       if (const auto at = c.note.find("after t = "); at != std::string::npos && g.tube_after.empty()) {
         const auto end = c.note.find(',', at);
         g.tube_after = c.note.substr(at + 6, end == std::string::npos ? std::string::npos : end - at - 6);
@@ -36,7 +36,7 @@ AttitudeGuarantee attitude_guarantee(const std::vector<Check>& checks, double la
     g.text = fmt::format("guaranteed attitude error: |x1 − x1d| <= {:.3g} rad per channel eventually (Theorem 1, sound "
                          "form: |(e1, e2)| <= {:.3g} from V_res = {:.4g}, plus |λ1| <= {:.3g}; {}), {:.3g}× the settle "
                          "band {:.3g} rad",
-                         g.theorem1, std::sqrt(2 * v_res), v_res, lambda1_bound, g.theorem1_evidence, g.theorem1 / band, band);
+                         g.theorem1, std::sqrt(2 * v_res), v_res, lambda1_bound, *g.theorem1_evidence, g.theorem1 / band, band);
   } else {
     g.text = "guaranteed attitude error: none from Theorem 1 (T1s.residual is not applicable)";
   }
@@ -45,7 +45,7 @@ AttitudeGuarantee attitude_guarantee(const std::vector<Check>& checks, double la
   if (tube_all)
     g.text += fmt::format("; |x1 − x1d| <= [{:.3g}, {:.3g}, {:.3g}] rad after {} for every start and disturbance of the "
                           "class (reachable tube, {})",
-                          g.tube[0], g.tube[1], g.tube[2], g.tube_after.empty() ? "settling" : g.tube_after, g.tube_evidence);
+                          g.tube[0], g.tube[1], g.tube[2], g.tube_after.empty() ? "settling" : g.tube_after, *g.tube_evidence);
   else if (!g.tube.empty())
     g.text += "; the reachable tube bounds no attitude error (it stopped before the horizon: R.peak_error not applicable)";
   return g;
@@ -56,7 +56,7 @@ Check attitude_band_row(const std::vector<Check>& checks, double lambda1_bound, 
   Check c;
   c.id = "G.attitude_band";
   c.channel = "all";
-  c.form = "sound";
+  c.form = CheckForm::kSound;
   c.ref = "Theorem 1 with (10), or the reachable tube (docs/proofs/reach.md): the guarantee against the spec band";
   c.latex = R"(\sup_{t\ge T}|x_{1,j}-x_{1d,j}|\le b_j,\ j=p,q,r)";
   c.value = c.margin = std::numeric_limits<double>::quiet_NaN();
@@ -64,7 +64,7 @@ Check attitude_band_row(const std::vector<Check>& checks, double lambda1_bound, 
   double tube_max = -1, tube_margin = std::numeric_limits<double>::infinity();
   int tube_rows = 0;
   for (const Check& k : checks)
-    if (k.id == "R.peak_error" && (k.evidence == "proved" || k.evidence == "refuted") && std::isfinite(k.value) &&
+    if (k.id == "R.peak_error" && (k.evidence == CheckEvidence::kProved || k.evidence == CheckEvidence::kRefuted) && std::isfinite(k.value) &&
         std::isfinite(k.margin)) {
       ++tube_rows;
       tube_max = std::max(tube_max, k.value);
@@ -74,26 +74,26 @@ Check attitude_band_row(const std::vector<Check>& checks, double lambda1_bound, 
     c.value = tube_max;
     c.margin = tube_margin;
     c.holds = tube_margin >= 0;
-    c.evidence = "proved";
+    c.evidence = CheckEvidence::kProved;
     c.note = fmt::format("reachable tube (proved for every start and disturbance of the class): |x1 − x1d| <= {:.3g} rad "
                          "after {} (largest channel) vs the band: margin {:.3g} rad{}",
                          tube_max, g.tube_after.empty() ? "settling" : g.tube_after, tube_margin,
                          c.holds ? "" : " — the proved bound does NOT fit the band (the band may still hold: the tube "
                                         "over-approximates; R.peak_error's attack is a lower bound on the truth)");
     if (std::isfinite(g.theorem1))
-      c.note += fmt::format("; Theorem 1 alone guarantees {:.3g} rad ({})", g.theorem1, g.theorem1_evidence);
+      c.note += fmt::format("; Theorem 1 alone guarantees {:.3g} rad ({})", g.theorem1, *g.theorem1_evidence);
   } else if (std::isfinite(g.theorem1)) {
     c.value = g.theorem1;
     c.margin = band - g.theorem1;
     c.holds = c.margin >= 0;
-    c.evidence = g.theorem1_evidence;
+    c.evidence = *g.theorem1_evidence;
     c.note = fmt::format("Theorem 1 (sound form): eventually |x1 − x1d| <= sqrt(2 V_res) + λ̄1 = {:.3g} rad per channel, "
                          "{:.3g}× the settle band {:.3g} rad{}",
                          g.theorem1, g.theorem1 / band, band,
                          c.holds ? "" : " — the guarantee does NOT fit the band");
     if (!g.tube.empty()) c.note += "; the reachable tube stopped before its horizon (R.peak_error not applicable)";
   } else {
-    c.evidence = "not_applicable";
+    c.evidence = CheckEvidence::kNotApplicable;
     c.note = "not applicable: no guarantee to compare (T1s.residual is not applicable and the file has no completed "
              "reachable tube)";
   }

@@ -4,6 +4,7 @@
 // report, from the certificate's own rows.
 #pragma once
 
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -15,13 +16,13 @@ struct AttitudeGuarantee {
   /// Theorem 1 (sound form): eventually V <= V_res, so |x1_j − x1d_j| <= |e1_j| + |λ1_j|
   /// <= \sqrt{2 V_res} + λ̄1 by (10) (NaN: T1s.residual not applicable).
   double theorem1 = 0;
-  std::string theorem1_evidence;  ///< T1s.residual's evidence ("sampled": Δ from the run)
+  std::optional<CheckEvidence> theorem1_evidence;  ///< T1s.residual's evidence (sampled: Δ from the run); none: no row
   /// The reachable tube (R.peak_error, per channel p, q, r; empty without reach rows): sup
   /// |x1_j − x1d_j| after `tube_after` s over every start and disturbance of the class — the
   /// rows' values when the tube was completed (proved, or refuted: the band was too tight, the
   /// bound holds), NaN when it stopped (not_applicable).
   std::vector<double> tube;
-  std::string tube_evidence;
+  std::optional<CheckEvidence> tube_evidence;  ///< proved once an R.peak_error row bounds the error; none: no tube
   std::string tube_after;  ///< "t = 2 s" (from the rows' claim)
   double band = 0;         ///< metrics.settle_band, rad: the file's own spec band to compare with
   std::string text;        ///< the sentence

@@ -25,6 +25,7 @@
 #include <vector>
 
 #include "controllers/simulation.h"
+#include "proofs_numeric/certificate.h"
 #include "proofs_numeric/comparison_bound.h"
 #include "proofs_numeric/theorem2_proof.h"
 
@@ -47,7 +48,7 @@ struct BoundSeries {
   /// The simulated V(t) of one trajectory, decimated to <= kSeriesMaxPoints samples keeping the
   /// largest V of each bucket (decimate_max), over the plotted window (series_window).
   std::vector<double> sim_t, sim_v;
-  std::string evidence;  ///< the evidence of the envelope: the row's (proved, sampled, …)
+  CheckEvidence evidence = CheckEvidence::kComputed;  ///< the envelope's evidence: its row's
 };
 
 /// Samples (t, v).

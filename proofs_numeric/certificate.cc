@@ -1,16 +1,19 @@
 #include "proofs_numeric/certificate.h"
 
+#include <ostream>
+
 #include <algorithm>
 
 namespace quadcert::proofs {
 
 namespace {
+// the forms a policy token may name
 bool is_form(const std::string& t) { return t == "printed" || t == "optimised" || t == "sound"; }
 
 bool matches(const Check& c, const std::string& token) {
   if (token == "all") return true;
   if (token == "none") return false;
-  if (is_form(token)) return c.form == token;
+  if (is_form(token)) return to_string(c.form) == token;
   std::string id = token, channel;
   if (const auto colon = token.find(':'); colon != std::string::npos) {
     id = token.substr(0, colon);
@@ -64,9 +67,43 @@ void apply_policy(std::vector<Check>& checks, const Policy& policy) {
   }
 }
 
-bool is_evidence_name(const std::string& e) {
-  return e == "proved" || e == "refuted" || e == "sampled" || e == "simulated" || e == "computed" ||
-         e == "not_applicable";
+std::string_view to_string(CheckEvidence e) {
+  switch (e) {
+    case CheckEvidence::kProved: return "proved";
+    case CheckEvidence::kRefuted: return "refuted";
+    case CheckEvidence::kSampled: return "sampled";
+    case CheckEvidence::kSimulated: return "simulated";
+    case CheckEvidence::kComputed: return "computed";
+    case CheckEvidence::kNotApplicable: return "not_applicable";
+  }
+  return "computed";
+}
+
+std::optional<CheckEvidence> parse_check_evidence(std::string_view s) {
+  for (CheckEvidence e : {CheckEvidence::kProved, CheckEvidence::kRefuted, CheckEvidence::kSampled,
+                          CheckEvidence::kSimulated, CheckEvidence::kComputed, CheckEvidence::kNotApplicable})
+    if (s == to_string(e)) return e;
+  return std::nullopt;
+}
+
+std::string_view to_string(CheckForm f) {
+  switch (f) {
+    case CheckForm::kPrinted: return "printed";
+    case CheckForm::kOptimised: return "optimised";
+    case CheckForm::kSound: return "sound";
+    case CheckForm::kMargin: return "margin";
+    case CheckForm::kTube: return "tube";
+  }
+  return "printed";
+}
+
+std::ostream& operator<<(std::ostream& os, CheckEvidence e) { return os << to_string(e); }
+std::ostream& operator<<(std::ostream& os, CheckForm f) { return os << to_string(f); }
+
+std::optional<CheckForm> parse_check_form(std::string_view s) {
+  for (CheckForm f : {CheckForm::kPrinted, CheckForm::kOptimised, CheckForm::kSound, CheckForm::kMargin, CheckForm::kTube})
+    if (s == to_string(f)) return f;
+  return std::nullopt;
 }
 
 EvidenceSummary evidence_summary(const std::vector<Check>& checks) {
@@ -74,11 +111,11 @@ EvidenceSummary evidence_summary(const std::vector<Check>& checks) {
   for (const Check& c : checks) {
     if (!c.required) continue;
     ++s.required;
-    if (c.evidence == "proved") ++s.proved;
-    else if (c.evidence == "refuted") ++s.refuted;
-    else if (c.evidence == "sampled") ++s.sampled;
-    else if (c.evidence == "simulated") ++s.simulated;
-    else if (c.evidence == "not_applicable") ++s.not_applicable;
+    if (c.evidence == CheckEvidence::kProved) ++s.proved;
+    else if (c.evidence == CheckEvidence::kRefuted) ++s.refuted;
+    else if (c.evidence == CheckEvidence::kSampled) ++s.sampled;
+    else if (c.evidence == CheckEvidence::kSimulated) ++s.simulated;
+    else if (c.evidence == CheckEvidence::kNotApplicable) ++s.not_applicable;
     else ++s.computed;
   }
   if (s.required == 0) {

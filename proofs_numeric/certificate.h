@@ -2,7 +2,12 @@
 // certificate.json), and the policy deciding which rows must hold.
 #pragma once
 
+#include <fmt/format.h>
+
+#include <iosfwd>
 #include <limits>
+#include <optional>
+#include <string_view>
 #include <string>
 #include <vector>
 
@@ -28,11 +33,40 @@ struct Hint {
   std::vector<HintTerm> terms;     ///< the one or two parameters of largest |dm/dp|·|p|
 };
 
+/// What a row's verdict rests on.
+enum class CheckEvidence {
+  kProved,         ///< interval arithmetic with outward rounding on the whole stated set
+  kRefuted,        ///< a point or a run that violates it
+  kSampled,        ///< a falsifier found no counterexample
+  kSimulated,      ///< a bound compared with a simulation of the same event
+  kComputed,       ///< a closed-form number evaluated in floating point, not outward-rounded
+  kNotApplicable,  ///< a premise is refuted or missing, so the row says nothing
+};
+/// "proved", "refuted", "sampled", "simulated", "computed", "not_applicable".
+std::string_view to_string(CheckEvidence e);
+/// The evidence named `s`; nullopt when `s` names none.
+std::optional<CheckEvidence> parse_check_evidence(std::string_view s);
+
+/// Which statement of a condition a row checks.
+enum class CheckForm {
+  kPrinted,    ///< the paper's condition as printed
+  kOptimised,  ///< the printed form with its free constants optimised
+  kSound,      ///< the sound replacement (docs/proofs/)
+  kMargin,     ///< a robustness margin of the loop against its threshold (M.*)
+  kTube,       ///< a bound of the proved reachable tube (R.*)
+};
+/// "printed", "optimised", "sound", "margin", "tube".
+std::string_view to_string(CheckForm f);
+std::optional<CheckForm> parse_check_form(std::string_view s);
+/// Writes the name (test failure messages, logs).
+std::ostream& operator<<(std::ostream& os, CheckEvidence e);
+std::ostream& operator<<(std::ostream& os, CheckForm f);
+
 /// One checked condition.
 struct Check {
   std::string id;       ///< e.g. "T2.Pi", "T1s.direct"
   std::string channel;  ///< "p", "q", "r" (or "all" for the joint, channel-coupled sound forms)
-  std::string form;     ///< "printed", "optimised" or "sound"
+  CheckForm form = CheckForm::kPrinted;
   double value = 0.0;   ///< the number checked (NaN: not computable, see note)
   double margin = 0.0;  ///< > 0 (or >= 0 for bounds) when it holds; distance to failing
   bool holds = false;
@@ -46,20 +80,14 @@ struct Check {
   /// required vacuous row passes; its note says VACUOUS and why (it measures no convergence
   /// time). What the gains guarantee is then judged by G.attitude_band.
   bool vacuous = false;
-  /// What the verdict rests on: "proved" (interval arithmetic with outward rounding on the whole
-  /// stated set), "refuted" (a point or a run that violates it), "sampled" (a falsifier found no
-  /// counterexample), "simulated" (a bound compared with a simulation of the same event),
-  /// "computed" (a closed-form number evaluated in floating point, not outward-rounded),
-  /// "not_applicable" (a premise is refuted or missing, so the row says nothing).
-  std::string evidence = "computed";
+  /// What the verdict rests on.
+  CheckEvidence evidence = CheckEvidence::kComputed;
   /// Bound rows: bound / simulated time of the same event (NaN: not a bound, or no simulated time).
   double ratio_to_simulation = std::numeric_limits<double>::quiet_NaN();
   /// Failing required rows: the computed hint (certify_hints.h); empty text otherwise.
   Hint hint{};
 };
 
-/// The evidence names a Check may carry.
-bool is_evidence_name(const std::string& e);
 
 /// Which checks are required: a list of tokens, each one of
 ///   "printed" | "optimised" | "sound"   every check of that form;
@@ -100,3 +128,17 @@ EvidenceSummary evidence_summary(const std::vector<Check>& checks);
 std::vector<std::string> split_list(const std::string& s);
 
 }  // namespace quadcert::proofs
+
+// `fmt::format("{}", evidence)` and `… form` print the names above.
+template <>
+struct fmt::formatter<quadcert::proofs::CheckEvidence> : fmt::formatter<std::string_view> {
+  auto format(quadcert::proofs::CheckEvidence e, fmt::format_context& ctx) const {
+    return fmt::formatter<std::string_view>::format(quadcert::proofs::to_string(e), ctx);
+  }
+};
+template <>
+struct fmt::formatter<quadcert::proofs::CheckForm> : fmt::formatter<std::string_view> {
+  auto format(quadcert::proofs::CheckForm f, fmt::format_context& ctx) const {
+    return fmt::formatter<std::string_view>::format(quadcert::proofs::to_string(f), ctx);
+  }
+};

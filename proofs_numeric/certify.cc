@@ -90,10 +90,10 @@ CertifyResult certify(const controllers::Scenario& cfg, const CertifyParams& par
   printed.d32 = s.d32;
   for (int j = 0; j < 3; ++j) {
     const double V0 = v1_of(sim1.records.front(), j);
-    t1_channel_rows(checks, "printed", j, g, printed, sim1.records, ap, s, t0, horizon, V0, run_note);
+    t1_channel_rows(checks, CheckForm::kPrinted, j, g, printed, sim1.records, ap, s, t0, horizon, V0, run_note);
     const T1Optimum opt = optimise_t1_printed(ChannelGains::of(g, j), g.m, g.n, sim1.records,
                                                               j, s.lemma4_theta, V0, horizon);
-    t1_channel_rows(checks, "optimised", j, g, opt.constants, sim1.records, ap, s, t0, horizon, V0,
+    t1_channel_rows(checks, CheckForm::kOptimised, j, g, opt.constants, sim1.records, ap, s, t0, horizon, V0,
                     "; objective: smallest V_res·max(1, T/horizon) (Lemma 4)");
   }
 
@@ -149,7 +149,7 @@ CertifyResult certify(const controllers::Scenario& cfg, const CertifyParams& par
       throw std::logic_error("certify: check id " + c.id + " missing from known_check_ids()");
   // a row the simulation refutes is failed, never "vacuous"
   for (Check& c : checks)
-    if (c.evidence == "refuted" && c.vacuous) grade_contradicted(c);
+    if (c.evidence == CheckEvidence::kRefuted && c.vacuous) grade_contradicted(c);
   apply_policy(checks, s.policy);
   hints.scenario = &cfg;
   hints.loop1 = &loop1;

@@ -32,7 +32,7 @@ std::vector<Check> every_check() {
         Check c;
         c.id = id;
         c.channel = ch;
-        c.form = form;
+        c.form = *parse_check_form(form);
         out.push_back(c);
       }
   return out;
@@ -99,7 +99,7 @@ CertifiedRuns select_certified_runs(const controllers::Scenario& cfg, const Cert
   return out;
 }
 
-void t1_gain_rows(std::vector<Check>& out, const std::string& form, int j, const controllers::FacmGains& g,
+void t1_gain_rows(std::vector<Check>& out, CheckForm form, int j, const controllers::FacmGains& g,
                   const T1Constants& k, const std::string& extra_note) {
   const std::string ch = kChannel[j];
   const T1Coefficients co = t1_printed_coefficients(ChannelGains::of(g, j), g.m, g.n, k);
@@ -122,7 +122,7 @@ void a1_rate_row(std::vector<Check>& out, int j, double vartheta, const std::vec
       worst = std::max(worst, std::abs(jp.size[j]));
     }
   const bool ok = jn.empty();
-  out.push_back({"A1.rate_bound", kChannel[j], "printed", vartheta, ok ? 0.0 : -worst, ok, false, "Assumption 1",
+  out.push_back({"A1.rate_bound", kChannel[j], CheckForm::kPrinted, vartheta, ok ? 0.0 : -worst, ok, false, "Assumption 1",
                  ok ? fmt::format("|ḋ| <= ϑ = {} rad/s³ (analytic, {})", g4(vartheta), kind)
                     : fmt::format("ϑ = {} rad/s³ between jumps, but d jumps by {}: |ḋ| is unbounded, "
                                   "Assumption 1 fails (Theorem 2 applies only between jumps)",
@@ -133,12 +133,12 @@ void a1_rate_row(std::vector<Check>& out, int j, double vartheta, const std::vec
 void t2_printed_gain_rows(std::vector<Check>& out, const std::string& ch, const T2Channel& c, const T2Printed& pr,
                           const std::string& variant) {
   const Sym2 P = t2_P(c.a1, pr.P11);
-  out.push_back({"T2.P", ch, "printed", P.lambda_min(), P.lambda_min(), P.positive_definite(), false,
+  out.push_back({"T2.P", ch, CheckForm::kPrinted, P.lambda_min(), P.lambda_min(), P.positive_definite(), false,
                  "Theorem 2, eq. (35)",
                  fmt::format("P11 = {} (best for Π), 2P11 − a1² = {}", g4(pr.P11), g4(2 * pr.P11 - c.a1 * c.a1)),
                  R"(P=\begin{bmatrix}P_{11}&-a_1\\-a_1&2\end{bmatrix}\succ0\iff 2P_{11}>a_1^2)"});
   const double inf_eig = t2_min_eig_on(c, pr.P11, 0.0, 1.0, false);
-  Check pi{"T2.Pi", ch, "printed", inf_eig, inf_eig, pr.holds_on_all && inf_eig > 0, false, "Theorem 2, eq. (34)", "",
+  Check pi{"T2.Pi", ch, CheckForm::kPrinted, inf_eig, inf_eig, pr.holds_on_all && inf_eig > 0, false, "Theorem 2, eq. (34)", "",
            R"(\Pi(r)\succ0\ \ \forall r\in(0,1),\ r=\tanh(k|z_1|))"};
   if (pr.r.empty)
     pi.note = pr.why;
@@ -154,15 +154,15 @@ void t2_printed_gain_rows(std::vector<Check>& out, const std::string& ch, const 
 void t2_sound_gain_rows(std::vector<Check>& out, const std::string& ch, const T2Channel& c, const T2Sound& so,
                         const CertifyParams& s, const std::string& variant) {
   const Sym2 Ps = t2_P(c.a1, so.P11);
-  out.push_back({"T2s.P", ch, "sound", Ps.lambda_min(), Ps.lambda_min(), Ps.positive_definite() && so.P11 > 0, false,
+  out.push_back({"T2s.P", ch, CheckForm::kSound, Ps.lambda_min(), Ps.lambda_min(), Ps.positive_definite() && so.P11 > 0, false,
                  kRefT2s, fmt::format("P11 = {}", g4(so.P11)), R"(2P_{11}>a_1^2)"});
   out.push_back(
-      {"T2s.Pi", ch, "sound", so.pi0, so.pi0, so.pi0 > 0, false, kRefT2s,
+      {"T2s.Pi", ch, CheckForm::kSound, so.pi0, so.pi0, so.pi0 > 0, false, kRefT2s,
        so.pi0 > 0 ? fmt::format("min over r∈[r0, 1] of λmin(Π_s(r)) with r0 = {} (|z1| >= δ = {} rad/s){}", g4(so.r0),
                                 g4(so.delta), variant)
                   : so.why + variant,
        R"(\min_{r\in[r_0,1]}\lambda_{\min}(\Pi_s(r))>0,\ \Pi_s\text{ with }|P_{11}+(a_1^2-4a_2)r|+4\vartheta)"});
-  out.push_back({"T2s.residual", ch, "sound", so.z2_bound, s.z2_target > 0 ? s.z2_target - so.z2_bound : kNaN,
+  out.push_back({"T2s.residual", ch, CheckForm::kSound, so.z2_bound, s.z2_target > 0 ? s.z2_target - so.z2_bound : kNaN,
                  so.V_b > 0 && so.pi0 > 0 && (s.z2_target == 0 || so.z2_bound <= s.z2_target), false, kRefT2s,
                  fmt::format("ultimate |d − d̂| <= {} rad/s² (target {}), |z1| <= {} rad/s; V_b = {}, ρ = {}, "
                              "γ = {}; objective: smallest |z2| bound among (P11, r0) with γ >= γ_max/10{}",
@@ -184,7 +184,7 @@ ConditionsResult certify_conditions(const controllers::Scenario& cfg, const Cert
   T1Constants printed;
   printed.d31 = s.d31;
   printed.d32 = s.d32;
-  for (int j = 0; j < 3; ++j) t1_gain_rows(checks, "printed", j, loop1.gains, printed, fmt::format(" (gains: {})", run1.label));
+  for (int j = 0; j < 3; ++j) t1_gain_rows(checks, CheckForm::kPrinted, j, loop1.gains, printed, fmt::format(" (gains: {})", run1.label));
   {
     std::vector<std::string> sampled_runs, filter_runs, other_law_runs;
     for (const auto* lp : {&loop1, &loop2}) {

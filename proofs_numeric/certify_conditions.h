@@ -34,7 +34,7 @@ CertifiedRuns select_certified_runs(const controllers::Scenario& scenario, const
 
 /// T1.h1 and T1.h2 of one form for channel j: h1 = min{2c1 − k1²ω1 − b1²ωb, 2c3 − k3²ω3},
 /// h2 = 2^v min{c2 − k2 n/(m+n) d31^{−m/n}, c4 − k4 n/(m+n) d32^{−m/n}} of Theorem 1 (27).
-void t1_gain_rows(std::vector<Check>& out, const std::string& form, int j, const controllers::FacmGains& g,
+void t1_gain_rows(std::vector<Check>& out, CheckForm form, int j, const controllers::FacmGains& g,
                   const T1Constants& k, const std::string& extra_note);
 
 /// A1.rate_bound of channel j: |ḋ_j| <= ϑ_j (Assumption 1), failing when d jumps on channel j.

@@ -202,8 +202,8 @@ Hint hint_for(const Check& row, const HintContext& ctx) {
   // no derivative to give: the text says so, and what would move the row (never a worse start)
   Hint h;
   h.text = fmt::format("{}[{}]: no gain hint is computed for this row; its note says what fails ({})", row.id,
-                       row.channel, row.evidence == "not_applicable" ? "a premise is missing or refuted: fix that row first"
-                                : row.evidence == "refuted"      ? "a point or a run violates it"
+                       row.channel, row.evidence == CheckEvidence::kNotApplicable ? "a premise is missing or refuted: fix that row first"
+                                : row.evidence == CheckEvidence::kRefuted      ? "a point or a run violates it"
                                                                  : "the bound against its limit");
   return h;
 }

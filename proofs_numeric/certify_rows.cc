@@ -30,7 +30,7 @@ std::string g4(double v) {
   return fmt::format("{:.4g}", v);
 }
 
-Check direct_row(const std::string& id, const std::string& ch, const std::string& form, const std::string& ref,
+Check direct_row(const std::string& id, const std::string& ch, CheckForm form, const std::string& ref,
                  const DirectCheckResult& r, const Box& box, const std::string& what,
                  const std::string& latex) {
   if (r.status == DirectStatus::kNumericalFailure)
@@ -41,11 +41,11 @@ Check direct_row(const std::string& id, const std::string& ch, const std::string
             "not applicable: " + what + " is an empty set: " + r.message +
                 " (the box lies inside the claimed residual set; enlarge certify.box)",
             latex};
-    c.evidence = "not_applicable";
+    c.evidence = CheckEvidence::kNotApplicable;
     return c;
   }
   Check c{id, ch, form, r.worst, -r.worst, r.status == DirectStatus::kHolds, false, ref, "", latex};
-  c.evidence = c.holds ? "sampled" : "refuted";
+  c.evidence = c.holds ? CheckEvidence::kSampled : CheckEvidence::kRefuted;
   c.note = fmt::format("{}: max violation {} (sampled {}) at {}; {}", what, g4(r.worst), g4(r.worst_sampled),
                        r.where(box.names), r.message);
   if (c.holds) c.note += "; no violation found on the box (a falsifier, not a proof)";
@@ -56,7 +56,7 @@ Check direct_row(const std::string& id, const std::string& ch, const std::string
 void premise_refuted(Check& c, const std::string& premise_id) {
   c.holds = false;
   c.vacuous = false;
-  c.evidence = "not_applicable";
+  c.evidence = CheckEvidence::kNotApplicable;
   c.margin = kNaN;
   c.ratio_to_simulation = kNaN;
   c.note = "not applicable: premise refuted by " + premise_id + " (its falsifier found a violation); was: " + c.note;
@@ -85,9 +85,9 @@ T1Point eval_t1(const controllers::ClosedLoopParams& p, const std::vector<double
 Check t1_invariant_domain_row(const CertifyParams& s, double theta_d_max, double c_top, const std::string& ref) {
   const Interval room = Interval(s.theta_max) - Interval(theta_d_max) - Interval(s.box_lambda1);
   const Interval c_theta = room.hi <= 0 ? Interval(0.0) : Interval(0.5) * sqr(max(room, Interval(0.0)));
-  Check c{"T1s.invariant_domain", "all", "sound", c_theta.lo, c_theta.lo - c_top, c_theta.lo >= c_top, false, ref, "",
+  Check c{"T1s.invariant_domain", "all", CheckForm::kSound, c_theta.lo, c_theta.lo - c_top, c_theta.lo >= c_top, false, ref, "",
           R"(c_\theta=\tfrac12(\bar\theta-\max_t|\theta_d|-\bar\lambda_1)^2\ge c_{top}\ \Rightarrow\ \{V\le c_{top}\}\subset\{|\theta|\le\bar\theta\})"};
-  c.evidence = c.holds ? "proved" : "computed";
+  c.evidence = c.holds ? CheckEvidence::kProved : CheckEvidence::kComputed;
   c.note = fmt::format(
       "the largest {{V <= c}} inside |θ| <= θ̄ = {} for every |λ1| <= {} is c_θ = ½(θ̄ − max|θd| − λ̄1)² = {} (max|θd| "
       "= {} rad, exact for the file's reference) vs the top of the proved set c_top = {}: {}",
@@ -127,7 +127,7 @@ const char* const kLatexSettle = R"(T\le\max\{\tfrac{\ln((\theta h_1V_0^{1-v}+h_
 const char* const kLatexDirect1 = R"(\max_{\text{box}}\ \dot V_1+h_1V_1+h_2V_1^{\frac{m+n}{2n}}-\Xi\le 0)";
 
 /// The Theorem 1 rows of one form for channel j (printed or optimised).
-void t1_channel_rows(std::vector<Check>& out, const std::string& form, int j, const controllers::FacmGains& g,
+void t1_channel_rows(std::vector<Check>& out, CheckForm form, int j, const controllers::FacmGains& g,
                      const T1Constants& k, const std::vector<Record>& recs, const controllers::ClosedLoopParams& ap,
                      const CertifyParams& s, double t0, double horizon, double V0, const std::string& extra_note) {
   const std::string ch = kChannel[j];
@@ -144,7 +144,7 @@ void t1_channel_rows(std::vector<Check>& out, const std::string& form, int j, co
     return T1Terms{Vd, co.h1 * V, co.h2 * std::pow(V, v), t1_printed_xi(cg, g.m, g.n, k, q.lambda1[j], q.lambda2[j])};
   };
   DirectCheckParams dp = s.direct;
-  dp.seed = s.direct.seed + 17u * static_cast<unsigned>(j) + (form == "printed" ? 0u : 1000u);
+  dp.seed = s.direct.seed + 17u * static_cast<unsigned>(j) + (form == CheckForm::kPrinted ? 0u : 1000u);
   const auto r = maximise_violation([&](const std::vector<double>& y) { return terms(y).relative(); }, box, dp);
   Check row = direct_row("T1.direct", ch, form, kRefT1, r, box,
                          "relative violation (V̇1 + h1V1 + h2V1^v − Ξ)/(|V̇1| + |h1|V1 + |h2|V1^v + Ξ) on the true loop "
@@ -157,12 +157,12 @@ void t1_channel_rows(std::vector<Check>& out, const std::string& form, int j, co
   Check res{"T1.residual", ch, form, b.applicable ? b.residual : kNaN, kNaN, b.applicable, false,
             "Theorem 1, eq. (27) with Lemma 4", "", kLatexRes};
   res.margin = res.value;
-  res.evidence = b.applicable ? "sampled" : "not_applicable";
+  res.evidence = b.applicable ? CheckEvidence::kSampled : CheckEvidence::kNotApplicable;
   res.note = b.applicable ? fmt::format("Δ = sup Ξ along the simulated run = {}; residual set V1 <= {} (|e| <= {})",
                                         g4(delta), g4(b.residual), g4(std::sqrt(2 * b.residual)))
                           : fmt::format("Δ = {}; no residual set: h1 > 0 and h2 > 0 are needed", g4(delta));
   Check st = settling_check("T1.settling_bound", ch, form, b, recs, j, horizon, kLatexSettle);
-  if (row.evidence == "refuted") {
+  if (row.evidence == CheckEvidence::kRefuted) {
     premise_refuted(res, "T1.direct");
     premise_refuted(st, "T1.direct");
   }

@@ -23,7 +23,7 @@ std::string g4(double v);
 /// The row of a direct check: holds (sampled) when no violation was found, refuted otherwise,
 /// vacuous when the box lies inside the claimed residual set. Throws NumericalError when the
 /// falsifier could not run.
-Check direct_row(const std::string& id, const std::string& ch, const std::string& form, const std::string& ref,
+Check direct_row(const std::string& id, const std::string& ch, CheckForm form, const std::string& ref,
                  const DirectCheckResult& r, const Box& box, const std::string& what, const std::string& latex);
 
 /// A row whose premise is refuted by its own direct check: it says nothing (holds = false).
@@ -69,7 +69,7 @@ extern const char* const kLatexRes;
 extern const char* const kLatexSettle;
 
 /// The Theorem 1 rows of one form (printed or optimised) for channel j.
-void t1_channel_rows(std::vector<Check>& out, const std::string& form, int j, const controllers::FacmGains& g,
+void t1_channel_rows(std::vector<Check>& out, CheckForm form, int j, const controllers::FacmGains& g,
                      const T1Constants& k, const std::vector<controllers::Record>& recs,
                      const controllers::ClosedLoopParams& ap, const CertifyParams& s, double t0, double horizon,
                      double V0, const std::string& extra_note);

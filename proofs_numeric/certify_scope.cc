@@ -40,7 +40,7 @@ AuthorityMaxima authority_rows(std::vector<Check>& out, const controllers::Close
     }
   for (int j = 0; j < 3; ++j) {
     const double need = loop.plant.J[j] * (D[j] + xdd[j] + bmax[j]);
-    Check c{"S.authority", kChannel[j], "sound", need, loop.plant.u_max[j] - need, need <= loop.plant.u_max[j],
+    Check c{"S.authority", kChannel[j], CheckForm::kSound, need, loop.plant.u_max[j] - need, need <= loop.plant.u_max[j],
             false, "Theorem 1 and 2, premise: the torque limit (9)",
             fmt::format("J·(D + max|ẍ1d| + max|B(x2)|) = {}·({} + {} + {}) = {} N·m vs u_max = {} N·m{}",
                         g4(loop.plant.J[j]), g4(D[j]), g4(xdd[j]), g4(bmax[j]), g4(need), g4(loop.plant.u_max[j]),
@@ -48,7 +48,7 @@ AuthorityMaxima authority_rows(std::vector<Check>& out, const controllers::Close
                                                    : ": the torque limit cannot reject the worst disturbance of "
                                                      "the class — no gains can certify this loop"),
             R"(J_j(D_j+\max|\ddot x_{1d,j}|+\max|B_j(x_2)|)\le u_{j,\max})"};
-    c.evidence = c.holds ? "simulated" : "refuted";
+    c.evidence = c.holds ? CheckEvidence::kSimulated : CheckEvidence::kRefuted;
     c.note += fmt::format("; a necessary condition (the torque that holds the reference against the class), not a "
                           "bound on the feedback's transients: the runs' own commanded |u| peaks at {}× u_max{}",
                           g4(peak[j]),
@@ -65,9 +65,9 @@ AuthorityMaxima authority_rows(std::vector<Check>& out, const controllers::Close
 namespace {
 void scope_row(std::vector<Check>& out, const std::string& id, const std::string& what,
                const std::vector<std::string>& runs) {
-  Check c{id, "all", "sound", static_cast<double>(runs.size()), std::numeric_limits<double>::quiet_NaN(),
+  Check c{id, "all", CheckForm::kSound, static_cast<double>(runs.size()), std::numeric_limits<double>::quiet_NaN(),
           runs.empty(), false, "Theorem 1 and 2, scope", "", ""};
-  c.evidence = runs.empty() ? "computed" : "not_applicable";
+  c.evidence = runs.empty() ? CheckEvidence::kComputed : CheckEvidence::kNotApplicable;
   std::string names;
   for (const auto& n : runs) names += (names.empty() ? "" : ", ") + n;
   c.note = runs.empty() ? fmt::format("no run of the file uses {}", what)

@@ -50,33 +50,33 @@ void t1s_premise_rows(const T1SoundInputs& in, const T1SoundBasis& basis, std::v
   const bool with_z = in.with_z;
   const auto& co = opt.coefficients;
   const std::string& ref = kRef;
-  checks.push_back({"T1s.domain", "all", "sound", max_theta, s.theta_max - max_theta, max_theta <= s.theta_max, false,
+  checks.push_back({"T1s.domain", "all", CheckForm::kSound, max_theta, s.theta_max - max_theta, max_theta <= s.theta_max, false,
                     ref,
                     fmt::format("max |θ| along the run = {} rad <= θ̄ = {} rad, where ‖A(x1)‖₂ <= {}", g4(max_theta),
                                 g4(s.theta_max), g4(a)),
                     R"(\sup_t|\theta(t)|\le\bar\theta,\ \|A(x_1)\|_2\le\sqrt{1+\sin\bar\theta}/\cos\bar\theta)"});
-  checks.back().evidence = max_theta <= s.theta_max ? "simulated" : "refuted";
-  checks.push_back({"T1s.h1", "all", "sound", co.h1, co.h1, co.h1 > 0, false, ref,
+  checks.back().evidence = max_theta <= s.theta_max ? CheckEvidence::kSimulated : CheckEvidence::kRefuted;
+  checks.push_back({"T1s.h1", "all", CheckForm::kSound, co.h1, co.h1, co.h1 > 0, false, ref,
                     fmt::format("min over channels of min{{2c1 − k1²ω1 − b1²ωb − aωc − aωl, 2c3 − k3²ω3 − a/ωc{}}} "
                                 "= min{{{}, {}}} with a = {}, {}",
                                 with_z ? " − ωz" : "", g4(co.h1_e1), g4(co.h1_e2), g4(a),
                                 constants_text(opt.constants, true)),
                     R"(h_1^s=\min_j\min\{2c_1-k_1^2\omega_1-b_1^2\omega_b-a\omega_c-a\omega_l,\;2c_3-k_3^2\omega_3-a/\omega_c-\omega_z\}>0)"});
-  checks.push_back({"T1s.h2", "all", "sound", co.h2, co.h2, co.h2 > 0, false, ref,
+  checks.push_back({"T1s.h2", "all", CheckForm::kSound, co.h2, co.h2, co.h2 > 0, false, ref,
                     fmt::format("2^v·min over channels {{{}, {}}}", g4(co.h2_e1), g4(co.h2_e2)),
                     R"(h_2^s=2^{v}\min_j\min\{c_2-k_2\tfrac{n}{m+n}d_{31}^{-m/n},c_4-k_4\tfrac{n}{m+n}d_{32}^{-m/n}\}>0)"});
   const auto& b = opt.bound;
-  Check res{"T1s.residual", "all", "sound", b.applicable ? b.residual : kNaN, kNaN, b.applicable, false, ref, "",
+  Check res{"T1s.residual", "all", CheckForm::kSound, b.applicable ? b.residual : kNaN, kNaN, b.applicable, false, ref, "",
             kLatexRes};
   res.margin = res.value;
-  res.evidence = b.applicable ? "sampled" : "not_applicable";
+  res.evidence = b.applicable ? CheckEvidence::kSampled : CheckEvidence::kNotApplicable;
   res.note = fmt::format(
       "V = Σ_j(½e1²+½e2²); Δ = sup Ξ^s along the run = {}{}; residual set V <= {} (|(e1,e2)| <= {}); objective: "
       "smallest V_res·max(1, T/horizon) over (ω1, ωb, ω3, ωc, ωl, ωz, d31, d32), {} evaluations",
       g4(opt.delta), with_z ? " (includes |d − d̂|²/(2ωz))" : "", g4(b.residual), g4(std::sqrt(2 * b.residual)),
       opt.evals);
   checks.push_back(res);
-  Check st = settling_check("T1s.settling_bound", "all", "sound", b, in.records, -1, in.horizon, kLatexSettle);
+  Check st = settling_check("T1s.settling_bound", "all", CheckForm::kSound, b, in.records, -1, in.horizon, kLatexSettle);
   st.ref = ref;
   if (max_theta > s.theta_max) {
     st.holds = false;
@@ -155,10 +155,10 @@ Check t1s_bound_row(const T1SoundInputs& in, const T1SoundBasis& basis, const T1
   const double V0 = basis.V0, horizon = in.horizon;
   const double level_sim = std::max(target, 1e-6 * V0);
   const double t_sim = time_in_for_good(in.records, [](const Record& rec) { return v1_of(rec, -1); }, level_sim);
-  Check c{id, "all", "sound", kNaN, kNaN, false, false, kRef, "", latex};
-  c.evidence = pf.proved ? "simulated" : "sampled";
+  Check c{id, "all", CheckForm::kSound, kNaN, kNaN, false, false, kRef, "", latex};
+  c.evidence = pf.proved ? CheckEvidence::kSimulated : CheckEvidence::kSampled;
   if (!b.applicable || cb.evidence != Evidence::kProved) {
-    c.evidence = "not_applicable";
+    c.evidence = CheckEvidence::kNotApplicable;
     c.note = "not applicable: " + (b.applicable ? cb.message : std::string("h1 > 0 and h2 > 0 are needed"));
     return c;
   }
@@ -208,8 +208,8 @@ void t1s_comparison_rows(const T1SoundInputs& in, const T1SoundBasis& basis, con
   const double V0 = basis.V0;
   if (!b.applicable) {
     for (const char* id : {"T1s.settling_comparison", "T1s.exponential_phase"}) {
-      Check c{id, "all", "sound", kNaN, kNaN, false, false, kRef, "not applicable: h1 > 0 and h2 > 0 are needed", ""};
-      c.evidence = "not_applicable";
+      Check c{id, "all", CheckForm::kSound, kNaN, kNaN, false, false, kRef, "not applicable: h1 > 0 and h2 > 0 are needed", ""};
+      c.evidence = CheckEvidence::kNotApplicable;
       checks.push_back(c);
     }
     return;
@@ -222,7 +222,7 @@ void t1s_comparison_rows(const T1SoundInputs& in, const T1SoundBasis& basis, con
                                  b.residual,
                                  "comparison lemma, v̇ = −h1v − h2v^ν + Δ from V0 to V_res, validated integral",
                                  R"(T\le\int_{V_{res}}^{V_0}\frac{dv}{h_1v+h_2v^{\nu}-\Delta}\ \ge T_{sim})"));
-  const bool settling_applies = checks.back().evidence != "not_applicable";
+  const bool settling_applies = checks.back().evidence != CheckEvidence::kNotApplicable;
   checks.push_back(t1s_bound_row(in, basis, pf, "T1s.exponential_phase",
                                  exponential_phase_time(ode, s.lemma4_theta, V0, target_e), target_e,
                                  fmt::format("exponential phase V̇ <= −θh1V above V_θ = Δ/((1−θ)h1) = {}, θ = {}, to "
@@ -270,7 +270,7 @@ Check t1s_direct_row(const T1SoundInputs& in, const T1SoundBasis& basis, const T
   DirectCheckParams dp = s.direct;
   dp.seed = s.direct.seed + 5000u;
   const auto r = maximise_violation([&](const std::vector<double>& y) { return terms(y).relative(); }, box, dp);
-  Check row = direct_row("T1s.direct", "all", "sound", kRef, r, box,
+  Check row = direct_row("T1s.direct", "all", CheckForm::kSound, kRef, r, box,
                          fmt::format("relative violation (V̇ + h1V + h2V^v − Ξ^s)/(|V̇| + h1V + h2V^v + Ξ^s) on the "
                                      "true loop, |θ| <= {}, |d − d̂| within the run's sup",
                                      g4(basis.theta)),
@@ -298,7 +298,7 @@ Check t1s_direct_row(const T1SoundInputs& in, const T1SoundBasis& basis, const T
                row.note;
     row.value = proved;
     row.margin = -proved;
-    row.evidence = "proved";
+    row.evidence = CheckEvidence::kProved;
     // what the proof excludes (theorem1.md §8): off the guard slabs of ẋ2d
     row.note += fmt::format("; proved off the slabs |e1,j| < gains.guard_eps = {} rad, where the implemented ẋ2d "
                             "uses a guarded slope of sig^α, so ė2 differs from (17) there and the identity of step "
@@ -319,7 +319,7 @@ void t1_sound_rows(const T1SoundInputs& in, std::vector<Check>& checks, std::vec
   const T1PremiseProof pf = t1s_prove_premise(in, basis);
   t1s_comparison_rows(in, basis, pf, checks, series);
   const Check row = t1s_direct_row(in, basis, pf);
-  if (row.evidence == "refuted")
+  if (row.evidence == CheckEvidence::kRefuted)
     for (std::size_t i = first; i < checks.size(); ++i)
       for (const char* id : {"T1s.residual", "T1s.settling_bound", "T1s.settling_comparison", "T1s.exponential_phase"})
         if (checks[i].id == id) premise_refuted(checks[i], "T1s.direct");

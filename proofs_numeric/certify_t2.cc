@@ -65,14 +65,14 @@ std::vector<T2Segment> t2_segments(const T2ChannelInputs& in, double a1, double 
   return out;
 }
 
-Check t2_time_row(const T2ChannelInputs& in, const std::string& id, const std::string& form, const std::string& ref,
+Check t2_time_row(const T2ChannelInputs& in, const std::string& id, CheckForm form, const std::string& ref,
                   bool premise, const std::string& premise_note, double a1, double P11, double level,
-                  const std::function<double(double)>& bound, const std::string& latex, const std::string& evidence) {
+                  const std::function<double(double)>& bound, const std::string& latex, CheckEvidence evidence) {
   Check r{id, kChannel[in.j], form, kNaN, kNaN, false, false, ref, "", latex};
-  r.evidence = premise ? evidence : "not_applicable";
+  r.evidence = premise ? evidence : CheckEvidence::kNotApplicable;
   if (!(level >= 0) || !std::isfinite(level)) {
     r.note = "no level to measure against: " + premise_note;
-    r.evidence = "not_applicable";
+    r.evidence = CheckEvidence::kNotApplicable;
     return r;
   }
   bool ok = true;
@@ -108,7 +108,7 @@ Check t2_time_row(const T2ChannelInputs& in, const std::string& id, const std::s
   const double m = any_outside ? outside_margin : worst_margin;
   r.margin = std::isfinite(m) ? m : kNaN;
   if (worst_ratio > 0) r.ratio_to_simulation = worst_ratio;
-  if (premise && !ok) r.evidence = "refuted";  // a simulated segment takes longer than the bound
+  if (premise && !ok) r.evidence = CheckEvidence::kRefuted;  // a simulated segment takes longer than the bound
   r.holds = premise && ok && std::isfinite(first_bound);
   // vacuous only when not contradicted (a segment taking longer than its bound fails) and the
   // premise holds (without it the row says nothing: not applicable, never "holds trivially")
@@ -137,7 +137,7 @@ Check t2_direct_row(const T2ChannelInputs& in, const T2Channel& c, const T2Print
   DirectCheckParams dp = s.direct;
   dp.seed = s.direct.seed + 7000u + static_cast<unsigned>(in.j);
   const auto r = maximise_violation(f, box, dp);
-  return direct_row("T2.direct", kChannel[in.j], "printed", "Theorem 2, eq. (44)", r, box,
+  return direct_row("T2.direct", kChannel[in.j], CheckForm::kPrinted, "Theorem 2, eq. (44)", r, box,
                     fmt::format("V̇_FDO on (32)–(33), |ḋ| <= ϑ, γ = λmin(Π(r_ref))λmin(P)^{{1/2}}/λmax(P) = {}{}",
                                 g4(gam), gam > 0 ? "" : " (Π ≻ 0 nowhere: the weakest form V̇ <= 0 is checked)"),
                     R"(\max_{|z_1|\le\bar z_1,|z_2|\le\bar z_2,|\dot d|\le\vartheta}\dot V_{FDO}+\gamma V_{FDO}^{1/2}\le0)");
@@ -167,7 +167,7 @@ T2ConstantRateEntries t2_constant_rate_entries(const T2Channel& c, double P11, d
 // the same bound from a non-trivial start (the runs start inside V <= V_b)
 Check t2s_time_bound_z0_row(const T2ChannelInputs& in, const T2Channel& c, const T2Sound& so) {
   const CertifyParams& s = in.s;
-  Check r{"T2s.time_bound_z0", kChannel[in.j], "sound", kNaN, kNaN, false, false, kRefSound, "",
+  Check r{"T2s.time_bound_z0", kChannel[in.j], CheckForm::kSound, kNaN, kNaN, false, false, kRefSound, "",
           R"(T_s=\tfrac{2}{\gamma}(V_0^{1/2}-V_b^{1/2})\ \ge\ T_{sim},\ V_0=f\,V_b)"};
   if (!(so.pi0 > 0)) {
     r.note = "not run: no sound constant (" + so.why + ")";
@@ -181,12 +181,12 @@ Check t2s_time_bound_z0_row(const T2ChannelInputs& in, const T2Channel& c, const
   const bool entered_all = e.entered_all;
   const std::string& per = e.per_rate;
   r.value = T;
-  r.evidence = "sampled";
+  r.evidence = CheckEvidence::kSampled;
   if (entered_all) {
     r.margin = T - worst;
     r.holds = T >= worst;
     if (worst > 0) r.ratio_to_simulation = T / worst;
-    if (!r.holds) r.evidence = "refuted";
+    if (!r.holds) r.evidence = CheckEvidence::kRefuted;
     r.note = fmt::format("from z1 = 0, z2 = {} rad/s² (V0 = {}·V_b = {}): bound {} s vs simulated entry into "
                          "V <= V_b (worst over constant ḋ ∈ {{0, ±ϑ}}) {} s, ratio bound/simulated {}; {}",
                          g4(z2_0), g4(s.t2_start_factor), g4(V0), g4(T), g4(worst),
@@ -197,7 +197,7 @@ Check t2s_time_bound_z0_row(const T2ChannelInputs& in, const T2Channel& c, const
                          "bound {} s {}",
                          g4(z2_0), g4(so.V_b), g4(t_sim_max), per, g4(T),
                          r.holds ? "is not contradicted (longer than the simulated span)" : "is CONTRADICTED");
-    if (!r.holds) r.evidence = "refuted";
+    if (!r.holds) r.evidence = CheckEvidence::kRefuted;
   }
   return r;
 }
@@ -208,9 +208,9 @@ void t2s_direct_rows(const T2ChannelInputs& in, const T2Channel& c, const T2Soun
   const int j = in.j;
   const std::string ch = kChannel[j];
   if (!(so.pi0 > 0)) {
-    checks.push_back({"T2s.direct", ch, "sound", kNaN, kNaN, false, false, kRefSound,
+    checks.push_back({"T2s.direct", ch, CheckForm::kSound, kNaN, kNaN, false, false, kRefSound,
                       "not run: no sound constant (Π_s not positive definite)", ""});
-    checks.back().evidence = "not_applicable";
+    checks.back().evidence = CheckEvidence::kNotApplicable;
     return;
   }
   const Box box = t2_box(s, c.vartheta);
@@ -223,7 +223,7 @@ void t2s_direct_rows(const T2ChannelInputs& in, const T2Channel& c, const T2Soun
   DirectCheckParams dp = s.direct;
   dp.seed = s.direct.seed + 9000u + static_cast<unsigned>(j);
   const auto r = maximise_violation(f, box, dp, g0);
-  Check row = direct_row("T2s.direct", ch, "sound", kRefSound, r, box,
+  Check row = direct_row("T2s.direct", ch, CheckForm::kSound, kRefSound, r, box,
                          fmt::format("V̇_FDO on (32)–(33) where V >= V_b = {}, γ = {}", g4(so.V_b), g4(so.gamma)),
                          R"(\max_{\text{box},\,V\ge V_b}\dot V_{FDO}+\gamma V_{FDO}^{1/2}\le0)");
   // Then the interval branch-and-bound on the same set (theorem2_proof.h), seeded with the
@@ -233,7 +233,7 @@ void t2s_direct_rows(const T2ChannelInputs& in, const T2Channel& c, const T2Soun
   const T2DecreaseProof pf = t2_prove_sound_decrease(c, so, s.box_z1, s.box_z2, pp);
   row.note += fmt::format("; interval prover: {} ({} boxes): {}", evidence_name(pf.prover.evidence), pf.prover.boxes,
                           pf.message);
-  if (pf.prover.evidence == Evidence::kProved && row.evidence != "not_applicable") {
+  if (pf.prover.evidence == Evidence::kProved && row.evidence != CheckEvidence::kNotApplicable) {
     // the value is what is proved (issue 27): the prover's bound on the stated set, not
     // the falsifier's sampled maximum (a lower bound on the truth)
     row.note = fmt::format("value = the proved bound {} of the prover's function on the stated set (interval "
@@ -242,7 +242,7 @@ void t2s_direct_rows(const T2ChannelInputs& in, const T2Channel& c, const T2Soun
                row.note;
     row.value = pf.prover.proved_upper;
     row.margin = -pf.prover.proved_upper;
-    row.evidence = "proved";
+    row.evidence = CheckEvidence::kProved;
     row.holds = true;
     // what the proof excludes (issue 27): Theorem 2 needs |ḋ| <= ϑ, which a jump of d breaks
     int n_jumps = 0;
@@ -253,7 +253,7 @@ void t2s_direct_rows(const T2ChannelInputs& in, const T2Channel& c, const T2Soun
                               "from the state after each jump",
                               n_jumps);
   } else if (pf.prover.evidence == Evidence::kRefuted) {
-    row.evidence = "refuted";
+    row.evidence = CheckEvidence::kRefuted;
     row.holds = false;
     if (pf.prover.point.size() == 2)
       row.note += fmt::format("; refuting point w = {}, z2 = {} (z1 = w² = {})", g4(pf.prover.point[0]),
@@ -275,11 +275,11 @@ void t2s_direct_rows(const T2ChannelInputs& in, const T2Channel& c, const T2Soun
     if (inh.channel != ch ||
         std::find(inheritor_ids.begin(), inheritor_ids.end(), inh.id) == inheritor_ids.end())
       continue;
-    if (inh.evidence == "not_applicable" || inh.evidence == "refuted" || inh.vacuous) continue;
+    if (inh.evidence == CheckEvidence::kNotApplicable || inh.evidence == CheckEvidence::kRefuted || inh.vacuous) continue;
     const bool outside = inh.id == "T2s.time_bound_z0" && !z0_in_box;
-    inh.evidence = row.evidence == "refuted"                 ? "not_applicable"
-                   : row.evidence == "proved" && !outside ? "proved"
-                                                          : "sampled";
+    inh.evidence = row.evidence == CheckEvidence::kRefuted                 ? CheckEvidence::kNotApplicable
+                   : row.evidence == CheckEvidence::kProved && !outside ? CheckEvidence::kProved
+                                                          : CheckEvidence::kSampled;
     inh.note += fmt::format("; premise T2s.direct {} on |z1| <= {}, |z2| <= {}", row.evidence, g4(s.box_z1),
                             g4(s.box_z2));
     if (outside)
@@ -299,9 +299,9 @@ Check t2_levels_z0_row(const T2ChannelInputs& in, const T2Channel& c, const T2So
                        bool proved, double V0_z0, double c_res, std::vector<BoundSeries>& series) {
   const CertifyParams& s = in.s;
   const std::string ch = kChannel[in.j];
-  Check z0{"T2s.time_bound_levels_z0", ch, "sound", kNaN, kNaN, false, false, kRefLevels, "",
+  Check z0{"T2s.time_bound_levels_z0", ch, CheckForm::kSound, kNaN, kNaN, false, false, kRefLevels, "",
            R"(T\le\sum_k\frac{c_k-c_{k+1}}{w_k}\ \ge\ T_{sim},\ V_0=f\,V_b)"};
-  z0.evidence = "not_applicable";
+  z0.evidence = CheckEvidence::kNotApplicable;
   if (!proved || !(V0_z0 > 0)) {
     z0.note = "not run: " + std::string(!proved ? "the level-set bounds are not proved" : "no V_b to start from");
     return z0;
@@ -327,7 +327,7 @@ Check t2_levels_z0_row(const T2ChannelInputs& in, const T2Channel& c, const T2So
                            g4(c_res), g4(c.vartheta));
   series.push_back(std::move(sr));
   z0.value = T;
-  z0.evidence = "proved";
+  z0.evidence = CheckEvidence::kProved;
   if (entered_all) {
     z0.margin = T - worst;
     z0.holds = T >= worst;
@@ -336,7 +336,7 @@ Check t2_levels_z0_row(const T2ChannelInputs& in, const T2Channel& c, const T2So
     z0.margin = kNaN;
     z0.holds = false;  // the simulation did not reach c_res within the simulated span: contradicted or too short
   }
-  if (!z0.holds) z0.evidence = "refuted";
+  if (!z0.holds) z0.evidence = CheckEvidence::kRefuted;
   z0.note = fmt::format("from z1 = 0, z2 = {} rad/s² (V0 = {}·V_b = {}): proved time to V <= c_res = {}: {} s "
                         "(to V_b: {} s, the Lemma-style T2s.time_bound_z0 gives {} s) vs simulated entry (worst "
                         "over constant ḋ ∈ {{0, ±ϑ}}) {} s, ratio {}; {}{}",
@@ -393,17 +393,17 @@ void t2_level_rows(const T2ChannelInputs& in, const T2Channel& c, const T2Sound&
   T2LevelResult lr;
   if (run_levels) lr = t2_level_set_bounds(c, so.P11, T2LevelParams{.c_max = c_max});
   const bool proved = run_levels && lr.evidence == Evidence::kProved;
-  Check res{"T2s.residual_levels", ch, "sound", kNaN, kNaN, false, false, kRefLevels, "",
+  Check res{"T2s.residual_levels", ch, CheckForm::kSound, kNaN, kNaN, false, false, kRefLevels, "",
             R"(\dot V\le-w_k<0\ \text{on}\ \{c_{k+1}\le V\le c_k\},\ |z_2|\le(c_{res}P_{11}/\det P)^{1/2})"};
   if (!run_levels) {
-    res.evidence = "not_applicable";
+    res.evidence = CheckEvidence::kNotApplicable;
     res.note = "not run: no level to start from (every start is at V = 0) or P not positive definite";
   } else {
     res.value = lr.z2_bound;
     res.margin = s.z2_target > 0 ? s.z2_target - lr.z2_bound : kNaN;
     res.holds = proved && (s.z2_target == 0 || lr.z2_bound <= s.z2_target);
     // undecided (budget) is no evidence either way: not_applicable, the note says undecided
-    res.evidence = proved ? "proved" : lr.evidence == Evidence::kRefuted ? "refuted" : "not_applicable";
+    res.evidence = proved ? CheckEvidence::kProved : lr.evidence == Evidence::kRefuted ? CheckEvidence::kRefuted : CheckEvidence::kNotApplicable;
     res.note = fmt::format("{}: |d − d̂| <= {} rad/s² (target {}), |z1| <= {} rad/s once V <= c_res = {} "
                            "(= {}·V_b); V̇ < 0 on {{c_res <= V <= c_max = {}}} ({} slabs, {} boxes), P11 = {}; "
                            "vs the Lemma-style T2s.residual {} rad/s²; {}",
@@ -415,9 +415,9 @@ void t2_level_rows(const T2ChannelInputs& in, const T2Channel& c, const T2Sound&
   checks.push_back(res);
   const double c_res = proved ? lr.c_res : kNaN;
   Check tb = t2_time_row(
-      in, "T2s.time_bound_levels", "sound", kRefLevels, proved, run_levels ? lr.message : std::string("not run"), c.a1,
+      in, "T2s.time_bound_levels", CheckForm::kSound, kRefLevels, proved, run_levels ? lr.message : std::string("not run"), c.a1,
       so.P11, c_res, [&](double V0) { return t2_level_time(lr, V0, lr.c_res); },
-      R"(T\le\sum_k\frac{c_k-c_{k+1}}{w_k}\ \text{to reach}\ V\le c_{res})", "proved");
+      R"(T\le\sum_k\frac{c_k-c_{k+1}}{w_k}\ \text{to reach}\ V\le c_{res})", CheckEvidence::kProved);
   if (proved) {
     double run_v0 = 0;
     for (const T2Segment& sg : t2_segments(in, c.a1, so.P11, c_res)) run_v0 = std::max(run_v0, sg.V0);
@@ -450,21 +450,21 @@ void t2_channel_rows(const T2ChannelInputs& in, std::vector<Check>& checks, std:
   const std::string prem = pr.r.empty ? std::string("Π is positive definite for no r ∈ (0, 1)")
                                       : fmt::format("Π ≻ 0 fails for r < {}", g4(pr.r.lo));
   checks.push_back(t2_time_row(
-      in, "T2.time_bound", "printed", "Theorem 2, eq. (45) (derived form, λmin(P)^{1/2})", pr.holds_on_all, prem, c.a1,
+      in, "T2.time_bound", CheckForm::kPrinted, "Theorem 2, eq. (45) (derived form, λmin(P)^{1/2})", pr.holds_on_all, prem, c.a1,
       pr.P11, level_for_printed, [&](double V0) { return t2_time_bound(c.a1, pr.P11, pr.pi_ref, V0, false); },
-      R"(T\le\frac{2\lambda_{\max}(P)}{\lambda_{\min}(\Pi)\lambda_{\min}(P)^{1/2}}V_{FDO}(0)^{1/2})", "simulated"));
+      R"(T\le\frac{2\lambda_{\max}(P)}{\lambda_{\min}(\Pi)\lambda_{\min}(P)^{1/2}}V_{FDO}(0)^{1/2})", CheckEvidence::kSimulated));
   checks.back().note = fmt::format("λmin(Π) = {} at r = {}; ", g4(pr.pi_ref), g4(pr.r_ref)) + checks.back().note;
   checks.push_back(t2_time_row(
-      in, "T2.time_bound_printed_eq", "printed", "Theorem 2, eq. (45) as printed (λmin(P))", pr.holds_on_all, prem,
+      in, "T2.time_bound_printed_eq", CheckForm::kPrinted, "Theorem 2, eq. (45) as printed (λmin(P))", pr.holds_on_all, prem,
       c.a1, pr.P11, level_for_printed, [&](double V0) { return t2_time_bound(c.a1, pr.P11, pr.pi_ref, V0, true); },
-      R"(T\le\frac{2\lambda_{\max}(P)}{\lambda_{\min}(\Pi)\lambda_{\min}(P)}V_{FDO}(0)^{1/2})", "simulated"));
+      R"(T\le\frac{2\lambda_{\max}(P)}{\lambda_{\min}(\Pi)\lambda_{\min}(P)}V_{FDO}(0)^{1/2})", CheckEvidence::kSimulated));
   checks.push_back(t2_direct_row(in, c, pr));
 
   // sound rows
   t2_sound_gain_rows(checks, ch, c, so, s, variant);
-  checks.push_back(t2_time_row(in, "T2s.time_bound", "sound", kRefSound, so.pi0 > 0, so.why, c.a1, so.P11, so.V_b,
+  checks.push_back(t2_time_row(in, "T2s.time_bound", CheckForm::kSound, kRefSound, so.pi0 > 0, so.why, c.a1, so.P11, so.V_b,
                                [&](double V0) { return t2_sound_time(so, V0); },
-                               R"(T_s=\tfrac{2}{\gamma}(V_0^{1/2}-V_b^{1/2})\ \text{to reach}\ V\le V_b)", "sampled"));
+                               R"(T_s=\tfrac{2}{\gamma}(V_0^{1/2}-V_b^{1/2})\ \text{to reach}\ V\le V_b)", CheckEvidence::kSampled));
   checks.push_back(t2s_time_bound_z0_row(in, c, so));
   // the rows that rest on T2s.direct's decrease inequality inherit its evidence
   t2s_direct_rows(in, c, so, {"T2s.residual", "T2s.time_bound", "T2s.time_bound_z0"}, checks);

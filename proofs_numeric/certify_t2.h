@@ -50,9 +50,9 @@ std::vector<T2Segment> t2_segments(const T2ChannelInputs& in, double a1, double 
 /// outside the level (those whose convergence it certifies); a segment that takes longer than its
 /// bound refutes it; every segment starting inside makes it vacuous (holds trivially); without
 /// the premise (`premise` false: `premise_note` says why) or a finite level it is not applicable.
-Check t2_time_row(const T2ChannelInputs& in, const std::string& id, const std::string& form, const std::string& ref,
+Check t2_time_row(const T2ChannelInputs& in, const std::string& id, CheckForm form, const std::string& ref,
                   bool premise, const std::string& premise_note, double a1, double P11, double level,
-                  const std::function<double(double)>& bound, const std::string& latex, const std::string& evidence);
+                  const std::function<double(double)>& bound, const std::string& latex, CheckEvidence evidence);
 
 /// The error system (32)–(33) from z1 = 0, z2 = z2_0 simulated (t2_simulate, RK4 step 1e-5 s, up
 /// to t_max) with each constant ḋ ∈ {0, ±ϑ}: the worst time after which V_FDO <= level for good.

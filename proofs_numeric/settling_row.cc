@@ -29,16 +29,16 @@ double v1_of(const Record& r, int j) {
 void grade_contradicted(Check& c) {
   c.holds = false;
   c.vacuous = false;
-  c.evidence = "refuted";
+  c.evidence = CheckEvidence::kRefuted;
 }
 
-Check settling_check(const std::string& id, const std::string& ch, const std::string& form, const PracticalBound& b,
+Check settling_check(const std::string& id, const std::string& ch, CheckForm form, const PracticalBound& b,
                      const std::vector<Record>& recs, int j, double horizon, const std::string& latex) {
   Check c{id, ch, form, kNaN, kNaN, false, false, "Theorem 1, eq. (27) with Lemma 4", "", latex};
-  c.evidence = "sampled";  // the premise (27) is checked by the falsifier T1*.direct only
+  c.evidence = CheckEvidence::kSampled;  // the premise (27) is checked by the falsifier T1*.direct only
   if (!b.applicable) {
     c.note = "not applicable: Lemma 4 needs h1 > 0 and h2 > 0";
-    c.evidence = "not_applicable";
+    c.evidence = CheckEvidence::kNotApplicable;
     return c;
   }
   // Measured: entry into V <= max(V_res, 1e-6·V0) for good. When Δ = 0 the bound claims V = 0 at T,

@@ -25,7 +25,7 @@ double v1_of(const controllers::Record& r, int j);
 ///   V0 <= V_res with the bound not contradicted is VACUOUS: it holds trivially (holds = true, the
 ///   best case; it measures no convergence time).
 /// margin = T − T_sim (T − horizon when the run never settles).
-Check settling_check(const std::string& id, const std::string& ch, const std::string& form, const PracticalBound& b,
+Check settling_check(const std::string& id, const std::string& ch, CheckForm form, const PracticalBound& b,
                      const std::vector<controllers::Record>& recs, int j, double horizon, const std::string& latex);
 
 /// A row whose bound the simulation contradicts fails, not vacuous: holds = false, vacuous = false,

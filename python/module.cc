@@ -321,7 +321,7 @@ py::dict certify(const config::Config& cfg, int samples, std::optional<std::vect
     py::dict d;
     d["id"] = c.id;
     d["channel"] = c.channel;
-    d["form"] = c.form;
+    d["form"] = std::string(proofs::to_string(c.form));
     d["value"] = c.value;
     d["margin"] = c.margin;
     d["holds"] = c.holds;
@@ -330,7 +330,7 @@ py::dict certify(const config::Config& cfg, int samples, std::optional<std::vect
     d["ref"] = c.ref;
     d["note"] = c.note;
     d["latex"] = c.latex;
-    d["evidence"] = c.evidence;
+    d["evidence"] = std::string(proofs::to_string(c.evidence));
     d["ratio_to_simulation"] = c.ratio_to_simulation;  // NaN: no simulated counterpart
     d["hint"] = c.hint.text.empty() ? py::object(py::none()) : py::object(py::str(c.hint.text));
     rows.append(d);

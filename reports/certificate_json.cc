@@ -64,7 +64,7 @@ nlohmann::json checks_json(const std::vector<proofs::Check>& checks) {
   for (const proofs::Check& c : checks)
     arr.push_back({{"id", c.id},
                    {"channel", c.channel},
-                   {"form", c.form},
+                   {"form", std::string(proofs::to_string(c.form))},
                    {"value", num(c.value)},
                    {"margin", num(c.margin)},
                    {"holds", c.holds},
@@ -73,7 +73,7 @@ nlohmann::json checks_json(const std::vector<proofs::Check>& checks) {
                    {"note", c.note},
                    {"latex", c.latex},
                    {"vacuous", c.vacuous},
-                   {"evidence", c.evidence},
+                   {"evidence", std::string(proofs::to_string(c.evidence))},
                    {"ratio_to_simulation", num(c.ratio_to_simulation)},
                    {"hint", hint_json(c.hint)}});
   return arr;
@@ -122,7 +122,9 @@ std::vector<proofs::Check> checks_from_json(const nlohmann::json& j) {
     proofs::Check c;
     c.id = str("id");
     c.channel = str("channel");
-    c.form = str("form");
+    const std::string form = str("form");
+    if (const auto f = proofs::parse_check_form(form)) c.form = *f;
+    else throw InputError(at + ".form", form, "must be printed, optimised, sound, margin or tube");
     c.value = number("value");
     c.margin = number("margin");
     c.holds = boolean("holds");
@@ -133,10 +135,9 @@ std::vector<proofs::Check> checks_from_json(const nlohmann::json& j) {
     if (e.contains("vacuous")) c.vacuous = boolean("vacuous");  // optional: older certificates lack it
     // optional (older certificates lack them): the default evidence and no ratio
     if (e.contains("evidence")) {
-      c.evidence = str("evidence");
-      if (!proofs::is_evidence_name(c.evidence))
-        throw InputError(at + ".evidence", c.evidence,
-                         "must be proved, refuted, sampled, simulated, computed or not_applicable");
+      const std::string ev = str("evidence");
+      if (const auto v = proofs::parse_check_evidence(ev)) c.evidence = *v;
+      else throw InputError(at + ".evidence", ev, "must be proved, refuted, sampled, simulated, computed or not_applicable");
     }
     if (e.contains("ratio_to_simulation")) c.ratio_to_simulation = number("ratio_to_simulation");
     // optional (older certificates lack it): the hint's text and terms
@@ -175,7 +176,7 @@ nlohmann::json series_json(const std::vector<proofs::BoundSeries>& series) {
                    {"title", s.title},
                    {"y_label", s.y_label},
                    {"premise", s.premise},
-                   {"evidence", s.evidence},
+                   {"evidence", std::string(proofs::to_string(s.evidence))},
                    {"bound", curve(s.bound_t, s.bound_v)},
                    {"simulated", curve(s.sim_t, s.sim_v)}});
   return arr;
@@ -212,9 +213,9 @@ std::vector<proofs::BoundSeries> series_from_json(const nlohmann::json& certific
     s.title = str("title");
     s.y_label = str("y_label");
     s.premise = str("premise");
-    s.evidence = str("evidence");
-    if (!proofs::is_evidence_name(s.evidence))
-      throw InputError(at + ".evidence", s.evidence, "must be proved, refuted, sampled, simulated, computed or not_applicable");
+    const std::string ev = str("evidence");
+    if (const auto v = proofs::parse_check_evidence(ev)) s.evidence = *v;
+    else throw InputError(at + ".evidence", ev, "must be proved, refuted, sampled, simulated, computed or not_applicable");
     curve("bound", s.bound_t, s.bound_v);
     curve("simulated", s.sim_t, s.sim_v);
     out.push_back(std::move(s));
@@ -235,7 +236,7 @@ std::string junit_xml(const std::string& suite, const std::vector<proofs::Check>
   x += fmt::format("  <testsuite name=\"{}\" tests=\"{}\" failures=\"{}\" errors=\"0\" skipped=\"{}\">\n",
                    xml_escape(suite), checks.size(), failures, skipped);
   for (const auto& c : checks) {
-    x += fmt::format("    <testcase classname=\"quadcert.certify.{}\" name=\"{}[{}]\" time=\"0\">", xml_escape(c.form),
+    x += fmt::format("    <testcase classname=\"quadcert.certify.{}\" name=\"{}[{}]\" time=\"0\">", xml_escape(std::string(proofs::to_string(c.form))),
                      xml_escape(c.id), xml_escape(c.channel));
     const std::string msg = xml_escape(fmt::format("{} (value {}, margin {}; {})", c.note, fmt_num(c.value),
                                                    fmt_num(c.margin), c.ref));
@@ -324,10 +325,10 @@ nlohmann::json certificate_json(const config::Config& cfg, const std::vector<pro
   for (double v : g.tube) tube.push_back(finite_or_null(v));
   j["guarantee"] = {{"text", g.text},
                     {"theorem1_attitude_error", finite_or_null(g.theorem1)},
-                    {"theorem1_evidence", g.theorem1_evidence},
+                    {"theorem1_evidence", g.theorem1_evidence ? std::string(proofs::to_string(*g.theorem1_evidence)) : std::string()},
                     {"tube_attitude_error", tube},
                     {"tube_after", g.tube_after},
-                    {"tube_evidence", g.tube_evidence},
+                    {"tube_evidence", g.tube_evidence ? std::string(proofs::to_string(*g.tube_evidence)) : std::string()},
                     {"settle_band", g.band}};
   j["series"] = series_json(series);
   j["command"] = "certify";

@@ -79,7 +79,7 @@ std::string bound_series_figure(const proofs::BoundSeries& s, const json& row, c
   std::string h = fmt::format(
       "<figure class=\"bound-series\" id=\"{}\" data-check=\"{}\" data-channel=\"{}\" data-evidence=\"{}\">"
       "<svg viewBox=\"0 0 {} {}\" width=\"{}\" height=\"{}\" role=\"img\" aria-label=\"{}\">\n",
-      id, html_escape(s.check_id), html_escape(s.channel), html_escape(s.evidence), W, H, W, H, html_escape(s.title));
+      id, html_escape(s.check_id), html_escape(s.channel), html_escape(std::string(proofs::to_string(s.evidence))), W, H, W, H, html_escape(s.title));
   h += fmt::format("<rect x=\"{}\" y=\"{}\" width=\"{}\" height=\"{}\" fill=\"#fff\" stroke=\"#bbb\"/>\n", L, T, W - L - R,
                    H - T - B);
   const int every = (d_hi - d_lo) > 6 ? 2 : 1;
@@ -114,7 +114,7 @@ std::string bound_series_figure(const proofs::BoundSeries& s, const json& row, c
   h += "</svg>\n";
   h += fmt::format("<div class=\"legend\"><span style=\"color:#b3261e\">━━</span> {} envelope (premise: {}){}<br>"
                    "<span style=\"color:#1f6fd1\">━━</span> simulated {}(t) (one trajectory)</div>\n",
-                   html_escape(s.evidence), html_escape(s.premise), s.bound_t.empty() ? " — none: no proved level below the start" : "",
+                   html_escape(std::string(proofs::to_string(s.evidence))), html_escape(s.premise), s.bound_t.empty() ? " — none: no proved level below the start" : "",
                    html_escape(s.y_label));
   const std::string ratio = row.is_object() ? cell_number(row.value("ratio_to_simulation", json())) : "—";
   h += fmt::format("<figcaption>{} — row <code>{}[{}]</code>: ratio bound/simulated time {}{}. The staircase bounds the "

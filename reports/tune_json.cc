@@ -101,7 +101,7 @@ json tune_json(const TuneResult& r) {
                     {"before", num(c.before)},
                     {"after", num(c.after)},
                     {"smooth", c.smooth},
-                    {"evidence", c.evidence},
+                    {"evidence", std::string(proofs::to_string(c.evidence))},
                     {"holds_before", c.holds_before},
                     {"holds_after", c.holds_after}});
   json starts = json::array();
@@ -169,8 +169,12 @@ TuneResult read_tune_json(const json& j) {
   const json& cons = top.array("constraints");
   for (std::size_t i = 0; i < cons.size(); ++i) {
     const Reader c(cons[i], fmt::format("{}[{}]", top.field("constraints"), i));
+    const std::string ev = c.str("evidence");
+    const auto evidence = proofs::parse_check_evidence(ev);
+    if (!evidence)
+      throw InputError(c.field("evidence"), ev, "must be proved, refuted, sampled, simulated, computed or not_applicable");
     r.constraints.push_back({c.str("id"), c.str("channel"), c.str("entry"), c.number("before"), c.number("after"), c.boolean("smooth"),
-                             c.str("evidence"), c.boolean("holds_before"), c.boolean("holds_after")});
+                             *evidence, c.boolean("holds_before"), c.boolean("holds_after")});
   }
   r.closest = top.str("closest");
   const json& starts = top.array("starts");

@@ -98,7 +98,7 @@ std::string constraints_html(const TuneResult& r) {
     h += fmt::format("<tr{}><td><code>{}</code></td><td>{}</td><td>{}</td><td>{}</td>{}{}<td>{}</td></tr>\n",
                      c.holds(true) ? "" : " class=\"failing\"", html_escape(c.id), html_escape(c.channel), html_escape(c.entry),
                      c.smooth ? "1 (smooth)" : "2", margin_cell(c.before, c.holds_before), margin_cell(c.after, c.holds_after),
-                     html_escape(c.evidence));
+                     html_escape(std::string(proofs::to_string(c.evidence))));
   h += "</tbody></table>\n";
   return h;
 }
@@ -107,7 +107,7 @@ std::string check_cell(const proofs::Check* c) {
   if (!c) return "<td>—</td>";
   return fmt::format("<td class=\"num{}\">{} <span class=\"badge {}\">{}</span><br><span class=\"evidence\">evidence: {}</span></td>",
                      c->holds ? "" : " fail", num(c->margin), c->holds ? "holds" : "fails", c->holds ? "holds" : "fails",
-                     html_escape(c->evidence));
+                     html_escape(std::string(proofs::to_string(c->evidence))));
 }
 
 std::string certificate_html(const TuneResult& r) {

@@ -66,10 +66,10 @@ void add_producible_row(const analysis::MotorsParams& motors, const Vec3d& u_max
   proofs::Check c;
   c.id = "S.producible";
   c.channel = "all";
-  c.form = "sound";
+  c.form = proofs::CheckForm::kSound;
   c.ref = "the torque limit (9) against the rotors: the attainable moment set of motors: (analysis/attainable_moments.h)";
   c.latex = R"(s^{*}=\max\{s: s\,[-u_{\max},u_{\max}]\subseteq\mathcal A\}\ge1)";
-  c.evidence = "computed";
+  c.evidence = proofs::CheckEvidence::kComputed;
   try {
     const analysis::AttainableSet a = analysis::attainable_moments(motors, u_max);
     c.value = a.box_scale;
@@ -86,7 +86,7 @@ void add_producible_row(const analysis::MotorsParams& motors, const Vec3d& u_max
                                 a.box_scale * u_max[0], a.box_scale * u_max[1], a.box_scale * u_max[2]);
   } catch (const NumericalError& e) {
     c.value = c.margin = std::numeric_limits<double>::quiet_NaN();
-    c.evidence = "not_applicable";
+    c.evidence = proofs::CheckEvidence::kNotApplicable;
     c.note = std::string("not applicable: the attainable moment set is degenerate: ") + e.what();
   }
   append_policy_row(c, r);
@@ -105,7 +105,7 @@ void add_reach_rows(const analysis::ReachStudyResult& st, const std::string& run
     const std::size_t br = row.id.find('[');
     c.id = row.id.substr(0, br);
     c.channel = br == std::string::npos ? "all" : kChannel[row.id[br + 1] - '0'];
-    c.form = "tube";
+    c.form = proofs::CheckForm::kTube;
     c.value = row.value;
     c.margin = std::isfinite(row.limit) && std::isfinite(row.value) ? row.limit - row.value
                                                                       : std::numeric_limits<double>::quiet_NaN();
@@ -115,7 +115,10 @@ void add_reach_rows(const analysis::ReachStudyResult& st, const std::string& run
     if (std::isfinite(row.attack))
       c.note += fmt::format("; best attack in the class {:.4g} (ratio_to_attack {:.3g}): the truth lies in [attack, value]",
                             row.attack, row.ratio_to_attack);
-    c.evidence = row.evidence == "proved" || row.evidence == "refuted" ? row.evidence : "not_applicable";
+    // a tube row is proved, refuted or undecided; undecided says nothing either way
+    c.evidence = row.evidence == "proved"    ? proofs::CheckEvidence::kProved
+                 : row.evidence == "refuted" ? proofs::CheckEvidence::kRefuted
+                                             : proofs::CheckEvidence::kNotApplicable;
     rows.push_back(c);
   }
   if (default_policy) {

@@ -152,7 +152,7 @@ std::vector<Column> columns_of(const config::Config& cfg, const SweepOptions& o)
                     true});
     cols.push_back({"conditions_failing", "count", "required rows on the gains alone that fail"});
     for (const auto& c : base.checks) {
-      cols.push_back({row_key(c) + ".holds", "0/1", c.id + " (" + c.form + ", " + c.ref + ") holds", true});
+      cols.push_back({row_key(c) + ".holds", "0/1", c.id + " (" + std::string(proofs::to_string(c.form)) + ", " + c.ref + ") holds", true});
       cols.push_back({row_key(c) + ".margin", "row's unit", "margin of " + c.id + " (> 0 when it holds)", false, true});
     }
   }

@@ -391,7 +391,7 @@ void add_smooth_constraints(const analysis::tune::CertificateProblem& cp, const 
     tc.before = mb[i].second - params.margin;
     tc.after = tuned ? ma[i].second - params.margin : kNaN;
     tc.smooth = true;
-    tc.evidence = "computed";
+    tc.evidence = proofs::CheckEvidence::kComputed;
     tc.holds_before = tc.before >= 0;
     tc.holds_after = tc.after >= 0;
     r.constraints.push_back(tc);
@@ -458,10 +458,10 @@ void note_not_in_stage1(const analysis::tune::CertificateProblem& cp, TuneResult
 void add_stage2_constraints(const analysis::TuneParams& params, bool tuned, TuneResult& r) {
   const double peak_limit = 1.0 - params.u_margin, ise_limit = params.max_ise_ratio * r.ise_before;
   r.constraints.push_back({"peak_u", "all", "", peak_limit - r.peak_u_before,
-                           tuned ? peak_limit - r.peak_u_after : kNaN, false, "simulated",
+                           tuned ? peak_limit - r.peak_u_after : kNaN, false, proofs::CheckEvidence::kSimulated,
                            r.peak_u_before <= peak_limit, tuned && r.peak_u_after <= peak_limit});
   r.constraints.push_back({"ise", "all", "", ise_limit - r.ise_before, tuned ? ise_limit - r.ise_after : kNaN,
-                           false, "simulated", true, tuned && r.ise_after <= ise_limit});
+                           false, proofs::CheckEvidence::kSimulated, true, tuned && r.ise_after <= ise_limit});
   for (const proofs::Check& c : r.certificate_before) {
     if (!c.required) continue;
     double after = kNaN;

@@ -35,7 +35,7 @@ TEST(MarginChecks, LargerIsBetterMarginIsValueMinusThreshold) {
   const auto ok = row(r, 1.5);
   EXPECT_EQ(ok.id, "M.disturbance");
   EXPECT_EQ(ok.channel, "all");
-  EXPECT_EQ(ok.evidence, "simulated");
+  EXPECT_EQ(ok.evidence, proofs::CheckEvidence::kSimulated);
   EXPECT_DOUBLE_EQ(ok.value, 1.502);
   EXPECT_DOUBLE_EQ(ok.margin, 1.502 - 1.5);
   EXPECT_TRUE(ok.holds);
@@ -94,14 +94,14 @@ TEST(MarginChecks, NominalFailureNoEdgeAndNotApplicable) {
   const auto nf = row(r, 1.0);
   EXPECT_FALSE(nf.holds);
   EXPECT_TRUE(std::isnan(nf.value));
-  EXPECT_EQ(nf.evidence, "simulated");
+  EXPECT_EQ(nf.evidence, proofs::CheckEvidence::kSimulated);
   EXPECT_THAT(nf.note, HasSubstr("no margin: the spec fails at the nominal value"));
 
   r.edge.message = "not applicable: the input-delay margin needs continuous control (simulation.sampled is on)";
   r.kind = MarginKind::kInputDelay;
   const auto na = row(r, 0.01);
   EXPECT_FALSE(na.holds);
-  EXPECT_EQ(na.evidence, "not_applicable");
+  EXPECT_EQ(na.evidence, proofs::CheckEvidence::kNotApplicable);
 
   MarginResult ne = found(MarginKind::kEffectivenessHi, 100, std::nan(""), EdgeStatus::kNoEdge);
   const auto c = row(ne, 3.0);

@@ -125,7 +125,7 @@ TEST_F(CertifyCli, SoundPolicyExits1OnTheGuaranteeNotOnVacuousBoundsAndJsonJunit
     // Theorem-1 bound row may say proved: only the premise (T1s.direct, by the interval proof whose
     // note says so) and the closed-form domain row can
     const std::string ev = c["evidence"];
-    EXPECT_TRUE(proofs::is_evidence_name(ev)) << id << ": " << ev;
+    EXPECT_TRUE(proofs::parse_check_evidence(ev).has_value()) << id << ": " << ev;
     if (id.rfind("T1", 0) == 0 && id != "T1s.direct" && id != "T1s.invariant_domain") { EXPECT_NE(ev, "proved") << id; }
     if (id == "T1s.direct" && ev == "proved") { EXPECT_THAT(c["note"].get<std::string>(), HasSubstr("): proved (")); }
     if (id == "T1s.invariant_domain") {
@@ -288,7 +288,7 @@ TEST_F(CertifyCli, DefaultPolicyRestsOnTheProvedLevelSetRowsAndS2sOnlyFailingRow
   ASSERT_GE(cond.checks.size(), 20u);
   for (const auto& k : cond.checks) {
     const auto it = std::find_if(j["checks"].begin(), j["checks"].end(), [&](const nlohmann::json& c) {
-      return c["id"] == k.id && c["channel"] == k.channel && c["form"] == k.form;
+      return c["id"] == k.id && c["channel"] == k.channel && c["form"] == std::string(proofs::to_string(k.form));
     });
     ASSERT_NE(it, j["checks"].end()) << k.id << "[" << k.channel << "] " << k.form;
     EXPECT_DOUBLE_EQ((*it)["value"].get<double>(), k.value) << k.id << "[" << k.channel << "]";
@@ -299,9 +299,9 @@ TEST_F(CertifyCli, DefaultPolicyRestsOnTheProvedLevelSetRowsAndS2sOnlyFailingRow
     EXPECT_EQ((*it)["required"].get<bool>(), k.required) << k.id << "[" << k.channel << "]";
     if (k.id == "T2s.residual") {
       EXPECT_EQ((*it)["evidence"], "proved");
-      EXPECT_EQ(k.evidence, "computed");
+      EXPECT_EQ(k.evidence, proofs::CheckEvidence::kComputed);
     } else {
-      EXPECT_EQ((*it)["evidence"], k.evidence) << k.id;
+      EXPECT_EQ((*it)["evidence"], std::string(proofs::to_string(k.evidence))) << k.id;
     }
   }
 }

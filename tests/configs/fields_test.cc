@@ -233,7 +233,7 @@ TEST(Fields, EveryStatedNumericRuleIsEnforced) {
 TEST(Fields, ShownValuesAreShortAndRoundTrip) {
   EXPECT_EQ(show_value(1e-6), "1e-6");
   EXPECT_EQ(show_value(1e-10), "1e-10");
-  EXPECT_EQ(show_value(2.5e7), "25000000");
+  EXPECT_EQ(show_value(2.5e7), "2.5e7");  // shorter than 25000000
   EXPECT_EQ(show_value(1e22), "1e22");
   EXPECT_EQ(show_value(0.001), "0.001");
   EXPECT_EQ(show_value(Vec3d(0.004021, 0.004021, 0.006564)), "[0.004021, 0.004021, 0.006564]");

@@ -69,7 +69,7 @@ int main() {
   for (std::size_t i = 0; i < rows.size(); ++i) {
     const auto& a = rows[i];
     const auto& b = lib.checks[i];
-    const bool same = a.at("id") == b.id && a.at("channel") == b.channel && a.at("form") == b.form &&
+    const bool same = a.at("id") == b.id && a.at("channel") == b.channel && a.at("form").get<std::string>() == quadcert::proofs::to_string(b.form) &&
                       same_number(a.at("value"), b.value) && same_number(a.at("margin"), b.margin) &&
                       a.at("holds").get<bool>() == b.holds && a.at("required").get<bool>() == b.required;
     if (!same) {

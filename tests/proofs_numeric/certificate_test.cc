@@ -8,10 +8,10 @@ namespace {
 
 std::vector<Check> rows() {
   std::vector<Check> c(4);
-  c[0].id = "T1.h1", c[0].channel = "p", c[0].form = "printed", c[0].holds = false;
-  c[1].id = "T1s.h1", c[1].channel = "all", c[1].form = "sound", c[1].holds = true;
-  c[2].id = "T2s.Pi", c[2].channel = "q", c[2].form = "sound", c[2].holds = true;
-  c[3].id = "T2s.direct", c[3].channel = "q", c[3].form = "sound", c[3].holds = false;
+  c[0].id = "T1.h1", c[0].channel = "p", c[0].form = CheckForm::kPrinted, c[0].holds = false;
+  c[1].id = "T1s.h1", c[1].channel = "all", c[1].form = CheckForm::kSound, c[1].holds = true;
+  c[2].id = "T2s.Pi", c[2].channel = "q", c[2].form = CheckForm::kSound, c[2].holds = true;
+  c[3].id = "T2s.direct", c[3].channel = "q", c[3].form = CheckForm::kSound, c[3].holds = false;
   return c;
 }
 
@@ -27,9 +27,9 @@ TEST(Policy, DefaultLeavesOutTheLemmaStyleT2TimeBoundOnly) {
   // T2s.time_bound (to V_b) is vacuous on runs that start inside V <= V_b; the default policy
   // rests the observer's time on T2s.time_bound_levels instead (certificate.h).
   std::vector<Check> c(3);
-  c[0].id = "T2s.time_bound", c[0].channel = "p", c[0].form = "sound", c[0].vacuous = true;
-  c[1].id = "T2s.time_bound_levels", c[1].channel = "p", c[1].form = "sound", c[1].holds = true;
-  c[2].id = "T2s.time_bound_z0", c[2].channel = "p", c[2].form = "sound", c[2].holds = true;
+  c[0].id = "T2s.time_bound", c[0].channel = "p", c[0].form = CheckForm::kSound, c[0].vacuous = true;
+  c[1].id = "T2s.time_bound_levels", c[1].channel = "p", c[1].form = CheckForm::kSound, c[1].holds = true;
+  c[2].id = "T2s.time_bound_z0", c[2].channel = "p", c[2].form = CheckForm::kSound, c[2].holds = true;
   apply_policy(c, Policy{});
   EXPECT_FALSE(c[0].required);
   EXPECT_TRUE(c[1].required && c[2].required);
@@ -40,9 +40,9 @@ TEST(Policy, DefaultLeavesOutTheLemmaStyleT2TimeBoundOnly) {
 
 TEST(Policy, EvidenceNames) {
   for (const char* e : {"proved", "refuted", "sampled", "simulated", "computed", "not_applicable"})
-    EXPECT_TRUE(is_evidence_name(e)) << e;
-  EXPECT_FALSE(is_evidence_name("undecided"));
-  EXPECT_FALSE(is_evidence_name(""));
+    EXPECT_TRUE(parse_check_evidence(e).has_value()) << e;
+  EXPECT_FALSE(parse_check_evidence("undecided").has_value());
+  EXPECT_FALSE(parse_check_evidence("").has_value());
 }
 
 TEST(Policy, TokensIdsPrefixesChannelsAndExclusions) {
@@ -79,10 +79,10 @@ TEST(Policy, AVacuousRequiredCheckHoldsTheStartIsTheBestCase) {
 // counts the required rows by evidence and says when they are not all proved.
 TEST(EvidenceSummary, CountsTheRequiredRowsByEvidence) {
   auto c = rows();
-  c[0].evidence = "computed";  // not required under the default policy
-  c[1].evidence = "proved";
-  c[2].evidence = "sampled";
-  c[3].evidence = "simulated";
+  c[0].evidence = CheckEvidence::kComputed;  // not required under the default policy
+  c[1].evidence = CheckEvidence::kProved;
+  c[2].evidence = CheckEvidence::kSampled;
+  c[3].evidence = CheckEvidence::kSimulated;
   apply_policy(c, Policy{});
   EvidenceSummary e = evidence_summary(c);
   EXPECT_EQ(e.required, 3);
@@ -92,7 +92,7 @@ TEST(EvidenceSummary, CountsTheRequiredRowsByEvidence) {
   EXPECT_EQ(e.computed, 0);
   EXPECT_FALSE(e.all_proved());
   EXPECT_EQ(e.text, "required rows: 1 proved, 1 sampled (no counterexample found), 1 simulated (one run) of 3 — NOT all proved");
-  c[2].evidence = c[3].evidence = "proved";
+  c[2].evidence = c[3].evidence = CheckEvidence::kProved;
   e = evidence_summary(c);
   EXPECT_TRUE(e.all_proved());
   EXPECT_EQ(e.text, "required rows: 3 proved of 3 — all proved");

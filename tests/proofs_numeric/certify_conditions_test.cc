@@ -50,8 +50,8 @@ TEST(CertifyConditions, PrintedTheorem1CoefficientsOfThePaperGains) {
     const Check& h1 = row(r, "T1.h1", ch);
     EXPECT_NEAR(h1.value, -17.5025, kRoundoffTol);
     EXPECT_FALSE(h1.holds);
-    EXPECT_EQ(h1.form, "printed");
-    EXPECT_EQ(h1.evidence, "computed");
+    EXPECT_EQ(h1.form, CheckForm::kPrinted);
+    EXPECT_EQ(h1.evidence, CheckEvidence::kComputed);
   }
 }
 
@@ -69,7 +69,7 @@ TEST(CertifyConditions, AssumptionOneRateOfASineAndTheObserverConditions) {
   EXPECT_TRUE(res.holds);
   EXPECT_GT(res.value, 0.0);
   EXPECT_THAT(res.note, HasSubstr("premise T2s.direct not checked"));
-  EXPECT_EQ(res.evidence, "computed");  // never "proved" without the prover's T2s.direct
+  EXPECT_EQ(res.evidence, CheckEvidence::kComputed);  // never "proved" without the prover's T2s.direct
 }
 
 TEST(CertifyConditions, ConditionsHoldIsNotACertificateAndSaysWhatIsLeftOut) {
@@ -82,9 +82,9 @@ TEST(CertifyConditions, ConditionsHoldIsNotACertificateAndSaysWhatIsLeftOut) {
     EXPECT_THAT(r.not_evaluated, Not(Contains(std::string(id))));
   ASSERT_FALSE(r.checks.empty());  // else the loop below checks nothing
   for (const Check& c : r.checks) {
-    EXPECT_NE(c.evidence, "sampled") << c.id;
-    EXPECT_NE(c.evidence, "simulated") << c.id;
-    EXPECT_NE(c.evidence, "proved") << c.id;
+    EXPECT_NE(c.evidence, CheckEvidence::kSampled) << c.id;
+    EXPECT_NE(c.evidence, CheckEvidence::kSimulated) << c.id;
+    EXPECT_NE(c.evidence, CheckEvidence::kProved) << c.id;
   }
 }
 

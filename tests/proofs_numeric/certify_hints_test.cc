@@ -23,7 +23,7 @@ Check failing(const std::string& id, const std::string& ch, double margin) {
   Check c;
   c.id = id;
   c.channel = ch;
-  c.form = "sound";
+  c.form = CheckForm::kSound;
   c.margin = margin;
   c.holds = false;
   c.required = true;
@@ -169,7 +169,7 @@ TEST(CertifyHints, NoHintProposesAWorseStartARowWithoutAGainHintSaysSo) {
   for (const bool vac : {true, false}) {
     Check row = failing("T2s.time_bound_levels", "q", 0.0);
     row.vacuous = vac;
-    row.evidence = "simulated";
+    row.evidence = CheckEvidence::kSimulated;
     const Hint h = hint_for(row, ctx);
     EXPECT_TRUE(h.terms.empty());
     EXPECT_THAT(h.text, HasSubstr("no gain hint is computed for this row"));

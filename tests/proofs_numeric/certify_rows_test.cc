@@ -19,11 +19,11 @@ TEST(CertifyRows, InvariantDomainIsTheClosedFormLevel) {
   EXPECT_NEAR(fits.value, 0.08, kRoundoffTol);
   EXPECT_LE(fits.value, 0.08);  // outward: the lower end of the enclosure
   EXPECT_TRUE(fits.holds);
-  EXPECT_EQ(fits.evidence, "proved");
+  EXPECT_EQ(fits.evidence, CheckEvidence::kProved);
   EXPECT_NEAR(fits.margin, 0.03, kRoundoffTol);
   const Check too_big = t1_invariant_domain_row(s, 0.5, 0.1, "Theorem 1");
   EXPECT_FALSE(too_big.holds);
-  EXPECT_EQ(too_big.evidence, "computed");
+  EXPECT_EQ(too_big.evidence, CheckEvidence::kComputed);
   EXPECT_NE(too_big.note.find("NO sublevel set"), std::string::npos) << too_big.note;
   // the paper's pitch reference (0.32 + 0.5 = 0.82 rad) with the default box: no room at all
   const Check paper = t1_invariant_domain_row(CertifyParams{}, 0.82, 9.702, "Theorem 1");

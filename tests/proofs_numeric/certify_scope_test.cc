@@ -25,11 +25,11 @@ TEST(CertifyScope, AuthorityKnownAnswerForAConstantWindTorque) {
   EXPECT_NEAR(out[0].value, 0.09, kRoundoffTol);
   EXPECT_NEAR(out[0].margin, -0.02, kRoundoffTol);
   EXPECT_FALSE(out[0].holds);
-  EXPECT_EQ(out[0].evidence, "refuted");
+  EXPECT_EQ(out[0].evidence, CheckEvidence::kRefuted);
   EXPECT_THAT(out[0].note, HasSubstr("cannot reject"));
   EXPECT_TRUE(out[1].holds);
   EXPECT_NEAR(out[1].margin, 0.01, kRoundoffTol);
-  EXPECT_EQ(out[1].evidence, "simulated");
+  EXPECT_EQ(out[1].evidence, CheckEvidence::kSimulated);
   EXPECT_EQ(out[2].value, 0.0);  // no disturbance on yaw
 }
 
@@ -39,7 +39,7 @@ TEST(CertifyScope, ScopeRowsHoldOnlyWhenNoCertifiedRunUsesTheFeature) {
   ASSERT_EQ(out.size(), 3u);
   EXPECT_EQ(out[0].id, "S.sampled_data");
   EXPECT_TRUE(out[0].holds);
-  EXPECT_EQ(out[0].evidence, "computed");
+  EXPECT_EQ(out[0].evidence, CheckEvidence::kComputed);
   EXPECT_EQ(out[1].id, "S.command_filter");
   EXPECT_FALSE(out[1].holds);
   EXPECT_THAT(out[1].note, HasSubstr("NOT COVERED"));

@@ -61,7 +61,7 @@ TEST(CertifyT1Sound, ABoundAboveTheSimulatedEntryHoldsOnASampledPremise) {
   const Check c = t1s_bound_row(f.in(), f.basis, f.pf, "T1s.settling_comparison", validated(1.0), 0.125, "what", "");
   EXPECT_TRUE(c.holds) << c.note;
   EXPECT_FALSE(c.vacuous);
-  EXPECT_EQ(c.evidence, "sampled");  // the premise is not proved
+  EXPECT_EQ(c.evidence, CheckEvidence::kSampled);  // the premise is not proved
   EXPECT_DOUBLE_EQ(c.value, 1.0);
   EXPECT_NEAR(c.margin, 1.0 - std::log(2.0), kStep);
   EXPECT_THAT(c.note, HasSubstr("not proved"));
@@ -74,7 +74,7 @@ TEST(CertifyT1Sound, OnAProvedPremiseTheEvidenceIsSimulatedAndTheNoteSaysWhatWas
   f.pf.c_top = 0.5;
   const Check c = t1s_bound_row(f.in(), f.basis, f.pf, "T1s.settling_comparison", validated(1.0), 0.125, "what", "");
   EXPECT_TRUE(c.holds);
-  EXPECT_EQ(c.evidence, "simulated");  // Δ and θ̄ still come from the run
+  EXPECT_EQ(c.evidence, CheckEvidence::kSimulated);  // Δ and θ̄ still come from the run
   EXPECT_THAT(c.note, HasSubstr("premise PROVED"));
 }
 
@@ -82,7 +82,7 @@ TEST(CertifyT1Sound, ABoundTheRunContradictsFails) {
   const Fixture f = decaying_run();
   const Check c = t1s_bound_row(f.in(), f.basis, f.pf, "T1s.settling_comparison", validated(0.5), 0.125, "what", "");
   EXPECT_FALSE(c.holds);  // 0.5 s < ln 2 s
-  EXPECT_EQ(c.evidence, "refuted");
+  EXPECT_EQ(c.evidence, CheckEvidence::kRefuted);
   EXPECT_THAT(c.note, HasSubstr("CONTRADICTED"));
 }
 
@@ -100,11 +100,11 @@ TEST(CertifyT1Sound, WithoutAValidatedBoundOrBoundTheRowIsNotApplicable) {
   undecided.message = "target below the equilibrium";
   const Check c = t1s_bound_row(f.in(), f.basis, f.pf, "T1s.settling_comparison", undecided, 0.125, "what", "");
   EXPECT_FALSE(c.holds);
-  EXPECT_EQ(c.evidence, "not_applicable");
+  EXPECT_EQ(c.evidence, CheckEvidence::kNotApplicable);
   EXPECT_THAT(c.note, HasSubstr("target below the equilibrium"));
   f.basis.opt.bound.applicable = false;
   const Check d = t1s_bound_row(f.in(), f.basis, f.pf, "T1s.settling_comparison", validated(1.0), 0.125, "what", "");
-  EXPECT_EQ(d.evidence, "not_applicable");
+  EXPECT_EQ(d.evidence, CheckEvidence::kNotApplicable);
   EXPECT_THAT(d.note, HasSubstr("h1 > 0 and h2 > 0"));
 }
 
@@ -125,7 +125,7 @@ TEST(CertifyT1Sound, WithoutABoundBothComparisonRowsAreStillWrittenAsNotApplicab
   ASSERT_EQ(checks.size(), 2u);
   EXPECT_EQ(checks[0].id, "T1s.settling_comparison");
   EXPECT_EQ(checks[1].id, "T1s.exponential_phase");
-  for (const Check& c : checks) EXPECT_EQ(c.evidence, "not_applicable");
+  for (const Check& c : checks) EXPECT_EQ(c.evidence, CheckEvidence::kNotApplicable);
   EXPECT_TRUE(series.empty());
 }
 

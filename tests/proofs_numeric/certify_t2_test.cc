@@ -72,10 +72,10 @@ TEST(CertifyT2, SegmentsAreCutAtTheJumpsAndStartWithTheirOwnV) {
 TEST(CertifyT2, ABoundAboveTheSimulatedEntryHoldsWithItsMarginAndRatio) {
   const Fixture f = decaying_run();
   const double level = v_of(1.0) / 4, t_entry = std::log(2.0);
-  const Check r = t2_time_row(f.in(), "T2s.time_bound", "sound", "ref", true, "", kA1, kP11, level,
-                              [](double) { return 1.0; }, "", "sampled");
+  const Check r = t2_time_row(f.in(), "T2s.time_bound", CheckForm::kSound, "ref", true, "", kA1, kP11, level,
+                              [](double) { return 1.0; }, "", CheckEvidence::kSampled);
   EXPECT_TRUE(r.holds) << r.note;
-  EXPECT_EQ(r.evidence, "sampled");
+  EXPECT_EQ(r.evidence, CheckEvidence::kSampled);
   EXPECT_FALSE(r.vacuous);
   EXPECT_DOUBLE_EQ(r.value, 1.0);
   // the entry is the first record after which V stays below the level: within one step (1 ms)
@@ -87,17 +87,17 @@ TEST(CertifyT2, ABoundAboveTheSimulatedEntryHoldsWithItsMarginAndRatio) {
 
 TEST(CertifyT2, ABoundBelowTheSimulatedEntryIsRefuted) {
   const Fixture f = decaying_run();
-  const Check r = t2_time_row(f.in(), "T2s.time_bound", "sound", "ref", true, "", kA1, kP11, v_of(1.0) / 4,
-                              [](double) { return 0.5; }, "", "sampled");  // 0.5 s < ln 2 s
+  const Check r = t2_time_row(f.in(), "T2s.time_bound", CheckForm::kSound, "ref", true, "", kA1, kP11, v_of(1.0) / 4,
+                              [](double) { return 0.5; }, "", CheckEvidence::kSampled);  // 0.5 s < ln 2 s
   EXPECT_FALSE(r.holds);
-  EXPECT_EQ(r.evidence, "refuted");
+  EXPECT_EQ(r.evidence, CheckEvidence::kRefuted);
   EXPECT_LT(r.margin, 0.0);
 }
 
 TEST(CertifyT2, EverySegmentStartingInsideIsVacuousNotAFailure) {
   const Fixture f = decaying_run();
-  const Check r = t2_time_row(f.in(), "T2s.time_bound", "sound", "ref", true, "", kA1, kP11, 2 * v_of(1.0),
-                              [](double) { return 0.0; }, "", "sampled");
+  const Check r = t2_time_row(f.in(), "T2s.time_bound", CheckForm::kSound, "ref", true, "", kA1, kP11, 2 * v_of(1.0),
+                              [](double) { return 0.0; }, "", CheckEvidence::kSampled);
   EXPECT_TRUE(r.holds) << r.note;
   EXPECT_TRUE(r.vacuous);
   EXPECT_THAT(r.note, HasSubstr("VACUOUS"));
@@ -105,16 +105,16 @@ TEST(CertifyT2, EverySegmentStartingInsideIsVacuousNotAFailure) {
 
 TEST(CertifyT2, WithoutThePremiseOrALevelTheRowSaysNothing) {
   const Fixture f = decaying_run();
-  const Check np = t2_time_row(f.in(), "T2.time_bound", "printed", "ref", false, "Π ≻ 0 fails", kA1, kP11,
-                               v_of(1.0) / 4, [](double) { return 1.0; }, "", "simulated");
+  const Check np = t2_time_row(f.in(), "T2.time_bound", CheckForm::kPrinted, "ref", false, "Π ≻ 0 fails", kA1, kP11,
+                               v_of(1.0) / 4, [](double) { return 1.0; }, "", CheckEvidence::kSimulated);
   EXPECT_FALSE(np.holds);
   EXPECT_FALSE(np.vacuous);
-  EXPECT_EQ(np.evidence, "not_applicable");
+  EXPECT_EQ(np.evidence, CheckEvidence::kNotApplicable);
   EXPECT_THAT(np.note, HasSubstr("premise fails: Π ≻ 0 fails"));
-  const Check nl = t2_time_row(f.in(), "T2.time_bound", "printed", "ref", true, "no V_b", kA1, kP11,
-                               std::numeric_limits<double>::quiet_NaN(), [](double) { return 1.0; }, "", "simulated");
+  const Check nl = t2_time_row(f.in(), "T2.time_bound", CheckForm::kPrinted, "ref", true, "no V_b", kA1, kP11,
+                               std::numeric_limits<double>::quiet_NaN(), [](double) { return 1.0; }, "", CheckEvidence::kSimulated);
   EXPECT_FALSE(nl.holds);
-  EXPECT_EQ(nl.evidence, "not_applicable");
+  EXPECT_EQ(nl.evidence, CheckEvidence::kNotApplicable);
   EXPECT_THAT(nl.note, HasSubstr("no level to measure against"));
 }
 
@@ -122,12 +122,12 @@ TEST(CertifyT2, ARunThatNeverEntersIsComparedWithItsSegmentsLength) {
   Fixture f;
   f.records = run_with_z2([](double) { return 1.0; }, 2.0, 1e-3);  // V stays at v_of(1)
   f.cuts = {0.0, 3.0};
-  const Check shorter = t2_time_row(f.in(), "T2s.time_bound", "sound", "ref", true, "", kA1, kP11, v_of(1.0) / 4,
-                                    [](double) { return 1.0; }, "", "sampled");
+  const Check shorter = t2_time_row(f.in(), "T2s.time_bound", CheckForm::kSound, "ref", true, "", kA1, kP11, v_of(1.0) / 4,
+                                    [](double) { return 1.0; }, "", CheckEvidence::kSampled);
   EXPECT_FALSE(shorter.holds);  // a bound of 1 s, still outside after 2 s
   EXPECT_THAT(shorter.note, HasSubstr("never inside"));
-  const Check longer = t2_time_row(f.in(), "T2s.time_bound", "sound", "ref", true, "", kA1, kP11, v_of(1.0) / 4,
-                                   [](double) { return 5.0; }, "", "sampled");
+  const Check longer = t2_time_row(f.in(), "T2s.time_bound", CheckForm::kSound, "ref", true, "", kA1, kP11, v_of(1.0) / 4,
+                                   [](double) { return 5.0; }, "", CheckEvidence::kSampled);
   EXPECT_TRUE(longer.holds);  // not contradicted: the run is shorter than the bound
   // margin = 5 − (t_end − t_start), record times i·1e-3: round-off only (~1e-15), with margin
   constexpr double kRecordTimeRoundoffTol = 1e-9;

@@ -47,10 +47,10 @@ TEST(SettlingRow, StartInsideThenLeavingIsContradictedNotVacuous) {
   // back inside for good only from t = 2: the bound is contradicted. The start inside the set
   // must not make the row VACUOUS: it FAILS.
   const auto recs = planted([](double t) { return t < 0.5 || t >= 2 ? 0.5 : 4.0; }, 5.0);
-  const Check c = settling_check("T1s.settling_bound", "p", "sound", bound(1.0, 0.0), recs, 0, 5.0, "");
+  const Check c = settling_check("T1s.settling_bound", "p", CheckForm::kSound, bound(1.0, 0.0), recs, 0, 5.0, "");
   EXPECT_FALSE(c.holds);
   EXPECT_FALSE(c.vacuous) << c.note;
-  EXPECT_EQ(c.evidence, "refuted");
+  EXPECT_EQ(c.evidence, CheckEvidence::kRefuted);
   EXPECT_THAT(c.note, HasSubstr("CONTRADICTED"));
   EXPECT_NEAR(c.margin, -2.0, kRecordTimeTol);  // T − T_sim = 0 − 2 s
 }
@@ -58,35 +58,35 @@ TEST(SettlingRow, StartInsideThenLeavingIsContradictedNotVacuous) {
 // A start inside the residual set that stays inside is the best case: the row holds (trivially, vacuous).
 TEST(SettlingRow, StartInsideAndStayingInsideIsVacuousAndHolds) {
   const auto recs = planted([](double) { return 0.5; }, 5.0);
-  const Check c = settling_check("T1s.settling_bound", "p", "sound", bound(1.0, 0.0), recs, 0, 5.0, "");
+  const Check c = settling_check("T1s.settling_bound", "p", CheckForm::kSound, bound(1.0, 0.0), recs, 0, 5.0, "");
   EXPECT_TRUE(c.holds);
   EXPECT_TRUE(c.vacuous);
-  EXPECT_EQ(c.evidence, "sampled");
+  EXPECT_EQ(c.evidence, CheckEvidence::kSampled);
   EXPECT_THAT(c.note, HasSubstr("VACUOUS"));
 }
 
 TEST(SettlingRow, BoundAboveTheSimulatedEntryHolds) {
   // V = 10 e^{-t}: inside V <= 1 for good from ln 10 = 2.303 s (first record after: 2.4 s).
   const auto recs = planted([](double t) { return 10 * std::exp(-t); }, 5.0);
-  const Check c = settling_check("T1s.settling_bound", "p", "sound", bound(1.0, 3.0), recs, 0, 5.0, "");
+  const Check c = settling_check("T1s.settling_bound", "p", CheckForm::kSound, bound(1.0, 3.0), recs, 0, 5.0, "");
   EXPECT_TRUE(c.holds) << c.note;
   EXPECT_FALSE(c.vacuous);
   EXPECT_NEAR(c.margin, 3.0 - 2.4, kRecordTimeTol);
   // the same run against a bound of 2 s: contradicted
-  const Check d = settling_check("T1s.settling_bound", "p", "sound", bound(1.0, 2.0), recs, 0, 5.0, "");
+  const Check d = settling_check("T1s.settling_bound", "p", CheckForm::kSound, bound(1.0, 2.0), recs, 0, 5.0, "");
   EXPECT_FALSE(d.holds);
-  EXPECT_EQ(d.evidence, "refuted");
+  EXPECT_EQ(d.evidence, CheckEvidence::kRefuted);
 }
 
 TEST(SettlingRow, NeverSettlingWithinTheHorizonContradictsAShorterBound) {
   const auto recs = planted([](double) { return 4.0; }, 5.0);
-  const Check c = settling_check("T1s.settling_bound", "p", "sound", bound(1.0, 3.0), recs, 0, 5.0, "");
+  const Check c = settling_check("T1s.settling_bound", "p", CheckForm::kSound, bound(1.0, 3.0), recs, 0, 5.0, "");
   EXPECT_FALSE(c.holds);
   EXPECT_FALSE(c.vacuous);
-  EXPECT_EQ(c.evidence, "refuted");
+  EXPECT_EQ(c.evidence, CheckEvidence::kRefuted);
   constexpr double kExactInputsTol = 1e-12;  // margin = T − horizon of exact inputs: round-off only
   EXPECT_NEAR(c.margin, 3.0 - 5.0, kExactInputsTol);
-  const Check d = settling_check("T1s.settling_bound", "p", "sound", bound(1.0, 8.0), recs, 0, 5.0, "");
+  const Check d = settling_check("T1s.settling_bound", "p", CheckForm::kSound, bound(1.0, 8.0), recs, 0, 5.0, "");
   EXPECT_TRUE(d.holds) << d.note;  // 8 s > the 5 s horizon: not contradicted
 }
 

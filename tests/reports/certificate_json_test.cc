@@ -12,12 +12,12 @@ namespace quadcert::reports {
 namespace {
 
 std::vector<proofs::Check> sample_checks() {
-  proofs::Check a{"T2.Pi", "p", "printed", -2517.0, -2517.0, false, false, "Theorem 2, eq. (34)", "never PD", "\\Pi \\succ 0", false};
-  proofs::Check b{"T2s.Pi", "p", "sound", 0.55, 0.55, true, true, "Theorem 2, sound", "ok", "", false};
-  proofs::Check c{"T2s.time_bound", "q", "sound", std::numeric_limits<double>::quiet_NaN(), 0.0, false, true,
+  proofs::Check a{"T2.Pi", "p", proofs::CheckForm::kPrinted, -2517.0, -2517.0, false, false, "Theorem 2, eq. (34)", "never PD", "\\Pi \\succ 0", false};
+  proofs::Check b{"T2s.Pi", "p", proofs::CheckForm::kSound, 0.55, 0.55, true, true, "Theorem 2, sound", "ok", "", false};
+  proofs::Check c{"T2s.time_bound", "q", proofs::CheckForm::kSound, std::numeric_limits<double>::quiet_NaN(), 0.0, false, true,
                   "Theorem 2, eq. (45)", "VACUOUS", "", true};
-  b.evidence = "proved";
-  c.evidence = "not_applicable";
+  b.evidence = proofs::CheckEvidence::kProved;
+  c.evidence = proofs::CheckEvidence::kNotApplicable;
   c.ratio_to_simulation = 3.5;
   return {a, b, c};
 }
@@ -58,7 +58,7 @@ TEST(CertificateJson, UnknownEvidenceIsAnInputErrorAndOldFilesWithoutItRead) {
   j["checks"][1].erase("evidence");
   j["checks"][1].erase("ratio_to_simulation");
   const auto back = checks_from_json(j);
-  EXPECT_EQ(back[1].evidence, "computed");  // the default of a check without the field
+  EXPECT_EQ(back[1].evidence, proofs::CheckEvidence::kComputed);  // the default of a check without the field
   EXPECT_TRUE(std::isnan(back[1].ratio_to_simulation));
 }
 
@@ -115,7 +115,7 @@ namespace {
 TEST(CertificateTable, LongNotesAreWrappedAndKeepEveryWord) {
   std::string note;
   for (int i = 0; i < 80; ++i) note += "word" + std::to_string(i) + " ";
-  proofs::Check c{"T1s.direct", "all", "sound", 1.0, 0.5, true, true, "Theorem 1", note, "", false};
+  proofs::Check c{"T1s.direct", "all", proofs::CheckForm::kSound, 1.0, 0.5, true, true, "Theorem 1", note, "", false};
   const std::string t = certificate_table({c});
   std::size_t start = 0, longest = 0;
   while (start < t.size()) {
@@ -129,7 +129,7 @@ TEST(CertificateTable, LongNotesAreWrappedAndKeepEveryWord) {
     EXPECT_TRUE(t.find(w + " ") != std::string::npos || t.find(w + "\n") != std::string::npos) << w;
   }
   // a short note stays on its row
-  proofs::Check s{"T2s.Pi", "p", "sound", 0.55, 0.55, true, true, "Theorem 2", "ok", "", false};
+  proofs::Check s{"T2s.Pi", "p", proofs::CheckForm::kSound, 0.55, 0.55, true, true, "Theorem 2", "ok", "", false};
   EXPECT_NE(certificate_table({s}).find(" n/a ok\n"), std::string::npos) << certificate_table({s});
 }
 
@@ -168,7 +168,7 @@ proofs::BoundSeries sample_series() {
   s.title = "Theorem 2, channel q: V_FDO from z1 = 0 <&>";
   s.y_label = "V_FDO";
   s.premise = "V̇ <= −w_k on each slab";
-  s.evidence = "proved";
+  s.evidence = proofs::CheckEvidence::kProved;
   s.bound_t = {0.0, 0.1, 0.25};
   s.bound_v = {4.0, 1.0 / 3.0, 1e-3};
   s.sim_t = {0.0, 0.05, 0.1 + 1e-17, 0.3};
@@ -182,7 +182,7 @@ TEST(CertificateJson, SeriesRoundTripAndOldFilesWithoutThem) {
   proofs::BoundSeries b = a;
   b.check_id = "T1s.settling_comparison";
   b.channel = "all";
-  b.evidence = "sampled";
+  b.evidence = proofs::CheckEvidence::kSampled;
   b.bound_t.clear();
   b.bound_v.clear();
   nlohmann::json cert = certificate_json("c.yaml", "sha", sample_checks(), proofs::Policy{});

@@ -71,7 +71,7 @@ nlohmann::json series_entry(const std::string& id, const std::string& ch, std::v
   s.title = "plot of " + id;
   s.y_label = "V";
   s.premise = "the premise <of the row>";
-  s.evidence = "sampled";
+  s.evidence = proofs::CheckEvidence::kSampled;
   s.bound_t = std::move(bt);
   s.bound_v = std::move(bv);
   s.sim_t = std::move(st);

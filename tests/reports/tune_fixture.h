@@ -13,7 +13,7 @@ inline proofs::Check tune_check(const std::string& id, const std::string& ch, do
   proofs::Check c;
   c.id = id;
   c.channel = ch;
-  c.form = "sound";
+  c.form = quadcert::proofs::CheckForm::kSound;
   c.value = value;
   c.margin = value;
   c.holds = holds;
@@ -21,7 +21,7 @@ inline proofs::Check tune_check(const std::string& id, const std::string& ch, do
   c.ref = "Theorem 1";
   c.note = "h1 = min(2c1 - k1^2, ...)";
   c.latex = "h_1 > 0";
-  c.evidence = "computed";
+  c.evidence = quadcert::proofs::CheckEvidence::kComputed;
   return c;
 }
 
@@ -36,11 +36,11 @@ inline analysis::TuneResult filled_tune_result() {
   r.variables = {{"controller.C1", 0.9375, 15, 3.75}, {"observer.k[2]", 25, 400, 100}};
   r.gains_before = {3.75, 100};
   r.gains_after = {5.125, 87.5};
-  r.constraints = {{"T1s.h1", "p", "e1", -0.25, 0.0731, true, "computed", false, true},
-                   {"T2s.Pi", "q", "r0,+", 0.5, nan, true, "computed", true, false},
-                   {"S.authority", "all", "", 0.2, -0.0417, false, "simulated", true, false},
+  r.constraints = {{"T1s.h1", "p", "e1", -0.25, 0.0731, true, proofs::CheckEvidence::kComputed, false, true},
+                   {"T2s.Pi", "q", "r0,+", 0.5, nan, true, proofs::CheckEvidence::kComputed, true, false},
+                   {"S.authority", "all", "", 0.2, -0.0417, false, proofs::CheckEvidence::kSimulated, true, false},
                    // a verdict without a numeric margin (holds): not "not computable"
-                   {"S.sampled_data", "all", "", nan, nan, false, "computed", true, true}};
+                   {"S.sampled_data", "all", "", nan, nan, false, proofs::CheckEvidence::kComputed, true, true}};
   r.closest = "";
   r.starts = {{0, "Solve_Succeeded", 31, 64, 0.0731, true}, {1, "Infeasible_Problem_Detected", 12, 30, nan, false}};
   r.trials = {{0, 1, false, "S.authority: peak |u| 1.04 u_max"}, {0, 0.5, true, ""}};

@@ -152,9 +152,9 @@ TEST(TuneSection, EmptyTrajectoriesAreSaid) {
 TEST(TuneSection, EscapesEveryText) {
   analysis::TuneResult r = testing::filled_tune_result();
   r.variables[0].path = "controller.<C1>";
-  r.constraints[0].evidence = "<script>";
   r.trials[0].reason = "a & b";
-  r.certificate_before[0].evidence = "\"q\"";
+  r.constraints[0].id = "<script>";  // (evidence is an enum: it carries no text to escape)
+  r.certificate_before[0].id = "\"q\"";
   const std::string h = tune_section(r, both()).html;
   EXPECT_THAT(h, Not(HasSubstr("<with>")));
   EXPECT_THAT(h, HasSubstr("&lt;with&gt; margin 0.05 &amp; more"));

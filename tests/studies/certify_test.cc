@@ -46,14 +46,14 @@ TEST(CertifyConfig, ReachRowsKeepTheirChannelEvidenceAndFamilyPolicy) {
   add_reach_rows(study(), "FDOACM", /*default_policy=*/true, r);
   ASSERT_EQ(r.checks.size(), 6u);
   const proofs::Check& pe = find(r, "R.peak_error", "p");
-  EXPECT_EQ(pe.evidence, "proved");
+  EXPECT_EQ(pe.evidence, proofs::CheckEvidence::kProved);
   EXPECT_TRUE(pe.required);
   EXPECT_TRUE(pe.holds);
   EXPECT_DOUBLE_EQ(pe.margin, 0.05 - 0.002);
   EXPECT_EQ(find(r, "R.peak_error", "r").holds, false);
   // A row the tube could not decide says nothing: not_applicable, and it fails when required.
   const proofs::Check& st = find(r, "R.settle", "q");
-  EXPECT_EQ(st.evidence, "not_applicable");
+  EXPECT_EQ(st.evidence, proofs::CheckEvidence::kNotApplicable);
   EXPECT_TRUE(st.required);
   EXPECT_TRUE(std::isnan(st.margin));
   EXPECT_EQ(find(r, "R.attitude_domain", "all").required, true);
