@@ -6,7 +6,7 @@
 #include <cmath>
 
 #include "model/math.h"
-#include "reports/signal_measures.h"
+#include "studies/paper/signal_measures.h"
 
 namespace quadcert::studies {
 namespace {
@@ -74,8 +74,8 @@ Claim s1_settle(const ClaimInputs& in, const ClaimThresholds& th) {
   for (int j = 0; j < 3; ++j) {
     const auto& f = in.s1_facm;
     const auto& n = in.s1_ndi;
-    a[j] = reports::settle_time_within(f.t, f.ch[j].err, in.settle_band, t_begin(f), horizon_of(f));
-    b[j] = reports::settle_time_within(n.t, n.ch[j].err, in.settle_band, t_begin(n), horizon_of(n));
+    a[j] = settle_time_within(f.t, f.ch[j].err, in.settle_band, t_begin(f), horizon_of(f));
+    b[j] = settle_time_within(n.t, n.ch[j].err, in.settle_band, t_begin(n), horizon_of(n));
     oks.push_back(le(a[j], limit));
     oks.push_back(le(b[j], limit));
   }
@@ -140,9 +140,9 @@ Claim lambda_claim(const RunSignals& r, const ClaimThresholds& th) {
   nlohmann::json vals = nlohmann::json::array();
   for (int j = 0; j < 3; ++j) {
     const auto mag = lambda_mag(r.ch[j]);
-    const double early = reports::max_abs(r.t, mag, t_begin(r), t_begin(r) + 1.0);
-    const double peak = reports::max_abs(r.t, mag, t_begin(r), T);
-    const double back = peak > 0 ? reports::last_time_above(r.t, mag, th.lambda_return_rel * peak) : std::nan("");
+    const double early = max_abs(r.t, mag, t_begin(r), t_begin(r) + 1.0);
+    const double peak = max_abs(r.t, mag, t_begin(r), T);
+    const double back = peak > 0 ? last_time_above(r.t, mag, th.lambda_return_rel * peak) : std::nan("");
     const double final_value = mag.empty() ? 0.0 : mag.back();
     const bool left = early > th.lambda_active;
     oks.push_back(left ? 1 : 0);
@@ -196,8 +196,8 @@ Claim s2_converge(const ClaimInputs& in, const ClaimThresholds& th) {
   std::array<double, 3> a{}, b{};
   std::vector<int> oks;
   for (int j = 0; j < 3; ++j) {
-    a[j] = reports::settle_time_within(in.s2_fdoacm.t, in.s2_fdoacm.ch[j].err, in.settle_band, 0.0, t_step);
-    b[j] = reports::settle_time_within(in.s2_ccfntsm.t, in.s2_ccfntsm.ch[j].err, in.settle_band, 0.0, t_step);
+    a[j] = settle_time_within(in.s2_fdoacm.t, in.s2_fdoacm.ch[j].err, in.settle_band, 0.0, t_step);
+    b[j] = settle_time_within(in.s2_ccfntsm.t, in.s2_ccfntsm.ch[j].err, in.settle_band, 0.0, t_step);
     oks.push_back(le(a[j], limit));
     oks.push_back(le(b[j], limit));
   }
@@ -237,8 +237,8 @@ Claim s2_ccfntsm_start(const ClaimInputs& in, const ClaimThresholds& th) {
   nlohmann::json vals = nlohmann::json::array();
   std::array<double, 3> ratio{};
   for (int j = 0; j < 3; ++j) {
-    const double pk = reports::max_abs(r.t, r.ch[j].dhat_obs, t0, t0 + 0.5);
-    const double dk = reports::max_abs(r.t, r.ch[j].d, t0, t0 + 0.5);
+    const double pk = max_abs(r.t, r.ch[j].dhat_obs, t0, t0 + 0.5);
+    const double dk = max_abs(r.t, r.ch[j].d, t0, t0 + 0.5);
     ratio[j] = dk > 0 ? pk / dk : std::nan("");
     if (j) s += "; ";
     s += fmt::format("{}: peak |d̂| {} rad/s² (true peak |d| {})", kName[j], num(pk), num(dk));
@@ -264,7 +264,7 @@ Claim s2_ccfntsm_steps(const ClaimInputs& in, const ClaimThresholds& th) {
   nlohmann::json vals = nlohmann::json::array();
   for (double ts : in.s2_steps) {
     for (int j = 0; j < 3; ++j) {
-      const double ov = reports::step_overshoot(r.t, r.ch[j].dhat_obs, r.ch[j].d, ts, 0.5);
+      const double ov = step_overshoot(r.t, r.ch[j].dhat_obs, r.ch[j].d, ts, 0.5);
       if (std::isnan(ov)) continue;  // this channel does not jump at ts
       oks.push_back(ov > th.overshoot_step ? 1 : 0);
       if (!s.empty()) s += "; ";
@@ -295,15 +295,15 @@ Claim s2_fdo_smooth(const ClaimInputs& in, const ClaimThresholds& th) {
   for (int j = 0; j < 3; ++j) {
     double worst_step = 0;
     for (double ts : in.s2_steps) {
-      const double ov = reports::step_overshoot(f.t, f.ch[j].dhat_obs, f.ch[j].d, ts, 0.5);
+      const double ov = step_overshoot(f.t, f.ch[j].dhat_obs, f.ch[j].d, ts, 0.5);
       if (!std::isnan(ov)) worst_step = std::max(worst_step, ov);
     }
     const double start_ratio =
-        reports::max_abs(f.t, f.ch[j].dhat_obs, t_begin(f), t_begin(f) + 1.0) / reports::max_abs(f.t, f.ch[j].d, t_begin(f), t_begin(f) + 1.0);
-    const double ev = reports::excess_variation(f.t, f.ch[j].dhat_obs, f.ch[j].d, in.observer_after, T);
-    const double ev_g = reports::excess_variation(g.t, g.ch[j].dhat_obs, g.ch[j].d, in.observer_after, T);
-    const int rev = reports::slope_reversals(f.t, f.ch[j].dhat_obs, in.observer_after, T, th.reversal_dead_band);
-    const int rev_g = reports::slope_reversals(g.t, g.ch[j].dhat_obs, in.observer_after, T, th.reversal_dead_band);
+        max_abs(f.t, f.ch[j].dhat_obs, t_begin(f), t_begin(f) + 1.0) / max_abs(f.t, f.ch[j].d, t_begin(f), t_begin(f) + 1.0);
+    const double ev = excess_variation(f.t, f.ch[j].dhat_obs, f.ch[j].d, in.observer_after, T);
+    const double ev_g = excess_variation(g.t, g.ch[j].dhat_obs, g.ch[j].d, in.observer_after, T);
+    const int rev = slope_reversals(f.t, f.ch[j].dhat_obs, in.observer_after, T, th.reversal_dead_band);
+    const int rev_g = slope_reversals(g.t, g.ch[j].dhat_obs, in.observer_after, T, th.reversal_dead_band);
     oks.push_back(le(worst_step, th.no_overshoot));
     oks.push_back(le(start_ratio, 1.0 + th.no_overshoot));
     oks.push_back(le(ev, th.smooth_excess_tv));
@@ -357,9 +357,9 @@ Claim fig3_faster(const ClaimInputs& in, const ClaimThresholds& th) {
           "", "", Verdict::kUndetermined, {}};
   const auto& f = in.fig3;
   const double T = f.t.empty() ? 0.0 : f.t.back();
-  const double band = th.estimate_band_rel * reports::max_abs(f.t, f.d, 0.0, T);
-  const double a = reports::settle_time_within(f.t, diff(f.dhat_fdo, f.d), band, 0.0, T);
-  const double b = reports::settle_time_within(f.t, diff(f.dhat_hom, f.d), band, 0.0, T);
+  const double band = th.estimate_band_rel * max_abs(f.t, f.d, 0.0, T);
+  const double a = settle_time_within(f.t, diff(f.dhat_fdo, f.d), band, 0.0, T);
+  const double b = settle_time_within(f.t, diff(f.dhat_hom, f.d), band, 0.0, T);
   c.measured = fmt::format("time after which |d̂ − d| ≤ {} for good: FDO {} s, [31] {} s", num(band), num(a), num(b));
   c.definition = fmt::format("holds when the FDO's estimate enters a band of {} % of max|d| for good earlier",
                              num(100 * th.estimate_band_rel));
@@ -374,11 +374,11 @@ Claim fig3_chatter(const ClaimInputs& in, const ClaimThresholds& th) {
           Verdict::kUndetermined, {}};
   const auto& f = in.fig3;
   const double T = f.t.empty() ? 0.0 : f.t.back();
-  const double a = reports::excess_variation(f.t, f.dhat_fdo, f.d, in.observer_after, T);
-  const double b = reports::excess_variation(f.t, f.dhat_hom, f.d, in.observer_after, T);
-  const int ra = reports::slope_reversals(f.t, f.dhat_fdo, in.observer_after, T, th.reversal_dead_band);
-  const int rb = reports::slope_reversals(f.t, f.dhat_hom, in.observer_after, T, th.reversal_dead_band);
-  const int rd = reports::slope_reversals(f.t, f.d, in.observer_after, T, th.reversal_dead_band);
+  const double a = excess_variation(f.t, f.dhat_fdo, f.d, in.observer_after, T);
+  const double b = excess_variation(f.t, f.dhat_hom, f.d, in.observer_after, T);
+  const int ra = slope_reversals(f.t, f.dhat_fdo, in.observer_after, T, th.reversal_dead_band);
+  const int rb = slope_reversals(f.t, f.dhat_hom, in.observer_after, T, th.reversal_dead_band);
+  const int rd = slope_reversals(f.t, f.d, in.observer_after, T, th.reversal_dead_band);
   c.measured = fmt::format(
       "excess total variation over d after t = {} s: FDO {} %, [31] {} %; slope reversals: FDO {}, [31] {}, d itself {}",
       num(in.observer_after), num(100 * a, 2), num(100 * b, 2), ra, rb, rd);

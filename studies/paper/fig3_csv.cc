@@ -2,7 +2,7 @@
 
 #include <fmt/format.h>
 
-#include "reports/csv_number.h"
+#include "reports/formats/csv_number.h"
 
 namespace quadcert::studies {
 
