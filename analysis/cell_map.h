@@ -31,6 +31,7 @@
 #include "analysis/roa_sampling.h"
 #include "analysis/roa_system.h"
 #include "analysis/roa_trajectory.h"
+#include "analysis/cell_map_params.h"
 
 namespace quadcert::analysis::roa {
 
@@ -58,24 +59,6 @@ struct ChainAnalysis {
 /// when UMFPACK fails.
 ChainAnalysis analyse_chain(int states, const std::vector<Transition>& transitions, const std::vector<char>& target,
                             bool solve);
-
-struct CellMapParams {
-  /// Cells along the slice's first and second axis.
-  int nx = 200, ny = 200;
-  /// Mapping time τ, s.
-  double tau = 0.5;
-  /// GCM sample points per cell (0: simple cell mapping only).
-  int gcm_samples = 0;
-  /// GCM: amplitude a of the random parameter w (uniform in [−a, a] per component), w's units.
-  double gcm_amplitude = 0.0;
-  /// Seed of the GCM points and parameters (cell i uses its own stream: deterministic for any jobs).
-  std::uint64_t seed = 1;
-  /// Forked worker processes (common/process_for.h; the result does not depend on it).
-  int jobs = 1;
-  /// Integration tolerances and steps (horizon and dwell are not used).
-  TrajectoryParams trajectory;
-  Problems validate(std::string_view prefix = "roa.cells") const;
-};
 
 struct CellMapResult {
   int nx = 0, ny = 0;

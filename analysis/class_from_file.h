@@ -22,17 +22,10 @@
 #include <string>
 
 #include "analysis/disturbance_class.h"
+#include "analysis/class_from_file_params.h"
 #include "model/disturbance.h"
 
 namespace quadcert::analysis {
-
-/// Where each field of the class searched comes from: "derived from disturbance", the key that set
-/// it (e.g. "worst_case.class.D", "--knots") or "default". As input (WorstCaseParams::class_given):
-/// "" = not given (derive D, rate and the step group; knots keeps its default).
-struct ClassSources {
-  std::string knots, D, rate, steps, step_height, step_times;
-  bool any_step_key() const { return !steps.empty() || !step_height.empty() || !step_times.empty(); }
-};
 
 inline constexpr const char* kDerivedFromDisturbance = "derived from disturbance";
 

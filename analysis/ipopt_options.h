@@ -8,11 +8,9 @@
 #include <vector>
 
 #include "common/errors.h"
+#include "analysis/ipopt_options_params.h"
 
 namespace quadcert::analysis {
-
-/// User Ipopt options, name → value text, in the order given.
-using IpoptOptions = std::vector<std::pair<std::string, std::string>>;
 
 /// Ipopt's ApplicationReturnStatus (IpReturnCodes_inc.h) by its enum name, e.g. "Solve_Succeeded".
 std::string ipopt_status_name(int status);

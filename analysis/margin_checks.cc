@@ -345,14 +345,14 @@ CertifyWithMargins certify_with_margins(const controllers::Scenario& scenario, c
   if (!kinds.empty()) {
     MarginsParams mp = gate.params;
     mp.margins = kinds;
-    if (gate.evidence != "proved") mp.proved.reset();  // the proved side only when the rows use it
+    if (gate.evidence != proofs::CheckEvidence::kProved) mp.proved.reset();  // the proved side only when the rows use it
     else if (!mp.proved)
       throw InputError("margins.evidence", "proved", "needs the proved side's settings (MarginsParams::proved, from reach:)");
     const controllers::ClosedLoopParams loop = scenario.loop_for(*run);
     out.margins = compute_margins(loop, scenario.simulation_for(*run), mp);
     for (const MarginResult& m : out.margins->margins) {
       const double tau = *gate.thresholds.value[static_cast<std::size_t>(m.kind)];
-      out.result.checks.push_back(gate.evidence == "proved"
+      out.result.checks.push_back(gate.evidence == proofs::CheckEvidence::kProved
                                       ? proved_margin_check(m, tau, mp.spec, run->label, margin_scan(m.kind, mp))
                                       : margin_check(m, tau, mp.spec, run->label, margin_scan(m.kind, mp)));
     }

@@ -27,27 +27,11 @@
 #include <vector>
 
 #include "analysis/margins.h"
+#include "analysis/margin_checks_params.h"
 #include "analysis/reach_study.h"
 #include "proofs_numeric/certify.h"
 
 namespace quadcert::analysis {
-
-/// Thresholds τ of the margin rows (a `margins.thresholds:` map, indexed by MarginKind; absent:
-/// no row). Units those of the margin (margin_unit: "1" for scales, "s" for delay and period).
-struct MarginThresholds {
-  std::array<std::optional<double>, kMarginKinds> value{};
-  bool any() const;
-  /// The kinds that have a threshold, in MarginKind order.
-  std::vector<MarginKind> kinds() const;
-  /// Every threshold finite and inside the range its scan explores ([limit, start] or
-  /// [start, limit] of default_scan(k), or of the override in `mp.scan`): a threshold outside it
-  /// cannot be decided by the scan.
-  Problems validate(const MarginsParams& mp, std::string_view prefix = "margins.thresholds") const;
-};
-
-/// True for the margins whose value is the smallest factor that still meets the spec
-/// (torque_limit, effectiveness_lo, inertia_*_lo): there τ is an upper bound on v^*.
-bool smaller_is_better(MarginKind k);
 
 /// The margins part of certification: which run, how the margins are measured, the thresholds.
 struct MarginGate {
@@ -55,9 +39,9 @@ struct MarginGate {
   MarginsParams params;          ///< spec, scan, tolerance, jobs (params.margins is ignored)
   MarginThresholds thresholds;   ///< rows exist for these only
   std::string thresholds_field = "margins.thresholds";  ///< where the file states them (for messages)
-  /// "simulated" (rows take the simulated edge) or "proved" (the tube's proved edge; params.proved
+  /// kSimulated (rows take the simulated edge) or kProved (the tube's proved edge; params.proved
   /// must be set, analysis/margin_proof.h).
-  std::string evidence = "simulated";
+  proofs::CheckEvidence evidence = proofs::CheckEvidence::kSimulated;
 };
 
 /// The hint of a failing M row (value v* against threshold τ, the margin's unit): what the row

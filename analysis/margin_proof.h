@@ -44,9 +44,6 @@
 
 namespace quadcert::analysis {
 
-/// Whether the tube can carry margin k, and if not, why ("" when it can).
-std::string proved_margin_unsupported(MarginKind k);
-
 /// The tube's proved metric m̄ of loop `p` (the loop apply_margin gives) against `spec` on
 /// [sim.t0, sim.t0 + sim.horizon], with `cls` the disturbance class. Never throws for a numerical
 /// outcome; an input the tube refuses (e.g. a scaled pitch reference outside θ̄) is "not proved"

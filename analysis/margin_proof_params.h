@@ -1,5 +1,7 @@
 // The data of the proved side of a margin's bracket (analysis/margin_proof.h): the settings of
-// the search and its result. Data only, so that analysis/margins.h can carry them.
+// the search and its result. Data only, so that analysis/margins_params.h and the config layer can
+// carry them (proved_margin_unsupported too: the config layer refuses margins.evidence: proved for a
+// margin the tube cannot carry).
 #pragma once
 
 #include <limits>
@@ -7,9 +9,15 @@
 #include <string_view>
 #include <vector>
 
-#include "analysis/reach_study.h"
+#include "analysis/reach_study_params.h"
+#include "common/errors.h"
 
 namespace quadcert::analysis {
+
+enum class MarginKind;  // analysis/margins_params.h (which includes this header)
+
+/// Whether the tube can carry margin k, and if not, why ("" when it can).
+std::string proved_margin_unsupported(MarginKind k);
 
 struct ProvedMarginParams {
   /// The tube's class, start box, step and settings (its band, settle_by, horizon, t0 and attack

@@ -7,18 +7,9 @@
 
 #include "controllers/simulation.h"
 #include "model/disturbance.h"
+#include "analysis/metrics_params.h"
 
 namespace quadcert::analysis {
-
-struct MetricsParams {
-  /// Settling band on the tracking error |x1 − x1d|, rad.
-  double settle_band = 0.01;
-  /// Observer errors are measured for t >= this time (after the initial transient), s.
-  double observer_after = 1.0;
-  /// The steady window starts here (t − t0 >= steady_after): steady_peak_error, s.
-  double steady_after = 1.0;
-  Problems validate(std::string_view prefix = "metrics") const;
-};
 
 /// Metrics of one channel j (tracking error ε_j = x1_j − x1d_j).
 struct ChannelMetrics {

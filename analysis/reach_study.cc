@@ -34,7 +34,7 @@ ReachRow row(std::string id, std::string claim, double value, double limit, bool
   ReachRow r;
   r.id = std::move(id);
   r.claim = std::move(claim);
-  r.evidence = complete ? "proved" : "undecided";
+  r.evidence = complete ? ReachVerdict::kProved : ReachVerdict::kUndecided;
   r.value = complete ? value : kNaN;
   r.limit = limit;
   r.holds = complete && value <= limit;
@@ -95,7 +95,7 @@ void attack_rows(const controllers::ClosedLoopParams& loop, const ReachStudyPara
     // The attack's trajectory is one solution of the class: a proved bound below it is a bug (the
     // settling row's grid is the tube's recorded steps: allow one of them).
     const double slack = fam == "R.settle" ? p.step * p.record_every : 1e-9 * (1.0 + std::fabs(a));
-    if (row.evidence == "proved" && std::isfinite(a) && a > row.value + slack) {
+    if (row.evidence == ReachVerdict::kProved && std::isfinite(a) && a > row.value + slack) {
       contradictions.push_back(fmt::format("{}: attack {:.6g} > proved {:.6g}", row.id, a, row.value));
       row.holds = false;
     }
@@ -103,7 +103,7 @@ void attack_rows(const controllers::ClosedLoopParams& loop, const ReachStudyPara
     // statement "for every disturbance of the class" is false (reach_attack.csv is the run).
     const bool required = fam == "R.peak_error" || fam == "R.settle" || fam == "R.attitude_domain";
     if (required && w.confirmed && std::isfinite(a) && std::isfinite(row.limit) && a > row.limit) {
-      row.evidence = "refuted";
+      row.evidence = ReachVerdict::kRefuted;
       row.holds = false;
       row.note += fmt::format("; REFUTED by the worst-case attack in the class: {:.6g} > {:.6g}", a, row.limit);
       r.refuted.push_back(row.id);
@@ -151,7 +151,7 @@ void own_run_check(const controllers::ClosedLoopParams& loop, const ReachStudyPa
     r.contradiction = true;
     for (ReachRow& row : r.rows) {
       row.holds = false;
-      if (row.evidence == "proved") row.evidence = "undecided";
+      if (row.evidence == ReachVerdict::kProved) row.evidence = ReachVerdict::kUndecided;
       row.note += fmt::format("; CONTRADICTION: the loop's own run, a member of the class, leaves the band at t = {:.6g} s",
                               o.first_outside);
     }
@@ -427,23 +427,23 @@ ReachStudyResult reach_study(const controllers::ClosedLoopParams& loop, const Re
   if (p.own_run) own_run_check(loop, p, r);
 
   // The verdict rests on the error, settling and domain rows; torque and observer rows inform.
-  r.status = "proved";
+  r.status = ReachVerdict::kProved;
   for (const ReachRow& row : r.rows) {
     const bool required = row.id.rfind("R.peak_error", 0) == 0 || row.id.rfind("R.settle", 0) == 0 || row.id == "R.attitude_domain";
     if (required && !row.holds) {
-      r.status = "undecided";
+      r.status = ReachVerdict::kUndecided;
       r.message = complete ? fmt::format("{} = {:.4g} exceeds {:.4g}", row.id, row.value, row.limit) : r.tube.message;
       break;
     }
   }
   if (!r.refuted.empty()) {
-    r.status = "refuted";
+    r.status = ReachVerdict::kRefuted;
     std::string ids;
     for (const std::string& id : r.refuted) ids += (ids.empty() ? "" : ", ") + id;
     r.message = "refuted by a confirmed attack in the class (reach_attack.csv): " + ids;
   }
   if (r.contradiction) {
-    r.status = "undecided";
+    r.status = ReachVerdict::kUndecided;
     r.message = r.own_run.outside > 0
                     ? fmt::format("CONTRADICTION (a bug): the loop's own run, a member of the class, leaves the proved band "
                                   "at t = {:.6g} s ({} recorded times)",

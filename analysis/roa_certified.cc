@@ -269,7 +269,7 @@ void measure_and_prove(const CertifiedParams& p, int n, CertifiedResult& r) {
               std::sqrt(r.P.determinant());
   if (p.prover) {
     std::string detail;
-    if (p.prover(r.P, r.equilibrium, r.level, p.ball_radius, detail)) r.evidence = "proved";
+    if (p.prover(r.P, r.equilibrium, r.level, p.ball_radius, detail)) r.evidence = proofs::CheckEvidence::kProved;
     r.proof_detail = detail;
   }
 }
@@ -321,7 +321,7 @@ void state_verdict(CertifiedResult& r) {
                  " samples inside the certified set {V <= " + format_value(r.level) + "} did not converge";
   } else {
     r.status = CertifiedStatus::kCertified;
-    r.message += "level c = " + format_value(r.level) + " (evidence " + r.evidence + "); " +
+    r.message += "level c = " + format_value(r.level) + " (evidence " + std::string(proofs::to_string(r.evidence)) + "); " +
                  std::to_string(r.confirm_runs) + " confirmation runs all converged" +
                  (r.limited_by_search ? "; no counterexample up to s_max: c is the search limit" : "");
   }

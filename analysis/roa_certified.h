@@ -37,6 +37,7 @@
 
 #include "analysis/roa_sampling.h"
 #include "analysis/roa_system.h"
+#include "proofs_numeric/certificate.h"
 
 namespace quadcert::analysis::roa {
 
@@ -84,7 +85,7 @@ struct CertifiedResult {
   int ipopt_solved = 0;          ///< Ipopt runs that ended Solve_Succeeded / Acceptable
   bool limited_by_search = false;  ///< no counterexample up to s_max: c = s_max²
   std::vector<double> counterexample;  ///< the point that set c (empty when limited by the search)
-  std::string evidence = "sampled";    ///< "sampled" | "proved"
+  proofs::CheckEvidence evidence = proofs::CheckEvidence::kSampled;  ///< kSampled | kProved (the prover held)
   std::string proof_detail;
   double measure = 0.0;          ///< volume of {V <= c}: unit-ball volume · c^{n/2} / sqrt(det P)
   long confirm_runs = 0;

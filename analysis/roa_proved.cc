@@ -104,6 +104,20 @@ std::string_view to_string(CellVerdict v) {
   return "?";
 }
 
+std::string_view to_string(ProvedCellsStatus s) {
+  switch (s) {
+    case ProvedCellsStatus::kOk: return "ok";
+    case ProvedCellsStatus::kNotApplicable: return "not_applicable";
+  }
+  return "ok";
+}
+
+std::optional<ProvedCellsStatus> parse_proved_cells_status(std::string_view s) {
+  for (ProvedCellsStatus v : {ProvedCellsStatus::kOk, ProvedCellsStatus::kNotApplicable})
+    if (s == to_string(v)) return v;
+  return std::nullopt;
+}
+
 Problems ProvedCellsParams::validate(std::string_view prefix) const {
   Problems out;
   ReachStudyParams r = reach;
@@ -136,7 +150,7 @@ ProvedCellsResult prove_slice_cells(const QuadrotorSystem& sys, const Slice& sli
     try {
       observer = reach_observer_bound(loop, rp);
     } catch (const InputError& e) {
-      out.status = "not_applicable";
+      out.status = ProvedCellsStatus::kNotApplicable;
       out.message = std::string("the tube does not cover this loop: ") + e.what();
       return out;
     }

@@ -20,25 +20,17 @@
 #pragma once
 
 #include <limits>
+#include <optional>
 #include <string>
+#include <string_view>
 #include <vector>
 
 #include "analysis/reach_study.h"
 #include "analysis/roa_quadrotor.h"
 #include "analysis/roa_sampling.h"
+#include "analysis/roa_proved_params.h"
 
 namespace quadcert::analysis::roa {
-
-struct ProvedCellsParams {
-  /// The tube's class, step and observer settings (its start box, t0, horizon, band, settle_by
-  /// and attack are set per cell from the slice and the study).
-  ReachStudyParams reach;
-  int max_tubes = 48;        ///< tubes per slice, 1
-  double min_width = 1.0 / 32;  ///< smallest cell side, as a fraction of the slice's side, 1
-  double time_limit = 100.0;  ///< wall time per slice, s
-  int jobs = 1;  ///< threads over the cells' tubes (common/thread_map.h; the partition does not depend on it)
-  Problems validate(std::string_view prefix = "roa.proved") const;
-};
 
 enum class CellVerdict { kCertified, kRefuted, kUndecided };
 std::string_view to_string(CellVerdict v);
@@ -50,8 +42,18 @@ struct ProvedCell {
   bool tube_run = false;  ///< false: the budget ran out before this cell's tube
 };
 
+/// Whether the proved cells were computed at all.
+enum class ProvedCellsStatus {
+  kOk,             ///< the cells were proved (or not) one by one
+  kNotApplicable,  ///< the tube refuses the loop; the message says why
+};
+/// "ok", "not_applicable" (the names roa.json writes).
+std::string_view to_string(ProvedCellsStatus s);
+/// The status named `s`; nullopt when `s` names none.
+std::optional<ProvedCellsStatus> parse_proved_cells_status(std::string_view s);
+
 struct ProvedCellsResult {
-  std::string status = "ok";  ///< "ok" | "not_applicable" (the tube refuses the loop; message says why)
+  ProvedCellsStatus status = ProvedCellsStatus::kOk;
   std::string message;
   std::vector<ProvedCell> cells;  ///< the leaves of the partition (they tile the slice)
   /// Area fractions of the slice.

@@ -37,29 +37,10 @@
 #include "analysis/roa_certified.h"
 #include "analysis/roa_quadrotor.h"
 #include "analysis/roa_sampling.h"
+#include "analysis/roa_quadrotor_certified_params.h"
+#include "proofs_numeric/certificate.h"
 
 namespace quadcert::analysis::roa {
-
-struct QuadCertifiedParams {
-  /// θ̄ of the attitude domain on which ‖A(x1)‖₂ <= a (certify.theta_max's default), rad.
-  double theta_max = 1.0;
-  /// Ray search: directions on S^5, time points on [t0, t0 + horizon], radial grid steps.
-  /// (each direction is used 8 times: with every subset of its e1 entries zeroed).
-  int directions = 64;
-  int times = 16;
-  int radial_steps = 12;
-  /// Local random-search iterations around the worst ray.
-  int refine = 150;
-  /// Time-grid points for max_t |θ_d(t)|.
-  int theta_times = 2001;
-  /// Confirmation runs uniform in {V <= c}.
-  int confirm_samples = 48;
-  std::uint64_t seed = 1;
-  /// FOR TESTS ONLY: the level used is level_factor · c (a planted unsound level must be caught
-  /// by the confirmation). 1 otherwise; roa.json states it when it is not 1.
-  double level_factor = 1.0;
-  Problems validate(std::string_view prefix = "roa.certified") const;
-};
 
 struct QuadCertifiedResult {
   CertifiedStatus status = CertifiedStatus::kNotApplicable;
@@ -74,7 +55,7 @@ struct QuadCertifiedResult {
   double V_res = 0;             ///< residual level (0: z ≡ 0, no Ξ)
   double settle_level = 0;      ///< ½ band²
   double t_settle = 0;          ///< bound on the time to V < settle_level from V = c, s
-  std::string evidence = "sampled";
+  proofs::CheckEvidence evidence = proofs::CheckEvidence::kSampled;  ///< always kSampled (no enclosure of the NDI torque)
   long evaluations = 0;         ///< torque evaluations of the search
   long confirm_runs = 0;
   std::array<long, kOutcomeCount> confirm_counts{};

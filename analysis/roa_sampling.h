@@ -20,24 +20,13 @@
 
 #include "analysis/roa_system.h"
 #include "analysis/roa_trajectory.h"
+#include "analysis/roa_sampling_params.h"
 
 namespace quadcert::analysis::roa {
 
 /// n × dim design in [0, 1)^dim, row-major (point i at [i·dim, (i+1)·dim)). dim <= 1111 (Boost's
 /// table). The same (n, dim, seed) always gives the same points; a larger n extends the design.
 std::vector<double> sobol_design(int n, int dim, std::uint64_t seed);
-
-struct SampledParams {
-  /// Number of design points N.
-  int samples = 4096;
-  /// Seed of the digital shift.
-  std::uint64_t seed = 1;
-  /// Forked worker processes (common/process_for.h; the result does not depend on it).
-  int jobs = 1;
-  /// How each run is integrated and classified.
-  TrajectoryParams trajectory;
-  Problems validate(std::string_view prefix = "roa") const;
-};
 
 /// A named 2-D slice: sample coordinates `base` with coordinates axis[0], axis[1] varied over
 /// [lo[k], hi[k]].

@@ -1,9 +1,9 @@
-// TuneParams::validate and the objective names (analysis/tune.h).
+// TuneParams::validate and the objective names (analysis/tune_params.h).
 #include <fmt/format.h>
 
 #include <cmath>
 
-#include "analysis/tune.h"
+#include "analysis/tune_params.h"
 #include "common/validate.h"
 
 namespace quadcert::analysis {

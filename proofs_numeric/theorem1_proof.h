@@ -36,15 +36,9 @@
 #include "controllers/gains.h"
 #include "proofs_numeric/box_prover.h"
 #include "proofs_numeric/theorem1.h"
+#include "proofs_numeric/theorem1_proof_params.h"
 
 namespace quadcert::proofs {
-
-struct T1ProofParams {
-  double eta = 0.01;              ///< proof margin η ∈ (0, 0.5): the proved premise has h1ᵖ = (1 − 1.5η)h1ˢ, 1
-  long max_boxes = 4000000;        ///< budget per channel: boxes evaluated, 1
-  int max_depth = 60;             ///< bisections of one box before it is left undecided, 1
-  Problems validate(std::string_view prefix) const;
-};
 
 /// The half-widths of one channel's box (centred at 0) for step (v).
 struct T1ChannelBox {

@@ -26,6 +26,16 @@ const ReachRow& find(const ReachStudyResult& r, const std::string& id) {
   throw std::runtime_error("no row " + id);
 }
 
+TEST(ReachVerdict, EveryNameRoundTripsAndAnUnknownNameIsRefused) {
+  for (ReachVerdict v : {ReachVerdict::kProved, ReachVerdict::kUndecided, ReachVerdict::kRefuted})
+    EXPECT_EQ(parse_reach_verdict(to_string(v)), v) << v;
+  EXPECT_EQ(to_string(ReachVerdict::kProved), "proved");  // the name reach.json writes
+  EXPECT_EQ(to_string(ReachVerdict::kUndecided), "undecided");
+  EXPECT_EQ(to_string(ReachVerdict::kRefuted), "refuted");
+  EXPECT_FALSE(parse_reach_verdict("Proved").has_value());
+  EXPECT_FALSE(parse_reach_verdict("").has_value());
+}
+
 TEST(ReachStudy, FacmWithKnownDisturbanceProvesTheBandAndItsRowsAgreeWithASimulatedRun) {
   const auto loop = facm(controllers::DisturbanceEstimate::kKnown, {0.5, 0.5, 0.5});
   ReachStudyParams p;
@@ -36,10 +46,10 @@ TEST(ReachStudy, FacmWithKnownDisturbanceProvesTheBandAndItsRowsAgreeWithASimula
   p.settle_by = 1.2;
   p.band = Vec3d::Constant(0.02);
   const ReachStudyResult r = reach_study(loop, p);
-  ASSERT_EQ(r.status, "proved") << r.message;
+  ASSERT_EQ(r.status, ReachVerdict::kProved) << r.message;
   for (int j = 0; j < 3; ++j) {
     const ReachRow& pe = find(r, "R.peak_error[" + std::to_string(j) + "]");
-    EXPECT_EQ(pe.evidence, "proved");
+    EXPECT_EQ(pe.evidence, ReachVerdict::kProved);
     EXPECT_TRUE(pe.holds);
     EXPECT_LT(pe.value, 0.02);
     EXPECT_LE(find(r, "R.settle[" + std::to_string(j) + "]").value, 1.2);
@@ -95,7 +105,7 @@ TEST(ReachStudy, TheLoopsOwnRunIsCheckedInsideTheBandWhenItIsAMember) {
   p.band = Vec3d::Constant(0.02);
   p.own_run = controllers::SimulationParams{};
   const ReachStudyResult r = reach_study(loop, p);
-  ASSERT_EQ(r.status, "proved") << r.message;
+  ASSERT_EQ(r.status, ReachVerdict::kProved) << r.message;
   const ReachOwnRun& o = r.own_run;
   EXPECT_TRUE(o.simulated && o.ok && o.member) << o.member_note;
   ASSERT_TRUE(o.checked) << o.not_checked;
@@ -146,9 +156,9 @@ TEST(ReachStudy, ABandTheLoopCannotMeetIsUndecidedWithTheRowNamed) {
   p.horizon = 1.0;
   p.settle_by = 0.5;
   const ReachStudyResult r = reach_study(loop, p);
-  EXPECT_EQ(r.status, "undecided");
+  EXPECT_EQ(r.status, ReachVerdict::kUndecided);
   EXPECT_NE(r.message.find("R.peak_error[0]"), std::string::npos) << r.message;
-  EXPECT_EQ(find(r, "R.peak_error[0]").evidence, "proved");
+  EXPECT_EQ(find(r, "R.peak_error[0]").evidence, ReachVerdict::kProved);
   EXPECT_FALSE(find(r, "R.peak_error[0]").holds);
 }
 
@@ -160,10 +170,10 @@ TEST(ReachStudy, AStoppedTubeMakesEveryRowUndecided) {
   p.horizon = 1.0;
   p.settle_by = 0.5;
   const ReachStudyResult r = reach_study(loop, p);
-  EXPECT_EQ(r.status, "undecided");
+  EXPECT_EQ(r.status, ReachVerdict::kUndecided);
   EXPECT_EQ(r.tube.status, ReachStatus::kUndecided);
   for (const ReachRow& row : r.rows) {
-    EXPECT_EQ(row.evidence, "undecided") << row.id;
+    EXPECT_EQ(row.evidence, ReachVerdict::kUndecided) << row.id;
     EXPECT_FALSE(row.holds) << row.id;
     EXPECT_TRUE(std::isnan(row.value)) << row.id;
   }
@@ -180,7 +190,7 @@ TEST(ReachStudy, FdoacmWithTheObserverOwnTubeSaysWhereItStops) {
   p.observer_bound = "tube";
   const ReachStudyResult r = reach_study(loop, p);
   ASSERT_TRUE(r.has_observer);
-  EXPECT_EQ(r.status, "undecided");
+  EXPECT_EQ(r.status, ReachVerdict::kUndecided);
   const auto* tb = dynamic_cast<const ObserverTubeBound*>(r.observer.get());
   ASSERT_NE(tb, nullptr);
   EXPECT_LT(tb->tubes()[0].t_reached, 0.1);  // reach.md §5: about one period of the observer
@@ -204,7 +214,7 @@ TEST(ReachStudy, FdoacmWithTheDefaultObserverBoundReachesTheHorizonAndBoundsTheO
   EXPECT_EQ(r.tube.status, ReachStatus::kComplete) << r.tube.message;
   for (int j = 0; j < 3; ++j) {
     const ReachRow& o = find(r, "R.observer[" + std::to_string(j) + "]");
-    EXPECT_EQ(o.evidence, "proved");
+    EXPECT_EQ(o.evidence, ReachVerdict::kProved);
     EXPECT_LE(o.value, lb->over(j, p.t0 + p.settle_by, p.t0 + p.settle_by).hi);
     EXPECT_GT(o.value, 0.0);
   }

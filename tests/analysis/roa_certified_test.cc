@@ -46,7 +46,7 @@ TEST(RoaCertified, CubicLevelIsOne) {
   EXPECT_GE(r.level_sampled, 1.0 - 1e-12);
   EXPECT_LE(r.level_sampled, (1 + p.ds) * (1 + p.ds) + 1e-12);
   EXPECT_FALSE(r.limited_by_search);
-  EXPECT_EQ(r.evidence, "sampled");
+  EXPECT_EQ(r.evidence, proofs::CheckEvidence::kSampled);
   EXPECT_NEAR(r.measure, 2.0, kLevelTol);  // {x² <= 1} = [−1, 1]
   EXPECT_EQ(r.confirm_counts[static_cast<int>(Outcome::kConverged)], 500);
 }
@@ -128,7 +128,7 @@ TEST(RoaCertified, ProverHookUpgradesTheEvidence) {
     return true;
   };
   const CertifiedResult r = certified_estimate(sys, p);
-  EXPECT_EQ(r.evidence, "proved");
+  EXPECT_EQ(r.evidence, proofs::CheckEvidence::kProved);
   EXPECT_EQ(seen, r.level);
   EXPECT_EQ(r.proof_detail, "test prover");
 }

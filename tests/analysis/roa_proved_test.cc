@@ -59,6 +59,15 @@ SampledResult no_samples() {
   return r;
 }
 
+TEST(ProvedCellsStatus, EveryNameRoundTripsAndAnUnknownNameIsRefused) {
+  for (ProvedCellsStatus s : {ProvedCellsStatus::kOk, ProvedCellsStatus::kNotApplicable})
+    EXPECT_EQ(parse_proved_cells_status(to_string(s)), s) << to_string(s);
+  EXPECT_EQ(to_string(ProvedCellsStatus::kOk), "ok");  // the names roa.json writes
+  EXPECT_EQ(to_string(ProvedCellsStatus::kNotApplicable), "not_applicable");
+  EXPECT_FALSE(parse_proved_cells_status("not applicable").has_value());
+  EXPECT_FALSE(parse_proved_cells_status("").has_value());
+}
+
 TEST(RoaProved, CertifiedCellsTileTheSliceAndHoldOnlyConvergingRunsOfTheClass) {
   const QuadrotorSystem sys(facm_known(), false, roa_params());
   // sums over the leaves (bisections of the slice): round-off of fractions of 1 and of the area 3.6
@@ -66,7 +75,7 @@ TEST(RoaProved, CertifiedCellsTileTheSliceAndHoldOnlyConvergingRunsOfTheClass) {
   constexpr double kAreaSumTol = 1e-9;
   const Slice slice = roll_slice(0.3, 3.0);
   const ProvedCellsResult r = prove_slice_cells(sys, slice, no_samples(), kHorizon, 0.02, kDwell, settings());
-  ASSERT_EQ(r.status, "ok") << r.message;
+  ASSERT_EQ(r.status, ProvedCellsStatus::kOk) << r.message;
   EXPECT_TRUE(r.comparable) << r.class_note;
   EXPECT_GT(r.certified, 0.0) << r.message;
   EXPECT_NEAR(r.certified + r.refuted + r.undecided, 1.0, kFractionSumTol);  // the leaves tile the slice
