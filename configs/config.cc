@@ -10,6 +10,7 @@
 #include <limits>
 #include <sstream>
 
+#include "analysis/flight_log.h"
 #include "configs/certify_section.h"
 #include "configs/fields.h"
 #include "configs/margins_section.h"

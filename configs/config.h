@@ -8,12 +8,12 @@
 #include <string>
 #include <vector>
 
-#include "analysis/metrics.h"
+#include "analysis/metrics_params.h"
 #include "configs/log_section.h"
 #include "configs/yaml_reader.h"
 #include "controllers/homogeneous_observer.h"
 #include "controllers/scenario.h"
-#include "proofs_numeric/certify.h"
+#include "proofs_numeric/certify_params.h"
 
 namespace quadcert::config {
 

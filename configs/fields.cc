@@ -9,13 +9,22 @@ std::string show_value(double v) {
   if (e == std::string::npos) return s;
   std::size_t d = e + 1;
   std::string sign;
-  if (d < s.size() && (s[d] == '-' || s[d] == '+')) sign = s[d] == '-' ? "-" : "", ++d;
+  if (d < s.size() && (s[d] == '-' || s[d] == '+')) {
+    if (s[d] == '-') sign = "-";
+    ++d;
+  }
   while (d + 1 < s.size() && s[d] == '0') ++d;
   return s.substr(0, e + 1) + sign + s.substr(d);
 }
 std::string show_value(int v) { return std::to_string(v); }
 std::string show_value(long v) { return std::to_string(v); }
 std::string show_value(bool v) { return v ? "true" : "false"; }
+std::string show_value(const std::vector<double>& v) {
+  std::string s;
+  for (const double x : v) s += (s.empty() ? "" : ", ") + show_value(x);
+  return "[" + s + "]";
+}
+std::string show_value(const std::string& v) { return v; }
 std::string show_value(const Vec3d& v) {
   return "[" + format_value(v[0]) + ", " + format_value(v[1]) + ", " + format_value(v[2]) + "]";
 }
@@ -47,33 +56,36 @@ const std::vector<Field<model::PlantParams>>& plant_fields() {
 
 const std::vector<Field<controllers::FacmGains>>& controller_fields() {
   using P = controllers::FacmGains;
-  Field<P> aux = documented_field<P>(
-      {"aux_sign", "", "", "", "error | self", "|λ|^α ∘ sign(e) as printed in (12)–(13), or sig^α(λ)"});
-  aux.read = [](YamlMap& m, P& p) {
-    std::string s(controllers::to_string(p.aux_sign));
-    if (!m.get_choice("aux_sign", s, {"error", "self"})) return false;
-    p.aux_sign = controllers::parse_aux_sign(s, "aux_sign");
-    return true;
-  };
-  aux.show = [](const P& p) { return std::string(controllers::to_string(p.aux_sign)); };
-  static const std::vector<Field<P>> f = {
-      member_field(&P::C1, {"C1", "1/s", "C1 (14)", "required", kPos + kV3, "gain on e1 in the virtual control r1"}),
-      member_field(&P::C2, {"C2", "rad^(1−α)/s", "C2 (14)", "required", kPos + kV3, "gain on sig^α(e1) in r1"}),
-      member_field(&P::C3, {"C3", "1/s", "C3 (16)", "required", kPos + kV3, "gain on e2 in the control law u"}),
-      member_field(&P::C4, {"C4", "rad^(1−α)·s^(α−2)", "C4 (16)", "required", kPos + kV3, "gain on sig^α(e2) in u"}),
-      member_field(&P::K1, {"K1", "1/s", "K1 (12)", "required", kPos + kV3, "auxiliary system λ1: gain on λ1"}),
-      member_field(&P::K2, {"K2", "rad^(1−α)/s", "K2 (12)", "required", kPos + kV3, "auxiliary system λ1: gain on |λ1|^α"}),
-      member_field(&P::K3, {"K3", "1/s", "K3 (13)", "required", kPos + kV3, "auxiliary system λ2: gain on λ2"}),
-      member_field(&P::K4, {"K4", "rad^(1−α)·s^(α−2)", "K4 (13)", "required", kPos + kV3,
-                            "auxiliary system λ2: gain on |λ2|^α"}),
-      member_field(&P::b1, {"b1", "1", "b1 (12)", "required", kPos + kV3, "saturation coupling λ2 → λ̇1"}),
-      member_field(&P::m, {"m", "1", "α = m/n", "required", "odd whole numbers, 0 < m < n", "numerator of the exponent α"}),
-      member_field(&P::n, {"n", "1", "α = m/n", "required", "odd whole number", "denominator of the exponent α"}),
-      aux,
-      member_field(&P::guard_eps, {"guard_eps", "rad", "ε", "", kPos, "guard of d/de |e|^α at max(|e|, ε)"}),
-      documented_field<P>({"command_filter", "", "", "disabled", "{enabled, omega, zeta}",
-                           "2nd-order filter for x2d (see controller.command_filter)"}),
-  };
+  // built once: the fields with their own readers, then the table
+  static const std::vector<Field<P>> f = [] {
+    Field<P> aux = documented_field<P>(
+        {"aux_sign", "", "", "", "error | self", "|λ|^α ∘ sign(e) as printed in (12)–(13), or sig^α(λ)"});
+    aux.read = [](YamlMap& m, P& p) {
+      std::string s(controllers::to_string(p.aux_sign));
+      if (!m.get_choice("aux_sign", s, {"error", "self"})) return false;
+      p.aux_sign = controllers::parse_aux_sign(s, "aux_sign");
+      return true;
+    };
+    aux.show = [](const P& p) { return std::string(controllers::to_string(p.aux_sign)); };
+    return std::vector<Field<P>>{
+        member_field(&P::C1, {"C1", "1/s", "C1 (14)", "required", kPos + kV3, "gain on e1 in the virtual control r1"}),
+        member_field(&P::C2, {"C2", "rad^(1−α)/s", "C2 (14)", "required", kPos + kV3, "gain on sig^α(e1) in r1"}),
+        member_field(&P::C3, {"C3", "1/s", "C3 (16)", "required", kPos + kV3, "gain on e2 in the control law u"}),
+        member_field(&P::C4, {"C4", "rad^(1−α)·s^(α−2)", "C4 (16)", "required", kPos + kV3, "gain on sig^α(e2) in u"}),
+        member_field(&P::K1, {"K1", "1/s", "K1 (12)", "required", kPos + kV3, "auxiliary system λ1: gain on λ1"}),
+        member_field(&P::K2, {"K2", "rad^(1−α)/s", "K2 (12)", "required", kPos + kV3, "auxiliary system λ1: gain on |λ1|^α"}),
+        member_field(&P::K3, {"K3", "1/s", "K3 (13)", "required", kPos + kV3, "auxiliary system λ2: gain on λ2"}),
+        member_field(&P::K4, {"K4", "rad^(1−α)·s^(α−2)", "K4 (13)", "required", kPos + kV3,
+                              "auxiliary system λ2: gain on |λ2|^α"}),
+        member_field(&P::b1, {"b1", "1", "b1 (12)", "required", kPos + kV3, "saturation coupling λ2 → λ̇1"}),
+        member_field(&P::m, {"m", "1", "α = m/n", "required", "odd whole numbers, 0 < m < n", "numerator of the exponent α"}),
+        member_field(&P::n, {"n", "1", "α = m/n", "required", "odd whole number", "denominator of the exponent α"}),
+        aux,
+        member_field(&P::guard_eps, {"guard_eps", "rad", "ε", "", kPos, "guard of d/de |e|^α at max(|e|, ε)"}),
+        documented_field<P>({"command_filter", "", "", "disabled", "{enabled, omega, zeta}",
+                             "2nd-order filter for x2d (see controller.command_filter)"}),
+    };
+  }();
   return f;
 }
 
@@ -121,22 +133,25 @@ const std::vector<Field<controllers::CcfntsmParams>>& ccfntsm_fields() {
 
 const std::vector<Field<controllers::InitialState>>& initial_fields() {
   using P = controllers::InitialState;
-  Field<P> xhat2 = documented_field<P>({"xhat2", "rad/s", "x̂2(0)", "x2", kFin + kV3, "observer state"});
-  xhat2.read = [](YamlMap& m, P& p) {
-    Vec3d v;
-    if (!m.get("xhat2", v)) return false;
-    p.xhat2 = v;
-    return true;
-  };
-  xhat2.show = [](const P& p) { return show_value(p.xhat2 ? *p.xhat2 : p.x2); };
-  static const std::vector<Field<P>> f = {
-      member_field(&P::x1, {"x1", "rad", "x1(0) = Θ(0) = [φ, θ, ψ]", "required", kFin + ", |θ| < π/2" + kV3, "initial attitude"}),
-      member_field(&P::x2, {"x2", "rad/s", "x2(0) = Ω(0)", "required", kFin + kV3, "initial body rates"}),
-      member_field(&P::lambda1, {"lambda1", "rad", "λ1(0)", "", kFin + kV3, "auxiliary state 1"}),
-      member_field(&P::lambda2, {"lambda2", "rad/s", "λ2(0)", "", kFin + kV3, "auxiliary state 2"}),
-      xhat2,
-      member_field(&P::dhat, {"dhat", "rad/s²", "d̂(0)", "", kFin + kV3, "observer estimate"}),
-  };
+  // built once: the fields with their own readers, then the table
+  static const std::vector<Field<P>> f = [] {
+    Field<P> xhat2 = documented_field<P>({"xhat2", "rad/s", "x̂2(0)", "x2", kFin + kV3, "observer state"});
+    xhat2.read = [](YamlMap& m, P& p) {
+      Vec3d v;
+      if (!m.get("xhat2", v)) return false;
+      p.xhat2 = v;
+      return true;
+    };
+    xhat2.show = [](const P& p) { return show_value(p.xhat2 ? *p.xhat2 : p.x2); };
+    return std::vector<Field<P>>{
+        member_field(&P::x1, {"x1", "rad", "x1(0) = Θ(0) = [φ, θ, ψ]", "required", kFin + ", |θ| < π/2" + kV3, "initial attitude"}),
+        member_field(&P::x2, {"x2", "rad/s", "x2(0) = Ω(0)", "required", kFin + kV3, "initial body rates"}),
+        member_field(&P::lambda1, {"lambda1", "rad", "λ1(0)", "", kFin + kV3, "auxiliary state 1"}),
+        member_field(&P::lambda2, {"lambda2", "rad/s", "λ2(0)", "", kFin + kV3, "auxiliary state 2"}),
+        xhat2,
+        member_field(&P::dhat, {"dhat", "rad/s²", "d̂(0)", "", kFin + kV3, "observer estimate"}),
+    };
+  }();
   return f;
 }
 
@@ -155,33 +170,36 @@ const std::vector<Field<controllers::SimulationParams>>& simulation_fields() {
 
 const std::vector<Field<model::IntegratorParams>>& integrator_fields() {
   using P = model::IntegratorParams;
-  Field<P> kind = documented_field<P>({"kind", "", "", "", "dopri5 | rk4", "the method"});
-  kind.read = [](YamlMap& m, P& p) {
-    std::string k(model::to_string(p.kind));
-    if (!m.get_choice("kind", k, {"dopri5", "rk4"})) return false;
-    p.kind = model::parse_integrator_kind(k, "kind");
-    return true;
-  };
-  kind.show = [](const P& p) { return std::string(model::to_string(p.kind)); };
-  Field<P> norm = documented_field<P>({"error_norm", "", "", "", "rms | max", "norm of the scaled error estimate"}, "dopri5");
-  norm.read = [](YamlMap& m, P& p) {
-    std::string s = p.rms_norm ? "rms" : "max";
-    if (!m.get_choice("error_norm", s, {"rms", "max"})) return false;
-    p.rms_norm = s == "rms";
-    return true;
-  };
-  norm.show = [](const P& p) { return std::string(p.rms_norm ? "rms" : "max"); };
-  // the loader's order (problems are reported in it); the schema groups the keys by kind
-  static const std::vector<Field<P>> f = {
-      kind,
-      member_field(&P::rtol, {"rtol", "1", "", "", "in [1e-14, 0.1]", "relative tolerance"}, "dopri5"),
-      member_field(&P::atol, {"atol", "state units", "", "", "in [1e-16, 0.1]", "absolute tolerance"}, "dopri5"),
-      member_field(&P::dt, {"dt", "s", "", "", "in [1e-9, 1]", "rk4: the fixed step; dopri5: the first trial step"}),
-      member_field(&P::max_step, {"max_step", "s", "", "", "in [0, 1e3]", "largest step (0: no limit)"}, "dopri5"),
-      member_field(&P::max_steps, {"max_steps", "1", "", "", "whole number in [1, 2e9], ≥ horizon/step",
-                                   "guard against stiffness/chattering"}),
-      norm,
-  };
+  // built once: the fields with their own readers, then the table
+  static const std::vector<Field<P>> f = [] {
+    Field<P> kind = documented_field<P>({"kind", "", "", "", "dopri5 | rk4", "the method"});
+    kind.read = [](YamlMap& m, P& p) {
+      std::string k(model::to_string(p.kind));
+      if (!m.get_choice("kind", k, {"dopri5", "rk4"})) return false;
+      p.kind = model::parse_integrator_kind(k, "kind");
+      return true;
+    };
+    kind.show = [](const P& p) { return std::string(model::to_string(p.kind)); };
+    Field<P> norm = documented_field<P>({"error_norm", "", "", "", "rms | max", "norm of the scaled error estimate"}, "dopri5");
+    norm.read = [](YamlMap& m, P& p) {
+      std::string s = p.rms_norm ? "rms" : "max";
+      if (!m.get_choice("error_norm", s, {"rms", "max"})) return false;
+      p.rms_norm = s == "rms";
+      return true;
+    };
+    norm.show = [](const P& p) { return std::string(p.rms_norm ? "rms" : "max"); };
+    // the loader's order (problems are reported in it); the schema groups the keys by kind
+    return std::vector<Field<P>>{
+        kind,
+        member_field(&P::rtol, {"rtol", "1", "", "", "in [1e-14, 0.1]", "relative tolerance"}, "dopri5"),
+        member_field(&P::atol, {"atol", "state units", "", "", "in [1e-16, 0.1]", "absolute tolerance"}, "dopri5"),
+        member_field(&P::dt, {"dt", "s", "", "", "in [1e-9, 1]", "rk4: the fixed step; dopri5: the first trial step"}),
+        member_field(&P::max_step, {"max_step", "s", "", "", "in [0, 1e3]", "largest step (0: no limit)"}, "dopri5"),
+        member_field(&P::max_steps, {"max_steps", "1", "", "", "whole number in [1, 2e9], ≥ horizon/step",
+                                     "guard against stiffness/chattering"}),
+        norm,
+    };
+  }();
   return f;
 }
 

@@ -11,16 +11,18 @@
 // tests/configs/fields_test.cc compares every equation number and unit the Params headers'
 // doc comments state against these tables, and checks each rule against the validation.
 //
-// The analysis sections (certify, worst_case, margins, roa, reach, sweep, tune, log, motors) are
-// read by their own section readers and documented in configs/schema.cc.
+// The analysis sections (certify, worst_case, margins, roa, reach, sweep, tune, log, motors) have
+// their tables beside their readers (configs/<section>_section.h), built with the same helpers.
 #pragma once
 
 #include <functional>
 #include <memory>
 #include <string>
+#include <type_traits>
 #include <vector>
 
-#include "analysis/metrics.h"
+#include "analysis/metrics_params.h"
+#include "common/validate.h"
 #include "configs/schema.h"
 #include "controllers/ccfntsm.h"
 #include "controllers/closed_loop.h"
@@ -39,6 +41,8 @@ std::string show_value(int v);
 std::string show_value(long v);
 std::string show_value(bool v);
 std::string show_value(const Vec3d& v);
+std::string show_value(const std::vector<double>& v);  ///< [a, b, …]
+std::string show_value(const std::string& v);          ///< the text itself
 
 /// One key of a section whose values live in the Params struct P.
 template <class P>
@@ -73,6 +77,57 @@ Field<P> member_field(T P::*member, KeyDoc doc, std::string kind = "") {
   const bool required = f.required();
   f.read = [key, member, required](YamlMap& m, P& p) { return m.get(key, p.*member, required); };
   f.show = [member](const P& p) { return show_value(p.*member); };
+  return f;
+}
+
+/// A key read with YamlMap::get into `at(p)`, a nested member of P: `at` is a generic lambda
+/// returning a reference ([](auto& p) -> auto& { return p.study.horizon; }), so one accessor
+/// serves the reader and, on a const P, the printer. `required`: YamlMap::get's flag.
+template <class P, class At>
+Field<P> nested_field(KeyDoc doc, At at, bool required) {
+  Field<P> f;
+  f.doc = std::move(doc);
+  const std::string key = f.doc.key;
+  f.read = [key, required, at](YamlMap& m, P& p) { return m.get(key, at(p), required); };
+  f.show = [at](const P& p) { return show_value(at(p)); };
+  return f;
+}
+/// As above, required when the doc's default is "required".
+template <class P, class At>
+Field<P> nested_field(KeyDoc doc, At at) {
+  const bool required = doc.def == "required";
+  return nested_field<P>(std::move(doc), at, required);
+}
+
+/// A text key whose value must be one of `choices`, read into the string `at(p)`.
+template <class P, class At>
+Field<P> choice_field(KeyDoc doc, std::vector<std::string> choices, At at) {
+  Field<P> f;
+  f.doc = std::move(doc);
+  const std::string key = f.doc.key;
+  f.read = [key, choices, at](YamlMap& m, P& p) { return m.get_choice(key, at(p), choices); };
+  f.show = [at](const P& p) { return at(p); };
+  return f;
+}
+
+/// A seed read into the unsigned `at(p)`: a negative value is refused ("must be >= 0", the
+/// field named) where it is read, not wrapped.
+template <class P, class At>
+Field<P> seed_field(KeyDoc doc, At at) {
+  Field<P> f;
+  f.doc = std::move(doc);
+  const std::string key = f.doc.key;
+  f.read = [key, at](YamlMap& m, P& p) {
+    long v = static_cast<long>(at(p));
+    if (!m.get(key, v)) return false;
+    if (v < 0) {
+      m.reader().add({join_field(m.path(), key), std::to_string(v), "must be >= 0"});
+      return false;
+    }
+    at(p) = static_cast<std::remove_reference_t<decltype(at(p))>>(v);
+    return true;
+  };
+  f.show = [at](const P& p) { return std::to_string(at(p)); };
   return f;
 }
 

@@ -3,26 +3,75 @@
 #include <cmath>
 #include <filesystem>
 
+#include "analysis/ulog.h"
 #include "common/validate.h"
+#include "configs/margins_section.h"
 
 namespace quadcert::config {
+
+namespace {
+
+const std::string kPos = "finite, > 0";
+const std::string kV3 = " (a list of 3 numbers [p, q, r], or one number for all three)";
+
+/// A key read with YamlMap::get into the member `member` of LogSection::params.
+template <class T>
+Field<LogSection> param_field(T analysis::FlightLogParams::*member, KeyDoc doc) {
+  Field<LogSection> f = documented_field<LogSection>(std::move(doc));
+  const std::string key = f.doc.key;
+  f.read = [key, member](YamlMap& m, LogSection& s) { return m.get(key, s.params.*member); };
+  f.show = [member](const LogSection& s) { return show_value(s.params.*member); };
+  return f;
+}
+
+}  // namespace
+
+const std::vector<Field<LogSection>>& log_fields() {
+  using P = analysis::FlightLogParams;
+  Field<LogSection> src = documented_field<LogSection>(
+      {"torque_source", "", "", "", "auto | vehicle_torque_setpoint | actuator_controls_0 | actuator_motors",
+       "where the torque command comes from (auto: actuator_motors with thrust_max, else the setpoints with torque_scale)"});
+  src.read = [](YamlMap& m, LogSection& s) {
+    std::string v(analysis::to_string(s.params.torque_source));
+    if (!m.get_choice("torque_source", v, {"auto", "vehicle_torque_setpoint", "actuator_controls_0", "actuator_motors"})) return false;
+    s.params.torque_source = analysis::parse_torque_source(v, "log.torque_source");
+    return true;
+  };
+  src.show = [](const LogSection& s) { return std::string(analysis::to_string(s.params.torque_source)); };
+  // read by read_log_section (its rule needs the reader); printed here
+  Field<LogSection> tol = documented_field<LogSection>({"start_tolerance", "rad, rad/s", "", "", "2 numbers ≥ 0",
+                                                        "envelope check: a flight start this close to initial.x1, x2 is the certified start"});
+  tol.show = [](const LogSection& s) { return "[" + show_value(s.start_tolerance_x1) + ", " + show_value(s.start_tolerance_x2) + "]"; };
+  static const std::vector<Field<LogSection>> f = {
+      src,
+      // not given: NaN (the text says so)
+      param_field(&P::torque_scale, {"torque_scale", "N·m", "", "none", kPos + kV3,
+                                     "N·m per unit of the normalized torque setpoint (vehicle_torque_setpoint, actuator_controls_0)"}),
+      param_field(&P::thrust_max, {"thrust_max", "N", "T_max", "motors.thrust_max", kPos,
+                                   "thrust of one rotor at actuator_motors = 1 (rotor geometry from the log's CA_ROTORi_PX/PY/KM)"}),
+      param_field(&P::rate_hz, {"rate_hz", "Hz", "", "", "in [1, 1e4]", "rate of the uniform grid every signal is resampled on"}),
+      param_field(&P::window, {"window", "s", "", "", "in [2/rate_hz, 1]", "Savitzky–Golay window of the differentiator for ω̇ and ḋ"}),
+      param_field(&P::torque_delay, {"torque_delay", "s", "", "", "in [0, 0.5]", "delay of the applied torque behind the logged command"}),
+      param_field(&P::reference_dt, {"reference_dt", "s", "h", "", "in [1e-4, 1]", "spacing of the replayed setpoint's B-spline control points"}),
+      param_field(&P::quantiles, {"quantiles", "1", "", "", "each in (0, 1)", "quantiles of |d̂| and |ḋ̂| reported"}),
+      param_field(&P::step_factor, {"step_factor", "1", "", "", "in [1, 1e6]", "a step: |ḋ̂_j| above this × its median"}),
+      tol,
+  };
+  return f;
+}
+
+void add_log_schema(std::vector<SectionDoc>& s) {
+  s.push_back({"log", "identification of a PX4 flight log (`quadcert log`, reference/disturbance kind log; docs/log.md)", "optional",
+               key_docs(log_fields()), {}});
+  s.push_back(motors_schema());
+}
 
 LogSection read_log_section(YamlReader& r, YamlMap m, double motors_thrust_max) {
   LogSection out;
   out.present = m.present();
   analysis::FlightLogParams& p = out.params;
   p.thrust_max = motors_thrust_max;
-  std::string src = std::string(analysis::to_string(p.torque_source));
-  if (m.get_choice("torque_source", src, {"auto", "vehicle_torque_setpoint", "actuator_controls_0", "actuator_motors"}))
-    p.torque_source = analysis::parse_torque_source(src, "log.torque_source");
-  m.get("torque_scale", p.torque_scale);
-  m.get("thrust_max", p.thrust_max);
-  m.get("rate_hz", p.rate_hz);
-  m.get("window", p.window);
-  m.get("torque_delay", p.torque_delay);
-  m.get("reference_dt", p.reference_dt);
-  m.get("quantiles", p.quantiles);
-  m.get("step_factor", p.step_factor);
+  read_fields(log_fields(), m, out);
   std::vector<double> tol;
   if (m.get("start_tolerance", tol)) {
     if (tol.size() != 2 || !(tol[0] >= 0) || !(tol[1] >= 0)) {
@@ -95,7 +144,8 @@ Airframe read_airframe(const std::string& text, const std::string& path) {
     {
       YamlMap m = root.map("motors");
       if (m.present()) {
-        for (const char* k : {"mixer", "arm_length", "yaw_coefficient", "thrust_min", "mass", "gravity", "source"}) m.allow(k);
+        for (const Field<analysis::MotorsParams>& f : motors_fields())
+          if (f.doc.key != "thrust_max") m.allow(f.doc.key);
         m.get("thrust_max", thrust_max);
       }
       m.finish();

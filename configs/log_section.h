@@ -6,10 +6,16 @@
 #include <map>
 #include <memory>
 #include <string>
+#include <vector>
 
-#include "analysis/flight_log.h"
-#include "analysis/ulog.h"
+#include "analysis/flight_log_params.h"
+#include "configs/fields.h"
+#include "configs/schema.h"
 #include "configs/yaml_reader.h"
+
+namespace quadcert::analysis {
+struct UlogFile;  // analysis/ulog.h
+}  // namespace quadcert::analysis
 
 namespace quadcert::config {
 
@@ -19,6 +25,16 @@ struct LogSection {
   double start_tolerance_x2 = 0.05;  ///< rad/s
   bool present = false;              ///< the file has a `log:` section
 };
+
+/// `log:`: torque_source, torque_scale (N·m), thrust_max (T_max, N), rate_hz (Hz), window (s),
+/// torque_delay (s), reference_dt (h, s), quantiles (1), step_factor (1) into LogSection::params;
+/// start_tolerance (rad, rad/s) into start_tolerance_x1, _x2 (documented and printed here, read by
+/// read_log_section, which reports its rule itself).
+const std::vector<Field<LogSection>>& log_fields();
+
+/// Pushes the schema's sections log and motors (motors_schema(), configs/margins_section.h), in
+/// that order, their keys from the field tables.
+void add_log_schema(std::vector<SectionDoc>& s);
 
 /// Reads `log:` into a LogSection (absent: the defaults, present = false); `motors_thrust_max`
 /// (NaN when the file has no motors.thrust_max) is the default of log.thrust_max. Problems go to `r`.

@@ -19,8 +19,10 @@
 
 #include <string>
 
-#include "analysis/reach_study.h"
+#include "analysis/reach_study_params.h"
 #include "configs/config.h"
+#include "configs/fields.h"
+#include "configs/schema.h"
 
 namespace quadcert::config {
 
@@ -30,6 +32,23 @@ struct ReachConfig {
   bool class_from_file = false;  ///< true: `class` was derived from the file's disturbance
   bool certify = true;           ///< `quadcert certify` adds the rows R.* (studies/certify.h)
 };
+
+/// The keys of reach: itself, in the schema's order (observer_cells, class and start are
+/// documented only: read_reach reads those sub-sections on its own). horizon, band and settle_by
+/// default to simulation.horizon, metrics.settle_band and horizon / 2 (set by read_reach).
+const std::vector<Field<ReachConfig>>& reach_fields();
+/// reach.observer_cells: the cell iteration below Theorem 2's level sets (τ in s, time_limit in s).
+const std::vector<Field<analysis::ObserverCellParams>>& reach_observer_cells_fields();
+/// reach.class: D (rad/s²) and L = ϑ (rad/s³) per axis, both required when the section is given.
+const std::vector<Field<analysis::ReachDisturbanceClass>>& reach_class_fields();
+/// reach.class.steps: the declared jump times τ_s (s) and the height bound H (rad/s²), both required.
+const std::vector<Field<analysis::ReachDisturbanceClass>>& reach_class_steps_fields();
+/// reach.start: half-widths of the start box around initial.x1 (rad) and initial.x2 (rad/s).
+const std::vector<Field<analysis::ReachStudyParams>>& reach_start_fields();
+
+/// Appends the schema's sections reach, reach.observer_cells, reach.class, reach.class.steps and
+/// reach.start (docs/CONFIG.md's order).
+void add_reach_schema(std::vector<SectionDoc>& s);
 
 /// Reads and validates cfg.reach (absent: the defaults above). Throws InputError with every problem.
 ReachConfig read_reach(const Config& cfg);

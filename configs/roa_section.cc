@@ -15,42 +15,162 @@ std::vector<RoaSliceSpec> default_slices() {
           {"roll_pitch", "e_phi", "e_theta", {-1.5, 1.5}, {-1.5, 1.5}}};
 }
 
-// The defaults that hold when a key is absent (some taken from the metrics: and simulation: sections).
+// The defaults taken from the metrics: and simulation: sections (RoaConfig() holds the others).
 void set_defaults(const Config& cfg, RoaConfig& out) {
   out.system.settle_band = cfg.metrics.settle_band;
   out.system.t0 = cfg.simulation.t0;
-  out.box_params.trajectory.horizon = 6.0;
-  out.box_params.trajectory.dwell = 1.0;
-  out.box_params.trajectory.max_step = 0.01;
-  out.box_params.jobs = 2;
-  out.cells.tau = 0.1;
-  out.slices = default_slices();
 }
 
-// The run, sample, trajectory and disturbance keys of roa:.
-void read_run_keys(YamlMap& m, YamlReader& reader, RoaConfig& out) {
-  m.get_choice("controller", out.controller, {"ndi", "facm", "fdoacm", "ccfntsm"});
-  m.get("samples", out.box_params.samples);
-  m.get("slice_samples", out.slice_samples);
-  long seed = 1;
-  if (m.get("seed", seed)) {
-    if (seed < 0) reader.add({"roa.seed", std::to_string(seed), "must be >= 0"});
-    out.box_params.seed = static_cast<std::uint64_t>(seed);
-  }
-  m.get("jobs", out.box_params.jobs);
-  m.get("horizon", out.box_params.trajectory.horizon);
-  m.get("dwell", out.box_params.trajectory.dwell);
-  m.get("divergence_bound", out.system.divergence_bound);
-  m.get("rtol", out.box_params.trajectory.rtol);
-  m.get("atol", out.box_params.trajectory.atol);
-  m.get("max_step", out.box_params.trajectory.max_step);
-  std::string disturbance = "file";
-  if (m.get_choice("disturbance", disturbance, {"file", "zero"})) out.zero_disturbance = disturbance == "zero";
-  double alpha = 0;
-  m.allow("alpha");  // a key the section reads (for "did you mean" when it is misspelt)
-  m.allow("slices");
-  if (m.has("alpha") && m.get("alpha", alpha)) out.alpha = alpha;
+const std::string kPos = "finite, > 0";
+
+}  // namespace
+
+RoaConfig::RoaConfig() {
+  box_params.trajectory.horizon = 6.0;
+  box_params.trajectory.dwell = 1.0;
+  box_params.trajectory.max_step = 0.01;
+  box_params.jobs = 2;
+  cells.tau = 0.1;
+  slices = default_slices();
 }
+
+const std::vector<Field<RoaConfig>>& roa_fields() {
+  using P = RoaConfig;
+  // built once: the fields with their own readers, then the table
+  static const std::vector<Field<P>> f = [] {
+    Field<P> controller = documented_field<P>(
+        {"controller", "", "", "the first run", "ndi | facm | fdoacm | ccfntsm (a run of the file)", "the run analysed (flag --run)"});
+    controller.read = [](YamlMap& m, P& p) { return m.get_choice("controller", p.controller, {"ndi", "facm", "fdoacm", "ccfntsm"}); };
+    controller.show = [](const P& p) { return p.controller; };
+    const Field<P> seed = seed_field<P>({"seed", "1", "", "", "whole number ≥ 0", "seed of the designs and of the cell maps' random points (flag --seed)"}, [](auto& p) -> auto& { return p.box_params.seed; });
+    Field<P> alpha = documented_field<P>(
+        {"alpha", "sample units²", "α", "2 × CGAL's optimal α", kPos, "alpha-shape parameter (squared radius) of the hulls"});
+    alpha.read = [](YamlMap& m, P& p) {
+      double a = 0;
+      if (!m.get("alpha", a)) return false;
+      p.alpha = a;
+      return true;
+    };
+    alpha.show = [](const P& p) { return p.alpha ? show_value(*p.alpha) : std::string(); };
+    Field<P> disturbance = documented_field<P>(
+        {"disturbance", "", "d", "", "file | zero",
+         "the disturbance of every estimate: the file's d(t), or d ≡ 0 (the certified Theorem-1 estimate needs z = d − d̂ ≡ 0)"});
+    disturbance.read = [](YamlMap& m, P& p) {
+      std::string d = p.zero_disturbance ? "zero" : "file";
+      if (!m.get_choice("disturbance", d, {"file", "zero"})) return false;
+      p.zero_disturbance = d == "zero";
+      return true;
+    };
+    disturbance.show = [](const P& p) { return std::string(p.zero_disturbance ? "zero" : "file"); };
+    return std::vector<Field<P>>{
+        controller,
+        nested_field<P>({"samples", "1", "N", "", "whole number > 0", "Sobol samples of the 6-D box (flag --samples)"},
+                        [](auto& p) -> auto& { return p.box_params.samples; }),
+        nested_field<P>({"slice_samples", "1", "", "", "whole number > 0", "Sobol samples of each slice"},
+                        [](auto& p) -> auto& { return p.slice_samples; }),
+        seed,
+        nested_field<P>({"jobs", "1", "", "", "whole number > 0", "worker processes (flag --jobs; the result does not depend on it)"},
+                        [](auto& p) -> auto& { return p.box_params.jobs; }),
+        nested_field<P>({"horizon", "s", "", "", kPos, "largest duration of one run (early termination decides most sooner)"},
+                        [](auto& p) -> auto& { return p.box_params.trajectory.horizon; }),
+        nested_field<P>({"dwell", "s", "", "", "≥ 0", "time in the settle band (metrics.settle_band) before a run counts as converged"},
+                        [](auto& p) -> auto& { return p.box_params.trajectory.dwell; }),
+        nested_field<P>({"divergence_bound", "state units", "", "", kPos, "max-norm of the state beyond which a run is diverged"},
+                        [](auto& p) -> auto& { return p.system.divergence_bound; }),
+        nested_field<P>({"rtol", "1", "", "", kPos, "dopri5 relative tolerance"},
+                        [](auto& p) -> auto& { return p.box_params.trajectory.rtol; }),
+        nested_field<P>({"atol", "state units", "", "", kPos, "dopri5 absolute tolerance"},
+                        [](auto& p) -> auto& { return p.box_params.trajectory.atol; }),
+        nested_field<P>({"max_step", "s", "", "", kPos, "dopri5 largest step"},
+                        [](auto& p) -> auto& { return p.box_params.trajectory.max_step; }),
+        alpha,
+        disturbance,
+        documented_field<P>({"box", "", "", "see roa.box", "see roa.box", "the 6-D box of initial errors"}),
+        documented_field<P>({"slices", "", "", "roll (e_phi × p), pitch (e_theta × q), roll_pitch (e_phi × e_theta)",
+                             "list of {name, x, y, x_range, y_range}; x, y in e_phi, e_theta, e_psi, p, q, r; names unique, [A-Za-z0-9_-]",
+                             "the 2-D slices (other coordinates at the file's initial state)"}),
+        documented_field<P>({"cells", "", "", "see roa.cells", "see roa.cells", "the cell mapping of each slice"}),
+        documented_field<P>({"certified", "", "", "see roa.certified", "see roa.certified",
+                             "the certified estimate with Theorem 1's V (docs/proofs/roa_certified.md)"}),
+        documented_field<P>({"proved", "", "", "none", "see roa.proved (needs a reach: section)",
+                             "proved cells of each slice: branch and bound with the reachable tube of reach:'s class (analysis/roa_proved.h)"}),
+    };
+  }();
+  return f;
+}
+
+const std::vector<Field<analysis::roa::ProvedCellsParams>>& roa_proved_fields() {
+  using P = analysis::roa::ProvedCellsParams;
+  static const std::vector<Field<P>> f = {
+      member_field(&P::max_tubes, {"max_tubes", "1", "", "", "whole number >= 1", "tubes per slice"}),
+      member_field(&P::min_width, {"min_width", "1", "", "", "in (0, 1]", "smallest cell side, as a fraction of the slice's side"}),
+      member_field(&P::time_limit, {"time_limit", "s", "", "", kPos, "wall time per slice"}),
+  };
+  return f;
+}
+
+const std::vector<Field<RoaConfig>>& roa_certified_fields() {
+  using P = RoaConfig;
+  static const std::vector<Field<P>> f = {
+      nested_field<P>({"theta_max", "rad", "θ̄", "", "in (0, π/2)",
+                       "attitude domain |θ| <= θ̄ on which ‖A(x1)‖ <= a; larger: a larger c_θ, a smaller h1"},
+                      [](auto& p) -> auto& { return p.certified.theta_max; }),
+      nested_field<P>({"directions", "1", "", "", "whole number ≥ 1",
+                       "Sobol directions of the torque search (each used with its e1 entries zeroed too: 8 rays)"},
+                      [](auto& p) -> auto& { return p.certified.directions; }),
+      nested_field<P>({"times", "1", "", "", "whole number ≥ 1", "time points of the torque search on [t0, t0 + horizon]"},
+                      [](auto& p) -> auto& { return p.certified.times; }),
+      nested_field<P>({"confirm_samples", "1", "", "", "whole number ≥ 0",
+                       "confirmation runs uniform in {V <= c}; one that fails is a soundness failure (exit 1)"},
+                      [](auto& p) -> auto& { return p.certified.confirm_samples; }),
+      nested_field<P>({"grid", "1", "", "", "whole number in [2, 1000]", "cells per axis of the {V <= c} mask drawn on each slice"},
+                      [](auto& p) -> auto& { return p.certified_grid; }),
+  };
+  return f;
+}
+
+const std::vector<Field<RoaConfig>>& roa_box_fields() {
+  using P = RoaConfig;
+  static const std::vector<Field<P>> f = {
+      nested_field<P>({"lo", "rad, rad/s", "", "", "6 numbers, each < hi", "lower corner"}, [](auto& p) -> auto& { return p.lo; }),
+      nested_field<P>({"hi", "rad, rad/s", "", "", "6 numbers, each > lo", "upper corner"}, [](auto& p) -> auto& { return p.hi; }),
+  };
+  return f;
+}
+
+const std::vector<Field<RoaConfig>>& roa_cells_fields() {
+  using P = RoaConfig;
+  static const std::vector<Field<P>> f = {
+      nested_field<P>({"nx", "1", "", "", "whole number ≥ 2, nx·ny ≤ 4e6", "cells along the slice's x"},
+                      [](auto& p) -> auto& { return p.cells.nx; }),
+      nested_field<P>({"ny", "1", "", "", "whole number ≥ 2", "cells along the slice's y"}, [](auto& p) -> auto& { return p.cells.ny; }),
+      nested_field<P>({"tau", "s", "τ", "", kPos, "the cell map's time step"}, [](auto& p) -> auto& { return p.cells.tau; }),
+      nested_field<P>({"gcm_samples", "1", "", "0 (simple cell mapping only)", "whole number ≥ 0",
+                       "random points per cell of the generalised cell map"},
+                      [](auto& p) -> auto& { return p.cells.gcm_samples; }),
+      nested_field<P>({"gcm_amplitude", "rad/s²", "", "", "≥ 0", "amplitude of the random constant disturbance of the generalised cell map"},
+                      [](auto& p) -> auto& { return p.cells.gcm_amplitude; }),
+  };
+  return f;
+}
+
+void add_roa_schema(std::vector<SectionDoc>& s) {
+  s.push_back({"roa", "settings of `quadcert roa` (analysis/roa_study.h): the region of attraction of one run, sampled and by cell mapping",
+               "optional (numerical settings)", key_docs(roa_fields()), {}});
+  s.push_back({"roa.proved", "proved cells per slice (analysis/roa_proved.h): each cell's reachable tube, for every disturbance of reach.class and every start of the cell, certifies it when it converges (inside metrics.settle_band for the dwell, |θ| <= reach.theta_max); a failed sample of the slice's design refutes a cell; the rest is split until the budget", "optional",
+               key_docs(roa_proved_fields()), {}});
+  s.push_back({"roa.certified", "the certified inner estimate {V <= c} with Theorem 1's V (analysis/roa_quadrotor_certified.h)", "optional",
+               key_docs(roa_certified_fields()), {}});
+}
+
+void add_roa_box_cells_schema(std::vector<SectionDoc>& s) {
+  s.push_back({"roa.box", "the 6-D box of initial tracking errors e_phi, e_theta, e_psi (rad) and body rates p, q, r (rad/s)", "optional",
+               key_docs(roa_box_fields()), {}});
+  s.push_back({"roa.cells", "cell mapping of each slice (CXSparse for the graph, UMFPACK for the capture probabilities)", "optional",
+               key_docs(roa_cells_fields()), {}});
+}
+
+namespace {
 
 // roa.proved: the proved-cells settings (a problem in proved_problem when there is no reach: section).
 void read_proved(YamlMap& m, const Config& cfg, RoaConfig& out, Problem& proved_problem) {
@@ -58,9 +178,7 @@ void read_proved(YamlMap& m, const Config& cfg, RoaConfig& out, Problem& proved_
   if (m.has("proved")) {  // proved cells per slice (analysis/roa_proved.h): the tube of reach:
     YamlMap c = m.map("proved");
     analysis::roa::ProvedCellsParams pc;
-    c.get("max_tubes", pc.max_tubes);
-    c.get("min_width", pc.min_width);
-    c.get("time_limit", pc.time_limit);
+    read_fields(roa_proved_fields(), c, pc);
     c.finish();
     if (!(cfg.reach.IsDefined() && !cfg.reach.IsNull()))
       proved_problem = {"roa.proved", "", "needs a reach: section (the disturbance class, step and observer settings of the tubes)"};
@@ -70,12 +188,11 @@ void read_proved(YamlMap& m, const Config& cfg, RoaConfig& out, Problem& proved_
   }
 }
 
-// roa.box: the 6-D box of the box design.
-void read_box(YamlMap& m, RoaConfig& out) {
-  YamlMap b = m.map("box");
-  b.get("lo", out.lo);
-  b.get("hi", out.hi);
-  b.finish();
+// A sub-section of roa: read through its table.
+void read_sub(YamlMap& m, const std::string& key, const std::vector<Field<RoaConfig>>& fields, RoaConfig& out) {
+  YamlMap c = m.map(key);
+  read_fields(fields, c, out);
+  c.finish();
 }
 
 // roa.slices: the slices (replacing the defaults when present).
@@ -106,38 +223,17 @@ void read_slices(YamlMap& m, YamlReader& reader, RoaConfig& out) {
   }
 }
 
-// roa.certified: the certified estimate's settings.
-void read_certified(YamlMap& m, RoaConfig& out) {
-  YamlMap c = m.map("certified");
-  c.get("theta_max", out.certified.theta_max);
-  c.get("directions", out.certified.directions);
-  c.get("times", out.certified.times);
-  c.get("confirm_samples", out.certified.confirm_samples);
-  c.get("grid", out.certified_grid);
-  c.finish();
-}
-
-// roa.cells: the cell map's settings.
-void read_cells(YamlMap& m, RoaConfig& out) {
-  YamlMap c = m.map("cells");
-  c.get("nx", out.cells.nx);
-  c.get("ny", out.cells.ny);
-  c.get("tau", out.cells.tau);
-  c.get("gcm_samples", out.cells.gcm_samples);
-  c.get("gcm_amplitude", out.cells.gcm_amplitude);
-  c.finish();
-}
-
 // The YAML reading of roa: and its subsections, in reading order (problems go to reader).
 void read_roa_section(const Config& cfg, YamlReader& reader, RoaConfig& out, Problem& proved_problem) {
   YamlMap m(reader, cfg.roa, "roa");
   if (m.present()) {
-    read_run_keys(m, reader, out);
+    read_fields(roa_fields(), m, out);
+    m.allow("slices");  // read below when present (for "did you mean" when it is misspelt)
     read_proved(m, cfg, out, proved_problem);
-    read_box(m, out);
+    read_sub(m, "box", roa_box_fields(), out);
     read_slices(m, reader, out);
-    read_certified(m, out);
-    read_cells(m, out);
+    read_sub(m, "certified", roa_certified_fields(), out);
+    read_sub(m, "cells", roa_cells_fields(), out);
   }
   m.finish();
 }

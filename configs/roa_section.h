@@ -22,8 +22,10 @@
 #include <string>
 #include <vector>
 
-#include "analysis/roa_study.h"
+#include "analysis/roa_study_params.h"
 #include "configs/config.h"
+#include "configs/fields.h"
+#include "configs/schema.h"
 
 namespace quadcert::config {
 
@@ -34,8 +36,28 @@ using RoaSliceSpec = analysis::roa::SliceSpec;
 /// sample of paper_s2's FDOACM loop converged: the boundary lies further out), the slices roll,
 /// pitch and roll_pitch.
 struct RoaConfig : analysis::roa::QuadrotorRoaStudyParams {
+  /// The roa: defaults that differ from the study's: horizon 6 s, dwell 1 s, max_step 0.01 s,
+  /// 2 jobs, the cell map's τ = 0.1 s, the slices roll, pitch and roll_pitch.
+  RoaConfig();
   std::string controller;  ///< "" = the first run
 };
+
+/// The keys of roa: itself, in the schema's order (box, slices, cells, certified and proved are
+/// documented only: read_roa reads those sub-sections and the slices list on its own).
+const std::vector<Field<RoaConfig>>& roa_fields();
+/// roa.proved (its ReachStudyParams come from the reach: section).
+const std::vector<Field<analysis::roa::ProvedCellsParams>>& roa_proved_fields();
+/// roa.certified: QuadCertifiedParams' θ̄ (rad), directions, times, confirm_samples, and certified_grid.
+const std::vector<Field<RoaConfig>>& roa_certified_fields();
+/// roa.box: lo and hi, 6 numbers each (e_phi, e_theta, e_psi in rad; p, q, r in rad/s).
+const std::vector<Field<RoaConfig>>& roa_box_fields();
+/// roa.cells: the cell map's nx, ny, τ (s), gcm_samples and gcm_amplitude (rad/s²).
+const std::vector<Field<RoaConfig>>& roa_cells_fields();
+
+/// Appends the schema's sections roa, roa.proved and roa.certified (docs/CONFIG.md's order).
+void add_roa_schema(std::vector<SectionDoc>& s);
+/// Appends roa.box and roa.cells (docs/CONFIG.md lists them after sweep and tune).
+void add_roa_box_cells_schema(std::vector<SectionDoc>& s);
 
 /// Reads and validates cfg.roa (absent: all defaults). Throws InputError with every problem:
 /// an empty box or lo >= hi, a box of the wrong size, an unknown slice state, N <= 0, α <= 0, …

@@ -28,30 +28,88 @@ Problems SweepSettings::validate() const {
   return ps;
 }
 
+namespace {
+
+std::string show_list(const std::vector<std::string>& v) {
+  std::string t;
+  for (const auto& x : v) t += (t.empty() ? "" : ", ") + x;
+  return "[" + t + "]";
+}
+
+// A key read with YamlMap::get into the (nested) member `ref(p)`; `ref` is a generic lambda
+// returning a reference, so it serves the reader and, on a const P, the printer.
+template <class Ref>
+Field<SweepSettings> nested_field(Ref ref, KeyDoc doc) {
+  Field<SweepSettings> f = documented_field<SweepSettings>(std::move(doc));
+  const std::string key = f.doc.key;
+  f.read = [key, ref](YamlMap& m, SweepSettings& p) { return m.get(key, ref(p)); };
+  f.show = [ref](const SweepSettings& p) { return show_value(ref(p)); };
+  return f;
+}
+
+}  // namespace
+
+const std::vector<Field<SweepSettings>>& sweep_fields() {
+  using P = SweepSettings;
+  // built once: the fields with their own readers, then the table
+  static const std::vector<Field<P>> f = [] {
+    Field<P> params = documented_field<P>(
+        {"params", "", "", "none (give --param)", "list of PATH=SPEC: PATH a numeric parameter of the file, SPEC lo:hi:n, lo:hi:n:log, a,b,c, uniform(lo,hi), normal(mu,sigma) or rel(±x%)",
+         "the swept parameters (flag --param, which replaces the list)"});
+    params.read = [](YamlMap& m, P& p) { return m.get("params", p.params); };
+    params.show = [](const P& p) { return show_list(p.params); };
+    const Field<P> seed = seed_field<P>({"seed", "1", "", "", "whole number ≥ 0", "seed of the draws (flag --seed)"}, [](auto& p) -> auto& { return p.seed; });
+    Field<P> sampler = documented_field<P>(
+        {"sampler", "", "", "", "sobol | random", "scrambled Sobol or pseudo-random draws (flag --sampler)"});
+    sampler.read = [](YamlMap& m, P& p) {
+      std::string s = p.sampler == analysis::sweep::Sampler::kRandom ? "random" : "sobol";
+      if (!m.get_choice("sampler", s, {"sobol", "random"})) return false;
+      p.sampler = s == "random" ? analysis::sweep::Sampler::kRandom : analysis::sweep::Sampler::kSobol;
+      return true;
+    };
+    sampler.show = [](const P& p) { return std::string(p.sampler == analysis::sweep::Sampler::kRandom ? "random" : "sobol"); };
+    // a given list replaces the default (an unreadable one leaves it empty)
+    Field<P> what = documented_field<P>({"what", "", "", "", "list of metrics, spec, certificate, certificate_all, margins, worst_case",
+                                         "the quantities of every point (flag --what)"});
+    what.read = [](YamlMap& m, P& p) {
+      if (!m.has("what")) return false;
+      p.what.clear();
+      return m.get("what", p.what);
+    };
+    what.show = [](const P& p) { return show_list(p.what); };
+    Field<P> run = documented_field<P>(
+        {"run", "", "", "the first run", "ndi | facm | fdoacm | ccfntsm (a run of the file)", "the run evaluated (flag --run)"});
+    run.read = [](YamlMap& m, P& p) { return m.get_choice("run", p.run, {"ndi", "facm", "fdoacm", "ccfntsm"}); };
+    run.show = [](const P& p) { return p.run; };
+    return std::vector<Field<P>>{
+        params,
+        member_field(&P::samples, {"samples", "1", "", "", "whole number ≥ 0; ≥ 1 when a SPEC is a distribution", "draws per grid point (flag --samples)"}),
+        seed,
+        sampler,
+        what,
+        run,
+        nested_field([](auto& p) -> auto& { return p.runner.chunk_size; },
+                     {"chunk", "1", "", "", "whole number ≥ 0", "points per chunk, the unit of scheduling and checkpointing (0: automatic; flag --chunk)"}),
+        member_field(&P::time_limit, {"time_limit", "s", "", "", "≥ 0", "per-point wall-time limit; a point over it is a timeout row (0: none; flag --time-limit)"}),
+        nested_field([](auto& p) -> auto& { return p.runner.jobs; },
+                     {"jobs", "1", "", "", "whole number in [1, 256]", "local worker processes (flag --jobs; under mpirun one per rank)"}),
+    };
+  }();
+  return f;
+}
+
+void add_sweep_schema(std::vector<SectionDoc>& s) {
+  s.push_back({"sweep", "settings of `quadcert sweep` (studies/sweep.h): a parameter sweep or Monte Carlo of the file; the flags override them",
+               "optional (numerical settings)", key_docs(sweep_fields()), {}});
+}
+
 SweepSettings read_sweep(const Config& cfg) {
   SweepSettings out;
   YamlReader reader(cfg.text, cfg.path);
   {
     YamlMap m(reader, cfg.sweep, "sweep");
     if (m.present()) {
-      m.get("params", out.params);
-      m.get("samples", out.samples);
-      long seed = 1;
-      if (m.get("seed", seed)) {
-        if (seed < 0) reader.add({"sweep.seed", std::to_string(seed), "must be >= 0"});
-        out.seed = static_cast<std::uint64_t>(std::max(seed, 0L));
-      }
-      std::string sampler = "sobol";
-      if (m.get_choice("sampler", sampler, {"sobol", "random"}))
-        out.sampler = sampler == "random" ? analysis::sweep::Sampler::kRandom : analysis::sweep::Sampler::kSobol;
-      if (m.has("what")) {
-        out.what.clear();
-        m.get("what", out.what);
-      }
-      m.get_choice("run", out.run, {"ndi", "facm", "fdoacm", "ccfntsm"});
-      m.get("chunk", out.runner.chunk_size);
-      m.get("time_limit", out.time_limit);
-      m.get("jobs", out.runner.jobs);
+      read_fields(sweep_fields(), m, out);
     }
     m.finish();
   }

@@ -20,9 +20,11 @@
 #include <string>
 #include <vector>
 
-#include "analysis/sweep_design.h"
-#include "analysis/sweep_runner.h"
+#include "analysis/sweep_design_params.h"
+#include "analysis/sweep_runner_params.h"
 #include "configs/config.h"
+#include "configs/fields.h"
+#include "configs/schema.h"
 
 namespace quadcert::config {
 
@@ -43,6 +45,13 @@ struct SweepSettings {
 
 /// The quantity names `what` accepts.
 const std::vector<std::string>& sweep_quantities();
+
+/// The keys of sweep:, in the schema's order, each read into SweepSettings by the table
+/// (time_limit in s; chunk and jobs into runner).
+const std::vector<Field<SweepSettings>>& sweep_fields();
+
+/// Appends the schema's section sweep (docs/CONFIG.md's order).
+void add_sweep_schema(std::vector<SectionDoc>& s);
 
 /// The `sweep:` section as settings (absent: the defaults). Throws InputError with every
 /// problem, with line and column.

@@ -104,6 +104,51 @@ std::vector<std::string> default_tune_paths(const Config& cfg, const std::string
   return out;
 }
 
+const std::vector<Field<analysis::TuneParams>>& tune_fields() {
+  using P = analysis::TuneParams;
+  // built once: the fields with their own readers, then the table
+  static const std::vector<Field<P>> f = [] {
+    Field<P> objective = documented_field<P>(
+        {"objective", "", "", "", "margin | residual | ise",
+         "maximise the smallest relative row margin, minimise T2s's residual bound, or minimise the ISE (flag --objective)"});
+    objective.read = [](YamlMap& m, P& p) {
+      std::string obj = analysis::to_string(p.objective);
+      if (!m.get_choice("objective", obj, analysis::tune_objective_names())) return false;
+      p.objective = *analysis::parse_tune_objective(obj);
+      return true;
+    };
+    objective.show = [](const P& p) { return analysis::to_string(p.objective); };
+    const Field<P> seed = seed_field<P>({"seed", "1", "", "", "whole number ≥ 0", "seed of the multi-starts and of random search"}, [](auto& p) -> auto& { return p.seed; });
+    return std::vector<Field<P>>{
+        documented_field<P>({"free", "", "", "every gain of the run's controller (see per_channel)",
+                             "list of PATH or {path, lo, hi}: PATH controller.{C1..C4, K1..K4, b1}, observer.{A1, A2, k} or a numeric ccfntsm key, optionally [channel]; "
+                             "no path twice or overlapping; 0 < lo < hi, the file's value in [lo, hi]; entries under a shared path equal",
+                             "the free gains; bounds default to [v/4, 4v] of the file's value v (flag --free)"}),
+        documented_field<P>({"per_channel", "", "", "false", "true | false; only without free",
+                             "default free list: shared paths (controller.C1) or one per channel (controller.C1[0], [1], [2])"}),
+        objective,
+        member_field(&P::margin, {"margin", "1", "μ", "", "in [0, 1)", "every smooth certificate entry >= μ · max(1, |its value at the file's gains|)"}),
+        member_field(&P::u_margin, {"u_margin", "1", "", "", "in [0, 1)", "accepted only when peak |u_j| <= (1 − u_margin) · u_max_j"}),
+        member_field(&P::max_ise_ratio, {"max_ise_ratio", "1", "", "", "≥ 1", "accepted only when the ISE <= this × the ISE of the file's gains"}),
+        member_field(&P::starts, {"starts", "1", "", "", "whole number in [1, 256]", "Ipopt multi-starts (start 0 = the file's gains)"}),
+        member_field(&P::max_iter, {"max_iter", "1", "", "", "whole number ≥ 1", "Ipopt iterations per start"}),
+        member_field(&P::backtracks, {"backtracks", "1", "", "", "whole number ≥ 0", "pull-backs towards the file's gains per rejected candidate"}),
+        member_field(&P::refine, {"refine", "1", "", "", "whole number in [0, 20]",
+                                  "bisections between the first accepted pull-back and the rejected one before it"}),
+        member_field(&P::candidates, {"candidates", "1", "", "", "whole number ≥ 1", "Stage-1 solutions re-certified by Stage 2"}),
+        member_field(&P::ise_evaluations, {"ise_evaluations", "1", "", "", "whole number ≥ 10", "Nelder–Mead simulations of objective ise"}),
+        seed,
+        member_field(&P::jobs, {"jobs", "1", "", "", "whole number ≥ 1", "parallel multi-starts (flag --jobs; the result does not depend on it)"}),
+    };
+  }();
+  return f;
+}
+
+void add_tune_schema(std::vector<SectionDoc>& s) {
+  s.push_back({"tune", "settings of `quadcert tune` (analysis/tune.h): the gains searched so that the sound certificate holds with a margin; the flags override them",
+               "optional (numerical settings)", key_docs(tune_fields()), {}});
+}
+
 std::vector<analysis::TuneVariable> resolve_tune_free(const Config& cfg, const std::vector<TuneFreeSpec>& specs,
                                                       const std::string& field, Problems& problems, bool indexed) {
   const YAML::Node root = YAML::Load(cfg.text);
@@ -193,23 +238,7 @@ analysis::TuneParams read_tune(const Config& cfg, const std::string& run_control
         }
       }
       per_channel_given = m.get("per_channel", per_channel);
-      std::string obj = analysis::to_string(p.objective);
-      if (m.get_choice("objective", obj, analysis::tune_objective_names())) p.objective = *analysis::parse_tune_objective(obj);
-      m.get("margin", p.margin);
-      m.get("u_margin", p.u_margin);
-      m.get("max_ise_ratio", p.max_ise_ratio);
-      m.get("starts", p.starts);
-      m.get("max_iter", p.max_iter);
-      m.get("backtracks", p.backtracks);
-      m.get("refine", p.refine);
-      m.get("candidates", p.candidates);
-      m.get("ise_evaluations", p.ise_evaluations);
-      long seed = static_cast<long>(p.seed);
-      if (m.get("seed", seed)) {
-        if (seed < 0) reader.add({"tune.seed", std::to_string(seed), "must be >= 0"});
-        p.seed = static_cast<std::uint64_t>(std::max(seed, 0L));
-      }
-      m.get("jobs", p.jobs);
+      read_fields(tune_fields(), m, p);
     }
     m.finish();
   }

@@ -29,8 +29,10 @@
 #include <string>
 #include <vector>
 
-#include "analysis/tune.h"
+#include "analysis/tune_params.h"
 #include "configs/config.h"
+#include "configs/fields.h"
+#include "configs/schema.h"
 
 namespace quadcert::config {
 
@@ -53,6 +55,14 @@ struct TuneFreeSpec {
 };
 std::vector<analysis::TuneVariable> resolve_tune_free(const Config& cfg, const std::vector<TuneFreeSpec>& specs,
                                                       const std::string& field, Problems& problems, bool indexed = true);
+
+/// The keys of tune:, in the schema's order: the scalar settings of TuneParams (μ = margin, 1),
+/// each read by the table; free and per_channel are documented only (read_tune resolves them on
+/// the file's gains).
+const std::vector<Field<analysis::TuneParams>>& tune_fields();
+
+/// Appends the schema's section tune (docs/CONFIG.md's order).
+void add_tune_schema(std::vector<SectionDoc>& s);
 
 /// Reads and validates cfg.tune (absent: the defaults) for the run `run_controller` ("" : the
 /// file's first run). Throws InputError with every problem, with line and column.

@@ -31,6 +31,8 @@ class YamlMap {
   bool present() const { return node_.IsDefined() && !node_.IsNull(); }
   bool has(const std::string& key) const;
   const std::string& path() const { return path_; }
+  /// The reader this mapping reports its problems to (a field's own rule adds its problem here).
+  YamlReader& reader() { return r_; }
 
   // Each get() reads key into dst when present (dst keeps its default otherwise); `required`
   // makes absence a problem. Returns true when a valid value was read.

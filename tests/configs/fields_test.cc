@@ -16,11 +16,15 @@
 
 #include "configs/config.h"
 #include "configs/schema.h"
+#include "tests/configs/field_table_checks.h"
 
 namespace quadcert::config {
 namespace {
 
 using ::testing::HasSubstr;
+using testing::kMinimal;
+using testing::load_error;
+using testing::with_section;
 
 std::string slurp(const std::string& path) {
   std::ifstream in(path);
@@ -104,7 +108,7 @@ TEST(Fields, TheParamsHeadersStateTheTablesEquationNumbersAndUnits) {
   check_header(simulation_fields(), "controllers/simulation.h", "SimulationParams", n);
   check_header(integrator_fields(), "model/integrator_params.h", "IntegratorParams", n);
   check_header(sampled_fields(), "controllers/closed_loop.h", "SampledParams", n);
-  check_header(metrics_fields(), "analysis/metrics.h", "MetricsParams", n);
+  check_header(metrics_fields(), "analysis/metrics_params.h", "MetricsParams", n);
   // the comparison ran over every member (a header the regex cannot read would check nothing)
   EXPECT_EQ(n.members, 51);  // every field with a value, enums aside
   EXPECT_EQ(n.equations, 17);
@@ -153,16 +157,6 @@ TEST(Fields, TheSchemaIsMadeFromTheTables) {
   EXPECT_EQ(integ.keys.front().def, "dopri5");
 }
 
-const char* kMinimal = R"(name: minimal
-plant: {J: [0.004, 0.004, 0.006], u_max: 0.5}
-reference: {channels: [{kind: constant}, {kind: constant}, {kind: constant}]}
-disturbance: {kind: zero}
-controller: {C1: 3, C2: 1, C3: 15, C4: 1, K1: 5, K2: 1, K3: 2, K4: 0.1, b1: 0.05, m: 99, n: 103}
-observer: {A1: 100, A2: 300, k: 100}
-initial: {x1: [0, 0, 0.3], x2: 0}
-runs: [{controller: facm}]
-)";
-
 // defaults_applied prints the value the loaded Params holds (changed in a default-constructed
 // struct, the printed default follows; a copy of the schema's text would not).
 TEST(Fields, DefaultsAppliedPrintTheValueUsed) {
@@ -181,40 +175,16 @@ TEST(Fields, DefaultsAppliedPrintTheValueUsed) {
   EXPECT_TRUE(has("metrics.settle_band = 0.01"));
 }
 
-// Each rule the table states as "finite, > 0" or "in [a, b]" is enforced: a value just outside
-// it is refused naming that field.
+// Each numeric rule the table states (violations: "finite, > 0", "≥ a", "in [a, b]", …) is
+// enforced for the fields of `section`: a value just outside it is refused naming that field.
 template <class P>
 void check_rules(const std::vector<Field<P>>& fields, const std::string& section, int& checked) {
-  const std::regex range("^in \\[([-0-9.e]+), ([-0-9.e]+)\\]");
-  for (const Field<P>& f : fields) {
-    if (!f.show) continue;
-    std::vector<std::string> bad;
-    std::smatch m;
-    if (f.doc.rule.rfind("finite, > 0", 0) == 0) {
-      bad = {"0", "-1"};
-    } else if (std::regex_search(f.doc.rule, m, range)) {
-      const double lo = std::stod(m[1]), hi = std::stod(m[2]);
-      bad = {format_value(hi * 2 + 1), lo > 0 ? format_value(lo / 2) : std::string("-1")};
-    }
-    for (const std::string& v : bad) {
-      YAML::Node root = YAML::Load(kMinimal);
-      YAML::Node n = root;
-      for (std::size_t a = 0, b; a <= section.size(); a = b + 1) {  // "simulation.sampled": nested maps
-        b = std::min(section.find('.', a), section.size());
-        n.reset(n[section.substr(a, b - a)]);
-      }
-      n[f.doc.key] = YAML::Load(v);
-      YAML::Emitter out;
-      out << root;
-      try {
-        (void)parse_config(out.c_str(), "rule.yaml");
-        ADD_FAILURE() << section << "." << f.doc.key << " = " << v << " was accepted; the rule is " << f.doc.rule;
-      } catch (const InputError& e) {
-        EXPECT_THAT(e.what(), HasSubstr(section + "." + f.doc.key)) << v << ": " << e.what();
-      }
-      ++checked;
-    }
-  }
+  auto error = [&](const std::string& key, const std::string& v) {
+    YAML::Node one(YAML::NodeType::Map);
+    one[key] = YAML::Load(v);
+    return load_error([&] { return parse_config(with_section(section, one), "rule.yaml"); });
+  };
+  (void)testing::check_rules(fields, section, error, checked);
 }
 
 TEST(Fields, EveryStatedNumericRuleIsEnforced) {
@@ -225,7 +195,7 @@ TEST(Fields, EveryStatedNumericRuleIsEnforced) {
   check_rules(sampled_fields(), "simulation.sampled", checked);
   check_rules(metrics_fields(), "metrics", checked);
   check_rules(command_filter_fields(), "controller.command_filter", checked);
-  EXPECT_EQ(checked, 26);
+  EXPECT_EQ(checked, 28);  // 26 bounds of "finite, > 0" and "in [a, b]", metrics' two "≥ 0"
 }
 
 // A printed default reads back as the same number (docs/CONFIG.md and defaults_applied are

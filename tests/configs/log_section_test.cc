@@ -7,9 +7,15 @@
 #include <cmath>
 #include <filesystem>
 #include <fstream>
+#include <map>
 #include <sstream>
 
+#include <yaml-cpp/yaml.h>
+
 #include "configs/config.h"
+#include "configs/margins_section.h"
+#include "configs/schema.h"
+#include "tests/configs/field_table_checks.h"
 #include "analysis/ulog.h"
 #include "model/reference.h"
 
@@ -17,6 +23,13 @@ namespace quadcert::config {
 namespace {
 namespace fs = std::filesystem;
 using ::testing::HasSubstr;
+using testing::check_rules;
+using testing::expect_read_back;
+using testing::expect_schema_keys;
+using testing::flow;
+using testing::kMinimalFdoacm;
+using testing::load_error;
+using testing::with_section;
 
 const fs::path kHopConfig = fs::path(QUADCERT_SOURCE_DIR) / "examples/flight_log/hop.yaml";
 const std::string kHop = (fs::path(QUADCERT_SOURCE_DIR) / "tests/data/ulog/sample_log_small.ulg").string();
@@ -127,6 +140,89 @@ TEST(LogSection, AirframeFilesReadOnlyWhatTheIdentificationNeeds) {
     EXPECT_THAT(all, HasSubstr("initial"));
     EXPECT_THAT(all, HasSubstr("is not read from an airframe file"));
   }
+}
+
+// --- the field table of `log:` (configs/fields.h): each key stated once
+
+const std::string& kMinimal = kMinimalFdoacm;
+
+TEST(LogFields, TheSchemaDocumentsTheTablesKeys) {
+  expect_schema_keys("log", log_fields());
+  const SectionDoc& d = section_doc("log");
+  // add_log_schema pushes log, then motors (its table is configs/margins_section.h's)
+  std::vector<SectionDoc> s;
+  add_log_schema(s);
+  ASSERT_EQ(s.size(), 2u);
+  EXPECT_EQ(s[0].path, "log");
+  EXPECT_EQ(s[0].doc, d.doc);
+  EXPECT_EQ(s[0].presence, d.presence);
+  EXPECT_EQ(s[1].path, "motors");
+  ASSERT_EQ(s[1].keys.size(), section_doc("motors").keys.size());
+  for (std::size_t i = 0; i < s[1].keys.size(); ++i) EXPECT_EQ(s[1].keys[i].key, section_doc("motors").keys[i].key);
+}
+
+// kMinimal with log.`key` set to `value` (YAML): the problems' text ("" when accepted).
+std::string log_problems(const std::string& key, const std::string& value) {
+  YAML::Node log(YAML::NodeType::Map);
+  log[key] = YAML::Load(value);
+  return load_error([&] { return parse_config(with_section("log", log, kMinimal), "rule.yaml"); });
+}
+
+// Each rule the table states as "finite, > 0" or "in [a, b]", and the three it states in
+// words (window, quantiles, start_tolerance): a value outside it is refused naming the key.
+TEST(LogFields, EveryStatedNumericRuleIsEnforced) {
+  const std::map<std::string, std::vector<std::string>> worded = {
+      {"window", {"1.5", "0.001"}},  // 0.001 < 2/rate_hz = 0.008
+      {"quantiles", {"[0.5, 0]", "[1]"}},
+      {"start_tolerance", {"[0.01, -1]", "[0.01]"}}};
+  int checked = 0;
+  const std::vector<KeyDoc> unbounded = check_rules(log_fields(), "log", log_problems, checked, worded);
+  EXPECT_TRUE(unbounded.size() == 1 && unbounded[0].key == "torque_source") << unbounded.size();  // a choice
+  // torque_scale, thrust_max 2 each; rate_hz, torque_delay, reference_dt, step_factor 2 each;
+  // window, quantiles, start_tolerance 2 each
+  EXPECT_EQ(checked, 4 + 8 + 6);
+  EXPECT_EQ(log_problems("rate_hz", "500"), "");  // the file is valid as it stands
+}
+
+// A file setting every key to a value other than the default reads it back.
+TEST(LogFields, EveryKeyReadsBack) {
+  const std::map<std::string, std::string> written = {
+      {"torque_source", "actuator_motors"}, {"torque_scale", "[0.1, 0.2, 0.3]"}, {"thrust_max", "2"},
+      {"rate_hz", "500"}, {"window", "0.04"}, {"torque_delay", "0.01"}, {"reference_dt", "0.05"},
+      {"quantiles", "[0.25, 0.75]"}, {"step_factor", "10"}, {"start_tolerance", "[0.02, 0.1]"}};
+  const Config c = parse_config(kMinimal + "log: " + flow(written) + "\n", "every.yaml");
+  EXPECT_TRUE(c.log.present);
+  for (const Field<LogSection>& f : log_fields()) ASSERT_TRUE(f.show) << f.doc.key;
+  expect_read_back("log", log_fields(), written, c.log);
+  // motors.thrust_max is log.thrust_max's default
+  const Config m = parse_config(kMinimal + "motors: {mixer: quad_x, arm_length: 0.046, yaw_coefficient: 0.005964552, "
+                                           "thrust_max: 0.5, mass: 0.027}\n",
+                                "motors.yaml");
+  EXPECT_EQ(m.log.params.thrust_max, 0.5);
+  EXPECT_FALSE(m.log.present);
+}
+
+// The printed default of a key is the value the reader leaves when the file leaves it out.
+TEST(LogFields, PrintedDefaultsAreTheValuesApplied) {
+  const Config c = parse_config(kMinimal, "defaults.yaml");
+  int n = 0;
+  for (const Field<LogSection>& f : log_fields())
+    if (f.doc.def.empty()) {
+      EXPECT_EQ(f.default_text(), f.show(c.log)) << f.doc.key;
+      ++n;
+    }
+  EXPECT_EQ(n, 8);  // all but torque_scale ("none") and thrust_max ("motors.thrust_max")
+  std::map<std::string, std::string> def;
+  for (const KeyDoc& k : key_docs(log_fields())) def[k.key] = k.def;
+  EXPECT_EQ(def["torque_source"], "auto");
+  EXPECT_EQ(def["torque_scale"], "none");
+  EXPECT_EQ(def["thrust_max"], "motors.thrust_max");
+  EXPECT_EQ(def["rate_hz"], "250");
+  EXPECT_EQ(def["window"], "0.02");
+  EXPECT_EQ(def["torque_delay"], "0");
+  EXPECT_EQ(def["quantiles"], "[0.5, 0.9, 0.99]");
+  EXPECT_EQ(def["step_factor"], "20");
+  EXPECT_EQ(def["start_tolerance"], "[0.01, 0.05]");
 }
 
 }  // namespace

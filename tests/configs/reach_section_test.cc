@@ -8,20 +8,25 @@
 #include <cmath>
 #include <filesystem>
 #include <fstream>
+#include <map>
 #include <numbers>
+#include <set>
 #include <sstream>
 
 #include "analysis/reach_study.h"
+#include "configs/schema.h"
+#include "tests/configs/field_table_checks.h"
+#include "tests/shipped_configs.h"
 
 namespace quadcert::config {
 namespace {
+
+using namespace testing;  // the field-table checks (tests/configs/field_table_checks.h)
+
 using ::testing::HasSubstr;
 
 std::string s2_text() {
-  std::ifstream in(std::filesystem::path(QUADCERT_SOURCE_DIR) / "configs/paper_s2.yaml");
-  std::stringstream ss;
-  ss << in.rdbuf();
-  std::string s = ss.str();
+  std::string s = quadcert::testing::shipped_config_text("paper_s2");
   // without its own reach: section (the tests append theirs)
   const std::size_t at = s.find("\nreach:");
   if (at != std::string::npos) {
@@ -125,6 +130,61 @@ TEST(ReachSection, EveryBadValueIsReportedAtLoad) {
     EXPECT_THAT(m, HasSubstr(f)) << m;
   // A misspelt section key is caught by any loader (the section is validated at load).
   EXPECT_THROW(parse_config(s2_text() + "reach:\n  horizn: 2\n", "s2.yaml"), InputError);
+}
+
+// --- the field tables: one statement of each key --------------------------------------------
+
+TEST(ReachSection, EveryKeyIsStatedOnceReadBackAndDefaultedAsPrinted) {
+  const Values top = {{"run", "facm"}, {"certify", "false"}, {"horizon", "4"}, {"step", "0.002"}, {"observer_bound", "levels"},
+                      {"observer_step", "2e-4"}, {"record_every", "5"}, {"time_limit", "300"}, {"band", "[0.1, 0.2, 0.3]"},
+                      {"settle_by", "1.5"}, {"theta_max", "1.2"}, {"attack", "false"}, {"attack_knots", "20"}};
+  const Values cells = {{"cells", "16"}, {"tau", "0.002"}, {"substeps", "4"}, {"max_periods", "100"},
+                        {"max_grids", "10"}, {"shrink", "0.5"}, {"time_limit", "60"}};
+  const Values steps = {{"times", "[1, 2]"}, {"height", "[0.5, 0.5, 0.5]"}};
+  Values cls = {{"D", "[1, 2, 3]"}, {"L", "[4, 5, 6]"}};
+  const Values start = {{"attitude", "[0.01, 0, 0]"}, {"rates", "[0, 0.1, 0]"}};
+  Values all = top;
+  all["observer_cells"] = flow(cells);
+  cls["steps"] = flow(steps);
+  all["class"] = flow(cls);
+  all["start"] = flow(start);
+  const ReachConfig rc = read_reach(parse_config(s2_text() + "reach: " + flow(all) + "\n", "s2.yaml"));
+  const ReachConfig d = read_reach(parse_config(s2_text() + "reach:\n  run: fdoacm\n", "s2.yaml"));
+  check_table("reach", reach_fields(), top, rc, d);
+  check_table("reach.observer_cells", reach_observer_cells_fields(), cells, rc.study.observer_cells, d.study.observer_cells);
+  check_table("reach.class", reach_class_fields(), cls, rc.study.disturbance, d.study.disturbance);
+  check_table("reach.class.steps", reach_class_steps_fields(), steps, rc.study.disturbance, d.study.disturbance);
+  check_table("reach.start", reach_start_fields(), start, rc.study, d.study);
+}
+
+TEST(ReachSection, EveryStatedNumericRuleIsEnforcedNamingItsField) {
+  const std::vector<RuleCase> cases = {
+      {"horizon", "horizon: 0", "reach.horizon"}, {"step", "step: 0", "reach.step"}, {"step", "horizon: 1\n  step: 2", "reach.step"},
+      {"observer_step", "observer_step: 0", "reach.observer_step"}, {"record_every", "record_every: 0", "reach.record_every"},
+      {"time_limit", "time_limit: 0", "reach.time_limit"}, {"band", "band: [0.1, 0, 0.1]", "reach.band[1]"},
+      {"settle_by", "settle_by: -1", "reach.settle_by"}, {"settle_by", "horizon: 2\n  settle_by: 2", "reach.settle_by"},
+      {"theta_max", "theta_max: 1.6", "reach.theta_max"}, {"attack_knots", "attack_knots: 1", "reach.attack_knots"},
+      {"cells", "observer_cells: {cells: 1}", "reach.observer_cells.cells"},
+      {"cells", "observer_cells: {cells: 2001}", "reach.observer_cells.cells"},
+      {"tau", "observer_cells: {tau: 0}", "reach.observer_cells.tau"},
+      {"substeps", "observer_cells: {substeps: 0}", "reach.observer_cells.substeps"},
+      {"max_periods", "observer_cells: {max_periods: -1}", "reach.observer_cells.max_periods"},
+      {"max_grids", "observer_cells: {max_grids: 0}", "reach.observer_cells.max_grids"},
+      {"shrink", "observer_cells: {shrink: 1}", "reach.observer_cells.shrink"},
+      {"time_limit", "observer_cells: {time_limit: 0}", "reach.observer_cells.time_limit"},
+      {"D", "class: {D: [1, -1, 1], L: [1, 1, 1]}", "reach.class.D[1]"},
+      {"L", "class: {D: [1, 1, 1], L: [1, 1, -1]}", "reach.class.L[2]"},
+      {"times", "class: {D: [9, 9, 9], L: [9, 9, 9], steps: {times: [2, 1], height: [1, 1, 1]}}", "reach.class.steps.times[1]"},
+      {"height", "class: {D: [9, 9, 9], L: [9, 9, 9], steps: {times: [2], height: [-1, 0, 0]}}", "reach.class.steps.height[0]"},
+      {"attitude", "start: {attitude: [-0.1, 0, 0]}", "reach.start.attitude[0]"},
+      {"rates", "start: {rates: [0, 0, -0.1]}", "reach.start.rates[2]"},
+  };
+  const std::set<std::string> covered = expect_refused(s2_text(), "reach", cases);
+  expect_covered(covered, key_docs(reach_fields()), "reach");
+  expect_covered(covered, key_docs(reach_observer_cells_fields()), "reach.observer_cells");
+  expect_covered(covered, key_docs(reach_class_fields()), "reach.class");
+  expect_covered(covered, key_docs(reach_class_steps_fields()), "reach.class.steps");
+  expect_covered(covered, key_docs(reach_start_fields()), "reach.start");
 }
 
 }  // namespace

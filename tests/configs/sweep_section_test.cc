@@ -6,16 +6,22 @@
 #include <gtest/gtest.h>
 
 #include <filesystem>
+#include <map>
+#include <set>
 
+#include "configs/schema.h"
+#include "tests/configs/field_table_checks.h"
 #include "tests/apps/test_process.h"
 
 namespace quadcert::config {
 namespace {
 
+using namespace testing;  // the field-table checks (tests/configs/field_table_checks.h)
+
 using ::testing::HasSubstr;
 
 std::string s2_with(const std::string& section) {
-  return testing::read_file(std::filesystem::path(QUADCERT_SOURCE_DIR) / "configs/paper_s2.yaml") + "\n" + section;
+  return quadcert::testing::read_file(std::filesystem::path(QUADCERT_SOURCE_DIR) / "configs/paper_s2.yaml") + "\n" + section;
 }
 
 TEST(SweepSection, AbsentGivesTheDefaults) {
@@ -66,6 +72,24 @@ TEST(SweepSection, SettingsRulesAreListedTogether) {
   s.runner.jobs = 0;
   const Problems ps = s.validate();
   EXPECT_EQ(ps.size(), 4u);  // no --param, speed, time limit, jobs
+}
+
+// --- the field tables: one statement of each key --------------------------------------------
+
+TEST(SweepSection, EveryKeyIsStatedOnceReadBackAndDefaultedAsPrinted) {
+  const Values v = {{"params", "[metrics.settle_band=rel(±10%)]"}, {"samples", "100"}, {"seed", "9"}, {"sampler", "random"},
+                    {"what", "[metrics, spec]"}, {"run", "facm"}, {"chunk", "5"}, {"time_limit", "2.5"}, {"jobs", "2"}};
+  const SweepSettings s = read_sweep(parse_config(s2_with("sweep: " + flow(v) + "\n"), "s2.yaml"));
+  const SweepSettings d = read_sweep(parse_config(s2_with(""), "s2.yaml"));
+  check_table("sweep", sweep_fields(), v, s, d);
+}
+
+TEST(SweepSection, EveryStatedNumericRuleIsEnforcedNamingItsField) {
+  const std::vector<RuleCase> cases = {
+      {"samples", "samples: -1", "sweep.samples"}, {"seed", "seed: -1", "sweep.seed"}, {"chunk", "chunk: -1", "sweep.chunk"},
+      {"time_limit", "time_limit: -1", "sweep.time_limit"}, {"jobs", "jobs: 0", "sweep.jobs"}, {"jobs", "jobs: 257", "sweep.jobs"},
+  };
+  expect_covered(expect_refused(s2_with(""), "sweep", cases), key_docs(sweep_fields()), "sweep");
 }
 
 }  // namespace

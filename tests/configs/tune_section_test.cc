@@ -7,16 +7,22 @@
 #include <gtest/gtest.h>
 
 #include <filesystem>
+#include <map>
+#include <set>
 
+#include "configs/schema.h"
+#include "tests/configs/field_table_checks.h"
 #include "tests/apps/test_process.h"
 
 namespace quadcert::config {
 namespace {
 
+using namespace testing;  // the field-table checks (tests/configs/field_table_checks.h)
+
 using ::testing::HasSubstr;
 
 std::string s2_with(const std::string& section) {
-  return testing::read_file(std::filesystem::path(QUADCERT_SOURCE_DIR) / "configs/paper_s2.yaml") + "\n" + section;
+  return quadcert::testing::read_file(std::filesystem::path(QUADCERT_SOURCE_DIR) / "configs/paper_s2.yaml") + "\n" + section;
 }
 
 /// The problems of reading `section` (parse_config validates it at load, read_tune again: both
@@ -266,6 +272,29 @@ TEST(TuneSection, ParamsValidateListsEveryProblem) {
   EXPECT_NE(find(ps, "tune.free[1].path"), nullptr) << all(ps);
   EXPECT_NE(find(ps, "tune.jobs"), nullptr) << all(ps);
   EXPECT_EQ(ps.size(), 3u) << all(ps);
+}
+
+// --- the field tables: one statement of each key --------------------------------------------
+
+TEST(TuneSection, EveryKeyIsStatedOnceReadBackAndDefaultedAsPrinted) {
+  const Values v = {{"objective", "residual"}, {"margin", "0.1"}, {"u_margin", "0.1"}, {"max_ise_ratio", "3"}, {"starts", "4"},
+                    {"max_iter", "50"}, {"backtracks", "2"}, {"refine", "3"}, {"candidates", "2"}, {"ise_evaluations", "100"},
+                    {"seed", "5"}, {"jobs", "2"}};
+  const analysis::TuneParams p = read_tune(parse_config(s2_with("tune: " + flow(v) + "\n"), "s2.yaml"), "");
+  const analysis::TuneParams d = read_tune(parse_config(s2_with(""), "s2.yaml"), "");
+  check_table("tune", tune_fields(), v, p, d);
+}
+
+TEST(TuneSection, EveryStatedNumericRuleIsEnforcedNamingItsField) {
+  const std::vector<RuleCase> cases = {
+      {"margin", "margin: -0.1", "tune.margin"}, {"margin", "margin: 1", "tune.margin"},
+      {"u_margin", "u_margin: 1", "tune.u_margin"}, {"max_ise_ratio", "max_ise_ratio: 0.5", "tune.max_ise_ratio"},
+      {"starts", "starts: 0", "tune.starts"}, {"starts", "starts: 257", "tune.starts"}, {"max_iter", "max_iter: 0", "tune.max_iter"},
+      {"backtracks", "backtracks: -1", "tune.backtracks"}, {"refine", "refine: -1", "tune.refine"}, {"refine", "refine: 21", "tune.refine"},
+      {"candidates", "candidates: 0", "tune.candidates"}, {"ise_evaluations", "ise_evaluations: 9", "tune.ise_evaluations"},
+      {"seed", "seed: -1", "tune.seed"}, {"jobs", "jobs: 0", "tune.jobs"},
+  };
+  expect_covered(expect_refused(s2_with(""), "tune", cases), key_docs(tune_fields()), "tune");
 }
 
 }  // namespace
