@@ -13,8 +13,8 @@
 #include "studies/certify.h"
 #include "configs/config.h"
 #include "apps/exit_codes.h"
-#include "reports/certificate_json.h"
-#include "reports/output_dir.h"
+#include "reports/formats/certificate_json.h"
+#include "reports/formats/output_dir.h"
 
 namespace quadcert::apps {
 

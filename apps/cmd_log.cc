@@ -14,7 +14,7 @@
 #include "apps/commands.h"
 #include "apps/exit_codes.h"
 #include "studies/log.h"
-#include "reports/output_dir.h"
+#include "reports/formats/output_dir.h"
 
 namespace quadcert::apps {
 
@@ -37,7 +37,7 @@ void add_log(CLI::App& app, CommandResult& result) {
       if (!std::isnan(v) && !(std::isfinite(v) && v >= 0)) throw InputError(flag, format_value(v), "must be finite, >= 0 (s since the log's start)");
     if (!o->emit.empty()) reports::check_writable_file(o->emit, "--emit");
     studies::LogOptions lo{o->ulog, o->config, {o->from, o->to}, o->emit};
-    const studies::LogOutputs res = studies::run_log(lo);
+    const studies::LogResult res = studies::run_log(lo);
     reports::OutputDir out(o->out, result.run);
     out.write("log.json", res.log_json.dump(2) + "\n");
     if (!res.signals_csv.empty()) out.write("flight_signals.csv", res.signals_csv);

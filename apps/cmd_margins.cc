@@ -2,7 +2,7 @@
 // profile, the 15 scale margins and (with a `motors:` section) the attainable moment set of one
 // run. Writes margins.json, scans/<margin>.csv (every evaluation: value, metric, pass, phase),
 // edges/<margin>.csv (the trajectory at the passing end of each bracket, every 10th output row)
-// and, with motors, torque_distance.csv — all atomically (reports/output_dir.h). The files are
+// and, with motors, torque_distance.csv — all atomically (reports/formats/output_dir.h). The files are
 // made by studies/margins.h (shared with `quadcert reproduce`).
 #include <fmt/format.h>
 
@@ -16,7 +16,7 @@
 #include "apps/exit_codes.h"
 #include "configs/margins_section.h"
 #include "studies/margins.h"
-#include "reports/output_dir.h"
+#include "reports/formats/output_dir.h"
 
 namespace quadcert::apps {
 
@@ -49,7 +49,7 @@ void add_margins(CLI::App& app, CommandResult& result) {
     if (o->proved) config::enable_proved_margins(cfg, mc, "--proved");
     (void)cfg.run(mc.controller);  // a run that does not exist: exit 2 before the output directory is made
     reports::OutputDir out(o->out, result.run);  // created (and checked) before the long run
-    const studies::MarginsFiles mf = studies::run_margins(cfg, mc);  // studies/margins.h
+    const studies::MarginsResult mf = studies::run_margins(cfg, mc);  // studies/margins.h
     for (const auto& [name, text] : mf.files) out.write(name, text);
     out.commit();
     std::cerr << mf.summary;

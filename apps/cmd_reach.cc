@@ -12,7 +12,7 @@
 #include "apps/config_warnings.h"
 #include "apps/exit_codes.h"
 #include "configs/reach_section.h"
-#include "reports/output_dir.h"
+#include "reports/formats/output_dir.h"
 #include "studies/reach.h"
 
 namespace quadcert::apps {
@@ -39,7 +39,7 @@ void add_reach(CLI::App& app, CommandResult& result) {
         throw InputError("--time-limit", format_value(o->time_limit), "must be finite, > 0 (s)");
       rc.study.time_limit = o->time_limit;
     }
-    const studies::ReachOutputs res = studies::run_reach(cfg, rc);  // bad input throws before anything is written
+    const studies::ReachResult res = studies::run_reach(cfg, rc);  // bad input throws before anything is written
     reports::OutputDir out(o->out, result.run);
     out.write("reach.json", res.json.dump(2) + "\n");
     out.write("reach.csv", res.csv);
@@ -47,7 +47,7 @@ void add_reach(CLI::App& app, CommandResult& result) {
     out.write("reach_run.csv", res.run_csv);
     out.commit();
     const analysis::ReachStudyResult& st = res.study;
-    std::cout << fmt::format("reach: {} — {}{}\n", res.run, st.status == "proved" ? "PROVED" : st.status == "refuted" ? "REFUTED" : "UNDECIDED",
+    std::cout << fmt::format("reach: {} — {}{}\n", res.run, st.status == analysis::ReachVerdict::kProved ? "PROVED" : st.status == analysis::ReachVerdict::kRefuted ? "REFUTED" : "UNDECIDED",
                              st.message.empty() ? "" : ": " + st.message);
     for (const analysis::ReachRow& r : st.rows)
       std::cout << fmt::format("  {:<20} {:<9} {:>10}  limit {:<8} {:<5}  attack {:>10}  ratio {}\n", r.id, r.evidence,
@@ -61,7 +61,7 @@ void add_reach(CLI::App& app, CommandResult& result) {
                              res.attack_csv.empty() ? "" : ", reach_attack.csv");
     for (const std::string& w : res.warnings) std::cerr << "reach: WARNING: " << w << "\n";
     // a member's run outside the proved band is a bug, not a verdict: no result to trust
-    result.code = !res.warnings.empty() ? kExitNumerical : st.status == "proved" ? kExitOk : kExitConditionFailed;
+    result.code = !res.warnings.empty() ? kExitNumerical : st.status == analysis::ReachVerdict::kProved ? kExitOk : kExitConditionFailed;
   });
 }
 

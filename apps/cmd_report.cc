@@ -1,5 +1,5 @@
 // `quadcert report RUN_DIR`: (re)builds RUN_DIR/index.html from the run's saved JSON and CSV,
-// for the output directory of any command (reports/run_inputs.h: run.json says which command
+// for the output directory of any command (reports/html/run_inputs.h: run.json says which command
 // wrote it and lists its files; summary.json, certificate*.json, worst_case.json, margins.json,
 // roa.json and sweep.json each add their sections), without re-running anything. A missing or corrupt file
 // is an InputError (exit 2) naming it and leaves index.html untouched.
@@ -10,9 +10,9 @@
 
 #include "apps/commands.h"
 #include "apps/exit_codes.h"
-#include "reports/html_report.h"
-#include "reports/output_dir.h"
-#include "reports/run_inputs.h"
+#include "reports/html/page.h"
+#include "reports/formats/output_dir.h"
+#include "reports/html/run_inputs.h"
 
 namespace quadcert::apps {
 

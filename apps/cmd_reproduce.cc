@@ -11,8 +11,8 @@
 #include "apps/cli_flags.h"
 #include "apps/commands.h"
 #include "apps/exit_codes.h"
-#include "reports/data_dirs.h"
-#include "reports/output_dir.h"
+#include "studies/paper/data_dirs.h"
+#include "reports/formats/output_dir.h"
 #include "studies/reproduce.h"
 
 namespace quadcert::apps {
@@ -51,7 +51,7 @@ void add_reproduce(CLI::App& app, CommandResult& result) {
       ->check(CLI::IsMember({"quick", "config", "none"}));
   sub->callback([o, &result] {
     studies::ReproduceOptions opts = o->lib;
-    opts.configs_dir = o->configs.empty() ? reports::paper_configs_dir().string() : o->configs;
+    opts.configs_dir = o->configs.empty() ? studies::paper_configs_dir().string() : o->configs;
     opts.out_label = o->out;
     reports::OutputDir out(o->out, result.run);  // refused (exit 2) before the work, written all or nothing after it
     const studies::ReproduceResult r =

@@ -3,7 +3,7 @@
 // and cell mapping per slice, side by side, with the inclusion check cell map vs sampled
 // (studies::run_roa over analysis::roa::study_quadrotor_roa). Writes roa.json,
 // roa_samples.csv, roa_slice_<slice>.csv (x, y, outcome code, t_converge) and
-// roa_cells_<slice>.csv atomically (reports/output_dir.h).
+// roa_cells_<slice>.csv atomically (reports/formats/output_dir.h).
 #include <fmt/format.h>
 
 #include <iostream>
@@ -16,7 +16,7 @@
 #include "apps/exit_codes.h"
 #include "configs/config.h"
 #include "configs/roa_section.h"
-#include "reports/output_dir.h"
+#include "reports/formats/output_dir.h"
 #include "studies/roa.h"
 
 namespace quadcert::apps {
@@ -47,7 +47,7 @@ void add_roa(CLI::App& app, CommandResult& result) {
     if (o->seed >= 0) rc.box_params.seed = rc.cells.seed = static_cast<std::uint64_t>(o->seed);
     reports::OutputDir dir(o->out, result.run);  // created (and checked) before the long run
     const std::string who = cfg.name + " / " + cfg.run(rc.controller).label;
-    const studies::RoaOutputs r =
+    const studies::RoaResult r =
         studies::run_roa(cfg, rc, [&](const std::string& line) { std::cerr << "roa: " << who << ": " << line << "\n"; });
     dir.write("roa_samples.csv", r.samples_csv);
     for (const auto& [name, text] : r.cell_csvs) dir.write(name, text);
@@ -66,7 +66,7 @@ void add_roa(CLI::App& app, CommandResult& result) {
       for (const std::string& w : sl.warnings) std::cerr << "roa: WARNING: slice " << sl.spec.name << ": cell map: " << w << "\n";
       if (!sl.proved) continue;
       std::cerr << "roa: slice " << sl.spec.name << ": proved cells: "
-                << (sl.proved->status == "ok" ? "" : sl.proved->status + ": ") << sl.proved->message << "\n";
+                << (sl.proved->status == analysis::roa::ProvedCellsStatus::kOk ? "" : std::string(analysis::roa::to_string(sl.proved->status)) + ": ") << sl.proved->message << "\n";
       contradiction = contradiction || sl.proved->contradictions > 0;
     }
     const auto& cert = r.study.certified;

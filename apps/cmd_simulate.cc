@@ -9,7 +9,7 @@
 #include "apps/config_warnings.h"
 #include "configs/config.h"
 #include "apps/exit_codes.h"
-#include "reports/output_dir.h"
+#include "reports/formats/output_dir.h"
 #include "studies/simulate.h"
 
 namespace quadcert::apps {
@@ -44,7 +44,7 @@ void add_simulate(CLI::App& app, CommandResult& result) {
       sp.output_dt = o->dt_out;
     }
     std::cerr << fmt::format("simulate: {} / {} over {} s\n", cfg.name, run.label, sp.horizon);
-    const studies::SimulationOutputs res = studies::run_simulate(cfg, run, sp);
+    const studies::SimulateResult res = studies::run_simulate(cfg, run, sp);
     reports::OutputDir out(o->out, result.run);
     out.write("trajectory.csv", res.trajectory_csv);
     out.write("summary.json", res.summary.dump(2) + "\n");

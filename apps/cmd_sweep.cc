@@ -17,7 +17,7 @@
 #include "apps/config_warnings.h"
 #include "apps/exit_codes.h"
 #include "configs/config.h"
-#include "reports/output_dir.h"
+#include "reports/formats/output_dir.h"
 #include "studies/sweep.h"
 
 namespace quadcert::apps {

@@ -15,9 +15,9 @@
 #include "apps/exit_codes.h"
 #include "configs/config.h"
 #include "configs/tune_section.h"
-#include "reports/output_dir.h"
+#include "reports/formats/output_dir.h"
 #include "studies/tune.h"
-#include "reports/tune_outputs.h"
+#include "reports/formats/tune_outputs.h"
 #include "proofs_numeric/certificate.h"
 
 namespace quadcert::apps {
@@ -51,7 +51,7 @@ void add_tune(CLI::App& app, CommandResult& result) {
     reports::OutputDir dir(o->out, result.run);  // created (and checked) before the long run
     std::cerr << fmt::format("tune: {} free gain(s) of {}, objective {}, {} start(s) on {} process(es)\n", params.free.size(),
                              cfg.name, analysis::to_string(params.objective), params.starts, params.jobs);
-    const studies::TuneRun tr = studies::run_tune(cfg, params);
+    const studies::TuneResult tr = studies::run_tune(cfg, params);
     const analysis::TuneResult& r = tr.result;
     reports::stage_tune_outputs(dir, tr.result, tr.trajectories);
     dir.commit();

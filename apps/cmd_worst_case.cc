@@ -17,7 +17,7 @@
 #include "apps/config_warnings.h"
 #include "configs/config.h"
 #include "apps/exit_codes.h"
-#include "reports/output_dir.h"
+#include "reports/formats/output_dir.h"
 #include "studies/worst_case.h"
 
 namespace quadcert::apps {
@@ -98,7 +98,7 @@ void add_worst_case(CLI::App& app, CommandResult& result) {
     throw_if_any(flags);
     throw_if_any(p.validate("worst_case"));
 
-    const studies::WorstCaseFiles files = studies::run_worst_case(cfg, wc, [](const std::string& s) { std::cerr << s << "\n"; });
+    const studies::WorstCaseResult files = studies::run_worst_case(cfg, wc, [](const std::string& s) { std::cerr << s << "\n"; });
     const auto& res = files.result;
     reports::OutputDir out(o->out, result.run);
     out.write("worst_case.json", files.json.dump(2) + "\n");

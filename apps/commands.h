@@ -7,14 +7,14 @@
 
 #include <optional>
 
-#include "reports/run_manifest.h"
+#include "reports/formats/run_manifest.h"
 
 namespace quadcert::apps {
 
 struct CommandResult {
   int code = 0;
   /// The run context main() builds from the parsed subcommand when it has --out (its name,
-  /// --force, the parameter file); the command passes it to its OutputDir (reports/run_manifest.h).
+  /// --force, the parameter file); the command passes it to its OutputDir (reports/formats/run_manifest.h).
   std::optional<reports::RunContext> run;
 };
 

@@ -13,7 +13,7 @@
 #include <thread>
 
 #include "apps/exit_codes.h"
-#include "reports/output_dir.h"
+#include "reports/formats/output_dir.h"
 
 namespace quadcert::apps::interrupt {
 namespace {

@@ -13,9 +13,9 @@
 #include "apps/interrupt.h"
 #include "configs/config.h"
 #include "common/errors.h"
-#include "reports/output_dir.h"
-#include "reports/build_info.h"
-#include "reports/run_manifest.h"
+#include "reports/formats/output_dir.h"
+#include "reports/formats/build_info.h"
+#include "reports/formats/run_manifest.h"
 
 int main(int argc, char** argv) {
   using namespace quadcert;
@@ -41,7 +41,7 @@ int main(int argc, char** argv) {
   apps::add_log(app, result);
   apps::add_reach(app, result);
   // every --out is checked while the command line is parsed, before anything runs; a command with
-  // --out also gets --force and the run context (reports/run_manifest.h: one run directory, one
+  // --out also gets --force and the run context (reports/formats/run_manifest.h: one run directory, one
   // run), checked against an explicit --out as soon as the subcommand is parsed
   for (CLI::App* sub : app.get_subcommands([](CLI::App*) { return true; }))
     if (CLI::Option* out = sub->get_option_no_throw("--out")) {

@@ -138,7 +138,7 @@ void BM_ReachStudyScenario2Fdoacm(benchmark::State& state) {
   p.settle_by = 2.0;
   ReachStudyResult r;
   for (auto _ : state) r = reach_study(loop, p);
-  state.counters["proved"] = r.status == "proved" ? 1 : 0;
+  state.counters["proved"] = r.status == ReachVerdict::kProved ? 1 : 0;
   double peak = 0.0;
   for (const ReachRow& row : r.rows)
     if (row.id.rfind("R.peak_error", 0) == 0) peak = std::max(peak, row.value);

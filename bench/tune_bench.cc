@@ -34,7 +34,7 @@ void BM_TuneScenario(benchmark::State& state) {
   p.jobs = static_cast<int>(state.range(1));
   int tuned = 0, trials = 0;
   for (auto _ : state) {
-    const studies::TuneRun r = studies::run_tune(cfg, p);
+    const studies::TuneResult r = studies::run_tune(cfg, p);
     tuned = r.result.status == analysis::TuneResult::Status::kTuned;
     trials = static_cast<int>(r.result.trials.size());
   }

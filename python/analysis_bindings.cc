@@ -20,16 +20,16 @@
 #include "configs/margins_section.h"
 #include "configs/roa_section.h"
 #include "python/bindings.h"
-#include "reports/data_dirs.h"
-#include "reports/output_dir.h"
+#include "studies/paper/data_dirs.h"
+#include "reports/formats/output_dir.h"
 #include "studies/reproduce.h"
-#include "reports/run_manifest.h"
+#include "reports/formats/run_manifest.h"
 #include "studies/sweep.h"
 #include "configs/sweep_section.h"
 #include "studies/roa.h"
 #include "configs/tune_section.h"
 #include "studies/tune.h"
-#include "reports/tune_json.h"
+#include "reports/formats/tune_json.h"
 
 namespace py = pybind11;
 using namespace pybind11::literals;
@@ -108,7 +108,7 @@ py::dict roa(const config::Config& cfg, const std::string& controller, std::opti
   if (jobs) rc.box_params.jobs = rc.cells.jobs = *jobs;
   if (seed) rc.box_params.seed = rc.cells.seed = *seed;
   // Ctrl-C stops the study at its next interruption point (python/bindings.h)
-  const studies::RoaOutputs out = interruptible([&] { return studies::run_roa(cfg, rc); });
+  const studies::RoaResult out = interruptible([&] { return studies::run_roa(cfg, rc); });
   const auto& box = out.study.box;
   const auto n = static_cast<py::ssize_t>(box.outcome.size());
   py::array_t<double> pts({n, static_cast<py::ssize_t>(6)});
@@ -128,14 +128,14 @@ py::dict reproduce(std::optional<std::string> out, std::optional<std::string> co
                    const std::string& worst_case, const std::string& margins, const std::string& roa, bool force,
                    py::object progress) {
   studies::ReproduceOptions o;
-  o.configs_dir = configs ? *configs : reports::paper_configs_dir().string();
+  o.configs_dir = configs ? *configs : studies::paper_configs_dir().string();
   o.jobs = jobs;
   o.worst_case = worst_case;
   o.margins = margins;
   o.roa = roa;
   if (out) o.out_label = *out;
   throw_if_any(o.validate());
-  // With `out`, the directory gets the command's manifest run.json (reports/run_manifest.h), so
+  // With `out`, the directory gets the command's manifest run.json (reports/formats/run_manifest.h), so
   // that `quadcert report` reads it and another command's results are not replaced unless `force`.
   // The context is the directory's own: a second thread running another call sees none of it.
   std::optional<reports::OutputDir> dir;
@@ -187,7 +187,7 @@ py::dict sweep(const config::Config& cfg, std::optional<std::vector<std::string>
 py::dict tune(const config::Config& cfg, std::optional<std::string> objective, std::optional<std::vector<std::string>> free,
               std::optional<int> jobs) {
   const analysis::TuneParams p = config::read_tune(cfg, config::TuneOverrides{objective, free, jobs});
-  const studies::TuneRun r = interruptible([&] { return studies::run_tune(cfg, p); });
+  const studies::TuneResult r = interruptible([&] { return studies::run_tune(cfg, p); });
   py::object json = py::module_::import("json").attr("loads")(reports::tune_json(r.result).dump());
   const bool tuned = r.result.status == analysis::TuneResult::Status::kTuned;
   return py::dict("json"_a = json, "tuned"_a = tuned, "tuned_yaml"_a = tuned ? py::cast(r.result.tuned_yaml) : py::none());

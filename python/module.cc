@@ -180,7 +180,7 @@ class SimulateObservers final : public controllers::StepObserver {
   SignalCheck* check_;
 };
 
-/// The CSV name of each double of a Record, in memory order (reports/trajectory_csv.cc).
+/// The CSV name of each double of a Record, in memory order (reports/formats/trajectory_csv.cc).
 std::vector<std::string> record_columns() {
   std::vector<std::string> names{"t"};
   auto add = [&](const std::string& base, bool angles) {

@@ -32,7 +32,7 @@ void append_policy_row(proofs::Check c, proofs::CertifyResult& r) {
 
 }  // namespace
 
-analysis::CertifyWithMargins run_certify(const config::Config& cfg, const proofs::CertifyOptions& opts) {
+CertifyResult run_certify(const config::Config& cfg, const proofs::CertifyOptions& opts) {
   const config::MarginsConfig mc = read_margins(cfg);
   analysis::MarginGate gate;
   gate.controller = mc.controller;
@@ -116,9 +116,9 @@ void add_reach_rows(const analysis::ReachStudyResult& st, const std::string& run
       c.note += fmt::format("; best attack in the class {:.4g} (ratio_to_attack {:.3g}): the truth lies in [attack, value]",
                             row.attack, row.ratio_to_attack);
     // a tube row is proved, refuted or undecided; undecided says nothing either way
-    c.evidence = row.evidence == "proved"    ? proofs::CheckEvidence::kProved
-                 : row.evidence == "refuted" ? proofs::CheckEvidence::kRefuted
-                                             : proofs::CheckEvidence::kNotApplicable;
+    c.evidence = row.evidence == analysis::ReachVerdict::kProved    ? proofs::CheckEvidence::kProved
+                 : row.evidence == analysis::ReachVerdict::kRefuted ? proofs::CheckEvidence::kRefuted
+                                                                    : proofs::CheckEvidence::kNotApplicable;
     rows.push_back(c);
   }
   if (default_policy) {
@@ -129,7 +129,7 @@ void add_reach_rows(const analysis::ReachStudyResult& st, const std::string& run
     proofs::apply_policy(rows, r.policy);
   }
   for (const proofs::Check& c : rows) append_row(c, r);
-  r.runs_note += "; reachable tube on the run '" + run_label + "' (" + st.status + ")";
+  r.runs_note += "; reachable tube on the run '" + run_label + "' (" + std::string(analysis::to_string(st.status)) + ")";
 }
 
 }  // namespace quadcert::studies

@@ -14,9 +14,15 @@
 
 namespace quadcert::studies {
 
+/// The result of `quadcert certify`: the certificate (theorem, margin M.* and reach R.* rows,
+/// verdict, policy) with the margins and the tube it measured. It is analysis's
+/// CertifyWithMargins, named here by the study's convention (XResult run_x): the type lives in
+/// analysis/ because analysis::certify_with_margins fills its first two members.
+using CertifyResult = analysis::CertifyWithMargins;
+
 /// Reads the margins settings (read_margins) and runs analysis::certify_with_margins, then adds
 /// the reach rows (add_reach_rows). Throws InputError / NumericalError as those do.
-analysis::CertifyWithMargins run_certify(const config::Config& cfg, const proofs::CertifyOptions& opts = {});
+CertifyResult run_certify(const config::Config& cfg, const proofs::CertifyOptions& opts = {});
 
 /// The study's rows as certificate rows (form "tube"), channel p/q/r from the row's [j] ("all"
 /// without). Under the default policy R.peak_error, R.settle and R.attitude_domain are required

@@ -14,8 +14,8 @@
 #include "configs/worst_case_section.h"
 #include "configs/yaml_reader.h"
 #include "model/disturbance.h"
-#include "reports/build_info.h"
-#include "reports/csv_number.h"
+#include "reports/formats/build_info.h"
+#include "reports/formats/csv_number.h"
 
 namespace quadcert::studies {
 namespace {
@@ -331,8 +331,8 @@ json topics_json(const analysis::UlogFile& log) {
   return t;
 }
 
-LogOutputs run_log(const LogOptions& o) {
-  LogOutputs out;
+LogResult run_log(const LogOptions& o) {
+  LogResult out;
   out.log = analysis::read_ulog(o.ulog);
   out.log_json = {{"tool", {{"name", "quadcert"}, {"version", reports::tool_version()}, {"git", reports::git_revision()}}},
                   {"file", file_json(out.log, o.ulog)},

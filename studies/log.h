@@ -22,7 +22,7 @@ struct LogOptions {
   std::string emit;                ///< where to write the replaying parameter file ("" = not written)
 };
 
-struct LogOutputs {
+struct LogResult {
   analysis::UlogFile log;
   std::optional<analysis::FlightIdentification> id;   ///< with a config
   std::optional<analysis::EnvelopeCheck> envelope;    ///< with a parameter file that has gains
@@ -36,7 +36,7 @@ struct LogOutputs {
 /// Reads, identifies, checks. Throws InputError for an unreadable log or config, a window outside
 /// the log, missing topics or settings (each naming the field), and `--emit` without gains. The
 /// emitted file is loaded back (parse_config) before it is returned: it is a valid parameter file.
-LogOutputs run_log(const LogOptions& options);
+LogResult run_log(const LogOptions& options);
 
 /// log.json's "topics": key = name (multi_id 0) or "name/<multi_id>"; {multi_id, count,
 /// message_size, fields, types, timestamps_monotone}.

@@ -8,9 +8,9 @@
 #include "analysis/attainable_moments.h"
 #include "analysis/margin_proof.h"
 #include "analysis/saturation_profile.h"
-#include "reports/csv_number.h"
-#include "reports/resolved_parameters.h"
-#include "reports/trajectory_csv.h"
+#include "reports/formats/csv_number.h"
+#include "reports/formats/resolved_parameters.h"
+#include "reports/formats/trajectory_csv.h"
 
 namespace quadcert::studies {
 
@@ -55,8 +55,8 @@ nlohmann::json spec_json(const analysis::MarginSpec& s) {
 
 }  // namespace
 
-MarginsFiles run_margins(const config::Config& cfg, const config::MarginsConfig& mc) {
-  MarginsFiles out;
+MarginsResult run_margins(const config::Config& cfg, const config::MarginsConfig& mc) {
+  MarginsResult out;
   const config::RunSpec& run = cfg.run(mc.controller);
   const controllers::ClosedLoopParams loop = cfg.loop_for(run);
   const controllers::SimulationParams sim = cfg.simulation_for(run);

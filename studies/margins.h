@@ -15,7 +15,7 @@
 
 namespace quadcert::studies {
 
-struct MarginsFiles {
+struct MarginsResult {
   std::map<std::string, std::string> files;  ///< relative name → text
   analysis::MarginsResult result;
   double wall_s = 0;        ///< saturation profile + margins, measured (also margins.json's wall_s)
@@ -25,6 +25,6 @@ struct MarginsFiles {
 /// Runs the saturation profile, the margins of `mc` (mc.controller: "" = the first run) and, with
 /// mc.motors, the attainable moment set on the file's loop, and renders every file. Throws
 /// InputError / NumericalError as analysis::compute_margins does.
-MarginsFiles run_margins(const config::Config& cfg, const config::MarginsConfig& mc);
+MarginsResult run_margins(const config::Config& cfg, const config::MarginsConfig& mc);
 
 }  // namespace quadcert::studies

@@ -4,8 +4,8 @@
 #include <fmt/format.h>
 
 #include "controllers/simulation.h"
-#include "reports/csv_number.h"
-#include "reports/resolved_parameters.h"
+#include "reports/formats/csv_number.h"
+#include "reports/formats/resolved_parameters.h"
 
 namespace quadcert::studies {
 
@@ -69,10 +69,10 @@ json observer_json(const analysis::ObserverErrorBound* bound) {
 }
 }  // namespace
 
-ReachOutputs run_reach(const config::Config& cfg, const config::ReachConfig& rc) {
+ReachResult run_reach(const config::Config& cfg, const config::ReachConfig& rc) {
   const config::RunSpec& run = cfg.run(rc.run);
   const controllers::ClosedLoopParams loop = cfg.loop_for(run);
-  ReachOutputs o;
+  ReachResult o;
   o.run = run.label;
   // The run actually studied (`quadcert reach --run` may name another than reach.run): its own
   // simulation settings for the check of its run against the tube.
@@ -90,7 +90,7 @@ ReachOutputs run_reach(const config::Config& cfg, const config::ReachConfig& rc)
   j["run"] = run.label;
   j["controller"] = controllers::to_string(loop.controller);
   j["dhat"] = controllers::to_string(loop.dhat);
-  j["status"] = st.status;
+  j["status"] = std::string(analysis::to_string(st.status));
   j["message"] = st.message;
   j["evidence"] = "proved rows rest on a validated tube (outward rounding; docs/proofs/reach.md); undecided rows prove nothing";
   j["settings"] = {{"t0", p.t0},
@@ -108,7 +108,7 @@ ReachOutputs run_reach(const config::Config& cfg, const config::ReachConfig& rc)
                    {"start", {{"attitude", vec3(p.start_attitude)}, {"rates", vec3(p.start_rates)}}}};
   json rows = json::array();
   for (const analysis::ReachRow& r : st.rows)
-    rows.push_back({{"id", r.id}, {"claim", r.claim}, {"evidence", r.evidence}, {"holds", r.holds}, {"value", number(r.value)},
+    rows.push_back({{"id", r.id}, {"claim", r.claim}, {"evidence", std::string(analysis::to_string(r.evidence))}, {"holds", r.holds}, {"value", number(r.value)},
                     {"limit", number(r.limit)}, {"note", r.note}, {"attack", number(r.attack)},
                     {"ratio_to_attack", number(r.ratio_to_attack)}});
   j["rows"] = rows;

@@ -6,7 +6,7 @@
 // (id, claim, evidence, holds, value, limit, note), the tube's own status (complete | undecided,
 // t_reached, failed state), and per recorded step the bounds of every tube state and of the
 // derived quantities x1 − x1d, u/u_max, d − d̂ and θ. reach.csv: the same per step, one row each.
-// Numbers round-trip (reports/csv_number.h); a bound the tube could not give is null / "nan".
+// Numbers round-trip (reports/formats/csv_number.h); a bound the tube could not give is null / "nan".
 // reach_attack.csv and reach_run.csv: the attack's and the file's own trajectories
 // (t,err_roll,err_pitch,err_yaw,u_ratio_roll,…,obs_err_roll,…) drawn against the tube.
 #pragma once
@@ -20,7 +20,7 @@
 
 namespace quadcert::studies {
 
-struct ReachOutputs {
+struct ReachResult {
   std::string run;  ///< the run's label
   analysis::ReachStudyResult study;
   nlohmann::json json;    ///< reach.json
@@ -34,6 +34,6 @@ struct ReachOutputs {
 
 /// Runs the study of run `rc.run` of `cfg` ("" = the first). Throws InputError (unknown run, a
 /// loop the tube does not support, invalid settings).
-ReachOutputs run_reach(const config::Config& cfg, const config::ReachConfig& rc);
+ReachResult run_reach(const config::Config& cfg, const config::ReachConfig& rc);
 
 }  // namespace quadcert::studies

@@ -17,15 +17,15 @@
 #include "configs/worst_case_section.h"
 #include "controllers/homogeneous_observer.h"
 #include "model/disturbance.h"
-#include "reports/certificate_json.h"
+#include "reports/formats/certificate_json.h"
 #include "studies/paper/claims.h"
 #include "studies/paper/fig3_csv.h"
-#include "reports/html_report.h"
+#include "reports/html/page.h"
 #include "studies/margins.h"
-#include "reports/output_dir.h"
+#include "reports/formats/output_dir.h"
 #include "studies/roa.h"
-#include "reports/run_json.h"
-#include "reports/trajectory_csv.h"
+#include "reports/formats/run_json.h"
+#include "reports/formats/trajectory_csv.h"
 #include "studies/worst_case.h"
 
 namespace quadcert::studies {
@@ -317,7 +317,7 @@ std::string run_task(const Task& t, const Scenarios& sc, const std::vector<Run>&
       return reports::certificate_json(c, r.checks, r.policy, "", r.series).dump();
     }
     case Kind::kRoa: {
-      const RoaOutputs r = run_roa(s2, *a.rc);
+      const RoaResult r = run_roa(s2, *a.rc);
       json files = {{"roa.json", r.json.dump(2) + "\n"}, {"roa_samples.csv", r.samples_csv}};
       for (const auto& [name, text] : r.cell_csvs) files[name] = text;
       for (const auto& [name, text] : r.slice_csvs) files[name] = text;
@@ -325,12 +325,12 @@ std::string run_task(const Task& t, const Scenarios& sc, const std::vector<Run>&
       return json{{"files", files}, {"counts", {c[0], c[1], c[2], c[3]}}}.dump();
     }
     case Kind::kMargins: {
-      const MarginsFiles m = run_margins(s2, *a.mc);
+      const MarginsResult m = run_margins(s2, *a.mc);
       return json{{"files", m.files}, {"summary", m.summary}, {"simulations", m.result.simulations},
                   {"wall_s", m.wall_s}}.dump();
     }
     case Kind::kWorstCase: {
-      const WorstCaseFiles f = run_worst_case(s2, *a.wc, {});
+      const WorstCaseResult f = run_worst_case(s2, *a.wc, {});
       return json{{"json", f.json}, {"disturbance_csv", f.disturbance_csv}, {"trajectory_csv", f.trajectory_csv},
                   {"progress_csv", f.progress_csv}}.dump();
     }

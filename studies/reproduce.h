@@ -1,6 +1,6 @@
 // The paper's Section 4 reproduced as one library call: `quadcert reproduce`, the
 // Python module's quadcert.reproduce and any C++ user call run_reproduce() and get every file of the
-// run directory as text; write_reproduce() writes them all or nothing (reports/output_dir.h).
+// run directory as text; write_reproduce() writes them all or nothing (reports/formats/output_dir.h).
 //
 // What it computes (the configs are paper_s1.yaml, paper_s2.yaml and paper_fig3.yaml of a
 // directory):
@@ -24,8 +24,8 @@
 #include <nlohmann/json.hpp>
 
 #include "common/errors.h"
-#include "reports/output_dir.h"
-#include "reports/run_inputs.h"
+#include "reports/formats/output_dir.h"
+#include "reports/html/run_inputs.h"
 
 namespace quadcert::studies {
 

@@ -5,8 +5,8 @@
 #include <chrono>
 #include <cmath>
 
-#include "reports/csv_number.h"
-#include "reports/resolved_parameters.h"
+#include "reports/formats/csv_number.h"
+#include "reports/formats/resolved_parameters.h"
 
 namespace quadcert::studies {
 namespace {
@@ -101,7 +101,7 @@ json certified_json(const QuadCertifiedResult& c, const config::RoaConfig& rc) {
                 {"theta_d_max", c.theta_d_max},
                 {"settle_level", c.settle_level},
                 {"t_settle_bound", c.t_settle},
-                {"evidence", c.evidence},
+                {"evidence", std::string(proofs::to_string(c.evidence))},
                 {"evidence_note", "sampled: the attitude level is exact given max |theta_d| on a time grid; the torque level is the "
                                   "smallest violation found by a ray search (t, direction) with bisection and a local search - no "
                                   "interval enclosure of the NDI torque exists yet, so nothing here is proved"},
@@ -141,7 +141,7 @@ json proved_json(const SliceStudy& s) {
   for (const ProvedCell& c : p.cells)
     cells.push_back({{"x", {c.lo[0], c.hi[0]}}, {"y", {c.lo[1], c.hi[1]}}, {"verdict", std::string(to_string(c.verdict))},
                      {"why", c.why}});
-  return {{"status", p.status},
+  return {{"status", std::string(analysis::roa::to_string(p.status))},
           {"message", p.message},
           {"evidence", {{"certified", "proved"}, {"refuted", "simulated"}}},
           {"certified", p.certified},
@@ -196,11 +196,11 @@ json slice_json(const SliceStudy& s, const config::RoaConfig& rc) {
 
 }  // namespace
 
-RoaOutputs run_roa(const config::Config& cfg, const config::RoaConfig& rc, const RoaProgressFn& progress) {
+RoaResult run_roa(const config::Config& cfg, const config::RoaConfig& rc, const RoaProgressFn& progress) {
   const auto wall0 = std::chrono::steady_clock::now();
   const config::RunSpec& run = cfg.run(rc.controller);
   const controllers::ClosedLoopParams loop = cfg.loop_for(run);
-  RoaOutputs o;
+  RoaResult o;
   o.run = run.label;
   o.study = study_quadrotor_roa(loop, rc, progress);
   const QuadrotorRoaStudy& st = o.study;

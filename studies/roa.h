@@ -21,7 +21,7 @@
 
 namespace quadcert::studies {
 
-struct RoaOutputs {
+struct RoaResult {
   std::string run;                              ///< the run's label
   analysis::roa::QuadrotorRoaStudy study;
   nlohmann::json json;                          ///< roa.json
@@ -34,7 +34,7 @@ struct RoaOutputs {
 
 /// Runs the study of run `rc.controller` of `cfg` ("" = the first) with the settings `rc`.
 /// Throws InputError (unknown run, invalid settings, a sampled-data loop) and NumericalError.
-RoaOutputs run_roa(const config::Config& cfg, const config::RoaConfig& rc,
+RoaResult run_roa(const config::Config& cfg, const config::RoaConfig& rc,
                        const analysis::roa::RoaProgressFn& progress = {});
 
 }  // namespace quadcert::studies

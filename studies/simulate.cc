@@ -1,18 +1,18 @@
 #include "studies/simulate.h"
 
 #include "common/errors.h"
-#include "reports/resolved_parameters.h"
-#include "reports/run_json.h"
-#include "reports/trajectory_csv.h"
+#include "reports/formats/resolved_parameters.h"
+#include "reports/formats/run_json.h"
+#include "reports/formats/trajectory_csv.h"
 
 namespace quadcert::studies {
 
-SimulationOutputs run_simulate(const config::Config& cfg, const config::RunSpec& run,
+SimulateResult run_simulate(const config::Config& cfg, const config::RunSpec& run,
                                      const controllers::SimulationParams& sim) {
   const controllers::ClosedLoopParams loop = cfg.loop_for(run);
   analysis::MetricsRun mr = analysis::simulate_with_metrics(loop, sim, cfg.metrics);
   if (!mr.result.ok) throw NumericalError(mr.result.message, mr.result.t_end, mr.result.variable);
-  SimulationOutputs out;
+  SimulateResult out;
   out.control = analysis::control_status(mr.result.records, mr.metrics, cfg.metrics.settle_band);
   const Vec3d& fe = out.control.final_error;
   out.summary = reports::provenance_json(cfg);

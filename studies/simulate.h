@@ -12,7 +12,7 @@
 
 namespace quadcert::studies {
 
-struct SimulationOutputs {
+struct SimulateResult {
   controllers::SimulationResult result;
   analysis::RunMetrics metrics;
   analysis::ControlStatus control;  ///< kept control of the attitude? (summary.json "control")
@@ -24,7 +24,7 @@ struct SimulationOutputs {
 /// (provenance_json: config, SHA-256, version, git revision, resolved parameters, defaults
 /// applied, warnings), the run's settings, the integration status and the metrics. Throws
 /// NumericalError when the run fails (the message names the time and the variable).
-SimulationOutputs run_simulate(const config::Config& cfg, const config::RunSpec& run,
+SimulateResult run_simulate(const config::Config& cfg, const config::RunSpec& run,
                                      const controllers::SimulationParams& sim);
 
 }  // namespace quadcert::studies

@@ -18,9 +18,9 @@
 #include "configs/worst_case_section.h"
 #include "proofs_numeric/certify_conditions.h"
 #include "common/interruption.h"
-#include "reports/csv_number.h"
-#include "reports/csv_table.h"
-#include "reports/run_json.h"
+#include "reports/formats/csv_number.h"
+#include "reports/formats/csv_table.h"
+#include "reports/formats/run_json.h"
 
 namespace quadcert::studies {
 namespace {

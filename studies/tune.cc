@@ -17,7 +17,7 @@
 #include "model/disturbance.h"
 #include "proofs_numeric/certify.h"
 #include "proofs_numeric/certify_conditions.h"
-#include "reports/build_info.h"
+#include "reports/formats/build_info.h"
 #include "studies/tune_simulated.h"
 
 namespace quadcert::studies {
@@ -25,7 +25,6 @@ namespace {
 
 using analysis::TuneConstraint;
 using analysis::TuneObjective;
-using analysis::TuneResult;
 constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
 
 std::string g6(double v) { return fmt::format("{:.6g}", v); }
@@ -144,8 +143,8 @@ std::vector<config::ParamPath> resolve_free_paths(const YAML::Node& root, const 
 }
 
 /// The "before" numbers and trajectory of the result: the file's own measurement.
-void record_before(const config::Config& cfg, const Measured& before, TuneRun& out) {
-  TuneResult& r = out.result;
+void record_before(const config::Config& cfg, const Measured& before, TuneResult& out) {
+  analysis::TuneResult& r = out.result;
   r.certificate_before = before.checks;
   r.ise_before = before.ise;
   r.peak_u_before = before.peak_u;
@@ -194,7 +193,7 @@ std::vector<double> file_own_point(const analysis::tune::CertificateProblem& cp,
 /// same number of evaluations.
 std::vector<analysis::tune::SmoothSolution> solve_stage1(const analysis::tune::CertificateProblem& cp,
                                                         const std::vector<double>& y_before,
-                                                        const analysis::TuneParams& params, TuneResult& r) {
+                                                        const analysis::TuneParams& params, analysis::TuneResult& r) {
   const auto& sp = cp.problem();
   const auto starts = analysis::tune::tune_starts(sp, y_before, params.starts, params.seed);
   const auto sols = analysis::tune::solve_multistart(sp, starts, {params.max_iter, 1e-8}, params.jobs);
@@ -249,7 +248,7 @@ struct Stage2 {
   SimulatedSearchInputs& si;
   const Measured& before;
   const bool with_spec;
-  TuneResult& r;
+  analysis::TuneResult& r;
   const int offset;  ///< 1 when cand_gains starts with the Nelder–Mead candidate of "ise", else 0
 
   double best_closeness = -std::numeric_limits<double>::infinity();
@@ -379,7 +378,7 @@ void Stage2::search_when_none_passed() {
 /// The smooth rows (Stage 1's model) before and after, as constraints of the result.
 void add_smooth_constraints(const analysis::tune::CertificateProblem& cp, const std::vector<double>& y_before,
                             const std::vector<double>& y_after, bool tuned, const analysis::TuneParams& params,
-                            TuneResult& r) {
+                            analysis::TuneResult& r) {
   const auto mb = cp.margins_at(y_before), ma = cp.margins_at(y_after);
   for (std::size_t i = 0; i < mb.size(); ++i) {
     const std::string& n = mb[i].first;
@@ -399,10 +398,10 @@ void add_smooth_constraints(const analysis::tune::CertificateProblem& cp, const 
 }
 
 /// The result of an accepted trial: the tuned gains, file, numbers and trajectory.
-void record_tuned(const Stage2& s, const std::vector<double>& y_after, TuneRun& out) {
-  TuneResult& r = out.result;
+void record_tuned(const Stage2& s, const std::vector<double>& y_after, TuneResult& out) {
+  analysis::TuneResult& r = out.result;
   const analysis::TuneParams& params = s.params;
-  r.status = TuneResult::Status::kTuned;
+  r.status = analysis::TuneResult::Status::kTuned;
   r.gains_after = s.accepted_gains;
   r.certificate_after = s.accepted.checks;
   r.ise_after = s.accepted.ise;
@@ -418,10 +417,10 @@ void record_tuned(const Stage2& s, const std::vector<double>& y_after, TuneRun& 
 }
 
 /// The result when nothing was accepted: the closest failure, and what the file's own gains fail.
-void record_not_certifiable(const Stage2& s, TuneResult& r) {
+void record_not_certifiable(const Stage2& s, analysis::TuneResult& r) {
   const analysis::TuneParams& params = s.params;
   const std::string& closest = s.closest;
-  r.status = TuneResult::Status::kNotCertifiable;
+  r.status = analysis::TuneResult::Status::kNotCertifiable;
   r.closest = closest;
   r.objective_after = kNaN;
   std::string file_fails;
@@ -444,7 +443,7 @@ void record_not_certifiable(const Stage2& s, TuneResult& r) {
 }
 
 /// Appends to the message the free variables no closed-form row depends on (only Nelder–Mead moves them).
-void note_not_in_stage1(const analysis::tune::CertificateProblem& cp, TuneResult& r) {
+void note_not_in_stage1(const analysis::tune::CertificateProblem& cp, analysis::TuneResult& r) {
   if (!cp.not_in_stage1().empty()) {
     std::string names;
     for (const auto& n : cp.not_in_stage1()) names += (names.empty() ? "" : ", ") + n;
@@ -455,7 +454,7 @@ void note_not_in_stage1(const analysis::tune::CertificateProblem& cp, TuneResult
 
 /// Stage 2's tests before and after, as constraints of the result: peak |u|, ISE, then the
 /// certificate's required rows.
-void add_stage2_constraints(const analysis::TuneParams& params, bool tuned, TuneResult& r) {
+void add_stage2_constraints(const analysis::TuneParams& params, bool tuned, analysis::TuneResult& r) {
   const double peak_limit = 1.0 - params.u_margin, ise_limit = params.max_ise_ratio * r.ise_before;
   r.constraints.push_back({"peak_u", "all", "", peak_limit - r.peak_u_before,
                            tuned ? peak_limit - r.peak_u_after : kNaN, false, proofs::CheckEvidence::kSimulated,
@@ -477,10 +476,10 @@ void add_stage2_constraints(const analysis::TuneParams& params, bool tuned, Tune
 
 }  // namespace
 
-TuneRun run_tune(const config::Config& cfg, const analysis::TuneParams& params) {
+TuneResult run_tune(const config::Config& cfg, const analysis::TuneParams& params) {
   const auto wall0 = std::chrono::steady_clock::now();
-  TuneRun out;
-  TuneResult& r = out.result;
+  TuneResult out;
+  analysis::TuneResult& r = out.result;
   r.objective = params.objective;
   r.variables = params.free;
   r.source_file = cfg.path;

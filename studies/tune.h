@@ -9,11 +9,11 @@
 
 #include "analysis/tune.h"
 #include "configs/config.h"
-#include "reports/tune_section.h"
+#include "reports/html/tune_html.h"
 
 namespace quadcert::studies {
 
-struct TuneRun {
+struct TuneResult {
   analysis::TuneResult result;
   reports::TuneTrajectories trajectories;  ///< the file's first run, before and after
 };
@@ -22,6 +22,6 @@ struct TuneRun {
 /// InputError for bad input (a free path that is not in the file); numerical trouble of one
 /// start or candidate is a row of the result. The accepted tuned.yaml text is certified by
 /// proofs::certify, the same call `quadcert certify` makes.
-TuneRun run_tune(const config::Config& cfg, const analysis::TuneParams& params);
+TuneResult run_tune(const config::Config& cfg, const analysis::TuneParams& params);
 
 }  // namespace quadcert::studies

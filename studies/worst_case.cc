@@ -6,10 +6,10 @@
 #include <cmath>
 #include <sstream>
 
-#include "reports/csv_number.h"
-#include "reports/resolved_parameters.h"
-#include "reports/run_json.h"
-#include "reports/trajectory_csv.h"
+#include "reports/formats/csv_number.h"
+#include "reports/formats/resolved_parameters.h"
+#include "reports/formats/run_json.h"
+#include "reports/formats/trajectory_csv.h"
 
 namespace quadcert::studies {
 namespace {
@@ -32,14 +32,14 @@ std::string disturbance_csv(const analysis::DisturbanceClass& cls, const Eigen::
   std::string out = "t,d_p,d_q,d_r\n";
   for (const auto& [t, hint] : rows) {
     const Vec3d v = d.value(t, hint);
-    out += fmt::format("{},{},{},{}\n", t, v[0] + 0.0, v[1] + 0.0, v[2] + 0.0);  // shortest round-trip (reports/csv_number.h)
+    out += fmt::format("{},{},{},{}\n", t, v[0] + 0.0, v[1] + 0.0, v[2] + 0.0);  // shortest round-trip (reports/formats/csv_number.h)
   }
   return out;
 }
 
 }  // namespace
 
-WorstCaseFiles run_worst_case(const config::Config& cfg, const config::WorstCaseConfig& wc,
+WorstCaseResult run_worst_case(const config::Config& cfg, const config::WorstCaseConfig& wc,
                               const analysis::ProgressFn& progress) {
   const analysis::WorstCaseParams& p = wc.params;
     const config::RunSpec& run = cfg.run(wc.controller);
@@ -193,7 +193,7 @@ WorstCaseFiles run_worst_case(const config::Config& cfg, const config::WorstCase
         {"worst_disturbance_knots", std::vector<double>(res.z.data(), res.z.data() + res.z.size())},
     };
   j.update(reports::provenance_json(cfg));  // resolved parameters, revision, defaults, warnings
-  WorstCaseFiles f;
+  WorstCaseResult f;
   f.json = std::move(j);
   f.disturbance_csv = disturbance_csv(cls, res.z);
   f.trajectory_csv = reports::trajectory_csv(res.resim.records);

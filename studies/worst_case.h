@@ -15,7 +15,7 @@ namespace quadcert::studies {
 /// every knot; two rows at a step, its left and right limits) and trajectory.csv (the dopri5
 /// confirmation run, the columns of `simulate`) and worst_progress.csv (iteration, then per start
 /// what it maximised, Σ, at that iteration; empty cells after a start stopped).
-struct WorstCaseFiles {
+struct WorstCaseResult {
   nlohmann::json json;
   std::string disturbance_csv, trajectory_csv, progress_csv;
   analysis::WorstCaseResult result;
@@ -23,7 +23,7 @@ struct WorstCaseFiles {
 
 /// Runs the search of `wc` on cfg's run `wc.controller` (also used by `quadcert reproduce`).
 /// Throws NumericalError when no start produced a result.
-WorstCaseFiles run_worst_case(const config::Config& cfg, const config::WorstCaseConfig& wc,
+WorstCaseResult run_worst_case(const config::Config& cfg, const config::WorstCaseConfig& wc,
                               const analysis::ProgressFn& progress);
 
 }  // namespace quadcert::studies

@@ -24,7 +24,7 @@ __all__ = ["load", "loads", "simulate", "certify", "worst_case", "margins", "roa
            "Check", "InputError", "NumericalError", "Problem", "COLUMNS", "read_ulog", "ULog"]
 
 #: The names of the columns of SimulationResult.data, in its (memory) order; each is a column name of
-#: the CLI's trajectory.csv (reports/trajectory_csv.cc), which orders them differently.
+#: the CLI's trajectory.csv (reports/formats/trajectory_csv.cc), which orders them differently.
 COLUMNS: List[str] = list(_quadcert.columns)
 _INDEX = {name: i for i, name in enumerate(COLUMNS)}
 

@@ -23,7 +23,7 @@ def test_simulate_equals_cli_csv_and_json(tmp_path, s2_path, quadcert_exe):
     header, body = rows[0], rows[1:]
     assert set(header) == set(quadcert.COLUMNS) and len(header) == len(quadcert.COLUMNS)
     assert len(body) == len(res)
-    # The CSV holds each value in its shortest round-trip form (reports/csv_number.h): parsed back,
+    # The CSV holds each value in its shortest round-trip form (reports/formats/csv_number.h): parsed back,
     # every cell must be the module's double, bit for bit (-0 is printed as 0).
     for j, name in enumerate(header):
         col = res[name]

@@ -13,7 +13,7 @@
 #include "apps/cli_flags.h"
 #include "apps/interrupt.h"
 #include "common/errors.h"
-#include "reports/output_dir.h"
+#include "reports/formats/output_dir.h"
 #include "tests/apps/test_process.h"
 
 namespace quadcert {

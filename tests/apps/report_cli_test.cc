@@ -8,7 +8,7 @@
 #include <functional>
 
 #include "tests/apps/test_process.h"
-#include "tests/reports/report_fixture.h"
+#include "tests/reports/html/report_fixture.h"
 
 namespace quadcert {
 namespace {

@@ -13,7 +13,7 @@
 #include <regex>
 
 #include "tests/apps/test_process.h"
-#include "tests/reports/report_fixture.h"
+#include "tests/reports/html/report_fixture.h"
 
 namespace quadcert {
 namespace {
@@ -27,7 +27,7 @@ using testing::write_file;
 
 const fs::path kConfigs = fs::path(QUADCERT_SOURCE_DIR) / "configs";
 
-/// What the report prints for a table number (reports/report_section.h cell_number, the same rule
+/// What the report prints for a table number (reports/html/section.h cell_number, the same rule
 /// for the certificate and worst-case tables): %.{digits}g in [1e-3, 1e5), else %.3e.
 std::string cell(double v, int digits) {
   char b[64];

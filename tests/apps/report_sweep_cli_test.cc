@@ -7,7 +7,7 @@
 #include <filesystem>
 
 #include "tests/apps/test_process.h"
-#include "tests/reports/sweep_fixture.h"
+#include "tests/reports/html/sweep_fixture.h"
 
 namespace quadcert {
 namespace {

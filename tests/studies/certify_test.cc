@@ -10,11 +10,11 @@
 namespace quadcert::studies {
 namespace {
 
-analysis::ReachRow row(std::string id, std::string evidence, bool holds, double value, double limit) {
+analysis::ReachRow row(std::string id, analysis::ReachVerdict evidence, bool holds, double value, double limit) {
   analysis::ReachRow r;
   r.id = std::move(id);
   r.claim = "claim of " + r.id;
-  r.evidence = std::move(evidence);
+  r.evidence = evidence;
   r.holds = holds;
   r.value = value;
   r.limit = limit;
@@ -24,13 +24,13 @@ analysis::ReachRow row(std::string id, std::string evidence, bool holds, double 
 
 analysis::ReachStudyResult study() {
   analysis::ReachStudyResult st;
-  st.status = "undecided";
-  st.rows = {row("R.peak_error[0]", "proved", true, 0.002, 0.05),
-             row("R.peak_error[2]", "proved", false, 0.2, 0.05),
-             row("R.settle[1]", "undecided", false, std::numeric_limits<double>::quiet_NaN(), 2.0),
-             row("R.attitude_domain", "proved", true, 0.8, 1.4),
-             row("R.torque[1]", "proved", false, 1.3, 1.0),
-             row("R.observer[2]", "proved", true, 0.1, std::numeric_limits<double>::infinity())};
+  st.status = analysis::ReachVerdict::kUndecided;
+  st.rows = {row("R.peak_error[0]", analysis::ReachVerdict::kProved, true, 0.002, 0.05),
+             row("R.peak_error[2]", analysis::ReachVerdict::kProved, false, 0.2, 0.05),
+             row("R.settle[1]", analysis::ReachVerdict::kUndecided, false, std::numeric_limits<double>::quiet_NaN(), 2.0),
+             row("R.attitude_domain", analysis::ReachVerdict::kProved, true, 0.8, 1.4),
+             row("R.torque[1]", analysis::ReachVerdict::kProved, false, 1.3, 1.0),
+             row("R.observer[2]", analysis::ReachVerdict::kProved, true, 0.1, std::numeric_limits<double>::infinity())};
   return st;
 }
 

@@ -35,7 +35,7 @@ TEST(FlightLogOutputs, AnAirframeFileIdentifiesButChecksNoEnvelope) {
   LogOptions o;
   o.ulog = kHop;
   o.config = af.string();
-  const LogOutputs out = run_log(o);
+  const LogResult out = run_log(o);
   ASSERT_TRUE(out.id);
   EXPECT_FALSE(out.envelope);
   EXPECT_TRUE(out.log_json["envelope"].is_null());

@@ -12,7 +12,7 @@
 #include <fstream>
 #include <sstream>
 
-#include "reports/csv_table.h"
+#include "reports/formats/csv_table.h"
 #include "tests/apps/test_process.h"
 
 namespace quadcert::studies {
@@ -25,14 +25,14 @@ std::string text_of(const std::filesystem::path& p) {
   return ss.str();
 }
 
-TEST(MarginsFiles, EveryMarginHasItsScanAndEdgeAndTheJsonCarriesTheResult) {
+TEST(MarginsResult, EveryMarginHasItsScanAndEdgeAndTheJsonCarriesTheResult) {
   const std::filesystem::path src(QUADCERT_SOURCE_DIR);
   std::string text = testing::without_section(text_of(src / "configs/paper_s2.yaml"), "margins");
   text.replace(text.find("horizon: 10.0"), 13, "horizon: 3.0");
   text += "\nmargins:\n  margins: [disturbance, torque_limit]\n  scan_points: 4\n  spec: {error_after: 1.0}\n" +
           text_of(src / "configs/airframes/crazyflie21.yaml");
   const config::Config cfg = config::parse_config(text, "s2.yaml");
-  const MarginsFiles f = run_margins(cfg, config::read_margins(cfg));
+  const MarginsResult f = run_margins(cfg, config::read_margins(cfg));
   ASSERT_EQ(f.result.margins.size(), 2u);
   const auto j = nlohmann::json::parse(f.files.at("margins.json"));
   EXPECT_EQ(j["config_sha256"], cfg.sha256);
@@ -47,7 +47,7 @@ TEST(MarginsFiles, EveryMarginHasItsScanAndEdgeAndTheJsonCarriesTheResult) {
     // header + one row per evaluation (scan points and bisection midpoints)
     EXPECT_EQ(std::count(scan.begin(), scan.end(), '\n'), 1 + static_cast<long>(m.edge.scan.size() + m.edge.bisection.size()));
     EXPECT_TRUE(f.files.count("edges/" + name + ".csv")) << name;
-    // the numbers round-trip (reports/csv_number.h): read back, the scan holds the same doubles
+    // the numbers round-trip (reports/formats/csv_number.h): read back, the scan holds the same doubles
     reports::CsvParseOptions o;
     o.allow_infinite = true;
     o.text_columns = {"phase"};
@@ -68,14 +68,14 @@ TEST(MarginsFiles, EveryMarginHasItsScanAndEdgeAndTheJsonCarriesTheResult) {
 // The first-failure refinement is written out: its grid points are rows of phase
 // "refinement" of the scan CSV (read back as the same doubles) and margins.json states its step,
 // its threshold and its count.
-TEST(MarginsFiles, TheRefinementGridIsInTheScanCsvAndTheJson) {
+TEST(MarginsResult, TheRefinementGridIsInTheScanCsvAndTheJson) {
   const std::filesystem::path src(QUADCERT_SOURCE_DIR);
   std::string text = testing::without_section(text_of(src / "configs/paper_s2.yaml"), "margins");
   text.replace(text.find("horizon: 10.0"), 13, "horizon: 3.0");
   text += "\nmargins:\n  margins: [disturbance]\n  scan_points: 4\n  spec: {error_after: 1.0}\n"
           "  resolution: {disturbance: 0.1}\n";
   const config::Config cfg = config::parse_config(text, "s2.yaml");
-  const MarginsFiles f = run_margins(cfg, config::read_margins(cfg));
+  const MarginsResult f = run_margins(cfg, config::read_margins(cfg));
   const analysis::EdgeResult& e = f.result.margins.at(0).edge;
   ASSERT_FALSE(e.refinement.empty()) << e.message;
   const auto j = nlohmann::json::parse(f.files.at("margins.json"));

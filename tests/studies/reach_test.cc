@@ -26,13 +26,13 @@ config::Config s2_with(const std::string& reach) {
 
 std::size_t lines(const std::string& s) { return static_cast<std::size_t>(std::count(s.begin(), s.end(), '\n')); }
 
-TEST(ReachOutputs, TheJsonTheTubeCsvAndTheTrajectoriesAgree) {
+TEST(ReachResult, TheJsonTheTubeCsvAndTheTrajectoriesAgree) {
   for (const bool attack : {false, true}) {
     const config::Config cfg = s2_with(fmt::format(
         "reach:\n  run: facm\n  horizon: 0.5\n  step: 0.005\n  settle_by: 0.4\n  band: [0.6, 0.6, 0.6]\n  attack: {}\n"
         "  class: {{D: [3, 3, 2], L: [1, 1, 1]}}\n",
         attack));
-    const ReachOutputs o = run_reach(cfg, config::read_reach(cfg));
+    const ReachResult o = run_reach(cfg, config::read_reach(cfg));
     EXPECT_EQ(o.run, "FACM (no observer)");
     EXPECT_EQ(o.json["status"], "proved") << o.json["message"];
     EXPECT_EQ(o.json["rows"].size(), 13u);

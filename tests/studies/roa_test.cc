@@ -29,10 +29,10 @@ config::Config small_s2(const std::string& extra = "") {
 
 long lines(const std::string& s) { return std::count(s.begin(), s.end(), '\n'); }
 
-TEST(RoaOutputs, JsonStatesWhatItDescribesAndCarriesTheStudysNumbers) {
+TEST(RoaResult, JsonStatesWhatItDescribesAndCarriesTheStudysNumbers) {
   const config::Config cfg = small_s2();
   const config::RoaConfig rc = config::read_roa(cfg);
-  const RoaOutputs o = run_roa(cfg, rc);
+  const RoaResult o = run_roa(cfg, rc);
   const auto& j = o.json;
   EXPECT_EQ(j["config_sha256"], cfg.sha256);
   EXPECT_EQ(j["resolved_parameters"]["controller"]["C1"][0].get<double>(), cfg.loop.gains.C1[0]);
@@ -68,13 +68,13 @@ TEST(RoaOutputs, JsonStatesWhatItDescribesAndCarriesTheStudysNumbers) {
   EXPECT_EQ(lines(o.cell_csvs.at("roa_cells_yaw.csv")), 1 + 6 * 5);
 }
 
-TEST(RoaOutputs, ZeroDisturbanceCarriesTheCertifiedEstimate) {
+TEST(RoaResult, ZeroDisturbanceCarriesTheCertifiedEstimate) {
   // paper_s2 with roa.disturbance: zero — the certified block states status, method, level,
   // coefficients, evidence and the confirmation counts of the study; each slice its inclusion
   const config::Config cfg = small_s2("  disturbance: zero\n");
   const config::RoaConfig rc = config::read_roa(cfg);
   ASSERT_TRUE(rc.zero_disturbance);
-  const RoaOutputs o = run_roa(cfg, rc);
+  const RoaResult o = run_roa(cfg, rc);
   const auto& c = o.json["certified"];
   const auto& r = o.study.certified;
   ASSERT_EQ(c["status"], "certified") << c.dump(2);

@@ -2,6 +2,7 @@
 // states its provenance and run, its metrics are the full-rate ones (the same for two output
 // steps), trajectory.csv has one row per output step, and a failed run is a NumericalError.
 #include "studies/simulate.h"
+#include "tests/shipped_configs.h"
 
 #include <gtest/gtest.h>
 
@@ -13,22 +14,17 @@
 namespace quadcert::studies {
 namespace {
 
-config::Config s2() {
-  std::ifstream in(std::filesystem::path(QUADCERT_SOURCE_DIR) / "configs/paper_s2.yaml");
-  std::stringstream ss;
-  ss << in.rdbuf();
-  return config::parse_config(ss.str(), "s2.yaml");
-}
+config::Config s2() { return quadcert::testing::shipped_config("paper_s2"); }
 
-TEST(SimulationOutputs, SummaryStatesTheRunAndMetricsDoNotDependOnTheOutputStep) {
+TEST(SimulateResult, SummaryStatesTheRunAndMetricsDoNotDependOnTheOutputStep) {
   const config::Config cfg = s2();
   const config::RunSpec& run = cfg.runs.front();
   controllers::SimulationParams sim = cfg.simulation_for(run);
   sim.horizon = 2.0;
   sim.output_dt = 0.01;
-  const SimulationOutputs fine = run_simulate(cfg, run, sim);
+  const SimulateResult fine = run_simulate(cfg, run, sim);
   sim.output_dt = 0.5;
-  const SimulationOutputs coarse = run_simulate(cfg, run, sim);
+  const SimulateResult coarse = run_simulate(cfg, run, sim);
   EXPECT_EQ(fine.summary["command"], "simulate");
   EXPECT_EQ(fine.summary["config_sha256"], cfg.sha256);
   EXPECT_EQ(fine.summary["label"], run.label);
@@ -44,7 +40,7 @@ TEST(SimulationOutputs, SummaryStatesTheRunAndMetricsDoNotDependOnTheOutputStep)
   EXPECT_EQ(fine.result.records.size(), 201u);
 }
 
-TEST(SimulationOutputs, AFailedRunIsANumericalError) {
+TEST(SimulateResult, AFailedRunIsANumericalError) {
   config::Config cfg = s2();
   const config::RunSpec& run = cfg.runs.front();
   controllers::SimulationParams sim = cfg.simulation_for(run);

@@ -16,7 +16,7 @@
 #include "studies/certify.h"
 #include "configs/param_path.h"
 #include "proofs_numeric/certify_conditions.h"
-#include "reports/csv_number.h"
+#include "reports/formats/csv_number.h"
 #include "tests/apps/test_process.h"
 
 namespace quadcert::studies {

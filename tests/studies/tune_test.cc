@@ -9,16 +9,12 @@
 
 #include "configs/config.h"
 #include "configs/tune_section.h"
+#include "tests/shipped_configs.h"
 
 namespace quadcert::studies {
 namespace {
 
-config::Config s2() {
-  std::ifstream in(std::string(QUADCERT_SOURCE_DIR) + "/configs/paper_s2.yaml");
-  std::stringstream ss;
-  ss << in.rdbuf();
-  return config::parse_config(ss.str(), "paper_s2.yaml");
-}
+config::Config s2() { return quadcert::testing::shipped_config("paper_s2"); }
 
 TEST(RunTune, AnEmptyFreeListIsRefused) {
   const config::Config cfg = s2();

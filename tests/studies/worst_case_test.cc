@@ -3,6 +3,7 @@
 // shortest round-trip numbers, so the knots read back are the search's point and lie in the
 // class exactly (at 10 digits they would break the rate bound by 1.6e-8).
 #include "studies/worst_case.h"
+#include "tests/shipped_configs.h"
 
 #include <gtest/gtest.h>
 
@@ -14,12 +15,7 @@
 namespace quadcert::studies {
 namespace {
 
-config::Config s2() {
-  std::ifstream in(std::filesystem::path(QUADCERT_SOURCE_DIR) / "configs/paper_s2.yaml");
-  std::stringstream ss;
-  ss << in.rdbuf();
-  return config::parse_config(ss.str(), "s2.yaml");
-}
+config::Config s2() { return quadcert::testing::shipped_config("paper_s2"); }
 
 TEST(WorstCaseOutputs, JsonStatesTheResultAndTheCsvKnotsLieInTheClassExactly) {
   const config::Config cfg = s2();
@@ -32,7 +28,7 @@ TEST(WorstCaseOutputs, JsonStatesTheResultAndTheCsvKnotsLieInTheClassExactly) {
   wc.params.structured = false;
   wc.params.random_samples = -1;
   std::vector<std::string> lines;
-  const WorstCaseFiles f = run_worst_case(cfg, wc, [&](const std::string& l) { lines.push_back(l); });
+  const WorstCaseResult f = run_worst_case(cfg, wc, [&](const std::string& l) { lines.push_back(l); });
   ASSERT_TRUE(f.result.ok) << f.result.message;
   EXPECT_FALSE(lines.empty());
   EXPECT_EQ(f.json["config_sha256"], cfg.sha256);
