@@ -3,23 +3,19 @@
 // are the study's; roa_samples.csv has one row per box sample with its class; one cell CSV per
 // slice with nx·ny rows.
 #include "studies/roa.h"
+#include "tests/shipped_configs.h"
 
 #include <gtest/gtest.h>
 
 #include <algorithm>
 #include <filesystem>
-#include <fstream>
 #include <sstream>
 
 namespace quadcert::studies {
 namespace {
 
 config::Config small_s2(const std::string& extra = "") {
-  std::ifstream in(std::filesystem::path(QUADCERT_SOURCE_DIR) / "configs/paper_s2.yaml");
-  std::stringstream ss;
-  ss << in.rdbuf();
-  std::string s = ss.str();
-  if (!s.empty() && s.back() != '\n') s += '\n';
+  std::string s = quadcert::testing::shipped_config_text("paper_s2");
   s += "roa:\n  samples: 40\n  slice_samples: 20\n  horizon: 3.0\n" + extra +
        "  slices:\n    - {name: roll, x: e_phi, y: p, x_range: [-1, 1], y_range: [-10, 10]}\n"
        "    - {name: yaw, x: e_psi, y: r, x_range: [-1, 1], y_range: [-10, 10]}\n"

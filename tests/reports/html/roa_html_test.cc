@@ -6,21 +6,16 @@
 #include <gtest/gtest.h>
 
 #include <filesystem>
-#include <fstream>
-#include <sstream>
 
 #include "reports/formats/csv_table.h"
 #include "studies/roa.h"
+#include "tests/shipped_configs.h"
 
 namespace quadcert::reports {
 namespace {
 
 config::Config small_s2(const std::string& extra = "") {
-  std::ifstream in(std::filesystem::path(QUADCERT_SOURCE_DIR) / "configs/paper_s2.yaml");
-  std::stringstream ss;
-  ss << in.rdbuf();
-  std::string s = ss.str();
-  if (!s.empty() && s.back() != '\n') s += '\n';
+  std::string s = quadcert::testing::shipped_config_text("paper_s2");
   s += "roa:\n  samples: 16\n  slice_samples: 64\n  horizon: 3.0\n" + extra +
        "  slices:\n    - {name: roll, x: e_phi, y: p, x_range: [-1, 1], y_range: [-10, 10]}\n"
        "  cells: {nx: 4, ny: 4, tau: 0.1}\n";
